@@ -1,0 +1,9 @@
+# File output shared by the executables: PNG encoding (stb_image_write) and atomic writes.
+add_library(shadestep_io STATIC io/atomic_file.cpp io/png.cpp)
+target_include_directories(shadestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
+target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json shadestep_warnings)
+
+# The command-line tool.
+add_executable(shadestep cli/main.cpp)
+target_link_libraries(shadestep PRIVATE shadestep_core shadestep_io CLI11::CLI11 shadestep_warnings)
+add_subdirectory(gl)

@@ -1,0 +1,24 @@
+// The single entry point: render a scene with its shading options. The fast path and the traced
+// path run the same rasterizer (a sink template parameter that does nothing when tracing is off),
+// so their images are identical bit for bit.
+#pragma once
+
+#include "shadestep/color.hpp"
+#include "shadestep/error.hpp"
+#include "shadestep/scene.hpp"
+#include "shadestep/trace.hpp"
+
+namespace shadestep {
+
+// Draw the scene into a framebuffer of its viewport's size (cleared to clear_color, depth 1.0).
+Framebuffer render(const Scene& scene);
+
+struct Traced {
+    Framebuffer image;
+    Recording recording;
+};
+// Draw and record. Fails (with a message naming the cap) when the recording would pass
+// filter.max_bytes; nothing partial is returned then.
+Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter = {});
+
+}  // namespace shadestep

@@ -1,0 +1,100 @@
+// A scene: everything the deck's JOGL programs set with GL calls, named in the calls' own terms,
+// plus how the core shades it. Built from a JSON file by scene_io.hpp.
+#pragma once
+
+#include "shadestep/camera.hpp"
+#include "shadestep/color.hpp"
+#include "shadestep/lighting.hpp"
+#include "shadestep/mesh.hpp"
+
+#include <glm/mat4x4.hpp>
+
+#include <string>
+#include <vector>
+
+namespace shadestep {
+
+enum class Method {
+    flat,     // one evaluation per polygon (glShadeModel(GL_FLAT))
+    gouraud,  // lighting at the vertices, I interpolated along edges then the scanline (GL_SMOOTH)
+    phong,    // N interpolated along edges then the scanline, renormalized, lit per pixel (the deck's GLSL)
+    color,    // plain attribute interpolation: colour = object position (the deck's vertex_color shader)
+};
+bool parse_method(const std::string& name, Method* out);  // "flat", "gouraud", "phong", "color"
+const char* to_string(Method method);
+
+// Where flat shading evaluates the model.
+enum class FlatVertex {
+    last,      // the provoking vertex, OpenGL's default (GL_LAST_VERTEX_CONVENTION) - the default here
+    first,     // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)
+    centroid,  // the deck's "centro de massa": centroid position, normalized mean of the corner normals
+};
+bool parse_flat_vertex(const std::string& name, FlatVertex* out);  // "last", "first", "centroid"
+const char* to_string(FlatVertex v);
+
+enum class Interpolation {
+    perspective,    // OpenGL: attributes perspective-correct (a no-op under glOrtho, where w = 1)
+    screen_linear,  // the deck's formulas taken literally in window space
+};
+bool parse_interpolation(const std::string& name, Interpolation* out);  // "perspective", "screen-linear"
+const char* to_string(Interpolation v);
+
+enum class PolygonFill {
+    fan,       // polygons with more than 3 corners become triangle fans first, as Mesa draws GL_POLYGON
+    scanline,  // the deck's algorithm on the whole convex polygon (its shading then depends on orientation)
+};
+bool parse_polygon_fill(const std::string& name, PolygonFill* out);  // "fan", "scanline"
+const char* to_string(PolygonFill v);
+
+bool parse_lighting_form(const std::string& name, LightingForm* out);  // "fixed-function", "deck-shader", "deck-shader-clamped"
+const char* to_string(LightingForm v);
+
+struct Camera {
+    // gluLookAt
+    glm::vec3 eye{0, 0, 0};
+    glm::vec3 center{0, 0, -1};
+    glm::vec3 up{0, 1, 0};
+    // Projection: glOrtho or gluPerspective.
+    bool perspective = false;
+    float left = -1, right = 1, bottom = -1, top = 1;  // glOrtho
+    float fovy = 60;                                   // gluPerspective, degrees
+    float aspect = 0;                                  // 0: viewport width/height
+    float near_val = -1, far_val = 1;                  // both projections
+
+    glm::mat4 modelview() const;                         // look_at(eye, center, up)
+    glm::mat4 projection(const Viewport& viewport) const;
+};
+
+struct ShadingOptions {
+    Method method = Method::gouraud;
+    FlatVertex flat_vertex = FlatVertex::last;
+    Interpolation interpolation = Interpolation::perspective;
+    LightingForm lighting = LightingForm::fixed_function;
+    PolygonFill polygon_fill = PolygonFill::fan;
+};
+
+struct Scene {
+    std::string name;                      // file name or generator name, for messages and captions
+    Viewport viewport{0, 0, 800, 800};
+    Camera camera;
+    std::vector<Light> lights;             // EYE space (positions multiplied by the modelview at glLightfv)
+    LightModel light_model;
+    Material material;
+    Mesh mesh;
+    glm::vec4 clear_color{0, 0, 0, 0};     // glClearColor
+    bool depth_test = false;               // glEnable(GL_DEPTH_TEST); GL_LESS, cleared to 1.0
+    bool normalize = false;                // glEnable(GL_NORMALIZE)
+    ShadingOptions shading;
+};
+
+// The deck's scene: Gaussian createMatrix(size) with the given normals, gluLookAt(1.5,0.75,1, 0,0,0,
+// 0,1,0), glOrtho(-2.5,2.5,-2.5,2.5,-4.5,4.5), light 0 at (1,1.5,-0.5,1) with black ambient and white
+// diffuse/specular, material diffuse (0.5,0.5,0.8,1), specular white, shininess 100, white background,
+// depth test on, 800x800.
+Scene deck_gaussian_scene(int size, NormalOption normals, Method method);
+
+// The deck's Gouraud-figure triangle on a 16x12 pixel grid (glOrtho(0,1,0,1,-1,1)), one directional
+// light, distinct vertex normals so I1, I2, I3 differ.
+Scene deck_triangle_scene(Method method);
+
+}  // namespace shadestep

@@ -1,0 +1,23 @@
+// Scene files (JSON). Every key is documented in the README with its OpenGL default; unknown
+// keys, wrong types, NaN/Inf and out-of-range values are errors naming the JSON pointer.
+#pragma once
+
+#include "shadestep/error.hpp"
+#include "shadestep/scene.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace shadestep {
+
+// Scene files (and in-memory scene text) larger than this are refused before parsing.
+inline constexpr std::uintmax_t kMaxSceneFileBytes = 64u * 1024u * 1024u;  // 64 MiB
+
+// Read and validate a scene file; an OBJ mesh path resolves relative to the file's folder and
+// may not leave it (no absolute paths, no "..").
+Result<Scene> load_scene(const std::filesystem::path& path);
+// The same from text already in memory; `file` names it in messages, `base_dir` resolves OBJ paths.
+Result<Scene> parse_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir);
+
+}  // namespace shadestep

@@ -1,0 +1,113 @@
+// The two steps of the deck's interpolation, shared by the rasterizer (render.cpp) and the
+// explanations (trace.cpp) so that a re-derived pixel is bit for bit the rendered one.
+// Internal header: not part of the public API.
+#pragma once
+
+#include "shadestep/color.hpp"
+#include "shadestep/lighting.hpp"
+#include "shadestep/trace.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <span>
+
+namespace shadestep::detail {
+
+struct ShadeContext {
+    Method method = Method::gouraud;
+    Interpolation interpolation = Interpolation::perspective;
+    LightingSetup lighting;
+};
+
+inline glm::vec3 normalize_or_zero(glm::vec3 v) {
+    const float len2 = glm::dot(v, v);
+    return len2 > 0.0f ? v / std::sqrt(len2) : glm::vec3(0.0f);
+}
+
+// Weights along a segment from screen weights (a, b), a + b = 1. Screen-linear: as they are.
+// Perspective-correct: each weighted by its end's 1/w and renormalized, which is OpenGL's
+// perspective-correct interpolation written in the deck's two-weight form.
+inline void apply_perspective(Interpolation interpolation, double a, double b, double qa, double qb,
+                              double* wa, double* wb, double* q) {
+    *q = a * qa + b * qb;  // 1/w is linear in screen space
+    if (interpolation == Interpolation::perspective && *q != 0.0) {
+        *wa = a * qa / *q;
+        *wb = b * qb / *q;
+    } else {
+        *wa = a;
+        *wb = b;
+    }
+}
+
+// Step 1: interpolate along the edge top-bottom to the scanline at height yc (points 4 and 5):
+//   I4 = (y4 - y2)/(y1 - y2) I1 + (y1 - y4)/(y1 - y2) I2   with 1 = top, 2 = bottom.
+inline EdgePoint edge_point(std::span<const WindowVertex> v, std::uint16_t top, std::uint16_t bottom, double yc,
+                            Interpolation interpolation) {
+    const WindowVertex& T = v[top];
+    const WindowVertex& B = v[bottom];
+    EdgePoint e;
+    e.top = top;
+    e.bottom = bottom;
+    const double dy = T.y - B.y;
+    if (dy != 0.0) {
+        e.s_top = (yc - B.y) / dy;
+        e.s_bottom = (T.y - yc) / dy;
+    } else {  // cannot happen for an active edge (its snapped ends differ in y); keep it finite anyway
+        e.s_top = 0.5;
+        e.s_bottom = 0.5;
+    }
+    e.x = e.s_top * T.x + e.s_bottom * B.x;
+    e.z = e.s_top * T.z + e.s_bottom * B.z;  // depth is screen-linear in OpenGL
+    apply_perspective(interpolation, e.s_top, e.s_bottom, T.q, B.q, &e.w_top, &e.w_bottom, &e.q);
+    const float wt = float(e.w_top), wb = float(e.w_bottom);
+    e.I = wt * T.I + wb * B.I;
+    e.N = wt * T.N + wb * B.N;
+    e.P = wt * T.P + wb * B.P;
+    return e;
+}
+
+// Step 2: interpolate along the scanline from point 4 to point 5 at pixel x (centre xp = x + 0.5):
+//   Ip = (x5 - xp)/(x5 - x4) I4 + (xp - x4)/(x5 - x4) I5   (and Np the same way for Phong)
+// then shade: flat -> the polygon's colour; Gouraud / color -> Ip; Phong -> the model at (Pp, Np).
+// Depth test and framebuffer write are the caller's.
+inline PixelSample shade_pixel(const ShadeContext& ctx, const glm::vec4& flat_I, const ScanlineTrace& s, int x) {
+    PixelSample p;
+    p.x = x;
+    p.y = s.y;
+    const double xp = double(x) + 0.5;
+    const double dx = s.p5.x - s.p4.x;
+    double a4 = 1.0, a5 = 0.0;  // a span of zero width (a pixel at a vertex) takes point 4's values
+    if (dx != 0.0) {
+        a4 = (s.p5.x - xp) / dx;
+        a5 = (xp - s.p4.x) / dx;
+    }
+    p.t = a5;
+    p.z = a4 * s.p4.z + a5 * s.p5.z;
+    double q = 1.0;
+    apply_perspective(ctx.interpolation, a4, a5, s.p4.q, s.p5.q, &p.w4, &p.w5, &q);
+    const float w4 = float(p.w4), w5 = float(p.w5);
+    switch (ctx.method) {
+        case Method::flat:
+            p.I = flat_I;
+            p.color = flat_I;
+            break;
+        case Method::gouraud:
+        case Method::color:
+            p.I = w4 * s.p4.I + w5 * s.p5.I;
+            p.color = p.I;
+            break;
+        case Method::phong: {
+            p.N = w4 * s.p4.N + w5 * s.p5.N;
+            p.P = w4 * s.p4.P + w5 * s.p5.P;
+            // The fixed-function form wants a unit N; the deck's shader normalizes it itself.
+            const glm::vec3 N = ctx.lighting.form == LightingForm::fixed_function ? normalize_or_zero(p.N) : p.N;
+            p.color = illuminate(ctx.lighting, p.P, N);
+            break;
+        }
+    }
+    p.rgba = to_rgba8(p.color);
+    return p;
+}
+
+}  // namespace shadestep::detail

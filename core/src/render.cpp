@@ -1,0 +1,489 @@
+// The scanline rasterizer. One polygon at a time, as the deck describes it:
+//   light the vertices (Gouraud) / keep their normals (Phong)  ->  clip  ->  window coordinates
+//   for each scanline: find points 4 and 5 on the two active edges, interpolate I (or N) to them,
+//   then along the span to each pixel p; shade p; depth test; write.
+// OpenGL's conventions throughout: pixel centres at +0.5, vertices snapped to 1/256 pixel for
+// coverage with exact integer edge tests, the fill rule that draws a centre on an edge only for a
+// left edge or a bottom horizontal edge, GL_LESS on a 24-bit depth buffer, round-to-nearest-even
+// to 8 bits. Window coordinates have their origin at the bottom-left.
+#include "shadestep/render.hpp"
+
+#include "raster_steps.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace shadestep {
+
+namespace {
+
+using detail::edge_point;
+using detail::normalize_or_zero;
+using detail::shade_pixel;
+using detail::ShadeContext;
+
+// Clipping keeps everything within this many pixels outside the viewport (a guard band: triangles
+// that stay inside it are not cut, so their attributes come from the original vertices, exactly).
+constexpr double kGuardBandPixels = 8192.0;
+
+// floor(a / b) and ceil(a / b) for b > 0 in exact integer arithmetic.
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+    const std::int64_t q = a / b;
+    return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
+
+// First pixel column whose centre lies at or right of the edge's crossing with the scanline at
+// fixed-point height yc: the covered span is [first(left edge), first(right edge)), which draws a
+// centre exactly on an edge for left edges and not for right edges.
+std::int64_t first_column_at_or_right(const WindowVertex& T, const WindowVertex& B, std::int64_t yc) {
+    const std::int64_t den = T.y_fixed - B.y_fixed;  // > 0
+    const std::int64_t num = B.x_fixed * den + (yc - B.y_fixed) * (T.x_fixed - B.x_fixed);  // crossing * den
+    const std::int64_t half = kSubpixelOne / 2;
+    return ceil_div(num - half * den, std::int64_t(kSubpixelOne) * den);
+}
+
+// A vertex in clip space with the attributes that clipping interpolates.
+struct ClipVertex {
+    glm::vec4 clip{0};
+    glm::vec4 I{0};
+    glm::vec3 N{0};
+    glm::vec3 P{0};
+    int label = 0;
+    std::uint32_t mesh_vertex = 0;
+};
+
+// Per mesh vertex, computed once per render (OpenGL lights each vertex it is sent).
+struct VertexData {
+    glm::vec4 clip{0};
+    glm::vec3 P{0};
+    glm::vec3 N{0};
+    glm::vec4 I{0};
+};
+
+struct NullSink {
+    static constexpr bool enabled = false;
+    void polygon(const PolygonView&) {}
+    void scanline(const ScanlineTrace&) {}
+    void pixel(const PixelSample&) {}
+    bool stopped() const { return false; }
+};
+
+// Records what the filter asks for. A polygon (or scanline) is committed lazily, when the first
+// scanline (or pixel) the filter wants arrives, so a one-pixel trace of a big mesh stays small.
+class Recorder {
+public:
+    static constexpr bool enabled = true;
+    Recorder(Recording& r, const TraceFilter& f) : rec_(r), filter_(f) {}
+
+    void polygon(const PolygonView& view) {
+        pending_polygon_ = view.info;
+        pending_vertices_.assign(view.vertices.begin(), view.vertices.end());
+        polygon_committed_ = false;
+        scanline_wanted_ = false;
+        polygon_wanted_ = !filter_.polygon || *filter_.polygon == view.info.source_polygon;
+        if (polygon_wanted_ && !filter_.row) commit_polygon();
+    }
+    void scanline(const ScanlineTrace& s) {
+        scanline_committed_ = false;
+        scanline_wanted_ = polygon_wanted_ && (!filter_.row || *filter_.row == s.y);
+        if (!scanline_wanted_) return;
+        pending_scanline_ = s;
+        if (!filter_.column) commit_scanline();
+    }
+    void pixel(const PixelSample& p) {
+        if (!scanline_wanted_ || (filter_.column && *filter_.column != p.x)) return;
+        commit_scanline();
+        ScanlineTrace& s = rec_.scanlines.back();
+        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanlines.size() - 1), std::uint16_t(p.x), p.depth_passed, p.rgba});
+        rec_.steps.push_back(Step{StepKind::pixel, std::uint32_t(rec_.pixels.size() - 1)});
+        ++s.pixel_count;
+        account(sizeof(PixelRecord) + sizeof(Step));
+    }
+    bool stopped() const { return stopped_; }
+
+private:
+    void commit_polygon() {
+        if (polygon_committed_) return;
+        polygon_committed_ = true;
+        PolygonTrace p = pending_polygon_;
+        p.first_vertex = std::uint32_t(rec_.vertices.size());
+        p.vertex_count = std::uint32_t(pending_vertices_.size());
+        p.first_scanline = std::uint32_t(rec_.scanlines.size());
+        p.scanline_count = 0;
+        p.step = std::uint32_t(rec_.steps.size());
+        rec_.vertices.insert(rec_.vertices.end(), pending_vertices_.begin(), pending_vertices_.end());
+        rec_.polygons.push_back(p);
+        rec_.steps.push_back(Step{StepKind::polygon, std::uint32_t(rec_.polygons.size() - 1)});
+        account(sizeof(PolygonTrace) + sizeof(Step) + pending_vertices_.size() * sizeof(WindowVertex));
+    }
+    void commit_scanline() {
+        if (scanline_committed_) return;
+        scanline_committed_ = true;
+        commit_polygon();
+        ScanlineTrace s = pending_scanline_;
+        s.polygon = std::uint32_t(rec_.polygons.size() - 1);
+        s.step = std::uint32_t(rec_.steps.size());
+        s.first_pixel = std::uint32_t(rec_.pixels.size());
+        s.pixel_count = 0;
+        rec_.scanlines.push_back(s);
+        ++rec_.polygons.back().scanline_count;
+        rec_.steps.push_back(Step{StepKind::scanline, std::uint32_t(rec_.scanlines.size() - 1)});
+        account(sizeof(ScanlineTrace) + sizeof(Step));
+    }
+    void account(std::size_t bytes) {
+        bytes_ += bytes;
+        if (bytes_ > filter_.max_bytes) stopped_ = true;
+    }
+
+    Recording& rec_;
+    const TraceFilter& filter_;
+    PolygonTrace pending_polygon_;
+    std::vector<WindowVertex> pending_vertices_;
+    ScanlineTrace pending_scanline_;
+    bool polygon_wanted_ = false, polygon_committed_ = false;
+    bool scanline_wanted_ = false, scanline_committed_ = false;
+    bool stopped_ = false;
+    std::size_t bytes_ = 0;
+};
+
+class Rasterizer {
+public:
+    explicit Rasterizer(const Scene& scene) : scene_(scene) {
+        const glm::mat4 MV = scene.camera.modelview();
+        const glm::mat4 MVP = scene.camera.projection(scene.viewport) * MV;
+        const glm::mat3 NM = normal_matrix(MV);
+        ctx_.method = scene.shading.method;
+        ctx_.interpolation = scene.shading.interpolation;
+        ctx_.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
+        const Viewport& vp = scene.viewport;
+        guard_x_ = 1.0 + 2.0 * kGuardBandPixels / double(vp.width);
+        guard_y_ = 1.0 + 2.0 * kGuardBandPixels / double(vp.height);
+
+        // Per vertex: eye-space position and normal (the normal matrix applied; GL_NORMALIZE
+        // renormalizes for fixed function only: the deck's vertex shader passes it on as it is),
+        // clip-space position, and the vertex colour I the method needs.
+        const Mesh& mesh = scene.mesh;
+        vertices_.resize(mesh.vertices.size());
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+            const glm::vec4 obj(mesh.positions[mesh.vertices[i].position], 1.0f);
+            VertexData& d = vertices_[i];
+            d.P = glm::vec3(MV * obj);
+            d.N = NM * mesh.vertices[i].normal;
+            if (scene.normalize && ctx_.method != Method::phong) d.N = normalize_or_zero(d.N);
+            d.clip = MVP * obj;
+            if (ctx_.method == Method::gouraud || ctx_.method == Method::flat)
+                d.I = illuminate(ctx_.lighting, d.P, d.N);  // step 2 of the deck's Gouraud procedure
+            else if (ctx_.method == Method::color)
+                d.I = obj;  // vertex_color = gl_Vertex.xyz
+        }
+    }
+
+    const ShadeContext& context() const { return ctx_; }
+
+    template <class Sink>
+    void run(Framebuffer& fb, Sink& sink) {
+        const Mesh& mesh = scene_.mesh;
+        for (std::uint32_t k = 0; k < mesh.polygons.size(); ++k) {
+            const Polygon& poly = mesh.polygons[k];
+            const auto corners = mesh.corners(poly);
+            if (poly.count > 3 && scene_.shading.polygon_fill == PolygonFill::fan) {
+                // Mesa draws GL_POLYGON as the fan (c0, ck, ck+1); each triangle is its own polygon.
+                for (std::uint32_t c = 1; c + 1 < poly.count; ++c) {
+                    const std::uint32_t tri[3] = {0, c, c + 1};
+                    draw_polygon(k, corners, tri, fb, sink);
+                    if (sink.stopped()) return;
+                }
+            } else {
+                corner_order_.resize(poly.count);
+                for (std::uint32_t c = 0; c < poly.count; ++c) corner_order_[c] = c;
+                draw_polygon(k, corners, corner_order_, fb, sink);
+            }
+            if (sink.stopped()) return;
+        }
+    }
+
+private:
+    // One polygon: corners[order[i]] in drawing order, labelled with their corner numbers 1, 2, 3...
+    template <class Sink>
+    void draw_polygon(std::uint32_t source, std::span<const std::uint32_t> corners, std::span<const std::uint32_t> order,
+                      Framebuffer& fb, Sink& sink) {
+        PolygonTrace info;
+        info.polygon = polygon_counter_++;
+        info.source_polygon = source;
+
+        // Gather the corners in clip space.
+        clip_a_.clear();
+        for (std::uint32_t c : order) {
+            const std::uint32_t v = corners[c];
+            const VertexData& d = vertices_[v];
+            clip_a_.push_back(ClipVertex{d.clip, d.I, d.N, d.P, int(c) + 1, v});
+        }
+
+        // Flat shading: the single evaluation, at a vertex or at the centroid.
+        glm::vec4 flat_I(0.0f);
+        if (ctx_.method == Method::flat) {
+            const FlatVertex where = scene_.shading.flat_vertex;
+            if (where == FlatVertex::centroid) {
+                glm::vec3 P(0.0f), N(0.0f);
+                for (const ClipVertex& cv : clip_a_) {
+                    P += cv.P;
+                    N += cv.N;
+                }
+                P /= float(clip_a_.size());
+                info.flat_source = FlatSource::centroid;
+                info.flat_P = P;
+                info.flat_N = normalize_or_zero(N);
+                flat_I = illuminate(ctx_.lighting, info.flat_P, info.flat_N);
+            } else {
+                const std::size_t i = where == FlatVertex::last ? clip_a_.size() - 1 : 0;
+                info.flat_source = FlatSource::vertex;
+                info.flat_corner = std::uint32_t(clip_a_[i].label - 1);
+                info.flat_P = clip_a_[i].P;
+                info.flat_N = clip_a_[i].N;
+                flat_I = clip_a_[i].I;
+            }
+            info.flat_I = flat_I;
+        }
+
+        // Clip to the view volume: near and far planes always, left/right/bottom/top at the guard band.
+        const glm::vec4 planes[6] = {
+            {0, 0, 1, 1}, {0, 0, -1, 1},                                  // near, far
+            {1, 0, 0, float(guard_x_)}, {-1, 0, 0, float(guard_x_)},      // left, right
+            {0, 1, 0, float(guard_y_)}, {0, -1, 0, float(guard_y_)},      // bottom, top
+        };
+        for (const glm::vec4& plane : planes) {
+            if (clip_a_.empty()) break;
+            if (clip_against(plane)) info.clipped = true;
+        }
+        bool culled = clip_a_.size() < 3;
+        for (const ClipVertex& cv : clip_a_) culled = culled || !(cv.clip.w > 0.0f);
+
+        // Perspective division and the viewport: window coordinates, snapped copies for coverage.
+        window_.clear();
+        if (!culled) {
+            for (const ClipVertex& cv : clip_a_) {
+                const float inv_w = 1.0f / cv.clip.w;
+                const glm::vec3 win = ndc_to_window(scene_.viewport, glm::vec3(cv.clip) * inv_w);
+                WindowVertex w;
+                w.label = cv.label;
+                w.mesh_vertex = cv.mesh_vertex;
+                w.x = win.x;
+                w.y = win.y;
+                w.z = win.z;
+                w.q = inv_w;
+                w.x_fixed = std::llrint(double(win.x) * kSubpixelOne);
+                w.y_fixed = std::llrint(double(win.y) * kSubpixelOne);
+                w.I = ctx_.method == Method::flat ? flat_I : cv.I;
+                w.N = cv.N;
+                w.P = cv.P;
+                window_.push_back(w);
+            }
+        }
+        info.culled = culled;
+
+        // Twice the signed area from the snapped positions: zero draws nothing, as in OpenGL.
+        std::int64_t area2 = 0;
+        for (std::size_t i = 0; i < window_.size(); ++i) {
+            const WindowVertex& a = window_[i];
+            const WindowVertex& b = window_[(i + 1) % window_.size()];
+            area2 += a.x_fixed * b.y_fixed - b.x_fixed * a.y_fixed;
+        }
+        info.zero_area = !culled && area2 == 0;
+
+        const bool convex = window_.size() == 3 || is_convex(area2);
+        info.nonconvex = !culled && !info.zero_area && !convex;
+        sink.polygon(PolygonView{info, window_});
+        if (culled || info.zero_area) return;
+
+        if (convex) {
+            index_.resize(window_.size());
+            for (std::size_t i = 0; i < window_.size(); ++i) index_[i] = std::uint16_t(i);
+            scan_convex(info.polygon, index_, area2 > 0, flat_I, fb, sink);
+        } else {
+            // Not convex on screen (scanline fill of a non-planar or bent polygon): draw its fan.
+            for (std::size_t c = 1; c + 1 < window_.size(); ++c) {
+                const std::uint16_t tri[3] = {0, std::uint16_t(c), std::uint16_t(c + 1)};
+                const WindowVertex &a = window_[0], &b = window_[c], &d = window_[c + 1];
+                const std::int64_t t2 = (b.x_fixed - a.x_fixed) * (d.y_fixed - a.y_fixed) -
+                                        (d.x_fixed - a.x_fixed) * (b.y_fixed - a.y_fixed);
+                if (t2 != 0) scan_convex(info.polygon, tri, t2 > 0, flat_I, fb, sink);
+            }
+        }
+    }
+
+    // Sutherland-Hodgman against one plane (inside: dot(plane, clip) >= 0). Attributes are
+    // interpolated linearly in clip space, as OpenGL does. Returns whether anything was cut.
+    bool clip_against(const glm::vec4& plane) {
+        bool all_inside = true;
+        for (const ClipVertex& v : clip_a_) all_inside = all_inside && glm::dot(plane, v.clip) >= 0.0f;
+        if (all_inside) return false;
+        clip_b_.clear();
+        for (std::size_t i = 0; i < clip_a_.size(); ++i) {
+            const ClipVertex& a = clip_a_[i];
+            const ClipVertex& b = clip_a_[(i + 1) % clip_a_.size()];
+            const float da = glm::dot(plane, a.clip), db = glm::dot(plane, b.clip);
+            if (da >= 0.0f) clip_b_.push_back(a);
+            if ((da >= 0.0f) != (db >= 0.0f)) {
+                const float t = da / (da - db);
+                ClipVertex m;
+                m.clip = a.clip + t * (b.clip - a.clip);
+                m.I = a.I + t * (b.I - a.I);
+                m.N = a.N + t * (b.N - a.N);
+                m.P = a.P + t * (b.P - a.P);
+                m.label = 0;  // made by clipping
+                m.mesh_vertex = a.mesh_vertex;
+                clip_b_.push_back(m);
+            }
+        }
+        clip_a_.swap(clip_b_);
+        return true;
+    }
+
+    // Convex on screen: every turn the same way (or straight) and y changes direction twice.
+    bool is_convex(std::int64_t area2) const {
+        const std::size_t n = window_.size();
+        int y_turns = 0, last_dy = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const WindowVertex& a = window_[i];
+            const WindowVertex& b = window_[(i + 1) % n];
+            const WindowVertex& c = window_[(i + 2) % n];
+            const std::int64_t turn = (b.x_fixed - a.x_fixed) * (c.y_fixed - b.y_fixed) -
+                                      (b.y_fixed - a.y_fixed) * (c.x_fixed - b.x_fixed);
+            if ((turn > 0 && area2 < 0) || (turn < 0 && area2 > 0)) return false;
+        }
+        for (std::size_t i = 0; i < 2 * n; ++i) {  // walk twice around to count direction changes cyclically
+            const std::int64_t dy = window_[(i + 1) % n].y_fixed - window_[i % n].y_fixed;
+            const int sign = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+            if (sign == 0) continue;
+            if (last_dy != 0 && sign != last_dy && i >= n) ++y_turns;
+            last_dy = sign;
+        }
+        return y_turns <= 2;
+    }
+
+    // The deck's scanline loop over one convex polygon (vertices window_[idx[i]] in order).
+    template <class Sink>
+    void scan_convex(std::uint32_t polygon, std::span<const std::uint16_t> idx, bool ccw, const glm::vec4& flat_I,
+                     Framebuffer& fb, Sink& sink) {
+        const Viewport& vp = scene_.viewport;
+        const std::size_t n = idx.size();
+        std::int64_t y_min = window_[idx[0]].y_fixed, y_max = y_min;
+        for (std::uint16_t i : idx) {
+            y_min = std::min(y_min, window_[i].y_fixed);
+            y_max = std::max(y_max, window_[i].y_fixed);
+        }
+        // Rows whose centre y + 0.5 lies in [y_min, y_max): the bottom is in, the top is out.
+        const std::int64_t half = kSubpixelOne / 2;
+        const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
+        const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
+        const bool depth_test = scene_.depth_test;
+
+        for (std::int64_t row = row_first; row < row_end; ++row) {
+            if (sink.stopped()) return;
+            const std::int64_t yc = row * kSubpixelOne + half;
+            // Find the two active edges: their snapped ends straddle the scanline (half-open in y).
+            // In a counter-clockwise polygon the edges going down are on the left (point 4).
+            int left = -1, right = -1;
+            for (std::size_t i = 0; i < n; ++i) {
+                const WindowVertex& a = window_[idx[i]];
+                const WindowVertex& b = window_[idx[(i + 1) % n]];
+                if (a.y_fixed == b.y_fixed) continue;  // horizontal edges are never active
+                const bool down = a.y_fixed > b.y_fixed;
+                const std::int64_t lo = down ? b.y_fixed : a.y_fixed, hi = down ? a.y_fixed : b.y_fixed;
+                if (yc < lo || yc >= hi) continue;
+                (down == ccw ? left : right) = int(i);
+            }
+            if (left < 0 || right < 0) continue;  // unreachable for a convex polygon; never divide by zero
+            auto ends = [&](int e, std::uint16_t* top, std::uint16_t* bottom) {
+                const std::uint16_t a = idx[std::size_t(e)], b = idx[(std::size_t(e) + 1) % n];
+                const bool a_top = window_[a].y_fixed > window_[b].y_fixed;
+                *top = a_top ? a : b;
+                *bottom = a_top ? b : a;
+            };
+            std::uint16_t lt, lb, rt, rb;
+            ends(left, &lt, &lb);
+            ends(right, &rt, &rb);
+
+            ScanlineTrace s;
+            s.polygon = polygon;
+            s.y = int(row);
+            // Points 4 and 5: interpolate along each active edge to the scanline.
+            const double y_centre = double(row) + 0.5;
+            s.p4 = edge_point(window_, lt, lb, y_centre, ctx_.interpolation);
+            s.p5 = edge_point(window_, rt, rb, y_centre, ctx_.interpolation);
+            // The covered pixels, from the exact snapped edges, cut to the viewport.
+            const std::int64_t x_begin = first_column_at_or_right(window_[lt], window_[lb], yc);
+            const std::int64_t x_end = first_column_at_or_right(window_[rt], window_[rb], yc);
+            s.x_begin = int(std::clamp<std::int64_t>(x_begin, vp.x, vp.x + vp.width));
+            s.x_end = int(std::clamp<std::int64_t>(x_end, vp.x, vp.x + vp.width));
+            if (s.x_end < s.x_begin) s.x_end = s.x_begin;
+            sink.scanline(s);
+
+            // Along the scanline: each pixel p between points 4 and 5.
+            for (int x = s.x_begin; x < s.x_end; ++x) {
+                PixelSample p = shade_pixel(ctx_, flat_I, s, x);
+                p.depth = depth24(p.z);
+                const std::size_t at = fb.index(x, s.y);
+                if (depth_test) {
+                    p.depth_passed = p.depth < fb.depth[at];  // GL_LESS
+                    if (p.depth_passed) fb.depth[at] = p.depth;
+                }
+                if (p.depth_passed) fb.color[at] = p.rgba;
+                sink.pixel(p);
+            }
+        }
+    }
+
+    const Scene& scene_;
+    ShadeContext ctx_;
+    double guard_x_ = 1, guard_y_ = 1;
+    std::vector<VertexData> vertices_;
+    std::uint32_t polygon_counter_ = 0;
+    // Buffers reused across polygons: no allocation per polygon once warmed up.
+    std::vector<ClipVertex> clip_a_, clip_b_;
+    std::vector<WindowVertex> window_;
+    std::vector<std::uint16_t> index_;
+    std::vector<std::uint32_t> corner_order_;
+};
+
+Framebuffer make_framebuffer(const Scene& scene) {
+    const Viewport& vp = scene.viewport;
+    assert(vp.width > 0 && vp.height > 0 && vp.x >= 0 && vp.y >= 0 && "viewport validated by the scene loader");
+    return Framebuffer(vp.x + vp.width, vp.y + vp.height, to_rgba8(scene.clear_color));
+}
+
+}  // namespace
+
+Framebuffer render(const Scene& scene) {
+    Framebuffer fb = make_framebuffer(scene);
+    Rasterizer rasterizer(scene);
+    NullSink sink;
+    rasterizer.run(fb, sink);
+    return fb;
+}
+
+Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter) {
+    Traced out;
+    out.image = make_framebuffer(scene);
+    Recording& rec = out.recording;
+    rec.method = scene.shading.method;
+    rec.shading = scene.shading;
+    rec.viewport = scene.viewport;
+    rec.lights = scene.lights;
+    rec.light_model = scene.light_model;
+    rec.material = scene.material;
+    Rasterizer rasterizer(scene);
+    Recorder recorder(rec, filter);
+    rasterizer.run(out.image, recorder);
+    if (recorder.stopped())
+        return InputError{scene.name, "",
+                          "the recording would need more than " + std::to_string(filter.max_bytes >> 20) +
+                              " MiB (raise the cap, or trace one polygon, scanline or pixel)"};
+    return out;
+}
+
+}  // namespace shadestep
