@@ -1,5 +1,5 @@
 # File output shared by the executables: PNG encoding (stb_image_write) and atomic writes.
-add_library(shadestep_io STATIC io/atomic_file.cpp io/png.cpp)
+add_library(shadestep_io STATIC io/atomic_file.cpp io/png.cpp io/trace_format.cpp)
 target_include_directories(shadestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json shadestep_warnings)
 

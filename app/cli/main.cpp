@@ -1,0 +1,189 @@
+// shadestep: the command-line tool. Thin: parse arguments, call the core, write files.
+// Exit codes: 0 success, 2 bad input (scene, arguments, output folder), 1 anything else.
+#include "atomic_file.hpp"
+#include "png.hpp"
+#include "trace_format.hpp"
+
+#include "shadestep/render.hpp"
+#include "shadestep/scene_io.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <regex>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace shadestep;
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+int fail(const std::string& message) {
+    std::cerr << "shadestep: " << message << "\n";
+    return kExitBadInput;
+}
+int fail(const InputError& e) { return fail(e.message()); }
+
+// Options that override the scene file's "shading" and "viewport" sections.
+struct SceneOverrides {
+    std::string method, flat_vertex, interpolation, lighting, polygon_fill, size;
+
+    void add_to(CLI::App* cmd) {
+        cmd->add_option("--method", method, "flat | gouraud | phong | color (default: the scene's)");
+        cmd->add_option("--flat-vertex", flat_vertex, "flat shading evaluation point: last (OpenGL's provoking vertex) | first | centroid");
+        cmd->add_option("--interpolation", interpolation, "perspective (OpenGL) | screen-linear (the deck's formulas literally)");
+        cmd->add_option("--lighting", lighting, "fixed-function | deck-shader | deck-shader-clamped");
+        cmd->add_option("--polygon-fill", polygon_fill, "fan (as Mesa draws GL_POLYGON) | scanline (the deck's polygon algorithm)");
+        cmd->add_option("--size", size, "viewport size WxH, e.g. 800x800");
+    }
+
+    // Apply to the scene; an unknown value is bad input.
+    std::optional<std::string> apply(Scene& s) const {
+        if (!method.empty() && !parse_method(method, &s.shading.method))
+            return "unknown --method '" + method + "' (expected flat, gouraud, phong, color)";
+        if (!flat_vertex.empty() && !parse_flat_vertex(flat_vertex, &s.shading.flat_vertex))
+            return "unknown --flat-vertex '" + flat_vertex + "' (expected last, first, centroid)";
+        if (!interpolation.empty() && !parse_interpolation(interpolation, &s.shading.interpolation))
+            return "unknown --interpolation '" + interpolation + "' (expected perspective, screen-linear)";
+        if (!lighting.empty() && !parse_lighting_form(lighting, &s.shading.lighting))
+            return "unknown --lighting '" + lighting + "' (expected fixed-function, deck-shader, deck-shader-clamped)";
+        if (!polygon_fill.empty() && !parse_polygon_fill(polygon_fill, &s.shading.polygon_fill))
+            return "unknown --polygon-fill '" + polygon_fill + "' (expected fan, scanline)";
+        if (!size.empty()) {
+            static const std::regex wxh(R"(^([0-9]{1,5})x([0-9]{1,5})$)");
+            std::smatch m;
+            if (!std::regex_match(size, m, wxh)) return "--size '" + size + "': expected WxH, e.g. 800x600";
+            const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+            if (w < 1 || h < 1 || w > 16384 || h > 16384) return "--size '" + size + "': each side must be 1..16384";
+            s.viewport.width = w;
+            s.viewport.height = h;
+        }
+        return std::nullopt;
+    }
+};
+
+std::optional<std::pair<int, int>> parse_pair(const std::string& text) {
+    static const std::regex xy(R"(^\s*(-?[0-9]{1,6})\s*,\s*(-?[0-9]{1,6})\s*$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, xy)) return std::nullopt;
+    return std::make_pair(std::stoi(m[1]), std::stoi(m[2]));
+}
+
+Result<bool> write_output(const std::string& path, const std::string& bytes) {
+    if (path.empty() || path == "-") {
+        std::cout << bytes;
+        std::cout.flush();
+        return true;
+    }
+    return io::write_file_atomic(path, bytes);
+}
+
+fs::path parent_or_dot(const fs::path& p) { return p.has_parent_path() ? p.parent_path() : fs::path("."); }
+
+int run_render(const std::string& scene_path, const SceneOverrides& ov, const std::string& out) {
+    if (out.empty()) return fail("render: -o OUT.png is required");
+    if (Result<bool> w = io::check_writable_dir(parent_or_dot(out)); !w) return fail(w.error());
+    Result<Scene> scene = load_scene(scene_path);
+    if (!scene) return fail(scene.error());
+    if (auto e = ov.apply(*scene)) return fail(*e);
+    const Framebuffer image = render(*scene);
+    if (Result<bool> w = io::write_png(out, image); !w) return fail(w.error());
+    std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", " << to_string(scene->shading.method)
+              << ", " << scene->mesh.polygons.size() << " polygons)\n";
+    return 0;
+}
+
+struct TraceArgs {
+    std::string pixel;
+    int scanline = -1;
+    long long polygon = -1;
+    std::string format = "json";
+    std::string out;
+    std::size_t max_mib = 1024;
+};
+
+int run_trace(const std::string& scene_path, const SceneOverrides& ov, const TraceArgs& a) {
+    const int chosen = int(!a.pixel.empty()) + int(a.scanline >= 0) + int(a.polygon >= 0);
+    if (chosen != 1) return fail("trace: give exactly one of --pixel X,Y, --scanline Y, --polygon K");
+    if (a.format != "json" && a.format != "csv") return fail("trace: --format must be json or csv");
+    if (!a.out.empty() && a.out != "-")
+        if (Result<bool> w = io::check_writable_dir(parent_or_dot(a.out)); !w) return fail(w.error());
+    Result<Scene> scene = load_scene(scene_path);
+    if (!scene) return fail(scene.error());
+    if (auto e = ov.apply(*scene)) return fail(*e);
+    const Viewport& vp = scene->viewport;
+
+    TraceFilter filter;
+    filter.max_bytes = a.max_mib << 20;
+    if (!a.pixel.empty()) {
+        const auto xy = parse_pair(a.pixel);
+        if (!xy) return fail("trace: --pixel '" + a.pixel + "': expected X,Y");
+        if (xy->first < vp.x || xy->first >= vp.x + vp.width || xy->second < vp.y || xy->second >= vp.y + vp.height)
+            return fail("trace: pixel " + a.pixel + " is outside the " + std::to_string(vp.width) + "x" +
+                        std::to_string(vp.height) + " viewport");
+        filter.column = xy->first;
+        filter.row = xy->second;
+    } else if (a.scanline >= 0) {
+        if (a.scanline < vp.y || a.scanline >= vp.y + vp.height)
+            return fail("trace: scanline " + std::to_string(a.scanline) + " is outside the viewport (rows " +
+                        std::to_string(vp.y) + ".." + std::to_string(vp.y + vp.height - 1) + ")");
+        filter.row = a.scanline;
+    } else {
+        if (std::size_t(a.polygon) >= scene->mesh.polygons.size())
+            return fail("trace: polygon " + std::to_string(a.polygon) + " does not exist (the mesh has " +
+                        std::to_string(scene->mesh.polygons.size()) + ")");
+        filter.polygon = std::uint32_t(a.polygon);
+    }
+    Result<Traced> traced = render_traced(*scene, filter);
+    if (!traced) return fail(traced.error());
+    const Recording& rec = traced->recording;
+    if (rec.pixels.empty()) std::cerr << "shadestep: note: no pixel of the scene matches the trace\n";
+    const std::string text = a.format == "json" ? io::trace_to_json(rec, scene->name) : io::trace_to_csv(rec);
+    if (Result<bool> w = write_output(a.out, text); !w) return fail(w.error());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"shadestep: how a polygon's pixels get their colour (flat, Gouraud, Phong), step by step, as OpenGL computes it"};
+    app.require_subcommand(1);
+
+    std::string scene_path;
+    SceneOverrides ov;
+
+    CLI::App* render_cmd = app.add_subcommand("render", "Render a scene file with the core rasterizer to a PNG");
+    render_cmd->add_option("scene", scene_path, "scene file (JSON)")->required();
+    std::string out_png;
+    render_cmd->add_option("-o,--output", out_png, "output PNG (written atomically)")->required();
+    ov.add_to(render_cmd);
+
+    CLI::App* trace_cmd = app.add_subcommand("trace", "Print the deck's quantities (x4, x5, I4, I5, N4, N5, Ip, Np...) for a pixel, scanline or polygon");
+    trace_cmd->add_option("scene", scene_path, "scene file (JSON)")->required();
+    TraceArgs targs;
+    trace_cmd->add_option("--pixel", targs.pixel, "X,Y in window coordinates (origin bottom-left)");
+    trace_cmd->add_option("--scanline", targs.scanline, "row Y (origin bottom-left)");
+    trace_cmd->add_option("--polygon", targs.polygon, "polygon index K in the scene's mesh (0-based)");
+    trace_cmd->add_option("--format", targs.format, "json (everything) | csv (one row per pixel)");
+    trace_cmd->add_option("-o,--output", targs.out, "output file (default: standard output)");
+    trace_cmd->add_option("--max-recording-mib", targs.max_mib, "stop with an error if the recording needs more memory (default 1024)");
+    ov.add_to(trace_cmd);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::string what = e.what();
+        return fail(what + " (see shadestep --help)");
+    }
+    if (render_cmd->parsed()) return run_render(scene_path, ov, out_png);
+    if (trace_cmd->parsed()) return run_trace(scene_path, ov, targs);
+    return fail("no command given (see shadestep --help)");
+}
