@@ -329,3 +329,20 @@ TEST(Raster, RecordingCapStopsCleanly) {
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().reason.find("MiB"), std::string::npos);
 }
+
+TEST(Raster, ProgressAndCancel) {
+    std::mt19937 rng(3);
+    Scene s = pixel_scene(64, 64, Method::gouraud);
+    s.mesh = random_grid_mesh(rng, 64, 64, 8, 8);
+    RenderControl done;
+    render(s, &done);
+    EXPECT_EQ(done.polygons_done.load(), s.mesh.polygons.size());
+    RenderControl stop;
+    stop.cancel = true;
+    const Framebuffer img = render(s, &stop);
+    EXPECT_EQ(stop.polygons_done.load(), 0u);
+    EXPECT_EQ(img.at(10, 10), Rgba8{});  // nothing drawn
+    Result<Traced> t = render_traced(s, {}, &stop);
+    ASSERT_FALSE(t.ok());
+    EXPECT_EQ(t.error().reason, "cancelled");
+}

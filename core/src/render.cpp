@@ -184,10 +184,15 @@ public:
 
     const ShadeContext& context() const { return ctx_; }
 
+    // Returns false when cancelled through `control`.
     template <class Sink>
-    void run(Framebuffer& fb, Sink& sink) {
+    bool run(Framebuffer& fb, Sink& sink, RenderControl* control) {
         const Mesh& mesh = scene_.mesh;
         for (std::uint32_t k = 0; k < mesh.polygons.size(); ++k) {
+            if (control) {
+                control->polygons_done.store(k, std::memory_order_relaxed);
+                if (control->cancel.load(std::memory_order_relaxed)) return false;
+            }
             const Polygon& poly = mesh.polygons[k];
             const auto corners = mesh.corners(poly);
             if (poly.count > 3 && scene_.shading.polygon_fill == PolygonFill::fan) {
@@ -195,15 +200,17 @@ public:
                 for (std::uint32_t c = 1; c + 1 < poly.count; ++c) {
                     const std::uint32_t tri[3] = {0, c, c + 1};
                     draw_polygon(k, corners, tri, fb, sink);
-                    if (sink.stopped()) return;
+                    if (sink.stopped()) return true;
                 }
             } else {
                 corner_order_.resize(poly.count);
                 for (std::uint32_t c = 0; c < poly.count; ++c) corner_order_[c] = c;
                 draw_polygon(k, corners, corner_order_, fb, sink);
             }
-            if (sink.stopped()) return;
+            if (sink.stopped()) return true;
         }
+        if (control) control->polygons_done.store(mesh.polygons.size(), std::memory_order_relaxed);
+        return true;
     }
 
 private:
@@ -458,15 +465,15 @@ Framebuffer make_framebuffer(const Scene& scene) {
 
 }  // namespace
 
-Framebuffer render(const Scene& scene) {
+Framebuffer render(const Scene& scene, RenderControl* control) {
     Framebuffer fb = make_framebuffer(scene);
     Rasterizer rasterizer(scene);
     NullSink sink;
-    rasterizer.run(fb, sink);
+    rasterizer.run(fb, sink, control);
     return fb;
 }
 
-Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter) {
+Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
     Traced out;
     out.image = make_framebuffer(scene);
     Recording& rec = out.recording;
@@ -478,7 +485,7 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter) {
     rec.material = scene.material;
     Rasterizer rasterizer(scene);
     Recorder recorder(rec, filter);
-    rasterizer.run(out.image, recorder);
+    if (!rasterizer.run(out.image, recorder, control)) return InputError{scene.name, "", "cancelled"};
     if (recorder.stopped())
         return InputError{scene.name, "",
                           "the recording would need more than " + std::to_string(filter.max_bytes >> 20) +

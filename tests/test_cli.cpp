@@ -1,0 +1,148 @@
+// The command-line tool as a user meets it: outputs, exit codes and one-line errors.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+    int code = -1;
+    std::string out, err;
+};
+
+// CliRun the CLI with arguments (already shell-quoted where needed), capturing stdout and stderr.
+CliRun run_cli(const std::string& args) {
+    const fs::path dir = fs::temp_directory_path() / ("shadestep-cli-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path out = dir / "stdout", err = dir / "stderr";
+    const std::string cmd = std::string(SHADESTEP_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    CliRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream o(out), e(err);
+    std::stringstream so, se;
+    so << o.rdbuf();
+    se << e.rdbuf();
+    r.out = so.str();
+    r.err = se.str();
+    return r;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("shadestep-cli-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+std::string write_text(const std::string& name, const std::string& text) {
+    const fs::path p = scratch(name);
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+const std::string kLessons = SHADESTEP_LESSONS;
+int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(Cli, RenderWritesPngAndSaysWhere) {
+    const fs::path out = scratch("g40.png");
+    fs::remove(out);
+    const CliRun ok = run_cli("render " + kLessons + "/scenes/deck-gaussian-40.json -o " + out.string());
+    EXPECT_EQ(ok.code, 0) << ok.err;
+    EXPECT_NE(ok.out.find(out.string()), std::string::npos);
+    ASSERT_TRUE(fs::exists(out));
+    std::ifstream f(out, std::ios::binary);
+    std::array<char, 8> sig{};
+    f.read(sig.data(), 8);
+    EXPECT_EQ(std::string(sig.data() + 1, 3), "PNG");
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+    for (const char* sub : {"render", "trace"}) {
+        const CliRun r = run_cli(std::string(sub) + " --help");
+        EXPECT_EQ(r.code, 0) << sub;
+        EXPECT_NE(r.out.find("--method"), std::string::npos) << sub;
+    }
+    EXPECT_NE(run_cli("trace --help").out.find("--pixel"), std::string::npos);
+}
+
+TEST(Cli, TracePixelUsesTheDecksNames) {
+    const CliRun r = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --pixel 8,4");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["pixels"].size(), 1u);
+    EXPECT_EQ(j["pixels"][0]["x"], 8);
+    EXPECT_TRUE(j["pixels"][0].contains("Ip"));
+    ASSERT_EQ(j["scanlines"].size(), 1u);
+    for (const char* k : {"x4", "x5", "I4", "I5", "edge4", "edge5"}) EXPECT_TRUE(j["scanlines"][0].contains(k)) << k;
+    EXPECT_EQ(j["scanlines"][0]["edge4"]["top"], 1);
+    const CliRun phong = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --pixel 8,4 --method phong");
+    const auto jp = nlohmann::json::parse(phong.out);
+    for (const char* k : {"N4", "N5"}) EXPECT_TRUE(jp["scanlines"][0].contains(k)) << k;
+    for (const char* k : {"Np", "Np_raw", "lighting"}) EXPECT_TRUE(jp["pixels"][0].contains(k)) << k;
+}
+
+TEST(Cli, TraceCsvHasOneRowPerPixel) {
+    const CliRun r = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --scanline 4 --format csv");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const CliRun j = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --scanline 4");
+    const auto json = nlohmann::json::parse(j.out);
+    EXPECT_EQ(lines(r.out), 1 + int(json["pixels"].size()));
+    EXPECT_EQ(r.out.rfind("polygon,x,y,xp,yp,x4,x5", 0), 0u);
+}
+
+TEST(Cli, BadInputIsOneLineAndExitTwo) {
+    const std::string good = kLessons + "/scenes/deck-triangle.json";
+    const std::string broken = write_text("broken.json", "{\"mesh\": {\"type\": \"deck-triangle\"},\n \"lights\": [ }");
+    const std::string unknown = write_text("unknown.json", "{\"mesh\": {\"type\": \"deck-triangle\"}, \"lihgts\": []}");
+    const struct {
+        std::string args, expect;
+    } cases[] = {
+        {"render /nonexistent/scene.json -o " + scratch("x.png").string(), "scene.json"},
+        {"render " + broken + " -o " + scratch("x.png").string(), "broken.json:2:"},
+        {"render " + unknown + " -o " + scratch("x.png").string(), "/lihgts"},
+        {"render " + good + " --method gouraudd -o " + scratch("x.png").string(), "--method"},
+        {"render " + good + " --size 0x5 -o " + scratch("x.png").string(), "--size"},
+        {"render " + good + " -o /nonexistent-dir/x.png", "/nonexistent-dir"},
+        {"trace " + good + " --pixel 99,1", "outside"},
+        {"trace " + good + " --pixel 1", "X,Y"},
+        {"trace " + good + " --polygon 7", "polygon 7"},
+        {"trace " + good, "exactly one"},
+        {"trace " + good + " --pixel 1,1 --format xml", "json or csv"},
+        {"render", "required"},
+        {"frobnicate", ""},
+    };
+    for (const auto& c : cases) {
+        const CliRun r = run_cli(c.args);
+        EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+        EXPECT_EQ(lines(r.err), 1) << c.args << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+        EXPECT_EQ(r.err.find("terminate"), std::string::npos) << c.args;
+    }
+    EXPECT_FALSE(fs::exists(scratch("x.png")));
+}
+
+TEST(Cli, FailedRenderLeavesThePreviousFileIntact) {
+    const fs::path out = scratch("keep.png");
+    ASSERT_EQ(run_cli("render " + kLessons + "/scenes/deck-triangle.json -o " + out.string()).code, 0);
+    const auto size = fs::file_size(out);
+    const std::string bad = write_text("bad.json", "{\"mesh\": {\"type\": \"gaussian\", \"size\": -3}}");
+    EXPECT_EQ(run_cli("render " + bad + " -o " + out.string()).code, 2);
+    EXPECT_EQ(fs::file_size(out), size);
+    // No temporary files left behind in the folder.
+    for (const auto& e : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
