@@ -9,8 +9,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <vector>
+
+#include <unistd.h>
 #include <optional>
 #include <regex>
 #include <string>
@@ -147,10 +152,32 @@ int run_trace(const std::string& scene_path, const SceneOverrides& ov, const Tra
     return 0;
 }
 
+// `shadestep` with no arguments, or `shadestep view ...`, runs the window app, a separate
+// executable beside this one: it links GLFW and the system's libGL, while this one links
+// libOSMesa for headless OpenGL, and one process must not load both.
+int exec_viewer(int argc, char** argv, int first_arg) {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    const fs::path viewer = (ec ? fs::path(argv[0]).parent_path() : self.parent_path()) / "shadestep-view";
+    std::vector<char*> args;
+    std::string name = viewer.string();
+    args.push_back(name.data());
+    for (int i = first_arg; i < argc; ++i) args.push_back(argv[i]);
+    args.push_back(nullptr);
+    ::execv(viewer.c_str(), args.data());
+    return fail("cannot start the visualizer " + viewer.string() + ": " + std::strerror(errno) +
+                " (headless: use shadestep render)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"shadestep: how a polygon's pixels get their colour (flat, Gouraud, Phong), step by step, as OpenGL computes it"};
+    if (argc == 1) return exec_viewer(argc, argv, 1);
+    if (std::string(argv[1]) == "view") return exec_viewer(argc, argv, 2);
+
+    CLI::App app{"shadestep: how a polygon's pixels get their colour (flat, Gouraud, Phong), step by step, as OpenGL computes it.\n"
+                 "  shadestep                      open the visualizer on the first lesson\n"
+                 "  shadestep view SCENE.json      open the visualizer on a scene"};
     app.require_subcommand(1);
 
     std::string scene_path;

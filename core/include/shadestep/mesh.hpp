@@ -4,9 +4,9 @@
 //
 // Vertex layout (which Vertex objects exist) per source and normal option:
 //   - average / area_weighted / angle_weighted / analytic: one vertex per position, shared by
-//     every polygon touching it (vertices[k].position == k).
-//   - face: one vertex per polygon corner (vertices[c].position == positions of indices[c], and
-//     indices[c] == c), so no two polygons share a vertex.
+//     every polygon touching it (vertices[k].position == k; a position no polygon uses gets the
+//     zero normal).
+//   - face: one vertex per polygon corner (indices[c] == c), so no two polygons share a vertex.
 //   - deck_face / deck_vertex (Gaussian): one vertex per glVertex3f call of display(), four per
 //     cell in call order: cell c = (i-1)*size + (j-1), vertices[4c+0..3] = strip v0..v3 =
 //     m[i+1][j], m[i+1][j+1], m[i][j], m[i][j+1].
