@@ -6,3 +6,4 @@ target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB 
 # The command-line tool.
 add_executable(shadestep cli/main.cpp)
 target_link_libraries(shadestep PRIVATE shadestep_core shadestep_io CLI11::CLI11 shadestep_warnings)
+add_subdirectory(gl)

@@ -10,3 +10,4 @@ target_compile_definitions(shadestep_tests PRIVATE
   SHADESTEP_CLI="$<TARGET_FILE:shadestep>")
 add_dependencies(shadestep_tests shadestep)
 gtest_discover_tests(shadestep_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(oracle)

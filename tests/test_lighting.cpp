@@ -187,25 +187,42 @@ TEST(Lighting, LightsAddUp) {
     EXPECT_EQ(ex.lights.size(), 2u);
 }
 
-TEST(Lighting, DeckShaderNegativeDotTurnsBlack) {
+TEST(Lighting, DeckShaderNegativeDotLosesOnlyTheHighlight) {
     // The deck's fragment shader: pow(dot(halfv, normv), ns) with a negative dot is NaN in
-    // llvmpipe, and max(0.0, NaN) keeps it: every channel with the specular term is written 0.
+    // llvmpipe, but its max(0.0, NaN) returns the other operand, 0.0: the specular term vanishes
+    // and the pixel keeps ambient + diffuse, exactly as the clamped shader computes it.
     Light l;
     // P = (0,0,-1) so viewv = +z; light at (5,0,-3): lightv = normalize(5,0,-2), halfv ~ (0.83,0,0.56);
     // N = normalize(-1,0,0.2) faces the viewer (N.V > 0) but N.H ~ -0.70 < 0.
     l.position = {5, 0, -3, 1};
+    l.ambient = {0.1f, 0.1f, 0.1f, 1};
     Material m;
     m.specular = {1, 1, 1, 1};
     m.shininess = 100;
     const std::vector<Light> lights{l};
     const glm::vec3 P{0, 0, -1}, N{-1, 0, 0.2f};
-    const glm::vec4 as_written = illuminate(setup_with(lights, m, {}, LightingForm::deck_shader), P, N);
-    EXPECT_TRUE(std::isnan(as_written.r));
-    EXPECT_EQ(to_rgba8(as_written), (Rgba8{0, 0, 0, 0}));
+    Illumination ex;
+    const glm::vec4 as_written = illuminate(setup_with(lights, m, {}, LightingForm::deck_shader), P, N, &ex);
+    EXPECT_LT(ex.lights[0].N_dot_H, 0.0f);
+    EXPECT_EQ(ex.lights[0].specular_power, 0.0f);  // max(0.0, NaN) = 0.0
+    EXPECT_FALSE(std::isnan(as_written.r));
     const glm::vec4 fixed = illuminate(setup_with(lights, m, {}, LightingForm::deck_shader_clamped), P, N);
-    EXPECT_FALSE(std::isnan(fixed.r));
-    // Clamped: ambient a_cm*a_cl0 = 0.2*0 and diffuse 0 -> black but finite; alpha 1+... clamps to 1.
-    EXPECT_EQ(to_rgba8(fixed), (Rgba8{0, 0, 0, 255}));
+    EXPECT_EQ(to_rgba8(as_written), to_rgba8(fixed));
+    // ambient 0.2*0.1 = 0.02; N.L = normalize(-1,0,0.2).normalize(5,0,-2) < 0 -> diffuse 0.
+    EXPECT_NEAR(as_written.r, 0.02, 1e-6);
+}
+
+TEST(Lighting, OverflowingHighlightTimesZeroSaturates) {
+    // Unnormalized N makes N.H > 1 and (N.H)^121 overflows to inf; with a black specular colour
+    // inf * 0 is NaN, and llvmpipe's vertex colour clamp max(min(NaN, 1), 0) gives 1.
+    Light l;
+    l.position = {0, 0, 1, 0};
+    Material m;
+    m.specular = {0, 0, 0, 1};
+    m.shininess = 121;
+    const std::vector<Light> lights{l};
+    const glm::vec4 c = illuminate(setup_with(lights, m), {0, 0, 0}, {0, 0, 2.2f});
+    EXPECT_EQ(to_rgba8(c), (Rgba8{255, 255, 255, 255}));
 }
 
 TEST(Lighting, DeckShaderMatchesItsFormula) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -83,8 +84,8 @@ TEST(Raster, DeckFormulasByHand) {
     // Point 4 on edge 1-2: w1 = (y4 - y2)/(y1 - y2) = (3.5 - 1)/(9 - 1) = 0.3125, w2 = 0.6875.
     EXPECT_EQ(v[sl.p4.top].label, 1);
     EXPECT_EQ(v[sl.p4.bottom].label, 2);
-    EXPECT_DOUBLE_EQ(sl.p4.s_top, 0.3125);
-    EXPECT_DOUBLE_EQ(sl.p4.s_bottom, 0.6875);
+    EXPECT_NEAR(sl.p4.s_top, 0.3125, 1e-6);  // window y is float, as in OpenGL
+    EXPECT_NEAR(sl.p4.s_bottom, 0.6875, 1e-6);
     EXPECT_NEAR(sl.p4.x, 0.3125 * 2 + 0.6875 * 4, 1e-6);               // x4 = 3.375
     EXPECT_NEAR(sl.p4.I.b, 0.3125 * 0.2 + 0.6875 * 0.8, 1e-6);         // I4 = 0.6125
     // Point 5 on edge 2-3 (3 is its top): w3 = (3.5 - 1)/(6 - 1) = 0.5.
@@ -126,9 +127,19 @@ TEST(Raster, ScanlineEqualsBarycentric) {
         add_polygon(s.mesh, c, n);
         const Traced t = trace_all(s);
         const Recording& rec = t.recording;
-        if (rec.polygons.empty() || rec.polygons[0].zero_area) continue;
-        const auto v = rec.polygon_vertices(rec.polygons[0]);
-        ASSERT_EQ(v.size(), 3u);
+        if (rec.polygons.empty() || rec.polygons[0].zero_area || rec.polygons[0].culled) continue;
+        // A triangle partly off-screen is clipped to a polygon; the colour is one linear function over
+        // it, so any three of its corners define it: take the widest triple.
+        const auto all = rec.polygon_vertices(rec.polygons[0]);
+        std::array<std::size_t, 3> best{0, 1, 2};
+        double best_area = 0;
+        for (std::size_t a = 0; a < all.size(); ++a)
+            for (std::size_t b = a + 1; b < all.size(); ++b)
+                for (std::size_t k = b + 1; k < all.size(); ++k) {
+                    const double ar = std::abs((all[b].x - all[a].x) * (all[k].y - all[a].y) - (all[k].x - all[a].x) * (all[b].y - all[a].y));
+                    if (ar > best_area) best_area = ar, best = {a, b, k};
+                }
+        const WindowVertex v[3] = {all[best[0]], all[best[1]], all[best[2]]};
         const double x0 = v[0].x, y0 = v[0].y, x1 = v[1].x, y1 = v[1].y, x2 = v[2].x, y2 = v[2].y;
         const double area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
         for (std::uint32_t i = 0; i < rec.pixels.size(); ++i) {
@@ -257,8 +268,8 @@ TEST(Raster, HorizontalEdgesAndDegenerates) {
 }
 
 TEST(Raster, VerticesBehindTheEyeAreClipped) {
-    // gluPerspective camera; one vertex behind the eye (z > 0 in eye space). The near plane cuts
-    // the triangle into a quadrilateral: no NaN, and the visible part is drawn.
+    // gluPerspective camera; one vertex behind the eye (z > 0 in eye space). The near plane (and
+    // then the side planes) cut the triangle into a polygon: no NaN, and the visible part is drawn.
     Scene s = pixel_scene(40, 40, Method::gouraud);
     s.camera.perspective = true;
     s.camera.fovy = 60;
@@ -269,9 +280,16 @@ TEST(Raster, VerticesBehindTheEyeAreClipped) {
     const Recording& r = t.recording;
     ASSERT_EQ(r.polygons.size(), 1u);
     EXPECT_TRUE(r.polygons[0].clipped);
-    EXPECT_EQ(r.polygons[0].vertex_count, 4u);
+    EXPECT_GE(r.polygons[0].vertex_count, 4u);
     EXPECT_GT(r.pixels.size(), 100u);
-    for (const WindowVertex& v : r.polygon_vertices(r.polygons[0])) EXPECT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
+    int made_by_clipping = 0;
+    for (const WindowVertex& v : r.polygon_vertices(r.polygons[0])) {
+        EXPECT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
+        EXPECT_GE(v.x, -0.01);  // clipped to the view volume: inside the viewport
+        EXPECT_LE(v.x, 40.01);
+        made_by_clipping += v.label == 0;
+    }
+    EXPECT_GE(made_by_clipping, 2);
 }
 
 TEST(Raster, PerspectiveCorrectVersusScreenLinear) {

@@ -77,7 +77,9 @@ glm::vec3 ndc_to_window(const Viewport& vp, glm::vec3 ndc) {
     const float sx = float(vp.width) * 0.5f, tx = float(vp.x) + sx;
     const float sy = float(vp.height) * 0.5f, ty = float(vp.y) + sy;
     const float sz = (vp.depth_far - vp.depth_near) * 0.5f, tz = (vp.depth_far + vp.depth_near) * 0.5f;
-    return {ndc.x * sx + tx, ndc.y * sy + ty, ndc.z * sz + tz};
+    // llvmpipe's draw module evaluates scale*ndc + translate as one fused multiply-add
+    // (lp_build_fmuladd on an FMA-capable CPU): one rounding, not two.
+    return {std::fma(ndc.x, sx, tx), std::fma(ndc.y, sy, ty), std::fma(ndc.z, sz, tz)};
 }
 
 }  // namespace shadestep

@@ -24,10 +24,13 @@ glm::vec4 clamp01(glm::vec4 c) {
     return c;
 }
 
-// GLSL max() as the deck's shader meets it: a NaN argument propagates (GL-FACTS: the channels
-// with the specular term of a negative-dot pow() come out black).
+// GLSL max() as llvmpipe computes it: when one argument is NaN the other one is returned
+// (NIR fmax -> gallivm lp_build_max_ext(..., GALLIVM_NAN_RETURN_OTHER)). So the deck's
+// max(0.0, pow(negative, ns)) is 0.0: the specular term vanishes, the pixel is NOT black
+// (oracle: GlFacts.GlslPowOfNegativeIsNaNAndMaxOfNaNIsTheOtherOperand).
 float glsl_max_nan(float a, float b) {
-    if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<float>::quiet_NaN();
+    if (std::isnan(a)) return b;
+    if (std::isnan(b)) return a;
     return a > b ? a : b;
 }
 
@@ -78,7 +81,7 @@ glm::vec4 fixed_function(const LightingSetup& s, glm::vec3 P, glm::vec3 N, Illum
         // program computes pow(N.L, N.L) instead (GL-FACTS.md: modelled to match).
         if (m.shininess == 0.0f)
             t.specular_power = (light.attenuated() || light.spot()) ? std::pow(t.N_dot_L, t.N_dot_L) : 1.0f;
-        else
+        else  // may overflow to inf for N.H > 1 (unnormalized normals), as llvmpipe's pow does
             t.specular_power = std::pow(t.N_dot_H > 0.0f ? t.N_dot_H : 0.0f, m.shininess);
         const float k = t.attenuation * t.spot;
         t.ambient = k * (m.ambient * light.ambient);
@@ -88,7 +91,13 @@ glm::vec4 fixed_function(const LightingSetup& s, glm::vec3 P, glm::vec3 N, Illum
         if (ex) ex->lights.push_back(t);
     }
     c.a = m.diffuse.a;  // the lit colour's alpha is the material's diffuse alpha
-    const glm::vec4 result = clamp01(c);
+    // The vertex colour clamp. llvmpipe saturates with max(min(c, 1), 0) where min/max return the
+    // non-NaN operand, so a NaN channel (inf * 0: an overflowing (N.H)^ns times a zero specular
+    // colour) becomes 1, not 0 (seen against llvmpipe: oracle random scene 155).
+    glm::vec4 result = c;
+    for (int i = 0; i < 4; ++i)
+        if (std::isnan(result[i])) result[i] = 1.0f;
+    result = clamp01(result);
     if (ex) {
         ex->unclamped = c;
         ex->color = result;

@@ -25,10 +25,6 @@ using detail::normalize_or_zero;
 using detail::shade_pixel;
 using detail::ShadeContext;
 
-// Clipping keeps everything within this many pixels outside the viewport (a guard band: triangles
-// that stay inside it are not cut, so their attributes come from the original vertices, exactly).
-constexpr double kGuardBandPixels = 8192.0;
-
 // floor(a / b) and ceil(a / b) for b > 0 in exact integer arithmetic.
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
     const std::int64_t q = a / b;
@@ -44,6 +40,17 @@ std::int64_t first_column_at_or_right(const WindowVertex& T, const WindowVertex&
     const std::int64_t num = B.x_fixed * den + (yc - B.y_fixed) * (T.x_fixed - B.x_fixed);  // crossing * den
     const std::int64_t half = kSubpixelOne / 2;
     return ceil_div(num - half * den, std::int64_t(kSubpixelOne) * den);
+}
+
+// M * v as Mesa's fixed-function vertex program computes positions (ffvertex_prog.c
+// emit_transpose_matrix_transform_vec4): MUL by column 0, then a multiply-add per column, which
+// llvmpipe's JIT fuses on a CPU with FMA. Summing the products pairwise (as GLM's operator* does)
+// differs in the last bit, enough to move a vertex across a 1/256-pixel snapping boundary.
+glm::vec4 transform_mad(const glm::mat4& m, const glm::vec4& v) {
+    glm::vec4 r = m[0] * v.x;
+    for (int c = 1; c < 4; ++c)
+        for (int i = 0; i < 4; ++i) r[i] = std::fma(m[c][i], v[c], r[i]);
+    return r;
 }
 
 // A vertex in clip space with the attributes that clipping interpolates.
@@ -159,9 +166,6 @@ public:
         ctx_.method = scene.shading.method;
         ctx_.interpolation = scene.shading.interpolation;
         ctx_.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
-        const Viewport& vp = scene.viewport;
-        guard_x_ = 1.0 + 2.0 * kGuardBandPixels / double(vp.width);
-        guard_y_ = 1.0 + 2.0 * kGuardBandPixels / double(vp.height);
 
         // Per vertex: eye-space position and normal (the normal matrix applied; GL_NORMALIZE
         // renormalizes for fixed function only: the deck's vertex shader passes it on as it is),
@@ -174,7 +178,7 @@ public:
             d.P = glm::vec3(MV * obj);
             d.N = NM * mesh.vertices[i].normal;
             if (scene.normalize && ctx_.method != Method::phong) d.N = normalize_or_zero(d.N);
-            d.clip = MVP * obj;
+            d.clip = transform_mad(MVP, obj);
             if (ctx_.method == Method::gouraud || ctx_.method == Method::flat)
                 d.I = illuminate(ctx_.lighting, d.P, d.N);  // step 2 of the deck's Gouraud procedure
             else if (ctx_.method == Method::color)
@@ -256,17 +260,21 @@ private:
             info.flat_I = flat_I;
         }
 
-        // Clip to the view volume: near and far planes always, left/right/bottom/top at the guard band.
-        const glm::vec4 planes[6] = {
-            {0, 0, 1, 1}, {0, 0, -1, 1},                                  // near, far
-            {1, 0, 0, float(guard_x_)}, {-1, 0, 0, float(guard_x_)},      // left, right
-            {0, 1, 0, float(guard_y_)}, {0, -1, 0, float(guard_y_)},      // bottom, top
-        };
-        for (const glm::vec4& plane : planes) {
-            if (clip_a_.empty()) break;
-            if (clip_against(plane)) info.clipped = true;
+        // Clip to the view volume, as Mesa's draw module does (draw_pipe_clip.c): only against the
+        // planes some corner is outside of, in its plane order, from the corners' own clip codes.
+        unsigned outside_all = 0x3f, outside_any = 0;
+        for (const ClipVertex& cv : clip_a_) {
+            const unsigned code = clip_code(cv.clip);
+            outside_all &= code;
+            outside_any |= code;
         }
-        bool culled = clip_a_.size() < 3;
+        bool culled = outside_all != 0;  // wholly outside one plane
+        for (int plane = 0; plane < 6 && !culled; ++plane) {
+            if (!(outside_any & (1u << plane))) continue;
+            clip_against(plane);
+            info.clipped = true;
+            culled = clip_a_.size() < 3;
+        }
         for (const ClipVertex& cv : clip_a_) culled = culled || !(cv.clip.w > 0.0f);
 
         // Perspective division and the viewport: window coordinates, snapped copies for coverage.
@@ -274,7 +282,10 @@ private:
         if (!culled) {
             for (const ClipVertex& cv : clip_a_) {
                 const float inv_w = 1.0f / cv.clip.w;
-                const glm::vec3 win = ndc_to_window(scene_.viewport, glm::vec3(cv.clip) * inv_w);
+                // Vertices from the vertex stage: llvmpipe's fused viewport transform (ndc_to_window);
+                // vertices made by the clipper: its own C code, (x * (1/w)) * scale + translate, unfused.
+                const glm::vec3 win = cv.label != 0 ? ndc_to_window(scene_.viewport, glm::vec3(cv.clip) * inv_w)
+                                                    : clipper_window(glm::vec3(cv.clip), inv_w);
                 WindowVertex w;
                 w.label = cv.label;
                 w.mesh_vertex = cv.mesh_vertex;
@@ -322,32 +333,64 @@ private:
         }
     }
 
-    // Sutherland-Hodgman against one plane (inside: dot(plane, clip) >= 0). Attributes are
-    // interpolated linearly in clip space, as OpenGL does. Returns whether anything was cut.
-    bool clip_against(const glm::vec4& plane) {
-        bool all_inside = true;
-        for (const ClipVertex& v : clip_a_) all_inside = all_inside && glm::dot(plane, v.clip) >= 0.0f;
-        if (all_inside) return false;
+    // The clip code of a vertex: bit i set when it is outside plane i (x > w, x < -w, y > w, y < -w,
+    // z < -w, z > w: right, left, top, bottom, near, far), Mesa's order.
+    static unsigned clip_code(const glm::vec4& c) {
+        return (c.x > c.w ? 1u : 0u) | (c.x < -c.w ? 2u : 0u) | (c.y > c.w ? 4u : 0u) | (c.y < -c.w ? 8u : 0u) |
+               (c.z < -c.w ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
+    }
+    // Signed distance to plane i, evaluated as Mesa's dot4 with its plane vectors.
+    static float plane_distance(const glm::vec4& c, int plane) {
+        static constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
+                                                {0, 1, 0, 1},  {0, 0, 1, 1}, {0, 0, -1, 1}};
+        const float* p = kPlanes[plane];
+        return c.x * p[0] + c.y * p[1] + c.z * p[2] + c.w * p[3];
+    }
+    // OUT + t (IN - OUT) for the position and every attribute, as Mesa's LINTERP.
+    static ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in) {
+        ClipVertex m;
+        m.clip = out.clip + t * (in.clip - out.clip);
+        m.I = out.I + t * (in.I - out.I);
+        m.N = out.N + t * (in.N - out.N);
+        m.P = out.P + t * (in.P - out.P);
+        m.label = 0;  // made by clipping
+        m.mesh_vertex = out.mesh_vertex;
+        return m;
+    }
+    glm::vec3 clipper_window(glm::vec3 clip, float inv_w) const {
+        const Viewport& vp = scene_.viewport;
+        const float sx = float(vp.width) * 0.5f, tx = float(vp.x) + sx;
+        const float sy = float(vp.height) * 0.5f, ty = float(vp.y) + sy;
+        const float sz = (vp.depth_far - vp.depth_near) * 0.5f, tz = (vp.depth_far + vp.depth_near) * 0.5f;
+        return {clip.x * inv_w * sx + tx, clip.y * inv_w * sy + ty, clip.z * inv_w * sz + tz};
+    }
+
+    // Sutherland-Hodgman against one plane, written as Mesa's do_clip_tri: the new vertex is
+    // interpolated from whichever end lies nearer the plane. Attributes are interpolated
+    // linearly in clip space, as OpenGL does.
+    void clip_against(int plane) {
         clip_b_.clear();
-        for (std::size_t i = 0; i < clip_a_.size(); ++i) {
-            const ClipVertex& a = clip_a_[i];
-            const ClipVertex& b = clip_a_[(i + 1) % clip_a_.size()];
-            const float da = glm::dot(plane, a.clip), db = glm::dot(plane, b.clip);
-            if (da >= 0.0f) clip_b_.push_back(a);
-            if ((da >= 0.0f) != (db >= 0.0f)) {
-                const float t = da / (da - db);
-                ClipVertex m;
-                m.clip = a.clip + t * (b.clip - a.clip);
-                m.I = a.I + t * (b.I - a.I);
-                m.N = a.N + t * (b.N - a.N);
-                m.P = a.P + t * (b.P - a.P);
-                m.label = 0;  // made by clipping
-                m.mesh_vertex = a.mesh_vertex;
-                clip_b_.push_back(m);
+        const std::size_t n = clip_a_.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const ClipVertex& prev = clip_a_[i];
+            const ClipVertex& vert = clip_a_[(i + 1) % n];
+            const float dp_prev = plane_distance(prev.clip, plane), dp = plane_distance(vert.clip, plane);
+            bool different_sign;
+            if (dp_prev >= 0.0f) {
+                clip_b_.push_back(prev);
+                different_sign = dp < 0.0f;
+            } else {
+                different_sign = !(dp < 0.0f);
+            }
+            if (!different_sign) continue;
+            const float denom = dp - dp_prev;
+            if (dp < 0.0f) {  // going out
+                clip_b_.push_back(-dp < dp_prev ? interpolate(dp / denom, vert, prev) : interpolate(-dp_prev / denom, prev, vert));
+            } else {  // coming back in
+                clip_b_.push_back(-dp_prev < dp ? interpolate(-dp_prev / denom, prev, vert) : interpolate(dp / denom, vert, prev));
             }
         }
         clip_a_.swap(clip_b_);
-        return true;
     }
 
     // Convex on screen: every turn the same way (or straight) and y changes direction twice.
@@ -447,7 +490,6 @@ private:
 
     const Scene& scene_;
     ShadeContext ctx_;
-    double guard_x_ = 1, guard_y_ = 1;
     std::vector<VertexData> vertices_;
     std::uint32_t polygon_counter_ = 0;
     // Buffers reused across polygons: no allocation per polygon once warmed up.

@@ -24,10 +24,14 @@ struct Rgba8 {
 
 inline Rgba8 to_rgba8(const glm::vec4& c) { return {unorm8(c.r), unorm8(c.g), unorm8(c.b), unorm8(c.a)}; }
 
-// Depth as stored in a 24-bit depth buffer (OSMesa's default): round(clamp(z) * (2^24 - 1)).
+// Depth as stored in a 24-bit depth buffer (OSMesa's default), the way llvmpipe converts it:
+// the window depth in float, times 2^24 - 1 in FLOAT, rounded to nearest (even):
+// nearbyint(float(clamp(z)) * 16777215.0f). Rounding the product in double instead differs for
+// about 12% of depths (oracle: GlFacts.DepthIsFloatTimes2Pow24Minus1RoundedToNearest).
 inline std::uint32_t depth24(double z_window) {
-    const double clamped = z_window > 0.0 ? (z_window < 1.0 ? z_window : 1.0) : 0.0;
-    return static_cast<std::uint32_t>(std::nearbyint(clamped * 16777215.0));
+    const float z = float(z_window);
+    const float clamped = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+    return static_cast<std::uint32_t>(std::nearbyint(clamped * 16777215.0f));
 }
 inline constexpr std::uint32_t kDepthClear = 16777215u;  // glClearDepth(1.0)
 
