@@ -146,3 +146,34 @@ TEST(Cli, FailedRenderLeavesThePreviousFileIntact) {
     for (const auto& e : fs::directory_iterator(out.parent_path()))
         EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
+
+TEST(Cli, RenderWithRealOpenGL) {
+    const fs::path out = scratch("gl.png");
+    const CliRun r = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-smooth -o " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("OSMesa"), std::string::npos);
+    EXPECT_TRUE(fs::exists(out));
+    const CliRun bad = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-gouraud -o " + out.string());
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("gl-smooth"), std::string::npos);  // the message lists what exists
+}
+
+TEST(Cli, CompareReportsTheFigures) {
+    const fs::path diff = scratch("diff.png");
+    const CliRun r = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method gouraud -o " + diff.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* k : {"pixels compared:", "exactly equal:", "max channel error:", "mean channel error:", "coverage mismatches:"})
+        EXPECT_NE(r.out.find(k), std::string::npos) << k << "\n" << r.out;
+    EXPECT_NE(r.out.find("gl-smooth"), std::string::npos);
+    EXPECT_TRUE(fs::exists(diff));
+    // The deck's triangle: every pixel equal within 1/255 and no coverage mismatch.
+    EXPECT_NE(r.out.find("coverage mismatches:  0 of"), std::string::npos) << r.out;
+    // Phong compares with the deck's GLSL shader by default.
+    const CliRun p = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method phong");
+    ASSERT_EQ(p.code, 0) << p.err;
+    EXPECT_NE(p.out.find("gl-phong"), std::string::npos) << p.out;
+    // A combination OpenGL has no twin for is a clear error.
+    const CliRun none = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method phong --lighting fixed-function");
+    EXPECT_EQ(none.code, 2);
+    EXPECT_EQ(lines(none.err), 1) << none.err;
+}

@@ -4,6 +4,8 @@
 #include "png.hpp"
 #include "trace_format.hpp"
 
+#include "shadestep/compare.hpp"
+#include "shadestep/gl/gl_render.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
 
@@ -39,6 +41,10 @@ struct SceneOverrides {
 
     void add_to(CLI::App* cmd) {
         cmd->add_option("--method", method, "flat | gouraud | phong | color (default: the scene's)");
+        if (cmd->get_name() == "render")
+            cmd->get_option("--method")->description(
+                "core: flat | gouraud | phong | color (default: the scene's); real OpenGL (Mesa llvmpipe, headless): "
+                "gl-flat | gl-smooth | gl-phong | gl-phong-clamped | gl-vertex-color");
         cmd->add_option("--flat-vertex", flat_vertex, "flat shading evaluation point: last (OpenGL's provoking vertex) | first | centroid");
         cmd->add_option("--interpolation", interpolation, "perspective (OpenGL) | screen-linear (the deck's formulas literally)");
         cmd->add_option("--lighting", lighting, "fixed-function | deck-shader | deck-shader-clamped");
@@ -46,10 +52,18 @@ struct SceneOverrides {
         cmd->add_option("--size", size, "viewport size WxH, e.g. 800x800");
     }
 
+    // The OpenGL reference method asked for with --method gl-..., if any.
+    std::optional<gl::GlMethod> gl_method() const {
+        gl::GlMethod m;
+        if (gl::parse_gl_method(method, &m)) return m;
+        return std::nullopt;
+    }
+
     // Apply to the scene; an unknown value is bad input.
-    std::optional<std::string> apply(Scene& s) const {
-        if (!method.empty() && !parse_method(method, &s.shading.method))
-            return "unknown --method '" + method + "' (expected flat, gouraud, phong, color)";
+    std::optional<std::string> apply(Scene& s, bool allow_gl = false) const {
+        if (!method.empty() && !(allow_gl && gl_method()) && !parse_method(method, &s.shading.method))
+            return "unknown --method '" + method + "' (expected flat, gouraud, phong, color" +
+                   (allow_gl ? ", gl-flat, gl-smooth, gl-phong, gl-phong-clamped, gl-vertex-color)" : ")");
         if (!flat_vertex.empty() && !parse_flat_vertex(flat_vertex, &s.shading.flat_vertex))
             return "unknown --flat-vertex '" + flat_vertex + "' (expected last, first, centroid)";
         if (!interpolation.empty() && !parse_interpolation(interpolation, &s.shading.interpolation))
@@ -94,11 +108,63 @@ int run_render(const std::string& scene_path, const SceneOverrides& ov, const st
     if (Result<bool> w = io::check_writable_dir(parent_or_dot(out)); !w) return fail(w.error());
     Result<Scene> scene = load_scene(scene_path);
     if (!scene) return fail(scene.error());
-    if (auto e = ov.apply(*scene)) return fail(*e);
-    const Framebuffer image = render(*scene);
+    if (auto e = ov.apply(*scene, true)) return fail(*e);
+    Framebuffer image;
+    std::string what;
+    if (const auto glm = ov.gl_method()) {
+        Result<Framebuffer> gl_image = gl::gl_render(*scene, *glm);
+        if (!gl_image) return fail(gl_image.error());
+        image = std::move(*gl_image);
+        what = std::string(gl::to_string(*glm)) + ", OpenGL through OSMesa";
+    } else {
+        image = render(*scene);
+        what = to_string(scene->shading.method);
+    }
     if (Result<bool> w = io::write_png(out, image); !w) return fail(w.error());
-    std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", " << to_string(scene->shading.method)
-              << ", " << scene->mesh.polygons.size() << " polygons)\n";
+    std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", " << what << ", "
+              << scene->mesh.polygons.size() << " polygons)\n";
+    return 0;
+}
+
+// The core's method against its OpenGL twin, pixel by pixel.
+int run_compare(const std::string& scene_path, const SceneOverrides& ov, const std::string& diff_out) {
+    if (!diff_out.empty())
+        if (Result<bool> w = io::check_writable_dir(parent_or_dot(diff_out)); !w) return fail(w.error());
+    Result<Scene> scene = load_scene(scene_path);
+    if (!scene) return fail(scene.error());
+    if (auto e = ov.apply(*scene)) return fail(*e);
+    // The core's Phong is compared with the deck's GLSL shader unless another lighting form is asked for.
+    if (scene->shading.method == Method::phong && ov.lighting.empty()) scene->shading.lighting = LightingForm::deck_shader;
+    Result<gl::GlMethod> twin = gl::gl_method_for(*scene);
+    if (!twin) return fail(twin.error());
+    const Framebuffer core = render(*scene);
+    Result<Framebuffer> gl_image = gl::gl_render(*scene, *twin);
+    if (!gl_image) return fail(gl_image.error());
+    // Exact coverage of both: each draws the scene once more with alpha 1 on a clear alpha of 0.
+    const PixelMask core_cov = core_coverage(*scene);
+    Result<Framebuffer> gl_cov_image = gl::gl_render(coverage_scene(*scene), gl::GlMethod::gl_vertex_color);
+    if (!gl_cov_image) return fail(gl_cov_image.error());
+    const PixelMask gl_cov = coverage_from_alpha(*gl_cov_image, 0);
+    CompareOptions opt;
+    opt.coverage_a = &core_cov;
+    opt.coverage_b = &gl_cov;
+    const CompareStats st = compare_images(core, *gl_image, to_rgba8(scene->clear_color), opt);
+    std::printf("scene: %s\ncore: %s (%s, %s)  vs  OpenGL: %s (Mesa llvmpipe through OSMesa)\n", scene->name.c_str(),
+                to_string(scene->shading.method), to_string(scene->shading.lighting), to_string(scene->shading.interpolation),
+                gl::to_string(*twin));
+    std::printf("pixels compared:      %zu (drawn by both)\n", st.pixels_compared);
+    std::printf("exactly equal:        %zu (%.4f%%)\n", st.pixels_equal, 100.0 * st.equal_fraction());
+    std::printf("max channel error:    %d/255\n", st.max_abs_error);
+    std::printf("mean channel error:   %.6f/255\n", st.mean_abs_error);
+    std::printf("off by 1: %zu, by 2: %zu, by more: %zu\n", st.error_histogram[1], st.error_histogram[2],
+                st.pixels_over(2));
+    std::printf("coverage mismatches:  %zu of %zu covered pixels (%.4f%%)\n", st.coverage_mismatches, st.covered_either,
+                100.0 * st.coverage_mismatch_fraction());
+    if (!diff_out.empty()) {
+        if (Result<bool> w = io::write_png(diff_out, diff_heat_map(core, *gl_image, opt)); !w) return fail(w.error());
+        std::printf("wrote %s (heat map: black = equal, cyan = 1/255, ... magenta >= 128/255, white = drawn by one only)\n",
+                    diff_out.c_str());
+    }
     return 0;
 }
 
@@ -200,6 +266,13 @@ int main(int argc, char** argv) {
     trace_cmd->add_option("--max-recording-mib", targs.max_mib, "stop with an error if the recording needs more memory (default 1024)");
     ov.add_to(trace_cmd);
 
+    CLI::App* compare_cmd = app.add_subcommand(
+        "compare", "Render with the core and with real OpenGL (its twin method) and compare pixel by pixel");
+    compare_cmd->add_option("scene", scene_path, "scene file (JSON)")->required();
+    std::string diff_png;
+    compare_cmd->add_option("-o,--output", diff_png, "write the difference heat map to this PNG");
+    ov.add_to(compare_cmd);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -212,5 +285,6 @@ int main(int argc, char** argv) {
     }
     if (render_cmd->parsed()) return run_render(scene_path, ov, out_png);
     if (trace_cmd->parsed()) return run_trace(scene_path, ov, targs);
+    if (compare_cmd->parsed()) return run_compare(scene_path, ov, diff_png);
     return fail("no command given (see shadestep --help)");
 }

@@ -1,5 +1,7 @@
 #include "shadestep/compare.hpp"
 
+#include "shadestep/render.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -147,5 +149,14 @@ Framebuffer diff_heat_map(const Framebuffer& a, const Framebuffer& b, const Comp
     }
     return out;
 }
+
+Scene coverage_scene(Scene scene) {
+    scene.shading.method = Method::color;
+    scene.depth_test = false;
+    scene.clear_color = {0, 0, 0, 0};
+    return scene;
+}
+
+PixelMask core_coverage(const Scene& scene) { return coverage_from_alpha(render(coverage_scene(scene)), 0); }
 
 }  // namespace shadestep

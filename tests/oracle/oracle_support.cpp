@@ -45,22 +45,13 @@ Result<Framebuffer> gl_draw_with_shaders(const Scene& scene, const std::string& 
     return gl::gl_render_with_shaders(context(scene.viewport.x + scene.viewport.width, scene.viewport.y + scene.viewport.height), scene, vertex, fragment);
 }
 
-namespace {
-Scene coverage_scene(Scene s) {
-    s.shading.method = Method::color;
-    s.depth_test = false;
-    s.clear_color = {0, 0, 0, 0};
-    return s;
-}
-}  // namespace
-
 PixelMask gl_coverage(const Scene& scene) {
     auto image = gl_draw(coverage_scene(scene), gl::GlMethod::gl_vertex_color);
     if (!image) throw std::runtime_error(image.error().message());
     return coverage_from_alpha(*image, 0);
 }
 
-PixelMask core_coverage(const Scene& scene) { return coverage_from_alpha(render(coverage_scene(scene)), 0); }
+PixelMask core_coverage(const Scene& scene) { return shadestep::core_coverage(scene); }
 
 Scene with_shading(Scene scene, Method method, LightingForm form) {
     scene.shading.method = method;

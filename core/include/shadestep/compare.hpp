@@ -4,6 +4,7 @@
 #pragma once
 
 #include "shadestep/color.hpp"
+#include "shadestep/scene.hpp"
 
 #include <array>
 #include <cstddef>
@@ -32,6 +33,13 @@ PixelMask coverage_from_clear(const Framebuffer& image, Rgba8 clear);
 // Pixels whose alpha differs from `background_alpha`: exact coverage when every fragment writes an
 // alpha the clear colour does not have (e.g. clear alpha 0, material alpha 1).
 PixelMask coverage_from_alpha(const Framebuffer& image, std::uint8_t background_alpha);
+
+// The scene rendered for coverage only: method `color`, no depth test, clear colour (0,0,0,0), so
+// every fragment writes alpha 1 and coverage_from_alpha(image, 0) is exact. Both the core and the
+// OpenGL reference draw this scene to get their coverage masks.
+Scene coverage_scene(Scene scene);
+// The pixels the core draws for `scene` (with any method: coverage does not depend on shading).
+PixelMask core_coverage(const Scene& scene);
 
 struct CompareOptions {
     bool compare_alpha = true;               // RGBA (true) or RGB only
