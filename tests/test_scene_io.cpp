@@ -825,5 +825,19 @@ TEST(SceneDeck, EnumNamesRoundTrip) {
     EXPECT_FALSE(parse_lighting_form("fixed_function", nullptr));
 }
 
+TEST(SceneIo, WorldLightKeepsWhatTheFileSaid) {
+    // The OpenGL reference re-issues world-space values under its own gluLookAt, as the deck's init().
+    const Scene s = ParseOk(WithTriangle(
+        R"("camera": {"look_at": {"eye": [0, 0, 5]}}, "lights": [{"position": [1, 2, 3, 1], "spot_direction": [0, -1, 0]},)"
+        R"( {"space": "eye", "position": [0, 0, 1, 0]}])"));
+    ASSERT_EQ(s.lights.size(), 2u);
+    ASSERT_TRUE(s.lights[0].world_position.has_value());
+    EXPECT_EQ(*s.lights[0].world_position, glm::vec4(1, 2, 3, 1));
+    EXPECT_EQ(*s.lights[0].world_spot_direction, glm::vec3(0, -1, 0));
+    EXPECT_EQ(s.lights[0].position, glm::vec4(1, 2, -2, 1));  // translated by -eye
+    EXPECT_FALSE(s.lights[1].world_position.has_value());
+    EXPECT_FALSE(s.lights[1].world_spot_direction.has_value());
+}
+
 }  // namespace
 }  // namespace shadestep

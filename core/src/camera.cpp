@@ -72,6 +72,12 @@ glm::mat3 normal_matrix(const glm::mat4& modelview) {
     return glm::transpose(glm::inverse(glm::mat3(modelview)));
 }
 
+glm::vec4 light_position_to_eye(const glm::mat4& m, const glm::vec4& p) {
+    glm::vec4 q;
+    for (int r = 0; r < 4; ++r) q[r] = m[0][r] * p.x + m[1][r] * p.y + m[2][r] * p.z + m[3][r] * p.w;
+    return q;
+}
+
 glm::vec3 ndc_to_window(const Viewport& vp, glm::vec3 ndc) {
     // Mesa's viewport scale/translate: x_w = x_ndc * w/2 + (x + w/2), z_w = z_ndc (f-n)/2 + (n+f)/2.
     const float sx = float(vp.width) * 0.5f, tx = float(vp.x) + sx;

@@ -123,7 +123,8 @@ Scene deck_gaussian_scene(int size, NormalOption normals, Method method) {
     // lookAt matrix, so GL stores the position in eye space. GL_SPOT_DIRECTION is never set: it
     // keeps its initial eye-space (0,0,-1).
     Light light0;
-    light0.position = scene.camera.modelview() * glm::vec4(1.0f, 1.5f, -0.5f, 1.0f);
+    light0.world_position = glm::vec4(1.0f, 1.5f, -0.5f, 1.0f);
+    light0.position = light_position_to_eye(scene.camera.modelview(), *light0.world_position);
     light0.ambient = {0.0f, 0.0f, 0.0f, 1.0f};   // black
     light0.diffuse = {1.0f, 1.0f, 1.0f, 1.0f};   // white
     light0.specular = {1.0f, 1.0f, 1.0f, 1.0f};  // white

@@ -280,6 +280,7 @@ json parse_json(const std::string& text, const std::string& file) {
 struct Context {
     std::string file;   // for messages
     fs::path base_dir;  // OBJ paths resolve here
+    Limits limits;      // mesh sizes, OBJ file size
 };
 
 // One JSON value and its JSON pointer.
@@ -321,7 +322,8 @@ class Fields {
 public:
     Fields(const Node& node, std::initializer_list<const char*> allowed) : node_(node) {
         if (!node.value().is_object()) node.fail("expected an object, got " + describe(node.value()));
-        for (const auto& [key, value] : node.value().items()) {
+        for (const auto& item : node.value().items()) {
+            const std::string& key = item.key();  // (clang 14 cannot capture a structured binding)
             const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
             if (known) continue;
             std::string reason = "unknown key " + json_quoted(key) + " (allowed: " + join(allowed, "") + ")";
@@ -599,7 +601,10 @@ Light read_light(const Node& node, int index, const glm::mat4& modelview) {
     }
     if (auto n = f.get("position")) {
         light.position = read_vec4(*n, "an array of 4 finite numbers (x, y, z, w; w = 0: directional)");
-        if (world) light.position = modelview * light.position;
+        if (world) {
+            light.world_position = light.position;
+            light.position = light_position_to_eye(modelview, light.position);
+        }
         if (!finite(light.position)) n->fail("the position is not finite in float after the modelview transform");
     }
     if (auto n = f.get("ambient")) light.ambient = read_color(*n);
@@ -617,7 +622,10 @@ Light read_light(const Node& node, int index, const glm::mat4& modelview) {
         if (light.spot() && light.spot_direction == glm::vec3(0.0f)) {
             n->fail("the spot direction of a spotlight must not be the zero vector");
         }
-        if (world) light.spot_direction = glm::mat3(modelview) * light.spot_direction;
+        if (world) {
+            light.world_spot_direction = light.spot_direction;
+            light.spot_direction = glm::mat3(modelview) * light.spot_direction;
+        }
         if (!finite(light.spot_direction)) n->fail("the spot direction is not finite in float after the modelview transform");
     }
     if (auto n = f.get("attenuation")) {
@@ -678,6 +686,20 @@ ShadingOptions read_shading(const Node& node) {
     }
     if (auto n = f.get("polygon_fill")) s.polygon_fill = read_enum(*n, parse_polygon_fill, {"fan", "scanline"});
     return s;
+}
+
+// A mesh of `polygons` polygons over `positions` points must fit the limits; checked before
+// anything is allocated for it. `node` is where the size was asked for.
+void check_mesh_size(const Node& node, std::size_t polygons, std::size_t positions, const char* what) {
+    const Limits& limits = node.context().limits;
+    if (polygons > limits.max_polygons) {
+        node.fail(std::string(what) + " has " + std::to_string(polygons) + " polygons; the limit is " +
+                  std::to_string(limits.max_polygons) + " polygons per mesh (--max-polygons raises it)");
+    }
+    if (positions > limits.max_positions) {
+        node.fail(std::string(what) + " has " + std::to_string(positions) + " positions; the limit is " +
+                  std::to_string(limits.max_positions) + " per mesh (--max-polygons raises it)");
+    }
 }
 
 // --- Meshes --------------------------------------------------------------------------------------
@@ -746,7 +768,7 @@ Mesh read_obj_mesh(const Fields& f, NormalOption normals) {
 
     const std::string display =
         ctx.file.empty() ? rel.generic_string() : (fs::path(ctx.file).parent_path() / rel).generic_string();
-    Result<Mesh> mesh = load_obj(full_canonical, normals, display);
+    Result<Mesh> mesh = load_obj(full_canonical, normals, display, ctx.limits);
     if (!mesh) throw Failure{mesh.error()};  // the OBJ's own file and line, as they are
     return std::move(mesh).value();
 }
@@ -755,6 +777,7 @@ Mesh read_polygons_mesh(const Fields& f) {
     const Node& mesh_node = f.node();
     const Node pos_node = f.required("positions", "an array of [x, y, z]");
     pos_node.expect_array(1, std::numeric_limits<std::uint32_t>::max(), "a non-empty array of [x, y, z] positions");
+    check_mesh_size(pos_node, 0, pos_node.value().size(), "the mesh");
     std::vector<glm::vec3> positions;
     positions.reserve(pos_node.value().size());
     for (std::size_t i = 0; i < pos_node.value().size(); ++i) positions.push_back(read_vec3(pos_node.element(i)));
@@ -781,6 +804,7 @@ Mesh read_polygons_mesh(const Fields& f) {
 
     const Node poly_node = f.required("polygons", "an array of polygons, each a list of position indices");
     poly_node.expect_array(1, std::numeric_limits<std::uint32_t>::max(), "a non-empty array of polygons");
+    check_mesh_size(poly_node, poly_node.value().size(), 0, "the mesh");
     std::vector<std::vector<std::uint32_t>> polygons;
     polygons.reserve(poly_node.value().size());
     const auto last_index = static_cast<long long>(positions.size()) - 1;
@@ -816,7 +840,11 @@ Mesh read_mesh(const Node& node) {
     if (type == "gaussian") {
         const Fields f(node, {"type", "size", "normals"});
         int size = 40;
-        if (auto n = f.get("size")) size = read_int(*n, kMinGaussianSize, kMaxGaussianSize);
+        std::optional<Node> size_node = f.get("size");
+        if (size_node) size = read_int(*size_node, kMinGaussianSize, kMaxGaussianSize);
+        const auto cells = static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+        const auto points = static_cast<std::size_t>(size + 1) * static_cast<std::size_t>(size + 1);
+        check_mesh_size(size_node ? *size_node : node, 2 * cells, points, ("a Gaussian of size " + std::to_string(size)).c_str());
         const NormalOption normals = read_normals(
             f, "gaussian", {"deck-vertex", "deck-face", "analytic", "average", "area", "angle", "face"}, "deck-vertex");
         return make_gaussian(size, normals);
@@ -833,6 +861,9 @@ Mesh read_mesh(const Node& node) {
         if (auto n = f.get("slices")) slices = read_int(*n, kMinSphereSlices, kMaxSphereSlices);
         if (auto n = f.get("stacks")) stacks = read_int(*n, kMinSphereStacks, kMaxSphereStacks);
         if (auto n = f.get("radius")) radius = read_float(*n, kPositive);
+        const auto slices_z = static_cast<std::size_t>(slices), rings = static_cast<std::size_t>(stacks - 1);
+        check_mesh_size(node, 2 * slices_z * rings, 2 + slices_z * rings,
+                        ("a sphere of " + std::to_string(slices) + " slices and " + std::to_string(stacks) + " stacks").c_str());
         const NormalOption normals = read_normals(f, "sphere", {"analytic", "average", "area", "angle", "face"}, "analytic");
         return make_sphere(slices, stacks, radius, normals);
     }
@@ -888,17 +919,24 @@ InputError unexpected(const std::string& file, const char* what) {
 }
 
 std::string size_text(std::uintmax_t bytes) { return std::to_string(bytes) + " bytes"; }
+// "64 MiB" (whole MiB; other sizes in bytes).
+std::string mib_text(std::uintmax_t bytes) {
+    if (bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+    return size_text(bytes);
+}
 
 }  // namespace
 
-Result<Scene> parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir) {
+Result<Scene> parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir,
+                          const Limits& limits) {
     try {
-        if (text.size() > kMaxSceneFileBytes) {
-            return InputError{file, "", "the scene is " + size_text(text.size()) + "; the limit is 64 MiB (" +
-                                            size_text(kMaxSceneFileBytes) + ")"};
+        if (text.size() > limits.max_scene_file_bytes) {
+            return InputError{file, "", "the scene is " + size_text(text.size()) + "; the limit is " +
+                                            mib_text(limits.max_scene_file_bytes) + " (" + size_text(limits.max_scene_file_bytes) +
+                                            "; --max-file-mib raises it)"};
         }
         const json root = parse_json(text, file);
-        const Context ctx{file, base_dir};
+        const Context ctx{file, base_dir, limits};
         return read_scene(Node(root, "", ctx));
     } catch (Failure& failure) {
         return std::move(failure.error);
@@ -911,7 +949,7 @@ Result<Scene> parse_scene(const std::string& text, const std::string& file, cons
     }
 }
 
-Result<Scene> load_scene(const fs::path& path) {
+Result<Scene> load_scene(const fs::path& path, const Limits& limits) {
     const std::string file = path.string();
     try {
         std::error_code ec;
@@ -922,9 +960,10 @@ Result<Scene> load_scene(const fs::path& path) {
         if (fs::is_directory(status)) return InputError{file, "", "is a directory, not a scene file"};
         if (fs::is_regular_file(status)) {
             const std::uintmax_t size = fs::file_size(path, ec);
-            if (!ec && size > kMaxSceneFileBytes) {
-                return InputError{file, "", "the scene file is " + size_text(size) + "; the limit is 64 MiB (" +
-                                                size_text(kMaxSceneFileBytes) + ")"};
+            if (!ec && size > limits.max_scene_file_bytes) {
+                return InputError{file, "", "the scene file is " + size_text(size) + "; the limit is " +
+                                                mib_text(limits.max_scene_file_bytes) + " (" + size_text(limits.max_scene_file_bytes) +
+                                                "; --max-file-mib raises it)"};
             }
         }
         errno = 0;
@@ -940,14 +979,14 @@ Result<Scene> load_scene(const fs::path& path) {
         while (in) {
             in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
             text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-            if (text.size() > kMaxSceneFileBytes) {
-                return InputError{file, "", "the scene file is larger than the limit of 64 MiB (" +
-                                                size_text(kMaxSceneFileBytes) + ")"};
+            if (text.size() > limits.max_scene_file_bytes) {
+                return InputError{file, "", "the scene file is larger than the limit of " + mib_text(limits.max_scene_file_bytes) +
+                                                " (" + size_text(limits.max_scene_file_bytes) + "; --max-file-mib raises it)"};
             }
         }
         if (in.bad()) return InputError{file, "", "read error on the scene file"};
         const fs::path folder = path.parent_path();
-        return parse_scene(text, file, folder.empty() ? fs::path(".") : folder);
+        return parse_scene(text, file, folder.empty() ? fs::path(".") : folder, limits);
     } catch (const std::bad_alloc&) {
         return InputError{file, "", "out of memory while reading the scene file"};
     } catch (const std::exception& e) {

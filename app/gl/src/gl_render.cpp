@@ -97,6 +97,13 @@ Result<bool> use_deck_shaders(Program& p, std::string_view vertex_file, std::str
     return true;
 }
 
+// glLoadIdentity(); gluLookAt(eye, center, up) - the deck's init() - on the current (modelview) matrix.
+void load_camera_modelview(const Camera& cam) {
+    glLoadIdentity();
+    glu_look_at(double(cam.eye.x), double(cam.eye.y), double(cam.eye.z), double(cam.center.x), double(cam.center.y),
+                double(cam.center.z), double(cam.up.x), double(cam.up.y), double(cam.up.z));
+}
+
 void set_vec4(GLenum light, GLenum pname, const glm::vec4& v) {
     const GLfloat a[4] = {v.x, v.y, v.z, v.w};
     glLightfv(light, pname, a);
@@ -271,10 +278,11 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
                 double(cam.far_val));
     }
 
-    // lighting(): the scene's lights are already in eye space, so glLightfv runs under an identity
-    // modelview (GL multiplies GL_POSITION by the modelview, GL_SPOT_DIRECTION by its 3x3).
+    // lighting(): as the deck's init() calls it, after gluLookAt: a position or spot direction the
+    // scene gave in world space is issued under the camera's modelview and OpenGL transforms it
+    // itself; values given in eye space (or left at GL's initial eye-space values) go in under an
+    // identity modelview. (GL multiplies GL_POSITION by the modelview, GL_SPOT_DIRECTION by its 3x3.)
     glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
     for (GLint i = 0; i < max_lights; ++i) {
         const GLenum id = GLenum(GL_LIGHT0 + i);
         if (std::size_t(i) >= scene.lights.size()) {
@@ -282,12 +290,22 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
             continue;
         }
         const Light& l = scene.lights[std::size_t(i)];
-        set_vec4(id, GL_POSITION, l.position);
+        glLoadIdentity();
+        if (l.world_position) {
+            load_camera_modelview(cam);
+            set_vec4(id, GL_POSITION, *l.world_position);
+            glLoadIdentity();
+        } else {
+            set_vec4(id, GL_POSITION, l.position);
+        }
+        const glm::vec3 spot = l.world_spot_direction ? *l.world_spot_direction : l.spot_direction;
+        if (l.world_spot_direction) load_camera_modelview(cam);
+        const GLfloat dir[3] = {spot.x, spot.y, spot.z};
+        glLightfv(id, GL_SPOT_DIRECTION, dir);
+        glLoadIdentity();
         set_vec4(id, GL_AMBIENT, l.ambient);
         set_vec4(id, GL_DIFFUSE, l.diffuse);
         set_vec4(id, GL_SPECULAR, l.specular);
-        const GLfloat dir[3] = {l.spot_direction.x, l.spot_direction.y, l.spot_direction.z};
-        glLightfv(id, GL_SPOT_DIRECTION, dir);
         glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
         glLightf(id, GL_SPOT_CUTOFF, l.spot_cutoff);
         glLightf(id, GL_CONSTANT_ATTENUATION, l.constant_attenuation);
@@ -342,9 +360,7 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
     }
 
     // gluLookAt(eye, center, up) on the modelview.
-    glLoadIdentity();
-    glu_look_at(double(cam.eye.x), double(cam.eye.y), double(cam.eye.z), double(cam.center.x), double(cam.center.y),
-                double(cam.center.z), double(cam.up.x), double(cam.up.y), double(cam.up.z));
+    load_camera_modelview(cam);
 
     // display(): glClear, then the polygons as GL_TRIANGLES, polygons of more than 3 corners as
     // fans (c0, ck, ck+1) - shadestep::triangulate_fan's order, so each triangle's LAST corner is

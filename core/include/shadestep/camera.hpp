@@ -28,6 +28,10 @@ struct Viewport {
     float depth_far = 1.0f;
 };
 
+// glLightfv(GL_POSITION) under a modelview M: Mesa's TRANSFORM_POINT, M * P summed in column
+// order (m0 p0 + m4 p1 + m8 p2 + m12 p3), so eye-space light positions match OpenGL's bit for bit.
+glm::vec4 light_position_to_eye(const glm::mat4& modelview, const glm::vec4& position);
+
 // Normalized device coordinates to window coordinates (x_w, y_w, z_w): origin bottom-left,
 // pixel (i, j) has its centre at (i + 0.5, j + 0.5).
 glm::vec3 ndc_to_window(const Viewport& vp, glm::vec3 ndc);

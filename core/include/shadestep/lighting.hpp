@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,12 @@ struct Light {
     float constant_attenuation = 1.0f;      // k0
     float linear_attenuation = 0.0f;        // k1
     float quadratic_attenuation = 0.0f;     // k2
+    // GL_POSITION / GL_SPOT_DIRECTION as the scene file wrote them in world space, before the
+    // modelview (set only for values given in world space). The OpenGL reference issues glLightfv
+    // with these under its own gluLookAt, as the deck's init() does, so it never depends on the
+    // core's matrix maths.
+    std::optional<glm::vec4> world_position;
+    std::optional<glm::vec3> world_spot_direction;
 
     bool directional() const { return position.w == 0.0f; }
     bool attenuated() const {
