@@ -1,0 +1,149 @@
+// Lessons: a scene and an ordered list of narrated steps, each naming a shading method, what to
+// look at (a polygon, a scanline, a pixel, or a profile line) and which panels to show. The
+// narrative never carries hand-typed numbers: it holds placeholders ({I4.r}, {x4}, {N.L@p})
+// that are filled from the step's own recording, and every other number it states is listed
+// as a machine-checkable claim. The format is documented in lessons/README.md.
+#pragma once
+
+#include "shadestep/error.hpp"
+#include "shadestep/render.hpp"
+#include "shadestep/scene.hpp"
+#include "shadestep/trace.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadestep {
+
+// Caps: input beyond them is an InputError naming the place.
+inline constexpr std::uintmax_t kMaxLessonFileBytes = 4u << 20;  // 4 MiB, inline scenes included
+inline constexpr std::size_t kMaxLessonSteps = 200;
+inline constexpr std::size_t kMaxLessonTitleBytes = 200;         // per language, UTF-8 bytes
+inline constexpr std::size_t kMaxLessonTextBytes = 4000;         // per language (text, prompt, answer)
+inline constexpr std::size_t kMaxStepQuestions = 8;
+inline constexpr std::size_t kMaxStepClaims = 32;
+inline constexpr std::size_t kMaxPlaceholdersPerText = 64;
+inline constexpr int kDefaultDecimals = 3;                       // {x4} prints 3 decimals, {x4:.1f} one
+inline constexpr int kMaxDecimals = 9;
+
+enum class Language { pt, en };  // pt = Brazilian Portuguese (decimal comma), en = English
+
+// A text in both languages.
+struct LocalText {
+    std::string pt;
+    std::string en;
+    const std::string& in(Language lang) const { return lang == Language::pt ? pt : en; }
+};
+
+// What a step points at. Coordinates are OpenGL window coordinates (origin bottom-left).
+enum class FocusKind { none, polygon, scanline, pixel, profile };
+struct Focus {
+    FocusKind kind = FocusKind::none;
+    std::optional<std::uint32_t> polygon;  // polygon: required; scanline: optional (which polygon's scanline)
+    int x = 0, y = 0;                      // pixel (x, y); scanline row in y
+    int x1 = 0, y1 = 0;                    // profile: the line's other end (from (x, y) to (x1, y1))
+};
+
+struct Panels {
+    bool stage = true;      // the picture with its overlays
+    bool inspector = true;  // the focused pixel's / scanline's numbers
+    bool compare = false;   // a second method side by side
+    bool profile = false;   // intensity along the step's profile line
+    bool lesson = true;     // this text
+};
+
+// Step-level changes to the scene's shading (the method is always the step's own).
+struct ShadingOverride {
+    std::optional<FlatVertex> flat_vertex;
+    std::optional<Interpolation> interpolation;
+    std::optional<LightingForm> lighting;
+    std::optional<PolygonFill> polygon_fill;
+    std::optional<bool> local_viewer;  // light_model.local_viewer
+    std::optional<bool> normalize;     // glEnable(GL_NORMALIZE)
+};
+
+// A fact stated with a number that is not a placeholder, in checkable form.
+enum class ClaimQuantity {
+    triangles,             // value: integer, Mesh::triangle_count() of the step's scene
+    polygons,              // value: integer, number of polygons in the scene's mesh
+    gaussian_size,         // value: integer n, the mesh is an n x n Gaussian grid: (n+1)^2 points, 2n^2 triangles
+    viewport,              // value: [width, height] in pixels
+    shininess,             // value: number, the material's ns
+    material_diffuse,      // value: [r, g, b, a], kd
+    material_specular,     // value: [r, g, b, a], ks
+    light_position_world,  // value: [x, y, z, w], light 0 as given to glLightfv under the camera's modelview
+    rgba8,                 // at: [x, y]; value: [r, g, b] or [r, g, b, a], the 8-bit pixel the step's render writes
+};
+const char* to_string(ClaimQuantity q);
+
+struct Claim {
+    ClaimQuantity quantity = ClaimQuantity::triangles;
+    std::vector<double> value;  // one number or a tuple, as the quantity says
+    int at_x = 0, at_y = 0;     // rgba8 only
+    std::string text;           // the literal as it appears in the text ("40x40"), or "" (a checked fact only)
+    std::string place;          // its JSON pointer, "/steps/3/claims/0"
+};
+
+struct Question {
+    LocalText prompt;
+    LocalText answer;
+};
+
+struct LessonStep {
+    LocalText title;
+    LocalText text;
+    Method method = Method::gouraud;
+    ShadingOverride shading;
+    std::size_t scene = 0;                  // index into Lesson::scenes (0: the lesson's scene)
+    Focus show;
+    Panels panels;
+    std::optional<Method> compare_method;   // what the compare panel shows next to the step's method
+    std::vector<Claim> claims;
+    std::vector<Question> questions;
+    std::string place;                      // its JSON pointer, "/steps/3"
+};
+
+struct Lesson {
+    std::string file;                 // as named when loading, for messages
+    LocalText title;
+    LocalText summary;
+    std::vector<Scene> scenes;        // [0]: the lesson's scene; then steps' own scenes
+    std::vector<LessonStep> steps;
+};
+
+// Read and validate a lesson. A scene path resolves relative to the lesson's folder and may not
+// leave it (no absolute path, no ".." component, no symbolic link out of it).
+Result<Lesson> load_lesson(const std::filesystem::path& path);
+Result<Lesson> parse_lesson(const std::string& text, const std::string& file, const std::filesystem::path& base_dir);
+
+// The scene a step renders: its scene, its method, its overrides.
+Scene step_scene(const Lesson& lesson, std::size_t step);
+// What render_traced records for the step: the focused polygon / row / pixel; nothing at all for
+// a profile line or no focus (the image is all such steps need).
+TraceFilter step_filter(const Lesson& lesson, std::size_t step);
+
+struct StepRender {
+    Scene scene;
+    Traced traced;  // image + recording
+};
+Result<StepRender> render_step(const Lesson& lesson, std::size_t step);
+
+// Fill the placeholders of `text` (one of the step's texts) from the step's scene and a recording
+// of it (the filtered one from render_step, or a full one: the focus is looked up by coordinates).
+// Errors name the step's place (and `where`, e.g. "/text/pt") and the placeholder.
+Result<std::string> render_text(const Lesson& lesson, std::size_t step, const std::string& text, Language lang,
+                                const Scene& scene, const Recording& recording, const std::string& where = "");
+// The step's main text in one language.
+Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language lang, const StepRender& render);
+
+// Check the step's claims against its render; one InputError per claim that does not hold.
+std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, const Scene& scene, const Framebuffer& image);
+
+// The names of quantities a placeholder may use (for documentation and tests).
+std::vector<std::string> placeholder_names();
+
+}  // namespace shadestep

@@ -1,0 +1,1386 @@
+// The lesson reader, the placeholder filler and the claim checker.
+//
+// Reading has two stages, like the scene reader: a SAX pass builds the DOM (duplicate keys and
+// syntax errors are caught with their place), then a walker validates it against the format in
+// lessons/README.md. Every text is checked when the lesson loads: its placeholders must name
+// known quantities that the step's focus and method can provide, and every number written in it
+// must be a placeholder or covered by one of the step's claims. Errors are thrown as a private
+// Failure inside this file and come back as InputError.
+#include "shadestep/lesson.hpp"
+
+#include "shadestep/scene_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <string_view>
+#include <utility>
+
+namespace shadestep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr std::size_t kMaxNesting = 64;
+
+struct Failure {
+    InputError error;
+};
+
+std::string pointer_token(std::string_view key) {
+    std::string out;
+    for (const char c : key) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+std::string json_text(const std::string& s) {
+    return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string describe(const json& v) {
+    switch (v.type()) {
+        case json::value_t::null: return "null";
+        case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
+        case json::value_t::number_integer:
+        case json::value_t::number_unsigned:
+        case json::value_t::number_float: return v.dump();
+        case json::value_t::string: {
+            std::string s = v.get<std::string>();
+            if (s.size() > 40) s = s.substr(0, 40) + "...";
+            return "a string (" + json_text(s) + ")";
+        }
+        case json::value_t::array: return "an array of " + std::to_string(v.size()) + " values";
+        case json::value_t::object: return "an object";
+        default: return "an unsupported value";
+    }
+}
+
+// --- Stage 1: text -> DOM, refusing duplicate keys ------------------------------------------------
+
+std::string line_column(const std::string& text, std::size_t index) {
+    index = std::min(index, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < index; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') {
+            ++line;
+            column = 1;
+        } else if ((c & 0xC0u) != 0x80u) {
+            ++column;
+        }
+    }
+    return std::to_string(line) + ":" + std::to_string(column);
+}
+
+class DomBuilder final : public nlohmann::json_sax<json> {
+public:
+    DomBuilder(const std::string& text, const std::string& file, json* root) : text_(text), file_(file), root_(root) {}
+
+    bool null() override { return put(json(nullptr)); }
+    bool boolean(bool v) override { return put(json(v)); }
+    bool number_integer(number_integer_t v) override { return put(json(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
+    bool number_float(number_float_t v, const string_t&) override { return put(json(v)); }
+    bool string(string_t& v) override { return put(json(std::move(v))); }
+    bool binary(binary_t&) override { return false; }
+    bool start_object(std::size_t) override { return open(json::object()); }
+    bool start_array(std::size_t) override { return open(json::array()); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& k) override {
+        Frame& top = stack_.back();
+        if (top.node->contains(k)) {
+            error_ = InputError{file_, pointer(false) + "/" + pointer_token(k), "duplicate key " + json_text(k)};
+            return false;
+        }
+        top.key = k;
+        return true;
+    }
+    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+        std::string what = ex.what();
+        const std::size_t colon = what.find(": ", what.find("] "));
+        if (colon != std::string::npos) what = what.substr(colon + 2);
+        error_ = InputError{file_, line_column(text_, position > 0 ? position - 1 : 0), "invalid JSON: " + what};
+        return false;
+    }
+    const std::optional<InputError>& error() const { return error_; }
+
+private:
+    struct Frame {
+        json* node;
+        std::string key;
+    };
+    // The pointer of the value being read (without the innermost object's key: its container).
+    std::string pointer(bool with_last_key = true) const {
+        std::string out;
+        for (std::size_t i = 0; i < stack_.size(); ++i) {
+            const Frame& f = stack_[i];
+            if (f.node->is_object() && !with_last_key && i + 1 == stack_.size()) break;
+            if (f.node->is_object()) out += "/" + pointer_token(f.key);
+            else out += "/" + std::to_string(f.node->empty() ? 0 : f.node->size() - 1);
+        }
+        return out;
+    }
+    json* insert(json v) {
+        if (stack_.empty()) {
+            *root_ = std::move(v);
+            return root_;
+        }
+        Frame& top = stack_.back();
+        if (top.node->is_array()) {
+            top.node->push_back(std::move(v));
+            return &top.node->back();
+        }
+        json& slot = (*top.node)[top.key];
+        slot = std::move(v);
+        return &slot;
+    }
+    bool put(json v) {
+        insert(std::move(v));
+        return true;
+    }
+    bool open(json v) {
+        if (stack_.size() >= kMaxNesting) {
+            error_ = InputError{file_, pointer(), "nesting deeper than 64 levels"};
+            return false;
+        }
+        stack_.push_back(Frame{insert(std::move(v)), {}});
+        return true;
+    }
+    bool close() {
+        stack_.pop_back();
+        return true;
+    }
+
+    const std::string& text_;
+    const std::string& file_;
+    json* root_;
+    std::vector<Frame> stack_;
+    std::optional<InputError> error_;
+};
+
+json parse_json(const std::string& text, const std::string& file) {
+    json root;
+    DomBuilder builder(text, file, &root);
+    if (!json::sax_parse(text, &builder, json::input_format_t::json, true, false)) {
+        throw Failure{builder.error() ? *builder.error() : InputError{file, "", "invalid JSON"}};
+    }
+    return root;
+}
+
+// --- Stage 2: the walker --------------------------------------------------------------------------
+
+class Node {
+public:
+    Node(const json& v, std::string pointer, const std::string& file) : v_(&v), pointer_(std::move(pointer)), file_(&file) {}
+    const json& value() const { return *v_; }
+    const std::string& pointer() const { return pointer_; }
+    const std::string& file() const { return *file_; }
+    [[noreturn]] void fail(const std::string& reason) const { throw Failure{InputError{*file_, pointer_, reason}}; }
+    // A member that exists (callers check has() first; a const json has no slot for a missing key).
+    Node at(const std::string& key) const { return Node(v_->at(key), pointer_ + "/" + pointer_token(key), *file_); }
+    // An error about a key of this object, present or not.
+    [[noreturn]] void fail_at(const char* key, const std::string& reason) const {
+        throw Failure{InputError{*file_, pointer_ + "/" + pointer_token(key), reason}};
+    }
+    Node at(std::size_t i) const { return Node((*v_)[i], pointer_ + "/" + std::to_string(i), *file_); }
+    bool has(const char* key) const { return v_->is_object() && v_->contains(key); }
+
+    // An object whose keys must all be in `allowed`.
+    void expect_object(std::initializer_list<const char*> allowed) const {
+        if (!v_->is_object()) fail("expected an object, got " + describe(*v_));
+        for (const auto& item : v_->items()) {
+            const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return item.key() == a; });
+            if (known) continue;
+            std::string list;
+            for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+            at(item.key()).fail("unknown key " + json_text(item.key()) + " (allowed: " + list + ")");
+        }
+    }
+    Node required(const char* key, const std::string& what) const {
+        if (!has(key)) {
+            fail_at(key, "missing required key " + json_text(key) + " (" + what + ")");
+        }
+        return at(std::string(key));
+    }
+    std::optional<Node> optional(const char* key) const {
+        if (!has(key)) return std::nullopt;
+        return at(std::string(key));
+    }
+
+private:
+    const json* v_;
+    std::string pointer_;
+    const std::string* file_;
+};
+
+std::string read_string(const Node& n) {
+    if (!n.value().is_string()) n.fail("expected a string, got " + describe(n.value()));
+    return n.value().get<std::string>();
+}
+
+bool read_bool(const Node& n) {
+    if (!n.value().is_boolean()) n.fail("expected true or false, got " + describe(n.value()));
+    return n.value().get<bool>();
+}
+
+long long read_integer(const Node& n, long long lo, long long hi) {
+    const json& v = n.value();
+    const std::string expected = "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (!v.is_number()) n.fail(expected + ", got " + describe(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d) || std::floor(d) != d || d < double(lo) || d > double(hi)) n.fail(expected + ", got " + describe(v));
+    return static_cast<long long>(d);
+}
+
+double read_number(const Node& n) {
+    const json& v = n.value();
+    if (!v.is_number() || !std::isfinite(v.get<double>())) n.fail("expected a finite number, got " + describe(v));
+    return v.get<double>();
+}
+
+template <class E>
+E read_enum(const Node& n, bool (*parse)(const std::string&, E*), const char* names) {
+    const std::string s = read_string(n);
+    E out{};
+    if (!parse(s, &out)) n.fail("expected one of " + std::string(names) + ", got " + json_text(s));
+    return out;
+}
+
+// A text in both languages: {"pt": "...", "en": "..."}.
+LocalText read_local_text(const Node& n, std::size_t max_bytes) {
+    n.expect_object({"pt", "en"});
+    LocalText t;
+    for (const char* lang : {"pt", "en"}) {
+        const Node s = n.required(lang, std::string(lang) == "pt" ? "the Brazilian Portuguese text" : "the English text");
+        std::string value = read_string(s);
+        if (value.find_first_not_of(" \t\r\n") == std::string::npos) s.fail("expected a non-empty text");
+        if (value.size() > max_bytes) {
+            s.fail("the text is " + std::to_string(value.size()) + " bytes; the limit is " + std::to_string(max_bytes));
+        }
+        (std::string(lang) == "pt" ? t.pt : t.en) = std::move(value);
+    }
+    return t;
+}
+
+// --- Placeholders ---------------------------------------------------------------------------------
+//
+//   {NAME}  {NAME.COMPONENT}  {NAME@SITE}  {NAME:.Nf}  (and combinations, in that order)
+//   "{{" and "}}" are literal braces.
+
+enum class Level { scene, polygon, scanline, pixel, lighting };
+enum class Type { real, integer, vec3, color, rgba8 };
+enum class Only { any, not_phong, phong };
+
+struct QuantityInfo {
+    const char* name;
+    Level level;
+    Type type;
+    Only only;
+};
+
+constexpr QuantityInfo kQuantities[] = {
+    // Scene: no focus needed.
+    {"triangles", Level::scene, Type::integer, Only::any},
+    {"polygons", Level::scene, Type::integer, Only::any},
+    {"width", Level::scene, Type::integer, Only::any},
+    {"height", Level::scene, Type::integer, Only::any},
+    {"lights", Level::scene, Type::integer, Only::any},
+    {"ns", Level::scene, Type::real, Only::any},
+    {"ka", Level::scene, Type::color, Only::any},
+    {"kd", Level::scene, Type::color, Only::any},
+    {"ks", Level::scene, Type::color, Only::any},
+    {"ke", Level::scene, Type::color, Only::any},
+    {"Ia", Level::scene, Type::color, Only::any},
+    {"Il", Level::scene, Type::color, Only::any},
+    {"Lpos", Level::scene, Type::vec3, Only::any},
+    // Polygon: the focused polygon's vertices 1, 2, 3 (4 and 5 are the scanline's points, as in the deck).
+    {"x1", Level::polygon, Type::real, Only::any}, {"x2", Level::polygon, Type::real, Only::any},
+    {"x3", Level::polygon, Type::real, Only::any}, {"y1", Level::polygon, Type::real, Only::any},
+    {"y2", Level::polygon, Type::real, Only::any}, {"y3", Level::polygon, Type::real, Only::any},
+    {"z1", Level::polygon, Type::real, Only::any}, {"z2", Level::polygon, Type::real, Only::any},
+    {"z3", Level::polygon, Type::real, Only::any}, {"I1", Level::polygon, Type::color, Only::any},
+    {"I2", Level::polygon, Type::color, Only::any}, {"I3", Level::polygon, Type::color, Only::any},
+    {"N1", Level::polygon, Type::vec3, Only::any}, {"N2", Level::polygon, Type::vec3, Only::any},
+    {"N3", Level::polygon, Type::vec3, Only::any}, {"P1", Level::polygon, Type::vec3, Only::any},
+    {"P2", Level::polygon, Type::vec3, Only::any}, {"P3", Level::polygon, Type::vec3, Only::any},
+    {"If", Level::polygon, Type::color, Only::any},  // the polygon's flat colour
+    // Scanline: points 4 and 5.
+    {"row", Level::scanline, Type::integer, Only::any},
+    {"y4", Level::scanline, Type::real, Only::any}, {"y5", Level::scanline, Type::real, Only::any},
+    {"x4", Level::scanline, Type::real, Only::any}, {"x5", Level::scanline, Type::real, Only::any},
+    {"I4", Level::scanline, Type::color, Only::not_phong}, {"I5", Level::scanline, Type::color, Only::not_phong},
+    {"N4", Level::scanline, Type::vec3, Only::phong}, {"N5", Level::scanline, Type::vec3, Only::phong},
+    {"q4", Level::scanline, Type::real, Only::any}, {"q5", Level::scanline, Type::real, Only::any},
+    {"top4", Level::scanline, Type::integer, Only::any}, {"bottom4", Level::scanline, Type::integer, Only::any},
+    {"top5", Level::scanline, Type::integer, Only::any}, {"bottom5", Level::scanline, Type::integer, Only::any},
+    {"s4_top", Level::scanline, Type::real, Only::any}, {"s4_bottom", Level::scanline, Type::real, Only::any},
+    {"s5_top", Level::scanline, Type::real, Only::any}, {"s5_bottom", Level::scanline, Type::real, Only::any},
+    {"w4_top", Level::scanline, Type::real, Only::any}, {"w4_bottom", Level::scanline, Type::real, Only::any},
+    {"w5_top", Level::scanline, Type::real, Only::any}, {"w5_bottom", Level::scanline, Type::real, Only::any},
+    {"x_begin", Level::scanline, Type::integer, Only::any}, {"x_end", Level::scanline, Type::integer, Only::any},
+    // Pixel p.
+    {"x", Level::pixel, Type::integer, Only::any}, {"y", Level::pixel, Type::integer, Only::any},
+    {"xp", Level::pixel, Type::real, Only::any}, {"yp", Level::pixel, Type::real, Only::any},
+    {"t", Level::pixel, Type::real, Only::any},
+    {"w4", Level::pixel, Type::real, Only::any}, {"w5", Level::pixel, Type::real, Only::any},
+    {"Ip", Level::pixel, Type::color, Only::not_phong},
+    {"Np_raw", Level::pixel, Type::vec3, Only::phong}, {"Np", Level::pixel, Type::vec3, Only::phong},
+    {"Pp", Level::pixel, Type::vec3, Only::phong},
+    {"color", Level::pixel, Type::color, Only::any}, {"rgba8", Level::pixel, Type::rgba8, Only::any},
+    {"z", Level::pixel, Type::real, Only::any}, {"depth", Level::pixel, Type::integer, Only::any},
+    // The illumination model at a site (@p, @flat, @1, @2, @3); light 0's terms.
+    {"N", Level::lighting, Type::vec3, Only::any}, {"L", Level::lighting, Type::vec3, Only::any},
+    {"V", Level::lighting, Type::vec3, Only::any}, {"H", Level::lighting, Type::vec3, Only::any},
+    {"P", Level::lighting, Type::vec3, Only::any},
+    {"N.L", Level::lighting, Type::real, Only::any}, {"N.H", Level::lighting, Type::real, Only::any},
+    {"N.H^ns", Level::lighting, Type::real, Only::any}, {"f", Level::lighting, Type::real, Only::any},
+    {"att", Level::lighting, Type::real, Only::any}, {"dist", Level::lighting, Type::real, Only::any},
+    {"emission", Level::lighting, Type::color, Only::any}, {"kaIa", Level::lighting, Type::color, Only::any},
+    {"ambient", Level::lighting, Type::color, Only::any}, {"diffuse", Level::lighting, Type::color, Only::any},
+    {"specular", Level::lighting, Type::color, Only::any}, {"I", Level::lighting, Type::color, Only::any},
+    {"Iraw", Level::lighting, Type::color, Only::any},
+};
+
+const QuantityInfo* find_quantity(std::string_view name) {
+    for (const QuantityInfo& q : kQuantities)
+        if (name == q.name) return &q;
+    return nullptr;
+}
+
+struct Placeholder {
+    const QuantityInfo* quantity = nullptr;
+    int component = -1;   // 0..3, -1: the whole value
+    std::string site;     // "", "p", "flat", "1", "2", "3"
+    int decimals = -1;    // -1: default
+};
+
+// A text as literal pieces and placeholders.
+struct Piece {
+    bool is_placeholder = false;
+    std::string literal;
+    std::string source;  // the placeholder as written
+    Placeholder placeholder;
+};
+
+int component_index(Type type, std::string_view c) {
+    if (type == Type::vec3) {
+        if (c == "x") return 0;
+        if (c == "y") return 1;
+        if (c == "z") return 2;
+    } else if (type == Type::color || type == Type::rgba8) {
+        if (c == "r") return 0;
+        if (c == "g") return 1;
+        if (c == "b") return 2;
+        if (c == "a") return 3;
+    }
+    return -1;
+}
+
+// Parses one placeholder body (between the braces); returns an error reason or "".
+std::string parse_placeholder(const std::string& body, Placeholder* out) {
+    std::string rest = body;
+    std::string format;
+    if (const std::size_t colon = rest.find(':'); colon != std::string::npos) {
+        format = rest.substr(colon + 1);
+        rest.resize(colon);
+    }
+    if (const std::size_t at = rest.find('@'); at != std::string::npos) {
+        out->site = rest.substr(at + 1);
+        rest.resize(at);
+        if (out->site != "p" && out->site != "flat" && out->site != "1" && out->site != "2" && out->site != "3") {
+            return "unknown site \"@" + out->site + "\" (sites: @p, @flat, @1, @2, @3)";
+        }
+    }
+    out->quantity = find_quantity(rest);
+    if (out->quantity == nullptr) {
+        const std::size_t dot = rest.rfind('.');
+        if (dot != std::string::npos) {
+            const QuantityInfo* q = find_quantity(std::string_view(rest).substr(0, dot));
+            if (q != nullptr) {
+                const int c = component_index(q->type, std::string_view(rest).substr(dot + 1));
+                if (c < 0) return "\"" + rest.substr(dot + 1) + "\" is not a component of " + q->name;
+                out->quantity = q;
+                out->component = c;
+            }
+        }
+    }
+    if (out->quantity == nullptr) return "unknown quantity \"" + rest + "\"";
+    if (!out->site.empty() && out->quantity->level != Level::lighting) {
+        return std::string("\"") + out->quantity->name + "\" takes no site (only lighting quantities do)";
+    }
+    if (!format.empty()) {
+        const bool shaped = format.size() == 3 && format[0] == '.' && format[1] >= '0' && format[1] <= '9' && format[2] == 'f';
+        if (!shaped) return "unknown format \":" + format + "\" (expected :.Nf, N = 0 to 9 decimals)";
+        const bool integer = out->quantity->type == Type::integer || out->quantity->type == Type::rgba8;
+        if (integer) return std::string("\"") + out->quantity->name + "\" is an integer; it takes no format";
+        out->decimals = format[1] - '0';
+    }
+    return "";
+}
+
+// Splits a text into pieces; returns an error reason or "".
+std::string split_text(const std::string& text, std::vector<Piece>* pieces) {
+    std::string literal;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '{' && i + 1 < text.size() && text[i + 1] == '{') {
+            literal += '{';
+            ++i;
+        } else if (c == '}' && i + 1 < text.size() && text[i + 1] == '}') {
+            literal += '}';
+            ++i;
+        } else if (c == '}') {
+            return "a lone \"}\" (write \"}}\" for a brace)";
+        } else if (c == '{') {
+            const std::size_t end = text.find('}', i);
+            if (end == std::string::npos) return "a placeholder \"{\" is never closed";
+            const std::string body = text.substr(i + 1, end - i - 1);
+            Piece p;
+            p.is_placeholder = true;
+            p.source = "{" + body + "}";
+            if (std::string reason = parse_placeholder(body, &p.placeholder); !reason.empty()) {
+                return "placeholder " + p.source + ": " + reason;
+            }
+            if (++count > kMaxPlaceholdersPerText) {
+                return "more than " + std::to_string(kMaxPlaceholdersPerText) + " placeholders in one text";
+            }
+            if (!literal.empty()) pieces->push_back(Piece{false, std::move(literal), {}, {}});
+            literal.clear();
+            pieces->push_back(std::move(p));
+            i = end;
+        } else {
+            literal += c;
+        }
+    }
+    if (!literal.empty()) pieces->push_back(Piece{false, std::move(literal), {}, {}});
+    return "";
+}
+
+int focus_level(FocusKind k) {
+    switch (k) {
+        case FocusKind::none:
+        case FocusKind::profile: return 0;
+        case FocusKind::polygon: return 1;
+        case FocusKind::scanline: return 2;
+        case FocusKind::pixel: return 3;
+    }
+    return 0;
+}
+
+const char* focus_name(FocusKind k) {
+    switch (k) {
+        case FocusKind::none: return "no focus";
+        case FocusKind::profile: return "a profile line";
+        case FocusKind::polygon: return "a polygon";
+        case FocusKind::scanline: return "a scanline";
+        case FocusKind::pixel: return "a pixel";
+    }
+    return "";
+}
+
+// The site a lighting placeholder uses ("" when it has none and none applies).
+std::string effective_site(const Placeholder& p, const LessonStep& step) {
+    if (!p.site.empty()) return p.site;
+    if (step.method == Method::phong && step.show.kind == FocusKind::pixel) return "p";
+    if (step.method == Method::flat && focus_level(step.show.kind) >= 1) return "flat";
+    return "";
+}
+
+// Can this step provide this placeholder? Returns an error reason or "".
+std::string check_available(const Placeholder& p, const LessonStep& step) {
+    const QuantityInfo& q = *p.quantity;
+    const int have = focus_level(step.show.kind);
+    const char* m = to_string(step.method);
+    if (q.only == Only::phong && step.method != Method::phong) {
+        return std::string(q.name) + " exists only under method \"phong\" (this step: \"" + m + "\")";
+    }
+    if (q.only == Only::not_phong && step.method == Method::phong) {
+        return std::string(q.name) + " does not exist under method \"phong\" (intensities are not interpolated)";
+    }
+    int need = 0;
+    switch (q.level) {
+        case Level::scene: need = 0; break;
+        case Level::polygon: need = 1; break;
+        case Level::scanline: need = 2; break;
+        case Level::pixel: need = 3; break;
+        case Level::lighting: {
+            if (step.method == Method::color) return std::string("no lighting under method \"color\"");
+            const std::string site = effective_site(p, step);
+            if (site.empty()) {
+                return std::string(q.name) + " needs a site: @p (phong, pixel), @flat (flat) or a vertex @1, @2, @3";
+            }
+            if (site == "p") {
+                if (step.method != Method::phong) return "@p: the model is evaluated at the pixel only under \"phong\"";
+                need = 3;
+            } else if (site == "flat") {
+                if (step.method != Method::flat) return "@flat: there is a flat evaluation only under \"flat\"";
+                need = 1;
+            } else {
+                need = 1;
+            }
+            break;
+        }
+    }
+    if (have < need) {
+        static constexpr const char* kNeed[] = {"", "a polygon, scanline or pixel", "a scanline or pixel", "a pixel"};
+        return std::string(q.name) + " needs the step to show " + kNeed[need] + " (it shows " + focus_name(step.show.kind) + ")";
+    }
+    return "";
+}
+
+// Names containing digits that the deck uses as names, not as numbers.
+constexpr const char* kNamesWithDigits[] = {
+    "I1", "I2", "I3", "I4", "I5", "N1", "N2", "N3", "N4", "N5", "x1", "x2", "x3", "x4", "x5",
+    "y1", "y2", "y3", "y4", "y5", "w4", "w5", "V1", "V2", "V3", "P1", "P2", "P3",
+    "glNormal3f", "glNormal3fv", "glVertex3f", "glVertex3fv", "GL_LIGHT0", "LIGHT0", "vec3", "vec4", "exp2", "log2",
+};
+
+// UTF-8 continuation and lead bytes count as letters, so "vértice" is one word.
+bool word_char(char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return std::isalnum(u) != 0 || c == '_' || u >= 0x80;
+}
+
+// Words after which a single digit 1 to 5 is one of the deck's point labels ("vértice 1",
+// "pontos 4 e 5", "edge 1-2"), not a number.
+constexpr const char* kLabelWords[] = {"vértice", "vértices", "vertex", "vertices", "ponto", "pontos",
+                                       "point", "points", "aresta", "arestas", "edge", "edges"};
+constexpr const char* kLabelJoiners[] = {"e", "and", "a", "to", "ou", "or"};
+
+// Every number written in `literal_text` (the text without its placeholders) must be a deck name,
+// a point label, or lie inside an occurrence of a claim's text. Returns an error reason or "".
+std::string check_numbers(const std::string& literal_text, const std::vector<Claim>& claims) {
+    std::vector<std::pair<std::size_t, std::size_t>> covered;  // [begin, end) of claim texts
+    for (const Claim& c : claims) {
+        if (c.text.empty()) continue;
+        for (std::size_t at = literal_text.find(c.text); at != std::string::npos; at = literal_text.find(c.text, at + 1)) {
+            covered.emplace_back(at, at + c.text.size());
+        }
+    }
+    bool label_context = false;
+    for (std::size_t i = 0; i < literal_text.size();) {
+        if (!word_char(literal_text[i])) {
+            ++i;
+            continue;
+        }
+        std::size_t end = i;
+        while (end < literal_text.size() && word_char(literal_text[end])) ++end;
+        const std::string word = literal_text.substr(i, end - i);
+        const bool has_digit = std::any_of(word.begin(), word.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const bool label = label_context && word.size() == 1 && word[0] >= '1' && word[0] <= '5';
+        if (has_digit && !label) {
+            const bool name = std::any_of(std::begin(kNamesWithDigits), std::end(kNamesWithDigits),
+                                          [&](const char* n) { return word == n; }) ||
+                              find_quantity(word) != nullptr;  // a quantity's name (q4, rgba8) in prose
+            const bool claimed = std::any_of(covered.begin(), covered.end(),
+                                             [&](const auto& r) { return r.first <= i && end <= r.second; });
+            if (!name && !claimed) {
+                return "the number \"" + word +
+                       "\" is typed by hand: use a placeholder, or list it in a claim of this step (\"text\": \"" +
+                       word + "\")";
+            }
+        }
+        std::string lower = word;
+        for (char& c : lower)
+            if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');  // "Vértices" at the start of a sentence
+        const bool label_word = std::any_of(std::begin(kLabelWords), std::end(kLabelWords),
+                                            [&](const char* w) { return lower == w; });
+        const bool joiner = std::any_of(std::begin(kLabelJoiners), std::end(kLabelJoiners),
+                                        [&](const char* w) { return word == w; });
+        label_context = label_word || label || (label_context && joiner);
+        i = end;
+    }
+    return "";
+}
+
+// Validates one text of a step: placeholders parse, exist for this step, numbers are covered.
+void check_text(const std::string& text, const Node& where, const LessonStep& step) {
+    std::vector<Piece> pieces;
+    if (std::string reason = split_text(text, &pieces); !reason.empty()) where.fail(reason);
+    std::string literal_text;
+    for (const Piece& p : pieces) {
+        if (!p.is_placeholder) {
+            literal_text += p.literal;
+            continue;
+        }
+        literal_text += ' ';
+        if (std::string reason = check_available(p.placeholder, step); !reason.empty()) {
+            where.fail("placeholder " + p.source + ": " + reason);
+        }
+    }
+    if (std::string reason = check_numbers(literal_text, step.claims); !reason.empty()) where.fail(reason);
+}
+
+// --- Scenes ---------------------------------------------------------------------------------------
+
+bool within(const fs::path& folder, const fs::path& p) {
+    auto f = folder.begin();
+    auto q = p.begin();
+    for (; f != folder.end(); ++f) {
+        if (f->empty()) continue;
+        if (q == p.end() || *f != *q) return false;
+        ++q;
+    }
+    return true;
+}
+
+Scene read_scene_ref(const Node& n, const fs::path& base_dir) {
+    if (n.value().is_object()) {
+        // An inline scene: the scene reader reads it; its places are put under this pointer.
+        Result<Scene> r = parse_scene(n.value().dump(), n.file(), base_dir);
+        if (!r) {
+            InputError e = r.error();
+            e.file = n.file();
+            e.place = n.pointer() + (e.place.rfind('/', 0) == 0 ? e.place : std::string());
+            throw Failure{std::move(e)};
+        }
+        return std::move(r).value();
+    }
+    if (!n.value().is_string()) n.fail("expected a scene: a path to a scene file or a scene object, got " + describe(n.value()));
+    const std::string text = n.value().get<std::string>();
+    if (text.empty()) n.fail("expected a path to a scene file, got an empty string");
+    const fs::path p(text);
+    if (p.is_absolute() || p.has_root_name() || p.has_root_directory()) {
+        n.fail("the scene path " + json_text(text) + " is absolute; it must be relative to the lesson's folder");
+    }
+    for (const fs::path& part : p) {
+        if (part == "..") n.fail("the scene path " + json_text(text) + " contains \"..\"; it must stay inside the lesson's folder");
+    }
+    const fs::path full = base_dir / p;
+    std::error_code ec;
+    const fs::path folder = fs::weakly_canonical(base_dir, ec);
+    const fs::path resolved = fs::weakly_canonical(full, ec);
+    if (!ec && !within(folder, resolved)) {
+        n.fail("the scene path " + json_text(text) + " resolves outside the lesson's folder (a symbolic link?)");
+    }
+    Result<Scene> r = load_scene(full);
+    if (!r) {
+        InputError e = r.error();
+        e.reason += " (the scene of " + n.file() + n.pointer() + ")";
+        throw Failure{std::move(e)};
+    }
+    return std::move(r).value();
+}
+
+// --- Steps ----------------------------------------------------------------------------------------
+
+ShadingOverride read_shading_override(const Node& n) {
+    n.expect_object({"flat_vertex", "interpolation", "lighting", "polygon_fill", "local_viewer", "normalize"});
+    ShadingOverride o;
+    if (auto v = n.optional("flat_vertex")) o.flat_vertex = read_enum(*v, parse_flat_vertex, "\"last\", \"first\", \"centroid\"");
+    if (auto v = n.optional("interpolation")) o.interpolation = read_enum(*v, parse_interpolation, "\"perspective\", \"screen-linear\"");
+    if (auto v = n.optional("lighting")) {
+        o.lighting = read_enum(*v, parse_lighting_form, "\"fixed-function\", \"deck-shader\", \"deck-shader-clamped\"");
+    }
+    if (auto v = n.optional("polygon_fill")) o.polygon_fill = read_enum(*v, parse_polygon_fill, "\"fan\", \"scanline\"");
+    if (auto v = n.optional("local_viewer")) o.local_viewer = read_bool(*v);
+    if (auto v = n.optional("normalize")) o.normalize = read_bool(*v);
+    return o;
+}
+
+Method read_method(const Node& n) {
+    return read_enum(n, parse_method, "\"flat\", \"gouraud\", \"phong\", \"color\"");
+}
+
+void read_point(const Node& n, const Viewport& vp, int* x, int* y) {
+    if (!n.value().is_array() || n.value().size() != 2) n.fail("expected a pixel [x, y], got " + describe(n.value()));
+    *x = int(read_integer(n.at(std::size_t(0)), vp.x, vp.x + vp.width - 1));
+    *y = int(read_integer(n.at(std::size_t(1)), vp.y, vp.y + vp.height - 1));
+}
+
+Focus read_focus(const Node& n, const Scene& scene) {
+    n.expect_object({"polygon", "scanline", "pixel", "profile"});
+    const Viewport& vp = scene.viewport;
+    Focus f;
+    const int kinds = int(n.has("scanline")) + int(n.has("pixel")) + int(n.has("profile")) +
+                      int(n.has("polygon") && !n.has("scanline"));
+    if (kinds > 1) n.fail("show one thing: \"polygon\", \"scanline\" (optionally with \"polygon\"), \"pixel\" or \"profile\"");
+    if (auto v = n.optional("polygon")) {
+        const long long count = static_cast<long long>(scene.mesh.polygons.size());
+        if (count == 0) v->fail("the scene's mesh has no polygon");
+        f.polygon = std::uint32_t(read_integer(*v, 0, count - 1));
+        f.kind = FocusKind::polygon;
+    }
+    if (auto v = n.optional("scanline")) {
+        f.kind = FocusKind::scanline;
+        f.y = int(read_integer(*v, vp.y, vp.y + vp.height - 1));
+    }
+    if (auto v = n.optional("pixel")) {
+        f.kind = FocusKind::pixel;
+        read_point(*v, vp, &f.x, &f.y);
+    }
+    if (auto v = n.optional("profile")) {
+        f.kind = FocusKind::profile;
+        v->expect_object({"from", "to"});
+        read_point(v->required("from", "the line's first pixel [x, y]"), vp, &f.x, &f.y);
+        read_point(v->required("to", "the line's last pixel [x, y]"), vp, &f.x1, &f.y1);
+        if (f.x == f.x1 && f.y == f.y1) v->fail("a profile needs two different end pixels");
+    }
+    return f;
+}
+
+Panels read_panels(const Node& n) {
+    if (!n.value().is_array()) n.fail("expected an array of panel names, got " + describe(n.value()));
+    Panels p{false, false, false, false, false};
+    for (std::size_t i = 0; i < n.value().size(); ++i) {
+        const Node e = n.at(i);
+        const std::string name = read_string(e);
+        bool* slot = name == "stage" ? &p.stage
+                     : name == "inspector" ? &p.inspector
+                     : name == "compare" ? &p.compare
+                     : name == "profile" ? &p.profile
+                     : name == "lesson" ? &p.lesson
+                     : nullptr;
+        if (slot == nullptr) e.fail("expected one of \"stage\", \"inspector\", \"compare\", \"profile\", \"lesson\", got " + json_text(name));
+        if (*slot) e.fail("the panel " + json_text(name) + " is listed twice");
+        *slot = true;
+    }
+    return p;
+}
+
+bool parse_claim_quantity(const std::string& s, ClaimQuantity* out) {
+    static const std::pair<const char*, ClaimQuantity> kNames[] = {
+        {"triangles", ClaimQuantity::triangles},
+        {"polygons", ClaimQuantity::polygons},
+        {"gaussian_size", ClaimQuantity::gaussian_size},
+        {"viewport", ClaimQuantity::viewport},
+        {"shininess", ClaimQuantity::shininess},
+        {"material_diffuse", ClaimQuantity::material_diffuse},
+        {"material_specular", ClaimQuantity::material_specular},
+        {"light_position_world", ClaimQuantity::light_position_world},
+        {"rgba8", ClaimQuantity::rgba8},
+    };
+    for (const auto& [name, q] : kNames) {
+        if (s == name) {
+            *out = q;
+            return true;
+        }
+    }
+    return false;
+}
+
+Claim read_claim(const Node& n, const Viewport& vp) {
+    n.expect_object({"quantity", "value", "at", "text"});
+    Claim c;
+    c.place = n.pointer();
+    c.quantity = read_enum(n.required("quantity", "what is claimed"), parse_claim_quantity,
+                           "\"triangles\", \"polygons\", \"gaussian_size\", \"viewport\", \"shininess\", "
+                           "\"material_diffuse\", \"material_specular\", \"light_position_world\", \"rgba8\"");
+    const Node value = n.required("value", "the claimed value");
+    auto numbers = [&](std::size_t lo, std::size_t hi, bool integer, long long min, long long max, const char* what) {
+        if (!value.value().is_array() || value.value().size() < lo || value.value().size() > hi) {
+            value.fail(std::string("expected ") + what + ", got " + describe(value.value()));
+        }
+        for (std::size_t i = 0; i < value.value().size(); ++i) {
+            c.value.push_back(integer ? double(read_integer(value.at(i), min, max)) : read_number(value.at(i)));
+        }
+    };
+    switch (c.quantity) {
+        case ClaimQuantity::triangles:
+        case ClaimQuantity::polygons:
+        case ClaimQuantity::gaussian_size: c.value.push_back(double(read_integer(value, 0, 1LL << 40))); break;
+        case ClaimQuantity::shininess: c.value.push_back(read_number(value)); break;
+        case ClaimQuantity::viewport: numbers(2, 2, true, 1, 16384, "[width, height]"); break;
+        case ClaimQuantity::material_diffuse:
+        case ClaimQuantity::material_specular:
+        case ClaimQuantity::light_position_world: numbers(4, 4, false, 0, 0, "an array of 4 numbers"); break;
+        case ClaimQuantity::rgba8: numbers(3, 4, true, 0, 255, "[r, g, b] or [r, g, b, a], each in [0, 255]"); break;
+    }
+    if (c.quantity == ClaimQuantity::rgba8) {
+        read_point(n.required("at", "the pixel [x, y] whose colour is claimed"), vp, &c.at_x, &c.at_y);
+    } else if (n.has("at")) {
+        n.at(std::string("at")).fail("only an \"rgba8\" claim takes \"at\"");
+    }
+    if (auto t = n.optional("text")) {
+        c.text = read_string(*t);
+        if (c.text.empty()) t->fail("expected the literal as it appears in the text, got an empty string");
+    }
+    return c;
+}
+
+Question read_question(const Node& n) {
+    n.expect_object({"prompt", "answer"});
+    return Question{read_local_text(n.required("prompt", "the question, {\"pt\", \"en\"}"), kMaxLessonTextBytes),
+                    read_local_text(n.required("answer", "the answer, {\"pt\", \"en\"}"), kMaxLessonTextBytes)};
+}
+
+Scene apply_step(const Scene& base, const LessonStep& step) {
+    Scene s = base;
+    s.shading.method = step.method;
+    const ShadingOverride& o = step.shading;
+    if (o.flat_vertex) s.shading.flat_vertex = *o.flat_vertex;
+    if (o.interpolation) s.shading.interpolation = *o.interpolation;
+    if (o.lighting) s.shading.lighting = *o.lighting;
+    if (o.polygon_fill) s.shading.polygon_fill = *o.polygon_fill;
+    if (o.local_viewer) s.light_model.local_viewer = *o.local_viewer;
+    if (o.normalize) s.normalize = *o.normalize;
+    return s;
+}
+
+LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::size_t>* scene_paths, const fs::path& base_dir) {
+    n.expect_object({"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions"});
+    LessonStep step;
+    step.place = n.pointer();
+    step.title = read_local_text(n.required("title", "the step's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
+    const Node text = n.required("text", "the step's narrative, {\"pt\", \"en\"}");
+    step.text = read_local_text(text, kMaxLessonTextBytes);
+    step.method = read_method(n.required("method", "\"flat\", \"gouraud\", \"phong\" or \"color\""));
+    if (auto v = n.optional("shading")) step.shading = read_shading_override(*v);
+    if (auto v = n.optional("scene")) {
+        const std::string key = v->value().is_string() ? v->value().get<std::string>() : std::string();
+        if (!key.empty() && scene_paths->count(key)) {
+            step.scene = scene_paths->at(key);
+        } else {
+            lesson->scenes.push_back(read_scene_ref(*v, base_dir));
+            step.scene = lesson->scenes.size() - 1;
+            if (!key.empty()) (*scene_paths)[key] = step.scene;
+        }
+    }
+    const Scene& scene = lesson->scenes[step.scene];
+    if (auto v = n.optional("show")) step.show = read_focus(*v, scene);
+    if (auto v = n.optional("panels")) step.panels = read_panels(*v);
+    if (step.show.kind == FocusKind::profile && !step.panels.profile) {
+        n.fail_at("panels", "a step that shows a profile line must list the \"profile\" panel");
+    }
+    if (auto v = n.optional("compare")) {
+        v->expect_object({"method"});
+        step.compare_method = read_method(v->required("method", "the method shown next to the step's"));
+        if (!step.panels.compare && n.has("panels")) n.fail_at("panels", "\"compare\" is given: list the \"compare\" panel");
+        step.panels.compare = true;
+    }
+    if (auto v = n.optional("claims")) {
+        if (!v->value().is_array()) v->fail("expected an array of claims, got " + describe(v->value()));
+        if (v->value().size() > kMaxStepClaims) v->fail("more than " + std::to_string(kMaxStepClaims) + " claims in one step");
+        for (std::size_t i = 0; i < v->value().size(); ++i) step.claims.push_back(read_claim(v->at(i), scene.viewport));
+    }
+    if (auto v = n.optional("questions")) {
+        if (!v->value().is_array()) v->fail("expected an array of questions, got " + describe(v->value()));
+        if (v->value().size() > kMaxStepQuestions) v->fail("more than " + std::to_string(kMaxStepQuestions) + " questions in one step");
+        for (std::size_t i = 0; i < v->value().size(); ++i) step.questions.push_back(read_question(v->at(i)));
+    }
+
+    // Every text of the step: placeholders this step can fill, no number typed by hand.
+    auto check_local = [&](const LocalText& t, const Node& where) {
+        check_text(t.pt, where.at(std::string("pt")), step);
+        check_text(t.en, where.at(std::string("en")), step);
+    };
+    check_local(step.title, n.at(std::string("title")));
+    check_local(step.text, text);
+    for (std::size_t i = 0; i < step.questions.size(); ++i) {
+        const Node q = n.at(std::string("questions")).at(i);
+        check_local(step.questions[i].prompt, q.at(std::string("prompt")));
+        check_local(step.questions[i].answer, q.at(std::string("answer")));
+    }
+    // A claim's text must be in the step's words.
+    for (std::size_t i = 0; i < step.claims.size(); ++i) {
+        const Claim& c = step.claims[i];
+        if (c.text.empty()) continue;
+        bool found = step.text.pt.find(c.text) != std::string::npos || step.text.en.find(c.text) != std::string::npos ||
+                     step.title.pt.find(c.text) != std::string::npos || step.title.en.find(c.text) != std::string::npos;
+        for (const Question& q : step.questions) {
+            for (const LocalText* t : {&q.prompt, &q.answer})
+                found = found || t->pt.find(c.text) != std::string::npos || t->en.find(c.text) != std::string::npos;
+        }
+        if (!found) {
+            n.at(std::string("claims")).at(i).at(std::string("text")).fail(
+                "the claim's text " + json_text(c.text) + " does not appear in the step's texts");
+        }
+    }
+    return step;
+}
+
+Lesson read_lesson(const json& root, const std::string& file, const fs::path& base_dir) {
+    const Node n(root, "", file);
+    n.expect_object({"format", "title", "summary", "scene", "steps"});
+    const Node format = n.required("format", "\"shadestep-lesson\"");
+    if (read_string(format) != "shadestep-lesson") format.fail("expected \"shadestep-lesson\", got " + describe(format.value()));
+    Lesson lesson;
+    lesson.file = file;
+    lesson.title = read_local_text(n.required("title", "the lesson's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
+    if (auto v = n.optional("summary")) lesson.summary = read_local_text(*v, kMaxLessonTextBytes);
+    // The lesson's own title and summary: no step, so no placeholder and no claim to cover a number.
+    for (const char* key : {"title", "summary"}) {
+        if (!n.has(key)) continue;
+        for (const char* lang : {"pt", "en"}) {
+            const Node where = n.at(std::string(key)).at(std::string(lang));
+            const std::string& t = where.value().get_ref<const std::string&>();
+            std::vector<Piece> pieces;
+            if (std::string reason = split_text(t, &pieces); !reason.empty()) where.fail(reason);
+            std::string literal_text;
+            for (const Piece& p : pieces) {
+                if (p.is_placeholder) where.fail("placeholder " + p.source + ": the lesson's " + key + " takes no placeholders");
+                literal_text += p.literal;
+            }
+            if (std::string reason = check_numbers(literal_text, {}); !reason.empty()) where.fail(reason);
+        }
+    }
+    const Node scene = n.required("scene", "a scene file path or an inline scene object");
+    std::map<std::string, std::size_t> scene_paths;
+    lesson.scenes.push_back(read_scene_ref(scene, base_dir));
+    if (scene.value().is_string()) scene_paths[scene.value().get<std::string>()] = 0;
+    const Node steps = n.required("steps", "the ordered list of steps");
+    if (!steps.value().is_array() || steps.value().empty()) steps.fail("expected a non-empty array of steps, got " + describe(steps.value()));
+    if (steps.value().size() > kMaxLessonSteps) {
+        steps.fail("the lesson has " + std::to_string(steps.value().size()) + " steps; the limit is " +
+                   std::to_string(kMaxLessonSteps));
+    }
+    for (std::size_t i = 0; i < steps.value().size(); ++i) {
+        lesson.steps.push_back(read_step(steps.at(i), &lesson, &scene_paths, base_dir));
+    }
+    return lesson;
+}
+
+// --- Filling placeholders -------------------------------------------------------------------------
+
+struct Value {
+    Type type = Type::real;
+    std::array<double, 4> v{};
+};
+
+Value real(double d) { return Value{Type::real, {d, 0, 0, 0}}; }
+Value integer(long long i) { return Value{Type::integer, {double(i), 0, 0, 0}}; }
+Value vec3(const glm::vec3& a) { return Value{Type::vec3, {a.x, a.y, a.z, 0}}; }
+Value color(const glm::vec4& a) { return Value{Type::color, {a.r, a.g, a.b, a.a}}; }
+
+std::string number(double d, int decimals, Language lang) {
+    if (std::isnan(d)) return "NaN";
+    if (std::isinf(d)) return d > 0 ? "inf" : "-inf";
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, d);
+    std::string s = buffer;
+    if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);  // no "-0.000"
+    if (lang == Language::pt) std::replace(s.begin(), s.end(), '.', ',');
+    return s;
+}
+
+std::string format_value(const Value& value, int component, int decimals, Language lang) {
+    const int d = decimals >= 0 ? decimals : kDefaultDecimals;
+    const bool integral = value.type == Type::integer || value.type == Type::rgba8;
+    auto one = [&](double x) { return integral ? number(x, 0, lang) : number(x, d, lang); };
+    if (component >= 0 || value.type == Type::real || value.type == Type::integer) return one(value.v[std::size_t(std::max(component, 0))]);
+    const std::size_t n = value.type == Type::vec3 || value.type == Type::color ? 3 : 4;
+    const char* sep = lang == Language::pt && !integral ? "; " : ", ";  // pt: the comma is the decimal mark
+    std::string out = "(";
+    for (std::size_t i = 0; i < n; ++i) out += (i ? sep : "") + one(value.v[i]);
+    return out + ")";
+}
+
+// The focus found in a recording.
+struct Located {
+    const PolygonTrace* polygon = nullptr;
+    std::uint32_t polygon_index = 0;
+    const ScanlineTrace* scanline = nullptr;
+    std::optional<PixelTrace> pixel;
+};
+
+// Returns an error reason or "".
+std::string locate(const LessonStep& step, const Recording& rec, Located* out) {
+    const Focus& f = step.show;
+    switch (f.kind) {
+        case FocusKind::none:
+        case FocusKind::profile: return "";
+        case FocusKind::polygon: {
+            for (std::size_t i = 0; i < rec.polygons.size(); ++i) {
+                if (rec.polygons[i].source_polygon == *f.polygon) {
+                    out->polygon = &rec.polygons[i];
+                    out->polygon_index = std::uint32_t(i);
+                    return "";
+                }
+            }
+            return "polygon " + std::to_string(*f.polygon) + " is not in the recording";
+        }
+        case FocusKind::scanline: {
+            for (const ScanlineTrace& s : rec.scanlines) {
+                if (s.y != f.y) continue;
+                if (f.polygon && rec.polygons[s.polygon].source_polygon != *f.polygon) continue;
+                out->scanline = &s;
+                out->polygon = &rec.polygons[s.polygon];
+                out->polygon_index = s.polygon;
+                return "";
+            }
+            return "no polygon crosses scanline " + std::to_string(f.y) +
+                   (f.polygon ? " (polygon " + std::to_string(*f.polygon) + ")" : std::string());
+        }
+        case FocusKind::pixel: {
+            const std::vector<std::size_t> steps = rec.steps_at_pixel(f.x, f.y);
+            if (steps.empty()) return "no polygon covers pixel (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")";
+            // The visible fragment: the last one that passed the depth test (else the last one).
+            std::uint32_t chosen = rec.steps[steps.back()].index;
+            for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+                const std::uint32_t p = rec.steps[*it].index;
+                if (rec.pixels[p].depth_passed) {
+                    chosen = p;
+                    break;
+                }
+            }
+            out->pixel = explain_pixel(rec, chosen);
+            out->scanline = &rec.scanlines[out->pixel->scanline];
+            out->polygon_index = out->pixel->polygon;
+            out->polygon = &rec.polygons[out->polygon_index];
+            return "";
+        }
+    }
+    return "";
+}
+
+// Returns an error reason or "" and sets *out.
+std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& scene, const Recording& rec,
+                    const Located& at, Value* out) {
+    const std::string name = p.quantity->name;
+    const Light* light0 = scene.lights.empty() ? nullptr : &scene.lights[0];
+    switch (p.quantity->level) {
+        case Level::scene: {
+            if (name == "triangles") *out = integer((long long)scene.mesh.triangle_count());
+            else if (name == "polygons") *out = integer((long long)scene.mesh.polygons.size());
+            else if (name == "width") *out = integer(scene.viewport.width);
+            else if (name == "height") *out = integer(scene.viewport.height);
+            else if (name == "lights") *out = integer((long long)scene.lights.size());
+            else if (name == "ns") *out = real(scene.material.shininess);
+            else if (name == "ka") *out = color(scene.material.ambient);
+            else if (name == "kd") *out = color(scene.material.diffuse);
+            else if (name == "ks") *out = color(scene.material.specular);
+            else if (name == "ke") *out = color(scene.material.emission);
+            else if (name == "Ia") *out = color(scene.light_model.ambient);
+            else if (light0 == nullptr) return "the scene has no light";
+            else if (name == "Il") *out = color(light0->diffuse);
+            else if (name == "Lpos") *out = vec3(glm::vec3(light0->position));
+            return "";
+        }
+        case Level::polygon: {
+            if (at.polygon == nullptr) return "no polygon in focus";
+            if (name == "If") {
+                *out = color(at.polygon->flat_I);
+                return "";
+            }
+            const int label = name[1] - '0';
+            const std::span<const WindowVertex> vs = rec.polygon_vertices(*at.polygon);
+            const auto v = std::find_if(vs.begin(), vs.end(), [&](const WindowVertex& w) { return w.label == label; });
+            if (v == vs.end()) return "the polygon has no vertex " + std::to_string(label) + " (clipped or culled)";
+            switch (name[0]) {
+                case 'x': *out = real(v->x); break;
+                case 'y': *out = real(v->y); break;
+                case 'z': *out = real(v->z); break;
+                case 'I': *out = color(v->I); break;
+                case 'N': *out = vec3(v->N); break;
+                default: *out = vec3(v->P); break;
+            }
+            return "";
+        }
+        case Level::scanline: {
+            if (at.scanline == nullptr) return "no scanline in focus";
+            const ScanlineTrace& s = *at.scanline;
+            const std::span<const WindowVertex> vs = rec.polygon_vertices(*at.polygon);
+            const bool five = name.find('5') != std::string::npos;
+            const EdgePoint& e = five ? s.p5 : s.p4;
+            if (name == "row") *out = integer(s.y);
+            else if (name == "y4" || name == "y5") *out = real(double(s.y) + 0.5);
+            else if (name == "x4" || name == "x5") *out = real(e.x);
+            else if (name == "I4" || name == "I5") *out = color(e.I);
+            else if (name == "N4" || name == "N5") *out = vec3(e.N);
+            else if (name == "q4" || name == "q5") *out = real(e.q);
+            else if (name == "top4" || name == "top5") *out = integer(vs[e.top].label);
+            else if (name == "bottom4" || name == "bottom5") *out = integer(vs[e.bottom].label);
+            else if (name == "s4_top" || name == "s5_top") *out = real(e.s_top);
+            else if (name == "s4_bottom" || name == "s5_bottom") *out = real(e.s_bottom);
+            else if (name == "w4_top" || name == "w5_top") *out = real(e.w_top);
+            else if (name == "w4_bottom" || name == "w5_bottom") *out = real(e.w_bottom);
+            else if (name == "x_begin") *out = integer(s.x_begin);
+            else if (name == "x_end") *out = integer(s.x_end);
+            return "";
+        }
+        case Level::pixel: {
+            if (!at.pixel) return "no pixel in focus";
+            const PixelTrace& t = *at.pixel;
+            const PixelSample& s = t.sample;
+            if (name == "x") *out = integer(s.x);
+            else if (name == "y") *out = integer(s.y);
+            else if (name == "xp") *out = real(t.xp);
+            else if (name == "yp") *out = real(t.yp);
+            else if (name == "t") *out = real(s.t);
+            else if (name == "w4") *out = real(s.w4);
+            else if (name == "w5") *out = real(s.w5);
+            else if (name == "Ip") *out = color(s.I);
+            else if (name == "Np_raw") *out = vec3(s.N);
+            else if (name == "Np") *out = vec3(t.Np);
+            else if (name == "Pp") *out = vec3(s.P);
+            else if (name == "color") *out = color(s.color);
+            else if (name == "rgba8") *out = Value{Type::rgba8, {double(s.rgba.r), double(s.rgba.g), double(s.rgba.b), double(s.rgba.a)}};
+            else if (name == "z") *out = real(s.z);
+            else if (name == "depth") *out = integer(s.depth);
+            return "";
+        }
+        case Level::lighting: {
+            const std::string site = effective_site(p, step);
+            Illumination ill;
+            if (site == "p") {
+                if (!at.pixel || !at.pixel->lit_here) return "the model is not evaluated at this pixel";
+                ill = at.pixel->lighting;
+            } else if (site == "flat") {
+                if (at.polygon == nullptr) return "no polygon in focus";
+                ill = explain_flat(rec, at.polygon_index);
+            } else {
+                if (at.polygon == nullptr) return "no polygon in focus";
+                const int label = site[0] - '0';
+                const std::span<const WindowVertex> vs = rec.polygon_vertices(*at.polygon);
+                std::uint32_t k = 0;
+                while (k < vs.size() && vs[k].label != label) ++k;
+                if (k == vs.size() || !explain_vertex(rec, at.polygon_index, k, &ill)) {
+                    return "the polygon has no vertex " + site + " (clipped or culled)";
+                }
+            }
+            if (name == "N") *out = vec3(ill.N);
+            else if (name == "P") *out = vec3(ill.P);
+            else if (name == "V") *out = vec3(ill.V);
+            else if (name == "emission") *out = color(ill.emission);
+            else if (name == "kaIa") *out = color(ill.global_ambient);
+            else if (name == "I") *out = color(ill.color);
+            else if (name == "Iraw") *out = color(ill.unclamped);
+            else if (ill.lights.empty()) return "the scene has no light";
+            else {
+                const LightTerms& l = ill.lights[0];
+                if (name == "L") *out = vec3(l.L);
+                else if (name == "H") *out = vec3(l.H);
+                else if (name == "N.L") *out = real(l.N_dot_L);
+                else if (name == "N.H") *out = real(l.N_dot_H);
+                else if (name == "N.H^ns") *out = real(l.specular_power);
+                else if (name == "f") *out = real(l.f);
+                else if (name == "att") *out = real(l.attenuation);
+                else if (name == "dist") *out = real(l.distance);
+                else if (name == "ambient") *out = color(l.ambient);
+                else if (name == "diffuse") *out = color(l.diffuse);
+                else if (name == "specular") *out = color(l.specular);
+            }
+            return "";
+        }
+    }
+    return "";
+}
+
+}  // namespace
+
+// --- Public API -----------------------------------------------------------------------------------
+
+const char* to_string(ClaimQuantity q) {
+    switch (q) {
+        case ClaimQuantity::triangles: return "triangles";
+        case ClaimQuantity::polygons: return "polygons";
+        case ClaimQuantity::gaussian_size: return "gaussian_size";
+        case ClaimQuantity::viewport: return "viewport";
+        case ClaimQuantity::shininess: return "shininess";
+        case ClaimQuantity::material_diffuse: return "material_diffuse";
+        case ClaimQuantity::material_specular: return "material_specular";
+        case ClaimQuantity::light_position_world: return "light_position_world";
+        case ClaimQuantity::rgba8: return "rgba8";
+    }
+    return "";
+}
+
+Result<Lesson> parse_lesson(const std::string& text, const std::string& file, const fs::path& base_dir) {
+    try {
+        if (text.size() > kMaxLessonFileBytes) {
+            return InputError{file, "", "the lesson is " + std::to_string(text.size()) + " bytes; the limit is " +
+                                            std::to_string(kMaxLessonFileBytes)};
+        }
+        const json root = parse_json(text, file);
+        return read_lesson(root, file, base_dir);
+    } catch (Failure& f) {
+        return std::move(f.error);
+    } catch (const std::exception& e) {
+        return InputError{file, "", std::string("unexpected error while reading the lesson: ") + e.what()};
+    }
+}
+
+Result<Lesson> load_lesson(const fs::path& path) {
+    const std::string file = path.string();
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return InputError{file, "", "cannot open the lesson file: no such file"};
+    if (fs::is_directory(path, ec)) return InputError{file, "", "is a directory, not a lesson file"};
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxLessonFileBytes) {
+        return InputError{file, "", "the lesson file is " + std::to_string(size) + " bytes; the limit is " +
+                                        std::to_string(kMaxLessonFileBytes)};
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return InputError{file, "", "cannot open the lesson file"};
+    std::string text;
+    std::array<char, 1 << 16> chunk{};
+    while (in) {
+        in.read(chunk.data(), std::streamsize(chunk.size()));
+        text.append(chunk.data(), std::size_t(in.gcount()));
+        if (text.size() > kMaxLessonFileBytes) {
+            return InputError{file, "", "the lesson file is larger than the limit of " + std::to_string(kMaxLessonFileBytes) + " bytes"};
+        }
+    }
+    if (in.bad()) return InputError{file, "", "read error on the lesson file"};
+    const fs::path folder = path.parent_path();
+    return parse_lesson(text, file, folder.empty() ? fs::path(".") : folder);
+}
+
+Scene step_scene(const Lesson& lesson, std::size_t step) {
+    const LessonStep& s = lesson.steps.at(step);
+    return apply_step(lesson.scenes.at(s.scene), s);
+}
+
+TraceFilter step_filter(const Lesson& lesson, std::size_t step) {
+    const Focus& f = lesson.steps.at(step).show;
+    TraceFilter filter;
+    switch (f.kind) {
+        case FocusKind::none:
+        case FocusKind::profile: filter.polygon = 0xFFFFFFFFu; break;  // no polygon has this index: record nothing
+        case FocusKind::polygon: filter.polygon = f.polygon; break;
+        case FocusKind::scanline:
+            filter.row = f.y;
+            filter.polygon = f.polygon;
+            break;
+        case FocusKind::pixel:
+            filter.row = f.y;
+            filter.column = f.x;
+            break;
+    }
+    return filter;
+}
+
+Result<StepRender> render_step(const Lesson& lesson, std::size_t step) {
+    StepRender out{step_scene(lesson, step), {}};
+    Result<Traced> traced = render_traced(out.scene, step_filter(lesson, step));
+    if (!traced) {
+        InputError e = traced.error();
+        e.file = lesson.file;
+        e.place = lesson.steps.at(step).place;
+        return e;
+    }
+    out.traced = std::move(traced).value();
+    return out;
+}
+
+Result<std::string> render_text(const Lesson& lesson, std::size_t step_index, const std::string& text, Language lang,
+                                const Scene& scene, const Recording& recording, const std::string& where) {
+    const LessonStep& step = lesson.steps.at(step_index);
+    const std::string place = step.place + where;
+    std::vector<Piece> pieces;
+    if (std::string reason = split_text(text, &pieces); !reason.empty()) return InputError{lesson.file, place, reason};
+    Located at;
+    bool located = false;
+    std::string out;
+    for (const Piece& piece : pieces) {
+        if (!piece.is_placeholder) {
+            out += piece.literal;
+            continue;
+        }
+        const Placeholder& p = piece.placeholder;
+        if (std::string reason = check_available(p, step); !reason.empty()) {
+            return InputError{lesson.file, place, "placeholder " + piece.source + ": " + reason};
+        }
+        if (!located && p.quantity->level != Level::scene) {
+            if (std::string reason = locate(step, recording, &at); !reason.empty()) {
+                return InputError{lesson.file, place, "placeholder " + piece.source + ": " + reason};
+            }
+            located = true;
+        }
+        Value v;
+        if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
+            return InputError{lesson.file, place, "placeholder " + piece.source + ": " + reason};
+        }
+        out += format_value(v, p.component, p.decimals, lang);
+    }
+    return out;
+}
+
+Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language lang, const StepRender& render) {
+    const LessonStep& s = lesson.steps.at(step);
+    return render_text(lesson, step, s.text.in(lang), lang, render.scene, render.traced.recording,
+                       lang == Language::pt ? "/text/pt" : "/text/en");
+}
+
+std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, const Scene& scene, const Framebuffer& image) {
+    std::vector<InputError> failures;
+    for (const Claim& c : lesson.steps.at(step).claims) {
+        std::vector<double> actual;
+        double tolerance = 0.0;
+        switch (c.quantity) {
+            case ClaimQuantity::triangles: actual = {double(scene.mesh.triangle_count())}; break;
+            case ClaimQuantity::polygons: actual = {double(scene.mesh.polygons.size())}; break;
+            case ClaimQuantity::gaussian_size: {
+                // An n x n grid of cells: (n+1)^2 drawn points and 2 n^2 triangles.
+                const double n = c.value[0];
+                const bool grid = double(scene.mesh.positions.size()) == (n + 1) * (n + 1) &&
+                                  double(scene.mesh.triangle_count()) == 2 * n * n;
+                actual = {grid ? n : -1.0};
+                break;
+            }
+            case ClaimQuantity::viewport: actual = {double(scene.viewport.width), double(scene.viewport.height)}; break;
+            case ClaimQuantity::shininess: actual = {double(scene.material.shininess)}; break;
+            case ClaimQuantity::material_diffuse:
+            case ClaimQuantity::material_specular: {
+                const glm::vec4 m = c.quantity == ClaimQuantity::material_diffuse ? scene.material.diffuse : scene.material.specular;
+                actual = {m.r, m.g, m.b, m.a};
+                tolerance = 1e-6;
+                break;
+            }
+            case ClaimQuantity::light_position_world: {
+                // glLightfv multiplies the position by the modelview current at the call.
+                if (scene.lights.empty()) {
+                    failures.push_back(InputError{lesson.file, c.place, "the claim does not hold: the scene has no light"});
+                    continue;
+                }
+                const glm::vec4 world(float(c.value[0]), float(c.value[1]), float(c.value[2]), float(c.value[3]));
+                const glm::vec4 eye = scene.camera.modelview() * world;
+                const glm::vec4 stored = scene.lights[0].position;
+                const bool same = glm::length(eye - stored) <= 1e-5f;
+                actual = same ? c.value : std::vector<double>{stored.x, stored.y, stored.z, stored.w};
+                break;
+            }
+            case ClaimQuantity::rgba8: {
+                const Rgba8 px = image.at(c.at_x, c.at_y);
+                actual = {double(px.r), double(px.g), double(px.b), double(px.a)};
+                actual.resize(c.value.size());
+                break;
+            }
+        }
+        bool holds = actual.size() == c.value.size();
+        for (std::size_t i = 0; holds && i < actual.size(); ++i) holds = std::fabs(actual[i] - c.value[i]) <= tolerance;
+        if (!holds) {
+            auto list = [](const std::vector<double>& v) {
+                std::string s = v.size() == 1 ? "" : "[";
+                for (std::size_t i = 0; i < v.size(); ++i) {
+                    char b[32];
+                    std::snprintf(b, sizeof b, "%.9g", v[i]);
+                    s += (i ? ", " : "") + std::string(b);
+                }
+                return s + (v.size() == 1 ? "" : "]");
+            };
+            std::string got = c.quantity == ClaimQuantity::gaussian_size ? "the mesh is not that grid (" +
+                                  std::to_string(scene.mesh.triangle_count()) + " triangles)" : list(actual);
+            failures.push_back(InputError{lesson.file, c.place,
+                                          std::string("the claim does not hold: ") + to_string(c.quantity) + " is " + got +
+                                              ", the lesson says " + list(c.value)});
+        }
+    }
+    return failures;
+}
+
+std::vector<std::string> placeholder_names() {
+    std::vector<std::string> out;
+    for (const QuantityInfo& q : kQuantities) out.emplace_back(q.name);
+    return out;
+}
+
+}  // namespace shadestep
