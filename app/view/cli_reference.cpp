@@ -1,0 +1,126 @@
+#include "cli_reference.hpp"
+
+#include "png.hpp"
+
+#include <sys/wait.h>
+#include <spawn.h>
+#include <unistd.h>
+#include <fcntl.h>
+
+#include <atomic>
+#include <fstream>
+#include <sstream>
+
+extern char** environ;
+
+namespace shadestep::view {
+
+std::string cli_gl_method(const Scene& scene, std::string* reason) {
+    const ShadingOptions& s = scene.shading;
+    if (scene.camera.perspective && s.interpolation == Interpolation::screen_linear) {
+        *reason = "screen-linear interpolation under a perspective camera: OpenGL always corrects for perspective";
+        return "";
+    }
+    switch (s.method) {
+        case Method::flat:
+            if (s.flat_vertex == FlatVertex::centroid) {
+                *reason = "flat shading at the centroid: OpenGL's GL_FLAT uses a vertex";
+                return "";
+            }
+            if (s.lighting != LightingForm::fixed_function) {
+                *reason = "flat shading with the deck's shader equation: OpenGL's GL_FLAT uses fixed function";
+                return "";
+            }
+            return "gl-flat";
+        case Method::gouraud:
+            if (s.lighting != LightingForm::fixed_function) {
+                *reason = "Gouraud with the deck's shader equation: OpenGL's GL_SMOOTH uses fixed function";
+                return "";
+            }
+            return "gl-smooth";
+        case Method::phong:
+            if (s.lighting == LightingForm::deck_shader) return "gl-phong";
+            if (s.lighting == LightingForm::deck_shader_clamped) return "gl-phong-clamped";
+            *reason = "Phong with the fixed-function equation: OpenGL has no per-pixel fixed function (pick a deck shader)";
+            return "";
+        case Method::color: return "gl-vertex-color";
+    }
+    *reason = "unknown method";
+    return "";
+}
+
+namespace {
+
+// Run argv, stderr to a file; returns the exit status (-1: could not start).
+int run(const std::vector<std::string>& args, const std::filesystem::path& err_file) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) return -1;
+    int status = 0;
+    if (waitpid(pid, &status, 0) < 0) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+std::string first_line(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::string line;
+    std::getline(in, line);
+    return line;
+}
+
+}  // namespace
+
+ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli) {
+    auto counter = std::make_shared<std::atomic<int>>(0);
+    return [cli, counter](const nlohmann::json& doc, const Scene& scene, const std::filesystem::path&) {
+        ui::ReferenceImage out;
+        const std::string method = cli_gl_method(scene, &out.reason);
+        if (method.empty()) return out;
+        out.label = method;
+        if (doc.contains("mesh") && doc["mesh"].value("type", "") == "obj") {
+            out.reason = "OBJ meshes resolve relative to the scene file: not rendered from a temporary copy";
+            return out;
+        }
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(cli, ec)) {
+            out.reason = "the CLI " + cli.string() + " was not found";
+            return out;
+        }
+        // A private folder (mkdtemp: unpredictable name, mode 0700) so nothing in a shared /tmp can
+        // be pre-placed or symlinked where the scratch files go.
+        std::string dir = (std::filesystem::temp_directory_path(ec) / "shadestep-view-XXXXXX").string();
+        if (::mkdtemp(dir.data()) == nullptr) {
+            out.reason = "cannot create a temporary folder for the OpenGL reference";
+            return out;
+        }
+        const std::string stem = "reference-" + std::to_string(++*counter);
+        const std::filesystem::path scene_file = std::filesystem::path(dir) / (stem + ".json"),
+                                    png = std::filesystem::path(dir) / (stem + ".png"),
+                                    err = std::filesystem::path(dir) / (stem + ".err");
+        {
+            std::ofstream f(scene_file, std::ios::binary);
+            f << doc.dump();
+        }
+        const int rc = run({cli.string(), "render", scene_file.string(), "--method", method, "-o", png.string()}, err);
+        if (rc != 0) {
+            const std::string line = first_line(err);
+            out.reason = "shadestep render --method " + method + " failed" + (line.empty() ? "" : ": " + line);
+        } else {
+            Result<Framebuffer> image = io::read_png(png);
+            if (image) out.image = std::make_shared<const Framebuffer>(std::move(*image));
+            else out.reason = image.error().message();
+        }
+        std::filesystem::remove_all(dir, ec);
+        return out;
+    };
+}
+
+}  // namespace shadestep::view

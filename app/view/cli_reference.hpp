@@ -1,0 +1,18 @@
+// The OpenGL reference for the window app: the window cannot link OSMesa (GLVND's libGL is
+// already in), so it runs the CLI as a child process on the session's worker thread:
+//   shadestep render SCENE.json --method gl-smooth|gl-flat|gl-phong|gl-phong-clamped|gl-vertex-color -o OUT.png
+// and reads the PNG back.
+#pragma once
+
+#include "shadestep/ui/session.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace shadestep::view {
+
+// The CLI's gl-* method for the scene's shading options, or "" with *reason set.
+std::string cli_gl_method(const Scene& scene, std::string* reason);
+ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli);
+
+}  // namespace shadestep::view

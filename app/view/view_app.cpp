@@ -1,0 +1,372 @@
+#include "view_app.hpp"
+
+#include "cli_reference.hpp"
+#include "png.hpp"
+#include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/paths.hpp"
+#include "shadestep/ui/session.hpp"
+#include "shadestep/ui/theme.hpp"
+#include "shadestep/ui/workspace.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <GL/gl.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <map>
+#include <vector>
+
+namespace shadestep::view {
+
+namespace {
+
+// TextureStore over OpenGL 3 textures (GL 1.1 entry points, exported by libGL).
+class Gl3TextureStore final : public ui::TextureStore {
+public:
+    ~Gl3TextureStore() override {
+        for (auto& [k, e] : textures_) glDeleteTextures(1, &e.id);
+    }
+    ui::Texture upload(const std::string& key, const Framebuffer& image) override {
+        Entry& e = textures_[key];
+        if (e.id == 0) {
+            glGenTextures(1, &e.id);
+            glBindTexture(GL_TEXTURE_2D, e.id);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
+        glBindTexture(GL_TEXTURE_2D, e.id);
+        const std::size_t row = std::size_t(image.width) * 4;
+        scratch_.resize(row * std::size_t(image.height));
+        for (int y = 0; y < image.height; ++y) {
+            const auto* src = reinterpret_cast<const std::uint8_t*>(&image.color[image.index(0, image.height - 1 - y)]);
+            std::copy(src, src + row, scratch_.data() + row * std::size_t(y));
+        }
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        if (e.w == image.width && e.h == image.height) {
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+        } else {
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+            e.w = image.width;
+            e.h = image.height;
+        }
+        return ui::Texture{reinterpret_cast<ImTextureID>(std::uintptr_t(e.id)), e.w, e.h};
+    }
+
+private:
+    struct Entry {
+        GLuint id = 0;
+        int w = 0, h = 0;
+    };
+    std::map<std::string, Entry> textures_;
+    std::vector<std::uint8_t> scratch_;
+};
+
+// GLFW key -> the app's key. Shift-free keys only, so --keys can name them all.
+std::optional<ui::Key> key_of(int glfw_key) {
+    using ui::Key;
+    switch (glfw_key) {
+        case GLFW_KEY_SPACE: return Key::space;
+        case GLFW_KEY_LEFT: return Key::left;
+        case GLFW_KEY_RIGHT: return Key::right;
+        case GLFW_KEY_UP: return Key::up;
+        case GLFW_KEY_DOWN: return Key::down;
+        case GLFW_KEY_PAGE_UP: return Key::page_up;
+        case GLFW_KEY_PAGE_DOWN: return Key::page_down;
+        case GLFW_KEY_HOME: return Key::home;
+        case GLFW_KEY_END: return Key::end;
+        case GLFW_KEY_N: return Key::next_polygon;
+        case GLFW_KEY_B: return Key::previous_polygon;
+        case GLFW_KEY_G: return Key::grid;
+        case GLFW_KEY_F: return Key::fit;
+        case GLFW_KEY_P: return Key::presentation;
+        case GLFW_KEY_O: return Key::overlays;
+        case GLFW_KEY_C: return Key::toggle_controls;
+        case GLFW_KEY_I: return Key::toggle_inspector;
+        case GLFW_KEY_T: return Key::toggle_toolbar;
+        case GLFW_KEY_1: return Key::tab_step;
+        case GLFW_KEY_2: return Key::tab_compare;
+        case GLFW_KEY_3: return Key::tab_mach;
+        case GLFW_KEY_EQUAL:
+        case GLFW_KEY_KP_ADD: return Key::zoom_in;
+        case GLFW_KEY_MINUS:
+        case GLFW_KEY_KP_SUBTRACT: return Key::zoom_out;
+        case GLFW_KEY_RIGHT_BRACKET: return Key::scale_up;
+        case GLFW_KEY_LEFT_BRACKET: return Key::scale_down;
+        case GLFW_KEY_PERIOD: return Key::faster;
+        case GLFW_KEY_COMMA: return Key::slower;
+        case GLFW_KEY_S: return Key::save_state;
+        case GLFW_KEY_F11: return Key::fullscreen;
+        default: return std::nullopt;
+    }
+}
+
+// The app's key names (--keys) -> GLFW keys, so injected keys go through the same handler.
+int glfw_key_of(ui::Key k) {
+    for (int code = GLFW_KEY_SPACE; code <= GLFW_KEY_LAST; ++code) {
+        if (key_of(code) == k) return code;
+    }
+    return GLFW_KEY_UNKNOWN;
+}
+
+struct App {
+    ui::AppState state;
+    GLFWwindow* window = nullptr;
+    int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
+    bool is_fullscreen = false;
+};
+
+void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
+    auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+    if (app == nullptr || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
+    if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
+    if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
+        app->state.show_help = !app->state.show_help;
+        return;
+    }
+    if (key == GLFW_KEY_ESCAPE) {
+        app->state.show_help = false;
+        return;
+    }
+    if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
+    if (const std::optional<ui::Key> k = key_of(key)) app->state.pending_keys.push_back(*k);
+}
+
+void set_fullscreen(App* app, bool on) {
+    if (on == app->is_fullscreen) return;
+    if (on) {
+        glfwGetWindowPos(app->window, &app->windowed_x, &app->windowed_y);
+        glfwGetWindowSize(app->window, &app->windowed_w, &app->windowed_h);
+        GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+        const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+        if (mode == nullptr) return;
+        glfwSetWindowMonitor(app->window, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+    } else {
+        glfwSetWindowMonitor(app->window, nullptr, app->windowed_x, app->windowed_y, app->windowed_w, app->windowed_h, 0);
+    }
+    app->is_fullscreen = on;
+}
+
+double thread_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+struct FrameStats {
+    std::vector<double> work_ms;  // poll + build + render + glFinish (wall clock, or the UI thread's CPU time)
+    void print(const char* what) const {
+        if (work_ms.empty()) return;
+        std::vector<double> v = work_ms;
+        std::sort(v.begin(), v.end());
+        double sum = 0;
+        for (double x : v) sum += x;
+        const auto pct = [&](double p) { return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))]; };
+        const std::size_t over = std::size_t(std::count_if(v.begin(), v.end(), [](double x) { return x > 16.7; }));
+        std::printf("frame times (%s): %zu frames, mean %.2f ms, median %.2f ms, p95 %.2f ms, max %.2f ms, %zu over 16.7 ms\n",
+                    what, v.size(), sum / double(v.size()), pct(0.5), pct(0.95), v.back(), over);
+    }
+};
+
+}  // namespace
+
+int run_view(const ViewOptions& o) {
+    const std::filesystem::path exe_dir = ui::executable_dir();
+    // A display first: without one, say where the headless path is.
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((display == nullptr || *display == 0) && (wayland == nullptr || *wayland == 0)) {
+        std::fprintf(stderr,
+                     "shadestep-view: no display (DISPLAY is not set); without a window use the CLI: shadestep render SCENE.json -o OUT.png\n");
+        return 2;
+    }
+    if (!glfwInit()) {
+        std::fprintf(stderr,
+                     "shadestep-view: cannot open a window (glfwInit failed: no usable display); without a window use the CLI: shadestep render SCENE.json -o OUT.png\n");
+        return 2;
+    }
+
+    App app;
+    ui::Session session(cli_reference_renderer(exe_dir / "shadestep"));
+
+    // State file, then the scene: the command line's, the state's, or the deck's triangle.
+    std::filesystem::path scene = o.scene;
+    std::optional<ui::SceneControls> state_controls;
+    if (!o.state.empty()) {
+        app.state.state_path = o.state;
+        std::error_code ec;
+        if (std::filesystem::exists(o.state, ec)) {
+            Result<ui::LoadedState> loaded = ui::load_state_file(o.state, &app.state, ui::SceneControls{});
+            if (!loaded) {
+                std::fprintf(stderr, "shadestep-view: %s\n", loaded.error().message().c_str());
+                glfwTerminate();
+                return 2;
+            }
+            if (scene.empty()) scene = loaded->scene;
+            if (o.scene.empty()) state_controls = loaded->controls;
+        }
+    }
+    if (scene.empty()) {
+        const std::optional<std::filesystem::path> found = ui::find_lesson_scene(exe_dir);
+        if (!found) {
+            std::fprintf(stderr, "shadestep-view: lessons/scenes/deck-triangle.json not found near %s (looked in ../../lessons, ../lessons, ../share/shadestep/lessons); give a scene file\n",
+                         exe_dir.c_str());
+            glfwTerminate();
+            return 2;
+        }
+        scene = *found;
+    }
+    if (Result<bool> opened = session.open(scene); !opened) {
+        std::fprintf(stderr, "shadestep-view: %s\n", opened.error().message().c_str());
+        glfwTerminate();
+        return 2;
+    }
+    if (state_controls) {
+        ui::SceneControls c = *state_controls;
+        c.is_gaussian = session.controls().is_gaussian;
+        c.mesh_type = session.controls().mesh_type;
+        if (!c.is_gaussian) {
+            c.normals = session.controls().normals;
+            c.mesh_size = session.controls().mesh_size;
+        }
+        session.set_controls(c);
+    }
+    if (o.scale > 0) app.state.scale = o.scale;
+    if (o.presentation) {
+        app.state.presentation = true;
+        app.state.panels.controls = false;  // as the P key does: the projector needs the room
+        if (o.scale <= 0) app.state.scale = std::max(app.state.scale, 2.0f);
+    }
+    std::vector<ui::Key> inject;
+    if (!o.keys.empty()) {
+        Result<std::vector<ui::Key>> keys = ui::parse_key_list(o.keys);
+        if (!keys) {
+            std::fprintf(stderr, "shadestep-view: %s\n", keys.error().message().c_str());
+            glfwTerminate();
+            return 2;
+        }
+        inject = *keys;
+    }
+
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    const std::string title = "shadestep - " + scene.filename().string();
+    app.window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
+    if (app.window == nullptr) {
+        std::fprintf(stderr, "shadestep-view: cannot create an OpenGL 3.3 window; without a window use the CLI: shadestep render SCENE.json -o OUT.png\n");
+        glfwTerminate();
+        return 2;
+    }
+    glfwMakeContextCurrent(app.window);
+    const bool batch = o.frames > 0;
+    glfwSwapInterval(batch ? 0 : 1);
+    glfwSetWindowUserPointer(app.window, &app);
+    glfwSetKeyCallback(app.window, on_key);  // before ImGui's, which chains to it
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    ImGui_ImplGlfw_InitForOpenGL(app.window, true);
+    ImGui_ImplOpenGL3_Init("#version 330");
+
+    Gl3TextureStore textures;
+    ui::WorkspaceCache cache;
+    if (o.fullscreen) app.state.fullscreen = true;
+
+    if (!o.screenshot.empty()) session.wait_idle();  // a deterministic picture: everything rendered first
+    const int frames = batch ? std::max(o.frames, int(inject.size()) + 2) : 0;
+    FrameStats stats, cpu_stats;
+    int exit_code = 0;
+    float drag_phase = 0.0f;
+    for (int frame = 0; !glfwWindowShouldClose(app.window); ++frame) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = thread_cpu_ms();
+        glfwPollEvents();
+        if (std::size_t(frame) < inject.size()) on_key(app.window, glfw_key_of(inject[std::size_t(frame)]), 0, GLFW_PRESS, 0);
+        if (o.drag_light) {
+            ui::SceneControls c = session.controls();
+            drag_phase += 0.05f;
+            c.light_position.x = 1.0f + 0.5f * std::sin(drag_phase);
+            session.set_controls(c);
+        }
+        if (app.state.fullscreen != app.is_fullscreen) set_fullscreen(&app, app.state.fullscreen);
+        if (app.state.fonts_dirty) {
+            ui::apply_theme(app.state.presentation, app.state.scale);
+            ui::FontOptions fo;
+            fo.scale = app.state.scale;
+            const std::string warning = ui::build_fonts(fo);
+            if (!warning.empty()) {
+                std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
+                app.state.message = warning;
+            }
+            ImGui_ImplOpenGL3_DestroyFontsTexture();
+            ImGui_ImplOpenGL3_CreateFontsTexture();
+            app.state.fonts_dirty = false;
+        }
+        if (batch && frame == frames - 1 && !o.screenshot.empty()) session.wait_idle();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        ui::Workspace(session, &app.state, textures, &cache);
+        ImGui::Render();
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(app.window, &fw, &fh);
+        glViewport(0, 0, fw, fh);
+        const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+        glClearColor(bg.x, bg.y, bg.z, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (o.frame_times) glFinish();
+        stats.work_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        cpu_stats.work_ms.push_back(thread_cpu_ms() - cpu0);
+        if (batch && frame == frames - 1) {
+            if (!o.screenshot.empty()) {
+                Framebuffer shot(fw, fh, Rgba8{});
+                glReadBuffer(GL_BACK);
+                glPixelStorei(GL_PACK_ALIGNMENT, 1);
+                glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, shot.color.data());
+                for (Rgba8& c : shot.color) c.a = 255;
+                const Result<bool> w = io::write_png(o.screenshot, shot);
+                if (!w) {
+                    std::fprintf(stderr, "shadestep-view: %s\n", w.error().message().c_str());
+                    exit_code = 1;
+                } else {
+                    std::printf("screenshot %s (%dx%d, step %zu)\n", o.screenshot.c_str(), fw, fh, app.state.step);
+                }
+            }
+            glfwSwapBuffers(app.window);
+            break;
+        }
+        glfwSwapBuffers(app.window);
+    }
+    if (o.frame_times) {
+        // The first frames build fonts and upload every texture: reported apart.
+        FrameStats warm, warm_cpu;
+        const std::size_t skip = std::min<std::size_t>(3, stats.work_ms.size());
+        warm.work_ms.assign(stats.work_ms.begin() + std::ptrdiff_t(skip), stats.work_ms.end());
+        warm_cpu.work_ms.assign(cpu_stats.work_ms.begin() + std::ptrdiff_t(skip), cpu_stats.work_ms.end());
+        const char* what = o.drag_light ? "dragging the light" : !o.keys.empty() ? "after --keys" : "idle";
+        warm.print((std::string(what) + ", wall clock").c_str());
+        warm_cpu.print((std::string(what) + ", UI-thread CPU").c_str());
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(app.window);
+    glfwTerminate();
+    return exit_code;
+}
+
+}  // namespace shadestep::view

@@ -1,0 +1,27 @@
+// The window app's main loop: GLFW window, ImGui glfw + OpenGL 3 backends, the workspace.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace shadestep::view {
+
+struct ViewOptions {
+    std::filesystem::path scene;        // "" = the state file's scene, else lessons/scenes/deck-triangle.json
+    bool fullscreen = false;            // start fullscreen
+    float scale = 0.0f;                 // 1..3 (0: the state file's or 1)
+    bool presentation = false;          // start in presentation mode
+    std::filesystem::path state;        // state file: loaded at start when it exists, S saves to it
+    std::filesystem::path screenshot;   // write the back buffer of the last frame here and exit
+    int frames = 0;                     // frames to run before exiting (with --screenshot or --frame-times)
+    std::string keys;                   // "Right,Right,Space": injected one per frame through the key handler
+    bool frame_times = false;           // print frame-time statistics at exit
+    bool drag_light = false;            // move the light control every frame (a simulated drag, for timing)
+    int width = 1280, height = 800;     // window size
+};
+
+// Returns the process exit code (0 ok, 1 failure, 2 bad input or no display).
+int run_view(const ViewOptions& options);
+
+}  // namespace shadestep::view

@@ -1,0 +1,18 @@
+# The visualizer's tests: panel text and maths (pure), the panels rendered headless through
+# OSMesa (shadestep_headless_ui), and the real window under Xvfb (shadestep-view as a child).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(shadestep_ui_tests
+  test_formulas.cpp
+  test_stepping.cpp
+  test_profile.cpp
+  test_state.cpp
+  test_headless.cpp
+  test_window.cpp)
+target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)
+target_compile_definitions(shadestep_ui_tests PRIVATE
+  SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
+  SHADESTEP_VIEW="$<TARGET_FILE:shadestep-view>"
+  SHADESTEP_UI_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(shadestep_ui_tests shadestep-view shadestep)
+gtest_discover_tests(shadestep_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

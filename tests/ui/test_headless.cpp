@@ -1,0 +1,334 @@
+// Every panel rendered headless (OSMesa + ImGui's OpenGL 2 backend) for the deck's triangle and
+// the 40x40 Gaussian, checked for real content: the stage's cells are the core's pixels.
+#include "png.hpp"
+#include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/ui/scene_doc.hpp"
+#include "shadestep/ui/workspace.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace shadestep::ui {
+namespace {
+
+constexpr int kW = 1280, kH = 800;
+
+std::filesystem::path out_dir() {
+    const std::filesystem::path d(SHADESTEP_UI_TEST_OUT);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+class UiHeadless : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        auto h = headless_ui::HeadlessUi::create(kW, kH);
+        ASSERT_TRUE(h.ok()) << h.error().message();
+        ui_ = std::move(*h).release();
+        const std::string warning = ui_->set_fonts(FontOptions{});
+        EXPECT_EQ(warning, "");
+    }
+    static void TearDownTestSuite() {
+        delete ui_;
+        ui_ = nullptr;
+    }
+
+    // Run `frames` frames of the workspace; the last one's pixels.
+    Framebuffer frames(Session& session, AppState& state, WorkspaceCache& cache, int n = 2) {
+        if (state.fonts_dirty) {
+            apply_theme(state.presentation, state.scale);
+            FontOptions fo;
+            fo.scale = state.scale;
+            EXPECT_EQ(ui_->set_fonts(fo), "");
+            state.fonts_dirty = false;
+        }
+        Framebuffer last;
+        for (int i = 0; i < n; ++i) {
+            Result<Framebuffer> f = ui_->frame(kW, kH, [&] { Workspace(session, &state, ui_->textures(), &cache); });
+            EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().message());
+            if (f.ok()) last = std::move(*f);
+        }
+        return last;
+    }
+    static void save(const Framebuffer& f, const std::string& name) {
+        const Result<bool> w = io::write_png(out_dir() / name, f);
+        EXPECT_TRUE(w.ok());
+    }
+    // The frame's pixel under a screen position (screen y down, frame rows bottom-up).
+    static Rgba8 at_screen(const Framebuffer& f, ImVec2 p) {
+        const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
+        return f.at(x, f.height - 1 - y);
+    }
+    static std::size_t distinct_colours(const Framebuffer& f) {
+        std::set<std::uint32_t> s;
+        for (const Rgba8& c : f.color) s.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+        return s.size();
+    }
+
+    static headless_ui::HeadlessUi* ui_;
+};
+headless_ui::HeadlessUi* UiHeadless::ui_ = nullptr;
+
+// Compare every written pixel whose cell centre is on the canvas with the core's framebuffer.
+struct CellCheck {
+    std::size_t checked = 0, equal = 0;
+};
+CellCheck check_cells(const Framebuffer& frame, const Traced& t, const Framebuffer& partial, const StageView& v, int stride = 1) {
+    CellCheck r;
+    for (int y = 0; y < t.image.height; y += stride) {
+        for (int x = 0; x < t.image.width; x += stride) {
+            if (partial.at(x, y).a == 0) continue;
+            const ImVec2 c = v.transform.cell_center(x, y);
+            if (c.x < v.canvas_min.x + 1 || c.y < v.canvas_min.y + 1 || c.x >= v.canvas_max.x - 1 || c.y >= v.canvas_max.y - 1) continue;
+            const Rgba8 got = frame.at(int(std::floor(c.x)), frame.height - 1 - int(std::floor(c.y)));
+            const Rgba8 want = t.image.at(x, y);
+            ++r.checked;
+            if (got.r == want.r && got.g == want.g && got.b == want.b) ++r.equal;
+        }
+    }
+    return r;
+}
+
+TEST_F(UiHeadless, StageCellsAreTheCoreFramebufferForTheDeckTriangle) {
+    Session session(headless_ui::gl_reference_renderer());
+    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+    session.wait_idle();
+    ASSERT_TRUE(session.view().traced);
+    const Traced& t = *session.view().traced;
+    AppState state;
+    WorkspaceCache cache;
+    state.step = t.recording.steps.size() - 1;  // End: every pixel drawn
+    state.stage.overlays = false;
+    const Framebuffer f = frames(session, state, cache);
+    save(f, "triangle-stage-end-clean.png");
+    EXPECT_GE(state.stage.zoom, 20.0f);  // the deck's coarse grid: each pixel a big cell
+    const CellCheck c = check_cells(f, t, cache.partial.image(), state.stage);
+    EXPECT_GT(c.checked, 40u);
+    EXPECT_EQ(c.equal, c.checked);
+
+    // With the overlays, at a step in the middle: filled cells in their colours, pending ones empty.
+    state.stage.overlays = true;
+    state.step = 0;
+    for (int i = 0; i < 4; ++i) handle_key(Key::up, &state, &t.recording);
+    handle_key(Key::right, &state, &t.recording);
+    handle_key(Key::right, &state, &t.recording);
+    const Framebuffer g = frames(session, state, cache);
+    save(g, "triangle-stage-step.png");
+    const CellCheck d = check_cells(g, t, cache.partial.image(), state.stage);
+    EXPECT_GT(d.checked, 3u);
+    EXPECT_GE(double(d.equal), 0.6 * double(d.checked));  // the rest are under the outline / p marker
+    const ImU32 bg = ImGui::GetColorU32(ImGuiCol_WindowBg);
+    std::size_t pending = 0, pending_empty = 0;
+    for (int y = 0; y < t.image.height; ++y) {
+        for (int x = 0; x < t.image.width; ++x) {
+            if (cache.partial.image().at(x, y).a != 0) continue;
+            if (t.recording.steps_at_pixel(x, y).empty()) continue;  // only the triangle's pending pixels
+            ++pending;
+            // Off the centre: the centre carries the pixel's sample-point dot.
+            const ImVec2 centre = state.stage.transform.cell_center(x, y);
+            const Rgba8 px = at_screen(g, ImVec2(centre.x + 0.3f * state.stage.transform.scale, centre.y));
+            const ImU32 got = IM_COL32(px.r, px.g, px.b, 255);
+            pending_empty += got == (bg | IM_COL32_A_MASK);
+        }
+    }
+    EXPECT_GT(pending, 10u);
+    EXPECT_GE(double(pending_empty), 0.6 * double(pending));
+}
+
+TEST_F(UiHeadless, StageCellsAndTextureAreTheCoreFramebufferForTheGaussian) {
+    Session session(headless_ui::gl_reference_renderer());
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    ASSERT_TRUE(session.view().traced);
+    const Traced& t = *session.view().traced;
+    AppState state;
+    WorkspaceCache cache;
+    state.step = t.recording.steps.size() - 1;
+    state.stage.overlays = false;
+    state.stage.mode = StageMode::mesh;
+    state.stage.follow = false;
+    state.stage.zoom = 9.0f;  // cells
+    state.stage.center = ImVec2(420.0f, 380.0f);
+    Framebuffer f = frames(session, state, cache);
+    save(f, "gaussian-stage-cells.png");
+    CellCheck c = check_cells(f, t, cache.partial.image(), state.stage);
+    EXPECT_GT(c.checked, 1000u);
+    EXPECT_EQ(c.equal, c.checked);
+    state.stage.zoom = 1.0f;  // the texture, one texel per screen pixel
+    state.stage.center = ImVec2(400.0f, 400.0f);
+    f = frames(session, state, cache);
+    save(f, "gaussian-stage-texture.png");
+    c = check_cells(f, t, cache.partial.image(), state.stage, 3);
+    EXPECT_GT(c.checked, 5000u);
+    EXPECT_EQ(c.equal, c.checked);
+}
+
+TEST_F(UiHeadless, EveryPanelRendersForBothScenesAtDeskAndPresentationScale) {
+    for (const char* scene : {"deck-triangle.json", "deck-gaussian-40.json"}) {
+        Session session(headless_ui::gl_reference_renderer());
+        ASSERT_TRUE(session.open(testing::lesson(scene)).ok());
+        session.wait_idle();
+        ASSERT_TRUE(session.view().complete);
+        for (bool presentation : {false, true}) {
+            AppState state;
+            WorkspaceCache cache;
+            if (presentation) handle_key(Key::presentation, &state, nullptr);
+            // A pixel in the middle of the recording, so every section of the inspector is on.
+            const Recording& rec = session.view().traced->recording;
+            state.step = step_forward(rec, rec.steps.size() / 2, StepUnit::pixel);
+            for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
+                state.tab = tab;
+                const Framebuffer f = frames(session, state, cache, 3);
+                const std::string name = std::string(scene).substr(0, std::string(scene).size() - 5) + "-" +
+                                         (tab == Tab::step ? "step" : tab == Tab::compare ? "compare" : "mach") +
+                                         (presentation ? "-2x" : "") + ".png";
+                save(f, name);
+                EXPECT_GT(distinct_colours(f), 20u) << name;
+            }
+            state.show_help = true;
+            save(frames(session, state, cache, 2), std::string(scene).substr(0, 8) + (presentation ? "-help-2x.png" : "-help.png"));
+        }
+    }
+}
+
+TEST_F(UiHeadless, InspectorRendersAtEveryKindOfStepForEveryMethod) {
+    for (Method m : {Method::flat, Method::gouraud, Method::phong, Method::color}) {
+        Session session;
+        ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+        SceneControls c = session.controls();
+        c.method = m;
+        if (m == Method::phong) c.lighting = LightingForm::deck_shader;
+        session.set_controls(c);
+        session.wait_idle();
+        ASSERT_TRUE(session.view().traced);
+        const Recording& rec = session.view().traced->recording;
+        AppState state;
+        WorkspaceCache cache;
+        for (std::size_t step : {std::size_t(0), step_forward(rec, 0, StepUnit::scanline), step_forward(rec, 0, StepUnit::pixel)}) {
+            state.step = step;
+            const Framebuffer f = frames(session, state, cache, 1);
+            EXPECT_GT(distinct_colours(f), 20u);
+        }
+        save(frames(session, state, cache, 1), std::string("triangle-inspector-") + to_string(m) + ".png");
+    }
+}
+
+TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+    session.wait_idle();
+    const Recording& rec = session.view().traced->recording;
+    AppState state;
+    WorkspaceCache cache;
+    frames(session, state, cache, 2);
+    const PixelRecord& target = rec.pixels[20];
+    const int ty = rec.scanlines[target.scanline].y;
+    const ImVec2 c = state.stage.transform.cell_center(target.x, ty);
+    ui_->set_mouse(c.x, c.y, true);
+    frames(session, state, cache, 1);
+    ui_->set_mouse(c.x, c.y, false);
+    frames(session, state, cache, 1);
+    ASSERT_EQ(rec.steps[state.step].kind, StepKind::pixel);
+    EXPECT_EQ(rec.steps[state.step].index, 20u);
+    EXPECT_TRUE(state.stage.hovered_valid);
+    EXPECT_EQ(state.stage.hovered_x, int(target.x));
+    // Compare: hovering the Gouraud image lists that pixel for every image.
+    state.tab = Tab::compare;
+    ui_->set_mouse(-1, -1, false);
+    frames(session, state, cache, 6);
+    const float sc = state.compare.scale;
+    const int h = session.view().traced->image.height;
+    ui_->set_mouse(state.compare.first_origin.x + (float(target.x) + 0.5f) * sc, state.compare.first_origin.y + (float(h - ty) - 0.5f) * sc,
+                   false);
+    save(frames(session, state, cache, 2), "triangle-compare-hover.png");
+    EXPECT_TRUE(state.compare.hover_valid);
+    EXPECT_EQ(state.compare.hover_x, int(target.x));
+    EXPECT_EQ(state.compare.hover_y, ty);
+    ui_->set_mouse(-1, -1, false);
+}
+
+TEST_F(UiHeadless, The400x400GaussianRendersOffTheUiThreadWithProgress) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    AppState state;
+    WorkspaceCache cache;
+    SceneControls c = session.controls();
+    c.mesh_size = 400;
+    session.set_controls(c);
+    int frames_while_busy = 0;
+    float max_progress = 0.0f;
+    double slowest = 0.0;
+    while (session.status().busy) {
+        max_progress = std::max(max_progress, session.status().progress);
+        frames(session, state, cache, 1);
+        slowest = std::max(slowest, ui_->last_frame_ms());
+        ++frames_while_busy;
+    }
+    session.wait_idle();
+    std::printf("400x400: %d frames drawn while it rendered, progress seen up to %.2f, slowest frame %.1f ms\n", frames_while_busy,
+                double(max_progress), slowest);
+    EXPECT_GT(frames_while_busy, 5);  // the UI kept drawing
+    EXPECT_GT(max_progress, 0.0f);
+    ASSERT_TRUE(session.view().scene);
+    EXPECT_EQ(session.view().scene->mesh.polygons.size(), 2u * 400u * 400u);
+    EXPECT_TRUE(session.view().complete);
+    for (const auto& img : session.view().images) EXPECT_TRUE(img);
+    save(frames(session, state, cache, 2), "gaussian-400-step.png");
+}
+
+TEST_F(UiHeadless, FrameTimesWhilePlayingAndDraggingOnTheGaussian) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    AppState state;
+    WorkspaceCache cache;
+    frames(session, state, cache, 3);
+    handle_key(Key::space, &state, &session.view().traced->recording);
+    state.playback.speed = 2000.0f;
+    std::vector<double> play, drag, play_cpu, drag_cpu;
+    for (int i = 0; i < 60; ++i) {
+        frames(session, state, cache, 1);
+        play.push_back(ui_->last_frame_ms());
+        play_cpu.push_back(ui_->last_frame_cpu_ms());
+    }
+    for (int i = 0; i < 60; ++i) {
+        SceneControls c = session.controls();
+        c.light_position.x = 1.0f + 0.5f * std::sin(float(i) * 0.1f);
+        session.set_controls(c);
+        frames(session, state, cache, 1);
+        drag.push_back(ui_->last_frame_ms());
+        drag_cpu.push_back(ui_->last_frame_cpu_ms());
+    }
+    session.wait_idle();
+    auto report = [](const char* what, std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        double sum = 0;
+        for (double x : v) sum += x;
+        std::printf("headless frame times (%s, 1280x800, 40x40 Gaussian): mean %.2f ms, median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                    what, sum / double(v.size()), v[v.size() / 2], v[std::size_t(0.95 * double(v.size() - 1))], v.back());
+        ::testing::Test::RecordProperty(std::string("frame_ms_max_") + what, std::to_string(v.back()));
+    };
+    report("playing, wall", play);
+    report("playing, UI-thread CPU", play_cpu);
+    report("dragging the light, wall", drag);
+    report("dragging the light, UI-thread CPU", drag_cpu);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Result<Traced> traced = render_traced(*session.view().scene);
+    const auto t1 = std::chrono::steady_clock::now();
+    const Framebuffer plain = render(*session.view().scene);
+    const auto t2 = std::chrono::steady_clock::now();
+    std::printf("40x40 Gaussian at 800x800 on this machine now: render_traced %.1f ms, render %.1f ms\n",
+                std::chrono::duration<double, std::milli>(t1 - t0).count(), std::chrono::duration<double, std::milli>(t2 - t1).count());
+    EXPECT_TRUE(traced.ok());
+    EXPECT_EQ(plain.width, 800);
+}
+
+}  // namespace
+}  // namespace shadestep::ui

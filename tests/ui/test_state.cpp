@@ -1,0 +1,190 @@
+// The scene document the controls edit, the session's worker, keys, state files, file lookup.
+#include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/paths.hpp"
+#include "shadestep/ui/scene_doc.hpp"
+#include "shadestep/ui/session.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace shadestep::ui {
+namespace {
+
+std::filesystem::path temp_dir(const std::string& name) {
+    const std::filesystem::path d = std::filesystem::temp_directory_path() / ("shadestep-ui-test-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+TEST(UiSceneDoc, ControlsReadFromTheFileAndWrittenBackAreWhatTheReaderSees) {
+    Result<nlohmann::json> doc = read_scene_doc(testing::lesson("deck-gaussian-40.json"));
+    ASSERT_TRUE(doc.ok());
+    SceneControls c = read_controls(*doc);
+    EXPECT_TRUE(c.is_gaussian);
+    EXPECT_EQ(c.mesh_size, 40);
+    EXPECT_EQ(c.normals, NormalOption::deck_vertex);
+    EXPECT_FLOAT_EQ(c.ns, 100.0f);
+    EXPECT_FLOAT_EQ(c.kd.b, 0.8f);
+    EXPECT_TRUE(c.light_in_world);
+    EXPECT_FLOAT_EQ(c.light_position.y, 1.5f);
+    // Unchanged controls give the file's scene.
+    const Result<Scene> same = scene_from_doc(apply_controls(*doc, c), "x.json", ".");
+    ASSERT_TRUE(same.ok()) << same.error().message();
+    const Scene file = testing::load("deck-gaussian-40.json");
+    EXPECT_EQ(same->lights[0].position, file.lights[0].position);
+    EXPECT_EQ(same->mesh.polygons.size(), file.mesh.polygons.size());
+    // Edited controls reach the scene.
+    c.ns = 20.0f;
+    c.kd = glm::vec3(0.1f, 0.2f, 0.3f);
+    c.method = Method::phong;
+    c.lighting = LightingForm::deck_shader;
+    c.local_viewer = true;
+    c.mesh_size = 12;
+    c.normals = NormalOption::average;
+    c.flat_vertex = FlatVertex::centroid;
+    const Result<Scene> edited = scene_from_doc(apply_controls(*doc, c), "x.json", ".");
+    ASSERT_TRUE(edited.ok()) << edited.error().message();
+    EXPECT_FLOAT_EQ(edited->material.shininess, 20.0f);
+    EXPECT_FLOAT_EQ(edited->material.diffuse.g, 0.2f);
+    EXPECT_FLOAT_EQ(edited->material.diffuse.a, 1.0f);
+    EXPECT_EQ(edited->shading.method, Method::phong);
+    EXPECT_EQ(edited->shading.lighting, LightingForm::deck_shader);
+    EXPECT_EQ(edited->shading.flat_vertex, FlatVertex::centroid);
+    EXPECT_TRUE(edited->light_model.local_viewer);
+    EXPECT_EQ(edited->mesh.polygons.size(), 2u * 12u * 12u);
+    EXPECT_EQ(read_controls(apply_controls(*doc, c)), c);
+}
+
+TEST(UiSceneDoc, DeckTriangleHasGivenNormals) {
+    Result<nlohmann::json> doc = read_scene_doc(testing::lesson("deck-triangle.json"));
+    ASSERT_TRUE(doc.ok());
+    const SceneControls c = read_controls(*doc);
+    EXPECT_FALSE(c.is_gaussian);
+    EXPECT_EQ(c.mesh_type, "deck-triangle");
+    EXPECT_FALSE(c.light_in_world);
+    const Result<Scene> s = scene_from_doc(apply_controls(*doc, c), "t.json", ".");
+    ASSERT_TRUE(s.ok()) << s.error().message();
+    EXPECT_EQ(s->lights[0].position, deck_triangle_scene(Method::gouraud).lights[0].position);
+}
+
+TEST(UiSession, RendersOnTheWorkerAndRerendersWhenAControlChanges) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+    session.wait_idle();
+    const Snapshot& v = session.view();
+    ASSERT_TRUE(v.complete);
+    ASSERT_TRUE(v.traced);
+    for (const auto& img : v.images) ASSERT_TRUE(img);
+    EXPECT_EQ(v.traced->image.color, render(deck_triangle_scene(Method::gouraud)).color);
+    EXPECT_EQ(v.images[0]->color, render(deck_triangle_scene(Method::flat)).color);
+    EXPECT_FALSE(v.reference.reason.empty());  // no reference renderer given: says so
+    const std::uint64_t g = v.generation;
+    SceneControls c = session.controls();
+    c.kd = glm::vec3(0.2f, 0.9f, 0.2f);
+    session.set_controls(c);
+    session.wait_idle();
+    EXPECT_GT(session.view().generation, g);
+    EXPECT_NE(session.view().traced->image.color, render(deck_triangle_scene(Method::gouraud)).color);
+    EXPECT_FALSE(session.status().busy);
+}
+
+TEST(UiSession, ABadFileIsAnErrorAndKeepsNothingHalfLoaded) {
+    const std::filesystem::path d = temp_dir("bad");
+    std::ofstream(d / "bad.json") << R"({"mesh": {"type": "gaussian", "size": 0}})";
+    Session session;
+    const Result<bool> r = session.open(d / "bad.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(testing::contains(r.error().message(), "/mesh/size")) << r.error().message();
+    EXPECT_FALSE(session.open(d / "missing.json").ok());
+}
+
+TEST(UiKeys, NamesParseAndMoveTheStep) {
+    Result<std::vector<Key>> keys = parse_key_list("Right, Right,Up,Space,PageDown,F11");
+    ASSERT_TRUE(keys.ok());
+    EXPECT_EQ(keys->size(), 6u);
+    EXPECT_EQ((*keys)[2], Key::up);
+    EXPECT_FALSE(parse_key_list("Right,Sideways").ok());
+    const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
+    AppState s;
+    handle_key(Key::up, &s, &t.recording);
+    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::scanline);
+    handle_key(Key::right, &s, &t.recording);
+    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::pixel);
+    handle_key(Key::end, &s, &t.recording);
+    EXPECT_EQ(s.step, t.recording.steps.size() - 1);
+    handle_key(Key::page_up, &s, &t.recording);
+    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::scanline);
+    handle_key(Key::home, &s, &t.recording);
+    EXPECT_EQ(s.step, 0u);
+    handle_key(Key::presentation, &s, &t.recording);
+    EXPECT_TRUE(s.presentation);
+    EXPECT_FLOAT_EQ(s.scale, 2.0f);
+    handle_key(Key::space, &s, &t.recording);
+    EXPECT_TRUE(s.playback.playing);
+}
+
+TEST(UiStateFile, SavedAndReopenedGivesTheSameView) {
+    const std::filesystem::path d = temp_dir("state");
+    AppState s;
+    s.step = 17;
+    s.tab = Tab::compare;
+    s.stage.mode = StageMode::mesh;
+    s.stage.zoom = 3.5f;
+    s.stage.center = ImVec2(100.5f, 42.0f);
+    s.stage.grid = false;
+    s.panels.controls = false;
+    s.presentation = true;
+    s.scale = 2.5f;
+    s.mach.row = 123;
+    SceneControls c;
+    c.method = Method::phong;
+    c.ns = 42;
+    ASSERT_TRUE(save_state_file(d / "s.json", s, testing::lesson("deck-triangle.json"), c).ok());
+    AppState r;
+    Result<LoadedState> loaded = load_state_file(d / "s.json", &r, SceneControls{});
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+    EXPECT_EQ(std::filesystem::weakly_canonical(loaded->scene), std::filesystem::weakly_canonical(testing::lesson("deck-triangle.json")));
+    ASSERT_TRUE(loaded->controls.has_value());
+    EXPECT_EQ(loaded->controls->method, Method::phong);
+    EXPECT_FLOAT_EQ(loaded->controls->ns, 42.0f);
+    EXPECT_EQ(r.step, 17u);
+    EXPECT_EQ(r.tab, Tab::compare);
+    EXPECT_EQ(r.stage.mode, StageMode::mesh);
+    EXPECT_FLOAT_EQ(r.stage.zoom, 3.5f);
+    EXPECT_FLOAT_EQ(r.stage.center.x, 100.5f);
+    EXPECT_FALSE(r.stage.grid);
+    EXPECT_FALSE(r.panels.controls);
+    EXPECT_TRUE(r.presentation);
+    EXPECT_FLOAT_EQ(r.scale, 2.5f);
+    EXPECT_EQ(r.mach.row, 123);
+    // Bad values name the place.
+    std::ofstream(d / "bad.json") << R"({"shadestep_state": 1, "stage": {"zoom": "big"}})";
+    Result<LoadedState> bad = load_state_file(d / "bad.json", &r, SceneControls{});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().place, "/stage/zoom");
+}
+
+TEST(UiPaths, LessonsAreFoundNextToTheBuildTreeOrTheInstallTree) {
+    const std::filesystem::path d = temp_dir("paths");
+    // Build tree: <root>/build/app/shadestep-view and <root>/lessons/scenes.
+    std::filesystem::create_directories(d / "root" / "build" / "app");
+    std::filesystem::create_directories(d / "root" / "lessons" / "scenes");
+    std::ofstream(d / "root" / "lessons" / "scenes" / "deck-triangle.json") << "{}";
+    const auto found = find_lesson_scene(d / "root" / "build" / "app");
+    ASSERT_TRUE(found.has_value());
+    EXPECT_EQ(*found, std::filesystem::weakly_canonical(d / "root" / "lessons" / "scenes" / "deck-triangle.json"));
+    // Installed: <prefix>/bin and <prefix>/share/shadestep/lessons/scenes.
+    std::filesystem::create_directories(d / "prefix" / "bin");
+    std::filesystem::create_directories(d / "prefix" / "share" / "shadestep" / "lessons" / "scenes");
+    std::ofstream(d / "prefix" / "share" / "shadestep" / "lessons" / "scenes" / "deck-triangle.json") << "{}";
+    EXPECT_TRUE(find_lesson_scene(d / "prefix" / "bin").has_value());
+    EXPECT_FALSE(find_lesson_scene(d / "nowhere").has_value());
+    // The repository's own build folder works the same way.
+    EXPECT_TRUE(find_lesson_scene(std::filesystem::path(SHADESTEP_VIEW).parent_path()).has_value());
+}
+
+}  // namespace
+}  // namespace shadestep::ui

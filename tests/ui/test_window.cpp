@@ -1,0 +1,107 @@
+// The real window under Xvfb: shadestep-view with injected keys takes a screenshot of its own
+// back buffer; the picture must be a real UI with the triangle's colours on the stage.
+#include "png.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <cstdlib>
+#include <set>
+#include <string>
+
+namespace shadestep::ui {
+namespace {
+
+bool have(const char* program) {
+    const std::string cmd = std::string("command -v ") + program + " > /dev/null 2>&1";
+    return std::system(cmd.c_str()) == 0;
+}
+
+std::string run(const std::string& cmd, int* status) {
+    std::string out;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (p == nullptr) {
+        *status = -1;
+        return out;
+    }
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+    const int rc = pclose(p);
+    *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return out;
+}
+
+std::uint32_t key(const Rgba8& c) { return std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b; }
+
+TEST(UiWindow, XvfbScreenshotShowsTheStepperWithTheTrianglesColours) {
+    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    const std::filesystem::path shot = std::filesystem::temp_directory_path() / ("shadestep-view-test-" + std::to_string(::getpid()) + ".png");
+    const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + SHADESTEP_VIEW + " " +
+                            testing::lesson("deck-triangle.json").string() + " --keys \"Up,Up,Up,Up,Right,Right,End\" --frames 12 --screenshot " +
+                            shot.string() + " 2>&1";
+    int status = 0;
+    const std::string out = run(cmd, &status);
+    ASSERT_EQ(status, 0) << cmd << "\n" << out;
+    Result<Framebuffer> img = io::read_png(shot);
+    ASSERT_TRUE(img.ok()) << out;
+    EXPECT_EQ(img->width, 1280);
+    EXPECT_EQ(img->height, 800);
+    std::set<std::uint32_t> colours;
+    for (const Rgba8& c : img->color) colours.insert(key(c));
+    EXPECT_GT(colours.size(), 30u) << "a blank or nearly blank screenshot";
+    // The stage shows the core's triangle: most of its pixel colours appear as cells.
+    const Framebuffer core = render(deck_triangle_scene(Method::gouraud));
+    const Rgba8 clear = core.at(0, 0);
+    std::set<std::uint32_t> triangle;
+    for (const Rgba8& c : core.color) {
+        if (!(c == clear)) triangle.insert(key(c));
+    }
+    std::size_t shown = 0;
+    for (std::uint32_t c : triangle) shown += colours.count(c);
+    EXPECT_GE(double(shown), 0.9 * double(triangle.size())) << shown << " of " << triangle.size() << " triangle colours on screen";
+    // The keys went through the app's handler: End is the last step.
+    const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
+    EXPECT_NE(out.find("step " + std::to_string(t.recording.steps.size() - 1) + ")"), std::string::npos) << out;
+    std::filesystem::remove(shot);
+}
+
+TEST(UiWindow, TheStateFileIsSavedWithSAndReopened) {
+    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    const std::filesystem::path state = std::filesystem::temp_directory_path() / ("shadestep-view-state-" + std::to_string(::getpid()) + ".json");
+    std::filesystem::remove(state);
+    const std::string base = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + SHADESTEP_VIEW + " ";
+    const std::filesystem::path shot = std::filesystem::temp_directory_path() / ("shadestep-view-state-" + std::to_string(::getpid()) + ".png");
+    int status = 0;
+    std::string out = run(base + testing::lesson("deck-triangle.json").string() + " --state " + state.string() +
+                              " --keys \"Up,Up,Right,G,3,S\" --frames 8 --screenshot " + shot.string() + " 2>&1",
+                          &status);
+    ASSERT_EQ(status, 0) << out;
+    ASSERT_TRUE(std::filesystem::exists(state)) << out;
+    std::ifstream in(state);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("tab"), "mach");
+    EXPECT_EQ(j.at("stage").at("grid"), false);
+    const std::size_t step = j.at("step").get<std::size_t>();
+    EXPECT_GT(step, 0u);
+    // Reopened without a scene argument: the state's scene, step and tab come back.
+    out = run(base + "--state " + state.string() + " --frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    ASSERT_EQ(status, 0) << out;
+    EXPECT_NE(out.find("step " + std::to_string(step) + ")"), std::string::npos) << out;
+    std::filesystem::remove(state);
+    std::filesystem::remove(shot);
+}
+
+TEST(UiWindow, WithoutADisplayItSaysWhereTheHeadlessPathIs) {
+    int status = 0;
+    const std::string out = run(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + SHADESTEP_VIEW + " 2>&1", &status);
+    EXPECT_EQ(status, 2) << out;
+    EXPECT_NE(out.find("shadestep render"), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+}
+
+}  // namespace
+}  // namespace shadestep::ui

@@ -1,0 +1,91 @@
+// What the window shows and how: step, playback, stage view, panels, presentation scale. Saved
+// and reopened as JSON (written atomically) so a figure can be reproduced, and changed by keys.
+#pragma once
+
+#include "shadestep/error.hpp"
+#include "shadestep/ui/compare_panel.hpp"
+#include "shadestep/ui/inspector.hpp"
+#include "shadestep/ui/mach_panel.hpp"
+#include "shadestep/ui/scene_doc.hpp"
+#include "shadestep/ui/stage.hpp"
+#include "shadestep/ui/stepping.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadestep::ui {
+
+enum class Tab { step, compare, mach };
+
+struct Panels {
+    bool toolbar = true;    // play / step / timeline (T)
+    bool controls = true;   // scene controls (C)
+    bool inspector = true;  // formulas (I)
+};
+
+// The keys the app understands (the window maps GLFW keys to these; --keys names them).
+enum class Key {
+    space, left, right, up, down, page_up, page_down, home, end,
+    next_polygon, previous_polygon,    // N, B
+    grid, fit, presentation, overlays, // G, F, P, O
+    toggle_controls, toggle_inspector, toggle_toolbar,  // C, I, T
+    tab_step, tab_compare, tab_mach,   // 1, 2, 3
+    zoom_in, zoom_out,                 // + (=), -
+    scale_up, scale_down,              // ] [ : presentation font scale
+    faster, slower,                    // . ,
+    save_state,                        // S
+    fullscreen,                        // F11
+};
+// "Right", "Left", "Up", "Down", "Space", "PageUp", "PageDown", "Home", "End", "N", "B", "G",
+// "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11".
+std::optional<Key> parse_key_name(std::string_view name);
+// "Right,Right,Space": every name must parse (error names the bad one).
+Result<std::vector<Key>> parse_key_list(std::string_view list);
+// The key table for the help overlay: name and what it does.
+struct KeyHelp {
+    const char* keys;
+    const char* action;
+};
+std::vector<KeyHelp> key_help();
+
+struct AppState {
+    std::size_t step = 0;           // current step of the recording
+    Playback playback;
+    StageView stage;
+    InspectorView inspector;
+    CompareView compare;
+    MachView mach;
+    Tab tab = Tab::step;
+    Panels panels;
+    bool presentation = false;      // light high-contrast theme
+    float scale = 1.0f;             // font/UI scale 1..3 (fonts rebuilt at this size)
+    bool fullscreen = false;        // the window app follows it (F11)
+    bool show_help = false;         // key table
+    std::filesystem::path state_path;  // where S saves ("" = shadestep-state.json in the cwd)
+    std::string message;            // one status line (saved to..., errors)
+    std::vector<Key> pending_keys;  // queued by the app, consumed by Workspace
+    bool fonts_dirty = true;        // scale changed: the app rebuilds fonts and their texture
+};
+
+// Apply one key (moves the step with the recording's structure, toggles, zooms...).
+void handle_key(Key key, AppState* state, const Recording* recording);
+
+// State files: scene path, controls, method, step, view, zoom/pan, scale, panels.
+nlohmann::json state_to_json(const AppState& state, const std::filesystem::path& scene, const SceneControls& controls);
+struct LoadedState {
+    std::filesystem::path scene;             // "" when the file names none
+    std::optional<SceneControls> controls;   // null: keep the scene file's
+};
+// Reads into *state what the file sets; errors name the file and the JSON pointer.
+Result<LoadedState> state_from_json(const nlohmann::json& j, const std::string& file, AppState* state,
+                                    const SceneControls& defaults);
+Result<bool> save_state_file(const std::filesystem::path& path, const AppState& state, const std::filesystem::path& scene,
+                             const SceneControls& controls);
+Result<LoadedState> load_state_file(const std::filesystem::path& path, AppState* state, const SceneControls& defaults);
+
+}  // namespace shadestep::ui

@@ -1,0 +1,35 @@
+// The inspector: the deck's formulas for the current step with the numbers substituted
+// (formulas.hpp builds the text), the illumination model term by term, the averaged vertex
+// normal N_V with its faces, and a small diagram of N, L, V, H at the point.
+#pragma once
+
+#include "shadestep/render.hpp"
+#include "shadestep/ui/formulas.hpp"
+#include "shadestep/ui/scene_doc.hpp"
+
+#include <imgui.h>
+
+#include <cstddef>
+
+namespace shadestep::ui {
+
+struct InspectorData {
+    const Traced* traced = nullptr;  // null: nothing yet
+    const Scene* scene = nullptr;    // its mesh, for N_V
+    SceneControls controls;          // the normal option
+    std::size_t step = 0;
+};
+
+struct InspectorView {
+    int vertex = 0;             // which vertex of the polygon the lighting/N_V section explains
+    bool show_diagram = true;   // the N, L, V, H sketch
+};
+
+bool InspectorPanel(const InspectorData& data, InspectorView* view);
+
+// Draw a formula's lines (headings in the accent colour).
+void FormulaText(const Formula& formula);
+// The N, L, V, H diagram of one evaluation, `side` pixels square, in the current window.
+void VectorDiagram(const Illumination& lit, float side);
+
+}  // namespace shadestep::ui

@@ -1,0 +1,41 @@
+// Mach bands: the intensity profile along a row for flat, Gouraud and Phong together, its first
+// derivative, the polygon edges along the row, and the perceived brightness of a lateral-
+// inhibition model; plus the deck's synthetic bands (ramp and staircase).
+#pragma once
+
+#include "shadestep/ui/profile.hpp"
+#include "shadestep/ui/session.hpp"
+#include "shadestep/ui/texture.hpp"
+
+#include <array>
+#include <optional>
+
+namespace shadestep::ui {
+
+struct MachView {
+    bool follow_scanline = true;   // the row is the current step's scanline
+    int row = 0;                   // the row otherwise (dragged on the thumbnail or the slider)
+    int channel = -1;              // -1 luminance, 0 R, 1 G, 2 B
+    int x_min = 0, x_max = 0;      // plotted columns [x_min, x_max); x_max <= x_min: the whole row
+    std::array<bool, 3> methods{true, true, true};  // which of flat / Gouraud / Phong to plot
+    bool derivative = true;        // plot the first derivative
+    bool perceived = true;         // plot the lateral-inhibition response
+    bool edges = true;             // mark polygon edges
+    LateralInhibition model;       // its parameters
+    int demo = 0;                  // synthetic bands: 0 ramp, 1 staircase
+    int demo_steps = 6;            // staircase steps
+    bool compact = false;          // presentation: the model/range options start folded away
+};
+
+struct MachData {
+    const Snapshot* snapshot = nullptr;
+    std::array<Texture, 3> images;       // kCompareMethods, for the thumbnail
+    std::optional<int> current_row;      // the current step's scanline y
+    std::optional<int> current_x;        // the current step's pixel x
+};
+
+bool MachPanel(const MachData& data, MachView* view);
+// The synthetic-bands demo alone (strip and curves).
+bool BandsDemo(MachView* view);
+
+}  // namespace shadestep::ui

@@ -1,0 +1,48 @@
+// Mach bands, as numbers: the intensity profile along an image row, its first derivative (slope
+// breaks at polygon edges), where the covering polygon changes along the row, and the perceived
+// brightness of a lateral-inhibition model (a difference of Gaussians added to the signal).
+// Pure functions; the Mach-band panel plots them.
+#pragma once
+
+#include "shadestep/render.hpp"
+
+#include <span>
+#include <vector>
+
+namespace shadestep::ui {
+
+// Luminance of an 8-bit colour in [0, 1] (Rec. 601 weights), or one channel (0 R, 1 G, 2 B).
+double luminance(const Rgba8& c, int channel = -1);
+// The row y of an image, left to right.
+std::vector<double> row_profile(const Framebuffer& image, int y, int channel = -1);
+// Forward difference d[i] = v[i+1] - v[i] (n - 1 values; d[i] belongs between samples i and i+1).
+std::vector<double> derivative(std::span<const double> v);
+// A normalized Gaussian kernel of radius ceil(3 sigma); sigma <= 0 gives {1}.
+std::vector<double> gaussian_kernel(double sigma);
+// Convolution with a symmetric odd-length kernel, edges clamped (the border value repeats).
+std::vector<double> convolve(std::span<const double> v, std::span<const double> kernel);
+
+// Lateral inhibition: P = C + k (C - S), C and S the signal blurred with the centre and surround
+// Gaussians. A constant signal is seen as itself; across a step, P overshoots on the bright side
+// and undershoots on the dark side: the Mach bands.
+struct LateralInhibition {
+    double sigma_center = 0.0;    // receptive-field centre, pixels (0: the sample itself)
+    double sigma_surround = 8.0;  // inhibiting surround, pixels
+    double strength = 0.6;        // k
+};
+std::vector<double> perceived_brightness(std::span<const double> v, const LateralInhibition& model);
+// With sigma_center = 0: the overshoot of P above b at the first bright sample of a step from a
+// (samples < s) to b (samples >= s), far from the borders: k (b - a) (1 - W), W = sum_{j >= 0} g_j
+// of the surround kernel g.
+double step_overshoot(double a, double b, const LateralInhibition& model);
+
+// Columns x (1 .. width-1) where the polygon that owns the pixel on screen changes between x-1
+// and x along row y (owner = the last depth-passing fragment's polygon; uncovered counts as none).
+std::vector<int> polygon_edges(const Recording& recording, int y, int width);
+
+// The deck's synthetic bands: a dark plateau, a linear ramp, a bright plateau (n samples).
+std::vector<double> bands_ramp(int n, double low = 0.2, double high = 0.8);
+// `steps` equal steps from low to high (a staircase, as the deck's Mach-band figure).
+std::vector<double> bands_steps(int n, int steps, double low = 0.15, double high = 0.85);
+
+}  // namespace shadestep::ui

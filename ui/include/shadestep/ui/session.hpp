@@ -1,0 +1,122 @@
+// The session: the loaded scene, the controls, and what the core computed for them - the
+// recording of the current method, the flat / Gouraud / Phong images and, when the app can get
+// one, OpenGL's image. Rendering runs on a worker thread (std::thread + RenderControl for
+// progress and cancel); the UI thread only swaps in finished results in poll(), so it never
+// waits for a render. Plain data behind accessors; the panels get const references.
+#pragma once
+
+#include "shadestep/render.hpp"
+#include "shadestep/ui/scene_doc.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace shadestep::ui {
+
+// OpenGL's picture of the scene, or why there is none.
+struct ReferenceImage {
+    std::shared_ptr<const Framebuffer> image;  // null: not available
+    std::string label;                         // "gl-smooth", ...
+    std::string reason;                        // why not available (one line)
+};
+// Provided by the app (the window runs the CLI as a child process; the headless library calls
+// shadestep::gl::gl_render). Called on the worker thread with the edited scene document.
+using ReferenceRenderer = std::function<ReferenceImage(const nlohmann::json& doc, const Scene& scene,
+                                                       const std::filesystem::path& base_dir)>;
+
+// The three methods the compare panel shows, in order.
+inline constexpr std::array<Method, 3> kCompareMethods = {Method::flat, Method::gouraud, Method::phong};
+
+// Everything one render of the controls produced. Fields fill in as the worker gets to them.
+struct Snapshot {
+    std::uint64_t generation = 0;                          // bumped by every request
+    SceneControls controls;                                // what was rendered
+    std::shared_ptr<const Scene> scene;                    // null until the scene was built
+    std::string scene_error;                               // the reader's message for a bad edit
+    std::shared_ptr<const Traced> traced;                  // the current method with its recording
+    std::string trace_error;                               // e.g. the recording cap
+    std::array<std::shared_ptr<const Framebuffer>, 3> images;  // kCompareMethods
+    ReferenceImage reference;                              // OpenGL, current method
+    std::shared_ptr<const Framebuffer> diff;               // heat map of |core - OpenGL| (null: no reference)
+    std::string diff_summary;                              // compare_images(core, OpenGL).summary()
+    bool complete = false;                                 // every field above is final
+};
+
+struct RenderStatus {
+    bool busy = false;       // a render is running or queued
+    float progress = 1.0f;   // 0..1 over all stages of the current render
+    std::string stage;       // "recording Gouraud", "flat image", "OpenGL reference", ...
+};
+
+class Session {
+public:
+    explicit Session(ReferenceRenderer reference = {});
+    ~Session();
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+    // Load a scene file and start rendering it. Errors: unreadable file, bad JSON, or the
+    // reader's message (the session keeps its previous scene then).
+    Result<bool> open(const std::filesystem::path& path);
+    // Change the controls; re-renders on the worker (cancelling a render in progress).
+    void set_controls(const SceneControls& controls);
+
+    // UI thread, once a frame: take the newest finished results. True when something changed.
+    bool poll();
+    const Snapshot& view() const { return view_; }
+    const SceneControls& controls() const { return controls_; }
+    const std::filesystem::path& path() const { return path_; }
+    const nlohmann::json& document() const { return doc_; }  // the file's JSON, controls applied
+    RenderStatus status() const;
+
+    // Block until the worker is idle and poll() (tests, headless export, --frames runs).
+    void wait_idle();
+
+private:
+    struct Request {
+        std::uint64_t generation = 0;
+        nlohmann::json doc;
+        SceneControls controls;
+        std::filesystem::path file;
+    };
+    void request();
+    void worker_loop();
+    void run(const Request& request, RenderControl& control);
+    void publish(const Snapshot& snapshot);
+
+    ReferenceRenderer reference_;
+    std::filesystem::path path_;
+    nlohmann::json file_doc_;   // as read from the file
+    nlohmann::json doc_;        // with controls applied
+    SceneControls controls_;
+    Snapshot view_;             // UI thread's copy
+    std::uint64_t generation_ = 0;
+
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;
+    std::condition_variable idle_;
+    std::optional<Request> pending_;
+    bool running_ = false;
+    bool quit_ = false;
+    std::shared_ptr<RenderControl> active_;
+    SceneControls active_controls_;  // what the running render renders
+    std::size_t active_polygons_ = 1;
+    int stage_index_ = 0, stage_count_ = 1;
+    std::string stage_name_;
+    std::optional<Snapshot> published_;
+    Snapshot working_;
+    std::thread thread_;
+};
+
+}  // namespace shadestep::ui

@@ -1,0 +1,66 @@
+// The stage: the current polygon on a coarse pixel grid, as in the deck's figures. Each pixel a
+// cell; filled pixels in their computed colours, pending ones empty; the polygon's outline with
+// vertices 1, 2, 3, the current scanline with its points 4 and 5, and the current pixel p.
+// Two modes of one panel: "polygon" keeps the current polygon in view; "mesh" shows the whole
+// image (a texture when zoomed out, cells when zoomed in; only visible cells are drawn).
+#pragma once
+
+#include "shadestep/render.hpp"
+#include "shadestep/ui/texture.hpp"
+
+#include <imgui.h>
+
+#include <cstddef>
+#include <optional>
+
+namespace shadestep::ui {
+
+// Where image (window-coordinate) points land on the screen: x right, y UP in the image.
+struct StageTransform {
+    ImVec2 origin{0, 0};  // screen position of window point (0, 0), the image's bottom-left corner
+    float scale = 1.0f;   // screen pixels per image pixel
+    ImVec2 to_screen(double x, double y) const {
+        return ImVec2(origin.x + float(x) * scale, origin.y - float(y) * scale);
+    }
+    // The screen centre of pixel (x, y)'s cell.
+    ImVec2 cell_center(int x, int y) const { return to_screen(x + 0.5, y + 0.5); }
+    // The image point under a screen position.
+    ImVec2 to_image(ImVec2 s) const { return ImVec2((s.x - origin.x) / scale, (origin.y - s.y) / scale); }
+};
+
+enum class StageMode { polygon, mesh };
+
+struct StageView {
+    StageMode mode = StageMode::polygon;  // polygon: follow the current polygon; mesh: the whole image
+    float zoom = 0.0f;                    // screen pixels per image pixel; 0 = fit on the next frame
+    ImVec2 center{0, 0};                  // image point shown at the canvas centre
+    bool grid = true;                     // cell outlines (when cells are at least 6 screen pixels)
+    bool overlays = true;                 // outline, vertices 1 2 3, scanline, points 4 5, pixel p (off: a clean figure)
+    bool follow = true;                   // refit when the polygon changes (off after a manual pan/zoom)
+    float cell_threshold = 6.0f;          // draw cells (not the texture) from this many screen pixels per cell
+    // Written by StagePanel:
+    StageTransform transform;             // where the last frame drew the image
+    ImVec2 canvas_min{0, 0}, canvas_max{0, 0};  // the panel's canvas on screen
+    std::optional<std::uint32_t> fitted_polygon;  // the polygon the view was last fitted to
+    bool hovered_valid = false;           // the mouse is over an image pixel
+    int hovered_x = 0, hovered_y = 0;     // that pixel
+};
+
+struct StageData {
+    const Traced* traced = nullptr;        // null: nothing rendered yet
+    const Framebuffer* partial = nullptr;  // the image after the current step (PartialImage)
+    Texture partial_texture;               // the same as a texture (mesh mode when zoomed out)
+    std::size_t step = 0;                  // current step
+};
+
+struct StageResult {
+    bool edited = false;                   // the view changed (pan, zoom, mode, grid)
+    std::optional<std::size_t> jump_to;    // a pixel was clicked: its step
+};
+
+// Draws into the current window, filling `size` (0: the remaining content region).
+StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size = ImVec2(0, 0));
+// Fit a window-coordinate rectangle into a canvas (what "fit" and "polygon" mode do).
+void fit_view(StageView* view, ImVec2 canvas_size, double x0, double y0, double x1, double y1);
+
+}  // namespace shadestep::ui

@@ -1,0 +1,339 @@
+#include "shadestep/ui/app_state.hpp"
+
+#include "atomic_file.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace shadestep::ui {
+
+using nlohmann::json;
+
+namespace {
+
+struct KeyName {
+    const char* name;
+    Key key;
+};
+constexpr KeyName kKeyNames[] = {
+    {"Space", Key::space}, {"Left", Key::left}, {"Right", Key::right}, {"Up", Key::up}, {"Down", Key::down},
+    {"PageUp", Key::page_up}, {"PageDown", Key::page_down}, {"Home", Key::home}, {"End", Key::end},
+    {"N", Key::next_polygon}, {"B", Key::previous_polygon}, {"G", Key::grid}, {"F", Key::fit},
+    {"P", Key::presentation}, {"O", Key::overlays}, {"C", Key::toggle_controls}, {"I", Key::toggle_inspector}, {"T", Key::toggle_toolbar},
+    {"1", Key::tab_step}, {"2", Key::tab_compare}, {"3", Key::tab_mach}, {"Plus", Key::zoom_in},
+    {"Minus", Key::zoom_out}, {"]", Key::scale_up}, {"[", Key::scale_down}, {".", Key::faster}, {",", Key::slower},
+    {"S", Key::save_state}, {"F11", Key::fullscreen},
+};
+
+}  // namespace
+
+std::optional<Key> parse_key_name(std::string_view name) {
+    for (const KeyName& k : kKeyNames) {
+        if (name == k.name) return k.key;
+    }
+    return std::nullopt;
+}
+
+Result<std::vector<Key>> parse_key_list(std::string_view list) {
+    std::vector<Key> keys;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        std::size_t end = list.find(',', start);
+        if (end == std::string_view::npos) end = list.size();
+        std::string_view item = list.substr(start, end - start);
+        while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+        while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+        if (!item.empty()) {
+            const std::optional<Key> k = parse_key_name(item);
+            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11)"};
+            keys.push_back(*k);
+        }
+        start = end + 1;
+    }
+    return keys;
+}
+
+std::vector<KeyHelp> key_help() {
+    return {
+        {"Right / Left", "next / previous pixel"},
+        {"Up / Down", "next / previous scanline"},
+        {"PageDown / PageUp", "next / previous scanline (presentation clickers)"},
+        {"N / B", "next / previous polygon"},
+        {"Home / End", "first / last step"},
+        {"Space", "play / pause"},
+        {". / ,", "play faster / slower"},
+        {"1 2 3", "Step, Compare, Mach bands"},
+        {"G", "grid on / off"},
+        {"O", "overlays on / off (outline, 1 2 3, scanline, 4 5, p)"},
+        {"F", "stage: polygon view / whole mesh"},
+        {"+ / -", "zoom the stage"},
+        {"P", "presentation mode (light theme, 2x)"},
+        {"] / [", "larger / smaller text"},
+        {"C I T", "show / hide controls, inspector, toolbar"},
+        {"S", "save the state file"},
+        {"F11", "fullscreen"},
+        {"mouse", "wheel zooms, drag pans, click a pixel to jump to its step"},
+    };
+}
+
+void handle_key(Key key, AppState* s, const Recording* rec) {
+    auto move = [&](bool forward, StepUnit unit) {
+        if (rec == nullptr) return;
+        s->step = forward ? step_forward(*rec, s->step, unit) : step_backward(*rec, s->step, unit);
+        s->playback.playing = false;
+    };
+    switch (key) {
+        case Key::right: move(true, StepUnit::pixel); break;
+        case Key::left: move(false, StepUnit::pixel); break;
+        case Key::up:
+        case Key::page_down: move(true, StepUnit::scanline); break;
+        case Key::down:
+        case Key::page_up: move(false, StepUnit::scanline); break;
+        case Key::next_polygon: move(true, StepUnit::polygon); break;
+        case Key::previous_polygon: move(false, StepUnit::polygon); break;
+        case Key::home:
+            s->step = 0;
+            s->playback.playing = false;
+            break;
+        case Key::end:
+            if (rec) s->step = last_step(*rec);
+            s->playback.playing = false;
+            break;
+        case Key::space:
+            if (rec && !s->playback.playing && s->step >= last_step(*rec)) s->step = 0;
+            s->playback.playing = !s->playback.playing;
+            s->playback.carry = 0;
+            break;
+        case Key::faster: s->playback.speed = std::min(s->playback.speed * 2.0f, 1.0e6f); break;
+        case Key::slower: s->playback.speed = std::max(s->playback.speed / 2.0f, 0.25f); break;
+        case Key::grid: s->stage.grid = !s->stage.grid; break;
+        case Key::overlays: s->stage.overlays = !s->stage.overlays; break;
+        case Key::fit:
+            s->stage.mode = s->stage.mode == StageMode::polygon ? StageMode::mesh : StageMode::polygon;
+            s->stage.zoom = 0.0f;
+            break;
+        case Key::zoom_in:
+            s->stage.zoom = std::min(s->stage.zoom * 1.25f, 400.0f);
+            s->stage.follow = false;
+            break;
+        case Key::zoom_out:
+            s->stage.zoom = std::max(s->stage.zoom / 1.25f, 0.05f);
+            s->stage.follow = false;
+            break;
+        case Key::presentation:
+            s->presentation = !s->presentation;
+            s->scale = s->presentation ? std::max(s->scale, 2.0f) : 1.0f;
+            // The projector needs the room: the controls hide (C brings them back).
+            s->panels.controls = !s->presentation;
+            s->fonts_dirty = true;
+            s->stage.zoom = 0.0f;
+            break;
+        case Key::scale_up:
+            s->scale = std::min(3.0f, s->scale + 0.25f);
+            s->fonts_dirty = true;
+            break;
+        case Key::scale_down:
+            s->scale = std::max(1.0f, s->scale - 0.25f);
+            s->fonts_dirty = true;
+            break;
+        case Key::toggle_controls: s->panels.controls = !s->panels.controls; break;
+        case Key::toggle_inspector: s->panels.inspector = !s->panels.inspector; break;
+        case Key::toggle_toolbar: s->panels.toolbar = !s->panels.toolbar; break;
+        case Key::tab_step: s->tab = Tab::step; break;
+        case Key::tab_compare: s->tab = Tab::compare; break;
+        case Key::tab_mach: s->tab = Tab::mach; break;
+        case Key::save_state: break;  // needs the session: Workspace does it
+        case Key::fullscreen: s->fullscreen = !s->fullscreen; break;
+    }
+}
+
+// --- State files -----------------------------------------------------------------------------
+
+namespace {
+
+const char* tab_name(Tab t) { return t == Tab::step ? "step" : t == Tab::compare ? "compare" : "mach"; }
+
+json controls_json(const SceneControls& c) {
+    return json{{"method", to_string(c.method)},
+                {"lighting", to_string(c.lighting)},
+                {"flat_vertex", to_string(c.flat_vertex)},
+                {"light_position", {c.light_position.x, c.light_position.y, c.light_position.z, c.light_position.w}},
+                {"light_in_world", c.light_in_world},
+                {"kd", {c.kd.r, c.kd.g, c.kd.b}},
+                {"ks", {c.ks.r, c.ks.g, c.ks.b}},
+                {"ns", c.ns},
+                {"local_viewer", c.local_viewer},
+                {"mesh_size", c.mesh_size},
+                {"normals", to_string(c.normals)}};
+}
+
+// Reading with errors that name the JSON pointer.
+struct Bad {
+    std::string place, reason;
+};
+class Reader {
+public:
+    Reader(const json& j, std::string place) : j_(j), place_(std::move(place)) {}
+    bool has(const char* k) const { return j_.is_object() && j_.contains(k); }
+    Reader at(const char* k) const {
+        if (!j_.at(k).is_object()) throw Bad{place_ + "/" + k, "expected an object"};
+        return Reader(j_.at(k), place_ + "/" + k);
+    }
+    double number(const char* k, double lo, double hi) const {
+        const json& v = j_.at(k);
+        if (!v.is_number()) throw Bad{place_ + "/" + k, "expected a number"};
+        const double d = v.get<double>();
+        if (!(d >= lo && d <= hi)) throw Bad{place_ + "/" + k, "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+        return d;
+    }
+    bool boolean(const char* k) const {
+        const json& v = j_.at(k);
+        if (!v.is_boolean()) throw Bad{place_ + "/" + k, "expected true or false"};
+        return v.get<bool>();
+    }
+    std::string string(const char* k) const {
+        const json& v = j_.at(k);
+        if (!v.is_string()) throw Bad{place_ + "/" + k, "expected a string"};
+        return v.get<std::string>();
+    }
+    template <int N>
+    glm::vec<N, float> vec(const char* k) const {
+        const json& v = j_.at(k);
+        if (!v.is_array() || v.size() != std::size_t(N)) throw Bad{place_ + "/" + k, "expected an array of " + std::to_string(N) + " numbers"};
+        glm::vec<N, float> out;
+        for (int i = 0; i < N; ++i) {
+            if (!v[std::size_t(i)].is_number()) throw Bad{place_ + "/" + k + "/" + std::to_string(i), "expected a number"};
+            out[i] = v[std::size_t(i)].get<float>();
+        }
+        return out;
+    }
+    template <class E>
+    E enumeration(const char* k, bool (*parse)(const std::string&, E*)) const {
+        E e{};
+        if (!parse(string(k), &e)) throw Bad{place_ + "/" + k, "unknown value \"" + string(k) + "\""};
+        return e;
+    }
+
+private:
+    const json& j_;
+    std::string place_;
+};
+
+}  // namespace
+
+json state_to_json(const AppState& s, const std::filesystem::path& scene, const SceneControls& controls) {
+    std::error_code ec;
+    const std::filesystem::path abs = scene.empty() ? scene : std::filesystem::absolute(scene, ec);
+    return json{{"shadestep_state", 1},
+                {"scene", abs.string()},
+                {"controls", controls_json(controls)},
+                {"step", s.step},
+                {"tab", tab_name(s.tab)},
+                {"playback", {{"speed", s.playback.speed}, {"unit", to_string(s.playback.unit)}}},
+                {"stage",
+                 {{"mode", s.stage.mode == StageMode::polygon ? "polygon" : "mesh"},
+                  {"zoom", s.stage.zoom},
+                  {"center", {s.stage.center.x, s.stage.center.y}},
+                  {"grid", s.stage.grid},
+                  {"overlays", s.stage.overlays},
+                  {"follow", s.stage.follow}}},
+                {"panels", {{"toolbar", s.panels.toolbar}, {"controls", s.panels.controls}, {"inspector", s.panels.inspector}}},
+                {"presentation", s.presentation},
+                {"scale", s.scale},
+                {"mach", {{"follow_scanline", s.mach.follow_scanline}, {"row", s.mach.row}, {"channel", s.mach.channel}}}};
+}
+
+Result<LoadedState> state_from_json(const json& j, const std::string& file, AppState* s, const SceneControls& defaults) {
+    LoadedState out;
+    try {
+        if (!j.is_object()) throw Bad{"", "expected a JSON object"};
+        const Reader r(j, "");
+        if (!r.has("shadestep_state")) throw Bad{"/shadestep_state", "missing: not a shadestep state file"};
+        if (r.has("scene")) {
+            out.scene = r.string("scene");
+            if (!out.scene.empty() && out.scene.is_relative()) out.scene = std::filesystem::path(file).parent_path() / out.scene;
+        }
+        if (r.has("controls")) {
+            const Reader c = r.at("controls");
+            SceneControls sc = defaults;
+            if (c.has("method")) sc.method = c.enumeration<Method>("method", parse_method);
+            if (c.has("lighting")) sc.lighting = c.enumeration<LightingForm>("lighting", parse_lighting_form);
+            if (c.has("flat_vertex")) sc.flat_vertex = c.enumeration<FlatVertex>("flat_vertex", parse_flat_vertex);
+            if (c.has("light_position")) sc.light_position = c.vec<4>("light_position");
+            if (c.has("light_in_world")) sc.light_in_world = c.boolean("light_in_world");
+            if (c.has("kd")) sc.kd = c.vec<3>("kd");
+            if (c.has("ks")) sc.ks = c.vec<3>("ks");
+            if (c.has("ns")) sc.ns = float(c.number("ns", 0, 128));
+            if (c.has("local_viewer")) sc.local_viewer = c.boolean("local_viewer");
+            if (c.has("mesh_size")) sc.mesh_size = int(c.number("mesh_size", kMinGaussianSize, kMaxGaussianSize));
+            if (c.has("normals") && sc.is_gaussian) sc.normals = c.enumeration<NormalOption>("normals", parse_normal_option);
+            out.controls = sc;
+        }
+        if (r.has("step")) s->step = std::size_t(r.number("step", 0, 1e15));
+        if (r.has("tab")) {
+            const std::string t = r.string("tab");
+            if (t == "step") s->tab = Tab::step;
+            else if (t == "compare") s->tab = Tab::compare;
+            else if (t == "mach") s->tab = Tab::mach;
+            else throw Bad{"/tab", "expected \"step\", \"compare\" or \"mach\""};
+        }
+        if (r.has("playback")) {
+            const Reader p = r.at("playback");
+            if (p.has("speed")) s->playback.speed = float(p.number("speed", 0.25, 1e6));
+            if (p.has("unit")) {
+                const std::string u = p.string("unit");
+                s->playback.unit = u == "scanline" ? StepUnit::scanline : u == "polygon" ? StepUnit::polygon : StepUnit::pixel;
+            }
+        }
+        if (r.has("stage")) {
+            const Reader st = r.at("stage");
+            if (st.has("mode")) s->stage.mode = st.string("mode") == "mesh" ? StageMode::mesh : StageMode::polygon;
+            if (st.has("zoom")) s->stage.zoom = float(st.number("zoom", 0, 400));
+            if (st.has("center")) {
+                const glm::vec2 c = st.vec<2>("center");
+                s->stage.center = ImVec2(c.x, c.y);
+            }
+            if (st.has("grid")) s->stage.grid = st.boolean("grid");
+            if (st.has("overlays")) s->stage.overlays = st.boolean("overlays");
+            if (st.has("follow")) s->stage.follow = st.boolean("follow");
+            // A saved zoom/pan is shown as saved: no refit on the first frame.
+            s->stage.fitted_polygon.reset();
+        }
+        if (r.has("panels")) {
+            const Reader p = r.at("panels");
+            if (p.has("toolbar")) s->panels.toolbar = p.boolean("toolbar");
+            if (p.has("controls")) s->panels.controls = p.boolean("controls");
+            if (p.has("inspector")) s->panels.inspector = p.boolean("inspector");
+        }
+        if (r.has("presentation")) s->presentation = r.boolean("presentation");
+        if (r.has("scale")) s->scale = float(r.number("scale", 1, 3));
+        if (r.has("mach")) {
+            const Reader m = r.at("mach");
+            if (m.has("follow_scanline")) s->mach.follow_scanline = m.boolean("follow_scanline");
+            if (m.has("row")) s->mach.row = int(m.number("row", 0, 1e6));
+            if (m.has("channel")) s->mach.channel = int(m.number("channel", -1, 2));
+        }
+        s->fonts_dirty = true;
+    } catch (const Bad& b) {
+        return InputError{file, b.place, b.reason};
+    }
+    return out;
+}
+
+Result<bool> save_state_file(const std::filesystem::path& path, const AppState& s, const std::filesystem::path& scene,
+                             const SceneControls& controls) {
+    return io::write_file_atomic(path, state_to_json(s, scene, controls).dump(2) + "\n");
+}
+
+Result<LoadedState> load_state_file(const std::filesystem::path& path, AppState* s, const SceneControls& defaults) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return InputError{path.string(), "", "cannot open the state file"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    const json j = json::parse(text.str(), nullptr, false);
+    if (j.is_discarded()) return InputError{path.string(), "", "invalid JSON"};
+    return state_from_json(j, path.string(), s, defaults);
+}
+
+}  // namespace shadestep::ui

@@ -1,0 +1,191 @@
+#include "shadestep/ui/inspector.hpp"
+
+#include "shadestep/ui/stepping.hpp"
+#include "shadestep/ui/theme.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace shadestep::ui {
+
+void FormulaText(const Formula& formula) {
+    const ImVec4 accent = ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram);
+    const ImVec4 dim = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
+    ImGui::PushFont(formula_font());
+    for (const FormulaLine& l : formula) {
+        switch (l.kind) {
+            case LineKind::heading:
+                ImGui::Spacing();
+                ImGui::TextColored(accent, "%s", l.text.c_str());
+                break;
+            case LineKind::note: ImGui::TextColored(dim, "%s", l.text.c_str()); break;
+            default: ImGui::TextUnformatted(l.text.c_str()); break;
+        }
+    }
+    ImGui::PopFont();
+}
+
+void VectorDiagram(const Illumination& lit, float side) {
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(side, side));
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(p0, ImVec2(p0.x + side, p0.y + side), ImGui::GetColorU32(ImGuiCol_FrameBg), 4.0f);
+    if (lit.lights.empty()) return;
+    // The drawing plane: N straight up; the horizontal axis is L's part perpendicular to N,
+    // so N and L are drawn true; V and H are projected onto that plane.
+    glm::vec3 n = lit.N;
+    const float nl = glm::length(n);
+    if (nl < 1e-6f) {
+        dl->AddText(ImVec2(p0.x + 6, p0.y + 6), ImGui::GetColorU32(ImGuiCol_Text), "N = 0");
+        return;
+    }
+    n /= nl;
+    const LightTerms& l = lit.lights[0];
+    glm::vec3 u = l.L - glm::dot(l.L, n) * n;
+    if (glm::length(u) < 1e-6f) u = glm::vec3(1, 0, 0) - n.x * n;
+    if (glm::length(u) < 1e-6f) u = glm::vec3(0, 1, 0) - n.y * n;
+    u = glm::normalize(u);
+    const ImVec2 o(p0.x + side / 2, p0.y + side - ImGui::GetFontSize() * 1.6f);
+    const float r = std::min(side * 0.42f, (o.y - p0.y) - ImGui::GetFontSize() * 1.2f);
+    auto to2 = [&](glm::vec3 v) { return ImVec2(o.x + glm::dot(v, u) * r, o.y - glm::dot(v, n) * r); };
+    dl->AddLine(ImVec2(p0.x + side * 0.08f, o.y), ImVec2(p0.x + side * 0.92f, o.y), ImGui::GetColorU32(ImGuiCol_TextDisabled), 2.0f);
+    struct Arrow {
+        glm::vec3 v;
+        const char* name;
+        ImU32 col;
+    };
+    const Arrow arrows[] = {{n, "N", IM_COL32(30, 30, 30, 255)},
+                            {l.L, "L", IM_COL32(230, 150, 0, 255)},
+                            {lit.V, "V", IM_COL32(0, 120, 220, 255)},
+                            {l.H, "H", IM_COL32(200, 0, 120, 255)}};
+    const float w = std::max(2.0f, side / 70.0f);
+    for (const Arrow& a : arrows) {
+        const ImVec2 e = to2(a.v);
+        dl->AddLine(o, e, a.col, w);
+        dl->AddCircleFilled(e, w * 1.6f, a.col);
+        const float dx = e.x - o.x, dy = e.y - o.y;
+        const float len = std::max(1.0f, std::sqrt(dx * dx + dy * dy));
+        const ImVec2 ts = ImGui::CalcTextSize(a.name);
+        dl->AddText(ImVec2(e.x + dx / len * ts.y * 0.8f - ts.x / 2, e.y + dy / len * ts.y * 0.8f - ts.y / 2), a.col, a.name);
+    }
+    const std::string t = "N.L " + num(l.N_dot_L) + "  N.H " + num(l.N_dot_H);
+    dl->AddText(ImVec2(p0.x + 6, o.y + 4), ImGui::GetColorU32(ImGuiCol_Text), t.c_str());
+}
+
+namespace {
+
+bool averaged_normals(const SceneControls& c) {
+    if (c.mesh_type == "deck-triangle") return false;
+    return c.normals == NormalOption::average || c.normals == NormalOption::area_weighted ||
+           c.normals == NormalOption::angle_weighted;
+}
+
+void lighting_section(const Recording& rec, const Illumination& lit, const InspectorView& view) {
+    FormulaText(lighting_formula(rec, lit));
+    if (view.show_diagram) {
+        const float side = std::min(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 12.0f);
+        VectorDiagram(lit, std::max(side, 80.0f));
+    }
+}
+
+void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
+    if (d.scene == nullptr) return;
+    const Mesh& mesh = d.scene->mesh;
+    if (!averaged_normals(d.controls)) {
+        ImGui::Spacing();
+        ImGui::TextDisabled("Vertex normal: \"%s\" normals, given per vertex (not the deck's average N_V)",
+                            d.controls.mesh_type == "deck-triangle" ? "given" : to_string(d.controls.normals));
+        ImGui::Text("N (eye space) = %s", vec(v.N).c_str());
+        return;
+    }
+    if (v.label == 0 || v.mesh_vertex >= mesh.vertices.size()) return;
+    const std::uint32_t position = mesh.vertices[v.mesh_vertex].position;
+    FormulaText(vertex_normal_formula(explain_vertex_normal(mesh, position, d.controls.normals), d.controls.normals));
+    ImGui::TextDisabled("(object space; the normal matrix then gives N = %s in eye space)", vec(v.N).c_str());
+}
+
+}  // namespace
+
+bool InspectorPanel(const InspectorData& d, InspectorView* view) {
+    bool edited = false;
+    if (d.traced == nullptr) {
+        ImGui::TextDisabled("No recording yet.");
+        return false;
+    }
+    const Recording& rec = d.traced->recording;
+    if (rec.steps.empty()) {
+        ImGui::TextDisabled("The recording is empty: nothing was drawn.");
+        return false;
+    }
+    const std::size_t step = std::min(d.step, rec.steps.size() - 1);
+    const StepContext ctx = context_of(rec, step);
+    ImGui::Text("Step %zu of %zu  (%s)  method %s", step + 1, rec.steps.size(),
+                ctx.pixel ? "pixel" : ctx.scanline ? "scanline" : "polygon", to_string(rec.method));
+    ImGui::Separator();
+
+    if (ctx.pixel) {
+        const PixelTrace px = explain_pixel(rec, *ctx.pixel);
+        if (ImGui::CollapsingHeader("Points 4 and 5 of this scanline")) {
+            FormulaText(edge_point_formula(rec, px.scanline, 4));
+            FormulaText(edge_point_formula(rec, px.scanline, 5));
+        }
+        FormulaText(pixel_formula(rec, px));
+        if (px.lit_here) {
+            lighting_section(rec, px.lighting, *view);
+        } else if (rec.method == Method::gouraud) {
+            ImGui::TextDisabled("Gouraud: the model ran at the vertices only\n(step back to the polygon, N/B, to see it).");
+        }
+        FormulaText(final_color_formula(px.sample.color, px.sample.rgba));
+        ImGui::Text("depth z = %s  (24-bit %u)  %s", num(px.sample.z).c_str(), px.sample.depth,
+                    px.sample.depth_passed ? "passed GL_LESS: written" : "failed GL_LESS: not written");
+        return edited;
+    }
+    if (ctx.scanline) {
+        const ScanlineTrace& sl = rec.scanlines[*ctx.scanline];
+        ImGui::Text("Scanline y = %d (through y = %s), covers x = %d .. %d", sl.y, num(sl.y + 0.5).c_str(), sl.x_begin,
+                    sl.x_end - 1);
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 4));
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 5));
+        return edited;
+    }
+    const std::uint32_t pi = *ctx.polygon;
+    const PolygonTrace& poly = rec.polygons[pi];
+    FormulaText(polygon_formula(rec, pi));
+    const auto verts = rec.polygon_vertices(poly);
+    if (verts.empty()) return edited;
+    view->vertex = std::clamp(view->vertex, 0, int(verts.size()) - 1);
+    ImGui::Spacing();
+    ImGui::TextUnformatted("Explain vertex:");
+    for (int i = 0; i < int(verts.size()); ++i) {
+        ImGui::SameLine();
+        const std::string name = vertex_name(verts[std::size_t(i)]) + "##v" + std::to_string(i);
+        if (ImGui::RadioButton(name.c_str(), view->vertex == i)) {
+            view->vertex = i;
+            edited = true;
+        }
+    }
+    const WindowVertex& v = verts[std::size_t(view->vertex)];
+    if (rec.method == Method::flat) {
+        const Illumination flat = explain_flat(rec, pi);
+        ImGui::Spacing();
+        ImGui::TextUnformatted("Flat: the model evaluated once for the polygon");
+        lighting_section(rec, flat, *view);
+        FormulaText(final_color_formula(flat.color, to_rgba8(flat.color)));
+    } else {
+        Illumination lit;
+        if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
+            ImGui::Spacing();
+            ImGui::Text("Vertex %s: I%s from the model", vertex_name(v).c_str(), vertex_name(v).c_str());
+            lighting_section(rec, lit, *view);
+        } else {
+            ImGui::TextDisabled("Vertex made by clipping: its attributes are interpolated, not lit.");
+        }
+    }
+    vertex_normal_section(d, v);
+    return edited;
+}
+
+}  // namespace shadestep::ui

@@ -1,0 +1,275 @@
+#include "shadestep/ui/mach_panel.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace shadestep::ui {
+
+namespace {
+
+struct Series {
+    const std::vector<double>* v = nullptr;
+    ImU32 color = 0;
+    float thickness = 2.0f;
+    double x_offset = 0.0;  // sample i is drawn at x = i + x_offset (0.5: pixel centres, 1.0: derivative)
+    const char* name = "";
+};
+
+const ImU32 kMethodColor[3] = {IM_COL32(230, 120, 0, 255), IM_COL32(0, 150, 70, 255), IM_COL32(40, 80, 230, 255)};
+
+// A line plot drawn with ImDrawList: x over [x0, x1), y over [y0, y1], vertical markers at `edges`.
+void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double x0, double x1, double y0, double y1,
+          const std::vector<int>* edges) {
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton(id, size);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float font = ImGui::GetFontSize();
+    const float left = font * 3.2f, bottom = font * 1.4f;
+    const ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - 6, p0.y + size.y - bottom);
+    dl->AddRectFilled(a, b, ImGui::GetColorU32(ImGuiCol_FrameBg));
+    if (!(y1 > y0)) y1 = y0 + 1;
+    if (!(x1 > x0)) x1 = x0 + 1;
+    auto X = [&](double x) { return a.x + float((x - x0) / (x1 - x0)) * (b.x - a.x); };
+    auto Y = [&](double y) { return b.y - float((y - y0) / (y1 - y0)) * (b.y - a.y); };
+    const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+    const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border);
+    const int yticks = std::clamp(int((b.y - a.y) / (font * 1.6f)), 1, 4);
+    for (int i = 0; i <= yticks; ++i) {
+        const double y = y0 + (y1 - y0) * i / double(yticks);
+        dl->AddLine(ImVec2(a.x, Y(y)), ImVec2(b.x, Y(y)), grid, 1.0f);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.3g", y);
+        const ImVec2 ts = ImGui::CalcTextSize(buf);
+        dl->AddText(ImVec2(a.x - ts.x - 4, Y(y) - ts.y / 2), text, buf);
+    }
+    for (int i = 0; i <= 4; ++i) {
+        const double x = x0 + (x1 - x0) * i / 4.0;
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%d", int(std::lround(x)));
+        const ImVec2 ts = ImGui::CalcTextSize(buf);
+        dl->AddText(ImVec2(X(x) - ts.x / 2, b.y + 2), text, buf);
+    }
+    dl->PushClipRect(a, b, true);
+    if (edges) {
+        std::size_t visible = 0;
+        for (int e : *edges) visible += (e >= x0 && e <= x1);
+        // Few edges: full-height lines; many: ticks along the bottom, so the curves stay readable.
+        const float top = visible > 60 ? b.y - font * 0.6f : a.y;
+        for (int e : *edges) {
+            if (e < x0 || e > x1) continue;
+            dl->AddLine(ImVec2(X(e), top), ImVec2(X(e), b.y), IM_COL32(150, 150, 150, 150), 1.0f);
+        }
+    }
+    std::vector<ImVec2> pts;
+    for (const Series& s : series) {
+        if (s.v == nullptr || s.v->empty()) continue;
+        pts.clear();
+        const int n = int(s.v->size());
+        const int i0 = std::max(0, int(std::floor(x0 - s.x_offset)) - 1);
+        const int i1 = std::min(n, int(std::ceil(x1 - s.x_offset)) + 1);
+        for (int i = i0; i < i1; ++i) pts.push_back(ImVec2(X(i + s.x_offset), Y((*s.v)[std::size_t(i)])));
+        if (pts.size() >= 2) dl->AddPolyline(pts.data(), int(pts.size()), s.color, ImDrawFlags_None, s.thickness);
+    }
+    dl->PopClipRect();
+    // Legend.
+    float lx = a.x + 6;
+    for (const Series& s : series) {
+        if (s.v == nullptr || s.v->empty() || s.name[0] == 0) continue;
+        dl->AddLine(ImVec2(lx, a.y + font * 0.6f), ImVec2(lx + font, a.y + font * 0.6f), s.color, s.thickness + 1);
+        dl->AddText(ImVec2(lx + font * 1.2f, a.y + 1), text, s.name);
+        lx += font * 1.6f + ImGui::CalcTextSize(s.name).x + font;
+    }
+}
+
+// The y range of the samples drawn in columns [x0, x1).
+void range_of(const std::vector<Series>& series, double* lo, double* hi, double x0 = -1e300, double x1 = 1e300) {
+    *lo = 1e300;
+    *hi = -1e300;
+    for (const Series& s : series) {
+        if (!s.v) continue;
+        for (std::size_t i = 0; i < s.v->size(); ++i) {
+            const double x = double(i) + s.x_offset;
+            if (x < x0 || x > x1) continue;
+            *lo = std::min(*lo, (*s.v)[i]);
+            *hi = std::max(*hi, (*s.v)[i]);
+        }
+    }
+    if (*lo > *hi) *lo = 0, *hi = 1;
+    const double pad = std::max(1e-3, (*hi - *lo) * 0.08);
+    *lo -= pad;
+    *hi += pad;
+}
+
+}  // namespace
+
+bool BandsDemo(MachView* view) {
+    bool edited = false;
+    ImGui::TextUnformatted("Synthetic bands (the deck: bright and dark bands where the gradient changes)");
+    edited |= ImGui::RadioButton("ramp", &view->demo, 0);
+    ImGui::SameLine();
+    edited |= ImGui::RadioButton("staircase", &view->demo, 1);
+    if (view->demo == 1) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+        edited |= ImGui::SliderInt("steps", &view->demo_steps, 2, 12);
+    }
+    const float w = ImGui::GetContentRegionAvail().x;
+    const int n = std::max(32, int(w / 2));
+    const std::vector<double> signal = view->demo == 0 ? bands_ramp(n) : bands_steps(n, view->demo_steps);
+    const std::vector<double> seen = perceived_brightness(signal, view->model);
+    // The strip itself.
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetFontSize() * 3.0f;
+    ImGui::Dummy(ImVec2(w, h));
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float cw = w / float(n);
+    for (int i = 0; i < n; ++i) {
+        const int g = int(std::lround(std::clamp(signal[std::size_t(i)], 0.0, 1.0) * 255));
+        dl->AddRectFilled(ImVec2(p.x + float(i) * cw, p.y), ImVec2(p.x + float(i + 1) * cw + 1, p.y + h), IM_COL32(g, g, g, 255));
+    }
+    std::vector<Series> s = {{&signal, IM_COL32(120, 120, 120, 255), 2.0f, 0.5, "intensity"},
+                             {&seen, IM_COL32(200, 0, 120, 255), 2.0f, 0.5, "perceived (lateral inhibition)"}};
+    double lo = 0, hi = 1;
+    range_of(s, &lo, &hi);
+    Plot("##demo", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, ImGui::GetContentRegionAvail().y)), s, 0, n, lo, hi, nullptr);
+    return edited;
+}
+
+bool MachPanel(const MachData& d, MachView* view) {
+    bool edited = false;
+    const Snapshot* snap = d.snapshot;
+    const Framebuffer* any = nullptr;
+    if (snap) {
+        for (const auto& img : snap->images) {
+            if (img) any = img.get();
+        }
+    }
+    if (any == nullptr) {
+        ImGui::TextDisabled("Rendering...");
+        BandsDemo(view);
+        return false;
+    }
+    if (view->follow_scanline && d.current_row) view->row = *d.current_row;
+    view->row = std::clamp(view->row, 0, any->height - 1);
+
+    edited |= ImGui::Checkbox("follow the current scanline", &view->follow_scanline);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
+    if (ImGui::SliderInt("row y", &view->row, 0, any->height - 1)) {
+        view->follow_scanline = false;
+        edited = true;
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+    int ch = view->channel + 1;
+    if (ImGui::Combo("##channel", &ch, "luminance\0R\0G\0B\0")) {
+        view->channel = ch - 1;
+        edited = true;
+    }
+    const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::GetStyle().ItemSpacing.x;
+    for (int i = 0; i < 3; ++i) {
+        ImGui::SameLine();
+        if (ImGui::GetContentRegionAvail().x < box + ImGui::CalcTextSize(method_label(kCompareMethods[std::size_t(i)])).x) ImGui::NewLine();
+        ImGui::PushStyleColor(ImGuiCol_CheckMark, ImGui::ColorConvertU32ToFloat4(kMethodColor[i]));
+        edited |= ImGui::Checkbox(method_label(kCompareMethods[std::size_t(i)]), &view->methods[std::size_t(i)]);
+        ImGui::PopStyleColor();
+    }
+    if (view->x_max <= view->x_min || view->x_max > any->width) {
+        view->x_min = 0;
+        view->x_max = any->width;
+    }
+    if (ImGui::CollapsingHeader("Model and range", view->compact ? ImGuiTreeNodeFlags_None : ImGuiTreeNodeFlags_DefaultOpen)) {
+        edited |= ImGui::Checkbox("edges", &view->edges);
+        ImGui::SameLine();
+        edited |= ImGui::Checkbox("perceived", &view->perceived);
+        const float slider = ImGui::GetFontSize() * 7 + ImGui::CalcTextSize("surround sigma").x;
+        ImGui::SameLine();
+        if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+        float sc = float(view->model.sigma_center), ss = float(view->model.sigma_surround), k = float(view->model.strength);
+        if (ImGui::SliderFloat("centre sigma", &sc, 0.0f, 4.0f, "%.1f")) view->model.sigma_center = sc, edited = true;
+        ImGui::SameLine();
+        if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+        if (ImGui::SliderFloat("surround sigma", &ss, 1.0f, 40.0f, "%.1f")) view->model.sigma_surround = ss, edited = true;
+        ImGui::SameLine();
+        if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+        if (ImGui::SliderFloat("k", &k, 0.0f, 2.0f, "%.2f")) view->model.strength = k, edited = true;
+
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12);
+        if (ImGui::DragIntRange2("columns", &view->x_min, &view->x_max, 1.0f, 0, any->width, "from %d", "to %d")) edited = true;
+        ImGui::SameLine();
+        if (ImGui::Button("whole row")) {
+            view->x_min = 0;
+            view->x_max = any->width;
+            edited = true;
+        }
+        if (d.current_x) {
+            ImGui::SameLine();
+            if (ImGui::Button("around p")) {
+                view->x_min = std::max(0, *d.current_x - 40);
+                view->x_max = std::min(any->width, *d.current_x + 40);
+                edited = true;
+            }
+        }
+    }
+    // Thumbnail with the row; drag on it to choose the row.
+    const float thumb = std::max(ImGui::GetFontSize() * 4.0f, std::min(ImGui::GetFontSize() * 9.0f, ImGui::GetContentRegionAvail().y * 0.3f));
+    const float tw = thumb * float(any->width) / float(any->height);
+    const ImVec2 tp = ImGui::GetCursorScreenPos();
+    const int ti = view->methods[1] ? 1 : 0;
+    if (d.images[std::size_t(ti)]) ImGui::Image(d.images[std::size_t(ti)].id, ImVec2(tw, thumb));
+    else ImGui::Dummy(ImVec2(tw, thumb));
+    if (ImGui::IsItemActive() || (ImGui::IsItemHovered() && ImGui::IsMouseDown(ImGuiMouseButton_Left))) {
+        const float fy = (ImGui::GetIO().MousePos.y - tp.y) / thumb;
+        view->row = std::clamp(any->height - 1 - int(fy * float(any->height)), 0, any->height - 1);
+        view->follow_scanline = false;
+        edited = true;
+    }
+    {
+        const float ly = tp.y + (float(any->height - 1 - view->row) + 0.5f) * thumb / float(any->height);
+        ImGui::GetWindowDrawList()->AddLine(ImVec2(tp.x, ly), ImVec2(tp.x + tw, ly), IM_COL32(220, 0, 90, 255), 2.0f);
+    }
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    ImGui::TextWrapped("Row y = %d. Slope breaks at polygon edges (grey marks: where the covering polygon changes, from the "
+                       "recording) become bright or dark bands in the eye (lateral inhibition). Drag on the picture to pick a row.", view->row);
+    ImGui::EndGroup();
+
+    std::array<std::vector<double>, 3> prof, der, seen;
+    std::vector<Series> ps, ds;
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (!view->methods[i] || !snap->images[i]) continue;
+        prof[i] = row_profile(*snap->images[i], view->row, view->channel);
+        der[i] = derivative(prof[i]);
+        ps.push_back(Series{&prof[i], kMethodColor[i], 2.0f, 0.5, method_label(kCompareMethods[i])});
+        ds.push_back(Series{&der[i], kMethodColor[i], 1.5f, 1.0, method_label(kCompareMethods[i])});
+    }
+    for (std::size_t i = 0; i < 3 && view->perceived; ++i) {
+        if (prof[i].empty()) continue;
+        seen[i] = perceived_brightness(prof[i], view->model);
+        ImVec4 c = ImGui::ColorConvertU32ToFloat4(kMethodColor[i]);
+        c.w = 0.45f;
+        ps.push_back(Series{&seen[i], ImGui::ColorConvertFloat4ToU32(c), 3.0f, 0.5, ""});
+    }
+    std::vector<int> edges;
+    if (view->edges && snap->traced) edges = polygon_edges(snap->traced->recording, view->row, any->width);
+    double lo = 0, hi = 1;
+    range_of(ps, &lo, &hi, view->x_min, view->x_max);
+    const float avail = std::max(ImGui::GetContentRegionAvail().y, ImGui::GetFontSize() * 24.0f);
+    const float w = ImGui::GetContentRegionAvail().x;
+    ImGui::TextUnformatted("Intensity along the row (thin) and perceived brightness (wide, faint)");
+    Plot("##profile", ImVec2(w, std::max(ImGui::GetFontSize() * 9.0f, avail * 0.36f)), ps, view->x_min, view->x_max, lo, hi, &edges);
+    ImGui::TextUnformatted("First derivative d[x] = I[x+1] - I[x]");
+    range_of(ds, &lo, &hi, view->x_min, view->x_max);
+    Plot("##derivative", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, avail * 0.22f)), ds, view->x_min, view->x_max, lo, hi, &edges);
+    ImGui::Separator();
+    edited |= BandsDemo(view);
+    return edited;
+}
+
+}  // namespace shadestep::ui

@@ -1,0 +1,119 @@
+#include "shadestep/ui/profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadestep::ui {
+
+double luminance(const Rgba8& c, int channel) {
+    switch (channel) {
+        case 0: return c.r / 255.0;
+        case 1: return c.g / 255.0;
+        case 2: return c.b / 255.0;
+        default: return (0.299 * c.r + 0.587 * c.g + 0.114 * c.b) / 255.0;
+    }
+}
+
+std::vector<double> row_profile(const Framebuffer& image, int y, int channel) {
+    std::vector<double> out;
+    if (y < 0 || y >= image.height) return out;
+    out.reserve(std::size_t(image.width));
+    for (int x = 0; x < image.width; ++x) out.push_back(luminance(image.at(x, y), channel));
+    return out;
+}
+
+std::vector<double> derivative(std::span<const double> v) {
+    std::vector<double> d;
+    if (v.size() < 2) return d;
+    d.reserve(v.size() - 1);
+    for (std::size_t i = 0; i + 1 < v.size(); ++i) d.push_back(v[i + 1] - v[i]);
+    return d;
+}
+
+std::vector<double> gaussian_kernel(double sigma) {
+    if (!(sigma > 0.0)) return {1.0};
+    const int r = int(std::ceil(3.0 * sigma));
+    std::vector<double> k(std::size_t(2 * r + 1));
+    double sum = 0;
+    for (int i = -r; i <= r; ++i) {
+        const double g = std::exp(-0.5 * double(i) * double(i) / (sigma * sigma));
+        k[std::size_t(i + r)] = g;
+        sum += g;
+    }
+    for (double& g : k) g /= sum;
+    return k;
+}
+
+std::vector<double> convolve(std::span<const double> v, std::span<const double> kernel) {
+    std::vector<double> out(v.size(), 0.0);
+    if (v.empty()) return out;
+    const int r = int(kernel.size() / 2);
+    const int n = int(v.size());
+    for (int i = 0; i < n; ++i) {
+        double acc = 0;
+        for (int j = -r; j <= r; ++j) {
+            const int k = std::clamp(i + j, 0, n - 1);
+            acc += kernel[std::size_t(j + r)] * v[std::size_t(k)];
+        }
+        out[std::size_t(i)] = acc;
+    }
+    return out;
+}
+
+std::vector<double> perceived_brightness(std::span<const double> v, const LateralInhibition& m) {
+    const std::vector<double> kc = gaussian_kernel(m.sigma_center);
+    const std::vector<double> ks = gaussian_kernel(m.sigma_surround);
+    const std::vector<double> c = convolve(v, kc);
+    const std::vector<double> s = convolve(v, ks);
+    std::vector<double> p(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) p[i] = c[i] + m.strength * (c[i] - s[i]);
+    return p;
+}
+
+double step_overshoot(double a, double b, const LateralInhibition& m) {
+    const std::vector<double> g = gaussian_kernel(m.sigma_surround);
+    const std::size_t r = g.size() / 2;
+    double w = 0;  // weight of the bright side seen from the first bright sample: offsets j >= 0
+    for (std::size_t i = r; i < g.size(); ++i) w += g[i];
+    return m.strength * (b - a) * (1.0 - w);
+}
+
+std::vector<int> polygon_edges(const Recording& rec, int y, int width) {
+    std::vector<int> edges;
+    if (width <= 1) return edges;
+    std::vector<std::int64_t> owner(std::size_t(width), -1);
+    for (const ScanlineTrace& sl : rec.scanlines) {
+        if (sl.y != y) continue;
+        for (std::uint32_t i = 0; i < sl.pixel_count; ++i) {
+            const PixelRecord& p = rec.pixels[sl.first_pixel + i];
+            if (!p.depth_passed || p.x >= width) continue;
+            owner[p.x] = rec.polygons[sl.polygon].polygon;
+        }
+    }
+    for (int x = 1; x < width; ++x) {
+        if (owner[std::size_t(x)] != owner[std::size_t(x - 1)]) edges.push_back(x);
+    }
+    return edges;
+}
+
+std::vector<double> bands_ramp(int n, double low, double high) {
+    std::vector<double> v(std::size_t(std::max(n, 0)));
+    const double a = n / 3.0, b = 2.0 * n / 3.0;
+    for (int i = 0; i < n; ++i) {
+        const double x = i + 0.5;
+        v[std::size_t(i)] = x < a ? low : x > b ? high : low + (high - low) * (x - a) / (b - a);
+    }
+    return v;
+}
+
+std::vector<double> bands_steps(int n, int steps, double low, double high) {
+    steps = std::max(steps, 1);
+    std::vector<double> v(std::size_t(std::max(n, 0)));
+    for (int i = 0; i < n; ++i) {
+        const int k = std::min(steps - 1, i * steps / std::max(n, 1));
+        v[std::size_t(i)] = steps == 1 ? low : low + (high - low) * k / (steps - 1);
+    }
+    return v;
+}
+
+}  // namespace shadestep::ui

@@ -1,0 +1,223 @@
+#include "shadestep/ui/session.hpp"
+
+#include "shadestep/compare.hpp"
+
+#include <utility>
+
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
+namespace shadestep::ui {
+
+Session::Session(ReferenceRenderer reference) : reference_(std::move(reference)) {
+    thread_ = std::thread([this] { worker_loop(); });
+}
+
+Session::~Session() {
+    {
+        std::lock_guard lock(mutex_);
+        quit_ = true;
+        if (active_) active_->cancel = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+}
+
+Result<bool> Session::open(const std::filesystem::path& path) {
+    Result<nlohmann::json> doc = read_scene_doc(path);
+    if (!doc) return doc.error();
+    // Validate with the core's reader before replacing anything.
+    Result<Scene> scene = scene_from_doc(*doc, path.string(), path.parent_path());
+    if (!scene) return scene.error();
+    path_ = path;
+    file_doc_ = std::move(*doc);
+    controls_ = read_controls(file_doc_);
+    doc_ = apply_controls(file_doc_, controls_);
+    view_ = Snapshot{};
+    request();
+    return true;
+}
+
+void Session::set_controls(const SceneControls& controls) {
+    if (controls == controls_) return;
+    controls_ = controls;
+    doc_ = apply_controls(file_doc_, controls_);
+    request();
+}
+
+void Session::request() {
+    Request r;
+    r.generation = ++generation_;
+    r.doc = doc_;
+    r.controls = controls_;
+    r.file = path_;
+    {
+        std::lock_guard lock(mutex_);
+        // A render recording the same mesh finishes its recording first (so a drag shows results
+        // while it goes on; the later stages are skipped for the newest request). A different
+        // mesh (size, normals) or any later stage is cancelled at once.
+        const bool same_mesh = active_controls_.mesh_size == r.controls.mesh_size && active_controls_.normals == r.controls.normals;
+        if (active_ && !(stage_index_ == 1 && same_mesh)) active_->cancel = true;
+        pending_ = std::move(r);
+    }
+    wake_.notify_all();
+}
+
+void Session::worker_loop() {
+#if defined(__linux__)
+    // Renders yield to the UI thread: on a busy machine a frame still comes in time.
+    setpriority(PRIO_PROCESS, id_t(syscall(SYS_gettid)), 10);
+#endif
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        wake_.wait(lock, [&] { return quit_ || pending_.has_value(); });
+        if (quit_) return;
+        Request r = std::move(*pending_);
+        pending_.reset();
+        running_ = true;
+        auto control = std::make_shared<RenderControl>();
+        active_ = control;
+        active_controls_ = r.controls;
+        stage_index_ = 0;
+        lock.unlock();
+        run(r, *control);
+        lock.lock();
+        active_.reset();
+        running_ = false;
+        if (!pending_) idle_.notify_all();
+    }
+}
+
+void Session::publish(const Snapshot& snapshot) {
+    std::lock_guard lock(mutex_);
+    published_ = snapshot;
+}
+
+void Session::run(const Request& r, RenderControl& control) {
+    auto set_stage = [&](int index, int count, std::string name, std::size_t polygons) {
+        std::lock_guard lock(mutex_);
+        stage_index_ = index;
+        stage_count_ = count;
+        stage_name_ = std::move(name);
+        active_polygons_ = polygons == 0 ? 1 : polygons;
+        control.polygons_done = 0;
+    };
+    // Start from what is on screen, so the UI keeps showing the last images until new ones land.
+    Snapshot s;
+    {
+        std::lock_guard lock(mutex_);
+        s = published_ ? *published_ : working_;
+    }
+    s.generation = r.generation;
+    s.controls = r.controls;
+    s.complete = false;
+    s.scene_error.clear();
+
+    set_stage(0, 5, "reading the scene", 1);
+    Result<Scene> scene = scene_from_doc(r.doc, r.file.string(), r.file.parent_path());
+    if (!scene) {
+        s.scene_error = scene.error().message();
+        s.complete = true;
+        publish(s);
+        return;
+    }
+    auto scene_ptr = std::make_shared<const Scene>(std::move(*scene));
+    s.scene = scene_ptr;
+    const std::size_t polygons = scene_ptr->mesh.polygons.size();
+    if (control.cancel) return;
+
+    set_stage(1, 5, std::string("recording ") + method_label(r.controls.method), polygons);
+    Result<Traced> traced = render_traced(*scene_ptr, TraceFilter{}, &control);
+    if (control.cancel) return;
+    if (traced) {
+        s.traced = std::make_shared<const Traced>(std::move(*traced));
+        s.trace_error.clear();
+    } else {
+        s.traced.reset();
+        s.trace_error = traced.error().message();
+    }
+    publish(s);
+    {
+        // A newer request is waiting: it supersedes the remaining stages of this one.
+        std::lock_guard lock(mutex_);
+        if (pending_) return;
+    }
+
+    for (std::size_t i = 0; i < kCompareMethods.size(); ++i) {
+        const Method m = kCompareMethods[i];
+        if (s.traced && m == r.controls.method) {
+            s.images[i] = std::shared_ptr<const Framebuffer>(s.traced, &s.traced->image);
+            continue;
+        }
+        set_stage(2 + int(i), 5, std::string(method_label(m)) + " image", polygons);
+        Scene variant = *scene_ptr;
+        variant.shading.method = m;
+        Framebuffer image = render(variant, &control);
+        if (control.cancel) return;
+        s.images[i] = std::make_shared<const Framebuffer>(std::move(image));
+        publish(s);
+    }
+
+    if (reference_) {
+        set_stage(4, 5, "OpenGL reference", 1);
+        s.reference = reference_(r.doc, *scene_ptr, r.file.parent_path());
+        if (control.cancel) return;
+        // The comparison is computed here, off the UI thread (640,000 pixels for the deck's Gaussian).
+        s.diff.reset();
+        s.diff_summary.clear();
+        const Framebuffer* ref = s.reference.image.get();
+        const Framebuffer* core = s.traced ? &s.traced->image : nullptr;
+        if (ref != nullptr && core != nullptr) {
+            if (core->width == ref->width && core->height == ref->height) {
+                CompareOptions opt;
+                opt.compare_alpha = false;
+                s.diff = std::make_shared<const Framebuffer>(diff_heat_map(*core, *ref, opt));
+                s.diff_summary = compare_images(*core, *ref, to_rgba8(scene_ptr->clear_color), opt).summary();
+            } else {
+                s.diff_summary = "OpenGL's image is " + std::to_string(ref->width) + "x" + std::to_string(ref->height) + ", the core's " +
+                                 std::to_string(core->width) + "x" + std::to_string(core->height) + ": no diff";
+            }
+        }
+    } else {
+        s.reference = ReferenceImage{nullptr, "", "this app has no OpenGL reference renderer"};
+    }
+    s.complete = true;
+    publish(s);
+    std::lock_guard lock(mutex_);
+    working_ = s;
+}
+
+bool Session::poll() {
+    std::lock_guard lock(mutex_);
+    if (!published_) return false;
+    view_ = std::move(*published_);
+    published_.reset();
+    working_ = view_;
+    return true;
+}
+
+RenderStatus Session::status() const {
+    std::lock_guard lock(mutex_);
+    RenderStatus st;
+    st.busy = running_ || pending_.has_value();
+    if (!st.busy) return st;
+    float within = 0.0f;
+    if (active_) within = float(double(active_->polygons_done.load()) / double(active_polygons_));
+    if (within > 1.0f) within = 1.0f;
+    st.progress = (float(stage_index_) + within) / float(stage_count_);
+    st.stage = stage_name_;
+    return st;
+}
+
+void Session::wait_idle() {
+    {
+        std::unique_lock lock(mutex_);
+        idle_.wait(lock, [&] { return !running_ && !pending_.has_value(); });
+    }
+    poll();
+}
+
+}  // namespace shadestep::ui

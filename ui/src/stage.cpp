@@ -1,0 +1,262 @@
+#include "shadestep/ui/stage.hpp"
+
+#include "shadestep/ui/formulas.hpp"
+#include "shadestep/ui/stepping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace shadestep::ui {
+
+void fit_view(StageView* view, ImVec2 canvas, double x0, double y0, double x1, double y1) {
+    const double w = std::max(1.0, x1 - x0), h = std::max(1.0, y1 - y0);
+    const double margin = 0.9;
+    view->zoom = float(std::max(0.05, std::min(double(canvas.x) / w, double(canvas.y) / h) * margin));
+    view->center = ImVec2(float((x0 + x1) / 2), float((y0 + y1) / 2));
+}
+
+namespace {
+
+ImU32 rgba(const Rgba8& c) { return IM_COL32(c.r, c.g, c.b, 255); }
+
+// A label with a plate behind it, so it reads on any cell colour.
+void label(ImDrawList* dl, ImVec2 at, const std::string& text, ImU32 fg, ImU32 bg) {
+    const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 p(at.x - ts.x / 2, at.y - ts.y / 2);
+    dl->AddRectFilled(ImVec2(p.x - 3, p.y - 1), ImVec2(p.x + ts.x + 3, p.y + ts.y + 1), bg, 3.0f);
+    dl->AddText(p, fg, text.c_str());
+}
+
+struct Bounds {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+Bounds polygon_bounds(const Recording& rec, std::uint32_t polygon, const Framebuffer& image) {
+    Bounds b{1e300, 1e300, -1e300, -1e300};
+    for (const WindowVertex& v : rec.polygon_vertices(rec.polygons[polygon])) {
+        b.x0 = std::min(b.x0, v.x);
+        b.y0 = std::min(b.y0, v.y);
+        b.x1 = std::max(b.x1, v.x);
+        b.y1 = std::max(b.y1, v.y);
+    }
+    // Keep at least the deck's grid around a tiny polygon; never more than the image.
+    b.x0 = std::max(0.0, std::floor(b.x0) - 1);
+    b.y0 = std::max(0.0, std::floor(b.y0) - 1);
+    b.x1 = std::min(double(image.width), std::ceil(b.x1) + 1);
+    b.y1 = std::min(double(image.height), std::ceil(b.y1) + 1);
+    if (b.x1 - b.x0 < 8) b.x1 = std::min(double(image.width), b.x0 + 8);
+    if (b.y1 - b.y0 < 6) b.y1 = std::min(double(image.height), b.y0 + 6);
+    return b;
+}
+
+}  // namespace
+
+StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
+    StageResult result;
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    if (size.x <= 0) size.x = avail.x;
+    if (size.y <= 0) size.y = avail.y;
+    size.x = std::max(size.x, 32.0f);
+    size.y = std::max(size.y, 32.0f);
+    const ImVec2 c0 = ImGui::GetCursorScreenPos();
+    const ImVec2 c1(c0.x + size.x, c0.y + size.y);
+    view->canvas_min = c0;
+    view->canvas_max = c1;
+    view->hovered_valid = false;
+
+    ImGui::InvisibleButton("##stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                                ImGuiButtonFlags_MouseButtonMiddle);
+    const bool hovered = ImGui::IsItemHovered();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
+    dl->AddRectFilled(c0, c1, canvas_bg);
+    if (data.traced == nullptr) {
+        const char* msg = "rendering...";
+        dl->AddText(ImVec2(c0.x + 10, c0.y + 10), ImGui::GetColorU32(ImGuiCol_Text), msg);
+        return result;
+    }
+    const Traced& traced = *data.traced;
+    const Recording& rec = traced.recording;
+    const Framebuffer& image = data.partial ? *data.partial : traced.image;
+    const StepContext ctx = context_of(rec, data.step);
+
+    // --- Fit: on request, or to follow the current polygon ---------------------------------
+    if (view->zoom <= 0.0f) {
+        view->follow = true;
+        view->fitted_polygon.reset();
+    }
+    if (view->follow) {
+        if (view->mode == StageMode::polygon && ctx.polygon) {
+            if (view->zoom <= 0.0f || view->fitted_polygon != ctx.polygon) {
+                const Bounds b = polygon_bounds(rec, *ctx.polygon, image);
+                fit_view(view, size, b.x0, b.y0, b.x1, b.y1);
+                view->fitted_polygon = ctx.polygon;
+            }
+        } else if (view->zoom <= 0.0f) {
+            fit_view(view, size, 0, 0, image.width, image.height);
+        }
+    }
+    if (view->zoom <= 0.0f) fit_view(view, size, 0, 0, image.width, image.height);
+
+    // --- Input: wheel zooms at the mouse, right/middle drag (or left drag) pans, click jumps ---
+    ImGuiIO& io = ImGui::GetIO();
+    if (hovered && io.MouseWheel != 0.0f) {
+        const StageTransform before{ImVec2(c0.x + size.x / 2 - view->center.x * view->zoom,
+                                           c0.y + size.y / 2 + view->center.y * view->zoom),
+                                    view->zoom};
+        const ImVec2 at = before.to_image(io.MousePos);
+        const float factor = std::pow(1.2f, io.MouseWheel);
+        view->zoom = std::clamp(view->zoom * factor, 0.05f, 400.0f);
+        // Keep the image point under the mouse where it is.
+        view->center.x = at.x - (io.MousePos.x - (c0.x + size.x / 2)) / view->zoom;
+        view->center.y = at.y + (io.MousePos.y - (c0.y + size.y / 2)) / view->zoom;
+        view->follow = false;
+        result.edited = true;
+    }
+    const bool dragging = ImGui::IsItemActive() &&
+                          (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) ||
+                           ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) ||
+                           ImGui::IsMouseDragging(ImGuiMouseButton_Left, 4.0f));
+    if (dragging && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+        view->center.x -= io.MouseDelta.x / view->zoom;
+        view->center.y += io.MouseDelta.y / view->zoom;
+        view->follow = false;
+        result.edited = true;
+    }
+
+    const float s = view->zoom;
+    StageTransform T;
+    T.scale = s;
+    T.origin = ImVec2(std::round(c0.x + size.x / 2 - view->center.x * s), std::round(c0.y + size.y / 2 + view->center.y * s));
+    view->transform = T;
+
+    if (hovered) {
+        const ImVec2 p = T.to_image(io.MousePos);
+        const int hx = int(std::floor(p.x)), hy = int(std::floor(p.y));
+        if (hx >= 0 && hy >= 0 && hx < image.width && hy < image.height) {
+            view->hovered_valid = true;
+            view->hovered_x = hx;
+            view->hovered_y = hy;
+            if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && !ImGui::IsMouseDragging(ImGuiMouseButton_Left, 4.0f) &&
+                io.MouseDragMaxDistanceSqr[0] < 16.0f) {
+                result.jump_to = step_for_pixel(rec, hx, hy);
+            }
+        }
+    }
+
+    dl->PushClipRect(c0, c1, true);
+    // Visible cell range.
+    const ImVec2 lo = T.to_image(ImVec2(c0.x, c1.y));
+    const ImVec2 hi = T.to_image(ImVec2(c1.x, c0.y));
+    const int vx0 = std::max(0, int(std::floor(lo.x))), vy0 = std::max(0, int(std::floor(lo.y)));
+    const int vx1 = std::min(image.width, int(std::ceil(hi.x))), vy1 = std::min(image.height, int(std::ceil(hi.y)));
+    const bool cells = s >= view->cell_threshold;
+    const ImU32 empty_cell = ImGui::GetColorU32(ImGuiCol_WindowBg);
+    const ImU32 centre_dot = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+    const ImU32 grid_col = ImGui::GetColorU32(ImGuiCol_Border);
+
+    // The image's area (pending pixels are "empty": the window background).
+    dl->AddRectFilled(T.to_screen(0, image.height), T.to_screen(image.width, 0), empty_cell);
+    if (cells) {
+        for (int y = vy0; y < vy1; ++y) {
+            for (int x = vx0; x < vx1; ++x) {
+                const Rgba8& c = image.at(x, y);
+                if (c.a == 0) {
+                    // Pending: empty, with its sample point (x + 0.5, y + 0.5) marked.
+                    if (s >= 12.0f) dl->AddCircleFilled(T.cell_center(x, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
+                    continue;
+                }
+                dl->AddRectFilled(T.to_screen(x, y + 1), T.to_screen(x + 1, y), rgba(c));
+            }
+        }
+        if (view->grid && s >= 6.0f) {
+            for (int x = vx0; x <= vx1; ++x) dl->AddLine(T.to_screen(x, vy0), T.to_screen(x, vy1), grid_col, 1.0f);
+            for (int y = vy0; y <= vy1; ++y) dl->AddLine(T.to_screen(vx0, y), T.to_screen(vx1, y), grid_col, 1.0f);
+        }
+    } else if (data.partial_texture) {
+        dl->AddImage(data.partial_texture.id, T.to_screen(0, image.height), T.to_screen(image.width, 0), ImVec2(0, 0),
+                     ImVec2(1, 1));
+    }
+    dl->AddRect(T.to_screen(0, image.height), T.to_screen(image.width, 0), grid_col);
+
+    // --- Overlays: polygon outline and vertices, scanline with points 4 and 5, pixel p -------
+    const ImU32 ink = IM_COL32(20, 20, 20, 255);
+    const ImU32 halo = IM_COL32(255, 255, 255, 230);
+    const ImU32 accent = IM_COL32(0, 90, 200, 255);
+    const ImU32 hot = IM_COL32(220, 0, 90, 255);
+    const float thick = std::max(1.5f, style.FrameBorderSize + 2.0f) * std::max(1.0f, ImGui::GetFontSize() / 16.0f);
+    // Labels only where they do not pile up: the polygon must be a few letters wide on screen.
+    bool labels = true;
+    if (ctx.polygon) {
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        for (const WindowVertex& v : rec.polygon_vertices(rec.polygons[*ctx.polygon])) {
+            x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+        }
+        labels = std::max(x1 - x0, y1 - y0) * double(s) >= double(ImGui::GetFontSize()) * 4.0;
+    }
+    if (ctx.polygon && view->overlays) {
+        const PolygonTrace& poly = rec.polygons[*ctx.polygon];
+        const auto verts = rec.polygon_vertices(poly);
+        std::vector<ImVec2> pts;
+        double cx = 0, cy = 0;
+        for (const WindowVertex& v : verts) {
+            pts.push_back(T.to_screen(v.x, v.y));
+            cx += v.x;
+            cy += v.y;
+        }
+        if (!verts.empty()) {
+            cx /= double(verts.size());
+            cy /= double(verts.size());
+            dl->AddPolyline(pts.data(), int(pts.size()), halo, ImDrawFlags_Closed, thick + 2.0f);
+            dl->AddPolyline(pts.data(), int(pts.size()), ink, ImDrawFlags_Closed, thick);
+            const float r = ImGui::GetFontSize() * 0.9f;
+            for (std::size_t i = 0; i < verts.size(); ++i) {
+                const ImVec2 p = pts[i];
+                const ImVec2 cc = T.to_screen(cx, cy);
+                float dx = p.x - cc.x, dy = p.y - cc.y;
+                const float len = std::max(1e-3f, std::sqrt(dx * dx + dy * dy));
+                dx /= len;
+                dy /= len;
+                dl->AddCircleFilled(p, thick + 1.5f, ink);
+                if (labels) label(dl, ImVec2(p.x + dx * r * 1.3f, p.y + dy * r * 1.3f), vertex_name(verts[i]), IM_COL32_WHITE, ink);
+            }
+        }
+    }
+    if (ctx.scanline && view->overlays) {
+        const ScanlineTrace& sl = rec.scanlines[*ctx.scanline];
+        const double y = sl.y + 0.5;
+        // The covered cells of this scanline, outlined (the pixels this scanline fills).
+        for (int x = sl.x_begin; x < sl.x_end; ++x) {
+            if (!cells) break;
+            dl->AddRect(T.to_screen(x, sl.y + 1), T.to_screen(x + 1, sl.y), accent, 0.0f, 0, 1.5f);
+        }
+        const ImVec2 a = T.to_screen(std::min(sl.p4.x, double(sl.x_begin)) - 1.0, y);
+        const ImVec2 b = T.to_screen(std::max(sl.p5.x, double(sl.x_end)) + 1.0, y);
+        dl->AddLine(a, b, halo, thick + 2.0f);
+        dl->AddLine(a, b, accent, thick);
+        const float r = std::max(4.0f, ImGui::GetFontSize() * 0.3f);
+        for (int which = 4; which <= 5; ++which) {
+            const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
+            const ImVec2 p = T.to_screen(e.x, y);
+            dl->AddCircleFilled(p, r + 1.5f, halo);
+            dl->AddCircleFilled(p, r, accent);
+            if (labels) label(dl, ImVec2(p.x + (which == 4 ? -1.0f : 1.0f) * ImGui::GetFontSize() * 1.2f, p.y - ImGui::GetFontSize() * 0.9f),
+                  std::to_string(which), IM_COL32_WHITE, accent);
+        }
+    }
+    if (ctx.pixel && view->overlays) {
+        const PixelRecord& p = rec.pixels[*ctx.pixel];
+        const int y = rec.scanlines[p.scanline].y;
+        const ImVec2 a = T.to_screen(p.x, y + 1), b = T.to_screen(p.x + 1, y);
+        const float grow = cells ? 0.0f : 3.0f;
+        dl->AddRect(ImVec2(a.x - grow - 1, a.y - grow - 1), ImVec2(b.x + grow + 1, b.y + grow + 1), halo, 0.0f, 0, thick + 2.0f);
+        dl->AddRect(ImVec2(a.x - grow, a.y - grow), ImVec2(b.x + grow, b.y + grow), hot, 0.0f, 0, thick);
+        if (labels) label(dl, ImVec2((a.x + b.x) / 2, b.y + ImGui::GetFontSize() * 0.9f + grow), "p", IM_COL32_WHITE, hot);
+    }
+    dl->PopClipRect();
+    return result;
+}
+
+}  // namespace shadestep::ui

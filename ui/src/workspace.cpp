@@ -1,0 +1,232 @@
+#include "shadestep/ui/workspace.hpp"
+
+#include "shadestep/ui/controls_panel.hpp"
+#include "shadestep/ui/inspector.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace shadestep::ui {
+
+namespace {
+
+constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+void place(ImVec2 pos, ImVec2 size) {
+    ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
+    ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+}
+
+// At most one image goes to the GPU per frame (an 800x800 upload costs a few milliseconds in
+// llvmpipe): when a render lands with five new images, they arrive over five frames instead of
+// one long frame. Returns true when it uploaded something.
+bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache* cache) {
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Framebuffer* img = snap.images[i].get();
+        if (img == nullptr) continue;
+        if (cache->uploaded[i] == img && cache->uploaded_generation[i] == snap.generation) continue;
+        cache->images[i] = textures.upload(std::string("method-") + std::to_string(i), *img);
+        cache->uploaded[i] = img;
+        cache->uploaded_generation[i] = snap.generation;
+        return true;
+    }
+    const Framebuffer* ref = snap.reference.image.get();
+    if (ref == nullptr) {
+        cache->reference = Texture{};
+        cache->diff = Texture{};
+        cache->uploaded_reference = nullptr;
+        cache->diff_summary.clear();
+        return false;
+    }
+    if (cache->uploaded_reference == ref && cache->reference_generation == snap.generation) {
+        if (snap.diff && cache->diff_source != snap.diff.get()) {
+            cache->diff = textures.upload("diff", *snap.diff);
+            cache->diff_source = snap.diff.get();
+            return true;
+        }
+        return false;
+    }
+    cache->reference = textures.upload("reference", *ref);
+    cache->uploaded_reference = ref;
+    cache->reference_generation = snap.generation;
+    cache->diff = Texture{};
+    cache->diff_source = nullptr;
+    cache->diff_summary = snap.diff_summary;
+    return true;
+}
+
+void help_window(AppState* s) {
+    if (!s->show_help) return;
+    const ImVec2 ds = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(ds.x / 2, ds.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.97f);
+    if (ImGui::Begin("Keys", &s->show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            for (const KeyHelp& k : key_help()) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(k.keys);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(k.action);
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
+}  // namespace
+
+void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache) {
+    session.poll();
+    const Snapshot& snap = session.view();
+    const Traced* traced = snap.traced.get();
+    const Recording* rec = traced ? &traced->recording : nullptr;
+
+    // Keys queued by the app.
+    for (Key k : s->pending_keys) {
+        if (k == Key::save_state) {
+            const std::filesystem::path path = s->state_path.empty() ? std::filesystem::path("shadestep-state.json") : s->state_path;
+            const Result<bool> r = save_state_file(path, *s, session.path(), session.controls());
+            s->message = r ? "state saved to " + path.string() : r.error().message();
+            continue;
+        }
+        handle_key(k, s, rec);
+    }
+    s->pending_keys.clear();
+
+    // Playback and the step's bounds.
+    if (rec != nullptr) {
+        s->step = advance(*rec, std::min(s->step, last_step(*rec)), &s->playback, double(ImGui::GetIO().DeltaTime));
+        s->step = std::min(s->step, last_step(*rec));
+        cache->partial.update(*traced, snap.generation, s->step);
+    }
+    const bool uploaded = upload_images(snap, textures, cache);
+
+    const ImVec2 ds = ImGui::GetIO().DisplaySize;
+    const float font = ImGui::GetFontSize();
+    float top = 0.0f;
+    if (s->panels.toolbar) {
+        ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(ds.x, 0.0f), ImGuiCond_Always);
+        ImGui::Begin("shadestep", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_AlwaysAutoResize);
+        TransportBar(rec, session.status(), s);
+        cache->toolbar_height = ImGui::GetWindowHeight();
+        ImGui::End();
+        top = cache->toolbar_height;
+    }
+    float left = 0.0f;
+    if (s->panels.controls) {
+        const float w = std::clamp(ds.x * 0.22f, font * 15.0f, font * 24.0f);
+        place(ImVec2(0, top), ImVec2(w, ds.y - top));
+        ImGui::Begin("Scene controls", nullptr, kFixed);
+        SceneControls c = session.controls();
+        if (snap.scene) ImGui::TextWrapped("%s", snap.scene->name.c_str());
+        if (SceneControlsPanel(&c, snap)) session.set_controls(c);
+        ImGui::End();
+        left = w;
+    }
+    const ImVec2 main_pos(left, top), main_size(ds.x - left, ds.y - top);
+
+    if (s->tab == Tab::step) {
+        float stage_w = main_size.x;
+        if (s->panels.inspector) stage_w = std::floor(main_size.x * (s->presentation ? 0.42f : 0.52f));
+        place(main_pos, ImVec2(stage_w, main_size.y));
+        ImGui::Begin("Stage", nullptr, kFixed);
+        {
+            // Header widgets, wrapping to a new line rather than running off the panel.
+            auto next = [](const char* label, float extra) {
+                ImGui::SameLine();
+                const float w = ImGui::CalcTextSize(label).x + extra;
+                if (ImGui::GetContentRegionAvail().x < w) ImGui::NewLine();
+            };
+            const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
+            int mode = int(s->stage.mode);
+            if (ImGui::RadioButton("Polygon", mode == 0)) mode = 0;
+            next("Whole mesh", box);
+            if (ImGui::RadioButton("Whole mesh", mode == 1)) mode = 1;
+            if (mode != int(s->stage.mode)) {
+                s->stage.mode = StageMode(mode);
+                s->stage.zoom = 0.0f;
+            }
+            next("Grid", box);
+            ImGui::Checkbox("Grid", &s->stage.grid);
+            next("Overlays", box);
+            ImGui::Checkbox("Overlays", &s->stage.overlays);
+            next("Fit", ImGui::GetStyle().FramePadding.x * 2);
+            if (ImGui::Button("Fit")) s->stage.zoom = 0.0f;
+            next("000.0 px/cell", 0);
+            ImGui::TextDisabled("%.3g px/cell", double(s->stage.zoom));
+            if (s->stage.hovered_valid && rec) {
+                const Rgba8 c = traced->image.at(s->stage.hovered_x, s->stage.hovered_y);
+                char buf[64];
+                std::snprintf(buf, sizeof buf, "(%d, %d) = %d %d %d", s->stage.hovered_x, s->stage.hovered_y, c.r, c.g, c.b);
+                next(buf, 0);
+                ImGui::TextUnformatted(buf);
+            }
+            StageData data;
+            data.traced = traced;
+            data.partial = traced ? &cache->partial.image() : nullptr;
+            data.step = s->step;
+            if (traced && s->stage.zoom < s->stage.cell_threshold && cache->partial_uploaded != cache->partial.revision() &&
+                (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
+                cache->partial_texture = textures.upload("partial", cache->partial.image());
+                cache->partial_uploaded = cache->partial.revision();
+            }
+            data.partial_texture = cache->partial_texture;
+            if (!traced && !snap.trace_error.empty()) {
+                ImGui::TextWrapped("No recording: %s", snap.trace_error.c_str());
+            }
+            const StageResult r = StagePanel(data, &s->stage);
+            if (r.jump_to) {
+                s->step = *r.jump_to;
+                s->playback.playing = false;
+            }
+        }
+        ImGui::End();
+        if (s->panels.inspector) {
+            place(ImVec2(main_pos.x + stage_w, main_pos.y), ImVec2(main_size.x - stage_w, main_size.y));
+            ImGui::Begin("Inspector", nullptr, kFixed | ImGuiWindowFlags_HorizontalScrollbar);
+            InspectorData d;
+            d.traced = traced;
+            d.scene = snap.scene.get();
+            d.controls = snap.controls;
+            d.step = s->step;
+            InspectorPanel(d, &s->inspector);
+            ImGui::End();
+        }
+    } else if (s->tab == Tab::compare) {
+        place(main_pos, main_size);
+        ImGui::Begin("Compare", nullptr, kFixed);
+        CompareData d;
+        d.snapshot = &snap;
+        d.images = cache->images;
+        d.reference = cache->reference;
+        d.diff = cache->diff;
+        d.diff_image = cache->diff ? snap.diff.get() : nullptr;
+        d.diff_summary = cache->diff_summary;
+        ComparePanel(d, &s->compare);
+        ImGui::End();
+    } else {
+        place(main_pos, main_size);
+        ImGui::Begin("Mach bands", nullptr, kFixed);
+        MachData d;
+        d.snapshot = &snap;
+        d.images = cache->images;
+        if (rec) {
+            const StepContext ctx = context_of(*rec, s->step);
+            if (ctx.scanline) d.current_row = rec->scanlines[*ctx.scanline].y;
+            if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
+        }
+        s->mach.compact = s->presentation;
+        MachPanel(d, &s->mach);
+        ImGui::End();
+    }
+    help_window(s);
+}
+
+}  // namespace shadestep::ui
