@@ -6,6 +6,7 @@
 #include "shadestep/scene.hpp"
 
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace shadestep::testing {
@@ -32,6 +33,7 @@ inline Scene pixel_scene(int width, int height, Method method) {
 
 // Append a polygon with its own vertices (positions and normals given per corner).
 inline void add_polygon(Mesh& m, const std::vector<glm::vec3>& corners, const std::vector<glm::vec3>& normals = {}) {
+    if (!normals.empty() && normals.size() != corners.size()) throw std::invalid_argument("add_polygon: one normal per corner");
     Polygon p;
     p.first = std::uint32_t(m.indices.size());
     p.count = std::uint32_t(corners.size());

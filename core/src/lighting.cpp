@@ -108,7 +108,8 @@ glm::vec4 fixed_function(const LightingSetup& s, glm::vec3 P, glm::vec3 N, Illum
 // The deck's fragment shader, line by line (light 0 only, local viewer, no attenuation or spot).
 glm::vec4 deck_shader(const LightingSetup& s, glm::vec3 P, glm::vec3 N, bool clamped, Illumination* ex) {
     const Material& m = s.material;
-    const Light light0 = s.lights.empty() ? Light{} : s.lights.front();  // gl_LightSource[0] keeps its state
+    static const Light kUnsetLight0{};  // gl_LightSource[0] keeps its state (referenced, not copied per pixel)
+    const Light& light0 = s.lights.empty() ? kUnsetLight0 : s.lights.front();
     LightTerms t;
     const glm::vec3 normv = normalize_or_zero(N);                                  // normalize(normal)
     t.L = normalize_or_zero(glm::vec3(light0.position) - P);                       // lightv

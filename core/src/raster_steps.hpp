@@ -10,9 +10,37 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <span>
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 
 namespace shadestep::detail {
+
+// color.hpp's unorm8 and depth24, with the rounding done inline by cvtss2si where the CPU has
+// it, instead of a call to nearbyintf: both round to nearest, ties to even, in the current
+// rounding mode, and give the same integer for every float in [0, 2^24] (checked exhaustively),
+// which holds every product below.
+inline std::uint32_t round_even(float v) {
+#if defined(__SSE__) || defined(__x86_64__)
+    return std::uint32_t(_mm_cvtss_si32(_mm_set_ss(v)));
+#else
+    return std::uint32_t(std::nearbyint(v));
+#endif
+}
+inline Rgba8 rgba8(const glm::vec4& c) {
+    auto channel = [](float v) {
+        const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // NaN fails v > 0
+        return std::uint8_t(round_even(clamped * 255.0f));
+    };
+    return {channel(c.r), channel(c.g), channel(c.b), channel(c.a)};
+}
+inline std::uint32_t depth24_of(double z_window) {
+    const float z = float(z_window);
+    const float clamped = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+    return round_even(clamped * 16777215.0f);
+}
 
 struct ShadeContext {
     Method method = Method::gouraud;
@@ -42,8 +70,11 @@ inline void apply_perspective(Interpolation interpolation, double a, double b, d
 
 // Step 1: interpolate along the edge top-bottom to the scanline at height yc (points 4 and 5):
 //   I4 = (y4 - y2)/(y1 - y2) I1 + (y1 - y4)/(y1 - y2) I2   with 1 = top, 2 = bottom.
+// `colour` / `normal`: whether I (Gouraud, color) and N, P (Phong) are wanted; the fast path
+// leaves out what its method does not read (each attribute is interpolated on its own, so the
+// others are the same either way); a recording always has them all.
 inline EdgePoint edge_point(std::span<const WindowVertex> v, std::uint16_t top, std::uint16_t bottom, double yc,
-                            Interpolation interpolation) {
+                            Interpolation interpolation, bool colour = true, bool normal = true) {
     const WindowVertex& T = v[top];
     const WindowVertex& B = v[bottom];
     EdgePoint e;
@@ -61,31 +92,42 @@ inline EdgePoint edge_point(std::span<const WindowVertex> v, std::uint16_t top, 
     e.z = e.s_top * T.z + e.s_bottom * B.z;  // depth is screen-linear in OpenGL
     apply_perspective(interpolation, e.s_top, e.s_bottom, T.q, B.q, &e.w_top, &e.w_bottom, &e.q);
     const float wt = float(e.w_top), wb = float(e.w_bottom);
-    e.I = wt * T.I + wb * B.I;
-    e.N = wt * T.N + wb * B.N;
-    e.P = wt * T.P + wb * B.P;
+    if (colour) e.I = wt * T.I + wb * B.I;
+    if (normal) {
+        e.N = wt * T.N + wb * B.N;
+        e.P = wt * T.P + wb * B.P;
+    }
     return e;
 }
 
 // Step 2: interpolate along the scanline from point 4 to point 5 at pixel x (centre xp = x + 0.5):
 //   Ip = (x5 - xp)/(x5 - x4) I4 + (xp - x4)/(x5 - x4) I5   (and Np the same way for Phong)
 // then shade: flat -> the polygon's colour; Gouraud / color -> Ip; Phong -> the model at (Pp, Np).
-// Depth test and framebuffer write are the caller's.
-inline PixelSample shade_pixel(const ShadeContext& ctx, const glm::vec4& flat_I, const ScanlineTrace& s, int x) {
-    PixelSample p;
-    p.x = x;
-    p.y = s.y;
+// Depth test and framebuffer write are the caller's. In three pieces so that the fast path can
+// test depth before shading (span_weights, then shade_at) and still run exactly these lines.
+
+// The screen weights of points 4 and 5 at pixel x, and the depth there (screen-linear).
+struct SpanWeights {
+    double a4 = 1.0, a5 = 0.0;  // a span of zero width (a pixel at a vertex) takes point 4's values
+    double z = 0.0;
+};
+inline SpanWeights span_weights(const ScanlineTrace& s, int x) {
+    SpanWeights w;
     const double xp = double(x) + 0.5;
     const double dx = s.p5.x - s.p4.x;
-    double a4 = 1.0, a5 = 0.0;  // a span of zero width (a pixel at a vertex) takes point 4's values
     if (dx != 0.0) {
-        a4 = (s.p5.x - xp) / dx;
-        a5 = (xp - s.p4.x) / dx;
+        w.a4 = (s.p5.x - xp) / dx;
+        w.a5 = (xp - s.p4.x) / dx;
     }
-    p.t = a5;
-    p.z = a4 * s.p4.z + a5 * s.p5.z;
+    w.z = w.a4 * s.p4.z + w.a5 * s.p5.z;
+    return w;
+}
+
+// Fills p.w4, p.w5, p.I / p.N, p.P and p.color from the weights.
+inline void shade_at(const ShadeContext& ctx, const glm::vec4& flat_I, const ScanlineTrace& s, const SpanWeights& a,
+                     PixelSample& p) {
     double q = 1.0;
-    apply_perspective(ctx.interpolation, a4, a5, s.p4.q, s.p5.q, &p.w4, &p.w5, &q);
+    apply_perspective(ctx.interpolation, a.a4, a.a5, s.p4.q, s.p5.q, &p.w4, &p.w5, &q);
     const float w4 = float(p.w4), w5 = float(p.w5);
     switch (ctx.method) {
         case Method::flat:
@@ -106,7 +148,17 @@ inline PixelSample shade_pixel(const ShadeContext& ctx, const glm::vec4& flat_I,
             break;
         }
     }
-    p.rgba = to_rgba8(p.color);
+}
+
+inline PixelSample shade_pixel(const ShadeContext& ctx, const glm::vec4& flat_I, const ScanlineTrace& s, int x) {
+    PixelSample p;
+    p.x = x;
+    p.y = s.y;
+    const SpanWeights a = span_weights(s, x);
+    p.t = a.a5;
+    p.z = a.z;
+    shade_at(ctx, flat_I, s, a, p);
+    p.rgba = rgba8(p.color);  // to_rgba8
     return p;
 }
 

@@ -14,7 +14,11 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace shadestep {
 
@@ -63,20 +67,71 @@ struct ClipVertex {
     std::uint32_t mesh_vertex = 0;
 };
 
-// Per mesh vertex, computed once per render (OpenGL lights each vertex it is sent).
-struct VertexData {
+// Per mesh position, computed once per render: eye and clip space, and where the vertex stage puts
+// it on screen (perspective division and viewport, as draw_polygon does for an unclipped corner).
+struct PositionData {
     glm::vec4 clip{0};
     glm::vec3 P{0};
+    unsigned clip_code = 0;  // planes the position is outside of (Rasterizer::clip_code)
+    float x = 0, y = 0, z = 0, q = 1;  // window coordinates and 1/w, as floats (WindowVertex widens them)
+    std::int64_t x_fixed = 0, y_fixed = 0;
+};
+
+// Per mesh vertex, computed once per render (OpenGL lights each vertex it is sent).
+struct VertexData {
+    std::uint32_t position = 0;  // into the positions
     glm::vec3 N{0};
     glm::vec4 I{0};
 };
 
+// Everything the polygons share, read-only while they are drawn (by one thread or several).
+struct Prepared {
+    ShadeContext ctx;
+    std::vector<PositionData> positions;
+    std::vector<VertexData> vertices;
+};
+
+// Run f(begin, end) over [0, n) cut into `threads` contiguous ranges, the first on this thread.
+template <class F>
+void parallel_ranges(std::size_t n, int threads, F f) {
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads), n / 4096 + 1));
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < parts; ++t) pool.emplace_back([&f, n, parts, t] { f(n * t / parts, n * (t + 1) / parts); });
+    f(0, n / parts);
+    for (std::thread& th : pool) th.join();
+}
+
 struct NullSink {
-    static constexpr bool enabled = false;
+    static constexpr bool enabled = false;  // nothing recorded: the fast path
+    static constexpr bool draws = true;     // pixels shaded and written
     void polygon(const PolygonView&) {}
     void scanline(const ScanlineTrace&) {}
     void pixel(const PixelSample&) {}
     bool stopped() const { return false; }
+};
+
+// A dry run before a full recording: how many polygons, vertices, scanlines and pixels it will
+// hold, from the same walk over the polygons and rows without shading a pixel, so that the
+// recording's arrays are allocated once at their final size (and a recording over the memory
+// cap fails before anything is recorded).
+struct CountingSink {
+    static constexpr bool enabled = false;
+    static constexpr bool draws = false;
+    std::size_t polygons = 0, vertices = 0, scanlines = 0, pixels = 0;
+    void polygon(const PolygonView& view) {
+        ++polygons;
+        vertices += view.vertices.size();
+    }
+    void scanline(const ScanlineTrace& s) {
+        ++scanlines;
+        pixels += std::size_t(s.x_end - s.x_begin);
+    }
+    void pixel(const PixelSample&) {}
+    bool stopped() const { return false; }
+    std::size_t bytes() const {  // as Recorder::account adds them up
+        return polygons * (sizeof(PolygonTrace) + sizeof(Step)) + vertices * sizeof(WindowVertex) +
+               scanlines * (sizeof(ScanlineTrace) + sizeof(Step)) + pixels * (sizeof(PixelRecord) + sizeof(Step));
+    }
 };
 
 // Records what the filter asks for. A polygon (or scanline) is committed lazily, when the first
@@ -84,6 +139,7 @@ struct NullSink {
 class Recorder {
 public:
     static constexpr bool enabled = true;
+    static constexpr bool draws = true;
     Recorder(Recording& r, const TraceFilter& f) : rec_(r), filter_(f) {}
 
     void polygon(const PolygonView& view) {
@@ -157,44 +213,139 @@ private:
     std::size_t bytes_ = 0;
 };
 
-class Rasterizer {
-public:
-    explicit Rasterizer(const Scene& scene) : scene_(scene) {
-        const glm::mat4 MV = scene.camera.modelview();
-        const glm::mat4 MVP = scene.camera.projection(scene.viewport) * MV;
-        const glm::mat3 NM = normal_matrix(MV);
-        ctx_.method = scene.shading.method;
-        ctx_.interpolation = scene.shading.interpolation;
-        ctx_.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
+// The clip code of a vertex: bit i set when it is outside plane i (x > w, x < -w, y > w, y < -w,
+// z < -w, z > w: right, left, top, bottom, near, far), Mesa's order.
+unsigned clip_code(const glm::vec4& c) {
+    return (c.x > c.w ? 1u : 0u) | (c.x < -c.w ? 2u : 0u) | (c.y > c.w ? 4u : 0u) | (c.y < -c.w ? 8u : 0u) |
+           (c.z < -c.w ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
+}
 
-        // Per vertex: eye-space position and normal (the normal matrix applied; GL_NORMALIZE
-        // renormalizes for fixed function only: the deck's vertex shader passes it on as it is),
-        // clip-space position, and the vertex colour I the method needs.
-        const Mesh& mesh = scene.mesh;
-        vertices_.resize(mesh.vertices.size());
-        for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-            const glm::vec4 obj(mesh.positions[mesh.vertices[i].position], 1.0f);
-            VertexData& d = vertices_[i];
+// Per vertex: eye-space position and normal (the normal matrix applied; GL_NORMALIZE
+// renormalizes for fixed function only: the deck's vertex shader passes it on as it is),
+// clip-space position, and the vertex colour I the method needs. Split over `threads` by range.
+Prepared prepare(const Scene& scene, int threads) {
+    Prepared pr;
+    const glm::mat4 MV = scene.camera.modelview();
+    const glm::mat4 MVP = scene.camera.projection(scene.viewport) * MV;
+    const glm::mat3 NM = normal_matrix(MV);
+    ShadeContext& ctx = pr.ctx;
+    ctx.method = scene.shading.method;
+    ctx.interpolation = scene.shading.interpolation;
+    ctx.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
+
+    const Mesh& mesh = scene.mesh;
+    pr.positions.resize(mesh.positions.size());
+    parallel_ranges(mesh.positions.size(), threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const glm::vec4 obj(mesh.positions[i], 1.0f);
+            PositionData& d = pr.positions[i];
             d.P = glm::vec3(MV * obj);
-            d.N = NM * mesh.vertices[i].normal;
-            if (scene.normalize && ctx_.method != Method::phong) d.N = normalize_or_zero(d.N);
             d.clip = transform_mad(MVP, obj);
-            if (ctx_.method == Method::gouraud || ctx_.method == Method::flat)
-                d.I = illuminate(ctx_.lighting, d.P, d.N);  // step 2 of the deck's Gouraud procedure
-            else if (ctx_.method == Method::color)
-                d.I = obj;  // vertex_color = gl_Vertex.xyz
+            d.clip_code = clip_code(d.clip);
+            // Perspective division and the viewport for a corner the clipper leaves alone
+            // (llvmpipe's fused viewport transform, ndc_to_window); meaningless when w <= 0.
+            const float inv_w = 1.0f / d.clip.w;
+            const glm::vec3 win = ndc_to_window(scene.viewport, glm::vec3(d.clip) * inv_w);
+            d.x = win.x;
+            d.y = win.y;
+            d.z = win.z;
+            d.q = inv_w;
+            if (std::isfinite(win.x) && std::isfinite(win.y)) {
+                d.x_fixed = std::llrint(double(win.x) * kSubpixelOne);
+                d.y_fixed = std::llrint(double(win.y) * kSubpixelOne);
+            }
+        }
+    });
+
+    // The lighting of a vertex depends on its position and normal only: a vertex that repeats
+    // both of the first vertex at its position (the deck's strips send each point up to four
+    // times) takes that vertex's result instead of evaluating the same model again.
+    const bool lit = ctx.method == Method::gouraud || ctx.method == Method::flat;
+    pr.vertices.resize(mesh.vertices.size());
+    std::vector<std::uint32_t> first_at(lit ? mesh.positions.size() : 0, ~std::uint32_t(0));
+    parallel_ranges(mesh.vertices.size(), threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            VertexData& d = pr.vertices[i];
+            d.position = mesh.vertices[i].position;
+            d.N = NM * mesh.vertices[i].normal;
+            if (scene.normalize && ctx.method != Method::phong) d.N = normalize_or_zero(d.N);
+            if (ctx.method == Method::color) d.I = glm::vec4(mesh.positions[d.position], 1.0f);  // vertex_color = gl_Vertex.xyz
+        }
+    });
+    if (!lit) return pr;
+    // Flat shading reads the colour of one corner per polygon only (its provoking vertex, as
+    // run() and draw_polygon pick it; none at the centroid, which is lit per polygon): the other
+    // vertices are not lit at all.
+    std::vector<std::uint8_t> read;
+    if (ctx.method == Method::flat) {
+        read.assign(pr.vertices.size(), 0);
+        const FlatVertex where = scene.shading.flat_vertex;
+        if (where != FlatVertex::centroid) {
+            const bool last = where == FlatVertex::last;
+            for (const Polygon& poly : mesh.polygons) {
+                if (poly.count == 0) continue;
+                const auto corners = mesh.corners(poly);
+                if (poly.count > 3 && scene.shading.polygon_fill == PolygonFill::fan) {
+                    for (std::uint32_t c = 1; c + 1 < poly.count; ++c) read[last ? corners[c + 1] : corners[0]] = 1;
+                } else {
+                    read[last ? corners[poly.count - 1] : corners[0]] = 1;
+                }
+            }
         }
     }
+    auto needed = [&](std::size_t i) { return read.empty() || read[i] != 0; };
+    for (std::size_t i = 0; i < pr.vertices.size(); ++i) {
+        std::uint32_t& f = first_at[pr.vertices[i].position];
+        if (f == ~std::uint32_t(0) && needed(i)) f = std::uint32_t(i);
+    }
+    auto repeats = [&](std::size_t i) {
+        const std::uint32_t f = first_at[pr.vertices[i].position];
+        return f != i && f != ~std::uint32_t(0) && std::memcmp(&pr.vertices[f].N, &pr.vertices[i].N, sizeof(glm::vec3)) == 0;
+    };
+    parallel_ranges(pr.vertices.size(), threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            VertexData& d = pr.vertices[i];
+            if (needed(i) && !repeats(i)) d.I = illuminate(ctx.lighting, pr.positions[d.position].P, d.N);  // step 2 of the deck's Gouraud procedure
+        }
+    });
+    parallel_ranges(pr.vertices.size(), threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            if (needed(i) && repeats(i)) pr.vertices[i].I = pr.vertices[first_at[pr.vertices[i].position]].I;
+    });
+    return pr;
+}
+
+// Which rows a rasterizer fills: blocks of kBandRows rows dealt round-robin to `count` threads
+// (band `index` owns the blocks index, index + count, ...), so that a surface filling only part
+// of the window still keeps every thread busy. One band (count 1) owns every row.
+struct Band {
+    static constexpr int kBandRows = 16;
+    int origin = 0;  // the viewport's first row
+    int count = 1, index = 0;
+    bool owns(std::int64_t row) const { return ((row - origin) / kBandRows) % count == index; }
+    // The first owned row at or after `row` (row >= origin).
+    std::int64_t next_owned(std::int64_t row) const {
+        const std::int64_t block = (row - origin) / kBandRows;
+        const std::int64_t skip = (index - block % count + count) % count;
+        return skip == 0 ? row : origin + (block + skip) * kBandRows;
+    }
+};
+
+class Rasterizer {
+public:
+    Rasterizer(const Scene& scene, const Prepared& prepared, Band band)
+        : scene_(scene), ctx_(prepared.ctx), positions_(prepared.positions), vertices_(prepared.vertices), band_(band) {}
 
     const ShadeContext& context() const { return ctx_; }
 
-    // Returns false when cancelled through `control`.
+    // Returns false when cancelled through `control`. Only band 0 reports progress.
     template <class Sink>
     bool run(Framebuffer& fb, Sink& sink, RenderControl* control) {
         const Mesh& mesh = scene_.mesh;
+        const bool report = band_.index == 0;
         for (std::uint32_t k = 0; k < mesh.polygons.size(); ++k) {
             if (control) {
-                control->polygons_done.store(k, std::memory_order_relaxed);
+                if (report) control->polygons_done.store(k, std::memory_order_relaxed);
                 if (control->cancel.load(std::memory_order_relaxed)) return false;
             }
             const Polygon& poly = mesh.polygons[k];
@@ -213,7 +364,7 @@ public:
             }
             if (sink.stopped()) return true;
         }
-        if (control) control->polygons_done.store(mesh.polygons.size(), std::memory_order_relaxed);
+        if (control && report) control->polygons_done.store(mesh.polygons.size(), std::memory_order_relaxed);
         return true;
     }
 
@@ -226,12 +377,24 @@ private:
         info.polygon = polygon_counter_++;
         info.source_polygon = source;
 
-        // Gather the corners in clip space.
-        clip_a_.clear();
+        // Gather the corners and their clip codes (computed once per position, see prepare()).
+        corner_vertex_.clear();
+        unsigned outside_all = 0x3f, outside_any = 0;
+        bool w_positive = true;
         for (std::uint32_t c : order) {
             const std::uint32_t v = corners[c];
-            const VertexData& d = vertices_[v];
-            clip_a_.push_back(ClipVertex{d.clip, d.I, d.N, d.P, int(c) + 1, v});
+            const PositionData& pd = positions_[vertices_[v].position];
+            corner_vertex_.push_back(v);
+            outside_all &= pd.clip_code;
+            outside_any |= pd.clip_code;
+            w_positive = w_positive && pd.clip.w > 0.0f;
+        }
+        const bool inside = outside_any == 0;  // the usual case: nothing to clip
+
+        // The fast path of a multi-threaded render: a polygon with no row in this thread's band
+        // is left to the others before anything else is computed for it.
+        if constexpr (!Sink::enabled) {
+            if (inside && w_positive && band_.count > 1 && !touches_band()) return;
         }
 
         // Flat shading: the single evaluation, at a vertex or at the centroid.
@@ -240,65 +403,92 @@ private:
             const FlatVertex where = scene_.shading.flat_vertex;
             if (where == FlatVertex::centroid) {
                 glm::vec3 P(0.0f), N(0.0f);
-                for (const ClipVertex& cv : clip_a_) {
-                    P += cv.P;
-                    N += cv.N;
+                for (std::uint32_t v : corner_vertex_) {
+                    P += positions_[vertices_[v].position].P;
+                    N += vertices_[v].N;
                 }
-                P /= float(clip_a_.size());
+                P /= float(corner_vertex_.size());
                 info.flat_source = FlatSource::centroid;
                 info.flat_P = P;
                 info.flat_N = normalize_or_zero(N);
                 flat_I = illuminate(ctx_.lighting, info.flat_P, info.flat_N);
             } else {
-                const std::size_t i = where == FlatVertex::last ? clip_a_.size() - 1 : 0;
+                const std::size_t i = where == FlatVertex::last ? corner_vertex_.size() - 1 : 0;
+                const VertexData& d = vertices_[corner_vertex_[i]];
                 info.flat_source = FlatSource::vertex;
-                info.flat_corner = std::uint32_t(clip_a_[i].label - 1);
-                info.flat_P = clip_a_[i].P;
-                info.flat_N = clip_a_[i].N;
-                flat_I = clip_a_[i].I;
+                info.flat_corner = order[i];
+                info.flat_P = positions_[d.position].P;
+                info.flat_N = d.N;
+                flat_I = d.I;
             }
             info.flat_I = flat_I;
         }
 
-        // Clip to the view volume, as Mesa's draw module does (draw_pipe_clip.c): only against the
-        // planes some corner is outside of, in its plane order, from the corners' own clip codes.
-        unsigned outside_all = 0x3f, outside_any = 0;
-        for (const ClipVertex& cv : clip_a_) {
-            const unsigned code = clip_code(cv.clip);
-            outside_all &= code;
-            outside_any |= code;
-        }
-        bool culled = outside_all != 0;  // wholly outside one plane
-        for (int plane = 0; plane < 6 && !culled; ++plane) {
-            if (!(outside_any & (1u << plane))) continue;
-            clip_against(plane);
-            info.clipped = true;
-            culled = clip_a_.size() < 3;
-        }
-        for (const ClipVertex& cv : clip_a_) culled = culled || !(cv.clip.w > 0.0f);
-
-        // Perspective division and the viewport: window coordinates, snapped copies for coverage.
         window_.clear();
-        if (!culled) {
-            for (const ClipVertex& cv : clip_a_) {
-                const float inv_w = 1.0f / cv.clip.w;
-                // Vertices from the vertex stage: llvmpipe's fused viewport transform (ndc_to_window);
-                // vertices made by the clipper: its own C code, (x * (1/w)) * scale + translate, unfused.
-                const glm::vec3 win = cv.label != 0 ? ndc_to_window(scene_.viewport, glm::vec3(cv.clip) * inv_w)
-                                                    : clipper_window(glm::vec3(cv.clip), inv_w);
-                WindowVertex w;
-                w.label = cv.label;
-                w.mesh_vertex = cv.mesh_vertex;
-                w.x = win.x;
-                w.y = win.y;
-                w.z = win.z;
-                w.q = inv_w;
-                w.x_fixed = std::llrint(double(win.x) * kSubpixelOne);
-                w.y_fixed = std::llrint(double(win.y) * kSubpixelOne);
-                w.I = ctx_.method == Method::flat ? flat_I : cv.I;
-                w.N = cv.N;
-                w.P = cv.P;
-                window_.push_back(w);
+        bool culled = false;
+        if (inside) {
+            // Nothing to clip: the corners' window coordinates are their positions' (prepare()).
+            culled = !w_positive;
+            if (!culled) {
+                for (std::size_t i = 0; i < corner_vertex_.size(); ++i) {
+                    const VertexData& d = vertices_[corner_vertex_[i]];
+                    const PositionData& pd = positions_[d.position];
+                    WindowVertex w;
+                    w.label = int(order[i]) + 1;
+                    w.mesh_vertex = corner_vertex_[i];
+                    w.x = pd.x;
+                    w.y = pd.y;
+                    w.z = pd.z;
+                    w.q = pd.q;
+                    w.x_fixed = pd.x_fixed;
+                    w.y_fixed = pd.y_fixed;
+                    w.I = ctx_.method == Method::flat ? flat_I : d.I;
+                    w.N = d.N;
+                    w.P = pd.P;
+                    window_.push_back(w);
+                }
+            }
+        } else {
+            // Clip to the view volume, as Mesa's draw module does (draw_pipe_clip.c): only against the
+            // planes some corner is outside of, in its plane order, from the corners' own clip codes.
+            clip_a_.clear();
+            for (std::size_t i = 0; i < corner_vertex_.size(); ++i) {
+                const std::uint32_t v = corner_vertex_[i];
+                const VertexData& d = vertices_[v];
+                const PositionData& pd = positions_[d.position];
+                clip_a_.push_back(ClipVertex{pd.clip, d.I, d.N, pd.P, int(order[i]) + 1, v});
+            }
+            culled = outside_all != 0;  // wholly outside one plane
+            for (int plane = 0; plane < 6 && !culled; ++plane) {
+                if (!(outside_any & (1u << plane))) continue;
+                clip_against(plane);
+                info.clipped = true;
+                culled = clip_a_.size() < 3;
+            }
+            for (const ClipVertex& cv : clip_a_) culled = culled || !(cv.clip.w > 0.0f);
+
+            // Perspective division and the viewport: window coordinates, snapped copies for coverage.
+            if (!culled) {
+                for (const ClipVertex& cv : clip_a_) {
+                    const float inv_w = 1.0f / cv.clip.w;
+                    // Vertices from the vertex stage: llvmpipe's fused viewport transform (ndc_to_window);
+                    // vertices made by the clipper: its own C code, (x * (1/w)) * scale + translate, unfused.
+                    const glm::vec3 win = cv.label != 0 ? ndc_to_window(scene_.viewport, glm::vec3(cv.clip) * inv_w)
+                                                        : clipper_window(glm::vec3(cv.clip), inv_w);
+                    WindowVertex w;
+                    w.label = cv.label;
+                    w.mesh_vertex = cv.mesh_vertex;
+                    w.x = win.x;
+                    w.y = win.y;
+                    w.z = win.z;
+                    w.q = inv_w;
+                    w.x_fixed = std::llrint(double(win.x) * kSubpixelOne);
+                    w.y_fixed = std::llrint(double(win.y) * kSubpixelOne);
+                    w.I = ctx_.method == Method::flat ? flat_I : cv.I;
+                    w.N = cv.N;
+                    w.P = cv.P;
+                    window_.push_back(w);
+                }
             }
         }
         info.culled = culled;
@@ -333,12 +523,6 @@ private:
         }
     }
 
-    // The clip code of a vertex: bit i set when it is outside plane i (x > w, x < -w, y > w, y < -w,
-    // z < -w, z > w: right, left, top, bottom, near, far), Mesa's order.
-    static unsigned clip_code(const glm::vec4& c) {
-        return (c.x > c.w ? 1u : 0u) | (c.x < -c.w ? 2u : 0u) | (c.y > c.w ? 4u : 0u) | (c.y < -c.w ? 8u : 0u) |
-               (c.z < -c.w ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
-    }
     // Signed distance to plane i, evaluated as Mesa's dot4 with its plane vectors.
     static float plane_distance(const glm::vec4& c, int plane) {
         static constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
@@ -432,8 +616,17 @@ private:
         const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
         const bool depth_test = scene_.depth_test;
 
+        // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
+        const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
+        const bool want_N = Sink::enabled || ctx_.method == Method::phong;
+        const Rgba8 flat_rgba = detail::rgba8(flat_I);
+
         for (std::int64_t row = row_first; row < row_end; ++row) {
             if (sink.stopped()) return;
+            if (!band_.owns(row)) {  // another thread's rows (never with one thread)
+                row = band_.next_owned(row) - 1;
+                continue;
+            }
             const std::int64_t yc = row * kSubpixelOne + half;
             // Find the two active edges: their snapped ends straddle the scanline (half-open in y).
             // In a counter-clockwise polygon the edges going down are on the left (point 4).
@@ -463,8 +656,8 @@ private:
             s.y = int(row);
             // Points 4 and 5: interpolate along each active edge to the scanline.
             const double y_centre = double(row) + 0.5;
-            s.p4 = edge_point(window_, lt, lb, y_centre, ctx_.interpolation);
-            s.p5 = edge_point(window_, rt, rb, y_centre, ctx_.interpolation);
+            s.p4 = edge_point(window_, lt, lb, y_centre, ctx_.interpolation, want_I, want_N);
+            s.p5 = edge_point(window_, rt, rb, y_centre, ctx_.interpolation, want_I, want_N);
             // The covered pixels, from the exact snapped edges, cut to the viewport.
             const std::int64_t x_begin = first_column_at_or_right(window_[lt], window_[lb], yc);
             const std::int64_t x_end = first_column_at_or_right(window_[rt], window_[rb], yc);
@@ -472,32 +665,85 @@ private:
             s.x_end = int(std::clamp<std::int64_t>(x_end, vp.x, vp.x + vp.width));
             if (s.x_end < s.x_begin) s.x_end = s.x_begin;
             sink.scanline(s);
+            if constexpr (!Sink::draws) continue;
 
             // Along the scanline: each pixel p between points 4 and 5.
-            for (int x = s.x_begin; x < s.x_end; ++x) {
-                PixelSample p = shade_pixel(ctx_, flat_I, s, x);
-                p.depth = depth24(p.z);
-                const std::size_t at = fb.index(x, s.y);
-                if (depth_test) {
-                    p.depth_passed = p.depth < fb.depth[at];  // GL_LESS
-                    if (p.depth_passed) fb.depth[at] = p.depth;
+            Rgba8* const color_row = fb.color.data() + fb.index(0, s.y);
+            std::uint32_t* const depth_row = fb.depth.data() + fb.index(0, s.y);
+            if constexpr (Sink::enabled) {
+                for (int x = s.x_begin; x < s.x_end; ++x) {
+                    PixelSample p = shade_pixel(ctx_, flat_I, s, x);
+                    p.depth = detail::depth24_of(p.z);
+                    if (depth_test) {
+                        p.depth_passed = p.depth < depth_row[x];  // GL_LESS
+                        if (p.depth_passed) depth_row[x] = p.depth;
+                    }
+                    if (p.depth_passed) color_row[x] = p.rgba;
+                    sink.pixel(p);
                 }
-                if (p.depth_passed) fb.color[at] = p.rgba;
-                sink.pixel(p);
+            } else {
+                // The same steps as shade_pixel, with the depth test first: a fragment that fails it
+                // is not shaded at all (it would not be written). Flat: one colour for the polygon.
+                for (int x = s.x_begin; x < s.x_end; ++x) {
+                    const detail::SpanWeights a = detail::span_weights(s, x);
+                    if (depth_test) {
+                        const std::uint32_t depth = detail::depth24_of(a.z);
+                        if (!(depth < depth_row[x])) continue;  // GL_LESS
+                        depth_row[x] = depth;
+                    }
+                    if (ctx_.method == Method::flat) {
+                        color_row[x] = flat_rgba;
+                        continue;
+                    }
+                    PixelSample p;
+                    detail::shade_at(ctx_, flat_I, s, a, p);
+                    color_row[x] = detail::rgba8(p.color);
+                }
             }
         }
     }
 
+    // Whether the polygon of corner_vertex_ (all inside the view volume) covers a row of this band.
+    bool touches_band() const {
+        std::int64_t y_min = positions_[vertices_[corner_vertex_[0]].position].y_fixed, y_max = y_min;
+        for (std::uint32_t v : corner_vertex_) {
+            y_min = std::min(y_min, positions_[vertices_[v].position].y_fixed);
+            y_max = std::max(y_max, positions_[vertices_[v].position].y_fixed);
+        }
+        const Viewport& vp = scene_.viewport;
+        const std::int64_t half = kSubpixelOne / 2;
+        const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
+        const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
+        return row_first < row_end && band_.next_owned(row_first) < row_end;
+    }
+
     const Scene& scene_;
-    ShadeContext ctx_;
-    std::vector<VertexData> vertices_;
+    const ShadeContext& ctx_;
+    const std::vector<PositionData>& positions_;
+    const std::vector<VertexData>& vertices_;
+    Band band_;
     std::uint32_t polygon_counter_ = 0;
     // Buffers reused across polygons: no allocation per polygon once warmed up.
     std::vector<ClipVertex> clip_a_, clip_b_;
     std::vector<WindowVertex> window_;
     std::vector<std::uint16_t> index_;
     std::vector<std::uint32_t> corner_order_;
+    std::vector<std::uint32_t> corner_vertex_;
 };
+
+// "1024 MiB", "0.29 MiB": a cap under 1 MiB is not printed as 0.
+std::string mib(std::size_t bytes) {
+    const double m = double(bytes) / double(1u << 20);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, m >= 10.0 ? "%.0f MiB" : "%.2f MiB", m);
+    return buf;
+}
+
+InputError over_cap(const Scene& scene, const TraceFilter& filter) {
+    return InputError{scene.name, "",
+                      "the recording would need more than its cap of " + mib(filter.max_bytes) +
+                          " (raise the cap, or trace one polygon, scanline or pixel)"};
+}
 
 Framebuffer make_framebuffer(const Scene& scene) {
     const Viewport& vp = scene.viewport;
@@ -507,12 +753,52 @@ Framebuffer make_framebuffer(const Scene& scene) {
 
 }  // namespace
 
-Framebuffer render(const Scene& scene, RenderControl* control) {
+Framebuffer render(const Scene& scene, RenderControl* control) { return render(scene, RenderOptions{}, control); }
+
+namespace {
+
+// The fast path into fb (of the window's size); `clear`: glClear first, each band its own rows.
+void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& options, RenderControl* control) {
+    const Viewport& vp = scene.viewport;
+    const int threads = std::clamp(options.threads, 1, 256);
+    const Prepared prepared = prepare(scene, threads);
+    // No more threads than blocks of rows.
+    const int bands = std::max(1, std::min(threads, (vp.height + Band::kBandRows - 1) / Band::kBandRows));
+    const Rgba8 clear_rgba = to_rgba8(scene.clear_color);
+    auto draw_band = [&](int index) {
+        const Band band{vp.y, bands, index};
+        if (clear) {  // the rows below the viewport belong to band 0
+            for (int row = 0; row < fb.height; ++row) {
+                if (row >= vp.y ? !band.owns(row) : index != 0) continue;
+                std::fill_n(fb.color.begin() + std::ptrdiff_t(fb.index(0, row)), fb.width, clear_rgba);
+                std::fill_n(fb.depth.begin() + std::ptrdiff_t(fb.index(0, row)), fb.width, kDepthClear);
+            }
+        }
+        Rasterizer rasterizer(scene, prepared, band);
+        NullSink sink;
+        rasterizer.run(fb, sink, control);
+    };
+    std::vector<std::thread> pool;
+    for (int b = 1; b < bands; ++b) pool.emplace_back(draw_band, b);
+    draw_band(0);
+    for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
+Framebuffer render(const Scene& scene, const RenderOptions& options, RenderControl* control) {
     Framebuffer fb = make_framebuffer(scene);
-    Rasterizer rasterizer(scene);
-    NullSink sink;
-    rasterizer.run(fb, sink, control);
+    draw(fb, false, scene, options, control);
     return fb;
+}
+
+void render_into(Framebuffer& fb, const Scene& scene, const RenderOptions& options, RenderControl* control) {
+    const Viewport& vp = scene.viewport;
+    const int width = vp.x + vp.width, height = vp.y + vp.height;
+    const bool reuse = fb.width == width && fb.height == height &&
+                       fb.color.size() == std::size_t(width) * std::size_t(height) && fb.depth.size() == fb.color.size();
+    if (!reuse) fb = make_framebuffer(scene);
+    draw(fb, reuse, scene, options, control);
 }
 
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
@@ -525,13 +811,24 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, Rend
     rec.lights = scene.lights;
     rec.light_model = scene.light_model;
     rec.material = scene.material;
-    Rasterizer rasterizer(scene);
+    const Prepared prepared = prepare(scene, 1);
+    const bool everything = !filter.polygon && !filter.row && !filter.column;
+    if (everything) {
+        // Count first (the recording then holds every polygon, scanline and pixel counted).
+        CountingSink count;
+        Rasterizer counter(scene, prepared, Band{scene.viewport.y, 1, 0});
+        if (!counter.run(out.image, count, control)) return InputError{scene.name, "", "cancelled"};
+        if (count.bytes() > filter.max_bytes) return over_cap(scene, filter);
+        rec.polygons.reserve(count.polygons);
+        rec.vertices.reserve(count.vertices);
+        rec.scanlines.reserve(count.scanlines);
+        rec.pixels.reserve(count.pixels);
+        rec.steps.reserve(count.polygons + count.scanlines + count.pixels);
+    }
+    Rasterizer rasterizer(scene, prepared, Band{scene.viewport.y, 1, 0});
     Recorder recorder(rec, filter);
     if (!rasterizer.run(out.image, recorder, control)) return InputError{scene.name, "", "cancelled"};
-    if (recorder.stopped())
-        return InputError{scene.name, "",
-                          "the recording would need more than " + std::to_string(filter.max_bytes >> 20) +
-                              " MiB (raise the cap, or trace one polygon, scanline or pixel)"};
+    if (recorder.stopped()) return over_cap(scene, filter);
     return out;
 }
 

@@ -19,14 +19,29 @@ struct RenderControl {
     std::atomic<bool> cancel{false};              // set to stop early: the image is then incomplete
 };
 
+// How to render (not what): results never depend on these.
+struct RenderOptions {
+    // Threads for the fast path (std::thread, joined before render returns). The framebuffer is
+    // cut into horizontal bands of rows, one per thread; each thread walks every polygon in order
+    // and fills only its band's rows, so every pixel sees the same fragments in the same order
+    // and the image is identical bit for bit to the single-threaded one. 1: the calling thread only.
+    int threads = 1;
+};
+
 // Draw the scene into a framebuffer of its viewport's size (cleared to clear_color, depth 1.0).
 Framebuffer render(const Scene& scene, RenderControl* control = nullptr);
+Framebuffer render(const Scene& scene, const RenderOptions& options, RenderControl* control = nullptr);
+// The same image into `target`, whose memory is reused when it already has the window's size
+// (otherwise it is reallocated): a viewer or a benchmark drawing frame after frame avoids the
+// allocation and page faults of a new framebuffer. Cleared first, by the band threads.
+void render_into(Framebuffer& target, const Scene& scene, const RenderOptions& options = {},
+                 RenderControl* control = nullptr);
 
 struct Traced {
     Framebuffer image;
     Recording recording;
 };
-// Draw and record. Fails (with a message naming the cap) when the recording would pass
+// Draw and record (on the calling thread: a recording is in drawing order). Fails (with a message naming the cap) when the recording would pass
 // filter.max_bytes, or when cancelled through `control`; nothing partial is returned then.
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter = {}, RenderControl* control = nullptr);
 

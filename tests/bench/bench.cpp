@@ -1,0 +1,483 @@
+// shadestep_bench: the core rasterizer against Mesa's llvmpipe (through OSMesa) on the deck's
+// Gaussian, in one process per thread count (llvmpipe reads LP_NUM_THREADS once per process).
+//
+//   shadestep_bench [--threads=N] [--summary=FILE] [Google Benchmark flags]
+//       N (default 1) is both the core's RenderOptions::threads and LP_NUM_THREADS; the
+//       recording cases (always one thread) run only when N = 1. At the end a table of medians
+//       with the ratio core / llvmpipe for every case is printed, and written to FILE as TSV.
+//   shadestep_bench --merge FILE...
+//       one table from the summaries of several runs (tests/bench/run-bench.sh does both).
+//
+// What each case measures, per frame (wall-clock time):
+//   core/tN/...    render_into(fb, scene, {threads = N}) into a reused framebuffer: its clear,
+//                  per-vertex transform and lighting, clipping, the scanline loop
+//                  (core-new-fb/...: render(), a new framebuffer allocated every frame);
+//   traced/...     render_traced(scene) with an empty filter: the same plus a recording of every
+//                  polygon, scanline and pixel; counters: bytes per traced pixel and MiB;
+//   gl/tN/...      gl::gl_render into a reused context, after a warm-up frame: all GL state set,
+//                  the deck's shader program built and linked (Phong; the gl-program case measures
+//                  that part alone, on an empty mesh), glClear, every vertex sent in immediate mode,
+//                  llvmpipe's vertex processing, setup and rasterization, up to glFinish returning.
+//                  glReadPixels is NOT included (the context's read_back stops the clock at glFinish);
+//   ui/tN/...      one headless frame of the visualizer (HeadlessUi::frame: ImGui build + GL 2 draw
+//                  + read back) on the 40x40 Gaussian at 1280x800, if shadestep_headless_ui exists.
+#include "shadestep/gl/gl_render.hpp"
+#include "shadestep/gl/headless_context.hpp"
+#include "shadestep/render.hpp"
+#include "shadestep/scene.hpp"
+
+#ifdef SHADESTEP_BENCH_UI
+#include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/ui/workspace.hpp"
+#endif
+
+#include <GL/gl.h>
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace shadestep;
+using Clock = std::chrono::steady_clock;
+
+int g_threads = 1;
+
+// CPU time of the whole process (every thread: the core's bands, llvmpipe's rasterizer threads),
+// which the machine's other load disturbs less than wall-clock time.
+double process_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+// ---- scenes ---------------------------------------------------------------------------------
+
+struct MethodCase {
+    const char* name;
+    Method method;
+    LightingForm form;
+    NormalOption normals;
+    gl::GlMethod gl;
+};
+constexpr MethodCase kMethods[] = {
+    {"flat", Method::flat, LightingForm::fixed_function, NormalOption::deck_face, gl::GlMethod::gl_flat},
+    {"smooth", Method::gouraud, LightingForm::fixed_function, NormalOption::deck_vertex, gl::GlMethod::gl_smooth},
+    {"phong", Method::phong, LightingForm::deck_shader, NormalOption::deck_vertex, gl::GlMethod::gl_phong},
+};
+struct Size {
+    int w, h;
+};
+constexpr Size kSizes[] = {{800, 800}, {1920, 1080}};
+constexpr int kCells[] = {40, 400};
+
+std::string size_name(Size s) { return std::to_string(s.w) + "x" + std::to_string(s.h); }
+
+// The deck's scene (camera, light, material of deck_gaussian_scene) at a window size.
+const Scene& scene_for(int cells, const MethodCase& m, Size size) {
+    static std::map<std::string, std::unique_ptr<Scene>> cache;
+    const std::string key = std::to_string(cells) + m.name + size_name(size);
+    auto& slot = cache[key];
+    if (!slot) {
+        Scene s = deck_gaussian_scene(cells, m.normals, m.method);
+        s.shading.method = m.method;
+        s.shading.lighting = m.form;
+        s.viewport.width = size.w;
+        s.viewport.height = size.h;
+        slot = std::make_unique<Scene>(std::move(s));
+    }
+    return *slot;
+}
+
+// ---- the OpenGL side --------------------------------------------------------------------------
+
+// A HeadlessContext whose read_back() ends with glFinish: it notes the time and skips
+// glReadPixels (unless asked to read), so a frame is timed from gl_render's start to glFinish.
+class FinishTimedContext final : public gl::HeadlessContext {
+public:
+    explicit FinishTimedContext(std::unique_ptr<gl::HeadlessContext> inner) : inner_(std::move(inner)) {}
+    int width() const override { return inner_->width(); }
+    int height() const override { return inner_->height(); }
+    bool make_current() override { return inner_->make_current(); }
+    Framebuffer read_back() override {
+        glFinish();
+        finished_ = Clock::now();
+        if (read_pixels_) return inner_->read_back();
+        return Framebuffer(1, 1, Rgba8{});
+    }
+    std::string description() const override { return inner_->description(); }
+
+    Clock::time_point finished() const { return finished_; }
+    void set_read_pixels(bool on) { read_pixels_ = on; }
+
+private:
+    std::unique_ptr<gl::HeadlessContext> inner_;
+    Clock::time_point finished_{};
+    bool read_pixels_ = false;
+};
+
+// One context per window size for the whole process (destroyed in main before exit).
+std::map<std::string, std::unique_ptr<FinishTimedContext>> g_contexts;
+FinishTimedContext* context_for(Size size) {
+    auto& slot = g_contexts[size_name(size)];
+    if (!slot) {
+        auto c = gl::create_headless_context(size.w, size.h);
+        if (!c) {
+            std::cerr << "no OpenGL context: " << c.error().reason << "\n";
+            return nullptr;
+        }
+        slot = std::make_unique<FinishTimedContext>(std::move(*c));
+    }
+    return slot.get();
+}
+
+// ---- cases ----------------------------------------------------------------------------------
+
+// Into a reused framebuffer (render_into), as llvmpipe draws into the context's buffers: the
+// frame clears it and draws. core-new-fb: render(), which allocates a new one every frame.
+void bench_core(benchmark::State& state, const Scene* scene) {
+    RenderOptions options;
+    options.threads = g_threads;
+    Framebuffer fb;
+    render_into(fb, *scene, options);
+    const double cpu0 = process_cpu_ms();
+    for (auto _ : state) {
+        render_into(fb, *scene, options);
+        benchmark::DoNotOptimize(fb.color.data());
+    }
+    state.counters["cpu_ms"] = (process_cpu_ms() - cpu0) / double(state.iterations());
+}
+void bench_core_new_framebuffer(benchmark::State& state, const Scene* scene) {
+    RenderOptions options;
+    options.threads = g_threads;
+    for (auto _ : state) {
+        Framebuffer fb = render(*scene, options);
+        benchmark::DoNotOptimize(fb.color.data());
+    }
+}
+
+void bench_traced(benchmark::State& state, const Scene* scene) {
+    double bytes = 0, pixels = 0;
+    for (auto _ : state) {
+        Result<Traced> t = render_traced(*scene);
+        if (!t) {
+            state.SkipWithError(t.error().reason.c_str());
+            break;
+        }
+        bytes = double(t->recording.bytes());
+        pixels = double(t->recording.pixels.size());
+        benchmark::DoNotOptimize(t->image.color.data());
+    }
+    state.counters["B_per_px"] = pixels > 0 ? bytes / pixels : 0.0;
+    state.counters["MiB"] = bytes / (1024.0 * 1024.0);
+    state.counters["Mpx"] = pixels / 1e6;
+}
+
+void bench_gl(benchmark::State& state, const Scene* scene, gl::GlMethod method, Size size) {
+    FinishTimedContext* ctx = context_for(size);
+    if (!ctx) {
+        state.SkipWithError("no OpenGL context");
+        return;
+    }
+    // Warm-up: llvmpipe compiles its shader variants for this state on the first draw.
+    ctx->set_read_pixels(true);
+    if (auto warm = gl::gl_render(*ctx, *scene, method); !warm) {
+        state.SkipWithError(warm.error().reason.c_str());
+        return;
+    }
+    ctx->set_read_pixels(false);
+    const double cpu0 = process_cpu_ms();
+    for (auto _ : state) {
+        const Clock::time_point start = Clock::now();
+        Result<Framebuffer> r = gl::gl_render(*ctx, *scene, method);
+        if (!r) {
+            state.SkipWithError(r.error().reason.c_str());
+            break;
+        }
+        state.SetIterationTime(std::chrono::duration<double>(ctx->finished() - start).count());
+    }
+    state.counters["cpu_ms"] = (process_cpu_ms() - cpu0) / double(state.iterations());  // includes glReadPixels-free frames only
+}
+
+#ifdef SHADESTEP_BENCH_UI
+std::unique_ptr<headless_ui::HeadlessUi> hui;  // destroyed in main, before exit
+
+void bench_ui(benchmark::State& state, ui::Tab tab) {
+    if (!hui) {
+        auto h = headless_ui::HeadlessUi::create(1280, 800);
+        if (!h) {
+            state.SkipWithError(h.error().reason.c_str());
+            return;
+        }
+        hui = std::move(*h);
+        hui->set_fonts(ui::FontOptions{});
+    }
+    ui::Session session(headless_ui::gl_reference_renderer());
+    if (auto opened = session.open(std::string(SHADESTEP_BENCH_LESSONS) + "/scenes/deck-gaussian-40.json"); !opened) {
+        state.SkipWithError(opened.error().reason.c_str());
+        return;
+    }
+    session.wait_idle();
+    ui::AppState app;
+    app.tab = tab;
+    app.fonts_dirty = false;
+    ui::WorkspaceCache cache;
+    for (int i = 0; i < 3; ++i)  // warm-up: textures uploaded, layout settled
+        (void)hui->frame(1280, 800, [&] { ui::Workspace(session, &app, hui->textures(), &cache); });
+    for (auto _ : state) {
+        const Clock::time_point start = Clock::now();
+        Result<Framebuffer> f = hui->frame(1280, 800, [&] { ui::Workspace(session, &app, hui->textures(), &cache); });
+        if (!f) {
+            state.SkipWithError(f.error().reason.c_str());
+            break;
+        }
+        state.SetIterationTime(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+}
+#endif
+
+// ---- the summary ------------------------------------------------------------------------------
+
+// Every iteration run's time per name; the median over repetitions goes into the table.
+struct Sample {
+    std::vector<double> ms, cpu_ms;
+    std::map<std::string, double> counters;
+};
+std::map<std::string, Sample> g_samples;
+
+class CollectingReporter : public benchmark::ConsoleReporter {
+public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        ConsoleReporter::ReportRuns(runs);
+        for (const Run& r : runs) {
+            if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+            Sample& s = g_samples[r.run_name.function_name];
+            s.ms.push_back(r.GetAdjustedRealTime() * to_ms(r.time_unit));
+            if (auto c = r.counters.find("cpu_ms"); c != r.counters.end()) s.cpu_ms.push_back(c->second.value);
+            for (const auto& [k, c] : r.counters) s.counters[k] = c.value;
+        }
+    }
+
+private:
+    static double to_ms(benchmark::TimeUnit u) {
+        switch (u) {
+            case benchmark::kNanosecond: return 1e-6;
+            case benchmark::kMicrosecond: return 1e-3;
+            case benchmark::kMillisecond: return 1.0;
+            case benchmark::kSecond: return 1e3;
+        }
+        return 1.0;
+    }
+};
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// name -> median wall ms, bytes per pixel, median process CPU ms; TSV "name\tms\tB_per_px\tcpu_ms".
+struct Entry {
+    double ms = 0, bytes_per_px = 0, cpu_ms = 0;
+};
+using Table = std::map<std::string, Entry>;
+
+void write_summary(const std::string& file, const Table& t) {
+    std::ofstream out(file);
+    for (const auto& [name, v] : t) out << name << '\t' << v.ms << '\t' << v.bytes_per_px << '\t' << v.cpu_ms << '\n';
+}
+bool read_summary(const std::string& file, Table* t) {
+    std::ifstream in(file);
+    if (!in) return false;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream ls(line);
+        std::string name;
+        Entry e;
+        if (std::getline(ls, name, '\t') && ls >> e.ms >> e.bytes_per_px >> e.cpu_ms) (*t)[name] = e;
+    }
+    return true;
+}
+
+std::string fmt(double v, const char* f = "%.2f") {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+// Markdown: one row per scene, size and method; columns per thread count present. `cpu`: the
+// process CPU time instead of wall-clock time.
+void print_table(const Table& t, bool cpu) {
+    auto get = [&](const std::string& k) -> const Entry* {
+        auto it = t.find(k);
+        return it == t.end() ? nullptr : &it->second;
+    };
+    auto val = [&](const Entry* e) { return cpu ? e->cpu_ms : e->ms; };
+    std::vector<int> threads;
+    for (int n = 1; n <= 64; ++n)
+        for (const auto& [k, v] : t)
+            if (k.rfind("core/t" + std::to_string(n) + "/", 0) == 0) {
+                threads.push_back(n);
+                break;
+            }
+    const char* unit = cpu ? "CPU ms" : "ms";
+    std::cout << "\n| scene | window | method |";
+    for (int n : threads)
+        std::cout << " core " << n << "t " << unit << " | llvmpipe " << n << "t " << unit << " | core/llvmpipe " << n << "t |";
+    if (!cpu) std::cout << " recording ms | recording/fast 1t | bytes per traced pixel |";
+    std::cout << "\n|---|---|---|";
+    for (std::size_t i = 0; i < threads.size(); ++i) std::cout << "---:|---:|---:|";
+    if (!cpu) std::cout << "---:|---:|---:|";
+    std::cout << "\n";
+    for (int cells : kCells)
+        for (Size size : kSizes)
+            for (const MethodCase& m : kMethods) {
+                const std::string tail = "/g" + std::to_string(cells) + "/" + size_name(size) + "/" + m.name;
+                bool any = false;
+                for (int n : threads) any = any || get("core/t" + std::to_string(n) + tail);
+                if (!any) continue;
+                std::cout << "| Gaussian " << cells << "x" << cells << " | " << size_name(size) << " | " << m.name << " |";
+                for (int n : threads) {
+                    const Entry* c = get("core/t" + std::to_string(n) + tail);
+                    const Entry* g = get("gl/t" + std::to_string(n) + tail);
+                    std::cout << ' ' << (c ? fmt(val(c)) : "-") << " | " << (g ? fmt(val(g)) : "-") << " | "
+                              << (c && g && val(g) > 0 ? fmt(val(c) / val(g), "%.2fx") : "-") << " |";
+                }
+                if (!cpu) {
+                    const Entry* r = get("traced" + tail);
+                    const Entry* c1 = get("core/t1" + tail);
+                    std::cout << ' ' << (r ? fmt(r->ms) : "-") << " | "
+                              << (r && c1 && c1->ms > 0 ? fmt(r->ms / c1->ms, "%.2fx") : "-") << " | "
+                              << (r ? fmt(r->bytes_per_px, "%.1f") : "-") << " |";
+                }
+                std::cout << "\n";
+            }
+    if (cpu) return;
+    bool other = false;
+    for (const auto& [k, v] : t)
+        if (k.rfind("gl-program/", 0) == 0 || k.rfind("ui/", 0) == 0 || k.rfind("core-new-fb/", 0) == 0) {
+            if (!other) std::cout << "\n| other case | ms |\n|---|---:|\n";
+            other = true;
+            std::cout << "| " << k << " | " << fmt(v.ms) << " |\n";
+        }
+    std::cout << std::flush;
+}
+void print_tables(const Table& t) {
+    std::cout << "\nWall-clock time per frame (medians over repetitions):\n";
+    print_table(t, false);
+    std::cout << "\nProcess CPU time per frame (all threads; medians):\n";
+    print_table(t, true);
+}
+
+void register_cases() {
+    const std::string t = std::string("t").append(std::to_string(g_threads));
+    for (int cells : kCells)
+        for (Size size : kSizes)
+            for (const MethodCase& m : kMethods) {
+                const Scene* scene = &scene_for(cells, m, size);
+                const std::string tail = "/g" + std::to_string(cells) + "/" + size_name(size) + "/" + m.name;
+                benchmark::RegisterBenchmark(("core/" + t + tail).c_str(), bench_core, scene)
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+                if (g_threads == 1)
+                    benchmark::RegisterBenchmark(("traced" + tail).c_str(), bench_traced, scene)
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+                benchmark::RegisterBenchmark(("gl/" + t + tail).c_str(), bench_gl, scene, m.gl, size)
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseManualTime();
+            }
+    for (int cells : kCells)
+        benchmark::RegisterBenchmark(("core-new-fb/" + t + "/g" + std::to_string(cells) + "/1920x1080/flat").c_str(),
+                                     bench_core_new_framebuffer, &scene_for(cells, kMethods[0], kSizes[1]))
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    // The Phong frame's program build alone: the same draw of an empty mesh.
+    static Scene empty = [] {
+        Scene s = scene_for(40, kMethods[2], kSizes[0]);
+        s.mesh = Mesh{};
+        return s;
+    }();
+    benchmark::RegisterBenchmark(("gl-program/" + t + "/800x800/phong-empty-mesh").c_str(), bench_gl, &empty,
+                                 gl::GlMethod::gl_phong, kSizes[0])
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
+#ifdef SHADESTEP_BENCH_UI
+    benchmark::RegisterBenchmark(("ui/" + t + "/g40/1280x800/step-tab").c_str(), bench_ui, ui::Tab::step)
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
+    benchmark::RegisterBenchmark(("ui/" + t + "/g40/1280x800/compare-tab").c_str(), bench_ui, ui::Tab::compare)
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string summary_file;
+    std::vector<char*> rest{argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--merge") {
+            Table t;
+            for (int k = i + 1; k < argc; ++k)
+                if (!read_summary(argv[k], &t)) {
+                    std::cerr << "cannot read " << argv[k] << "\n";
+                    return 2;
+                }
+            print_tables(t);
+            return 0;
+        }
+        if (a.rfind("--threads=", 0) == 0) {
+            g_threads = std::atoi(a.c_str() + 10);
+            if (g_threads < 1) {
+                std::cerr << "--threads must be at least 1\n";
+                return 2;
+            }
+        } else if (a.rfind("--summary=", 0) == 0) {
+            summary_file = a.substr(10);
+        } else {
+            rest.push_back(argv[i]);
+        }
+    }
+    // Before the first context: llvmpipe reads it once.
+    setenv("LP_NUM_THREADS", std::to_string(g_threads).c_str(), 1);
+
+    int rest_argc = int(rest.size());
+    benchmark::Initialize(&rest_argc, rest.data());
+    if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 2;
+    register_cases();
+    CollectingReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+    g_contexts.clear();  // before exit(): Mesa tears itself down in its own exit handlers
+#ifdef SHADESTEP_BENCH_UI
+    hui.reset();
+#endif
+
+    Table t;
+    for (const auto& [name, s] : g_samples) {
+        Entry e;
+        e.ms = median(s.ms);
+        e.cpu_ms = median(s.cpu_ms);
+        if (auto it = s.counters.find("B_per_px"); it != s.counters.end()) e.bytes_per_px = it->second;
+        t[name] = e;
+    }
+    std::cout << "\nLP_NUM_THREADS=" << g_threads << ", core threads=" << g_threads << ":\n";
+    print_tables(t);
+    if (!summary_file.empty()) write_summary(summary_file, t);
+    return 0;
+}
