@@ -29,7 +29,7 @@ std::string mib(std::uintmax_t bytes) {
     return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
 }
 
-std::optional<std::string> read_text(const std::filesystem::path& path, std::string* text) {
+std::optional<std::string> read_text(const std::filesystem::path& path, std::uintmax_t max_bytes, std::string* text) {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) return std::string("file not found");
@@ -37,8 +37,8 @@ std::optional<std::string> read_text(const std::filesystem::path& path, std::str
     if (!std::filesystem::is_regular_file(status)) return std::string("is not a regular file");
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec) return "cannot read the file (" + ec.message() + ")";
-    if (size > kMaxObjFileBytes) {
-        return "the file is " + mib(size) + "; OBJ files are limited to " + mib(kMaxObjFileBytes);
+    if (size > max_bytes) {
+        return "the file is " + mib(size) + "; OBJ files are limited to " + mib(max_bytes) + " (--max-file-mib raises it)";
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) return std::string("cannot open the file for reading");
@@ -250,17 +250,38 @@ std::optional<std::string> check_line(std::string_view line, NormalOption option
 }
 
 // The strict pre-scan: the first problem in the file, or nothing.
-std::optional<Problem> prescan(std::string_view text, NormalOption option, ScanResult* out) {
-    // Pass 1: element totals (positive indices may refer to elements defined later).
+// A limit passed: the reason, with no line (place "").
+struct LimitProblem {
+    std::string reason;
+};
+
+std::optional<Problem> prescan(std::string_view text, NormalOption option, const Limits& limits, ScanResult* out,
+                               std::optional<LimitProblem>* limit) {
+    // Pass 1: element totals (positive indices may refer to elements defined later), and the
+    // limits, checked before anything is allocated per face or per vertex.
     ElementCounts total;
+    std::size_t faces = 0;
     for_each_line(text, [&](std::string_view line) {
         const std::string_view keyword = next_token(&line);
         if (keyword == "v") ++total.v;
         if (keyword == "vt") ++total.vt;
         if (keyword == "vn") ++total.vn;
+        if (keyword == "f") ++faces;
         return true;
     });
     out->counts = total;
+    if (faces > limits.max_polygons) {
+        *limit = LimitProblem{"the file has " + std::to_string(faces) + " faces; the limit is " +
+                              std::to_string(limits.max_polygons) + " polygons per mesh (--max-polygons raises it)"};
+        return std::nullopt;
+    }
+    if (total.v > limits.max_positions || total.vn > limits.max_positions) {
+        *limit = LimitProblem{"the file has " + std::to_string(std::max(total.v, total.vn)) + " vertices or normals; the limit is " +
+                              std::to_string(limits.max_positions) + " per mesh (--max-polygons raises it)"};
+        return std::nullopt;
+    }
+    out->face_lines.reserve(faces);
+    out->face_sizes.reserve(faces);
 
     // Pass 2: every line in order, so the first problem in the file is the one reported.
     ElementCounts seen;
@@ -291,9 +312,23 @@ std::string trimmed(std::string s) {
     return s;
 }
 
+Result<Mesh> parse_obj_text(const std::string& text, NormalOption normals, const std::string& display_name, const Limits& limits);
+
 }  // namespace
 
-Result<Mesh> load_obj(const std::filesystem::path& path, NormalOption normals, const std::string& display_name) {
+Result<Mesh> load_obj(const std::filesystem::path& path, NormalOption normals, const std::string& display_name,
+                      const Limits& limits) {
+    if (!normal_option_supported(MeshSource::obj, normals)) {
+        return InputError{display_name, "", std::string("normals option \"") + to_string(normals) +
+                                                "\" does not apply to an OBJ mesh; use average, area, angle, face or file"};
+    }
+    // Read the whole file (bounded).
+    std::string text;
+    if (auto why = read_text(path, limits.max_obj_file_bytes, &text)) return InputError{display_name, "", *why};
+    return parse_obj(text, normals, display_name, limits);
+}
+
+Result<Mesh> parse_obj(std::string_view input, NormalOption normals, const std::string& display_name, const Limits& limits) {
     const auto error = [&](std::string place, std::string reason) {
         return InputError{display_name, std::move(place), std::move(reason)};
     };
@@ -301,16 +336,34 @@ Result<Mesh> load_obj(const std::filesystem::path& path, NormalOption normals, c
         return error("", std::string("normals option \"") + to_string(normals) +
                              "\" does not apply to an OBJ mesh; use average, area, angle, face or file");
     }
+    if (input.size() > limits.max_obj_file_bytes) {
+        return error("", "the OBJ text is " + mib(input.size()) + "; OBJ files are limited to " + mib(limits.max_obj_file_bytes) +
+                             " (--max-file-mib raises it)");
+    }
+    try {
+        // Drop a UTF-8 byte order mark.
+        if (input.starts_with("\xEF\xBB\xBF")) input.remove_prefix(3);
+        std::string text(input);
+        blank_trailing_comments(&text);
+        return parse_obj_text(text, normals, display_name, limits);
+    } catch (const std::bad_alloc&) {
+        return error("", "out of memory while reading the OBJ file");
+    } catch (const std::exception& e) {
+        return error("", std::string("unexpected error while reading the OBJ file: ") + e.what());
+    }
+}
 
-    // Read the whole file (bounded), dropping a UTF-8 byte order mark.
-    std::string text;
-    if (auto why = read_text(path, &text)) return error("", *why);
-    if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
-    blank_trailing_comments(&text);
+namespace {
 
-    // Strict pre-scan: numbers, indices, corner counts, normals for `file`.
+Result<Mesh> parse_obj_text(const std::string& text, NormalOption normals, const std::string& display_name, const Limits& limits) {
+    const auto error = [&](std::string place, std::string reason) {
+        return InputError{display_name, std::move(place), std::move(reason)};
+    };
+    // Strict pre-scan: limits, numbers, indices, corner counts, normals for `file`.
     ScanResult scan;
-    if (auto problem = prescan(text, normals, &scan)) return error("line " + std::to_string(problem->first), problem->second);
+    std::optional<LimitProblem> limit;
+    if (auto problem = prescan(text, normals, limits, &scan, &limit)) return error("line " + std::to_string(problem->first), problem->second);
+    if (limit) return error("", limit->reason);
     if (scan.face_lines.empty()) return error("", "no faces (the file has no 'f' lines)");
 
     // tinyobjloader, polygons kept as polygons.
@@ -389,5 +442,7 @@ Result<Mesh> load_obj(const std::filesystem::path& path, NormalOption normals, c
     compute_vertex_normals(mesh, normals);  // no-op for `file`
     return mesh;
 }
+
+}  // namespace
 
 }  // namespace shadestep

@@ -163,7 +163,10 @@ std::string syntax_reason(const std::string& what) {
 // Builds the DOM, refusing duplicate keys and deep nesting, and records where parsing stopped.
 class StrictSax final : public nlohmann::json_sax<json> {
 public:
-    StrictSax(const std::string& text, const std::string& file, json* root) : text_(text), file_(file), root_(root) {}
+    // `max_array`: no array may hold more values (the mesh limits, enforced while the document
+    // is built, so a huge positions or polygons array stops early instead of filling memory).
+    StrictSax(const std::string& text, const std::string& file, json* root, std::size_t max_array)
+        : text_(text), file_(file), root_(root), max_array_(max_array) {}
 
     bool null() override { return put(json(nullptr)); }
     bool boolean(bool v) override { return put(json(v)); }
@@ -238,11 +241,23 @@ private:
         slot = std::move(v);
         return &slot;
     }
+    // True (and the error set) when the open array already holds max_array_ values.
+    bool array_full() {
+        if (frames_.empty() || !frames_.back().node->is_array() || frames_.back().node->size() < max_array_) return false;
+        std::string array_pointer = pending_pointer();
+        array_pointer.erase(array_pointer.rfind('/'));
+        error_ = InputError{file_, array_pointer,
+                            "an array of more than " + std::to_string(max_array_) + " values; the limit is " +
+                                std::to_string(max_array_) + " polygons or positions per mesh (--max-polygons raises it)"};
+        return true;
+    }
     bool put(json v) {
+        if (array_full()) return false;
         insert(std::move(v));
         return true;
     }
     bool open(json v) {
+        if (array_full()) return false;
         if (frames_.size() >= kMaxNesting) {
             error_ = InputError{file_, pending_pointer(),
                                 "nesting deeper than " + std::to_string(kMaxNesting) + " levels is not allowed"};
@@ -260,13 +275,14 @@ private:
     const std::string& text_;
     const std::string& file_;
     json* root_;
+    std::size_t max_array_;
     std::vector<Frame> frames_;
     std::optional<InputError> error_;
 };
 
-json parse_json(const std::string& text, const std::string& file) {
+json parse_json(const std::string& text, const std::string& file, const Limits& limits) {
     json root;
-    StrictSax sax(text, file, &root);
+    StrictSax sax(text, file, &root, std::max<std::size_t>({limits.max_polygons, limits.max_positions, 16}));
     const bool ok = json::sax_parse(text, &sax, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false);
     if (!ok) {
         if (sax.error()) throw Failure{*sax.error()};
@@ -935,7 +951,7 @@ Result<Scene> parse_scene(const std::string& text, const std::string& file, cons
                                             mib_text(limits.max_scene_file_bytes) + " (" + size_text(limits.max_scene_file_bytes) +
                                             "; --max-file-mib raises it)"};
         }
-        const json root = parse_json(text, file);
+        const json root = parse_json(text, file, limits);
         const Context ctx{file, base_dir, limits};
         return read_scene(Node(root, "", ctx));
     } catch (Failure& failure) {

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "shadestep/error.hpp"
+#include "shadestep/limits.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -25,6 +26,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace shadestep {
@@ -32,7 +34,8 @@ namespace shadestep {
 // Limits (inputs beyond them are InputErrors in make_polygons/load_obj and clamped in the
 // generators, whose callers validate first).
 inline constexpr std::size_t kMaxPolygonCorners = 64;                 // tinyobj stores counts in a byte
-inline constexpr std::uintmax_t kMaxObjFileBytes = 256ull << 20;      // 256 MiB
+inline constexpr std::uintmax_t kMaxObjFileBytes = 256ull << 20;      // 256 MiB (Limits' default)
+static_assert(Limits{}.max_obj_file_bytes == kMaxObjFileBytes);
 inline constexpr int kMinGaussianSize = 1, kMaxGaussianSize = 1000;   // cells per side (2 size^2 triangles)
 inline constexpr int kMinSphereSlices = 3, kMaxSphereSlices = 1000;
 inline constexpr int kMinSphereStacks = 2, kMaxSphereStacks = 1000;
@@ -169,8 +172,16 @@ Result<Mesh> make_polygons(const std::vector<glm::vec3>& positions, const std::v
 // numbers), vn (3), f/l/p indices (non-zero, in range, negative = relative to the lines so far),
 // faces of 3..kMaxPolygonCorners corners, with `file` a vn at every face corner. Errors are
 // InputError{display_name, "line N", reason}, or place "" for file-level problems (missing,
-// too big, no faces, unsupported option). Files above kMaxObjFileBytes are refused.
-Result<Mesh> load_obj(const std::filesystem::path& path, NormalOption normals, const std::string& display_name);
+// too big, no faces, unsupported option). Files above limits.max_obj_file_bytes (default
+// kMaxObjFileBytes) are refused.
+// `limits`: files above limits.max_obj_file_bytes are refused before reading, files with more
+// than limits.max_polygons faces or limits.max_positions vertices (v lines) before anything is
+// allocated for them.
+Result<Mesh> load_obj(const std::filesystem::path& path, NormalOption normals, const std::string& display_name,
+                      const Limits& limits = {});
+// The same on OBJ text already in memory (a UTF-8 BOM is skipped); the fuzzer's entry point.
+Result<Mesh> parse_obj(std::string_view text, NormalOption normals, const std::string& display_name,
+                       const Limits& limits = {});
 
 // Split every polygon with more than 3 corners into the fan (c0, c_k, c_k+1), as Mesa does
 // for GL_POLYGON; triangle order and corner order kept.
