@@ -11,3 +11,6 @@ target_compile_definitions(shadestep_tests PRIVATE
 add_dependencies(shadestep_tests shadestep)
 gtest_discover_tests(shadestep_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(oracle)
+add_subdirectory(ui)
+add_subdirectory(bench)
+add_subdirectory(fuzz)

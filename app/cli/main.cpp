@@ -1,6 +1,7 @@
 // shadestep: the command-line tool. Thin: parse arguments, call the core, write files.
 // Exit codes: 0 success, 2 bad input (scene, arguments, output folder), 1 anything else.
 #include "atomic_file.hpp"
+#include "export.hpp"
 #include "png.hpp"
 #include "trace_format.hpp"
 
@@ -85,6 +86,29 @@ struct SceneOverrides {
     }
 };
 
+// Input limits (shadestep/limits.hpp); the defaults are the core's.
+struct LimitArgs {
+    std::size_t max_polygons = Limits{}.max_polygons;
+    std::uintmax_t max_file_mib = 0;  // 0: the defaults (64 MiB scene, 256 MiB OBJ)
+
+    void add_to(CLI::App* cmd) {
+        cmd->add_option("--max-polygons", max_polygons,
+                        "refuse meshes with more polygons (or positions) than this (default " +
+                            std::to_string(Limits{}.max_polygons) + ")")
+            ->check(CLI::Range(std::size_t(1), std::size_t(1) << 31));
+        cmd->add_option("--max-file-mib", max_file_mib,
+                        "refuse scene and OBJ files larger than this many MiB (default 64 for scenes, 256 for OBJ)")
+            ->check(CLI::Range(std::uintmax_t(1), std::uintmax_t(1) << 20));
+    }
+    Limits limits() const {
+        Limits l;
+        l.max_polygons = max_polygons;
+        l.max_positions = max_polygons;
+        if (max_file_mib > 0) l.max_scene_file_bytes = l.max_obj_file_bytes = max_file_mib << 20;
+        return l;
+    }
+};
+
 std::optional<std::pair<int, int>> parse_pair(const std::string& text) {
     static const std::regex xy(R"(^\s*(-?[0-9]{1,6})\s*,\s*(-?[0-9]{1,6})\s*$)");
     std::smatch m;
@@ -103,10 +127,10 @@ Result<bool> write_output(const std::string& path, const std::string& bytes) {
 
 fs::path parent_or_dot(const fs::path& p) { return p.has_parent_path() ? p.parent_path() : fs::path("."); }
 
-int run_render(const std::string& scene_path, const SceneOverrides& ov, const std::string& out) {
+int run_render(const std::string& scene_path, const SceneOverrides& ov, const LimitArgs& lim, const std::string& out) {
     if (out.empty()) return fail("render: -o OUT.png is required");
     if (Result<bool> w = io::check_writable_dir(parent_or_dot(out)); !w) return fail(w.error());
-    Result<Scene> scene = load_scene(scene_path);
+    Result<Scene> scene = load_scene(scene_path, lim.limits());
     if (!scene) return fail(scene.error());
     if (auto e = ov.apply(*scene, true)) return fail(*e);
     Framebuffer image;
@@ -127,10 +151,10 @@ int run_render(const std::string& scene_path, const SceneOverrides& ov, const st
 }
 
 // The core's method against its OpenGL twin, pixel by pixel.
-int run_compare(const std::string& scene_path, const SceneOverrides& ov, const std::string& diff_out) {
+int run_compare(const std::string& scene_path, const SceneOverrides& ov, const LimitArgs& lim, const std::string& diff_out) {
     if (!diff_out.empty())
         if (Result<bool> w = io::check_writable_dir(parent_or_dot(diff_out)); !w) return fail(w.error());
-    Result<Scene> scene = load_scene(scene_path);
+    Result<Scene> scene = load_scene(scene_path, lim.limits());
     if (!scene) return fail(scene.error());
     if (auto e = ov.apply(*scene)) return fail(*e);
     // The core's Phong is compared with the deck's GLSL shader unless another lighting form is asked for.
@@ -177,13 +201,13 @@ struct TraceArgs {
     std::size_t max_mib = 1024;
 };
 
-int run_trace(const std::string& scene_path, const SceneOverrides& ov, const TraceArgs& a) {
+int run_trace(const std::string& scene_path, const SceneOverrides& ov, const LimitArgs& lim, const TraceArgs& a) {
     const int chosen = int(!a.pixel.empty()) + int(a.scanline >= 0) + int(a.polygon >= 0);
     if (chosen != 1) return fail("trace: give exactly one of --pixel X,Y, --scanline Y, --polygon K");
     if (a.format != "json" && a.format != "csv") return fail("trace: --format must be json or csv");
     if (!a.out.empty() && a.out != "-")
         if (Result<bool> w = io::check_writable_dir(parent_or_dot(a.out)); !w) return fail(w.error());
-    Result<Scene> scene = load_scene(scene_path);
+    Result<Scene> scene = load_scene(scene_path, lim.limits());
     if (!scene) return fail(scene.error());
     if (auto e = ov.apply(*scene)) return fail(*e);
     const Viewport& vp = scene->viewport;
@@ -216,6 +240,16 @@ int run_trace(const std::string& scene_path, const SceneOverrides& ov, const Tra
     const std::string text = a.format == "json" ? io::trace_to_json(rec, scene->name) : io::trace_to_csv(rec);
     if (Result<bool> w = write_output(a.out, text); !w) return fail(w.error());
     return 0;
+}
+
+// The lessons folder: beside the build tree's executable (build/app -> <repo>/lessons), in an
+// installed tree (<prefix>/bin -> <prefix>/share/shadestep/lessons), or ./lessons.
+fs::path find_lessons_dir() {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
+    for (const fs::path& p : {exe / ".." / ".." / "lessons", exe / ".." / "share" / "shadestep" / "lessons", fs::path("lessons")})
+        if (fs::is_directory(p / "scenes", ec)) return fs::weakly_canonical(p, ec);
+    return "lessons";
 }
 
 // `shadestep` with no arguments, or `shadestep view ...`, runs the window app, a separate
@@ -263,7 +297,8 @@ int main(int argc, char** argv) {
     trace_cmd->add_option("--polygon", targs.polygon, "polygon index K in the scene's mesh (0-based)");
     trace_cmd->add_option("--format", targs.format, "json (everything) | csv (one row per pixel)");
     trace_cmd->add_option("-o,--output", targs.out, "output file (default: standard output)");
-    trace_cmd->add_option("--max-recording-mib", targs.max_mib, "stop with an error if the recording needs more memory (default 1024)");
+    trace_cmd->add_option("--max-recording-mib", targs.max_mib, "stop with an error if the recording needs more memory (default 1024)")
+        ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20));
     ov.add_to(trace_cmd);
 
     CLI::App* compare_cmd = app.add_subcommand(
@@ -272,6 +307,22 @@ int main(int argc, char** argv) {
     std::string diff_png;
     compare_cmd->add_option("-o,--output", diff_png, "write the difference heat map to this PNG");
     ov.add_to(compare_cmd);
+
+    LimitArgs lim;
+    for (CLI::App* cmd : {render_cmd, trace_cmd, compare_cmd}) lim.add_to(cmd);
+
+    CLI::App* export_cmd = app.add_subcommand(
+        "export", "Write every lesson step's figures and traces, the deck's own figures, and an index.html (headless)");
+    std::vector<std::string> export_lessons;
+    std::string export_out, export_size = "1920x1080", export_lang = "pt";
+    float export_scale = 1.0f;
+    bool no_deck = false;
+    export_cmd->add_option("lessons", export_lessons, "lesson files (default: every lesson in lessons/)");
+    export_cmd->add_option("--out", export_out, "output folder (created if missing)")->required();
+    export_cmd->add_option("--size", export_size, "figure size WxH (default 1920x1080, slide size)");
+    export_cmd->add_option("--scale", export_scale, "text scale of the figures, 1 to 3");
+    export_cmd->add_option("--lang", export_lang, "pt (Brazilian Portuguese, the deck's language) | en");
+    export_cmd->add_flag("--no-deck-figures", no_deck, "leave out the deck's own figures (deck/)");
 
     try {
         app.parse(argc, argv);
@@ -283,8 +334,27 @@ int main(int argc, char** argv) {
         std::string what = e.what();
         return fail(what + " (see shadestep --help)");
     }
-    if (render_cmd->parsed()) return run_render(scene_path, ov, out_png);
-    if (trace_cmd->parsed()) return run_trace(scene_path, ov, targs);
-    if (compare_cmd->parsed()) return run_compare(scene_path, ov, diff_png);
+    if (render_cmd->parsed()) return run_render(scene_path, ov, lim, out_png);
+    if (trace_cmd->parsed()) return run_trace(scene_path, ov, lim, targs);
+    if (compare_cmd->parsed()) return run_compare(scene_path, ov, lim, diff_png);
+    if (export_cmd->parsed()) {
+        cli::ExportOptions eo;
+        for (const std::string& l : export_lessons) eo.lessons.emplace_back(l);
+        eo.lessons_dir = find_lessons_dir();
+        eo.out = export_out;
+        SceneOverrides size_only;
+        size_only.size = export_size;
+        Scene probe;
+        if (auto e = size_only.apply(probe)) return fail(*e);
+        eo.width = probe.viewport.width;
+        eo.height = probe.viewport.height;
+        if (!(export_scale >= 1.0f && export_scale <= 3.0f)) return fail("export: --scale must be between 1 and 3");
+        eo.scale = export_scale;
+        if (export_lang == "pt") eo.lang = Language::pt;
+        else if (export_lang == "en") eo.lang = Language::en;
+        else return fail("export: --lang must be pt or en, got '" + export_lang + "'");
+        eo.deck_figures = !no_deck;
+        return cli::run_export(eo);
+    }
     return fail("no command given (see shadestep --help)");
 }

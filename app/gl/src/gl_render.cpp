@@ -135,7 +135,7 @@ std::string take_gl_error() {
 
 bool parse_gl_method(std::string_view name, GlMethod* out) {
     for (GlMethod m : {GlMethod::gl_flat, GlMethod::gl_smooth, GlMethod::gl_phong, GlMethod::gl_phong_clamped,
-                       GlMethod::gl_vertex_color}) {
+                       GlMethod::gl_vertex_color, GlMethod::gl_wireframe}) {
         if (name == to_string(m)) {
             *out = m;
             return true;
@@ -151,6 +151,7 @@ const char* to_string(GlMethod method) {
         case GlMethod::gl_phong: return "gl-phong";
         case GlMethod::gl_phong_clamped: return "gl-phong-clamped";
         case GlMethod::gl_vertex_color: return "gl-vertex-color";
+        case GlMethod::gl_wireframe: return "gl-wireframe";
     }
     return "?";
 }
@@ -380,16 +381,27 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
         glNormal3f(v.normal.x, v.normal.y, v.normal.z);
         glVertex3f(p.x, p.y, p.z);
     };
-    glBegin(GL_TRIANGLES);
-    for (const Polygon& poly : mesh.polygons) {
-        const auto corners = mesh.corners(poly);
-        for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
-            emit(corners[0]);
-            emit(corners[k]);
-            emit(corners[k + 1]);
+    if (method == GlMethod::gl_wireframe) {
+        // The deck's figure (a): the polygons' edges only, unlit.
+        glDisable(GL_LIGHTING);
+        glColor4f(0.0f, 0.0f, 0.0f, 1.0f);
+        for (const Polygon& poly : mesh.polygons) {
+            glBegin(GL_LINE_LOOP);
+            for (std::uint32_t c : mesh.corners(poly)) emit(c);
+            glEnd();
         }
+    } else {
+        glBegin(GL_TRIANGLES);
+        for (const Polygon& poly : mesh.polygons) {
+            const auto corners = mesh.corners(poly);
+            for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
+                emit(corners[0]);
+                emit(corners[k]);
+                emit(corners[k + 1]);
+            }
+        }
+        glEnd();
     }
-    glEnd();
 
     if (feedback != nullptr) {
         const GLint used = glRenderMode(GL_RENDER);

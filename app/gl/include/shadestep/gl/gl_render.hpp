@@ -26,9 +26,10 @@ enum class GlMethod {
     gl_phong,         // the deck's GLSL Phong shaders exactly as written (pow of a negative dot)
     gl_phong_clamped, // the same with pow(max(dot(halfv, normv), 0.0), ...) in the fragment shader
     gl_vertex_color,  // the deck's last shader pair: colour = object-space position
+    gl_wireframe,     // each polygon's outline as a GL_LINE_LOOP, unlit black (the deck's figure (a))
 };
 
-// "gl-flat", "gl-smooth", "gl-phong", "gl-phong-clamped", "gl-vertex-color".
+// "gl-flat", "gl-smooth", "gl-phong", "gl-phong-clamped", "gl-vertex-color", "gl-wireframe".
 bool parse_gl_method(std::string_view name, GlMethod* out);
 const char* to_string(GlMethod method);
 

@@ -1,0 +1,292 @@
+#include "export.hpp"
+
+#include "atomic_file.hpp"
+#include "png.hpp"
+#include "trace_format.hpp"
+
+#include "shadestep/compare.hpp"
+#include "shadestep/gl/gl_render.hpp"
+#include "shadestep/render.hpp"
+#include "shadestep/scene_io.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace shadestep::cli {
+
+namespace {
+
+int fail(const std::string& message) {
+    std::cerr << "shadestep: " << message << "\n";
+    return 2;
+}
+
+std::string html_escape(const std::string& s) {
+    std::string out;
+    out.reserve(s.size());
+    for (char c : s) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+// Paragraphs of a narrative: blank lines separate them, single newlines are line breaks.
+std::string html_paragraphs(const std::string& text) {
+    std::string out = "<p>", esc = html_escape(text);
+    for (std::size_t i = 0; i < esc.size(); ++i) {
+        if (esc[i] == '\n' && i + 1 < esc.size() && esc[i + 1] == '\n') {
+            out += "</p>\n<p>";
+            ++i;
+        } else if (esc[i] == '\n') {
+            out += "<br>";
+        } else {
+            out += esc[i];
+        }
+    }
+    return out + "</p>";
+}
+
+// Nearest-neighbour enlargement by an integer factor, so a 16x12 lesson render stays crisp on a slide.
+Framebuffer enlarge(const Framebuffer& src, int max_w, int max_h) {
+    const int k = std::max(1, std::min(max_w / std::max(1, src.width), max_h / std::max(1, src.height)));
+    if (k == 1) return src;
+    Framebuffer out(src.width * k, src.height * k, Rgba8{});
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) out.at(x, y) = src.at(x / k, y / k);
+    return out;
+}
+
+// Images side by side on a white strip with a gap.
+Framebuffer side_by_side(const std::vector<const Framebuffer*>& images, int gap) {
+    int w = gap * int(images.size() - 1), h = 0;
+    for (const Framebuffer* f : images) {
+        w += f->width;
+        h = std::max(h, f->height);
+    }
+    Framebuffer out(w, h, Rgba8{255, 255, 255, 255});
+    int x0 = 0;
+    for (const Framebuffer* f : images) {
+        for (int y = 0; y < f->height; ++y)
+            for (int x = 0; x < f->width; ++x) out.at(x0 + x, y) = f->at(x, y);
+        x0 += f->width + gap;
+    }
+    return out;
+}
+
+struct Writer {
+    fs::path out;
+    std::string error;  // the first failure
+    bool write(const fs::path& rel, const std::string& bytes) {
+        if (!error.empty()) return false;
+        std::error_code ec;
+        fs::create_directories((out / rel).parent_path(), ec);
+        if (Result<bool> w = io::write_file_atomic(out / rel, bytes); !w) {
+            error = w.error().message();
+            return false;
+        }
+        return true;
+    }
+    bool png(const fs::path& rel, const Framebuffer& image) { return write(rel, io::encode_png(image)); }
+};
+
+// --- The deck's own figures -----------------------------------------------------------------------
+
+struct DeckFigure {
+    const char* file;      // under deck/
+    const char* slide;     // which slide it stands for (the deck's words)
+    const char* caption_pt;
+    const char* caption_en;
+    const char* scene;     // in lessons/scenes/ ("" for the deck's Gaussian built in C++)
+    std::vector<gl::GlMethod> methods;  // one image, or several side by side
+    int gaussian = 0;      // > 0: deck_gaussian_scene(gaussian, normals) (equal to lessons/scenes/deck-gaussian-N.json)
+    NormalOption normals = NormalOption::deck_vertex;
+};
+
+std::vector<DeckFigure> deck_figures() {
+    using gl::GlMethod;
+    return {
+        {"gouraud-problems-a-wireframe.png", "Rendering de Superfície: Gouraud shading — (a) wireframe",
+         "(a) wireframe: as arestas dos polígonos.", "(a) wireframe: the polygons' edges.", "low-sphere.json",
+         {GlMethod::gl_wireframe}},
+        {"gouraud-problems-b-flat.png", "Rendering de Superfície: Gouraud shading — (b) flat shading",
+         "(b) flat shading: uma cor por polígono (o vértice provocante do OpenGL).",
+         "(b) flat shading: one colour per polygon (OpenGL's provoking vertex).", "low-sphere.json", {GlMethod::gl_flat}},
+        {"gouraud-problems-c-gouraud.png", "Rendering de Superfície: Gouraud shading — (c) Gouraud shading",
+         "(c) Gouraud shading: intensidades interpoladas; o brilho tem formato estranho.",
+         "(c) Gouraud shading: interpolated intensities; the highlight has an odd shape.", "low-sphere.json",
+         {GlMethod::gl_smooth}},
+        {"gaussian-40-one-normal-per-face.png", "Um vetor normal por face: tonalização da face é constante",
+         "Gaussiana 40x40, um vetor normal por face (o primeiro programa do deck, ainda em GL_SMOOTH).",
+         "Gaussian 40x40, one normal per face (the deck's first program, still GL_SMOOTH).", "",
+         {GlMethod::gl_smooth}, 40, NormalOption::deck_face},
+        {"gaussian-40-one-normal-per-vertex.png", "Um vetor normal por vértice: a tonalização da face é contínua",
+         "Gaussiana 40x40, um vetor normal por vértice: a reflexão especular é ruim.",
+         "Gaussian 40x40, one normal per vertex: poor specular reflection.", "",
+         {GlMethod::gl_smooth}, 40},
+        {"gaussian-400-one-normal-per-vertex.png", "Melhorando a qualidade da reflexão especular: matriz com 400x400 faces",
+         "Gaussiana 400x400, um vetor normal por vértice.", "Gaussian 400x400, one normal per vertex.",
+         "", {GlMethod::gl_smooth}, 400},
+        {"glsl-phong-40.png", "Phong Shader GLSL: melhorando a reflexão especular usando GLSL",
+         "Gaussiana 40x40 com os shaders de Phong do deck (por fragmento).",
+         "Gaussian 40x40 with the deck's Phong shaders (per fragment).", "", {GlMethod::gl_phong}, 40},
+        {"per-vertex-vs-per-fragment.png", "OpenGL Shading Language: shading por vértices (esquerda) e por fragmentos (direita)",
+         "À esquerda, iluminação por vértice (Gouraud); à direita, por fragmento (o shader de Phong do deck).",
+         "Left: lighting per vertex (Gouraud); right: per fragment (the deck's Phong shader).", "",
+         {GlMethod::gl_smooth, GlMethod::gl_phong}, 40},
+        {"vertex-color.png", "Shaders: a cor do pixel é dada pela posição de um vértice (Resultado)",
+         "vertex_color: a posição do vértice como cor, interpolada entre os vértices.",
+         "vertex_color: the vertex position as a colour, interpolated between vertices.", "",
+         {GlMethod::gl_vertex_color}, 40},
+    };
+}
+
+// The core's method for an OpenGL method (to report how closely the core reproduces the figure).
+std::optional<Method> core_twin(gl::GlMethod m, Scene* scene) {
+    switch (m) {
+        case gl::GlMethod::gl_flat: return Method::flat;
+        case gl::GlMethod::gl_smooth: return Method::gouraud;
+        case gl::GlMethod::gl_phong: scene->shading.lighting = LightingForm::deck_shader; return Method::phong;
+        case gl::GlMethod::gl_phong_clamped: scene->shading.lighting = LightingForm::deck_shader_clamped; return Method::phong;
+        case gl::GlMethod::gl_vertex_color: return Method::color;
+        case gl::GlMethod::gl_wireframe: return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<fs::path> default_lessons(const fs::path& lessons_dir) {
+    std::vector<fs::path> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(lessons_dir, ec))
+        if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+int run_export(const ExportOptions& opt) {
+    // 1. Everything is checked before anything is drawn: the folder, then every lesson.
+    {
+        std::error_code ec;
+        fs::create_directories(opt.out, ec);
+        if (ec) return fail(opt.out.string() + ": cannot create the output folder: " + ec.message());
+        if (Result<bool> w = io::check_writable_dir(opt.out); !w) return fail(w.error().message());
+    }
+    const std::vector<fs::path> files = opt.lessons.empty() ? default_lessons(opt.lessons_dir) : opt.lessons;
+    if (files.empty()) return fail(opt.lessons_dir.string() + ": no lesson files (*.json) to export");
+    std::vector<Lesson> lessons;
+    for (const fs::path& f : files) {
+        Result<Lesson> l = load_lesson(f);
+        if (!l) return fail(l.error().message());
+        lessons.push_back(std::move(*l));
+    }
+    const Language lang = opt.lang;
+    const bool pt = lang == Language::pt;
+    Writer w{opt.out, {}};
+
+    std::ostringstream html;
+    html << "<!doctype html>\n<html lang=\"" << (pt ? "pt-BR" : "en") << "\">\n<head>\n<meta charset=\"utf-8\">\n"
+         << "<title>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</title>\n"
+         << "<style>body{font-family:'DejaVu Sans',sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;"
+            "color:#111}figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ccc;image-rendering:pixelated}"
+            "figcaption{color:#333}h2{border-bottom:2px solid #333;margin-top:2em}.files a{margin-right:1em}"
+            "code{background:#eee;padding:0 .2em}</style>\n</head>\n<body>\n"
+         << "<h1>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</h1>\n";
+
+    // 2. The deck's figures, drawn with real OpenGL as the deck's programs draw them.
+    if (opt.deck_figures) {
+        const std::vector<DeckFigure> figs = deck_figures();
+        std::cerr << "shadestep: export: the deck's figures (" << figs.size() << ")\n";
+        html << "<h2 id=\"deck\">" << (pt ? "As figuras do deck" : "The deck's figures") << "</h2>\n<p>"
+             << (pt ? "Desenhadas com OpenGL (Mesa llvmpipe, sem janela), como os programas do deck; ao lado, quanto o "
+                      "núcleo do shadestep reproduz cada uma."
+                    : "Drawn with OpenGL (Mesa llvmpipe, headless), as the deck's programs draw them; with how closely "
+                      "shadestep's core reproduces each.")
+             << "</p>\n";
+        for (const DeckFigure& fig : figs) {
+            Result<Scene> scene = fig.gaussian > 0
+                                      ? Result<Scene>(deck_gaussian_scene(fig.gaussian, fig.normals, Method::gouraud))
+                                      : load_scene(opt.lessons_dir / "scenes" / fig.scene);
+            if (!scene) return fail(scene.error().message());
+            std::vector<Framebuffer> images;
+            std::string stats;
+            for (gl::GlMethod m : fig.methods) {
+                Result<Framebuffer> img = gl::gl_render(*scene, m);
+                if (!img) return fail(img.error().message());
+                Scene core_scene = *scene;
+                if (const auto cm = core_twin(m, &core_scene)) {
+                    core_scene.shading.method = *cm;
+                    const CompareStats st = compare_images(render(core_scene), *img, to_rgba8(scene->clear_color));
+                    char buf[200];
+                    char pct[32];
+                    std::snprintf(pct, sizeof pct, "%.3f", 100.0 * st.equal_fraction());
+                    if (pt) std::replace(pct, pct + sizeof pct, '.', ',');  // pt-BR decimal comma
+                    std::snprintf(buf, sizeof buf, pt ? "%s: núcleo = OpenGL em %s%% dos pixels, erro máximo %d/255"
+                                                      : "%s: core = OpenGL on %s%% of the pixels, max error %d/255",
+                                  gl::to_string(m), pct, st.max_abs_error);
+                    stats += (stats.empty() ? "" : "; ") + std::string(buf);
+                }
+                images.push_back(std::move(*img));
+            }
+            std::vector<const Framebuffer*> parts;
+            for (const Framebuffer& f : images) parts.push_back(&f);
+            if (!w.png(fs::path("deck") / fig.file, parts.size() == 1 ? images[0] : side_by_side(parts, 16)))
+                return fail(w.error);
+            html << "<figure><img src=\"deck/" << fig.file << "\" alt=\"" << html_escape(fig.slide) << "\">\n<figcaption><b>"
+                 << html_escape(fig.slide) << "</b><br>" << html_escape(pt ? fig.caption_pt : fig.caption_en)
+                 << (stats.empty() ? "" : "<br><small>" + html_escape(stats) + "</small>") << "</figcaption></figure>\n";
+        }
+    }
+
+    // 3. Each lesson step: its render, the trace of what it shows, its narrative.
+    for (std::size_t li = 0; li < lessons.size(); ++li) {
+        const Lesson& lesson = lessons[li];
+        const std::string stem = files[li].stem().string();
+        std::cerr << "shadestep: export: [" << (li + 1) << "/" << lessons.size() << "] " << stem << ": "
+                  << lesson.steps.size() << " steps\n";
+        html << "<h2 id=\"" << html_escape(stem) << "\">" << html_escape(lesson.title.in(lang)) << "</h2>\n";
+        if (!lesson.summary.in(lang).empty()) html << html_paragraphs(lesson.summary.in(lang)) << "\n";
+        for (std::size_t si = 0; si < lesson.steps.size(); ++si) {
+            const LessonStep& step = lesson.steps[si];
+            Result<StepRender> r = render_step(lesson, si);
+            if (!r) return fail(r.error().message());
+            Result<std::string> text = render_text(lesson, si, lang, *r);
+            if (!text) return fail(text.error().message());
+            char base[32];
+            std::snprintf(base, sizeof base, "step-%02zu", si + 1);
+            const fs::path dir = stem;
+            const std::string png = std::string(base) + "-render.png", csv = std::string(base) + "-trace.csv",
+                              json = std::string(base) + "-trace.json";
+            w.png(dir / png, enlarge(r->traced.image, opt.width, opt.height));
+            w.write(dir / csv, io::trace_to_csv(r->traced.recording));
+            w.write(dir / json, io::trace_to_json(r->traced.recording, r->scene.name));
+            if (!w.error.empty()) return fail(w.error);
+            html << "<h3>" << (si + 1) << ". " << html_escape(step.title.in(lang)) << "</h3>\n"
+                 << "<figure><img src=\"" << html_escape(stem) << "/" << png << "\" alt=\""
+                 << html_escape(step.title.in(lang)) << "\"><figcaption>" << html_paragraphs(*text)
+                 << "</figcaption></figure>\n<p class=\"files\"><a href=\"" << html_escape(stem) << "/" << csv
+                 << "\">trace CSV</a><a href=\"" << html_escape(stem) << "/" << json << "\">trace JSON</a> <code>"
+                 << to_string(r->scene.shading.method) << "</code></p>\n";
+            for (const Question& q : step.questions)
+                html << "<details><summary>" << html_escape(q.prompt.in(lang)) << "</summary>"
+                     << html_paragraphs(q.answer.in(lang)) << "</details>\n";
+        }
+    }
+    html << "</body>\n</html>\n";
+    if (!w.write("index.html", html.str())) return fail(w.error);
+    std::cout << "wrote " << (opt.out / "index.html").string() << " (" << lessons.size() << " lessons"
+              << (opt.deck_figures ? ", the deck's figures in deck/" : "") << ")\n";
+    return 0;
+}
+
+}  // namespace shadestep::cli

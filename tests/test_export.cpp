@@ -1,0 +1,121 @@
+// `shadestep export`: every promised file, traces that agree with `shadestep trace`, and bad
+// input refused before anything is written.
+#include "png.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Out {
+    int code = -1;
+    std::string out, err;
+};
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("shadestep-export-" + std::to_string(::getpid())) / name;
+    fs::remove_all(d);
+    fs::create_directories(d.parent_path());
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+Out run(const std::string& args) {
+    const fs::path o = temp_dir("stdout.txt"), e = temp_dir("stderr.txt");
+    const int status = std::system((std::string(SHADESTEP_CLI) + " " + args + " >" + o.string() + " 2>" + e.string()).c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+}
+
+const std::string kLessons = SHADESTEP_LESSONS;
+
+}  // namespace
+
+TEST(Export, OneLessonWritesEveryFile) {
+    const fs::path out = temp_dir("one");
+    const Out r = run("export " + kLessons + "/01-illumination.json --out " + out.string() +
+                      " --size 640x480 --lang en --no-deck-figures");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("[1/1] 01-illumination"), std::string::npos) << r.err;  // a progress line per lesson
+    const std::string index = slurp(out / "index.html");
+    EXPECT_NE(index.find("<html lang=\"en\">"), std::string::npos);
+    for (int step = 1; step <= 5; ++step) {
+        char base[32];
+        std::snprintf(base, sizeof base, "step-%02d", step);
+        const fs::path dir = out / "01-illumination";
+        const fs::path png = dir / (std::string(base) + "-render.png");
+        auto img = shadestep::io::read_png(png);
+        ASSERT_TRUE(img.ok()) << png;
+        EXPECT_LE(img->width, 640);
+        EXPECT_LE(img->height, 480);
+        EXPECT_GE(img->width, 320);  // the 16x12 grid enlarged to fill the asked size
+        const std::string csv = slurp(dir / (std::string(base) + "-trace.csv"));
+        EXPECT_EQ(csv.rfind("polygon,x,y", 0), 0u);
+        const auto json = nlohmann::json::parse(slurp(dir / (std::string(base) + "-trace.json")));
+        EXPECT_TRUE(json.contains("pixels"));
+        EXPECT_NE(index.find(std::string("01-illumination/") + base + "-render.png"), std::string::npos);
+    }
+}
+
+TEST(Export, TraceAgreesWithShadestepTrace) {
+    // Step 5 of lesson 01 shows pixel (8, 4) of the deck's triangle with Phong.
+    const fs::path out = temp_dir("agree");
+    ASSERT_EQ(run("export " + kLessons + "/01-illumination.json --out " + out.string() + " --no-deck-figures").code, 0);
+    const auto exported = nlohmann::json::parse(slurp(out / "01-illumination" / "step-05-trace.json"));
+    const Out t = run("trace " + kLessons + "/scenes/deck-triangle.json --method phong --pixel 8,4");
+    ASSERT_EQ(t.code, 0) << t.err;
+    const auto traced = nlohmann::json::parse(t.out);
+    EXPECT_EQ(exported["pixels"], traced["pixels"]);
+    EXPECT_EQ(exported["scanlines"], traced["scanlines"]);
+}
+
+TEST(Export, DeckFiguresAndPortugueseCaptions) {
+    const fs::path out = temp_dir("deck");
+    const Out r = run("export " + kLessons + "/13-vertex-color.json --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* f : {"gouraud-problems-a-wireframe.png", "gouraud-problems-b-flat.png", "gouraud-problems-c-gouraud.png",
+                          "gaussian-40-one-normal-per-face.png", "gaussian-40-one-normal-per-vertex.png",
+                          "gaussian-400-one-normal-per-vertex.png", "glsl-phong-40.png", "per-vertex-vs-per-fragment.png",
+                          "vertex-color.png"}) {
+        auto img = shadestep::io::read_png(out / "deck" / f);
+        ASSERT_TRUE(img.ok()) << f;
+        EXPECT_GE(img->width, 800) << f;
+    }
+    const std::string index = slurp(out / "index.html");
+    EXPECT_NE(index.find("lang=\"pt-BR\""), std::string::npos);
+    EXPECT_NE(index.find("núcleo = OpenGL em"), std::string::npos);
+}
+
+TEST(Export, BadInputFailsBeforeWriting) {
+    // An output "folder" that is a file: refused before any rendering, nothing written.
+    const fs::path file = temp_dir("a-file");
+    std::ofstream(file) << "x";
+    Out r = run("export " + kLessons + "/01-illumination.json --out " + (file / "sub").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // A broken lesson: named with its place, and the output folder stays empty.
+    const fs::path bad = temp_dir("bad.json");
+    std::ofstream(bad) << "{\"format\": \"shadestep-lesson\", \"title\": 3}";
+    const fs::path out = temp_dir("bad-out");
+    r = run("export " + bad.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+    EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
+    EXPECT_EQ(run("export --out " + out.string() + " --lang fr").code, 2);
+    EXPECT_EQ(run("export --out " + out.string() + " --size 10").code, 2);
+}
