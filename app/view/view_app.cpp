@@ -1,6 +1,7 @@
 #include "view_app.hpp"
 
 #include "cli_reference.hpp"
+#include "gl_texture_store.hpp"
 #include "png.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/paths.hpp"
@@ -27,49 +28,6 @@
 namespace shadestep::view {
 
 namespace {
-
-// TextureStore over OpenGL 3 textures (GL 1.1 entry points, exported by libGL).
-class Gl3TextureStore final : public ui::TextureStore {
-public:
-    ~Gl3TextureStore() override {
-        for (auto& [k, e] : textures_) glDeleteTextures(1, &e.id);
-    }
-    ui::Texture upload(const std::string& key, const Framebuffer& image) override {
-        Entry& e = textures_[key];
-        if (e.id == 0) {
-            glGenTextures(1, &e.id);
-            glBindTexture(GL_TEXTURE_2D, e.id);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        }
-        glBindTexture(GL_TEXTURE_2D, e.id);
-        const std::size_t row = std::size_t(image.width) * 4;
-        scratch_.resize(row * std::size_t(image.height));
-        for (int y = 0; y < image.height; ++y) {
-            const auto* src = reinterpret_cast<const std::uint8_t*>(&image.color[image.index(0, image.height - 1 - y)]);
-            std::copy(src, src + row, scratch_.data() + row * std::size_t(y));
-        }
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        if (e.w == image.width && e.h == image.height) {
-            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
-        } else {
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
-            e.w = image.width;
-            e.h = image.height;
-        }
-        return ui::Texture{reinterpret_cast<ImTextureID>(std::uintptr_t(e.id)), e.w, e.h};
-    }
-
-private:
-    struct Entry {
-        GLuint id = 0;
-        int w = 0, h = 0;
-    };
-    std::map<std::string, Entry> textures_;
-    std::vector<std::uint8_t> scratch_;
-};
 
 // GLFW key -> the app's key. Shift-free keys only, so --keys can name them all.
 std::optional<ui::Key> key_of(int glfw_key) {
@@ -281,7 +239,7 @@ int run_view(const ViewOptions& o) {
     ImGui_ImplGlfw_InitForOpenGL(app.window, true);
     ImGui_ImplOpenGL3_Init("#version 330");
 
-    Gl3TextureStore textures;
+    GlTextureStore textures;
     ui::WorkspaceCache cache;
     if (o.fullscreen) app.state.fullscreen = true;
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "shadestep/error.hpp"
+#include "gl_texture_store.hpp"
 #include "shadestep/gl/headless_context.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/texture.hpp"
@@ -18,21 +19,6 @@
 struct ImGuiContext;
 
 namespace shadestep::headless_ui {
-
-// TextureStore over OpenGL 2 textures in the current context.
-class Gl2TextureStore final : public ui::TextureStore {
-public:
-    ~Gl2TextureStore() override;
-    ui::Texture upload(const std::string& key, const Framebuffer& image) override;
-
-private:
-    struct Entry {
-        unsigned id = 0;
-        int w = 0, h = 0;
-    };
-    std::map<std::string, Entry> textures_;
-    std::vector<std::uint8_t> scratch_;
-};
 
 class HeadlessUi {
 public:
@@ -63,7 +49,7 @@ private:
     HeadlessUi() = default;
     std::unique_ptr<gl::HeadlessContext> gl_;
     ImGuiContext* imgui_ = nullptr;
-    Gl2TextureStore textures_;
+    GlTextureStore textures_;
     int max_w_ = 0, max_h_ = 0;
     float mouse_x_ = -1, mouse_y_ = -1;
     bool mouse_down_ = false;
