@@ -1,14 +1,16 @@
 // The lesson reader, the placeholder filler and the claim checker.
 //
-// Reading has two stages, like the scene reader: a SAX pass builds the DOM (duplicate keys and
-// syntax errors are caught with their place), then a walker validates it against the format in
+// Reading uses the scene reader's strict JSON (strict_json.hpp: the DOM built with every error
+// at its place, the walker with allowed keys), then validates the DOM against the format in
 // lessons/README.md. Every text is checked when the lesson loads: its placeholders must name
 // known quantities that the step's focus and method can provide, and every number written in it
-// must be a placeholder or covered by one of the step's claims. Errors are thrown as a private
-// Failure inside this file and come back as InputError.
+// must be a placeholder or covered by one of the step's claims. Errors are thrown as
+// strict_json::Failure inside this file and come back as InputError.
 #include "shadestep/lesson.hpp"
 
 #include "shadestep/scene_io.hpp"
+
+#include "strict_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -33,242 +35,26 @@ namespace {
 
 using json = nlohmann::json;
 
-constexpr std::size_t kMaxNesting = 64;
+using strict_json::Context;
+using strict_json::Failure;
+using strict_json::Fields;
+using strict_json::Node;
+using strict_json::describe;
+using strict_json::read_bool;
+using strict_json::read_enum;
+using strict_json::read_integer;
+using strict_json::read_number;
+using strict_json::read_string;
 
-struct Failure {
-    InputError error;
-};
-
-std::string pointer_token(std::string_view key) {
-    std::string out;
-    for (const char c : key) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
-    }
-    return out;
-}
-
-std::string json_text(const std::string& s) {
-    return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
-std::string describe(const json& v) {
-    switch (v.type()) {
-        case json::value_t::null: return "null";
-        case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
-        case json::value_t::number_integer:
-        case json::value_t::number_unsigned:
-        case json::value_t::number_float: return v.dump();
-        case json::value_t::string: {
-            std::string s = v.get<std::string>();
-            if (s.size() > 40) s = s.substr(0, 40) + "...";
-            return "a string (" + json_text(s) + ")";
-        }
-        case json::value_t::array: return "an array of " + std::to_string(v.size()) + " values";
-        case json::value_t::object: return "an object";
-        default: return "an unsupported value";
-    }
-}
-
-// --- Stage 1: text -> DOM, refusing duplicate keys ------------------------------------------------
-
-std::string line_column(const std::string& text, std::size_t index) {
-    index = std::min(index, text.size());
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < index; ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        if (c == '\n') {
-            ++line;
-            column = 1;
-        } else if ((c & 0xC0u) != 0x80u) {
-            ++column;
-        }
-    }
-    return std::to_string(line) + ":" + std::to_string(column);
-}
-
-class DomBuilder final : public nlohmann::json_sax<json> {
-public:
-    DomBuilder(const std::string& text, const std::string& file, json* root) : text_(text), file_(file), root_(root) {}
-
-    bool null() override { return put(json(nullptr)); }
-    bool boolean(bool v) override { return put(json(v)); }
-    bool number_integer(number_integer_t v) override { return put(json(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
-    bool number_float(number_float_t v, const string_t&) override { return put(json(v)); }
-    bool string(string_t& v) override { return put(json(std::move(v))); }
-    bool binary(binary_t&) override { return false; }
-    bool start_object(std::size_t) override { return open(json::object()); }
-    bool start_array(std::size_t) override { return open(json::array()); }
-    bool end_object() override { return close(); }
-    bool end_array() override { return close(); }
-    bool key(string_t& k) override {
-        Frame& top = stack_.back();
-        if (top.node->contains(k)) {
-            error_ = InputError{file_, pointer(false) + "/" + pointer_token(k), "duplicate key " + json_text(k)};
-            return false;
-        }
-        top.key = k;
-        return true;
-    }
-    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
-        std::string what = ex.what();
-        const std::size_t colon = what.find(": ", what.find("] "));
-        if (colon != std::string::npos) what = what.substr(colon + 2);
-        error_ = InputError{file_, line_column(text_, position > 0 ? position - 1 : 0), "invalid JSON: " + what};
-        return false;
-    }
-    const std::optional<InputError>& error() const { return error_; }
-
-private:
-    struct Frame {
-        json* node;
-        std::string key;
-    };
-    // The pointer of the value being read (without the innermost object's key: its container).
-    std::string pointer(bool with_last_key = true) const {
-        std::string out;
-        for (std::size_t i = 0; i < stack_.size(); ++i) {
-            const Frame& f = stack_[i];
-            if (f.node->is_object() && !with_last_key && i + 1 == stack_.size()) break;
-            if (f.node->is_object()) out += "/" + pointer_token(f.key);
-            else out += "/" + std::to_string(f.node->empty() ? 0 : f.node->size() - 1);
-        }
-        return out;
-    }
-    json* insert(json v) {
-        if (stack_.empty()) {
-            *root_ = std::move(v);
-            return root_;
-        }
-        Frame& top = stack_.back();
-        if (top.node->is_array()) {
-            top.node->push_back(std::move(v));
-            return &top.node->back();
-        }
-        json& slot = (*top.node)[top.key];
-        slot = std::move(v);
-        return &slot;
-    }
-    bool put(json v) {
-        insert(std::move(v));
-        return true;
-    }
-    bool open(json v) {
-        if (stack_.size() >= kMaxNesting) {
-            error_ = InputError{file_, pointer(), "nesting deeper than 64 levels"};
-            return false;
-        }
-        stack_.push_back(Frame{insert(std::move(v)), {}});
-        return true;
-    }
-    bool close() {
-        stack_.pop_back();
-        return true;
-    }
-
-    const std::string& text_;
-    const std::string& file_;
-    json* root_;
-    std::vector<Frame> stack_;
-    std::optional<InputError> error_;
-};
-
-json parse_json(const std::string& text, const std::string& file) {
-    json root;
-    DomBuilder builder(text, file, &root);
-    if (!json::sax_parse(text, &builder, json::input_format_t::json, true, false)) {
-        throw Failure{builder.error() ? *builder.error() : InputError{file, "", "invalid JSON"}};
-    }
-    return root;
-}
-
-// --- Stage 2: the walker --------------------------------------------------------------------------
-
-class Node {
-public:
-    Node(const json& v, std::string pointer, const std::string& file) : v_(&v), pointer_(std::move(pointer)), file_(&file) {}
-    const json& value() const { return *v_; }
-    const std::string& pointer() const { return pointer_; }
-    const std::string& file() const { return *file_; }
-    [[noreturn]] void fail(const std::string& reason) const { throw Failure{InputError{*file_, pointer_, reason}}; }
-    // A member that exists (callers check has() first; a const json has no slot for a missing key).
-    Node at(const std::string& key) const { return Node(v_->at(key), pointer_ + "/" + pointer_token(key), *file_); }
-    // An error about a key of this object, present or not.
-    [[noreturn]] void fail_at(const char* key, const std::string& reason) const {
-        throw Failure{InputError{*file_, pointer_ + "/" + pointer_token(key), reason}};
-    }
-    Node at(std::size_t i) const { return Node((*v_)[i], pointer_ + "/" + std::to_string(i), *file_); }
-    bool has(const char* key) const { return v_->is_object() && v_->contains(key); }
-
-    // An object whose keys must all be in `allowed`.
-    void expect_object(std::initializer_list<const char*> allowed) const {
-        if (!v_->is_object()) fail("expected an object, got " + describe(*v_));
-        for (const auto& item : v_->items()) {
-            const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return item.key() == a; });
-            if (known) continue;
-            std::string list;
-            for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-            at(item.key()).fail("unknown key " + json_text(item.key()) + " (allowed: " + list + ")");
-        }
-    }
-    Node required(const char* key, const std::string& what) const {
-        if (!has(key)) {
-            fail_at(key, "missing required key " + json_text(key) + " (" + what + ")");
-        }
-        return at(std::string(key));
-    }
-    std::optional<Node> optional(const char* key) const {
-        if (!has(key)) return std::nullopt;
-        return at(std::string(key));
-    }
-
-private:
-    const json* v_;
-    std::string pointer_;
-    const std::string* file_;
-};
-
-std::string read_string(const Node& n) {
-    if (!n.value().is_string()) n.fail("expected a string, got " + describe(n.value()));
-    return n.value().get<std::string>();
-}
-
-bool read_bool(const Node& n) {
-    if (!n.value().is_boolean()) n.fail("expected true or false, got " + describe(n.value()));
-    return n.value().get<bool>();
-}
-
-long long read_integer(const Node& n, long long lo, long long hi) {
-    const json& v = n.value();
-    const std::string expected = "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (!v.is_number()) n.fail(expected + ", got " + describe(v));
-    const double d = v.get<double>();
-    if (!std::isfinite(d) || std::floor(d) != d || d < double(lo) || d > double(hi)) n.fail(expected + ", got " + describe(v));
-    return static_cast<long long>(d);
-}
-
-double read_number(const Node& n) {
-    const json& v = n.value();
-    if (!v.is_number() || !std::isfinite(v.get<double>())) n.fail("expected a finite number, got " + describe(v));
-    return v.get<double>();
-}
-
-template <class E>
-E read_enum(const Node& n, bool (*parse)(const std::string&, E*), const char* names) {
-    const std::string s = read_string(n);
-    E out{};
-    if (!parse(s, &out)) n.fail("expected one of " + std::string(names) + ", got " + json_text(s));
-    return out;
-}
+// A text or path, quoted whole for a message.
+std::string json_text(const std::string& s) { return strict_json::json_quoted(s, std::string::npos); }
 
 // A text in both languages: {"pt": "...", "en": "..."}.
 LocalText read_local_text(const Node& n, std::size_t max_bytes) {
-    n.expect_object({"pt", "en"});
+    const Fields f(n, {"pt", "en"});
     LocalText t;
     for (const char* lang : {"pt", "en"}) {
-        const Node s = n.required(lang, std::string(lang) == "pt" ? "the Brazilian Portuguese text" : "the English text");
+        const Node s = f.required(lang, std::string(lang) == "pt" ? "the Brazilian Portuguese text" : "the English text");
         std::string value = read_string(s);
         if (value.find_first_not_of(" \t\r\n") == std::string::npos) s.fail("expected a non-empty text");
         if (value.size() > max_bytes) {
@@ -683,55 +469,55 @@ Scene read_scene_ref(const Node& n, const fs::path& base_dir) {
 // --- Steps ----------------------------------------------------------------------------------------
 
 ShadingOverride read_shading_override(const Node& n) {
-    n.expect_object({"flat_vertex", "interpolation", "lighting", "polygon_fill", "local_viewer", "normalize"});
+    const Fields f(n, {"flat_vertex", "interpolation", "lighting", "polygon_fill", "local_viewer", "normalize"});
     ShadingOverride o;
-    if (auto v = n.optional("flat_vertex")) o.flat_vertex = read_enum(*v, parse_flat_vertex, "\"last\", \"first\", \"centroid\"");
-    if (auto v = n.optional("interpolation")) o.interpolation = read_enum(*v, parse_interpolation, "\"perspective\", \"screen-linear\"");
-    if (auto v = n.optional("lighting")) {
-        o.lighting = read_enum(*v, parse_lighting_form, "\"fixed-function\", \"deck-shader\", \"deck-shader-clamped\"");
+    if (auto v = f.get("flat_vertex")) o.flat_vertex = read_enum(*v, parse_flat_vertex, {"last", "first", "centroid"});
+    if (auto v = f.get("interpolation")) o.interpolation = read_enum(*v, parse_interpolation, {"perspective", "screen-linear"});
+    if (auto v = f.get("lighting")) {
+        o.lighting = read_enum(*v, parse_lighting_form, {"fixed-function", "deck-shader", "deck-shader-clamped"});
     }
-    if (auto v = n.optional("polygon_fill")) o.polygon_fill = read_enum(*v, parse_polygon_fill, "\"fan\", \"scanline\"");
-    if (auto v = n.optional("local_viewer")) o.local_viewer = read_bool(*v);
-    if (auto v = n.optional("normalize")) o.normalize = read_bool(*v);
+    if (auto v = f.get("polygon_fill")) o.polygon_fill = read_enum(*v, parse_polygon_fill, {"fan", "scanline"});
+    if (auto v = f.get("local_viewer")) o.local_viewer = read_bool(*v);
+    if (auto v = f.get("normalize")) o.normalize = read_bool(*v);
     return o;
 }
 
 Method read_method(const Node& n) {
-    return read_enum(n, parse_method, "\"flat\", \"gouraud\", \"phong\", \"color\"");
+    return read_enum(n, parse_method, {"flat", "gouraud", "phong", "color"});
 }
 
 void read_point(const Node& n, const Viewport& vp, int* x, int* y) {
     if (!n.value().is_array() || n.value().size() != 2) n.fail("expected a pixel [x, y], got " + describe(n.value()));
-    *x = int(read_integer(n.at(std::size_t(0)), vp.x, vp.x + vp.width - 1));
-    *y = int(read_integer(n.at(std::size_t(1)), vp.y, vp.y + vp.height - 1));
+    *x = int(read_integer(n.element(0), vp.x, vp.x + vp.width - 1));
+    *y = int(read_integer(n.element(1), vp.y, vp.y + vp.height - 1));
 }
 
 Focus read_focus(const Node& n, const Scene& scene) {
-    n.expect_object({"polygon", "scanline", "pixel", "profile"});
+    const Fields keys(n, {"polygon", "scanline", "pixel", "profile"});
     const Viewport& vp = scene.viewport;
     Focus f;
-    const int kinds = int(n.has("scanline")) + int(n.has("pixel")) + int(n.has("profile")) +
-                      int(n.has("polygon") && !n.has("scanline"));
+    const int kinds = int(keys.has("scanline")) + int(keys.has("pixel")) + int(keys.has("profile")) +
+                      int(keys.has("polygon") && !keys.has("scanline"));
     if (kinds > 1) n.fail("show one thing: \"polygon\", \"scanline\" (optionally with \"polygon\"), \"pixel\" or \"profile\"");
-    if (auto v = n.optional("polygon")) {
+    if (auto v = keys.get("polygon")) {
         const long long count = static_cast<long long>(scene.mesh.polygons.size());
         if (count == 0) v->fail("the scene's mesh has no polygon");
         f.polygon = std::uint32_t(read_integer(*v, 0, count - 1));
         f.kind = FocusKind::polygon;
     }
-    if (auto v = n.optional("scanline")) {
+    if (auto v = keys.get("scanline")) {
         f.kind = FocusKind::scanline;
         f.y = int(read_integer(*v, vp.y, vp.y + vp.height - 1));
     }
-    if (auto v = n.optional("pixel")) {
+    if (auto v = keys.get("pixel")) {
         f.kind = FocusKind::pixel;
         read_point(*v, vp, &f.x, &f.y);
     }
-    if (auto v = n.optional("profile")) {
+    if (auto v = keys.get("profile")) {
         f.kind = FocusKind::profile;
-        v->expect_object({"from", "to"});
-        read_point(v->required("from", "the line's first pixel [x, y]"), vp, &f.x, &f.y);
-        read_point(v->required("to", "the line's last pixel [x, y]"), vp, &f.x1, &f.y1);
+        const Fields line(*v, {"from", "to"});
+        read_point(line.required("from", "the line's first pixel [x, y]"), vp, &f.x, &f.y);
+        read_point(line.required("to", "the line's last pixel [x, y]"), vp, &f.x1, &f.y1);
         if (f.x == f.x1 && f.y == f.y1) v->fail("a profile needs two different end pixels");
     }
     return f;
@@ -741,7 +527,7 @@ Panels read_panels(const Node& n) {
     if (!n.value().is_array()) n.fail("expected an array of panel names, got " + describe(n.value()));
     Panels p{false, false, false, false, false};
     for (std::size_t i = 0; i < n.value().size(); ++i) {
-        const Node e = n.at(i);
+        const Node e = n.element(i);
         const std::string name = read_string(e);
         bool* slot = name == "stage" ? &p.stage
                      : name == "inspector" ? &p.inspector
@@ -778,19 +564,19 @@ bool parse_claim_quantity(const std::string& s, ClaimQuantity* out) {
 }
 
 Claim read_claim(const Node& n, const Viewport& vp) {
-    n.expect_object({"quantity", "value", "at", "text"});
+    const Fields f(n, {"quantity", "value", "at", "text"});
     Claim c;
     c.place = n.pointer();
-    c.quantity = read_enum(n.required("quantity", "what is claimed"), parse_claim_quantity,
-                           "\"triangles\", \"polygons\", \"gaussian_size\", \"viewport\", \"shininess\", "
-                           "\"material_diffuse\", \"material_specular\", \"light_position_world\", \"rgba8\"");
-    const Node value = n.required("value", "the claimed value");
+    c.quantity = read_enum(f.required("quantity", "what is claimed"), parse_claim_quantity,
+                           {"triangles", "polygons", "gaussian_size", "viewport", "shininess", "material_diffuse",
+                            "material_specular", "light_position_world", "rgba8"});
+    const Node value = f.required("value", "the claimed value");
     auto numbers = [&](std::size_t lo, std::size_t hi, bool integer, long long min, long long max, const char* what) {
         if (!value.value().is_array() || value.value().size() < lo || value.value().size() > hi) {
             value.fail(std::string("expected ") + what + ", got " + describe(value.value()));
         }
         for (std::size_t i = 0; i < value.value().size(); ++i) {
-            c.value.push_back(integer ? double(read_integer(value.at(i), min, max)) : read_number(value.at(i)));
+            c.value.push_back(integer ? double(read_integer(value.element(i), min, max)) : read_number(value.element(i)));
         }
     };
     switch (c.quantity) {
@@ -805,11 +591,11 @@ Claim read_claim(const Node& n, const Viewport& vp) {
         case ClaimQuantity::rgba8: numbers(3, 4, true, 0, 255, "[r, g, b] or [r, g, b, a], each in [0, 255]"); break;
     }
     if (c.quantity == ClaimQuantity::rgba8) {
-        read_point(n.required("at", "the pixel [x, y] whose colour is claimed"), vp, &c.at_x, &c.at_y);
-    } else if (n.has("at")) {
-        n.at(std::string("at")).fail("only an \"rgba8\" claim takes \"at\"");
+        read_point(f.required("at", "the pixel [x, y] whose colour is claimed"), vp, &c.at_x, &c.at_y);
+    } else if (f.has("at")) {
+        n.member("at").fail("only an \"rgba8\" claim takes \"at\"");
     }
-    if (auto t = n.optional("text")) {
+    if (auto t = f.get("text")) {
         c.text = read_string(*t);
         if (c.text.empty()) t->fail("expected the literal as it appears in the text, got an empty string");
     }
@@ -817,9 +603,9 @@ Claim read_claim(const Node& n, const Viewport& vp) {
 }
 
 Question read_question(const Node& n) {
-    n.expect_object({"prompt", "answer"});
-    return Question{read_local_text(n.required("prompt", "the question, {\"pt\", \"en\"}"), kMaxLessonTextBytes),
-                    read_local_text(n.required("answer", "the answer, {\"pt\", \"en\"}"), kMaxLessonTextBytes)};
+    const Fields f(n, {"prompt", "answer"});
+    return Question{read_local_text(f.required("prompt", "the question, {\"pt\", \"en\"}"), kMaxLessonTextBytes),
+                    read_local_text(f.required("answer", "the answer, {\"pt\", \"en\"}"), kMaxLessonTextBytes)};
 }
 
 Scene apply_step(const Scene& base, const LessonStep& step) {
@@ -836,15 +622,15 @@ Scene apply_step(const Scene& base, const LessonStep& step) {
 }
 
 LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::size_t>* scene_paths, const fs::path& base_dir) {
-    n.expect_object({"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions"});
+    const Fields f(n, {"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions"});
     LessonStep step;
     step.place = n.pointer();
-    step.title = read_local_text(n.required("title", "the step's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
-    const Node text = n.required("text", "the step's narrative, {\"pt\", \"en\"}");
+    step.title = read_local_text(f.required("title", "the step's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
+    const Node text = f.required("text", "the step's narrative, {\"pt\", \"en\"}");
     step.text = read_local_text(text, kMaxLessonTextBytes);
-    step.method = read_method(n.required("method", "\"flat\", \"gouraud\", \"phong\" or \"color\""));
-    if (auto v = n.optional("shading")) step.shading = read_shading_override(*v);
-    if (auto v = n.optional("scene")) {
+    step.method = read_method(f.required("method", "\"flat\", \"gouraud\", \"phong\" or \"color\""));
+    if (auto v = f.get("shading")) step.shading = read_shading_override(*v);
+    if (auto v = f.get("scene")) {
         const std::string key = v->value().is_string() ? v->value().get<std::string>() : std::string();
         if (!key.empty() && scene_paths->count(key)) {
             step.scene = scene_paths->at(key);
@@ -855,39 +641,39 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
         }
     }
     const Scene& scene = lesson->scenes[step.scene];
-    if (auto v = n.optional("show")) step.show = read_focus(*v, scene);
-    if (auto v = n.optional("panels")) step.panels = read_panels(*v);
+    if (auto v = f.get("show")) step.show = read_focus(*v, scene);
+    if (auto v = f.get("panels")) step.panels = read_panels(*v);
     if (step.show.kind == FocusKind::profile && !step.panels.profile) {
         n.fail_at("panels", "a step that shows a profile line must list the \"profile\" panel");
     }
-    if (auto v = n.optional("compare")) {
-        v->expect_object({"method"});
-        step.compare_method = read_method(v->required("method", "the method shown next to the step's"));
-        if (!step.panels.compare && n.has("panels")) n.fail_at("panels", "\"compare\" is given: list the \"compare\" panel");
+    if (auto v = f.get("compare")) {
+        const Fields compare(*v, {"method"});
+        step.compare_method = read_method(compare.required("method", "the method shown next to the step's"));
+        if (!step.panels.compare && f.has("panels")) n.fail_at("panels", "\"compare\" is given: list the \"compare\" panel");
         step.panels.compare = true;
     }
-    if (auto v = n.optional("claims")) {
+    if (auto v = f.get("claims")) {
         if (!v->value().is_array()) v->fail("expected an array of claims, got " + describe(v->value()));
         if (v->value().size() > kMaxStepClaims) v->fail("more than " + std::to_string(kMaxStepClaims) + " claims in one step");
-        for (std::size_t i = 0; i < v->value().size(); ++i) step.claims.push_back(read_claim(v->at(i), scene.viewport));
+        for (std::size_t i = 0; i < v->value().size(); ++i) step.claims.push_back(read_claim(v->element(i), scene.viewport));
     }
-    if (auto v = n.optional("questions")) {
+    if (auto v = f.get("questions")) {
         if (!v->value().is_array()) v->fail("expected an array of questions, got " + describe(v->value()));
         if (v->value().size() > kMaxStepQuestions) v->fail("more than " + std::to_string(kMaxStepQuestions) + " questions in one step");
-        for (std::size_t i = 0; i < v->value().size(); ++i) step.questions.push_back(read_question(v->at(i)));
+        for (std::size_t i = 0; i < v->value().size(); ++i) step.questions.push_back(read_question(v->element(i)));
     }
 
     // Every text of the step: placeholders this step can fill, no number typed by hand.
     auto check_local = [&](const LocalText& t, const Node& where) {
-        check_text(t.pt, where.at(std::string("pt")), step);
-        check_text(t.en, where.at(std::string("en")), step);
+        check_text(t.pt, where.member("pt"), step);
+        check_text(t.en, where.member("en"), step);
     };
-    check_local(step.title, n.at(std::string("title")));
+    check_local(step.title, n.member("title"));
     check_local(step.text, text);
     for (std::size_t i = 0; i < step.questions.size(); ++i) {
-        const Node q = n.at(std::string("questions")).at(i);
-        check_local(step.questions[i].prompt, q.at(std::string("prompt")));
-        check_local(step.questions[i].answer, q.at(std::string("answer")));
+        const Node q = n.member("questions").element(i);
+        check_local(step.questions[i].prompt, q.member("prompt"));
+        check_local(step.questions[i].answer, q.member("answer"));
     }
     // A claim's text must be in the step's words.
     for (std::size_t i = 0; i < step.claims.size(); ++i) {
@@ -900,7 +686,7 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
                 found = found || t->pt.find(c.text) != std::string::npos || t->en.find(c.text) != std::string::npos;
         }
         if (!found) {
-            n.at(std::string("claims")).at(i).at(std::string("text")).fail(
+            n.member("claims").element(i).member("text").fail(
                 "the claim's text " + json_text(c.text) + " does not appear in the step's texts");
         }
     }
@@ -908,19 +694,20 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
 }
 
 Lesson read_lesson(const json& root, const std::string& file, const fs::path& base_dir) {
-    const Node n(root, "", file);
-    n.expect_object({"format", "title", "summary", "scene", "steps"});
-    const Node format = n.required("format", "\"shadestep-lesson\"");
+    const Context ctx{file, base_dir, {}};
+    const Node n(root, "", ctx);
+    const Fields f(n, {"format", "title", "summary", "scene", "steps"});
+    const Node format = f.required("format", "\"shadestep-lesson\"");
     if (read_string(format) != "shadestep-lesson") format.fail("expected \"shadestep-lesson\", got " + describe(format.value()));
     Lesson lesson;
     lesson.file = file;
-    lesson.title = read_local_text(n.required("title", "the lesson's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
-    if (auto v = n.optional("summary")) lesson.summary = read_local_text(*v, kMaxLessonTextBytes);
+    lesson.title = read_local_text(f.required("title", "the lesson's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
+    if (auto v = f.get("summary")) lesson.summary = read_local_text(*v, kMaxLessonTextBytes);
     // The lesson's own title and summary: no step, so no placeholder and no claim to cover a number.
     for (const char* key : {"title", "summary"}) {
-        if (!n.has(key)) continue;
+        if (!f.has(key)) continue;
         for (const char* lang : {"pt", "en"}) {
-            const Node where = n.at(std::string(key)).at(std::string(lang));
+            const Node where = n.member(key).member(lang);
             const std::string& t = where.value().get_ref<const std::string&>();
             std::vector<Piece> pieces;
             if (std::string reason = split_text(t, &pieces); !reason.empty()) where.fail(reason);
@@ -932,18 +719,18 @@ Lesson read_lesson(const json& root, const std::string& file, const fs::path& ba
             if (std::string reason = check_numbers(literal_text, {}); !reason.empty()) where.fail(reason);
         }
     }
-    const Node scene = n.required("scene", "a scene file path or an inline scene object");
+    const Node scene = f.required("scene", "a scene file path or an inline scene object");
     std::map<std::string, std::size_t> scene_paths;
     lesson.scenes.push_back(read_scene_ref(scene, base_dir));
     if (scene.value().is_string()) scene_paths[scene.value().get<std::string>()] = 0;
-    const Node steps = n.required("steps", "the ordered list of steps");
+    const Node steps = f.required("steps", "the ordered list of steps");
     if (!steps.value().is_array() || steps.value().empty()) steps.fail("expected a non-empty array of steps, got " + describe(steps.value()));
     if (steps.value().size() > kMaxLessonSteps) {
         steps.fail("the lesson has " + std::to_string(steps.value().size()) + " steps; the limit is " +
                    std::to_string(kMaxLessonSteps));
     }
     for (std::size_t i = 0; i < steps.value().size(); ++i) {
-        lesson.steps.push_back(read_step(steps.at(i), &lesson, &scene_paths, base_dir));
+        lesson.steps.push_back(read_step(steps.element(i), &lesson, &scene_paths, base_dir));
     }
     return lesson;
 }
@@ -1199,7 +986,7 @@ Result<Lesson> parse_lesson(const std::string& text, const std::string& file, co
             return InputError{file, "", "the lesson is " + std::to_string(text.size()) + " bytes; the limit is " +
                                             std::to_string(kMaxLessonFileBytes)};
         }
-        const json root = parse_json(text, file);
+        const json root = strict_json::parse(text, file);
         return read_lesson(root, file, base_dir);
     } catch (Failure& f) {
         return std::move(f.error);
@@ -1210,28 +997,11 @@ Result<Lesson> parse_lesson(const std::string& text, const std::string& file, co
 
 Result<Lesson> load_lesson(const fs::path& path) {
     const std::string file = path.string();
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return InputError{file, "", "cannot open the lesson file: no such file"};
-    if (fs::is_directory(path, ec)) return InputError{file, "", "is a directory, not a lesson file"};
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec && size > kMaxLessonFileBytes) {
-        return InputError{file, "", "the lesson file is " + std::to_string(size) + " bytes; the limit is " +
-                                        std::to_string(kMaxLessonFileBytes)};
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return InputError{file, "", "cannot open the lesson file"};
-    std::string text;
-    std::array<char, 1 << 16> chunk{};
-    while (in) {
-        in.read(chunk.data(), std::streamsize(chunk.size()));
-        text.append(chunk.data(), std::size_t(in.gcount()));
-        if (text.size() > kMaxLessonFileBytes) {
-            return InputError{file, "", "the lesson file is larger than the limit of " + std::to_string(kMaxLessonFileBytes) + " bytes"};
-        }
-    }
-    if (in.bad()) return InputError{file, "", "read error on the lesson file"};
+    Result<std::string> text =
+        strict_json::read_text_file(path, "lesson", kMaxLessonFileBytes, std::to_string(kMaxLessonFileBytes) + " bytes");
+    if (!text) return text.error();
     const fs::path folder = path.parent_path();
-    return parse_lesson(text, file, folder.empty() ? fs::path(".") : folder);
+    return parse_lesson(*text, file, folder.empty() ? fs::path(".") : folder);
 }
 
 Scene step_scene(const Lesson& lesson, std::size_t step) {

@@ -1,13 +1,13 @@
 // The scene-file reader: JSON text -> a validated Scene, or one InputError naming the place.
 //
-// Two stages. (1) A SAX handler builds the nlohmann DOM while tracking the JSON pointer of the
-// value being read, so that syntax errors come back as "LINE:COL" and the few errors nlohmann
-// raises on valid syntax (a number too large for a double, a duplicate key, excessive nesting)
-// come back at their JSON pointer. (2) A small walker reads the DOM against the format: every
-// value it visits carries its pointer, every object lists its allowed keys, every number is
-// checked for type, finiteness and range. Errors are thrown as a private Failure inside this
-// file and turned into a Result at the two entry points; no exception leaves them.
+// strict_json (shared with the lesson reader) parses the text into a DOM, with every syntax
+// error at its LINE:COL and every other error at its JSON pointer, and provides the walker. This
+// file reads the DOM against the scene format: every object lists its allowed keys, every number
+// is checked for type, finiteness and range. Errors are thrown as strict_json::Failure and turned
+// into a Result at the two entry points; no exception leaves them.
 #include "shadestep/scene_io.hpp"
+
+#include "strict_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -37,340 +37,29 @@ namespace {
 using json = nlohmann::json;
 
 constexpr int kMaxLights = 8;            // GL_MAX_LIGHTS
-constexpr std::size_t kMaxNesting = 64;  // the format needs 4 levels; deeper input is refused
 constexpr int kMaxViewportSize = 16384;  // width and height
 constexpr int kMaxViewportOffset = 16384;  // x, y >= 0: the window is (x + width) x (y + height)
 
-// Thrown only inside this file; parse_scene() turns it into its Result.
-struct Failure {
-    InputError error;
-};
-
-// --- Formatting for messages -------------------------------------------------------------------
-
-// RFC 6901: "~" -> "~0", "/" -> "~1".
-std::string pointer_token(std::string_view key) {
-    std::string out;
-    out.reserve(key.size());
-    for (const char c : key) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
-    }
-    return out;
-}
-
-// Shortest text that reads back as the same double ("0.1", "128", "1e+300").
-std::string number_text(double v) {
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
-}
-
-// A JSON string for a message: quoted, escaped, cut after `max_bytes` bytes (file paths: never cut).
-std::string json_quoted(const std::string& s, std::size_t max_bytes = 40) {
-    std::string cut = s;
-    bool truncated = false;
-    if (cut.size() > max_bytes) {
-        std::size_t end = max_bytes;
-        while (end > 0 && (static_cast<unsigned char>(cut[end]) & 0xC0u) == 0x80u) --end;  // whole code points
-        cut.resize(end);
-        truncated = true;
-    }
-    std::string out = json(cut).dump(-1, ' ', false, json::error_handler_t::replace);
-    if (truncated) out.insert(out.size() - 1, "...");
-    return out;
-}
-
-// What was found, for "expected X, got Y".
-std::string describe(const json& v) {
-    switch (v.type()) {
-        case json::value_t::null: return "null";
-        case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
-        case json::value_t::number_integer:
-        case json::value_t::number_unsigned:
-        case json::value_t::number_float: return v.dump();
-        case json::value_t::string: return "a string (" + json_quoted(v.get_ref<const std::string&>()) + ")";
-        case json::value_t::array:
-            if (v.empty()) return "an empty array";
-            return "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " value" : " values");
-        case json::value_t::object: return "an object";
-        default: return "an unsupported value";
-    }
-}
-
-std::string join(std::initializer_list<const char*> names, const char* quote) {
-    std::string out;
-    for (const char* name : names) {
-        if (!out.empty()) out += ", ";
-        out += quote;
-        out += name;
-        out += quote;
-    }
-    return out;
-}
-
-// Levenshtein distance, for "did you mean" on unknown keys.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
-// --- Stage 1: JSON text -> DOM -----------------------------------------------------------------
-
-// "LINE:COL" (both 1-based) of byte `index` in `text`; columns count UTF-8 code points, and an
-// index at the end of the text names the position just past the last character.
-std::string line_column(const std::string& text, std::size_t index) {
-    index = std::min(index, text.size());
-    std::size_t line = 1;
-    std::size_t column = 1;
-    std::size_t i = 0;
-    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0 && index >= 3) i = 3;  // a UTF-8 BOM is not a column
-    for (; i < index; ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        if (c == '\n') {
-            ++line;
-            column = 1;
-        } else if ((c & 0xC0u) != 0x80u) {
-            ++column;
-        }
-    }
-    return std::to_string(line) + ":" + std::to_string(column);
-}
-
-// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix
-// (the place is reported separately).
-std::string syntax_reason(const std::string& what) {
-    const std::size_t at = what.find(" at line ");
-    if (at != std::string::npos) {
-        const std::size_t colon = what.find(": ", at);
-        if (colon != std::string::npos) return "invalid JSON: " + what.substr(colon + 2);
-    }
-    const std::size_t bracket = what.find("] ");
-    return "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2));
-}
-
-// Builds the DOM, refusing duplicate keys and deep nesting, and records where parsing stopped.
-class StrictSax final : public nlohmann::json_sax<json> {
-public:
-    // `max_array`: no array may hold more values (the mesh limits, enforced while the document
-    // is built, so a huge positions or polygons array stops early instead of filling memory).
-    StrictSax(const std::string& text, const std::string& file, json* root, std::size_t max_array)
-        : text_(text), file_(file), root_(root), max_array_(max_array) {}
-
-    bool null() override { return put(json(nullptr)); }
-    bool boolean(bool v) override { return put(json(v)); }
-    bool number_integer(number_integer_t v) override { return put(json(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
-    bool number_float(number_float_t v, const string_t& /*text*/) override { return put(json(v)); }
-    bool string(string_t& v) override { return put(json(std::move(v))); }
-    bool binary(binary_t& /*v*/) override { return false; }  // cannot occur in JSON text
-    bool start_object(std::size_t /*elements*/) override { return open(json::object()); }
-    bool start_array(std::size_t /*elements*/) override { return open(json::array()); }
-    bool end_object() override { return close(); }
-    bool end_array() override { return close(); }
-
-    bool key(string_t& k) override {
-        Frame& top = frames_.back();
-        top.key = k;
-        if (top.node->contains(k)) {
-            error_ = InputError{file_, pending_pointer(), "duplicate key " + json_quoted(k) + " (each key may appear once)"};
-            return false;
-        }
-        return true;
-    }
-
-    bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& ex) override {
-        if (ex.id == 406) {
-            // out_of_range.406: valid JSON syntax, but the number does not fit a double (1e999).
-            error_ = InputError{file_, pending_pointer(),
-                                "expected a finite number, got " + token + " (beyond the range of a double)"};
-        } else {
-            // `position` counts the characters read, the offending one included.
-            error_ = InputError{file_, line_column(text_, position > 0 ? position - 1 : 0), syntax_reason(ex.what())};
-        }
-        return false;
-    }
-
-    // Set when sax_parse() returned false.
-    const std::optional<InputError>& error() const { return error_; }
-
-private:
-    struct Frame {
-        json* node;       // an open object or array
-        std::string key;  // objects: the key of the member being read
-    };
-
-    // The JSON pointer of the value about to be stored.
-    std::string pending_pointer() const {
-        std::string out;
-        for (std::size_t i = 0; i < frames_.size(); ++i) {
-            const Frame& f = frames_[i];
-            if (f.node->is_object()) {
-                out += "/" + pointer_token(f.key);
-            } else {
-                // Inner frames' child is already stored (last element); the top's is the next one.
-                const std::size_t index = i + 1 == frames_.size() ? f.node->size() : f.node->size() - 1;
-                out += "/" + std::to_string(index);
-            }
-        }
-        return out;
-    }
-
-    json* insert(json v) {
-        if (frames_.empty()) {
-            *root_ = std::move(v);
-            return root_;
-        }
-        Frame& top = frames_.back();
-        if (top.node->is_array()) {
-            top.node->push_back(std::move(v));
-            return &top.node->back();
-        }
-        json& slot = (*top.node)[top.key];
-        slot = std::move(v);
-        return &slot;
-    }
-    // True (and the error set) when the open array already holds max_array_ values.
-    bool array_full() {
-        if (frames_.empty() || !frames_.back().node->is_array() || frames_.back().node->size() < max_array_) return false;
-        std::string array_pointer = pending_pointer();
-        array_pointer.erase(array_pointer.rfind('/'));
-        error_ = InputError{file_, array_pointer,
-                            "an array of more than " + std::to_string(max_array_) + " values; the limit is " +
-                                std::to_string(max_array_) + " polygons or positions per mesh (--max-polygons raises it)"};
-        return true;
-    }
-    bool put(json v) {
-        if (array_full()) return false;
-        insert(std::move(v));
-        return true;
-    }
-    bool open(json v) {
-        if (array_full()) return false;
-        if (frames_.size() >= kMaxNesting) {
-            error_ = InputError{file_, pending_pointer(),
-                                "nesting deeper than " + std::to_string(kMaxNesting) + " levels is not allowed"};
-            return false;
-        }
-        // The parent is not modified while this child is open, so the pointer stays valid.
-        frames_.push_back(Frame{insert(std::move(v)), {}});
-        return true;
-    }
-    bool close() {
-        frames_.pop_back();
-        return true;
-    }
-
-    const std::string& text_;
-    const std::string& file_;
-    json* root_;
-    std::size_t max_array_;
-    std::vector<Frame> frames_;
-    std::optional<InputError> error_;
-};
+using strict_json::Context;
+using strict_json::Failure;
+using strict_json::Fields;
+using strict_json::Node;
+using strict_json::describe;
+using strict_json::join;
+using strict_json::number_text;
+using strict_json::json_quoted;
+using strict_json::read_bool;
+using strict_json::read_enum;
+using strict_json::read_integer;
+using strict_json::read_string;
 
 json parse_json(const std::string& text, const std::string& file, const Limits& limits) {
-    json root;
-    StrictSax sax(text, file, &root, std::max<std::size_t>({limits.max_polygons, limits.max_positions, 16}));
-    const bool ok = json::sax_parse(text, &sax, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false);
-    if (!ok) {
-        if (sax.error()) throw Failure{*sax.error()};
-        throw Failure{InputError{file, "", "invalid JSON"}};
-    }
-    return root;
+    strict_json::ParseLimits parse_limits;
+    parse_limits.max_array = std::max<std::size_t>({limits.max_polygons, limits.max_positions, 16});
+    parse_limits.array_limit_reason = "the limit is " + std::to_string(parse_limits.max_array) +
+                                      " polygons or positions per mesh (--max-polygons raises it)";
+    return strict_json::parse(text, file, parse_limits);
 }
-
-// --- Stage 2: the walker ------------------------------------------------------------------------
-
-struct Context {
-    std::string file;   // for messages
-    fs::path base_dir;  // OBJ paths resolve here
-    Limits limits;      // mesh sizes, OBJ file size
-};
-
-// One JSON value and its JSON pointer.
-class Node {
-public:
-    Node(const json& value, std::string pointer, const Context& ctx)
-        : value_(&value), pointer_(std::move(pointer)), ctx_(&ctx) {}
-
-    const json& value() const { return *value_; }
-    const std::string& pointer() const { return pointer_; }
-    const Context& context() const { return *ctx_; }
-
-    [[noreturn]] void fail(const std::string& reason) const { throw Failure{InputError{ctx_->file, pointer_, reason}}; }
-    // An error about a key of this object that is absent (a default took part in a check).
-    [[noreturn]] void fail_at(std::string_view key, const std::string& reason) const {
-        throw Failure{InputError{ctx_->file, pointer_ + "/" + pointer_token(key), reason}};
-    }
-
-    Node element(std::size_t i) const { return Node((*value_)[i], pointer_ + "/" + std::to_string(i), *ctx_); }
-    Node member(const std::string& key) const {
-        return Node(value_->find(key).value(), pointer_ + "/" + pointer_token(key), *ctx_);
-    }
-
-    // Arrays: check the type and the length; the message names what the elements should be.
-    void expect_array(std::size_t min, std::size_t max, const std::string& what) const {
-        if (!value_->is_array() || value_->size() < min || value_->size() > max) {
-            fail("expected " + what + ", got " + describe(*value_));
-        }
-    }
-
-private:
-    const json* value_;
-    std::string pointer_;
-    const Context* ctx_;
-};
-
-// An object's members, with every key checked against the allowed list up front.
-class Fields {
-public:
-    Fields(const Node& node, std::initializer_list<const char*> allowed) : node_(node) {
-        if (!node.value().is_object()) node.fail("expected an object, got " + describe(node.value()));
-        for (const auto& item : node.value().items()) {
-            const std::string& key = item.key();  // (clang 14 cannot capture a structured binding)
-            const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
-            if (known) continue;
-            std::string reason = "unknown key " + json_quoted(key) + " (allowed: " + join(allowed, "") + ")";
-            const char* best = nullptr;
-            std::size_t best_distance = 3;  // suggest only close misspellings
-            for (const char* a : allowed) {
-                const std::size_t d = edit_distance(key, a);
-                if (d < best_distance) {
-                    best = a;
-                    best_distance = d;
-                }
-            }
-            if (best != nullptr) reason += "; did you mean \"" + std::string(best) + "\"?";
-            node.fail_at(key, reason);
-        }
-    }
-
-    const Node& node() const { return node_; }
-    bool has(const char* key) const { return node_.value().contains(key); }
-    std::optional<Node> get(const char* key) const {
-        if (!has(key)) return std::nullopt;
-        return node_.member(key);
-    }
-    Node required(const char* key, const std::string& what) const {
-        if (!has(key)) node_.fail_at(key, "missing required key \"" + std::string(key) + "\" (" + what + ")");
-        return node_.member(key);
-    }
-
-private:
-    Node node_;
-};
 
 // --- Scalars -------------------------------------------------------------------------------------
 
@@ -411,49 +100,7 @@ float read_float(const Node& n, const Range& range = kAny) {
     return static_cast<float>(d);
 }
 
-long long read_integer(const Node& n, long long lo, long long hi, const std::string& what = "an integer") {
-    const json& v = n.value();
-    const std::string expected = "expected " + what + " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    long long value = 0;
-    if (v.is_number_integer() && !v.is_number_unsigned()) {
-        value = v.get<long long>();
-    } else if (v.is_number_unsigned()) {
-        const auto u = v.get<unsigned long long>();
-        if (u > static_cast<unsigned long long>(hi)) n.fail(expected + ", got " + describe(v));
-        value = static_cast<long long>(u);
-    } else if (v.is_number_float()) {
-        // 800.0 is accepted as 800; 800.5 is not an integer.
-        const double d = v.get<double>();
-        if (!(d >= double(lo) && d <= double(hi)) || std::floor(d) != d) n.fail(expected + ", got " + describe(v));
-        value = static_cast<long long>(d);
-    } else {
-        n.fail(expected + ", got " + describe(v));
-    }
-    if (value < lo || value > hi) n.fail(expected + ", got " + describe(v));
-    return value;
-}
-
 int read_int(const Node& n, int lo, int hi) { return static_cast<int>(read_integer(n, lo, hi)); }
-
-bool read_bool(const Node& n) {
-    if (!n.value().is_boolean()) n.fail("expected true or false, got " + describe(n.value()));
-    return n.value().get<bool>();
-}
-
-std::string read_string(const Node& n) {
-    if (!n.value().is_string()) n.fail("expected a string, got " + describe(n.value()));
-    return n.value().get<std::string>();
-}
-
-template <class E>
-E read_enum(const Node& n, bool (*parse)(const std::string&, E*), std::initializer_list<const char*> names) {
-    const std::string expected = "expected one of " + join(names, "\"");
-    if (!n.value().is_string()) n.fail(expected + ", got " + describe(n.value()));
-    const std::string& s = n.value().get_ref<const std::string&>();
-    E out{};
-    if (!parse(s, &out)) n.fail(expected + ", got " + json_quoted(s));
-    return out;
-}
 
 // --- Vectors and colours ------------------------------------------------------------------------
 
@@ -968,41 +615,12 @@ Result<Scene> parse_scene(const std::string& text, const std::string& file, cons
 Result<Scene> load_scene(const fs::path& path, const Limits& limits) {
     const std::string file = path.string();
     try {
-        std::error_code ec;
-        const fs::file_status status = fs::status(path, ec);
-        if (!fs::exists(status)) {
-            return InputError{file, "", "cannot open the scene file: no such file"};
-        }
-        if (fs::is_directory(status)) return InputError{file, "", "is a directory, not a scene file"};
-        if (fs::is_regular_file(status)) {
-            const std::uintmax_t size = fs::file_size(path, ec);
-            if (!ec && size > limits.max_scene_file_bytes) {
-                return InputError{file, "", "the scene file is " + size_text(size) + "; the limit is " +
-                                                mib_text(limits.max_scene_file_bytes) + " (" + size_text(limits.max_scene_file_bytes) +
-                                                "; --max-file-mib raises it)"};
-            }
-        }
-        errno = 0;
-        std::ifstream in(path, std::ios::binary);
-        if (!in) {
-            const int err = errno;
-            return InputError{file, "", "cannot open the scene file: " +
-                                            (err != 0 ? std::generic_category().message(err) : std::string("open failed"))};
-        }
-        // Read in chunks so that a file growing under us (or a device) cannot pass the cap.
-        std::string text;
-        std::vector<char> chunk(1 << 16);
-        while (in) {
-            in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-            text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-            if (text.size() > limits.max_scene_file_bytes) {
-                return InputError{file, "", "the scene file is larger than the limit of " + mib_text(limits.max_scene_file_bytes) +
-                                                " (" + size_text(limits.max_scene_file_bytes) + "; --max-file-mib raises it)"};
-            }
-        }
-        if (in.bad()) return InputError{file, "", "read error on the scene file"};
+        const std::string limit = mib_text(limits.max_scene_file_bytes) + " (" + size_text(limits.max_scene_file_bytes) +
+                                  "; --max-file-mib raises it)";
+        Result<std::string> text = strict_json::read_text_file(path, "scene", limits.max_scene_file_bytes, limit);
+        if (!text) return text.error();
         const fs::path folder = path.parent_path();
-        return parse_scene(text, file, folder.empty() ? fs::path(".") : folder, limits);
+        return parse_scene(*text, file, folder.empty() ? fs::path(".") : folder, limits);
     } catch (const std::bad_alloc&) {
         return InputError{file, "", "out of memory while reading the scene file"};
     } catch (const std::exception& e) {
