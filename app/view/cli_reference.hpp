@@ -11,6 +11,11 @@
 
 namespace shadestep::view {
 
+// What to do without a window: the headless export renders the same UI into PNGs.
+inline constexpr const char* kNoWindowHint =
+    "without a window, export the figures headless: shadestep export [LESSON.json ...] --out DIR "
+    "(or one image: shadestep render SCENE.json -o OUT.png)";
+
 // The CLI's gl-* method for the scene's shading options, or "" with *reason set.
 std::string cli_gl_method(const Scene& scene, std::string* reason);
 ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli);

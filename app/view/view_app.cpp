@@ -144,12 +144,12 @@ int run_view(const ViewOptions& o) {
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((display == nullptr || *display == 0) && (wayland == nullptr || *wayland == 0)) {
         std::fprintf(stderr,
-                     "shadestep-view: no display (DISPLAY is not set); without a window use the CLI: shadestep render SCENE.json -o OUT.png\n");
+                     "shadestep-view: no display (DISPLAY is not set); %s\n", kNoWindowHint);
         return 2;
     }
     if (!glfwInit()) {
         std::fprintf(stderr,
-                     "shadestep-view: cannot open a window (glfwInit failed: no usable display); without a window use the CLI: shadestep render SCENE.json -o OUT.png\n");
+                     "shadestep-view: cannot open a window (glfwInit failed: no usable display); %s\n", kNoWindowHint);
         return 2;
     }
 
@@ -222,7 +222,7 @@ int run_view(const ViewOptions& o) {
     const std::string title = "shadestep - " + scene.filename().string();
     app.window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
     if (app.window == nullptr) {
-        std::fprintf(stderr, "shadestep-view: cannot create an OpenGL 3.3 window; without a window use the CLI: shadestep render SCENE.json -o OUT.png\n");
+        std::fprintf(stderr, "shadestep-view: cannot create an OpenGL 3.3 window; %s\n", kNoWindowHint);
         glfwTerminate();
         return 2;
     }
@@ -274,6 +274,12 @@ int run_view(const ViewOptions& o) {
             app.state.fonts_dirty = false;
         }
         if (batch && frame == frames - 1 && !o.screenshot.empty()) session.wait_idle();
+        int mw = 0, mh = 0;
+        glfwGetFramebufferSize(app.window, &mw, &mh);
+        if ((mw <= 0 || mh <= 0) && !batch) {
+            glfwWaitEventsTimeout(0.1);  // minimised (0x0 framebuffer): no ImGui frame until it is back
+            continue;
+        }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();

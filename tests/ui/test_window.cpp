@@ -99,7 +99,9 @@ TEST(UiWindow, WithoutADisplayItSaysWhereTheHeadlessPathIs) {
     int status = 0;
     const std::string out = run(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + SHADESTEP_VIEW + " 2>&1", &status);
     EXPECT_EQ(status, 2) << out;
-    EXPECT_NE(out.find("shadestep render"), std::string::npos) << out;
+    EXPECT_NE(out.find("no display"), std::string::npos) << out;
+    EXPECT_NE(out.find("shadestep export"), std::string::npos) << out;
+    EXPECT_NE(out.find("--out DIR"), std::string::npos) << out;
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace shadestep::ui {
@@ -107,17 +108,47 @@ void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
     ImGui::TextDisabled("(object space; the normal matrix then gives N = %s in eye space)", vec(v.N).c_str());
 }
 
+// A click that no step answers: outside the image, or on a pixel no polygon covers.
+std::string pick_miss_text(const PixelPick& p, const Framebuffer& image) {
+    char buf[200];
+    if (!p.in_image) {
+        std::snprintf(buf, sizeof buf, "Pixel (%d, %d) is outside the %d x %d image: nothing to explain.", p.x, p.y,
+                      image.width, image.height);
+    } else {
+        const Rgba8 c = image.at(p.x, p.y);
+        std::snprintf(buf, sizeof buf,
+                      "Pixel (%d, %d) is outside every polygon: no step writes it.\n"
+                      "It keeps the clear colour %d %d %d; the current step is unchanged.",
+                      p.x, p.y, c.r, c.g, c.b);
+    }
+    return buf;
+}
+
+void notice_text(const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+}
+
 }  // namespace
 
 bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     bool edited = false;
+    view->notice.clear();
     if (d.traced == nullptr) {
         ImGui::TextDisabled("No recording yet.");
         return false;
     }
     const Recording& rec = d.traced->recording;
+    if (d.picked && !d.picked->step && d.picked->at_step == d.step) {
+        view->notice = pick_miss_text(*d.picked, d.traced->image);
+        notice_text(view->notice);
+        ImGui::Separator();
+    }
     if (rec.steps.empty()) {
-        ImGui::TextDisabled("The recording is empty: nothing was drawn.");
+        const std::string empty = "The recording is empty: no polygon of the mesh reaches a pixel of the viewport.";
+        view->notice += (view->notice.empty() ? "" : "\n") + empty;
+        ImGui::TextDisabled("%s", empty.c_str());
         return false;
     }
     const std::size_t step = std::min(d.step, rec.steps.size() - 1);

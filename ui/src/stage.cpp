@@ -33,8 +33,11 @@ struct Bounds {
 };
 
 Bounds polygon_bounds(const Recording& rec, std::uint32_t polygon, const Framebuffer& image) {
+    const auto verts = rec.polygon_vertices(rec.polygons[polygon]);
+    // Clipped away entirely (no vertex left): show the whole image.
+    if (verts.empty()) return Bounds{0, 0, double(image.width), double(image.height)};
     Bounds b{1e300, 1e300, -1e300, -1e300};
-    for (const WindowVertex& v : rec.polygon_vertices(rec.polygons[polygon])) {
+    for (const WindowVertex& v : verts) {
         b.x0 = std::min(b.x0, v.x);
         b.y0 = std::min(b.y0, v.y);
         b.x1 = std::max(b.x1, v.x);
@@ -83,22 +86,34 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const StepContext ctx = context_of(rec, data.step);
 
     // --- Fit: on request, or to follow the current polygon ---------------------------------
+    // A view that is no view (a state file's or an arithmetic accident's): fit again.
+    if (!std::isfinite(view->zoom) || !std::isfinite(view->center.x) || !std::isfinite(view->center.y)) {
+        view->zoom = 0.0f;
+        view->center = ImVec2(0, 0);
+    }
     if (view->zoom <= 0.0f) {
         view->follow = true;
         view->fitted_polygon.reset();
     }
+    // Following, a new canvas size (the window resized, a panel toggled) refits too.
+    const bool resized = view->fitted_canvas.x != size.x || view->fitted_canvas.y != size.y;
     if (view->follow) {
         if (view->mode == StageMode::polygon && ctx.polygon) {
-            if (view->zoom <= 0.0f || view->fitted_polygon != ctx.polygon) {
+            if (view->zoom <= 0.0f || resized || view->fitted_polygon != ctx.polygon) {
                 const Bounds b = polygon_bounds(rec, *ctx.polygon, image);
                 fit_view(view, size, b.x0, b.y0, b.x1, b.y1);
                 view->fitted_polygon = ctx.polygon;
+                view->fitted_canvas = size;
             }
-        } else if (view->zoom <= 0.0f) {
+        } else if (view->zoom <= 0.0f || resized) {
             fit_view(view, size, 0, 0, image.width, image.height);
+            view->fitted_canvas = size;
         }
     }
-    if (view->zoom <= 0.0f) fit_view(view, size, 0, 0, image.width, image.height);
+    if (view->zoom <= 0.0f) {
+        fit_view(view, size, 0, 0, image.width, image.height);
+        view->fitted_canvas = size;
+    }
 
     // --- Input: wheel zooms at the mouse, right/middle drag (or left drag) pans, click jumps ---
     ImGuiIO& io = ImGui::GetIO();
@@ -135,14 +150,22 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     if (hovered) {
         const ImVec2 p = T.to_image(io.MousePos);
         const int hx = int(std::floor(p.x)), hy = int(std::floor(p.y));
-        if (hx >= 0 && hy >= 0 && hx < image.width && hy < image.height) {
+        const bool in_image = hx >= 0 && hy >= 0 && hx < image.width && hy < image.height;
+        if (in_image) {
             view->hovered_valid = true;
             view->hovered_x = hx;
             view->hovered_y = hy;
-            if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && !ImGui::IsMouseDragging(ImGuiMouseButton_Left, 4.0f) &&
-                io.MouseDragMaxDistanceSqr[0] < 16.0f) {
-                result.jump_to = step_for_pixel(rec, hx, hy);
-            }
+        }
+        if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f) {
+            PixelPick pick;
+            pick.x = hx;
+            pick.y = hy;
+            pick.in_image = in_image;
+            pick.at_step = data.step;
+            if (in_image) pick.step = step_for_pixel(rec, hx, hy);
+            result.jump_to = pick.step;
+            if (pick.step) pick.at_step = *pick.step;
+            view->picked = pick;
         }
     }
 

@@ -4,9 +4,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 namespace shadestep::ui {
+
+namespace {
+constexpr std::uintmax_t kMaxFontBytes = 64u << 20;  // DejaVu is under 1 MB; a CJK font ~20 MB
+
+// sfnt version tags: TrueType 0x00010000 or 'true', OpenType 'OTTO', a collection 'ttcf'.
+bool looks_like_font(const std::vector<char>& d) {
+    auto tag = [&](const char* t) { return std::memcmp(d.data(), t, 4) == 0; };
+    return tag("\x00\x01\x00\x00") || tag("true") || tag("OTTO") || tag("ttcf");
+}
+}  // namespace
 
 std::string build_fonts(const FontOptions& o) {
     ImGuiIO& io = ImGui::GetIO();
@@ -16,21 +29,44 @@ std::string build_fonts(const FontOptions& o) {
     ImFontConfig cfg;
     cfg.OversampleH = 2;
     cfg.OversampleV = 1;
-    auto add = [&](const std::string& path, const char* what, float size) -> bool {
+    auto fallback = [&](const std::string& why, const char* what, float size) {
+        warning += std::string(warning.empty() ? "" : "; ") + what + " font " + why + ": using ImGui's built-in font";
+        ImFontConfig d;
+        d.SizePixels = std::max(13.0f, 13.0f * (size / 16.0f));
+        io.Fonts->AddFontDefault(&d);
+    };
+    // Read and check the file here: ImGui asserts on a file it cannot open, and stb_truetype on
+    // data that is no font at all.
+    auto add = [&](const std::string& path, const char* what, float size) {
         std::error_code ec;
-        if (!std::filesystem::is_regular_file(path, ec)) {
-            warning += std::string(warning.empty() ? "" : "; ") + what + " font " + path + " not found: using ImGui's built-in font";
-            ImFontConfig d;
-            d.SizePixels = std::max(13.0f, 13.0f * (size / 16.0f));
-            io.Fonts->AddFontDefault(&d);
-            return false;
+        if (path.empty() || !std::filesystem::is_regular_file(path, ec)) return fallback(path + " not found", what, size);
+        const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+        if (ec || bytes < 64 || bytes > kMaxFontBytes) {
+            return fallback(path + (ec ? " unreadable" : " has an implausible size (" + std::to_string(bytes) + " bytes)"), what, size);
         }
-        return io.Fonts->AddFontFromFileTTF(path.c_str(), size, &cfg) != nullptr;
+        std::ifstream in(path, std::ios::binary);
+        std::vector<char> data(static_cast<std::size_t>(bytes));
+        if (!in.read(data.data(), std::streamsize(bytes))) return fallback(path + " unreadable", what, size);
+        if (!looks_like_font(data)) return fallback(path + " is not a TrueType/OpenType font", what, size);
+        // The atlas owns (and frees with IM_FREE) the copy it is given.
+        void* owned = IM_ALLOC(data.size());
+        std::memcpy(owned, data.data(), data.size());
+        if (io.Fonts->AddFontFromMemoryTTF(owned, int(data.size()), size, &cfg) == nullptr) {
+            fallback(path + " was rejected by ImGui", what, size);
+        }
     };
     add(o.sans, "UI", px);
     // Formulas in the mono font, a little smaller: their aligned columns fit the inspector.
     add(o.mono, "formula", std::round(px * (o.scale >= 2.0f ? 0.72f : o.scale > 1.0f ? 0.8f : 0.9f)));
-    io.Fonts->Build();
+    if (!io.Fonts->Build()) {
+        // A font whose tables stb_truetype cannot use: start over with the built-in font alone.
+        io.Fonts->Clear();
+        fallback(o.sans + " / " + o.mono + " could not be built", "UI and formula", px);
+        ImFontConfig d;
+        d.SizePixels = std::max(13.0f, 13.0f * (px / 16.0f));
+        io.Fonts->AddFontDefault(&d);
+        io.Fonts->Build();
+    }
     return warning;
 }
 

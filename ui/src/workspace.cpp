@@ -196,6 +196,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             d.scene = snap.scene.get();
             d.controls = snap.controls;
             d.step = s->step;
+            d.picked = s->stage.picked;
             InspectorPanel(d, &s->inspector);
             ImGui::End();
         }

@@ -6,10 +6,13 @@
 #include "shadestep/render.hpp"
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/scene_doc.hpp"
+#include "shadestep/ui/stage.hpp"
 
 #include <imgui.h>
 
 #include <cstddef>
+#include <optional>
+#include <string>
 
 namespace shadestep::ui {
 
@@ -18,11 +21,13 @@ struct InspectorData {
     const Scene* scene = nullptr;    // its mesh, for N_V
     SceneControls controls;          // the normal option
     std::size_t step = 0;
+    std::optional<PixelPick> picked;  // the stage's last click (a miss is explained at the top)
 };
 
 struct InspectorView {
     int vertex = 0;             // which vertex of the polygon the lighting/N_V section explains
     bool show_diagram = true;   // the N, L, V, H sketch
+    std::string notice;         // written each frame: the note at the top, if any ("" = none)
 };
 
 bool InspectorPanel(const InspectorData& data, InspectorView* view);

@@ -30,6 +30,14 @@ struct StageTransform {
 
 enum class StageMode { polygon, mesh };
 
+// The last pixel clicked on the stage, and what the recording says about it.
+struct PixelPick {
+    int x = 0, y = 0;                  // image pixel (may be outside the image)
+    bool in_image = false;             // 0 <= x < width, 0 <= y < height
+    std::optional<std::size_t> step;   // the step that writes it (none: outside every polygon)
+    std::size_t at_step = 0;           // the step current when it was clicked
+};
+
 struct StageView {
     StageMode mode = StageMode::polygon;  // polygon: follow the current polygon; mesh: the whole image
     float zoom = 0.0f;                    // screen pixels per image pixel; 0 = fit on the next frame
@@ -42,8 +50,10 @@ struct StageView {
     StageTransform transform;             // where the last frame drew the image
     ImVec2 canvas_min{0, 0}, canvas_max{0, 0};  // the panel's canvas on screen
     std::optional<std::uint32_t> fitted_polygon;  // the polygon the view was last fitted to
+    ImVec2 fitted_canvas{0, 0};           // the canvas size it was fitted in (a resize refits)
     bool hovered_valid = false;           // the mouse is over an image pixel
     int hovered_x = 0, hovered_y = 0;     // that pixel
+    std::optional<PixelPick> picked;      // the last click (the inspector explains a miss)
 };
 
 struct StageData {
