@@ -19,8 +19,9 @@
 //                  that part alone, on an empty mesh), glClear, every vertex sent in immediate mode,
 //                  llvmpipe's vertex processing, setup and rasterization, up to glFinish returning.
 //                  glReadPixels is NOT included (the context's read_back stops the clock at glFinish);
-//   ui/tN/...      one headless frame of the visualizer (HeadlessUi::frame: ImGui build + GL 2 draw
-//                  + read back) on the 40x40 Gaussian at 1280x800, if shadestep_headless_ui exists.
+//   ui/tN/...      one headless frame of the visualizer (HeadlessUi::frame: ImGui build + GL 2 draw,
+//                  glFinish; the read back apart in counters) on the 40x40 Gaussian at 1280x800, step,
+//                  compare and Mach-band tabs, if shadestep_headless_ui exists.
 #include "shadestep/gl/gl_render.hpp"
 #include "shadestep/gl/headless_context.hpp"
 #include "shadestep/render.hpp"
@@ -235,6 +236,9 @@ void bench_ui(benchmark::State& state, ui::Tab tab) {
     ui::WorkspaceCache cache;
     for (int i = 0; i < 3; ++i)  // warm-up: textures uploaded, layout settled
         (void)hui->frame(1280, 800, [&] { ui::Workspace(session, &app, hui->textures(), &cache); });
+    // The iteration time is what a window pays per frame: building the UI and drawing it
+    // (glFinish included). Reading the pixels back (export only) is reported apart.
+    double read_back = 0, with_read_back = 0;
     for (auto _ : state) {
         const Clock::time_point start = Clock::now();
         Result<Framebuffer> f = hui->frame(1280, 800, [&] { ui::Workspace(session, &app, hui->textures(), &cache); });
@@ -242,8 +246,13 @@ void bench_ui(benchmark::State& state, ui::Tab tab) {
             state.SkipWithError(f.error().reason.c_str());
             break;
         }
-        state.SetIterationTime(std::chrono::duration<double>(Clock::now() - start).count());
+        with_read_back += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        read_back += hui->last_read_back_ms();
+        state.SetIterationTime(hui->last_frame_ms() * 1e-3);
     }
+    const double n = double(std::max<benchmark::IterationCount>(state.iterations(), 1));
+    state.counters["read_back_ms"] = read_back / n;
+    state.counters["with_read_back_ms"] = with_read_back / n;
 }
 #endif
 
@@ -419,6 +428,9 @@ void register_cases() {
         ->Unit(benchmark::kMillisecond)
         ->UseManualTime();
     benchmark::RegisterBenchmark(("ui/" + t + "/g40/1280x800/compare-tab").c_str(), bench_ui, ui::Tab::compare)
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
+    benchmark::RegisterBenchmark(("ui/" + t + "/g40/1280x800/mach-tab").c_str(), bench_ui, ui::Tab::mach)
         ->Unit(benchmark::kMillisecond)
         ->UseManualTime();
 #endif

@@ -3,6 +3,8 @@
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/stepping.hpp"
 
+#include <imgui_internal.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -74,8 +76,8 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImGuiStyle& style = ImGui::GetStyle();
     const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
-    dl->AddRectFilled(c0, c1, canvas_bg);
     if (data.traced == nullptr) {
+        dl->AddRectFilled(c0, c1, canvas_bg);
         const char* msg = "rendering...";
         dl->AddText(ImVec2(c0.x + 10, c0.y + 10), ImGui::GetColorU32(ImGuiCol_Text), msg);
         return result;
@@ -180,18 +182,39 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const ImU32 centre_dot = ImGui::GetColorU32(ImGuiCol_TextDisabled);
     const ImU32 grid_col = ImGui::GetColorU32(ImGuiCol_Border);
 
-    // The image's area (pending pixels are "empty": the window background).
-    dl->AddRectFilled(T.to_screen(0, image.height), T.to_screen(image.width, 0), empty_cell);
+    // Every screen pixel is filled once (software GL pays per pixel and per layer): the canvas
+    // colour only around the image, and inside it only the written cells. Pending pixels are
+    // "empty", the window background, which in a top-level window is already there.
+    {
+        const ImVec2 i0 = T.to_screen(0, image.height), i1 = T.to_screen(image.width, 0);
+        const float ax = std::clamp(i0.x, c0.x, c1.x), bx = std::clamp(i1.x, c0.x, c1.x);
+        const float ay = std::clamp(i0.y, c0.y, c1.y), by = std::clamp(i1.y, c0.y, c1.y);
+        if (ay > c0.y) dl->AddRectFilled(c0, ImVec2(c1.x, ay), canvas_bg);
+        if (by < c1.y) dl->AddRectFilled(ImVec2(c0.x, by), c1, canvas_bg);
+        if (ax > c0.x && by > ay) dl->AddRectFilled(ImVec2(c0.x, ay), ImVec2(ax, by), canvas_bg);
+        if (bx < c1.x && by > ay) dl->AddRectFilled(ImVec2(bx, ay), ImVec2(c1.x, by), canvas_bg);
+        const ImGuiWindowFlags own = ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Popup | ImGuiWindowFlags_Tooltip;
+        if ((ImGui::GetCurrentWindowRead()->Flags & own) != 0 && bx > ax && by > ay) {
+            dl->AddRectFilled(ImVec2(ax, ay), ImVec2(bx, by), empty_cell);
+        }
+    }
     if (cells) {
         for (int y = vy0; y < vy1; ++y) {
-            for (int x = vx0; x < vx1; ++x) {
-                const Rgba8& c = image.at(x, y);
+            // Runs of equal colour along the row as one rectangle each.
+            int x = vx0;
+            while (x < vx1) {
+                const Rgba8 c = image.at(x, y);
+                int end = x + 1;
+                while (end < vx1 && image.at(end, y) == c) ++end;
                 if (c.a == 0) {
-                    // Pending: empty, with its sample point (x + 0.5, y + 0.5) marked.
-                    if (s >= 12.0f) dl->AddCircleFilled(T.cell_center(x, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
-                    continue;
+                    // Pending: empty, with each sample point (x + 0.5, y + 0.5) marked.
+                    if (s >= 12.0f) {
+                        for (int k = x; k < end; ++k) dl->AddCircleFilled(T.cell_center(k, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
+                    }
+                } else {
+                    dl->AddRectFilled(T.to_screen(x, y + 1), T.to_screen(end, y), rgba(c));
                 }
-                dl->AddRectFilled(T.to_screen(x, y + 1), T.to_screen(x + 1, y), rgba(c));
+                x = end;
             }
         }
         if (view->grid && s >= 6.0f) {
