@@ -76,19 +76,40 @@ std::string first_line(const std::filesystem::path& p) {
     return line;
 }
 
+// Put the scene's OBJ file (if it has one) under `dir` at its relative path. The session's
+// reader accepted the path already: relative, without "..", inside base_dir. "" = done.
+std::string place_obj(const nlohmann::json& doc, const std::filesystem::path& base_dir, const std::filesystem::path& dir) {
+    if (!doc.is_object() || !doc.contains("mesh") || !doc["mesh"].is_object()) return "";
+    const nlohmann::json& mesh = doc["mesh"];
+    if (mesh.value("type", "") != "obj" || !mesh.contains("path") || !mesh["path"].is_string()) return "";
+    const std::filesystem::path rel(mesh["path"].get<std::string>());
+    if (rel.empty() || rel.is_absolute() || rel.has_root_name()) return "the OBJ path " + rel.string() + " is not relative";
+    for (const auto& part : rel) {
+        if (part == "..") return "the OBJ path " + rel.string() + " leaves the scene's folder";
+    }
+    const std::filesystem::path from = (base_dir.empty() ? std::filesystem::path(".") : base_dir) / rel;
+    const std::filesystem::path to = dir / rel;
+    std::error_code ec;
+    std::filesystem::create_directories(to.parent_path(), ec);
+    if (ec) return "cannot prepare the OBJ for the OpenGL reference: " + ec.message();
+    std::filesystem::create_hard_link(from, to, ec);
+    if (ec) {
+        ec.clear();
+        std::filesystem::copy_file(from, to, ec);
+        if (ec) return "cannot copy " + from.string() + " for the OpenGL reference: " + ec.message();
+    }
+    return "";
+}
+
 }  // namespace
 
 ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli) {
     auto counter = std::make_shared<std::atomic<int>>(0);
-    return [cli, counter](const nlohmann::json& doc, const Scene& scene, const std::filesystem::path&) {
+    return [cli, counter](const nlohmann::json& doc, const Scene& scene, const std::filesystem::path& base_dir) {
         ui::ReferenceImage out;
         const std::string method = cli_gl_method(scene, &out.reason);
         if (method.empty()) return out;
         out.label = method;
-        if (doc.contains("mesh") && doc["mesh"].value("type", "") == "obj") {
-            out.reason = "OBJ meshes resolve relative to the scene file: not rendered from a temporary copy";
-            return out;
-        }
         std::error_code ec;
         if (!std::filesystem::is_regular_file(cli, ec)) {
             out.reason = "the CLI " + cli.string() + " was not found";
@@ -108,6 +129,13 @@ ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli) {
         {
             std::ofstream f(scene_file, std::ios::binary);
             f << doc.dump();
+        }
+        // An OBJ mesh is named relative to the scene file's folder: give the temporary copy the
+        // same file at the same relative path (a hard link, or a copy across file systems).
+        if (std::string why = place_obj(doc, base_dir, dir); !why.empty()) {
+            out.reason = why;
+            std::filesystem::remove_all(dir, ec);
+            return out;
         }
         const int rc = run({cli.string(), "render", scene_file.string(), "--method", method, "-o", png.string()}, err);
         if (rc != 0) {

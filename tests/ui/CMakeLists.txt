@@ -9,11 +9,16 @@ add_executable(shadestep_ui_tests
   test_state.cpp
   test_headless.cpp
   test_window.cpp
-  test_hostile.cpp)
+  test_hostile.cpp
+  test_cli_reference.cpp
+  ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
+target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view)
 target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)
 target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
   SHADESTEP_VIEW="$<TARGET_FILE:shadestep-view>"
+  SHADESTEP_CLI="$<TARGET_FILE:shadestep>"
+  SHADESTEP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   SHADESTEP_UI_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(shadestep_ui_tests shadestep-view shadestep)
 gtest_discover_tests(shadestep_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
