@@ -253,6 +253,51 @@ TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
     ui_->set_mouse(-1, -1, false);
 }
 
+TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    AppState state;
+    state.tab = Tab::mach;
+    state.mach.along_line = true;
+    WorkspaceCache cache;
+    frames(session, state, cache, 6);  // every image uploaded
+    const ImVec2 t0 = state.mach.thumb_min, t1 = state.mach.thumb_max;
+    ASSERT_GT(t1.x - t0.x, 50.0f);
+    // Drag from 10% / 80% down the picture to 90% / 20% down: a = (80, 160), b = (720, 640) in the
+    // 800x800 image (window coordinates, y up).
+    auto at = [&](float fx, float fy) { return ImVec2(t0.x + fx * (t1.x - t0.x), t0.y + fy * (t1.y - t0.y)); };
+    const ImVec2 a = at(0.1f, 0.8f), b = at(0.9f, 0.2f), mid = at(0.5f, 0.5f);
+    ui_->set_mouse(a.x, a.y, true);
+    frames(session, state, cache, 1);
+    ui_->set_mouse(mid.x, mid.y, true);
+    frames(session, state, cache, 1);
+    EXPECT_TRUE(state.mach.dragging_line);
+    ui_->set_mouse(b.x, b.y, true);
+    frames(session, state, cache, 1);
+    ui_->set_mouse(b.x, b.y, false);
+    const Framebuffer f = frames(session, state, cache, 2);
+    save(f, "gaussian-mach-line.png");
+    ui_->set_mouse(-1, -1, false);
+    EXPECT_FALSE(state.mach.dragging_line);
+    const double px = 800.0 / double(t1.x - t0.x) * 1.5;  // a screen pixel of the picture, with slack
+    EXPECT_NEAR(state.mach.line.ax, 80.0, px);
+    EXPECT_NEAR(state.mach.line.ay, 160.0, px);
+    EXPECT_NEAR(state.mach.line.bx, 720.0, px);
+    EXPECT_NEAR(state.mach.line.by, 640.0, px);
+    // The profile line is drawn on the picture (its magenta, not the image's blue-grey, mid-way).
+    const Rgba8 c = at_screen(f, mid);
+    EXPECT_TRUE(c.r > 180 && c.g < 100 && c.b < 160) << int(c.r) << " " << int(c.g) << " " << int(c.b);
+    // Saved and reopened.
+    const std::filesystem::path file = out_dir() / "mach-line-state.json";
+    ASSERT_TRUE(save_state_file(file, state, session.path(), session.controls()).ok());
+    AppState back;
+    ASSERT_TRUE(load_state_file(file, &back, SceneControls{}).ok());
+    EXPECT_TRUE(back.mach.along_line);
+    EXPECT_NEAR(back.mach.line.ax, state.mach.line.ax, 1e-3);
+    EXPECT_NEAR(back.mach.line.by, state.mach.line.by, 1e-3);
+}
+
 TEST_F(UiHeadless, The400x400GaussianRendersOffTheUiThreadWithProgress) {
     Session session;
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());

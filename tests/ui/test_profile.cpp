@@ -84,6 +84,63 @@ TEST(UiProfile, PolygonEdgesAreWhereTheCoveringPolygonChanges) {
     }
 }
 
+TEST(UiProfile, ALineAlongARowIsThatRowsProfileAndEdges) {
+    const Traced t = testing::trace_scene(testing::load("deck-gaussian-40.json"));
+    const int row = 400, w = t.image.width;
+    const ProfileLine line{0.5, row + 0.5, w - 0.5, row + 0.5};
+    EXPECT_EQ(line_profile(t.image, line), row_profile(t.image, row));
+    EXPECT_EQ(line_profile(t.image, line, 1), row_profile(t.image, row, 1));
+    EXPECT_EQ(line_polygon_edges(t.recording, line, w, t.image.height), polygon_edges(t.recording, row, w));
+    // Drawn from right to left: the same samples reversed, the edges mirrored.
+    const ProfileLine back{w - 0.5, row + 0.5, 0.5, row + 0.5};
+    std::vector<double> rev = row_profile(t.image, row);
+    std::reverse(rev.begin(), rev.end());
+    EXPECT_EQ(line_profile(t.image, back), rev);
+    std::vector<int> mirrored;
+    for (int e : polygon_edges(t.recording, row, w)) mirrored.push_back(w - e);
+    std::sort(mirrored.begin(), mirrored.end());
+    EXPECT_EQ(line_polygon_edges(t.recording, back, w, t.image.height), mirrored);
+}
+
+TEST(UiProfile, ADiagonalLineSamplesAboutOnePixelPerStepAndFindsEdges) {
+    const Traced t = testing::trace_scene(testing::load("deck-gaussian-40.json"));
+    const ProfileLine diag{100, 100, 700, 700};
+    const std::vector<LinePixel> px = line_pixels(diag, t.image.width, t.image.height);
+    ASSERT_EQ(px.size(), std::size_t(std::ceil(diag.length())) + 1);
+    EXPECT_EQ(px.front().x, 100);
+    EXPECT_EQ(px.back().x, 700);  // b = (700, 700) is the corner of pixel (700, 700)
+    for (std::size_t i = 1; i < px.size(); ++i) {
+        EXPECT_LE(std::abs(px[i].x - px[i - 1].x), 1);
+        EXPECT_LE(std::abs(px[i].y - px[i - 1].y), 1);
+    }
+    const std::vector<int> edges = line_polygon_edges(t.recording, diag, t.image.width, t.image.height);
+    EXPECT_GT(edges.size(), 20u);
+    // Flat shading changes colour along the line only where the covering polygon changes.
+    Scene flat = testing::load("deck-gaussian-40.json");
+    flat.shading.method = Method::flat;
+    const std::vector<double> prof = line_profile(render(flat), diag);
+    for (std::size_t i = 1; i < prof.size(); ++i) {
+        if (prof[i] != prof[i - 1]) {
+            EXPECT_TRUE(std::binary_search(edges.begin(), edges.end(), int(i))) << "sample " << i;
+        }
+    }
+}
+
+TEST(UiProfile, HostileLinesStayInsideTheImage) {
+    const Framebuffer img(16, 12, Rgba8{10, 20, 30, 255});
+    for (const ProfileLine& l : {ProfileLine{-1e9, -1e9, 1e9, 1e9}, ProfileLine{5, 5, 5, 5},
+                                 ProfileLine{std::nan(""), 0, 3, 3}, ProfileLine{0, 0, INFINITY, 0}}) {
+        const std::vector<LinePixel> px = line_pixels(l, img.width, img.height);
+        ASSERT_GE(px.size(), 2u);
+        EXPECT_LE(px.size(), 2u * 21u + 1u);  // bounded by twice the diagonal
+        for (const LinePixel& p : px) {
+            EXPECT_TRUE(p.x >= 0 && p.x < 16 && p.y >= 0 && p.y < 12);
+        }
+        EXPECT_EQ(line_profile(img, l).size(), px.size());
+    }
+    EXPECT_TRUE(line_pixels(ProfileLine{0, 0, 5, 5}, 0, 0).empty());
+}
+
 TEST(UiProfile, SyntheticBands) {
     const std::vector<double> st = bands_steps(60, 3, 0.0, 1.0);
     EXPECT_DOUBLE_EQ(st[0], 0.0);

@@ -241,7 +241,9 @@ json state_to_json(const AppState& s, const std::filesystem::path& scene, const 
                 {"panels", {{"toolbar", s.panels.toolbar}, {"controls", s.panels.controls}, {"inspector", s.panels.inspector}}},
                 {"presentation", s.presentation},
                 {"scale", s.scale},
-                {"mach", {{"follow_scanline", s.mach.follow_scanline}, {"row", s.mach.row}, {"channel", s.mach.channel}}}};
+                {"mach", {{"follow_scanline", s.mach.follow_scanline}, {"row", s.mach.row}, {"channel", s.mach.channel},
+                          {"along_line", s.mach.along_line},
+                          {"line", {s.mach.line.ax, s.mach.line.ay, s.mach.line.bx, s.mach.line.by}}}}};
 }
 
 Result<LoadedState> state_from_json(const json& j, const std::string& file, AppState* s, const SceneControls& defaults) {
@@ -313,6 +315,11 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, AppS
             if (m.has("follow_scanline")) s->mach.follow_scanline = m.boolean("follow_scanline");
             if (m.has("row")) s->mach.row = int(m.number("row", 0, 1e6));
             if (m.has("channel")) s->mach.channel = int(m.number("channel", -1, 2));
+            if (m.has("along_line")) s->mach.along_line = m.boolean("along_line");
+            if (m.has("line")) {
+                const glm::vec4 l = m.vec<4>("line");
+                s->mach.line = ProfileLine{l.x, l.y, l.z, l.w};
+            }
         }
         s->fonts_dirty = true;
     } catch (const Bad& b) {

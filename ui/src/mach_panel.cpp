@@ -217,34 +217,83 @@ bool MachPanel(const MachData& d, MachView* view) {
             }
         }
     }
-    // Thumbnail with the row; drag on it to choose the row.
-    const float thumb = std::max(ImGui::GetFontSize() * 4.0f, std::min(ImGui::GetFontSize() * 9.0f, ImGui::GetContentRegionAvail().y * 0.3f));
+    // Thumbnail with the row or the line; drag on it to choose the row, or to draw the line.
+    const float thumb = std::max(ImGui::GetFontSize() * 4.0f,
+                                 std::min(ImGui::GetFontSize() * (view->along_line ? 12.0f : 9.0f), ImGui::GetContentRegionAvail().y * 0.3f));
     const float tw = thumb * float(any->width) / float(any->height);
     const ImVec2 tp = ImGui::GetCursorScreenPos();
     const int ti = view->methods[1] ? 1 : 0;
-    if (d.images[std::size_t(ti)]) ImGui::Image(d.images[std::size_t(ti)].id, ImVec2(tw, thumb));
-    else ImGui::Dummy(ImVec2(tw, thumb));
-    if (ImGui::IsItemActive() || (ImGui::IsItemHovered() && ImGui::IsMouseDown(ImGuiMouseButton_Left))) {
-        const float fy = (ImGui::GetIO().MousePos.y - tp.y) / thumb;
-        view->row = std::clamp(any->height - 1 - int(fy * float(any->height)), 0, any->height - 1);
-        view->follow_scanline = false;
-        edited = true;
-    }
-    {
-        const float ly = tp.y + (float(any->height - 1 - view->row) + 0.5f) * thumb / float(any->height);
-        ImGui::GetWindowDrawList()->AddLine(ImVec2(tp.x, ly), ImVec2(tp.x + tw, ly), IM_COL32(220, 0, 90, 255), 2.0f);
+    ImGui::InvisibleButton("##thumbnail", ImVec2(tw, thumb));
+    view->thumb_min = tp;
+    view->thumb_max = ImVec2(tp.x + tw, tp.y + thumb);
+    ImDrawList* tdl = ImGui::GetWindowDrawList();
+    if (d.images[std::size_t(ti)]) tdl->AddImage(d.images[std::size_t(ti)].id, tp, ImVec2(tp.x + tw, tp.y + thumb));
+    else tdl->AddRectFilled(tp, ImVec2(tp.x + tw, tp.y + thumb), ImGui::GetColorU32(ImGuiCol_FrameBg));
+    const float W = float(any->width), H = float(any->height);
+    // Screen <-> window coordinates of the picture (y up), clamped to the image.
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    const double mx = std::clamp(double((mouse.x - tp.x) / tw * W), 0.0, double(W));
+    const double my = std::clamp(double(H - (mouse.y - tp.y) / thumb * H), 0.0, double(H));
+    auto on_thumb = [&](double x, double y) { return ImVec2(tp.x + float(x) / W * tw, tp.y + (H - float(y)) / H * thumb); };
+    const bool pressed_here = ImGui::IsItemActive() || (ImGui::IsItemHovered() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
+    ProfileLine& L = view->line;
+    // A line from a state file (or none yet) kept inside the image.
+    if (!(std::isfinite(L.ax) && std::isfinite(L.ay) && std::isfinite(L.bx) && std::isfinite(L.by))) L = ProfileLine{};
+    L.ax = std::clamp(L.ax, 0.0, double(W)), L.bx = std::clamp(L.bx, 0.0, double(W));
+    L.ay = std::clamp(L.ay, 0.0, double(H)), L.by = std::clamp(L.by, 0.0, double(H));
+    if (view->along_line) {
+        if (ImGui::IsItemActivated()) {
+            L = ProfileLine{mx, my, mx, my};
+            view->dragging_line = true;
+        }
+        if (view->dragging_line && ImGui::IsItemActive()) {
+            L.bx = mx;
+            L.by = my;
+            edited = true;
+        }
+        if (!ImGui::IsItemActive()) view->dragging_line = false;
+        if (L.length() < 1.0 && !view->dragging_line) L = ProfileLine{0, double(H) * 0.5, double(W), double(H) * 0.5};
+        const ImVec2 a = on_thumb(L.ax, L.ay), b = on_thumb(L.bx, L.by);
+        tdl->AddLine(a, b, IM_COL32(255, 255, 255, 230), 4.0f);
+        tdl->AddLine(a, b, IM_COL32(220, 0, 90, 255), 2.0f);
+        tdl->AddCircleFilled(a, 4.0f, IM_COL32(220, 0, 90, 255));
+        tdl->AddText(ImVec2(a.x + 4, a.y - ImGui::GetFontSize()), IM_COL32(220, 0, 90, 255), "a");
+        tdl->AddText(ImVec2(b.x + 4, b.y - ImGui::GetFontSize()), IM_COL32(220, 0, 90, 255), "b");
+    } else {
+        if (pressed_here) {
+            view->row = std::clamp(any->height - 1 - int((mouse.y - tp.y) / thumb * H), 0, any->height - 1);
+            view->follow_scanline = false;
+            edited = true;
+        }
+        const float ly = tp.y + (float(any->height - 1 - view->row) + 0.5f) * thumb / H;
+        tdl->AddLine(ImVec2(tp.x, ly), ImVec2(tp.x + tw, ly), IM_COL32(220, 0, 90, 255), 2.0f);
     }
     ImGui::SameLine();
     ImGui::BeginGroup();
-    ImGui::TextWrapped("Row y = %d. Slope breaks at polygon edges (grey marks: where the covering polygon changes, from the "
-                       "recording) become bright or dark bands in the eye (lateral inhibition). Drag on the picture to pick a row.", view->row);
+    if (ImGui::RadioButton("along the row", !view->along_line)) {
+        view->along_line = false;
+        edited = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("along a line", view->along_line)) {
+        view->along_line = true;
+        edited = true;
+    }
+    if (view->along_line) {
+        ImGui::TextWrapped("Line a (%.1f, %.1f) to b (%.1f, %.1f), %.1f px. Drag on the picture to draw another; grey marks: "
+                           "where the covering polygon changes along it.", L.ax, L.ay, L.bx, L.by, L.length());
+    } else {
+        ImGui::TextWrapped("Row y = %d. Slope breaks at polygon edges (grey marks: where the covering polygon changes, from the "
+                           "recording) become bright or dark bands in the eye (lateral inhibition). Drag on the picture to pick a row.",
+                           view->row);
+    }
     ImGui::EndGroup();
 
     std::array<std::vector<double>, 3> prof, der, seen;
     std::vector<Series> ps, ds;
     for (std::size_t i = 0; i < 3; ++i) {
         if (!view->methods[i] || !snap->images[i]) continue;
-        prof[i] = row_profile(*snap->images[i], view->row, view->channel);
+        prof[i] = view->along_line ? line_profile(*snap->images[i], L, view->channel) : row_profile(*snap->images[i], view->row, view->channel);
         der[i] = derivative(prof[i]);
         ps.push_back(Series{&prof[i], kMethodColor[i], 2.0f, 0.5, method_label(kCompareMethods[i])});
         ds.push_back(Series{&der[i], kMethodColor[i], 1.5f, 1.0, method_label(kCompareMethods[i])});
@@ -257,16 +306,23 @@ bool MachPanel(const MachData& d, MachView* view) {
         ps.push_back(Series{&seen[i], ImGui::ColorConvertFloat4ToU32(c), 3.0f, 0.5, ""});
     }
     std::vector<int> edges;
-    if (view->edges && snap->traced) edges = polygon_edges(snap->traced->recording, view->row, any->width);
+    if (view->edges && snap->traced) {
+        edges = view->along_line ? line_polygon_edges(snap->traced->recording, L, any->width, any->height)
+                                 : polygon_edges(snap->traced->recording, view->row, any->width);
+    }
+    // Row: the chosen columns; line: all of it (x = distance along the line in samples, about pixels).
+    const int x0 = view->along_line ? 0 : view->x_min;
+    const int x1 = view->along_line ? int(line_pixels(L, any->width, any->height).size()) : view->x_max;
     double lo = 0, hi = 1;
-    range_of(ps, &lo, &hi, view->x_min, view->x_max);
+    range_of(ps, &lo, &hi, x0, x1);
     const float avail = std::max(ImGui::GetContentRegionAvail().y, ImGui::GetFontSize() * 24.0f);
     const float w = ImGui::GetContentRegionAvail().x;
-    ImGui::TextUnformatted("Intensity along the row (thin) and perceived brightness (wide, faint)");
-    Plot("##profile", ImVec2(w, std::max(ImGui::GetFontSize() * 9.0f, avail * 0.36f)), ps, view->x_min, view->x_max, lo, hi, &edges);
-    ImGui::TextUnformatted("First derivative d[x] = I[x+1] - I[x]");
-    range_of(ds, &lo, &hi, view->x_min, view->x_max);
-    Plot("##derivative", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, avail * 0.22f)), ds, view->x_min, view->x_max, lo, hi, &edges);
+    ImGui::TextUnformatted(view->along_line ? "Intensity along the line a -> b (thin) and perceived brightness (wide, faint)"
+                                            : "Intensity along the row (thin) and perceived brightness (wide, faint)");
+    Plot("##profile", ImVec2(w, std::max(ImGui::GetFontSize() * 9.0f, avail * 0.36f)), ps, x0, x1, lo, hi, &edges);
+    ImGui::TextUnformatted(view->along_line ? "First derivative d[i] = I[i+1] - I[i] along the line" : "First derivative d[x] = I[x+1] - I[x]");
+    range_of(ds, &lo, &hi, x0, x1);
+    Plot("##derivative", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, avail * 0.22f)), ds, x0, x1, lo, hi, &edges);
     ImGui::Separator();
     edited |= BandsDemo(view);
     return edited;

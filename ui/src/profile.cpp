@@ -96,6 +96,60 @@ std::vector<int> polygon_edges(const Recording& rec, int y, int width) {
     return edges;
 }
 
+std::vector<LinePixel> line_pixels(const ProfileLine& l, int width, int height) {
+    std::vector<LinePixel> out;
+    if (width <= 0 || height <= 0) return out;
+    const double len = l.length();
+    // Bounded by the image's diagonal: a line from a state file cannot ask for a billion samples.
+    const double diagonal = std::hypot(double(width), double(height));
+    const std::size_t n = std::size_t(std::clamp(std::ceil(std::isfinite(len) ? len : 0.0), 1.0, std::ceil(diagonal) * 2)) + 1;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = double(i) / double(n - 1);
+        const double x = l.ax + (l.bx - l.ax) * t, y = l.ay + (l.by - l.ay) * t;
+        LinePixel p;
+        p.x = std::isfinite(x) ? int(std::clamp(std::floor(x), 0.0, double(width - 1))) : 0;
+        p.y = std::isfinite(y) ? int(std::clamp(std::floor(y), 0.0, double(height - 1))) : 0;
+        out.push_back(p);
+    }
+    return out;
+}
+
+std::vector<double> line_profile(const Framebuffer& image, const ProfileLine& line, int channel) {
+    std::vector<double> out;
+    for (const LinePixel& p : line_pixels(line, image.width, image.height)) out.push_back(luminance(image.at(p.x, p.y), channel));
+    return out;
+}
+
+std::vector<int> line_polygon_edges(const Recording& rec, const ProfileLine& line, int width, int height) {
+    std::vector<int> edges;
+    const std::vector<LinePixel> px = line_pixels(line, width, height);
+    if (px.size() < 2) return edges;
+    // The scanlines of each row the line crosses, then each sample's owner among them.
+    std::vector<std::vector<std::uint32_t>> rows(static_cast<std::size_t>(height));
+    std::vector<bool> wanted(std::size_t(height), false);
+    for (const LinePixel& p : px) wanted[std::size_t(p.y)] = true;
+    for (std::uint32_t i = 0; i < rec.scanlines.size(); ++i) {
+        const int y = rec.scanlines[i].y;
+        if (y >= 0 && y < height && wanted[std::size_t(y)]) rows[std::size_t(y)].push_back(i);
+    }
+    std::vector<std::int64_t> owner(px.size(), -1);
+    for (std::size_t k = 0; k < px.size(); ++k) {
+        for (std::uint32_t si : rows[std::size_t(px[k].y)]) {
+            const ScanlineTrace& sl = rec.scanlines[si];
+            if (px[k].x < sl.x_begin || px[k].x >= sl.x_end) continue;
+            for (std::uint32_t i = 0; i < sl.pixel_count; ++i) {
+                const PixelRecord& p = rec.pixels[sl.first_pixel + i];
+                if (p.depth_passed && int(p.x) == px[k].x) owner[k] = rec.polygons[sl.polygon].polygon;
+            }
+        }
+    }
+    for (std::size_t k = 1; k < px.size(); ++k) {
+        if (owner[k] != owner[k - 1]) edges.push_back(int(k));
+    }
+    return edges;
+}
+
 std::vector<double> bands_ramp(int n, double low, double high) {
     std::vector<double> v(std::size_t(std::max(n, 0)));
     const double a = n / 3.0, b = 2.0 * n / 3.0;

@@ -1,4 +1,4 @@
-// Mach bands: the intensity profile along a row for flat, Gouraud and Phong together, its first
+// Mach bands: the intensity profile along a row, or a line dragged on the picture, for flat, Gouraud and Phong together, its first
 // derivative, the polygon edges along the row, and the perceived brightness of a lateral-
 // inhibition model; plus the deck's synthetic bands (ramp and staircase).
 #pragma once
@@ -6,6 +6,8 @@
 #include "shadestep/ui/profile.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/texture.hpp"
+
+#include <imgui.h>
 
 #include <array>
 #include <optional>
@@ -25,6 +27,10 @@ struct MachView {
     int demo = 0;                  // synthetic bands: 0 ramp, 1 staircase
     int demo_steps = 6;            // staircase steps
     bool compact = false;          // presentation: the model/range options start folded away
+    bool along_line = false;       // profile along `line` (dragged on the picture) instead of a row
+    ProfileLine line;              // window coordinates; length 0 = not drawn yet
+    bool dragging_line = false;    // a drag is drawing it (not saved)
+    ImVec2 thumb_min{0, 0}, thumb_max{0, 0};  // written by MachPanel: the picture on screen
 };
 
 struct MachData {

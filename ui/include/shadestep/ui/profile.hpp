@@ -6,6 +6,7 @@
 
 #include "shadestep/render.hpp"
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -39,6 +40,24 @@ double step_overshoot(double a, double b, const LateralInhibition& model);
 // Columns x (1 .. width-1) where the polygon that owns the pixel on screen changes between x-1
 // and x along row y (owner = the last depth-passing fragment's polygon; uncovered counts as none).
 std::vector<int> polygon_edges(const Recording& recording, int y, int width);
+
+// A line across the image in window coordinates (x right, y up; pixel (x, y) is the square
+// [x, x+1) x [y, y+1)), from a to b: the Mach profile along a line the user drags.
+struct ProfileLine {
+    double ax = 0, ay = 0, bx = 0, by = 0;
+    double length() const { return std::hypot(bx - ax, by - ay); }
+};
+// The pixels the line's samples fall in: n = ceil(length) + 1 samples (at least 2) evenly from a
+// to b, about one per pixel, each clamped into the image.
+struct LinePixel {
+    int x = 0, y = 0;
+};
+std::vector<LinePixel> line_pixels(const ProfileLine& line, int width, int height);
+// The intensity at those samples.
+std::vector<double> line_profile(const Framebuffer& image, const ProfileLine& line, int channel = -1);
+// Sample indices i (1 .. n-1) where the polygon that owns the pixel changes between samples i-1
+// and i (the same owner rule as polygon_edges).
+std::vector<int> line_polygon_edges(const Recording& recording, const ProfileLine& line, int width, int height);
 
 // The deck's synthetic bands: a dark plateau, a linear ramp, a bright plateau (n samples).
 std::vector<double> bands_ramp(int n, double low = 0.2, double high = 0.8);
