@@ -95,6 +95,61 @@ TEST(UiFormulas, VertexNormalListsItsFacesAndNV) {
     for (std::size_t k = 0; k < e.faces.size(); ++k) EXPECT_TRUE(contains(f, "face " + std::to_string(e.faces[k]) + ":"));
 }
 
+// deck-vertex: every vertex with a point of its own carries calculateNormal at that point; on the
+// last row/column it carries GL's current normal (the previous vertex's). The explanation and the
+// generator agree bit for bit, and the averaged N_V of the same point lists its faces.
+TEST(UiFormulas, DeckVertexNormalsAreExplainedByTheirCalculateNormalCall) {
+    const int size = 5;
+    const Mesh mesh = make_gaussian(size, NormalOption::deck_vertex);
+    std::size_t own = 0, inherited = 0;
+    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+        const std::optional<GaussianPoint> at = gaussian_point_of(size, mesh.vertices[k].position);
+        ASSERT_TRUE(at.has_value());
+        EXPECT_EQ(gaussian_position(size, at->i, at->j), mesh.vertices[k].position);
+        const DeckCalculateNormal d = deck_calculate_normal_at(size, *at);
+        if (d.exists) {
+            ++own;
+            EXPECT_EQ(mesh.vertices[k].normal, d.N) << "vertex " << k;
+            EXPECT_EQ(d.V1, mesh.positions[mesh.vertices[k].position]);
+        } else {
+            ++inherited;
+            ASSERT_GT(k, 0u);
+            EXPECT_EQ(mesh.vertices[k].normal, mesh.vertices[k - 1].normal) << "vertex " << k;
+        }
+    }
+    EXPECT_GT(own, 0u);
+    EXPECT_GT(inherited, 0u);
+    EXPECT_FALSE(gaussian_point_of(size, std::uint32_t((size + 1) * (size + 1))).has_value());
+    // The text: the three points and the result, then the comparison average with its faces.
+    const Vertex& v = mesh.vertices[2];  // m[1][1], the first strip's third call
+    const GaussianPoint at = *gaussian_point_of(size, v.position);
+    EXPECT_EQ(at.i, 1);
+    EXPECT_EQ(at.j, 1);
+    const DeckCalculateNormal d = deck_calculate_normal_at(size, at);
+    const std::string f = joined(deck_normal_formula(d, NormalOption::deck_vertex, at, v.normal));
+    EXPECT_TRUE(contains(f, "deck-vertex")) << f;
+    EXPECT_TRUE(contains(f, "V1 = m[1][1] = " + vec(d.V1))) << f;
+    EXPECT_TRUE(contains(f, "V2 = m[1][2] = " + vec(d.V2))) << f;
+    EXPECT_TRUE(contains(f, "V3 = m[2][1] = " + vec(d.V3))) << f;
+    EXPECT_TRUE(contains(f, "N = " + vec(d.N))) << f;
+    const DeckCalculateNormal edge = deck_calculate_normal_at(size, GaussianPoint{size + 1, 2});
+    EXPECT_FALSE(edge.exists);
+    EXPECT_TRUE(contains(joined(deck_normal_formula(edge, NormalOption::deck_vertex, edge.at, v.normal)), "last row or column"));
+    const VertexNormalExplain avg = explain_vertex_normal(mesh, gaussian_position(size, 3, 3), NormalOption::average);
+    EXPECT_EQ(avg.faces.size(), 6u);  // an interior point of the strip: six triangles
+}
+
+TEST(UiFormulas, DeckFaceNormalsComeFromTheirCellsCall) {
+    const int size = 4;
+    const Mesh mesh = make_gaussian(size, NormalOption::deck_face);
+    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+        const int cell = int(k / 4);
+        const DeckCalculateNormal d = deck_calculate_normal_at(size, GaussianPoint{cell / size + 1, cell % size + 1});
+        ASSERT_TRUE(d.exists);
+        EXPECT_EQ(mesh.vertices[k].normal, d.N) << "vertex " << k;
+    }
+}
+
 TEST(UiFormulas, FlatPixelNamesTheEvaluationPoint) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::flat));
     const Recording& rec = t.recording;

@@ -253,6 +253,25 @@ TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
     ui_->set_mouse(-1, -1, false);
 }
 
+TEST_F(UiHeadless, InspectorExplainsTheGaussiansDeckVertexNormals) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    ASSERT_EQ(session.controls().normals, NormalOption::deck_vertex);
+    const Recording& rec = session.view().traced->recording;
+    AppState state;
+    WorkspaceCache cache;
+    // A polygon step in the middle of the mesh, each of its vertices explained in turn.
+    for (int i = 0; i < 1700; ++i) handle_key(Key::next_polygon, &state, &rec);
+    ASSERT_EQ(rec.steps[state.step].kind, StepKind::polygon);
+    for (int v = 0; v < 3; ++v) {
+        state.inspector.vertex = v;
+        const Framebuffer f = frames(session, state, cache, 2);
+        if (v == 0) save(f, "gaussian-inspector-deck-vertex.png");
+        EXPECT_GT(distinct_colours(f), 30u);
+    }
+}
+
 TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
     Session session;
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());

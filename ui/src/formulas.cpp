@@ -186,6 +186,30 @@ Formula vertex_normal_formula(const VertexNormalExplain& e, NormalOption option)
     return f;
 }
 
+Formula deck_normal_formula(const DeckCalculateNormal& d, NormalOption option, GaussianPoint vertex, const glm::vec3& used) {
+    Formula f;
+    const auto m = [](GaussianPoint p) { return "m[" + std::to_string(p.i) + "][" + std::to_string(p.j) + "]"; };
+    const auto m2 = [](int i, int j) { return "m[" + std::to_string(i) + "][" + std::to_string(j) + "]"; };
+    if (option == NormalOption::deck_face) {
+        f.push_back(line(LineKind::heading, "deck-face (the deck's first program): glNormal3f(" + m(d.at) + ".n) once for the cell, vertex " +
+                                                m(vertex)));
+    } else {
+        f.push_back(line(LineKind::heading, "deck-vertex (the deck's second program): glNormal3f(" + m(vertex) + ".n) per vertex"));
+    }
+    if (d.exists) {
+        f.push_back(line(LineKind::formula, "calculateNormal: N = normalize((V2 - V1) x (V1 - V3))"));
+        f.push_back(line(LineKind::substitution, "   V1 = " + m(d.at) + " = " + vec(d.V1)));
+        f.push_back(line(LineKind::substitution, "   V2 = " + m2(d.at.i, d.at.j + 1) + " = " + vec(d.V2)));
+        f.push_back(line(LineKind::substitution, "   V3 = " + m2(d.at.i + 1, d.at.j) + " = " + vec(d.V3)));
+        f.push_back(line(LineKind::channel, "N = " + vec(d.N)));
+    } else {
+        f.push_back(line(LineKind::note, m(d.at) + " is on the last row or column: the deck computes no normal there, so no"));
+        f.push_back(line(LineKind::note, "glNormal3f is sent and GL keeps its current normal (the previous vertex's)"));
+    }
+    f.push_back(line(LineKind::channel, "sent with glNormal3f (object space): " + vec(used)));
+    return f;
+}
+
 Formula polygon_formula(const Recording& rec, std::uint32_t polygon) {
     Formula f;
     const PolygonTrace& p = rec.polygons[polygon];

@@ -92,9 +92,40 @@ void lighting_section(const Recording& rec, const Illumination& lit, const Inspe
     }
 }
 
+// The Gaussian programs' own normals (deck-vertex, deck-face): calculateNormal at the vertex (or
+// its cell), then the deck's averaged N_V over the same point's faces for comparison.
+void deck_normal_section(const InspectorData& d, const WindowVertex& v) {
+    const Mesh& mesh = d.scene->mesh;
+    if (v.label == 0 || v.mesh_vertex >= mesh.vertices.size()) return;
+    const Vertex& mv = mesh.vertices[v.mesh_vertex];
+    const int size = d.controls.mesh_size;
+    const std::optional<GaussianPoint> at = gaussian_point_of(size, mv.position);
+    if (!at) return;
+    GaussianPoint source = *at;
+    if (d.controls.normals == NormalOption::deck_face) {
+        // Four vertices per cell in drawing order: cell c = (i-1) size + (j-1) gave the normal.
+        const auto cell = static_cast<int>(v.mesh_vertex / 4);
+        source = GaussianPoint{cell / std::max(size, 1) + 1, cell % std::max(size, 1) + 1};
+    }
+    FormulaText(deck_normal_formula(deck_calculate_normal_at(size, source), d.controls.normals, *at, mv.normal));
+    const VertexNormalExplain avg = explain_vertex_normal(mesh, mv.position, NormalOption::average);
+    ImGui::TextDisabled("For comparison, the deck's averaged normal at the same point:");
+    FormulaText(vertex_normal_formula(avg, NormalOption::average));
+    const float lu = glm::length(mv.normal), la = glm::length(avg.N_V);
+    if (lu > 0 && la > 0) {
+        const double c = std::clamp(double(glm::dot(mv.normal, avg.N_V)) / (double(lu) * double(la)), -1.0, 1.0);
+        ImGui::TextDisabled("angle between the normal sent and N_V: %s degrees", num(std::acos(c) * 180.0 / 3.14159265358979323846).c_str());
+    }
+    ImGui::TextDisabled("(object space; the normal matrix then gives N = %s in eye space)", vec(v.N).c_str());
+}
+
 void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
     if (d.scene == nullptr) return;
     const Mesh& mesh = d.scene->mesh;
+    if (d.controls.is_gaussian && (d.controls.normals == NormalOption::deck_vertex || d.controls.normals == NormalOption::deck_face)) {
+        deck_normal_section(d, v);
+        return;
+    }
     if (!averaged_normals(d.controls)) {
         ImGui::Spacing();
         ImGui::TextDisabled("Vertex normal: \"%s\" normals, given per vertex (not the deck's average N_V)",

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "shadestep/mesh.hpp"
+#include "shadestep/mesh_faces.hpp"
 #include "shadestep/render.hpp"
 
 #include <string>
@@ -43,6 +44,10 @@ Formula final_color_formula(const glm::vec4& color, const Rgba8& written);
 // The deck's averaged vertex normal with its faces.
 Formula vertex_normal_formula(const VertexNormalExplain& explain, NormalOption option);
 // One polygon: its vertices 1, 2, 3 with window x, y and I (or N).
+// The deck's Gaussian programs' normal at a vertex (options deck-vertex / deck-face):
+// calculateNormal's three points and result, or why that vertex got none of its own, and the
+// object-space normal the vertex really carries (`used`, as sent with glNormal3f).
+Formula deck_normal_formula(const DeckCalculateNormal& deck, NormalOption option, GaussianPoint vertex, const glm::vec3& used);
 Formula polygon_formula(const Recording& rec, std::uint32_t polygon);
 
 }  // namespace shadestep::ui
