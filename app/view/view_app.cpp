@@ -64,6 +64,8 @@ std::optional<ui::Key> key_of(int glfw_key) {
         case GLFW_KEY_COMMA: return Key::slower;
         case GLFW_KEY_S: return Key::save_state;
         case GLFW_KEY_F11: return Key::fullscreen;
+        case GLFW_KEY_J: return Key::scroll_down;
+        case GLFW_KEY_K: return Key::scroll_up;
         default: return std::nullopt;
     }
 }

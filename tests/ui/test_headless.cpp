@@ -272,6 +272,38 @@ TEST_F(UiHeadless, InspectorExplainsTheGaussiansDeckVertexNormals) {
     }
 }
 
+TEST_F(UiHeadless, JAndKScrollTheInspectorAndTheMachPanelFromTheKeyboard) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    const Recording& rec = session.view().traced->recording;
+    AppState state;
+    state.scale = 2.0f;  // a projector's text: the panels overflow
+    state.fonts_dirty = true;
+    WorkspaceCache cache;
+    for (int i = 0; i < 1700; ++i) handle_key(Key::next_polygon, &state, &rec);
+    ASSERT_EQ(parse_key_name("J"), Key::scroll_down);
+    ASSERT_EQ(parse_key_name("K"), Key::scroll_up);
+    for (Tab tab : {Tab::step, Tab::mach}) {
+        state.tab = tab;
+        frames(session, state, cache, 3);
+        const float& y = tab == Tab::step ? state.inspector.scroll_y : state.mach.scroll_y;
+        EXPECT_EQ(y, 0.0f);
+        const std::size_t step = state.step;
+        for (int i = 0; i < 3; ++i) state.pending_keys.push_back(Key::scroll_down);
+        frames(session, state, cache, 3);
+        EXPECT_GT(y, 0.0f) << (tab == Tab::step ? "inspector" : "mach");
+        EXPECT_EQ(state.step, step) << "scrolling is not stepping";
+        const float down = y;
+        state.pending_keys.push_back(Key::scroll_up);
+        frames(session, state, cache, 3);
+        EXPECT_LT(y, down);
+        for (int i = 0; i < 20; ++i) state.pending_keys.push_back(Key::scroll_up);
+        frames(session, state, cache, 3);
+        EXPECT_EQ(y, 0.0f);
+    }
+}
+
 TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
     Session session;
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());

@@ -23,7 +23,7 @@ constexpr KeyName kKeyNames[] = {
     {"P", Key::presentation}, {"O", Key::overlays}, {"C", Key::toggle_controls}, {"I", Key::toggle_inspector}, {"T", Key::toggle_toolbar},
     {"1", Key::tab_step}, {"2", Key::tab_compare}, {"3", Key::tab_mach}, {"Plus", Key::zoom_in},
     {"Minus", Key::zoom_out}, {"]", Key::scale_up}, {"[", Key::scale_down}, {".", Key::faster}, {",", Key::slower},
-    {"S", Key::save_state}, {"F11", Key::fullscreen},
+    {"S", Key::save_state}, {"F11", Key::fullscreen}, {"J", Key::scroll_down}, {"K", Key::scroll_up},
 };
 
 }  // namespace
@@ -73,6 +73,7 @@ std::vector<KeyHelp> key_help() {
         {"C I T", "show / hide controls, inspector, toolbar"},
         {"S", "save the state file"},
         {"F11", "fullscreen"},
+        {"J / K", "scroll the inspector (Step), the values (Compare), the plots (Mach bands) down / up"},
         {"mouse", "wheel zooms, drag pans, click a pixel to jump to its step"},
     };
 }
@@ -145,6 +146,14 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         case Key::tab_mach: s->tab = Tab::mach; break;
         case Key::save_state: break;  // needs the session: Workspace does it
         case Key::fullscreen: s->fullscreen = !s->fullscreen; break;
+        case Key::scroll_down:
+        case Key::scroll_up: {
+            const int lines = key == Key::scroll_down ? 4 : -4;
+            if (s->tab == Tab::step) s->inspector.scroll_lines += lines;
+            else if (s->tab == Tab::compare) s->compare.scroll_lines += lines;
+            else s->mach.scroll_lines += lines;
+            break;
+        }
     }
 }
 

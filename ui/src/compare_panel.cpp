@@ -1,5 +1,7 @@
 #include "shadestep/ui/compare_panel.hpp"
 
+#include "shadestep/ui/inspector.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -20,6 +22,7 @@ struct Tile {
 
 bool ComparePanel(const CompareData& d, CompareView* view) {
     bool edited = false;
+    KeyboardScroll(&view->scroll_lines, &view->scroll_y);
     if (d.snapshot == nullptr || !d.snapshot->scene) {
         ImGui::TextDisabled("Rendering...");
         return false;

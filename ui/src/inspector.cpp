@@ -163,8 +163,17 @@ void notice_text(const std::string& text) {
 
 }  // namespace
 
+void KeyboardScroll(int* lines, float* scroll_y) {
+    if (*lines != 0) {
+        ImGui::SetScrollY(std::clamp(ImGui::GetScrollY() + float(*lines) * ImGui::GetTextLineHeightWithSpacing(), 0.0f, ImGui::GetScrollMaxY()));
+        *lines = 0;
+    }
+    *scroll_y = ImGui::GetScrollY();
+}
+
 bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     bool edited = false;
+    KeyboardScroll(&view->scroll_lines, &view->scroll_y);
     view->notice.clear();
     if (d.traced == nullptr) {
         ImGui::TextDisabled("No recording yet.");

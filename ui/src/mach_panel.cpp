@@ -1,5 +1,7 @@
 #include "shadestep/ui/mach_panel.hpp"
 
+#include "shadestep/ui/inspector.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -140,6 +142,7 @@ bool BandsDemo(MachView* view) {
 
 bool MachPanel(const MachData& d, MachView* view) {
     bool edited = false;
+    KeyboardScroll(&view->scroll_lines, &view->scroll_y);
     const Snapshot* snap = d.snapshot;
     const Framebuffer* any = nullptr;
     if (snap) {

@@ -40,9 +40,10 @@ enum class Key {
     faster, slower,                    // . ,
     save_state,                        // S
     fullscreen,                        // F11
+    scroll_down, scroll_up,            // J, K: scroll the tab's text panel (inspector, compare list, Mach)
 };
 // "Right", "Left", "Up", "Down", "Space", "PageUp", "PageDown", "Home", "End", "N", "B", "G",
-// "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11".
+// "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11", "J", "K".
 std::optional<Key> parse_key_name(std::string_view name);
 // "Right,Right,Space": every name must parse (error names the bad one).
 Result<std::vector<Key>> parse_key_list(std::string_view list);

@@ -19,6 +19,8 @@ struct CompareView {
     // screen) and at what scale, so pixel (x, y) is at origin + ((x + 0.5) s, (h - y - 0.5) s).
     ImVec2 first_origin{0, 0};
     float scale = 1.0f;
+    int scroll_lines = 0;        // J / K: lines to scroll on the next frame (not saved)
+    float scroll_y = 0.0f;       // written by the panel
 };
 
 struct CompareData {

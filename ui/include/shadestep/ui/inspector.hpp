@@ -27,10 +27,16 @@ struct InspectorData {
 struct InspectorView {
     int vertex = 0;             // which vertex of the polygon the lighting/N_V section explains
     bool show_diagram = true;   // the N, L, V, H sketch
+    int scroll_lines = 0;       // J / K: lines to scroll the panel by on the next frame (not saved)
+    float scroll_y = 0.0f;      // written by the panel: its scroll position
     std::string notice;         // written each frame: the note at the top, if any ("" = none)
 };
 
 bool InspectorPanel(const InspectorData& data, InspectorView* view);
+
+// Keyboard scrolling of the current window (J / K): scroll by *lines text lines (then zero them)
+// and report the window's scroll position in *scroll_y.
+void KeyboardScroll(int* lines, float* scroll_y);
 
 // Draw a formula's lines (headings in the accent colour).
 void FormulaText(const Formula& formula);

@@ -30,6 +30,8 @@ struct MachView {
     bool along_line = false;       // profile along `line` (dragged on the picture) instead of a row
     ProfileLine line;              // window coordinates; length 0 = not drawn yet
     bool dragging_line = false;    // a drag is drawing it (not saved)
+    int scroll_lines = 0;          // J / K: lines to scroll on the next frame (not saved)
+    float scroll_y = 0.0f;         // written by MachPanel
     ImVec2 thumb_min{0, 0}, thumb_max{0, 0};  // written by MachPanel: the picture on screen
 };
 
