@@ -203,20 +203,22 @@ bool MachPanel(const MachData& d, MachView* view) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
         if (ImGui::SliderFloat("k", &k, 0.0f, 2.0f, "%.2f")) view->model.strength = k, edited = true;
 
-        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12);
-        if (ImGui::DragIntRange2("columns", &view->x_min, &view->x_max, 1.0f, 0, any->width, "from %d", "to %d")) edited = true;
-        ImGui::SameLine();
-        if (ImGui::Button("whole row")) {
-            view->x_min = 0;
-            view->x_max = any->width;
-            edited = true;
-        }
-        if (d.current_x) {
+        if (!view->along_line) {  // the columns of a row (a line is plotted whole)
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12);
+            if (ImGui::DragIntRange2("columns", &view->x_min, &view->x_max, 1.0f, 0, any->width, "from %d", "to %d")) edited = true;
             ImGui::SameLine();
-            if (ImGui::Button("around p")) {
-                view->x_min = std::max(0, *d.current_x - 40);
-                view->x_max = std::min(any->width, *d.current_x + 40);
+            if (ImGui::Button("whole row")) {
+                view->x_min = 0;
+                view->x_max = any->width;
                 edited = true;
+            }
+            if (d.current_x) {
+                ImGui::SameLine();
+                if (ImGui::Button("around p")) {
+                    view->x_min = std::max(0, *d.current_x - 40);
+                    view->x_max = std::min(any->width, *d.current_x + 40);
+                    edited = true;
+                }
             }
         }
     }
