@@ -23,7 +23,7 @@ constexpr KeyName kKeyNames[] = {
     {"P", Key::presentation}, {"O", Key::overlays}, {"C", Key::toggle_controls}, {"I", Key::toggle_inspector}, {"T", Key::toggle_toolbar},
     {"1", Key::tab_step}, {"2", Key::tab_compare}, {"3", Key::tab_mach}, {"Plus", Key::zoom_in},
     {"Minus", Key::zoom_out}, {"]", Key::scale_up}, {"[", Key::scale_down}, {".", Key::faster}, {",", Key::slower},
-    {"S", Key::save_state}, {"F11", Key::fullscreen},
+    {"S", Key::save_state}, {"F11", Key::fullscreen}, {"J", Key::scroll_down}, {"K", Key::scroll_up},
 };
 
 }  // namespace
@@ -73,6 +73,7 @@ std::vector<KeyHelp> key_help() {
         {"C I T", "show / hide controls, inspector, toolbar"},
         {"S", "save the state file"},
         {"F11", "fullscreen"},
+        {"J / K", "scroll the inspector (Step), the values (Compare), the plots (Mach bands) down / up"},
         {"mouse", "wheel zooms, drag pans, click a pixel to jump to its step"},
     };
 }
@@ -145,6 +146,14 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         case Key::tab_mach: s->tab = Tab::mach; break;
         case Key::save_state: break;  // needs the session: Workspace does it
         case Key::fullscreen: s->fullscreen = !s->fullscreen; break;
+        case Key::scroll_down:
+        case Key::scroll_up: {
+            const int lines = key == Key::scroll_down ? 4 : -4;
+            if (s->tab == Tab::step) s->inspector.scroll_lines += lines;
+            else if (s->tab == Tab::compare) s->compare.scroll_lines += lines;
+            else s->mach.scroll_lines += lines;
+            break;
+        }
     }
 }
 
@@ -241,7 +250,9 @@ json state_to_json(const AppState& s, const std::filesystem::path& scene, const 
                 {"panels", {{"toolbar", s.panels.toolbar}, {"controls", s.panels.controls}, {"inspector", s.panels.inspector}}},
                 {"presentation", s.presentation},
                 {"scale", s.scale},
-                {"mach", {{"follow_scanline", s.mach.follow_scanline}, {"row", s.mach.row}, {"channel", s.mach.channel}}}};
+                {"mach", {{"follow_scanline", s.mach.follow_scanline}, {"row", s.mach.row}, {"channel", s.mach.channel},
+                          {"along_line", s.mach.along_line},
+                          {"line", {s.mach.line.ax, s.mach.line.ay, s.mach.line.bx, s.mach.line.by}}}}};
 }
 
 Result<LoadedState> state_from_json(const json& j, const std::string& file, AppState* s, const SceneControls& defaults) {
@@ -313,6 +324,11 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, AppS
             if (m.has("follow_scanline")) s->mach.follow_scanline = m.boolean("follow_scanline");
             if (m.has("row")) s->mach.row = int(m.number("row", 0, 1e6));
             if (m.has("channel")) s->mach.channel = int(m.number("channel", -1, 2));
+            if (m.has("along_line")) s->mach.along_line = m.boolean("along_line");
+            if (m.has("line")) {
+                const glm::vec4 l = m.vec<4>("line");
+                s->mach.line = ProfileLine{l.x, l.y, l.z, l.w};
+            }
         }
         s->fonts_dirty = true;
     } catch (const Bad& b) {

@@ -3,6 +3,8 @@
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/stepping.hpp"
 
+#include <imgui_internal.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -33,8 +35,11 @@ struct Bounds {
 };
 
 Bounds polygon_bounds(const Recording& rec, std::uint32_t polygon, const Framebuffer& image) {
+    const auto verts = rec.polygon_vertices(rec.polygons[polygon]);
+    // Clipped away entirely (no vertex left): show the whole image.
+    if (verts.empty()) return Bounds{0, 0, double(image.width), double(image.height)};
     Bounds b{1e300, 1e300, -1e300, -1e300};
-    for (const WindowVertex& v : rec.polygon_vertices(rec.polygons[polygon])) {
+    for (const WindowVertex& v : verts) {
         b.x0 = std::min(b.x0, v.x);
         b.y0 = std::min(b.y0, v.y);
         b.x1 = std::max(b.x1, v.x);
@@ -71,8 +76,8 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImGuiStyle& style = ImGui::GetStyle();
     const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
-    dl->AddRectFilled(c0, c1, canvas_bg);
     if (data.traced == nullptr) {
+        dl->AddRectFilled(c0, c1, canvas_bg);
         const char* msg = "rendering...";
         dl->AddText(ImVec2(c0.x + 10, c0.y + 10), ImGui::GetColorU32(ImGuiCol_Text), msg);
         return result;
@@ -83,22 +88,34 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const StepContext ctx = context_of(rec, data.step);
 
     // --- Fit: on request, or to follow the current polygon ---------------------------------
+    // A view that is no view (a state file's or an arithmetic accident's): fit again.
+    if (!std::isfinite(view->zoom) || !std::isfinite(view->center.x) || !std::isfinite(view->center.y)) {
+        view->zoom = 0.0f;
+        view->center = ImVec2(0, 0);
+    }
     if (view->zoom <= 0.0f) {
         view->follow = true;
         view->fitted_polygon.reset();
     }
+    // Following, a new canvas size (the window resized, a panel toggled) refits too.
+    const bool resized = view->fitted_canvas.x != size.x || view->fitted_canvas.y != size.y;
     if (view->follow) {
         if (view->mode == StageMode::polygon && ctx.polygon) {
-            if (view->zoom <= 0.0f || view->fitted_polygon != ctx.polygon) {
+            if (view->zoom <= 0.0f || resized || view->fitted_polygon != ctx.polygon) {
                 const Bounds b = polygon_bounds(rec, *ctx.polygon, image);
                 fit_view(view, size, b.x0, b.y0, b.x1, b.y1);
                 view->fitted_polygon = ctx.polygon;
+                view->fitted_canvas = size;
             }
-        } else if (view->zoom <= 0.0f) {
+        } else if (view->zoom <= 0.0f || resized) {
             fit_view(view, size, 0, 0, image.width, image.height);
+            view->fitted_canvas = size;
         }
     }
-    if (view->zoom <= 0.0f) fit_view(view, size, 0, 0, image.width, image.height);
+    if (view->zoom <= 0.0f) {
+        fit_view(view, size, 0, 0, image.width, image.height);
+        view->fitted_canvas = size;
+    }
 
     // --- Input: wheel zooms at the mouse, right/middle drag (or left drag) pans, click jumps ---
     ImGuiIO& io = ImGui::GetIO();
@@ -135,14 +152,22 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     if (hovered) {
         const ImVec2 p = T.to_image(io.MousePos);
         const int hx = int(std::floor(p.x)), hy = int(std::floor(p.y));
-        if (hx >= 0 && hy >= 0 && hx < image.width && hy < image.height) {
+        const bool in_image = hx >= 0 && hy >= 0 && hx < image.width && hy < image.height;
+        if (in_image) {
             view->hovered_valid = true;
             view->hovered_x = hx;
             view->hovered_y = hy;
-            if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && !ImGui::IsMouseDragging(ImGuiMouseButton_Left, 4.0f) &&
-                io.MouseDragMaxDistanceSqr[0] < 16.0f) {
-                result.jump_to = step_for_pixel(rec, hx, hy);
-            }
+        }
+        if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f) {
+            PixelPick pick;
+            pick.x = hx;
+            pick.y = hy;
+            pick.in_image = in_image;
+            pick.at_step = data.step;
+            if (in_image) pick.step = step_for_pixel(rec, hx, hy);
+            result.jump_to = pick.step;
+            if (pick.step) pick.at_step = *pick.step;
+            view->picked = pick;
         }
     }
 
@@ -157,18 +182,39 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const ImU32 centre_dot = ImGui::GetColorU32(ImGuiCol_TextDisabled);
     const ImU32 grid_col = ImGui::GetColorU32(ImGuiCol_Border);
 
-    // The image's area (pending pixels are "empty": the window background).
-    dl->AddRectFilled(T.to_screen(0, image.height), T.to_screen(image.width, 0), empty_cell);
+    // Every screen pixel is filled once (software GL pays per pixel and per layer): the canvas
+    // colour only around the image, and inside it only the written cells. Pending pixels are
+    // "empty", the window background, which in a top-level window is already there.
+    {
+        const ImVec2 i0 = T.to_screen(0, image.height), i1 = T.to_screen(image.width, 0);
+        const float ax = std::clamp(i0.x, c0.x, c1.x), bx = std::clamp(i1.x, c0.x, c1.x);
+        const float ay = std::clamp(i0.y, c0.y, c1.y), by = std::clamp(i1.y, c0.y, c1.y);
+        if (ay > c0.y) dl->AddRectFilled(c0, ImVec2(c1.x, ay), canvas_bg);
+        if (by < c1.y) dl->AddRectFilled(ImVec2(c0.x, by), c1, canvas_bg);
+        if (ax > c0.x && by > ay) dl->AddRectFilled(ImVec2(c0.x, ay), ImVec2(ax, by), canvas_bg);
+        if (bx < c1.x && by > ay) dl->AddRectFilled(ImVec2(bx, ay), ImVec2(c1.x, by), canvas_bg);
+        const ImGuiWindowFlags own = ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Popup | ImGuiWindowFlags_Tooltip;
+        if ((ImGui::GetCurrentWindowRead()->Flags & own) != 0 && bx > ax && by > ay) {
+            dl->AddRectFilled(ImVec2(ax, ay), ImVec2(bx, by), empty_cell);
+        }
+    }
     if (cells) {
         for (int y = vy0; y < vy1; ++y) {
-            for (int x = vx0; x < vx1; ++x) {
-                const Rgba8& c = image.at(x, y);
+            // Runs of equal colour along the row as one rectangle each.
+            int x = vx0;
+            while (x < vx1) {
+                const Rgba8 c = image.at(x, y);
+                int end = x + 1;
+                while (end < vx1 && image.at(end, y) == c) ++end;
                 if (c.a == 0) {
-                    // Pending: empty, with its sample point (x + 0.5, y + 0.5) marked.
-                    if (s >= 12.0f) dl->AddCircleFilled(T.cell_center(x, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
-                    continue;
+                    // Pending: empty, with each sample point (x + 0.5, y + 0.5) marked.
+                    if (s >= 12.0f) {
+                        for (int k = x; k < end; ++k) dl->AddCircleFilled(T.cell_center(k, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
+                    }
+                } else {
+                    dl->AddRectFilled(T.to_screen(x, y + 1), T.to_screen(end, y), rgba(c));
                 }
-                dl->AddRectFilled(T.to_screen(x, y + 1), T.to_screen(x + 1, y), rgba(c));
+                x = end;
             }
         }
         if (view->grid && s >= 6.0f) {
