@@ -6,7 +6,7 @@ target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB 
 # The command-line tool. It links libOSMesa (through shadestep_gl) for headless OpenGL, so the
 # window app is a separate executable (shadestep-view) that links the system's libGL instead.
 add_executable(shadestep cli/main.cpp cli/export.cpp)
-target_link_libraries(shadestep PRIVATE shadestep_core shadestep_io shadestep_gl CLI11::CLI11 shadestep_warnings)
+target_link_libraries(shadestep PRIVATE shadestep_core shadestep_io shadestep_gl shadestep_headless_ui CLI11::CLI11 shadestep_warnings)
 add_subdirectory(gl)
 add_subdirectory(view)
 add_subdirectory(headless_ui)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -69,7 +70,24 @@ TEST(Export, OneLessonWritesEveryFile) {
         const auto json = nlohmann::json::parse(slurp(dir / (std::string(base) + "-trace.json")));
         EXPECT_TRUE(json.contains("pixels"));
         EXPECT_NE(index.find(std::string("01-illumination/") + base + "-render.png"), std::string::npos);
+        // The visualizer's own figures of the step, drawn headless at exactly the asked size.
+        for (const char* fig : {"stage", "compare", "profile"}) {
+            const std::string name = std::string(base) + "-" + fig + ".png";
+            auto f = shadestep::io::read_png(dir / name);
+            ASSERT_TRUE(f.ok()) << name;
+            EXPECT_EQ(f->width, 640) << name;
+            EXPECT_EQ(f->height, 480) << name;
+            std::set<std::uint32_t> colours;
+            for (const auto& c : f->color) colours.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+            EXPECT_GT(colours.size(), 20u) << name << ": a blank figure";
+            EXPECT_NE(index.find(std::string("01-illumination/") + name), std::string::npos) << name;
+        }
     }
+    // Captions in the asked language.
+    EXPECT_NE(index.find("Annotated stage: the polygon with its vertices 1, 2, 3"), std::string::npos);
+    EXPECT_NE(index.find("Intensity profile (Mach bands)"), std::string::npos);
+    EXPECT_EQ(index.find("Estágio anotado"), std::string::npos);
+    EXPECT_NE(r.err.find("1 lessons in"), std::string::npos) << r.err;  // the timing line
 }
 
 TEST(Export, TraceAgreesWithShadestepTrace) {
@@ -77,6 +95,12 @@ TEST(Export, TraceAgreesWithShadestepTrace) {
     const fs::path out = temp_dir("agree");
     ASSERT_EQ(run("export " + kLessons + "/01-illumination.json --out " + out.string() + " --no-deck-figures").code, 0);
     const auto exported = nlohmann::json::parse(slurp(out / "01-illumination" / "step-05-trace.json"));
+    // The default size is the slide's, 1920x1080.
+    auto stage = shadestep::io::read_png(out / "01-illumination" / "step-05-stage.png");
+    ASSERT_TRUE(stage.ok());
+    EXPECT_EQ(stage->width, 1920);
+    EXPECT_EQ(stage->height, 1080);
+    EXPECT_NE(slurp(out / "index.html").find("Estágio anotado"), std::string::npos);
     const Out t = run("trace " + kLessons + "/scenes/deck-triangle.json --method phong --pixel 8,4");
     ASSERT_EQ(t.code, 0) << t.err;
     const auto traced = nlohmann::json::parse(t.out);

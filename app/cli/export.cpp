@@ -6,10 +6,15 @@
 
 #include "shadestep/compare.hpp"
 #include "shadestep/gl/gl_render.hpp"
+#include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/theme.hpp"
+#include "shadestep/ui/workspace.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -163,6 +168,37 @@ std::optional<Method> core_twin(gl::GlMethod m, Scene* scene) {
     return std::nullopt;
 }
 
+// The figures drawn by the visualizer's own panels (app/headless_ui: OSMesa + ImGui's OpenGL 2
+// backend) for the step the player shows.
+struct FigureSpec {
+    ui::Figure figure;
+    const char* suffix;  // step-NN-<suffix>.png
+    const char* alt_en;
+    const char* alt_pt;
+};
+constexpr FigureSpec kFigures[] = {
+    {ui::Figure::stage, "stage", "Annotated stage: the polygon with its vertices 1, 2, 3, the scanline with points 4 and 5, pixel p.",
+     "Estágio anotado: o polígono com os vértices 1, 2, 3, a scanline com os pontos 4 e 5, o pixel p."},
+    {ui::Figure::compare, "compare", "Flat, Gouraud and Phong side by side, with OpenGL's image and its difference when available.",
+     "Flat, Gouraud e Phong lado a lado, com a imagem do OpenGL e a diferença quando disponível."},
+    {ui::Figure::profile, "profile",
+     "Intensity profile (Mach bands): flat, Gouraud and Phong along the row, the first derivative, the polygon edges and the perceived brightness.",
+     "Perfil de intensidade (bandas de Mach): flat, Gouraud e Phong ao longo da linha, a primeira derivada, as arestas dos polígonos e o brilho percebido."},
+};
+
+Result<Framebuffer> figure_image(headless_ui::HeadlessUi& hui, const FigureSpec& spec, ui::Session& session, ui::AppState* state,
+                                 ui::WorkspaceCache* cache, const std::string& caption, int w, int h) {
+    // One image reaches the GPU per frame, and a new layout settles in a frame: draw until every
+    // image is there, then once more.
+    Result<Framebuffer> last = InputError{"", "", "no frame"};
+    for (int frame = 0, settled = 0; frame < 16 && settled < 2; ++frame) {
+        last = hui.frame(w, h, [&] { ui::FigureFrame(spec.figure, session, state, hui.textures(), cache, caption); });
+        if (!last) return last;
+        if (ui::figure_ready(session, *cache)) ++settled;
+    }
+    return last;
+}
+
 }  // namespace
 
 std::vector<fs::path> default_lessons(const fs::path& lessons_dir) {
@@ -248,14 +284,35 @@ int run_export(const ExportOptions& opt) {
         }
     }
 
-    // 3. Each lesson step: its render, the trace of what it shows, its narrative.
+    // 3. Each lesson step: its render, the trace of what it shows, the visualizer's figures of it
+    // (stage, compare, profile), its narrative.
+    Result<std::unique_ptr<headless_ui::HeadlessUi>> hui = headless_ui::HeadlessUi::create(opt.width, opt.height);
+    if (!hui) return fail("cannot draw the figures headless: " + hui.error().message());
+    ui::AppState state;
+    state.presentation = true;  // the light, high-contrast theme reads on a slide
+    state.scale = opt.scale;
+    state.lang = lang;
+    state.panels.toolbar = state.panels.controls = false;
+    ui::apply_theme(state.presentation, state.scale);
+    {
+        ui::FontOptions fo;
+        fo.scale = state.scale;
+        if (const std::string warning = (*hui)->set_fonts(fo); !warning.empty()) std::cerr << "shadestep: export: " << warning << "\n";
+    }
+    ui::Session session(headless_ui::gl_reference_renderer());
+    ui::LessonPlayer player;
+    const auto t_start = std::chrono::steady_clock::now();
+    std::vector<double> lesson_seconds;
     for (std::size_t li = 0; li < lessons.size(); ++li) {
         const Lesson& lesson = lessons[li];
         const std::string stem = files[li].stem().string();
+        const auto t_lesson = std::chrono::steady_clock::now();
         std::cerr << "shadestep: export: [" << (li + 1) << "/" << lessons.size() << "] " << stem << ": "
                   << lesson.steps.size() << " steps\n";
         html << "<h2 id=\"" << html_escape(stem) << "\">" << html_escape(lesson.title.in(lang)) << "</h2>\n";
         if (!lesson.summary.in(lang).empty()) html << html_paragraphs(lesson.summary.in(lang)) << "\n";
+        if (Result<bool> opened = player.open(files[li], 0, session, &state); !opened) return fail(opened.error().message());
+        ui::WorkspaceCache cache;
         for (std::size_t si = 0; si < lesson.steps.size(); ++si) {
             const LessonStep& step = lesson.steps[si];
             Result<StepRender> r = render_step(lesson, si);
@@ -277,10 +334,36 @@ int run_export(const ExportOptions& opt) {
                  << "</figcaption></figure>\n<p class=\"files\"><a href=\"" << html_escape(stem) << "/" << csv
                  << "\">trace CSV</a><a href=\"" << html_escape(stem) << "/" << json << "\">trace JSON</a> <code>"
                  << to_string(r->scene.shading.method) << "</code></p>\n";
+
+            // The visualizer's figures of this step, as the lesson panel shows it.
+            if (!player.go_to(si, session, &state)) return fail(player.message);
+            session.wait_idle();
+            player.update(session, &state);
+            const std::string step_caption = lesson.title.in(lang) + " - " + std::to_string(si + 1) + ". " +
+                                             (player.texts().ready ? player.texts().title : step.title.in(lang));
+            for (const FigureSpec& spec : kFigures) {
+                Result<Framebuffer> fig = figure_image(**hui, spec, session, &state, &cache, step_caption, opt.width, opt.height);
+                if (!fig) return fail(stem + " step " + std::to_string(si + 1) + ": " + fig.error().message());
+                const std::string name = std::string(base) + "-" + spec.suffix + ".png";
+                if (!w.png(dir / name, *fig)) return fail(w.error);
+                html << "<figure><img src=\"" << html_escape(stem) << "/" << name << "\" alt=\""
+                     << html_escape(pt ? spec.alt_pt : spec.alt_en) << "\"><figcaption>" << html_escape(pt ? spec.alt_pt : spec.alt_en)
+                     << "</figcaption></figure>\n";
+            }
             for (const Question& q : step.questions)
                 html << "<details><summary>" << html_escape(q.prompt.in(lang)) << "</summary>"
                      << html_paragraphs(q.answer.in(lang)) << "</details>\n";
         }
+        lesson_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lesson).count());
+    }
+    {
+        std::ostringstream times;
+        times.precision(2);
+        times << std::fixed;
+        for (std::size_t i = 0; i < lesson_seconds.size(); ++i) times << (i ? ", " : "") << lesson_seconds[i];
+        std::cerr << "shadestep: export: " << lessons.size() << " lessons in " << std::fixed
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count() << " s (per lesson: "
+                  << times.str() << " s)\n";
     }
     html << "</body>\n</html>\n";
     if (!w.write("index.html", html.str())) return fail(w.error);

@@ -277,7 +277,8 @@ int main(int argc, char** argv) {
 
     CLI::App app{"shadestep: how a polygon's pixels get their colour (flat, Gouraud, Phong), step by step, as OpenGL computes it.\n"
                  "  shadestep                      open the visualizer on the first lesson\n"
-                 "  shadestep view SCENE.json      open the visualizer on a scene"};
+                 "  shadestep view LESSON.json     open the visualizer on a lesson (its lesson panel)\n"
+                 "  shadestep view SCENE.json      open the visualizer on a bare scene"};
     app.require_subcommand(1);
 
     std::string scene_path;
@@ -320,7 +321,7 @@ int main(int argc, char** argv) {
     export_cmd->add_option("lessons", export_lessons, "lesson files (default: every lesson in lessons/)");
     export_cmd->add_option("--out", export_out, "output folder (created if missing)")->required();
     export_cmd->add_option("--size", export_size, "figure size WxH (default 1920x1080, slide size)");
-    export_cmd->add_option("--scale", export_scale, "text scale of the figures, 1 to 3");
+    export_cmd->add_option("--scale", export_scale, "UI font scale of the stage / compare / profile figures, 1 to 3 (default 1)");
     export_cmd->add_option("--lang", export_lang, "pt (Brazilian Portuguese, the deck's language) | en");
     export_cmd->add_flag("--no-deck-figures", no_deck, "leave out the deck's own figures (deck/)");
 

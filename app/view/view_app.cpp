@@ -4,6 +4,7 @@
 #include "gl_texture_store.hpp"
 #include "png.hpp"
 #include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/paths.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/theme.hpp"
@@ -64,6 +65,13 @@ std::optional<ui::Key> key_of(int glfw_key) {
         case GLFW_KEY_COMMA: return Key::slower;
         case GLFW_KEY_S: return Key::save_state;
         case GLFW_KEY_F11: return Key::fullscreen;
+        case GLFW_KEY_ENTER:
+        case GLFW_KEY_KP_ENTER: return Key::next_lesson_step;
+        case GLFW_KEY_BACKSPACE: return Key::previous_lesson_step;
+        case GLFW_KEY_L: return Key::next_lesson;
+        case GLFW_KEY_K: return Key::previous_lesson;
+        case GLFW_KEY_E: return Key::language;
+        case GLFW_KEY_H: return Key::toggle_lesson;
         default: return std::nullopt;
     }
 }
@@ -156,37 +164,82 @@ int run_view(const ViewOptions& o) {
     App app;
     ui::Session session(cli_reference_renderer(exe_dir / "shadestep"));
 
-    // State file, then the scene: the command line's, the state's, or the deck's triangle.
-    std::filesystem::path scene = o.scene;
-    std::optional<ui::SceneControls> state_controls;
+    // What to open: the command line's lesson or scene, else the state file's lesson or scene,
+    // else the first lesson of lessons/.
+    ui::LessonPlayer player;
+    std::filesystem::path scene, lesson_file;
+    std::size_t lesson_step = 0;
+    std::optional<ui::LoadedState> loaded_state;
+    auto quit = [&](const std::string& message) {
+        std::fprintf(stderr, "shadestep-view: %s\n", message.c_str());
+        glfwTerminate();
+        return 2;
+    };
     if (!o.state.empty()) {
         app.state.state_path = o.state;
         std::error_code ec;
         if (std::filesystem::exists(o.state, ec)) {
             Result<ui::LoadedState> loaded = ui::load_state_file(o.state, &app.state, ui::SceneControls{});
-            if (!loaded) {
-                std::fprintf(stderr, "shadestep-view: %s\n", loaded.error().message().c_str());
-                glfwTerminate();
-                return 2;
+            if (!loaded) return quit(loaded.error().message());
+            loaded_state = *loaded;
+        }
+    }
+    bool from_state = false;  // the state file's own lesson / scene is opened: its view, step and controls apply
+    if (!o.scene.empty()) {
+        if (ui::is_lesson_file(o.scene)) {
+            lesson_file = o.scene;
+            std::error_code ec;
+            if (loaded_state && !loaded_state->lesson.empty() && std::filesystem::equivalent(loaded_state->lesson, o.scene, ec)) {
+                lesson_step = loaded_state->lesson_step;
+                from_state = true;
             }
-            if (scene.empty()) scene = loaded->scene;
-            if (o.scene.empty()) state_controls = loaded->controls;
+        } else {
+            scene = o.scene;
+            from_state = loaded_state && loaded_state->lesson.empty();
+        }
+    } else if (loaded_state && !loaded_state->lesson.empty()) {
+        lesson_file = loaded_state->lesson;
+        lesson_step = loaded_state->lesson_step;
+        from_state = true;
+    } else if (loaded_state && !loaded_state->scene.empty()) {
+        scene = loaded_state->scene;
+        from_state = true;
+    }
+    // The lesson folder: the opened lesson's, or the one beside the executable.
+    std::filesystem::path lessons_dir;
+    for (const std::filesystem::path& d : ui::lesson_dirs(exe_dir)) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(d / "scenes", ec)) {
+            lessons_dir = std::filesystem::weakly_canonical(d, ec);
+            break;
         }
     }
-    if (scene.empty()) {
-        const std::optional<std::filesystem::path> found = ui::find_lesson_scene(exe_dir);
-        if (!found) {
-            std::fprintf(stderr, "shadestep-view: lessons/scenes/deck-triangle.json not found near %s (looked in ../../lessons, ../lessons, ../share/shadestep/lessons); give a scene file\n",
-                         exe_dir.c_str());
-            glfwTerminate();
-            return 2;
+    if (!lesson_file.empty()) lessons_dir = lesson_file.parent_path();
+    if (!lessons_dir.empty()) player.set_catalog(ui::list_lessons(lessons_dir));
+    if (scene.empty() && lesson_file.empty()) {
+        for (const ui::LessonEntry& e : player.catalog()) {
+            if (e.error.empty()) {
+                lesson_file = e.file;
+                break;
+            }
         }
-        scene = *found;
+        if (lesson_file.empty())
+            return quit("no lesson found near " + exe_dir.string() +
+                        " (looked in ../../lessons, ../lessons, ../share/shadestep/lessons); give a lesson or scene file");
     }
-    if (Result<bool> opened = session.open(scene); !opened) {
-        std::fprintf(stderr, "shadestep-view: %s\n", opened.error().message().c_str());
-        glfwTerminate();
-        return 2;
+    if (!lesson_file.empty()) {
+        if (Result<bool> opened = player.open(lesson_file, lesson_step, session, &app.state); !opened)
+            return quit(opened.error().message());
+    } else if (Result<bool> opened = session.open(scene); !opened) {
+        return quit(opened.error().message());
+    }
+    // The state file's view of that lesson step or scene: read again over what the step set.
+    std::optional<ui::SceneControls> state_controls;
+    if (from_state && loaded_state) {
+        if (Result<ui::LoadedState> again = ui::load_state_file(o.state, &app.state, ui::SceneControls{}); again) {
+            state_controls = again->controls;
+            if (again->has_step) player.keep_recording_step();
+        }
     }
     if (state_controls) {
         ui::SceneControls c = *state_controls;
@@ -219,7 +272,7 @@ int run_view(const ViewOptions& o) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    const std::string title = "shadestep - " + scene.filename().string();
+    const std::string title = "shadestep - " + (lesson_file.empty() ? scene : lesson_file).filename().string();
     app.window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
     if (app.window == nullptr) {
         std::fprintf(stderr, "shadestep-view: cannot create an OpenGL 3.3 window; without a window use the CLI: shadestep render SCENE.json -o OUT.png\n");
@@ -277,7 +330,7 @@ int run_view(const ViewOptions& o) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        ui::Workspace(session, &app.state, textures, &cache);
+        ui::Workspace(session, &app.state, textures, &cache, &player);
         ImGui::Render();
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(app.window, &fw, &fh);
@@ -301,7 +354,10 @@ int run_view(const ViewOptions& o) {
                     std::fprintf(stderr, "shadestep-view: %s\n", w.error().message().c_str());
                     exit_code = 1;
                 } else {
-                    std::printf("screenshot %s (%dx%d, step %zu)\n", o.screenshot.c_str(), fw, fh, app.state.step);
+                    std::printf("screenshot %s (%dx%d, step %zu", o.screenshot.c_str(), fw, fh, app.state.step);
+                    if (player.has_lesson())
+                        std::printf(", lesson %s step %zu of %zu", player.file().filename().c_str(), player.step() + 1, player.step_count());
+                    std::printf(")\n");
                 }
             }
             glfwSwapBuffers(app.window);

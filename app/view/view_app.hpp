@@ -8,7 +8,7 @@
 namespace shadestep::view {
 
 struct ViewOptions {
-    std::filesystem::path scene;        // "" = the state file's scene, else lessons/scenes/deck-triangle.json
+    std::filesystem::path scene;        // a scene or a lesson; "" = the state file's lesson or scene, else the first lesson
     bool fullscreen = false;            // start fullscreen
     float scale = 0.0f;                 // 1..3 (0: the state file's or 1)
     bool presentation = false;          // start in presentation mode

@@ -8,7 +8,8 @@ add_executable(shadestep_ui_tests
   test_profile.cpp
   test_state.cpp
   test_headless.cpp
-  test_window.cpp)
+  test_window.cpp
+  test_lessons_panel.cpp)
 target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)
 target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"

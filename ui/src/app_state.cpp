@@ -23,7 +23,9 @@ constexpr KeyName kKeyNames[] = {
     {"P", Key::presentation}, {"O", Key::overlays}, {"C", Key::toggle_controls}, {"I", Key::toggle_inspector}, {"T", Key::toggle_toolbar},
     {"1", Key::tab_step}, {"2", Key::tab_compare}, {"3", Key::tab_mach}, {"Plus", Key::zoom_in},
     {"Minus", Key::zoom_out}, {"]", Key::scale_up}, {"[", Key::scale_down}, {".", Key::faster}, {",", Key::slower},
-    {"S", Key::save_state}, {"F11", Key::fullscreen},
+    {"S", Key::save_state}, {"F11", Key::fullscreen}, {"Enter", Key::next_lesson_step},
+    {"Backspace", Key::previous_lesson_step}, {"L", Key::next_lesson}, {"K", Key::previous_lesson},
+    {"E", Key::language}, {"H", Key::toggle_lesson},
 };
 
 }  // namespace
@@ -46,7 +48,7 @@ Result<std::vector<Key>> parse_key_list(std::string_view list) {
         while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
         if (!item.empty()) {
             const std::optional<Key> k = parse_key_name(item);
-            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11)"};
+            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, Enter, Backspace, L, K, E, H)"};
             keys.push_back(*k);
         }
         start = end + 1;
@@ -71,7 +73,11 @@ std::vector<KeyHelp> key_help() {
         {"P", "presentation mode (light theme, 2x)"},
         {"] / [", "larger / smaller text"},
         {"C I T", "show / hide controls, inspector, toolbar"},
-        {"S", "save the state file"},
+        {"Enter / Backspace", "lesson: next / previous step"},
+        {"L / K", "next / previous lesson"},
+        {"E", "language: portugu\u00eas (pt-BR) / English"},
+        {"H", "show / hide the lesson panel"},
+        {"S", "save the state file (with the lesson, step and language)"},
         {"F11", "fullscreen"},
         {"mouse", "wheel zooms, drag pans, click a pixel to jump to its step"},
     };
@@ -145,6 +151,12 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         case Key::tab_mach: s->tab = Tab::mach; break;
         case Key::save_state: break;  // needs the session: Workspace does it
         case Key::fullscreen: s->fullscreen = !s->fullscreen; break;
+        case Key::language: s->lang = s->lang == Language::pt ? Language::en : Language::pt; break;
+        case Key::toggle_lesson: s->panels.lesson = !s->panels.lesson; break;
+        case Key::next_lesson_step:
+        case Key::previous_lesson_step:
+        case Key::next_lesson:
+        case Key::previous_lesson: break;  // needs the lesson: Workspace does it
     }
 }
 
@@ -225,7 +237,7 @@ private:
 json state_to_json(const AppState& s, const std::filesystem::path& scene, const SceneControls& controls) {
     std::error_code ec;
     const std::filesystem::path abs = scene.empty() ? scene : std::filesystem::absolute(scene, ec);
-    return json{{"shadestep_state", 1},
+    json j = json{{"shadestep_state", 1},
                 {"scene", abs.string()},
                 {"controls", controls_json(controls)},
                 {"step", s.step},
@@ -242,6 +254,13 @@ json state_to_json(const AppState& s, const std::filesystem::path& scene, const 
                 {"presentation", s.presentation},
                 {"scale", s.scale},
                 {"mach", {{"follow_scanline", s.mach.follow_scanline}, {"row", s.mach.row}, {"channel", s.mach.channel}}}};
+    j["panels"]["lesson"] = s.panels.lesson;
+    j["lang"] = s.lang == Language::pt ? "pt" : "en";
+    if (!s.lesson.empty()) {
+        j["lesson"] = std::filesystem::absolute(s.lesson, ec).string();
+        j["lesson_step"] = s.lesson_step;
+    }
+    return j;
 }
 
 Result<LoadedState> state_from_json(const json& j, const std::string& file, AppState* s, const SceneControls& defaults) {
@@ -270,7 +289,18 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, AppS
             if (c.has("normals") && sc.is_gaussian) sc.normals = c.enumeration<NormalOption>("normals", parse_normal_option);
             out.controls = sc;
         }
-        if (r.has("step")) s->step = std::size_t(r.number("step", 0, 1e15));
+        if (r.has("step")) {
+            s->step = std::size_t(r.number("step", 0, 1e15));
+            out.has_step = true;
+        }
+        if (r.has("lesson")) out.lesson = r.string("lesson");
+        if (r.has("lesson_step")) out.lesson_step = std::size_t(r.number("lesson_step", 0, double(kMaxLessonSteps - 1)));
+        if (r.has("lang")) {
+            const std::string l = r.string("lang");
+            if (l == "pt") s->lang = Language::pt;
+            else if (l == "en") s->lang = Language::en;
+            else throw Bad{"/lang", "expected \"pt\" or \"en\""};
+        }
         if (r.has("tab")) {
             const std::string t = r.string("tab");
             if (t == "step") s->tab = Tab::step;
@@ -305,6 +335,7 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, AppS
             if (p.has("toolbar")) s->panels.toolbar = p.boolean("toolbar");
             if (p.has("controls")) s->panels.controls = p.boolean("controls");
             if (p.has("inspector")) s->panels.inspector = p.boolean("inspector");
+            if (p.has("lesson")) s->panels.lesson = p.boolean("lesson");
         }
         if (r.has("presentation")) s->presentation = r.boolean("presentation");
         if (r.has("scale")) s->scale = float(r.number("scale", 1, 3));

@@ -29,11 +29,17 @@ Session::~Session() {
 Result<bool> Session::open(const std::filesystem::path& path) {
     Result<nlohmann::json> doc = read_scene_doc(path);
     if (!doc) return doc.error();
+    return open_document(*doc, path.string(), path.parent_path());
+}
+
+Result<bool> Session::open_document(const nlohmann::json& doc, const std::string& name, const std::filesystem::path& base_dir) {
+    if (!doc.is_object()) return InputError{name, "", "the scene is not a JSON object"};
     // Validate with the core's reader before replacing anything.
-    Result<Scene> scene = scene_from_doc(*doc, path.string(), path.parent_path());
+    Result<Scene> scene = scene_from_doc(doc, name, base_dir);
     if (!scene) return scene.error();
-    path_ = path;
-    file_doc_ = std::move(*doc);
+    path_ = name;
+    base_dir_ = base_dir;
+    file_doc_ = doc;
     controls_ = read_controls(file_doc_);
     doc_ = apply_controls(file_doc_, controls_);
     view_ = Snapshot{};
@@ -54,6 +60,7 @@ void Session::request() {
     r.doc = doc_;
     r.controls = controls_;
     r.file = path_;
+    r.base_dir = base_dir_;
     {
         std::lock_guard lock(mutex_);
         // A render recording the same mesh finishes its recording first (so a drag shows results
@@ -117,7 +124,7 @@ void Session::run(const Request& r, RenderControl& control) {
     s.scene_error.clear();
 
     set_stage(0, 5, "reading the scene", 1);
-    Result<Scene> scene = scene_from_doc(r.doc, r.file.string(), r.file.parent_path());
+    Result<Scene> scene = scene_from_doc(r.doc, r.file.string(), r.base_dir);
     if (!scene) {
         s.scene_error = scene.error().message();
         s.complete = true;
@@ -163,7 +170,7 @@ void Session::run(const Request& r, RenderControl& control) {
 
     if (reference_) {
         set_stage(4, 5, "OpenGL reference", 1);
-        s.reference = reference_(r.doc, *scene_ptr, r.file.parent_path());
+        s.reference = reference_(r.doc, *scene_ptr, r.base_dir);
         if (control.cancel) return;
         // The comparison is computed here, off the UI thread (640,000 pixels for the deck's Gaussian).
         s.diff.reset();

@@ -16,6 +16,9 @@ std::string build_fonts(const FontOptions& o) {
     ImFontConfig cfg;
     cfg.OversampleH = 2;
     cfg.OversampleV = 1;
+    // Latin-1 (Portuguese accents), Greek (Σ), punctuation (—), arrows and maths (−, ≤): the lessons' text.
+    static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2190, 0x22FF, 0};
+    cfg.GlyphRanges = kRanges;
     auto add = [&](const std::string& path, const char* what, float size) -> bool {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(path, ec)) {

@@ -81,9 +81,11 @@ void help_window(AppState* s) {
 
 }  // namespace
 
-void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache) {
+void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson) {
     session.poll();
-    const Snapshot& snap = session.view();
+    // A copy: a lesson step opened during this frame (a key, a button) replaces the session's
+    // view, and this frame keeps drawing the images it started with.
+    const Snapshot snap = session.view();
     const Traced* traced = snap.traced.get();
     const Recording* rec = traced ? &traced->recording : nullptr;
 
@@ -95,9 +97,16 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             s->message = r ? "state saved to " + path.string() : r.error().message();
             continue;
         }
+        if (lesson != nullptr) {
+            if (k == Key::next_lesson_step) lesson->next_step(session, s);
+            if (k == Key::previous_lesson_step) lesson->previous_step(session, s);
+            if (k == Key::next_lesson) lesson->next_lesson(session, s);
+            if (k == Key::previous_lesson) lesson->previous_lesson(session, s);
+        }
         handle_key(k, s, rec);
     }
     s->pending_keys.clear();
+    if (lesson != nullptr) lesson->update(session, s);
 
     // Playback and the step's bounds.
     if (rec != nullptr) {
@@ -130,7 +139,16 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         ImGui::End();
         left = w;
     }
-    const ImVec2 main_pos(left, top), main_size(ds.x - left, ds.y - top);
+    float right = 0.0f;
+    if (lesson != nullptr && lesson->has_lesson() && s->panels.lesson) {
+        const float w = std::clamp(ds.x * 0.26f, std::min(font * 16.0f, ds.x * 0.4f), font * 30.0f);
+        place(ImVec2(ds.x - w, top), ImVec2(w, ds.y - top));
+        ImGui::Begin(s->lang == Language::pt ? "Lição###Lesson" : "Lesson###Lesson", nullptr, kFixed);
+        LessonPanel(*lesson, session, s);
+        ImGui::End();
+        right = w;
+    }
+    const ImVec2 main_pos(left, top), main_size(std::max(1.0f, ds.x - left - right), ds.y - top);
 
     if (s->tab == Tab::step) {
         float stage_w = main_size.x;
@@ -227,6 +245,87 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         ImGui::End();
     }
     help_window(s);
+}
+
+}  // namespace shadestep::ui
+
+namespace shadestep::ui {
+
+void FigureFrame(Figure figure, Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache,
+                 const std::string& caption) {
+    session.poll();
+    const Snapshot snap = session.view();
+    const Traced* traced = snap.traced.get();
+    const Recording* rec = traced ? &traced->recording : nullptr;
+    if (rec != nullptr) {
+        s->step = std::min(s->step, last_step(*rec));
+        cache->partial.update(*traced, snap.generation, s->step);
+    }
+    const bool uploaded = upload_images(snap, textures, cache);
+    if (traced && !uploaded && cache->partial_uploaded != cache->partial.revision()) {
+        cache->partial_texture = textures.upload("partial", cache->partial.image());
+        cache->partial_uploaded = cache->partial.revision();
+    }
+    const ImVec2 ds = ImGui::GetIO().DisplaySize;
+    place(ImVec2(0, 0), ds);
+    ImGui::Begin("##figure", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+    if (!caption.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
+        ImGui::TextWrapped("%s", caption.c_str());
+        ImGui::PopStyleColor();
+    }
+    if (!snap.scene_error.empty()) ImGui::TextWrapped("%s", snap.scene_error.c_str());
+    if (!traced && !snap.trace_error.empty()) ImGui::TextWrapped("No recording: %s", snap.trace_error.c_str());
+    switch (figure) {
+        case Figure::stage: {
+            StageData data;
+            data.traced = traced;
+            data.partial = traced ? &cache->partial.image() : nullptr;
+            data.step = s->step;
+            data.partial_texture = cache->partial_texture;
+            StagePanel(data, &s->stage);
+            break;
+        }
+        case Figure::compare: {
+            CompareData d;
+            d.snapshot = &snap;
+            d.images = cache->images;
+            d.reference = cache->reference;
+            d.diff = cache->diff;
+            d.diff_image = cache->diff ? snap.diff.get() : nullptr;
+            d.diff_summary = cache->diff_summary;
+            ComparePanel(d, &s->compare);
+            break;
+        }
+        case Figure::profile: {
+            MachData d;
+            d.snapshot = &snap;
+            d.images = cache->images;
+            if (rec) {
+                const StepContext ctx = context_of(*rec, s->step);
+                if (ctx.scanline) d.current_row = rec->scanlines[*ctx.scanline].y;
+                if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
+            }
+            s->mach.compact = true;
+            MachPanel(d, &s->mach);
+            break;
+        }
+    }
+    ImGui::End();
+}
+
+bool figure_ready(const Session& session, const WorkspaceCache& cache) {
+    const Snapshot& snap = session.view();
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Framebuffer* img = snap.images[i].get();
+        if (img != nullptr && (cache.uploaded[i] != img || cache.uploaded_generation[i] != snap.generation)) return false;
+    }
+    if (const Framebuffer* ref = snap.reference.image.get()) {
+        if (cache.uploaded_reference != ref || cache.reference_generation != snap.generation) return false;
+        if (snap.diff && cache.diff_source != snap.diff.get()) return false;
+    }
+    if (snap.traced && cache.partial_uploaded != cache.partial.revision()) return false;
+    return true;
 }
 
 }  // namespace shadestep::ui

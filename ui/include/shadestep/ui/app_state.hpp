@@ -3,6 +3,7 @@
 #pragma once
 
 #include "shadestep/error.hpp"
+#include "shadestep/lesson.hpp"
 #include "shadestep/ui/compare_panel.hpp"
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/mach_panel.hpp"
@@ -26,6 +27,7 @@ struct Panels {
     bool toolbar = true;    // play / step / timeline (T)
     bool controls = true;   // scene controls (C)
     bool inspector = true;  // formulas (I)
+    bool lesson = true;     // the lesson's text and navigation, when a lesson is open (H)
 };
 
 // The keys the app understands (the window maps GLFW keys to these; --keys names them).
@@ -40,9 +42,14 @@ enum class Key {
     faster, slower,                    // . ,
     save_state,                        // S
     fullscreen,                        // F11
+    next_lesson_step, previous_lesson_step,  // Enter, Backspace: the lesson's next / previous step
+    next_lesson, previous_lesson,      // L, K: the next / previous lesson in lessons/
+    language,                          // E: pt-BR <-> English
+    toggle_lesson,                     // H: show / hide the lesson panel
 };
 // "Right", "Left", "Up", "Down", "Space", "PageUp", "PageDown", "Home", "End", "N", "B", "G",
-// "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11".
+// "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11",
+// "Enter", "Backspace", "L", "K", "E", "H".
 std::optional<Key> parse_key_name(std::string_view name);
 // "Right,Right,Space": every name must parse (error names the bad one).
 Result<std::vector<Key>> parse_key_list(std::string_view list);
@@ -70,16 +77,25 @@ struct AppState {
     std::string message;            // one status line (saved to..., errors)
     std::vector<Key> pending_keys;  // queued by the app, consumed by Workspace
     bool fonts_dirty = true;        // scale changed: the app rebuilds fonts and their texture
+    // The lesson (LessonPlayer keeps these current; saved in the state file and reopened).
+    std::filesystem::path lesson;   // "" = a bare scene
+    std::size_t lesson_step = 0;
+    Language lang = Language::pt;   // the lesson's language (E switches)
 };
 
-// Apply one key (moves the step with the recording's structure, toggles, zooms...).
+// Apply one key (moves the step with the recording's structure, toggles, zooms...). The lesson
+// navigation keys need the lesson: Workspace handles them (here they do nothing).
 void handle_key(Key key, AppState* state, const Recording* recording);
 
-// State files: scene path, controls, method, step, view, zoom/pan, scale, panels.
+// State files: scene path, controls, method, step, view, zoom/pan, scale, panels; the lesson,
+// its step and the language.
 nlohmann::json state_to_json(const AppState& state, const std::filesystem::path& scene, const SceneControls& controls);
 struct LoadedState {
     std::filesystem::path scene;             // "" when the file names none
     std::optional<SceneControls> controls;   // null: keep the scene file's
+    std::filesystem::path lesson;            // "" when the file names none
+    std::size_t lesson_step = 0;
+    bool has_step = false;                   // the file sets the recording step
 };
 // Reads into *state what the file sets; errors name the file and the JSON pointer.
 Result<LoadedState> state_from_json(const nlohmann::json& j, const std::string& file, AppState* state,

@@ -69,6 +69,10 @@ public:
     // Load a scene file and start rendering it. Errors: unreadable file, bad JSON, or the
     // reader's message (the session keeps its previous scene then).
     Result<bool> open(const std::filesystem::path& path);
+    // Open a scene document (a lesson step's scene, its method and overrides written in: see
+    // lesson_scene_doc) named `name` in messages, with mesh paths resolving against base_dir.
+    // Validated with the core's reader first; on error the previous scene stays.
+    Result<bool> open_document(const nlohmann::json& doc, const std::string& name, const std::filesystem::path& base_dir);
     // Change the controls; re-renders on the worker (cancelling a render in progress).
     void set_controls(const SceneControls& controls);
 
@@ -76,8 +80,12 @@ public:
     bool poll();
     const Snapshot& view() const { return view_; }
     const SceneControls& controls() const { return controls_; }
-    const std::filesystem::path& path() const { return path_; }
+    const std::filesystem::path& path() const { return path_; }      // the scene file (or the document's name)
+    const std::filesystem::path& base_dir() const { return base_dir_; }
     const nlohmann::json& document() const { return doc_; }  // the file's JSON, controls applied
+    const nlohmann::json& opened_document() const { return file_doc_; }  // as opened, without the controls
+    // The generation of the newest request: view().generation reaches it once that render landed.
+    std::uint64_t generation() const { return generation_; }
     RenderStatus status() const;
 
     // Block until the worker is idle and poll() (tests, headless export, --frames runs).
@@ -89,6 +97,7 @@ private:
         nlohmann::json doc;
         SceneControls controls;
         std::filesystem::path file;
+        std::filesystem::path base_dir;
     };
     void request();
     void worker_loop();
@@ -97,6 +106,7 @@ private:
 
     ReferenceRenderer reference_;
     std::filesystem::path path_;
+    std::filesystem::path base_dir_;
     nlohmann::json file_doc_;   // as read from the file
     nlohmann::json doc_;        // with controls applied
     SceneControls controls_;

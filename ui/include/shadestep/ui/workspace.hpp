@@ -5,6 +5,7 @@
 #pragma once
 
 #include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/stepping.hpp"
 #include "shadestep/ui/texture.hpp"
@@ -31,6 +32,17 @@ struct WorkspaceCache {
     float toolbar_height = 0.0f;  // last frame's
 };
 
-void Workspace(Session& session, AppState* state, TextureStore& textures, WorkspaceCache* cache);
+// With a lesson player, a lesson panel on the right (when a lesson is open and panels.lesson),
+// and the lesson keys (Enter / Backspace, L / K) move through it.
+void Workspace(Session& session, AppState* state, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson = nullptr);
+
+// One figure for export, filling the display: the annotated stage, the compare strip or the
+// profile (Mach) plot of what the session shows, under a caption line. Several frames may be
+// needed before every image has reached the GPU: figure_ready() says when.
+enum class Figure { stage, compare, profile };
+void FigureFrame(Figure figure, Session& session, AppState* state, TextureStore& textures, WorkspaceCache* cache,
+                 const std::string& caption);
+// Every image of the session's view is on the GPU (no upload is left for the next frame).
+bool figure_ready(const Session& session, const WorkspaceCache& cache);
 
 }  // namespace shadestep::ui

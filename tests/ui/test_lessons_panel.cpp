@@ -1,0 +1,404 @@
+// The lesson panel: every step of every lesson in lessons/ walked headless in both languages,
+// its narrative filled by the core and on screen (ImGui's text log of the frame), the step's
+// scene document equal to the core's step_scene, the focus applied, the fonts covering every
+// character of the lessons, the state file keeping lesson, step and language; and two hostile
+// cases: switching lessons during playback and a lesson whose scene draws nothing.
+#include "png.hpp"
+#include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/lesson.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/scene_doc.hpp"
+#include "shadestep/ui/stepping.hpp"
+#include "shadestep/ui/theme.hpp"
+#include "shadestep/ui/workspace.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <array>
+#include <fstream>
+#include <map>
+#include <string>
+
+namespace shadestep::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kW = 1280, kH = 800;
+
+fs::path lessons_dir() { return fs::path(SHADESTEP_LESSONS); }
+
+fs::path out_dir() {
+    const fs::path d(SHADESTEP_UI_TEST_OUT);
+    fs::create_directories(d);
+    return d;
+}
+
+class LessonPanelHeadless : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        auto h = headless_ui::HeadlessUi::create(1920, 1080);
+        ASSERT_TRUE(h.ok()) << h.error().message();
+        ui_ = std::move(*h).release();
+        EXPECT_EQ(ui_->set_fonts(FontOptions{}), "");
+    }
+    static void TearDownTestSuite() {
+        delete ui_;
+        ui_ = nullptr;
+    }
+    // n frames of the workspace with the lesson player; the text the last one drew, read back
+    // from its draw lists (every glyph quad mapped to its character through the font atlas).
+    std::string frames(Session& session, AppState& state, WorkspaceCache& cache, LessonPlayer& player, int n = 2,
+                       Framebuffer* last = nullptr, int w = kW, int h = kH) {
+        if (state.fonts_dirty) {
+            apply_theme(state.presentation, state.scale);
+            FontOptions fo;
+            fo.scale = state.scale;
+            EXPECT_EQ(ui_->set_fonts(fo), "");
+            state.fonts_dirty = false;
+        }
+        for (int i = 0; i < n; ++i) {
+            Result<Framebuffer> f = ui_->frame(w, h, [&] { Workspace(session, &state, ui_->textures(), &cache, &player); });
+            EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().message());
+            if (f.ok() && last != nullptr) *last = std::move(*f);
+        }
+        return drawn_text();
+    }
+    // The characters drawn in the last frame, without spaces (a space draws no quad), in order.
+    static std::string drawn_text() {
+        ImGui::SetCurrentContext(ui_->imgui());
+        std::map<std::array<float, 4>, unsigned> glyphs;
+        for (ImFont* font : ImGui::GetIO().Fonts->Fonts)
+            for (const ImFontGlyph& g : font->Glyphs)
+                if (g.Visible) glyphs[{g.U0, g.V0, g.U1, g.V1}] = g.Codepoint;
+        std::string out;
+        const ImDrawData* data = ImGui::GetDrawData();
+        if (data == nullptr) return out;
+        for (int l = 0; l < data->CmdListsCount; ++l) {
+            const ImVector<ImDrawVert>& v = data->CmdLists[l]->VtxBuffer;
+            for (int i = 0; i + 3 < v.Size; ++i) {
+                // ImFont::RenderText: (x0, y0, U0, V0), (x1, y0, U1, V0), (x1, y1, U1, V1), (x0, y1, U0, V1).
+                const auto it = glyphs.find({v[i].uv.x, v[i].uv.y, v[i + 2].uv.x, v[i + 2].uv.y});
+                if (it == glyphs.end() || v[i + 1].uv.y != v[i].uv.y || v[i + 3].uv.x != v[i].uv.x) continue;
+                const unsigned c = it->second;
+                if (c < 0x80) out += char(c);
+                else if (c < 0x800) out += {char(0xC0 | (c >> 6)), char(0x80 | (c & 0x3F))};
+                else out += {char(0xE0 | (c >> 12)), char(0x80 | ((c >> 6) & 0x3F)), char(0x80 | (c & 0x3F))};
+                i += 3;
+            }
+            out += '\n';
+        }
+        return out;
+    }
+    static headless_ui::HeadlessUi* ui_;
+};
+headless_ui::HeadlessUi* LessonPanelHeadless::ui_ = nullptr;
+
+// The first line of a text, at most n bytes, cut at a UTF-8 boundary, without its spaces (as
+// drawn_text() reads the screen).
+std::string prefix(const std::string& text, std::size_t n) {
+    std::string p;
+    for (char c : text.substr(0, std::min(text.find('\n'), n)))
+        if (c != ' ') p += c;
+    while (!p.empty() && (static_cast<unsigned char>(p.back()) & 0xC0) == 0x80) p.pop_back();
+    if (!p.empty() && (static_cast<unsigned char>(p.back()) & 0x80) != 0) p.pop_back();
+    return p;
+}
+
+TEST(LessonDocs, EveryStepsDocumentIsTheCoresStepScene) {
+    // What the session renders for a step (its document with the controls written back in) is
+    // the core's step_scene: the same image, bit for bit.
+    for (const LessonEntry& e : list_lessons(lessons_dir())) {
+        ASSERT_EQ(e.error, "") << e.file;
+        Result<Lesson> lesson = load_lesson(e.file);
+        ASSERT_TRUE(lesson.ok());
+        std::ifstream in(e.file);
+        const nlohmann::json j = nlohmann::json::parse(in);
+        for (std::size_t k = 0; k < lesson->steps.size(); ++k) {
+            Result<StepDocument> doc = step_document(*lesson, j, e.file, k);
+            ASSERT_TRUE(doc.ok()) << doc.error().message();
+            const nlohmann::json rendered = apply_controls(doc->doc, read_controls(doc->doc));
+            Result<Scene> scene = scene_from_doc(rendered, doc->name, doc->base_dir);
+            ASSERT_TRUE(scene.ok()) << scene.error().message();
+            const Scene want = step_scene(*lesson, k);
+            EXPECT_EQ(scene->shading.method, want.shading.method) << e.file << " step " << k;
+            const Framebuffer a = render(*scene), b = render(want);
+            ASSERT_EQ(a.width, b.width);
+            EXPECT_TRUE(a.color == b.color) << e.file.filename() << " step " << k + 1 << ": the document renders differently";
+        }
+    }
+}
+
+TEST_F(LessonPanelHeadless, WalksEveryStepOfEveryLessonInBothLanguages) {
+    Session session;  // no OpenGL reference: the texts and the focus are under test here
+    AppState state;
+    WorkspaceCache cache;
+    LessonPlayer player;
+    player.set_catalog(list_lessons(lessons_dir()));
+    ASSERT_EQ(player.catalog().size(), 17u);
+    std::size_t steps = 0, on_screen = 0;
+    for (const LessonEntry& e : player.catalog()) {
+        Result<bool> opened = player.open(e.file, 0, session, &state);
+        ASSERT_TRUE(opened.ok()) << opened.error().message();
+        const Lesson& lesson = *player.lesson();
+        for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
+            if (k > 0) {
+                // The key the clicker / keyboard sends.
+                state.pending_keys.push_back(Key::next_lesson_step);
+                frames(session, state, cache, player, 1);
+            }
+            ASSERT_EQ(player.step(), k) << e.file;
+            session.wait_idle();
+            Result<StepRender> r = render_step(lesson, k);
+            ASSERT_TRUE(r.ok());
+            for (Language lang : {Language::pt, Language::en}) {
+                state.lang = lang;
+                const std::string log = frames(session, state, cache, player, 2);
+                const StepTexts& t = player.texts();
+                ASSERT_TRUE(t.ready) << e.file << " step " << k + 1;
+                EXPECT_EQ(t.error, "") << e.file << " step " << k + 1;
+                // The panel's text is the core's filling of this step (what the export prints).
+                Result<std::string> want = render_text(lesson, k, lang, *r);
+                ASSERT_TRUE(want.ok());
+                EXPECT_EQ(t.text, *want) << e.file.filename() << " step " << k + 1;
+                EXPECT_NE(t.text, lesson.steps[k].text.in(lang).empty() ? "x" : "") << "empty narrative";
+                ASSERT_EQ(t.questions.size(), lesson.steps[k].questions.size());
+                // And it reached the screen: the title and the narrative's first line are in the frame's text.
+                EXPECT_TRUE(testing::contains(log, prefix(t.title, 40))) << e.file.filename() << " step " << k + 1 << ": " << t.title;
+                const bool shown = testing::contains(log, prefix(t.text, 60));
+                EXPECT_TRUE(shown) << e.file.filename() << " step " << k + 1 << ": " << prefix(t.text, 60);
+                on_screen += shown;
+                EXPECT_TRUE(testing::contains(log, prefix(lesson.title.in(lang), 200)));
+            }
+            // The focus: the step's pixel / scanline / polygon is the recording's current step.
+            const Focus& f = lesson.steps[k].show;
+            ASSERT_TRUE(session.view().traced);
+            const Recording& rec = session.view().traced->recording;
+            const StepContext ctx = context_of(rec, state.step);
+            if (f.kind == FocusKind::pixel) {
+                ASSERT_TRUE(ctx.pixel) << e.file << " step " << k + 1;
+                EXPECT_EQ(int(rec.pixels[*ctx.pixel].x), f.x);
+                EXPECT_EQ(rec.scanlines[rec.pixels[*ctx.pixel].scanline].y, f.y);
+            } else if (f.kind == FocusKind::scanline) {
+                ASSERT_TRUE(ctx.scanline) << e.file << " step " << k + 1;
+                EXPECT_EQ(rec.scanlines[*ctx.scanline].y, f.y);
+            } else if (f.kind == FocusKind::polygon) {
+                ASSERT_TRUE(ctx.polygon);
+                EXPECT_EQ(rec.polygons[*ctx.polygon].source_polygon, *f.polygon);
+            } else {
+                EXPECT_EQ(state.step, last_step(rec));
+            }
+            // The panels the step asks for.
+            const Tab want_tab = lesson.steps[k].panels.profile ? Tab::mach : lesson.steps[k].panels.compare ? Tab::compare : Tab::step;
+            EXPECT_EQ(state.tab, want_tab);
+            EXPECT_EQ(state.panels.inspector, lesson.steps[k].panels.inspector);
+            if (f.kind == FocusKind::profile) {
+                EXPECT_FALSE(state.mach.follow_scanline);
+                EXPECT_EQ(state.mach.row, f.y);
+            }
+            ++steps;
+        }
+        EXPECT_EQ(state.lesson, e.file);
+    }
+    EXPECT_GT(steps, 60u);
+    EXPECT_EQ(on_screen, 2 * steps);
+}
+
+TEST_F(LessonPanelHeadless, ScreenshotOfTheLessonPanelInPresentationMode) {
+    Session session(headless_ui::gl_reference_renderer());
+    AppState state;
+    WorkspaceCache cache;
+    LessonPlayer player;
+    player.set_catalog(list_lessons(lessons_dir()));
+    ASSERT_TRUE(player.open(lessons_dir() / "06-gouraud-scanline.json", 1, session, &state).ok());
+    state.presentation = true;
+    state.scale = 1.5f;
+    state.panels.controls = false;
+    state.fonts_dirty = true;
+    session.wait_idle();
+    Framebuffer f;
+    const std::string log = frames(session, state, cache, player, 8, &f, 1920, 1080);
+    ASSERT_EQ(f.width, 1920);
+    EXPECT_TRUE(testing::contains(log, prefix(player.texts().text, 50)));
+    // pt-BR is the default: the accents are in the text the panel drew.
+    EXPECT_TRUE(testing::contains(log, "Passo2de")) << "log of " << log.size() << " bytes: " << log.substr(0, 1400);
+    ASSERT_TRUE(io::write_png(out_dir() / "lesson-panel.png", f).ok());
+}
+
+TEST_F(LessonPanelHeadless, TheFontsHaveEveryCharacterOfTheLessons) {
+    // ImGui draws '?' for a code point outside the atlas's glyph ranges: check every one.
+    ASSERT_EQ(ui_->set_fonts(FontOptions{}), "");
+    ImGui::SetCurrentContext(ui_->imgui());
+    ImGuiIO& io = ImGui::GetIO();
+    ASSERT_GE(io.Fonts->Fonts.Size, 2);
+    std::size_t checked = 0;
+    auto check = [&](const std::string& s, const fs::path& file) {
+        for (const char* p = s.c_str(); *p != 0;) {
+            unsigned int c = 0;
+            p += ImTextCharFromUtf8(&c, p, nullptr);
+            if (c < 0x80) continue;
+            ++checked;
+            for (int font = 0; font < 2; ++font)
+                EXPECT_NE(io.Fonts->Fonts[font]->FindGlyphNoFallback(ImWchar(c)), nullptr)
+                    << file.filename() << ": U+" << std::hex << c << " is not in font " << font;
+        }
+    };
+    for (const LessonEntry& e : list_lessons(lessons_dir())) {
+        Result<Lesson> l = load_lesson(e.file);
+        ASSERT_TRUE(l.ok());
+        for (const LocalText* t : {&l->title, &l->summary}) {
+            check(t->pt, e.file);
+            check(t->en, e.file);
+        }
+        for (const LessonStep& s : l->steps) {
+            for (const LocalText* t : {&s.title, &s.text}) check(t->pt, e.file), check(t->en, e.file);
+            for (const Question& q : s.questions) check(q.prompt.pt, e.file), check(q.answer.pt, e.file), check(q.answer.en, e.file);
+        }
+    }
+    EXPECT_GT(checked, 500u);  // accents, Σ, −, ·
+}
+
+TEST_F(LessonPanelHeadless, SwitchingLessonsDuringPlaybackAndMidRender) {
+    Session session(headless_ui::gl_reference_renderer());
+    AppState state;
+    WorkspaceCache cache;
+    LessonPlayer player;
+    player.set_catalog(list_lessons(lessons_dir()));
+    ASSERT_TRUE(player.open(lessons_dir() / "05-gouraud-edges.json", 0, session, &state).ok());
+    session.wait_idle();
+    frames(session, state, cache, player, 2);
+    handle_key(Key::space, &state, &session.view().traced->recording);
+    ASSERT_TRUE(state.playback.playing);
+    frames(session, state, cache, player, 3);
+    // L during playback, then more keys while the next lesson's renders are still running.
+    state.pending_keys = {Key::next_lesson};
+    frames(session, state, cache, player, 1);
+    EXPECT_EQ(player.file().filename(), "06-gouraud-scanline.json");
+    EXPECT_FALSE(state.playback.playing);
+    state.pending_keys = {Key::space, Key::next_lesson, Key::next_lesson_step, Key::next_lesson, Key::previous_lesson_step};
+    frames(session, state, cache, player, 1);
+    state.pending_keys = {Key::space, Key::next_lesson, Key::next_lesson, Key::next_lesson, Key::next_lesson};  // to 10's 400x400
+    frames(session, state, cache, player, 1);
+    EXPECT_EQ(player.file().filename(), "12-glsl-per-fragment.json");
+    state.pending_keys = {Key::previous_lesson, Key::previous_lesson, Key::next_lesson_step};
+    frames(session, state, cache, player, 1);
+    EXPECT_EQ(player.file().filename(), "10-gaussian-resolution.json");
+    EXPECT_EQ(player.step(), 1u);
+    state.pending_keys = {Key::previous_lesson};
+    frames(session, state, cache, player, 1);
+    session.wait_idle();
+    frames(session, state, cache, player, 3);
+    EXPECT_EQ(player.file().filename(), "09-phong.json");
+    EXPECT_EQ(player.step(), 0u);
+    ASSERT_TRUE(player.texts().ready);
+    EXPECT_EQ(player.texts().error, "");
+    ASSERT_TRUE(session.view().traced);
+    EXPECT_LE(state.step, last_step(session.view().traced->recording));
+    // At the ends: K on the first lesson and Backspace on the first step stay put.
+    ASSERT_TRUE(player.open(player.catalog().front().file, 0, session, &state).ok());
+    state.pending_keys = {Key::previous_lesson, Key::previous_lesson_step};
+    frames(session, state, cache, player, 1);
+    EXPECT_EQ(player.file(), player.catalog().front().file);
+    EXPECT_EQ(player.step(), 0u);
+}
+
+// A lesson folder with one lesson whose scene is given as `mesh`.
+fs::path write_lesson(const std::string& name, const nlohmann::json& mesh) {
+    const fs::path d = fs::temp_directory_path() / ("shadestep-lesson-" + std::to_string(::getpid())) / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    std::ifstream in(lessons_dir() / "scenes" / "deck-triangle.json");
+    nlohmann::json scene = nlohmann::json::parse(in);
+    scene["mesh"] = mesh;
+    const nlohmann::json lesson = {
+        {"format", "shadestep-lesson"},
+        {"title", {{"pt", "Uma cena vazia"}, {"en", "An empty scene"}}},
+        {"scene", scene},
+        {"steps",
+         {{{"title", {{"pt", "Nada a ver"}, {"en", "Nothing to see"}}},
+           {"text", {{"pt", "A malha não desenha nenhum pixel."}, {"en", "The mesh draws no pixel."}}},
+           {"method", "gouraud"}}}}};
+    std::ofstream(d / "01-empty.json") << lesson.dump(2);
+    return d / "01-empty.json";
+}
+
+TEST_F(LessonPanelHeadless, ALessonWhoseSceneDrawsNothing) {
+    // Two empty meshes: an OBJ file without faces, and a polygon of zero area.
+    const fs::path obj_lesson = write_lesson("obj", {{"type", "obj"}, {"path", "empty.obj"}});
+    std::ofstream(obj_lesson.parent_path() / "empty.obj") << "# no faces\nv 0 0 0\n";
+    const fs::path flat_lesson =
+        write_lesson("flat", {{"type", "polygons"}, {"positions", {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}}, {"polygons", {{0, 1, 2}}}});
+    for (const fs::path& file : {obj_lesson, flat_lesson}) {
+        SCOPED_TRACE(file.string());
+        Session session;
+        AppState state;
+        WorkspaceCache cache;
+        LessonPlayer player;
+        player.set_catalog(list_lessons(file.parent_path()));
+        ASSERT_EQ(player.catalog().size(), 1u);
+        const Result<bool> opened = player.open(file, 0, session, &state);
+        session.wait_idle();
+        const std::string log = frames(session, state, cache, player, 3);
+        if (!opened) {
+            // Refused: one clear message naming the file; the catalog says the lesson does not load.
+            EXPECT_TRUE(testing::contains(opened.error().message(), file.filename().string())) << opened.error().message();
+            EXPECT_NE(player.catalog()[0].error, "");
+            continue;
+        }
+        // Opened: an empty stage, the narrative, no crash, no ImGui error (frames() checks it).
+        ASSERT_TRUE(session.view().traced);
+        EXPECT_TRUE(session.view().traced->recording.pixels.empty());
+        EXPECT_TRUE(testing::contains(log, prefix("A malha não desenha nenhum pixel.", 100))) << log.substr(0, 300);
+        state.pending_keys = {Key::right, Key::up, Key::end, Key::next_lesson_step, Key::next_lesson, Key::space};
+        frames(session, state, cache, player, 3);
+        EXPECT_EQ(state.step, 0u);
+    }
+}
+
+TEST(LessonState, TheStateFileKeepsLessonStepAndLanguage) {
+    AppState s;
+    s.lesson = lessons_dir() / "09-phong.json";
+    s.lesson_step = 3;
+    s.lang = Language::en;
+    s.panels.lesson = false;
+    const nlohmann::json j = state_to_json(s, lessons_dir() / "scenes" / "deck-triangle.json", SceneControls{});
+    AppState back;
+    Result<LoadedState> r = state_from_json(j, "s.json", &back, SceneControls{});
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_EQ(fs::weakly_canonical(r->lesson), fs::weakly_canonical(s.lesson));
+    EXPECT_EQ(r->lesson_step, 3u);
+    EXPECT_EQ(back.lang, Language::en);
+    EXPECT_FALSE(back.panels.lesson);
+    nlohmann::json bad = j;
+    bad["lang"] = "fr";
+    Result<LoadedState> b = state_from_json(bad, "s.json", &back, SceneControls{});
+    ASSERT_FALSE(b.ok());
+    EXPECT_EQ(b.error().place, "/lang");
+}
+
+TEST(LessonKeys, NamedInTheKeyTableAndTheHelp) {
+    Result<std::vector<Key>> keys = parse_key_list("Enter,Backspace,L,K,E,H");
+    ASSERT_TRUE(keys.ok()) << keys.error().message();
+    EXPECT_EQ(*keys, (std::vector<Key>{Key::next_lesson_step, Key::previous_lesson_step, Key::next_lesson, Key::previous_lesson,
+                                        Key::language, Key::toggle_lesson}));
+    bool listed = false;
+    for (const KeyHelp& k : key_help()) listed |= std::string(k.keys) == "Enter / Backspace";
+    EXPECT_TRUE(listed);
+    AppState s;
+    handle_key(Key::language, &s, nullptr);
+    EXPECT_EQ(s.lang, Language::en);
+    handle_key(Key::toggle_lesson, &s, nullptr);
+    EXPECT_FALSE(s.panels.lesson);
+}
+
+TEST(LessonFiles, LessonsAndScenesAreToldApart) {
+    EXPECT_TRUE(is_lesson_file(lessons_dir() / "01-illumination.json"));
+    EXPECT_FALSE(is_lesson_file(lessons_dir() / "scenes" / "deck-triangle.json"));
+    EXPECT_FALSE(is_lesson_file(lessons_dir() / "no-such-file.json"));
+}
+
+}  // namespace
+}  // namespace shadestep::ui

@@ -1,0 +1,119 @@
+// Lessons in the visualizer: the lesson set of a folder, a player that applies a lesson step to
+// the session and the view (the step's scene with its method and overrides, the recording step
+// of its polygon / scanline / pixel, its profile line, its panels), and the panel that shows the
+// lesson's title, the step's narrative with its placeholders filled by the core, its questions,
+// the navigation and the language switch. The same player drives the headless export.
+#pragma once
+
+#include "shadestep/lesson.hpp"
+#include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/session.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadestep::ui {
+
+// One file of a lesson folder.
+struct LessonEntry {
+    std::filesystem::path file;
+    LocalText title;        // empty when it did not load
+    std::size_t steps = 0;
+    std::string error;      // the loader's message ("" = it loads)
+};
+// Every *.json of `dir` in name order (the teaching order), loaded for its title. A file that
+// does not load stays in the list with its error (the panel shows it; opening it says why).
+std::vector<LessonEntry> list_lessons(const std::filesystem::path& dir);
+
+// True when the file is a lesson ("format": "shadestep-lesson"), not a scene.
+bool is_lesson_file(const std::filesystem::path& path);
+
+// The scene document a step renders: the lesson's (or the step's own) scene, a path read from
+// the lesson's folder or the inline object, with the step's method and shading overrides
+// written in - so parse_scene of it equals step_scene(lesson, step).
+struct StepDocument {
+    nlohmann::json doc;
+    std::string name;                 // for messages: the scene file, or "LESSON.json:/steps/3/scene"
+    std::filesystem::path base_dir;   // where its OBJ paths resolve
+};
+Result<StepDocument> step_document(const Lesson& lesson, const nlohmann::json& lesson_json, const std::filesystem::path& lesson_file,
+                                   std::size_t step);
+
+// The step's texts with the placeholders filled, in one language.
+struct StepTexts {
+    std::string title;
+    std::string text;
+    struct QA {
+        std::string prompt, answer;
+    };
+    std::vector<QA> questions;
+    std::string error;  // why the numbers could not be filled ("" = filled)
+    bool ready = false; // false while the step's render is still running
+};
+
+class LessonPlayer {
+public:
+    // Open a lesson at a step (clamped): loads and validates it, opens the step's scene in the
+    // session and points the view at the step. On error the current lesson stays.
+    Result<bool> open(const std::filesystem::path& file, std::size_t step, Session& session, AppState* state);
+    // Move to step k of the current lesson (clamped). False when there is no lesson.
+    bool go_to(std::size_t step, Session& session, AppState* state);
+    bool next_step(Session& session, AppState* state);      // false at the last step
+    bool previous_step(Session& session, AppState* state);  // false at the first
+    // The next / previous lesson of the catalog that loads (false when there is none).
+    bool next_lesson(Session& session, AppState* state);
+    bool previous_lesson(Session& session, AppState* state);
+
+    // Once a frame, after session.poll(): once the step's render has landed, move the view to
+    // the step's polygon / scanline / pixel (once), and fill the texts for the recording shown.
+    void update(Session& session, AppState* state);
+
+    bool has_lesson() const { return lesson_ != nullptr; }
+    const Lesson* lesson() const { return lesson_.get(); }
+    const std::filesystem::path& file() const { return file_; }
+    std::size_t step() const { return step_; }
+    std::size_t step_count() const { return lesson_ ? lesson_->steps.size() : 0; }
+    const StepTexts& texts() const { return texts_; }
+    // The focus is waiting for the step's render.
+    bool focus_pending() const { return pending_focus_; }
+    // Keep the saved recording step (a state file): the step's focus is not applied.
+    void keep_recording_step() { pending_focus_ = false; }
+
+    void set_catalog(std::vector<LessonEntry> catalog) { catalog_ = std::move(catalog); }
+    const std::vector<LessonEntry>& catalog() const { return catalog_; }
+    // Index of the current lesson in the catalog, if it is there.
+    std::optional<std::size_t> catalog_index() const;
+
+    std::string message;  // the last navigation problem (a lesson that does not load...), "" = none
+
+private:
+    bool apply(std::size_t step, Session& session, AppState* state);
+    void fill_texts(const Session& session, Language lang);
+
+    std::shared_ptr<const Lesson> lesson_;
+    nlohmann::json lesson_json_;
+    std::filesystem::path file_;
+    std::size_t step_ = 0;
+    std::vector<LessonEntry> catalog_;
+    std::uint64_t doc_generation_ = 0;  // the session request that renders this step's scene
+    bool pending_focus_ = false;
+    StepTexts texts_;
+    std::uint64_t texts_generation_ = ~std::uint64_t(0);
+    std::size_t texts_step_ = ~std::size_t(0);
+    Language texts_lang_ = Language::pt;
+    const void* texts_lesson_ = nullptr;
+};
+
+// The lesson panel, drawn into the current window. Navigation acts through the player.
+void LessonPanel(LessonPlayer& player, Session& session, AppState* state);
+
+// Interface strings in the chosen language (the panel's labels; export captions).
+const char* ui_text(const char* en, const char* pt, Language lang);
+
+}  // namespace shadestep::ui

@@ -1,0 +1,428 @@
+#include "shadestep/ui/lesson_panel.hpp"
+
+#include "shadestep/ui/scene_doc.hpp"
+#include "shadestep/ui/stepping.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace shadestep::ui {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* ui_text(const char* en, const char* pt, Language lang) { return lang == Language::pt ? pt : en; }
+
+std::vector<LessonEntry> list_lessons(const fs::path& dir) {
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+        if (e.is_regular_file(ec) && e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    std::vector<LessonEntry> out;
+    for (const fs::path& f : files) {
+        LessonEntry entry;
+        entry.file = f;
+        Result<Lesson> l = load_lesson(f);
+        if (l) {
+            entry.title = l->title;
+            entry.steps = l->steps.size();
+        } else {
+            entry.error = l.error().message();
+        }
+        out.push_back(std::move(entry));
+    }
+    return out;
+}
+
+namespace {
+
+Result<json> read_json(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return InputError{path.string(), "", "cannot open the file"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    json j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+    if (j.is_discarded() || !j.is_object()) return InputError{path.string(), "", "not a JSON object"};
+    return j;
+}
+
+}  // namespace
+
+bool is_lesson_file(const fs::path& path) {
+    Result<json> j = read_json(path);
+    if (!j) return false;
+    const auto it = j->find("format");
+    return it != j->end() && it->is_string() && it->get<std::string>() == "shadestep-lesson";
+}
+
+Result<StepDocument> step_document(const Lesson& lesson, const json& lesson_json, const fs::path& lesson_file, std::size_t k) {
+    if (k >= lesson.steps.size()) return InputError{lesson.file, "/steps", "no step " + std::to_string(k)};
+    const LessonStep& step = lesson.steps[k];
+    const fs::path dir = lesson_file.parent_path();
+    // The step's own scene, or the lesson's (the loader checked both already).
+    const json* node = nullptr;
+    std::string place = "/scene";
+    if (const auto steps = lesson_json.find("steps"); steps != lesson_json.end() && steps->is_array() && k < steps->size()) {
+        const json& s = (*steps)[k];
+        if (s.is_object() && s.contains("scene")) {
+            node = &s["scene"];
+            place = "/steps/" + std::to_string(k) + "/scene";
+        }
+    }
+    if (node == nullptr) {
+        const auto it = lesson_json.find("scene");
+        if (it == lesson_json.end()) return InputError{lesson.file, "/scene", "missing"};
+        node = &*it;
+    }
+    StepDocument out;
+    if (node->is_string()) {
+        const fs::path path = dir / node->get<std::string>();
+        Result<json> doc = read_scene_doc(path);
+        if (!doc) return doc.error();
+        out.doc = std::move(*doc);
+        out.name = path.string();
+        out.base_dir = path.parent_path();
+    } else if (node->is_object()) {
+        out.doc = *node;
+        out.name = lesson.file + ":" + place;
+        out.base_dir = dir;
+    } else {
+        return InputError{lesson.file, place, "expected a scene path or a scene object"};
+    }
+    // The step's method and overrides, as step_scene applies them.
+    json& shading = out.doc["shading"];
+    if (!shading.is_object()) shading = json::object();
+    shading["method"] = to_string(step.method);
+    const ShadingOverride& o = step.shading;
+    if (o.flat_vertex) shading["flat_vertex"] = to_string(*o.flat_vertex);
+    if (o.interpolation) shading["interpolation"] = to_string(*o.interpolation);
+    if (o.lighting) shading["lighting"] = to_string(*o.lighting);
+    if (o.polygon_fill) shading["polygon_fill"] = to_string(*o.polygon_fill);
+    if (o.local_viewer) {
+        json& model = out.doc["light_model"];
+        if (!model.is_object()) model = json::object();
+        model["local_viewer"] = *o.local_viewer;
+    }
+    if (o.normalize) out.doc["normalize"] = *o.normalize;
+    return out;
+}
+
+// --- LessonPlayer ---------------------------------------------------------------------------
+
+Result<bool> LessonPlayer::open(const fs::path& file, std::size_t step, Session& session, AppState* state) {
+    Result<Lesson> loaded = load_lesson(file);
+    if (!loaded) return loaded.error();
+    if (loaded->steps.empty()) return InputError{file.string(), "/steps", "the lesson has no steps"};
+    Result<json> j = read_json(file);
+    if (!j) return j.error();
+    auto lesson = std::make_shared<const Lesson>(std::move(*loaded));
+    const std::size_t k = std::min(step, lesson->steps.size() - 1);
+    // Check the step's scene opens before replacing the current lesson.
+    Result<StepDocument> doc = step_document(*lesson, *j, file, k);
+    if (!doc) return doc.error();
+    if (Result<bool> r = session.open_document(doc->doc, doc->name, doc->base_dir); !r) return r.error();
+    lesson_ = std::move(lesson);
+    lesson_json_ = std::move(*j);
+    file_ = file;
+    doc_generation_ = session.generation();
+    message.clear();
+    apply(k, session, state);
+    return true;
+}
+
+bool LessonPlayer::go_to(std::size_t step, Session& session, AppState* state) {
+    if (!lesson_) return false;
+    return apply(std::min(step, lesson_->steps.size() - 1), session, state);
+}
+
+bool LessonPlayer::next_step(Session& session, AppState* state) {
+    if (!lesson_ || step_ + 1 >= lesson_->steps.size()) return false;
+    return go_to(step_ + 1, session, state);
+}
+
+bool LessonPlayer::previous_step(Session& session, AppState* state) {
+    if (!lesson_ || step_ == 0) return false;
+    return go_to(step_ - 1, session, state);
+}
+
+std::optional<std::size_t> LessonPlayer::catalog_index() const {
+    std::error_code ec;
+    for (std::size_t i = 0; i < catalog_.size(); ++i)
+        if (fs::equivalent(catalog_[i].file, file_, ec)) return i;
+    return std::nullopt;
+}
+
+bool LessonPlayer::next_lesson(Session& session, AppState* state) {
+    const std::optional<std::size_t> at = catalog_index();
+    for (std::size_t i = at ? *at + 1 : 0; i < catalog_.size(); ++i) {
+        if (!catalog_[i].error.empty()) continue;
+        if (Result<bool> r = open(catalog_[i].file, 0, session, state); r) return true;
+        else message = r.error().message();
+    }
+    return false;
+}
+
+bool LessonPlayer::previous_lesson(Session& session, AppState* state) {
+    const std::optional<std::size_t> at = catalog_index();
+    if (!at) return false;
+    for (std::size_t i = *at; i-- > 0;) {
+        if (!catalog_[i].error.empty()) continue;
+        if (Result<bool> r = open(catalog_[i].file, 0, session, state); r) return true;
+        else message = r.error().message();
+    }
+    return false;
+}
+
+bool LessonPlayer::apply(std::size_t k, Session& session, AppState* state) {
+    Result<StepDocument> doc = step_document(*lesson_, lesson_json_, file_, k);
+    if (!doc) {
+        message = doc.error().message();
+        return false;
+    }
+    // A new render only when the step's scene differs from what the session shows (a step that
+    // moves the focus on the same scene keeps the recording), or the controls were edited.
+    const bool same = doc->doc == session.opened_document() && session.controls() == read_controls(doc->doc) &&
+                      session.base_dir() == doc->base_dir;
+    if (!same) {
+        if (Result<bool> r = session.open_document(doc->doc, doc->name, doc->base_dir); !r) {
+            message = r.error().message();
+            return false;
+        }
+        doc_generation_ = session.generation();
+    }
+    step_ = k;
+    const LessonStep& step = lesson_->steps[k];
+    state->lesson = file_;
+    state->lesson_step = k;
+    state->playback.playing = false;
+    // The step's panels.
+    state->tab = step.panels.profile ? Tab::mach : step.panels.compare ? Tab::compare : Tab::step;
+    state->panels.inspector = step.panels.inspector;
+    state->panels.lesson = step.panels.lesson;
+    // The stage: the whole picture, or the focused polygon refitted on the next frame.
+    const FocusKind focus = step.show.kind;
+    state->stage.mode = focus == FocusKind::none || focus == FocusKind::profile ? StageMode::mesh : StageMode::polygon;
+    state->stage.zoom = 0.0f;
+    state->stage.follow = true;
+    state->stage.fitted_polygon.reset();
+    // The profile line (the Mach panel plots rows: the line's row, between its ends).
+    if (focus == FocusKind::profile) {
+        state->mach.follow_scanline = false;
+        state->mach.row = step.show.y;
+        state->mach.x_min = std::min(step.show.x, step.show.x1);
+        state->mach.x_max = std::max(step.show.x, step.show.x1) + 1;
+    } else {
+        state->mach.follow_scanline = true;
+        state->mach.x_min = state->mach.x_max = 0;
+    }
+    pending_focus_ = true;
+    texts_ = StepTexts{};
+    texts_generation_ = ~std::uint64_t(0);
+    update(session, state);
+    return true;
+}
+
+void LessonPlayer::update(Session& session, AppState* state) {
+    if (!lesson_) return;
+    const Snapshot& snap = session.view();
+    const bool landed = snap.generation >= doc_generation_ && snap.scene != nullptr && (snap.traced || !snap.trace_error.empty());
+    if (!landed) return;
+    if (pending_focus_) {
+        pending_focus_ = false;
+        const Focus& f = lesson_->steps[step_].show;
+        if (snap.traced) {
+            const Recording& rec = snap.traced->recording;
+            std::optional<std::size_t> at;
+            switch (f.kind) {
+                case FocusKind::none:
+                case FocusKind::profile: at = last_step(rec); break;
+                case FocusKind::polygon:
+                    for (const PolygonTrace& p : rec.polygons)
+                        if (f.polygon && p.source_polygon == *f.polygon) {
+                            at = p.step;
+                            break;
+                        }
+                    break;
+                case FocusKind::scanline:
+                    for (const ScanlineTrace& sl : rec.scanlines) {
+                        if (sl.y != f.y) continue;
+                        if (f.polygon && (sl.polygon >= rec.polygons.size() || rec.polygons[sl.polygon].source_polygon != *f.polygon))
+                            continue;
+                        at = sl.step;
+                        break;
+                    }
+                    break;
+                case FocusKind::pixel: at = step_for_pixel(rec, f.x, f.y); break;
+            }
+            if (at) {
+                state->step = *at;
+            } else {
+                state->step = 0;
+                message = ui_text("this step's polygon, scanline or pixel draws nothing in the recording",
+                                  "o polígono, a scanline ou o pixel deste passo não desenha nada na gravação", state->lang);
+            }
+        }
+    }
+    if (texts_generation_ != snap.generation || texts_step_ != step_ || texts_lang_ != state->lang || texts_lesson_ != lesson_.get())
+        fill_texts(session, state->lang);
+}
+
+void LessonPlayer::fill_texts(const Session& session, Language lang) {
+    const Snapshot& snap = session.view();
+    texts_generation_ = snap.generation;
+    texts_step_ = step_;
+    texts_lang_ = lang;
+    texts_lesson_ = lesson_.get();
+    const LessonStep& step = lesson_->steps[step_];
+    texts_ = StepTexts{};
+    texts_.ready = true;
+    const Recording empty;
+    const Recording& rec = snap.traced ? snap.traced->recording : empty;
+    const std::string l = lang == Language::pt ? "pt" : "en";
+    auto fill = [&](const LocalText& t, const std::string& where) -> std::string {
+        Result<std::string> r = render_text(*lesson_, step_, t.in(lang), lang, *snap.scene, rec, where + "/" + l);
+        if (r) return *r;
+        if (texts_.error.empty()) texts_.error = r.error().message();
+        return t.in(lang);
+    };
+    texts_.title = fill(step.title, "/title");
+    texts_.text = fill(step.text, "/text");
+    for (std::size_t i = 0; i < step.questions.size(); ++i) {
+        const std::string q = "/questions/" + std::to_string(i);
+        texts_.questions.push_back({fill(step.questions[i].prompt, q + "/prompt"), fill(step.questions[i].answer, q + "/answer")});
+    }
+    if (!texts_.error.empty() && !snap.traced && !snap.trace_error.empty()) texts_.error += " (" + snap.trace_error + ")";
+}
+
+// --- The panel ------------------------------------------------------------------------------
+
+namespace {
+
+void heading(const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+}
+
+std::string entry_label(const LessonEntry& e, Language lang) {
+    std::string label = e.file.stem().string();
+    if (e.error.empty()) label += "  " + e.title.in(lang);
+    else label += ui_text("  (does not load)", "  (não carrega)", lang);
+    return label;
+}
+
+}  // namespace
+
+void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
+    const Language lang = state->lang;
+    ImGui::PushID("lesson-panel");
+    // The lesson list.
+    const std::optional<std::size_t> at = player.catalog_index();
+    if (!player.catalog().empty()) {
+        const std::string preview = at ? entry_label(player.catalog()[*at], lang) : player.file().filename().string();
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::BeginCombo("##lessons", preview.c_str())) {
+            for (std::size_t i = 0; i < player.catalog().size(); ++i) {
+                const LessonEntry& e = player.catalog()[i];
+                const std::string label = entry_label(e, lang) + "##" + std::to_string(i);
+                if (ImGui::Selectable(label.c_str(), at && *at == i)) {
+                    if (!e.error.empty()) {
+                        player.message = e.error;
+                    } else if (Result<bool> r = player.open(e.file, 0, session, state); !r) {
+                        player.message = r.error().message();
+                    }
+                }
+                if (!e.error.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", e.error.c_str());
+            }
+            ImGui::EndCombo();
+        }
+    }
+    // The language switch.
+    int l = lang == Language::pt ? 0 : 1;
+    ImGui::RadioButton("Português (pt-BR)", &l, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("English", &l, 1);
+    state->lang = l == 0 ? Language::pt : Language::en;
+
+    if (!player.has_lesson()) {
+        ImGui::TextWrapped("%s", ui_text("No lesson is open.", "Nenhuma lição aberta.", lang));
+        if (!player.message.empty()) ImGui::TextWrapped("%s", player.message.c_str());
+        ImGui::PopID();
+        return;
+    }
+    const Lesson& lesson = *player.lesson();
+    // Navigation.
+    const std::size_t n = player.step_count(), k = player.step();
+    const bool has_prev_lesson = at && *at > 0, has_next_lesson = at && *at + 1 < player.catalog().size();
+    ImGui::BeginDisabled(!has_prev_lesson);
+    if (ImGui::Button(ui_text("<< Lesson", "<< Lição", lang))) player.previous_lesson(session, state);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(k == 0);
+    if (ImGui::Button(ui_text("< Step", "< Passo", lang))) player.previous_step(session, state);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(k + 1 >= n);
+    if (ImGui::Button(ui_text("Step >", "Passo >", lang))) player.next_step(session, state);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!has_next_lesson);
+    if (ImGui::Button(ui_text("Lesson >>", "Lição >>", lang))) player.next_lesson(session, state);
+    ImGui::EndDisabled();
+    ImGui::Separator();
+
+    heading(lesson.title.in(lang));
+    char counter[96];
+    std::snprintf(counter, sizeof counter, ui_text("Step %zu of %zu", "Passo %zu de %zu", lang), player.step() + 1, n);
+    ImGui::TextDisabled("%s", counter);
+    const StepTexts& t = player.texts();
+    if (!t.ready) {
+        ImGui::TextWrapped("%s", ui_text("Rendering the step...", "Desenhando o passo...", lang));
+    } else {
+        heading(t.title);
+        ImGui::Spacing();
+        ImGui::TextWrapped("%s", t.text.c_str());
+        if (!t.questions.empty()) {
+            ImGui::Spacing();
+            ImGui::TextUnformatted(ui_text("Questions:", "Perguntas:", lang));
+            for (std::size_t i = 0; i < t.questions.size(); ++i) {
+                ImGui::PushID(int(i));
+                ImGui::Bullet();
+                ImGui::TextWrapped("%s", t.questions[i].prompt.c_str());
+                ImGui::Indent();
+                if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", ui_text("Answer", "Resposta", lang))) {
+                    ImGui::TextWrapped("%s", t.questions[i].answer.c_str());
+                    ImGui::TreePop();
+                }
+                ImGui::Unindent();
+                ImGui::PopID();
+            }
+        }
+        if (!t.error.empty()) {
+            ImGui::Spacing();
+            ImGui::TextWrapped("%s %s",
+                               ui_text("Some numbers could not be filled in for the current settings:",
+                                       "Alguns números não puderam ser preenchidos com os ajustes atuais:", lang),
+                               t.error.c_str());
+        }
+    }
+    // The controls were edited: the numbers follow them, not the lesson's settings.
+    if (session.controls() != read_controls(session.opened_document())) {
+        ImGui::Spacing();
+        ImGui::TextWrapped("%s", ui_text("The controls differ from this step's settings; the numbers follow the controls.",
+                                         "Os controles diferem dos ajustes deste passo; os números seguem os controles.", lang));
+        if (ImGui::Button(ui_text("Back to the step's settings", "Voltar aos ajustes do passo", lang)))
+            session.set_controls(read_controls(session.opened_document()));
+    }
+    if (!player.message.empty()) {
+        ImGui::Spacing();
+        ImGui::TextWrapped("%s", player.message.c_str());
+    }
+    ImGui::PopID();
+}
+
+}  // namespace shadestep::ui
