@@ -228,6 +228,31 @@ TEST_F(LessonPanelHeadless, ScreenshotOfTheLessonPanelInPresentationMode) {
     ASSERT_TRUE(io::write_png(out_dir() / "lesson-panel.png", f).ok());
 }
 
+TEST_F(LessonPanelHeadless, SlideSizeFramesStayWithinTheDrawListLimits) {
+    // At 1920x1080 the fitted stage of lesson 04's first step shows tens of thousands of cells:
+    // more than a draw list's 16-bit indices hold. The stage must fall back to its texture (an
+    // overflow is an ImGui assertion, which aborts), in the window and in the export's figures.
+    Session session;
+    AppState state;
+    WorkspaceCache cache, figure_cache;
+    LessonPlayer player;
+    ASSERT_TRUE(player.open(lessons_dir() / "04-vertex-normals.json", 0, session, &state).ok());
+    for (std::size_t k = 0; k < player.step_count(); ++k) {
+        ASSERT_TRUE(player.go_to(k, session, &state));
+        session.wait_idle();
+        Framebuffer f;
+        frames(session, state, cache, player, 3, &f, 1920, 1080);
+        EXPECT_EQ(f.width, 1920);
+        for (int i = 0; i < 4; ++i) {
+            Result<Framebuffer> g = ui_->frame(1920, 1080, [&] {
+                FigureFrame(Figure::stage, session, &state, ui_->textures(), &figure_cache, "caption");
+            });
+            ASSERT_TRUE(g.ok()) << g.error().message();
+        }
+        EXPECT_TRUE(figure_ready(session, figure_cache));
+    }
+}
+
 TEST_F(LessonPanelHeadless, TheFontsHaveEveryCharacterOfTheLessons) {
     // ImGui draws '?' for a code point outside the atlas's glyph ranges: check every one.
     ASSERT_EQ(ui_->set_fonts(FontOptions{}), "");
@@ -356,6 +381,7 @@ TEST_F(LessonPanelHeadless, ALessonWhoseSceneDrawsNothing) {
         frames(session, state, cache, player, 3);
         EXPECT_EQ(state.step, 0u);
     }
+    fs::remove_all(obj_lesson.parent_path().parent_path());
 }
 
 TEST(LessonState, TheStateFileKeepsLessonStepAndLanguage) {

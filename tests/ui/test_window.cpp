@@ -95,6 +95,40 @@ TEST(UiWindow, TheStateFileIsSavedWithSAndReopened) {
     std::filesystem::remove(shot);
 }
 
+TEST(UiWindow, ALessonOpensInItsPanelAndTheStateKeepsLessonStepAndLanguage) {
+    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    const std::string tag = std::to_string(::getpid());
+    const std::filesystem::path state = std::filesystem::temp_directory_path() / ("shadestep-view-lesson-" + tag + ".json");
+    const std::filesystem::path shot = std::filesystem::temp_directory_path() / ("shadestep-view-lesson-" + tag + ".png");
+    std::filesystem::remove(state);
+    const std::string base = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + SHADESTEP_VIEW + " ";
+    int status = 0;
+    // No argument: the first lesson.
+    std::string out = run(base + "--frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    ASSERT_EQ(status, 0) << out;
+    EXPECT_NE(out.find("lesson 01-illumination.json step 1 of"), std::string::npos) << out;
+    // A lesson file: its panel; Enter twice is step 3, E switches to English, S saves.
+    const std::string lesson = (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string();
+    out = run(base + lesson + " --state " + state.string() + " --keys \"Enter,Enter,E,S\" --frames 8 --screenshot " + shot.string() + " 2>&1",
+              &status);
+    ASSERT_EQ(status, 0) << out;
+    EXPECT_NE(out.find("lesson 06-gouraud-scanline.json step 3 of 5"), std::string::npos) << out;
+    std::ifstream in(state);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("lesson_step"), 2);
+    EXPECT_EQ(j.at("lang"), "en");
+    // Reopened from the state alone: the same lesson and step.
+    out = run(base + "--state " + state.string() + " --frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    ASSERT_EQ(status, 0) << out;
+    EXPECT_NE(out.find("lesson 06-gouraud-scanline.json step 3 of 5"), std::string::npos) << out;
+    // A scene file is still a bare scene.
+    out = run(base + testing::lesson("deck-triangle.json").string() + " --frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    ASSERT_EQ(status, 0) << out;
+    EXPECT_EQ(out.find("lesson "), std::string::npos) << out;
+    std::filesystem::remove(state);
+    std::filesystem::remove(shot);
+}
+
 TEST(UiWindow, WithoutADisplayItSaysWhereTheHeadlessPathIs) {
     int status = 0;
     const std::string out = run(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + SHADESTEP_VIEW + " 2>&1", &status);

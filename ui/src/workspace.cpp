@@ -59,6 +59,17 @@ bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache*
     return true;
 }
 
+// The stage draws the partial image as a texture when zoomed out, and also when more cells are
+// visible than a draw list's 16-bit indices hold (12000, in stage.cpp): then it needs the upload.
+// From the last frame's canvas (a little early rather than late).
+bool stage_needs_texture(const StageView& v, const Framebuffer& image) {
+    if (v.zoom < v.cell_threshold) return true;
+    const float scale = v.transform.scale > 0.0f ? v.transform.scale : v.zoom;
+    const double w = std::min<double>(image.width, double(v.canvas_max.x - v.canvas_min.x) / double(scale) + 2.0);
+    const double h = std::min<double>(image.height, double(v.canvas_max.y - v.canvas_min.y) / double(scale) + 2.0);
+    return w * h > 10000.0;
+}
+
 void help_window(AppState* s) {
     if (!s->show_help) return;
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
@@ -190,7 +201,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             data.traced = traced;
             data.partial = traced ? &cache->partial.image() : nullptr;
             data.step = s->step;
-            if (traced && s->stage.zoom < s->stage.cell_threshold && cache->partial_uploaded != cache->partial.revision() &&
+            if (traced && stage_needs_texture(s->stage, traced->image) && cache->partial_uploaded != cache->partial.revision() &&
                 (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
                 cache->partial_texture = textures.upload("partial", cache->partial.image());
                 cache->partial_uploaded = cache->partial.revision();
