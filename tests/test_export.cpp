@@ -90,6 +90,35 @@ TEST(Export, OneLessonWritesEveryFile) {
     EXPECT_NE(r.err.find("1 lessons in"), std::string::npos) << r.err;  // the timing line
 }
 
+TEST(Export, ScaleEnlargesTheFiguresText) {
+    // --scale is the UI font scale of the figures: at 2 the caption line is twice as tall.
+    auto caption_rows = [](const fs::path& png) {
+        auto img = shadestep::io::read_png(png);
+        EXPECT_TRUE(img.ok()) << png;
+        if (!img.ok()) return 0;
+        // Rows from the top until the first row without the caption's blue ink, after some ink.
+        int rows = 0;
+        bool seen = false;
+        for (int y = img->height - 1; y >= 0; --y) {
+            bool ink = false;
+            for (int x = 0; x < img->width / 2; ++x) {
+                const auto c = img->at(x, y);
+                ink |= c.b > 120 && c.r < 90 && c.g < 130;  // the heading accent (0, 64, 179)
+            }
+            if (ink) seen = true, ++rows;
+            else if (seen) break;
+        }
+        return rows;
+    };
+    const fs::path a = temp_dir("scale1"), b = temp_dir("scale2");
+    ASSERT_EQ(run("export " + kLessons + "/06-gouraud-scanline.json --out " + a.string() + " --size 800x600 --no-deck-figures").code, 0);
+    ASSERT_EQ(run("export " + kLessons + "/06-gouraud-scanline.json --out " + b.string() + " --size 800x600 --scale 2 --no-deck-figures").code, 0);
+    const int r1 = caption_rows(a / "06-gouraud-scanline" / "step-01-stage.png");
+    const int r2 = caption_rows(b / "06-gouraud-scanline" / "step-01-stage.png");
+    EXPECT_GE(r1, 8);
+    EXPECT_GE(r2, r1 * 3 / 2) << r1 << " rows at scale 1, " << r2 << " at scale 2";
+}
+
 TEST(Export, TraceAgreesWithShadestepTrace) {
     // Step 5 of lesson 01 shows pixel (8, 4) of the deck's triangle with Phong.
     const fs::path out = temp_dir("agree");

@@ -226,6 +226,9 @@ int run_export(const ExportOptions& opt) {
         if (!l) return fail(l.error().message());
         lessons.push_back(std::move(*l));
     }
+    // The headless UI context, before anything is drawn: without OSMesa the export stops here.
+    Result<std::unique_ptr<headless_ui::HeadlessUi>> hui = headless_ui::HeadlessUi::create(opt.width, opt.height);
+    if (!hui) return fail("cannot draw the figures headless: " + hui.error().message());
     const Language lang = opt.lang;
     const bool pt = lang == Language::pt;
     Writer w{opt.out, {}};
@@ -286,8 +289,6 @@ int run_export(const ExportOptions& opt) {
 
     // 3. Each lesson step: its render, the trace of what it shows, the visualizer's figures of it
     // (stage, compare, profile), its narrative.
-    Result<std::unique_ptr<headless_ui::HeadlessUi>> hui = headless_ui::HeadlessUi::create(opt.width, opt.height);
-    if (!hui) return fail("cannot draw the figures headless: " + hui.error().message());
     ui::AppState state;
     state.presentation = true;  // the light, high-contrast theme reads on a slide
     state.scale = opt.scale;

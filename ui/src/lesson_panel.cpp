@@ -354,8 +354,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
         ImGui::PopID();
         return;
     }
-    const Lesson& lesson = *player.lesson();
-    // Navigation.
+    // Navigation (it may open another lesson: the lesson is read after it).
     const std::size_t n = player.step_count(), k = player.step();
     const bool has_prev_lesson = at && *at > 0, has_next_lesson = at && *at + 1 < player.catalog().size();
     ImGui::BeginDisabled(!has_prev_lesson);
@@ -375,9 +374,14 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     ImGui::EndDisabled();
     ImGui::Separator();
 
+    if (!player.has_lesson()) {
+        ImGui::PopID();
+        return;
+    }
+    const Lesson& lesson = *player.lesson();
     heading(lesson.title.in(lang));
     char counter[96];
-    std::snprintf(counter, sizeof counter, ui_text("Step %zu of %zu", "Passo %zu de %zu", lang), player.step() + 1, n);
+    std::snprintf(counter, sizeof counter, ui_text("Step %zu of %zu", "Passo %zu de %zu", lang), player.step() + 1, player.step_count());
     ImGui::TextDisabled("%s", counter);
     const StepTexts& t = player.texts();
     if (!t.ready) {
