@@ -18,6 +18,7 @@
 #include <imgui_internal.h>
 
 #include <array>
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <string>
@@ -108,39 +109,61 @@ std::string prefix(const std::string& text, std::size_t n) {
     return p;
 }
 
-TEST(LessonDocs, EveryStepsDocumentIsTheCoresStepScene) {
-    // What the session renders for a step (its document with the controls written back in) is
-    // the core's step_scene: the same image, bit for bit.
-    for (const LessonEntry& e : list_lessons(lessons_dir())) {
-        ASSERT_EQ(e.error, "") << e.file;
-        Result<Lesson> lesson = load_lesson(e.file);
-        ASSERT_TRUE(lesson.ok());
-        std::ifstream in(e.file);
-        const nlohmann::json j = nlohmann::json::parse(in);
-        for (std::size_t k = 0; k < lesson->steps.size(); ++k) {
-            Result<StepDocument> doc = step_document(*lesson, j, e.file, k);
-            ASSERT_TRUE(doc.ok()) << doc.error().message();
-            const nlohmann::json rendered = apply_controls(doc->doc, read_controls(doc->doc));
-            Result<Scene> scene = scene_from_doc(rendered, doc->name, doc->base_dir);
-            ASSERT_TRUE(scene.ok()) << scene.error().message();
-            const Scene want = step_scene(*lesson, k);
-            EXPECT_EQ(scene->shading.method, want.shading.method) << e.file << " step " << k;
-            const Framebuffer a = render(*scene), b = render(want);
-            ASSERT_EQ(a.width, b.width);
-            EXPECT_TRUE(a.color == b.color) << e.file.filename() << " step " << k + 1 << ": the document renders differently";
-        }
-    }
+// One test per lesson file (parameterized): each stays short under the sanitizers.
+std::vector<std::string> lesson_names() {
+    std::vector<std::string> names;
+    for (const LessonEntry& e : list_lessons(lessons_dir())) names.push_back(e.file.filename().string());
+    return names;
+}
+std::string param_name(const ::testing::TestParamInfo<std::string>& info) {
+    std::string n;
+    for (char c : info.param.substr(0, info.param.size() - 5)) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return "L" + n;
 }
 
-TEST_F(LessonPanelHeadless, WalksEveryStepOfEveryLessonInBothLanguages) {
+class LessonDocs : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LessonDocs, EveryStepsDocumentIsTheCoresStepScene) {
+    // What the session renders for a step (its document with the controls written back in) is
+    // the core's step_scene: the same image, bit for bit.
+    const fs::path file = lessons_dir() / GetParam();
+    Result<Lesson> lesson = load_lesson(file);
+    ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+    std::ifstream in(file);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (std::size_t k = 0; k < lesson->steps.size(); ++k) {
+        Result<StepDocument> doc = step_document(*lesson, j, file, k);
+        ASSERT_TRUE(doc.ok()) << doc.error().message();
+        const nlohmann::json rendered = apply_controls(doc->doc, read_controls(doc->doc));
+        Result<Scene> scene = scene_from_doc(rendered, doc->name, doc->base_dir);
+        ASSERT_TRUE(scene.ok()) << scene.error().message();
+        const Scene want = step_scene(*lesson, k);
+        EXPECT_EQ(scene->shading.method, want.shading.method) << file << " step " << k;
+        const Framebuffer a = render(*scene), b = render(want);
+        ASSERT_EQ(a.width, b.width);
+        EXPECT_TRUE(a.color == b.color) << file.filename() << " step " << k + 1 << ": the document renders differently";
+    }
+}
+INSTANTIATE_TEST_SUITE_P(Lessons, LessonDocs, ::testing::ValuesIn(lesson_names()), param_name);
+
+TEST(LessonCatalog, ListsTheSeventeenLessonsInOrder) {
+    const std::vector<LessonEntry> all = list_lessons(lessons_dir());
+    ASSERT_EQ(all.size(), 17u);
+    for (const LessonEntry& e : all) EXPECT_EQ(e.error, "") << e.file;
+    EXPECT_EQ(all.front().file.filename(), "01-illumination.json");
+    EXPECT_EQ(all.back().file.filename(), "17-deck-programs.json");
+}
+
+class LessonWalk : public LessonPanelHeadless, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(LessonWalk, EveryStepInBothLanguages) {
     Session session;  // no OpenGL reference: the texts and the focus are under test here
     AppState state;
     WorkspaceCache cache;
     LessonPlayer player;
-    player.set_catalog(list_lessons(lessons_dir()));
-    ASSERT_EQ(player.catalog().size(), 17u);
     std::size_t steps = 0, on_screen = 0;
-    for (const LessonEntry& e : player.catalog()) {
+    {
+        const LessonEntry e{lessons_dir() / GetParam(), {}, 0, ""};
         Result<bool> opened = player.open(e.file, 0, session, &state);
         ASSERT_TRUE(opened.ok()) << opened.error().message();
         const Lesson& lesson = *player.lesson();
@@ -156,7 +179,7 @@ TEST_F(LessonPanelHeadless, WalksEveryStepOfEveryLessonInBothLanguages) {
             ASSERT_TRUE(r.ok());
             for (Language lang : {Language::pt, Language::en}) {
                 state.lang = lang;
-                const std::string log = frames(session, state, cache, player, 2);
+                const std::string log = frames(session, state, cache, player, 1);
                 const StepTexts& t = player.texts();
                 ASSERT_TRUE(t.ready) << e.file << " step " << k + 1;
                 EXPECT_EQ(t.error, "") << e.file << " step " << k + 1;
@@ -203,9 +226,10 @@ TEST_F(LessonPanelHeadless, WalksEveryStepOfEveryLessonInBothLanguages) {
         }
         EXPECT_EQ(state.lesson, e.file);
     }
-    EXPECT_GT(steps, 60u);
+    EXPECT_GE(steps, 4u);
     EXPECT_EQ(on_screen, 2 * steps);
 }
+INSTANTIATE_TEST_SUITE_P(Lessons, LessonWalk, ::testing::ValuesIn(lesson_names()), param_name);
 
 TEST_F(LessonPanelHeadless, ScreenshotOfTheLessonPanelInPresentationMode) {
     Session session(headless_ui::gl_reference_renderer());

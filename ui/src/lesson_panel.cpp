@@ -178,6 +178,7 @@ bool LessonPlayer::previous_lesson(Session& session, AppState* state) {
 }
 
 bool LessonPlayer::apply(std::size_t k, Session& session, AppState* state) {
+    message.clear();
     Result<StepDocument> doc = step_document(*lesson_, lesson_json_, file_, k);
     if (!doc) {
         message = doc.error().message();
