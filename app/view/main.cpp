@@ -1,4 +1,4 @@
-// shadestep-view [SCENE.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]
+// shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]
 //                [--screenshot OUT.png --frames N] [--keys "Right,Right,Space"] [--frame-times]
 //                [--drag-light] [--size WxH]
 #include "view_app.hpp"
@@ -12,7 +12,7 @@ namespace {
 
 void usage(FILE* out) {
     std::fprintf(out,
-                 "usage: shadestep-view [SCENE.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]\n"
+                 "usage: shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]\n"
                  "                      [--screenshot OUT.png --frames N] [--keys \"Right,Right,Space\"]\n"
                  "                      [--frame-times] [--drag-light] [--size WxH]\n"
                  "Steps through the surface-rendering lecture's interpolation: press Right for the next pixel,\n"

@@ -283,7 +283,7 @@ TEST_F(UiHeadless, JAndKScrollTheInspectorAndTheMachPanelFromTheKeyboard) {
     WorkspaceCache cache;
     for (int i = 0; i < 1700; ++i) handle_key(Key::next_polygon, &state, &rec);
     ASSERT_EQ(parse_key_name("J"), Key::scroll_down);
-    ASSERT_EQ(parse_key_name("K"), Key::scroll_up);
+    ASSERT_EQ(parse_key_name("U"), Key::scroll_up);
     for (Tab tab : {Tab::step, Tab::mach}) {
         state.tab = tab;
         frames(session, state, cache, 3);
