@@ -1,8 +1,11 @@
 #include "shadestep/lighting.hpp"
 
+#include "lanes.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace shadestep {
@@ -141,10 +144,53 @@ glm::vec4 deck_shader(const LightingSetup& s, glm::vec3 P, glm::vec3 N, bool cla
 
 }  // namespace
 
+void illuminate_deck_shader(const LightingSetup& s, ShadeBlock& block) {
+    // deck_shader() above, line by line, on kShadeBlock points at once.
+    using detail::Floats;
+    using detail::Ints;
+    using detail::Vec3Lanes;
+    const Material& m = s.material;
+    static const Light kUnsetLight0{};
+    const Light& light0 = s.lights.empty() ? kUnsetLight0 : s.lights.front();
+    Vec3Lanes P, N;
+    std::memcpy(&P.x, block.P[0], sizeof P.x);
+    std::memcpy(&P.y, block.P[1], sizeof P.y);
+    std::memcpy(&P.z, block.P[2], sizeof P.z);
+    std::memcpy(&N.x, block.N[0], sizeof N.x);
+    std::memcpy(&N.y, block.N[1], sizeof N.y);
+    std::memcpy(&N.z, block.N[2], sizeof N.z);
+    Vec3Lanes normv, lightv, viewv, halfv;
+    detail::normalize_lanes(N, normv);                                             // normalize(normal)
+    detail::normalize_lanes({light0.position.x - P.x, light0.position.y - P.y, light0.position.z - P.z}, lightv);
+    detail::normalize_lanes({-P.x, -P.y, -P.z}, viewv);                            // viewv
+    detail::normalize_lanes({lightv.x + viewv.x, lightv.y + viewv.y, lightv.z + viewv.z}, halfv);  // halfv
+    const glm::vec4 ambient = m.ambient * light0.ambient;                          // ambient
+    Floats N_dot_L, N_dot_H;
+    detail::dot_lanes(lightv, normv, N_dot_L);
+    detail::dot_lanes(halfv, normv, N_dot_H);
+    const Floats zero{};
+    const Floats diff = N_dot_L > 0.0f ? N_dot_L : zero;                           // max(0.0, dot(lightv, normv))
+    const Floats base = s.form == LightingForm::deck_shader_clamped ? (N_dot_H > 0.0f ? N_dot_H : zero) : N_dot_H;
+    Floats power;
+    for (int l = 0; l < detail::kLanes; ++l)  // max(0.0, pow(dot(halfv, normv), ns)): one call per lane
+        power[l] = glsl_max_nan(0.0f, glsl_pow(base[l], m.shininess));
+    for (int c = 0; c < 4; ++c) {
+        const Floats sum = (ambient[c] + (diff * m.diffuse[c]) * light0.diffuse[c]) +
+                           (power * m.specular[c]) * light0.specular[c];           // gl_FragColor
+        const Floats limited = sum < 0.0f ? zero : (sum > 1.0f ? zero + 1.0f : sum);
+        const Floats color = sum != sum ? sum : limited;                           // clamp01: NaN stays NaN
+        std::memcpy(block.color[c], &color, sizeof color);
+    }
+}
+
 float glsl_pow(float x, float y) {
     if (x < 0.0f || std::isnan(x)) return std::numeric_limits<float>::quiet_NaN();
     if (x == 0.0f) return 0.0f;
-    return std::exp2(std::log2(x) * y);
+    const float e = std::log2(x) * y;
+    // exp2f of anything below -151 is 0 (its exact value is under a quarter of the smallest
+    // subnormal): answered here, without libm's underflow path (it sets errno, slowly).
+    if (e < -151.0f) return 0.0f;
+    return std::exp2(e);
 }
 
 glm::vec4 illuminate(const LightingSetup& setup, glm::vec3 P, glm::vec3 N, Illumination* explain) {

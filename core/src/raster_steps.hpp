@@ -7,10 +7,13 @@
 #include "shadestep/lighting.hpp"
 #include "shadestep/trace.hpp"
 
+#include "lanes.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
@@ -160,6 +163,109 @@ inline PixelSample shade_pixel(const ShadeContext& ctx, const glm::vec4& flat_I,
     shade_at(ctx, flat_I, s, a, p);
     p.rgba = rgba8(p.color);  // to_rgba8
     return p;
+}
+
+// ---- The fast path's span loop, a block of kShadeBlock pixels at a time ----------------------
+// span_weights, depth24_of, shade_at and rgba8 once more, on one array per quantity: lane by lane
+// the same operations in the same order (so the same numbers bit for bit, which the snapshot
+// and the recorded-equals-unrecorded tests check), written as loops of fixed length over the
+// lanes that the compiler turns into vector instructions. A lane past the span's end is
+// computed and thrown away.
+
+// round_even(v) for v in [0, 2^24] on every lane, with float arithmetic only: below 2^23, adding
+// and taking away 2^23 rounds v to an integer (to nearest, ties to even, as cvtss2si does in the
+// default rounding mode); from 2^23 on every float is an integer already.
+inline void round_even_lanes(const Floats& v, Ints& out) {
+    constexpr float k = 8388608.0f;  // 2^23
+    const Floats r = (v + k) - k;
+    out = __builtin_convertvector(v < k ? r : v, Ints);
+}
+// rgba8's channel on every lane.
+inline void unorm8_lanes(const Floats& v, Ints& out) {
+    const Floats zero{};
+    const Floats clamped = v > 0.0f ? (v < 1.0f ? v : zero + 1.0f) : zero;  // NaN fails v > 0
+    round_even_lanes(clamped * 255.0f, out);
+}
+
+struct SpanBlock {
+    static constexpr int n = kLanes;
+    Doubles a4, a5;   // screen weights of points 4 and 5 (SpanWeights)
+    Ints depth;       // depth24_of(z)
+    Floats w4, w5;    // the weights applied to I4, I5 or N4, N5 (shade_at)
+    Ints rgba[4];     // the written colour, channel by channel
+};
+
+// span_weights and depth24_of for the pixels x0 .. x0 + n - 1.
+inline void block_weights(const ScanlineTrace& s, int x0, SpanBlock& b) {
+    const double x4 = s.p4.x, x5 = s.p5.x, dx = x5 - x4;
+    if (dx != 0.0) {
+        Doubles xp;
+        for (int l = 0; l < b.n; ++l) xp[l] = double(x0 + l);
+        xp += 0.5;
+        b.a4 = (x5 - xp) / dx;
+        b.a5 = (xp - x4) / dx;
+    } else {  // every lane at point 4
+        b.a4 = Doubles{} + 1.0;
+        b.a5 = Doubles{};
+    }
+    const Floats z = __builtin_convertvector(b.a4 * s.p4.z + b.a5 * s.p5.z, Floats);
+    const Floats zero{};
+    const Floats clamped = z > 0.0f ? (z < 1.0f ? z : zero + 1.0f) : zero;
+    round_even_lanes(clamped * 16777215.0f, b.depth);
+}
+
+// apply_perspective on every lane: w4, w5 (as floats, as shade_at uses them).
+inline void block_applied_weights(Interpolation interpolation, const ScanlineTrace& s, SpanBlock& b) {
+    if (interpolation == Interpolation::perspective) {
+        const Doubles q = b.a4 * s.p4.q + b.a5 * s.p5.q;
+        bool nonzero = true;  // 1/w at p is never 0 for a drawn polygon: lanes with q == 0 go one by one
+        for (int l = 0; l < b.n; ++l) nonzero = nonzero && q[l] != 0.0;
+        if (nonzero) {
+            b.w4 = __builtin_convertvector(b.a4 * s.p4.q / q, Floats);
+            b.w5 = __builtin_convertvector(b.a5 * s.p5.q / q, Floats);
+        } else {
+            for (int l = 0; l < b.n; ++l) {
+                double w4 = 0, w5 = 0, q_l = 0;
+                apply_perspective(interpolation, b.a4[l], b.a5[l], s.p4.q, s.p5.q, &w4, &w5, &q_l);
+                b.w4[l] = float(w4);
+                b.w5[l] = float(w5);
+            }
+        }
+    } else {
+        b.w4 = __builtin_convertvector(b.a4, Floats);
+        b.w5 = __builtin_convertvector(b.a5, Floats);
+    }
+}
+
+// shade_at and rgba8 on every lane (not for flat: its colour is the polygon's).
+inline void shade_block(const ShadeContext& ctx, const ScanlineTrace& s, SpanBlock& b) {
+    block_applied_weights(ctx.interpolation, s, b);
+    if (ctx.method == Method::gouraud || ctx.method == Method::color) {
+        for (int c = 0; c < 4; ++c) unorm8_lanes(b.w4 * s.p4.I[c] + b.w5 * s.p5.I[c], b.rgba[c]);  // Ip
+        return;
+    }
+    // Phong: Np and Pp, then the model there.
+    ShadeBlock p;
+    for (int c = 0; c < 3; ++c) {
+        const Floats N = b.w4 * s.p4.N[c] + b.w5 * s.p5.N[c];
+        const Floats P = b.w4 * s.p4.P[c] + b.w5 * s.p5.P[c];
+        std::memcpy(p.N[c], &N, sizeof N);
+        std::memcpy(p.P[c], &P, sizeof P);
+    }
+    if (ctx.lighting.form == LightingForm::fixed_function) {  // one pixel at a time
+        for (int l = 0; l < b.n; ++l) {
+            const glm::vec3 N = normalize_or_zero({p.N[0][l], p.N[1][l], p.N[2][l]});
+            const glm::vec4 color = illuminate(ctx.lighting, {p.P[0][l], p.P[1][l], p.P[2][l]}, N);
+            for (int c = 0; c < 4; ++c) p.color[c][l] = color[c];
+        }
+    } else {
+        illuminate_deck_shader(ctx.lighting, p);
+    }
+    for (int c = 0; c < 4; ++c) {
+        Floats color;
+        std::memcpy(&color, p.color[c], sizeof color);
+        unorm8_lanes(color, b.rgba[c]);
+    }
 }
 
 }  // namespace shadestep::detail

@@ -682,22 +682,32 @@ private:
                     sink.pixel(p);
                 }
             } else {
-                // The same steps as shade_pixel, with the depth test first: a fragment that fails it
-                // is not shaded at all (it would not be written). Flat: one colour for the polygon.
-                for (int x = s.x_begin; x < s.x_end; ++x) {
-                    const detail::SpanWeights a = detail::span_weights(s, x);
-                    if (depth_test) {
-                        const std::uint32_t depth = detail::depth24_of(a.z);
-                        if (!(depth < depth_row[x])) continue;  // GL_LESS
-                        depth_row[x] = depth;
+                // The same steps as shade_pixel, a block of pixels at a time (raster_steps.hpp),
+                // with the depth test first: a fragment that fails it is not shaded (it would not
+                // be written). Flat: one colour for the polygon.
+                constexpr int kBlock = detail::SpanBlock::n;
+                detail::SpanBlock b;
+                for (int x0 = s.x_begin; x0 < s.x_end; x0 += kBlock) {
+                    const int count = std::min(kBlock, s.x_end - x0);
+                    detail::block_weights(s, x0, b);
+                    bool pass[kBlock];
+                    bool any = false;
+                    for (int l = 0; l < count; ++l) {
+                        const std::uint32_t depth = std::uint32_t(b.depth[l]);
+                        pass[l] = !depth_test || depth < depth_row[x0 + l];  // GL_LESS
+                        if (pass[l] && depth_test) depth_row[x0 + l] = depth;
+                        any = any || pass[l];
                     }
+                    if (!any) continue;
                     if (ctx_.method == Method::flat) {
-                        color_row[x] = flat_rgba;
+                        for (int l = 0; l < count; ++l)
+                            if (pass[l]) color_row[x0 + l] = flat_rgba;
                         continue;
                     }
-                    PixelSample p;
-                    detail::shade_at(ctx_, flat_I, s, a, p);
-                    color_row[x] = detail::rgba8(p.color);
+                    detail::shade_block(ctx_, s, b);
+                    for (int l = 0; l < count; ++l)
+                        if (pass[l]) color_row[x0 + l] = Rgba8{std::uint8_t(b.rgba[0][l]), std::uint8_t(b.rgba[1][l]), std::uint8_t(b.rgba[2][l]),
+                                                             std::uint8_t(b.rgba[3][l])};
                 }
             }
         }

@@ -105,6 +105,18 @@ struct LightingSetup {
 // `explain` is not null it receives every term (allocates: keep it off hot paths).
 glm::vec4 illuminate(const LightingSetup& setup, glm::vec3 P, glm::vec3 N, Illumination* explain = nullptr);
 
+// The deck's shader (LightingForm::deck_shader or deck_shader_clamped) at kShadeBlock points at
+// once, one array per coordinate (the rasterizer's span loop shades a block of pixels): lane by
+// lane the same operations in the same order as illuminate(), so every colour is the same bit for
+// bit, but each line of the shader runs on a vector of points. Only pow() stays one call per lane.
+inline constexpr int kShadeBlock = 4;  // one SSE register of floats
+struct ShadeBlock {
+    float P[3][kShadeBlock];      // eye-space points: P[0] holds x of every lane
+    float N[3][kShadeBlock];      // normals as interpolated (the shader normalizes them itself)
+    float color[4][kShadeBlock];  // out: the colour illuminate() returns (clamped, NaN kept)
+};
+void illuminate_deck_shader(const LightingSetup& setup, ShadeBlock& block);
+
 // GLSL pow() as llvmpipe computes it (exp2(log2(x)*y)): NaN for x < 0, 0 for x == 0.
 float glsl_pow(float x, float y);
 

@@ -1,0 +1,58 @@
+// Lanes: one value per pixel of a block of kShadeBlock pixels, as one vector value (GCC and Clang
+// vector extensions). The span loop (raster_steps.hpp) and the deck's shader on a block
+// (lighting.cpp) write the deck's formulas once on these, and every + - * / and comparison runs on
+// all lanes at once (one SSE register of floats on any x86-64, two of doubles). Each lane gets
+// exactly the IEEE operation the scalar code does, so the numbers are the same bit for bit.
+// Selections (c ? a : b) are only made on Floats: the compiler keeps those in vector registers.
+// Internal header: not part of the public API. Values are passed by reference (a 32-byte vector
+// passed by value would depend on whether AVX is enabled).
+#pragma once
+
+#include "shadestep/lighting.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
+namespace shadestep::detail {
+
+inline constexpr int kLanes = kShadeBlock;
+using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
+using Doubles = double __attribute__((vector_size(kLanes * sizeof(double))));
+using Ints = std::int32_t __attribute__((vector_size(kLanes * sizeof(std::int32_t))));  // also masks of Floats
+
+// The correctly rounded square root of every lane (as std::sqrt), without errno handling.
+inline void sqrt_lanes(const Floats& v, Floats& out) {
+#if defined(__SSE__) || defined(__x86_64__)
+    static_assert(sizeof(Floats) % sizeof(__m128) == 0);
+    __m128 part[sizeof(Floats) / sizeof(__m128)];
+    std::memcpy(part, &v, sizeof v);
+    for (__m128& p : part) p = _mm_sqrt_ps(p);
+    std::memcpy(&out, part, sizeof out);
+#else
+    for (int l = 0; l < kLanes; ++l) out[l] = std::sqrt(v[l]);
+#endif
+}
+
+// A vector of 3 lanes-wide coordinates: x, y and z of kLanes vectors.
+struct Vec3Lanes {
+    Floats x, y, z;
+};
+
+// normalize_or_zero on every lane: v / sqrt(dot(v, v)), the zero vector left alone.
+inline void normalize_lanes(const Vec3Lanes& v, Vec3Lanes& out) {
+    const Floats len2 = (v.x * v.x + v.y * v.y) + v.z * v.z;  // glm::dot's order
+    Floats len;
+    sqrt_lanes(len2, len);
+    const Ints nonzero = len2 > 0.0f;
+    const Floats zero{};
+    out.x = nonzero ? v.x / len : zero;
+    out.y = nonzero ? v.y / len : zero;
+    out.z = nonzero ? v.z / len : zero;
+}
+inline void dot_lanes(const Vec3Lanes& a, const Vec3Lanes& b, Floats& out) { out = (a.x * b.x + a.y * b.y) + a.z * b.z; }
+
+}  // namespace shadestep::detail
