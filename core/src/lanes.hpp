@@ -23,15 +23,48 @@ inline constexpr int kLanes = kShadeBlock;
 using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
 using Doubles = double __attribute__((vector_size(kLanes * sizeof(double))));
 using Ints = std::int32_t __attribute__((vector_size(kLanes * sizeof(std::int32_t))));  // also masks of Floats
+using Uints = std::uint32_t __attribute__((vector_size(kLanes * sizeof(std::uint32_t))));
+#if defined(__SSE__) || defined(__x86_64__)
+static_assert(sizeof(Floats) == sizeof(__m128), "one SSE register of floats");
+#endif
+
+// 0, 1, 2 ... kLanes - 1: lane l of a block is pixel x0 + l.
+inline Ints lane_index() {
+    Ints i{};
+    for (int l = 0; l < kLanes; ++l) i[l] = l;
+    return i;
+}
+// Whether some / every lane of a mask (-1 or 0 per lane) is set.
+inline bool any_lane(const Ints& mask) {
+#if defined(__SSE__) || defined(__x86_64__)
+    __m128 m;
+    std::memcpy(&m, &mask, sizeof m);
+    return _mm_movemask_ps(m) != 0;
+#else
+    bool any = false;
+    for (int l = 0; l < kLanes; ++l) any = any || mask[l] != 0;
+    return any;
+#endif
+}
+inline bool all_lanes(const Ints& mask) {
+#if defined(__SSE__) || defined(__x86_64__)
+    __m128 m;
+    std::memcpy(&m, &mask, sizeof m);
+    return _mm_movemask_ps(m) == (1 << kLanes) - 1;
+#else
+    bool all = true;
+    for (int l = 0; l < kLanes; ++l) all = all && mask[l] != 0;
+    return all;
+#endif
+}
 
 // The correctly rounded square root of every lane (as std::sqrt), without errno handling.
 inline void sqrt_lanes(const Floats& v, Floats& out) {
 #if defined(__SSE__) || defined(__x86_64__)
-    static_assert(sizeof(Floats) % sizeof(__m128) == 0);
-    __m128 part[sizeof(Floats) / sizeof(__m128)];
-    std::memcpy(part, &v, sizeof v);
-    for (__m128& p : part) p = _mm_sqrt_ps(p);
-    std::memcpy(&out, part, sizeof out);
+    __m128 m;
+    std::memcpy(&m, &v, sizeof m);
+    m = _mm_sqrt_ps(m);
+    std::memcpy(&out, &m, sizeof out);
 #else
     for (int l = 0; l < kLanes; ++l) out[l] = std::sqrt(v[l]);
 #endif

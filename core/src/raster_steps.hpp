@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -195,6 +196,14 @@ struct SpanBlock {
     Ints rgba[4];     // the written colour, channel by channel
 };
 
+// The colour of every lane as the framebuffer holds it (Rgba8 {r, g, b, a} in memory).
+inline void pack_rgba8(const SpanBlock& b, Uints& out) {
+    static_assert(sizeof(Rgba8) == 4 && std::endian::native == std::endian::little);
+    const Uints r = __builtin_convertvector(b.rgba[0], Uints), g = __builtin_convertvector(b.rgba[1], Uints);
+    const Uints bl = __builtin_convertvector(b.rgba[2], Uints), a = __builtin_convertvector(b.rgba[3], Uints);
+    out = r | (g << 8) | (bl << 16) | (a << 24);
+}
+
 // span_weights and depth24_of for the pixels x0 .. x0 + n - 1.
 inline void block_weights(const ScanlineTrace& s, int x0, SpanBlock& b) {
     const double x4 = s.p4.x, x5 = s.p5.x, dx = x5 - x4;
@@ -218,9 +227,9 @@ inline void block_weights(const ScanlineTrace& s, int x0, SpanBlock& b) {
 inline void block_applied_weights(Interpolation interpolation, const ScanlineTrace& s, SpanBlock& b) {
     if (interpolation == Interpolation::perspective) {
         const Doubles q = b.a4 * s.p4.q + b.a5 * s.p5.q;
-        bool nonzero = true;  // 1/w at p is never 0 for a drawn polygon: lanes with q == 0 go one by one
-        for (int l = 0; l < b.n; ++l) nonzero = nonzero && q[l] != 0.0;
-        if (nonzero) {
+        // 1/w at p is never 0 for a drawn polygon. A lane whose q is 0 in float (0, or under
+        // 1e-45) sends the block one pixel at a time through apply_perspective.
+        if (all_lanes(__builtin_convertvector(q, Floats) != 0.0f)) {
             b.w4 = __builtin_convertvector(b.a4 * s.p4.q / q, Floats);
             b.w5 = __builtin_convertvector(b.a5 * s.p5.q / q, Floats);
         } else {

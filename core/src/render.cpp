@@ -331,6 +331,14 @@ struct Band {
     }
 };
 
+// A polygon edge that a scanline can cross: rows with y_lo <= yc < y_hi (snapped, fixed point).
+struct ActiveEdge {
+    std::int64_t y_lo = 0, y_hi = 0;
+    std::uint16_t top = 0, bottom = 0;  // its ends, as indices into the polygon's window vertices
+    bool left = false;                  // point 4's edge (else point 5's)
+    bool covers(std::int64_t yc) const { return yc >= y_lo && yc < y_hi; }
+};
+
 class Rasterizer {
 public:
     Rasterizer(const Scene& scene, const Prepared& prepared, Band band)
@@ -619,7 +627,20 @@ private:
         // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
         const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
         const bool want_N = Sink::enabled || ctx_.method == Method::phong;
-        const Rgba8 flat_rgba = detail::rgba8(flat_I);
+
+        // The polygon's edges that can be active (not horizontal), with their ends sorted once:
+        // top = larger y (the deck's 1 and 2 in I4 = w1 I1 + w2 I2). In a counter-clockwise
+        // polygon the edges going down are on the left (point 4).
+        edges_.clear();
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint16_t a = idx[i], b = idx[(i + 1) % n];
+            if (window_[a].y_fixed == window_[b].y_fixed) continue;  // horizontal edges are never active
+            const bool down = window_[a].y_fixed > window_[b].y_fixed;
+            const std::uint16_t top = down ? a : b, bottom = down ? b : a;
+            edges_.push_back(ActiveEdge{window_[bottom].y_fixed, window_[top].y_fixed, top, bottom, down == ccw});
+        }
+        const ActiveEdge* left = nullptr;   // the edges of point 4 and point 5 on the current scanline,
+        const ActiveEdge* right = nullptr;  // kept from row to row while the scanline stays on them
 
         for (std::int64_t row = row_first; row < row_end; ++row) {
             if (sink.stopped()) return;
@@ -628,28 +649,14 @@ private:
                 continue;
             }
             const std::int64_t yc = row * kSubpixelOne + half;
-            // Find the two active edges: their snapped ends straddle the scanline (half-open in y).
-            // In a counter-clockwise polygon the edges going down are on the left (point 4).
-            int left = -1, right = -1;
-            for (std::size_t i = 0; i < n; ++i) {
-                const WindowVertex& a = window_[idx[i]];
-                const WindowVertex& b = window_[idx[(i + 1) % n]];
-                if (a.y_fixed == b.y_fixed) continue;  // horizontal edges are never active
-                const bool down = a.y_fixed > b.y_fixed;
-                const std::int64_t lo = down ? b.y_fixed : a.y_fixed, hi = down ? a.y_fixed : b.y_fixed;
-                if (yc < lo || yc >= hi) continue;
-                (down == ccw ? left : right) = int(i);
+            // The two active edges: their snapped ends straddle the scanline (half-open in y).
+            if (!(left && left->covers(yc) && right && right->covers(yc))) {
+                left = right = nullptr;
+                for (const ActiveEdge& e : edges_)
+                    if (e.covers(yc)) (e.left ? left : right) = &e;
             }
-            if (left < 0 || right < 0) continue;  // unreachable for a convex polygon; never divide by zero
-            auto ends = [&](int e, std::uint16_t* top, std::uint16_t* bottom) {
-                const std::uint16_t a = idx[std::size_t(e)], b = idx[(std::size_t(e) + 1) % n];
-                const bool a_top = window_[a].y_fixed > window_[b].y_fixed;
-                *top = a_top ? a : b;
-                *bottom = a_top ? b : a;
-            };
-            std::uint16_t lt, lb, rt, rb;
-            ends(left, &lt, &lb);
-            ends(right, &rt, &rb);
+            if (!left || !right) continue;  // unreachable for a convex polygon; never divide by zero
+            const std::uint16_t lt = left->top, lb = left->bottom, rt = right->top, rb = right->bottom;
 
             ScanlineTrace s;
             s.polygon = polygon;
@@ -682,34 +689,71 @@ private:
                     sink.pixel(p);
                 }
             } else {
-                // The same steps as shade_pixel, a block of pixels at a time (raster_steps.hpp),
-                // with the depth test first: a fragment that fails it is not shaded (it would not
-                // be written). Flat: one colour for the polygon.
-                constexpr int kBlock = detail::SpanBlock::n;
-                detail::SpanBlock b;
-                for (int x0 = s.x_begin; x0 < s.x_end; x0 += kBlock) {
-                    const int count = std::min(kBlock, s.x_end - x0);
-                    detail::block_weights(s, x0, b);
-                    bool pass[kBlock];
-                    bool any = false;
-                    for (int l = 0; l < count; ++l) {
-                        const std::uint32_t depth = std::uint32_t(b.depth[l]);
-                        pass[l] = !depth_test || depth < depth_row[x0 + l];  // GL_LESS
-                        if (pass[l] && depth_test) depth_row[x0 + l] = depth;
-                        any = any || pass[l];
-                    }
-                    if (!any) continue;
-                    if (ctx_.method == Method::flat) {
-                        for (int l = 0; l < count; ++l)
-                            if (pass[l]) color_row[x0 + l] = flat_rgba;
-                        continue;
-                    }
-                    detail::shade_block(ctx_, s, b);
-                    for (int l = 0; l < count; ++l)
-                        if (pass[l]) color_row[x0 + l] = Rgba8{std::uint8_t(b.rgba[0][l]), std::uint8_t(b.rgba[1][l]), std::uint8_t(b.rgba[2][l]),
-                                                             std::uint8_t(b.rgba[3][l])};
-                }
+                span_fast(s, flat_I, fb.width, color_row, depth_row);
             }
+        }
+    }
+
+    // The fast path along one scanline: the same steps as shade_pixel, a block of kLanes pixels at
+    // a time (raster_steps.hpp), with the depth test first: a fragment that fails it is not
+    // shaded (it would not be written). A block reads and writes back its kLanes pixels of the
+    // row whole, a lane that is not drawn (past the span, or behind) keeping what was there;
+    // the last block of a row that would reach past the framebuffer's width goes pixel by pixel.
+    void span_fast(const ScanlineTrace& s, const glm::vec4& flat_I, int width, Rgba8* color_row,
+                   std::uint32_t* depth_row) {
+        using detail::Ints;
+        using detail::Uints;
+        constexpr int kBlock = detail::kLanes;
+        const bool depth_test = scene_.depth_test;
+        const Ints lanes = detail::lane_index();
+        detail::SpanBlock b;
+        Uints flat_rgba{};
+        if (ctx_.method == Method::flat) {
+            const Rgba8 c = detail::rgba8(flat_I);
+            for (Ints& channel : b.rgba) channel = Ints{};
+            b.rgba[0] += c.r;
+            b.rgba[1] += c.g;
+            b.rgba[2] += c.b;
+            b.rgba[3] += c.a;
+            detail::pack_rgba8(b, flat_rgba);
+        }
+        for (int x0 = s.x_begin; x0 < s.x_end; x0 += kBlock) {
+            detail::block_weights(s, x0, b);
+            Ints drawn = lanes < s.x_end - x0;  // in the span
+            if (x0 + kBlock > width) {  // the row's last pixels: one at a time
+                for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
+                    const std::uint32_t depth = std::uint32_t(b.depth[l]);
+                    const bool pass = !depth_test || depth < depth_row[x0 + l];  // GL_LESS
+                    if (pass && depth_test) depth_row[x0 + l] = depth;
+                    if (!pass) drawn[l] = 0;
+                }
+                if (!detail::any_lane(drawn)) continue;
+                Uints rgba = flat_rgba;
+                if (ctx_.method != Method::flat) {
+                    detail::shade_block(ctx_, s, b);
+                    detail::pack_rgba8(b, rgba);
+                }
+                for (int l = 0; l < kBlock; ++l)
+                    if (drawn[l]) std::memcpy(static_cast<void*>(color_row + x0 + l), &rgba[l], sizeof(Rgba8));
+                continue;
+            }
+            if (depth_test) {
+                Ints stored;  // 24-bit values: the signed comparison is the unsigned one
+                std::memcpy(&stored, depth_row + x0, sizeof stored);
+                drawn &= b.depth < stored;  // GL_LESS
+                const Ints depth = drawn ? b.depth : stored;
+                std::memcpy(depth_row + x0, &depth, sizeof depth);
+            }
+            if (!detail::any_lane(drawn)) continue;
+            Uints rgba = flat_rgba;
+            if (ctx_.method != Method::flat) {
+                detail::shade_block(ctx_, s, b);
+                detail::pack_rgba8(b, rgba);
+            }
+            Uints stored;
+            std::memcpy(&stored, static_cast<const void*>(color_row + x0), sizeof stored);
+            const Uints written = drawn ? rgba : stored;
+            std::memcpy(static_cast<void*>(color_row + x0), &written, sizeof written);
         }
     }
 
@@ -737,6 +781,7 @@ private:
     std::vector<ClipVertex> clip_a_, clip_b_;
     std::vector<WindowVertex> window_;
     std::vector<std::uint16_t> index_;
+    std::vector<ActiveEdge> edges_;
     std::vector<std::uint32_t> corner_order_;
     std::vector<std::uint32_t> corner_vertex_;
 };
