@@ -94,6 +94,7 @@ inline EdgePoint edge_point(std::span<const WindowVertex> v, std::uint16_t top, 
     }
     e.x = e.s_top * T.x + e.s_bottom * B.x;
     e.z = e.s_top * T.z + e.s_bottom * B.z;  // depth is screen-linear in OpenGL
+    if (!colour && !normal) return e;  // the fast path of flat shading reads x and z only
     apply_perspective(interpolation, e.s_top, e.s_bottom, T.q, B.q, &e.w_top, &e.w_bottom, &e.q);
     const float wt = float(e.w_top), wb = float(e.w_bottom);
     if (colour) e.I = wt * T.I + wb * B.I;

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,7 +27,6 @@ namespace {
 
 using detail::edge_point;
 using detail::normalize_or_zero;
-using detail::shade_pixel;
 using detail::ShadeContext;
 
 // floor(a / b) and ceil(a / b) for b > 0 in exact integer arithmetic.
@@ -106,7 +106,7 @@ struct NullSink {
     static constexpr bool draws = true;     // pixels shaded and written
     void polygon(const PolygonView&) {}
     void scanline(const ScanlineTrace&) {}
-    void pixel(const PixelSample&) {}
+    void pixel(int, bool, Rgba8) {}
     bool stopped() const { return false; }
 };
 
@@ -126,7 +126,7 @@ struct CountingSink {
         ++scanlines;
         pixels += std::size_t(s.x_end - s.x_begin);
     }
-    void pixel(const PixelSample&) {}
+    void pixel(int, bool, Rgba8) {}
     bool stopped() const { return false; }
     std::size_t bytes() const {  // as Recorder::account adds them up
         return polygons * (sizeof(PolygonTrace) + sizeof(Step)) + vertices * sizeof(WindowVertex) +
@@ -157,11 +157,13 @@ public:
         pending_scanline_ = s;
         if (!filter_.column) commit_scanline();
     }
-    void pixel(const PixelSample& p) {
-        if (!scanline_wanted_ || (filter_.column && *filter_.column != p.x)) return;
+    // A fragment: its column, whether it passed the depth test, its colour (the rest of its
+    // PixelSample is re-derived by explain_pixel).
+    void pixel(int x, bool depth_passed, Rgba8 rgba) {
+        if (!scanline_wanted_ || (filter_.column && *filter_.column != x)) return;
         commit_scanline();
         ScanlineTrace& s = rec_.scanlines.back();
-        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanlines.size() - 1), std::uint16_t(p.x), p.depth_passed, p.rgba});
+        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanlines.size() - 1), std::uint16_t(x), depth_passed, rgba});
         rec_.steps.push_back(Step{StepKind::pixel, std::uint32_t(rec_.pixels.size() - 1)});
         ++s.pixel_count;
         account(sizeof(PixelRecord) + sizeof(Step));
@@ -622,7 +624,6 @@ private:
         const std::int64_t half = kSubpixelOne / 2;
         const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
         const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
-        const bool depth_test = scene_.depth_test;
 
         // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
         const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
@@ -677,30 +678,21 @@ private:
             // Along the scanline: each pixel p between points 4 and 5.
             Rgba8* const color_row = fb.color.data() + fb.index(0, s.y);
             std::uint32_t* const depth_row = fb.depth.data() + fb.index(0, s.y);
-            if constexpr (Sink::enabled) {
-                for (int x = s.x_begin; x < s.x_end; ++x) {
-                    PixelSample p = shade_pixel(ctx_, flat_I, s, x);
-                    p.depth = detail::depth24_of(p.z);
-                    if (depth_test) {
-                        p.depth_passed = p.depth < depth_row[x];  // GL_LESS
-                        if (p.depth_passed) depth_row[x] = p.depth;
-                    }
-                    if (p.depth_passed) color_row[x] = p.rgba;
-                    sink.pixel(p);
-                }
-            } else {
-                span_fast(s, flat_I, fb.width, color_row, depth_row);
-            }
+            span(s, flat_I, fb.width, color_row, depth_row, sink);
         }
     }
 
-    // The fast path along one scanline: the same steps as shade_pixel, a block of kLanes pixels at
-    // a time (raster_steps.hpp), with the depth test first: a fragment that fails it is not
-    // shaded (it would not be written). A block reads and writes back its kLanes pixels of the
-    // row whole, a lane that is not drawn (past the span, or behind) keeping what was there;
-    // the last block of a row that would reach past the framebuffer's width goes pixel by pixel.
-    void span_fast(const ScanlineTrace& s, const glm::vec4& flat_I, int width, Rgba8* color_row,
-                   std::uint32_t* depth_row) {
+    // Along one scanline: the same steps as shade_pixel, a block of kLanes pixels at a time
+    // (raster_steps.hpp), with the depth test first. The fast path does not shade a block none of
+    // whose fragments passes it (they would not be written); a recording shades every fragment
+    // and hands each to the sink in order: its x, whether it passed, its 8-bit colour (what
+    // explain_pixel re-derives from the scanline). A block reads and writes back its kLanes
+    // pixels of the row whole, a lane that is not drawn (past the span, or behind) keeping what
+    // was there; the last block of a row that would reach past the framebuffer's width goes pixel
+    // by pixel.
+    template <class Sink>
+    void span(const ScanlineTrace& s, const glm::vec4& flat_I, int width, Rgba8* color_row, std::uint32_t* depth_row,
+              Sink& sink) {
         using detail::Ints;
         using detail::Uints;
         constexpr int kBlock = detail::kLanes;
@@ -717,6 +709,15 @@ private:
             b.rgba[3] += c.a;
             detail::pack_rgba8(b, flat_rgba);
         }
+        auto record = [&](int x0, const Ints& drawn, const Uints& rgba) {
+            if constexpr (Sink::enabled) {
+                for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
+                    Rgba8 c;
+                    std::memcpy(static_cast<void*>(&c), &rgba[l], sizeof c);
+                    sink.pixel(x0 + l, drawn[l] != 0, c);
+                }
+            }
+        };
         for (int x0 = s.x_begin; x0 < s.x_end; x0 += kBlock) {
             detail::block_weights(s, x0, b);
             Ints drawn = lanes < s.x_end - x0;  // in the span
@@ -727,7 +728,7 @@ private:
                     if (pass && depth_test) depth_row[x0 + l] = depth;
                     if (!pass) drawn[l] = 0;
                 }
-                if (!detail::any_lane(drawn)) continue;
+                if (!Sink::enabled && !detail::any_lane(drawn)) continue;
                 Uints rgba = flat_rgba;
                 if (ctx_.method != Method::flat) {
                     detail::shade_block(ctx_, s, b);
@@ -735,6 +736,7 @@ private:
                 }
                 for (int l = 0; l < kBlock; ++l)
                     if (drawn[l]) std::memcpy(static_cast<void*>(color_row + x0 + l), &rgba[l], sizeof(Rgba8));
+                record(x0, drawn, rgba);
                 continue;
             }
             if (depth_test) {
@@ -744,7 +746,7 @@ private:
                 const Ints depth = drawn ? b.depth : stored;
                 std::memcpy(depth_row + x0, &depth, sizeof depth);
             }
-            if (!detail::any_lane(drawn)) continue;
+            if (!Sink::enabled && !detail::any_lane(drawn)) continue;
             Uints rgba = flat_rgba;
             if (ctx_.method != Method::flat) {
                 detail::shade_block(ctx_, s, b);
@@ -754,6 +756,7 @@ private:
             std::memcpy(&stored, static_cast<const void*>(color_row + x0), sizeof stored);
             const Uints written = drawn ? rgba : stored;
             std::memcpy(static_cast<void*>(color_row + x0), &written, sizeof written);
+            record(x0, drawn, rgba);
         }
     }
 
@@ -856,9 +859,18 @@ void render_into(Framebuffer& fb, const Scene& scene, const RenderOptions& optio
     draw(fb, reuse, scene, options, control);
 }
 
-Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
-    Traced out;
-    out.image = make_framebuffer(scene);
+std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter,
+                                             RenderControl* control) {
+    const Viewport& vp = scene.viewport;
+    Framebuffer& fb = out.image;
+    const int width = vp.x + vp.width, height = vp.y + vp.height;
+    if (fb.width == width && fb.height == height && fb.color.size() == std::size_t(width) * std::size_t(height) &&
+        fb.depth.size() == fb.color.size()) {
+        std::fill(fb.color.begin(), fb.color.end(), to_rgba8(scene.clear_color));
+        std::fill(fb.depth.begin(), fb.depth.end(), kDepthClear);
+    } else {
+        fb = make_framebuffer(scene);
+    }
     Recording& rec = out.recording;
     rec.method = scene.shading.method;
     rec.shading = scene.shading;
@@ -866,14 +878,28 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, Rend
     rec.lights = scene.lights;
     rec.light_model = scene.light_model;
     rec.material = scene.material;
+    // Emptied, their memory kept.
+    rec.polygons.clear();
+    rec.vertices.clear();
+    rec.scanlines.clear();
+    rec.pixels.clear();
+    rec.steps.clear();
+    auto fail = [&](InputError e) {
+        rec.polygons.clear();
+        rec.vertices.clear();
+        rec.scanlines.clear();
+        rec.pixels.clear();
+        rec.steps.clear();
+        return std::optional<InputError>(std::move(e));
+    };
     const Prepared prepared = prepare(scene, 1);
     const bool everything = !filter.polygon && !filter.row && !filter.column;
     if (everything) {
         // Count first (the recording then holds every polygon, scanline and pixel counted).
         CountingSink count;
         Rasterizer counter(scene, prepared, Band{scene.viewport.y, 1, 0});
-        if (!counter.run(out.image, count, control)) return InputError{scene.name, "", "cancelled"};
-        if (count.bytes() > filter.max_bytes) return over_cap(scene, filter);
+        if (!counter.run(fb, count, control)) return fail(InputError{scene.name, "", "cancelled"});
+        if (count.bytes() > filter.max_bytes) return fail(over_cap(scene, filter));
         rec.polygons.reserve(count.polygons);
         rec.vertices.reserve(count.vertices);
         rec.scanlines.reserve(count.scanlines);
@@ -882,8 +908,14 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, Rend
     }
     Rasterizer rasterizer(scene, prepared, Band{scene.viewport.y, 1, 0});
     Recorder recorder(rec, filter);
-    if (!rasterizer.run(out.image, recorder, control)) return InputError{scene.name, "", "cancelled"};
-    if (recorder.stopped()) return over_cap(scene, filter);
+    if (!rasterizer.run(fb, recorder, control)) return fail(InputError{scene.name, "", "cancelled"});
+    if (recorder.stopped()) return fail(over_cap(scene, filter));
+    return std::nullopt;
+}
+
+Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
+    Traced out;
+    if (std::optional<InputError> error = render_traced_into(out, scene, filter, control)) return std::move(*error);
     return out;
 }
 

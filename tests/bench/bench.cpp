@@ -13,7 +13,8 @@
 //                  per-vertex transform and lighting, clipping, the scanline loop
 //                  (core-new-fb/...: render(), a new framebuffer allocated every frame);
 //   traced/...     render_traced(scene) with an empty filter: the same plus a recording of every
-//                  polygon, scanline and pixel; counters: bytes per traced pixel and MiB;
+//                  polygon, scanline and pixel; counters: bytes per traced pixel and MiB
+//                  (traced-reused/...: render_traced_into one reused Traced, no new memory);
 //   gl/tN/...      gl::gl_render into a reused context, after a warm-up frame: all GL state set,
 //                  the deck's shader program built and linked (Phong; the gl-program case measures
 //                  that part alone, on an empty mesh), glClear, every vertex sent in immediate mode,
@@ -184,6 +185,23 @@ void bench_traced(benchmark::State& state, const Scene* scene) {
     state.counters["Mpx"] = pixels / 1e6;
 }
 
+// The same recording into one reused Traced (render_traced_into), as core/ reuses its framebuffer:
+// the arrays keep their memory from frame to frame, so no allocation and no page faults.
+void bench_traced_reused(benchmark::State& state, const Scene* scene) {
+    Traced t;
+    if (auto error = render_traced_into(t, *scene)) {
+        state.SkipWithError(error->reason.c_str());
+        return;
+    }
+    for (auto _ : state) {
+        if (auto error = render_traced_into(t, *scene)) {
+            state.SkipWithError(error->reason.c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(t.image.color.data());
+    }
+}
+
 void bench_gl(benchmark::State& state, const Scene* scene, gl::GlMethod method, Size size) {
     FinishTimedContext* ctx = context_for(size);
     if (!ctx) {
@@ -336,10 +354,11 @@ void print_table(const Table& t, bool cpu) {
     std::cout << "\n| scene | window | method |";
     for (int n : threads)
         std::cout << " core " << n << "t " << unit << " | llvmpipe " << n << "t " << unit << " | core/llvmpipe " << n << "t |";
-    if (!cpu) std::cout << " recording ms | recording/fast 1t | bytes per traced pixel |";
+    if (!cpu)
+        std::cout << " recording ms | recording/fast 1t | reused recording ms | reused/fast 1t | bytes per traced pixel |";
     std::cout << "\n|---|---|---|";
     for (std::size_t i = 0; i < threads.size(); ++i) std::cout << "---:|---:|---:|";
-    if (!cpu) std::cout << "---:|---:|---:|";
+    if (!cpu) std::cout << "---:|---:|---:|---:|---:|";
     std::cout << "\n";
     for (int cells : kCells)
         for (Size size : kSizes)
@@ -357,9 +376,12 @@ void print_table(const Table& t, bool cpu) {
                 }
                 if (!cpu) {
                     const Entry* r = get("traced" + tail);
+                    const Entry* rr = get("traced-reused" + tail);
                     const Entry* c1 = get("core/t1" + tail);
                     std::cout << ' ' << (r ? fmt(r->ms) : "-") << " | "
                               << (r && c1 && c1->ms > 0 ? fmt(r->ms / c1->ms, "%.2fx") : "-") << " | "
+                              << (rr ? fmt(rr->ms) : "-") << " | "
+                              << (rr && c1 && c1->ms > 0 ? fmt(rr->ms / c1->ms, "%.2fx") : "-") << " | "
                               << (r ? fmt(r->bytes_per_px, "%.1f") : "-") << " |";
                 }
                 std::cout << "\n";
@@ -391,10 +413,14 @@ void register_cases() {
                 benchmark::RegisterBenchmark(("core/" + t + tail).c_str(), bench_core, scene)
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
-                if (g_threads == 1)
+                if (g_threads == 1) {
                     benchmark::RegisterBenchmark(("traced" + tail).c_str(), bench_traced, scene)
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
+                    benchmark::RegisterBenchmark(("traced-reused" + tail).c_str(), bench_traced_reused, scene)
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+                }
                 benchmark::RegisterBenchmark(("gl/" + t + tail).c_str(), bench_gl, scene, m.gl, size)
                     ->Unit(benchmark::kMillisecond)
                     ->UseManualTime();

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 
 namespace shadestep {
 
@@ -44,5 +45,11 @@ struct Traced {
 // Draw and record (on the calling thread: a recording is in drawing order). Fails (with a message naming the cap) when the recording would pass
 // filter.max_bytes, or when cancelled through `control`; nothing partial is returned then.
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter = {}, RenderControl* control = nullptr);
+// The same into `out`, whose image and recording arrays keep their memory when it is reused (a
+// viewer or a benchmark recording frame after frame avoids the allocation and the page faults of
+// new arrays; Recording::bytes() then counts what the arrays hold). Empty on success; on failure
+// the error, and `out` holds an empty recording.
+std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter = {},
+                                             RenderControl* control = nullptr);
 
 }  // namespace shadestep
