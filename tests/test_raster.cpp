@@ -195,6 +195,63 @@ TEST(Raster, TracedEqualsUntraced) {
     }
 }
 
+TEST(Raster, RecordingIntoAReusedTracedEqualsAFreshOne) {
+    // render_traced_into keeps the arrays' memory: a second recording (of another scene, another
+    // window size first) must hold exactly what a fresh render_traced holds. The width 83 is not a
+    // multiple of the span loop's block, so the blocks at the rows' right end are exercised too.
+    std::mt19937 rng(5);
+    Traced reused;
+    for (Method m : {Method::flat, Method::gouraud, Method::phong, Method::color}) {
+        Scene other = pixel_scene(40, 30, m);
+        other.mesh = random_grid_mesh(rng, 40, 30, 5, 4);
+        ASSERT_FALSE(render_traced_into(reused, other).has_value());
+        Scene s = pixel_scene(83, 61, m);
+        s.mesh = random_grid_mesh(rng, 83, 61, 9, 7);
+        s.material.specular = {1, 1, 1, 1};
+        s.material.shininess = 30;
+        for (int pass = 0; pass < 2; ++pass) {  // from the other scene's arrays, then from its own
+            ASSERT_FALSE(render_traced_into(reused, s).has_value()) << to_string(m);
+            const Traced fresh = trace_all(s);
+            EXPECT_EQ(reused.image.color, fresh.image.color) << to_string(m);
+            EXPECT_EQ(reused.image.depth, fresh.image.depth) << to_string(m);
+            EXPECT_EQ(reused.image.color, render(s).color) << to_string(m);
+            const Recording &a = reused.recording, &b = fresh.recording;
+            ASSERT_EQ(a.polygons.size(), b.polygons.size());
+            ASSERT_EQ(a.vertices.size(), b.vertices.size());
+            ASSERT_EQ(a.scanlines.size(), b.scanlines.size());
+            ASSERT_EQ(a.pixels.size(), b.pixels.size());
+            ASSERT_EQ(a.steps.size(), b.steps.size());
+            for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+                ASSERT_EQ(a.pixels[i].scanline, b.pixels[i].scanline);
+                ASSERT_EQ(a.pixels[i].x, b.pixels[i].x);
+                ASSERT_EQ(a.pixels[i].depth_passed, b.pixels[i].depth_passed);
+                ASSERT_EQ(a.pixels[i].rgba, b.pixels[i].rgba);
+            }
+            for (std::size_t i = 0; i < a.scanlines.size(); ++i) {
+                ASSERT_EQ(a.scanlines[i].y, b.scanlines[i].y);
+                ASSERT_EQ(a.scanlines[i].x_begin, b.scanlines[i].x_begin);
+                ASSERT_EQ(a.scanlines[i].x_end, b.scanlines[i].x_end);
+                ASSERT_EQ(a.scanlines[i].p4.x, b.scanlines[i].p4.x);
+                ASSERT_EQ(a.scanlines[i].p5.I, b.scanlines[i].p5.I);
+            }
+            for (std::size_t i = 0; i < a.steps.size(); ++i) {
+                ASSERT_EQ(a.steps[i].kind, b.steps[i].kind);
+                ASSERT_EQ(a.steps[i].index, b.steps[i].index);
+            }
+        }
+    }
+    // Over the cap: the error, and an empty recording (nothing partial).
+    Scene big = pixel_scene(200, 200, Method::gouraud);
+    add_polygon(big.mesh, {{0, 0, 0}, {200, 0, 0}, {200, 200, 0}, {0, 200, 0}});
+    TraceFilter f;
+    f.max_bytes = 10000;
+    const std::optional<InputError> error = render_traced_into(reused, big, f);
+    ASSERT_TRUE(error.has_value());
+    EXPECT_NE(error->reason.find("MiB"), std::string::npos);
+    EXPECT_TRUE(reused.recording.pixels.empty());
+    EXPECT_TRUE(reused.recording.steps.empty());
+}
+
 TEST(Raster, StepsAreOrderedAndIndexable) {
     Scene s = pixel_scene(16, 12, Method::gouraud);
     add_polygon(s.mesh, {{1, 1, 0}, {15, 2, 0}, {7, 11, 0}});

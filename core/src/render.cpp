@@ -628,6 +628,11 @@ private:
         // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
         const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
         const bool want_N = Sink::enabled || ctx_.method == Method::phong;
+        detail::Uints flat_rgba{};  // flat: the polygon's colour as written, in every lane
+        if (ctx_.method == Method::flat) {
+            const Rgba8 c = detail::rgba8(flat_I);
+            flat_rgba += std::uint32_t(c.r) | std::uint32_t(c.g) << 8 | std::uint32_t(c.b) << 16 | std::uint32_t(c.a) << 24;
+        }
 
         // The polygon's edges that can be active (not horizontal), with their ends sorted once:
         // top = larger y (the deck's 1 and 2 in I4 = w1 I1 + w2 I2). In a counter-clockwise
@@ -678,7 +683,7 @@ private:
             // Along the scanline: each pixel p between points 4 and 5.
             Rgba8* const color_row = fb.color.data() + fb.index(0, s.y);
             std::uint32_t* const depth_row = fb.depth.data() + fb.index(0, s.y);
-            span(s, flat_I, fb.width, color_row, depth_row, sink);
+            span(s, flat_rgba, fb.width, color_row, depth_row, sink);
         }
     }
 
@@ -691,24 +696,14 @@ private:
     // was there; the last block of a row that would reach past the framebuffer's width goes pixel
     // by pixel.
     template <class Sink>
-    void span(const ScanlineTrace& s, const glm::vec4& flat_I, int width, Rgba8* color_row, std::uint32_t* depth_row,
-              Sink& sink) {
+    void span(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width, Rgba8* color_row,
+              std::uint32_t* depth_row, Sink& sink) {
         using detail::Ints;
         using detail::Uints;
         constexpr int kBlock = detail::kLanes;
         const bool depth_test = scene_.depth_test;
         const Ints lanes = detail::lane_index();
         detail::SpanBlock b;
-        Uints flat_rgba{};
-        if (ctx_.method == Method::flat) {
-            const Rgba8 c = detail::rgba8(flat_I);
-            for (Ints& channel : b.rgba) channel = Ints{};
-            b.rgba[0] += c.r;
-            b.rgba[1] += c.g;
-            b.rgba[2] += c.b;
-            b.rgba[3] += c.a;
-            detail::pack_rgba8(b, flat_rgba);
-        }
         auto record = [&](int x0, const Ints& drawn, const Uints& rgba) {
             if constexpr (Sink::enabled) {
                 for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
