@@ -20,6 +20,11 @@
 namespace shadestep::detail {
 
 inline constexpr int kLanes = kShadeBlock;
+
+// The lane functions are inlined into the rasterizer's span loop, which is compiled twice: for
+// any x86-64 (SSE2) and for CPUs with AVX2, chosen at run time (render.cpp), where each Doubles is
+// one register instead of two. Same operations either way, so the same numbers.
+#define SHADESTEP_LANES_INLINE [[gnu::always_inline]] inline
 using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
 using Doubles = double __attribute__((vector_size(kLanes * sizeof(double))));
 using Ints = std::int32_t __attribute__((vector_size(kLanes * sizeof(std::int32_t))));  // also masks of Floats
@@ -29,13 +34,13 @@ static_assert(sizeof(Floats) == sizeof(__m128), "one SSE register of floats");
 #endif
 
 // 0, 1, 2 ... kLanes - 1: lane l of a block is pixel x0 + l.
-inline Ints lane_index() {
+SHADESTEP_LANES_INLINE Ints lane_index() {
     Ints i{};
     for (int l = 0; l < kLanes; ++l) i[l] = l;
     return i;
 }
 // Whether some / every lane of a mask (-1 or 0 per lane) is set.
-inline bool any_lane(const Ints& mask) {
+SHADESTEP_LANES_INLINE bool any_lane(const Ints& mask) {
 #if defined(__SSE__) || defined(__x86_64__)
     __m128 m;
     std::memcpy(&m, &mask, sizeof m);
@@ -46,7 +51,7 @@ inline bool any_lane(const Ints& mask) {
     return any;
 #endif
 }
-inline bool all_lanes(const Ints& mask) {
+SHADESTEP_LANES_INLINE bool all_lanes(const Ints& mask) {
 #if defined(__SSE__) || defined(__x86_64__)
     __m128 m;
     std::memcpy(&m, &mask, sizeof m);
@@ -59,7 +64,7 @@ inline bool all_lanes(const Ints& mask) {
 }
 
 // The correctly rounded square root of every lane (as std::sqrt), without errno handling.
-inline void sqrt_lanes(const Floats& v, Floats& out) {
+SHADESTEP_LANES_INLINE void sqrt_lanes(const Floats& v, Floats& out) {
 #if defined(__SSE__) || defined(__x86_64__)
     __m128 m;
     std::memcpy(&m, &v, sizeof m);
@@ -76,7 +81,7 @@ struct Vec3Lanes {
 };
 
 // normalize_or_zero on every lane: v / sqrt(dot(v, v)), the zero vector left alone.
-inline void normalize_lanes(const Vec3Lanes& v, Vec3Lanes& out) {
+SHADESTEP_LANES_INLINE void normalize_lanes(const Vec3Lanes& v, Vec3Lanes& out) {
     const Floats len2 = (v.x * v.x + v.y * v.y) + v.z * v.z;  // glm::dot's order
     Floats len;
     sqrt_lanes(len2, len);
@@ -86,6 +91,6 @@ inline void normalize_lanes(const Vec3Lanes& v, Vec3Lanes& out) {
     out.y = nonzero ? v.y / len : zero;
     out.z = nonzero ? v.z / len : zero;
 }
-inline void dot_lanes(const Vec3Lanes& a, const Vec3Lanes& b, Floats& out) { out = (a.x * b.x + a.y * b.y) + a.z * b.z; }
+SHADESTEP_LANES_INLINE void dot_lanes(const Vec3Lanes& a, const Vec3Lanes& b, Floats& out) { out = (a.x * b.x + a.y * b.y) + a.z * b.z; }
 
 }  // namespace shadestep::detail

@@ -177,13 +177,13 @@ inline PixelSample shade_pixel(const ShadeContext& ctx, const glm::vec4& flat_I,
 // round_even(v) for v in [0, 2^24] on every lane, with float arithmetic only: below 2^23, adding
 // and taking away 2^23 rounds v to an integer (to nearest, ties to even, as cvtss2si does in the
 // default rounding mode); from 2^23 on every float is an integer already.
-inline void round_even_lanes(const Floats& v, Ints& out) {
+SHADESTEP_LANES_INLINE void round_even_lanes(const Floats& v, Ints& out) {
     constexpr float k = 8388608.0f;  // 2^23
     const Floats r = (v + k) - k;
     out = __builtin_convertvector(v < k ? r : v, Ints);
 }
 // rgba8's channel on every lane.
-inline void unorm8_lanes(const Floats& v, Ints& out) {
+SHADESTEP_LANES_INLINE void unorm8_lanes(const Floats& v, Ints& out) {
     const Floats zero{};
     const Floats clamped = v > 0.0f ? (v < 1.0f ? v : zero + 1.0f) : zero;  // NaN fails v > 0
     round_even_lanes(clamped * 255.0f, out);
@@ -198,7 +198,7 @@ struct SpanBlock {
 };
 
 // The colour of every lane as the framebuffer holds it (Rgba8 {r, g, b, a} in memory).
-inline void pack_rgba8(const SpanBlock& b, Uints& out) {
+SHADESTEP_LANES_INLINE void pack_rgba8(const SpanBlock& b, Uints& out) {
     static_assert(sizeof(Rgba8) == 4 && std::endian::native == std::endian::little);
     const Uints r = __builtin_convertvector(b.rgba[0], Uints), g = __builtin_convertvector(b.rgba[1], Uints);
     const Uints bl = __builtin_convertvector(b.rgba[2], Uints), a = __builtin_convertvector(b.rgba[3], Uints);
@@ -206,12 +206,10 @@ inline void pack_rgba8(const SpanBlock& b, Uints& out) {
 }
 
 // span_weights and depth24_of for the pixels x0 .. x0 + n - 1.
-inline void block_weights(const ScanlineTrace& s, int x0, SpanBlock& b) {
+SHADESTEP_LANES_INLINE void block_weights(const ScanlineTrace& s, int x0, SpanBlock& b) {
     const double x4 = s.p4.x, x5 = s.p5.x, dx = x5 - x4;
     if (dx != 0.0) {
-        Doubles xp;
-        for (int l = 0; l < b.n; ++l) xp[l] = double(x0 + l);
-        xp += 0.5;
+        const Doubles xp = __builtin_convertvector(lane_index() + x0, Doubles) + 0.5;  // pixel centres
         b.a4 = (x5 - xp) / dx;
         b.a5 = (xp - x4) / dx;
     } else {  // every lane at point 4
@@ -225,7 +223,7 @@ inline void block_weights(const ScanlineTrace& s, int x0, SpanBlock& b) {
 }
 
 // apply_perspective on every lane: w4, w5 (as floats, as shade_at uses them).
-inline void block_applied_weights(Interpolation interpolation, const ScanlineTrace& s, SpanBlock& b) {
+SHADESTEP_LANES_INLINE void block_applied_weights(Interpolation interpolation, const ScanlineTrace& s, SpanBlock& b) {
     if (interpolation == Interpolation::perspective) {
         const Doubles q = b.a4 * s.p4.q + b.a5 * s.p5.q;
         // 1/w at p is never 0 for a drawn polygon. A lane whose q is 0 in float (0, or under
@@ -248,7 +246,7 @@ inline void block_applied_weights(Interpolation interpolation, const ScanlineTra
 }
 
 // shade_at and rgba8 on every lane (not for flat: its colour is the polygon's).
-inline void shade_block(const ShadeContext& ctx, const ScanlineTrace& s, SpanBlock& b) {
+SHADESTEP_LANES_INLINE void shade_block(const ShadeContext& ctx, const ScanlineTrace& s, SpanBlock& b) {
     block_applied_weights(ctx.interpolation, s, b);
     if (ctx.method == Method::gouraud || ctx.method == Method::color) {
         for (int c = 0; c < 4; ++c) unorm8_lanes(b.w4 * s.p4.I[c] + b.w5 * s.p5.I[c], b.rgba[c]);  // Ip

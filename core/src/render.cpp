@@ -21,6 +21,13 @@
 #include <thread>
 #include <vector>
 
+// The span loop is also compiled for AVX2 (GCC on x86-64), run where the CPU has it.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SHADESTEP_SPAN_AVX2 1
+#else
+#define SHADESTEP_SPAN_AVX2 0
+#endif
+
 namespace shadestep {
 
 namespace {
@@ -344,7 +351,11 @@ struct ActiveEdge {
 class Rasterizer {
 public:
     Rasterizer(const Scene& scene, const Prepared& prepared, Band band)
-        : scene_(scene), ctx_(prepared.ctx), positions_(prepared.positions), vertices_(prepared.vertices), band_(band) {}
+        : scene_(scene), ctx_(prepared.ctx), positions_(prepared.positions), vertices_(prepared.vertices), band_(band) {
+#if SHADESTEP_SPAN_AVX2
+        avx2_ = __builtin_cpu_supports("avx2");
+#endif
+    }
 
     const ShadeContext& context() const { return ctx_; }
 
@@ -683,6 +694,12 @@ private:
             // Along the scanline: each pixel p between points 4 and 5.
             Rgba8* const color_row = fb.color.data() + fb.index(0, s.y);
             std::uint32_t* const depth_row = fb.depth.data() + fb.index(0, s.y);
+#if SHADESTEP_SPAN_AVX2
+            if (avx2_) {
+                span_avx2(s, flat_rgba, fb.width, color_row, depth_row, sink);
+                continue;
+            }
+#endif
             span(s, flat_rgba, fb.width, color_row, depth_row, sink);
         }
     }
@@ -698,6 +715,18 @@ private:
     template <class Sink>
     void span(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width, Rgba8* color_row,
               std::uint32_t* depth_row, Sink& sink) {
+        span_steps(s, flat_rgba, width, color_row, depth_row, sink);
+    }
+#if SHADESTEP_SPAN_AVX2
+    template <class Sink>
+    [[gnu::target("avx2")]] void span_avx2(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width,
+                                           Rgba8* color_row, std::uint32_t* depth_row, Sink& sink) {
+        span_steps(s, flat_rgba, width, color_row, depth_row, sink);
+    }
+#endif
+    template <class Sink>
+    [[gnu::always_inline]] void span_steps(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width,
+                                           Rgba8* color_row, std::uint32_t* depth_row, Sink& sink) {
         using detail::Ints;
         using detail::Uints;
         constexpr int kBlock = detail::kLanes;
@@ -774,6 +803,7 @@ private:
     const std::vector<PositionData>& positions_;
     const std::vector<VertexData>& vertices_;
     Band band_;
+    bool avx2_ = false;  // the span loop's AVX2 build can run here
     std::uint32_t polygon_counter_ = 0;
     // Buffers reused across polygons: no allocation per polygon once warmed up.
     std::vector<ClipVertex> clip_a_, clip_b_;
