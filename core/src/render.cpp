@@ -840,6 +840,22 @@ Framebuffer render(const Scene& scene, RenderControl* control) { return render(s
 
 namespace {
 
+// glClear of one row of the colour and depth buffers, kLanes pixels per store.
+void clear_row(Rgba8* color, std::uint32_t* depth, int width, Rgba8 clear) {
+    std::uint32_t c = 0;
+    std::memcpy(&c, static_cast<const void*>(&clear), sizeof c);
+    const detail::Uints colors = detail::Uints{} + c, depths = detail::Uints{} + kDepthClear;
+    int x = 0;
+    for (; x + detail::kLanes <= width; x += detail::kLanes) {
+        std::memcpy(static_cast<void*>(color + x), &colors, sizeof colors);
+        std::memcpy(depth + x, &depths, sizeof depths);
+    }
+    for (; x < width; ++x) {
+        color[x] = clear;
+        depth[x] = kDepthClear;
+    }
+}
+
 // The fast path into fb (of the window's size); `clear`: glClear first, each band its own rows.
 void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& options, RenderControl* control) {
     const Viewport& vp = scene.viewport;
@@ -853,8 +869,7 @@ void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& 
         if (clear) {  // the rows below the viewport belong to band 0
             for (int row = 0; row < fb.height; ++row) {
                 if (row >= vp.y ? !band.owns(row) : index != 0) continue;
-                std::fill_n(fb.color.begin() + std::ptrdiff_t(fb.index(0, row)), fb.width, clear_rgba);
-                std::fill_n(fb.depth.begin() + std::ptrdiff_t(fb.index(0, row)), fb.width, kDepthClear);
+                clear_row(fb.color.data() + fb.index(0, row), fb.depth.data() + fb.index(0, row), fb.width, clear_rgba);
             }
         }
         Rasterizer rasterizer(scene, prepared, band);
