@@ -737,7 +737,8 @@ private:
             if constexpr (Sink::enabled) {
                 for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
                     Rgba8 c;
-                    std::memcpy(static_cast<void*>(&c), &rgba[l], sizeof c);
+                    const std::uint32_t packed = rgba[l];
+                    std::memcpy(static_cast<void*>(&c), &packed, sizeof c);
                     sink.pixel(x0 + l, drawn[l] != 0, c);
                 }
             }
@@ -759,7 +760,10 @@ private:
                     detail::pack_rgba8(b, rgba);
                 }
                 for (int l = 0; l < kBlock; ++l)
-                    if (drawn[l]) std::memcpy(static_cast<void*>(color_row + x0 + l), &rgba[l], sizeof(Rgba8));
+                    if (drawn[l]) {
+                        const std::uint32_t packed = rgba[l];
+                        std::memcpy(static_cast<void*>(color_row + x0 + l), &packed, sizeof(Rgba8));
+                    }
                 record(x0, drawn, rgba);
                 continue;
             }
@@ -803,7 +807,9 @@ private:
     const std::vector<PositionData>& positions_;
     const std::vector<VertexData>& vertices_;
     Band band_;
+#if SHADESTEP_SPAN_AVX2
     bool avx2_ = false;  // the span loop's AVX2 build can run here
+#endif
     std::uint32_t polygon_counter_ = 0;
     // Buffers reused across polygons: no allocation per polygon once warmed up.
     std::vector<ClipVertex> clip_a_, clip_b_;
