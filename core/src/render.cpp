@@ -63,6 +63,16 @@ glm::vec4 transform_mad(const glm::mat4& m, const glm::vec4& v) {
         for (int i = 0; i < 4; ++i) r[i] = std::fma(m[c][i], v[c], r[i]);
     return r;
 }
+#if SHADESTEP_SPAN_AVX2
+// The same for CPUs with FMA: std::fma becomes the instruction instead of a call into libm (the
+// fused result is exact-rounded either way, so the same bits).
+[[gnu::target("fma")]] glm::vec4 transform_mad_fma(const glm::mat4& m, const glm::vec4& v) {
+    glm::vec4 r = m[0] * v.x;
+    for (int c = 1; c < 4; ++c)
+        for (int i = 0; i < 4; ++i) r[i] = std::fma(m[c][i], v[c], r[i]);
+    return r;
+}
+#endif
 
 // A vertex in clip space with the attributes that clipping interpolates.
 struct ClipVertex {
@@ -99,9 +109,10 @@ struct Prepared {
 };
 
 // Run f(begin, end) over [0, n) cut into `threads` contiguous ranges, the first on this thread.
+// A range is at least 16384 items long: starting a thread costs more than a shorter one saves.
 template <class F>
 void parallel_ranges(std::size_t n, int threads, F f) {
-    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads), n / 4096 + 1));
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads), n / 16384 + 1));
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < parts; ++t) pool.emplace_back([&f, n, parts, t] { f(n * t / parts, n * (t + 1) / parts); });
     f(0, n / parts);
@@ -243,13 +254,20 @@ Prepared prepare(const Scene& scene, int threads) {
     ctx.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
 
     const Mesh& mesh = scene.mesh;
+#if SHADESTEP_SPAN_AVX2
+    const bool fma = __builtin_cpu_supports("fma");
+#endif
     pr.positions.resize(mesh.positions.size());
     parallel_ranges(mesh.positions.size(), threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
             const glm::vec4 obj(mesh.positions[i], 1.0f);
             PositionData& d = pr.positions[i];
             d.P = glm::vec3(MV * obj);
+#if SHADESTEP_SPAN_AVX2
+            d.clip = fma ? transform_mad_fma(MVP, obj) : transform_mad(MVP, obj);
+#else
             d.clip = transform_mad(MVP, obj);
+#endif
             d.clip_code = clip_code(d.clip);
             // Perspective division and the viewport for a corner the clipper leaves alone
             // (llvmpipe's fused viewport transform, ndc_to_window); meaningless when w <= 0.
@@ -635,6 +653,7 @@ private:
         const std::int64_t half = kSubpixelOne / 2;
         const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
         const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
+        if (row_first >= row_end) return;  // no pixel centre row inside (a polygon thinner than a pixel)
 
         // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
         const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
