@@ -430,10 +430,10 @@ private:
         }
         const bool inside = outside_any == 0;  // the usual case: nothing to clip
 
-        // The fast path of a multi-threaded render: a polygon with no row in this thread's band
-        // is left to the others before anything else is computed for it.
+        // The fast path: a polygon with no pixel row in this thread's band (between two rows'
+        // centres, or another thread's rows) draws nothing here; nothing else is computed for it.
         if constexpr (!Sink::enabled) {
-            if (inside && w_positive && band_.count > 1 && !touches_band()) return;
+            if (inside && w_positive && !touches_band()) return;
         }
 
         // Flat shading: the single evaluation, at a vertex or at the centroid.
