@@ -252,6 +252,23 @@ TEST(Raster, RecordingIntoAReusedTracedEqualsAFreshOne) {
     EXPECT_TRUE(reused.recording.steps.empty());
 }
 
+TEST(Raster, AFullRecordingIsSizedExactlyByItsCountingPass) {
+    // The counting pass walks exactly what the recording records (sub-pixel triangles between
+    // two pixel rows included): every array is allocated once at its final size.
+    std::mt19937 rng(9);
+    Scene s = pixel_scene(64, 48, Method::gouraud);
+    s.mesh = random_grid_mesh(rng, 64, 48, 40, 30);  // cells of about 1.6 x 1.6 pixels
+    add_polygon(s.mesh, {{10.1f, 10.6f, 0}, {11.9f, 10.6f, 0}, {11.0f, 11.4f, 0}});  // between rows 10 and 11
+    const Traced t = trace_all(s);
+    const Recording& r = t.recording;
+    EXPECT_EQ(r.polygons.capacity(), r.polygons.size());
+    EXPECT_EQ(r.vertices.capacity(), r.vertices.size());
+    EXPECT_EQ(r.scanlines.capacity(), r.scanlines.size());
+    EXPECT_EQ(r.pixels.capacity(), r.pixels.size());
+    EXPECT_EQ(r.steps.capacity(), r.steps.size());
+    EXPECT_EQ(r.polygons.size(), s.mesh.polygons.size());  // every triangle, drawn or not
+}
+
 TEST(Raster, StepsAreOrderedAndIndexable) {
     Scene s = pixel_scene(16, 12, Method::gouraud);
     add_polygon(s.mesh, {{1, 1, 0}, {15, 2, 0}, {7, 11, 0}});

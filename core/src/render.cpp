@@ -432,7 +432,8 @@ private:
 
         // The fast path: a polygon with no pixel row in this thread's band (between two rows'
         // centres, or another thread's rows) draws nothing here; nothing else is computed for it.
-        if constexpr (!Sink::enabled) {
+        // (Not for a recording, nor for its counting pass: every polygon is recorded.)
+        if constexpr (!Sink::enabled && Sink::draws) {
             if (inside && w_positive && !touches_band()) return;
         }
 
