@@ -7,10 +7,14 @@
 #include "shadestep/lighting.hpp"
 #include "shadestep/trace.hpp"
 
+#include "lanes.hpp"
+
 #include <glm/geometric.hpp>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
@@ -90,6 +94,7 @@ inline EdgePoint edge_point(std::span<const WindowVertex> v, std::uint16_t top, 
     }
     e.x = e.s_top * T.x + e.s_bottom * B.x;
     e.z = e.s_top * T.z + e.s_bottom * B.z;  // depth is screen-linear in OpenGL
+    if (!colour && !normal) return e;  // the fast path of flat shading reads x and z only
     apply_perspective(interpolation, e.s_top, e.s_bottom, T.q, B.q, &e.w_top, &e.w_bottom, &e.q);
     const float wt = float(e.w_top), wb = float(e.w_bottom);
     if (colour) e.I = wt * T.I + wb * B.I;
@@ -160,6 +165,115 @@ inline PixelSample shade_pixel(const ShadeContext& ctx, const glm::vec4& flat_I,
     shade_at(ctx, flat_I, s, a, p);
     p.rgba = rgba8(p.color);  // to_rgba8
     return p;
+}
+
+// ---- The fast path's span loop, a block of kShadeBlock pixels at a time ----------------------
+// span_weights, depth24_of, shade_at and rgba8 once more, on one array per quantity: lane by lane
+// the same operations in the same order (so the same numbers bit for bit, which the snapshot
+// and the recorded-equals-unrecorded tests check), written as loops of fixed length over the
+// lanes that the compiler turns into vector instructions. A lane past the span's end is
+// computed and thrown away.
+
+// round_even(v) for v in [0, 2^24] on every lane, with float arithmetic only: below 2^23, adding
+// and taking away 2^23 rounds v to an integer (to nearest, ties to even, as cvtss2si does in the
+// default rounding mode); from 2^23 on every float is an integer already.
+SHADESTEP_LANES_INLINE void round_even_lanes(const Floats& v, Ints& out) {
+    constexpr float k = 8388608.0f;  // 2^23
+    const Floats r = (v + k) - k;
+    out = __builtin_convertvector(v < k ? r : v, Ints);
+}
+// rgba8's channel on every lane.
+SHADESTEP_LANES_INLINE void unorm8_lanes(const Floats& v, Ints& out) {
+    const Floats zero{};
+    const Floats clamped = v > 0.0f ? (v < 1.0f ? v : zero + 1.0f) : zero;  // NaN fails v > 0
+    round_even_lanes(clamped * 255.0f, out);
+}
+
+struct SpanBlock {
+    static constexpr int n = kLanes;
+    Doubles a4, a5;   // screen weights of points 4 and 5 (SpanWeights)
+    Ints depth;       // depth24_of(z)
+    Floats w4, w5;    // the weights applied to I4, I5 or N4, N5 (shade_at)
+    Ints rgba[4];     // the written colour, channel by channel
+};
+
+// The colour of every lane as the framebuffer holds it (Rgba8 {r, g, b, a} in memory).
+SHADESTEP_LANES_INLINE void pack_rgba8(const SpanBlock& b, Uints& out) {
+    static_assert(sizeof(Rgba8) == 4 && std::endian::native == std::endian::little);
+    const Uints r = __builtin_convertvector(b.rgba[0], Uints), g = __builtin_convertvector(b.rgba[1], Uints);
+    const Uints bl = __builtin_convertvector(b.rgba[2], Uints), a = __builtin_convertvector(b.rgba[3], Uints);
+    out = r | (g << 8) | (bl << 16) | (a << 24);
+}
+
+// span_weights and depth24_of for the pixels x0 .. x0 + n - 1.
+SHADESTEP_LANES_INLINE void block_weights(const ScanlineTrace& s, int x0, SpanBlock& b) {
+    const double x4 = s.p4.x, x5 = s.p5.x, dx = x5 - x4;
+    if (dx != 0.0) {
+        const Doubles xp = __builtin_convertvector(lane_index() + x0, Doubles) + 0.5;  // pixel centres
+        b.a4 = (x5 - xp) / dx;
+        b.a5 = (xp - x4) / dx;
+    } else {  // every lane at point 4
+        b.a4 = Doubles{} + 1.0;
+        b.a5 = Doubles{};
+    }
+    const Floats z = __builtin_convertvector(b.a4 * s.p4.z + b.a5 * s.p5.z, Floats);
+    const Floats zero{};
+    const Floats clamped = z > 0.0f ? (z < 1.0f ? z : zero + 1.0f) : zero;
+    round_even_lanes(clamped * 16777215.0f, b.depth);
+}
+
+// apply_perspective on every lane: w4, w5 (as floats, as shade_at uses them).
+SHADESTEP_LANES_INLINE void block_applied_weights(Interpolation interpolation, const ScanlineTrace& s, SpanBlock& b) {
+    if (interpolation == Interpolation::perspective) {
+        const Doubles q = b.a4 * s.p4.q + b.a5 * s.p5.q;
+        // 1/w at p is never 0 for a drawn polygon. A lane whose q is 0 in float (0, or under
+        // 1e-45) sends the block one pixel at a time through apply_perspective.
+        if (all_lanes(__builtin_convertvector(q, Floats) != 0.0f)) {
+            b.w4 = __builtin_convertvector(b.a4 * s.p4.q / q, Floats);
+            b.w5 = __builtin_convertvector(b.a5 * s.p5.q / q, Floats);
+        } else {
+            for (int l = 0; l < b.n; ++l) {
+                double w4 = 0, w5 = 0, q_l = 0;
+                apply_perspective(interpolation, b.a4[l], b.a5[l], s.p4.q, s.p5.q, &w4, &w5, &q_l);
+                b.w4[l] = float(w4);
+                b.w5[l] = float(w5);
+            }
+        }
+    } else {
+        b.w4 = __builtin_convertvector(b.a4, Floats);
+        b.w5 = __builtin_convertvector(b.a5, Floats);
+    }
+}
+
+// shade_at and rgba8 on every lane (not for flat: its colour is the polygon's).
+SHADESTEP_LANES_INLINE void shade_block(const ShadeContext& ctx, const ScanlineTrace& s, SpanBlock& b) {
+    block_applied_weights(ctx.interpolation, s, b);
+    if (ctx.method == Method::gouraud || ctx.method == Method::color) {
+        for (int c = 0; c < 4; ++c) unorm8_lanes(b.w4 * s.p4.I[c] + b.w5 * s.p5.I[c], b.rgba[c]);  // Ip
+        return;
+    }
+    // Phong: Np and Pp, then the model there.
+    ShadeBlock p;
+    for (int c = 0; c < 3; ++c) {
+        const Floats N = b.w4 * s.p4.N[c] + b.w5 * s.p5.N[c];
+        const Floats P = b.w4 * s.p4.P[c] + b.w5 * s.p5.P[c];
+        std::memcpy(p.N[c], &N, sizeof N);
+        std::memcpy(p.P[c], &P, sizeof P);
+    }
+    if (ctx.lighting.form == LightingForm::fixed_function) {  // one pixel at a time
+        for (int l = 0; l < b.n; ++l) {
+            const glm::vec3 N = normalize_or_zero({p.N[0][l], p.N[1][l], p.N[2][l]});
+            const glm::vec4 color = illuminate(ctx.lighting, {p.P[0][l], p.P[1][l], p.P[2][l]}, N);
+            for (int c = 0; c < 4; ++c) p.color[c][l] = color[c];
+        }
+    } else {
+        illuminate_deck_shader(ctx.lighting, p);
+    }
+    for (int c = 0; c < 4; ++c) {
+        Floats color;
+        std::memcpy(&color, p.color[c], sizeof color);
+        unorm8_lanes(color, b.rgba[c]);
+    }
 }
 
 }  // namespace shadestep::detail

@@ -16,9 +16,17 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
+
+// The span loop is also compiled for AVX2 (GCC on x86-64), run where the CPU has it.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SHADESTEP_SPAN_AVX2 1
+#else
+#define SHADESTEP_SPAN_AVX2 0
+#endif
 
 namespace shadestep {
 
@@ -26,7 +34,6 @@ namespace {
 
 using detail::edge_point;
 using detail::normalize_or_zero;
-using detail::shade_pixel;
 using detail::ShadeContext;
 
 // floor(a / b) and ceil(a / b) for b > 0 in exact integer arithmetic.
@@ -56,6 +63,16 @@ glm::vec4 transform_mad(const glm::mat4& m, const glm::vec4& v) {
         for (int i = 0; i < 4; ++i) r[i] = std::fma(m[c][i], v[c], r[i]);
     return r;
 }
+#if SHADESTEP_SPAN_AVX2
+// The same for CPUs with FMA: std::fma becomes the instruction instead of a call into libm (the
+// fused result is exact-rounded either way, so the same bits).
+[[gnu::target("fma")]] glm::vec4 transform_mad_fma(const glm::mat4& m, const glm::vec4& v) {
+    glm::vec4 r = m[0] * v.x;
+    for (int c = 1; c < 4; ++c)
+        for (int i = 0; i < 4; ++i) r[i] = std::fma(m[c][i], v[c], r[i]);
+    return r;
+}
+#endif
 
 // A vertex in clip space with the attributes that clipping interpolates.
 struct ClipVertex {
@@ -92,9 +109,10 @@ struct Prepared {
 };
 
 // Run f(begin, end) over [0, n) cut into `threads` contiguous ranges, the first on this thread.
+// A range is at least 16384 items long: starting a thread costs more than a shorter one saves.
 template <class F>
 void parallel_ranges(std::size_t n, int threads, F f) {
-    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads), n / 4096 + 1));
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads), n / 16384 + 1));
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < parts; ++t) pool.emplace_back([&f, n, parts, t] { f(n * t / parts, n * (t + 1) / parts); });
     f(0, n / parts);
@@ -106,7 +124,7 @@ struct NullSink {
     static constexpr bool draws = true;     // pixels shaded and written
     void polygon(const PolygonView&) {}
     void scanline(const ScanlineTrace&) {}
-    void pixel(const PixelSample&) {}
+    void pixel(int, bool, Rgba8) {}
     bool stopped() const { return false; }
 };
 
@@ -126,7 +144,7 @@ struct CountingSink {
         ++scanlines;
         pixels += std::size_t(s.x_end - s.x_begin);
     }
-    void pixel(const PixelSample&) {}
+    void pixel(int, bool, Rgba8) {}
     bool stopped() const { return false; }
     std::size_t bytes() const {  // as Recorder::account adds them up
         return polygons * (sizeof(PolygonTrace) + sizeof(Step)) + vertices * sizeof(WindowVertex) +
@@ -157,11 +175,13 @@ public:
         pending_scanline_ = s;
         if (!filter_.column) commit_scanline();
     }
-    void pixel(const PixelSample& p) {
-        if (!scanline_wanted_ || (filter_.column && *filter_.column != p.x)) return;
+    // A fragment: its column, whether it passed the depth test, its colour (the rest of its
+    // PixelSample is re-derived by explain_pixel).
+    void pixel(int x, bool depth_passed, Rgba8 rgba) {
+        if (!scanline_wanted_ || (filter_.column && *filter_.column != x)) return;
         commit_scanline();
         ScanlineTrace& s = rec_.scanlines.back();
-        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanlines.size() - 1), std::uint16_t(p.x), p.depth_passed, p.rgba});
+        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanlines.size() - 1), std::uint16_t(x), depth_passed, rgba});
         rec_.steps.push_back(Step{StepKind::pixel, std::uint32_t(rec_.pixels.size() - 1)});
         ++s.pixel_count;
         account(sizeof(PixelRecord) + sizeof(Step));
@@ -234,13 +254,20 @@ Prepared prepare(const Scene& scene, int threads) {
     ctx.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
 
     const Mesh& mesh = scene.mesh;
+#if SHADESTEP_SPAN_AVX2
+    const bool fma = __builtin_cpu_supports("fma");
+#endif
     pr.positions.resize(mesh.positions.size());
     parallel_ranges(mesh.positions.size(), threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
             const glm::vec4 obj(mesh.positions[i], 1.0f);
             PositionData& d = pr.positions[i];
             d.P = glm::vec3(MV * obj);
+#if SHADESTEP_SPAN_AVX2
+            d.clip = fma ? transform_mad_fma(MVP, obj) : transform_mad(MVP, obj);
+#else
             d.clip = transform_mad(MVP, obj);
+#endif
             d.clip_code = clip_code(d.clip);
             // Perspective division and the viewport for a corner the clipper leaves alone
             // (llvmpipe's fused viewport transform, ndc_to_window); meaningless when w <= 0.
@@ -331,10 +358,22 @@ struct Band {
     }
 };
 
+// A polygon edge that a scanline can cross: rows with y_lo <= yc < y_hi (snapped, fixed point).
+struct ActiveEdge {
+    std::int64_t y_lo = 0, y_hi = 0;
+    std::uint16_t top = 0, bottom = 0;  // its ends, as indices into the polygon's window vertices
+    bool left = false;                  // point 4's edge (else point 5's)
+    bool covers(std::int64_t yc) const { return yc >= y_lo && yc < y_hi; }
+};
+
 class Rasterizer {
 public:
     Rasterizer(const Scene& scene, const Prepared& prepared, Band band)
-        : scene_(scene), ctx_(prepared.ctx), positions_(prepared.positions), vertices_(prepared.vertices), band_(band) {}
+        : scene_(scene), ctx_(prepared.ctx), positions_(prepared.positions), vertices_(prepared.vertices), band_(band) {
+#if SHADESTEP_SPAN_AVX2
+        avx2_ = __builtin_cpu_supports("avx2");
+#endif
+    }
 
     const ShadeContext& context() const { return ctx_; }
 
@@ -391,10 +430,11 @@ private:
         }
         const bool inside = outside_any == 0;  // the usual case: nothing to clip
 
-        // The fast path of a multi-threaded render: a polygon with no row in this thread's band
-        // is left to the others before anything else is computed for it.
-        if constexpr (!Sink::enabled) {
-            if (inside && w_positive && band_.count > 1 && !touches_band()) return;
+        // The fast path: a polygon with no pixel row in this thread's band (between two rows'
+        // centres, or another thread's rows) draws nothing here; nothing else is computed for it.
+        // (Not for a recording, nor for its counting pass: every polygon is recorded.)
+        if constexpr (!Sink::enabled && Sink::draws) {
+            if (inside && w_positive && !touches_band()) return;
         }
 
         // Flat shading: the single evaluation, at a vertex or at the centroid.
@@ -614,12 +654,30 @@ private:
         const std::int64_t half = kSubpixelOne / 2;
         const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
         const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
-        const bool depth_test = scene_.depth_test;
+        if (row_first >= row_end) return;  // no pixel centre row inside (a polygon thinner than a pixel)
 
         // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
         const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
         const bool want_N = Sink::enabled || ctx_.method == Method::phong;
-        const Rgba8 flat_rgba = detail::rgba8(flat_I);
+        detail::Uints flat_rgba{};  // flat: the polygon's colour as written, in every lane
+        if (ctx_.method == Method::flat) {
+            const Rgba8 c = detail::rgba8(flat_I);
+            flat_rgba += std::uint32_t(c.r) | std::uint32_t(c.g) << 8 | std::uint32_t(c.b) << 16 | std::uint32_t(c.a) << 24;
+        }
+
+        // The polygon's edges that can be active (not horizontal), with their ends sorted once:
+        // top = larger y (the deck's 1 and 2 in I4 = w1 I1 + w2 I2). In a counter-clockwise
+        // polygon the edges going down are on the left (point 4).
+        edges_.clear();
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint16_t a = idx[i], b = idx[(i + 1) % n];
+            if (window_[a].y_fixed == window_[b].y_fixed) continue;  // horizontal edges are never active
+            const bool down = window_[a].y_fixed > window_[b].y_fixed;
+            const std::uint16_t top = down ? a : b, bottom = down ? b : a;
+            edges_.push_back(ActiveEdge{window_[bottom].y_fixed, window_[top].y_fixed, top, bottom, down == ccw});
+        }
+        const ActiveEdge* left = nullptr;   // the edges of point 4 and point 5 on the current scanline,
+        const ActiveEdge* right = nullptr;  // kept from row to row while the scanline stays on them
 
         for (std::int64_t row = row_first; row < row_end; ++row) {
             if (sink.stopped()) return;
@@ -628,28 +686,14 @@ private:
                 continue;
             }
             const std::int64_t yc = row * kSubpixelOne + half;
-            // Find the two active edges: their snapped ends straddle the scanline (half-open in y).
-            // In a counter-clockwise polygon the edges going down are on the left (point 4).
-            int left = -1, right = -1;
-            for (std::size_t i = 0; i < n; ++i) {
-                const WindowVertex& a = window_[idx[i]];
-                const WindowVertex& b = window_[idx[(i + 1) % n]];
-                if (a.y_fixed == b.y_fixed) continue;  // horizontal edges are never active
-                const bool down = a.y_fixed > b.y_fixed;
-                const std::int64_t lo = down ? b.y_fixed : a.y_fixed, hi = down ? a.y_fixed : b.y_fixed;
-                if (yc < lo || yc >= hi) continue;
-                (down == ccw ? left : right) = int(i);
+            // The two active edges: their snapped ends straddle the scanline (half-open in y).
+            if (!(left && left->covers(yc) && right && right->covers(yc))) {
+                left = right = nullptr;
+                for (const ActiveEdge& e : edges_)
+                    if (e.covers(yc)) (e.left ? left : right) = &e;
             }
-            if (left < 0 || right < 0) continue;  // unreachable for a convex polygon; never divide by zero
-            auto ends = [&](int e, std::uint16_t* top, std::uint16_t* bottom) {
-                const std::uint16_t a = idx[std::size_t(e)], b = idx[(std::size_t(e) + 1) % n];
-                const bool a_top = window_[a].y_fixed > window_[b].y_fixed;
-                *top = a_top ? a : b;
-                *bottom = a_top ? b : a;
-            };
-            std::uint16_t lt, lb, rt, rb;
-            ends(left, &lt, &lb);
-            ends(right, &rt, &rb);
+            if (!left || !right) continue;  // unreachable for a convex polygon; never divide by zero
+            const std::uint16_t lt = left->top, lb = left->bottom, rt = right->top, rb = right->bottom;
 
             ScanlineTrace s;
             s.polygon = polygon;
@@ -670,36 +714,97 @@ private:
             // Along the scanline: each pixel p between points 4 and 5.
             Rgba8* const color_row = fb.color.data() + fb.index(0, s.y);
             std::uint32_t* const depth_row = fb.depth.data() + fb.index(0, s.y);
+#if SHADESTEP_SPAN_AVX2
+            if (avx2_) {
+                span_avx2(s, flat_rgba, fb.width, color_row, depth_row, sink);
+                continue;
+            }
+#endif
+            span(s, flat_rgba, fb.width, color_row, depth_row, sink);
+        }
+    }
+
+    // Along one scanline: the same steps as shade_pixel, a block of kLanes pixels at a time
+    // (raster_steps.hpp), with the depth test first. The fast path does not shade a block none of
+    // whose fragments passes it (they would not be written); a recording shades every fragment
+    // and hands each to the sink in order: its x, whether it passed, its 8-bit colour (what
+    // explain_pixel re-derives from the scanline). A block reads and writes back its kLanes
+    // pixels of the row whole, a lane that is not drawn (past the span, or behind) keeping what
+    // was there; the last block of a row that would reach past the framebuffer's width goes pixel
+    // by pixel.
+    template <class Sink>
+    void span(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width, Rgba8* color_row,
+              std::uint32_t* depth_row, Sink& sink) {
+        span_steps(s, flat_rgba, width, color_row, depth_row, sink);
+    }
+#if SHADESTEP_SPAN_AVX2
+    template <class Sink>
+    [[gnu::target("avx2")]] void span_avx2(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width,
+                                           Rgba8* color_row, std::uint32_t* depth_row, Sink& sink) {
+        span_steps(s, flat_rgba, width, color_row, depth_row, sink);
+    }
+#endif
+    template <class Sink>
+    [[gnu::always_inline]] void span_steps(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width,
+                                           Rgba8* color_row, std::uint32_t* depth_row, Sink& sink) {
+        using detail::Ints;
+        using detail::Uints;
+        constexpr int kBlock = detail::kLanes;
+        const bool depth_test = scene_.depth_test;
+        const Ints lanes = detail::lane_index();
+        detail::SpanBlock b;
+        auto record = [&](int x0, const Ints& drawn, const Uints& rgba) {
             if constexpr (Sink::enabled) {
-                for (int x = s.x_begin; x < s.x_end; ++x) {
-                    PixelSample p = shade_pixel(ctx_, flat_I, s, x);
-                    p.depth = detail::depth24_of(p.z);
-                    if (depth_test) {
-                        p.depth_passed = p.depth < depth_row[x];  // GL_LESS
-                        if (p.depth_passed) depth_row[x] = p.depth;
-                    }
-                    if (p.depth_passed) color_row[x] = p.rgba;
-                    sink.pixel(p);
-                }
-            } else {
-                // The same steps as shade_pixel, with the depth test first: a fragment that fails it
-                // is not shaded at all (it would not be written). Flat: one colour for the polygon.
-                for (int x = s.x_begin; x < s.x_end; ++x) {
-                    const detail::SpanWeights a = detail::span_weights(s, x);
-                    if (depth_test) {
-                        const std::uint32_t depth = detail::depth24_of(a.z);
-                        if (!(depth < depth_row[x])) continue;  // GL_LESS
-                        depth_row[x] = depth;
-                    }
-                    if (ctx_.method == Method::flat) {
-                        color_row[x] = flat_rgba;
-                        continue;
-                    }
-                    PixelSample p;
-                    detail::shade_at(ctx_, flat_I, s, a, p);
-                    color_row[x] = detail::rgba8(p.color);
+                for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
+                    Rgba8 c;
+                    const std::uint32_t packed = rgba[l];
+                    std::memcpy(static_cast<void*>(&c), &packed, sizeof c);
+                    sink.pixel(x0 + l, drawn[l] != 0, c);
                 }
             }
+        };
+        for (int x0 = s.x_begin; x0 < s.x_end; x0 += kBlock) {
+            detail::block_weights(s, x0, b);
+            Ints drawn = lanes < s.x_end - x0;  // in the span
+            if (x0 + kBlock > width) {  // the row's last pixels: one at a time
+                for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
+                    const std::uint32_t depth = std::uint32_t(b.depth[l]);
+                    const bool pass = !depth_test || depth < depth_row[x0 + l];  // GL_LESS
+                    if (pass && depth_test) depth_row[x0 + l] = depth;
+                    if (!pass) drawn[l] = 0;
+                }
+                if (!Sink::enabled && !detail::any_lane(drawn)) continue;
+                Uints rgba = flat_rgba;
+                if (ctx_.method != Method::flat) {
+                    detail::shade_block(ctx_, s, b);
+                    detail::pack_rgba8(b, rgba);
+                }
+                for (int l = 0; l < kBlock; ++l)
+                    if (drawn[l]) {
+                        const std::uint32_t packed = rgba[l];
+                        std::memcpy(static_cast<void*>(color_row + x0 + l), &packed, sizeof(Rgba8));
+                    }
+                record(x0, drawn, rgba);
+                continue;
+            }
+            if (depth_test) {
+                Ints stored;  // 24-bit values: the signed comparison is the unsigned one
+                std::memcpy(&stored, depth_row + x0, sizeof stored);
+                drawn &= b.depth < stored;  // GL_LESS
+                const Ints depth = drawn ? b.depth : stored;
+                std::memcpy(depth_row + x0, &depth, sizeof depth);
+            }
+            if (!Sink::enabled && !detail::any_lane(drawn)) continue;
+            Uints rgba = flat_rgba;
+            if (ctx_.method != Method::flat) {
+                detail::shade_block(ctx_, s, b);
+                detail::pack_rgba8(b, rgba);
+            }
+            Uints stored;
+            std::memcpy(&stored, static_cast<const void*>(color_row + x0), sizeof stored);
+            const Uints written = drawn ? rgba : stored;
+            std::memcpy(static_cast<void*>(color_row + x0), &written, sizeof written);
+            record(x0, drawn, rgba);
         }
     }
 
@@ -722,11 +827,15 @@ private:
     const std::vector<PositionData>& positions_;
     const std::vector<VertexData>& vertices_;
     Band band_;
+#if SHADESTEP_SPAN_AVX2
+    bool avx2_ = false;  // the span loop's AVX2 build can run here
+#endif
     std::uint32_t polygon_counter_ = 0;
     // Buffers reused across polygons: no allocation per polygon once warmed up.
     std::vector<ClipVertex> clip_a_, clip_b_;
     std::vector<WindowVertex> window_;
     std::vector<std::uint16_t> index_;
+    std::vector<ActiveEdge> edges_;
     std::vector<std::uint32_t> corner_order_;
     std::vector<std::uint32_t> corner_vertex_;
 };
@@ -757,6 +866,22 @@ Framebuffer render(const Scene& scene, RenderControl* control) { return render(s
 
 namespace {
 
+// glClear of one row of the colour and depth buffers, kLanes pixels per store.
+void clear_row(Rgba8* color, std::uint32_t* depth, int width, Rgba8 clear) {
+    std::uint32_t c = 0;
+    std::memcpy(&c, static_cast<const void*>(&clear), sizeof c);
+    const detail::Uints colors = detail::Uints{} + c, depths = detail::Uints{} + kDepthClear;
+    int x = 0;
+    for (; x + detail::kLanes <= width; x += detail::kLanes) {
+        std::memcpy(static_cast<void*>(color + x), &colors, sizeof colors);
+        std::memcpy(depth + x, &depths, sizeof depths);
+    }
+    for (; x < width; ++x) {
+        color[x] = clear;
+        depth[x] = kDepthClear;
+    }
+}
+
 // The fast path into fb (of the window's size); `clear`: glClear first, each band its own rows.
 void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& options, RenderControl* control) {
     const Viewport& vp = scene.viewport;
@@ -770,8 +895,7 @@ void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& 
         if (clear) {  // the rows below the viewport belong to band 0
             for (int row = 0; row < fb.height; ++row) {
                 if (row >= vp.y ? !band.owns(row) : index != 0) continue;
-                std::fill_n(fb.color.begin() + std::ptrdiff_t(fb.index(0, row)), fb.width, clear_rgba);
-                std::fill_n(fb.depth.begin() + std::ptrdiff_t(fb.index(0, row)), fb.width, kDepthClear);
+                clear_row(fb.color.data() + fb.index(0, row), fb.depth.data() + fb.index(0, row), fb.width, clear_rgba);
             }
         }
         Rasterizer rasterizer(scene, prepared, band);
@@ -801,9 +925,18 @@ void render_into(Framebuffer& fb, const Scene& scene, const RenderOptions& optio
     draw(fb, reuse, scene, options, control);
 }
 
-Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
-    Traced out;
-    out.image = make_framebuffer(scene);
+std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter,
+                                             RenderControl* control) {
+    const Viewport& vp = scene.viewport;
+    Framebuffer& fb = out.image;
+    const int width = vp.x + vp.width, height = vp.y + vp.height;
+    if (fb.width == width && fb.height == height && fb.color.size() == std::size_t(width) * std::size_t(height) &&
+        fb.depth.size() == fb.color.size()) {
+        std::fill(fb.color.begin(), fb.color.end(), to_rgba8(scene.clear_color));
+        std::fill(fb.depth.begin(), fb.depth.end(), kDepthClear);
+    } else {
+        fb = make_framebuffer(scene);
+    }
     Recording& rec = out.recording;
     rec.method = scene.shading.method;
     rec.shading = scene.shading;
@@ -811,14 +944,28 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, Rend
     rec.lights = scene.lights;
     rec.light_model = scene.light_model;
     rec.material = scene.material;
+    // Emptied, their memory kept.
+    rec.polygons.clear();
+    rec.vertices.clear();
+    rec.scanlines.clear();
+    rec.pixels.clear();
+    rec.steps.clear();
+    auto fail = [&](InputError e) {
+        rec.polygons.clear();
+        rec.vertices.clear();
+        rec.scanlines.clear();
+        rec.pixels.clear();
+        rec.steps.clear();
+        return std::optional<InputError>(std::move(e));
+    };
     const Prepared prepared = prepare(scene, 1);
     const bool everything = !filter.polygon && !filter.row && !filter.column;
     if (everything) {
         // Count first (the recording then holds every polygon, scanline and pixel counted).
         CountingSink count;
         Rasterizer counter(scene, prepared, Band{scene.viewport.y, 1, 0});
-        if (!counter.run(out.image, count, control)) return InputError{scene.name, "", "cancelled"};
-        if (count.bytes() > filter.max_bytes) return over_cap(scene, filter);
+        if (!counter.run(fb, count, control)) return fail(InputError{scene.name, "", "cancelled"});
+        if (count.bytes() > filter.max_bytes) return fail(over_cap(scene, filter));
         rec.polygons.reserve(count.polygons);
         rec.vertices.reserve(count.vertices);
         rec.scanlines.reserve(count.scanlines);
@@ -827,8 +974,14 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, Rend
     }
     Rasterizer rasterizer(scene, prepared, Band{scene.viewport.y, 1, 0});
     Recorder recorder(rec, filter);
-    if (!rasterizer.run(out.image, recorder, control)) return InputError{scene.name, "", "cancelled"};
-    if (recorder.stopped()) return over_cap(scene, filter);
+    if (!rasterizer.run(fb, recorder, control)) return fail(InputError{scene.name, "", "cancelled"});
+    if (recorder.stopped()) return fail(over_cap(scene, filter));
+    return std::nullopt;
+}
+
+Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
+    Traced out;
+    if (std::optional<InputError> error = render_traced_into(out, scene, filter, control)) return std::move(*error);
     return out;
 }
 
