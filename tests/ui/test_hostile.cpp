@@ -12,6 +12,7 @@
 #include <imgui_internal.h>
 
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -224,6 +225,14 @@ TEST_F(UiHostile, AMissingOrBrokenFontFallsBackToTheBuiltInFontWithAWarning) {
     std::filesystem::create_directories(dir);
     const std::filesystem::path fake_magic = scratch("fake-magic.ttf");  // right tag, garbage tables
     write(fake_magic, std::string("\x00\x01\x00\x00", 4) + std::string(4092, '\x7f'));
+    // A real font cut in half: its directory lists tables past the end of the file.
+    const std::filesystem::path truncated = scratch("truncated.ttf");
+    {
+        std::ifstream in(FontOptions{}.sans, std::ios::binary);
+        const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_GT(whole.size(), 100000u);
+        write(truncated, whole.substr(0, whole.size() / 2));
+    }
     struct Case {
         std::filesystem::path sans, mono;
         const char* expect;
@@ -233,7 +242,8 @@ TEST_F(UiHostile, AMissingOrBrokenFontFallsBackToTheBuiltInFontWithAWarning) {
         {FontOptions{}.sans, garbage, "is not a TrueType/OpenType font"},
         {empty, empty, "implausible size"},
         {dir, missing, "not found"},
-        {fake_magic, FontOptions{}.mono, "font"},
+        {fake_magic, FontOptions{}.mono, "is not a TrueType/OpenType font"},
+        {FontOptions{}.sans, truncated, "is not a TrueType/OpenType font"},
     };
     for (const Case& c : cases) {
         for (float scale : {1.0f, 2.5f}) {

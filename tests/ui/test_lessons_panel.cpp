@@ -310,6 +310,50 @@ TEST_F(LessonPanelHeadless, TheFontsHaveEveryCharacterOfTheLessons) {
     EXPECT_GT(checked, 500u);  // accents, Σ, −, ·
 }
 
+TEST_F(LessonPanelHeadless, AProfileStepSetsTheMachPanelsRowOrLine) {
+    // Lesson 08's profile steps are horizontal: the Mach panel plots that row between the ends.
+    // The same lesson with one step's line made diagonal: the panel runs along the line, from
+    // pixel centre to pixel centre.
+    const fs::path original = lessons_dir() / "08-mach-bands.json";
+    std::ifstream in(original);
+    nlohmann::json j = nlohmann::json::parse(in);
+    std::size_t k = 0;
+    while (k < j["steps"].size() && !(j["steps"][k].contains("show") && j["steps"][k]["show"].contains("profile"))) ++k;
+    ASSERT_LT(k, j["steps"].size()) << "lesson 08 has no profile step";
+    const nlohmann::json from = j["steps"][k]["show"]["profile"]["from"];
+    const nlohmann::json to = j["steps"][k]["show"]["profile"]["to"];
+    ASSERT_EQ(from[1], to[1]);
+
+    Session session;
+    AppState state;
+    LessonPlayer player;
+    ASSERT_TRUE(player.open(original, k, session, &state).ok());
+    EXPECT_FALSE(state.mach.along_line);
+    EXPECT_FALSE(state.mach.follow_scanline);
+    EXPECT_EQ(state.mach.row, from[1].get<int>());
+    EXPECT_EQ(state.mach.x_min, std::min(from[0].get<int>(), to[0].get<int>()));
+    EXPECT_EQ(state.mach.x_max, std::max(from[0].get<int>(), to[0].get<int>()) + 1);
+
+    const int y1 = from[1].get<int>() / 2;
+    j["steps"][k]["show"]["profile"]["to"] = {to[0].get<int>(), y1};
+    const fs::path diagonal = out_dir() / "08-mach-bands-diagonal.json";
+    std::ofstream(diagonal) << j.dump(2);
+    ASSERT_TRUE(player.open(diagonal, k, session, &state).ok());
+    EXPECT_TRUE(state.mach.along_line);
+    EXPECT_EQ(state.mach.line.ax, from[0].get<int>() + 0.5);
+    EXPECT_EQ(state.mach.line.ay, from[1].get<int>() + 0.5);
+    EXPECT_EQ(state.mach.line.bx, to[0].get<int>() + 0.5);
+    EXPECT_EQ(state.mach.line.by, y1 + 0.5);
+    WorkspaceCache cache;
+    session.wait_idle();
+    frames(session, state, cache, player, 2);
+    EXPECT_TRUE(state.mach.along_line);  // drawing the panel keeps the line
+
+    // Back on a step without a profile: the panel follows the scanline again, along no line.
+    ASSERT_TRUE(player.open(original, 0, session, &state).ok());
+    EXPECT_FALSE(state.mach.along_line);
+}
+
 TEST_F(LessonPanelHeadless, SwitchingLessonsDuringPlaybackAndMidRender) {
     Session session(headless_ui::gl_reference_renderer());
     AppState state;

@@ -210,12 +210,19 @@ bool LessonPlayer::apply(std::size_t k, Session& session, AppState* state) {
     state->stage.zoom = 0.0f;
     state->stage.follow = true;
     state->stage.fitted_polygon.reset();
-    // The profile line (the Mach panel plots rows: the line's row, between its ends).
+    // The profile line: a horizontal one is its row between its ends; any other runs along the
+    // line between the two pixels' centres.
+    state->mach.along_line = false;
     if (focus == FocusKind::profile) {
         state->mach.follow_scanline = false;
         state->mach.row = step.show.y;
         state->mach.x_min = std::min(step.show.x, step.show.x1);
         state->mach.x_max = std::max(step.show.x, step.show.x1) + 1;
+        if (step.show.y != step.show.y1) {
+            state->mach.along_line = true;
+            state->mach.line = ProfileLine{step.show.x + 0.5, step.show.y + 0.5, step.show.x1 + 0.5, step.show.y1 + 0.5};
+            state->mach.x_min = state->mach.x_max = 0;
+        }
     } else {
         state->mach.follow_scanline = true;
         state->mach.x_min = state->mach.x_max = 0;

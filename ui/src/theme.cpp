@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,10 +15,43 @@ namespace shadestep::ui {
 namespace {
 constexpr std::uintmax_t kMaxFontBytes = 64u << 20;  // DejaVu is under 1 MB; a CJK font ~20 MB
 
-// sfnt version tags: TrueType 0x00010000 or 'true', OpenType 'OTTO', a collection 'ttcf'.
+std::uint32_t be32(const std::vector<char>& d, std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(d[at + i]);
+    return v;
+}
+
+// A font stb_truetype can be handed: an sfnt whose table directory and every table it lists lie
+// inside the file, with the tables stb_truetype reads. (stb_truetype trusts the directory and
+// reads out of bounds on a file whose directory is garbage.) Version tags: TrueType 0x00010000
+// or 'true', OpenType 'OTTO'; a collection ('ttcf') is checked through its first font.
 bool looks_like_font(const std::vector<char>& d) {
-    auto tag = [&](const char* t) { return std::memcmp(d.data(), t, 4) == 0; };
-    return tag("\x00\x01\x00\x00") || tag("true") || tag("OTTO") || tag("ttcf");
+    if (d.size() < 12) return false;
+    auto tag_at = [&](std::size_t at, const char* t) { return std::memcmp(d.data() + at, t, 4) == 0; };
+    std::size_t font = 0;
+    if (tag_at(0, "ttcf")) {
+        if (d.size() < 16 || be32(d, 8) == 0) return false;
+        font = be32(d, 12);
+        if (font > d.size() - 12) return false;
+    }
+    if (!(tag_at(font, "\x00\x01\x00\x00") || tag_at(font, "true") || tag_at(font, "OTTO"))) return false;
+    const std::size_t tables = (static_cast<unsigned char>(d[font + 4]) << 8) | static_cast<unsigned char>(d[font + 5]);
+    if (tables == 0 || font + 12 + 16 * tables > d.size()) return false;
+    bool cmap = false, head = false, hhea = false, hmtx = false, maxp = false, glyf = false, loca = false, cff = false;
+    for (std::size_t i = 0; i < tables; ++i) {
+        const std::size_t rec = font + 12 + 16 * i;
+        const std::uint64_t offset = be32(d, rec + 8), length = be32(d, rec + 12);
+        if (offset + length > d.size()) return false;
+        cmap = cmap || tag_at(rec, "cmap");
+        head = head || tag_at(rec, "head");
+        hhea = hhea || tag_at(rec, "hhea");
+        hmtx = hmtx || tag_at(rec, "hmtx");
+        maxp = maxp || tag_at(rec, "maxp");
+        glyf = glyf || tag_at(rec, "glyf");
+        loca = loca || tag_at(rec, "loca");
+        cff = cff || tag_at(rec, "CFF ");
+    }
+    return cmap && head && hhea && hmtx && maxp && ((glyf && loca) || cff);
 }
 }  // namespace
 
