@@ -74,6 +74,7 @@ std::optional<ui::Key> key_of(int glfw_key) {
         case GLFW_KEY_K: return Key::previous_lesson;
         case GLFW_KEY_E: return Key::language;
         case GLFW_KEY_H: return Key::toggle_lesson;
+        case GLFW_KEY_TAB: return Key::keyboard_controls;
         default: return std::nullopt;
     }
 }
@@ -97,6 +98,9 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods)
     auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
     if (app == nullptr || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
     if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
+    // Tab handed the keyboard to the widgets: every other key is ImGui's navigation (its GLFW
+    // callback, chained after this one, receives it).
+    if (app->state.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F11) return;
     if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
         app->state.show_help = !app->state.show_help;
         return;

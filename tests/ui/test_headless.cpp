@@ -7,6 +7,8 @@
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <chrono>
@@ -272,7 +274,7 @@ TEST_F(UiHeadless, InspectorExplainsTheGaussiansDeckVertexNormals) {
     }
 }
 
-TEST_F(UiHeadless, JAndKScrollTheInspectorAndTheMachPanelFromTheKeyboard) {
+TEST_F(UiHeadless, JAndUScrollTheInspectorAndTheMachPanelFromTheKeyboard) {
     Session session;
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
     session.wait_idle();
@@ -302,6 +304,75 @@ TEST_F(UiHeadless, JAndKScrollTheInspectorAndTheMachPanelFromTheKeyboard) {
         frames(session, state, cache, 3);
         EXPECT_EQ(y, 0.0f);
     }
+}
+
+TEST_F(UiHeadless, TabHandsTheKeyboardToTheWidgetsAndBack) {
+    // A lecturer with only a keyboard: Tab, then ImGui's navigation reaches the scene controls and
+    // changes one; the stepping keys wait meanwhile; Tab again gives them back.
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+    session.wait_idle();
+    AppState state;
+    WorkspaceCache cache;
+    frames(session, state, cache, 2);
+    ASSERT_EQ(parse_key_name("Tab"), Key::keyboard_controls);
+    // ImGui's keys, as its GLFW backend maps them in the window app (without a map, keyboard
+    // navigation stays off: ImGui would assert). Down to the next widget, Space to activate it,
+    // Right to change a slider, Esc to leave it.
+    ImGui::SetCurrentContext(ui_->imgui());
+    ImGuiIO& io = ImGui::GetIO();
+    enum { kDown = 1, kSpace, kRight, kEscape };
+    io.KeyMap[ImGuiKey_DownArrow] = kDown;
+    io.KeyMap[ImGuiKey_Space] = kSpace;
+    io.KeyMap[ImGuiKey_RightArrow] = kRight;
+    io.KeyMap[ImGuiKey_Escape] = kEscape;
+    state.panels.controls = false;
+    state.pending_keys.push_back(Key::keyboard_controls);
+    frames(session, state, cache, 2);
+    ImGui::SetCurrentContext(ui_->imgui());
+    EXPECT_TRUE(state.keyboard_controls);
+    EXPECT_TRUE(state.panels.controls) << "Tab shows the controls it hands the keyboard to";
+    EXPECT_NE(io.ConfigFlags & ImGuiConfigFlags_NavEnableKeyboard, 0);
+    ASSERT_NE(ImGui::GetCurrentContext()->NavWindow, nullptr);
+    EXPECT_STREQ(ImGui::GetCurrentContext()->NavWindow->Name, "Scene controls");
+
+    // The stepping keys are ignored while the widgets have the keyboard.
+    const std::size_t step = state.step;
+    state.pending_keys = {Key::right, Key::right, Key::down, Key::end};
+    frames(session, state, cache, 2);
+    EXPECT_EQ(state.step, step);
+
+    auto press = [&](int key) {
+        io.KeysDown[key] = true;
+        frames(session, state, cache, 1);
+        ImGui::SetCurrentContext(ui_->imgui());
+        io.KeysDown[key] = false;
+        frames(session, state, cache, 1);
+        ImGui::SetCurrentContext(ui_->imgui());
+    };
+    const SceneControls before = session.controls();
+    std::set<ImGuiID> visited;
+    for (int i = 0; i < 40 && session.controls() == before; ++i) {
+        press(kDown);
+        visited.insert(ImGui::GetCurrentContext()->NavId);
+        press(kSpace);
+        for (int r = 0; r < 3; ++r) press(kRight);
+        press(kEscape);
+    }
+    EXPECT_GE(visited.size(), 2u) << "Down moves between widgets";
+    EXPECT_FALSE(session.controls() == before) << "a control changed from the keyboard alone";
+    EXPECT_EQ(state.step, step);
+
+    // Tab again: stepping is back, ImGui's navigation is off.
+    state.pending_keys = {Key::keyboard_controls, Key::right};
+    frames(session, state, cache, 2);
+    ImGui::SetCurrentContext(ui_->imgui());
+    EXPECT_FALSE(state.keyboard_controls);
+    EXPECT_EQ(io.ConfigFlags & ImGuiConfigFlags_NavEnableKeyboard, 0);
+    io.KeyMap[ImGuiKey_DownArrow] = io.KeyMap[ImGuiKey_Space] = io.KeyMap[ImGuiKey_RightArrow] = io.KeyMap[ImGuiKey_Escape] = -1;
+    session.wait_idle();
+    frames(session, state, cache, 1);
+    EXPECT_GT(state.step, step) << "Right steps again";
 }
 
 TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {

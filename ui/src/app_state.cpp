@@ -26,6 +26,7 @@ constexpr KeyName kKeyNames[] = {
     {"S", Key::save_state}, {"F11", Key::fullscreen}, {"J", Key::scroll_down}, {"U", Key::scroll_up},
     {"Enter", Key::next_lesson_step}, {"Backspace", Key::previous_lesson_step}, {"L", Key::next_lesson},
     {"K", Key::previous_lesson}, {"E", Key::language}, {"H", Key::toggle_lesson},
+    {"Tab", Key::keyboard_controls},
 };
 
 }  // namespace
@@ -48,7 +49,7 @@ Result<std::vector<Key>> parse_key_list(std::string_view list) {
         while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
         if (!item.empty()) {
             const std::optional<Key> k = parse_key_name(item);
-            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, J, U, Enter, Backspace, L, K, E, H)"};
+            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, J, U, Enter, Backspace, L, K, E, H, Tab)"};
             keys.push_back(*k);
         }
         start = end + 1;
@@ -80,6 +81,7 @@ std::vector<KeyHelp> key_help() {
         {"S", "save the state file (with the lesson, step and language)"},
         {"F11", "fullscreen"},
         {"J / U", "scroll the inspector (Step), the values (Compare), the plots (Mach bands) down / up"},
+        {"Tab", "keyboard on the panels' widgets (arrows move and change, Space activates, Esc backs out) / back to stepping"},
         {"mouse", "wheel zooms, drag pans, click a pixel to jump to its step"},
     };
 }
@@ -162,6 +164,11 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         }
         case Key::language: s->lang = s->lang == Language::pt ? Language::en : Language::pt; break;
         case Key::toggle_lesson: s->panels.lesson = !s->panels.lesson; break;
+        case Key::keyboard_controls:
+            s->keyboard_controls = !s->keyboard_controls;
+            if (s->keyboard_controls) s->panels.controls = true;  // something to drive
+            s->message = s->keyboard_controls ? "keyboard on the widgets: arrows, Space, Esc; Tab returns to stepping" : "";
+            break;
         case Key::next_lesson_step:
         case Key::previous_lesson_step:
         case Key::next_lesson:

@@ -100,8 +100,10 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     const Traced* traced = snap.traced.get();
     const Recording* rec = traced ? &traced->recording : nullptr;
 
-    // Keys queued by the app.
+    // Keys queued by the app. While the keyboard drives the widgets (Tab), only Tab and F11 are
+    // the app's: the others are ImGui's navigation keys.
     for (Key k : s->pending_keys) {
+        if (s->keyboard_controls && k != Key::keyboard_controls && k != Key::fullscreen) continue;
         if (k == Key::save_state) {
             const std::filesystem::path path = s->state_path.empty() ? std::filesystem::path("shadestep-state.json") : s->state_path;
             const Result<bool> r = save_state_file(path, *s, session.path(), session.controls());
@@ -118,6 +120,17 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     }
     s->pending_keys.clear();
     if (lesson != nullptr) lesson->update(session, s);
+    ImGuiIO& io = ImGui::GetIO();
+    // ImGui asserts when keyboard navigation is on without a key map (a headless renderer has none).
+    if (s->keyboard_controls && io.KeyMap[ImGuiKey_Space] != -1) io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+    else io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
+    // Tab just pressed: the controls take the focus, this frame and the next (a window that
+    // appears for the first time this frame takes the focus after them).
+    if (s->keyboard_controls && !cache->keyboard_controls) cache->focus_controls = 2;
+    if (!s->keyboard_controls) cache->focus_controls = 0;
+    cache->keyboard_controls = s->keyboard_controls;
+    const bool focus_controls = cache->focus_controls > 0;
+    if (focus_controls) --cache->focus_controls;
 
     // Playback and the step's bounds.
     if (rec != nullptr) {
@@ -143,6 +156,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     if (s->panels.controls) {
         const float w = std::clamp(ds.x * 0.22f, font * 15.0f, font * 24.0f);
         place(ImVec2(0, top), ImVec2(w, ds.y - top));
+        if (focus_controls) ImGui::SetNextWindowFocus();
         ImGui::Begin("Scene controls", nullptr, kFixed);
         SceneControls c = session.controls();
         if (snap.scene) ImGui::TextWrapped("%s", snap.scene->name.c_str());

@@ -47,10 +47,11 @@ enum class Key {
     next_lesson, previous_lesson,      // L, K: the next / previous lesson in lessons/
     language,                          // E: pt-BR <-> English
     toggle_lesson,                     // H: show / hide the lesson panel
+    keyboard_controls,                 // Tab: the keyboard drives the panels' widgets, or stepping
 };
 // "Right", "Left", "Up", "Down", "Space", "PageUp", "PageDown", "Home", "End", "N", "B", "G",
 // "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11",
-// "J", "U", "Enter", "Backspace", "L", "K", "E", "H".
+// "J", "U", "Enter", "Backspace", "L", "K", "E", "H", "Tab".
 std::optional<Key> parse_key_name(std::string_view name);
 // "Right,Right,Space": every name must parse (error names the bad one).
 Result<std::vector<Key>> parse_key_list(std::string_view list);
@@ -74,6 +75,10 @@ struct AppState {
     float scale = 1.0f;             // font/UI scale 1..3 (fonts rebuilt at this size)
     bool fullscreen = false;        // the window app follows it (F11)
     bool show_help = false;         // key table
+    // Tab: the keyboard drives the panels' widgets (ImGui's keyboard navigation: arrows move
+    // between widgets and change a slider, Space / Enter activate, Esc backs out) instead of the
+    // stepping keys, which are ignored until Tab (or Esc on no widget) returns. Not saved.
+    bool keyboard_controls = false;
     std::filesystem::path state_path;  // where S saves ("" = shadestep-state.json in the cwd)
     std::string message;            // one status line (saved to..., errors)
     std::vector<Key> pending_keys;  // queued by the app, consumed by Workspace

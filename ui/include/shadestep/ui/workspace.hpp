@@ -30,6 +30,8 @@ struct WorkspaceCache {
     const Framebuffer* diff_source = nullptr;
     std::string diff_summary;
     float toolbar_height = 0.0f;  // last frame's
+    bool keyboard_controls = false;  // last frame's AppState::keyboard_controls
+    int focus_controls = 0;          // frames left to give the controls the focus (Tab just pressed)
 };
 
 // With a lesson player, a lesson panel on the right (when a lesson is open and panels.lesson),
