@@ -4,6 +4,7 @@
 #include "shadestep/headless_ui/headless_ui.hpp"
 #include "shadestep/ui/scene_doc.hpp"
 #include "shadestep/ui/workspace.hpp"
+#include "headless_suite.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -21,43 +22,11 @@ namespace {
 
 constexpr int kW = 1280, kH = 800;
 
-std::filesystem::path out_dir() {
-    const std::filesystem::path d(SHADESTEP_UI_TEST_OUT);
-    std::filesystem::create_directories(d);
-    return d;
-}
+using testing::distinct_colours;
+using testing::out_dir;
 
-class UiHeadless : public ::testing::Test {
+class UiHeadless : public testing::HeadlessSuite<kW, kH> {
 protected:
-    static void SetUpTestSuite() {
-        auto h = headless_ui::HeadlessUi::create(kW, kH);
-        ASSERT_TRUE(h.ok()) << h.error().message();
-        ui_ = std::move(*h).release();
-        const std::string warning = ui_->set_fonts(FontOptions{});
-        EXPECT_EQ(warning, "");
-    }
-    static void TearDownTestSuite() {
-        delete ui_;
-        ui_ = nullptr;
-    }
-
-    // Run `frames` frames of the workspace; the last one's pixels.
-    Framebuffer frames(Session& session, AppState& state, WorkspaceCache& cache, int n = 2) {
-        if (state.fonts_dirty) {
-            apply_theme(state.presentation, state.scale);
-            FontOptions fo;
-            fo.scale = state.scale;
-            EXPECT_EQ(ui_->set_fonts(fo), "");
-            state.fonts_dirty = false;
-        }
-        Framebuffer last;
-        for (int i = 0; i < n; ++i) {
-            Result<Framebuffer> f = ui_->frame(kW, kH, [&] { Workspace(session, &state, ui_->textures(), &cache); });
-            EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().message());
-            if (f.ok()) last = std::move(*f);
-        }
-        return last;
-    }
     static void save(const Framebuffer& f, const std::string& name) {
         const Result<bool> w = io::write_png(out_dir() / name, f);
         EXPECT_TRUE(w.ok());
@@ -67,15 +36,7 @@ protected:
         const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
         return f.at(x, f.height - 1 - y);
     }
-    static std::size_t distinct_colours(const Framebuffer& f) {
-        std::set<std::uint32_t> s;
-        for (const Rgba8& c : f.color) s.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
-        return s.size();
-    }
-
-    static headless_ui::HeadlessUi* ui_;
 };
-headless_ui::HeadlessUi* UiHeadless::ui_ = nullptr;
 
 // Compare every written pixel whose cell centre is on the canvas with the core's framebuffer.
 struct CellCheck {

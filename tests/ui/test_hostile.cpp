@@ -5,6 +5,7 @@
 // test proves that, which is what makes "the other tests pass" mean "no assertion fired".
 #include "shadestep/headless_ui/headless_ui.hpp"
 #include "shadestep/ui/workspace.hpp"
+#include "headless_suite.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -50,18 +51,10 @@ TEST(UiHostileDeathTest, ImGuiAssertionsAbortSoTheyCannotPassSilently) {
     EXPECT_DEATH(end_one_too_many(), "End\\(\\) too many times|Assertion");
 }
 
-class UiHostile : public ::testing::Test {
+using testing::distinct_colours;
+
+class UiHostile : public testing::HeadlessSuite<kW, kH> {
 protected:
-    static void SetUpTestSuite() {
-        auto h = headless_ui::HeadlessUi::create(kW, kH);
-        ASSERT_TRUE(h.ok()) << h.error().message();
-        ui_ = std::move(*h).release();
-        EXPECT_EQ(ui_->set_fonts(FontOptions{}), "");
-    }
-    static void TearDownTestSuite() {
-        delete ui_;
-        ui_ = nullptr;
-    }
     void TearDown() override {
         ui_->set_mouse(-1, -1, false);
         ui_->set_fonts(FontOptions{});
@@ -71,15 +64,7 @@ protected:
     static Result<Framebuffer> frame(Session& session, AppState& state, WorkspaceCache& cache, int w, int h) {
         return ui_->frame(w, h, [&] { Workspace(session, &state, ui_->textures(), &cache); });
     }
-    static std::size_t distinct_colours(const Framebuffer& f) {
-        std::set<std::uint32_t> s;
-        for (const Rgba8& c : f.color) s.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
-        return s.size();
-    }
-
-    static headless_ui::HeadlessUi* ui_;
 };
-headless_ui::HeadlessUi* UiHostile::ui_ = nullptr;
 
 TEST_F(UiHostile, ResizedTo1x1AndBackOnEveryTabAndMode) {
     for (const char* scene : {"deck-triangle.json", "deck-gaussian-40.json"}) {

@@ -11,6 +11,7 @@
 #include "shadestep/ui/stepping.hpp"
 #include "shadestep/ui/theme.hpp"
 #include "shadestep/ui/workspace.hpp"
+#include "headless_suite.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -32,40 +33,16 @@ constexpr int kW = 1280, kH = 800;
 
 fs::path lessons_dir() { return fs::path(SHADESTEP_LESSONS); }
 
-fs::path out_dir() {
-    const fs::path d(SHADESTEP_UI_TEST_OUT);
-    fs::create_directories(d);
-    return d;
-}
+using testing::out_dir;
 
-class LessonPanelHeadless : public ::testing::Test {
+class LessonPanelHeadless : public testing::HeadlessSuite<1920, 1080> {
 protected:
-    static void SetUpTestSuite() {
-        auto h = headless_ui::HeadlessUi::create(1920, 1080);
-        ASSERT_TRUE(h.ok()) << h.error().message();
-        ui_ = std::move(*h).release();
-        EXPECT_EQ(ui_->set_fonts(FontOptions{}), "");
-    }
-    static void TearDownTestSuite() {
-        delete ui_;
-        ui_ = nullptr;
-    }
     // n frames of the workspace with the lesson player; the text the last one drew, read back
     // from its draw lists (every glyph quad mapped to its character through the font atlas).
     std::string frames(Session& session, AppState& state, WorkspaceCache& cache, LessonPlayer& player, int n = 2,
                        Framebuffer* last = nullptr, int w = kW, int h = kH) {
-        if (state.fonts_dirty) {
-            apply_theme(state.presentation, state.scale);
-            FontOptions fo;
-            fo.scale = state.scale;
-            EXPECT_EQ(ui_->set_fonts(fo), "");
-            state.fonts_dirty = false;
-        }
-        for (int i = 0; i < n; ++i) {
-            Result<Framebuffer> f = ui_->frame(w, h, [&] { Workspace(session, &state, ui_->textures(), &cache, &player); });
-            EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().message());
-            if (f.ok() && last != nullptr) *last = std::move(*f);
-        }
+        Framebuffer f = HeadlessSuite::frames(session, state, cache, n, &player, w, h);
+        if (last != nullptr) *last = std::move(f);
         return drawn_text();
     }
     // The characters drawn in the last frame, without spaces (a space draws no quad), in order.
@@ -94,9 +71,7 @@ protected:
         }
         return out;
     }
-    static headless_ui::HeadlessUi* ui_;
 };
-headless_ui::HeadlessUi* LessonPanelHeadless::ui_ = nullptr;
 
 // The first line of a text, at most n bytes, cut at a UTF-8 boundary, without its spaces (as
 // drawn_text() reads the screen).

@@ -70,6 +70,40 @@ bool stage_needs_texture(const StageView& v, const Framebuffer& image) {
     return w * h > 10000.0;
 }
 
+// What the panels draw, from the session's snapshot and the uploaded textures (the window's
+// workspace and the export's figures build them alike).
+StageData stage_data(const Traced* traced, const AppState& s, const WorkspaceCache& cache) {
+    StageData data;
+    data.traced = traced;
+    data.partial = traced ? &cache.partial.image() : nullptr;
+    data.step = s.step;
+    data.partial_texture = cache.partial_texture;
+    return data;
+}
+
+CompareData compare_data(const Snapshot& snap, const WorkspaceCache& cache) {
+    CompareData d;
+    d.snapshot = &snap;
+    d.images = cache.images;
+    d.reference = cache.reference;
+    d.diff = cache.diff;
+    d.diff_image = cache.diff ? snap.diff.get() : nullptr;
+    d.diff_summary = cache.diff_summary;
+    return d;
+}
+
+MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step, const WorkspaceCache& cache) {
+    MachData d;
+    d.snapshot = &snap;
+    d.images = cache.images;
+    if (rec) {
+        const StepContext ctx = context_of(*rec, step);
+        if (ctx.scanline) d.current_row = rec->scanlines[*ctx.scanline].y;
+        if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
+    }
+    return d;
+}
+
 void help_window(AppState* s) {
     if (!s->show_help) return;
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
@@ -211,16 +245,12 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
                 next(buf, 0);
                 ImGui::TextUnformatted(buf);
             }
-            StageData data;
-            data.traced = traced;
-            data.partial = traced ? &cache->partial.image() : nullptr;
-            data.step = s->step;
             if (traced && stage_needs_texture(s->stage, traced->image) && cache->partial_uploaded != cache->partial.revision() &&
                 (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
                 cache->partial_texture = textures.upload("partial", cache->partial.image());
                 cache->partial_uploaded = cache->partial.revision();
             }
-            data.partial_texture = cache->partial_texture;
+            const StageData data = stage_data(traced, *s, *cache);
             if (!traced && !snap.trace_error.empty()) {
                 ImGui::TextWrapped("No recording: %s", snap.trace_error.c_str());
             }
@@ -246,28 +276,13 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     } else if (s->tab == Tab::compare) {
         place(main_pos, main_size);
         ImGui::Begin("Compare", nullptr, kFixed);
-        CompareData d;
-        d.snapshot = &snap;
-        d.images = cache->images;
-        d.reference = cache->reference;
-        d.diff = cache->diff;
-        d.diff_image = cache->diff ? snap.diff.get() : nullptr;
-        d.diff_summary = cache->diff_summary;
-        ComparePanel(d, &s->compare);
+        ComparePanel(compare_data(snap, *cache), &s->compare);
         ImGui::End();
     } else {
         place(main_pos, main_size);
         ImGui::Begin("Mach bands", nullptr, kFixed);
-        MachData d;
-        d.snapshot = &snap;
-        d.images = cache->images;
-        if (rec) {
-            const StepContext ctx = context_of(*rec, s->step);
-            if (ctx.scanline) d.current_row = rec->scanlines[*ctx.scanline].y;
-            if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
-        }
         s->mach.compact = s->presentation;
-        MachPanel(d, &s->mach);
+        MachPanel(mach_data(snap, rec, s->step, *cache), &s->mach);
         ImGui::End();
     }
     help_window(s);
@@ -303,39 +318,12 @@ void FigureFrame(Figure figure, Session& session, AppState* s, TextureStore& tex
     if (!snap.scene_error.empty()) ImGui::TextWrapped("%s", snap.scene_error.c_str());
     if (!traced && !snap.trace_error.empty()) ImGui::TextWrapped("No recording: %s", snap.trace_error.c_str());
     switch (figure) {
-        case Figure::stage: {
-            StageData data;
-            data.traced = traced;
-            data.partial = traced ? &cache->partial.image() : nullptr;
-            data.step = s->step;
-            data.partial_texture = cache->partial_texture;
-            StagePanel(data, &s->stage);
-            break;
-        }
-        case Figure::compare: {
-            CompareData d;
-            d.snapshot = &snap;
-            d.images = cache->images;
-            d.reference = cache->reference;
-            d.diff = cache->diff;
-            d.diff_image = cache->diff ? snap.diff.get() : nullptr;
-            d.diff_summary = cache->diff_summary;
-            ComparePanel(d, &s->compare);
-            break;
-        }
-        case Figure::profile: {
-            MachData d;
-            d.snapshot = &snap;
-            d.images = cache->images;
-            if (rec) {
-                const StepContext ctx = context_of(*rec, s->step);
-                if (ctx.scanline) d.current_row = rec->scanlines[*ctx.scanline].y;
-                if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
-            }
+        case Figure::stage: StagePanel(stage_data(traced, *s, *cache), &s->stage); break;
+        case Figure::compare: ComparePanel(compare_data(snap, *cache), &s->compare); break;
+        case Figure::profile:
             s->mach.compact = true;
-            MachPanel(d, &s->mach);
+            MachPanel(mach_data(snap, rec, s->step, *cache), &s->mach);
             break;
-        }
     }
     ImGui::End();
 }

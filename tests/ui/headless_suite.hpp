@@ -1,0 +1,69 @@
+// One headless renderer (OSMesa + ImGui's OpenGL 2 backend) shared by a test suite, and frames
+// of the visualizer's workspace through it.
+#pragma once
+
+#include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/theme.hpp"
+#include "shadestep/ui/workspace.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <set>
+
+namespace shadestep::ui::testing {
+
+// Where UI tests write their PNGs and files (created on first use).
+inline std::filesystem::path out_dir() {
+    const std::filesystem::path d(SHADESTEP_UI_TEST_OUT);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+inline std::size_t distinct_colours(const Framebuffer& f) {
+    std::set<std::uint32_t> s;
+    for (const Rgba8& c : f.color) s.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+    return s.size();
+}
+
+// A suite whose tests share one W x H headless renderer with the default fonts.
+template <int W, int H>
+class HeadlessSuite : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        auto h = headless_ui::HeadlessUi::create(W, H);
+        ASSERT_TRUE(h.ok()) << h.error().message();
+        ui_ = std::move(*h).release();
+        EXPECT_EQ(ui_->set_fonts(FontOptions{}), "");
+    }
+    static void TearDownTestSuite() {
+        delete ui_;
+        ui_ = nullptr;
+    }
+
+    // The fonts rebuilt at the state's scale when it asks (fonts_dirty), then n frames of the
+    // workspace at w x h (with the lesson player, if any); the last one's pixels.
+    static Framebuffer frames(Session& session, AppState& state, WorkspaceCache& cache, int n = 2,
+                              LessonPlayer* player = nullptr, int w = W, int h = H) {
+        if (state.fonts_dirty) {
+            apply_theme(state.presentation, state.scale);
+            FontOptions fo;
+            fo.scale = state.scale;
+            EXPECT_EQ(ui_->set_fonts(fo), "");
+            state.fonts_dirty = false;
+        }
+        Framebuffer last;
+        for (int i = 0; i < n; ++i) {
+            Result<Framebuffer> f = ui_->frame(w, h, [&] { Workspace(session, &state, ui_->textures(), &cache, player); });
+            EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().message());
+            if (f.ok()) last = std::move(*f);
+        }
+        return last;
+    }
+
+    inline static headless_ui::HeadlessUi* ui_ = nullptr;
+};
+
+}  // namespace shadestep::ui::testing
