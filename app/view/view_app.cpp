@@ -169,6 +169,7 @@ int run_view(const ViewOptions& o) {
 
     App app;
     ui::Session session(cli_reference_renderer(exe_dir / "shadestep"));
+    session.set_reference_delay(std::chrono::milliseconds(300));  // after a drag settles
 
     // What to open: the command line's lesson or scene, else the state file's lesson or scene,
     // else the first lesson of lessons/.

@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <thread>
+#include <chrono>
+#include <atomic>
 
 namespace shadestep::ui {
 namespace {
@@ -89,6 +92,48 @@ TEST(UiSession, RendersOnTheWorkerAndRerendersWhenAControlChanges) {
     EXPECT_GT(session.view().generation, g);
     EXPECT_NE(session.view().traced->image.color, render(deck_triangle_scene(Method::gouraud)).color);
     EXPECT_FALSE(session.status().busy);
+}
+
+TEST(UiSession, WithADelayTheReferenceWaitsForTheControlsToSettle) {
+    // A drag: a new request every frame. With the window app's delay the (counted) reference
+    // renderer runs for none of the intermediate steps, once for the last, and its image is the
+    // last controls' one.
+    std::atomic<int> calls{0};
+    std::atomic<float> last_kd{-1.0f};
+    Session session([&](const nlohmann::json& doc, const Scene& scene, const std::filesystem::path&) {
+        ++calls;
+        last_kd = read_controls(doc).kd.x;
+        return ReferenceImage{std::make_shared<const Framebuffer>(render(scene)), "fake", ""};
+    });
+    session.set_reference_delay(std::chrono::milliseconds(400));
+    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+    session.wait_idle();
+    ASSERT_EQ(calls.load(), 1);
+    SceneControls c = session.controls();
+    for (int i = 1; i <= 10; ++i) {
+        c.kd.x = 0.05f * float(i);
+        session.set_controls(c);
+        std::this_thread::sleep_for(std::chrono::milliseconds(30));
+        session.poll();
+    }
+    session.wait_idle();
+    EXPECT_EQ(calls.load(), 2) << "one reference for the whole drag";
+    EXPECT_FLOAT_EQ(last_kd.load(), 0.5f);
+    ASSERT_TRUE(session.view().complete);
+    ASSERT_TRUE(session.view().reference.image);
+    EXPECT_EQ(session.view().reference.image->color, session.view().traced->image.color);
+
+    // Without the delay (headless export and tests), every settled request gets its reference.
+    Session immediate([&](const nlohmann::json&, const Scene& scene, const std::filesystem::path&) {
+        ++calls;
+        return ReferenceImage{std::make_shared<const Framebuffer>(render(scene)), "fake", ""};
+    });
+    calls = 0;
+    ASSERT_TRUE(immediate.open(testing::lesson("deck-triangle.json")).ok());
+    immediate.wait_idle();
+    immediate.set_controls(c);
+    immediate.wait_idle();
+    EXPECT_EQ(calls.load(), 2);
 }
 
 TEST(UiSession, ABadFileIsAnErrorAndKeepsNothingHalfLoaded) {

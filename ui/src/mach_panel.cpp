@@ -29,7 +29,7 @@ void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double
     ImGui::InvisibleButton(id, size);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float font = ImGui::GetFontSize();
-    const float left = font * 3.2f, bottom = font * 1.4f;
+    const float left = font * 4.0f, bottom = font * 1.4f;
     const ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - 6, p0.y + size.y - bottom);
     dl->AddRectFilled(a, b, ImGui::GetColorU32(ImGuiCol_FrameBg));
     if (!(y1 > y0)) y1 = y0 + 1;
@@ -39,11 +39,13 @@ void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double
     const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
     const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border);
     const int yticks = std::clamp(int((b.y - a.y) / (font * 1.6f)), 1, 4);
+    // As many decimals as the tick step needs, so that neighbouring labels differ.
+    const int decimals = std::clamp(int(std::ceil(-std::log10((y1 - y0) / yticks))) + 1, 0, 6);
     for (int i = 0; i <= yticks; ++i) {
         const double y = y0 + (y1 - y0) * i / double(yticks);
         dl->AddLine(ImVec2(a.x, Y(y)), ImVec2(b.x, Y(y)), grid, 1.0f);
         char buf[32];
-        std::snprintf(buf, sizeof buf, "%.3g", y);
+        std::snprintf(buf, sizeof buf, "%.*f", decimals, std::fabs(y) < 1e-12 ? 0.0 : y);
         const ImVec2 ts = ImGui::CalcTextSize(buf);
         dl->AddText(ImVec2(a.x - ts.x - 4, Y(y) - ts.y / 2), text, buf);
     }

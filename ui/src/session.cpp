@@ -170,6 +170,11 @@ void Session::run(const Request& r, RenderControl& control) {
 
     if (reference_) {
         set_stage(4, 5, "OpenGL reference", 1);
+        if (reference_delay_.count() > 0) {
+            // A newer request within the delay (a drag going on) supersedes this reference.
+            std::unique_lock lock(mutex_);
+            if (wake_.wait_for(lock, reference_delay_, [&] { return quit_ || pending_.has_value(); })) return;
+        }
         s.reference = reference_(r.doc, *scene_ptr, r.base_dir);
         if (control.cancel) return;
         // The comparison is computed here, off the UI thread (640,000 pixels for the deck's Gaussian).

@@ -98,7 +98,13 @@ MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step,
     d.images = cache.images;
     if (rec) {
         const StepContext ctx = context_of(*rec, step);
-        if (ctx.scanline) d.current_row = rec->scanlines[*ctx.scanline].y;
+        if (ctx.scanline) {
+            d.current_row = rec->scanlines[*ctx.scanline].y;
+        } else if (ctx.polygon) {
+            // On the polygon itself (before its scanlines): the row through its middle.
+            const PolygonTrace& p = rec->polygons[*ctx.polygon];
+            if (p.scanline_count > 0) d.current_row = rec->scanlines[p.first_scanline + p.scanline_count / 2].y;
+        }
         if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
     }
     return d;

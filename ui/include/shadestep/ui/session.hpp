@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <chrono>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -88,6 +89,11 @@ public:
     std::uint64_t generation() const { return generation_; }
     RenderStatus status() const;
 
+    // The OpenGL reference waits until the controls have been still this long (0, the default:
+    // at once). While a control is dragged a request comes every frame, and in the window app
+    // each reference is a child process: it runs once the drag settles, not for every step.
+    void set_reference_delay(std::chrono::milliseconds delay) { reference_delay_ = delay; }
+
     // Block until the worker is idle and poll() (tests, headless export, --frames runs).
     void wait_idle();
 
@@ -105,6 +111,7 @@ private:
     void publish(const Snapshot& snapshot);
 
     ReferenceRenderer reference_;
+    std::chrono::milliseconds reference_delay_{0};
     std::filesystem::path path_;
     std::filesystem::path base_dir_;
     nlohmann::json file_doc_;   // as read from the file
