@@ -6,8 +6,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 namespace shadestep::ui {
 
@@ -38,22 +36,8 @@ std::vector<LessonEntry> list_lessons(const fs::path& dir) {
     return out;
 }
 
-namespace {
-
-Result<json> read_json(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return InputError{path.string(), "", "cannot open the file"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    json j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded() || !j.is_object()) return InputError{path.string(), "", "not a JSON object"};
-    return j;
-}
-
-}  // namespace
-
 bool is_lesson_file(const fs::path& path) {
-    Result<json> j = read_json(path);
+    Result<json> j = read_json_object(path, "lesson file");
     if (!j) return false;
     const auto it = j->find("format");
     return it != j->end() && it->is_string() && it->get<std::string>() == "shadestep-lesson";
@@ -117,7 +101,7 @@ Result<bool> LessonPlayer::open(const fs::path& file, std::size_t step, Session&
     Result<Lesson> loaded = load_lesson(file);
     if (!loaded) return loaded.error();
     if (loaded->steps.empty()) return InputError{file.string(), "/steps", "the lesson has no steps"};
-    Result<json> j = read_json(file);
+    Result<json> j = read_json_object(file, "lesson file");
     if (!j) return j.error();
     auto lesson = std::make_shared<const Lesson>(std::move(*loaded));
     const std::size_t k = std::min(step, lesson->steps.size() - 1);

@@ -36,9 +36,9 @@ json rgb_keep_alpha(const json* old, glm::vec3 rgb) {
 
 }  // namespace
 
-Result<json> read_scene_doc(const std::filesystem::path& path) {
+Result<json> read_json_object(const std::filesystem::path& path, const char* what) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return InputError{path.string(), "", "cannot open the scene file"};
+    if (!in) return InputError{path.string(), "", std::string("cannot open the ") + what};
     std::ostringstream text;
     text << in.rdbuf();
     json doc = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);

@@ -177,10 +177,8 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const ImVec2 hi = T.to_image(ImVec2(c1.x, c0.y));
     const int vx0 = std::max(0, int(std::floor(lo.x))), vy0 = std::max(0, int(std::floor(lo.y)));
     const int vx1 = std::min(image.width, int(std::ceil(hi.x))), vy1 = std::min(image.height, int(std::ceil(hi.y)));
-    // A draw list's 16-bit indices hold 65536 vertices: cells (4 each) up to 12000 visible ones,
-    // their sample-point dots (about 16 each) up to 3000; beyond, the texture.
     const std::int64_t visible_cells = std::int64_t(vx1 - vx0) * std::int64_t(vy1 - vy0);
-    const bool cells = s >= view->cell_threshold && visible_cells <= 12000;
+    const bool cells = s >= view->cell_threshold && visible_cells <= kMaxStageCells;
     const ImU32 empty_cell = ImGui::GetColorU32(ImGuiCol_WindowBg);
     const ImU32 centre_dot = ImGui::GetColorU32(ImGuiCol_TextDisabled);
     const ImU32 grid_col = ImGui::GetColorU32(ImGuiCol_Border);
@@ -211,7 +209,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
                 while (end < vx1 && image.at(end, y) == c) ++end;
                 if (c.a == 0) {
                     // Pending: empty, with each sample point (x + 0.5, y + 0.5) marked.
-                    if (s >= 12.0f && visible_cells <= 3000) {
+                    if (s >= 12.0f && visible_cells <= kMaxStageDots) {
                         for (int k = x; k < end; ++k) dl->AddCircleFilled(T.cell_center(k, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
                     }
                 } else {

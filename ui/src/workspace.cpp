@@ -60,14 +60,14 @@ bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache*
 }
 
 // The stage draws the partial image as a texture when zoomed out, and also when more cells are
-// visible than a draw list's 16-bit indices hold (12000, in stage.cpp): then it needs the upload.
-// From the last frame's canvas (a little early rather than late).
+// visible than a draw list's 16-bit indices hold (kMaxStageCells): then it needs the upload.
+// From the last frame's canvas, so 2000 cells early rather than late.
 bool stage_needs_texture(const StageView& v, const Framebuffer& image) {
     if (v.zoom < v.cell_threshold) return true;
     const float scale = v.transform.scale > 0.0f ? v.transform.scale : v.zoom;
     const double w = std::min<double>(image.width, double(v.canvas_max.x - v.canvas_min.x) / double(scale) + 2.0);
     const double h = std::min<double>(image.height, double(v.canvas_max.y - v.canvas_min.y) / double(scale) + 2.0);
-    return w * h > 10000.0;
+    return w * h > double(kMaxStageCells - 2000);
 }
 
 // What the panels draw, from the session's snapshot and the uploaded textures (the window's

@@ -33,8 +33,10 @@ struct SceneControls {
     friend bool operator==(const SceneControls&, const SceneControls&) = default;
 };
 
-// A scene file's text parsed as JSON (errors name the file), and the controls read from it.
-Result<nlohmann::json> read_scene_doc(const std::filesystem::path& path);
+// A file's text parsed as one JSON object (errors name the file; `what` says what it is, e.g.
+// "scene file"). read_scene_doc is the scene's; the controls are read from it.
+Result<nlohmann::json> read_json_object(const std::filesystem::path& path, const char* what);
+inline Result<nlohmann::json> read_scene_doc(const std::filesystem::path& path) { return read_json_object(path, "scene file"); }
 SceneControls read_controls(const nlohmann::json& doc);
 // The document with the controls written into it (other keys untouched).
 nlohmann::json apply_controls(nlohmann::json doc, const SceneControls& controls);

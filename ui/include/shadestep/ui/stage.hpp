@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 
 namespace shadestep::ui {
@@ -37,6 +38,12 @@ struct PixelPick {
     std::optional<std::size_t> step;   // the step that writes it (none: outside every polygon)
     std::size_t at_step = 0;           // the step current when it was clicked
 };
+
+// A draw list's 16-bit indices hold 65536 vertices: the stage draws cells (4 vertices each) up
+// to this many visible ones and their sample-point dots (about 16 each) up to kMaxStageDots;
+// beyond, the partial image as a texture.
+inline constexpr std::int64_t kMaxStageCells = 12000;
+inline constexpr std::int64_t kMaxStageDots = 3000;
 
 struct StageView {
     StageMode mode = StageMode::polygon;  // polygon: follow the current polygon; mesh: the whole image
