@@ -128,11 +128,12 @@ void set_fullscreen(App* app, bool on) {
     app->is_fullscreen = on;
 }
 
-double thread_cpu_ms() {
+double cpu_ms(clockid_t clock) {
     timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    clock_gettime(clock, &t);
     return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
+double thread_cpu_ms() { return cpu_ms(CLOCK_THREAD_CPUTIME_ID); }
 
 struct FrameStats {
     std::vector<double> work_ms;  // poll + build + render + glFinish (wall clock, or the UI thread's CPU time)
@@ -305,12 +306,18 @@ int run_view(const ViewOptions& o) {
 
     if (!o.screenshot.empty()) session.wait_idle();  // a deterministic picture: everything rendered first
     const int frames = batch ? std::max(o.frames, int(inject.size()) + 2) : 0;
-    FrameStats stats, cpu_stats;
+    FrameStats stats, cpu_stats, period_stats;
+    std::vector<double> triangles;  // ImGui triangles drawn per frame
     int exit_code = 0;
+    std::chrono::steady_clock::time_point previous_start{};
+    double process_cpu_at_warm = 0;  // the process's CPU time (every thread: UI, worker, llvmpipe's)
     float drag_phase = 0.0f;
     for (int frame = 0; !glfwWindowShouldClose(app.window); ++frame) {
         const auto t0 = std::chrono::steady_clock::now();
+        if (frame > 0) period_stats.work_ms.push_back(std::chrono::duration<double, std::milli>(t0 - previous_start).count());
+        previous_start = t0;
         const double cpu0 = thread_cpu_ms();
+        if (frame == 3) process_cpu_at_warm = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
         glfwPollEvents();
         if (std::size_t(frame) < inject.size()) on_key(app.window, glfw_key_of(inject[std::size_t(frame)]), 0, GLFW_PRESS, 0);
         if (o.drag_light) {
@@ -355,6 +362,7 @@ int run_view(const ViewOptions& o) {
         if (o.frame_times) glFinish();
         stats.work_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         cpu_stats.work_ms.push_back(thread_cpu_ms() - cpu0);
+        triangles.push_back(double(ImGui::GetDrawData()->TotalIdxCount / 3));
         if (batch && frame == frames - 1) {
             if (!o.screenshot.empty()) {
                 Framebuffer shot(fw, fh, Rgba8{});
@@ -387,6 +395,18 @@ int run_view(const ViewOptions& o) {
         const char* what = o.drag_light ? "dragging the light" : !o.keys.empty() ? "after --keys" : "idle";
         warm.print((std::string(what) + ", wall clock").c_str());
         warm_cpu.print((std::string(what) + ", UI-thread CPU").c_str());
+        // Start to start: the work above plus the buffer swap (the copy to the X server).
+        FrameStats warm_period;
+        if (period_stats.work_ms.size() > skip)
+            warm_period.work_ms.assign(period_stats.work_ms.begin() + std::ptrdiff_t(skip), period_stats.work_ms.end());
+        warm_period.print((std::string(what) + ", frame period with the swap").c_str());
+        double tri = 0;
+        for (std::size_t i = skip; i < triangles.size(); ++i) tri += triangles[i];
+        if (triangles.size() > skip) {
+            const double n = double(triangles.size() - skip);
+            std::printf("triangles drawn per frame: mean %.0f; process CPU time per frame (all threads): %.2f ms\n", tri / n,
+                        (cpu_ms(CLOCK_PROCESS_CPUTIME_ID) - process_cpu_at_warm) / n);
+        }
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

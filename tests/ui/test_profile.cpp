@@ -150,5 +150,57 @@ TEST(UiProfile, SyntheticBands) {
     EXPECT_DOUBLE_EQ(luminance(Rgba8{51, 0, 0, 255}, 0), 0.2);
 }
 
+// The vertical distance from p to the polyline `line` (x increasing) at p's x.
+double distance_below(const std::vector<PlotPoint>& line, PlotPoint p) {
+    for (std::size_t k = 1; k < line.size(); ++k) {
+        if (p.x < line[k - 1].x || p.x > line[k].x) continue;
+        const double t = line[k].x == line[k - 1].x ? 0.0 : (double(p.x) - line[k - 1].x) / (double(line[k].x) - line[k - 1].x);
+        return std::fabs(double(line[k - 1].y) + t * (double(line[k].y) - line[k - 1].y) - double(p.y));
+    }
+    return 1e300;
+}
+
+TEST(UiProfile, SimplifiedPlotsStayWithinTheToleranceAndKeepEverySlopeBreak) {
+    // A Mach-band row: a plateau, a Gouraud ramp (a straight line), a smooth Phong-like bump, a
+    // step, and 1-pixel noise; 800 samples about 1 screen pixel apart.
+    std::vector<PlotPoint> row;
+    for (int i = 0; i < 800; ++i) {
+        double y = 100.0;
+        if (i >= 200 && i < 300) y = 100.0 + 0.8 * (i - 200);
+        if (i >= 300 && i < 500) y = 180.0 + 40.0 * std::exp(-std::pow((i - 400) / 30.0, 2));
+        if (i >= 500) y = 60.0 + ((i % 7 == 0) ? 1.0 : 0.0);
+        row.push_back(PlotPoint{10.0f + 1.125f * float(i), float(y)});
+    }
+    std::vector<PlotPoint> kept = row;
+    simplify_polyline(&kept, 0.25f);
+    ASSERT_GE(kept.size(), 2u);
+    EXPECT_EQ(kept.front().x, row.front().x);
+    EXPECT_EQ(kept.back().x, row.back().x);
+    EXPECT_EQ(kept.back().y, row.back().y);
+    for (const PlotPoint& p : row) EXPECT_LE(distance_below(kept, p), 0.25 + 1e-4) << "x " << p.x;
+    // The corners survive as points of the polyline: the ramp's start, the step (the ramp's end
+    // lies on the line from the ramp into the bump, within the tolerance, so it may go).
+    for (int corner : {200, 499, 500}) {
+        const PlotPoint c = row[std::size_t(corner)];
+        const bool found = std::any_of(kept.begin(), kept.end(), [&](PlotPoint q) { return q.x == c.x && q.y == c.y; });
+        EXPECT_TRUE(found) << "corner " << corner;
+    }
+    // Plateaus and the ramp collapse; the bump and the noise keep what they need.
+    EXPECT_LT(kept.size(), row.size() / 2);
+
+    std::vector<PlotPoint> flat = {{0, 5}, {1, 5}, {2, 5}, {3, 5}, {4, 5.1f}};
+    simplify_polyline(&flat, 0.25f);
+    ASSERT_EQ(flat.size(), 2u);
+    EXPECT_EQ(flat[1].y, 5.1f);
+
+    // x that does not increase is kept rather than bridged.
+    std::vector<PlotPoint> back = {{0, 0}, {1, 0}, {1, 9}, {2, 9}};
+    simplify_polyline(&back, 0.25f);
+    EXPECT_EQ(back.size(), 4u);
+    std::vector<PlotPoint> two = {{0, 0}, {1, 1}};
+    simplify_polyline(&two, 0.25f);
+    EXPECT_EQ(two.size(), 2u);
+}
+
 }  // namespace
 }  // namespace shadestep::ui

@@ -67,14 +67,19 @@ void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double
             dl->AddLine(ImVec2(X(e), top), ImVec2(X(e), b.y), IM_COL32(150, 150, 150, 150), 1.0f);
         }
     }
+    std::vector<PlotPoint> curve;
     std::vector<ImVec2> pts;
     for (const Series& s : series) {
         if (s.v == nullptr || s.v->empty()) continue;
-        pts.clear();
+        curve.clear();
         const int n = int(s.v->size());
         const int i0 = std::max(0, int(std::floor(x0 - s.x_offset)) - 1);
         const int i1 = std::min(n, int(std::ceil(x1 - s.x_offset)) + 1);
-        for (int i = i0; i < i1; ++i) pts.push_back(ImVec2(X(i + s.x_offset), Y((*s.v)[std::size_t(i)])));
+        for (int i = i0; i < i1; ++i) curve.push_back(PlotPoint{X(i + s.x_offset), Y((*s.v)[std::size_t(i)])});
+        // Within a quarter of a screen pixel of every sample: the same picture, far fewer triangles.
+        simplify_polyline(&curve, 0.25f);
+        pts.resize(curve.size());
+        for (std::size_t i = 0; i < curve.size(); ++i) pts[i] = ImVec2(curve[i].x, curve[i].y);
         if (pts.size() >= 2) dl->AddPolyline(pts.data(), int(pts.size()), s.color, ImDrawFlags_None, s.thickness);
     }
     dl->PopClipRect();
@@ -303,7 +308,7 @@ bool MachPanel(const MachData& d, MachView* view) {
         prof[i] = view->along_line ? line_profile(*snap->images[i], L, view->channel) : row_profile(*snap->images[i], view->row, view->channel);
         der[i] = derivative(prof[i]);
         ps.push_back(Series{&prof[i], kMethodColor[i], 2.0f, 0.5, method_label(kCompareMethods[i])});
-        ds.push_back(Series{&der[i], kMethodColor[i], 1.5f, 1.0, method_label(kCompareMethods[i])});
+        ds.push_back(Series{&der[i], kMethodColor[i], 2.0f, 1.0, method_label(kCompareMethods[i])});
     }
     for (std::size_t i = 0; i < 3 && view->perceived; ++i) {
         if (prof[i].empty()) continue;

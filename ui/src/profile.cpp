@@ -170,4 +170,40 @@ std::vector<double> bands_steps(int n, int steps, double low, double high) {
     return v;
 }
 
+void simplify_polyline(std::vector<PlotPoint>* points, float tolerance) {
+    std::vector<PlotPoint>& p = *points;
+    if (p.size() < 3) return;
+    // From the anchor (the last kept point), the slopes that pass within `tolerance` of every
+    // point since the anchor form an interval [lo, hi]. A candidate end point whose own slope
+    // lies in it can replace all the points before it; the first that does not closes the segment
+    // at the previous point, which becomes the next anchor.
+    std::size_t kept = 1;  // p[0] stays
+    std::size_t anchor = 0;
+    double lo = -1e300, hi = 1e300;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+        const double dx = double(p[i].x) - double(p[anchor].x);
+        const double dy = double(p[i].y) - double(p[anchor].y);
+        const double slope = dx > 0 ? dy / dx : 0.0;
+        const bool fits = dx > 0 && slope >= lo && slope <= hi && std::isfinite(slope);
+        if (!fits && i - 1 != anchor) {
+            // Close the segment at p[i-1] and start again from it.
+            p[kept++] = p[i - 1];
+            anchor = i - 1;
+            lo = -1e300, hi = 1e300;
+            --i;  // p[i] again, from the new anchor
+            continue;
+        }
+        if (!fits) {  // x did not increase (or a non-finite value) right after the anchor: keep p[i]
+            p[kept++] = p[i];
+            anchor = i;
+            lo = -1e300, hi = 1e300;
+            continue;
+        }
+        lo = std::max(lo, (dy - double(tolerance)) / dx);
+        hi = std::min(hi, (dy + double(tolerance)) / dx);
+    }
+    if (anchor != p.size() - 1) p[kept++] = p.back();
+    p.resize(kept);
+}
+
 }  // namespace shadestep::ui

@@ -93,7 +93,9 @@ Result<Framebuffer> HeadlessUi::frame(int w, int h, const std::function<void()>&
     ImGui::Render();
     glViewport(0, 0, w, h);
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.5f, 0.5f, 0.5f, 1.0f);
+    // The style's window background: the workspace's tiled panels draw none of their own.
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
     glFinish();

@@ -59,6 +59,18 @@ std::vector<double> line_profile(const Framebuffer& image, const ProfileLine& li
 // and i (the same owner rule as polygon_edges).
 std::vector<int> line_polygon_edges(const Recording& recording, const ProfileLine& line, int width, int height);
 
+// A plotted curve, in screen units, x strictly increasing (a profile: one sample per x).
+struct PlotPoint {
+    float x = 0, y = 0;
+};
+// Drops the points a straight segment can stand in for: every input point stays within
+// `tolerance` (vertically) of the polyline left, whose first and last points are the input's.
+// Runs where the intensity is constant or linear collapse to one segment, so the plot costs a
+// renderer (llvmpipe fills each segment's triangles on the CPU) what the picture needs, not one
+// segment per sample; a slope break (the Mach bands' cause) always keeps its corner.
+// A point whose x does not increase is kept.
+void simplify_polyline(std::vector<PlotPoint>* points, float tolerance);
+
 // The deck's synthetic bands: a dark plateau, a linear ramp, a bright plateau (n samples).
 std::vector<double> bands_ramp(int n, double low = 0.2, double high = 0.8);
 // `steps` equal steps from low to high (a staircase, as the deck's Mach-band figure).
