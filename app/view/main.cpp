@@ -1,6 +1,6 @@
 // shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]
 //                [--screenshot OUT.png --frames N] [--keys "Right,Right,Space"] [--frame-times]
-//                [--drag-light] [--size WxH]
+//                [--drag-light] [--size WxH] [--screenshot-dir DIR]
 #include "view_app.hpp"
 
 #include <cstdio>
@@ -14,9 +14,10 @@ void usage(FILE* out) {
     std::fprintf(out,
                  "usage: shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]\n"
                  "                      [--screenshot OUT.png --frames N] [--keys \"Right,Right,Space\"]\n"
-                 "                      [--frame-times] [--drag-light] [--size WxH]\n"
+                 "                      [--frame-times] [--drag-light] [--size WxH] [--screenshot-dir DIR]\n"
                  "Steps through the surface-rendering lecture's interpolation: press Right for the next pixel,\n"
-                 "Up for the next scanline, Space to play, ? for every key.\n");
+                 "Up for the next scanline, Space to play, ? for every key, F12 for a screenshot (into\n"
+                 "--screenshot-dir, default the current folder), Ctrl+Q to quit.\n");
 }
 
 bool parse_float(const char* s, float* out) {
@@ -60,6 +61,8 @@ int main(int argc, char** argv) {
             o.state = value("--state");
         } else if (a == "--screenshot") {
             o.screenshot = value("--screenshot");
+        } else if (a == "--screenshot-dir") {
+            o.screenshot_dir = value("--screenshot-dir");
         } else if (a == "--frames") {
             float f = 0;
             if (!parse_float(value("--frames"), &f) || f < 1 || f > 1e6 || float(int(f)) != f) {

@@ -65,6 +65,7 @@ std::optional<ui::Key> key_of(int glfw_key) {
         case GLFW_KEY_COMMA: return Key::slower;
         case GLFW_KEY_S: return Key::save_state;
         case GLFW_KEY_F11: return Key::fullscreen;
+        case GLFW_KEY_F12: return Key::screenshot;
         case GLFW_KEY_J: return Key::scroll_down;
         case GLFW_KEY_U: return Key::scroll_up;
         case GLFW_KEY_ENTER:
@@ -100,7 +101,11 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods)
     if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
     // Tab handed the keyboard to the widgets: every other key is ImGui's navigation (its GLFW
     // callback, chained after this one, receives it).
-    if (app->state.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F11) return;
+    if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) {  // Ctrl+Q: quit, also while the widgets have the keyboard
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        return;
+    }
+    if (app->state.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F11 && key != GLFW_KEY_F12) return;
     if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
         app->state.show_help = !app->state.show_help;
         return;
@@ -134,6 +139,25 @@ double cpu_ms(clockid_t clock) {
     return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 double thread_cpu_ms() { return cpu_ms(CLOCK_THREAD_CPUTIME_ID); }
+
+// The back buffer as a PNG (written atomically: a failed write leaves no file).
+Result<bool> write_back_buffer(const std::filesystem::path& path, int width, int height) {
+    Framebuffer shot(width, height, Rgba8{});
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, shot.color.data());
+    for (Rgba8& c : shot.color) c.a = 255;
+    return io::write_png(path, shot);
+}
+
+// F12's file: DIR/shadestep-NAME-step-N.png, with -2, -3... rather than overwriting an earlier one.
+std::filesystem::path screenshot_path(const std::filesystem::path& dir, const std::filesystem::path& shown, std::size_t step) {
+    const std::string base = "shadestep-" + shown.stem().string() + "-step-" + std::to_string(step);
+    std::filesystem::path p = dir / (base + ".png");
+    std::error_code ec;
+    for (int n = 2; std::filesystem::exists(p, ec) && n < 10000; ++n) p = dir / (base + "-" + std::to_string(n) + ".png");
+    return p;
+}
 
 struct FrameStats {
     std::vector<double> work_ms;  // poll + build + render + glFinish (wall clock, or the UI thread's CPU time)
@@ -363,14 +387,19 @@ int run_view(const ViewOptions& o) {
         stats.work_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         cpu_stats.work_ms.push_back(thread_cpu_ms() - cpu0);
         triangles.push_back(double(ImGui::GetDrawData()->TotalIdxCount / 3));
+        if (app.state.screenshot_requested) {
+            app.state.screenshot_requested = false;
+            const std::filesystem::path shown = player.has_lesson() ? player.file() : session.path();
+            // Named with the step as the toolbar shows it ("step 10 of 65").
+            const std::filesystem::path path = screenshot_path(o.screenshot_dir, shown, app.state.step + 1);
+            const Result<bool> w = write_back_buffer(path, fw, fh);
+            app.state.message = w ? "screenshot saved to " + path.string() : w.error().message();
+            std::printf("%s\n", app.state.message.c_str());
+            std::fflush(stdout);
+        }
         if (batch && frame == frames - 1) {
             if (!o.screenshot.empty()) {
-                Framebuffer shot(fw, fh, Rgba8{});
-                glReadBuffer(GL_BACK);
-                glPixelStorei(GL_PACK_ALIGNMENT, 1);
-                glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, shot.color.data());
-                for (Rgba8& c : shot.color) c.a = 255;
-                const Result<bool> w = io::write_png(o.screenshot, shot);
+                const Result<bool> w = write_back_buffer(o.screenshot, fw, fh);
                 if (!w) {
                     std::fprintf(stderr, "shadestep-view: %s\n", w.error().message().c_str());
                     exit_code = 1;

@@ -14,6 +14,7 @@ struct ViewOptions {
     bool presentation = false;          // start in presentation mode
     std::filesystem::path state;        // state file: loaded at start when it exists, S saves to it
     std::filesystem::path screenshot;   // write the back buffer of the last frame here and exit
+    std::filesystem::path screenshot_dir = ".";  // where F12 saves screenshots
     int frames = 0;                     // frames to run before exiting (with --screenshot or --frame-times)
     std::string keys;                   // "Right,Right,Space": injected one per frame through the key handler
     bool frame_times = false;           // print frame-time statistics at exit

@@ -19,6 +19,7 @@ target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
   SHADESTEP_VIEW="$<TARGET_FILE:shadestep-view>"
   SHADESTEP_CLI="$<TARGET_FILE:shadestep>"
+  SHADESTEP_WINDOW_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/window_session.sh"
   SHADESTEP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   SHADESTEP_UI_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(shadestep_ui_tests shadestep-view shadestep)

@@ -1,6 +1,7 @@
 // The real window under Xvfb: shadestep-view with injected keys takes a screenshot of its own
 // back buffer; the picture must be a real UI with the triangle's colours on the stage.
 #include "png.hpp"
+#include "shadestep/ui/stepping.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <utility>
 #include <cstdlib>
 #include <set>
 #include <string>
@@ -127,6 +130,62 @@ TEST(UiWindow, ALessonOpensInItsPanelAndTheStateKeepsLessonStepAndLanguage) {
     EXPECT_EQ(out.find("lesson "), std::string::npos) << out;
     std::filesystem::remove(state);
     std::filesystem::remove(shot);
+}
+
+// The size of a PNG from its IHDR chunk.
+std::pair<int, int> png_size(const std::filesystem::path& p) {
+    Result<Framebuffer> img = io::read_png(p);
+    return img ? std::pair<int, int>(img->width, img->height) : std::pair<int, int>(0, 0);
+}
+
+TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
+    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!have("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = std::filesystem::temp_directory_path() / ("shadestep-window-session-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(out);
+    std::filesystem::create_directories(out);
+    const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" bash ") + SHADESTEP_WINDOW_SESSION + " " +
+                            SHADESTEP_VIEW + " " + testing::lesson("deck-triangle.json").string() + " " + out.string() + " 2>&1";
+    int status = 0;
+    const std::string run_out = run(cmd, &status);
+    std::ifstream log_in(out / "log.txt");
+    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(status, 0) << run_out << log;
+    EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
+
+    // Up Up Up Right Right from the first step, as the toolbar numbers it (from 1).
+    const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
+    std::size_t step = 0;
+    for (StepUnit u : {StepUnit::scanline, StepUnit::scanline, StepUnit::scanline, StepUnit::pixel, StepUnit::pixel})
+        step = step_forward(t.recording, step, u);
+    const auto name = [&](std::size_t shown, const char* suffix) {
+        return out / ("shadestep-deck-triangle-step-" + std::to_string(shown) + suffix + ".png");
+    };
+    const std::filesystem::path first = name(step + 1, ""), resized = name(step + 1, "-2"),
+                                after = name(step_forward(t.recording, step, StepUnit::pixel) + 1, "");
+    for (const auto& p : {first, resized, after}) {
+        ASSERT_TRUE(std::filesystem::exists(p)) << p << "\n" << log;
+        EXPECT_NE(log.find("screenshot saved to " + p.string()), std::string::npos) << log;
+    }
+    EXPECT_EQ(png_size(first), std::make_pair(1280, 800));
+    EXPECT_EQ(png_size(resized), std::make_pair(900, 560)) << "the UI follows the window's new size";
+    EXPECT_EQ(png_size(after), std::make_pair(900, 560)) << "hidden and shown again, the window keeps drawing";
+    // Each picture is the stepper with the triangle's colours (not a blank or stale frame).
+    const Framebuffer core = render(deck_triangle_scene(Method::gouraud));
+    std::set<std::uint32_t> triangle;
+    for (const Rgba8& c : core.color)
+        if (!(c == core.at(0, 0))) triangle.insert(key(c));
+    for (const auto& p : {first, resized, after}) {
+        Result<Framebuffer> img = io::read_png(p);
+        ASSERT_TRUE(img.ok()) << p;
+        std::set<std::uint32_t> colours;
+        for (const Rgba8& c : img->color) colours.insert(key(c));
+        std::size_t filled = 0;  // the pixels filled so far, at least, show as cells
+        for (std::uint32_t c : triangle) filled += colours.count(c);
+        EXPECT_GT(colours.size(), 30u) << p;
+        EXPECT_GE(filled, std::size_t(4)) << p;
+    }
+    std::filesystem::remove_all(out);
 }
 
 TEST(UiWindow, WithoutADisplayItSaysWhereTheHeadlessPathIs) {

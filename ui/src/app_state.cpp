@@ -26,7 +26,7 @@ constexpr KeyName kKeyNames[] = {
     {"S", Key::save_state}, {"F11", Key::fullscreen}, {"J", Key::scroll_down}, {"U", Key::scroll_up},
     {"Enter", Key::next_lesson_step}, {"Backspace", Key::previous_lesson_step}, {"L", Key::next_lesson},
     {"K", Key::previous_lesson}, {"E", Key::language}, {"H", Key::toggle_lesson},
-    {"Tab", Key::keyboard_controls},
+    {"Tab", Key::keyboard_controls}, {"F12", Key::screenshot},
 };
 
 }  // namespace
@@ -49,7 +49,7 @@ Result<std::vector<Key>> parse_key_list(std::string_view list) {
         while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
         if (!item.empty()) {
             const std::optional<Key> k = parse_key_name(item);
-            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, J, U, Enter, Backspace, L, K, E, H, Tab)"};
+            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, J, U, Enter, Backspace, L, K, E, H, Tab, F12)"};
             keys.push_back(*k);
         }
         start = end + 1;
@@ -80,6 +80,8 @@ std::vector<KeyHelp> key_help() {
         {"H", "show / hide the lesson panel"},
         {"S", "save the state file (with the lesson, step and language)"},
         {"F11", "fullscreen"},
+        {"F12", "save a screenshot of the window as a PNG (the status line says where)"},
+        {"Ctrl+Q", "quit"},
         {"J / U", "scroll the inspector (Step), the values (Compare), the plots (Mach bands) down / up"},
         {"Tab", "keyboard on the panels' widgets (arrows move and change, Space activates, Esc backs out) / back to stepping"},
         {"mouse", "wheel zooms, drag pans, click a pixel to jump to its step"},
@@ -153,6 +155,7 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         case Key::tab_compare: s->tab = Tab::compare; break;
         case Key::tab_mach: s->tab = Tab::mach; break;
         case Key::save_state: break;  // needs the session: Workspace does it
+        case Key::screenshot: s->screenshot_requested = true; break;
         case Key::fullscreen: s->fullscreen = !s->fullscreen; break;
         case Key::scroll_down:
         case Key::scroll_up: {

@@ -48,10 +48,11 @@ enum class Key {
     language,                          // E: pt-BR <-> English
     toggle_lesson,                     // H: show / hide the lesson panel
     keyboard_controls,                 // Tab: the keyboard drives the panels' widgets, or stepping
+    screenshot,                        // F12: the window app saves what is on screen as a PNG
 };
 // "Right", "Left", "Up", "Down", "Space", "PageUp", "PageDown", "Home", "End", "N", "B", "G",
 // "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11",
-// "J", "U", "Enter", "Backspace", "L", "K", "E", "H", "Tab".
+// "J", "U", "Enter", "Backspace", "L", "K", "E", "H", "Tab", "F12".
 std::optional<Key> parse_key_name(std::string_view name);
 // "Right,Right,Space": every name must parse (error names the bad one).
 Result<std::vector<Key>> parse_key_list(std::string_view list);
@@ -81,6 +82,7 @@ struct AppState {
     bool keyboard_controls = false;
     std::filesystem::path state_path;  // where S saves ("" = shadestep-state.json in the cwd)
     std::string message;            // one status line (saved to..., errors)
+    bool screenshot_requested = false;  // F12: the window app writes the next frame to a PNG and clears this
     std::vector<Key> pending_keys;  // queued by the app, consumed by Workspace
     bool fonts_dirty = true;        // scale changed: the app rebuilds fonts and their texture
     // The lesson (LessonPlayer keeps these current; saved in the state file and reopened).
