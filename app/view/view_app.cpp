@@ -394,8 +394,8 @@ int run_view(const ViewOptions& o) {
             const std::filesystem::path path = screenshot_path(o.screenshot_dir, shown, app.state.step + 1);
             const Result<bool> w = write_back_buffer(path, fw, fh);
             app.state.message = w ? "screenshot saved to " + path.string() : w.error().message();
-            std::printf("%s\n", app.state.message.c_str());
-            std::fflush(stdout);
+            std::fprintf(w ? stdout : stderr, "%s\n", app.state.message.c_str());
+            std::fflush(w ? stdout : stderr);
         }
         if (batch && frame == frames - 1) {
             if (!o.screenshot.empty()) {
