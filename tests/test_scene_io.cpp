@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -611,6 +612,40 @@ TEST(SceneIo, MalformedInputsNameThePlace) {
         EXPECT_EQ(r.error().place, c.place) << r.error().message();
         EXPECT_NE(r.error().reason.find(c.phrase), std::string::npos)
             << "reason: " << r.error().reason << "\nexpected to contain: " << c.phrase;
+    }
+}
+
+// check_scene refuses what parse_scene refuses, with the same message, and accepts the rest
+// without making a generated mesh.
+TEST(SceneIo, CheckSceneGivesParseScenesVerdictWithoutMakingTheMesh) {
+    for (const BadCase& c : BadCases()) {
+        SCOPED_TRACE(c.label);
+        std::string text = c.text;
+        if (!c.file.empty()) {
+            std::ifstream in(kScenes / c.file, std::ios::binary);
+            text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        }
+        const Result<Scene> parsed = parse_scene(text, "test.json", kScenes / "good");
+        const Result<bool> checked = check_scene(text, "test.json", kScenes / "good");
+        ASSERT_FALSE(parsed.ok());
+        ASSERT_FALSE(checked.ok());
+        EXPECT_EQ(checked.error().message(), parsed.error().message());
+    }
+    for (const char* name : {"deck-gaussian-40.json", "deck-gaussian-400.json", "deck-triangle.json", "low-sphere.json"}) {
+        std::ifstream in(kLessonScenes / name, std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const Result<bool> checked = check_scene(text, name, kLessonScenes);
+        EXPECT_TRUE(checked.ok()) << name << ": " << (checked.ok() ? "" : checked.error().message());
+    }
+    // A Gaussian past the polygon limit, and a sphere's bad parameter: refused alike.
+    for (const std::string mesh : {R"({"type": "gaussian", "size": 1001})", R"({"type": "gaussian", "size": 40, "normals": "flat"})",
+                                   R"({"type": "sphere", "slices": 2})"}) {
+        const std::string text = "{\"mesh\": " + mesh + "}";
+        const Result<Scene> parsed = parse_scene(text, "test.json", kScenes / "good");
+        const Result<bool> checked = check_scene(text, "test.json", kScenes / "good");
+        ASSERT_FALSE(parsed.ok()) << mesh;
+        ASSERT_FALSE(checked.ok()) << mesh;
+        EXPECT_EQ(checked.error().message(), parsed.error().message());
     }
 }
 

@@ -488,7 +488,8 @@ Mesh read_polygons_mesh(const Fields& f) {
     return std::move(mesh).value();
 }
 
-Mesh read_mesh(const Node& node) {
+// `make`: false checks a generated mesh's parameters without making it (check_scene).
+Mesh read_mesh(const Node& node, bool make) {
     if (!node.value().is_object()) node.fail("expected an object with a \"type\", got " + describe(node.value()));
     const std::initializer_list<const char*> kTypes = {"gaussian", "deck-triangle", "sphere", "obj", "polygons"};
     if (!node.value().contains("type")) {
@@ -510,7 +511,7 @@ Mesh read_mesh(const Node& node) {
         check_mesh_size(size_node ? *size_node : node, 2 * cells, points, ("a Gaussian of size " + std::to_string(size)).c_str());
         const NormalOption normals = read_normals(
             f, "gaussian", {"deck-vertex", "deck-face", "analytic", "average", "area", "angle", "face"}, "deck-vertex");
-        return make_gaussian(size, normals);
+        return make ? make_gaussian(size, normals) : Mesh{};
     }
     if (type == "deck-triangle") {
         const Fields f(node, {"type"});
@@ -528,7 +529,7 @@ Mesh read_mesh(const Node& node) {
         check_mesh_size(node, 2 * slices_z * rings, 2 + slices_z * rings,
                         ("a sphere of " + std::to_string(slices) + " slices and " + std::to_string(stacks) + " stacks").c_str());
         const NormalOption normals = read_normals(f, "sphere", {"analytic", "average", "area", "angle", "face"}, "analytic");
-        return make_sphere(slices, stacks, radius, normals);
+        return make ? make_sphere(slices, stacks, radius, normals) : Mesh{};
     }
     if (type == "obj") {
         const Fields f(node, {"type", "path", "normals"});
@@ -544,7 +545,7 @@ Mesh read_mesh(const Node& node) {
 
 // --- The whole scene -----------------------------------------------------------------------------
 
-Scene read_scene(const Node& root) {
+Scene read_scene(const Node& root, bool make_meshes) {
     const Fields f(root, {"name", "viewport", "clear_color", "depth_test", "normalize", "camera", "lights",
                           "light_model", "material", "mesh", "shading"});
     const Node mesh_node = f.required("mesh", "the surface to draw");
@@ -573,7 +574,7 @@ Scene read_scene(const Node& root) {
     if (auto n = f.get("light_model")) scene.light_model = read_light_model(*n);
     if (auto n = f.get("material")) scene.material = read_material(*n);
     if (auto n = f.get("shading")) scene.shading = read_shading(*n);
-    scene.mesh = read_mesh(mesh_node);
+    scene.mesh = read_mesh(mesh_node, make_meshes);
     return scene;
 }
 
@@ -590,8 +591,10 @@ std::string mib_text(std::uintmax_t bytes) {
 
 }  // namespace
 
-Result<Scene> parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir,
-                          const Limits& limits) {
+namespace {
+
+Result<Scene> read_scene_text(const std::string& text, const std::string& file, const fs::path& base_dir,
+                              const Limits& limits, bool make_meshes) {
     try {
         if (text.size() > limits.max_scene_file_bytes) {
             return InputError{file, "", "the scene is " + size_text(text.size()) + "; the limit is " +
@@ -600,7 +603,7 @@ Result<Scene> parse_scene(const std::string& text, const std::string& file, cons
         }
         const json root = parse_json(text, file, limits);
         const Context ctx{file, base_dir, limits};
-        return read_scene(Node(root, "", ctx));
+        return read_scene(Node(root, "", ctx), make_meshes);
     } catch (Failure& failure) {
         return std::move(failure.error);
     } catch (const std::bad_alloc&) {
@@ -610,6 +613,20 @@ Result<Scene> parse_scene(const std::string& text, const std::string& file, cons
     } catch (...) {
         return unexpected(file, "unknown exception");
     }
+}
+
+}  // namespace
+
+Result<Scene> parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir,
+                          const Limits& limits) {
+    return read_scene_text(text, file, base_dir, limits, true);
+}
+
+Result<bool> check_scene(const std::string& text, const std::string& file, const fs::path& base_dir,
+                         const Limits& limits) {
+    Result<Scene> r = read_scene_text(text, file, base_dir, limits, false);
+    if (!r) return r.error();
+    return true;
 }
 
 Result<Scene> load_scene(const fs::path& path, const Limits& limits) {

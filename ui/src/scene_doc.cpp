@@ -118,6 +118,10 @@ Result<Scene> scene_from_doc(const json& doc, const std::string& file, const std
     return parse_scene(doc.dump(), file, base_dir);
 }
 
+Result<bool> check_scene_doc(const json& doc, const std::string& file, const std::filesystem::path& base_dir) {
+    return check_scene(doc.dump(), file, base_dir);
+}
+
 const char* method_label(Method m) {
     switch (m) {
         case Method::flat: return "flat";

@@ -34,9 +34,10 @@ Result<bool> Session::open(const std::filesystem::path& path) {
 
 Result<bool> Session::open_document(const nlohmann::json& doc, const std::string& name, const std::filesystem::path& base_dir) {
     if (!doc.is_object()) return InputError{name, "", "the scene is not a JSON object"};
-    // Validate with the core's reader before replacing anything.
-    Result<Scene> scene = scene_from_doc(doc, name, base_dir);
-    if (!scene) return scene.error();
+    // Validate with the core's reader before replacing anything. The worker makes the scene: a
+    // generated mesh (the 400x400 Gaussian takes about 100 ms) is not made on the UI thread.
+    Result<bool> valid = check_scene_doc(doc, name, base_dir);
+    if (!valid) return valid.error();
     path_ = name;
     base_dir_ = base_dir;
     file_doc_ = doc;

@@ -25,5 +25,11 @@ Result<Scene> load_scene(const std::filesystem::path& path, const Limits& limits
 // The same from text already in memory; `file` names it in messages, `base_dir` resolves OBJ paths.
 Result<Scene> parse_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir,
                           const Limits& limits = {});
+// The same checks as parse_scene, with the same messages, without making the generated meshes
+// (a Gaussian, a sphere: their parameters and sizes are checked, and making them cannot fail
+// otherwise). An OBJ file is still read, since its content is what is checked. For a UI that
+// must refuse a bad document at once but build the 400x400 Gaussian (about 100 ms) elsewhere.
+Result<bool> check_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir,
+                         const Limits& limits = {});
 
 }  // namespace shadestep

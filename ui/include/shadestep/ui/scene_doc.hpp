@@ -42,6 +42,8 @@ SceneControls read_controls(const nlohmann::json& doc);
 nlohmann::json apply_controls(nlohmann::json doc, const SceneControls& controls);
 // parse_scene on the document's text; OBJ paths resolve against base_dir.
 Result<Scene> scene_from_doc(const nlohmann::json& doc, const std::string& file, const std::filesystem::path& base_dir);
+// The same checks and messages without making a generated mesh (the core's check_scene).
+Result<bool> check_scene_doc(const nlohmann::json& doc, const std::string& file, const std::filesystem::path& base_dir);
 
 // Method <-> JSON names used by the CLI and scene files.
 const char* method_label(Method m);  // "flat", "Gouraud", "Phong", "colour"

@@ -72,7 +72,8 @@ public:
     Result<bool> open(const std::filesystem::path& path);
     // Open a scene document (a lesson step's scene, its method and overrides written in: see
     // lesson_scene_doc) named `name` in messages, with mesh paths resolving against base_dir.
-    // Validated with the core's reader first; on error the previous scene stays.
+    // Validated with the core's reader first (check_scene: a generated mesh is made on the
+    // worker, not here); on error the previous scene stays.
     Result<bool> open_document(const nlohmann::json& doc, const std::string& name, const std::filesystem::path& base_dir);
     // Change the controls; re-renders on the worker (cancelling a render in progress).
     void set_controls(const SceneControls& controls);
