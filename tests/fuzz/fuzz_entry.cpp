@@ -95,9 +95,14 @@ std::string text_of(const std::uint8_t* data, std::size_t size) {
 int scene_one(const std::uint8_t* data, std::size_t size) {
     const Limits limits = fuzz_limits();
     // OBJ paths resolve in the scene fixtures' folder (its models/ hold small OBJ files).
-    Result<Scene> scene = parse_scene(text_of(data, size), "fuzz.json", SHADESTEP_FUZZ_SCENE_DIR, limits);
+    const std::string text = text_of(data, size);
+    Result<Scene> scene = parse_scene(text, "fuzz.json", SHADESTEP_FUZZ_SCENE_DIR, limits);
+    // The check without the generated meshes gives the same verdict and message.
+    const Result<bool> checked = check_scene(text, "fuzz.json", SHADESTEP_FUZZ_SCENE_DIR, limits);
+    require(checked.ok() == scene.ok(), "check_scene and parse_scene disagree");
     if (!scene) {
         require(!scene.error().reason.empty(), "an error without a reason");
+        require(checked.error().message() == scene.error().message(), "check_scene's message differs from parse_scene's");
         return 0;
     }
     check_mesh(scene->mesh, limits);
