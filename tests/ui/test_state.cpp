@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <fstream>
 #include <thread>
 #include <chrono>
@@ -134,6 +136,43 @@ TEST(UiSession, WithADelayTheReferenceWaitsForTheControlsToSettle) {
     immediate.set_controls(c);
     immediate.wait_idle();
     EXPECT_EQ(calls.load(), 2);
+}
+
+TEST(UiSession, ADragsRendersReuseTheMemoryTheScreenLetGoOf) {
+    // Each control step re-renders; once the UI has taken the newer snapshot the older recording
+    // and images are drawn into again: two recordings alternate (the one on screen and the one
+    // being drawn), and every result is the one a fresh render of those controls gives.
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    std::set<const Traced*> recordings;
+    std::set<const Framebuffer*> images;
+    SceneControls c = session.controls();
+    for (int i = 1; i <= 6; ++i) {
+        c.light_position.x = 1.0f + 0.1f * float(i);
+        c.method = i % 2 ? Method::phong : Method::gouraud;
+        session.set_controls(c);
+        session.wait_idle();
+        const Snapshot& v = session.view();
+        ASSERT_TRUE(v.complete);
+        ASSERT_TRUE(v.traced && v.scene);
+        recordings.insert(v.traced.get());
+        for (const auto& image : v.images) {
+            ASSERT_TRUE(image);
+            if (image.get() != &v.traced->image) images.insert(image.get());
+        }
+        const Result<Traced> fresh = render_traced(*v.scene);
+        ASSERT_TRUE(fresh.ok());
+        EXPECT_EQ(v.traced->image.color, fresh->image.color) << "step " << i;
+        EXPECT_EQ(v.traced->recording.steps.size(), fresh->recording.steps.size()) << "step " << i;
+        for (std::size_t m = 0; m < kCompareMethods.size(); ++m) {
+            Scene variant = *v.scene;
+            variant.shading.method = kCompareMethods[m];
+            EXPECT_EQ(v.images[m]->color, render(variant).color) << "step " << i << ", " << method_label(kCompareMethods[m]);
+        }
+    }
+    EXPECT_LE(recordings.size(), 2u) << "the recordings' memory is reused";
+    EXPECT_LE(images.size(), 4u) << "the other methods' images are reused";
 }
 
 TEST(UiSession, ABadFileIsAnErrorAndKeepsNothingHalfLoaded) {

@@ -12,6 +12,11 @@
 
 namespace shadestep::ui {
 
+namespace {
+// Recordings above this are dropped after use rather than kept for the next render.
+constexpr std::size_t kMaxSpareRecordingBytes = std::size_t(96) << 20;
+}  // namespace
+
 Session::Session(ReferenceRenderer reference) : reference_(std::move(reference)) {
     thread_ = std::thread([this] { worker_loop(); });
 }
@@ -138,14 +143,20 @@ void Session::run(const Request& r, RenderControl& control) {
     if (control.cancel) return;
 
     set_stage(1, 5, std::string("recording ") + method_label(r.controls.method), polygons);
-    Result<Traced> traced = render_traced(*scene_ptr, TraceFilter{}, &control);
+    // Into a recording nobody holds any more (this run's copy of the old one let go first; the
+    // old images stay on screen until the new ones land).
+    s.traced.reset();
+    const std::shared_ptr<Traced> target = traced_pool_.take();
+    const std::optional<InputError> failed = render_traced_into(*target, *scene_ptr, TraceFilter{}, &control);
+    // A recording too large to keep as a spare is not kept (the 400x400 Gaussian's is hundreds of MiB).
+    if (failed || target->recording.bytes() > kMaxSpareRecordingBytes) traced_pool_.forget(target);
     if (control.cancel) return;
-    if (traced) {
-        s.traced = std::make_shared<const Traced>(std::move(*traced));
+    if (!failed) {
+        s.traced = target;
         s.trace_error.clear();
     } else {
         s.traced.reset();
-        s.trace_error = traced.error().message();
+        s.trace_error = failed->message();
     }
     publish(s);
     {
@@ -163,9 +174,10 @@ void Session::run(const Request& r, RenderControl& control) {
         set_stage(2 + int(i), 5, std::string(method_label(m)) + " image", polygons);
         Scene variant = *scene_ptr;
         variant.shading.method = m;
-        Framebuffer image = render(variant, &control);
+        const std::shared_ptr<Framebuffer> image = image_pool_.take();
+        render_into(*image, variant, RenderOptions{}, &control);
         if (control.cancel) return;
-        s.images[i] = std::make_shared<const Framebuffer>(std::move(image));
+        s.images[i] = image;
         publish(s);
     }
 

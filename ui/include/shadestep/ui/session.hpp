@@ -22,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace shadestep::ui {
 
@@ -58,6 +59,37 @@ struct RenderStatus {
     bool busy = false;       // a render is running or queued
     float progress = 1.0f;   // 0..1 over all stages of the current render
     std::string stage;       // "recording Gouraud", "flat image", "OpenGL reference", ...
+};
+
+// Results the worker recycles: an item nobody else holds any more (the UI let go of the
+// snapshot that showed it) is drawn into again, so a drag's re-renders reuse their memory
+// instead of faulting in new pages for each one (a 40x40 recording: about 45 ms into new
+// memory, 4 ms into reused memory). Worker thread only.
+template <class T>
+class ReusePool {
+public:
+    explicit ReusePool(std::size_t capacity) : capacity_(capacity) {}
+    // A free item (its old content still there), or a new one.
+    std::shared_ptr<T> take() {
+        for (const std::shared_ptr<T>& item : items_) {
+            if (item.use_count() == 1) {
+                // The other owners' last reads happened before their releases; see them first.
+                std::atomic_thread_fence(std::memory_order_acquire);
+                return item;
+            }
+        }
+        auto item = std::make_shared<T>();
+        if (items_.size() >= capacity_) items_.erase(items_.begin());  // the oldest stays with its owners
+        items_.push_back(item);
+        return item;
+    }
+    // Stop keeping `item` (too large to hold on to as a spare).
+    void forget(const std::shared_ptr<T>& item) { std::erase(items_, item); }
+    std::size_t size() const { return items_.size(); }
+
+private:
+    std::size_t capacity_;
+    std::vector<std::shared_ptr<T>> items_;
 };
 
 class Session {
@@ -134,6 +166,9 @@ private:
     std::string stage_name_;
     std::optional<Snapshot> published_;
     Snapshot working_;
+    // Worker only: two of each, the one on screen and the one being drawn.
+    ReusePool<Traced> traced_pool_{2};
+    ReusePool<Framebuffer> image_pool_{4};
     std::thread thread_;
 };
 
