@@ -12,6 +12,7 @@ add_executable(shadestep_ui_tests
   test_hostile.cpp
   test_cli_reference.cpp
   test_lessons_panel.cpp
+  test_strings.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view)
 target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)

@@ -8,10 +8,14 @@
 #include "shadestep/ui/workspace.hpp"
 
 #include <gtest/gtest.h>
+#include <imgui.h>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <set>
+#include <string>
 
 namespace shadestep::ui::testing {
 
@@ -61,6 +65,33 @@ protected:
             if (f.ok()) last = std::move(*f);
         }
         return last;
+    }
+
+    // The characters drawn in the last frame, without spaces (a space draws no quad), in order.
+    static std::string drawn_text() {
+        ImGui::SetCurrentContext(ui_->imgui());
+        std::map<std::array<float, 4>, unsigned> glyphs;
+        for (ImFont* font : ImGui::GetIO().Fonts->Fonts)
+            for (const ImFontGlyph& g : font->Glyphs)
+                if (g.Visible) glyphs[{g.U0, g.V0, g.U1, g.V1}] = g.Codepoint;
+        std::string out;
+        const ImDrawData* data = ImGui::GetDrawData();
+        if (data == nullptr) return out;
+        for (int l = 0; l < data->CmdListsCount; ++l) {
+            const ImVector<ImDrawVert>& v = data->CmdLists[l]->VtxBuffer;
+            for (int i = 0; i + 3 < v.Size; ++i) {
+                // ImFont::RenderText: (x0, y0, U0, V0), (x1, y0, U1, V0), (x1, y1, U1, V1), (x0, y1, U0, V1).
+                const auto it = glyphs.find({v[i].uv.x, v[i].uv.y, v[i + 2].uv.x, v[i + 2].uv.y});
+                if (it == glyphs.end() || v[i + 1].uv.y != v[i].uv.y || v[i + 3].uv.x != v[i].uv.x) continue;
+                const unsigned c = it->second;
+                if (c < 0x80) out += char(c);
+                else if (c < 0x800) out += {char(0xC0 | (c >> 6)), char(0x80 | (c & 0x3F))};
+                else out += {char(0xE0 | (c >> 12)), char(0x80 | ((c >> 6) & 0x3F)), char(0x80 | (c & 0x3F))};
+                i += 3;
+            }
+            out += '\n';
+        }
+        return out;
     }
 
     inline static headless_ui::HeadlessUi* ui_ = nullptr;

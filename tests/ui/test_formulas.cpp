@@ -31,8 +31,8 @@ TEST(UiFormulas, GouraudEdgePointsCarryTheRecordedI4AndI5) {
     const PixelTrace px = explain_pixel(rec, pixel_on_row(rec, 4));
     const ScanlineTrace& sl = rec.scanlines[px.scanline];
     const auto verts = rec.polygon_vertices(rec.polygons[sl.polygon]);
-    const std::string f4 = joined(edge_point_formula(rec, px.scanline, 4));
-    const std::string f5 = joined(edge_point_formula(rec, px.scanline, 5));
+    const std::string f4 = joined(edge_point_formula(rec, px.scanline, 4, Language::en));
+    const std::string f5 = joined(edge_point_formula(rec, px.scanline, 5, Language::en));
     // The deck's formula with the edge's own vertex labels (point 4 on edge 1-2 in the figure).
     EXPECT_TRUE(contains(f4, "I4 = (y4 - y2)/(y1 - y2) I1 + (y1 - y4)/(y1 - y2) I2")) << f4;
     EXPECT_EQ(verts[sl.p4.top].label, 1);
@@ -52,12 +52,12 @@ TEST(UiFormulas, GouraudPixelCarriesIpAndTheWeights) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     const Recording& rec = t.recording;
     const PixelTrace px = explain_pixel(rec, pixel_on_row(rec, 4) + 1);
-    const std::string f = joined(pixel_formula(rec, px));
+    const std::string f = joined(pixel_formula(rec, px, Language::en));
     EXPECT_TRUE(contains(f, "Ip = (x5 - xp)/(x5 - x4) I4 + (xp - x4)/(x5 - x4) I5")) << f;
     EXPECT_TRUE(contains(f, num(px.xp)));
     EXPECT_TRUE(contains(f, "= " + num(px.sample.t))) << f;
     for (int c = 0; c < 3; ++c) EXPECT_TRUE(contains(f, "= " + num(px.sample.I[c]))) << c << "\n" << f;
-    const std::string col = joined(final_color_formula(px.sample.color, px.sample.rgba));
+    const std::string col = joined(final_color_formula(px.sample.color, px.sample.rgba, Language::en));
     EXPECT_TRUE(contains(col, num(px.sample.color.r) + "  ->  " + std::to_string(int(px.sample.rgba.r)))) << col;
 }
 
@@ -66,14 +66,14 @@ TEST(UiFormulas, PhongShowsNpBeforeAndAfterRenormalizationAndTheLighting) {
     const Recording& rec = t.recording;
     const PixelTrace px = explain_pixel(rec, pixel_on_row(rec, 4) + 1);
     ASSERT_TRUE(px.lit_here);
-    const std::string f = joined(pixel_formula(rec, px));
+    const std::string f = joined(pixel_formula(rec, px, Language::en));
     EXPECT_TRUE(contains(f, "Np = (x5 - xp)/(x5 - x4) N4 + (xp - x4)/(x5 - x4) N5")) << f;
     EXPECT_TRUE(contains(f, "before " + vec(px.sample.N))) << f;
     EXPECT_TRUE(contains(f, "after  " + vec(px.Np))) << f;
-    const std::string e4 = joined(edge_point_formula(rec, px.scanline, 4));
+    const std::string e4 = joined(edge_point_formula(rec, px.scanline, 4, Language::en));
     EXPECT_TRUE(contains(e4, "N4 = ")) << e4;
     EXPECT_TRUE(contains(e4, num(rec.scanlines[px.scanline].p4.N.x)));
-    const std::string lit = joined(lighting_formula(rec, px.lighting));
+    const std::string lit = joined(lighting_formula(rec, px.lighting, Language::en));
     ASSERT_FALSE(px.lighting.lights.empty());
     const LightTerms& l = px.lighting.lights[0];
     EXPECT_TRUE(contains(lit, "N.L = " + num(l.N_dot_L))) << lit;
@@ -89,7 +89,7 @@ TEST(UiFormulas, VertexNormalListsItsFacesAndNV) {
     const std::uint32_t pos = gaussian_position(4, 3, 3);  // an interior point: 6 triangles around it
     const VertexNormalExplain e = explain_vertex_normal(mesh, pos, NormalOption::average);
     ASSERT_GE(e.faces.size(), 3u);
-    const std::string f = joined(vertex_normal_formula(e, NormalOption::average));
+    const std::string f = joined(vertex_normal_formula(e, NormalOption::average, Language::en));
     EXPECT_TRUE(contains(f, "N_V = sum N_k / |sum N_k|")) << f;
     EXPECT_TRUE(contains(f, "N_V = " + vec(e.N_V))) << f;
     for (std::size_t k = 0; k < e.faces.size(); ++k) EXPECT_TRUE(contains(f, "face " + std::to_string(e.faces[k]) + ":"));
@@ -126,7 +126,7 @@ TEST(UiFormulas, DeckVertexNormalsAreExplainedByTheirCalculateNormalCall) {
     EXPECT_EQ(at.i, 1);
     EXPECT_EQ(at.j, 1);
     const DeckCalculateNormal d = deck_calculate_normal_at(size, at);
-    const std::string f = joined(deck_normal_formula(d, NormalOption::deck_vertex, at, v.normal));
+    const std::string f = joined(deck_normal_formula(d, NormalOption::deck_vertex, at, v.normal, Language::en));
     EXPECT_TRUE(contains(f, "deck-vertex")) << f;
     EXPECT_TRUE(contains(f, "V1 = m[1][1] = " + vec(d.V1))) << f;
     EXPECT_TRUE(contains(f, "V2 = m[1][2] = " + vec(d.V2))) << f;
@@ -134,7 +134,7 @@ TEST(UiFormulas, DeckVertexNormalsAreExplainedByTheirCalculateNormalCall) {
     EXPECT_TRUE(contains(f, "N = " + vec(d.N))) << f;
     const DeckCalculateNormal edge = deck_calculate_normal_at(size, GaussianPoint{size + 1, 2});
     EXPECT_FALSE(edge.exists);
-    EXPECT_TRUE(contains(joined(deck_normal_formula(edge, NormalOption::deck_vertex, edge.at, v.normal)), "last row or column"));
+    EXPECT_TRUE(contains(joined(deck_normal_formula(edge, NormalOption::deck_vertex, edge.at, v.normal, Language::en)), "last row or column"));
     const VertexNormalExplain avg = explain_vertex_normal(mesh, gaussian_position(size, 3, 3), NormalOption::average);
     EXPECT_EQ(avg.faces.size(), 6u);  // an interior point of the strip: six triangles
 }
@@ -154,7 +154,7 @@ TEST(UiFormulas, FlatPixelNamesTheEvaluationPoint) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::flat));
     const Recording& rec = t.recording;
     const PixelTrace px = explain_pixel(rec, 0);
-    const std::string f = joined(pixel_formula(rec, px));
+    const std::string f = joined(pixel_formula(rec, px, Language::en));
     EXPECT_TRUE(contains(f, "flat")) << f;
     EXPECT_TRUE(contains(f, "vertex 3")) << f;  // OpenGL's provoking vertex: the last
     EXPECT_TRUE(contains(f, num(px.sample.I.r)));

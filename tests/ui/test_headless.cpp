@@ -295,7 +295,8 @@ TEST_F(UiHeadless, TabHandsTheKeyboardToTheWidgetsAndBack) {
     EXPECT_TRUE(state.panels.controls) << "Tab shows the controls it hands the keyboard to";
     EXPECT_NE(io.ConfigFlags & ImGuiConfigFlags_NavEnableKeyboard, 0);
     ASSERT_NE(ImGui::GetCurrentContext()->NavWindow, nullptr);
-    EXPECT_STREQ(ImGui::GetCurrentContext()->NavWindow->Name, "Scene controls");
+    // The window's ID is the same in both languages ("Controles da cena###Scene controls").
+    EXPECT_EQ(ImGui::GetCurrentContext()->NavWindow, ImGui::FindWindowByName("###Scene controls"));
 
     // The stepping keys are ignored while the widgets have the keyboard.
     const std::size_t step = state.step;

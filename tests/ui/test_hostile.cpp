@@ -157,6 +157,7 @@ TEST_F(UiHostile, ClickingAPixelOutsideEveryPolygonIsExplainedAndChangesNothing)
     }
     ASSERT_GE(mx, 0) << "the deck triangle covers its whole viewport?";
     AppState state;
+    state.lang = Language::en;  // the notices below are read in English
     state.fonts_dirty = false;
     state.stage.mode = StageMode::mesh;  // the whole viewport on the stage
     state.step = 7;
@@ -301,6 +302,7 @@ TEST_F(UiHostile, AMeshThatDrawsNothingShowsEmptyPanels) {
     EXPECT_TRUE(session.view().traced->recording.pixels.empty());
     const bool no_steps = session.view().traced->recording.steps.empty();
     AppState state;
+    state.lang = Language::en;  // the notice below is read in English
     state.fonts_dirty = false;
     WorkspaceCache cache;
     for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {

@@ -1,5 +1,7 @@
 #include "shadestep/ui/app_state.hpp"
 
+#include "shadestep/ui/strings.hpp"
+
 #include "atomic_file.hpp"
 
 #include <algorithm>
@@ -57,33 +59,36 @@ Result<std::vector<Key>> parse_key_list(std::string_view list) {
     return keys;
 }
 
-std::vector<KeyHelp> key_help() {
-    return {
-        {"Right / Left", "next / previous pixel"},
-        {"Up / Down", "next / previous scanline"},
-        {"PageDown / PageUp", "next / previous scanline (presentation clickers)"},
-        {"N / B", "next / previous polygon"},
-        {"Home / End", "first / last step"},
-        {"Space", "play / pause"},
-        {". / ,", "play faster / slower"},
-        {"1 2 3", "Step, Compare, Mach bands"},
-        {"G", "grid on / off"},
-        {"O", "overlays on / off (outline, 1 2 3, scanline, 4 5, p)"},
-        {"F", "stage: polygon view / whole mesh"},
-        {"+ / -", "zoom the stage"},
-        {"P", "presentation mode (light theme, 2x)"},
-        {"] / [", "larger / smaller text"},
-        {"C I T", "show / hide controls, inspector, toolbar"},
-        {"Enter / Backspace", "lesson: next / previous step"},
-        {"L / K", "next / previous lesson"},
-        {"E", "language: portugu\u00eas (pt-BR) / English"},
-        {"H", "show / hide the lesson panel"},
-        {"S", "save the state file (with the lesson, step and language)"},
-        {"F11", "fullscreen"},
-        {"J / U", "scroll the inspector (Step), the values (Compare), the plots (Mach bands) down / up"},
-        {"Tab", "keyboard on the panels' widgets (arrows move and change, Space activates, Esc backs out) / back to stepping"},
-        {"mouse", "wheel zooms, drag pans, click a pixel to jump to its step"},
+std::vector<KeyHelp> key_help(Language lang) {
+    const std::pair<const char*, Text> rows[] = {
+        {"Right / Left", Text::key_pixel},
+        {"Up / Down", Text::key_scanline},
+        {"PageDown / PageUp", Text::key_clickers},
+        {"N / B", Text::key_polygon},
+        {"Home / End", Text::key_first_last},
+        {"Space", Text::key_play},
+        {". / ,", Text::key_speed},
+        {"1 2 3", Text::key_tabs},
+        {"G", Text::key_grid},
+        {"O", Text::key_overlays},
+        {"F", Text::key_stage_mode},
+        {"+ / -", Text::key_zoom},
+        {"P", Text::key_presentation},
+        {"] / [", Text::key_text_size},
+        {"C I T", Text::key_panels},
+        {"Enter / Backspace", Text::key_lesson_step},
+        {"L / K", Text::key_lesson},
+        {"E", Text::key_language},
+        {"H", Text::key_lesson_panel},
+        {"S", Text::key_save},
+        {"F11", Text::key_fullscreen},
+        {"J / U", Text::key_scroll},
+        {"Tab", Text::key_keyboard},
+        {"mouse", Text::key_mouse},
     };
+    std::vector<KeyHelp> out;
+    for (const auto& [keys, action] : rows) out.push_back(KeyHelp{keys, tr(lang, action)});
+    return out;
 }
 
 void handle_key(Key key, AppState* s, const Recording* rec) {
@@ -167,7 +172,7 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         case Key::keyboard_controls:
             s->keyboard_controls = !s->keyboard_controls;
             if (s->keyboard_controls) s->panels.controls = true;  // something to drive
-            s->message = s->keyboard_controls ? "keyboard on the widgets: arrows, Space, Esc; Tab returns to stepping" : "";
+            s->message = s->keyboard_controls ? tr(s->lang, Text::message_keyboard_controls) : "";
             break;
         case Key::next_lesson_step:
         case Key::previous_lesson_step:

@@ -1,6 +1,7 @@
 #include "shadestep/ui/compare_panel.hpp"
 
 #include "shadestep/ui/inspector.hpp"
+#include "shadestep/ui/strings.hpp"
 
 #include <imgui.h>
 
@@ -18,35 +19,54 @@ struct Tile {
     const Framebuffer* image = nullptr;
 };
 
+// The core-vs-OpenGL comparison in the UI's language (the session's summary is English).
+std::string diff_summary_text(const CompareData& d) {
+    if (d.diff_stats) {
+        const CompareStats& c = *d.diff_stats;
+        return format(tr(d.lang, Text::compare_summary), c.pixels_in_region, c.pixels_compared, 100.0 * c.equal_fraction(),
+                      c.max_abs_error, c.mean_abs_error, c.coverage_mismatches, 100.0 * c.coverage_mismatch_fraction(),
+                      c.covered_either);
+    }
+    const Framebuffer* ref = d.snapshot->reference.image.get();
+    const Framebuffer* core = d.snapshot->traced ? &d.snapshot->traced->image : nullptr;
+    if (ref != nullptr && core != nullptr && (ref->width != core->width || ref->height != core->height)) {
+        return format(tr(d.lang, Text::compare_size_mismatch), ref->width, ref->height, core->width, core->height);
+    }
+    return d.diff_summary;
+}
+
 }  // namespace
 
 bool ComparePanel(const CompareData& d, CompareView* view) {
     bool edited = false;
     KeyboardScroll(&view->scroll_lines, &view->scroll_y);
+    const Language lang = d.lang;
     if (d.snapshot == nullptr || !d.snapshot->scene) {
-        ImGui::TextDisabled("Rendering...");
+        ImGui::TextDisabled("%s", tr(lang, Text::rendering));
         return false;
     }
     const Snapshot& snap = *d.snapshot;
     std::vector<Tile> tiles;
     for (std::size_t i = 0; i < kCompareMethods.size(); ++i) {
-        tiles.push_back(Tile{method_label(kCompareMethods[i]), d.images[i], snap.images[i].get()});
+        tiles.push_back(Tile{method_label(kCompareMethods[i], lang), d.images[i], snap.images[i].get()});
     }
     const bool have_ref = d.reference && snap.reference.image;
-    ImGui::Checkbox("OpenGL reference", &view->show_reference);
+    ImGui::Checkbox(tr(lang, Text::compare_reference), &view->show_reference);
     ImGui::SameLine();
     if (have_ref) {
-        ImGui::Text("%s for %s", snap.reference.label.c_str(), to_string(snap.controls.method));
-        ImGui::TextWrapped("%s", d.diff_summary.c_str());
+        ImGui::Text(tr(lang, Text::compare_reference_for), snap.reference.label.c_str(), method_label(snap.controls.method, lang));
+        ImGui::TextWrapped("%s", diff_summary_text(d).c_str());
     } else {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("not available (%s)",
-                            snap.reference.reason.empty() ? (snap.complete ? "none" : "rendering...") : snap.reference.reason.c_str());
+        const char* why = !snap.reference_renderer       ? tr(lang, Text::compare_no_renderer)
+                          : snap.reference.reason.empty() ? tr(lang, snap.complete ? Text::compare_none : Text::rendering_lower)
+                                                          : snap.reference.reason.c_str();
+        ImGui::TextDisabled(tr(lang, Text::compare_not_available), why);
         ImGui::PopTextWrapPos();
     }
     if (have_ref && view->show_reference) {
         tiles.push_back(Tile{"OpenGL " + snap.reference.label, d.reference, snap.reference.image.get()});
-        if (d.diff) tiles.push_back(Tile{"|" + std::string(to_string(snap.controls.method)) + " - OpenGL| (black = equal)", d.diff, d.diff_image});
+        if (d.diff) tiles.push_back(Tile{format(tr(lang, Text::compare_diff_title), method_label(snap.controls.method, lang)), d.diff, d.diff_image});
     }
 
     const float line = ImGui::GetTextLineHeightWithSpacing();
@@ -60,7 +80,7 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
         if (t.image) any = t.image;
     }
     if (any == nullptr) {
-        ImGui::TextDisabled("Rendering...");
+        ImGui::TextDisabled("%s", tr(lang, Text::rendering));
         return false;
     }
     const float gap = ImGui::GetStyle().ItemSpacing.x;
@@ -83,7 +103,7 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
             ImGui::Image(tiles[std::size_t(i)].texture.id, img_size);
         } else {
             ImGui::Dummy(img_size);
-            dl->AddText(ImVec2(p.x + 6, p.y + 6), ImGui::GetColorU32(ImGuiCol_TextDisabled), "rendering...");
+            dl->AddText(ImVec2(p.x + 6, p.y + 6), ImGui::GetColorU32(ImGuiCol_TextDisabled), tr(lang, Text::rendering_lower));
         }
         if (ImGui::IsItemHovered()) {
             const int x = int(std::floor((mouse.x - p.x) / scale));
@@ -122,13 +142,14 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
                         0.0f, 0, 2.0f);
         }
         ImGui::Separator();
-        ImGui::Text("Pixel (%d, %d)%s", view->hover_x, view->hover_y, view->pinned ? "  (pinned: click to release)" : "  (click to pin)");
+        ImGui::Text(tr(lang, Text::compare_pixel), view->hover_x, view->hover_y,
+                    tr(lang, view->pinned ? Text::compare_pinned : Text::compare_click_to_pin));
         if (ImGui::BeginTable("values", 5, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-            ImGui::TableSetupColumn("image");
+            ImGui::TableSetupColumn(tr(lang, Text::column_image));
             ImGui::TableSetupColumn("R");
             ImGui::TableSetupColumn("G");
             ImGui::TableSetupColumn("B");
-            ImGui::TableSetupColumn("luminance");
+            ImGui::TableSetupColumn(tr(lang, Text::column_luminance));
             ImGui::TableHeadersRow();
             for (const Tile& t : tiles) {
                 if (t.image == nullptr || view->hover_x >= t.image->width || view->hover_y >= t.image->height) continue;
@@ -149,7 +170,7 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
         }
     } else {
         ImGui::Separator();
-        ImGui::TextDisabled("Hover a pixel in any image: it is outlined in all of them and its values listed here.");
+        ImGui::TextDisabled("%s", tr(lang, Text::compare_hover_hint));
     }
     return edited;
 }

@@ -1,5 +1,7 @@
 #include "shadestep/ui/controls_panel.hpp"
 
+#include "shadestep/ui/strings.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -11,28 +13,34 @@ namespace shadestep::ui {
 bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s) {
     bool edited = false;
     const std::size_t n = rec ? rec->steps.size() : 0;
-    auto button = [&](const char* label, Key key, const char* tip) {
+    const Language lang = s->lang;
+    auto button = [&](Text label, Key key, Text tip) {
         ImGui::SameLine();
-        if (ImGui::Button(label)) {
+        if (ImGui::Button(tr(lang, label))) {
             handle_key(key, s, rec);
             edited = true;
         }
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, tip));
     };
     ImGui::BeginDisabled(rec == nullptr || n == 0);
     if (ImGui::Button("|<")) {
         handle_key(Key::home, s, rec);
         edited = true;
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("first step (Home)");
-    button("<poly", Key::previous_polygon, "previous polygon (B)");
-    button("<line", Key::down, "previous scanline (Down, PageUp)");
-    button("<px", Key::left, "previous pixel (Left)");
-    button(s->playback.playing ? "Pause" : "Play", Key::space, "play / pause (Space)");
-    button("px>", Key::right, "next pixel (Right)");
-    button("line>", Key::up, "next scanline (Up, PageDown)");
-    button("poly>", Key::next_polygon, "next polygon (N)");
-    button(">|", Key::end, "last step (End)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_first_step));
+    button(Text::button_previous_polygon, Key::previous_polygon, Text::tip_previous_polygon);
+    button(Text::button_previous_line, Key::down, Text::tip_previous_line);
+    button(Text::button_previous_pixel, Key::left, Text::tip_previous_pixel);
+    button(s->playback.playing ? Text::button_pause : Text::button_play, Key::space, Text::tip_play_pause);
+    button(Text::button_next_pixel, Key::right, Text::tip_next_pixel);
+    button(Text::button_next_line, Key::up, Text::tip_next_line);
+    button(Text::button_next_polygon, Key::next_polygon, Text::tip_next_polygon);
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) {
+        handle_key(Key::end, s, rec);
+        edited = true;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_last_step));
     ImGui::EndDisabled();
 
     // The timeline fills the rest of the first row (or a row of its own when that is too short).
@@ -41,7 +49,7 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     if (ImGui::GetContentRegionAvail().x < ImGui::GetFontSize() * 12.0f) ImGui::NewLine();
     ImGui::SetNextItemWidth(-1.0f);
     char fmt[96];
-    std::snprintf(fmt, sizeof fmt, "step %%d of %zu", n);
+    std::snprintf(fmt, sizeof fmt, tr(lang, Text::timeline_format), n);
     ImGui::BeginDisabled(n == 0);
     if (ImGui::SliderInt("##timeline", &step, 1, n == 0 ? 1 : int(n), fmt, ImGuiSliderFlags_AlwaysClamp)) {
         s->step = std::size_t(step - 1);
@@ -53,21 +61,28 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     if (!s->presentation) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
         if (ImGui::SliderFloat("##speed", &s->playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) edited = true;
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("playback speed, in the unit at the right (. faster, , slower)");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_speed));
         ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
         int unit = int(s->playback.unit);
-        if (ImGui::Combo("##unit", &unit, "pixels\0scanlines\0polygons\0")) {
+        if (ImGui::Combo("##unit", &unit, tr(lang, Text::unit_items))) {
             s->playback.unit = StepUnit(unit);
             edited = true;
         }
         ImGui::SameLine();
     }
     if (status.busy) {
-        ImGui::ProgressBar(status.progress, ImVec2(ImGui::GetFontSize() * 14.0f, 0), status.stage.c_str());
+        std::string stage;
+        switch (status.stage_index) {
+            case 0: stage = tr(lang, Text::stage_reading_scene); break;
+            case 1: stage = format(tr(lang, Text::stage_recording), method_label(status.stage_method, lang)); break;
+            case 4: stage = tr(lang, Text::stage_reference); break;
+            default: stage = format(tr(lang, Text::stage_image), method_label(status.stage_method, lang)); break;
+        }
+        ImGui::ProgressBar(status.progress, ImVec2(ImGui::GetFontSize() * 14.0f, 0), stage.c_str());
         ImGui::SameLine();
     }
-    const char* tabs[] = {"1 Step", "2 Compare", "3 Mach bands"};
+    const char* tabs[] = {tr(lang, Text::tab_step), tr(lang, Text::tab_compare), tr(lang, Text::tab_mach)};
     for (int i = 0; i < 3; ++i) {
         if (i > 0) ImGui::SameLine();
         if (ImGui::RadioButton(tabs[i], int(s->tab) == i)) {
@@ -76,9 +91,9 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
         }
     }
     ImGui::SameLine();
-    if (ImGui::Button(s->presentation ? "Desk mode (P)" : "Presentation (P)")) handle_key(Key::presentation, s, rec);
+    if (ImGui::Button(tr(lang, s->presentation ? Text::button_desk_mode : Text::button_presentation))) handle_key(Key::presentation, s, rec);
     ImGui::SameLine();
-    if (ImGui::Button("Keys (?)")) s->show_help = !s->show_help;
+    if (ImGui::Button(tr(lang, Text::button_keys))) s->show_help = !s->show_help;
     if (!s->message.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("%s", s->message.c_str());
@@ -86,52 +101,52 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     return edited;
 }
 
-bool SceneControlsPanel(SceneControls* c, const Snapshot& snap) {
+bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     bool edited = false;
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 4.5f);
     int method = int(c->method);
-    if (ImGui::Combo("method", &method, "flat\0Gouraud\0Phong\0colour (position)\0")) {
+    if (ImGui::Combo(tr(lang, Text::control_method), &method, tr(lang, Text::method_items))) {
         c->method = Method(method);
         edited = true;
     }
     int form = int(c->lighting);
-    if (ImGui::Combo("model", &form, "OpenGL fixed function\0deck GLSL shader\0deck shader, clamped\0")) {
+    if (ImGui::Combo(tr(lang, Text::control_model), &form, tr(lang, Text::model_items))) {
         c->lighting = LightingForm(form);
         edited = true;
     }
     ImGui::Separator();
-    ImGui::TextUnformatted(c->light_in_world ? "Light 0 position (world)" : "Light 0 position (eye)");
+    ImGui::TextUnformatted(tr(lang, c->light_in_world ? Text::light_position_world : Text::light_position_eye));
     edited |= ImGui::DragFloat3("xyz", &c->light_position.x, 0.02f, -10.0f, 10.0f, "%.2f");
     bool directional = c->light_position.w == 0.0f;
-    if (ImGui::Checkbox("directional (w = 0)", &directional)) {
+    if (ImGui::Checkbox(tr(lang, Text::control_directional), &directional)) {
         c->light_position.w = directional ? 0.0f : 1.0f;
         edited = true;
     }
     ImGui::Separator();
-    ImGui::TextUnformatted("Material");
+    ImGui::TextUnformatted(tr(lang, Text::heading_material));
     edited |= ImGui::ColorEdit3("kd", &c->kd.x, ImGuiColorEditFlags_Float);
     edited |= ImGui::ColorEdit3("ks", &c->ks.x, ImGuiColorEditFlags_Float);
     edited |= ImGui::SliderFloat("ns", &c->ns, 0.0f, 128.0f, "%.1f");
     ImGui::Separator();
     int viewer = c->local_viewer ? 1 : 0;
-    ImGui::TextUnformatted("Viewer");
-    if (ImGui::RadioButton("infinite", viewer == 0)) viewer = 0;
+    ImGui::TextUnformatted(tr(lang, Text::heading_viewer));
+    if (ImGui::RadioButton(tr(lang, Text::viewer_infinite), viewer == 0)) viewer = 0;
     ImGui::SameLine();
-    if (ImGui::RadioButton("local", viewer == 1)) viewer = 1;
+    if (ImGui::RadioButton(tr(lang, Text::viewer_local), viewer == 1)) viewer = 1;
     if ((viewer == 1) != c->local_viewer) {
         c->local_viewer = viewer == 1;
         edited = true;
     }
     int flat = int(c->flat_vertex);
-    if (ImGui::Combo("flat at", &flat, "last vertex (GL)\0first vertex\0centroid\0")) {
+    if (ImGui::Combo(tr(lang, Text::control_flat_at), &flat, tr(lang, Text::flat_at_items))) {
         c->flat_vertex = FlatVertex(flat);
         edited = true;
     }
     if (c->is_gaussian) {
         ImGui::Separator();
-        ImGui::TextUnformatted("Gaussian mesh (the deck: 40 and 400)");
+        ImGui::TextUnformatted(tr(lang, Text::heading_gaussian));
         int size = c->mesh_size;
-        ImGui::SliderInt("cells", &size, 40, 400, "%d per side", ImGuiSliderFlags_AlwaysClamp);
+        ImGui::SliderInt(tr(lang, Text::control_cells), &size, 40, 400, tr(lang, Text::cells_format), ImGuiSliderFlags_AlwaysClamp);
         // Rebuilding a 400x400 mesh per slider tick is wasteful: apply when released.
         if (ImGui::IsItemDeactivatedAfterEdit() || (!ImGui::IsItemActive() && size != c->mesh_size)) {
             c->mesh_size = size;
@@ -140,7 +155,7 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap) {
         const NormalOption options[] = {NormalOption::deck_vertex, NormalOption::deck_face, NormalOption::analytic,
                                         NormalOption::average, NormalOption::area_weighted, NormalOption::angle_weighted,
                                         NormalOption::face};
-        if (ImGui::BeginCombo("normals", to_string(c->normals))) {
+        if (ImGui::BeginCombo(tr(lang, Text::control_normals), to_string(c->normals))) {
             for (NormalOption o : options) {
                 if (ImGui::Selectable(to_string(o), o == c->normals)) {
                     c->normals = o;
@@ -153,15 +168,15 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap) {
     ImGui::PopItemWidth();
     if (!snap.scene_error.empty()) {
         ImGui::Spacing();
-        ImGui::TextWrapped("Scene error: %s", snap.scene_error.c_str());
+        ImGui::TextWrapped(tr(lang, Text::scene_error), snap.scene_error.c_str());
     }
     if (!snap.trace_error.empty()) {
         ImGui::Spacing();
-        ImGui::TextWrapped("No recording (stepping off): %s", snap.trace_error.c_str());
+        ImGui::TextWrapped(tr(lang, Text::no_recording_stepping_off), snap.trace_error.c_str());
     }
     if (snap.scene) {
         ImGui::Spacing();
-        ImGui::TextDisabled("%zu polygons, %dx%d pixels", snap.scene->mesh.polygons.size(), snap.scene->viewport.width,
+        ImGui::TextDisabled(tr(lang, Text::scene_summary), snap.scene->mesh.polygons.size(), snap.scene->viewport.width,
                             snap.scene->viewport.height);
     }
     return edited;

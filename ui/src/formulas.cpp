@@ -1,5 +1,7 @@
 #include "shadestep/ui/formulas.hpp"
 
+#include "shadestep/ui/strings.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -33,7 +35,7 @@ std::string weighted(const char* channel, double wa, double a, double wb, double
 
 }  // namespace
 
-Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int which) {
+Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int which, Language lang) {
     Formula f;
     const ScanlineTrace& sl = rec.scanlines[scanline];
     const PolygonTrace& poly = rec.polygons[sl.polygon];
@@ -47,7 +49,7 @@ Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int whi
     const bool normals = uses_normals(rec.method);
     const std::string Q = normals ? "N" : "I";
 
-    f.push_back(line(LineKind::heading, "Point " + P + " on edge " + t + "-" + b));
+    f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_point_on_edge), {P, t, b})));
     f.push_back(line(LineKind::substitution, "x" + P + " = " + num(e.x) + "   y" + P + " = " + num(y)));
     f.push_back(line(LineKind::formula, Q + P + " = (y" + P + " - y" + b + ")/(y" + t + " - y" + b + ") " + Q + t +
                                             " + (y" + t + " - y" + P + ")/(y" + t + " - y" + b + ") " + Q + b));
@@ -58,11 +60,10 @@ Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int whi
     f.push_back(line(LineKind::substitution, "   = (" + num(top.y) + " - " + num(y) + ")/(" + num(top.y) + " - " + num(bot.y) +
                                                  ") = " + num(e.s_bottom)));
     if (std::abs(e.w_top - e.s_top) > 1e-12 || std::abs(e.w_bottom - e.s_bottom) > 1e-12) {
-        f.push_back(line(LineKind::note, "perspective-correct (as OpenGL): weights applied " + num(e.w_top) + " and " +
-                                             num(e.w_bottom)));
+        f.push_back(line(LineKind::note, subst(tr(lang, Text::f_perspective_weights), {num(e.w_top), num(e.w_bottom)})));
     }
     if (rec.method == Method::flat) {
-        f.push_back(line(LineKind::note, "flat shading interpolates nothing: every pixel takes the polygon's one colour"));
+        f.push_back(line(LineKind::note, tr(lang, Text::f_flat_interpolates_nothing)));
         return f;
     }
     for (int c = 0; c < 3; ++c) {
@@ -75,7 +76,7 @@ Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int whi
     return f;
 }
 
-Formula pixel_formula(const Recording& rec, const PixelTrace& px) {
+Formula pixel_formula(const Recording& rec, const PixelTrace& px, Language lang) {
     Formula f;
     const ScanlineTrace& sl = rec.scanlines[px.scanline];
     const PixelSample& s = px.sample;
@@ -84,9 +85,9 @@ Formula pixel_formula(const Recording& rec, const PixelTrace& px) {
     if (rec.method == Method::flat) {
         const PolygonTrace& poly = rec.polygons[px.polygon];
         const std::string where = poly.flat_source == FlatSource::centroid
-                                      ? std::string("the centroid")
-                                      : "vertex " + std::to_string(poly.flat_corner + 1);
-        f.push_back(line(LineKind::formula, "Ip = I (flat: the model evaluated once, at " + where + ")"));
+                                      ? std::string(tr(lang, Text::f_the_centroid))
+                                      : subst(tr(lang, Text::f_vertex_n), {std::to_string(poly.flat_corner + 1)});
+        f.push_back(line(LineKind::formula, subst(tr(lang, Text::f_flat_pixel), {where})));
         for (int c = 0; c < 3; ++c) {
             f.push_back(line(LineKind::channel, std::string(kChannel[c]) + ":  " + num(s.I[c])));
         }
@@ -102,8 +103,9 @@ Formula pixel_formula(const Recording& rec, const PixelTrace& px) {
     f.push_back(line(LineKind::substitution, "   = (" + num(px.xp) + " - " + num(sl.p4.x) + ")/(" + num(sl.p5.x) + " - " +
                                                  num(sl.p4.x) + ") = " + num(s.t)));
     if (std::abs(s.w4 - (1.0 - s.t)) > 1e-9 || std::abs(s.w5 - s.t) > 1e-9) {
-        f.push_back(line(LineKind::note, "weights applied " + num(s.w4) + " and " + num(s.w5) +
-                                             (sl.p5.x == sl.p4.x ? " (x5 = x4: point 4's values)" : " (perspective-correct, as OpenGL)")));
+        f.push_back(line(LineKind::note, subst(tr(lang, Text::f_weights_applied),
+                                               {num(s.w4), num(s.w5),
+                                                tr(lang, sl.p5.x == sl.p4.x ? Text::f_x5_equals_x4 : Text::f_perspective_as_gl)})));
     }
     for (int c = 0; c < 3; ++c) {
         if (normals) {
@@ -116,52 +118,59 @@ Formula pixel_formula(const Recording& rec, const PixelTrace& px) {
     }
     if (normals) {
         const double len = std::sqrt(double(s.N.x) * s.N.x + double(s.N.y) * s.N.y + double(s.N.z) * s.N.z);
-        f.push_back(line(LineKind::formula, "renormalized: Np = Np / |Np|,  |Np| = " + num(len)));
-        f.push_back(line(LineKind::substitution, "   before " + vec(s.N)));
-        f.push_back(line(LineKind::substitution, "   after  " + vec(px.Np)));
+        f.push_back(line(LineKind::formula, subst(tr(lang, Text::f_renormalized), {num(len)})));
+        f.push_back(line(LineKind::substitution, subst(tr(lang, Text::f_before), {vec(s.N)})));
+        f.push_back(line(LineKind::substitution, subst(tr(lang, Text::f_after), {vec(px.Np)})));
     }
     return f;
 }
 
-Formula lighting_formula(const Recording& rec, const Illumination& lit) {
+Formula lighting_formula(const Recording& rec, const Illumination& lit, Language lang) {
     Formula f;
     const Material& m = rec.material;
-    f.push_back(line(LineKind::heading, "Illumination model at the point"));
+    f.push_back(line(LineKind::heading, tr(lang, Text::f_illumination_heading)));
     f.push_back(line(LineKind::formula, "I = ka Ia + sum_l Il [kd (N.L) + ks (N.H)^ns]"));
-    f.push_back(line(LineKind::note, "(OpenGL adds the emission and each light's ambient term)"));
+    f.push_back(line(LineKind::note, tr(lang, Text::f_opengl_adds)));
     f.push_back(line(LineKind::substitution, "N = " + vec(lit.N) + "   V = " + vec(lit.V)));
     for (std::size_t i = 0; i < lit.lights.size(); ++i) {
         const LightTerms& l = lit.lights[i];
-        const std::string li = "light " + std::to_string(i) + ": ";
+        const std::string li = subst(tr(lang, Text::f_light_n), {std::to_string(i)});
         f.push_back(line(LineKind::substitution, li + "L = " + vec(l.L) + "   H = " + vec(l.H)));
         f.push_back(line(LineKind::substitution, "   N.L = " + num(l.N_dot_L) + "   N.H = " + num(l.N_dot_H) + "   ns = " +
                                                      num(m.shininess) + "   (N.H)^ns = " + num(l.specular_power) +
-                                                     (l.f == 0.0f ? "   (N.L <= 0: no highlight)" : "")));
+                                                     (l.f == 0.0f ? tr(lang, Text::f_no_highlight) : "")));
         if (l.attenuation != 1.0f || l.spot != 1.0f) {
-            f.push_back(line(LineKind::substitution, "   attenuation = " + num(l.attenuation) + "   spot = " + num(l.spot)));
+            f.push_back(line(LineKind::substitution, subst(tr(lang, Text::f_attenuation), {num(l.attenuation), num(l.spot)})));
         }
     }
-    auto row = [&](const std::string& name, const glm::vec4& v) {
-        f.push_back(line(LineKind::channel, name + ":  " + num(v.r) + "  " + num(v.g) + "  " + num(v.b)));
+    // The term names padded to one column (in characters: the formula font is monospaced).
+    auto padded = [](std::string name, std::size_t width) {
+        std::size_t chars = 0;
+        for (const char c : name) chars += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+        if (chars < width) name.append(width - chars, ' ');
+        return name;
     };
-    f.push_back(line(LineKind::note, "term                      R        G        B"));
-    row("emission               ", lit.emission);
-    row("ka Ia (global ambient) ", lit.global_ambient);
+    auto row = [&](const std::string& name, const glm::vec4& v) {
+        f.push_back(line(LineKind::channel, padded(name, 23) + ":  " + num(v.r) + "  " + num(v.g) + "  " + num(v.b)));
+    };
+    f.push_back(line(LineKind::note, padded(tr(lang, Text::f_term), 26) + "R        G        B"));
+    row(tr(lang, Text::f_emission), lit.emission);
+    row(tr(lang, Text::f_global_ambient), lit.global_ambient);
     for (std::size_t i = 0; i < lit.lights.size(); ++i) {
         const LightTerms& l = lit.lights[i];
         const std::string k = std::to_string(i);
-        row("light " + k + " ambient        ", l.ambient);
-        row("light " + k + " kd (N.L) Il    ", l.diffuse);
-        row("light " + k + " ks (N.H)^ns Il ", l.specular);
+        row(subst(tr(lang, Text::f_light_ambient), {k}), l.ambient);
+        row(subst(tr(lang, Text::f_light_diffuse), {k}), l.diffuse);
+        row(subst(tr(lang, Text::f_light_specular), {k}), l.specular);
     }
-    row("sum                    ", lit.unclamped);
-    row("clamped to [0, 1]      ", lit.color);
+    row(tr(lang, Text::f_sum), lit.unclamped);
+    row(tr(lang, Text::f_clamped), lit.color);
     return f;
 }
 
-Formula final_color_formula(const glm::vec4& color, const Rgba8& w) {
+Formula final_color_formula(const glm::vec4& color, const Rgba8& w, Language lang) {
     Formula f;
-    f.push_back(line(LineKind::heading, "Colour: exact float -> 8-bit value written"));
+    f.push_back(line(LineKind::heading, tr(lang, Text::f_colour_heading)));
     const std::uint8_t b8[3] = {w.r, w.g, w.b};
     for (int c = 0; c < 3; ++c) {
         f.push_back(line(LineKind::channel, std::string(kChannel[c]) + ":  " + num(color[c]) + "  ->  " + std::to_string(int(b8[c]))));
@@ -169,11 +178,11 @@ Formula final_color_formula(const glm::vec4& color, const Rgba8& w) {
     return f;
 }
 
-Formula vertex_normal_formula(const VertexNormalExplain& e, NormalOption option) {
+Formula vertex_normal_formula(const VertexNormalExplain& e, NormalOption option, Language lang) {
     Formula f;
     const bool weighted_sum = option == NormalOption::area_weighted || option == NormalOption::angle_weighted;
-    f.push_back(line(LineKind::heading, "Vertex normal N_V at position " + std::to_string(e.position) + " (" +
-                                            std::to_string(e.faces.size()) + " faces share it)"));
+    f.push_back(line(LineKind::heading,
+                     subst(tr(lang, Text::f_vertex_normal_heading), {std::to_string(e.position), std::to_string(e.faces.size())})));
     f.push_back(line(LineKind::formula, weighted_sum ? "N_V = sum w_k N_k / |sum w_k N_k|" : "N_V = sum N_k / |sum N_k|"));
     for (std::size_t k = 0; k < e.faces.size(); ++k) {
         std::string t = "   face " + std::to_string(e.faces[k]) + ":  N_k = " + vec(e.face_normals[k]);
@@ -181,20 +190,20 @@ Formula vertex_normal_formula(const VertexNormalExplain& e, NormalOption option)
         f.push_back(line(LineKind::substitution, t));
     }
     const double len = std::sqrt(double(e.sum.x) * e.sum.x + double(e.sum.y) * e.sum.y + double(e.sum.z) * e.sum.z);
-    f.push_back(line(LineKind::channel, "sum = " + vec(e.sum) + "   |sum| = " + num(len)));
+    f.push_back(line(LineKind::channel, subst(tr(lang, Text::f_sum_is), {vec(e.sum), num(len)})));
     f.push_back(line(LineKind::channel, "N_V = " + vec(e.N_V)));
     return f;
 }
 
-Formula deck_normal_formula(const DeckCalculateNormal& d, NormalOption option, GaussianPoint vertex, const glm::vec3& used) {
+Formula deck_normal_formula(const DeckCalculateNormal& d, NormalOption option, GaussianPoint vertex, const glm::vec3& used,
+                            Language lang) {
     Formula f;
     const auto m = [](GaussianPoint p) { return "m[" + std::to_string(p.i) + "][" + std::to_string(p.j) + "]"; };
     const auto m2 = [](int i, int j) { return "m[" + std::to_string(i) + "][" + std::to_string(j) + "]"; };
     if (option == NormalOption::deck_face) {
-        f.push_back(line(LineKind::heading, "deck-face (the deck's first program): glNormal3f(" + m(d.at) + ".n) once for the cell, vertex " +
-                                                m(vertex)));
+        f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_deck_face_heading), {m(d.at), m(vertex)})));
     } else {
-        f.push_back(line(LineKind::heading, "deck-vertex (the deck's second program): glNormal3f(" + m(vertex) + ".n) per vertex"));
+        f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_deck_vertex_heading), {m(vertex)})));
     }
     if (d.exists) {
         f.push_back(line(LineKind::formula, "calculateNormal: N = normalize((V2 - V1) x (V1 - V3))"));
@@ -203,32 +212,32 @@ Formula deck_normal_formula(const DeckCalculateNormal& d, NormalOption option, G
         f.push_back(line(LineKind::substitution, "   V3 = " + m2(d.at.i + 1, d.at.j) + " = " + vec(d.V3)));
         f.push_back(line(LineKind::channel, "N = " + vec(d.N)));
     } else {
-        f.push_back(line(LineKind::note, m(d.at) + " is on the last row or column: the deck computes no normal there, so no"));
-        f.push_back(line(LineKind::note, "glNormal3f is sent and GL keeps its current normal (the previous vertex's)"));
+        f.push_back(line(LineKind::note, subst(tr(lang, Text::f_last_row_or_column), {m(d.at)})));
+        f.push_back(line(LineKind::note, tr(lang, Text::f_normal_kept)));
     }
-    f.push_back(line(LineKind::channel, "sent with glNormal3f (object space): " + vec(used)));
+    f.push_back(line(LineKind::channel, subst(tr(lang, Text::f_sent_with_glnormal), {vec(used)})));
     return f;
 }
 
-Formula polygon_formula(const Recording& rec, std::uint32_t polygon) {
+Formula polygon_formula(const Recording& rec, std::uint32_t polygon, Language lang) {
     Formula f;
     const PolygonTrace& p = rec.polygons[polygon];
     const bool normals = uses_normals(rec.method);
-    f.push_back(line(LineKind::heading, "Polygon " + std::to_string(p.polygon) + " (source " + std::to_string(p.source_polygon) +
-                                            "), " + std::to_string(p.vertex_count) + " vertices" +
-                                            (p.zero_area ? ", zero area: nothing drawn" : "") + (p.culled ? ", culled" : "") +
-                                            (p.clipped ? ", clipped" : "")));
+    f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_polygon_heading),
+                                              {std::to_string(p.polygon), std::to_string(p.source_polygon), std::to_string(p.vertex_count)}) +
+                                            (p.zero_area ? tr(lang, Text::f_zero_area) : "") + (p.culled ? tr(lang, Text::f_culled) : "") +
+                                            (p.clipped ? tr(lang, Text::f_clipped) : "")));
     for (const WindowVertex& v : rec.polygon_vertices(p)) {
-        std::string t = "vertex " + vertex_name(v) + ":  x = " + num(v.x) + "  y = " + num(v.y);
+        std::string t = subst(tr(lang, Text::f_vertex_line), {vertex_name(v), num(v.x), num(v.y)});
         if (normals) t += "   N = " + vec(v.N);
         else t += "   I = " + vec(glm::vec3(v.I));
         f.push_back(line(LineKind::channel, t));
     }
     if (rec.method == Method::flat) {
         const std::string where = p.flat_source == FlatSource::centroid
-                                      ? std::string("the centroid")
-                                      : "vertex " + std::to_string(p.flat_corner + 1);
-        f.push_back(line(LineKind::note, "flat: one evaluation at " + where + ", I = " + vec(glm::vec3(p.flat_I))));
+                                      ? std::string(tr(lang, Text::f_the_centroid))
+                                      : subst(tr(lang, Text::f_vertex_n), {std::to_string(p.flat_corner + 1)});
+        f.push_back(line(LineKind::note, subst(tr(lang, Text::f_flat_one_evaluation), {where, vec(glm::vec3(p.flat_I))})));
     }
     return f;
 }

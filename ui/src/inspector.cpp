@@ -1,6 +1,7 @@
 #include "shadestep/ui/inspector.hpp"
 
 #include "shadestep/ui/stepping.hpp"
+#include "shadestep/ui/strings.hpp"
 #include "shadestep/ui/theme.hpp"
 
 #include <glm/geometric.hpp>
@@ -84,8 +85,8 @@ bool averaged_normals(const SceneControls& c) {
            c.normals == NormalOption::angle_weighted;
 }
 
-void lighting_section(const Recording& rec, const Illumination& lit, const InspectorView& view) {
-    FormulaText(lighting_formula(rec, lit));
+void lighting_section(const Recording& rec, const Illumination& lit, const InspectorView& view, Language lang) {
+    FormulaText(lighting_formula(rec, lit, lang));
     if (view.show_diagram) {
         const float side = std::min(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 12.0f);
         VectorDiagram(lit, std::max(side, 80.0f));
@@ -107,16 +108,16 @@ void deck_normal_section(const InspectorData& d, const WindowVertex& v) {
         const auto cell = static_cast<int>(v.mesh_vertex / 4);
         source = GaussianPoint{cell / std::max(size, 1) + 1, cell % std::max(size, 1) + 1};
     }
-    FormulaText(deck_normal_formula(deck_calculate_normal_at(size, source), d.controls.normals, *at, mv.normal));
+    FormulaText(deck_normal_formula(deck_calculate_normal_at(size, source), d.controls.normals, *at, mv.normal, d.lang));
     const VertexNormalExplain avg = explain_vertex_normal(mesh, mv.position, NormalOption::average);
-    ImGui::TextDisabled("For comparison, the deck's averaged normal at the same point:");
-    FormulaText(vertex_normal_formula(avg, NormalOption::average));
+    ImGui::TextDisabled("%s", tr(d.lang, Text::deck_normal_comparison));
+    FormulaText(vertex_normal_formula(avg, NormalOption::average, d.lang));
     const float lu = glm::length(mv.normal), la = glm::length(avg.N_V);
     if (lu > 0 && la > 0) {
         const double c = std::clamp(double(glm::dot(mv.normal, avg.N_V)) / (double(lu) * double(la)), -1.0, 1.0);
-        ImGui::TextDisabled("angle between the normal sent and N_V: %s degrees", num(std::acos(c) * 180.0 / 3.14159265358979323846).c_str());
+        ImGui::TextDisabled(tr(d.lang, Text::normal_angle), num(std::acos(c) * 180.0 / 3.14159265358979323846).c_str());
     }
-    ImGui::TextDisabled("(object space; the normal matrix then gives N = %s in eye space)", vec(v.N).c_str());
+    ImGui::TextDisabled(tr(d.lang, Text::object_space_note), vec(v.N).c_str());
 }
 
 void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
@@ -128,31 +129,22 @@ void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
     }
     if (!averaged_normals(d.controls)) {
         ImGui::Spacing();
-        ImGui::TextDisabled("Vertex normal: \"%s\" normals, given per vertex (not the deck's average N_V)",
-                            d.controls.mesh_type == "deck-triangle" ? "given" : to_string(d.controls.normals));
-        ImGui::Text("N (eye space) = %s", vec(v.N).c_str());
+        ImGui::TextDisabled(tr(d.lang, Text::vertex_normal_given),
+                            d.controls.mesh_type == "deck-triangle" ? tr(d.lang, Text::normals_given) : to_string(d.controls.normals));
+        ImGui::Text(tr(d.lang, Text::normal_eye_space), vec(v.N).c_str());
         return;
     }
     if (v.label == 0 || v.mesh_vertex >= mesh.vertices.size()) return;
     const std::uint32_t position = mesh.vertices[v.mesh_vertex].position;
-    FormulaText(vertex_normal_formula(explain_vertex_normal(mesh, position, d.controls.normals), d.controls.normals));
-    ImGui::TextDisabled("(object space; the normal matrix then gives N = %s in eye space)", vec(v.N).c_str());
+    FormulaText(vertex_normal_formula(explain_vertex_normal(mesh, position, d.controls.normals), d.controls.normals, d.lang));
+    ImGui::TextDisabled(tr(d.lang, Text::object_space_note), vec(v.N).c_str());
 }
 
 // A click that no step answers: outside the image, or on a pixel no polygon covers.
-std::string pick_miss_text(const PixelPick& p, const Framebuffer& image) {
-    char buf[200];
-    if (!p.in_image) {
-        std::snprintf(buf, sizeof buf, "Pixel (%d, %d) is outside the %d x %d image: nothing to explain.", p.x, p.y,
-                      image.width, image.height);
-    } else {
-        const Rgba8 c = image.at(p.x, p.y);
-        std::snprintf(buf, sizeof buf,
-                      "Pixel (%d, %d) is outside every polygon: no step writes it.\n"
-                      "It keeps the clear colour %d %d %d; the current step is unchanged.",
-                      p.x, p.y, c.r, c.g, c.b);
-    }
-    return buf;
+std::string pick_miss_text(const PixelPick& p, const Framebuffer& image, Language lang) {
+    if (!p.in_image) return format(tr(lang, Text::pick_outside_image), p.x, p.y, image.width, image.height);
+    const Rgba8 c = image.at(p.x, p.y);
+    return format(tr(lang, Text::pick_outside_polygons), p.x, p.y, c.r, c.g, c.b);
 }
 
 void notice_text(const std::string& text) {
@@ -176,60 +168,61 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     KeyboardScroll(&view->scroll_lines, &view->scroll_y);
     view->notice.clear();
     if (d.traced == nullptr) {
-        ImGui::TextDisabled("No recording yet.");
+        ImGui::TextDisabled("%s", tr(d.lang, Text::no_recording_yet));
         return false;
     }
     const Recording& rec = d.traced->recording;
     if (d.picked && !d.picked->step && d.picked->at_step == d.step) {
-        view->notice = pick_miss_text(*d.picked, d.traced->image);
+        view->notice = pick_miss_text(*d.picked, d.traced->image, d.lang);
         notice_text(view->notice);
         ImGui::Separator();
     }
     if (rec.steps.empty()) {
-        const std::string empty = "The recording is empty: no polygon of the mesh reaches a pixel of the viewport.";
+        const std::string empty = tr(d.lang, Text::recording_empty);
         view->notice += (view->notice.empty() ? "" : "\n") + empty;
         ImGui::TextDisabled("%s", empty.c_str());
         return false;
     }
     const std::size_t step = std::min(d.step, rec.steps.size() - 1);
     const StepContext ctx = context_of(rec, step);
-    ImGui::Text("Step %zu of %zu  (%s)  method %s", step + 1, rec.steps.size(),
-                ctx.pixel ? "pixel" : ctx.scanline ? "scanline" : "polygon", to_string(rec.method));
+    ImGui::Text(tr(d.lang, Text::inspector_step), step + 1, rec.steps.size(),
+                tr(d.lang, ctx.pixel ? Text::unit_pixel : ctx.scanline ? Text::unit_scanline : Text::unit_polygon),
+                method_label(rec.method, d.lang));
     ImGui::Separator();
 
     if (ctx.pixel) {
         const PixelTrace px = explain_pixel(rec, *ctx.pixel);
-        if (ImGui::CollapsingHeader("Points 4 and 5 of this scanline")) {
-            FormulaText(edge_point_formula(rec, px.scanline, 4));
-            FormulaText(edge_point_formula(rec, px.scanline, 5));
+        if (ImGui::CollapsingHeader(tr(d.lang, Text::header_points_4_5))) {
+            FormulaText(edge_point_formula(rec, px.scanline, 4, d.lang));
+            FormulaText(edge_point_formula(rec, px.scanline, 5, d.lang));
         }
-        FormulaText(pixel_formula(rec, px));
+        FormulaText(pixel_formula(rec, px, d.lang));
         if (px.lit_here) {
-            lighting_section(rec, px.lighting, *view);
+            lighting_section(rec, px.lighting, *view, d.lang);
         } else if (rec.method == Method::gouraud) {
-            ImGui::TextDisabled("Gouraud: the model ran at the vertices only\n(step back to the polygon, N/B, to see it).");
+            ImGui::TextDisabled("%s", tr(d.lang, Text::gouraud_vertices_only));
         }
-        FormulaText(final_color_formula(px.sample.color, px.sample.rgba));
-        ImGui::Text("depth z = %s  (24-bit %u)  %s", num(px.sample.z).c_str(), px.sample.depth,
-                    px.sample.depth_passed ? "passed GL_LESS: written" : "failed GL_LESS: not written");
+        FormulaText(final_color_formula(px.sample.color, px.sample.rgba, d.lang));
+        ImGui::Text(tr(d.lang, Text::depth_line), num(px.sample.z).c_str(), px.sample.depth,
+                    tr(d.lang, px.sample.depth_passed ? Text::depth_passed : Text::depth_failed));
         return edited;
     }
     if (ctx.scanline) {
         const ScanlineTrace& sl = rec.scanlines[*ctx.scanline];
-        ImGui::Text("Scanline y = %d (through y = %s), covers x = %d .. %d", sl.y, num(sl.y + 0.5).c_str(), sl.x_begin,
+        ImGui::Text(tr(d.lang, Text::scanline_line), sl.y, num(sl.y + 0.5).c_str(), sl.x_begin,
                     sl.x_end - 1);
-        FormulaText(edge_point_formula(rec, *ctx.scanline, 4));
-        FormulaText(edge_point_formula(rec, *ctx.scanline, 5));
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 4, d.lang));
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 5, d.lang));
         return edited;
     }
     const std::uint32_t pi = *ctx.polygon;
     const PolygonTrace& poly = rec.polygons[pi];
-    FormulaText(polygon_formula(rec, pi));
+    FormulaText(polygon_formula(rec, pi, d.lang));
     const auto verts = rec.polygon_vertices(poly);
     if (verts.empty()) return edited;
     view->vertex = std::clamp(view->vertex, 0, int(verts.size()) - 1);
     ImGui::Spacing();
-    ImGui::TextUnformatted("Explain vertex:");
+    ImGui::TextUnformatted(tr(d.lang, Text::explain_vertex));
     for (int i = 0; i < int(verts.size()); ++i) {
         ImGui::SameLine();
         const std::string name = vertex_name(verts[std::size_t(i)]) + "##v" + std::to_string(i);
@@ -242,17 +235,17 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     if (rec.method == Method::flat) {
         const Illumination flat = explain_flat(rec, pi);
         ImGui::Spacing();
-        ImGui::TextUnformatted("Flat: the model evaluated once for the polygon");
-        lighting_section(rec, flat, *view);
-        FormulaText(final_color_formula(flat.color, to_rgba8(flat.color)));
+        ImGui::TextUnformatted(tr(d.lang, Text::flat_once));
+        lighting_section(rec, flat, *view, d.lang);
+        FormulaText(final_color_formula(flat.color, to_rgba8(flat.color), d.lang));
     } else {
         Illumination lit;
         if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
             ImGui::Spacing();
-            ImGui::Text("Vertex %s: I%s from the model", vertex_name(v).c_str(), vertex_name(v).c_str());
-            lighting_section(rec, lit, *view);
+            ImGui::Text(tr(d.lang, Text::vertex_from_model), vertex_name(v).c_str(), vertex_name(v).c_str());
+            lighting_section(rec, lit, *view, d.lang);
         } else {
-            ImGui::TextDisabled("Vertex made by clipping: its attributes are interpolated, not lit.");
+            ImGui::TextDisabled("%s", tr(d.lang, Text::vertex_from_clipping));
         }
     }
     vertex_normal_section(d, v);

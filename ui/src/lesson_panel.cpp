@@ -2,6 +2,7 @@
 
 #include "shadestep/ui/scene_doc.hpp"
 #include "shadestep/ui/stepping.hpp"
+#include "shadestep/ui/strings.hpp"
 
 #include <imgui.h>
 
@@ -11,8 +12,6 @@ namespace shadestep::ui {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-const char* ui_text(const char* en, const char* pt, Language lang) { return lang == Language::pt ? pt : en; }
 
 std::vector<LessonEntry> list_lessons(const fs::path& dir) {
     std::vector<fs::path> files;
@@ -254,8 +253,7 @@ void LessonPlayer::update(Session& session, AppState* state) {
                 state->step = *at;
             } else {
                 state->step = 0;
-                message = ui_text("this step's polygon, scanline or pixel draws nothing in the recording",
-                                  "o polígono, a scanline ou o pixel deste passo não desenha nada na gravação", state->lang);
+                message = tr(state->lang, Text::lesson_draws_nothing);
             }
         }
     }
@@ -303,7 +301,7 @@ void heading(const std::string& text) {
 std::string entry_label(const LessonEntry& e, Language lang) {
     std::string label = e.file.stem().string();
     if (e.error.empty()) label += "  " + e.title.in(lang);
-    else label += ui_text("  (does not load)", "  (não carrega)", lang);
+    else label += tr(lang, Text::lesson_does_not_load);
     return label;
 }
 
@@ -341,7 +339,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     state->lang = l == 0 ? Language::pt : Language::en;
 
     if (!player.has_lesson()) {
-        ImGui::TextWrapped("%s", ui_text("No lesson is open.", "Nenhuma lição aberta.", lang));
+        ImGui::TextWrapped("%s", tr(lang, Text::lesson_none_open));
         if (!player.message.empty()) ImGui::TextWrapped("%s", player.message.c_str());
         ImGui::PopID();
         return;
@@ -350,19 +348,19 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     const std::size_t n = player.step_count(), k = player.step();
     const bool has_prev_lesson = at && *at > 0, has_next_lesson = at && *at + 1 < player.catalog().size();
     ImGui::BeginDisabled(!has_prev_lesson);
-    if (ImGui::Button(ui_text("<< Lesson", "<< Lição", lang))) player.previous_lesson(session, state);
+    if (ImGui::Button(tr(lang, Text::lesson_previous_lesson))) player.previous_lesson(session, state);
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(k == 0);
-    if (ImGui::Button(ui_text("< Step", "< Passo", lang))) player.previous_step(session, state);
+    if (ImGui::Button(tr(lang, Text::lesson_previous_step))) player.previous_step(session, state);
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(k + 1 >= n);
-    if (ImGui::Button(ui_text("Step >", "Passo >", lang))) player.next_step(session, state);
+    if (ImGui::Button(tr(lang, Text::lesson_next_step))) player.next_step(session, state);
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(!has_next_lesson);
-    if (ImGui::Button(ui_text("Lesson >>", "Lição >>", lang))) player.next_lesson(session, state);
+    if (ImGui::Button(tr(lang, Text::lesson_next_lesson))) player.next_lesson(session, state);
     ImGui::EndDisabled();
     ImGui::Separator();
 
@@ -373,24 +371,24 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     const Lesson& lesson = *player.lesson();
     heading(lesson.title.in(lang));
     char counter[96];
-    std::snprintf(counter, sizeof counter, ui_text("Step %zu of %zu", "Passo %zu de %zu", lang), player.step() + 1, player.step_count());
+    std::snprintf(counter, sizeof counter, tr(lang, Text::lesson_step_counter), player.step() + 1, player.step_count());
     ImGui::TextDisabled("%s", counter);
     const StepTexts& t = player.texts();
     if (!t.ready) {
-        ImGui::TextWrapped("%s", ui_text("Rendering the step...", "Desenhando o passo...", lang));
+        ImGui::TextWrapped("%s", tr(lang, Text::lesson_rendering_step));
     } else {
         heading(t.title);
         ImGui::Spacing();
         ImGui::TextWrapped("%s", t.text.c_str());
         if (!t.questions.empty()) {
             ImGui::Spacing();
-            ImGui::TextUnformatted(ui_text("Questions:", "Perguntas:", lang));
+            ImGui::TextUnformatted(tr(lang, Text::lesson_questions));
             for (std::size_t i = 0; i < t.questions.size(); ++i) {
                 ImGui::PushID(int(i));
                 ImGui::Bullet();
                 ImGui::TextWrapped("%s", t.questions[i].prompt.c_str());
                 ImGui::Indent();
-                if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", ui_text("Answer", "Resposta", lang))) {
+                if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", tr(lang, Text::lesson_answer))) {
                     ImGui::TextWrapped("%s", t.questions[i].answer.c_str());
                     ImGui::TreePop();
                 }
@@ -401,17 +399,15 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
         if (!t.error.empty()) {
             ImGui::Spacing();
             ImGui::TextWrapped("%s %s",
-                               ui_text("Some numbers could not be filled in for the current settings:",
-                                       "Alguns números não puderam ser preenchidos com os ajustes atuais:", lang),
+                               tr(lang, Text::lesson_unfilled),
                                t.error.c_str());
         }
     }
     // The controls were edited: the numbers follow them, not the lesson's settings.
     if (session.controls() != read_controls(session.opened_document())) {
         ImGui::Spacing();
-        ImGui::TextWrapped("%s", ui_text("The controls differ from this step's settings; the numbers follow the controls.",
-                                         "Os controles diferem dos ajustes deste passo; os números seguem os controles.", lang));
-        if (ImGui::Button(ui_text("Back to the step's settings", "Voltar aos ajustes do passo", lang)))
+        ImGui::TextWrapped("%s", tr(lang, Text::lesson_controls_differ));
+        if (ImGui::Button(tr(lang, Text::lesson_back_to_step)))
             session.set_controls(read_controls(session.opened_document()));
     }
     if (!player.message.empty()) {

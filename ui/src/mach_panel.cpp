@@ -1,6 +1,7 @@
 #include "shadestep/ui/mach_panel.hpp"
 
 #include "shadestep/ui/inspector.hpp"
+#include "shadestep/ui/strings.hpp"
 
 #include <imgui.h>
 
@@ -114,16 +115,16 @@ void range_of(const std::vector<Series>& series, double* lo, double* hi, double 
 
 }  // namespace
 
-bool BandsDemo(MachView* view) {
+bool BandsDemo(MachView* view, Language lang) {
     bool edited = false;
-    ImGui::TextUnformatted("Synthetic bands (the deck: bright and dark bands where the gradient changes)");
-    edited |= ImGui::RadioButton("ramp", &view->demo, 0);
+    ImGui::TextUnformatted(tr(lang, Text::mach_synthetic));
+    edited |= ImGui::RadioButton(tr(lang, Text::mach_ramp), &view->demo, 0);
     ImGui::SameLine();
-    edited |= ImGui::RadioButton("staircase", &view->demo, 1);
+    edited |= ImGui::RadioButton(tr(lang, Text::mach_staircase), &view->demo, 1);
     if (view->demo == 1) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
-        edited |= ImGui::SliderInt("steps", &view->demo_steps, 2, 12);
+        edited |= ImGui::SliderInt(tr(lang, Text::mach_steps), &view->demo_steps, 2, 12);
     }
     const float w = ImGui::GetContentRegionAvail().x;
     const int n = std::max(32, int(w / 2));
@@ -139,8 +140,8 @@ bool BandsDemo(MachView* view) {
         const int g = int(std::lround(std::clamp(signal[std::size_t(i)], 0.0, 1.0) * 255));
         dl->AddRectFilled(ImVec2(p.x + float(i) * cw, p.y), ImVec2(p.x + float(i + 1) * cw + 1, p.y + h), IM_COL32(g, g, g, 255));
     }
-    std::vector<Series> s = {{&signal, IM_COL32(120, 120, 120, 255), 2.0f, 0.5, "intensity"},
-                             {&seen, IM_COL32(200, 0, 120, 255), 2.0f, 0.5, "perceived (lateral inhibition)"}};
+    std::vector<Series> s = {{&signal, IM_COL32(120, 120, 120, 255), 2.0f, 0.5, tr(lang, Text::mach_intensity)},
+                             {&seen, IM_COL32(200, 0, 120, 255), 2.0f, 0.5, tr(lang, Text::mach_perceived_model)}};
     double lo = 0, hi = 1;
     range_of(s, &lo, &hi);
     Plot("##demo", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, ImGui::GetContentRegionAvail().y)), s, 0, n, lo, hi, nullptr);
@@ -157,54 +158,56 @@ bool MachPanel(const MachData& d, MachView* view) {
             if (img) any = img.get();
         }
     }
+    const Language lang = d.lang;
     if (any == nullptr) {
-        ImGui::TextDisabled("Rendering...");
-        BandsDemo(view);
+        ImGui::TextDisabled("%s", tr(lang, Text::rendering));
+        BandsDemo(view, lang);
         return false;
     }
     if (view->follow_scanline && d.current_row) view->row = *d.current_row;
     view->row = std::clamp(view->row, 0, any->height - 1);
 
-    edited |= ImGui::Checkbox("follow the current scanline", &view->follow_scanline);
+    edited |= ImGui::Checkbox(tr(lang, Text::mach_follow_scanline), &view->follow_scanline);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
-    if (ImGui::SliderInt("row y", &view->row, 0, any->height - 1)) {
+    if (ImGui::SliderInt(tr(lang, Text::mach_row), &view->row, 0, any->height - 1)) {
         view->follow_scanline = false;
         edited = true;
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
     int ch = view->channel + 1;
-    if (ImGui::Combo("##channel", &ch, "luminance\0R\0G\0B\0")) {
+    if (ImGui::Combo("##channel", &ch, tr(lang, Text::mach_channel_items))) {
         view->channel = ch - 1;
         edited = true;
     }
     const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::GetStyle().ItemSpacing.x;
     for (int i = 0; i < 3; ++i) {
         ImGui::SameLine();
-        if (ImGui::GetContentRegionAvail().x < box + ImGui::CalcTextSize(method_label(kCompareMethods[std::size_t(i)])).x) ImGui::NewLine();
+        const std::string method = std::string(method_label(kCompareMethods[std::size_t(i)], lang)) + "###method" + std::to_string(i);
+        if (ImGui::GetContentRegionAvail().x < box + ImGui::CalcTextSize(method.c_str(), nullptr, true).x) ImGui::NewLine();
         ImGui::PushStyleColor(ImGuiCol_CheckMark, ImGui::ColorConvertU32ToFloat4(kMethodColor[i]));
-        edited |= ImGui::Checkbox(method_label(kCompareMethods[std::size_t(i)]), &view->methods[std::size_t(i)]);
+        edited |= ImGui::Checkbox(method.c_str(), &view->methods[std::size_t(i)]);
         ImGui::PopStyleColor();
     }
     if (view->x_max <= view->x_min || view->x_max > any->width) {
         view->x_min = 0;
         view->x_max = any->width;
     }
-    if (ImGui::CollapsingHeader("Model and range", view->compact ? ImGuiTreeNodeFlags_None : ImGuiTreeNodeFlags_DefaultOpen)) {
-        edited |= ImGui::Checkbox("edges", &view->edges);
+    if (ImGui::CollapsingHeader(tr(lang, Text::mach_model_and_range), view->compact ? ImGuiTreeNodeFlags_None : ImGuiTreeNodeFlags_DefaultOpen)) {
+        edited |= ImGui::Checkbox(tr(lang, Text::mach_edges), &view->edges);
         ImGui::SameLine();
-        edited |= ImGui::Checkbox("perceived", &view->perceived);
-        const float slider = ImGui::GetFontSize() * 7 + ImGui::CalcTextSize("surround sigma").x;
+        edited |= ImGui::Checkbox(tr(lang, Text::mach_perceived), &view->perceived);
+        const float slider = ImGui::GetFontSize() * 7 + ImGui::CalcTextSize(tr(lang, Text::mach_surround_sigma), nullptr, true).x;
         ImGui::SameLine();
         if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
         float sc = float(view->model.sigma_center), ss = float(view->model.sigma_surround), k = float(view->model.strength);
-        if (ImGui::SliderFloat("centre sigma", &sc, 0.0f, 4.0f, "%.1f")) view->model.sigma_center = sc, edited = true;
+        if (ImGui::SliderFloat(tr(lang, Text::mach_centre_sigma), &sc, 0.0f, 4.0f, "%.1f")) view->model.sigma_center = sc, edited = true;
         ImGui::SameLine();
         if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
-        if (ImGui::SliderFloat("surround sigma", &ss, 1.0f, 40.0f, "%.1f")) view->model.sigma_surround = ss, edited = true;
+        if (ImGui::SliderFloat(tr(lang, Text::mach_surround_sigma), &ss, 1.0f, 40.0f, "%.1f")) view->model.sigma_surround = ss, edited = true;
         ImGui::SameLine();
         if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
@@ -212,16 +215,17 @@ bool MachPanel(const MachData& d, MachView* view) {
 
         if (!view->along_line) {  // the columns of a row (a line is plotted whole)
             ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12);
-            if (ImGui::DragIntRange2("columns", &view->x_min, &view->x_max, 1.0f, 0, any->width, "from %d", "to %d")) edited = true;
+            if (ImGui::DragIntRange2(tr(lang, Text::mach_columns), &view->x_min, &view->x_max, 1.0f, 0, any->width, tr(lang, Text::mach_from),
+                                     tr(lang, Text::mach_to))) edited = true;
             ImGui::SameLine();
-            if (ImGui::Button("whole row")) {
+            if (ImGui::Button(tr(lang, Text::mach_whole_row))) {
                 view->x_min = 0;
                 view->x_max = any->width;
                 edited = true;
             }
             if (d.current_x) {
                 ImGui::SameLine();
-                if (ImGui::Button("around p")) {
+                if (ImGui::Button(tr(lang, Text::mach_around_p))) {
                     view->x_min = std::max(0, *d.current_x - 40);
                     view->x_max = std::min(any->width, *d.current_x + 40);
                     edited = true;
@@ -282,22 +286,19 @@ bool MachPanel(const MachData& d, MachView* view) {
     }
     ImGui::SameLine();
     ImGui::BeginGroup();
-    if (ImGui::RadioButton("along the row", !view->along_line)) {
+    if (ImGui::RadioButton(tr(lang, Text::mach_along_row), !view->along_line)) {
         view->along_line = false;
         edited = true;
     }
     ImGui::SameLine();
-    if (ImGui::RadioButton("along a line", view->along_line)) {
+    if (ImGui::RadioButton(tr(lang, Text::mach_along_line), view->along_line)) {
         view->along_line = true;
         edited = true;
     }
     if (view->along_line) {
-        ImGui::TextWrapped("Line a (%.1f, %.1f) to b (%.1f, %.1f), %.1f px. Drag on the picture to draw another; grey marks: "
-                           "where the covering polygon changes along it.", L.ax, L.ay, L.bx, L.by, L.length());
+        ImGui::TextWrapped(tr(lang, Text::mach_line_text), L.ax, L.ay, L.bx, L.by, L.length());
     } else {
-        ImGui::TextWrapped("Row y = %d. Slope breaks at polygon edges (grey marks: where the covering polygon changes, from the "
-                           "recording) become bright or dark bands in the eye (lateral inhibition). Drag on the picture to pick a row.",
-                           view->row);
+        ImGui::TextWrapped(tr(lang, Text::mach_row_text), view->row);
     }
     ImGui::EndGroup();
 
@@ -307,8 +308,8 @@ bool MachPanel(const MachData& d, MachView* view) {
         if (!view->methods[i] || !snap->images[i]) continue;
         prof[i] = view->along_line ? line_profile(*snap->images[i], L, view->channel) : row_profile(*snap->images[i], view->row, view->channel);
         der[i] = derivative(prof[i]);
-        ps.push_back(Series{&prof[i], kMethodColor[i], 2.0f, 0.5, method_label(kCompareMethods[i])});
-        ds.push_back(Series{&der[i], kMethodColor[i], 2.0f, 1.0, method_label(kCompareMethods[i])});
+        ps.push_back(Series{&prof[i], kMethodColor[i], 2.0f, 0.5, method_label(kCompareMethods[i], lang)});
+        ds.push_back(Series{&der[i], kMethodColor[i], 2.0f, 1.0, method_label(kCompareMethods[i], lang)});
     }
     for (std::size_t i = 0; i < 3 && view->perceived; ++i) {
         if (prof[i].empty()) continue;
@@ -329,14 +330,13 @@ bool MachPanel(const MachData& d, MachView* view) {
     range_of(ps, &lo, &hi, x0, x1);
     const float avail = std::max(ImGui::GetContentRegionAvail().y, ImGui::GetFontSize() * 24.0f);
     const float w = ImGui::GetContentRegionAvail().x;
-    ImGui::TextUnformatted(view->along_line ? "Intensity along the line a -> b (thin) and perceived brightness (wide, faint)"
-                                            : "Intensity along the row (thin) and perceived brightness (wide, faint)");
+    ImGui::TextUnformatted(tr(lang, view->along_line ? Text::mach_plot_line : Text::mach_plot_row));
     Plot("##profile", ImVec2(w, std::max(ImGui::GetFontSize() * 9.0f, avail * 0.36f)), ps, x0, x1, lo, hi, &edges);
-    ImGui::TextUnformatted(view->along_line ? "First derivative d[i] = I[i+1] - I[i] along the line" : "First derivative d[x] = I[x+1] - I[x]");
+    ImGui::TextUnformatted(tr(lang, view->along_line ? Text::mach_derivative_line : Text::mach_derivative_row));
     range_of(ds, &lo, &hi, x0, x1);
     Plot("##derivative", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, avail * 0.22f)), ds, x0, x1, lo, hi, &edges);
     ImGui::Separator();
-    edited |= BandsDemo(view);
+    edited |= BandsDemo(view, lang);
     return edited;
 }
 

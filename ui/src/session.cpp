@@ -104,11 +104,12 @@ void Session::publish(const Snapshot& snapshot) {
 }
 
 void Session::run(const Request& r, RenderControl& control) {
-    auto set_stage = [&](int index, int count, std::string name, std::size_t polygons) {
+    auto set_stage = [&](int index, int count, std::string name, std::size_t polygons, Method method = Method::gouraud) {
         std::lock_guard lock(mutex_);
         stage_index_ = index;
         stage_count_ = count;
         stage_name_ = std::move(name);
+        stage_method_ = method;
         active_polygons_ = polygons == 0 ? 1 : polygons;
         control.polygons_done = 0;
     };
@@ -136,7 +137,7 @@ void Session::run(const Request& r, RenderControl& control) {
     const std::size_t polygons = scene_ptr->mesh.polygons.size();
     if (control.cancel) return;
 
-    set_stage(1, 5, std::string("recording ") + method_label(r.controls.method), polygons);
+    set_stage(1, 5, std::string("recording ") + method_label(r.controls.method), polygons, r.controls.method);
     Result<Traced> traced = render_traced(*scene_ptr, TraceFilter{}, &control);
     if (control.cancel) return;
     if (traced) {
@@ -159,7 +160,7 @@ void Session::run(const Request& r, RenderControl& control) {
             s.images[i] = std::shared_ptr<const Framebuffer>(s.traced, &s.traced->image);
             continue;
         }
-        set_stage(2 + int(i), 5, std::string(method_label(m)) + " image", polygons);
+        set_stage(2 + int(i), 5, std::string(method_label(m)) + " image", polygons, m);
         Scene variant = *scene_ptr;
         variant.shading.method = m;
         Framebuffer image = render(variant, &control);
@@ -180,6 +181,7 @@ void Session::run(const Request& r, RenderControl& control) {
         // The comparison is computed here, off the UI thread (640,000 pixels for the deck's Gaussian).
         s.diff.reset();
         s.diff_summary.clear();
+        s.diff_stats.reset();
         const Framebuffer* ref = s.reference.image.get();
         const Framebuffer* core = s.traced ? &s.traced->image : nullptr;
         if (ref != nullptr && core != nullptr) {
@@ -187,7 +189,8 @@ void Session::run(const Request& r, RenderControl& control) {
                 CompareOptions opt;
                 opt.compare_alpha = false;
                 s.diff = std::make_shared<const Framebuffer>(diff_heat_map(*core, *ref, opt));
-                s.diff_summary = compare_images(*core, *ref, to_rgba8(scene_ptr->clear_color), opt).summary();
+                s.diff_stats = compare_images(*core, *ref, to_rgba8(scene_ptr->clear_color), opt);
+                s.diff_summary = s.diff_stats->summary();
             } else {
                 s.diff_summary = "OpenGL's image is " + std::to_string(ref->width) + "x" + std::to_string(ref->height) + ", the core's " +
                                  std::to_string(core->width) + "x" + std::to_string(core->height) + ": no diff";
@@ -195,6 +198,7 @@ void Session::run(const Request& r, RenderControl& control) {
         }
     } else {
         s.reference = ReferenceImage{nullptr, "", "this app has no OpenGL reference renderer"};
+        s.reference_renderer = false;
     }
     s.complete = true;
     publish(s);
@@ -221,6 +225,8 @@ RenderStatus Session::status() const {
     if (within > 1.0f) within = 1.0f;
     st.progress = (float(stage_index_) + within) / float(stage_count_);
     st.stage = stage_name_;
+    st.stage_index = stage_index_;
+    st.stage_method = stage_method_;
     return st;
 }
 

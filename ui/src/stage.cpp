@@ -1,4 +1,5 @@
 #include "shadestep/ui/stage.hpp"
+#include "shadestep/ui/strings.hpp"
 
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/stepping.hpp"
@@ -78,7 +79,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
     if (data.traced == nullptr) {
         dl->AddRectFilled(c0, c1, canvas_bg);
-        const char* msg = "rendering...";
+        const char* msg = tr(data.lang, Text::rendering_lower);
         dl->AddText(ImVec2(c0.x + 10, c0.y + 10), ImGui::GetColorU32(ImGuiCol_Text), msg);
         return result;
     }

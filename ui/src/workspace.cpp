@@ -2,6 +2,7 @@
 
 #include "shadestep/ui/controls_panel.hpp"
 #include "shadestep/ui/inspector.hpp"
+#include "shadestep/ui/strings.hpp"
 
 #include <imgui.h>
 
@@ -44,6 +45,7 @@ bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache*
         cache->diff = Texture{};
         cache->uploaded_reference = nullptr;
         cache->diff_summary.clear();
+        cache->diff_stats.reset();
         return false;
     }
     if (cache->uploaded_reference == ref && cache->reference_generation == snap.generation) {
@@ -60,6 +62,7 @@ bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache*
     cache->diff = Texture{};
     cache->diff_source = nullptr;
     cache->diff_summary = snap.diff_summary;
+    cache->diff_stats = snap.diff_stats;
     return true;
 }
 
@@ -82,17 +85,20 @@ StageData stage_data(const Traced* traced, const AppState& s, const WorkspaceCac
     data.partial = traced ? &cache.partial.image() : nullptr;
     data.step = s.step;
     data.partial_texture = cache.partial_texture;
+    data.lang = s.lang;
     return data;
 }
 
-CompareData compare_data(const Snapshot& snap, const WorkspaceCache& cache) {
+CompareData compare_data(const Snapshot& snap, const WorkspaceCache& cache, Language lang) {
     CompareData d;
+    d.lang = lang;
     d.snapshot = &snap;
     d.images = cache.images;
     d.reference = cache.reference;
     d.diff = cache.diff;
     d.diff_image = cache.diff ? snap.diff.get() : nullptr;
     d.diff_summary = cache.diff_summary;
+    d.diff_stats = cache.diff_stats;
     return d;
 }
 
@@ -119,9 +125,9 @@ void help_window(AppState* s) {
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(ds.x / 2, ds.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.97f);
-    if (ImGui::Begin("Keys", &s->show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    if (ImGui::Begin(tr(s->lang, Text::window_keys), &s->show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
         if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-            for (const KeyHelp& k : key_help()) {
+            for (const KeyHelp& k : key_help(s->lang)) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(k.keys);
@@ -151,7 +157,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         if (k == Key::save_state) {
             const std::filesystem::path path = s->state_path.empty() ? std::filesystem::path("shadestep-state.json") : s->state_path;
             const Result<bool> r = save_state_file(path, *s, session.path(), session.controls());
-            s->message = r ? "state saved to " + path.string() : r.error().message();
+            s->message = r ? format(tr(s->lang, Text::message_state_saved), path.string().c_str()) : r.error().message();
             continue;
         }
         if (lesson != nullptr) {
@@ -201,10 +207,10 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         const float w = std::clamp(ds.x * 0.22f, font * 15.0f, font * 24.0f);
         place(ImVec2(0, top), ImVec2(w, ds.y - top));
         if (focus_controls) ImGui::SetNextWindowFocus();
-        ImGui::Begin("Scene controls", nullptr, kFixed);
+        ImGui::Begin(tr(s->lang, Text::window_controls), nullptr, kFixed);
         SceneControls c = session.controls();
         if (snap.scene) ImGui::TextWrapped("%s", snap.scene->name.c_str());
-        if (SceneControlsPanel(&c, snap)) session.set_controls(c);
+        if (SceneControlsPanel(&c, snap, s->lang)) session.set_controls(c);
         ImGui::End();
         left = w;
     }
@@ -212,7 +218,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     if (lesson != nullptr && lesson->has_lesson() && s->panels.lesson) {
         const float w = std::clamp(ds.x * 0.26f, std::min(font * 16.0f, ds.x * 0.4f), font * 30.0f);
         place(ImVec2(ds.x - w, top), ImVec2(w, ds.y - top));
-        ImGui::Begin(s->lang == Language::pt ? "Lição###Lesson" : "Lesson###Lesson", nullptr, kFixed);
+        ImGui::Begin(tr(s->lang, Text::window_lesson), nullptr, kFixed);
         LessonPanel(*lesson, session, s);
         ImGui::End();
         right = w;
@@ -223,31 +229,33 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         float stage_w = main_size.x;
         if (s->panels.inspector) stage_w = std::floor(main_size.x * (s->presentation ? 0.42f : 0.52f));
         place(main_pos, ImVec2(stage_w, main_size.y));
-        ImGui::Begin("Stage", nullptr, kFixed);
+        ImGui::Begin(tr(s->lang, Text::window_stage), nullptr, kFixed);
         {
             // Header widgets, wrapping to a new line rather than running off the panel.
             auto next = [](const char* label, float extra) {
                 ImGui::SameLine();
-                const float w = ImGui::CalcTextSize(label).x + extra;
+                const float w = ImGui::CalcTextSize(label, nullptr, true).x + extra;
                 if (ImGui::GetContentRegionAvail().x < w) ImGui::NewLine();
             };
             const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
             int mode = int(s->stage.mode);
-            if (ImGui::RadioButton("Polygon", mode == 0)) mode = 0;
-            next("Whole mesh", box);
-            if (ImGui::RadioButton("Whole mesh", mode == 1)) mode = 1;
+            const Language lang = s->lang;
+            if (ImGui::RadioButton(tr(lang, Text::stage_polygon), mode == 0)) mode = 0;
+            next(tr(lang, Text::stage_whole_mesh), box);
+            if (ImGui::RadioButton(tr(lang, Text::stage_whole_mesh), mode == 1)) mode = 1;
             if (mode != int(s->stage.mode)) {
                 s->stage.mode = StageMode(mode);
                 s->stage.zoom = 0.0f;
             }
-            next("Grid", box);
-            ImGui::Checkbox("Grid", &s->stage.grid);
-            next("Overlays", box);
-            ImGui::Checkbox("Overlays", &s->stage.overlays);
-            next("Fit", ImGui::GetStyle().FramePadding.x * 2);
-            if (ImGui::Button("Fit")) s->stage.zoom = 0.0f;
-            next("000.0 px/cell", 0);
-            ImGui::TextDisabled("%.3g px/cell", double(s->stage.zoom));
+            next(tr(lang, Text::stage_grid), box);
+            ImGui::Checkbox(tr(lang, Text::stage_grid), &s->stage.grid);
+            next(tr(lang, Text::stage_overlays), box);
+            ImGui::Checkbox(tr(lang, Text::stage_overlays), &s->stage.overlays);
+            next(tr(lang, Text::stage_fit), ImGui::GetStyle().FramePadding.x * 2);
+            if (ImGui::Button(tr(lang, Text::stage_fit))) s->stage.zoom = 0.0f;
+            const std::string zoom = format(tr(lang, Text::stage_px_per_cell), 100.0);
+            next(zoom.c_str(), 0);
+            ImGui::TextDisabled(tr(lang, Text::stage_px_per_cell), double(s->stage.zoom));
             if (s->stage.hovered_valid && rec) {
                 const Rgba8 c = traced->image.at(s->stage.hovered_x, s->stage.hovered_y);
                 char buf[64];
@@ -262,7 +270,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             }
             const StageData data = stage_data(traced, *s, *cache);
             if (!traced && !snap.trace_error.empty()) {
-                ImGui::TextWrapped("No recording: %s", snap.trace_error.c_str());
+                ImGui::TextWrapped(tr(lang, Text::no_recording), snap.trace_error.c_str());
             }
             const StageResult r = StagePanel(data, &s->stage);
             if (r.jump_to) {
@@ -273,26 +281,29 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         ImGui::End();
         if (s->panels.inspector) {
             place(ImVec2(main_pos.x + stage_w, main_pos.y), ImVec2(main_size.x - stage_w, main_size.y));
-            ImGui::Begin("Inspector", nullptr, kFixed | ImGuiWindowFlags_HorizontalScrollbar);
+            ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | ImGuiWindowFlags_HorizontalScrollbar);
             InspectorData d;
             d.traced = traced;
             d.scene = snap.scene.get();
             d.controls = snap.controls;
             d.step = s->step;
             d.picked = s->stage.picked;
+            d.lang = s->lang;
             InspectorPanel(d, &s->inspector);
             ImGui::End();
         }
     } else if (s->tab == Tab::compare) {
         place(main_pos, main_size);
-        ImGui::Begin("Compare", nullptr, kFixed);
-        ComparePanel(compare_data(snap, *cache), &s->compare);
+        ImGui::Begin(tr(s->lang, Text::window_compare), nullptr, kFixed);
+        ComparePanel(compare_data(snap, *cache, s->lang), &s->compare);
         ImGui::End();
     } else {
         place(main_pos, main_size);
-        ImGui::Begin("Mach bands", nullptr, kFixed);
+        ImGui::Begin(tr(s->lang, Text::window_mach), nullptr, kFixed);
         s->mach.compact = s->presentation;
-        MachPanel(mach_data(snap, rec, s->step, *cache), &s->mach);
+        MachData md = mach_data(snap, rec, s->step, *cache);
+        md.lang = s->lang;
+        MachPanel(md, &s->mach);
         ImGui::End();
     }
     help_window(s);
@@ -326,14 +337,17 @@ void FigureFrame(Figure figure, Session& session, AppState* s, TextureStore& tex
         ImGui::PopStyleColor();
     }
     if (!snap.scene_error.empty()) ImGui::TextWrapped("%s", snap.scene_error.c_str());
-    if (!traced && !snap.trace_error.empty()) ImGui::TextWrapped("No recording: %s", snap.trace_error.c_str());
+    if (!traced && !snap.trace_error.empty()) ImGui::TextWrapped(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
     switch (figure) {
         case Figure::stage: StagePanel(stage_data(traced, *s, *cache), &s->stage); break;
-        case Figure::compare: ComparePanel(compare_data(snap, *cache), &s->compare); break;
-        case Figure::profile:
+        case Figure::compare: ComparePanel(compare_data(snap, *cache, s->lang), &s->compare); break;
+        case Figure::profile: {
             s->mach.compact = true;
-            MachPanel(mach_data(snap, rec, s->step, *cache), &s->mach);
+            MachData md = mach_data(snap, rec, s->step, *cache);
+            md.lang = s->lang;
+            MachPanel(md, &s->mach);
             break;
+        }
     }
     ImGui::End();
 }

@@ -55,12 +55,12 @@ enum class Key {
 std::optional<Key> parse_key_name(std::string_view name);
 // "Right,Right,Space": every name must parse (error names the bad one).
 Result<std::vector<Key>> parse_key_list(std::string_view list);
-// The key table for the help overlay: name and what it does.
+// The key table for the help overlay: the keys (their own names) and what they do, in `lang`.
 struct KeyHelp {
     const char* keys;
     const char* action;
 };
-std::vector<KeyHelp> key_help();
+std::vector<KeyHelp> key_help(Language lang);
 
 struct AppState {
     std::size_t step = 0;           // current step of the recording

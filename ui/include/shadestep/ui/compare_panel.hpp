@@ -3,10 +3,12 @@
 // image highlights it in all of them and lists the values.
 #pragma once
 
+#include "shadestep/lesson.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/texture.hpp"
 
 #include <array>
+#include <optional>
 
 namespace shadestep::ui {
 
@@ -30,6 +32,8 @@ struct CompareData {
     Texture diff;                   // heat map of |core - OpenGL| for the current method
     const Framebuffer* diff_image = nullptr;
     std::string diff_summary;       // compare_images(...).summary()
+    std::optional<CompareStats> diff_stats;  // the same numbers, worded in `lang`
+    Language lang = Language::pt;   // the UI's language (AppState::lang)
 };
 
 bool ComparePanel(const CompareData& data, CompareView* view);

@@ -10,6 +10,6 @@ namespace shadestep::ui {
 // Returns true when the step or playback changed.
 bool TransportBar(const Recording* recording, const RenderStatus& status, AppState* state);
 // Returns true when a control changed (the caller passes the new controls to the session).
-bool SceneControlsPanel(SceneControls* controls, const Snapshot& snapshot);
+bool SceneControlsPanel(SceneControls* controls, const Snapshot& snapshot, Language lang);
 
 }  // namespace shadestep::ui

@@ -8,6 +8,7 @@
 //   N_V = sum N_k / |sum N_k|                                     (averaged vertex normal)
 #pragma once
 
+#include "shadestep/lesson.hpp"
 #include "shadestep/mesh.hpp"
 #include "shadestep/mesh_faces.hpp"
 #include "shadestep/render.hpp"
@@ -17,6 +18,7 @@
 
 namespace shadestep::ui {
 
+// Every formula's words are in `lang` (its symbols and numbers are the same in both).
 // Numbers as the inspector prints them: fixed 4 decimals ("0.6543", "-1.2500").
 std::string num(double v);
 // A vector "(0.1000, 0.2000, 0.3000)".
@@ -34,20 +36,21 @@ using Formula = std::vector<FormulaLine>;
 
 // Point 4 (which = 4, the left crossing) or 5 of a scanline: I (Gouraud, colour) or N (Phong),
 // per channel / component with the weights applied.
-Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int which);
+Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int which, Language lang);
 // Pixel p: Ip (Gouraud, colour), the flat colour (flat), or Np raw and renormalized (Phong).
-Formula pixel_formula(const Recording& rec, const PixelTrace& pixel);
+Formula pixel_formula(const Recording& rec, const PixelTrace& pixel, Language lang);
 // The illumination model term by term (per light), R G B, and N.L, N.H, (N.H)^ns.
-Formula lighting_formula(const Recording& rec, const Illumination& lit);
+Formula lighting_formula(const Recording& rec, const Illumination& lit, Language lang);
 // The float colour and what is written: "R 0.6543 -> 167".
-Formula final_color_formula(const glm::vec4& color, const Rgba8& written);
+Formula final_color_formula(const glm::vec4& color, const Rgba8& written, Language lang);
 // The deck's averaged vertex normal with its faces.
-Formula vertex_normal_formula(const VertexNormalExplain& explain, NormalOption option);
+Formula vertex_normal_formula(const VertexNormalExplain& explain, NormalOption option, Language lang);
 // One polygon: its vertices 1, 2, 3 with window x, y and I (or N).
 // The deck's Gaussian programs' normal at a vertex (options deck-vertex / deck-face):
 // calculateNormal's three points and result, or why that vertex got none of its own, and the
 // object-space normal the vertex really carries (`used`, as sent with glNormal3f).
-Formula deck_normal_formula(const DeckCalculateNormal& deck, NormalOption option, GaussianPoint vertex, const glm::vec3& used);
-Formula polygon_formula(const Recording& rec, std::uint32_t polygon);
+Formula deck_normal_formula(const DeckCalculateNormal& deck, NormalOption option, GaussianPoint vertex, const glm::vec3& used,
+                            Language lang);
+Formula polygon_formula(const Recording& rec, std::uint32_t polygon, Language lang);
 
 }  // namespace shadestep::ui

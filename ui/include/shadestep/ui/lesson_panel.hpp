@@ -113,7 +113,4 @@ private:
 // The lesson panel, drawn into the current window. Navigation acts through the player.
 void LessonPanel(LessonPlayer& player, Session& session, AppState* state);
 
-// Interface strings in the chosen language (the panel's labels; export captions).
-const char* ui_text(const char* en, const char* pt, Language lang);
-
 }  // namespace shadestep::ui

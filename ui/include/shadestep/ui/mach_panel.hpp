@@ -3,6 +3,7 @@
 // inhibition model; plus the deck's synthetic bands (ramp and staircase).
 #pragma once
 
+#include "shadestep/lesson.hpp"
 #include "shadestep/ui/profile.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/texture.hpp"
@@ -40,10 +41,11 @@ struct MachData {
     std::array<Texture, 3> images;       // kCompareMethods, for the thumbnail
     std::optional<int> current_row;      // the current step's scanline y
     std::optional<int> current_x;        // the current step's pixel x
+    Language lang = Language::pt;        // the UI's language (AppState::lang)
 };
 
 bool MachPanel(const MachData& data, MachView* view);
 // The synthetic-bands demo alone (strip and curves).
-bool BandsDemo(MachView* view);
+bool BandsDemo(MachView* view, Language lang);
 
 }  // namespace shadestep::ui

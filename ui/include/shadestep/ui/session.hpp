@@ -5,6 +5,7 @@
 // waits for a render. Plain data behind accessors; the panels get const references.
 #pragma once
 
+#include "shadestep/compare.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/ui/scene_doc.hpp"
 
@@ -51,6 +52,8 @@ struct Snapshot {
     ReferenceImage reference;                              // OpenGL, current method
     std::shared_ptr<const Framebuffer> diff;               // heat map of |core - OpenGL| (null: no reference)
     std::string diff_summary;                              // compare_images(core, OpenGL).summary()
+    std::optional<CompareStats> diff_stats;                // the same numbers (the UI words them in its language)
+    bool reference_renderer = true;                        // false: this app has none (reference.reason says so)
     bool complete = false;                                 // every field above is final
 };
 
@@ -58,6 +61,10 @@ struct RenderStatus {
     bool busy = false;       // a render is running or queued
     float progress = 1.0f;   // 0..1 over all stages of the current render
     std::string stage;       // "recording Gouraud", "flat image", "OpenGL reference", ...
+    // The same for the UI's own words: which stage (0 reading the scene, 1 recording, 2..3 a
+    // method's image, 4 the OpenGL reference) and the method it records or draws.
+    int stage_index = 0;
+    Method stage_method = Method::gouraud;
 };
 
 class Session {
@@ -131,6 +138,7 @@ private:
     std::size_t active_polygons_ = 1;
     int stage_index_ = 0, stage_count_ = 1;
     std::string stage_name_;
+    Method stage_method_ = Method::gouraud;
     std::optional<Snapshot> published_;
     Snapshot working_;
     std::thread thread_;

@@ -5,6 +5,7 @@
 // image (a texture when zoomed out, cells when zoomed in; only visible cells are drawn).
 #pragma once
 
+#include "shadestep/lesson.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/ui/texture.hpp"
 
@@ -68,6 +69,7 @@ struct StageData {
     const Framebuffer* partial = nullptr;  // the image after the current step (PartialImage)
     Texture partial_texture;               // the same as a texture (mesh mode when zoomed out)
     std::size_t step = 0;                  // current step
+    Language lang = Language::pt;          // the UI's language (AppState::lang)
 };
 
 struct StageResult {

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace shadestep::ui {
@@ -29,6 +30,7 @@ struct WorkspaceCache {
     Texture reference, diff;
     const Framebuffer* diff_source = nullptr;
     std::string diff_summary;
+    std::optional<CompareStats> diff_stats;
     float toolbar_height = 0.0f;  // last frame's
     bool keyboard_controls = false;  // last frame's AppState::keyboard_controls
     int focus_controls = 0;          // frames left to give the controls the focus (Tab just pressed)
