@@ -263,5 +263,29 @@ TEST_F(UiStringsHeadless, TheLanguageKeySwitchesEverythingAndKeepsTheWindows) {
     EXPECT_EQ(state.inspector.scroll_y, scrolled);
 }
 
+TEST_F(UiStringsHeadless, AnOpenHeaderStaysOpenAcrossTheSwitch) {
+    // "Pontos 4 e 5 desta scanline###points_4_5": the header's open state is kept under its ID.
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+    session.wait_idle();
+    const Recording& rec = session.view().traced->recording;
+    AppState state;
+    state.step = step_forward(rec, rec.steps.size() / 2, StepUnit::pixel);
+    WorkspaceCache cache;
+    frames(session, state, cache, 2);
+    EXPECT_FALSE(testing::contains(drawn_text(), "Ponto4naaresta")) << "folded by default";
+    ImGui::SetCurrentContext(ui_->imgui());
+    ImGuiWindow* inspector = ImGui::FindWindowByName("###Inspector");
+    ASSERT_NE(inspector, nullptr);
+    inspector->StateStorage.SetInt(inspector->GetID("###points_4_5"), 1);  // as a click on it
+    frames(session, state, cache, 2);
+    EXPECT_TRUE(testing::contains(drawn_text(), "Ponto4naaresta"));
+    state.pending_keys.push_back(Key::language);
+    frames(session, state, cache, 2);
+    const std::string en = drawn_text();
+    EXPECT_TRUE(testing::contains(en, "Point4onedge")) << en;
+    EXPECT_FALSE(testing::contains(en, "Ponto4naaresta")) << en;
+}
+
 }  // namespace
 }  // namespace shadestep::ui
