@@ -14,8 +14,16 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     bool edited = false;
     const std::size_t n = rec ? rec->steps.size() : 0;
     const Language lang = s->lang;
-    auto button = [&](Text label, Key key, Text tip) {
+    // On the same line, or on a new one when the widget would run off the bar (the Portuguese
+    // labels are longer; at 3x the buttons may not fit one row).
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float button_pad = style.FramePadding.x * 2.0f, radio_pad = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;
+    auto same_line_or_wrap = [](const char* label, float pad) {
         ImGui::SameLine();
+        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(label, nullptr, true).x + pad) ImGui::NewLine();
+    };
+    auto button = [&](Text label, Key key, Text tip) {
+        same_line_or_wrap(tr(lang, label), button_pad);
         if (ImGui::Button(tr(lang, label))) {
             handle_key(key, s, rec);
             edited = true;
@@ -35,7 +43,7 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     button(Text::button_next_pixel, Key::right, Text::tip_next_pixel);
     button(Text::button_next_line, Key::up, Text::tip_next_line);
     button(Text::button_next_polygon, Key::next_polygon, Text::tip_next_polygon);
-    ImGui::SameLine();
+    same_line_or_wrap(">|", button_pad);
     if (ImGui::Button(">|")) {
         handle_key(Key::end, s, rec);
         edited = true;
@@ -84,15 +92,17 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     }
     const char* tabs[] = {tr(lang, Text::tab_step), tr(lang, Text::tab_compare), tr(lang, Text::tab_mach)};
     for (int i = 0; i < 3; ++i) {
-        if (i > 0) ImGui::SameLine();
+        if (i > 0) same_line_or_wrap(tabs[i], radio_pad);
+        else if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(tabs[i], nullptr, true).x + radio_pad) ImGui::NewLine();
         if (ImGui::RadioButton(tabs[i], int(s->tab) == i)) {
             s->tab = Tab(i);
             edited = true;
         }
     }
-    ImGui::SameLine();
-    if (ImGui::Button(tr(lang, s->presentation ? Text::button_desk_mode : Text::button_presentation))) handle_key(Key::presentation, s, rec);
-    ImGui::SameLine();
+    const char* mode = tr(lang, s->presentation ? Text::button_desk_mode : Text::button_presentation);
+    same_line_or_wrap(mode, button_pad);
+    if (ImGui::Button(mode)) handle_key(Key::presentation, s, rec);
+    same_line_or_wrap(tr(lang, Text::button_keys), button_pad);
     if (ImGui::Button(tr(lang, Text::button_keys))) s->show_help = !s->show_help;
     if (!s->message.empty()) {
         ImGui::SameLine();
