@@ -186,7 +186,8 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     }
     if (snap.scene) {
         ImGui::Spacing();
-        ImGui::TextDisabled(tr(lang, Text::scene_summary), snap.scene->mesh.polygons.size(), snap.scene->viewport.width,
+        const std::size_t polygons = snap.scene->mesh.polygons.size();
+        ImGui::TextDisabled(tr(lang, polygons == 1 ? Text::scene_summary_one : Text::scene_summary), polygons, snap.scene->viewport.width,
                             snap.scene->viewport.height);
     }
     return edited;

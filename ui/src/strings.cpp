@@ -77,6 +77,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::scene_error, "Erro na cena: %s", "Scene error: %s"},
     {T::no_recording_stepping_off, "Sem gravação (passo a passo desligado): %s", "No recording (stepping off): %s"},
     {T::scene_summary, "%zu polígonos, %dx%d pixels", "%zu polygons, %dx%d pixels"},
+    {T::scene_summary_one, "%zu polígono, %dx%d pixels", "%zu polygon, %dx%d pixels"},
     // Methods and step units.
     {T::method_flat, "constante (flat)", "flat"},
     {T::method_gouraud, "Gouraud", "Gouraud"},

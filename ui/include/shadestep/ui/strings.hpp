@@ -37,7 +37,7 @@ enum class Text {
     control_method, method_items, control_model, model_items, light_position_world, light_position_eye,
     control_directional, heading_material, heading_viewer, viewer_infinite, viewer_local, control_flat_at,
     flat_at_items, heading_gaussian, control_cells, cells_format, control_normals, scene_error,
-    no_recording_stepping_off, scene_summary,
+    no_recording_stepping_off, scene_summary, scene_summary_one,
     // Methods and step units.
     method_flat, method_gouraud, method_phong, method_color, unit_pixel, unit_scanline, unit_polygon,
     // Stage and its header.
