@@ -123,11 +123,20 @@ MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step,
 void help_window(AppState* s) {
     if (!s->show_help) return;
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
+    const std::vector<KeyHelp> keys = key_help(s->lang);
+    // Presentation text at 2x or 3x makes the table taller than a 1280x800 display: it is then
+    // drawn smaller, to fit (the lecturer reads it, not the room); what still does not fit scrolls.
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float row = ImGui::GetTextLineHeight() + st.CellPadding.y * 2 + 1;
+    const float height = float(keys.size()) * row + ImGui::GetFrameHeight() + st.WindowPadding.y * 2;
+    const float fit = std::clamp(ds.y * 0.86f / height, 0.5f, 1.0f);
     ImGui::SetNextWindowPos(ImVec2(ds.x / 2, ds.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(ds.x * 0.98f, ds.y * 0.98f));
     ImGui::SetNextWindowBgAlpha(0.97f);
     if (ImGui::Begin(tr(s->lang, Text::window_keys), &s->show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+        ImGui::SetWindowFontScale(fit);
         if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-            for (const KeyHelp& k : key_help(s->lang)) {
+            for (const KeyHelp& k : keys) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(k.keys);
