@@ -62,7 +62,7 @@ Expected deck_scanline(double y) {
 const PixelTrace* find_pixel(const Recording& r, int x, int y, PixelTrace* out) {
     const auto steps = r.steps_at_pixel(x, y);
     if (steps.size() != 1) return nullptr;
-    *out = explain_pixel(r, r.steps[steps[0]].index);
+    *out = explain_pixel(r, r.step(steps[0]).index);
     return out;
 }
 
@@ -75,9 +75,9 @@ TEST(DeckTriangle, GouraudPointsFourFiveAndP) {
     Result<Traced> t = render_traced(s, f);
     ASSERT_TRUE(t.ok());
     const Recording& r = t->recording;
-    ASSERT_EQ(r.scanlines.size(), 1u);
-    const ScanlineTrace& sl = r.scanlines[0];
-    const auto v = r.polygon_vertices(r.polygons[0]);
+    ASSERT_EQ(r.scanline_count(), 1u);
+    const ScanlineTrace& sl = r.scanline(0);
+    const auto v = r.polygon_vertices(0);
     const Expected e = deck_scanline(4.5);
     // By hand: w1 = (4.5 - 0.72)/(11.4 - 0.72) = 0.35393, x4 = 0.35393*3.2 + 0.64607*6.4 = 5.26742.
     EXPECT_NEAR(e.x4, 5.26742, 1e-5);
@@ -122,7 +122,7 @@ TEST(DeckTriangle, PhongNormalsFourFiveAndP) {
     ASSERT_TRUE(t.ok());
     const Recording& r = t->recording;
     ASSERT_EQ(r.pixels.size(), 1u);
-    const ScanlineTrace& sl = r.scanlines[0];
+    const ScanlineTrace& sl = r.scanline(0);
     const Expected e = deck_scanline(4.5);
     // N4 = w1 N1 + w2 N2, N5 = w3 N3 + w2 N2, Np = a4 N4 + a5 N5, then Np / |Np|.
     const D3 N4 = add(mul(e.w1, kN1), mul(e.w2, kN2));

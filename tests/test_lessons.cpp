@@ -183,7 +183,7 @@ TEST(LessonSteps, FocusedPixelsAndScanlinesAreDrawn) {
             if (f.kind == FocusKind::pixel) {
                 EXPECT_FALSE(rec.steps_at_pixel(f.x, f.y).empty()) << s.lessons[l].file << s.lessons[l].steps[k].place;
             } else {
-                EXPECT_FALSE(rec.scanlines.empty()) << s.lessons[l].file << s.lessons[l].steps[k].place;
+                EXPECT_FALSE((rec.scanline_count() == 0)) << s.lessons[l].file << s.lessons[l].steps[k].place;
             }
         }
     }
@@ -343,7 +343,7 @@ TEST(LessonPlaceholders, FillFromTheStepsRecordingInBothLanguages) {
     const Result<Traced> traced = render_traced(step_scene(lesson.value(), 0), TraceFilter{{}, 4, 8});
     ASSERT_TRUE(traced.ok());
     const PixelTrace p = explain_pixel(traced->recording, 0);
-    const ScanlineTrace& s = traced->recording.scanlines[p.scanline];
+    const ScanlineTrace& s = traced->recording.scanline(p.scanline);
     char x4[32], i4[32];
     std::snprintf(x4, sizeof x4, "%.3f", s.p4.x);
     std::snprintf(i4, sizeof i4, "%.2f", double(s.p4.I.r));

@@ -78,9 +78,9 @@ TEST(Raster, DeckFormulasByHand) {
     Result<Traced> r = render_traced(s, f);
     ASSERT_TRUE(r.ok());
     const Recording& rec = r->recording;
-    ASSERT_EQ(rec.scanlines.size(), 1u);
-    const ScanlineTrace& sl = rec.scanlines[0];
-    const auto v = rec.polygon_vertices(rec.polygons[0]);
+    ASSERT_EQ(rec.scanline_count(), 1u);
+    const ScanlineTrace& sl = rec.scanline(0);
+    const auto v = rec.polygon_vertices(0);
     // Point 4 on edge 1-2: w1 = (y4 - y2)/(y1 - y2) = (3.5 - 1)/(9 - 1) = 0.3125, w2 = 0.6875.
     EXPECT_EQ(v[sl.p4.top].label, 1);
     EXPECT_EQ(v[sl.p4.bottom].label, 2);
@@ -99,7 +99,7 @@ TEST(Raster, DeckFormulasByHand) {
     // Pixel p = (5, 3): Ip = (x5 - xp)/(x5 - x4) I4 + (xp - x4)/(x5 - x4) I5 = 0.32 I4 + 0.68 I5.
     const std::vector<std::size_t> steps = rec.steps_at_pixel(5, 3);
     ASSERT_EQ(steps.size(), 1u);
-    const PixelTrace p = explain_pixel(rec, rec.steps[steps[0]].index);
+    const PixelTrace p = explain_pixel(rec, rec.step(steps[0]).index);
     EXPECT_NEAR(p.sample.w4, 0.32, 1e-6);  // window x is computed in float, as OpenGL does
     EXPECT_NEAR(p.sample.w5, 0.68, 1e-6);
     EXPECT_NEAR(p.sample.I.b, 0.32 * 0.6125 + 0.68 * 0.65, 1e-6);       // 0.638
@@ -127,10 +127,10 @@ TEST(Raster, ScanlineEqualsBarycentric) {
         add_polygon(s.mesh, c, n);
         const Traced t = trace_all(s);
         const Recording& rec = t.recording;
-        if (rec.polygons.empty() || rec.polygons[0].zero_area || rec.polygons[0].culled) continue;
+        if ((rec.polygon_count() == 0) || rec.polygon(0).zero_area || rec.polygon(0).culled) continue;
         // A triangle partly off-screen is clipped to a polygon; the colour is one linear function over
         // it, so any three of its corners define it: take the widest triple.
-        const auto all = rec.polygon_vertices(rec.polygons[0]);
+        const auto all = rec.polygon_vertices(0);
         std::array<std::size_t, 3> best{0, 1, 2};
         double best_area = 0;
         for (std::size_t a = 0; a < all.size(); ++a)
@@ -167,7 +167,7 @@ TEST(Raster, RandomMeshesAreWatertight) {
         s.mesh = random_grid_mesh(rng, 97, 61, 11, 7);
         const Traced t = trace_all(s);
         std::vector<int> count(std::size_t(97 * 61), 0);
-        for (const PixelRecord& p : t.recording.pixels) ++count[t.image.index(p.x, t.recording.scanlines[p.scanline].y)];
+        for (const PixelRecord& p : t.recording.pixels) ++count[t.image.index(p.x, t.recording.scanline_row(p.scanline))];
         for (int y = 0; y < 61; ++y)
             for (int x = 0; x < 97; ++x) ASSERT_EQ(count[t.image.index(x, y)], 1) << "trial " << trial << " pixel " << x << "," << y;
     }
@@ -216,27 +216,30 @@ TEST(Raster, RecordingIntoAReusedTracedEqualsAFreshOne) {
             EXPECT_EQ(reused.image.depth, fresh.image.depth) << to_string(m);
             EXPECT_EQ(reused.image.color, render(s).color) << to_string(m);
             const Recording &a = reused.recording, &b = fresh.recording;
-            ASSERT_EQ(a.polygons.size(), b.polygons.size());
-            ASSERT_EQ(a.vertices.size(), b.vertices.size());
-            ASSERT_EQ(a.scanlines.size(), b.scanlines.size());
+            ASSERT_EQ(a.polygon_count(), b.polygon_count());
+            ASSERT_EQ(a.bytes() > 0, b.bytes() > 0);
+            ASSERT_EQ(a.vertex_records().size(), b.vertex_records().size());
+            ASSERT_EQ(a.corner_records().size(), b.corner_records().size());
+            ASSERT_EQ(a.position_records().size(), b.position_records().size());
+            ASSERT_EQ(a.scanline_count(), b.scanline_count());
             ASSERT_EQ(a.pixels.size(), b.pixels.size());
-            ASSERT_EQ(a.steps.size(), b.steps.size());
+            ASSERT_EQ(a.step_count(), b.step_count());
             for (std::size_t i = 0; i < a.pixels.size(); ++i) {
                 ASSERT_EQ(a.pixels[i].scanline, b.pixels[i].scanline);
                 ASSERT_EQ(a.pixels[i].x, b.pixels[i].x);
                 ASSERT_EQ(a.pixels[i].depth_passed, b.pixels[i].depth_passed);
                 ASSERT_EQ(a.pixels[i].rgba, b.pixels[i].rgba);
             }
-            for (std::size_t i = 0; i < a.scanlines.size(); ++i) {
-                ASSERT_EQ(a.scanlines[i].y, b.scanlines[i].y);
-                ASSERT_EQ(a.scanlines[i].x_begin, b.scanlines[i].x_begin);
-                ASSERT_EQ(a.scanlines[i].x_end, b.scanlines[i].x_end);
-                ASSERT_EQ(a.scanlines[i].p4.x, b.scanlines[i].p4.x);
-                ASSERT_EQ(a.scanlines[i].p5.I, b.scanlines[i].p5.I);
+            for (std::uint32_t i = 0; i < a.scanline_count(); ++i) {
+                ASSERT_EQ(a.scanline_row(i), b.scanline_row(i));
+                ASSERT_EQ(a.scanline(i).x_begin, b.scanline(i).x_begin);
+                ASSERT_EQ(a.scanline(i).x_end, b.scanline(i).x_end);
+                ASSERT_EQ(a.scanline(i).p4.x, b.scanline(i).p4.x);
+                ASSERT_EQ(a.scanline(i).p5.I, b.scanline(i).p5.I);
             }
-            for (std::size_t i = 0; i < a.steps.size(); ++i) {
-                ASSERT_EQ(a.steps[i].kind, b.steps[i].kind);
-                ASSERT_EQ(a.steps[i].index, b.steps[i].index);
+            for (std::size_t i = 0; i < a.step_count(); ++i) {
+                ASSERT_EQ(a.step(i).kind, b.step(i).kind);
+                ASSERT_EQ(a.step(i).index, b.step(i).index);
             }
         }
     }
@@ -249,7 +252,7 @@ TEST(Raster, RecordingIntoAReusedTracedEqualsAFreshOne) {
     ASSERT_TRUE(error.has_value());
     EXPECT_NE(error->reason.find("MiB"), std::string::npos);
     EXPECT_TRUE(reused.recording.pixels.empty());
-    EXPECT_TRUE(reused.recording.steps.empty());
+    EXPECT_TRUE(reused.recording.empty());
 }
 
 TEST(Raster, AFullRecordingIsSizedExactlyByItsCountingPass) {
@@ -261,12 +264,20 @@ TEST(Raster, AFullRecordingIsSizedExactlyByItsCountingPass) {
     add_polygon(s.mesh, {{10.1f, 10.6f, 0}, {11.9f, 10.6f, 0}, {11.0f, 11.4f, 0}});  // between rows 10 and 11
     const Traced t = trace_all(s);
     const Recording& r = t.recording;
-    EXPECT_EQ(r.polygons.capacity(), r.polygons.size());
-    EXPECT_EQ(r.vertices.capacity(), r.vertices.size());
-    EXPECT_EQ(r.scanlines.capacity(), r.scanlines.size());
+    EXPECT_EQ(r.polygon_records().capacity(), r.polygon_count());
+    EXPECT_EQ(r.corner_records().capacity(), r.corner_records().size());
+    EXPECT_EQ(r.vertex_records().capacity(), r.vertex_records().size());
+    EXPECT_EQ(r.position_records().capacity(), r.position_records().size());
+    EXPECT_EQ(r.scanline_records().capacity(), r.scanline_count());
     EXPECT_EQ(r.pixels.capacity(), r.pixels.size());
-    EXPECT_EQ(r.steps.capacity(), r.steps.size());
-    EXPECT_EQ(r.polygons.size(), s.mesh.polygons.size());  // every triangle, drawn or not
+    // Shared vertex records: one per mesh vertex used, one position per mesh position used.
+    EXPECT_EQ(r.vertex_records().size(), s.mesh.vertices.size());
+    EXPECT_EQ(r.position_records().size(), s.mesh.positions.size());
+    EXPECT_EQ(r.bytes(), r.polygon_count() * sizeof(PolygonRecord) + r.corner_records().size() * 4 +
+                             r.vertex_records().size() * sizeof(VertexRecord) + r.position_records().size() * 12 +
+                             r.scanline_count() * sizeof(ScanlineRecord) + r.pixels.size() * sizeof(PixelRecord) +
+                             r.lights.capacity() * sizeof(Light));
+    EXPECT_EQ(r.polygon_count(), s.mesh.polygons.size());  // every triangle, drawn or not
 }
 
 TEST(Raster, StepsAreOrderedAndIndexable) {
@@ -275,15 +286,15 @@ TEST(Raster, StepsAreOrderedAndIndexable) {
     add_polygon(s.mesh, {{0, 0, 0.5f}, {5, 0, 0.5f}, {0, 5, 0.5f}});
     const Traced t = trace_all(s);
     const Recording& r = t.recording;
-    ASSERT_EQ(r.polygons.size(), 2u);
-    ASSERT_EQ(r.steps.front().kind, StepKind::polygon);
+    ASSERT_EQ(r.polygon_count(), 2u);
+    ASSERT_EQ(r.step(0).kind, StepKind::polygon);
     for (std::uint32_t i = 0; i < r.pixels.size(); ++i) {
         const std::size_t step = r.step_of(StepKind::pixel, i);
-        ASSERT_EQ(r.steps[step].kind, StepKind::pixel);
-        ASSERT_EQ(r.steps[step].index, i);
+        ASSERT_EQ(r.step(step).kind, StepKind::pixel);
+        ASSERT_EQ(r.step(step).index, i);
     }
-    for (std::uint32_t i = 0; i < r.scanlines.size(); ++i) ASSERT_EQ(r.steps[r.step_of(StepKind::scanline, i)].index, i);
-    EXPECT_EQ(r.steps.size(), r.polygons.size() + r.scanlines.size() + r.pixels.size());
+    for (std::uint32_t i = 0; i < r.scanline_count(); ++i) ASSERT_EQ(r.step(r.step_of(StepKind::scanline, i)).index, i);
+    EXPECT_EQ(r.step_count(), r.polygon_count() + r.scanline_count() + r.pixels.size());
     // Pixel (2,1) lies in both triangles: two steps, in drawing order.
     EXPECT_EQ(r.steps_at_pixel(2, 1).size(), 2u);
 }
@@ -324,9 +335,10 @@ TEST(Raster, HorizontalEdgesAndDegenerates) {
         add_polygon(s.mesh, {{5, 5, 0}, {15, 6, 0}, {9, 12, 0}}, {{0, 0, 0}, {0, 0, 1}, {0, 0, -1}});  // zero and opposite normals
         const Traced t = trace_all(s);
         const Recording& r = t.recording;
-        EXPECT_TRUE(r.polygons[2].zero_area);
-        EXPECT_EQ(r.polygons[2].scanline_count, 0u);
-        for (const ScanlineTrace& sl : r.scanlines) {
+        EXPECT_TRUE(r.polygon(2).zero_area);
+        EXPECT_EQ(r.polygon(2).scanline_count, 0u);
+        for (std::uint32_t si = 0; si < r.scanline_count(); ++si) {
+            const ScanlineTrace sl = r.scanline(si);
             ASSERT_TRUE(std::isfinite(sl.p4.x) && std::isfinite(sl.p5.x));
             ASSERT_TRUE(finite(sl.p4.I) && finite(sl.p5.I) && finite(sl.p4.N) && finite(sl.p5.N));
         }
@@ -336,8 +348,8 @@ TEST(Raster, HorizontalEdgesAndDegenerates) {
             ASSERT_TRUE(finite(p.Np));
         }
         // The sub-pixel triangle contains the centre (3.5, 3.5) and draws exactly that pixel.
-        EXPECT_EQ(r.polygons[3].scanline_count, 1u);
-        EXPECT_EQ(r.scanlines[r.polygons[3].first_scanline].pixel_count, 1u);
+        EXPECT_EQ(r.polygon(3).scanline_count, 1u);
+        EXPECT_EQ(r.scanline(r.polygon(3).first_scanline).pixel_count, 1u);
     }
 }
 
@@ -352,12 +364,12 @@ TEST(Raster, VerticesBehindTheEyeAreClipped) {
     add_polygon(s.mesh, {{-1, -1, -3}, {1, -1, -3}, {0, 1, 2}});
     const Traced t = trace_all(s);
     const Recording& r = t.recording;
-    ASSERT_EQ(r.polygons.size(), 1u);
-    EXPECT_TRUE(r.polygons[0].clipped);
-    EXPECT_GE(r.polygons[0].vertex_count, 4u);
+    ASSERT_EQ(r.polygon_count(), 1u);
+    EXPECT_TRUE(r.polygon(0).clipped);
+    EXPECT_GE(r.polygon(0).vertex_count, 4u);
     EXPECT_GT(r.pixels.size(), 100u);
     int made_by_clipping = 0;
-    for (const WindowVertex& v : r.polygon_vertices(r.polygons[0])) {
+    for (const WindowVertex& v : r.polygon_vertices(0)) {
         EXPECT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
         EXPECT_GE(v.x, -0.01);  // clipped to the view volume: inside the viewport
         EXPECT_LE(v.x, 40.01);
@@ -406,8 +418,8 @@ TEST(Raster, ScanlinePolygonVersusFan) {
     const Traced fan = trace_all(s);
     s.shading.polygon_fill = PolygonFill::scanline;
     const Traced scan = trace_all(s);
-    EXPECT_EQ(fan.recording.polygons.size(), 2u);
-    EXPECT_EQ(scan.recording.polygons.size(), 1u);
+    EXPECT_EQ(fan.recording.polygon_count(), 2u);
+    EXPECT_EQ(scan.recording.polygon_count(), 1u);
     EXPECT_EQ(mask(fan.image, Rgba8{}), mask(scan.image, Rgba8{}));
     EXPECT_NE(fan.image.color, scan.image.color);
 }

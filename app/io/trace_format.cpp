@@ -118,10 +118,10 @@ std::string trace_to_json(const Recording& rec, const std::string& scene_name) {
     out["viewport"] = {{"x", rec.viewport.x}, {"y", rec.viewport.y}, {"width", rec.viewport.width}, {"height", rec.viewport.height}};
 
     json polygons = json::array();
-    for (std::uint32_t k = 0; k < rec.polygons.size(); ++k) {
-        const PolygonTrace& p = rec.polygons[k];
+    for (std::uint32_t k = 0; k < rec.polygon_count(); ++k) {
+        const PolygonTrace p = rec.polygon(k);
         json vertices = json::array();
-        const auto vs = rec.polygon_vertices(p);
+        const auto vs = rec.polygon_vertices(k);
         for (std::uint32_t i = 0; i < vs.size(); ++i) {
             const WindowVertex& v = vs[i];
             json jv = {{"label", v.label},
@@ -160,8 +160,9 @@ std::string trace_to_json(const Recording& rec, const std::string& scene_name) {
     out["polygons"] = polygons;
 
     json scanlines = json::array();
-    for (const ScanlineTrace& s : rec.scanlines) {
-        const auto vs = rec.polygon_vertices(rec.polygons[s.polygon]);
+    for (std::uint32_t k = 0; k < rec.scanline_count(); ++k) {
+        const auto vs = rec.polygon_vertices(rec.scanline_polygon(k));
+        const ScanlineTrace s = rec.scanline(k, vs);
         json js = {{"polygon", s.polygon},
                    {"y", s.y},
                    {"y_centre", s.y + 0.5},
@@ -239,8 +240,8 @@ std::string trace_to_csv(const Recording& rec) {
     auto v3c = [&](const glm::vec4& v) { os << ',' << v.r << ',' << v.g << ',' << v.b; };
     for (std::uint32_t i = 0; i < rec.pixels.size(); ++i) {
         const PixelTrace t = explain_pixel(rec, i);
-        const ScanlineTrace& s = rec.scanlines[t.scanline];
-        const auto vs = rec.polygon_vertices(rec.polygons[s.polygon]);
+        const auto vs = rec.polygon_vertices(t.polygon);
+        const ScanlineTrace s = rec.scanline(t.scanline, vs);
         const PixelSample& p = t.sample;
         os << t.polygon << ',' << p.x << ',' << p.y << ',' << t.xp << ',' << t.yp << ',' << s.p4.x << ',' << s.p5.x << ','
            << vs[s.p4.top].label << '-' << vs[s.p4.bottom].label << ',' << vs[s.p5.top].label << '-' << vs[s.p5.bottom].label

@@ -770,37 +770,42 @@ std::string format_value(const Value& value, int component, int decimals, Langua
     return out + ")";
 }
 
-// The focus found in a recording.
+// The focus found in a recording (its values re-derived from the recording once).
 struct Located {
-    const PolygonTrace* polygon = nullptr;
+    std::optional<PolygonTrace> polygon;
     std::uint32_t polygon_index = 0;
-    const ScanlineTrace* scanline = nullptr;
+    std::vector<WindowVertex> vertices;  // the polygon's
+    std::optional<ScanlineTrace> scanline;
     std::optional<PixelTrace> pixel;
 };
 
 // Returns an error reason or "".
 std::string locate(const LessonStep& step, const Recording& rec, Located* out) {
     const Focus& f = step.show;
+    auto take_polygon = [&](std::uint32_t i) {
+        out->polygon = rec.polygon(i);
+        out->polygon_index = i;
+        out->vertices = rec.polygon_vertices(i);
+    };
     switch (f.kind) {
         case FocusKind::none:
         case FocusKind::profile: return "";
         case FocusKind::polygon: {
-            for (std::size_t i = 0; i < rec.polygons.size(); ++i) {
-                if (rec.polygons[i].source_polygon == *f.polygon) {
-                    out->polygon = &rec.polygons[i];
-                    out->polygon_index = std::uint32_t(i);
+            for (std::uint32_t i = 0; i < rec.polygon_count(); ++i) {
+                if (rec.source_polygon(i) == *f.polygon) {
+                    take_polygon(i);
                     return "";
                 }
             }
             return "polygon " + std::to_string(*f.polygon) + " is not in the recording";
         }
         case FocusKind::scanline: {
-            for (const ScanlineTrace& s : rec.scanlines) {
+            for (std::uint32_t i = 0; i < rec.scanline_count(); ++i) {
+                const ScanlineSpan s = rec.scanline_span(i);
                 if (s.y != f.y) continue;
-                if (f.polygon && rec.polygons[s.polygon].source_polygon != *f.polygon) continue;
-                out->scanline = &s;
-                out->polygon = &rec.polygons[s.polygon];
-                out->polygon_index = s.polygon;
+                if (f.polygon && rec.source_polygon(s.polygon) != *f.polygon) continue;
+                take_polygon(s.polygon);
+                out->scanline = rec.scanline(i, out->vertices);
                 return "";
             }
             return "no polygon crosses scanline " + std::to_string(f.y) +
@@ -810,18 +815,17 @@ std::string locate(const LessonStep& step, const Recording& rec, Located* out) {
             const std::vector<std::size_t> steps = rec.steps_at_pixel(f.x, f.y);
             if (steps.empty()) return "no polygon covers pixel (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")";
             // The visible fragment: the last one that passed the depth test (else the last one).
-            std::uint32_t chosen = rec.steps[steps.back()].index;
+            std::uint32_t chosen = rec.step(steps.back()).index;
             for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
-                const std::uint32_t p = rec.steps[*it].index;
+                const std::uint32_t p = rec.step(*it).index;
                 if (rec.pixels[p].depth_passed) {
                     chosen = p;
                     break;
                 }
             }
             out->pixel = explain_pixel(rec, chosen);
-            out->scanline = &rec.scanlines[out->pixel->scanline];
-            out->polygon_index = out->pixel->polygon;
-            out->polygon = &rec.polygons[out->polygon_index];
+            take_polygon(out->pixel->polygon);
+            out->scanline = rec.scanline(out->pixel->scanline, out->vertices);
             return "";
         }
     }
@@ -852,13 +856,13 @@ std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& s
             return "";
         }
         case Level::polygon: {
-            if (at.polygon == nullptr) return "no polygon in focus";
+            if (!at.polygon) return "no polygon in focus";
             if (name == "If") {
                 *out = color(at.polygon->flat_I);
                 return "";
             }
             const int label = name[1] - '0';
-            const std::span<const WindowVertex> vs = rec.polygon_vertices(*at.polygon);
+            const std::vector<WindowVertex>& vs = at.vertices;
             const auto v = std::find_if(vs.begin(), vs.end(), [&](const WindowVertex& w) { return w.label == label; });
             if (v == vs.end()) return "the polygon has no vertex " + std::to_string(label) + " (clipped or culled)";
             switch (name[0]) {
@@ -872,9 +876,9 @@ std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& s
             return "";
         }
         case Level::scanline: {
-            if (at.scanline == nullptr) return "no scanline in focus";
+            if (!at.scanline) return "no scanline in focus";
             const ScanlineTrace& s = *at.scanline;
-            const std::span<const WindowVertex> vs = rec.polygon_vertices(*at.polygon);
+            const std::vector<WindowVertex>& vs = at.vertices;
             const bool five = name.find('5') != std::string::npos;
             const EdgePoint& e = five ? s.p5 : s.p4;
             if (name == "row") *out = integer(s.y);
@@ -921,12 +925,12 @@ std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& s
                 if (!at.pixel || !at.pixel->lit_here) return "the model is not evaluated at this pixel";
                 ill = at.pixel->lighting;
             } else if (site == "flat") {
-                if (at.polygon == nullptr) return "no polygon in focus";
+                if (!at.polygon) return "no polygon in focus";
                 ill = explain_flat(rec, at.polygon_index);
             } else {
-                if (at.polygon == nullptr) return "no polygon in focus";
+                if (!at.polygon) return "no polygon in focus";
                 const int label = site[0] - '0';
-                const std::span<const WindowVertex> vs = rec.polygon_vertices(*at.polygon);
+                const std::vector<WindowVertex>& vs = at.vertices;
                 std::uint32_t k = 0;
                 while (k < vs.size() && vs[k].label != label) ++k;
                 if (k == vs.size() || !explain_vertex(rec, at.polygon_index, k, &ill)) {

@@ -9,6 +9,7 @@
 #include "shadestep/render.hpp"
 
 #include "raster_steps.hpp"
+#include "vertex_stage.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -20,13 +21,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-// The span loop is also compiled for AVX2 (GCC on x86-64), run where the CPU has it.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define SHADESTEP_SPAN_AVX2 1
-#else
-#define SHADESTEP_SPAN_AVX2 0
-#endif
 
 namespace shadestep {
 
@@ -53,53 +47,8 @@ std::int64_t first_column_at_or_right(const WindowVertex& T, const WindowVertex&
     return ceil_div(num - half * den, std::int64_t(kSubpixelOne) * den);
 }
 
-// M * v as Mesa's fixed-function vertex program computes positions (ffvertex_prog.c
-// emit_transpose_matrix_transform_vec4): MUL by column 0, then a multiply-add per column, which
-// llvmpipe's JIT fuses on a CPU with FMA. Summing the products pairwise (as GLM's operator* does)
-// differs in the last bit, enough to move a vertex across a 1/256-pixel snapping boundary.
-glm::vec4 transform_mad(const glm::mat4& m, const glm::vec4& v) {
-    glm::vec4 r = m[0] * v.x;
-    for (int c = 1; c < 4; ++c)
-        for (int i = 0; i < 4; ++i) r[i] = std::fma(m[c][i], v[c], r[i]);
-    return r;
-}
-#if SHADESTEP_SPAN_AVX2
-// The same for CPUs with FMA: std::fma becomes the instruction instead of a call into libm (the
-// fused result is exact-rounded either way, so the same bits).
-[[gnu::target("fma")]] glm::vec4 transform_mad_fma(const glm::mat4& m, const glm::vec4& v) {
-    glm::vec4 r = m[0] * v.x;
-    for (int c = 1; c < 4; ++c)
-        for (int i = 0; i < 4; ++i) r[i] = std::fma(m[c][i], v[c], r[i]);
-    return r;
-}
-#endif
-
-// A vertex in clip space with the attributes that clipping interpolates.
-struct ClipVertex {
-    glm::vec4 clip{0};
-    glm::vec4 I{0};
-    glm::vec3 N{0};
-    glm::vec3 P{0};
-    int label = 0;
-    std::uint32_t mesh_vertex = 0;
-};
-
-// Per mesh position, computed once per render: eye and clip space, and where the vertex stage puts
-// it on screen (perspective division and viewport, as draw_polygon does for an unclipped corner).
-struct PositionData {
-    glm::vec4 clip{0};
-    glm::vec3 P{0};
-    unsigned clip_code = 0;  // planes the position is outside of (Rasterizer::clip_code)
-    float x = 0, y = 0, z = 0, q = 1;  // window coordinates and 1/w, as floats (WindowVertex widens them)
-    std::int64_t x_fixed = 0, y_fixed = 0;
-};
-
-// Per mesh vertex, computed once per render (OpenGL lights each vertex it is sent).
-struct VertexData {
-    std::uint32_t position = 0;  // into the positions
-    glm::vec3 N{0};
-    glm::vec4 I{0};
-};
+using detail::PositionData;
+using detail::VertexData;
 
 // Everything the polygons share, read-only while they are drawn (by one thread or several).
 struct Prepared {
@@ -128,17 +77,29 @@ struct NullSink {
     bool stopped() const { return false; }
 };
 
-// A dry run before a full recording: how many polygons, vertices, scanlines and pixels it will
-// hold, from the same walk over the polygons and rows without shading a pixel, so that the
-// recording's arrays are allocated once at their final size (and a recording over the memory
-// cap fails before anything is recorded).
+// A dry run before a full recording: how many polygons, corners, vertex records, positions,
+// scanlines and pixels it will hold, from the same walk over the polygons and rows without
+// shading a pixel, so that the recording's arrays are allocated once at their final size (and a
+// recording over the memory cap fails before anything is recorded). A full recording shares one
+// vertex record per mesh vertex (and one position per mesh position) between the polygons that
+// use it: the slots, numbered in order of first use, are handed to the Recorder, which meets the
+// vertices in the same order.
 struct CountingSink {
     static constexpr bool enabled = false;
     static constexpr bool draws = false;
-    std::size_t polygons = 0, vertices = 0, scanlines = 0, pixels = 0;
+    explicit CountingSink(const Mesh& mesh)
+        : mesh_(mesh), vertex_slot(mesh.vertices.size(), kNone), position_slot(mesh.positions.size(), kNone) {}
+    static constexpr std::uint32_t kNone = ~std::uint32_t(0);
+    std::size_t polygons = 0, corners = 0, vertices = 0, positions = 0, scanlines = 0, pixels = 0;
     void polygon(const PolygonView& view) {
         ++polygons;
-        vertices += view.vertices.size();
+        corners += view.corners.size();
+        for (std::uint32_t v : view.corners) {
+            if (vertex_slot[v] != kNone) continue;
+            vertex_slot[v] = std::uint32_t(vertices++);
+            std::uint32_t& p = position_slot[mesh_.vertices[v].position];
+            if (p == kNone) p = std::uint32_t(positions++);
+        }
     }
     void scanline(const ScanlineTrace& s) {
         ++scanlines;
@@ -147,22 +108,29 @@ struct CountingSink {
     void pixel(int, bool, Rgba8) {}
     bool stopped() const { return false; }
     std::size_t bytes() const {  // as Recorder::account adds them up
-        return polygons * (sizeof(PolygonTrace) + sizeof(Step)) + vertices * sizeof(WindowVertex) +
-               scanlines * (sizeof(ScanlineTrace) + sizeof(Step)) + pixels * (sizeof(PixelRecord) + sizeof(Step));
+        return polygons * sizeof(PolygonRecord) + corners * sizeof(std::uint32_t) + vertices * sizeof(VertexRecord) +
+               positions * sizeof(glm::vec3) + scanlines * sizeof(ScanlineRecord) + pixels * sizeof(PixelRecord);
     }
+
+    const Mesh& mesh_;
+    std::vector<std::uint32_t> vertex_slot, position_slot;  // per mesh vertex / position, kNone if unused
 };
 
 // Records what the filter asks for. A polygon (or scanline) is committed lazily, when the first
 // scanline (or pixel) the filter wants arrives, so a one-pixel trace of a big mesh stays small.
+// Given the counting pass's slots (a full recording), vertex records are shared between
+// polygons; otherwise each committed polygon gets its own.
 class Recorder {
 public:
     static constexpr bool enabled = true;
     static constexpr bool draws = true;
-    Recorder(Recording& r, const TraceFilter& f) : rec_(r), filter_(f) {}
+    Recorder(Recording& r, const TraceFilter& f, const Mesh& mesh, const CountingSink* slots)
+        : rec_(r), filter_(f), mesh_(mesh), slots_(slots) {}
 
     void polygon(const PolygonView& view) {
         pending_polygon_ = view.info;
-        pending_vertices_.assign(view.vertices.begin(), view.vertices.end());
+        pending_corners_.assign(view.corners.begin(), view.corners.end());
+        pending_fan_ = view.fan;
         polygon_committed_ = false;
         scanline_wanted_ = false;
         polygon_wanted_ = !filter_.polygon || *filter_.polygon == view.info.source_polygon;
@@ -172,7 +140,7 @@ public:
         scanline_committed_ = false;
         scanline_wanted_ = polygon_wanted_ && (!filter_.row || *filter_.row == s.y);
         if (!scanline_wanted_) return;
-        pending_scanline_ = s;
+        pending_scanline_ = ScanlineRecord{s.p4.top, s.p4.bottom, s.p5.top, s.p5.bottom, s.y, s.x_begin, s.x_end, 0};
         if (!filter_.column) commit_scanline();
     }
     // A fragment: its column, whether it passed the depth test, its colour (the rest of its
@@ -180,11 +148,8 @@ public:
     void pixel(int x, bool depth_passed, Rgba8 rgba) {
         if (!scanline_wanted_ || (filter_.column && *filter_.column != x)) return;
         commit_scanline();
-        ScanlineTrace& s = rec_.scanlines.back();
-        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanlines.size() - 1), std::uint16_t(x), depth_passed, rgba});
-        rec_.steps.push_back(Step{StepKind::pixel, std::uint32_t(rec_.pixels.size() - 1)});
-        ++s.pixel_count;
-        account(sizeof(PixelRecord) + sizeof(Step));
+        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanline_records().size() - 1), std::uint16_t(x), depth_passed, rgba});
+        account(sizeof(PixelRecord));
     }
     bool stopped() const { return stopped_; }
 
@@ -192,30 +157,56 @@ private:
     void commit_polygon() {
         if (polygon_committed_) return;
         polygon_committed_ = true;
-        PolygonTrace p = pending_polygon_;
-        p.first_vertex = std::uint32_t(rec_.vertices.size());
-        p.vertex_count = std::uint32_t(pending_vertices_.size());
-        p.first_scanline = std::uint32_t(rec_.scanlines.size());
-        p.scanline_count = 0;
-        p.step = std::uint32_t(rec_.steps.size());
-        rec_.vertices.insert(rec_.vertices.end(), pending_vertices_.begin(), pending_vertices_.end());
-        rec_.polygons.push_back(p);
-        rec_.steps.push_back(Step{StepKind::polygon, std::uint32_t(rec_.polygons.size() - 1)});
-        account(sizeof(PolygonTrace) + sizeof(Step) + pending_vertices_.size() * sizeof(WindowVertex));
+        std::vector<std::uint32_t>& corners = rec_.corner_records();
+        std::vector<VertexRecord>& vertices = rec_.vertex_records();
+        std::vector<glm::vec3>& positions = rec_.position_records();
+        PolygonRecord p;
+        p.polygon = pending_polygon_.polygon;
+        p.source_polygon = pending_polygon_.source_polygon;
+        p.first_corner = std::uint32_t(corners.size());
+        p.first_scanline = std::uint32_t(rec_.scanline_records().size());
+        p.corner_count = std::uint8_t(pending_corners_.size());
+        p.fan = std::uint8_t(pending_fan_);
+        p.vertex_count = std::uint8_t(pending_polygon_.vertex_count);
+        p.flags = std::uint8_t((pending_polygon_.zero_area ? PolygonRecord::kZeroArea : 0) |
+                               (pending_polygon_.clipped ? PolygonRecord::kClipped : 0) |
+                               (pending_polygon_.culled ? PolygonRecord::kCulled : 0) |
+                               (pending_polygon_.nonconvex ? PolygonRecord::kNonconvex : 0));
+        std::size_t added = sizeof(PolygonRecord) + pending_corners_.size() * sizeof(std::uint32_t);
+        for (std::uint32_t v : pending_corners_) {
+            const Vertex& mv = mesh_.vertices[v];
+            if (slots_) {  // shared: the slot numbers of the counting pass, met in the same order
+                const std::uint32_t slot = slots_->vertex_slot[v];
+                assert(slot <= vertices.size() && "the recording meets the vertices in the counting pass's order");
+                if (slot == vertices.size()) {
+                    const std::uint32_t pos = slots_->position_slot[mv.position];
+                    assert(pos <= positions.size());
+                    if (pos == positions.size()) {
+                        positions.push_back(mesh_.positions[mv.position]);
+                        added += sizeof(glm::vec3);
+                    }
+                    vertices.push_back(VertexRecord{v, pos, mv.normal});
+                    added += sizeof(VertexRecord);
+                }
+                corners.push_back(slot);
+            } else {  // this polygon's own
+                positions.push_back(mesh_.positions[mv.position]);
+                vertices.push_back(VertexRecord{v, std::uint32_t(positions.size() - 1), mv.normal});
+                corners.push_back(std::uint32_t(vertices.size() - 1));
+                added += sizeof(glm::vec3) + sizeof(VertexRecord);
+            }
+        }
+        rec_.polygon_records().push_back(p);
+        account(added);
     }
     void commit_scanline() {
         if (scanline_committed_) return;
         scanline_committed_ = true;
         commit_polygon();
-        ScanlineTrace s = pending_scanline_;
-        s.polygon = std::uint32_t(rec_.polygons.size() - 1);
-        s.step = std::uint32_t(rec_.steps.size());
+        ScanlineRecord s = pending_scanline_;
         s.first_pixel = std::uint32_t(rec_.pixels.size());
-        s.pixel_count = 0;
-        rec_.scanlines.push_back(s);
-        ++rec_.polygons.back().scanline_count;
-        rec_.steps.push_back(Step{StepKind::scanline, std::uint32_t(rec_.scanlines.size() - 1)});
-        account(sizeof(ScanlineTrace) + sizeof(Step));
+        rec_.scanline_records().push_back(s);
+        account(sizeof(ScanlineRecord));
     }
     void account(std::size_t bytes) {
         bytes_ += bytes;
@@ -224,21 +215,17 @@ private:
 
     Recording& rec_;
     const TraceFilter& filter_;
+    const Mesh& mesh_;
+    const CountingSink* slots_;
     PolygonTrace pending_polygon_;
-    std::vector<WindowVertex> pending_vertices_;
-    ScanlineTrace pending_scanline_;
+    std::vector<std::uint32_t> pending_corners_;
+    std::uint32_t pending_fan_ = 0;
+    ScanlineRecord pending_scanline_;
     bool polygon_wanted_ = false, polygon_committed_ = false;
     bool scanline_wanted_ = false, scanline_committed_ = false;
     bool stopped_ = false;
     std::size_t bytes_ = 0;
 };
-
-// The clip code of a vertex: bit i set when it is outside plane i (x > w, x < -w, y > w, y < -w,
-// z < -w, z > w: right, left, top, bottom, near, far), Mesa's order.
-unsigned clip_code(const glm::vec4& c) {
-    return (c.x > c.w ? 1u : 0u) | (c.x < -c.w ? 2u : 0u) | (c.y > c.w ? 4u : 0u) | (c.y < -c.w ? 8u : 0u) |
-           (c.z < -c.w ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
-}
 
 // Per vertex: eye-space position and normal (the normal matrix applied; GL_NORMALIZE
 // renormalizes for fixed function only: the deck's vertex shader passes it on as it is),
@@ -254,34 +241,11 @@ Prepared prepare(const Scene& scene, int threads) {
     ctx.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
 
     const Mesh& mesh = scene.mesh;
-#if SHADESTEP_SPAN_AVX2
-    const bool fma = __builtin_cpu_supports("fma");
-#endif
+    const bool fma = detail::cpu_has_fma();
     pr.positions.resize(mesh.positions.size());
     parallel_ranges(mesh.positions.size(), threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            const glm::vec4 obj(mesh.positions[i], 1.0f);
-            PositionData& d = pr.positions[i];
-            d.P = glm::vec3(MV * obj);
-#if SHADESTEP_SPAN_AVX2
-            d.clip = fma ? transform_mad_fma(MVP, obj) : transform_mad(MVP, obj);
-#else
-            d.clip = transform_mad(MVP, obj);
-#endif
-            d.clip_code = clip_code(d.clip);
-            // Perspective division and the viewport for a corner the clipper leaves alone
-            // (llvmpipe's fused viewport transform, ndc_to_window); meaningless when w <= 0.
-            const float inv_w = 1.0f / d.clip.w;
-            const glm::vec3 win = ndc_to_window(scene.viewport, glm::vec3(d.clip) * inv_w);
-            d.x = win.x;
-            d.y = win.y;
-            d.z = win.z;
-            d.q = inv_w;
-            if (std::isfinite(win.x) && std::isfinite(win.y)) {
-                d.x_fixed = std::llrint(double(win.x) * kSubpixelOne);
-                d.y_fixed = std::llrint(double(win.y) * kSubpixelOne);
-            }
-        }
+        for (std::size_t i = begin; i < end; ++i)
+            pr.positions[i] = detail::position_data(MV, MVP, scene.viewport, fma, mesh.positions[i]);
     });
 
     // The lighting of a vertex depends on its position and normal only: a vertex that repeats
@@ -294,8 +258,7 @@ Prepared prepare(const Scene& scene, int threads) {
         for (std::size_t i = begin; i < end; ++i) {
             VertexData& d = pr.vertices[i];
             d.position = mesh.vertices[i].position;
-            d.N = NM * mesh.vertices[i].normal;
-            if (scene.normalize && ctx.method != Method::phong) d.N = normalize_or_zero(d.N);
+            d.N = detail::vertex_normal(NM, scene.normalize, ctx.method, mesh.vertices[i].normal);
             if (ctx.method == Method::color) d.I = glm::vec4(mesh.positions[d.position], 1.0f);  // vertex_color = gl_Vertex.xyz
         }
     });
@@ -393,13 +356,13 @@ public:
                 // Mesa draws GL_POLYGON as the fan (c0, ck, ck+1); each triangle is its own polygon.
                 for (std::uint32_t c = 1; c + 1 < poly.count; ++c) {
                     const std::uint32_t tri[3] = {0, c, c + 1};
-                    draw_polygon(k, corners, tri, fb, sink);
+                    draw_polygon(k, corners, tri, c, fb, sink);
                     if (sink.stopped()) return true;
                 }
             } else {
                 corner_order_.resize(poly.count);
                 for (std::uint32_t c = 0; c < poly.count; ++c) corner_order_[c] = c;
-                draw_polygon(k, corners, corner_order_, fb, sink);
+                draw_polygon(k, corners, corner_order_, 0, fb, sink);
             }
             if (sink.stopped()) return true;
         }
@@ -409,145 +372,38 @@ public:
 
 private:
     // One polygon: corners[order[i]] in drawing order, labelled with their corner numbers 1, 2, 3...
+    // `fan`: 0 for a polygon drawn whole, c for the fan triangle (0, c, c+1) of a bigger one.
     template <class Sink>
     void draw_polygon(std::uint32_t source, std::span<const std::uint32_t> corners, std::span<const std::uint32_t> order,
-                      Framebuffer& fb, Sink& sink) {
+                      std::uint32_t fan, Framebuffer& fb, Sink& sink) {
         PolygonTrace info;
         info.polygon = polygon_counter_++;
         info.source_polygon = source;
 
         // Gather the corners and their clip codes (computed once per position, see prepare()).
         corner_vertex_.clear();
-        unsigned outside_all = 0x3f, outside_any = 0;
-        bool w_positive = true;
-        for (std::uint32_t c : order) {
-            const std::uint32_t v = corners[c];
-            const PositionData& pd = positions_[vertices_[v].position];
-            corner_vertex_.push_back(v);
-            outside_all &= pd.clip_code;
-            outside_any |= pd.clip_code;
-            w_positive = w_positive && pd.clip.w > 0.0f;
-        }
-        const bool inside = outside_any == 0;  // the usual case: nothing to clip
+        for (std::uint32_t c : order) corner_vertex_.push_back(corners[c]);
+        auto corner = [this](std::size_t i) {
+            const VertexData& d = vertices_[corner_vertex_[i]];
+            return std::pair<const VertexData&, const PositionData&>(d, positions_[d.position]);
+        };
+        assembler_.gather(corner_vertex_.size(), corner);
 
         // The fast path: a polygon with no pixel row in this thread's band (between two rows'
         // centres, or another thread's rows) draws nothing here; nothing else is computed for it.
         // (Not for a recording, nor for its counting pass: every polygon is recorded.)
         if constexpr (!Sink::enabled && Sink::draws) {
-            if (inside && w_positive && !touches_band()) return;
+            if (assembler_.inside() && assembler_.w_positive && !touches_band()) return;
         }
 
-        // Flat shading: the single evaluation, at a vertex or at the centroid.
-        glm::vec4 flat_I(0.0f);
-        if (ctx_.method == Method::flat) {
-            const FlatVertex where = scene_.shading.flat_vertex;
-            if (where == FlatVertex::centroid) {
-                glm::vec3 P(0.0f), N(0.0f);
-                for (std::uint32_t v : corner_vertex_) {
-                    P += positions_[vertices_[v].position].P;
-                    N += vertices_[v].N;
-                }
-                P /= float(corner_vertex_.size());
-                info.flat_source = FlatSource::centroid;
-                info.flat_P = P;
-                info.flat_N = normalize_or_zero(N);
-                flat_I = illuminate(ctx_.lighting, info.flat_P, info.flat_N);
-            } else {
-                const std::size_t i = where == FlatVertex::last ? corner_vertex_.size() - 1 : 0;
-                const VertexData& d = vertices_[corner_vertex_[i]];
-                info.flat_source = FlatSource::vertex;
-                info.flat_corner = order[i];
-                info.flat_P = positions_[d.position].P;
-                info.flat_N = d.N;
-                flat_I = d.I;
-            }
-            info.flat_I = flat_I;
-        }
+        // The flat evaluation, clipping, window coordinates, area and convexity.
+        assembler_.assemble(ctx_, scene_.viewport, scene_.shading.flat_vertex, order, corner_vertex_, corner, info);
+        const glm::vec4 flat_I = assembler_.flat_I;
+        const std::int64_t area2 = assembler_.area2;
+        sink.polygon(PolygonView{info, window_, corner_vertex_, fan});
+        if (info.culled || info.zero_area) return;
 
-        window_.clear();
-        bool culled = false;
-        if (inside) {
-            // Nothing to clip: the corners' window coordinates are their positions' (prepare()).
-            culled = !w_positive;
-            if (!culled) {
-                for (std::size_t i = 0; i < corner_vertex_.size(); ++i) {
-                    const VertexData& d = vertices_[corner_vertex_[i]];
-                    const PositionData& pd = positions_[d.position];
-                    WindowVertex w;
-                    w.label = int(order[i]) + 1;
-                    w.mesh_vertex = corner_vertex_[i];
-                    w.x = pd.x;
-                    w.y = pd.y;
-                    w.z = pd.z;
-                    w.q = pd.q;
-                    w.x_fixed = pd.x_fixed;
-                    w.y_fixed = pd.y_fixed;
-                    w.I = ctx_.method == Method::flat ? flat_I : d.I;
-                    w.N = d.N;
-                    w.P = pd.P;
-                    window_.push_back(w);
-                }
-            }
-        } else {
-            // Clip to the view volume, as Mesa's draw module does (draw_pipe_clip.c): only against the
-            // planes some corner is outside of, in its plane order, from the corners' own clip codes.
-            clip_a_.clear();
-            for (std::size_t i = 0; i < corner_vertex_.size(); ++i) {
-                const std::uint32_t v = corner_vertex_[i];
-                const VertexData& d = vertices_[v];
-                const PositionData& pd = positions_[d.position];
-                clip_a_.push_back(ClipVertex{pd.clip, d.I, d.N, pd.P, int(order[i]) + 1, v});
-            }
-            culled = outside_all != 0;  // wholly outside one plane
-            for (int plane = 0; plane < 6 && !culled; ++plane) {
-                if (!(outside_any & (1u << plane))) continue;
-                clip_against(plane);
-                info.clipped = true;
-                culled = clip_a_.size() < 3;
-            }
-            for (const ClipVertex& cv : clip_a_) culled = culled || !(cv.clip.w > 0.0f);
-
-            // Perspective division and the viewport: window coordinates, snapped copies for coverage.
-            if (!culled) {
-                for (const ClipVertex& cv : clip_a_) {
-                    const float inv_w = 1.0f / cv.clip.w;
-                    // Vertices from the vertex stage: llvmpipe's fused viewport transform (ndc_to_window);
-                    // vertices made by the clipper: its own C code, (x * (1/w)) * scale + translate, unfused.
-                    const glm::vec3 win = cv.label != 0 ? ndc_to_window(scene_.viewport, glm::vec3(cv.clip) * inv_w)
-                                                        : clipper_window(glm::vec3(cv.clip), inv_w);
-                    WindowVertex w;
-                    w.label = cv.label;
-                    w.mesh_vertex = cv.mesh_vertex;
-                    w.x = win.x;
-                    w.y = win.y;
-                    w.z = win.z;
-                    w.q = inv_w;
-                    w.x_fixed = std::llrint(double(win.x) * kSubpixelOne);
-                    w.y_fixed = std::llrint(double(win.y) * kSubpixelOne);
-                    w.I = ctx_.method == Method::flat ? flat_I : cv.I;
-                    w.N = cv.N;
-                    w.P = cv.P;
-                    window_.push_back(w);
-                }
-            }
-        }
-        info.culled = culled;
-
-        // Twice the signed area from the snapped positions: zero draws nothing, as in OpenGL.
-        std::int64_t area2 = 0;
-        for (std::size_t i = 0; i < window_.size(); ++i) {
-            const WindowVertex& a = window_[i];
-            const WindowVertex& b = window_[(i + 1) % window_.size()];
-            area2 += a.x_fixed * b.y_fixed - b.x_fixed * a.y_fixed;
-        }
-        info.zero_area = !culled && area2 == 0;
-
-        const bool convex = window_.size() == 3 || is_convex(area2);
-        info.nonconvex = !culled && !info.zero_area && !convex;
-        sink.polygon(PolygonView{info, window_});
-        if (culled || info.zero_area) return;
-
-        if (convex) {
+        if (assembler_.convex) {
             index_.resize(window_.size());
             for (std::size_t i = 0; i < window_.size(); ++i) index_[i] = std::uint16_t(i);
             scan_convex(info.polygon, index_, area2 > 0, flat_I, fb, sink);
@@ -561,82 +417,6 @@ private:
                 if (t2 != 0) scan_convex(info.polygon, tri, t2 > 0, flat_I, fb, sink);
             }
         }
-    }
-
-    // Signed distance to plane i, evaluated as Mesa's dot4 with its plane vectors.
-    static float plane_distance(const glm::vec4& c, int plane) {
-        static constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
-                                                {0, 1, 0, 1},  {0, 0, 1, 1}, {0, 0, -1, 1}};
-        const float* p = kPlanes[plane];
-        return c.x * p[0] + c.y * p[1] + c.z * p[2] + c.w * p[3];
-    }
-    // OUT + t (IN - OUT) for the position and every attribute, as Mesa's LINTERP.
-    static ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in) {
-        ClipVertex m;
-        m.clip = out.clip + t * (in.clip - out.clip);
-        m.I = out.I + t * (in.I - out.I);
-        m.N = out.N + t * (in.N - out.N);
-        m.P = out.P + t * (in.P - out.P);
-        m.label = 0;  // made by clipping
-        m.mesh_vertex = out.mesh_vertex;
-        return m;
-    }
-    glm::vec3 clipper_window(glm::vec3 clip, float inv_w) const {
-        const Viewport& vp = scene_.viewport;
-        const float sx = float(vp.width) * 0.5f, tx = float(vp.x) + sx;
-        const float sy = float(vp.height) * 0.5f, ty = float(vp.y) + sy;
-        const float sz = (vp.depth_far - vp.depth_near) * 0.5f, tz = (vp.depth_far + vp.depth_near) * 0.5f;
-        return {clip.x * inv_w * sx + tx, clip.y * inv_w * sy + ty, clip.z * inv_w * sz + tz};
-    }
-
-    // Sutherland-Hodgman against one plane, written as Mesa's do_clip_tri: the new vertex is
-    // interpolated from whichever end lies nearer the plane. Attributes are interpolated
-    // linearly in clip space, as OpenGL does.
-    void clip_against(int plane) {
-        clip_b_.clear();
-        const std::size_t n = clip_a_.size();
-        for (std::size_t i = 0; i < n; ++i) {
-            const ClipVertex& prev = clip_a_[i];
-            const ClipVertex& vert = clip_a_[(i + 1) % n];
-            const float dp_prev = plane_distance(prev.clip, plane), dp = plane_distance(vert.clip, plane);
-            bool different_sign;
-            if (dp_prev >= 0.0f) {
-                clip_b_.push_back(prev);
-                different_sign = dp < 0.0f;
-            } else {
-                different_sign = !(dp < 0.0f);
-            }
-            if (!different_sign) continue;
-            const float denom = dp - dp_prev;
-            if (dp < 0.0f) {  // going out
-                clip_b_.push_back(-dp < dp_prev ? interpolate(dp / denom, vert, prev) : interpolate(-dp_prev / denom, prev, vert));
-            } else {  // coming back in
-                clip_b_.push_back(-dp_prev < dp ? interpolate(-dp_prev / denom, prev, vert) : interpolate(dp / denom, vert, prev));
-            }
-        }
-        clip_a_.swap(clip_b_);
-    }
-
-    // Convex on screen: every turn the same way (or straight) and y changes direction twice.
-    bool is_convex(std::int64_t area2) const {
-        const std::size_t n = window_.size();
-        int y_turns = 0, last_dy = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const WindowVertex& a = window_[i];
-            const WindowVertex& b = window_[(i + 1) % n];
-            const WindowVertex& c = window_[(i + 2) % n];
-            const std::int64_t turn = (b.x_fixed - a.x_fixed) * (c.y_fixed - b.y_fixed) -
-                                      (b.y_fixed - a.y_fixed) * (c.x_fixed - b.x_fixed);
-            if ((turn > 0 && area2 < 0) || (turn < 0 && area2 > 0)) return false;
-        }
-        for (std::size_t i = 0; i < 2 * n; ++i) {  // walk twice around to count direction changes cyclically
-            const std::int64_t dy = window_[(i + 1) % n].y_fixed - window_[i % n].y_fixed;
-            const int sign = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
-            if (sign == 0) continue;
-            if (last_dy != 0 && sign != last_dy && i >= n) ++y_turns;
-            last_dy = sign;
-        }
-        return y_turns <= 2;
     }
 
     // The deck's scanline loop over one convex polygon (vertices window_[idx[i]] in order).
@@ -832,8 +612,8 @@ private:
 #endif
     std::uint32_t polygon_counter_ = 0;
     // Buffers reused across polygons: no allocation per polygon once warmed up.
-    std::vector<ClipVertex> clip_a_, clip_b_;
-    std::vector<WindowVertex> window_;
+    detail::PolygonAssembler assembler_;
+    std::vector<WindowVertex>& window_ = assembler_.window;
     std::vector<std::uint16_t> index_;
     std::vector<ActiveEdge> edges_;
     std::vector<std::uint32_t> corner_order_;
@@ -944,36 +724,33 @@ std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, co
     rec.lights = scene.lights;
     rec.light_model = scene.light_model;
     rec.material = scene.material;
-    // Emptied, their memory kept.
-    rec.polygons.clear();
-    rec.vertices.clear();
-    rec.scanlines.clear();
-    rec.pixels.clear();
-    rec.steps.clear();
+    rec.modelview = scene.camera.modelview();
+    rec.modelview_projection = scene.camera.projection(scene.viewport) * rec.modelview;
+    rec.normal_matrix = normal_matrix(rec.modelview);
+    rec.normalize = scene.normalize;
+    rec.clear();  // emptied, the memory kept
     auto fail = [&](InputError e) {
-        rec.polygons.clear();
-        rec.vertices.clear();
-        rec.scanlines.clear();
-        rec.pixels.clear();
-        rec.steps.clear();
+        rec.clear();
         return std::optional<InputError>(std::move(e));
     };
     const Prepared prepared = prepare(scene, 1);
     const bool everything = !filter.polygon && !filter.row && !filter.column;
+    std::optional<CountingSink> count;
     if (everything) {
         // Count first (the recording then holds every polygon, scanline and pixel counted).
-        CountingSink count;
+        count.emplace(scene.mesh);
         Rasterizer counter(scene, prepared, Band{scene.viewport.y, 1, 0});
-        if (!counter.run(fb, count, control)) return fail(InputError{scene.name, "", "cancelled"});
-        if (count.bytes() > filter.max_bytes) return fail(over_cap(scene, filter));
-        rec.polygons.reserve(count.polygons);
-        rec.vertices.reserve(count.vertices);
-        rec.scanlines.reserve(count.scanlines);
-        rec.pixels.reserve(count.pixels);
-        rec.steps.reserve(count.polygons + count.scanlines + count.pixels);
+        if (!counter.run(fb, *count, control)) return fail(InputError{scene.name, "", "cancelled"});
+        if (count->bytes() > filter.max_bytes) return fail(over_cap(scene, filter));
+        rec.polygon_records().reserve(count->polygons);
+        rec.corner_records().reserve(count->corners);
+        rec.vertex_records().reserve(count->vertices);
+        rec.position_records().reserve(count->positions);
+        rec.scanline_records().reserve(count->scanlines);
+        rec.pixels.reserve(count->pixels);
     }
     Rasterizer rasterizer(scene, prepared, Band{scene.viewport.y, 1, 0});
-    Recorder recorder(rec, filter);
+    Recorder recorder(rec, filter, scene.mesh, count ? &*count : nullptr);
     if (!rasterizer.run(fb, recorder, control)) return fail(InputError{scene.name, "", "cancelled"});
     if (recorder.stopped()) return fail(over_cap(scene, filter));
     return std::nullopt;

@@ -78,8 +78,8 @@ void draw(Scene scene) {
         const PixelTrace t = explain_pixel(rec, pixel);
         require(t.sample.rgba == rec.pixels[pixel].rgba, "explain_pixel disagrees with the recorded pixel");
     }
-    for (std::uint32_t p = 0; p < rec.polygons.size() && p < 8; ++p) {
-        for (std::uint32_t v = 0; v < rec.polygons[p].vertex_count; ++v) {
+    for (std::uint32_t p = 0; p < rec.polygon_count() && p < 8; ++p) {
+        for (std::uint32_t v = 0; v < rec.polygon(p).vertex_count; ++v) {
             Illumination out;
             explain_vertex(rec, p, v, &out);
         }

@@ -19,7 +19,7 @@ std::string joined(const Formula& f) {
 // The first pixel step of the deck triangle's scanline through y = 4.5 (pixel row 4).
 std::uint32_t pixel_on_row(const Recording& rec, int row) {
     for (const PixelRecord& p : rec.pixels) {
-        if (rec.scanlines[p.scanline].y == row) return std::uint32_t(&p - rec.pixels.data());
+        if (rec.scanline_row(p.scanline) == row) return std::uint32_t(&p - rec.pixels.data());
     }
     ADD_FAILURE() << "no pixel on row " << row;
     return 0;
@@ -29,8 +29,8 @@ TEST(UiFormulas, GouraudEdgePointsCarryTheRecordedI4AndI5) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     const Recording& rec = t.recording;
     const PixelTrace px = explain_pixel(rec, pixel_on_row(rec, 4));
-    const ScanlineTrace& sl = rec.scanlines[px.scanline];
-    const auto verts = rec.polygon_vertices(rec.polygons[sl.polygon]);
+    const ScanlineTrace& sl = rec.scanline(px.scanline);
+    const auto verts = rec.polygon_vertices(sl.polygon);
     const std::string f4 = joined(edge_point_formula(rec, px.scanline, 4));
     const std::string f5 = joined(edge_point_formula(rec, px.scanline, 5));
     // The deck's formula with the edge's own vertex labels (point 4 on edge 1-2 in the figure).
@@ -72,7 +72,7 @@ TEST(UiFormulas, PhongShowsNpBeforeAndAfterRenormalizationAndTheLighting) {
     EXPECT_TRUE(contains(f, "after  " + vec(px.Np))) << f;
     const std::string e4 = joined(edge_point_formula(rec, px.scanline, 4));
     EXPECT_TRUE(contains(e4, "N4 = ")) << e4;
-    EXPECT_TRUE(contains(e4, num(rec.scanlines[px.scanline].p4.N.x)));
+    EXPECT_TRUE(contains(e4, num(rec.scanline(px.scanline).p4.N.x)));
     const std::string lit = joined(lighting_formula(rec, px.lighting));
     ASSERT_FALSE(px.lighting.lights.empty());
     const LightTerms& l = px.lighting.lights[0];

@@ -66,7 +66,7 @@ TEST_F(UiHeadless, StageCellsAreTheCoreFramebufferForTheDeckTriangle) {
     const Traced& t = *session.view().traced;
     AppState state;
     WorkspaceCache cache;
-    state.step = t.recording.steps.size() - 1;  // End: every pixel drawn
+    state.step = t.recording.step_count() - 1;  // End: every pixel drawn
     state.stage.overlays = false;
     const Framebuffer f = frames(session, state, cache);
     save(f, "triangle-stage-end-clean.png");
@@ -112,7 +112,7 @@ TEST_F(UiHeadless, StageCellsAndTextureAreTheCoreFramebufferForTheGaussian) {
     const Traced& t = *session.view().traced;
     AppState state;
     WorkspaceCache cache;
-    state.step = t.recording.steps.size() - 1;
+    state.step = t.recording.step_count() - 1;
     state.stage.overlays = false;
     state.stage.mode = StageMode::mesh;
     state.stage.follow = false;
@@ -144,7 +144,7 @@ TEST_F(UiHeadless, EveryPanelRendersForBothScenesAtDeskAndPresentationScale) {
             if (presentation) handle_key(Key::presentation, &state, nullptr);
             // A pixel in the middle of the recording, so every section of the inspector is on.
             const Recording& rec = session.view().traced->recording;
-            state.step = step_forward(rec, rec.steps.size() / 2, StepUnit::pixel);
+            state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
             for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
                 state.tab = tab;
                 const Framebuffer f = frames(session, state, cache, 3);
@@ -191,14 +191,14 @@ TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
     WorkspaceCache cache;
     frames(session, state, cache, 2);
     const PixelRecord& target = rec.pixels[20];
-    const int ty = rec.scanlines[target.scanline].y;
+    const int ty = rec.scanline_row(target.scanline);
     const ImVec2 c = state.stage.transform.cell_center(target.x, ty);
     ui_->set_mouse(c.x, c.y, true);
     frames(session, state, cache, 1);
     ui_->set_mouse(c.x, c.y, false);
     frames(session, state, cache, 1);
-    ASSERT_EQ(rec.steps[state.step].kind, StepKind::pixel);
-    EXPECT_EQ(rec.steps[state.step].index, 20u);
+    ASSERT_EQ(rec.step(state.step).kind, StepKind::pixel);
+    EXPECT_EQ(rec.step(state.step).index, 20u);
     EXPECT_TRUE(state.stage.hovered_valid);
     EXPECT_EQ(state.stage.hovered_x, int(target.x));
     // Compare: hovering the Gouraud image lists that pixel for every image.
@@ -226,7 +226,7 @@ TEST_F(UiHeadless, InspectorExplainsTheGaussiansDeckVertexNormals) {
     WorkspaceCache cache;
     // A polygon step in the middle of the mesh, each of its vertices explained in turn.
     for (int i = 0; i < 1700; ++i) handle_key(Key::next_polygon, &state, &rec);
-    ASSERT_EQ(rec.steps[state.step].kind, StepKind::polygon);
+    ASSERT_EQ(rec.step(state.step).kind, StepKind::polygon);
     for (int v = 0; v < 3; ++v) {
         state.inspector.vertex = v;
         const Framebuffer f = frames(session, state, cache, 2);

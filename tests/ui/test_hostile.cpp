@@ -192,8 +192,8 @@ TEST_F(UiHostile, ClickingAPixelOutsideEveryPolygonIsExplainedAndChangesNothing)
     EXPECT_EQ(text, "");
     // A covered pixel still jumps to its step.
     const PixelRecord& p = rec.pixels[3];
-    click(state.stage.transform.cell_center(int(p.x), rec.scanlines[p.scanline].y));
-    EXPECT_EQ(state.step, *step_for_pixel(rec, int(p.x), rec.scanlines[p.scanline].y));
+    click(state.stage.transform.cell_center(int(p.x), rec.scanline_row(p.scanline)));
+    EXPECT_EQ(state.step, *step_for_pixel(rec, int(p.x), rec.scanline_row(p.scanline)));
 }
 
 TEST_F(UiHostile, AMissingOrBrokenFontFallsBackToTheBuiltInFontWithAWarning) {
@@ -299,7 +299,7 @@ TEST_F(UiHostile, AMeshThatDrawsNothingShowsEmptyPanels) {
     session.wait_idle();
     ASSERT_TRUE(session.view().traced);
     EXPECT_TRUE(session.view().traced->recording.pixels.empty());
-    const bool no_steps = session.view().traced->recording.steps.empty();
+    const bool no_steps = session.view().traced->recording.empty();
     AppState state;
     state.fonts_dirty = false;
     WorkspaceCache cache;

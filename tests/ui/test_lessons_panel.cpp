@@ -179,13 +179,13 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
             if (f.kind == FocusKind::pixel) {
                 ASSERT_TRUE(ctx.pixel) << e.file << " step " << k + 1;
                 EXPECT_EQ(int(rec.pixels[*ctx.pixel].x), f.x);
-                EXPECT_EQ(rec.scanlines[rec.pixels[*ctx.pixel].scanline].y, f.y);
+                EXPECT_EQ(rec.scanline_row(rec.pixels[*ctx.pixel].scanline), f.y);
             } else if (f.kind == FocusKind::scanline) {
                 ASSERT_TRUE(ctx.scanline) << e.file << " step " << k + 1;
-                EXPECT_EQ(rec.scanlines[*ctx.scanline].y, f.y);
+                EXPECT_EQ(rec.scanline_row(*ctx.scanline), f.y);
             } else if (f.kind == FocusKind::polygon) {
                 ASSERT_TRUE(ctx.polygon);
-                EXPECT_EQ(rec.polygons[*ctx.polygon].source_polygon, *f.polygon);
+                EXPECT_EQ(rec.polygon(*ctx.polygon).source_polygon, *f.polygon);
             } else {
                 EXPECT_EQ(state.step, last_step(rec));
             }

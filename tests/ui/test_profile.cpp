@@ -56,7 +56,8 @@ TEST(UiProfile, DerivativeOfARampIsConstantAndBreaksAtItsEnds) {
 TEST(UiProfile, GouraudIpAlongAScanlineHasAConstantDerivative) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     const Recording& rec = t.recording;
-    for (const ScanlineTrace& sl : rec.scanlines) {
+    for (std::uint32_t si = 0; si < rec.scanline_count(); ++si) {
+        const ScanlineSpan sl = rec.scanline_span(si);
         if (sl.pixel_count < 4) continue;
         std::vector<double> ip;
         for (std::uint32_t i = 0; i < sl.pixel_count; ++i) ip.push_back(explain_pixel(rec, sl.first_pixel + i).sample.I.r);

@@ -155,13 +155,13 @@ TEST(UiKeys, NamesParseAndMoveTheStep) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     AppState s;
     handle_key(Key::up, &s, &t.recording);
-    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::scanline);
+    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::scanline);
     handle_key(Key::right, &s, &t.recording);
-    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::pixel);
+    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::pixel);
     handle_key(Key::end, &s, &t.recording);
-    EXPECT_EQ(s.step, t.recording.steps.size() - 1);
+    EXPECT_EQ(s.step, t.recording.step_count() - 1);
     handle_key(Key::page_up, &s, &t.recording);
-    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::scanline);
+    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::scanline);
     handle_key(Key::home, &s, &t.recording);
     EXPECT_EQ(s.step, 0u);
     handle_key(Key::presentation, &s, &t.recording);

@@ -10,12 +10,12 @@ namespace {
 TEST(UiStepping, ForwardAndBackwardByKind) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     const Recording& rec = t.recording;
-    ASSERT_GT(rec.steps.size(), 10u);
-    EXPECT_EQ(rec.steps[0].kind, StepKind::polygon);
+    ASSERT_GT(rec.step_count(), 10u);
+    EXPECT_EQ(rec.step(0).kind, StepKind::polygon);
     const std::size_t s1 = step_forward(rec, 0, StepUnit::scanline);
-    EXPECT_EQ(rec.steps[s1].kind, StepKind::scanline);
+    EXPECT_EQ(rec.step(s1).kind, StepKind::scanline);
     const std::size_t p1 = step_forward(rec, s1, StepUnit::pixel);
-    EXPECT_EQ(rec.steps[p1].kind, StepKind::pixel);
+    EXPECT_EQ(rec.step(p1).kind, StepKind::pixel);
     EXPECT_EQ(p1, s1 + 1);  // a scanline's pixels follow it
     const std::size_t s2 = step_forward(rec, p1, StepUnit::scanline);
     EXPECT_GT(s2, p1);
@@ -24,17 +24,17 @@ TEST(UiStepping, ForwardAndBackwardByKind) {
     EXPECT_EQ(step_forward(rec, last_step(rec), StepUnit::pixel), last_step(rec));  // stays at the end
     const StepContext c = context_of(rec, p1);
     ASSERT_TRUE(c.pixel && c.scanline && c.polygon);
-    EXPECT_EQ(*c.scanline, rec.steps[s1].index);
+    EXPECT_EQ(*c.scanline, rec.step(s1).index);
 }
 
 TEST(UiStepping, ClickingAPixelFindsItsStep) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     const Recording& rec = t.recording;
     const PixelRecord& p = rec.pixels[5];
-    const std::optional<std::size_t> s = step_for_pixel(rec, p.x, rec.scanlines[p.scanline].y);
+    const std::optional<std::size_t> s = step_for_pixel(rec, p.x, rec.scanline_row(p.scanline));
     ASSERT_TRUE(s.has_value());
-    EXPECT_EQ(rec.steps[*s].kind, StepKind::pixel);
-    EXPECT_EQ(rec.steps[*s].index, 5u);
+    EXPECT_EQ(rec.step(*s).kind, StepKind::pixel);
+    EXPECT_EQ(rec.step(*s).index, 5u);
     EXPECT_FALSE(step_for_pixel(rec, 0, 0).has_value());  // the corner is background
 }
 
@@ -62,7 +62,7 @@ TEST(UiStepping, PartialImageFillsInDrawingOrderAndEndsAsTheFramebuffer) {
     std::size_t filled = 0;
     for (const Rgba8& c : partial.image().color) filled += c.a != 0;
     EXPECT_EQ(filled, 0u);  // step 0 is the first polygon: nothing drawn yet
-    const std::size_t mid = rec.steps.size() / 2;
+    const std::size_t mid = rec.step_count() / 2;
     partial.update(t, 1, mid);
     partial.update(t, 1, last_step(rec));  // forward: incremental
     PartialImage fresh;

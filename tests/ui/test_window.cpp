@@ -65,7 +65,7 @@ TEST(UiWindow, XvfbScreenshotShowsTheStepperWithTheTrianglesColours) {
     EXPECT_GE(double(shown), 0.9 * double(triangle.size())) << shown << " of " << triangle.size() << " triangle colours on screen";
     // The keys went through the app's handler: End is the last step.
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
-    EXPECT_NE(out.find("step " + std::to_string(t.recording.steps.size() - 1) + ")"), std::string::npos) << out;
+    EXPECT_NE(out.find("step " + std::to_string(t.recording.step_count() - 1) + ")"), std::string::npos) << out;
     std::filesystem::remove(shot);
 }
 

@@ -10,7 +10,7 @@ namespace shadestep::ui {
 
 bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s) {
     bool edited = false;
-    const std::size_t n = rec ? rec->steps.size() : 0;
+    const std::size_t n = rec ? rec->step_count() : 0;
     auto button = [&](const char* label, Key key, const char* tip) {
         ImGui::SameLine();
         if (ImGui::Button(label)) {

@@ -35,9 +35,8 @@ std::string weighted(const char* channel, double wa, double a, double wb, double
 
 Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int which) {
     Formula f;
-    const ScanlineTrace& sl = rec.scanlines[scanline];
-    const PolygonTrace& poly = rec.polygons[sl.polygon];
-    const auto verts = rec.polygon_vertices(poly);
+    const auto verts = rec.polygon_vertices(rec.scanline_polygon(scanline));
+    const ScanlineTrace sl = rec.scanline(scanline, verts);
     const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
     const WindowVertex& top = verts[e.top];
     const WindowVertex& bot = verts[e.bottom];
@@ -77,12 +76,12 @@ Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int whi
 
 Formula pixel_formula(const Recording& rec, const PixelTrace& px) {
     Formula f;
-    const ScanlineTrace& sl = rec.scanlines[px.scanline];
+    const ScanlineTrace sl = rec.scanline(px.scanline);
     const PixelSample& s = px.sample;
     f.push_back(line(LineKind::heading, "Pixel p = (" + std::to_string(s.x) + ", " + std::to_string(s.y) + ")"));
     f.push_back(line(LineKind::substitution, "xp = " + num(px.xp) + "   x4 = " + num(sl.p4.x) + "   x5 = " + num(sl.p5.x)));
     if (rec.method == Method::flat) {
-        const PolygonTrace& poly = rec.polygons[px.polygon];
+        const PolygonTrace poly = rec.polygon(px.polygon);
         const std::string where = poly.flat_source == FlatSource::centroid
                                       ? std::string("the centroid")
                                       : "vertex " + std::to_string(poly.flat_corner + 1);
@@ -212,13 +211,13 @@ Formula deck_normal_formula(const DeckCalculateNormal& d, NormalOption option, G
 
 Formula polygon_formula(const Recording& rec, std::uint32_t polygon) {
     Formula f;
-    const PolygonTrace& p = rec.polygons[polygon];
+    const PolygonTrace p = rec.polygon(polygon);
     const bool normals = uses_normals(rec.method);
     f.push_back(line(LineKind::heading, "Polygon " + std::to_string(p.polygon) + " (source " + std::to_string(p.source_polygon) +
                                             "), " + std::to_string(p.vertex_count) + " vertices" +
                                             (p.zero_area ? ", zero area: nothing drawn" : "") + (p.culled ? ", culled" : "") +
                                             (p.clipped ? ", clipped" : "")));
-    for (const WindowVertex& v : rec.polygon_vertices(p)) {
+    for (const WindowVertex& v : rec.polygon_vertices(polygon)) {
         std::string t = "vertex " + vertex_name(v) + ":  x = " + num(v.x) + "  y = " + num(v.y);
         if (normals) t += "   N = " + vec(v.N);
         else t += "   I = " + vec(glm::vec3(v.I));

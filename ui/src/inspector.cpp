@@ -185,15 +185,15 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         notice_text(view->notice);
         ImGui::Separator();
     }
-    if (rec.steps.empty()) {
+    if (rec.empty()) {
         const std::string empty = "The recording is empty: no polygon of the mesh reaches a pixel of the viewport.";
         view->notice += (view->notice.empty() ? "" : "\n") + empty;
         ImGui::TextDisabled("%s", empty.c_str());
         return false;
     }
-    const std::size_t step = std::min(d.step, rec.steps.size() - 1);
+    const std::size_t step = std::min(d.step, rec.step_count() - 1);
     const StepContext ctx = context_of(rec, step);
-    ImGui::Text("Step %zu of %zu  (%s)  method %s", step + 1, rec.steps.size(),
+    ImGui::Text("Step %zu of %zu  (%s)  method %s", step + 1, rec.step_count(),
                 ctx.pixel ? "pixel" : ctx.scanline ? "scanline" : "polygon", to_string(rec.method));
     ImGui::Separator();
 
@@ -215,7 +215,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         return edited;
     }
     if (ctx.scanline) {
-        const ScanlineTrace& sl = rec.scanlines[*ctx.scanline];
+        const ScanlineSpan sl = rec.scanline_span(*ctx.scanline);
         ImGui::Text("Scanline y = %d (through y = %s), covers x = %d .. %d", sl.y, num(sl.y + 0.5).c_str(), sl.x_begin,
                     sl.x_end - 1);
         FormulaText(edge_point_formula(rec, *ctx.scanline, 4));
@@ -223,9 +223,8 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         return edited;
     }
     const std::uint32_t pi = *ctx.polygon;
-    const PolygonTrace& poly = rec.polygons[pi];
     FormulaText(polygon_formula(rec, pi));
-    const auto verts = rec.polygon_vertices(poly);
+    const auto verts = rec.polygon_vertices(pi);
     if (verts.empty()) return edited;
     view->vertex = std::clamp(view->vertex, 0, int(verts.size()) - 1);
     ImGui::Spacing();

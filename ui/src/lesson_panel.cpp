@@ -233,17 +233,17 @@ void LessonPlayer::update(Session& session, AppState* state) {
                 case FocusKind::none:
                 case FocusKind::profile: at = last_step(rec); break;
                 case FocusKind::polygon:
-                    for (const PolygonTrace& p : rec.polygons)
-                        if (f.polygon && p.source_polygon == *f.polygon) {
-                            at = p.step;
+                    for (std::uint32_t i = 0; i < rec.polygon_count(); ++i)
+                        if (f.polygon && rec.source_polygon(i) == *f.polygon) {
+                            at = rec.step_of(StepKind::polygon, i);
                             break;
                         }
                     break;
                 case FocusKind::scanline:
-                    for (const ScanlineTrace& sl : rec.scanlines) {
-                        if (sl.y != f.y) continue;
-                        if (f.polygon && (sl.polygon >= rec.polygons.size() || rec.polygons[sl.polygon].source_polygon != *f.polygon))
-                            continue;
+                    for (std::uint32_t i = 0; i < rec.scanline_count(); ++i) {
+                        if (rec.scanline_row(i) != f.y) continue;
+                        const ScanlineSpan sl = rec.scanline_span(i);
+                        if (f.polygon && rec.source_polygon(sl.polygon) != *f.polygon) continue;
                         at = sl.step;
                         break;
                     }

@@ -82,12 +82,13 @@ std::vector<int> polygon_edges(const Recording& rec, int y, int width) {
     std::vector<int> edges;
     if (width <= 1) return edges;
     std::vector<std::int64_t> owner(std::size_t(width), -1);
-    for (const ScanlineTrace& sl : rec.scanlines) {
-        if (sl.y != y) continue;
+    for (std::uint32_t si = 0; si < rec.scanline_count(); ++si) {
+        if (rec.scanline_row(si) != y) continue;
+        const ScanlineSpan sl = rec.scanline_span(si);
         for (std::uint32_t i = 0; i < sl.pixel_count; ++i) {
             const PixelRecord& p = rec.pixels[sl.first_pixel + i];
             if (!p.depth_passed || p.x >= width) continue;
-            owner[p.x] = rec.polygons[sl.polygon].polygon;
+            owner[p.x] = rec.polygon_number(sl.polygon);
         }
     }
     for (int x = 1; x < width; ++x) {
@@ -129,18 +130,18 @@ std::vector<int> line_polygon_edges(const Recording& rec, const ProfileLine& lin
     std::vector<std::vector<std::uint32_t>> rows(static_cast<std::size_t>(height));
     std::vector<bool> wanted(std::size_t(height), false);
     for (const LinePixel& p : px) wanted[std::size_t(p.y)] = true;
-    for (std::uint32_t i = 0; i < rec.scanlines.size(); ++i) {
-        const int y = rec.scanlines[i].y;
+    for (std::uint32_t i = 0; i < rec.scanline_count(); ++i) {
+        const int y = rec.scanline_row(i);
         if (y >= 0 && y < height && wanted[std::size_t(y)]) rows[std::size_t(y)].push_back(i);
     }
     std::vector<std::int64_t> owner(px.size(), -1);
     for (std::size_t k = 0; k < px.size(); ++k) {
         for (std::uint32_t si : rows[std::size_t(px[k].y)]) {
-            const ScanlineTrace& sl = rec.scanlines[si];
+            const ScanlineSpan sl = rec.scanline_span(si);
             if (px[k].x < sl.x_begin || px[k].x >= sl.x_end) continue;
             for (std::uint32_t i = 0; i < sl.pixel_count; ++i) {
                 const PixelRecord& p = rec.pixels[sl.first_pixel + i];
-                if (p.depth_passed && int(p.x) == px[k].x) owner[k] = rec.polygons[sl.polygon].polygon;
+                if (p.depth_passed && int(p.x) == px[k].x) owner[k] = rec.polygon_number(sl.polygon);
             }
         }
     }

@@ -35,7 +35,7 @@ struct Bounds {
 };
 
 Bounds polygon_bounds(const Recording& rec, std::uint32_t polygon, const Framebuffer& image) {
-    const auto verts = rec.polygon_vertices(rec.polygons[polygon]);
+    const auto verts = rec.polygon_vertices(polygon);
     // Clipped away entirely (no vertex left): show the whole image.
     if (verts.empty()) return Bounds{0, 0, double(image.width), double(image.height)};
     Bounds b{1e300, 1e300, -1e300, -1e300};
@@ -236,16 +236,15 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const float thick = std::max(1.5f, style.FrameBorderSize + 2.0f) * std::max(1.0f, ImGui::GetFontSize() / 16.0f);
     // Labels only where they do not pile up: the polygon must be a few letters wide on screen.
     bool labels = true;
+    const std::vector<WindowVertex> verts = ctx.polygon ? rec.polygon_vertices(*ctx.polygon) : std::vector<WindowVertex>{};
     if (ctx.polygon) {
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-        for (const WindowVertex& v : rec.polygon_vertices(rec.polygons[*ctx.polygon])) {
+        for (const WindowVertex& v : verts) {
             x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
         }
         labels = std::max(x1 - x0, y1 - y0) * double(s) >= double(ImGui::GetFontSize()) * 4.0;
     }
     if (ctx.polygon && view->overlays) {
-        const PolygonTrace& poly = rec.polygons[*ctx.polygon];
-        const auto verts = rec.polygon_vertices(poly);
         std::vector<ImVec2> pts;
         double cx = 0, cy = 0;
         for (const WindowVertex& v : verts) {
@@ -272,7 +271,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
         }
     }
     if (ctx.scanline && view->overlays) {
-        const ScanlineTrace& sl = rec.scanlines[*ctx.scanline];
+        const ScanlineTrace sl = rec.scanline(*ctx.scanline, verts);
         const double y = sl.y + 0.5;
         // The covered cells of this scanline, outlined (the pixels this scanline fills).
         for (int x = sl.x_begin; x < sl.x_end; ++x) {
@@ -295,7 +294,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     }
     if (ctx.pixel && view->overlays) {
         const PixelRecord& p = rec.pixels[*ctx.pixel];
-        const int y = rec.scanlines[p.scanline].y;
+        const int y = rec.scanline_row(p.scanline);
         const ImVec2 a = T.to_screen(p.x, y + 1), b = T.to_screen(p.x + 1, y);
         const float grow = cells ? 0.0f : 3.0f;
         dl->AddRect(ImVec2(a.x - grow - 1, a.y - grow - 1), ImVec2(b.x + grow + 1, b.y + grow + 1), halo, 0.0f, 0, thick + 2.0f);

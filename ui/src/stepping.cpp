@@ -15,17 +15,17 @@ const char* to_string(StepUnit unit) {
 
 StepContext context_of(const Recording& rec, std::size_t step) {
     StepContext c;
-    if (step >= rec.steps.size()) return c;
-    const Step& s = rec.steps[step];
+    if (step >= rec.step_count()) return c;
+    const Step s = rec.step(step);
     switch (s.kind) {
         case StepKind::pixel:
             c.pixel = s.index;
             c.scanline = rec.pixels[s.index].scanline;
-            c.polygon = rec.scanlines[*c.scanline].polygon;
+            c.polygon = rec.scanline_polygon(*c.scanline);
             break;
         case StepKind::scanline:
             c.scanline = s.index;
-            c.polygon = rec.scanlines[s.index].polygon;
+            c.polygon = rec.scanline_polygon(s.index);
             break;
         case StepKind::polygon: c.polygon = s.index; break;
     }
@@ -41,31 +41,47 @@ StepKind kind_of(StepUnit unit) {
     }
     return StepKind::pixel;
 }
+std::size_t count_of(const Recording& rec, StepKind kind) {
+    switch (kind) {
+        case StepKind::pixel: return rec.pixel_count();
+        case StepKind::scanline: return rec.scanline_count();
+        case StepKind::polygon: return rec.polygon_count();
+    }
+    return 0;
+}
+// How many records of `kind` have their step before `step` (by binary search: the steps of one
+// kind increase with its index).
+std::size_t count_before(const Recording& rec, StepKind kind, std::size_t step) {
+    std::size_t lo = 0, hi = count_of(rec, kind);
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (rec.step_of(kind, std::uint32_t(mid)) < step) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo;
+}
 }  // namespace
 
-std::size_t last_step(const Recording& rec) { return rec.steps.empty() ? 0 : rec.steps.size() - 1; }
+std::size_t last_step(const Recording& rec) { return rec.empty() ? 0 : rec.step_count() - 1; }
 
 std::size_t step_forward(const Recording& rec, std::size_t step, StepUnit unit) {
     const StepKind kind = kind_of(unit);
-    for (std::size_t i = step + 1; i < rec.steps.size(); ++i) {
-        if (rec.steps[i].kind == kind) return i;
-    }
+    const std::size_t i = count_before(rec, kind, step + 1);  // the first of its kind after `step`
+    if (i < count_of(rec, kind)) return rec.step_of(kind, std::uint32_t(i));
     return last_step(rec);
 }
 
 std::size_t step_backward(const Recording& rec, std::size_t step, StepUnit unit) {
     const StepKind kind = kind_of(unit);
-    if (step > rec.steps.size()) step = rec.steps.size();
-    for (std::size_t i = step; i-- > 0;) {
-        if (rec.steps[i].kind == kind) return i;
-    }
-    return 0;
+    if (step > rec.step_count()) step = rec.step_count();
+    const std::size_t i = count_before(rec, kind, step);  // the last of its kind before `step`
+    return i == 0 ? 0 : rec.step_of(kind, std::uint32_t(i - 1));
 }
 
 std::optional<std::size_t> step_for_pixel(const Recording& rec, int x, int y) {
     const std::vector<std::size_t> steps = rec.steps_at_pixel(x, y);
     for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
-        if (rec.pixels[rec.steps[*it].index].depth_passed) return *it;
+        if (rec.pixels[rec.step(*it).index].depth_passed) return *it;
     }
     if (!steps.empty()) return steps.back();
     return std::nullopt;
@@ -76,12 +92,13 @@ std::size_t advance(const Recording& rec, std::size_t step, Playback* pb, double
     pb->carry += dt * double(pb->speed);
     const double whole = std::floor(pb->carry);
     pb->carry -= whole;
-    // Cap the work per frame: a huge jump goes straight through the steps array once.
-    std::size_t ticks = whole > 1e9 ? std::size_t(1e9) : std::size_t(whole);
-    while (ticks-- > 0) {
-        const std::size_t next = step_forward(rec, step, pb->unit);
-        if (next == step) break;
-        step = next;
+    // `ticks` times step_forward, in one jump: the ticks-th step of the unit's kind after `step`
+    // (or the last step).
+    const std::size_t ticks = whole > 1e9 ? std::size_t(1e9) : std::size_t(whole);
+    if (ticks > 0) {
+        const StepKind kind = kind_of(pb->unit);
+        const std::size_t target = count_before(rec, kind, step + 1) + ticks - 1;
+        step = target < count_of(rec, kind) ? rec.step_of(kind, std::uint32_t(target)) : last_step(rec);
     }
     if (step >= last_step(rec)) pb->playing = false;
     return step;
@@ -89,7 +106,7 @@ std::size_t advance(const Recording& rec, std::size_t step, Playback* pb, double
 
 bool PartialImage::update(const Traced& traced, std::uint64_t source_id, std::size_t step) {
     const Recording& rec = traced.recording;
-    const std::size_t want = rec.steps.empty() ? 0 : std::min(step, rec.steps.size() - 1) + 1;
+    const std::size_t want = rec.empty() ? 0 : std::min(step, rec.step_count() - 1) + 1;
     if (valid_ && source_ == source_id && applied_ == want) return false;
     if (!valid_ || source_ != source_id || want < applied_ || image_.width != traced.image.width ||
         image_.height != traced.image.height) {
@@ -98,12 +115,12 @@ bool PartialImage::update(const Traced& traced, std::uint64_t source_id, std::si
         source_ = source_id;
         valid_ = true;
     }
-    for (std::size_t i = applied_; i < want; ++i) {
-        const Step& s = rec.steps[i];
-        if (s.kind != StepKind::pixel) continue;
-        const PixelRecord& p = rec.pixels[s.index];
+    // The pixels of steps [applied_, want) (the steps of pixels increase with their index).
+    const std::size_t first = count_before(rec, StepKind::pixel, applied_), end = count_before(rec, StepKind::pixel, want);
+    for (std::size_t i = first; i < end; ++i) {
+        const PixelRecord& p = rec.pixels[i];
         if (!p.depth_passed) continue;
-        const int y = rec.scanlines[p.scanline].y;
+        const int y = rec.scanline_row(p.scanline);
         if (p.x >= image_.width || y < 0 || y >= image_.height) continue;
         Rgba8 c = p.rgba;
         c.a = 255;

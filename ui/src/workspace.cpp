@@ -99,11 +99,11 @@ MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step,
     if (rec) {
         const StepContext ctx = context_of(*rec, step);
         if (ctx.scanline) {
-            d.current_row = rec->scanlines[*ctx.scanline].y;
+            d.current_row = rec->scanline_row(*ctx.scanline);
         } else if (ctx.polygon) {
             // On the polygon itself (before its scanlines): the row through its middle.
-            const PolygonTrace& p = rec->polygons[*ctx.polygon];
-            if (p.scanline_count > 0) d.current_row = rec->scanlines[p.first_scanline + p.scanline_count / 2].y;
+            const PolygonTrace p = rec->polygon(*ctx.polygon);
+            if (p.scanline_count > 0) d.current_row = rec->scanline_row(p.first_scanline + p.scanline_count / 2);
         }
         if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
     }
