@@ -756,6 +756,35 @@ std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, co
     return std::nullopt;
 }
 
+namespace {
+// What detail::sink_log keeps: every struct the rasterizer hands its sink, whole.
+struct LoggingSink {
+    static constexpr bool enabled = true;  // as a Recorder: every attribute at points 4 and 5
+    static constexpr bool draws = true;
+    detail::SinkLog& log;
+    void polygon(const PolygonView& view) {
+        log.polygons.push_back({view.info, std::vector<WindowVertex>(view.vertices.begin(), view.vertices.end())});
+    }
+    void scanline(const ScanlineTrace& s) {
+        log.scanlines.push_back(s);
+        log.scanlines.back().polygon = std::uint32_t(log.polygons.size() - 1);
+        log.scanline_first_pixel.push_back(std::uint32_t(log.pixels.size()));
+    }
+    void pixel(int x, bool depth_passed, Rgba8 rgba) { log.pixels.push_back({x, depth_passed, rgba}); }
+    bool stopped() const { return false; }
+};
+}  // namespace
+
+detail::SinkLog detail::sink_log(const Scene& scene) {
+    SinkLog log;
+    Framebuffer fb = make_framebuffer(scene);
+    const Prepared prepared = prepare(scene, 1);
+    Rasterizer rasterizer(scene, prepared, Band{scene.viewport.y, 1, 0});
+    LoggingSink sink{log};
+    rasterizer.run(fb, sink, nullptr);
+    return log;
+}
+
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
     Traced out;
     if (std::optional<InputError> error = render_traced_into(out, scene, filter, control)) return std::move(*error);

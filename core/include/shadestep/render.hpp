@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace shadestep {
 
@@ -51,5 +52,27 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter = {},
 // the error, and `out` holds an empty recording.
 std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter = {},
                                              RenderControl* control = nullptr);
+
+namespace detail {
+// Everything the rasterizer hands a recording's sink, kept whole as it was computed: for the test
+// that a recording's re-derived polygons, vertices and scanlines equal these field by field
+// (tests/test_recording.cpp). Runs a full recording's rasterizer (one thread, every attribute).
+struct SinkLog {
+    struct Polygon {
+        PolygonTrace info;
+        std::vector<WindowVertex> vertices;
+    };
+    struct Pixel {
+        int x = 0;
+        bool depth_passed = true;
+        Rgba8 rgba;
+    };
+    std::vector<Polygon> polygons;
+    std::vector<ScanlineTrace> scanlines;  // polygon: its index in `polygons`
+    std::vector<std::uint32_t> scanline_first_pixel;
+    std::vector<Pixel> pixels;
+};
+SinkLog sink_log(const Scene& scene);
+}  // namespace detail
 
 }  // namespace shadestep
