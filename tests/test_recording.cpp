@@ -214,7 +214,10 @@ TEST(Recording, FilteredRecordingsReDeriveTheSameValues) {
     const std::vector<WindowVertex> va = a.polygon_vertices(in_full), vb = b.polygon_vertices(0);
     ASSERT_EQ(va.size(), vb.size());
     for (std::size_t k = 0; k < va.size(); ++k) expect_same_vertex(va[k], vb[k], "polygon 1500 vertex " + std::to_string(k));
-    const PolygonTrace pa = a.polygon(in_full);
+    const PolygonTrace pa = a.polygon(in_full), pb = b.polygon(0);
+    EXPECT_EQ(pa.polygon, pb.polygon);
+    EXPECT_EQ(pa.source_polygon, pb.source_polygon);
+    EXPECT_EQ(pb.step, 0u);
     ASSERT_EQ(b.scanline_count(), pa.scanline_count);
     for (std::uint32_t i = 0; i < b.scanline_count(); ++i) {
         const ScanlineTrace sa = a.scanline(pa.first_scanline + i), sb = b.scanline(i);

@@ -140,7 +140,10 @@ public:
         scanline_committed_ = false;
         scanline_wanted_ = polygon_wanted_ && (!filter_.row || *filter_.row == s.y);
         if (!scanline_wanted_) return;
-        pending_scanline_ = ScanlineRecord{s.p4.top, s.p4.bottom, s.p5.top, s.p5.bottom, s.y, s.x_begin, s.x_end, 0};
+        assert(s.y >= 0 && s.y <= 0xffff && s.x_begin >= 0 && s.x_end <= 0xffff && "rows and columns of the window");
+        pending_scanline_ = ScanlineRecord{std::uint8_t(s.p4.top),   std::uint8_t(s.p4.bottom), std::uint8_t(s.p5.top),
+                                           std::uint8_t(s.p5.bottom), std::uint16_t(s.y),        std::uint16_t(s.x_begin),
+                                           std::uint16_t(s.x_end),    0};
         if (!filter_.column) commit_scanline();
     }
     // A fragment: its column, whether it passed the depth test, its colour (the rest of its
@@ -161,7 +164,6 @@ private:
         std::vector<VertexRecord>& vertices = rec_.vertex_records();
         std::vector<glm::vec3>& positions = rec_.position_records();
         PolygonRecord p;
-        p.polygon = pending_polygon_.polygon;
         p.source_polygon = pending_polygon_.source_polygon;
         p.first_corner = std::uint32_t(corners.size());
         p.first_scanline = std::uint32_t(rec_.scanline_records().size());
@@ -197,6 +199,12 @@ private:
             }
         }
         rec_.polygon_records().push_back(p);
+        if (!slots_) {  // not every polygon recorded: its number apart
+            rec_.polygon_numbers().push_back(pending_polygon_.polygon);
+            added += sizeof(std::uint32_t);
+        } else {
+            assert(pending_polygon_.polygon == rec_.polygon_records().size() - 1 && "a full recording holds every polygon");
+        }
         account(added);
     }
     void commit_scanline() {

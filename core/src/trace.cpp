@@ -20,7 +20,8 @@ detail::ShadeContext context_of(const Recording& r) {
 }  // namespace
 
 std::size_t Recording::bytes() const {
-    return polygons_.capacity() * sizeof(PolygonRecord) + corners_.capacity() * sizeof(std::uint32_t) +
+    return polygons_.capacity() * sizeof(PolygonRecord) + polygon_numbers_.capacity() * sizeof(std::uint32_t) +
+           corners_.capacity() * sizeof(std::uint32_t) +
            vertices_.capacity() * sizeof(VertexRecord) + positions_.capacity() * sizeof(glm::vec3) +
            scanlines_.capacity() * sizeof(ScanlineRecord) + pixels.capacity() * sizeof(PixelRecord) +
            lights.capacity() * sizeof(Light);
@@ -28,6 +29,7 @@ std::size_t Recording::bytes() const {
 
 void Recording::clear() {
     polygons_.clear();
+    polygon_numbers_.clear();
     corners_.clear();
     vertices_.clear();
     positions_.clear();
@@ -83,7 +85,7 @@ PolygonTrace Recording::polygon(std::uint32_t i) const {
         std::vector<WindowVertex> window;
         derive_polygon(i, p, window);
     }
-    p.polygon = r.polygon;
+    p.polygon = polygon_number(i);
     p.source_polygon = r.source_polygon;
     p.vertex_count = r.vertex_count;
     p.zero_area = (r.flags & PolygonRecord::kZeroArea) != 0;

@@ -123,7 +123,8 @@ struct PolygonView {
 
 // A drawn polygon: which one, its corners, its scanlines.
 struct PolygonRecord {
-    std::uint32_t polygon = 0, source_polygon = 0;
+    std::uint32_t source_polygon = 0;  // (PolygonTrace::polygon: the record's index in a full
+                                       // recording, which records every polygon; kept apart otherwise)
     std::uint32_t first_corner = 0;    // into Recording's corner list (vertex records, drawing order)
     std::uint32_t first_scanline = 0;  // its scanlines follow, up to the next polygon's first
     std::uint8_t corner_count = 0;     // <= kMaxPolygonCorners
@@ -132,7 +133,7 @@ struct PolygonRecord {
     std::uint8_t flags = 0;            // kZeroArea | kClipped | kCulled | kNonconvex
     static constexpr std::uint8_t kZeroArea = 1, kClipped = 2, kCulled = 4, kNonconvex = 8;
 };
-static_assert(sizeof(PolygonRecord) == 20);
+static_assert(sizeof(PolygonRecord) == 16);
 
 // A mesh vertex some recorded polygon uses: the inputs of its vertex stage (shared by every
 // polygon of a full recording that uses it).
@@ -144,14 +145,17 @@ struct VertexRecord {
 static_assert(sizeof(VertexRecord) == 20);
 
 // A scanline: its row, the two active edges (ends as indices into the polygon's window
-// vertices), its covered columns, its first pixel (its pixels run up to the next one's first).
+// vertices: fewer than kMaxPolygonCorners + 6), its covered columns, its first pixel (its pixels
+// run up to the next one's first). Rows and columns lie in the window, at most 32768 pixels
+// across (a viewport of up to 16384 at an offset of up to 16384), as PixelRecord::x does.
 struct ScanlineRecord {
-    std::uint16_t top4 = 0, bottom4 = 0, top5 = 0, bottom5 = 0;
-    std::int32_t y = 0;
-    std::int32_t x_begin = 0, x_end = 0;
+    std::uint8_t top4 = 0, bottom4 = 0, top5 = 0, bottom5 = 0;
+    std::uint16_t y = 0;
+    std::uint16_t x_begin = 0, x_end = 0;
     std::uint32_t first_pixel = 0;
 };
-static_assert(sizeof(ScanlineRecord) == 24);
+static_assert(sizeof(ScanlineRecord) == 16);
+static_assert(kMaxPolygonCorners + 6 <= 256);
 
 // Pixels are stored compactly; the full per-pixel explanation is re-derived on demand from its
 // scanline by the same functions the rasterizer ran (explain_pixel), so it is exact.
@@ -216,7 +220,9 @@ public:
     std::uint32_t scanline_polygon(std::uint32_t i) const;  // O(log n)
     int scanline_row(std::uint32_t i) const { return scanlines_[i].y; }
     std::uint32_t source_polygon(std::uint32_t polygon) const { return polygons_[polygon].source_polygon; }
-    std::uint32_t polygon_number(std::uint32_t polygon) const { return polygons_[polygon].polygon; }  // PolygonTrace::polygon
+    std::uint32_t polygon_number(std::uint32_t polygon) const {  // PolygonTrace::polygon
+        return polygon_numbers_.empty() ? polygon : polygon_numbers_[polygon];
+    }
     Step step(std::size_t i) const;  // O(log n)
 
     std::size_t bytes() const;  // memory held by the recording's arrays
@@ -227,6 +233,7 @@ public:
 
     // Storage (for the rasterizer's recorder and for tests that check the sizes).
     std::vector<PolygonRecord>& polygon_records() { return polygons_; }
+    std::vector<std::uint32_t>& polygon_numbers() { return polygon_numbers_; }  // empty in a full recording
     std::vector<std::uint32_t>& corner_records() { return corners_; }
     std::vector<VertexRecord>& vertex_records() { return vertices_; }
     std::vector<glm::vec3>& position_records() { return positions_; }
@@ -257,6 +264,7 @@ private:
     }
 
     std::vector<PolygonRecord> polygons_;
+    std::vector<std::uint32_t> polygon_numbers_;  // PolygonTrace::polygon of each, when not every polygon is recorded
     std::vector<std::uint32_t> corners_;   // per polygon corner: its vertex record
     std::vector<VertexRecord> vertices_;
     std::vector<glm::vec3> positions_;     // object space
