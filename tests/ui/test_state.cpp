@@ -164,7 +164,7 @@ TEST(UiSession, ADragsRendersReuseTheMemoryTheScreenLetGoOf) {
         const Result<Traced> fresh = render_traced(*v.scene);
         ASSERT_TRUE(fresh.ok());
         EXPECT_EQ(v.traced->image.color, fresh->image.color) << "step " << i;
-        EXPECT_EQ(v.traced->recording.steps.size(), fresh->recording.steps.size()) << "step " << i;
+        EXPECT_EQ(v.traced->recording.step_count(), fresh->recording.step_count()) << "step " << i;
         for (std::size_t m = 0; m < kCompareMethods.size(); ++m) {
             Scene variant = *v.scene;
             variant.shading.method = kCompareMethods[m];
@@ -194,13 +194,13 @@ TEST(UiKeys, NamesParseAndMoveTheStep) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     AppState s;
     handle_key(Key::up, &s, &t.recording);
-    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::scanline);
+    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::scanline);
     handle_key(Key::right, &s, &t.recording);
-    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::pixel);
+    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::pixel);
     handle_key(Key::end, &s, &t.recording);
-    EXPECT_EQ(s.step, t.recording.steps.size() - 1);
+    EXPECT_EQ(s.step, t.recording.step_count() - 1);
     handle_key(Key::page_up, &s, &t.recording);
-    EXPECT_EQ(t.recording.steps[s.step].kind, StepKind::scanline);
+    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::scanline);
     handle_key(Key::home, &s, &t.recording);
     EXPECT_EQ(s.step, 0u);
     handle_key(Key::presentation, &s, &t.recording);

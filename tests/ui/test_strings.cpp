@@ -189,7 +189,7 @@ TEST_F(UiStringsHeadless, EveryTabShowsTheChosenLanguageOnly) {
             AppState state;
             state.lang = lang;
             state.tab = e.tab;
-            state.step = step_forward(rec, rec.steps.size() / 2, StepUnit::pixel);
+            state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
             WorkspaceCache cache;
             frames(session, state, cache, 3);
             const std::string text = drawn_text();
@@ -270,7 +270,7 @@ TEST_F(UiStringsHeadless, AnOpenHeaderStaysOpenAcrossTheSwitch) {
     session.wait_idle();
     const Recording& rec = session.view().traced->recording;
     AppState state;
-    state.step = step_forward(rec, rec.steps.size() / 2, StepUnit::pixel);
+    state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
     WorkspaceCache cache;
     frames(session, state, cache, 2);
     EXPECT_FALSE(testing::contains(drawn_text(), "Ponto4naaresta")) << "folded by default";

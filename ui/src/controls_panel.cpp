@@ -12,7 +12,7 @@ namespace shadestep::ui {
 
 bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s) {
     bool edited = false;
-    const std::size_t n = rec ? rec->steps.size() : 0;
+    const std::size_t n = rec ? rec->step_count() : 0;
     const Language lang = s->lang;
     // On the same line, or on a new one when the widget would run off the bar (the Portuguese
     // labels are longer; at 3x the buttons may not fit one row).
