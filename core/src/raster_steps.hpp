@@ -232,12 +232,15 @@ SHADESTEP_LANES_INLINE void block_applied_weights(Interpolation interpolation, c
             b.w4 = __builtin_convertvector(b.a4 * s.p4.q / q, Floats);
             b.w5 = __builtin_convertvector(b.a5 * s.p5.q / q, Floats);
         } else {
+            Floats w4s{}, w5s{};  // whole vectors, written lane by lane
             for (int l = 0; l < b.n; ++l) {
                 double w4 = 0, w5 = 0, q_l = 0;
                 apply_perspective(interpolation, b.a4[l], b.a5[l], s.p4.q, s.p5.q, &w4, &w5, &q_l);
-                b.w4[l] = float(w4);
-                b.w5[l] = float(w5);
+                w4s[l] = float(w4);
+                w5s[l] = float(w5);
             }
+            b.w4 = w4s;
+            b.w5 = w5s;
         }
     } else {
         b.w4 = __builtin_convertvector(b.a4, Floats);
