@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <thread>
 #include <map>
 #include <vector>
 
@@ -336,7 +337,12 @@ int run_view(const ViewOptions& o) {
     std::chrono::steady_clock::time_point previous_start{};
     double process_cpu_at_warm = 0;  // the process's CPU time (every thread: UI, worker, llvmpipe's)
     float drag_phase = 0.0f;
+    const auto first_start = std::chrono::steady_clock::now();
     for (int frame = 0; !glfwWindowShouldClose(app.window); ++frame) {
+        // Paced: frame k starts at k/60 s, as with a 60 Hz display's vsync (Xvfb has none); a frame
+        // that ran late starts the next one at once.
+        if (batch && o.paced)
+            std::this_thread::sleep_until(first_start + std::chrono::microseconds(std::int64_t(frame) * 1000000 / 60));
         const auto t0 = std::chrono::steady_clock::now();
         if (frame > 0) period_stats.work_ms.push_back(std::chrono::duration<double, std::milli>(t0 - previous_start).count());
         previous_start = t0;
@@ -421,14 +427,15 @@ int run_view(const ViewOptions& o) {
         const std::size_t skip = std::min<std::size_t>(3, stats.work_ms.size());
         warm.work_ms.assign(stats.work_ms.begin() + std::ptrdiff_t(skip), stats.work_ms.end());
         warm_cpu.work_ms.assign(cpu_stats.work_ms.begin() + std::ptrdiff_t(skip), cpu_stats.work_ms.end());
-        const char* what = o.drag_light ? "dragging the light" : !o.keys.empty() ? "after --keys" : "idle";
-        warm.print((std::string(what) + ", wall clock").c_str());
-        warm_cpu.print((std::string(what) + ", UI-thread CPU").c_str());
+        const std::string what = std::string(o.drag_light ? "dragging the light" : !o.keys.empty() ? "after --keys" : "idle") +
+                                 (o.paced ? ", paced at 60 Hz" : ", back to back");
+        warm.print((what + ", wall clock").c_str());
+        warm_cpu.print((what + ", UI-thread CPU").c_str());
         // Start to start: the work above plus the buffer swap (the copy to the X server).
         FrameStats warm_period;
-        if (period_stats.work_ms.size() > skip)
+        if (!o.paced && period_stats.work_ms.size() > skip)  // paced, the period is the pacing's
             warm_period.work_ms.assign(period_stats.work_ms.begin() + std::ptrdiff_t(skip), period_stats.work_ms.end());
-        warm_period.print((std::string(what) + ", frame period with the swap").c_str());
+        warm_period.print((what + ", frame period with the swap").c_str());
         double tri = 0;
         for (std::size_t i = skip; i < triangles.size(); ++i) tri += triangles[i];
         if (triangles.size() > skip) {

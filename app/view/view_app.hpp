@@ -19,6 +19,8 @@ struct ViewOptions {
     std::string keys;                   // "Right,Right,Space": injected one per frame through the key handler
     bool frame_times = false;           // print frame-time statistics at exit
     bool drag_light = false;            // move the light control every frame (a simulated drag, for timing)
+    bool paced = false;                 // --frames runs start a frame every 1/60 s, as a 60 Hz display's
+                                        // vsync would (default: back to back, a stress test)
     int width = 1280, height = 800;     // window size
 };
 

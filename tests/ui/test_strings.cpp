@@ -4,6 +4,7 @@
 // chosen language's labels on screen and not the other's; E switches them without losing the
 // windows (same ImGui IDs, same scroll position).
 #include "shadestep/ui/strings.hpp"
+#include "shadestep/ui/theme.hpp"
 #include "shadestep/ui/workspace.hpp"
 #include "headless_suite.hpp"
 #include "test_util.hpp"
@@ -12,6 +13,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 #include <string>
@@ -101,6 +103,38 @@ TEST(UiStrings, EveryIdHasBothLanguagesWithTheSamePlaceholdersAndIds) {
     EXPECT_EQ(subst("Ponto {} na aresta {}-{}", {"4", "1", "2"}), "Ponto 4 na aresta 1-2");
     EXPECT_EQ(subst("{} e {}", {"a"}), "a e {}");
     EXPECT_EQ(format("%d de %zu", 3, std::size_t(7)), "3 de 7");
+}
+
+TEST(UiStrings, WrappedTextBreaksOnlyAtSpacesSoNumbersStayWhole) {
+    // One unit per character: a 12-unit panel.
+    const auto measure = [](std::string_view t) { return float(t.size()); };
+    const std::string pt = "Verde: 0,420 · 0,433 + 0,580 · 0,578 = 0,517.\nAzul: 0,279.";
+    std::vector<std::string> lines;
+    for (const auto& [a, b] : wrap_at_spaces(pt, 12.0f, measure)) lines.push_back(pt.substr(a, b - a));
+    // Every line fits (or is one word), no number is cut, and the words come back in order.
+    std::string joined;
+    for (const std::string& l : lines) {
+        EXPECT_TRUE(l.size() <= 12 || l.find(' ') == std::string::npos) << l;
+        EXPECT_NE(l.front(), ' ') << l;
+        EXPECT_NE(l.back(), ' ') << l;
+        joined += (joined.empty() ? "" : " ") + l;
+    }
+    for (const char* number : {"0,420", "0,433", "0,580", "0,578", "0,517.", "0,279."})
+        EXPECT_NE(joined.find(number), std::string::npos) << number;
+    EXPECT_EQ(joined, "Verde: 0,420 · 0,433 + 0,580 · 0,578 = 0,517. Azul: 0,279.");
+    // The explicit line break is kept: "Azul" starts a line.
+    EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("Azul", 0) == 0; }));
+    // ImGui's own rule would have broken "0,433" after the comma at this width; ours never does.
+    const std::string en = "x4 = 5.2674 x5 = 10.8420";
+    for (const auto& [a, b] : wrap_at_spaces(en, 7.0f, measure)) {
+        const std::string l = en.substr(a, b - a);
+        EXPECT_TRUE(l == "x4 =" || l == "5.2674" || l == "x5 =" || l == "10.8420") << l;
+    }
+    // A word wider than the panel stays whole; empty text is one empty line.
+    const auto long_word = wrap_at_spaces("a 0123456789abcdef b", 5.0f, measure);
+    ASSERT_EQ(long_word.size(), 3u);
+    EXPECT_EQ(long_word[1], (std::pair<std::size_t, std::size_t>(2, 18)));
+    EXPECT_EQ(wrap_at_spaces("", 5.0f, measure).size(), 1u);
 }
 
 TEST(UiStrings, FormulasKeepTheirSymbolsAndNumbersInBothLanguages) {

@@ -3,6 +3,8 @@
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
 
+#include "shadestep/ui/theme.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -55,7 +57,7 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
     ImGui::SameLine();
     if (have_ref) {
         ImGui::Text(tr(lang, Text::compare_reference_for), snap.reference.label.c_str(), method_label(snap.controls.method, lang));
-        ImGui::TextWrapped("%s", diff_summary_text(d).c_str());
+        WrappedText(diff_summary_text(d));
     } else {
         ImGui::PushTextWrapPos(0.0f);
         const char* why = !snap.reference_renderer       ? tr(lang, Text::compare_no_renderer)

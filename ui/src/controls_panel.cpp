@@ -2,6 +2,8 @@
 
 #include "shadestep/ui/strings.hpp"
 
+#include "shadestep/ui/theme.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -178,11 +180,11 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     ImGui::PopItemWidth();
     if (!snap.scene_error.empty()) {
         ImGui::Spacing();
-        ImGui::TextWrapped(tr(lang, Text::scene_error), snap.scene_error.c_str());
+        WrappedTextF(tr(lang, Text::scene_error), snap.scene_error.c_str());
     }
     if (!snap.trace_error.empty()) {
         ImGui::Spacing();
-        ImGui::TextWrapped(tr(lang, Text::no_recording_stepping_off), snap.trace_error.c_str());
+        WrappedTextF(tr(lang, Text::no_recording_stepping_off), snap.trace_error.c_str());
     }
     if (snap.scene) {
         ImGui::Spacing();

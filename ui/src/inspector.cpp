@@ -149,7 +149,7 @@ std::string pick_miss_text(const PixelPick& p, const Framebuffer& image, Languag
 
 void notice_text(const std::string& text) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
-    ImGui::TextWrapped("%s", text.c_str());
+    WrappedText(text);
     ImGui::PopStyleColor();
 }
 

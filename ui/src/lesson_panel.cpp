@@ -4,6 +4,8 @@
 #include "shadestep/ui/stepping.hpp"
 #include "shadestep/ui/strings.hpp"
 
+#include "shadestep/ui/theme.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -294,7 +296,7 @@ namespace {
 
 void heading(const std::string& text) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
-    ImGui::TextWrapped("%s", text.c_str());
+    WrappedText(text);
     ImGui::PopStyleColor();
 }
 
@@ -339,26 +341,32 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     state->lang = l == 0 ? Language::pt : Language::en;
 
     if (!player.has_lesson()) {
-        ImGui::TextWrapped("%s", tr(lang, Text::lesson_none_open));
-        if (!player.message.empty()) ImGui::TextWrapped("%s", player.message.c_str());
+        WrappedText(tr(lang, Text::lesson_none_open));
+        if (!player.message.empty()) WrappedText(player.message);
         ImGui::PopID();
         return;
     }
     // Navigation (it may open another lesson: the lesson is read after it).
     const std::size_t n = player.step_count(), k = player.step();
     const bool has_prev_lesson = at && *at > 0, has_next_lesson = at && *at + 1 < player.catalog().size();
+    // On one row when they fit, else wrapping (Portuguese labels at 2x or 3x).
+    const float pad = ImGui::GetStyle().FramePadding.x * 2.0f;
+    auto same_line_or_wrap = [&](Text label) {
+        ImGui::SameLine();
+        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(tr(lang, label), nullptr, true).x + pad) ImGui::NewLine();
+    };
     ImGui::BeginDisabled(!has_prev_lesson);
     if (ImGui::Button(tr(lang, Text::lesson_previous_lesson))) player.previous_lesson(session, state);
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    same_line_or_wrap(Text::lesson_previous_step);
     ImGui::BeginDisabled(k == 0);
     if (ImGui::Button(tr(lang, Text::lesson_previous_step))) player.previous_step(session, state);
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    same_line_or_wrap(Text::lesson_next_step);
     ImGui::BeginDisabled(k + 1 >= n);
     if (ImGui::Button(tr(lang, Text::lesson_next_step))) player.next_step(session, state);
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    same_line_or_wrap(Text::lesson_next_lesson);
     ImGui::BeginDisabled(!has_next_lesson);
     if (ImGui::Button(tr(lang, Text::lesson_next_lesson))) player.next_lesson(session, state);
     ImGui::EndDisabled();
@@ -375,21 +383,21 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     ImGui::TextDisabled("%s", counter);
     const StepTexts& t = player.texts();
     if (!t.ready) {
-        ImGui::TextWrapped("%s", tr(lang, Text::lesson_rendering_step));
+        WrappedText(tr(lang, Text::lesson_rendering_step));
     } else {
         heading(t.title);
         ImGui::Spacing();
-        ImGui::TextWrapped("%s", t.text.c_str());
+        WrappedText(t.text);
         if (!t.questions.empty()) {
             ImGui::Spacing();
             ImGui::TextUnformatted(tr(lang, Text::lesson_questions));
             for (std::size_t i = 0; i < t.questions.size(); ++i) {
                 ImGui::PushID(int(i));
                 ImGui::Bullet();
-                ImGui::TextWrapped("%s", t.questions[i].prompt.c_str());
+                WrappedText(t.questions[i].prompt);
                 ImGui::Indent();
                 if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", tr(lang, Text::lesson_answer))) {
-                    ImGui::TextWrapped("%s", t.questions[i].answer.c_str());
+                    WrappedText(t.questions[i].answer);
                     ImGui::TreePop();
                 }
                 ImGui::Unindent();
@@ -398,7 +406,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
         }
         if (!t.error.empty()) {
             ImGui::Spacing();
-            ImGui::TextWrapped("%s %s",
+            WrappedTextF("%s %s",
                                tr(lang, Text::lesson_unfilled),
                                t.error.c_str());
         }
@@ -406,13 +414,13 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     // The controls were edited: the numbers follow them, not the lesson's settings.
     if (session.controls() != read_controls(session.opened_document())) {
         ImGui::Spacing();
-        ImGui::TextWrapped("%s", tr(lang, Text::lesson_controls_differ));
+        WrappedText(tr(lang, Text::lesson_controls_differ));
         if (ImGui::Button(tr(lang, Text::lesson_back_to_step)))
             session.set_controls(read_controls(session.opened_document()));
     }
     if (!player.message.empty()) {
         ImGui::Spacing();
-        ImGui::TextWrapped("%s", player.message.c_str());
+        WrappedText(player.message);
     }
     ImGui::PopID();
 }

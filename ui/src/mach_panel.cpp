@@ -3,6 +3,8 @@
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
 
+#include "shadestep/ui/theme.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -296,9 +298,9 @@ bool MachPanel(const MachData& d, MachView* view) {
         edited = true;
     }
     if (view->along_line) {
-        ImGui::TextWrapped(tr(lang, Text::mach_line_text), L.ax, L.ay, L.bx, L.by, L.length());
+        WrappedTextF(tr(lang, Text::mach_line_text), L.ax, L.ay, L.bx, L.by, L.length());
     } else {
-        ImGui::TextWrapped(tr(lang, Text::mach_row_text), view->row);
+        WrappedTextF(tr(lang, Text::mach_row_text), view->row);
     }
     ImGui::EndGroup();
 

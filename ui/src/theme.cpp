@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -140,6 +142,48 @@ void apply_theme(bool presentation, float scale) {
     style.WindowRounding = 0.0f;
     style.FrameRounding = 3.0f;
     style.ScaleAllSizes(scale < 1.0f ? 1.0f : scale);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> wrap_at_spaces(std::string_view text, float width,
+                                                                const std::function<float(std::string_view)>& measure) {
+    std::vector<std::pair<std::size_t, std::size_t>> lines;
+    std::size_t para = 0;
+    while (para <= text.size()) {
+        std::size_t para_end = text.find('\n', para);
+        if (para_end == std::string_view::npos) para_end = text.size();
+        std::size_t line = para, end = para;  // the line so far: [line, end)
+        std::size_t at = para;
+        while (at < para_end) {
+            std::size_t word_end = text.find(' ', at);
+            if (word_end == std::string_view::npos || word_end > para_end) word_end = para_end;
+            if (end > line && measure(text.substr(line, word_end - line)) > width) {
+                lines.emplace_back(line, end);  // the word goes to the next line
+                line = at;
+            }
+            end = word_end;
+            at = word_end + 1;
+        }
+        lines.emplace_back(line, end);
+        if (para_end == text.size()) break;
+        para = para_end + 1;
+    }
+    return lines;
+}
+
+void WrappedText(std::string_view text) {
+    const float width = ImGui::GetContentRegionAvail().x;
+    const auto measure = [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; };
+    for (const auto& [a, b] : wrap_at_spaces(text, width > 0 ? width : 1e30f, measure))
+        ImGui::TextUnformatted(text.data() + a, text.data() + b);
+}
+
+void WrappedTextF(const char* format, ...) {
+    char buf[2048];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buf, sizeof buf, format, args);
+    va_end(args);
+    WrappedText(buf);
 }
 
 }  // namespace shadestep::ui

@@ -4,6 +4,8 @@
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
 
+#include "shadestep/ui/theme.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -218,7 +220,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         if (focus_controls) ImGui::SetNextWindowFocus();
         ImGui::Begin(tr(s->lang, Text::window_controls), nullptr, kFixed);
         SceneControls c = session.controls();
-        if (snap.scene) ImGui::TextWrapped("%s", snap.scene->name.c_str());
+        if (snap.scene) WrappedText(snap.scene->name);
         if (SceneControlsPanel(&c, snap, s->lang)) session.set_controls(c);
         ImGui::End();
         left = w;
@@ -279,7 +281,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             }
             const StageData data = stage_data(traced, *s, *cache);
             if (!traced && !snap.trace_error.empty()) {
-                ImGui::TextWrapped(tr(lang, Text::no_recording), snap.trace_error.c_str());
+                WrappedTextF(tr(lang, Text::no_recording), snap.trace_error.c_str());
             }
             const StageResult r = StagePanel(data, &s->stage);
             if (r.jump_to) {
@@ -342,11 +344,11 @@ void FigureFrame(Figure figure, Session& session, AppState* s, TextureStore& tex
     ImGui::Begin("##figure", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
     if (!caption.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
-        ImGui::TextWrapped("%s", caption.c_str());
+        WrappedText(caption);
         ImGui::PopStyleColor();
     }
-    if (!snap.scene_error.empty()) ImGui::TextWrapped("%s", snap.scene_error.c_str());
-    if (!traced && !snap.trace_error.empty()) ImGui::TextWrapped(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
+    if (!snap.scene_error.empty()) WrappedText(snap.scene_error);
+    if (!traced && !snap.trace_error.empty()) WrappedTextF(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
     switch (figure) {
         case Figure::stage: StagePanel(stage_data(traced, *s, *cache), &s->stage); break;
         case Figure::compare: ComparePanel(compare_data(snap, *cache, s->lang), &s->compare); break;

@@ -3,7 +3,11 @@
 // FontGlobalScale blur). After build_fonts() the app must recreate its backend's font texture.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 struct ImFont;
 
@@ -24,5 +28,19 @@ ImFont* formula_font();
 
 // Replace ImGui's style: presentation = light high-contrast, thicker borders; sizes scaled.
 void apply_theme(bool presentation, float scale);
+
+// Lines of `text` no wider than `width` (by `measure`), broken only at spaces and at '\n': ImGui's
+// TextWrapped also breaks after '.' and ',', which splits a decimal number across two lines
+// ("0," / "433" in Portuguese, "0." / "4201" in English). A word wider than `width` stays whole on
+// its own line. Each line is [first, second) in `text`, without the space it was broken at.
+std::vector<std::pair<std::size_t, std::size_t>> wrap_at_spaces(std::string_view text, float width,
+                                                                const std::function<float(std::string_view)>& measure);
+// ImGui text wrapped that way to the width left in the window.
+void WrappedText(std::string_view text);
+void WrappedTextF(const char* format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
 
 }  // namespace shadestep::ui
