@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
 
 #include <array>
 #include <cstdint>
@@ -92,6 +93,25 @@ protected:
             out += '\n';
         }
         return out;
+    }
+
+    // Every non-ASCII character of `text` has a glyph in both fonts (ImGui draws '?' for a code
+    // point outside the atlas's ranges); `what` names the text's source in a failure. Returns how
+    // many characters were checked.
+    static std::size_t expect_glyphs(const std::string& text, const std::string& what) {
+        ImGui::SetCurrentContext(ui_->imgui());
+        const ImGuiIO& io = ImGui::GetIO();
+        std::size_t checked = 0;
+        for (const char* p = text.c_str(); *p != 0;) {
+            unsigned int c = 0;
+            p += ImTextCharFromUtf8(&c, p, nullptr);
+            if (c < 0x80) continue;
+            ++checked;
+            for (int font = 0; font < 2 && font < io.Fonts->Fonts.Size; ++font)
+                EXPECT_NE(io.Fonts->Fonts[font]->FindGlyphNoFallback(ImWchar(c)), nullptr)
+                    << what << ": U+" << std::hex << c << " is not in font " << font;
+        }
+        return checked;
     }
 
     inline static headless_ui::HeadlessUi* ui_ = nullptr;

@@ -233,17 +233,7 @@ TEST_F(LessonPanelHeadless, TheFontsHaveEveryCharacterOfTheLessons) {
     ImGuiIO& io = ImGui::GetIO();
     ASSERT_GE(io.Fonts->Fonts.Size, 2);
     std::size_t checked = 0;
-    auto check = [&](const std::string& s, const fs::path& file) {
-        for (const char* p = s.c_str(); *p != 0;) {
-            unsigned int c = 0;
-            p += ImTextCharFromUtf8(&c, p, nullptr);
-            if (c < 0x80) continue;
-            ++checked;
-            for (int font = 0; font < 2; ++font)
-                EXPECT_NE(io.Fonts->Fonts[font]->FindGlyphNoFallback(ImWchar(c)), nullptr)
-                    << file.filename() << ": U+" << std::hex << c << " is not in font " << font;
-        }
-    };
+    auto check = [&](const std::string& s, const fs::path& file) { checked += expect_glyphs(s, file.filename().string()); };
     for (const LessonEntry& e : list_lessons(lessons_dir())) {
         Result<Lesson> l = load_lesson(e.file);
         ASSERT_TRUE(l.ok());

@@ -177,17 +177,8 @@ TEST_F(UiStringsHeadless, TheFontsHaveEveryCharacterOfTheTable) {
     std::size_t checked = 0;
     for (const TextEntry& e : text_table()) {
         for (const char* lang_text : {e.pt, e.en}) {
-            for (const std::string& s : is_items(e.id) ? items(lang_text) : std::vector<std::string>{lang_text}) {
-                for (const char* p = s.c_str(); *p != 0;) {
-                    unsigned int c = 0;
-                    p += ImTextCharFromUtf8(&c, p, nullptr);
-                    if (c < 0x80) continue;
-                    ++checked;
-                    for (int font = 0; font < 2; ++font)
-                        EXPECT_NE(io.Fonts->Fonts[font]->FindGlyphNoFallback(ImWchar(c)), nullptr)
-                            << e.en << ": U+" << std::hex << c << " is not in font " << font;
-                }
-            }
+            for (const std::string& s : is_items(e.id) ? items(lang_text) : std::vector<std::string>{lang_text})
+                checked += expect_glyphs(s, e.en);
         }
     }
     EXPECT_GT(checked, 100u);  // ç, ã, é, ó, í, ú, â, ê, à
