@@ -76,6 +76,35 @@ CliResult run_cli(const std::vector<std::string>& args, const fs::path& dir) {
     return CliResult{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir / "stderr.log")};
 }
 
+// The child's CPU time so far (all its threads, user + system), from /proc/<pid>/stat; -1 if gone.
+double cpu_ms(pid_t pid) {
+    std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+    std::string stat((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::size_t close = stat.rfind(')');  // the command name may hold spaces
+    if (close == std::string::npos) return -1;
+    std::istringstream rest(stat.substr(close + 2));
+    std::string field;
+    long long utime = 0, stime = 0;
+    for (int i = 3; i <= 15 && rest >> field; ++i) {  // fields 14 and 15 (1-based): utime, stime
+        if (i == 14) utime = std::stoll(field);
+        if (i == 15) stime = std::stoll(field);
+    }
+    return double(utime + stime) * 1000.0 / double(::sysconf(_SC_CLK_TCK));
+}
+
+// Wait until the child has done `busy_ms` of CPU work and is still running - the process's own
+// sign that it is inside the render, which writes nothing until the whole image is done - rather
+// than a fixed delay (a Release build once finished the render before a fixed 700 ms). Returns
+// false if the child exited first.
+bool wait_until_busy(pid_t pid, double busy_ms) {
+    for (;;) {
+        int status = 0;
+        if (::waitpid(pid, &status, WNOHANG) != 0) return false;
+        if (cpu_ms(pid) >= busy_ms) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+}
+
 // Files in `dir` other than the logs.
 std::vector<std::string> listing(const fs::path& dir) {
     std::vector<std::string> names;
@@ -104,6 +133,9 @@ bool complete_png(const std::string& bytes) {
 const char* kSlowScene = R"({"mesh": {"type": "gaussian", "size": 1000, "normals": "analytic"},
   "camera": {"ortho": {"left": -2, "right": 2, "bottom": -2, "top": 2}},
   "shading": {"method": "phong"}})";
+// CPU time after which a run of kSlowScene is surely inside the render: reading the scene takes
+// well under a millisecond, the whole run hundreds of milliseconds even in a Release build.
+constexpr double kBusyMs = 60;
 
 }  // namespace
 
@@ -257,10 +289,9 @@ TEST(HardeningCli, SigkillDuringRenderKeepsThePreviousFile) {
     write(dir / "slow.json", kSlowScene);
     write(dir / "out.png", "previous picture");
     const pid_t pid = spawn_cli({"render", (dir / "slow.json").string(), "--size", "2048x2048", "-o", (dir / "out.png").string()}, dir);
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
-    int status = 0;
-    ASSERT_EQ(::waitpid(pid, &status, WNOHANG), 0) << "the render finished before it could be killed";
+    ASSERT_TRUE(wait_until_busy(pid, kBusyMs)) << "the render finished before it could be killed";
     ::kill(pid, SIGKILL);
+    int status = 0;
     ::waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFSIGNALED(status));
     EXPECT_EQ(read(dir / "out.png"), "previous picture");
@@ -317,10 +348,9 @@ TEST(HardeningCli, SigkillDuringTraceKeepsThePreviousFile) {
     const pid_t pid = spawn_cli({"trace", (dir / "slow.json").string(), "--size", "2048x2048", "--scanline", "1000", "-o",
                                  (dir / "trace.json").string()},
                                 dir);
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
-    int status = 0;
-    ASSERT_EQ(::waitpid(pid, &status, WNOHANG), 0) << "the trace finished before it could be killed";
+    ASSERT_TRUE(wait_until_busy(pid, kBusyMs)) << "the trace finished before it could be killed";
     ::kill(pid, SIGKILL);
+    int status = 0;
     ::waitpid(pid, &status, 0);
     EXPECT_EQ(read(dir / "trace.json"), "{\"previous\": true}\n");
     EXPECT_EQ(listing(dir), (std::vector<std::string>{"slow.json", "trace.json"}));

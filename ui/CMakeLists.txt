@@ -26,3 +26,8 @@ target_link_libraries(shadestep_ui
   PRIVATE shadestep_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(shadestep_ui PUBLIC Threads::Threads)
+# Where the programs of THIS build find the lessons (ui/include/shadestep/ui/paths.hpp): an
+# executable inside this binary folder reads this source tree's lessons, any other one (installed)
+# <prefix>/share/shadestep/lessons. Only paths.cpp sees the two paths.
+set_source_files_properties(src/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SHADESTEP_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";SHADESTEP_SOURCE_LESSONS=\"${PROJECT_SOURCE_DIR}/lessons\"")

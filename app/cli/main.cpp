@@ -9,6 +9,7 @@
 #include "shadestep/gl/gl_render.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
+#include "shadestep/ui/paths.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -242,14 +243,13 @@ int run_trace(const std::string& scene_path, const SceneOverrides& ov, const Lim
     return 0;
 }
 
-// The lessons folder: beside the build tree's executable (build/app -> <repo>/lessons), in an
-// installed tree (<prefix>/bin -> <prefix>/share/shadestep/lessons), or ./lessons.
+// The lessons folder (ui/paths.hpp): this source tree's when run from the build tree it was
+// configured as, else the installed <prefix>/share/shadestep/lessons. When neither exists, the
+// installed place, so that the error names where the lessons were looked for.
 fs::path find_lessons_dir() {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
-    for (const fs::path& p : {exe / ".." / ".." / "lessons", exe / ".." / "share" / "shadestep" / "lessons", fs::path("lessons")})
-        if (fs::is_directory(p / "scenes", ec)) return fs::weakly_canonical(p, ec);
-    return "lessons";
+    const fs::path exe_dir = ui::executable_dir();
+    if (std::optional<fs::path> dir = ui::find_lessons_dir(exe_dir)) return *dir;
+    return ui::lesson_dirs(exe_dir).back();
 }
 
 // `shadestep` with no arguments, or `shadestep view ...`, runs the window app, a separate

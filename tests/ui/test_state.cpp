@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <vector>
 
 #include <fstream>
 #include <thread>
@@ -251,23 +252,34 @@ TEST(UiStateFile, SavedAndReopenedGivesTheSameView) {
     EXPECT_EQ(bad.error().place, "/stage/zoom");
 }
 
-TEST(UiPaths, LessonsAreFoundNextToTheBuildTreeOrTheInstallTree) {
-    const std::filesystem::path d = temp_dir("paths");
-    // Build tree: <root>/build/app/shadestep-view and <root>/lessons/scenes.
-    std::filesystem::create_directories(d / "root" / "build" / "app");
-    std::filesystem::create_directories(d / "root" / "lessons" / "scenes");
-    std::ofstream(d / "root" / "lessons" / "scenes" / "deck-triangle.json") << "{}";
-    const auto found = find_lesson_scene(d / "root" / "build" / "app");
-    ASSERT_TRUE(found.has_value());
-    EXPECT_EQ(*found, std::filesystem::weakly_canonical(d / "root" / "lessons" / "scenes" / "deck-triangle.json"));
-    // Installed: <prefix>/bin and <prefix>/share/shadestep/lessons/scenes.
-    std::filesystem::create_directories(d / "prefix" / "bin");
-    std::filesystem::create_directories(d / "prefix" / "share" / "shadestep" / "lessons" / "scenes");
-    std::ofstream(d / "prefix" / "share" / "shadestep" / "lessons" / "scenes" / "deck-triangle.json") << "{}";
-    EXPECT_TRUE(find_lesson_scene(d / "prefix" / "bin").has_value());
-    EXPECT_FALSE(find_lesson_scene(d / "nowhere").has_value());
-    // The repository's own build folder works the same way.
-    EXPECT_TRUE(find_lesson_scene(std::filesystem::path(SHADESTEP_VIEW).parent_path()).has_value());
+TEST(UiPaths, LessonsAreFoundFromTheConfiguredSourceTreeOrTheInstallPrefix) {
+    namespace fs = std::filesystem;
+    const fs::path d = temp_dir("paths");
+    const auto scene_in = [](const fs::path& lessons) {
+        fs::create_directories(lessons / "scenes");
+        std::ofstream(lessons / "scenes" / "deck-triangle.json") << "{}";
+        return fs::weakly_canonical(lessons / "scenes" / "deck-triangle.json");
+    };
+    // A build folder anywhere (here not beside the sources): its executables read the sources' lessons.
+    const fs::path source_scene = scene_in(d / "src" / "lessons");
+    fs::create_directories(d / "elsewhere" / "build" / "app");
+    const ConfiguredTree tree{d / "elsewhere" / "build", d / "src" / "lessons"};
+    EXPECT_EQ(find_lesson_scene(d / "elsewhere" / "build" / "app", "deck-triangle.json", tree), source_scene);
+    EXPECT_EQ(find_lessons_dir(d / "elsewhere" / "build" / "app", tree), fs::weakly_canonical(d / "src" / "lessons"));
+    // Installed: <prefix>/bin reads <prefix>/share/shadestep/lessons, never the source tree.
+    fs::create_directories(d / "prefix" / "bin");
+    EXPECT_FALSE(find_lesson_scene(d / "prefix" / "bin", "deck-triangle.json", tree).has_value());
+    const fs::path installed_scene = scene_in(d / "prefix" / "share" / "shadestep" / "lessons");
+    EXPECT_EQ(find_lesson_scene(d / "prefix" / "bin", "deck-triangle.json", tree), installed_scene);
+    EXPECT_EQ(lesson_dirs(d / "prefix" / "bin", tree), (std::vector<fs::path>{d / "prefix" / "bin" / ".." / "share" / "shadestep" / "lessons"}));
+    // A folder whose name merely starts like the build folder's is not inside it.
+    fs::create_directories(d / "elsewhere" / "build2" / "app");
+    EXPECT_FALSE(find_lesson_scene(d / "elsewhere" / "build2" / "app", "deck-triangle.json", tree).has_value());
+    EXPECT_FALSE(find_lesson_scene(d / "nowhere", "deck-triangle.json", tree).has_value());
+    // This build's own executables find this source tree's lessons, wherever the build folder is.
+    const auto own = find_lessons_dir(fs::path(SHADESTEP_VIEW).parent_path());
+    ASSERT_TRUE(own.has_value());
+    EXPECT_EQ(*own, fs::weakly_canonical(SHADESTEP_LESSONS));
 }
 
 }  // namespace
