@@ -3,10 +3,35 @@ add_library(shadestep_io STATIC io/atomic_file.cpp io/png.cpp io/trace_format.cp
 target_include_directories(shadestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json shadestep_warnings)
 
-# The command-line tool. It links libOSMesa (through shadestep_gl) for headless OpenGL, so the
-# window app is a separate executable (shadestep-view) that links the system's libGL instead.
-add_executable(shadestep cli/main.cpp cli/export.cpp)
-target_link_libraries(shadestep PRIVATE shadestep_core shadestep_io shadestep_gl shadestep_headless_ui CLI11::CLI11 shadestep_warnings)
 add_subdirectory(gl)
-add_subdirectory(view)
 add_subdirectory(headless_ui)
+
+# The command-line tool. It links a headless GL backend (through shadestep_headless_ui_<backend>),
+# so the window app is a separate executable (shadestep-view) that links the system's libGL.
+# Its sources are compiled once (shadestep_cli_code, no GL library) and linked once per backend
+# built (app/gl/CMakeLists.txt says why one executable holds one backend): `shadestep` on the
+# default backend and `shadestep-<backend>` on the other; SHADESTEP_GL picks one at run time
+# (cli/gl_backend_select.hpp).
+set(SHADESTEP_CLI_SOURCES cli/main.cpp cli/export.cpp cli/gl_backend_select.cpp)
+add_library(shadestep_cli_code OBJECT ${SHADESTEP_CLI_SOURCES})
+target_link_libraries(shadestep_cli_code PUBLIC shadestep_core shadestep_io shadestep_headless_ui_code CLI11::CLI11 PRIVATE shadestep_warnings)
+string(REPLACE ";" "," built_csv "${SHADESTEP_GL_BUILT}")
+target_compile_definitions(shadestep_cli_code PRIVATE
+  SHADESTEP_GL_BUILT="${built_csv}" SHADESTEP_GL_DEFAULT="${SHADESTEP_GL_DEFAULT}")
+set(cli_targets "")
+foreach(backend IN LISTS SHADESTEP_GL_BUILT)
+  if(backend STREQUAL SHADESTEP_GL_DEFAULT)
+    set(cli shadestep)
+  else()
+    set(cli shadestep-${backend})
+  endif()
+  add_executable(${cli})
+  target_link_libraries(${cli} PRIVATE shadestep_cli_code shadestep_headless_ui_${backend} shadestep_warnings)
+  list(APPEND cli_targets ${cli})
+endforeach()
+set(SHADESTEP_CLI_TARGETS "${cli_targets}" CACHE INTERNAL "the CLI executables, one per GL backend")
+if(TARGET shadestep-egl)
+  add_dependencies(shadestep shadestep-egl)  # `SHADESTEP_GL=egl shadestep ...` execs it
+endif()
+add_subdirectory(view)
+

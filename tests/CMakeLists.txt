@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+string(REPLACE ";" "," built_csv "${SHADESTEP_GL_BUILT}")
 include(GoogleTest)
 
 file(GLOB SHADESTEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -7,9 +8,17 @@ target_link_libraries(shadestep_tests PRIVATE shadestep_core shadestep_io GTest:
 target_compile_definitions(shadestep_tests PRIVATE
   SHADESTEP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
-  SHADESTEP_CLI="$<TARGET_FILE:shadestep>")
-add_dependencies(shadestep_tests shadestep)
+  SHADESTEP_CLI="$<TARGET_FILE:shadestep>"
+  # The headless OpenGL backends built (app/gl/CMakeLists.txt), for tests/test_gl_backends.cpp.
+  SHADESTEP_GL_BUILT="${built_csv}" SHADESTEP_GL_DEFAULT="${SHADESTEP_GL_DEFAULT}")
+add_dependencies(shadestep_tests ${SHADESTEP_CLI_TARGETS})
 gtest_discover_tests(shadestep_tests DISCOVERY_TIMEOUT 60)
+# The CLI and export tests once more through the other headless backend: SHADESTEP_GL makes the
+# `shadestep` they run hand over to shadestep-egl (app/cli/gl_backend_select.hpp).
+if("egl" IN_LIST SHADESTEP_GL_BUILT AND NOT SHADESTEP_GL_DEFAULT STREQUAL "egl")
+  gtest_discover_tests(shadestep_tests TEST_PREFIX "EGL." TEST_FILTER "Cli.*:Export.*" DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "SHADESTEP_GL=egl")
+endif()
 add_subdirectory(oracle)
 add_subdirectory(ui)
 add_subdirectory(bench)

@@ -151,7 +151,7 @@ TEST(Cli, RenderWithRealOpenGL) {
     const fs::path out = scratch("gl.png");
     const CliRun r = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-smooth -o " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("OSMesa"), std::string::npos);
+    EXPECT_NE(r.out.find("OpenGL through "), std::string::npos) << r.out;  // and the backend: test_gl_backends.cpp
     EXPECT_TRUE(fs::exists(out));
     const CliRun bad = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-gouraud -o " + out.string());
     EXPECT_EQ(bad.code, 2);

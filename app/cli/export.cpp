@@ -241,6 +241,10 @@ int run_export(const ExportOptions& opt) {
             "figcaption{color:#333}h2{border-bottom:2px solid #333;margin-top:2em}.files a{margin-right:1em}"
             "code{background:#eee;padding:0 .2em}</style>\n</head>\n<body>\n"
          << "<h1>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</h1>\n";
+    // Which headless backend drew the OpenGL reference (SHADESTEP_GL, app/cli/gl_backend_select.hpp).
+    std::cerr << "shadestep: export: the OpenGL reference is drawn by Mesa llvmpipe through " << gl::backend_label() << "\n";
+    html << "<p class=\"gl-backend\">" << (pt ? "Referência OpenGL: Mesa llvmpipe via " : "OpenGL reference: Mesa llvmpipe through ")
+         << gl::backend_label() << "</p>\n";
 
     // 2. The deck's figures, drawn with real OpenGL as the deck's programs draw them.
     if (opt.deck_figures) {

@@ -2,11 +2,13 @@
 // Exit codes: 0 success, 2 bad input (scene, arguments, output folder), 1 anything else.
 #include "atomic_file.hpp"
 #include "export.hpp"
+#include "gl_backend_select.hpp"
 #include "png.hpp"
 #include "trace_format.hpp"
 
 #include "shadestep/compare.hpp"
 #include "shadestep/gl/gl_render.hpp"
+#include "shadestep/gl/headless_context.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
 #include "shadestep/ui/paths.hpp"
@@ -140,7 +142,7 @@ int run_render(const std::string& scene_path, const SceneOverrides& ov, const Li
         Result<Framebuffer> gl_image = gl::gl_render(*scene, *glm);
         if (!gl_image) return fail(gl_image.error());
         image = std::move(*gl_image);
-        what = std::string(gl::to_string(*glm)) + ", OpenGL through OSMesa";
+        what = std::string(gl::to_string(*glm)) + ", OpenGL through " + gl::backend_label();
     } else {
         image = render(*scene);
         what = to_string(scene->shading.method);
@@ -174,9 +176,9 @@ int run_compare(const std::string& scene_path, const SceneOverrides& ov, const L
     opt.coverage_a = &core_cov;
     opt.coverage_b = &gl_cov;
     const CompareStats st = compare_images(core, *gl_image, to_rgba8(scene->clear_color), opt);
-    std::printf("scene: %s\ncore: %s (%s, %s)  vs  OpenGL: %s (Mesa llvmpipe through OSMesa)\n", scene->name.c_str(),
+    std::printf("scene: %s\ncore: %s (%s, %s)  vs  OpenGL: %s (Mesa llvmpipe through %s)\n", scene->name.c_str(),
                 to_string(scene->shading.method), to_string(scene->shading.lighting), to_string(scene->shading.interpolation),
-                gl::to_string(*twin));
+                gl::to_string(*twin), gl::backend_label());
     std::printf("pixels compared:      %zu (drawn by both)\n", st.pixels_compared);
     std::printf("exactly equal:        %zu (%.4f%%)\n", st.pixels_equal, 100.0 * st.equal_fraction());
     std::printf("max channel error:    %d/255\n", st.max_abs_error);
@@ -253,8 +255,8 @@ fs::path find_lessons_dir() {
 }
 
 // `shadestep` with no arguments, or `shadestep view ...`, runs the window app, a separate
-// executable beside this one: it links GLFW and the system's libGL, while this one links
-// libOSMesa for headless OpenGL, and one process must not load both.
+// executable beside this one: it links GLFW and the system's libGL, while this one links a
+// headless backend (libOSMesa, or GLVND's libEGL + libOpenGL), and one process must not mix them.
 int exec_viewer(int argc, char** argv, int first_arg) {
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -272,6 +274,8 @@ int exec_viewer(int argc, char** argv, int first_arg) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // SHADESTEP_GL=osmesa|egl: hand over to this build's CLI for that backend, if it is not this one.
+    if (std::optional<int> code = cli::follow_gl_choice(argc, argv)) return *code;
     if (argc == 1) return exec_viewer(argc, argv, 1);
     if (std::string(argv[1]) == "view") return exec_viewer(argc, argv, 2);
 

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <system_error>
@@ -24,6 +27,57 @@ public:
     void TearDown() override { shared_context().reset(); }
 };
 [[maybe_unused]] const auto* const kRelease = ::testing::AddGlobalTestEnvironment(new ReleaseSharedContext);
+
+// Every image the suite draws with OpenGL, for GlBackends.OracleImagesAreIdentical: per test, one
+// line per draw (its size and an FNV-1a hash of its colour and its 24-bit depth), written to
+// SHADESTEP_ORACLE_IMAGES/<backend>/<Suite.Test>.txt when the test ends. The suite is built once
+// per backend (OSMesa, EGL); the ctest compares the two folders file by file.
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 1469598103934665603ull) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+    return h;
+}
+
+class ImageLog : public ::testing::EmptyTestEventListener {
+public:
+    void add(const Framebuffer& fb) {
+        char line[96];
+        std::snprintf(line, sizeof line, "%dx%d colour %016llx depth %016llx\n", fb.width, fb.height,
+                      static_cast<unsigned long long>(fnv1a(fb.color.data(), fb.color.size() * sizeof(Rgba8))),
+                      static_cast<unsigned long long>(fnv1a(fb.depth.data(), fb.depth.size() * sizeof(fb.depth[0]))));
+        lines_ += line;
+    }
+    void OnTestStart(const ::testing::TestInfo&) override { lines_.clear(); }
+    void OnTestEnd(const ::testing::TestInfo& info) override {
+        if (lines_.empty()) return;
+        std::string name = std::string(info.test_suite_name()) + "." + info.name();
+        for (char& c : name)
+            if (c == '/') c = '_';
+        const std::filesystem::path dir = std::filesystem::path(SHADESTEP_ORACLE_IMAGES) / gl::backend_name();
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        std::ofstream(dir / (name + ".txt"), std::ios::binary | std::ios::trunc) << lines_;
+    }
+
+private:
+    std::string lines_;
+};
+
+ImageLog& image_log() {
+    // Owned by GoogleTest's listener list once appended (it deletes its listeners at exit).
+    static ImageLog* log = [] {
+        auto* l = new ImageLog;
+        ::testing::UnitTest::GetInstance()->listeners().Append(l);
+        return l;
+    }();
+    return *log;
+}
+[[maybe_unused]] ImageLog& kImageLog = image_log();  // registered before main's RUN_ALL_TESTS
+
+Result<Framebuffer> logged(Result<Framebuffer> image) {
+    if (image) image_log().add(*image);
+    return image;
+}
 }  // namespace
 
 gl::HeadlessContext& context(int width, int height) {
@@ -38,11 +92,11 @@ gl::HeadlessContext& context(int width, int height) {
 }
 
 Result<Framebuffer> gl_draw(const Scene& scene, gl::GlMethod method) {
-    return gl::gl_render(context(scene.viewport.x + scene.viewport.width, scene.viewport.y + scene.viewport.height), scene, method);
+    return logged(gl::gl_render(context(scene.viewport.x + scene.viewport.width, scene.viewport.y + scene.viewport.height), scene, method));
 }
 
 Result<Framebuffer> gl_draw_with_shaders(const Scene& scene, const std::string& vertex, const std::string& fragment) {
-    return gl::gl_render_with_shaders(context(scene.viewport.x + scene.viewport.width, scene.viewport.y + scene.viewport.height), scene, vertex, fragment);
+    return logged(gl::gl_render_with_shaders(context(scene.viewport.x + scene.viewport.width, scene.viewport.y + scene.viewport.height), scene, vertex, fragment));
 }
 
 PixelMask gl_coverage(const Scene& scene) {

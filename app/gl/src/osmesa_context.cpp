@@ -1,5 +1,6 @@
-// HeadlessContext on OSMesa (Mesa <= 25.0). See headless_context.hpp for why it sits behind an
-// interface and how LP_PERF is handled.
+// HeadlessContext on OSMesa (Mesa <= 25.0; egl_context.cpp is the other backend). See
+// headless_context.hpp for why it sits behind an interface and how LP_PERF is handled. Linked
+// with libOSMesa only, never with GLVND's libGL/libOpenGL (both export gl*).
 #include "shadestep/gl/headless_context.hpp"
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -72,6 +73,9 @@ private:
 InputError context_error(std::string reason) { return InputError{"", "", "OpenGL context: " + std::move(reason)}; }
 
 }  // namespace
+
+const char* backend_name() { return "osmesa"; }
+const char* backend_label() { return "OSMesa"; }
 
 bool linear_rasterizer_disabled() {
     const char* value = std::getenv("LP_PERF");

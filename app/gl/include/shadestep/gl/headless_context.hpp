@@ -1,11 +1,17 @@
 // A headless OpenGL context: an off-screen RGBA8 colour + 24-bit depth surface made current on
 // the calling thread, and a read-back of what was drawn into a shadestep::Framebuffer.
 //
-// Why an interface: the implementation today is OSMesa (Mesa's off-screen API, Debian 12's
-// libosmesa6, Mesa 22.3.6 with the llvmpipe rasterizer). OSMesa was REMOVED in Mesa 25.1. When
-// the project moves to a newer Mesa, an EGL implementation (EGL_MESA_platform_surfaceless +
-// a pbuffer or a renderbuffer FBO, libegl-dev, eglBindAPI(EGL_OPENGL_API) with a compatibility
-// profile) can replace osmesa_context.cpp behind this same interface; nothing else changes.
+// Two implementations, one per executable (app/gl/CMakeLists.txt says how they are linked):
+//   osmesa_context.cpp  OSMesa, Mesa's off-screen API (Debian 12's libosmesa6, Mesa 22.3.6 with
+//                       llvmpipe). OSMesa was REMOVED in Mesa 25.1.
+//   egl_context.cpp     EGL's surfaceless platform (EGL_MESA_platform_surfaceless, libegl-dev +
+//                       libopengl-dev, GLVND) drawing into a pbuffer; same llvmpipe, same pixels
+//                       (egl_context.cpp says why a pbuffer and not a framebuffer object).
+// They cannot share an executable: libOSMesa and GLVND's libOpenGL both export the gl* entry
+// points (GL-FACTS.md), and whichever the dynamic linker binds first would take every call.
+// So the GL code above this interface (gl_render, the headless UI, the CLI) is compiled once and
+// linked twice, once with each backend; the CLI picks between its two builds at run time with
+// SHADESTEP_GL (app/cli/gl_backend_select.hpp).
 //
 // Environment (read by llvmpipe ONCE, when the first context of the process is created):
 //   LP_PERF   create_headless_context() sets LP_PERF=no_rast_linear if, and only if, LP_PERF is
@@ -51,6 +57,11 @@ public:
 // compatibility profile of version 2.1 or later: fixed-function lighting and GLSL 1.10's
 // gl_LightSource work) and make it current. Sets LP_PERF first, see above.
 Result<std::unique_ptr<HeadlessContext>> create_headless_context(int width, int height);
+
+// The backend this executable was linked with: "osmesa" or "egl" (the SHADESTEP_GL value that
+// names it), and the same for messages: "OSMesa" or "EGL surfaceless".
+const char* backend_name();
+const char* backend_label();
 
 // True when the LP_PERF value llvmpipe will read (or has read) contains "no_rast_linear".
 bool linear_rasterizer_disabled();
