@@ -1,6 +1,7 @@
 # shadestep_ui: Dear ImGui panels over the core's data. No window code, no GLFW, no GL headers:
 # images reach the panels as texture handles through ui/texture.hpp, which each app implements
-# for its GL backend (app/view: OpenGL 3 via GLFW; app/headless_ui: OpenGL 2 via OSMesa).
+# for its GL backend (app/view: OpenGL 3 via GLFW; app/headless_ui: OpenGL 2, headless). It links
+# nothing of app/ (no upward dependency: the atomic file writes it needs are the core's).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev 1.86 (imported: SYSTEM includes)
 
 add_library(shadestep_ui STATIC
@@ -22,7 +23,7 @@ add_library(shadestep_ui STATIC
   src/strings.cpp)
 target_include_directories(shadestep_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(shadestep_ui
-  PUBLIC shadestep_core shadestep_io PkgConfig::IMGUI nlohmann_json::nlohmann_json
+  PUBLIC shadestep_core PkgConfig::IMGUI nlohmann_json::nlohmann_json
   PRIVATE shadestep_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(shadestep_ui PUBLIC Threads::Threads)

@@ -1,19 +1,2 @@
-// Every file the project writes goes to a temporary name in the same folder and is renamed
-// over the target only when complete: an interrupted or failed write leaves no half-written file
-// and the previous file intact.
 #pragma once
-
-#include "shadestep/error.hpp"
-
-#include <filesystem>
-#include <string_view>
-
-namespace shadestep::io {
-
-// Write `bytes` to `path` atomically. Errors name the path and the system's reason.
-Result<bool> write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
-
-// Check that a file can be created in `dir` (exists, is a folder, is writable) before any work.
-Result<bool> check_writable_dir(const std::filesystem::path& dir);
-
-}  // namespace shadestep::io
+#include "shadestep/atomic_file.hpp"  // moved to core (one session's forwarding header; include that instead)

@@ -2,7 +2,7 @@
 
 #include "shadestep/ui/strings.hpp"
 
-#include "atomic_file.hpp"
+#include "shadestep/atomic_file.hpp"
 
 #include <algorithm>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "shadestep/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -20,7 +20,12 @@ InputError sys_error(const fs::path& path, const std::string& what) {
 
 Result<bool> write_file_atomic(const fs::path& path, std::string_view bytes) {
     const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+    // The hidden temporary ".NAME.tmp.XXXXXX" beside NAME. (Appended piece by piece: GCC 12 at -O3
+    // reports a false -Wrestrict for "." + std::string.)
+    std::string name(".");
+    name += path.filename().string();
+    name += ".tmp.XXXXXX";
+    std::string tmpl = (dir / name).string();
     const int fd = ::mkstemp(tmpl.data());
     if (fd < 0) return sys_error(path, "cannot create a file in " + dir.string());
     const char* data = bytes.data();
