@@ -37,3 +37,5 @@ if(TARGET shadestep-egl)
 endif()
 add_subdirectory(view)
 
+include(GNUInstallDirs)
+install(TARGETS ${SHADESTEP_CLI_TARGETS} shadestep-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -344,8 +344,14 @@ int main(int argc, char** argv) {
     if (compare_cmd->parsed()) return run_compare(scene_path, ov, lim, diff_png);
     if (export_cmd->parsed()) {
         cli::ExportOptions eo;
-        for (const std::string& l : export_lessons) eo.lessons.emplace_back(l);
         eo.lessons_dir = find_lessons_dir();
+        // A lesson given by name only (01-illumination.json) that is not in the current folder is
+        // the lessons folder's, so an installed shadestep exports its own lessons from anywhere.
+        for (const std::string& l : export_lessons) {
+            std::error_code ec;
+            const bool here = fs::exists(l, ec) || fs::path(l).has_parent_path();
+            eo.lessons.push_back(here ? fs::path(l) : eo.lessons_dir / l);
+        }
         eo.out = export_out;
         SceneOverrides size_only;
         size_only.size = export_size;
