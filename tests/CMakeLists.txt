@@ -24,3 +24,4 @@ add_subdirectory(ui)
 add_subdirectory(bench)
 add_subdirectory(fuzz)
 add_subdirectory(install)  # the install tree and the .deb (packaging/)
+add_subdirectory(docs)     # every relative link in every .md resolves
