@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct GlRun {
     int code = -1;
     std::string out, err;
 };
@@ -35,11 +35,11 @@ std::string slurp(const fs::path& p) {
 }
 
 // The CLI with SHADESTEP_GL=`backend` ("" = unset) and `args`.
-Run run_with(const std::string& backend, const std::string& args) {
+GlRun run_with(const std::string& backend, const std::string& args) {
     const fs::path out = scratch("stdout"), err = scratch("stderr");
     const std::string env = backend.empty() ? "env -u SHADESTEP_GL " : "env SHADESTEP_GL=" + backend + " ";
     const int status = std::system((env + SHADESTEP_CLI + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-    return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    return GlRun{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
 std::vector<std::string> built() {
@@ -62,7 +62,7 @@ TEST(GlBackends, TheDefaultIsOsMesaWhereBuiltElseEgl) {
     bool has_osmesa = false;
     for (const std::string& x : b) has_osmesa = has_osmesa || x == "osmesa";
     EXPECT_EQ(std::string(SHADESTEP_GL_DEFAULT), has_osmesa ? "osmesa" : "egl");
-    const Run r = run_with("", "render " + kScenes + "deck-triangle.json --method gl-smooth -o " + scratch("d.png").string());
+    const GlRun r = run_with("", "render " + kScenes + "deck-triangle.json --method gl-smooth -o " + scratch("d.png").string());
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("OpenGL through " + label(SHADESTEP_GL_DEFAULT)), std::string::npos) << r.out;
 }
@@ -74,7 +74,7 @@ TEST(GlBackends, EveryBuiltBackendDrawsTheSamePngAndSaysWhichItIs) {
             std::string first;
             for (const std::string& b : built()) {
                 const fs::path png = scratch(b + ".png");
-                const Run r = run_with(b, "render " + kScenes + scene + " --method " + method + " -o " + png.string());
+                const GlRun r = run_with(b, "render " + kScenes + scene + " --method " + method + " -o " + png.string());
                 ASSERT_EQ(r.code, 0) << b << " " << scene << " " << method << ": " << r.err;
                 EXPECT_NE(r.out.find("OpenGL through " + label(b)), std::string::npos) << r.out;
                 const std::string bytes = slurp(png);
@@ -87,14 +87,14 @@ TEST(GlBackends, EveryBuiltBackendDrawsTheSamePngAndSaysWhichItIs) {
 
 TEST(GlBackends, CompareNamesTheBackendThatDrewTheReference) {
     for (const std::string& b : built()) {
-        const Run r = run_with(b, "compare " + kScenes + "deck-triangle.json");
+        const GlRun r = run_with(b, "compare " + kScenes + "deck-triangle.json");
         ASSERT_EQ(r.code, 0) << r.err;
         EXPECT_NE(r.out.find("(Mesa llvmpipe through " + label(b) + ")"), std::string::npos) << r.out;
     }
 }
 
 TEST(GlBackends, AnUnknownOrMissingBackendIsOneLineAndExitTwo) {
-    const Run bogus = run_with("vulkan", "--help");
+    const GlRun bogus = run_with("vulkan", "--help");
     EXPECT_EQ(bogus.code, 2);
     EXPECT_EQ(bogus.err, std::string("shadestep: SHADESTEP_GL=vulkan: not a backend (osmesa | egl); this build has ") +
                              [] {
@@ -107,7 +107,7 @@ TEST(GlBackends, AnUnknownOrMissingBackendIsOneLineAndExitTwo) {
         bool is_built = false;
         for (const std::string& b : built()) is_built = is_built || b == name;
         if (is_built) continue;
-        const Run missing = run_with(name, "--help");
+        const GlRun missing = run_with(name, "--help");
         EXPECT_EQ(missing.code, 2);
         EXPECT_NE(missing.err.find("SHADESTEP_GL=" + name + ": this build has no such backend"), std::string::npos) << missing.err;
     }
