@@ -236,6 +236,13 @@ TEST(LessonText, NoNumberIsTypedByHand) {
                     for (std::size_t at; (at = text.find("{{")) != std::string::npos;) text.replace(at, 2, " ");
                     for (std::size_t at; (at = text.find("}}")) != std::string::npos;) text.replace(at, 2, " ");
                     text = std::regex_replace(text, placeholder, " ");
+                    // A code span `...` quotes a listing: its literals (0.0, 1.0f) are code, not numbers.
+                    for (std::size_t open = text.find('`'); open != std::string::npos; open = text.find('`', open + 1)) {
+                        const std::size_t close = text.find('`', open + 1);
+                        ASSERT_NE(close, std::string::npos) << lesson.file << step.place << where << ": an unclosed code span";
+                        for (std::size_t c = open; c <= close; ++c) text[c] = ' ';
+                        open = close;
+                    }
                     const std::vector<Word> ws = words_of(text);
                     for (std::size_t k = 0; k < ws.size(); ++k) {
                         const std::string& w = ws[k].text;

@@ -70,7 +70,7 @@ struct SceneOverrides {
         if (!interpolation.empty() && !parse_interpolation(interpolation, &s.shading.interpolation))
             return "unknown --interpolation '" + interpolation + "' (expected perspective, screen-linear)";
         if (!lighting.empty() && !parse_lighting_form(lighting, &s.shading.lighting))
-            return "unknown --lighting '" + lighting + "' (expected fixed-function, deck-shader, deck-shader-clamped)";
+            return "unknown --lighting '" + lighting + "' (expected fixed-function, deck-shader, deck-shader-clamped, phong-reflection)";
         if (!polygon_fill.empty() && !parse_polygon_fill(polygon_fill, &s.shading.polygon_fill))
             return "unknown --polygon-fill '" + polygon_fill + "' (expected fan, scanline)";
         if (!size.empty()) {

@@ -8,6 +8,7 @@
 // strict_json::Failure inside this file and come back as InputError.
 #include "shadestep/lesson.hpp"
 
+#include "shadestep/exercise.hpp"
 #include "shadestep/scene_io.hpp"
 
 #include "strict_json.hpp"
@@ -142,6 +143,9 @@ constexpr QuantityInfo kQuantities[] = {
     {"ambient", Level::lighting, Type::color, Only::any}, {"diffuse", Level::lighting, Type::color, Only::any},
     {"specular", Level::lighting, Type::color, Only::any}, {"I", Level::lighting, Type::color, Only::any},
     {"Iraw", Level::lighting, Type::color, Only::any},
+    // Phong's original specular (lighting "phong-reflection"): R = 2 (N.L) N - L against V.
+    {"R", Level::lighting, Type::vec3, Only::any}, {"R.V", Level::lighting, Type::real, Only::any},
+    {"R.V^ns", Level::lighting, Type::real, Only::any},
 };
 
 const QuantityInfo* find_quantity(std::string_view name) {
@@ -354,7 +358,14 @@ constexpr const char* kLabelJoiners[] = {"e", "and", "a", "to", "ou", "or"};
 // Every number written in `literal_text` (the text without its placeholders) must be a deck name,
 // a point label, or lie inside an occurrence of a claim's text. Returns an error reason or "".
 std::string check_numbers(const std::string& literal_text, const std::vector<Claim>& claims) {
-    std::vector<std::pair<std::size_t, std::size_t>> covered;  // [begin, end) of claim texts
+    std::vector<std::pair<std::size_t, std::size_t>> covered;  // [begin, end) of claim texts and code spans
+    // A code span `...` quotes code (a listing's literal 0.0 or 1.0f): its digits are code, not numbers.
+    for (std::size_t open = literal_text.find('`'); open != std::string::npos;) {
+        const std::size_t close = literal_text.find('`', open + 1);
+        if (close == std::string::npos) return "a code span \"`\" is never closed";
+        covered.emplace_back(open, close + 1);
+        open = literal_text.find('`', close + 1);
+    }
     for (const Claim& c : claims) {
         if (c.text.empty()) continue;
         for (std::size_t at = literal_text.find(c.text); at != std::string::npos; at = literal_text.find(c.text, at + 1)) {
@@ -468,13 +479,14 @@ Scene read_scene_ref(const Node& n, const fs::path& base_dir) {
 
 // --- Steps ----------------------------------------------------------------------------------------
 
-ShadingOverride read_shading_override(const Node& n) {
-    const Fields f(n, {"flat_vertex", "interpolation", "lighting", "polygon_fill", "local_viewer", "normalize"});
+ShadingOverride read_shading_override(const Node& n, bool with_method = false) {
+    const Fields f = with_method ? Fields(n, {"method", "flat_vertex", "interpolation", "lighting", "polygon_fill", "local_viewer", "normalize"})
+                                 : Fields(n, {"flat_vertex", "interpolation", "lighting", "polygon_fill", "local_viewer", "normalize"});
     ShadingOverride o;
     if (auto v = f.get("flat_vertex")) o.flat_vertex = read_enum(*v, parse_flat_vertex, {"last", "first", "centroid"});
     if (auto v = f.get("interpolation")) o.interpolation = read_enum(*v, parse_interpolation, {"perspective", "screen-linear"});
     if (auto v = f.get("lighting")) {
-        o.lighting = read_enum(*v, parse_lighting_form, {"fixed-function", "deck-shader", "deck-shader-clamped"});
+        o.lighting = read_enum(*v, parse_lighting_form, {"fixed-function", "deck-shader", "deck-shader-clamped", "phong-reflection"});
     }
     if (auto v = f.get("polygon_fill")) o.polygon_fill = read_enum(*v, parse_polygon_fill, {"fan", "scanline"});
     if (auto v = f.get("local_viewer")) o.local_viewer = read_bool(*v);
@@ -553,6 +565,7 @@ bool parse_claim_quantity(const std::string& s, ClaimQuantity* out) {
         {"material_specular", ClaimQuantity::material_specular},
         {"light_position_world", ClaimQuantity::light_position_world},
         {"rgba8", ClaimQuantity::rgba8},
+        {"gl_version", ClaimQuantity::gl_version},
     };
     for (const auto& [name, q] : kNames) {
         if (s == name) {
@@ -564,12 +577,12 @@ bool parse_claim_quantity(const std::string& s, ClaimQuantity* out) {
 }
 
 Claim read_claim(const Node& n, const Viewport& vp) {
-    const Fields f(n, {"quantity", "value", "at", "text"});
+    const Fields f(n, {"quantity", "value", "at", "feature", "text"});
     Claim c;
     c.place = n.pointer();
     c.quantity = read_enum(f.required("quantity", "what is claimed"), parse_claim_quantity,
                            {"triangles", "polygons", "gaussian_size", "viewport", "shininess", "material_diffuse",
-                            "material_specular", "light_position_world", "rgba8"});
+                            "material_specular", "light_position_world", "rgba8", "gl_version"});
     const Node value = f.required("value", "the claimed value");
     auto numbers = [&](std::size_t lo, std::size_t hi, bool integer, long long min, long long max, const char* what) {
         if (!value.value().is_array() || value.value().size() < lo || value.value().size() > hi) {
@@ -589,6 +602,16 @@ Claim read_claim(const Node& n, const Viewport& vp) {
         case ClaimQuantity::material_specular:
         case ClaimQuantity::light_position_world: numbers(4, 4, false, 0, 0, "an array of 4 numbers"); break;
         case ClaimQuantity::rgba8: numbers(3, 4, true, 0, 255, "[r, g, b] or [r, g, b, a], each in [0, 255]"); break;
+        case ClaimQuantity::gl_version: numbers(2, 2, true, 1, 9, "[major, minor]"); break;
+    }
+    if (auto v = f.get("feature")) {
+        if (c.quantity != ClaimQuantity::gl_version) v->fail("only a \"gl_version\" claim takes \"feature\"");
+        c.feature = read_string(*v);
+        if (!gl_feature_version(c.feature)) {
+            std::string known;
+            for (const GlFeatureVersion& g : gl_feature_versions()) known += (known.empty() ? "" : ", ") + json_text(g.feature);
+            v->fail("unknown feature " + json_text(c.feature) + " (known: " + known + ")");
+        }
     }
     if (c.quantity == ClaimQuantity::rgba8) {
         read_point(f.required("at", "the pixel [x, y] whose colour is claimed"), vp, &c.at_x, &c.at_y);
@@ -608,10 +631,68 @@ Question read_question(const Node& n) {
                     read_local_text(f.required("answer", "the answer, {\"pt\", \"en\"}"), kMaxLessonTextBytes)};
 }
 
-Scene apply_step(const Scene& base, const LessonStep& step) {
-    Scene s = base;
-    s.shading.method = step.method;
-    const ShadingOverride& o = step.shading;
+// "exercise": {"id", "prompt", "answer", "tolerance", "hints", "vary"} (lessons/README.md, "Exercises").
+ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& scene) {
+    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary"});
+    ExerciseSpec e;
+    e.place = n.pointer();
+    const Node id = f.required("id", "the exercise's id, [a-z0-9-]+ (its key in the saved progress)");
+    e.id = read_string(id);
+    const bool id_ok = !e.id.empty() && e.id.size() <= 64 &&
+                       std::all_of(e.id.begin(), e.id.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
+    if (!id_ok) id.fail("expected an id of 1 to 64 characters a-z, 0-9 and -, got " + json_text(e.id));
+    e.prompt = read_local_text(f.required("prompt", "the question, {\"pt\", \"en\"}"), kMaxLessonTextBytes);
+    const Node answer = f.required("answer", "the quantity the student types, e.g. \"Ip.r\"");
+    e.answer = read_string(answer);
+    if (std::string reason = exercise_answer_problem(e.answer); !reason.empty()) answer.fail(reason);
+    // The answer's quantities must be available at this step (its focus and method).
+    for (const std::string& needed : exercise_answer_needs(e.answer)) {
+        Placeholder p;
+        if (std::string reason = parse_placeholder(needed, &p); !reason.empty()) answer.fail(reason);
+        if (std::string reason = check_available(p, step); !reason.empty()) answer.fail("\"" + e.answer + "\": " + reason);
+    }
+    if (auto v = f.get("tolerance")) {
+        const double tol = read_number(*v);
+        if (!(tol >= 0.0 && tol <= 1000.0)) v->fail("expected a tolerance in [0, 1000]");
+        e.tolerance = tol;
+    }
+    if (auto v = f.get("hints")) {
+        if (!v->value().is_array()) v->fail("expected an array of hints, got " + describe(v->value()));
+        const std::size_t max = exercise_has_formula(e.answer) ? kMaxExerciseHints - 1 : kMaxExerciseHints;
+        if (v->value().size() > max) {
+            v->fail("at most " + std::to_string(max) + " hints" +
+                    (max < kMaxExerciseHints ? " (the core adds the formula with the numbers as the last one)" : ""));
+        }
+        for (std::size_t i = 0; i < v->value().size(); ++i) e.hints.push_back(read_local_text(v->element(i), kMaxLessonTextBytes));
+    }
+    if (auto v = f.get("vary")) {
+        const Fields vary(*v, {"pixels", "rows"});
+        if (auto px = vary.get("pixels")) {
+            if (step.show.kind != FocusKind::pixel) px->fail("\"pixels\" varies a step that shows a pixel");
+            if (!px->value().is_array() || px->value().empty() || px->value().size() > kMaxExerciseVariants) {
+                px->fail("expected 1 to " + std::to_string(kMaxExerciseVariants) + " pixels [x, y]");
+            }
+            for (std::size_t i = 0; i < px->value().size(); ++i) {
+                std::array<int, 2> p{};
+                read_point(px->element(i), scene.viewport, &p[0], &p[1]);
+                e.pixels.push_back(p);
+            }
+        }
+        if (auto rows = vary.get("rows")) {
+            if (step.show.kind != FocusKind::scanline) rows->fail("\"rows\" varies a step that shows a scanline");
+            if (!rows->value().is_array() || rows->value().empty() || rows->value().size() > kMaxExerciseVariants) {
+                rows->fail("expected 1 to " + std::to_string(kMaxExerciseVariants) + " rows");
+            }
+            for (std::size_t i = 0; i < rows->value().size(); ++i) {
+                e.rows.push_back(int(read_integer(rows->element(i), scene.viewport.y, scene.viewport.y + scene.viewport.height - 1)));
+            }
+        }
+    }
+    return e;
+}
+
+Scene apply_override(Scene s, Method method, const ShadingOverride& o) {
+    s.shading.method = method;
     if (o.flat_vertex) s.shading.flat_vertex = *o.flat_vertex;
     if (o.interpolation) s.shading.interpolation = *o.interpolation;
     if (o.lighting) s.shading.lighting = *o.lighting;
@@ -621,8 +702,10 @@ Scene apply_step(const Scene& base, const LessonStep& step) {
     return s;
 }
 
+Scene apply_step(const Scene& base, const LessonStep& step) { return apply_override(base, step.method, step.shading); }
+
 LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::size_t>* scene_paths, const fs::path& base_dir) {
-    const Fields f(n, {"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions"});
+    const Fields f(n, {"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions", "exercise"});
     LessonStep step;
     step.place = n.pointer();
     step.title = read_local_text(f.required("title", "the step's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
@@ -647,8 +730,11 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
         n.fail_at("panels", "a step that shows a profile line must list the \"profile\" panel");
     }
     if (auto v = f.get("compare")) {
-        const Fields compare(*v, {"method"});
+        const Fields compare(*v, {"method", "flat_vertex", "interpolation", "lighting", "polygon_fill", "local_viewer", "normalize"});
         step.compare_method = read_method(compare.required("method", "the method shown next to the step's"));
+        // The compare side's own shading (the deck's Gouraud figure is fixed function with an
+        // infinite viewer even when the step's Phong uses the shader): the same keys as "shading".
+        step.compare_shading = read_shading_override(*v, true);
         if (!step.panels.compare && f.has("panels")) n.fail_at("panels", "\"compare\" is given: list the \"compare\" panel");
         step.panels.compare = true;
     }
@@ -663,6 +749,8 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
         for (std::size_t i = 0; i < v->value().size(); ++i) step.questions.push_back(read_question(v->element(i)));
     }
 
+    if (auto v = f.get("exercise")) step.exercise = read_exercise(*v, step, scene);
+
     // Every text of the step: placeholders this step can fill, no number typed by hand.
     auto check_local = [&](const LocalText& t, const Node& where) {
         check_text(t.pt, where.member("pt"), step);
@@ -670,6 +758,11 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
     };
     check_local(step.title, n.member("title"));
     check_local(step.text, text);
+    if (step.exercise) {
+        const Node e = n.member("exercise");
+        check_local(step.exercise->prompt, e.member("prompt"));
+        for (std::size_t i = 0; i < step.exercise->hints.size(); ++i) check_local(step.exercise->hints[i], e.member("hints").element(i));
+    }
     for (std::size_t i = 0; i < step.questions.size(); ++i) {
         const Node q = n.member("questions").element(i);
         check_local(step.questions[i].prompt, q.member("prompt"));
@@ -696,7 +789,7 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
 Lesson read_lesson(const json& root, const std::string& file, const fs::path& base_dir) {
     const Context ctx{file, base_dir, {}};
     const Node n(root, "", ctx);
-    const Fields f(n, {"format", "title", "summary", "scene", "steps"});
+    const Fields f(n, {"format", "title", "summary", "slides", "scene", "steps"});
     const Node format = f.required("format", "\"shadestep-lesson\"");
     if (read_string(format) != "shadestep-lesson") format.fail("expected \"shadestep-lesson\", got " + describe(format.value()));
     Lesson lesson;
@@ -719,6 +812,20 @@ Lesson read_lesson(const json& root, const std::string& file, const fs::path& ba
             if (std::string reason = check_numbers(literal_text, {}); !reason.empty()) where.fail(reason);
         }
     }
+    if (auto v = f.get("slides")) {
+        if (!v->value().is_array() || v->value().size() > 16) v->fail("expected an array of the lecture's slide titles");
+        for (std::size_t i = 0; i < v->value().size(); ++i) {
+            const Node e = v->element(i);
+            const std::string title = read_string(e);
+            const auto& known = deck_slide_titles();
+            if (std::find(known.begin(), known.end(), title) == known.end()) {
+                std::string list;
+                for (const std::string& k : known) list += (list.empty() ? "" : ", ") + json_text(k);
+                e.fail("not a slide title of the lecture: " + json_text(title) + " (titles: " + list + ")");
+            }
+            lesson.slides.push_back(title);
+        }
+    }
     const Node scene = f.required("scene", "a scene file path or an inline scene object");
     std::map<std::string, std::size_t> scene_paths;
     lesson.scenes.push_back(read_scene_ref(scene, base_dir));
@@ -731,6 +838,14 @@ Lesson read_lesson(const json& root, const std::string& file, const fs::path& ba
     }
     for (std::size_t i = 0; i < steps.value().size(); ++i) {
         lesson.steps.push_back(read_step(steps.element(i), &lesson, &scene_paths, base_dir));
+        const LessonStep& added = lesson.steps.back();
+        if (!added.exercise) continue;
+        for (std::size_t k = 0; k + 1 < lesson.steps.size(); ++k) {
+            if (lesson.steps[k].exercise && lesson.steps[k].exercise->id == added.exercise->id) {
+                steps.element(i).member("exercise").member("id").fail("the exercise id " + json_text(added.exercise->id) +
+                                                                       " is already used at " + lesson.steps[k].place);
+            }
+        }
     }
     return lesson;
 }
@@ -951,7 +1066,9 @@ std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& s
                 else if (name == "H") *out = vec3(l.H);
                 else if (name == "N.L") *out = real(l.N_dot_L);
                 else if (name == "N.H") *out = real(l.N_dot_H);
-                else if (name == "N.H^ns") *out = real(l.specular_power);
+                else if (name == "N.H^ns" || name == "R.V^ns") *out = real(l.specular_power);
+                else if (name == "R") *out = vec3(l.R);
+                else if (name == "R.V") *out = real(l.R_dot_V);
                 else if (name == "f") *out = real(l.f);
                 else if (name == "att") *out = real(l.attenuation);
                 else if (name == "dist") *out = real(l.distance);
@@ -980,6 +1097,7 @@ const char* to_string(ClaimQuantity q) {
         case ClaimQuantity::material_specular: return "material_specular";
         case ClaimQuantity::light_position_world: return "light_position_world";
         case ClaimQuantity::rgba8: return "rgba8";
+        case ClaimQuantity::gl_version: return "gl_version";
     }
     return "";
 }
@@ -1013,8 +1131,16 @@ Scene step_scene(const Lesson& lesson, std::size_t step) {
     return apply_step(lesson.scenes.at(s.scene), s);
 }
 
-TraceFilter step_filter(const Lesson& lesson, std::size_t step) {
-    const Focus& f = lesson.steps.at(step).show;
+std::optional<Scene> compare_scene(const Lesson& lesson, std::size_t step) {
+    const LessonStep& s = lesson.steps.at(step);
+    if (!s.compare_method) return std::nullopt;
+    // The step's scene with its own overrides, then the compare side's.
+    return apply_override(apply_step(lesson.scenes.at(s.scene), s), *s.compare_method, s.compare_shading);
+}
+
+TraceFilter step_filter(const Lesson& lesson, std::size_t step) { return focus_filter(lesson.steps.at(step).show); }
+
+TraceFilter focus_filter(const Focus& f) {
     TraceFilter filter;
     switch (f.kind) {
         case FocusKind::none:
@@ -1045,12 +1171,14 @@ Result<StepRender> render_step(const Lesson& lesson, std::size_t step) {
     return out;
 }
 
-Result<std::string> render_text(const Lesson& lesson, std::size_t step_index, const std::string& text, Language lang,
-                                const Scene& scene, const Recording& recording, const std::string& where) {
-    const LessonStep& step = lesson.steps.at(step_index);
+namespace {
+
+// render_text for a step (possibly a copy whose focus is an exercise's variant).
+Result<std::string> fill_text(const std::string& file, const LessonStep& step, const std::string& text, Language lang,
+                              const Scene& scene, const Recording& recording, const std::string& where) {
     const std::string place = step.place + where;
     std::vector<Piece> pieces;
-    if (std::string reason = split_text(text, &pieces); !reason.empty()) return InputError{lesson.file, place, reason};
+    if (std::string reason = split_text(text, &pieces); !reason.empty()) return InputError{file, place, reason};
     Located at;
     bool located = false;
     std::string out;
@@ -1061,21 +1189,62 @@ Result<std::string> render_text(const Lesson& lesson, std::size_t step_index, co
         }
         const Placeholder& p = piece.placeholder;
         if (std::string reason = check_available(p, step); !reason.empty()) {
-            return InputError{lesson.file, place, "placeholder " + piece.source + ": " + reason};
+            return InputError{file, place, "placeholder " + piece.source + ": " + reason};
         }
         if (!located && p.quantity->level != Level::scene) {
             if (std::string reason = locate(step, recording, &at); !reason.empty()) {
-                return InputError{lesson.file, place, "placeholder " + piece.source + ": " + reason};
+                return InputError{file, place, "placeholder " + piece.source + ": " + reason};
             }
             located = true;
         }
         Value v;
         if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
-            return InputError{lesson.file, place, "placeholder " + piece.source + ": " + reason};
+            return InputError{file, place, "placeholder " + piece.source + ": " + reason};
         }
         out += format_value(v, p.component, p.decimals, lang);
     }
     return out;
+}
+
+LessonStep focused_copy(const LessonStep& step, const Focus& focus) {
+    LessonStep s;
+    s.method = step.method;
+    s.shading = step.shading;
+    s.scene = step.scene;
+    s.show = focus;
+    s.place = step.place;
+    return s;
+}
+
+}  // namespace
+
+Result<std::string> render_text(const Lesson& lesson, std::size_t step, const std::string& text, Language lang,
+                                const Scene& scene, const Recording& recording, const std::string& where) {
+    return fill_text(lesson.file, lesson.steps.at(step), text, lang, scene, recording, where);
+}
+
+Result<std::string> render_text_at(const Lesson& lesson, std::size_t step, const Focus& focus, const std::string& text,
+                                   Language lang, const Scene& scene, const Recording& recording, const std::string& where) {
+    return fill_text(lesson.file, focused_copy(lesson.steps.at(step), focus), text, lang, scene, recording, where);
+}
+
+Result<double> placeholder_value(const Lesson& lesson, std::size_t step_index, const Focus& focus, const std::string& expr,
+                                 const Scene& scene, const Recording& recording) {
+    const LessonStep step = focused_copy(lesson.steps.at(step_index), focus);
+    Placeholder p;
+    if (std::string reason = parse_placeholder(expr, &p); !reason.empty()) return InputError{lesson.file, step.place, reason};
+    if (std::string reason = check_available(p, step); !reason.empty()) return InputError{lesson.file, step.place, reason};
+    Located at;
+    if (p.quantity->level != Level::scene) {
+        if (std::string reason = locate(step, recording, &at); !reason.empty()) return InputError{lesson.file, step.place, reason};
+    }
+    Value v;
+    if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
+        return InputError{lesson.file, step.place, reason};
+    }
+    const bool whole_vector = p.component < 0 && v.type != Type::real && v.type != Type::integer;
+    if (whole_vector) return InputError{lesson.file, step.place, "\"" + expr + "\" is not one number (name a component)"};
+    return v.v[std::size_t(std::max(p.component, 0))];
 }
 
 Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language lang, const StepRender& render) {
@@ -1122,6 +1291,11 @@ std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, con
                 actual = same ? c.value : std::vector<double>{stored.x, stored.y, stored.z, stored.w};
                 break;
             }
+            case ClaimQuantity::gl_version: {
+                const std::optional<GlFeatureVersion> g = gl_feature_version(c.feature);
+                actual = {double(g->major), double(g->minor)};
+                break;
+            }
             case ClaimQuantity::rgba8: {
                 const Rgba8 px = image.at(c.at_x, c.at_y);
                 actual = {double(px.r), double(px.g), double(px.b), double(px.a)};
@@ -1149,6 +1323,47 @@ std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, con
         }
     }
     return failures;
+}
+
+const std::vector<GlFeatureVersion>& gl_feature_versions() {
+    // The OpenGL version each feature a lesson names appeared in (the OpenGL specifications' own
+    // version histories). "" is the version shadestep reproduces (GL-FACTS.md: OpenGL 2.1).
+    static const std::vector<GlFeatureVersion> kTable = {
+        {"", 2, 1},                   // the fixed-function pipeline and GLSL 1.20 that shadestep computes
+        {"GLSL", 2, 0},               // OpenGL 2.0 added the OpenGL Shading Language (the lecture: "Incluída na versão 2.0")
+        {"glProvokingVertex", 3, 2},  // ARB_provoking_vertex, core in OpenGL 3.2
+    };
+    return kTable;
+}
+
+std::optional<GlFeatureVersion> gl_feature_version(const std::string& feature) {
+    for (const GlFeatureVersion& g : gl_feature_versions())
+        if (g.feature == feature) return g;
+    return std::nullopt;
+}
+
+const std::vector<std::string>& deck_slide_titles() {
+    // The distinct slide titles of the lecture (SCC0250, "Métodos para Rendering de Superfície"),
+    // without the italics; the program slides are all titled "Rendering de Superfície".
+    static const std::vector<std::string> kTitles = {
+        "Introdução",
+        "Métodos de Rendering de Superfície",
+        "Rendering de Superfície: Flat shading",
+        "Rendering de Superfície: Gouraud shading",
+        "Rendering de Superfície: Phong shading",
+        "Funções de Rendering de Superfície",
+        "Rendering de Superfície",
+        "OpenGL Shading Language",
+        "Vertex Shader (Phong Shading)",
+        "Fragment Shader (Phong Shading)",
+        "Usando Shaders",
+        "Carregando Shaders",
+        "Lendo Arquivo de Shading",
+        "Phong Shader GLSL",
+        "Shaders",
+        "Resultado",
+    };
+    return kTitles;
 }
 
 std::vector<std::string> placeholder_names() {

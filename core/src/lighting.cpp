@@ -80,12 +80,19 @@ glm::vec4 fixed_function(const LightingSetup& s, glm::vec3 P, glm::vec3 N, Illum
         // H: the half vector between L and V.
         t.H = normalize_or_zero(t.L + V);
         t.N_dot_H = glm::dot(N, t.H);
+        // Phong's original: R, the reflection of L about N, against V (the deck's "V·R (ou N·H)").
+        const bool reflection = s.form == LightingForm::phong_reflection;
+        if (reflection) {
+            t.R = 2.0f * t.N_dot_L * N - t.L;
+            t.R_dot_V = glm::dot(t.R, V);
+        }
+        const float spec_dot = reflection ? t.R_dot_V : t.N_dot_H;
         // (N.H)^ns. At ns = 0 Mesa's LIT gives 1, except with attenuation or a spotlight, where its
         // program computes pow(N.L, N.L) instead (GL-FACTS.md: modelled to match).
         if (m.shininess == 0.0f)
             t.specular_power = (light.attenuated() || light.spot()) ? std::pow(t.N_dot_L, t.N_dot_L) : 1.0f;
         else  // may overflow to inf for N.H > 1 (unnormalized normals), as llvmpipe's pow does
-            t.specular_power = std::pow(t.N_dot_H > 0.0f ? t.N_dot_H : 0.0f, m.shininess);
+            t.specular_power = std::pow(spec_dot > 0.0f ? spec_dot : 0.0f, m.shininess);
         const float k = t.attenuation * t.spot;
         t.ambient = k * (m.ambient * light.ambient);
         t.diffuse = k * (t.N_dot_L > 0.0f ? t.N_dot_L : 0.0f) * (m.diffuse * light.diffuse);
@@ -195,7 +202,8 @@ float glsl_pow(float x, float y) {
 
 glm::vec4 illuminate(const LightingSetup& setup, glm::vec3 P, glm::vec3 N, Illumination* explain) {
     switch (setup.form) {
-        case LightingForm::fixed_function: return fixed_function(setup, P, N, explain);
+        case LightingForm::fixed_function:
+        case LightingForm::phong_reflection: return fixed_function(setup, P, N, explain);
         case LightingForm::deck_shader: return deck_shader(setup, P, N, false, explain);
         case LightingForm::deck_shader_clamped: return deck_shader(setup, P, N, true, explain);
     }

@@ -148,7 +148,7 @@ inline void shade_at(const ShadeContext& ctx, const glm::vec4& flat_I, const Sca
             p.N = w4 * s.p4.N + w5 * s.p5.N;
             p.P = w4 * s.p4.P + w5 * s.p5.P;
             // The fixed-function form wants a unit N; the deck's shader normalizes it itself.
-            const glm::vec3 N = ctx.lighting.form == LightingForm::fixed_function ? normalize_or_zero(p.N) : p.N;
+            const glm::vec3 N = fixed_equation(ctx.lighting.form) ? normalize_or_zero(p.N) : p.N;
             p.color = illuminate(ctx.lighting, p.P, N);
             break;
         }
@@ -263,7 +263,7 @@ SHADESTEP_LANES_INLINE void shade_block(const ShadeContext& ctx, const ScanlineT
         std::memcpy(p.N[c], &N, sizeof N);
         std::memcpy(p.P[c], &P, sizeof P);
     }
-    if (ctx.lighting.form == LightingForm::fixed_function) {  // one pixel at a time
+    if (fixed_equation(ctx.lighting.form)) {  // one pixel at a time
         for (int l = 0; l < b.n; ++l) {
             const glm::vec3 N = normalize_or_zero({p.N[0][l], p.N[1][l], p.N[2][l]});
             const glm::vec4 color = illuminate(ctx.lighting, {p.P[0][l], p.P[1][l], p.P[2][l]}, N);

@@ -37,6 +37,7 @@ constexpr EnumName<LightingForm> kLightingFormNames[] = {
     {LightingForm::fixed_function, "fixed-function"},
     {LightingForm::deck_shader, "deck-shader"},
     {LightingForm::deck_shader_clamped, "deck-shader-clamped"},
+    {LightingForm::phong_reflection, "phong-reflection"},
 };
 
 template <class E, std::size_t N>

@@ -345,7 +345,7 @@ ShadingOptions read_shading(const Node& node) {
         s.interpolation = read_enum(*n, parse_interpolation, {"perspective", "screen-linear"});
     }
     if (auto n = f.get("lighting")) {
-        s.lighting = read_enum(*n, parse_lighting_form, {"fixed-function", "deck-shader", "deck-shader-clamped"});
+        s.lighting = read_enum(*n, parse_lighting_form, {"fixed-function", "deck-shader", "deck-shader-clamped", "phong-reflection"});
     }
     if (auto n = f.get("polygon_fill")) s.polygon_fill = read_enum(*n, parse_polygon_fill, {"fan", "scanline"});
     return s;

@@ -222,7 +222,7 @@ PixelTrace explain_pixel(const Recording& recording, std::uint32_t pixel) {
     if (recording.method == Method::phong) {
         t.Np = detail::normalize_or_zero(t.sample.N);
         t.lit_here = true;
-        const glm::vec3 N = ctx.lighting.form == LightingForm::fixed_function ? t.Np : t.sample.N;
+        const glm::vec3 N = fixed_equation(ctx.lighting.form) ? t.Np : t.sample.N;
         illuminate(ctx.lighting, t.sample.P, N, &t.lighting);
     }
     assert(t.sample.rgba == rec.rgba && "a re-derived pixel must equal the recorded one");

@@ -286,6 +286,8 @@ json state_to_json(const AppState& s, const std::filesystem::path& scene, const 
         j["lesson"] = std::filesystem::absolute(s.lesson, ec).string();
         j["lesson_step"] = s.lesson_step;
     }
+    // Issue 15: exercise progress.
+    j["exercises"] = {{"seed", s.exercise_seed}, {"solved", std::vector<std::string>(s.solved_exercises.begin(), s.solved_exercises.end())}};
     return j;
 }
 
@@ -326,6 +328,23 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, AppS
             if (l == "pt") s->lang = Language::pt;
             else if (l == "en") s->lang = Language::en;
             else throw Bad{"/lang", "expected \"pt\" or \"en\""};
+        }
+        // Issue 15: exercise progress.
+        if (r.has("exercises")) {
+            const Reader e = r.at("exercises");
+            if (e.has("seed")) s->exercise_seed = std::uint64_t(e.number("seed", 0, 9007199254740992.0));  // 2^53: exact in JSON
+            if (e.has("solved")) {
+                const json& solved = j.at("exercises").at("solved");
+                if (!solved.is_array() || solved.size() > 10000) throw Bad{"/exercises/solved", "expected an array of exercise keys"};
+                s->solved_exercises.clear();
+                for (std::size_t i = 0; i < solved.size(); ++i) {
+                    const json& k = solved[i];
+                    if (!k.is_string() || k.get_ref<const std::string&>().find('#') == std::string::npos || k.get_ref<const std::string&>().size() > 300) {
+                        throw Bad{"/exercises/solved/" + std::to_string(i), "expected an exercise key \"FILE#id\""};
+                    }
+                    s->solved_exercises.insert(k.get<std::string>());
+                }
+            }
         }
         if (r.has("tab")) {
             const std::string t = r.string("tab");

@@ -404,6 +404,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
                 ImGui::PopID();
             }
         }
+        LessonExercise(player, session, state);  // issue 15
         if (!t.error.empty()) {
             ImGui::Spacing();
             WrappedTextF("%s %s",

@@ -289,6 +289,19 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "keyboard on the panels' widgets (arrows move and change, Space activates, Esc backs out) / back to stepping"},
     {T::key_mouse, "a roda dá zoom, arrastar move, clicar num pixel vai ao seu passo",
      "wheel zooms, drag pans, click a pixel to jump to its step"},
+    // Issue 15: the exercise in the lesson panel.
+    {T::ex_heading, "Exercício", "Exercise"},
+    {T::ex_solved, "resolvido", "solved"},
+    {T::ex_seed, "Semente", "Seed"},
+    {T::ex_seed_new, "Outra semente", "Another seed"},
+    {T::ex_answer, "Resposta", "Answer"},
+    {T::ex_check, "Conferir", "Check"},
+    {T::ex_hint, "Dica", "Hint"},
+    {T::ex_no_more_hints, "sem mais dicas", "no more hints"},
+    {T::ex_tolerance, "tolerância ±%s", "tolerance ±%s"},
+    {T::ex_exact, "valor exato", "exact value"},
+    {T::ex_progress, "%zu de %zu exercícios desta lição resolvidos", "%zu of %zu exercises of this lesson solved"},
+    {T::ex_not_ready, "O exercício espera a renderização do passo.", "The exercise waits for the step's render."},
 }};
 
 constexpr bool in_enum_order() {

@@ -167,6 +167,10 @@ Result<GlMethod> gl_method_for(const Scene& scene) {
                 return gl_error("scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
                                 "(Mesa draws polygons as triangle fans)");
     }
+    if (s.lighting == LightingForm::phong_reflection && s.method != Method::color) {
+        return gl_error("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
+                        "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
+    }
     switch (s.method) {
         case Method::flat:
             if (s.flat_vertex == FlatVertex::centroid)

@@ -10,6 +10,7 @@
 #include "shadestep/scene.hpp"
 #include "shadestep/trace.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -77,6 +78,7 @@ enum class ClaimQuantity {
     material_specular,     // value: [r, g, b, a], ks
     light_position_world,  // value: [x, y, z, w], light 0 as given to glLightfv under the camera's modelview
     rgba8,                 // at: [x, y]; value: [r, g, b] or [r, g, b, a], the 8-bit pixel the step's render writes
+    gl_version,            // value: [major, minor]; the OpenGL version of `feature` ("": the one shadestep reproduces, 2.1)
 };
 const char* to_string(ClaimQuantity q);
 
@@ -84,6 +86,7 @@ struct Claim {
     ClaimQuantity quantity = ClaimQuantity::triangles;
     std::vector<double> value;  // one number or a tuple, as the quantity says
     int at_x = 0, at_y = 0;     // rgba8 only
+    std::string feature;        // gl_version only: "", "GLSL", "glProvokingVertex"
     std::string text;           // the literal as it appears in the text ("40x40"), or "" (a checked fact only)
     std::string place;          // its JSON pointer, "/steps/3/claims/0"
 };
@@ -91,6 +94,21 @@ struct Claim {
 struct Question {
     LocalText prompt;
     LocalText answer;
+};
+
+// An exercise: the student types a value the core computes at the step (documented in
+// lessons/README.md, "Exercises"; checked by shadestep/exercise.hpp).
+inline constexpr std::size_t kMaxExerciseHints = 3;     // the last one: the formula with the numbers
+inline constexpr std::size_t kMaxExerciseVariants = 32; // pixels or rows a seed picks from
+struct ExerciseSpec {
+    std::string id;                          // [a-z0-9-]+, unique in the lesson: the progress key
+    LocalText prompt;                        // placeholders allowed (the given values)
+    std::string answer;                      // what is typed: "Ip.r", "I4.g", "Np.x", "w4", "N.L@1", "N.H^ns@p", "rgba8.b", "x_begin", "x_last"
+    std::optional<double> tolerance;         // absolute; default by answer (exercise_default_tolerance)
+    std::vector<LocalText> hints;            // authored hints; the core adds the formula as the last one
+    std::vector<std::array<int, 2>> pixels;  // "vary": other pixels a seed may pick (pixel steps)
+    std::vector<int> rows;                   // "vary": other rows a seed may pick (scanline steps)
+    std::string place;                       // its JSON pointer, "/steps/3/exercise"
 };
 
 struct LessonStep {
@@ -102,8 +120,10 @@ struct LessonStep {
     Focus show;
     Panels panels;
     std::optional<Method> compare_method;   // what the compare panel shows next to the step's method
+    ShadingOverride compare_shading;        // the compare side's own overrides, on top of the step's
     std::vector<Claim> claims;
     std::vector<Question> questions;
+    std::optional<ExerciseSpec> exercise;
     std::string place;                      // its JSON pointer, "/steps/3"
 };
 
@@ -111,6 +131,7 @@ struct Lesson {
     std::string file;                 // as named when loading, for messages
     LocalText title;
     LocalText summary;
+    std::vector<std::string> slides;  // the lecture's slide titles the lesson follows (deck_slide_titles())
     std::vector<Scene> scenes;        // [0]: the lesson's scene; then steps' own scenes
     std::vector<LessonStep> steps;
 };
@@ -122,6 +143,9 @@ Result<Lesson> parse_lesson(const std::string& text, const std::string& file, co
 
 // The scene a step renders: its scene, its method, its overrides.
 Scene step_scene(const Lesson& lesson, std::size_t step);
+// The scene the compare panel shows next to the step's (the step's scene, then the compare
+// method and the compare side's overrides); nullopt when the step has no "compare".
+std::optional<Scene> compare_scene(const Lesson& lesson, std::size_t step);
 // What render_traced records for the step: the focused polygon / row / pixel; nothing at all for
 // a profile line or no focus (the image is all such steps need).
 TraceFilter step_filter(const Lesson& lesson, std::size_t step);
@@ -140,8 +164,29 @@ Result<std::string> render_text(const Lesson& lesson, std::size_t step, const st
 // The step's main text in one language.
 Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language lang, const StepRender& render);
 
+// The step's text filled as if the step showed `focus` instead of its own (an exercise's variant);
+// the recording must hold that focus (a full recording, or one filtered for it).
+Result<std::string> render_text_at(const Lesson& lesson, std::size_t step, const Focus& focus, const std::string& text,
+                                   Language lang, const Scene& scene, const Recording& recording, const std::string& where);
+// One number a placeholder expression names ("Ip.r", "N.L@1", "x_begin", "top4"), at `focus`.
+Result<double> placeholder_value(const Lesson& lesson, std::size_t step, const Focus& focus, const std::string& expr,
+                                 const Scene& scene, const Recording& recording);
+// The recording filter for a focus (step_filter uses the step's own).
+TraceFilter focus_filter(const Focus& focus);
+
 // Check the step's claims against its render; one InputError per claim that does not hold.
 std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, const Scene& scene, const Framebuffer& image);
+
+// The OpenGL versions a gl_version claim checks against.
+struct GlFeatureVersion {
+    std::string feature;  // "" = the version shadestep reproduces
+    int major = 0, minor = 0;
+};
+const std::vector<GlFeatureVersion>& gl_feature_versions();
+std::optional<GlFeatureVersion> gl_feature_version(const std::string& feature);
+
+// The lecture's slide titles a lesson's "slides" may name.
+const std::vector<std::string>& deck_slide_titles();
 
 // The names of quantities a placeholder may use (for documentation and tests).
 std::vector<std::string> placeholder_names();

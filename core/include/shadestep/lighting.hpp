@@ -63,19 +63,27 @@ enum class LightingForm {
     deck_shader,          // the deck's GLSL fragment shader as written: light 0 only, local viewer,
                           // pow(dot(H,N), ns) of a negative dot is NaN and the channel turns black
     deck_shader_clamped,  // the same shader with pow(max(dot(H,N), 0), ns): the fixed version
+    phong_reflection,     // Phong's original specular, the deck's "V·R": fixed_function with (max(R·V, 0))^ns,
+                          // R = 2 (N·L) N - L, in place of (N·H)^ns. No OpenGL counterpart (GL 2.1 only has H)
 };
+
+// The fixed-function equation (fixed_function, phong_reflection): Phong's pixel normal is
+// renormalized before lighting; the deck's shader forms normalize inside the shader.
+constexpr bool fixed_equation(LightingForm f) { return f == LightingForm::fixed_function || f == LightingForm::phong_reflection; }
 
 // Everything one light contributes at one point.
 struct LightTerms {
     glm::vec3 L{0};             // unit vector from the point to the light (VP_i)
     glm::vec3 H{0};             // unit half vector
+    glm::vec3 R{0};             // reflection of L about N, 2 (N.L) N - L (LightingForm::phong_reflection only)
+    float R_dot_V = 0;          // R.V (phong_reflection only)
     float distance = 0;         // |VP| before normalization (positional lights)
     float N_dot_L = 0;          // N.L with N as used (not renormalized unless GL_NORMALIZE)
     float N_dot_H = 0;
     float f = 0;                // 1 when N.L > 0, else 0 (no highlight on the unlit side)
     float attenuation = 1;      // 1/(k0 + k1 d + k2 d^2); 1 for directional lights
     float spot = 1;             // spotlight factor
-    float specular_power = 0;   // (N.H)^ns as evaluated (NaN possible in LightingForm::deck_shader)
+    float specular_power = 0;   // (N.H)^ns as evaluated (NaN possible in LightingForm::deck_shader); (R.V)^ns under phong_reflection
     glm::vec4 ambient{0};       // att*spot*a_cm*a_cli
     glm::vec4 diffuse{0};       // att*spot*max(N.L,0)*d_cm*d_cli
     glm::vec4 specular{0};      // att*spot*f*(N.H)^ns*s_cm*s_cli

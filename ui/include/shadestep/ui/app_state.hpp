@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -89,6 +90,10 @@ struct AppState {
     std::filesystem::path lesson;   // "" = a bare scene
     std::size_t lesson_step = 0;
     Language lang = Language::pt;   // the lesson's language (E switches)
+    // Issue 15: exercise progress (saved): the solved exercises' keys ("06-gouraud-scanline.json#ip-red")
+    // and the student's seed (0: each step's own pixel).
+    std::set<std::string> solved_exercises;
+    std::uint64_t exercise_seed = 0;
 };
 
 // Apply one key (moves the step with the recording's structure, toggles, zooms...). The lesson

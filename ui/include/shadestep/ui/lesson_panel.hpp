@@ -7,6 +7,7 @@
 
 #include "shadestep/lesson.hpp"
 #include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/exercise_panel.hpp"
 #include "shadestep/ui/session.hpp"
 
 #include <nlohmann/json.hpp>
@@ -91,6 +92,7 @@ public:
     std::optional<std::size_t> catalog_index() const;
 
     std::string message;  // the last navigation problem (a lesson that does not load...), "" = none
+    ExerciseView exercise;  // issue 15: the current step's exercise (its answer field, hints, verdict)
 
 private:
     bool apply(std::size_t step, Session& session, AppState* state);

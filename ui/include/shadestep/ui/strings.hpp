@@ -76,6 +76,9 @@ enum class Text {
     key_pixel, key_scanline, key_clickers, key_polygon, key_first_last, key_play, key_speed, key_tabs, key_grid,
     key_overlays, key_stage_mode, key_zoom, key_presentation, key_text_size, key_panels, key_lesson_step,
     key_lesson, key_language, key_lesson_panel, key_save, key_fullscreen, key_screenshot, key_quit, key_scroll, key_keyboard, key_mouse,
+    // Issue 15: the exercise in the lesson panel.
+    ex_heading, ex_solved, ex_seed, ex_seed_new, ex_answer, ex_check, ex_hint, ex_no_more_hints, ex_tolerance,
+    ex_exact, ex_progress, ex_not_ready,
     count
 };
 

@@ -1,0 +1,293 @@
+// Issue 15, item 1: the lessons' corrections, each checked where a number or a rule is involved.
+//   - every sum a lesson shows adds up on the page (within the rounding of its printed terms);
+//   - code spans `...` may hold a listing's literals (0.0), prose may not;
+//   - gl_version claims (OpenGL 2.1, glProvokingVertex in 3.2) hold, and false ones are reported;
+//   - lesson 10 compares the methods on one pixel, and its compare figure's Gouraud uses the
+//     deck's fixed function with an infinite viewer while its Phong uses the shader's local viewer;
+//   - lesson 04 shows N_V at an interior vertex (six faces) and the border case (three faces) apart,
+//     and the border's gap to the exact normal is the larger;
+//   - lesson 03's positional-light pixel is not saturated, so its N.L variation shows.
+#include "shadestep/lesson.hpp"
+#include "shadestep/render.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace shadestep {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kLessons = fs::path(SHADESTEP_LESSONS);
+
+Lesson lesson_named(const std::string& file) {
+    Result<Lesson> r = load_lesson(kLessons / file);
+    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
+    return r.ok() ? std::move(r).value() : Lesson{};
+}
+
+std::vector<fs::path> lesson_files() {
+    std::vector<fs::path> out;
+    for (const fs::directory_entry& e : fs::directory_iterator(kLessons))
+        if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// A printed number in either language ("0,434" or "0.434", maybe negative) as a double.
+double read_printed(std::string s) {
+    for (char& c : s)
+        if (c == ',') c = '.';
+    return std::stod(s);
+}
+
+// Every "a + b (+ c ...) = d" written with printed numbers in a filled text.
+struct Sum {
+    std::vector<double> terms;
+    double total = 0;
+    std::string text;
+    int decimals = 3;
+};
+std::vector<Sum> sums_in(const std::string& filled) {
+    // A number: optional minus, digits, a decimal mark (. or , followed by a digit), digits.
+    static const std::string num = "-?[0-9]+(?:[.,][0-9]+)?";
+    static const std::regex sum("(" + num + ")((?:\\s*\\+\\s*" + num + ")+)\\s*=\\s*(" + num + ")");
+    static const std::regex term(num);
+    std::vector<Sum> out;
+    for (auto it = std::sregex_iterator(filled.begin(), filled.end(), sum); it != std::sregex_iterator(); ++it) {
+        Sum s;
+        s.text = it->str();
+        s.terms.push_back(read_printed((*it)[1].str()));
+        const std::string rest = (*it)[2].str();
+        for (auto t = std::sregex_iterator(rest.begin(), rest.end(), term); t != std::sregex_iterator(); ++t)
+            s.terms.push_back(read_printed(t->str()));
+        s.total = read_printed((*it)[3].str());
+        const std::string first = (*it)[1].str();
+        const std::size_t mark = first.find_first_of(".,");
+        s.decimals = mark == std::string::npos ? 0 : int(first.size() - mark - 1);
+        out.push_back(s);
+    }
+    return out;
+}
+
+TEST(LessonCorrections, EverySumALessonShowsAddsUpOnThePage) {
+    std::size_t checked = 0;
+    for (const fs::path& f : lesson_files()) {
+        Result<Lesson> lesson = load_lesson(f);
+        ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+        for (std::size_t k = 0; k < lesson->steps.size(); ++k) {
+            const LessonStep& step = lesson->steps[k];
+            if (step.text.pt.find('+') == std::string::npos) continue;  // no sum: no render needed
+            Result<StepRender> r = render_step(*lesson, k);
+            ASSERT_TRUE(r.ok()) << r.error().message();
+            for (const Language lang : {Language::pt, Language::en}) {
+                Result<std::string> t = render_text(*lesson, k, lang, *r);
+                ASSERT_TRUE(t.ok()) << t.error().message();
+                for (const Sum& s : sums_in(*t)) {
+                    double total = 0;
+                    for (double x : s.terms) total += x;
+                    // Each printed term and the total are rounded to `decimals`: half a unit each.
+                    const double unit = std::pow(10.0, -s.decimals);
+                    const double slack = 0.5 * unit * double(s.terms.size() + 1) + 1e-9;
+                    EXPECT_LE(std::fabs(total - s.total), slack)
+                        << f.filename() << step.place << ": \"" << s.text << "\" does not add up (the terms give " << total << ")";
+                    ++checked;
+                }
+            }
+        }
+    }
+    // 01/5 (one channel, both languages) and 09/4 (three channels, both languages) at least.
+    EXPECT_GE(checked, 8u);
+}
+
+TEST(LessonCorrections, TheAmbientTermIsInTheSumsOf01And09) {
+    // 01/5 and 09/4 used to leave ka·Ia out: 0,434 + 0,225 = 0,659 against a colour of 0,700.
+    for (const auto& [file, step] : {std::pair<const char*, std::size_t>{"01-illumination.json", 4}, {"09-phong.json", 3}}) {
+        const Lesson lesson = lesson_named(file);
+        ASSERT_GT(lesson.steps.size(), step);
+        Result<StepRender> r = render_step(lesson, step);
+        ASSERT_TRUE(r.ok()) << r.error().message();
+        Result<std::string> t = render_text(lesson, step, Language::pt, *r);
+        ASSERT_TRUE(t.ok()) << t.error().message();
+        const std::vector<Sum> sums = sums_in(*t);
+        ASSERT_FALSE(sums.empty()) << file << ": " << *t;
+        EXPECT_EQ(sums[0].terms.size(), 3u) << file << ": ka·Ia + diffuse + specular";
+        EXPECT_NE(t->find("ka·Ia"), std::string::npos);
+    }
+}
+
+const char* kMini = R"({"format": "shadestep-lesson", "title": {"pt": "Mini", "en": "Mini"},
+  "scene": "scenes/deck-triangle.json",
+  "steps": [{"title": {"pt": "Passo", "en": "Step"}, "text": {"pt": "PT", "en": "EN"}, "method": "gouraud" CLAIMS}]})";
+
+Result<Lesson> mini(const std::string& pt, const std::string& claims = "") {
+    std::string text = kMini;
+    text.replace(text.find("PT"), 2, pt);
+    text.replace(text.find("CLAIMS"), 6, claims);
+    return parse_lesson(text, "mini.json", kLessons);
+}
+
+TEST(LessonCorrections, CodeSpansMayHoldLiteralsProseMayNot) {
+    EXPECT_TRUE(mini("a forma portável: `pow(max(dot(halfv, normv), 0.0), shininess)`").ok());
+    const Result<Lesson> prose = mini("a forma portável: pow(max(dot(halfv, normv), 0.0), shininess)");
+    ASSERT_FALSE(prose.ok());
+    EXPECT_NE(prose.error().reason.find("the number \"0\" is typed by hand"), std::string::npos) << prose.error().message();
+    const Result<Lesson> open = mini("um `max(0, x) sem fim");
+    ASSERT_FALSE(open.ok());
+    EXPECT_NE(open.error().reason.find("code span"), std::string::npos) << open.error().message();
+    // Numbers after a closed span are checked again.
+    EXPECT_FALSE(mini("`max(0, x)` e 255").ok());
+}
+
+TEST(LessonCorrections, GlVersionClaimsHoldAndFalseOnesAreReported) {
+    const std::string v21 = R"(, "claims": [{"quantity": "gl_version", "value": [2, 1], "text": "OpenGL 2.1"},
+                                 {"quantity": "gl_version", "feature": "glProvokingVertex", "value": [3, 2], "text": "OpenGL 3.2"}])";
+    Result<Lesson> ok = mini("no OpenGL 2.1 é fixo; glProvokingVertex veio no OpenGL 3.2", v21);
+    ASSERT_TRUE(ok.ok()) << ok.error().message();
+    Result<StepRender> r = render_step(*ok, 0);
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(check_claims(*ok, 0, r->scene, r->traced.image).empty());
+
+    const std::string wrong = R"(, "claims": [{"quantity": "gl_version", "feature": "glProvokingVertex", "value": [2, 1], "text": "OpenGL 2.1"}])";
+    Result<Lesson> bad = mini("glProvokingVertex veio no OpenGL 2.1", wrong);
+    ASSERT_TRUE(bad.ok()) << bad.error().message();
+    const std::vector<InputError> failures = check_claims(*bad, 0, r->scene, r->traced.image);
+    ASSERT_EQ(failures.size(), 1u);
+    EXPECT_EQ(failures[0].place, "/steps/0/claims/0");
+    EXPECT_NE(failures[0].reason.find("gl_version is [3, 2]"), std::string::npos) << failures[0].reason;
+
+    const std::string unknown = R"(, "claims": [{"quantity": "gl_version", "feature": "glFoo", "value": [2, 1], "text": "OpenGL 2.1"}])";
+    const Result<Lesson> u = mini("no OpenGL 2.1", unknown);
+    ASSERT_FALSE(u.ok());
+    EXPECT_EQ(u.error().place, "/steps/0/claims/0/feature");
+    EXPECT_NE(u.error().reason.find("glProvokingVertex"), std::string::npos) << u.error().reason;
+}
+
+TEST(LessonCorrections, Lesson10ComparesOnePixelAndLabelsEachPanelsViewer) {
+    const Lesson lesson = lesson_named("10-gaussian-resolution.json");
+    ASSERT_GE(lesson.steps.size(), 4u);
+    for (const LessonStep& s : lesson.steps) {
+        ASSERT_EQ(s.show.kind, FocusKind::pixel) << s.place;
+        EXPECT_EQ(s.show.x, lesson.steps[0].show.x) << s.place << ": the methods are compared on one pixel";
+        EXPECT_EQ(s.show.y, lesson.steps[0].show.y) << s.place;
+    }
+    // Step 3: Phong with the deck's shader (local viewer) beside the deck's Gouraud (fixed function, infinite viewer).
+    const Scene phong = step_scene(lesson, 2);
+    EXPECT_EQ(phong.shading.method, Method::phong);
+    EXPECT_EQ(phong.shading.lighting, LightingForm::deck_shader);
+    const std::optional<Scene> gouraud = compare_scene(lesson, 2);
+    ASSERT_TRUE(gouraud.has_value());
+    EXPECT_EQ(gouraud->shading.method, Method::gouraud);
+    EXPECT_EQ(gouraud->shading.lighting, LightingForm::fixed_function);
+    EXPECT_FALSE(gouraud->light_model.local_viewer);
+    for (const Language lang : {Language::pt, Language::en}) {
+        const std::string& t = lesson.steps[2].text.in(lang);
+        EXPECT_NE(t.find(lang == Language::pt ? "observador local" : "local viewer"), std::string::npos);
+        EXPECT_NE(t.find(lang == Language::pt ? "observador no infinito" : "infinite viewer"), std::string::npos);
+    }
+}
+
+// The number of the mesh's triangles that use a position.
+int faces_at(const Mesh& mesh, std::uint32_t position) {
+    int n = 0;
+    for (const Polygon& p : mesh.polygons) {
+        bool uses = false;
+        for (std::uint32_t k = 0; k < p.count; ++k) uses = uses || mesh.vertices[mesh.indices[p.first + k]].position == position;
+        n += uses ? 1 : 0;
+    }
+    return n;
+}
+
+TEST(LessonCorrections, Lesson04ShowsAnInteriorVertexAndTheBorderApart) {
+    const Lesson lesson = lesson_named("04-vertex-normals.json");
+    ASSERT_GE(lesson.steps.size(), 7u);
+    // Steps 2 (mean) and 5 (exact) at the interior vertex; steps 6 (mean) and 7 (exact) at the border.
+    auto vertex1 = [&](std::size_t step, glm::vec3* normal) {
+        const Scene s = step_scene(lesson, step);
+        const Polygon& p = s.mesh.polygons.at(*lesson.steps[step].show.polygon);
+        const Vertex& v = s.mesh.vertices[s.mesh.indices[p.first]];
+        *normal = v.normal;
+        return faces_at(s.mesh, v.position);
+    };
+    glm::vec3 mean_in, exact_in, mean_border, exact_border;
+    EXPECT_EQ(vertex1(1, &mean_in), 6) << "step 2: an interior vertex has six faces";
+    vertex1(4, &exact_in);
+    EXPECT_EQ(vertex1(5, &mean_border), 3) << "step 6: the border vertex has three faces";
+    vertex1(6, &exact_border);
+    const float gap_in = glm::length(mean_in - exact_in);
+    const float gap_border = glm::length(mean_border - exact_border);
+    EXPECT_GT(gap_border, gap_in) << "the border's gap is mostly border bias";
+}
+
+TEST(LessonCorrections, Lesson03PositionalLightPixelIsNotSaturated) {
+    const Lesson lesson = lesson_named("03-flat-gaussian.json");
+    ASSERT_GE(lesson.steps.size(), 3u);
+    Result<StepRender> r = render_step(lesson, 2);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    const Rgba8 px = r->traced.image.at(lesson.steps[2].show.x, lesson.steps[2].show.y);
+    EXPECT_LT(int(px.r), 255);
+    EXPECT_LT(int(px.g), 255);
+    EXPECT_LT(int(px.b), 255);
+}
+
+TEST(LessonStructure, EveryLessonStatesObjectivesSlidesAndASummary) {
+    for (const fs::path& f : lesson_files()) {
+        const Lesson lesson = lesson_named(f.filename().string());
+        ASSERT_FALSE(lesson.steps.empty()) << f;
+        EXPECT_FALSE(lesson.slides.empty()) << f.filename() << ": names the lecture's slides it follows";
+        const LessonStep& first = lesson.steps.front();
+        EXPECT_EQ(first.text.pt.rfind("Objetivos: ", 0), 0u) << f.filename();
+        EXPECT_EQ(first.text.en.rfind("Objectives: ", 0), 0u) << f.filename();
+        for (const std::string& slide : lesson.slides) {
+            EXPECT_NE(first.text.pt.find("«" + slide + "»"), std::string::npos) << f.filename() << ": " << slide;
+            EXPECT_NE(first.text.en.find("“" + slide + "”"), std::string::npos) << f.filename() << ": " << slide;
+        }
+        const LessonStep& last = lesson.steps.back();
+        EXPECT_NE(last.text.pt.find("Resumo da lição: "), std::string::npos) << f.filename();
+        EXPECT_NE(last.text.en.find("Lesson summary: "), std::string::npos) << f.filename();
+    }
+    // A slide title the lecture does not have is refused.
+    const Result<Lesson> bad = parse_lesson(R"({"format": "shadestep-lesson", "title": {"pt": "a", "en": "a"},
+        "slides": ["Rendering de Superfície: Blinn shading"], "scene": "scenes/deck-triangle.json",
+        "steps": [{"title": {"pt": "p", "en": "s"}, "text": {"pt": "p", "en": "e"}, "method": "gouraud"}]})",
+                                            "x.json", kLessons);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().place, "/slides/0");
+}
+
+TEST(LessonCorrections, TheWordingCorrectionsAreInPlace) {
+    // 08/3: the first derivative (the slope) jumps under Gouraud, not the second.
+    const Lesson mach = lesson_named("08-mach-bands.json");
+    EXPECT_NE(mach.steps.at(2).text.en.find("first derivative (the slope)"), std::string::npos);
+    EXPECT_NE(mach.steps.at(2).text.pt.find("primeira derivada (a inclinação)"), std::string::npos);
+    // 12/5 quotes the portable code with its literal.
+    const Lesson glsl = lesson_named("12-glsl-per-fragment.json");
+    EXPECT_NE(glsl.steps.at(4).text.en.find("`pow(max(dot(halfv, normv), 0.0), shininess)`"), std::string::npos);
+    // 07: (c) heads the odd highlight shapes, not the lost highlight.
+    const Lesson problems = lesson_named("07-gouraud-problems.json");
+    EXPECT_EQ(problems.steps.at(2).title.pt.find("(c)"), std::string::npos);
+    EXPECT_EQ(problems.steps.at(3).title.pt.rfind("(c)", 0), 0u);
+    // The lecture is "a aula" in Portuguese; the pt terms of issue 15.
+    for (const fs::path& f : lesson_files()) {
+        const Lesson lesson = lesson_named(f.filename().string());
+        std::string all = lesson.title.pt + lesson.summary.pt;
+        for (const LessonStep& s : lesson.steps) {
+            all += s.title.pt + s.text.pt;
+            for (const Question& q : s.questions) all += q.prompt.pt + q.answer.pt;
+        }
+        for (const char* wrong : {"o slide", "O slide", "do slide", "o deck", "do deck", "vértice provocante", "Um normal",
+                                  "diferença para frente", "sombreamento", "quinas", "mais curta que um", "Condição um falha"}) {
+            EXPECT_EQ(all.find(wrong), std::string::npos) << f.filename() << ": \"" << wrong << "\"";
+        }
+    }
+}
+
+}  // namespace
+}  // namespace shadestep

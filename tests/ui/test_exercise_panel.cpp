@@ -1,0 +1,194 @@
+// The exercise in the lesson panel (issue 15), headless: right, wrong (the swapped weights named)
+// and malformed answers typed into the answer field character by character and confirmed with
+// Enter, in both languages and with both decimal separators; the verdict read back from the
+// screen; the solved exercise kept in the state file and read back; the stepping keys untouched
+// while the field has the keyboard.
+#include "shadestep/exercise.hpp"
+#include "shadestep/lesson.hpp"
+#include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/exercise_panel.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/workspace.hpp"
+#include "headless_suite.hpp"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace shadestep::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kW = 1280, kH = 800;
+
+class ExercisePanelHeadless : public testing::HeadlessSuite<1920, 1080> {
+protected:
+    std::string frames(Session& session, AppState& state, WorkspaceCache& cache, LessonPlayer& player, int n = 1) {
+        HeadlessSuite::frames(session, state, cache, n, &player, kW, kH);
+        return drawn_text();
+    }
+    // Types `text` into the answer field and presses Enter, as a student at the keyboard.
+    std::string type_answer(Session& session, AppState& state, WorkspaceCache& cache, LessonPlayer& player, const std::string& text) {
+        enum { kEnter = 7, kBackspace = 8 };
+        ImGui::SetCurrentContext(ui_->imgui());
+        ImGuiIO& io = ImGui::GetIO();
+        io.KeyMap[ImGuiKey_Enter] = kEnter;
+        io.KeyMap[ImGuiKey_Backspace] = kBackspace;
+        player.exercise.focus_input = true;
+        frames(session, state, cache, player, 1);
+        // Clear what the field holds (Backspace, as a student would).
+        for (int i = 0; i < 40; ++i) {
+            ImGui::SetCurrentContext(ui_->imgui());
+            io.KeysDown[kBackspace] = true;
+            frames(session, state, cache, player, 1);
+            ImGui::SetCurrentContext(ui_->imgui());
+            io.KeysDown[kBackspace] = false;
+            frames(session, state, cache, player, 1);
+            if (player.exercise.input[0] == '\0') break;
+        }
+        for (const char c : text) {
+            ImGui::SetCurrentContext(ui_->imgui());
+            io.AddInputCharacter(static_cast<unsigned char>(c));
+            frames(session, state, cache, player, 1);
+        }
+        EXPECT_EQ(std::string(player.exercise.input.data()), text);
+        ImGui::SetCurrentContext(ui_->imgui());
+        io.KeysDown[kEnter] = true;
+        frames(session, state, cache, player, 1);
+        ImGui::SetCurrentContext(ui_->imgui());
+        io.KeysDown[kEnter] = false;
+        const std::string log = frames(session, state, cache, player, 1);
+        ImGui::SetCurrentContext(ui_->imgui());
+        io.KeyMap[ImGuiKey_Enter] = io.KeyMap[ImGuiKey_Backspace] = -1;
+        return log;
+    }
+};
+
+std::string no_spaces(const std::string& s) {
+    std::string out;
+    for (char c : s)
+        if (c != ' ') out += c;
+    return out;
+}
+
+std::string printed(double v, int decimals, char mark) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    std::string s = b;
+    std::replace(s.begin(), s.end(), '.', mark);
+    return s;
+}
+
+TEST_F(ExercisePanelHeadless, RightWrongAndMalformedAnswersTypedInBothLanguages) {
+    Session session;
+    AppState state;
+    WorkspaceCache cache;
+    LessonPlayer player;
+    const fs::path file = fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json";
+    // Step 2, "The formula for Ip": the exercise ip-red.
+    Result<bool> opened = player.open(file, 1, session, &state);
+    ASSERT_TRUE(opened.ok()) << opened.error().message();
+    session.wait_idle();
+    frames(session, state, cache, player, 2);
+    ASSERT_TRUE(player.exercise.instance.has_value()) << player.exercise.error;
+    const ExerciseInstance ex = *player.exercise.instance;
+    EXPECT_EQ(ex.key, "06-gouraud-scanline.json#ip-red");
+    const std::size_t step = state.step;
+
+    for (const Language lang : {Language::pt, Language::en}) {
+        state.lang = lang;
+        frames(session, state, cache, player, 2);
+        ASSERT_TRUE(player.exercise.instance.has_value());
+        const ExerciseInstance& now = *player.exercise.instance;
+        EXPECT_EQ(now.expected, ex.expected) << "the language changes the words, not the value";
+        const bool pt = lang == Language::pt;
+        // The prompt is on screen.
+        const std::string screen = frames(session, state, cache, player, 1);
+        EXPECT_NE(screen.find(no_spaces(now.prompt.substr(0, 20))), std::string::npos) << now.prompt;
+
+        // Malformed.
+        std::string log = type_answer(session, state, cache, player, "0,4,6");
+        ASSERT_TRUE(player.exercise.last.has_value());
+        EXPECT_EQ(player.exercise.last->verdict, Verdict::malformed);
+        EXPECT_NE(log.find(pt ? "Nãoéumnúmero" : "Thatisnotanumber"), std::string::npos);
+
+        // Wrong, with the weights swapped: the step is named.
+        const auto swapped = std::find_if(now.mistakes.begin(), now.mistakes.end(),
+                                          [](const auto& m) { return m.first == ExerciseMistake::swapped_weights; });
+        ASSERT_NE(swapped, now.mistakes.end());
+        log = type_answer(session, state, cache, player, printed(swapped->second, 3, pt ? ',' : '.'));
+        EXPECT_EQ(player.exercise.last->verdict, Verdict::wrong);
+        EXPECT_EQ(player.exercise.last->mistake, ExerciseMistake::swapped_weights);
+        EXPECT_NE(log.find(pt ? "Ospesosestãotrocados" : "Theweightsareswapped"), std::string::npos);
+
+        // Wrong, plainly.
+        type_answer(session, state, cache, player, printed(now.expected + 0.05, 3, '.'));
+        EXPECT_EQ(player.exercise.last->verdict, Verdict::wrong);
+        EXPECT_EQ(player.exercise.last->mistake, ExerciseMistake::none);
+
+        // Right, with the other language's separator too.
+        for (const char mark : {',', '.'}) {
+            log = type_answer(session, state, cache, player, printed(now.expected, 3, mark));
+            EXPECT_EQ(player.exercise.last->verdict, Verdict::right) << mark;
+            EXPECT_NE(log.find(pt ? "Certo" : "Right"), std::string::npos);
+        }
+    }
+    EXPECT_EQ(state.step, step) << "Enter and Backspace in the field do not move the lesson";
+    EXPECT_EQ(player.step(), 1u);
+    EXPECT_TRUE(state.solved_exercises.count("06-gouraud-scanline.json#ip-red"));
+
+    // The progress is in the state file and comes back.
+    const nlohmann::json saved = state_to_json(state, {}, session.controls());
+    AppState restored;
+    Result<LoadedState> loaded = state_from_json(saved, "state.json", &restored, session.controls());
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+    EXPECT_EQ(restored.solved_exercises, state.solved_exercises);
+    EXPECT_EQ(restored.exercise_seed, state.exercise_seed);
+}
+
+TEST_F(ExercisePanelHeadless, ASeedGivesItsOwnNumbersAndIsSaved) {
+    Session session;
+    AppState state;
+    WorkspaceCache cache;
+    LessonPlayer player;
+    Result<bool> opened = player.open(fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 1, session, &state);
+    ASSERT_TRUE(opened.ok()) << opened.error().message();
+    session.wait_idle();
+    frames(session, state, cache, player, 2);
+    ASSERT_TRUE(player.exercise.instance.has_value());
+    const Focus own = player.exercise.instance->focus;
+    // A seed whose variant is another pixel (seeds hash with the id).
+    std::uint64_t seed = 1;
+    while (exercise_variant(*player.lesson(), 1, seed) == 0) ++seed;
+    state.exercise_seed = seed;
+    frames(session, state, cache, player, 2);
+    ASSERT_TRUE(player.exercise.instance.has_value()) << player.exercise.error;
+    const ExerciseInstance& ex = *player.exercise.instance;
+    EXPECT_EQ(ex.seed, seed);
+    EXPECT_TRUE(ex.focus.x != own.x || ex.focus.y != own.y);
+    // The value is the core's at that pixel (the same as building it without the window).
+    Result<ExerciseInstance> core = make_exercise(*player.lesson(), 1, seed, state.lang);
+    ASSERT_TRUE(core.ok()) << core.error().message();
+    EXPECT_EQ(ex.expected, core->expected);
+    EXPECT_EQ(ex.prompt, core->prompt);
+    // Saved with the state.
+    AppState restored;
+    ASSERT_TRUE(state_from_json(state_to_json(state, {}, session.controls()), "s.json", &restored, session.controls()).ok());
+    EXPECT_EQ(restored.exercise_seed, seed);
+}
+
+TEST(ExerciseState, BadProgressInAStateFileIsReportedAtItsPlace) {
+    AppState s;
+    nlohmann::json j = {{"shadestep_state", 1}, {"exercises", {{"solved", {"ok.json#a", 7}}}}};
+    Result<LoadedState> r = state_from_json(j, "s.json", &s, SceneControls{});
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().place, "/exercises/solved/1");
+}
+
+}  // namespace
+}  // namespace shadestep::ui

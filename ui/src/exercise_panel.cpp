@@ -1,0 +1,188 @@
+#include "shadestep/ui/exercise_panel.hpp"
+
+#include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/session.hpp"
+#include "shadestep/ui/strings.hpp"
+#include "shadestep/ui/theme.hpp"
+
+#include <imgui.h>
+
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <random>
+
+namespace shadestep::ui {
+
+namespace {
+
+void set_text(std::array<char, 24>* field, std::uint64_t v) {
+    std::snprintf(field->data(), field->size(), "%llu", static_cast<unsigned long long>(v));
+}
+
+std::optional<std::uint64_t> read_seed(const char* text) {
+    std::string_view s(text);
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+    return v;
+}
+
+std::string printed(double v, int decimals, Language lang) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    std::string s = b;
+    if (lang == Language::pt)
+        for (char& c : s)
+            if (c == '.') c = ',';
+    return s;
+}
+
+}  // namespace
+
+void refresh_exercise(const ExerciseData& d, ExerciseView* v) {
+    const bool same = v->built_lesson == d.lesson && v->built_step == d.step && v->built_seed == d.seed &&
+                      v->built_lang == d.lang && v->built_generation == d.generation;
+    if (same) return;
+    const bool other_exercise = v->built_lesson != d.lesson || v->built_step != d.step || v->built_seed != d.seed;
+    v->built_lesson = d.lesson;
+    v->built_step = d.step;
+    v->built_seed = d.seed;
+    v->built_lang = d.lang;
+    v->built_generation = d.generation;
+    v->instance.reset();
+    v->error.clear();
+    if (other_exercise) {
+        v->input.fill('\0');
+        v->hints_shown = 0;
+        v->last.reset();
+        set_text(&v->seed_text, d.seed);
+    }
+    if (d.lesson == nullptr || d.step >= d.lesson->steps.size() || !d.lesson->steps[d.step].exercise) return;
+    if (d.scene == nullptr || d.recording == nullptr) return;
+    Result<ExerciseInstance> ex = make_exercise(*d.lesson, d.step, d.seed, d.lang, *d.scene, *d.recording);
+    if (ex) v->instance = std::move(ex).value();
+    else v->error = ex.error().message();
+    // A language switch re-words the last verdict.
+    if (v->instance && v->last) v->last = check_answer(*v->instance, v->input.data());
+}
+
+ExerciseResult submit_answer(const ExerciseData& d, ExerciseView* v) {
+    ExerciseResult out;
+    refresh_exercise(d, v);
+    if (!v->instance) return out;
+    v->last = check_answer(*v->instance, v->input.data());
+    if (v->last->verdict == Verdict::right) out.solved = v->instance->key;
+    return out;
+}
+
+std::pair<std::size_t, std::size_t> exercise_progress(const Lesson& lesson, const std::set<std::string>& solved) {
+    std::size_t total = 0, done = 0;
+    const std::string file = std::filesystem::path(lesson.file).filename().string();
+    for (const LessonStep& s : lesson.steps) {
+        if (!s.exercise) continue;
+        ++total;
+        if (solved.count(file + "#" + s.exercise->id)) ++done;
+    }
+    return {total, done};
+}
+
+ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
+    ExerciseResult out;
+    if (d.lesson == nullptr || d.step >= d.lesson->steps.size() || !d.lesson->steps[d.step].exercise) return out;
+    refresh_exercise(d, v);
+    const Language lang = d.lang;
+    ImGui::PushID("exercise");
+    ImGui::Spacing();
+    ImGui::Separator();
+    const std::string key = v->instance ? v->instance->key : std::string();
+    const bool solved = d.solved != nullptr && !key.empty() && d.solved->count(key) > 0;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
+    ImGui::TextUnformatted(tr(lang, Text::ex_heading));
+    ImGui::PopStyleColor();
+    if (solved) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("(%s)", tr(lang, Text::ex_solved));
+    }
+    if (d.solved != nullptr) {
+        const auto [total, done] = exercise_progress(*d.lesson, *d.solved);
+        ImGui::TextDisabled("%s", format(tr(lang, Text::ex_progress), done, total).c_str());
+    }
+    if (!v->instance) {
+        WrappedText(v->error.empty() ? tr(lang, Text::ex_not_ready) : v->error);
+        ImGui::PopID();
+        return out;
+    }
+    const ExerciseInstance& ex = *v->instance;
+    WrappedText(ex.prompt);
+    ImGui::TextDisabled("%s", ex.tolerance > 0 ? format(tr(lang, Text::ex_tolerance), printed(ex.tolerance, 3, lang).c_str()).c_str()
+                                               : tr(lang, Text::ex_exact));
+    // The answer: Enter checks (the window's stepping keys are off while the field has the keyboard).
+    if (v->focus_input) {
+        ImGui::SetKeyboardFocusHere();
+        v->focus_input = false;
+    }
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    const bool enter = ImGui::InputText(tr(lang, Text::ex_answer), v->input.data(), v->input.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    const bool clicked = ImGui::Button(tr(lang, Text::ex_check));
+    if (enter || clicked) {
+        out = submit_answer(d, v);
+        if (enter) v->focus_input = true;  // keep typing after a wrong answer
+    }
+    if (v->last) {
+        const ImVec4 colour = v->last->verdict == Verdict::right ? ImVec4(0.0f, 0.62f, 0.45f, 1.0f)    // Okabe-Ito bluish green
+                              : v->last->verdict == Verdict::wrong ? ImVec4(0.84f, 0.37f, 0.0f, 1.0f)  // vermillion
+                                                                   : ImVec4(0.90f, 0.62f, 0.0f, 1.0f); // orange
+        ImGui::PushStyleColor(ImGuiCol_Text, colour);
+        WrappedText(v->last->message);
+        ImGui::PopStyleColor();
+    }
+    // Hints, one at a time.
+    for (std::size_t i = 0; i < v->hints_shown && i < ex.hints.size(); ++i) {
+        ImGui::Bullet();
+        WrappedText(ex.hints[i]);
+    }
+    ImGui::BeginDisabled(v->hints_shown >= ex.hints.size());
+    const std::string hint_label = std::string(tr(lang, Text::ex_hint)) + " (" + std::to_string(std::min(v->hints_shown, ex.hints.size())) +
+                                   "/" + std::to_string(ex.hints.size()) + ")###hint";
+    if (ImGui::Button(hint_label.c_str())) ++v->hints_shown;
+    ImGui::EndDisabled();
+    // The seed: typed (Enter) or picked by the app.
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    if (ImGui::InputText(tr(lang, Text::ex_seed), v->seed_text.data(), v->seed_text.size(),
+                         ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsDecimal)) {
+        if (const std::optional<std::uint64_t> s = read_seed(v->seed_text.data())) out.seed = *s;
+        else set_text(&v->seed_text, d.seed);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button(tr(lang, Text::ex_seed_new))) {
+        std::random_device rd;
+        out.seed = (std::uint64_t(rd()) << 32 | rd()) % 1000000 + 1;  // short enough to read out in class
+    }
+    ImGui::PopID();
+    return out;
+}
+
+void LessonExercise(LessonPlayer& player, const Session& session, AppState* state) {
+    if (!player.has_lesson()) return;
+    const Snapshot& snap = session.view();
+    ExerciseData d;
+    d.lesson = player.lesson();
+    d.step = player.step();
+    d.scene = snap.scene.get();
+    // Only once the step's own render landed (the player filled its texts from it).
+    d.recording = snap.traced && player.texts().ready ? &snap.traced->recording : nullptr;
+    d.generation = snap.generation;
+    d.lang = state->lang;
+    d.seed = state->exercise_seed;
+    d.solved = &state->solved_exercises;
+    const ExerciseResult r = ExercisePanel(d, &player.exercise);
+    if (r.solved) state->solved_exercises.insert(*r.solved);
+    if (r.seed) state->exercise_seed = *r.seed;
+}
+
+}  // namespace shadestep::ui
