@@ -194,36 +194,61 @@ TEST(LessonCorrections, Lesson10ComparesOnePixelAndLabelsEachPanelsViewer) {
     }
 }
 
-// The number of the mesh's triangles that use a position.
-int faces_at(const Mesh& mesh, std::uint32_t position) {
-    int n = 0;
+// The centroids of the mesh's polygons that use a position.
+std::vector<glm::vec3> faces_at(const Mesh& mesh, std::uint32_t position) {
+    std::vector<glm::vec3> out;
     for (const Polygon& p : mesh.polygons) {
         bool uses = false;
-        for (std::uint32_t k = 0; k < p.count; ++k) uses = uses || mesh.vertices[mesh.indices[p.first + k]].position == position;
-        n += uses ? 1 : 0;
+        glm::vec3 c(0.0f);
+        for (std::uint32_t k = 0; k < p.count; ++k) {
+            const Vertex& v = mesh.vertices[mesh.indices[p.first + k]];
+            uses = uses || v.position == position;
+            c += mesh.positions[v.position] / float(p.count);
+        }
+        if (uses) out.push_back(c);
     }
-    return n;
+    return out;
 }
 
 TEST(LessonCorrections, Lesson04ShowsAnInteriorVertexAndTheBorderApart) {
     const Lesson lesson = lesson_named("04-vertex-normals.json");
     ASSERT_GE(lesson.steps.size(), 7u);
-    // Steps 2 (mean) and 5 (exact) at the interior vertex; steps 6 (mean) and 7 (exact) at the border.
-    auto vertex1 = [&](std::size_t step, glm::vec3* normal) {
+    // Steps 2-5 at vertex 1 of polygon 10: six faces around it, on both sides in x and in z.
+    // Steps 6-7 at vertex 1 of polygon 5: three faces, all on one side (the border).
+    auto around = [&](std::size_t step, glm::vec3* at) {
         const Scene s = step_scene(lesson, step);
         const Polygon& p = s.mesh.polygons.at(*lesson.steps[step].show.polygon);
-        const Vertex& v = s.mesh.vertices[s.mesh.indices[p.first]];
-        *normal = v.normal;
-        return faces_at(s.mesh, v.position);
+        const std::uint32_t position = s.mesh.vertices[s.mesh.indices[p.first]].position;
+        *at = s.mesh.positions[position];
+        return faces_at(s.mesh, position);
     };
-    glm::vec3 mean_in, exact_in, mean_border, exact_border;
-    EXPECT_EQ(vertex1(1, &mean_in), 6) << "step 2: an interior vertex has six faces";
-    vertex1(4, &exact_in);
-    EXPECT_EQ(vertex1(5, &mean_border), 3) << "step 6: the border vertex has three faces";
-    vertex1(6, &exact_border);
-    const float gap_in = glm::length(mean_in - exact_in);
-    const float gap_border = glm::length(mean_border - exact_border);
-    EXPECT_GT(gap_border, gap_in) << "the border's gap is mostly border bias";
+    for (std::size_t step : {1u, 2u, 3u, 4u}) {
+        glm::vec3 p;
+        const std::vector<glm::vec3> faces = around(step, &p);
+        EXPECT_EQ(faces.size(), 6u) << "step " << step + 1 << ": an interior vertex";
+        auto both_sides = [&](int axis) {
+            bool below = false, above = false;
+            for (const glm::vec3& c : faces) (c[axis] < p[axis] ? below : above) = true;
+            return below && above;
+        };
+        EXPECT_TRUE(both_sides(0) && both_sides(2)) << "step " << step + 1;
+    }
+    for (std::size_t step : {5u, 6u}) {
+        glm::vec3 p;
+        const std::vector<glm::vec3> faces = around(step, &p);
+        EXPECT_EQ(faces.size(), 3u) << "step " << step + 1 << ": a border vertex";
+        bool one_side = true;
+        for (const glm::vec3& c : faces) one_side = one_side && c.z > p.z;
+        EXPECT_TRUE(one_side) << "step " << step + 1 << ": all its faces on one side";
+    }
+    // The same vertex in the steps that compare it: the mean (2, 6) and the exact normal (5, 7).
+    glm::vec3 a, b;
+    around(1, &a);
+    around(4, &b);
+    EXPECT_EQ(a, b);
+    around(5, &a);
+    around(6, &b);
+    EXPECT_EQ(a, b);
 }
 
 TEST(LessonCorrections, Lesson03PositionalLightPixelIsNotSaturated) {

@@ -475,26 +475,27 @@ std::optional<double> parse_answer(std::string_view typed) {
         negative = typed[i] == '-';
         ++i;
     }
-    double value = 0, scale = 1;
-    bool digits = false, mark = false;
+    // The digits as one integer and the number of decimals: 0,726 = 726 / 10^3, correctly rounded
+    // (both exact in double), so "0,726" and "0.726" read as the literal 0.726 does.
+    std::uint64_t mantissa = 0;
+    int decimals = 0, digits = 0;
+    bool mark = false;
     for (; i < n; ++i) {
         const char c = typed[i];
         if (c >= '0' && c <= '9') {
-            digits = true;
-            if (mark) {
-                scale /= 10;
-                value += (c - '0') * scale;
-            } else {
-                value = value * 10 + (c - '0');
-            }
+            if (++digits > 15) return std::nullopt;  // beyond any value an exercise asks for
+            mantissa = mantissa * 10 + std::uint64_t(c - '0');
+            if (mark) ++decimals;
         } else if ((c == '.' || c == ',') && !mark) {
             mark = true;
         } else {
             return std::nullopt;
         }
-        if (value > 1e12) return std::nullopt;
     }
-    if (!digits) return std::nullopt;
+    if (digits == 0) return std::nullopt;
+    double scale = 1;
+    for (int k = 0; k < decimals; ++k) scale *= 10;
+    const double value = double(mantissa) / scale;
     return negative ? -value : value;
 }
 

@@ -602,7 +602,7 @@ Claim read_claim(const Node& n, const Viewport& vp) {
         case ClaimQuantity::material_specular:
         case ClaimQuantity::light_position_world: numbers(4, 4, false, 0, 0, "an array of 4 numbers"); break;
         case ClaimQuantity::rgba8: numbers(3, 4, true, 0, 255, "[r, g, b] or [r, g, b, a], each in [0, 255]"); break;
-        case ClaimQuantity::gl_version: numbers(2, 2, true, 1, 9, "[major, minor]"); break;
+        case ClaimQuantity::gl_version: numbers(2, 2, true, 0, 9, "[major, minor]"); break;
     }
     if (auto v = f.get("feature")) {
         if (c.quantity != ClaimQuantity::gl_version) v->fail("only a \"gl_version\" claim takes \"feature\"");
