@@ -3,6 +3,7 @@
 // Enter, in both languages and with both decimal separators; the verdict read back from the
 // screen; the solved exercise kept in the state file and read back; the stepping keys untouched
 // while the field has the keyboard.
+#include "png.hpp"
 #include "shadestep/exercise.hpp"
 #include "shadestep/lesson.hpp"
 #include "shadestep/ui/app_state.hpp"
@@ -137,6 +138,10 @@ TEST_F(ExercisePanelHeadless, RightWrongAndMalformedAnswersTypedInBothLanguages)
             EXPECT_EQ(player.exercise.last->verdict, Verdict::right) << mark;
             EXPECT_NE(log.find(pt ? "Certo" : "Right"), std::string::npos);
         }
+        // A picture of the panel with its verdict and every hint open, to look at.
+        player.exercise.hints_shown = now.hints.size();
+        const Framebuffer shot = HeadlessSuite::frames(session, state, cache, 2, &player, kW, kH);
+        EXPECT_TRUE(io::write_png(testing::out_dir() / (pt ? "exercise-panel-pt.png" : "exercise-panel-en.png"), shot).ok());
     }
     EXPECT_EQ(state.step, step) << "Enter and Backspace in the field do not move the lesson";
     EXPECT_EQ(player.step(), 1u);
