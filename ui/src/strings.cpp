@@ -59,8 +59,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::control_method, "método###method", "method###method"},
     {T::method_items, "constante (flat)\0Gouraud\0Phong\0cor (posição)\0", "flat\0Gouraud\0Phong\0colour (position)\0"},
     {T::control_model, "modelo###model", "model###model"},
-    {T::model_items, "função fixa do OpenGL\0shader GLSL da aula\0shader da aula, limitado\0",
-     "OpenGL fixed function\0deck GLSL shader\0deck shader, clamped\0"},
+    {T::model_items, "função fixa do OpenGL\0shader GLSL da aula\0shader da aula, limitado\0Phong original, V·R (sem OpenGL)\0",
+     "OpenGL fixed function\0deck GLSL shader\0deck shader, clamped\0Phong's original V·R (no OpenGL)\0"},
     {T::light_position_world, "Posição da luz 0 (mundo)", "Light 0 position (world)"},
     {T::light_position_eye, "Posição da luz 0 (olho)", "Light 0 position (eye)"},
     {T::control_directional, "direcional (w = 0)###directional", "directional (w = 0)###directional"},
@@ -289,6 +289,19 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "keyboard on the panels' widgets (arrows move and change, Space activates, Esc backs out) / back to stepping"},
     {T::key_mouse, "a roda dá zoom, arrastar move, clicar num pixel vai ao seu passo",
      "wheel zooms, drag pans, click a pixel to jump to its step"},
+    // Issue 15: the exercise in the lesson panel.
+    {T::ex_heading, "Exercício", "Exercise"},
+    {T::ex_solved, "resolvido", "solved"},
+    {T::ex_seed, "Semente", "Seed"},
+    {T::ex_seed_new, "Outra semente", "Another seed"},
+    {T::ex_answer, "Resposta", "Answer"},
+    {T::ex_check, "Conferir", "Check"},
+    {T::ex_hint, "Dica", "Hint"},
+    {T::ex_no_more_hints, "sem mais dicas", "no more hints"},
+    {T::ex_tolerance, "tolerância ±%s", "tolerance ±%s"},
+    {T::ex_exact, "valor exato", "exact value"},
+    {T::ex_progress, "%zu de %zu exercícios desta lição resolvidos", "%zu of %zu exercises of this lesson solved"},
+    {T::ex_not_ready, "O exercício espera a renderização do passo.", "The exercise waits for the step's render."},
 }};
 
 constexpr bool in_enum_order() {
