@@ -70,53 +70,40 @@ TEST(Export, OneLessonWritesEveryFile) {
         const auto json = nlohmann::json::parse(slurp(dir / (std::string(base) + "-trace.json")));
         EXPECT_TRUE(json.contains("pixels"));
         EXPECT_NE(index.find(std::string("01-illumination/") + base + "-render.png"), std::string::npos);
-        // The visualizer's own figures of the step, drawn headless at exactly the asked size.
-        for (const char* fig : {"stage", "compare", "profile"}) {
-            const std::string name = std::string(base) + "-" + fig + ".png";
-            auto f = shadestep::io::read_png(dir / name);
-            ASSERT_TRUE(f.ok()) << name;
-            EXPECT_EQ(f->width, 640) << name;
-            EXPECT_EQ(f->height, 480) << name;
-            std::set<std::uint32_t> colours;
-            for (const auto& c : f->color) colours.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
-            EXPECT_GT(colours.size(), 20u) << name << ": a blank figure";
-            EXPECT_NE(index.find(std::string("01-illumination/") + name), std::string::npos) << name;
-        }
+        // The step's figures (lesson 01 names none: the default, a stage), at exactly the asked size.
+        const std::string name = std::string(base) + "-stage";
+        auto f = shadestep::io::read_png(dir / (name + ".png"));
+        ASSERT_TRUE(f.ok()) << name;
+        EXPECT_EQ(f->width, 640) << name;
+        EXPECT_EQ(f->height, 480) << name;
+        std::set<std::uint32_t> colours;
+        for (const auto& c : f->color) colours.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+        EXPECT_GT(colours.size(), 20u) << name << ": a blank figure";
+        EXPECT_TRUE(fs::exists(dir / (name + ".svg"))) << name;
+        EXPECT_TRUE(fs::exists(dir / (name + ".pdf"))) << name;
+        EXPECT_NE(index.find(std::string("01-illumination/") + name + ".svg"), std::string::npos) << name;
+        EXPECT_NE(index.find(std::string("01-illumination/") + name + ".pdf"), std::string::npos) << name;
     }
     // Captions in the asked language.
-    EXPECT_NE(index.find("Annotated stage: the polygon with its vertices 1, 2, 3"), std::string::npos);
-    EXPECT_NE(index.find("Intensity profile (Mach bands)"), std::string::npos);
-    EXPECT_EQ(index.find("Estágio anotado"), std::string::npos);
-    EXPECT_NE(r.err.find("1 lessons in"), std::string::npos) << r.err;  // the timing line
+    EXPECT_NE(index.find("The pixel grid with polygon 1 2 3"), std::string::npos);
+    EXPECT_EQ(index.find("A grade de pixels"), std::string::npos);
+    EXPECT_TRUE(fs::exists(out / "figures.tex"));
+    EXPECT_NE(r.err.find("1 lessons, "), std::string::npos) << r.err;  // the timing line
 }
 
-TEST(Export, ScaleEnlargesTheFiguresText) {
-    // --scale is the UI font scale of the figures: at 2 the caption line is twice as tall.
-    auto caption_rows = [](const fs::path& png) {
-        auto img = shadestep::io::read_png(png);
-        EXPECT_TRUE(img.ok()) << png;
-        if (!img.ok()) return 0;
-        // Rows from the top until the first row without the caption's blue ink, after some ink.
-        int rows = 0;
-        bool seen = false;
-        for (int y = img->height - 1; y >= 0; --y) {
-            bool ink = false;
-            for (int x = 0; x < img->width / 2; ++x) {
-                const auto c = img->at(x, y);
-                ink |= c.b > 120 && c.r < 90 && c.g < 130;  // the heading accent (0, 64, 179)
-            }
-            if (ink) seen = true, ++rows;
-            else if (seen) break;
-        }
-        return rows;
-    };
-    const fs::path a = temp_dir("scale1"), b = temp_dir("scale2");
-    ASSERT_EQ(run("export " + kLessons + "/06-gouraud-scanline.json --out " + a.string() + " --size 800x600 --no-deck-figures").code, 0);
-    ASSERT_EQ(run("export " + kLessons + "/06-gouraud-scanline.json --out " + b.string() + " --size 800x600 --scale 2 --no-deck-figures").code, 0);
-    const int r1 = caption_rows(a / "06-gouraud-scanline" / "step-01-stage.png");
-    const int r2 = caption_rows(b / "06-gouraud-scanline" / "step-01-stage.png");
-    EXPECT_GE(r1, 8);
-    EXPECT_GE(r2, r1 * 3 / 2) << r1 << " rows at scale 1, " << r2 << " at scale 2";
+TEST(Export, SizeNamesAndFormats) {
+    // --size column and one format: only that format, at the column's size.
+    const fs::path out = temp_dir("column");
+    ASSERT_EQ(run("export " + kLessons + "/06-gouraud-scanline.json --out " + out.string() +
+                  " --size column --format png --no-deck-figures").code, 0);
+    auto f = shadestep::io::read_png(out / "06-gouraud-scanline" / "step-01-stage.png");
+    ASSERT_TRUE(f.ok());
+    EXPECT_EQ(f->width, 960);
+    EXPECT_EQ(f->height, 720);
+    EXPECT_FALSE(fs::exists(out / "06-gouraud-scanline" / "step-01-stage.svg"));
+    EXPECT_FALSE(fs::exists(out / "06-gouraud-scanline" / "step-01-stage.pdf"));
+    EXPECT_EQ(run("export --out " + out.string() + " --format svg,gif").code, 2);
+    EXPECT_EQ(run("export --out " + out.string() + " --size 12:7").code, 2);
 }
 
 TEST(Export, TraceAgreesWithShadestepTrace) {
@@ -129,7 +116,7 @@ TEST(Export, TraceAgreesWithShadestepTrace) {
     ASSERT_TRUE(stage.ok());
     EXPECT_EQ(stage->width, 1920);
     EXPECT_EQ(stage->height, 1080);
-    EXPECT_NE(slurp(out / "index.html").find("Estágio anotado"), std::string::npos);
+    EXPECT_NE(slurp(out / "index.html").find("A grade de pixels"), std::string::npos);
     const Out t = run("trace " + kLessons + "/scenes/deck-triangle.json --method phong --pixel 8,4");
     ASSERT_EQ(t.code, 0) << t.err;
     const auto traced = nlohmann::json::parse(t.out);

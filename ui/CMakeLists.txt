@@ -3,6 +3,22 @@
 # for its GL backend (app/view: OpenGL 3 via GLFW; app/headless_ui: OpenGL 2 via OSMesa).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev 1.86 (imported: SYSTEM includes)
 
+# shadestep_figures: the lesson figures drawn on a small Canvas interface (ui/figures; no ImGui),
+# with the profile maths they plot (src/profile.cpp has no ImGui either). Issue 13.
+add_library(shadestep_figures STATIC
+  figures/canvas.cpp
+  figures/common.cpp
+  figures/words.cpp
+  figures/figures.cpp
+  figures/stage_figure.cpp
+  figures/vectors_figure.cpp
+  figures/wireframe_figure.cpp
+  figures/plot_figures.cpp
+  figures/compare_figure.cpp
+  src/profile.cpp)
+target_include_directories(shadestep_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(shadestep_figures PUBLIC shadestep_core PRIVATE shadestep_warnings)
+
 add_library(shadestep_ui STATIC
   src/scene_doc.cpp
   src/session.cpp
@@ -10,7 +26,6 @@ add_library(shadestep_ui STATIC
   src/stage.cpp
   src/formulas.cpp
   src/inspector.cpp
-  src/profile.cpp
   src/compare_panel.cpp
   src/mach_panel.cpp
   src/controls_panel.cpp
@@ -22,7 +37,7 @@ add_library(shadestep_ui STATIC
   src/strings.cpp)
 target_include_directories(shadestep_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(shadestep_ui
-  PUBLIC shadestep_core shadestep_io PkgConfig::IMGUI nlohmann_json::nlohmann_json
+  PUBLIC shadestep_core shadestep_figures shadestep_io PkgConfig::IMGUI nlohmann_json::nlohmann_json
   PRIVATE shadestep_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(shadestep_ui PUBLIC Threads::Threads)

@@ -6,10 +6,8 @@
 
 #include "shadestep/compare.hpp"
 #include "shadestep/gl/gl_render.hpp"
-#include "shadestep/headless_ui/headless_ui.hpp"
-#include "shadestep/ui/lesson_panel.hpp"
-#include "shadestep/ui/theme.hpp"
-#include "shadestep/ui/workspace.hpp"
+#include "figure_file.hpp"
+#include "figures/figures.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
 
@@ -168,38 +166,106 @@ std::optional<Method> core_twin(gl::GlMethod m, Scene* scene) {
     return std::nullopt;
 }
 
-// The figures drawn by the visualizer's own panels (app/headless_ui: OSMesa + ImGui's OpenGL 2
-// backend) for the step the player shows.
-struct FigureSpec {
-    ui::Figure figure;
-    const char* suffix;  // step-NN-<suffix>.png
-    const char* alt_en;
-    const char* alt_pt;
-};
-constexpr FigureSpec kFigures[] = {
-    {ui::Figure::stage, "stage", "Annotated stage: the polygon with its vertices 1, 2, 3, the scanline with points 4 and 5, pixel p.",
-     "Estágio anotado: o polígono com os vértices 1, 2, 3, a scanline com os pontos 4 e 5, o pixel p."},
-    {ui::Figure::compare, "compare", "Flat, Gouraud and Phong side by side, with OpenGL's image and its difference when available.",
-     "Flat, Gouraud e Phong lado a lado, com a imagem do OpenGL e a diferença quando disponível."},
-    {ui::Figure::profile, "profile",
-     "Intensity profile (Mach bands): flat, Gouraud and Phong along the row, the first derivative, the polygon edges and the perceived brightness.",
-     "Perfil de intensidade (bandas de Mach): flat, Gouraud e Phong ao longo da linha, a primeira derivada, as arestas dos polígonos e o brilho percebido."},
-};
+// OpenGL's image of a scene for the compare figure (its twin method; Phong compared with the
+// deck's GLSL shader as `shadestep compare` does). None when the method has no twin.
+fig::ReferenceFn gl_reference() {
+    return [](const Scene& scene) -> std::optional<fig::Reference> {
+        Scene s = scene;
+        if (s.shading.method == Method::phong && s.shading.lighting == LightingForm::fixed_function) return std::nullopt;
+        Result<gl::GlMethod> twin = gl::gl_method_for(s);
+        if (!twin) return std::nullopt;
+        Result<Framebuffer> img = gl::gl_render(s, *twin);
+        if (!img) return std::nullopt;
+        return fig::Reference{std::move(*img), gl::to_string(*twin)};
+    };
+}
 
-Result<Framebuffer> figure_image(headless_ui::HeadlessUi& hui, const FigureSpec& spec, ui::Session& session, ui::AppState* state,
-                                 ui::WorkspaceCache* cache, const std::string& caption, int w, int h) {
-    // One image reaches the GPU per frame, and a new layout settles in a frame: draw until every
-    // image is there, then once more.
-    Result<Framebuffer> last = InputError{"", "", "no frame"};
-    for (int frame = 0, settled = 0; frame < 16 && settled < 2; ++frame) {
-        last = hui.frame(w, h, [&] { ui::FigureFrame(spec.figure, session, state, hui.textures(), cache, caption); });
-        if (!last) return last;
-        if (ui::figure_ready(session, *cache)) ++settled;
+Lesson single_step_lesson_for(const Scene& scene, const Focus& focus, Method method) {
+    Scene s = scene;
+    s.shading.method = method;
+    return fig::single_step_lesson(s, focus, method);
+}
+
+std::string tex_escape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+            case '&': case '%': case '$': case '#': case '_': case '{': case '}': out += '\\'; out += c; break;
+            case '~': out += "\\textasciitilde{}"; break;
+            case '^': out += "\\textasciicircum{}"; break;
+            case '\\': out += "\\textbackslash{}"; break;
+            default: out += c;
+        }
     }
-    return last;
+    return out;
+}
+
+// What each figure kind shows, for captions and alt texts.
+std::string figure_caption(FigureKind k, Language lang) {
+    const bool pt = lang == Language::pt;
+    switch (k) {
+        case FigureKind::stage: return pt ? "A grade de pixels com o polígono 1 2 3, a scanline com os pontos 4 e 5, o pixel p e os valores do passo."
+                                          : "The pixel grid with polygon 1 2 3, the scanline with points 4 and 5, pixel p and the step's values.";
+        case FigureKind::wireframe: return pt ? "(a) wireframe: as arestas da malha." : "(a) wireframe: the mesh's edges.";
+        case FigureKind::vectors: return pt ? "Os vetores N, L, V e H no ponto do passo, com N.L, N.H e cada termo do modelo."
+                                            : "The vectors N, L, V and H at the step's point, with N.L, N.H and each term of the model.";
+        case FigureKind::profile: return pt ? "Perfil de intensidade ao longo da linha do passo e a sua derivada."
+                                            : "The intensity profile along the step's line and its derivative.";
+        case FigureKind::compare: return pt ? "Flat, Gouraud, Phong e OpenGL lado a lado, e a diferença ampliada."
+                                            : "Flat, Gouraud, Phong and OpenGL side by side, and the difference amplified.";
+        case FigureKind::mach_ramp: return pt ? "Bandas de Mach: a rampa do deck." : "Mach bands: the deck's ramp.";
+        case FigureKind::mach_staircase: return pt ? "Bandas de Mach: a escada do deck." : "Mach bands: the deck's staircase.";
+    }
+    return "";
 }
 
 }  // namespace
+
+int run_figure(const FigureOptions& opt) {
+    // 1. The output: a known extension in a writable folder, before anything is drawn.
+    figure::Format format;
+    if (!figure::format_from_path(opt.out, &format))
+        return fail("figure: -o " + opt.out.string() + ": the extension must be .svg, .pdf or .png");
+    const fs::path folder = opt.out.has_parent_path() ? opt.out.parent_path() : fs::path(".");
+    if (Result<bool> w = io::check_writable_dir(folder); !w) return fail(w.error().message());
+    // 2. The scene, the method, the focus.
+    Result<Scene> scene = load_scene(opt.scene);
+    if (!scene) return fail(scene.error().message());
+    const Method method = opt.method.value_or(scene->shading.method);
+    const Viewport& vp = scene->viewport;
+    const Focus& f = opt.focus;
+    if (f.kind == FocusKind::pixel && (f.x < vp.x || f.x >= vp.x + vp.width || f.y < vp.y || f.y >= vp.y + vp.height))
+        return fail("figure: --pixel " + std::to_string(f.x) + "," + std::to_string(f.y) + " is outside the " + std::to_string(vp.width) +
+                    "x" + std::to_string(vp.height) + " viewport");
+    if (f.kind == FocusKind::scanline && (f.y < vp.y || f.y >= vp.y + vp.height))
+        return fail("figure: --scanline " + std::to_string(f.y) + " is outside the viewport (rows " + std::to_string(vp.y) + ".." +
+                    std::to_string(vp.y + vp.height - 1) + ")");
+    if (f.kind == FocusKind::polygon && *f.polygon >= scene->mesh.polygons.size())
+        return fail("figure: --polygon " + std::to_string(*f.polygon) + " does not exist (the mesh has " +
+                    std::to_string(scene->mesh.polygons.size()) + ")");
+    if (opt.kind == FigureKind::vectors && f.kind == FocusKind::none)
+        return fail("figure: --kind vectors needs --pixel X,Y or --polygon K (the point whose vectors it draws)");
+    const Lesson lesson = single_step_lesson_for(*scene, f, method);
+    Result<StepRender> r = render_step(lesson, 0);
+    if (!r) return fail(r.error().message());
+    if (f.kind != FocusKind::none && r->traced.recording.empty())
+        return fail("figure: no polygon covers the asked " + std::string(f.kind == FocusKind::pixel ? "pixel" : f.kind == FocusKind::scanline ? "scanline" : "polygon") +
+                    " (it draws nothing there)");
+    // 3. Draw, then write atomically.
+    fig::FigureInput in;
+    in.lesson = &lesson;
+    in.render = &*r;
+    in.lang = opt.lang;
+    in.reference = gl_reference();
+    in.title = opt.title;
+    Result<std::string> bytes = figure::render_figure(format, opt.size, opt.title.empty() ? scene->name : opt.title,
+                                                      [&](fig::Canvas& c) { return fig::draw_figure(c, opt.kind, in, opt.size); });
+    if (!bytes) return fail(bytes.error().message());
+    if (Result<bool> w = io::write_file_atomic(opt.out, *bytes); !w) return fail(w.error().message());
+    std::cout << "wrote " << opt.out.string() << " (" << to_string(opt.kind) << ", " << to_string(method) << ", "
+              << opt.size.width << "x" << opt.size.height << ")\n";
+    return 0;
+}
 
 std::vector<fs::path> default_lessons(const fs::path& lessons_dir) {
     std::vector<fs::path> out;
@@ -226,9 +292,6 @@ int run_export(const ExportOptions& opt) {
         if (!l) return fail(l.error().message());
         lessons.push_back(std::move(*l));
     }
-    // The headless UI context, before anything is drawn: without OSMesa the export stops here.
-    Result<std::unique_ptr<headless_ui::HeadlessUi>> hui = headless_ui::HeadlessUi::create(opt.width, opt.height);
-    if (!hui) return fail("cannot draw the figures headless: " + hui.error().message());
     const Language lang = opt.lang;
     const bool pt = lang == Language::pt;
     Writer w{opt.out, {}};
@@ -287,23 +350,15 @@ int run_export(const ExportOptions& opt) {
         }
     }
 
-    // 3. Each lesson step: its render, the trace of what it shows, the visualizer's figures of it
-    // (stage, compare, profile), its narrative.
-    ui::AppState state;
-    state.presentation = true;  // the light, high-contrast theme reads on a slide
-    state.scale = opt.scale;
-    state.lang = lang;
-    state.panels.toolbar = state.panels.controls = false;
-    ui::apply_theme(state.presentation, state.scale);
-    {
-        ui::FontOptions fo;
-        fo.scale = state.scale;
-        if (const std::string warning = (*hui)->set_fonts(fo); !warning.empty()) std::cerr << "shadestep: export: " << warning << "\n";
-    }
-    ui::Session session(headless_ui::gl_reference_renderer());
-    ui::LessonPlayer player;
+    // 3. Each lesson step: its render, the trace of what it shows, the figures it asks for (or
+    // the default by step kind) in every asked format, its narrative.
+    std::ostringstream tex;
+    tex << "% shadestep: the lesson figures for LaTeX and Beamer (\\usepackage{graphicx}); paths relative to this file.\n";
     const auto t_start = std::chrono::steady_clock::now();
     std::vector<double> lesson_seconds;
+    const fig::ReferenceFn reference = gl_reference();
+    std::size_t figure_files = 0;
+    const auto in_formats = [&](figure::Format f) { return std::find(opt.formats.begin(), opt.formats.end(), f) != opt.formats.end(); };
     for (std::size_t li = 0; li < lessons.size(); ++li) {
         const Lesson& lesson = lessons[li];
         const std::string stem = files[li].stem().string();
@@ -312,8 +367,7 @@ int run_export(const ExportOptions& opt) {
                   << lesson.steps.size() << " steps\n";
         html << "<h2 id=\"" << html_escape(stem) << "\">" << html_escape(lesson.title.in(lang)) << "</h2>\n";
         if (!lesson.summary.in(lang).empty()) html << html_paragraphs(lesson.summary.in(lang)) << "\n";
-        if (Result<bool> opened = player.open(files[li], 0, session, &state); !opened) return fail(opened.error().message());
-        ui::WorkspaceCache cache;
+        tex << "\n% " << stem << ": " << lesson.title.in(lang) << "\n";
         for (std::size_t si = 0; si < lesson.steps.size(); ++si) {
             const LessonStep& step = lesson.steps[si];
             Result<StepRender> r = render_step(lesson, si);
@@ -325,10 +379,11 @@ int run_export(const ExportOptions& opt) {
             const fs::path dir = stem;
             const std::string png = std::string(base) + "-render.png", csv = std::string(base) + "-trace.csv",
                               json = std::string(base) + "-trace.json";
-            w.png(dir / png, enlarge(r->traced.image, opt.width, opt.height));
+            w.png(dir / png, enlarge(r->traced.image, int(opt.size.width), int(opt.size.height)));
             w.write(dir / csv, io::trace_to_csv(r->traced.recording));
             w.write(dir / json, io::trace_to_json(r->traced.recording, r->scene.name));
             if (!w.error.empty()) return fail(w.error);
+            const std::string step_title = lesson.title.in(lang) + " — " + std::to_string(si + 1) + ". " + step.title.in(lang);
             html << "<h3>" << (si + 1) << ". " << html_escape(step.title.in(lang)) << "</h3>\n"
                  << "<figure><img src=\"" << html_escape(stem) << "/" << png << "\" alt=\""
                  << html_escape(step.title.in(lang)) << "\"><figcaption>" << html_paragraphs(*text)
@@ -336,20 +391,41 @@ int run_export(const ExportOptions& opt) {
                  << "\">trace CSV</a><a href=\"" << html_escape(stem) << "/" << json << "\">trace JSON</a> <code>"
                  << to_string(r->scene.shading.method) << "</code></p>\n";
 
-            // The visualizer's figures of this step, as the lesson panel shows it.
-            if (!player.go_to(si, session, &state)) return fail(player.message);
-            session.wait_idle();
-            player.update(session, &state);
-            const std::string step_caption = lesson.title.in(lang) + " - " + std::to_string(si + 1) + ". " +
-                                             (player.texts().ready ? player.texts().title : step.title.in(lang));
-            for (const FigureSpec& spec : kFigures) {
-                Result<Framebuffer> fig = figure_image(**hui, spec, session, &state, &cache, step_caption, opt.width, opt.height);
-                if (!fig) return fail(stem + " step " + std::to_string(si + 1) + ": " + fig.error().message());
-                const std::string name = std::string(base) + "-" + spec.suffix + ".png";
-                if (!w.png(dir / name, *fig)) return fail(w.error);
-                html << "<figure><img src=\"" << html_escape(stem) << "/" << name << "\" alt=\""
-                     << html_escape(pt ? spec.alt_pt : spec.alt_en) << "\"><figcaption>" << html_escape(pt ? spec.alt_pt : spec.alt_en)
-                     << "</figcaption></figure>\n";
+            // The step's figures, drawn from its recording in every asked format.
+            fig::FigureInput in;
+            in.lesson = &lesson;
+            in.step = si;
+            in.render = &*r;
+            in.lang = lang;
+            in.reference = reference;
+            in.title = step.title.in(lang);
+            for (FigureKind kind : fig::step_figures(step)) {
+                const std::string name = std::string(base) + "-" + fig::figure_name(kind);
+                for (figure::Format f : opt.formats) {
+                    Result<std::string> bytes =
+                        figure::render_figure(f, opt.size, step_title, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt.size); });
+                    if (!bytes) return fail(bytes.error().message());
+                    if (!w.write(dir / (name + "." + figure::to_string(f)), *bytes)) return fail(w.error);
+                    ++figure_files;
+                }
+                const bool has = in_formats(figure::Format::svg);
+                const std::string shown = name + "." + (has ? "svg" : in_formats(figure::Format::png) ? "png" : "pdf");
+                const std::string cap = figure_caption(kind, lang);
+                html << "<figure>";
+                if (has || in_formats(figure::Format::png))
+                    html << "<img src=\"" << html_escape(stem) << "/" << shown << "\" alt=\"" << html_escape(cap) << "\">";
+                html << "<figcaption>" << html_escape(cap) << " <span class=\"files\">";
+                for (figure::Format f : opt.formats)
+                    html << "<a href=\"" << html_escape(stem) << "/" << name << "." << figure::to_string(f) << "\">"
+                         << figure::to_string(f) << "</a>";
+                html << "</span></figcaption></figure>\n";
+                if (in_formats(figure::Format::pdf) || in_formats(figure::Format::png)) {
+                    tex << "\\begin{figure}[htbp]\n  \\centering\n  \\includegraphics[width=\\linewidth]{" << stem << "/" << name << "."
+                        << (in_formats(figure::Format::pdf) ? "pdf" : "png") << "}\n  \\caption{" << tex_escape(step_title) << ": "
+                        << tex_escape(cap) << "}\n  \\label{fig:" << stem << "-" << base << "-" << fig::figure_name(kind) << "}\n\\end{figure}\n";
+                } else {
+                    tex << "% " << stem << "/" << name << ".svg: SVG only (\\includesvg from the svg package, or export --format pdf)\n";
+                }
             }
             for (const Question& q : step.questions)
                 html << "<details><summary>" << html_escape(q.prompt.in(lang)) << "</summary>"
@@ -362,13 +438,14 @@ int run_export(const ExportOptions& opt) {
         times.precision(2);
         times << std::fixed;
         for (std::size_t i = 0; i < lesson_seconds.size(); ++i) times << (i ? ", " : "") << lesson_seconds[i];
-        std::cerr << "shadestep: export: " << lessons.size() << " lessons in " << std::fixed
+        std::cerr << "shadestep: export: " << lessons.size() << " lessons, " << figure_files << " figure files in " << std::fixed
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count() << " s (per lesson: "
                   << times.str() << " s)\n";
     }
+    if (!w.write("figures.tex", tex.str())) return fail(w.error);
     html << "</body>\n</html>\n";
     if (!w.write("index.html", html.str())) return fail(w.error);
-    std::cout << "wrote " << (opt.out / "index.html").string() << " (" << lessons.size() << " lessons"
+    std::cout << "wrote " << (opt.out / "index.html").string() << " and figures.tex (" << lessons.size() << " lessons"
               << (opt.deck_figures ? ", the deck's figures in deck/" : "") << ")\n";
     return 0;
 }

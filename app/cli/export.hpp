@@ -2,9 +2,13 @@
 // own figures reproduced with real OpenGL, and an index.html that shows them with their captions.
 #pragma once
 
+#include "figure_file.hpp"
+#include "figures/figures.hpp"
+
 #include "shadestep/lesson.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,8 +18,8 @@ struct ExportOptions {
     std::vector<std::filesystem::path> lessons;  // lesson files; empty: every lesson in lessons_dir
     std::filesystem::path lessons_dir;           // the lesson folder (default set, and lessons/scenes for the deck's figures)
     std::filesystem::path out;                   // the output folder (created if missing)
-    int width = 1920, height = 1080;             // figure size (slides)
-    float scale = 1.0f;                          // text scale of the figures' UI (1 to 3)
+    fig::FigureSize size;                        // figure size (default 16:9, 1920 x 1080, a slide)
+    std::vector<figure::Format> formats{figure::Format::svg, figure::Format::pdf, figure::Format::png};
     Language lang = Language::pt;                // captions and narrative
     bool deck_figures = true;                    // also write deck/ (the slides' own figures)
 };
@@ -24,6 +28,19 @@ struct ExportOptions {
 // rendered; then one progress line per lesson on stderr. Every file is written atomically.
 // Returns the process exit code (0, or 2 with one line on stderr for bad input).
 int run_export(const ExportOptions& options);
+
+// `shadestep figure`: one figure of a lecturer's own scene.
+struct FigureOptions {
+    std::filesystem::path scene;
+    FigureKind kind = FigureKind::stage;
+    Focus focus;                       // none, pixel, scanline or polygon
+    std::optional<Method> method;      // default: the scene's
+    Language lang = Language::pt;
+    fig::FigureSize size;
+    std::filesystem::path out;         // .svg, .pdf or .png
+    std::string title;                 // "" : none
+};
+int run_figure(const FigureOptions& options);
 
 // The default lesson set: lessons_dir/*.json in name order (the teaching order).
 std::vector<std::filesystem::path> default_lessons(const std::filesystem::path& lessons_dir);

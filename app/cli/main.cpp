@@ -21,6 +21,8 @@
 #include <unistd.h>
 #include <optional>
 #include <regex>
+#include <sstream>
+#include <algorithm>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -315,15 +317,30 @@ int main(int argc, char** argv) {
     CLI::App* export_cmd = app.add_subcommand(
         "export", "Write every lesson step's figures and traces, the deck's own figures, and an index.html (headless)");
     std::vector<std::string> export_lessons;
-    std::string export_out, export_size = "1920x1080", export_lang = "pt";
-    float export_scale = 1.0f;
+    std::string export_out, export_size = "16:9", export_lang = "pt", export_format = "svg,pdf,png";
     bool no_deck = false;
     export_cmd->add_option("lessons", export_lessons, "lesson files (default: every lesson in lessons/)");
     export_cmd->add_option("--out", export_out, "output folder (created if missing)")->required();
-    export_cmd->add_option("--size", export_size, "figure size WxH (default 1920x1080, slide size)");
-    export_cmd->add_option("--scale", export_scale, "UI font scale of the stage / compare / profile figures, 1 to 3 (default 1)");
+    export_cmd->add_option("--size", export_size, "figure size: 16:9 (1920x1080, default), 4:3 (1440x1080), column (a handout column) or WxH");
+    export_cmd->add_option("--format", export_format, "figure formats, comma-separated: svg, pdf, png (default all three)");
     export_cmd->add_option("--lang", export_lang, "pt (Brazilian Portuguese, the deck's language) | en");
     export_cmd->add_flag("--no-deck-figures", no_deck, "leave out the deck's own figures (deck/)");
+
+    CLI::App* figure_cmd = app.add_subcommand(
+        "figure", "Draw one lesson figure of your own scene (stage, wireframe, vectors, profile, compare) as SVG, PDF or PNG");
+    std::string fig_scene, fig_kind = "stage", fig_pixel, fig_method, fig_lang = "pt", fig_size = "16:9", fig_out, fig_title;
+    int fig_scanline = -1;
+    long long fig_polygon = -1;
+    figure_cmd->add_option("scene", fig_scene, "scene file (JSON)")->required();
+    figure_cmd->add_option("--kind", fig_kind, "stage | wireframe | vectors | profile | compare | mach-ramp | mach-staircase (default stage)");
+    figure_cmd->add_option("--pixel", fig_pixel, "X,Y: the pixel p (window coordinates, origin bottom-left)");
+    figure_cmd->add_option("--scanline", fig_scanline, "row Y: the scanline");
+    figure_cmd->add_option("--polygon", fig_polygon, "polygon index K (0-based)");
+    figure_cmd->add_option("--method", fig_method, "flat | gouraud | phong | color (default: the scene's)");
+    figure_cmd->add_option("--lang", fig_lang, "pt | en (every word and number: decimal comma in pt)");
+    figure_cmd->add_option("--size", fig_size, "16:9 (default) | 4:3 | column | WxH");
+    figure_cmd->add_option("--title", fig_title, "a title line at the top (default: none)");
+    figure_cmd->add_option("-o,--output", fig_out, "FIG.svg, FIG.pdf or FIG.png (the extension picks the format; written atomically)")->required();
 
     try {
         app.parse(argc, argv);
@@ -338,24 +355,64 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return run_render(scene_path, ov, lim, out_png);
     if (trace_cmd->parsed()) return run_trace(scene_path, ov, lim, targs);
     if (compare_cmd->parsed()) return run_compare(scene_path, ov, lim, diff_png);
+    auto parse_lang = [](const std::string& l, Language* out) {
+        if (l == "pt") return *out = Language::pt, true;
+        if (l == "en") return *out = Language::en, true;
+        return false;
+    };
     if (export_cmd->parsed()) {
         cli::ExportOptions eo;
         for (const std::string& l : export_lessons) eo.lessons.emplace_back(l);
         eo.lessons_dir = find_lessons_dir();
         eo.out = export_out;
-        SceneOverrides size_only;
-        size_only.size = export_size;
-        Scene probe;
-        if (auto e = size_only.apply(probe)) return fail(*e);
-        eo.width = probe.viewport.width;
-        eo.height = probe.viewport.height;
-        if (!(export_scale >= 1.0f && export_scale <= 3.0f)) return fail("export: --scale must be between 1 and 3");
-        eo.scale = export_scale;
-        if (export_lang == "pt") eo.lang = Language::pt;
-        else if (export_lang == "en") eo.lang = Language::en;
-        else return fail("export: --lang must be pt or en, got '" + export_lang + "'");
+        Result<fig::FigureSize> size = fig::parse_figure_size(export_size);
+        if (!size) return fail("export: --size " + size.error().reason);
+        eo.size = *size;
+        eo.formats.clear();
+        std::stringstream list(export_format);
+        for (std::string item; std::getline(list, item, ',');) {
+            figure::Format f;
+            if (!figure::parse_format(item, &f)) return fail("export: --format '" + export_format + "': expected a list of svg, pdf, png");
+            if (std::find(eo.formats.begin(), eo.formats.end(), f) == eo.formats.end()) eo.formats.push_back(f);
+        }
+        if (eo.formats.empty()) return fail("export: --format '" + export_format + "': expected a list of svg, pdf, png");
+        if (!parse_lang(export_lang, &eo.lang)) return fail("export: --lang must be pt or en, got '" + export_lang + "'");
         eo.deck_figures = !no_deck;
         return cli::run_export(eo);
+    }
+    if (figure_cmd->parsed()) {
+        cli::FigureOptions fo;
+        fo.scene = fig_scene;
+        if (!parse_figure_kind(fig_kind, &fo.kind))
+            return fail("figure: unknown --kind '" + fig_kind + "' (expected stage, wireframe, vectors, profile, compare, mach-ramp, mach-staircase)");
+        const int chosen = int(!fig_pixel.empty()) + int(fig_scanline >= 0) + int(fig_polygon >= 0);
+        if (chosen > 1) return fail("figure: give at most one of --pixel X,Y, --scanline Y, --polygon K");
+        if (!fig_pixel.empty()) {
+            const auto xy = parse_pair(fig_pixel);
+            if (!xy) return fail("figure: --pixel '" + fig_pixel + "': expected X,Y");
+            fo.focus.kind = FocusKind::pixel;
+            fo.focus.x = xy->first;
+            fo.focus.y = xy->second;
+        } else if (fig_scanline >= 0) {
+            fo.focus.kind = FocusKind::scanline;
+            fo.focus.y = fig_scanline;
+        } else if (fig_polygon >= 0) {
+            if (fig_polygon > 0xFFFFFFFFLL) return fail("figure: --polygon " + std::to_string(fig_polygon) + " does not exist");
+            fo.focus.kind = FocusKind::polygon;
+            fo.focus.polygon = std::uint32_t(fig_polygon);
+        }
+        if (!fig_method.empty()) {
+            Method m;
+            if (!parse_method(fig_method, &m)) return fail("figure: unknown --method '" + fig_method + "' (expected flat, gouraud, phong, color)");
+            fo.method = m;
+        }
+        if (!parse_lang(fig_lang, &fo.lang)) return fail("figure: --lang must be pt or en, got '" + fig_lang + "'");
+        Result<fig::FigureSize> size = fig::parse_figure_size(fig_size);
+        if (!size) return fail("figure: --size " + size.error().reason);
+        fo.size = *size;
+        fo.out = fig_out;
+        fo.title = fig_title;
+        return cli::run_figure(fo);
     }
     return fail("no command given (see shadestep --help)");
 }

@@ -542,6 +542,23 @@ Panels read_panels(const Node& n) {
     return p;
 }
 
+// "figures": a list of figure kind names, each once (issue 13).
+std::vector<FigureKind> read_figures(const Node& n) {
+    if (!n.value().is_array()) n.fail("expected an array of figure names, got " + describe(n.value()));
+    std::vector<FigureKind> out;
+    for (std::size_t i = 0; i < n.value().size(); ++i) {
+        const Node e = n.element(i);
+        const std::string name = read_string(e);
+        FigureKind k;
+        if (!parse_figure_kind(name, &k))
+            e.fail("expected one of \"stage\", \"wireframe\", \"vectors\", \"profile\", \"compare\", \"mach-ramp\", "
+                   "\"mach-staircase\", got " + json_text(name));
+        if (std::find(out.begin(), out.end(), k) != out.end()) e.fail("the figure " + json_text(name) + " is listed twice");
+        out.push_back(k);
+    }
+    return out;
+}
+
 bool parse_claim_quantity(const std::string& s, ClaimQuantity* out) {
     static const std::pair<const char*, ClaimQuantity> kNames[] = {
         {"triangles", ClaimQuantity::triangles},
@@ -622,7 +639,7 @@ Scene apply_step(const Scene& base, const LessonStep& step) {
 }
 
 LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::size_t>* scene_paths, const fs::path& base_dir) {
-    const Fields f(n, {"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions"});
+    const Fields f(n, {"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions", "figures"});
     LessonStep step;
     step.place = n.pointer();
     step.title = read_local_text(f.required("title", "the step's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
@@ -643,6 +660,7 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
     const Scene& scene = lesson->scenes[step.scene];
     if (auto v = f.get("show")) step.show = read_focus(*v, scene);
     if (auto v = f.get("panels")) step.panels = read_panels(*v);
+    if (auto v = f.get("figures")) step.figures = read_figures(*v);
     if (step.show.kind == FocusKind::profile && !step.panels.profile) {
         n.fail_at("panels", "a step that shows a profile line must list the \"profile\" panel");
     }
@@ -1150,6 +1168,8 @@ std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, con
     }
     return failures;
 }
+
+std::string format_number(double value, int decimals, Language lang) { return number(value, decimals, lang); }
 
 std::vector<std::string> placeholder_names() {
     std::vector<std::string> out;

@@ -204,10 +204,11 @@ TEST_F(LessonPanelHeadless, ScreenshotOfTheLessonPanelInPresentationMode) {
 TEST_F(LessonPanelHeadless, SlideSizeFramesStayWithinTheDrawListLimits) {
     // At 1920x1080 the fitted stage of lesson 04's first step shows tens of thousands of cells:
     // more than a draw list's 16-bit indices hold. The stage must fall back to its texture (an
-    // overflow is an ImGui assertion, which aborts), in the window and in the export's figures.
+    // overflow is an ImGui assertion, which aborts), in the window. (The export's figures no
+    // longer go through ImGui: ui/figures, issue 13.)
     Session session;
     AppState state;
-    WorkspaceCache cache, figure_cache;
+    WorkspaceCache cache;
     LessonPlayer player;
     ASSERT_TRUE(player.open(lessons_dir() / "04-vertex-normals.json", 0, session, &state).ok());
     for (std::size_t k = 0; k < player.step_count(); ++k) {
@@ -216,13 +217,6 @@ TEST_F(LessonPanelHeadless, SlideSizeFramesStayWithinTheDrawListLimits) {
         Framebuffer f;
         frames(session, state, cache, player, 3, &f, 1920, 1080);
         EXPECT_EQ(f.width, 1920);
-        for (int i = 0; i < 4; ++i) {
-            Result<Framebuffer> g = ui_->frame(1920, 1080, [&] {
-                FigureFrame(Figure::stage, session, &state, ui_->textures(), &figure_cache, "caption");
-            });
-            ASSERT_TRUE(g.ok()) << g.error().message();
-        }
-        EXPECT_TRUE(figure_ready(session, figure_cache));
     }
 }
 

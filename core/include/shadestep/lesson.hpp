@@ -88,6 +88,30 @@ struct Claim {
     std::string place;          // its JSON pointer, "/steps/3/claims/0"
 };
 
+// A figure a step asks `shadestep export` for (issue 13; the figures are drawn by ui/figures).
+enum class FigureKind { stage, wireframe, vectors, profile, compare, mach_ramp, mach_staircase };
+inline constexpr FigureKind kFigureKinds[] = {FigureKind::stage,   FigureKind::wireframe, FigureKind::vectors,
+                                              FigureKind::profile, FigureKind::compare,   FigureKind::mach_ramp,
+                                              FigureKind::mach_staircase};
+// "stage", "wireframe", "vectors", "profile", "compare", "mach-ramp", "mach-staircase".
+inline const char* to_string(FigureKind k) {
+    switch (k) {
+        case FigureKind::stage: return "stage";
+        case FigureKind::wireframe: return "wireframe";
+        case FigureKind::vectors: return "vectors";
+        case FigureKind::profile: return "profile";
+        case FigureKind::compare: return "compare";
+        case FigureKind::mach_ramp: return "mach-ramp";
+        case FigureKind::mach_staircase: return "mach-staircase";
+    }
+    return "";
+}
+inline bool parse_figure_kind(const std::string& name, FigureKind* out) {
+    for (FigureKind k : kFigureKinds)
+        if (name == to_string(k)) return *out = k, true;
+    return false;
+}
+
 struct Question {
     LocalText prompt;
     LocalText answer;
@@ -104,6 +128,7 @@ struct LessonStep {
     std::optional<Method> compare_method;   // what the compare panel shows next to the step's method
     std::vector<Claim> claims;
     std::vector<Question> questions;
+    std::vector<FigureKind> figures;        // "figures": what export draws (empty: the default by step kind)
     std::string place;                      // its JSON pointer, "/steps/3"
 };
 
@@ -142,6 +167,9 @@ Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language
 
 // Check the step's claims against its render; one InputError per claim that does not hold.
 std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, const Scene& scene, const Framebuffer& image);
+
+// A number as the lesson texts print it: `decimals` decimals, the decimal comma in pt ("0,794").
+std::string format_number(double value, int decimals, Language lang);
 
 // The names of quantities a placeholder may use (for documentation and tests).
 std::vector<std::string> placeholder_names();

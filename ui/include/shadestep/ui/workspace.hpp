@@ -40,13 +40,4 @@ struct WorkspaceCache {
 // and the lesson keys (Enter / Backspace, L / K) move through it.
 void Workspace(Session& session, AppState* state, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson = nullptr);
 
-// One figure for export, filling the display: the annotated stage, the compare strip or the
-// profile (Mach) plot of what the session shows, under a caption line. Several frames may be
-// needed before every image has reached the GPU: figure_ready() says when.
-enum class Figure { stage, compare, profile };
-void FigureFrame(Figure figure, Session& session, AppState* state, TextureStore& textures, WorkspaceCache* cache,
-                 const std::string& caption);
-// Every image of the session's view is on the GPU (no upload is left for the next frame).
-bool figure_ready(const Session& session, const WorkspaceCache& cache);
-
 }  // namespace shadestep::ui

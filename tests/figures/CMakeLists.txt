@@ -1,0 +1,11 @@
+# Lesson figures (issue 13): SVG text against `shadestep trace`, PDFs through poppler-utils,
+# PNG goldens, no UI words, every lesson step in both languages.
+add_executable(shadestep_figure_tests test_figures.cpp)
+target_link_libraries(shadestep_figure_tests PRIVATE shadestep_figures shadestep_figure_file shadestep_ui shadestep_io
+  GTest::gtest_main nlohmann_json::nlohmann_json shadestep_warnings)
+target_compile_definitions(shadestep_figure_tests PRIVATE
+  SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
+  SHADESTEP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SHADESTEP_CLI="$<TARGET_FILE:shadestep>")
+add_dependencies(shadestep_figure_tests shadestep)
+gtest_discover_tests(shadestep_figure_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

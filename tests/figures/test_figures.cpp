@@ -1,0 +1,353 @@
+// Lesson figures (issue 13): tests that fail when a figure is wrong.
+//  - the SVG's text holds the values `shadestep trace` prints for the same pixel / scanline,
+//    formatted per language (3 decimals; decimal comma in pt), and no decimal point in pt;
+//  - the PDF holds the same values (pdftotext) on the right page size (pdfinfo);
+//  - PNG figures match golden images within a stated tolerance (SHADESTEP_UPDATE_GOLDENS=1 rewrites them);
+//  - no figure holds a widget label, hint or status line of the window (ui/strings' table);
+//  - every step of every lesson exports its figures, in both languages;
+//  - bad input: one line, exit 2, nothing written.
+#include "figure_file.hpp"
+#include "figures/figures.hpp"
+#include "png.hpp"
+
+#include "shadestep/ui/strings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace shadestep;
+
+namespace {
+
+const std::string kLessons = SHADESTEP_LESSONS;
+const std::string kTriangle = kLessons + "/scenes/deck-triangle.json";
+
+struct Out {
+    int code = -1;
+    std::string out, err;
+};
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("shadestep-figures-" + std::to_string(::getpid())) / name;
+    fs::remove_all(d);
+    fs::create_directories(d.parent_path());
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+Out run(const std::string& cmd) {
+    static int n = 0;
+    const fs::path o = temp_dir("stdout-" + std::to_string(++n)), e = temp_dir("stderr-" + std::to_string(n));
+    const int status = std::system((cmd + " >" + o.string() + " 2>" + e.string()).c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+}
+Out cli(const std::string& args) { return run(std::string(SHADESTEP_CLI) + " " + args); }
+
+std::string unescape(std::string s) {
+    const std::pair<const char*, const char*> map[] = {{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}};
+    for (const auto& [from, to] : map)
+        for (std::size_t at; (at = s.find(from)) != std::string::npos;) s.replace(at, std::strlen(from), to);
+    return s;
+}
+
+// Every <text> element's content, in order.
+std::vector<std::string> svg_texts(const std::string& svg) {
+    std::vector<std::string> out;
+    static const std::regex text(R"(<text[^>]*>([^<]*)</text>)");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator(); ++it)
+        out.push_back(unescape((*it)[1]));
+    return out;
+}
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& t : v) s += t + "\n";
+    return s;
+}
+
+// The deck's number format, computed here (not by the core): 3 decimals, pt with a comma.
+std::string fmt(double v, Language lang, int decimals = 3) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    std::string s = b;
+    if (s == "-0.000") s = "0.000";
+    if (lang == Language::pt)
+        for (char& c : s)
+            if (c == '.') c = ',';
+    return s;
+}
+
+nlohmann::json trace(const std::string& args) {
+    const Out t = cli("trace " + kTriangle + " " + args);
+    EXPECT_EQ(t.code, 0) << t.err;
+    return nlohmann::json::parse(t.out);
+}
+
+// The values the stage figure of deck-triangle pixel (8, 4) under Gouraud must print.
+std::vector<std::string> gouraud_pixel_values(Language lang) {
+    const nlohmann::json tr = trace("--method gouraud --pixel 8,4");
+    const auto& px = tr["pixels"][0];
+    const auto& sl = tr["scanlines"][0];
+    return {"x4 = " + fmt(sl["x4"].get<double>(), lang), "x5 = " + fmt(sl["x5"].get<double>(), lang),
+            "I4 = " + fmt(sl["I4"][0].get<double>(), lang), "I5 = " + fmt(sl["I5"][0].get<double>(), lang),
+            "Ip = " + fmt(px["Ip"][0].get<double>(), lang), "w4 = " + fmt(px["w4"].get<double>(), lang),
+            "w5 = " + fmt(px["w5"].get<double>(), lang)};
+}
+
+}  // namespace
+
+TEST(FigureSvg, StageShowsTheTracedValuesInEachLanguage) {
+    for (Language lang : {Language::pt, Language::en}) {
+        const char* l = lang == Language::pt ? "pt" : "en";
+        const fs::path svg = temp_dir(std::string("stage-") + l + ".svg");
+        const Out r = cli("figure " + kTriangle + " --kind stage --pixel 8,4 --method gouraud --lang " + l + " -o " + svg.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::string text = joined(svg_texts(slurp(svg)));
+        for (const std::string& v : gouraud_pixel_values(lang)) EXPECT_NE(text.find(v), std::string::npos) << l << ": " << v << " in\n" << text;
+        // The vertex labels and the point labels are there.
+        for (const char* name : {"\n1\n", "\n2\n", "\n3\n", "\n4\n", "\n5\n", "\np\n"})
+            EXPECT_NE(("\n" + text).find(name), std::string::npos) << name;
+        if (lang == Language::pt) EXPECT_FALSE(std::regex_search(text, std::regex("[0-9]\\.[0-9]"))) << "a decimal point in pt:\n" << text;
+        else EXPECT_FALSE(std::regex_search(text, std::regex("[0-9],[0-9]"))) << "a decimal comma in en:\n" << text;
+    }
+}
+
+TEST(FigureSvg, PhongStageAndVectorsShowNormalsAndTerms) {
+    const nlohmann::json tr = trace("--method phong --pixel 8,4");
+    const auto& px = tr["pixels"][0];
+    const auto& lit = px["lighting"];
+    const fs::path stage = temp_dir("phong-stage.svg"), vectors = temp_dir("phong-vectors.svg");
+    ASSERT_EQ(cli("figure " + kTriangle + " --kind stage --pixel 8,4 --method phong --lang en -o " + stage.string()).code, 0);
+    ASSERT_EQ(cli("figure " + kTriangle + " --kind vectors --pixel 8,4 --method phong --lang en -o " + vectors.string()).code, 0);
+    const std::string s = joined(svg_texts(slurp(stage)));
+    auto vec = [&](const nlohmann::json& v) {
+        return "(" + fmt(v[0].get<double>(), Language::en) + ", " + fmt(v[1].get<double>(), Language::en) + ", " +
+               fmt(v[2].get<double>(), Language::en) + ")";
+    };
+    EXPECT_NE(s.find("Np = " + vec(px["Np"])), std::string::npos) << s;
+    EXPECT_NE(s.find("N4 = " + vec(tr["scanlines"][0]["N4"])), std::string::npos) << s;
+    for (const char* n : {"N1", "N2", "N3", "N4", "N5", "Np"}) EXPECT_NE(s.find(std::string("\n") + n + "\n"), std::string::npos) << n;
+    const std::string v = joined(svg_texts(slurp(vectors)));
+    const auto& l0 = lit["lights"][0];
+    EXPECT_NE(v.find("N.L = " + fmt(l0["N.L"].get<double>(), Language::en)), std::string::npos) << v;
+    EXPECT_NE(v.find("N.H = " + fmt(l0["N.H"].get<double>(), Language::en)), std::string::npos) << v;
+    EXPECT_NE(v.find("L = " + vec(l0["L"])), std::string::npos) << v;
+    EXPECT_NE(v.find("H = " + vec(l0["H"])), std::string::npos) << v;
+}
+
+TEST(FigurePdf, SameValuesAndThePageSize) {
+    for (const auto& [size, page] : {std::pair<std::string, std::string>{"16:9", "960 x 540 pts"}, {"column", "252 x 189 pts"}}) {
+        const fs::path pdf = temp_dir("stage-" + std::string(size == "16:9" ? "slide" : "column") + ".pdf");
+        const Out r = cli("figure " + kTriangle + " --kind stage --pixel 8,4 --method gouraud --lang pt --size " + size + " -o " + pdf.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        const Out info = run("pdfinfo " + pdf.string());
+        ASSERT_EQ(info.code, 0) << info.err;
+        EXPECT_NE(info.out.find("Page size:      " + page), std::string::npos) << info.out;
+        const Out fonts = run("pdffonts " + pdf.string());
+        EXPECT_NE(fonts.out.find("DejaVuSans"), std::string::npos) << fonts.out;  // embedded
+        const Out text = run("pdftotext -raw " + pdf.string() + " -");
+        ASSERT_EQ(text.code, 0);
+        for (const std::string& v : gouraud_pixel_values(Language::pt)) EXPECT_NE(text.out.find(v), std::string::npos) << v << "\n" << text.out;
+    }
+}
+
+// PNG goldens: mean channel difference <= 1.0/255 and at most 0.5 % of the pixels off by more
+// than 32 (anti-aliasing may move by a font or Cairo update; a wrong figure moves far more).
+TEST(FigurePng, MatchesGoldenImages) {
+    const bool update = std::getenv("SHADESTEP_UPDATE_GOLDENS") != nullptr;
+    struct Case {
+        const char* name;
+        const char* args;
+    };
+    const Case cases[] = {
+        {"stage-gouraud-pixel", "--kind stage --pixel 8,4 --method gouraud --lang en"},
+        {"profile-gouraud-row", "--kind profile --scanline 4 --method gouraud --lang pt"},
+        {"mach-staircase", "--kind mach-staircase --lang en"},
+    };
+    for (const Case& c : cases) {
+        const fs::path out = temp_dir(std::string(c.name) + ".png");
+        const Out r = cli("figure " + kTriangle + " " + c.args + " --size 640x360 -o " + out.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        const fs::path golden = fs::path(SHADESTEP_GOLDEN) / (std::string(c.name) + ".png");
+        if (update) {
+            fs::copy_file(out, golden, fs::copy_options::overwrite_existing);
+            continue;
+        }
+        auto a = io::read_png(out);
+        auto b = io::read_png(golden);
+        ASSERT_TRUE(a.ok()) << out;
+        ASSERT_TRUE(b.ok()) << golden << " (SHADESTEP_UPDATE_GOLDENS=1 writes it)";
+        ASSERT_EQ(a->width, b->width);
+        ASSERT_EQ(a->height, b->height);
+        double sum = 0;
+        std::size_t far = 0;
+        for (std::size_t i = 0; i < a->color.size(); ++i) {
+            const auto& p = a->color[i];
+            const auto& q = b->color[i];
+            const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            sum += std::abs(p.r - q.r) + std::abs(p.g - q.g) + std::abs(p.b - q.b);
+            far += d > 32;
+        }
+        const double mean = sum / (3.0 * double(a->color.size()));
+        EXPECT_LE(mean, 1.0) << c.name;
+        EXPECT_LE(double(far), 0.005 * double(a->color.size())) << c.name;
+    }
+}
+
+// The window's widget labels, hints and status lines, in pieces long enough to be unmistakable.
+std::vector<std::string> ui_phrases(Language lang) {
+    std::vector<std::string> out;
+    for (const ui::TextEntry& e : ui::text_table()) {
+        std::string s = lang == Language::pt ? e.pt : e.en;
+        if (const auto h = s.find("###"); h != std::string::npos) s.resize(h);
+        // Split at printf conversions, "{}" and the combo separators.
+        static const std::regex sep(R"(%[-0-9.]*[a-z]+|%%|\{\}|\n)");
+        for (auto it = std::sregex_token_iterator(s.begin(), s.end(), sep, -1); it != std::sregex_token_iterator(); ++it) {
+            std::string piece = *it;
+            while (!piece.empty() && (piece.back() == ' ' || piece.back() == ':' || piece.back() == '(')) piece.pop_back();
+            while (!piece.empty() && (piece.front() == ' ' || piece.front() == ')')) piece.erase(0, 1);
+            if (piece.size() >= 12 && piece.find(' ') != std::string::npos) out.push_back(piece);
+        }
+    }
+    return out;
+}
+
+TEST(FigureWords, NoFigureHoldsAWindowLabelOrHint) {
+    // Every figure kind of a few lessons, both languages.
+    for (Language lang : {Language::pt, Language::en}) {
+        const char* l = lang == Language::pt ? "pt" : "en";
+        const fs::path out = temp_dir(std::string("words-") + l);
+        const Out r = cli("export " + kLessons + "/01-illumination.json " + kLessons + "/08-mach-bands.json " + kLessons +
+                          "/09-phong.json --out " + out.string() + " --format svg --size column --no-deck-figures --lang " + l);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::vector<std::string> phrases = ui_phrases(lang);
+        ASSERT_GT(phrases.size(), 50u);
+        std::size_t figures = 0;
+        for (const auto& e : fs::recursive_directory_iterator(out)) {
+            if (e.path().extension() != ".svg") continue;
+            ++figures;
+            const std::string text = joined(svg_texts(slurp(e.path())));
+            for (const std::string& p : phrases) EXPECT_EQ(text.find(p), std::string::npos) << e.path() << ": \"" << p << "\"";
+            // The UI's hints, by their verbs.
+            for (const char* hint : {"Passe o mouse", "Arraste", "Hover", "Drag", "clique", "click"})
+                EXPECT_EQ(text.find(hint), std::string::npos) << e.path() << ": " << hint;
+        }
+        EXPECT_GE(figures, 14u);
+    }
+}
+
+TEST(FigureWords, TheFiguresOwnWordsAreInTheirLanguage) {
+    // The Portuguese table has no English sentence and vice versa (a few shared symbols aside).
+    const std::vector<std::string> pt = fig::figure_words(Language::pt), en = fig::figure_words(Language::en);
+    ASSERT_EQ(pt.size(), en.size());
+    for (const std::string& w : pt)
+        for (const char* english : {" the ", " of ", "along", "light", "viewer", "image"})
+            EXPECT_EQ(w.find(english), std::string::npos) << w;
+    for (const std::string& w : en)
+        for (const char* portuguese : {" da ", " do ", "ção", "ões", "observador", "imagem"})
+            EXPECT_EQ(w.find(portuguese), std::string::npos) << w;
+}
+
+TEST(FigureCli, BadInputOneLineExitTwoNothingWritten) {
+    const fs::path dir = temp_dir("bad");
+    fs::create_directories(dir);
+    struct Case {
+        std::string args;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"--kind stage -o " + (dir / "x.gif").string(), ".svg, .pdf or .png"},
+        {"--kind nope -o " + (dir / "x.svg").string(), "unknown --kind"},
+        {"--kind stage --pixel 99,99 -o " + (dir / "x.svg").string(), "outside"},
+        {"--kind stage --pixel 1,1 --scanline 3 -o " + (dir / "x.svg").string(), "at most one"},
+        {"--kind stage --size 10x10 -o " + (dir / "x.svg").string(), "--size"},
+        {"--kind stage --lang fr -o " + (dir / "x.svg").string(), "--lang"},
+        {"--kind vectors -o " + (dir / "x.svg").string(), "needs --pixel"},
+        {"--kind stage -o /proc/no-such-folder/x.svg", "no-such-folder"},
+    };
+    for (const Case& c : cases) {
+        const Out r = cli("figure " + kTriangle + " " + c.args);
+        EXPECT_EQ(r.code, 2) << c.args;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
+        EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
+    }
+    EXPECT_TRUE(fs::is_empty(dir));
+    const Out missing = cli("figure /no/such/scene.json -o " + (dir / "x.svg").string());
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// Every step of every lesson: its figures as SVG in both languages (one format keeps it fast;
+// FigureExport.AllThreeFormats writes all three for one lesson). Each SVG has text, and its
+// numbers use the language's decimal mark.
+class EveryLessonStep : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryLessonStep, ExportsItsFigures) {
+    const std::string l = GetParam();
+    const fs::path out = temp_dir("every-" + l);
+    const Out r = cli("export --out " + out.string() + " --format svg --size column --no-deck-figures --lang " + l);
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::size_t steps = 0, figures = 0;
+    const std::regex wrong_mark(l == "pt" ? "[0-9]\\.[0-9]" : "[0-9],[0-9]");
+    for (const auto& e : fs::directory_iterator(kLessons)) {
+        if (e.path().extension() != ".json") continue;
+        const Result<Lesson> lesson = load_lesson(e.path());
+        ASSERT_TRUE(lesson.ok()) << e.path();
+        for (std::size_t s = 0; s < lesson->steps.size(); ++s) {
+            ++steps;
+            char base[32];
+            std::snprintf(base, sizeof base, "step-%02zu", s + 1);
+            for (FigureKind k : fig::step_figures(lesson->steps[s])) {
+                const fs::path f = out / e.path().stem() / (std::string(base) + "-" + to_string(k) + ".svg");
+                ASSERT_TRUE(fs::exists(f)) << f;
+                ++figures;
+                const std::vector<std::string> texts = svg_texts(slurp(f));
+                EXPECT_GE(texts.size(), 2u) << f;
+                const std::string text = joined(texts);
+                // Decimal marks (the figure's own; a scene name such as "deck-gaussian-40.json" has none).
+                EXPECT_FALSE(std::regex_search(text, wrong_mark)) << f << ":\n" << text;
+            }
+        }
+    }
+    EXPECT_GE(steps, 80u);
+    EXPECT_GE(figures, steps);
+    const std::string index = slurp(out / "index.html");
+    EXPECT_NE(index.find(".svg\""), std::string::npos);
+}
+INSTANTIATE_TEST_SUITE_P(BothLanguages, EveryLessonStep, ::testing::Values("pt", "en"));
+
+TEST(FigureExport, AllThreeFormatsIndexAndTex) {
+    const fs::path out = temp_dir("three");
+    const Out r = cli("export " + kLessons + "/06-gouraud-scanline.json --out " + out.string() + " --no-deck-figures --lang en");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const fs::path dir = out / "06-gouraud-scanline";
+    for (const char* ext : {"svg", "pdf", "png"}) EXPECT_TRUE(fs::exists(dir / (std::string("step-02-stage.") + ext))) << ext;
+    auto png = io::read_png(dir / "step-02-stage.png");
+    ASSERT_TRUE(png.ok());
+    EXPECT_EQ(png->width, 1920);
+    EXPECT_EQ(png->height, 1080);
+    const std::string index = slurp(out / "index.html");
+    EXPECT_NE(index.find("<img src=\"06-gouraud-scanline/step-02-stage.svg\""), std::string::npos);
+    EXPECT_NE(index.find("href=\"06-gouraud-scanline/step-02-stage.pdf\""), std::string::npos);
+    const std::string tex = slurp(out / "figures.tex");
+    EXPECT_NE(tex.find("\\includegraphics[width=\\linewidth]{06-gouraud-scanline/step-02-stage.pdf}"), std::string::npos) << tex;
+    EXPECT_NE(tex.find("\\caption{"), std::string::npos);
+}

@@ -1,0 +1,210 @@
+#include "figures/common.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadestep::fig {
+
+std::string subst(std::string_view pattern, std::initializer_list<std::string_view> args) {
+    std::string out;
+    auto it = args.begin();
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] == '{' && i + 1 < pattern.size() && pattern[i + 1] == '}' && it != args.end()) {
+            out += *it++;
+            ++i;
+        } else {
+            out += pattern[i];
+        }
+    }
+    return out;
+}
+
+const char* method_word(Method m, Language lang) {
+    switch (m) {
+        case Method::flat: return word(lang, W::method_flat);
+        case Method::gouraud: return word(lang, W::method_gouraud);
+        case Method::phong: return word(lang, W::method_phong);
+        case Method::color: return word(lang, W::method_color);
+    }
+    return "";
+}
+
+const char* lighting_word(LightingForm f, Language lang) {
+    switch (f) {
+        case LightingForm::fixed_function: return word(lang, W::form_fixed);
+        case LightingForm::deck_shader: return word(lang, W::form_deck);
+        case LightingForm::deck_shader_clamped: return word(lang, W::form_deck_clamped);
+    }
+    return "";
+}
+
+bool viewer_local(const Scene& s) {
+    return s.light_model.local_viewer || s.shading.lighting != LightingForm::fixed_function;
+}
+
+std::string Ctx::fill(const std::string& text) {
+    Result<std::string> r = render_text(*in.lesson, in.step, text, in.lang, scene(), rec());
+    if (!r) {
+        if (error.empty()) error = r.error().message();
+        return "";
+    }
+    return *r;
+}
+
+std::string Ctx::try_fill(const std::string& text) {
+    Result<std::string> r = render_text(*in.lesson, in.step, text, in.lang, scene(), rec());
+    return r ? *r : std::string();
+}
+
+std::vector<std::string> Ctx::wrap(const std::string& text, const Font& f, double width) {
+    // Break points: spaces at parenthesis depth 0.
+    std::vector<std::string> words;
+    std::string cur;
+    int depth = 0;
+    for (char ch : text) {
+        if (ch == '(') ++depth;
+        if (ch == ')') depth = std::max(0, depth - 1);
+        if (ch == ' ' && depth == 0) {
+            words.push_back(cur);
+            cur.clear();
+        } else {
+            cur += ch;
+        }
+    }
+    words.push_back(cur);
+    std::vector<std::string> lines;
+    std::string line;
+    for (const std::string& wd : words) {
+        const std::string candidate = line.empty() ? wd : line + " " + wd;
+        if (!line.empty() && c.text_width(candidate, f) > width) {
+            lines.push_back(line);
+            line = wd;
+        } else {
+            line = candidate;
+        }
+    }
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
+double Ctx::paragraph(Rect r, const std::string& text, const TextStyle& style, double leading) {
+    const std::vector<std::string> lines = wrap(text, style.font, r.w);
+    const double step = style.font.size * leading;
+    double y = r.y + c.ascent(style.font);
+    TextStyle s = style;
+    s.v = VAlign::baseline;
+    for (const std::string& l : lines) {
+        const double x = style.h == HAlign::left ? r.x : style.h == HAlign::center ? r.x + r.w / 2 : r.right();
+        c.text({x, y}, l, s);
+        y += step;
+    }
+    return double(lines.size()) * step;
+}
+
+double Ctx::title(const std::string& extra) {
+    const double m = u() * 0.8;
+    std::string t = in.title;
+    if (!extra.empty()) t += (t.empty() ? "" : " — ") + extra;
+    if (t.empty()) return m;
+    TextStyle s{font(1.25, true), kInk, HAlign::left, VAlign::top};
+    return m + paragraph(Rect{m, m, size.width - 2 * m, 0}, t, s, 1.2) + u() * 0.4;
+}
+
+double Ctx::caption_box(const std::vector<std::string>& lines, bool mono_first) {
+    const double m = u() * 0.8, pad = u() * 0.5;
+    const double width = size.width - 2 * m - 2 * pad;
+    struct L {
+        std::string text;
+        Font f;
+    };
+    std::vector<L> all;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i].empty()) continue;
+        const Font f = font(1.0, false, mono_first || i > 0 ? true : false);
+        for (const std::string& l : wrap(lines[i], f, width)) all.push_back(L{l, f});
+    }
+    if (all.empty()) return size.height - m;
+    double h = 2 * pad;
+    for (const L& l : all) h += l.f.size * 1.35;
+    const double top = size.height - m - h;
+    c.fill_rect(Rect{m, top, size.width - 2 * m, h}, kBoxFill);
+    c.stroke_rect(Rect{m, top, size.width - 2 * m, h}, stroke(kGrid, 1.0));
+    double y = top + pad;
+    for (const L& l : all) {
+        c.text({m + pad, y + c.ascent(l.f)}, l.text, TextStyle{l.f, kInk, HAlign::left, VAlign::baseline});
+        y += l.f.size * 1.35;
+    }
+    return top;
+}
+
+void Ctx::badge(Point at, const std::string& text, Color fg, Color bg, double scale) {
+    const Font f = font(scale, true);
+    const double tw = c.text_width(text, f), pad = f.size * 0.3;
+    const double h = c.ascent(f) + c.descent(f);
+    c.fill_rect(Rect{at.x - tw / 2 - pad, at.y - h / 2 - pad * 0.5, tw + 2 * pad, h + pad}, bg);
+    c.text({at.x, at.y}, text, TextStyle{f, fg, HAlign::center, VAlign::middle});
+}
+
+Where locate(const Ctx& x) {
+    Where w;
+    const Recording& rec = x.rec();
+    const Focus& f = x.step().show;
+    auto take = [&](std::uint32_t i) {
+        w.polygon = i;
+        w.verts = rec.polygon_vertices(i);
+    };
+    switch (f.kind) {
+        case FocusKind::none:
+        case FocusKind::profile: break;
+        case FocusKind::polygon:
+            for (std::uint32_t i = 0; i < rec.polygon_count(); ++i)
+                if (rec.source_polygon(i) == *f.polygon) {
+                    take(i);
+                    break;
+                }
+            break;
+        case FocusKind::scanline:
+            for (std::uint32_t i = 0; i < rec.scanline_count(); ++i) {
+                const ScanlineSpan s = rec.scanline_span(i);
+                if (s.y != f.y || (f.polygon && rec.source_polygon(s.polygon) != *f.polygon)) continue;
+                take(s.polygon);
+                w.scanline = rec.scanline(i, w.verts);
+                break;
+            }
+            break;
+        case FocusKind::pixel: {
+            const std::vector<std::size_t> steps = rec.steps_at_pixel(f.x, f.y);
+            if (steps.empty()) break;
+            std::uint32_t chosen = rec.step(steps.back()).index;
+            for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+                const std::uint32_t p = rec.step(*it).index;
+                if (rec.pixels[p].depth_passed) {
+                    chosen = p;
+                    break;
+                }
+            }
+            w.pixel = explain_pixel(rec, chosen);
+            take(w.pixel->polygon);
+            w.scanline = rec.scanline(w.pixel->scanline, w.verts);
+            break;
+        }
+    }
+    return w;
+}
+
+std::size_t vertex_with_label(const std::vector<WindowVertex>& verts, int label) {
+    for (std::size_t i = 0; i < verts.size(); ++i)
+        if (verts[i].label == label) return i;
+    return verts.size();
+}
+
+Framebuffer sharp(const Framebuffer& image, double target_width) {
+    const int k = std::clamp(int(std::floor(target_width / std::max(1, image.width))), 1, 16);
+    if (k == 1 || image.width * k > 4096) return image;
+    Framebuffer out(image.width * k, image.height * k, Rgba8{});
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) out.at(x, y) = image.at(x / k, y / k);
+    return out;
+}
+
+}  // namespace shadestep::fig

@@ -1,0 +1,78 @@
+// Lesson figures: each figure kind drawn from core data only (the step's recording, explain_pixel,
+// the lighting terms, core renders of the other methods) onto a Canvas. Every number in a figure
+// is filled by the lesson engine (render_text's placeholders), so a figure prints exactly what the
+// step's text prints, in the figure's language (decimal comma in pt).
+//
+//   stage           pixel grid, polygon 1 2 3, scanline with points 4 and 5, pixel p, callouts
+//                   (I1..I3 / N1..N3, I4 I5 / N4 N5, Ip / Np) and the step's formula substituted
+//   wireframe       the mesh's edges in window space (the deck's figure (a))
+//   vectors         N, L, V, H at the step's point with N.L, N.H and each lighting term
+//   profile         intensity along the step's row or line for the methods the step names, its
+//                   derivative on its own scale (silhouette jumps left out), perceived brightness
+//                   on Mach-band steps
+//   compare         flat / Gouraud / Phong / OpenGL, the difference amplified, statistics
+//   mach-ramp, mach-staircase   the deck's synthetic Mach bands, large enough to see the bands
+#pragma once
+
+#include "figures/canvas.hpp"
+
+#include "shadestep/error.hpp"
+#include "shadestep/lesson.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadestep::fig {
+
+// A figure's size in figure units, and its PDF page (points per unit).
+struct FigureSize {
+    double width = 1920, height = 1080;  // units; the PNG has this many pixels
+    double pdf_points_per_unit = 0.5;     // 16:9: a 960 x 540 pt page
+    // The smallest text and line width, in units (24 px and 2 px at 1920 wide, more for small figures).
+    double min_text() const { return 24.0; }
+    double base_text() const { return std::max(24.0, 30.0 * std::min(width / 1920.0, height / 1080.0)); }
+};
+// "16:9" (1920x1080, slide), "4:3" (1440x1080), "column" (960x720, a 3.5 in handout column),
+// "WxH" (each side 320..8192). Errors say what is expected.
+Result<FigureSize> parse_figure_size(const std::string& text);
+
+// OpenGL's image of a scene (the compare figure's fourth tile), from the app (ui/ has no GL).
+struct Reference {
+    Framebuffer image;
+    std::string label;  // the GL method, "gl-smooth"
+};
+using ReferenceFn = std::function<std::optional<Reference>(const Scene&)>;
+
+struct FigureInput {
+    const Lesson* lesson = nullptr;     // the step's lesson (single_step_lesson for a bare scene)
+    std::size_t step = 0;
+    const StepRender* render = nullptr; // render_step(lesson, step)
+    Language lang = Language::pt;
+    ReferenceFn reference;              // compare: OpenGL (null: left out, said so)
+    std::optional<bool> perceived;      // profile: the perceived-brightness curve (default: Mach-band steps)
+    std::vector<Method> methods;        // profile: the methods to plot (default: the step's and its compare method)
+    std::string title;                  // the figure's title line ("": none)
+};
+
+// Draws one figure filling (0, 0, size.width, size.height). Bad input (a placeholder the step
+// cannot fill) comes back as an error naming the step.
+Result<bool> draw_figure(Canvas& canvas, FigureKind kind, const FigureInput& input, const FigureSize& size);
+
+// The figures a step asks for (its "figures" key), or the default by step kind:
+// profile line -> profile (+ mach-staircase under flat, mach-ramp under Gouraud); pixel, scanline,
+// polygon -> stage, + vectors when the step's text names L, H, N.L or N.H or it is a Phong pixel;
+// + compare when the step shows the compare panel.
+std::vector<FigureKind> step_figures(const LessonStep& step);
+
+// A one-step lesson over a bare scene, for `shadestep figure` (its focus and method as given).
+Lesson single_step_lesson(const Scene& scene, const Focus& focus, Method method);
+
+// Every word a figure can print in `lang` (for the tests that look for UI words).
+std::vector<std::string> figure_words(Language lang);
+
+// The file name stem of a figure: "stage", "mach-ramp", ...
+inline std::string figure_name(FigureKind k) { return to_string(k); }
+
+}  // namespace shadestep::fig

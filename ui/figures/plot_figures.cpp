@@ -1,0 +1,310 @@
+// The plotted figures: the intensity profile of a step (its row or line, the methods it names,
+// the first derivative on its own scale without the silhouette's jumps, the polygon edges, the
+// perceived brightness on Mach-band steps) and the deck's synthetic Mach bands (ramp, staircase).
+#include "figures/common.hpp"
+
+#include "shadestep/ui/profile.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+namespace shadestep::fig {
+
+namespace {
+
+// Tick values for [lo, hi]: a step of 1, 2 or 5 times a power of ten, about `n` ticks.
+std::vector<double> ticks(double lo, double hi, int n, int* decimals) {
+    const double raw = (hi - lo) / std::max(1, n);
+    const double p = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = p;
+    for (double k : {1.0, 2.0, 5.0, 10.0})
+        if (p * k >= raw) {
+            step = p * k;
+            break;
+        }
+    *decimals = std::max(0, int(-std::floor(std::log10(step) + 1e-9)));
+    std::vector<double> out;
+    for (double t = std::ceil(lo / step) * step; t <= hi + step * 1e-6; t += step) out.push_back(std::fabs(t) < step * 1e-6 ? 0.0 : t);
+    return out;
+}
+
+struct Series {
+    std::vector<double> v;            // samples
+    std::vector<bool> keep;           // drawn where true (empty: everywhere)
+    double x_offset = 0.5;            // sample i at x = x0 + i + offset
+    Color color;
+    bool dashed = false;
+    std::string name;                 // legend ("": none)
+};
+
+struct Plot {
+    Rect r;          // the axes' box
+    double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+    Point at(double x, double y) const {
+        return {r.x + (x - x0) / (x1 - x0) * r.w, r.bottom() - (y - y0) / (y1 - y0) * r.h};
+    }
+};
+
+// Axes, ticks with labels in the figure's language, axis titles.
+void axes(Ctx& x, const Plot& p, const std::string& xlabel, const std::string& ylabel, bool x_ticks = true) {
+    Canvas& c = x.c;
+    const Font tf = x.font(0.85);
+    const Stroke grid{Color{225, 225, 225}, 2.0, false};
+    int dy = 0, dx = 0;
+    for (double t : ticks(p.y0, p.y1, 4, &dy)) {
+        const Point a = p.at(p.x0, t);
+        c.line(a, {p.r.right(), a.y}, grid);
+        c.text({p.r.x - x.u() * 0.3, a.y}, x.num(t, dy), TextStyle{tf, kInk, HAlign::right, VAlign::middle});
+    }
+    if (x_ticks)
+        for (double t : ticks(p.x0, p.x1, 6, &dx)) {
+            const Point a = p.at(t, p.y0);
+            c.line({a.x, p.r.bottom()}, {a.x, p.r.bottom() + x.u() * 0.3}, x.stroke(kInk));
+            c.text({a.x, p.r.bottom() + x.u() * 0.4}, x.num(t, dx), TextStyle{tf, kInk, HAlign::center, VAlign::top});
+        }
+    c.stroke_rect(p.r, x.stroke(kInk));
+    if (!xlabel.empty())
+        c.text({p.r.center().x, p.r.bottom() + x.u() * 0.5 + tf.size * 1.2}, xlabel, TextStyle{tf, kInk, HAlign::center, VAlign::top});
+    if (!ylabel.empty())
+        c.text({p.r.x, p.r.y - x.u() * 0.3}, ylabel, TextStyle{tf, kInk, HAlign::left, VAlign::bottom});
+}
+
+void curves(Ctx& x, const Plot& p, const std::vector<Series>& series) {
+    Canvas& c = x.c;
+    c.push_clip(p.r);
+    for (const Series& s : series) {
+        Stroke st = x.stroke(s.color, 2.2);
+        st.dashed = s.dashed;
+        std::vector<Point> run;
+        auto flush = [&] {
+            if (run.size() >= 2) c.polyline(run, st);
+            run.clear();
+        };
+        for (std::size_t i = 0; i < s.v.size(); ++i) {
+            if (!s.keep.empty() && !s.keep[i]) {
+                flush();
+                continue;
+            }
+            run.push_back(p.at(p.x0 + double(i) + s.x_offset, s.v[i]));
+        }
+        flush();
+    }
+    c.pop_clip();
+}
+
+// A legend row above the plot's top right corner; returns its height.
+void legend(Ctx& x, const Plot& p, const std::vector<Series>& series) {
+    Canvas& c = x.c;
+    const Font f = x.font(0.85);
+    double xr = p.r.right();
+    for (auto it = series.rbegin(); it != series.rend(); ++it) {
+        if (it->name.empty()) continue;
+        const double tw = c.text_width(it->name, f);
+        c.text({xr, p.r.y - x.u() * 0.3}, it->name, TextStyle{f, kInk, HAlign::right, VAlign::bottom});
+        Stroke st = x.stroke(it->color, 2.5);
+        st.dashed = it->dashed;
+        const double ly = p.r.y - x.u() * 0.3 - f.size * 0.35;
+        c.line({xr - tw - x.u() * 1.9, ly}, {xr - tw - x.u() * 0.4, ly}, st);
+        xr -= tw + x.u() * 2.8;
+    }
+}
+
+void range(const std::vector<Series>& series, double* lo, double* hi) {
+    *lo = 1e300, *hi = -1e300;
+    for (const Series& s : series)
+        for (std::size_t i = 0; i < s.v.size(); ++i) {
+            if (!s.keep.empty() && !s.keep[i]) continue;
+            if (!std::isfinite(s.v[i])) continue;
+            *lo = std::min(*lo, s.v[i]);
+            *hi = std::max(*hi, s.v[i]);
+        }
+    if (*lo > *hi) *lo = 0, *hi = 1;
+    const double pad = std::max(1e-4, (*hi - *lo) * 0.08);
+    *lo -= pad, *hi += pad;
+}
+
+bool mentions_mach(const Ctx& x) {
+    const LessonStep& s = x.step();
+    for (const std::string* t : {&s.title.en, &s.text.en, &x.in.lesson->title.en})
+        if (t->find("Mach") != std::string::npos) return true;
+    return false;
+}
+
+}  // namespace
+
+void draw_profile(Ctx& x) {
+    Canvas& c = x.c;
+    const LessonStep& step = x.step();
+    const Scene& scene = x.scene();
+    const Framebuffer& img0 = x.image();
+    // 1. Which methods, which row or line.
+    std::vector<Method> methods = x.in.methods;
+    if (methods.empty()) {
+        methods.push_back(step.method);
+        if (step.compare_method && *step.compare_method != step.method) methods.push_back(*step.compare_method);
+    }
+    std::sort(methods.begin(), methods.end());
+    const Focus& f = step.show;
+    ui::ProfileLine line;
+    bool along_row = true;
+    int row = img0.height / 2, xa = 0, xb = img0.width;
+    if (f.kind == FocusKind::profile) {
+        if (f.y == f.y1) {
+            row = f.y, xa = std::min(f.x, f.x1), xb = std::max(f.x, f.x1) + 1;
+        } else {
+            along_row = false;
+            line = ui::ProfileLine{f.x + 0.5, f.y + 0.5, f.x1 + 0.5, f.y1 + 0.5};
+        }
+    } else if (f.kind == FocusKind::scanline || f.kind == FocusKind::pixel) {
+        row = f.y;
+    }
+    row = std::clamp(row, 0, img0.height - 1);
+    const Rgba8 clear = to_rgba8(scene.clear_color);
+    if (along_row && f.kind != FocusKind::profile) {
+        // The drawn part of the row, a few pixels more on each side.
+        int lo = img0.width, hi = -1;
+        for (int i = 0; i < img0.width; ++i)
+            if (!(img0.at(i, row) == clear)) lo = std::min(lo, i), hi = std::max(hi, i);
+        if (hi >= lo) xa = std::max(0, lo - 3), xb = std::min(img0.width, hi + 4);
+    }
+    // 2. The images and their profiles.
+    std::vector<Framebuffer> images;
+    for (Method m : methods) {
+        if (m == step.method) {
+            images.push_back(img0);
+        } else {
+            Scene s2 = scene;
+            s2.shading.method = m;
+            images.push_back(render(s2));
+        }
+    }
+    std::vector<std::vector<double>> prof;
+    std::vector<bool> covered;
+    for (const Framebuffer& im : images) {
+        std::vector<double> v;
+        if (along_row)
+            for (int i = xa; i < xb; ++i) v.push_back(ui::luminance(im.at(i, row)));
+        else
+            v = ui::line_profile(im, line);
+        prof.push_back(v);
+    }
+    {
+        const Framebuffer& im = images.front();
+        if (along_row)
+            for (int i = xa; i < xb; ++i) covered.push_back(!(im.at(i, row) == clear));
+        else
+            for (const ui::LinePixel& p : ui::line_pixels(line, im.width, im.height)) covered.push_back(!(im.at(p.x, p.y) == clear));
+    }
+    const std::size_t n = prof.front().size();
+    // Polygon edges along the row, from a recording of that row.
+    std::vector<int> edges;
+    if (along_row) {
+        TraceFilter filter;
+        filter.row = row;
+        Scene s2 = scene;
+        if (Result<Traced> t = render_traced(s2, filter)) {
+            for (int e : ui::polygon_edges(t->recording, row, img0.width))
+                if (e > xa && e < xb && covered[std::size_t(e - xa)] && covered[std::size_t(e - xa - 1)]) edges.push_back(e - xa);
+        }
+    }
+    const bool perceived = x.in.perceived.value_or(mentions_mach(x));
+
+    // 3. The series.
+    std::vector<Series> top_series, der_series;
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+        Series s;
+        s.v = prof[k];
+        s.keep = covered;
+        s.color = method_color(methods[k]);
+        s.name = method_word(methods[k], x.lang());
+        top_series.push_back(s);
+        Series d;
+        d.v = ui::derivative(prof[k]);
+        d.keep.resize(d.v.size());
+        for (std::size_t i = 0; i + 1 < n; ++i) d.keep[i] = covered[i] && covered[i + 1];
+        d.x_offset = 1.0;
+        d.color = s.color;
+        d.name = s.name;
+        der_series.push_back(d);
+    }
+    if (perceived) {
+        for (std::size_t k = 0; k < methods.size(); ++k) {
+            Series p;
+            p.v = ui::perceived_brightness(prof[k], ui::LateralInhibition{});
+            p.keep = covered;
+            p.color = method_color(methods[k]);
+            p.dashed = true;
+            p.name = std::string(x.w(W::legend_perceived)) + (methods.size() > 1 ? " (" + std::string(method_word(methods[k], x.lang())) + ")" : "");
+            top_series.push_back(p);
+        }
+    }
+
+    // 4. Layout: title, caption, the profile (60 %) above its derivative (40 %).
+    std::string what;
+    if (along_row) what = subst(x.w(W::profile_row_title), {std::to_string(row)});
+    else
+        what = subst(x.w(W::profile_line_title), {std::to_string(f.x), std::to_string(f.y), std::to_string(f.x1), std::to_string(f.y1)});
+    const double top = x.title(what);
+    std::vector<std::string> caption;
+    if (!edges.empty()) caption.push_back(x.w(W::edges_note));
+    caption.push_back(std::string(x.w(W::derivative_title)) + ": " + x.w(W::silhouette_note));
+    if (perceived) caption.push_back(x.w(W::perceived_caption));
+    const double cap_top = x.caption_box(caption);
+    const double mg = x.u() * 0.8, left = x.u() * 4.0;
+    const double label_h = x.u() * 2.6;
+    const double avail = cap_top - top - mg - 2 * label_h - x.u() * 2.0;
+    Plot p1, p2;
+    p1.r = Rect{left, top + x.u() * 1.6, x.size.width - left - mg, avail * 0.6};
+    p2.r = Rect{left, p1.r.bottom() + label_h + x.u() * 2.0, p1.r.w, avail * 0.4};
+    p1.x0 = p2.x0 = along_row ? xa : 0;
+    p1.x1 = p2.x1 = along_row ? xb : double(n);
+    range(top_series, &p1.y0, &p1.y1);
+    range(der_series, &p2.y0, &p2.y1);
+    const std::string xl = x.w(along_row ? W::axis_column : W::axis_along_line);
+    axes(x, p1, xl, x.w(W::axis_intensity));
+    axes(x, p2, xl, x.w(W::axis_derivative));
+    for (int e : edges) {
+        Stroke st{kGrid, 2.0, true};
+        c.line(p1.at(p1.x0 + e, p1.y0), p1.at(p1.x0 + e, p1.y1), st);
+        c.line(p2.at(p2.x0 + e, p2.y0), p2.at(p2.x0 + e, p2.y1), st);
+    }
+    curves(x, p1, top_series);
+    curves(x, p2, der_series);
+    legend(x, p1, top_series);
+}
+
+void draw_mach_demo(Ctx& x, bool staircase) {
+    Canvas& c = x.c;
+    const int steps = 6;
+    const int n = 600;
+    const std::vector<double> signal = staircase ? ui::bands_steps(n, steps) : ui::bands_ramp(n);
+    const std::vector<double> seen = ui::perceived_brightness(signal, ui::LateralInhibition{0.0, 12.0, 0.6});
+    const double top = x.title(staircase ? subst(x.w(W::staircase_title), {std::to_string(steps)}) : std::string(x.w(W::ramp_title)));
+    const double cap_top = x.caption_box({x.w(staircase ? W::staircase_caption : W::ramp_caption), x.w(W::perceived_caption)});
+    const double mg = x.u() * 0.8, left = x.u() * 4.0;
+    const double avail = cap_top - top - mg;
+    // The strip: large, so the bands show to the eye.
+    const Rect strip{left, top, x.size.width - left - mg, avail * 0.5};
+    const double cw = strip.w / n;
+    for (int i = 0; i < n;) {
+        int e = i + 1;
+        while (e < n && signal[std::size_t(e)] == signal[std::size_t(i)]) ++e;
+        const auto g = std::uint8_t(std::lround(std::clamp(signal[std::size_t(i)], 0.0, 1.0) * 255));
+        c.fill_rect(Rect{strip.x + i * cw, strip.y, (e - i) * cw + 0.5, strip.h}, Color{g, g, g});
+        i = e;
+    }
+    Plot p;
+    p.r = Rect{left, strip.bottom() + x.u() * 2.2, strip.w, avail * 0.5 - x.u() * 3.4};
+    p.x0 = 0, p.x1 = n;
+    std::vector<Series> s(2);
+    s[0].v = signal, s[0].color = kInk, s[0].name = x.w(W::signal);
+    s[1].v = seen, s[1].color = okabe_ito::vermillion, s[1].dashed = true, s[1].name = x.w(W::legend_perceived);
+    range(s, &p.y0, &p.y1);
+    axes(x, p, "", x.w(W::axis_intensity), false);
+    curves(x, p, s);
+    legend(x, p, s);
+}
+
+}  // namespace shadestep::fig

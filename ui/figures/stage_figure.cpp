@@ -1,0 +1,299 @@
+// The stage figure: the deck's Gouraud figure drawn from the step's recording. The pixel grid
+// around the focused polygon in the image's colours, the polygon with vertices 1 2 3, the
+// scanline with points 4 and 5, pixel p; a column of callouts with the values the step discusses
+// (leader lines to their points); a caption box with the step's formula, numbers substituted.
+#include "figures/common.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadestep::fig {
+
+namespace {
+
+struct Callout {
+    Point anchor;                   // the point it speaks about, figure units
+    std::vector<std::string> lines;
+    Color accent;
+};
+
+bool grey(const glm::vec4& c) { return c.r == c.g && c.g == c.b; }
+
+// The grid's window-space bounds: the polygon's pixels and one more around, at least 8 x 6.
+void grid_bounds(const Ctx& x, const Where& w, double* x0, double* y0, double* x1, double* y1) {
+    const Framebuffer& img = x.image();
+    if (w.verts.empty()) {
+        *x0 = 0, *y0 = 0, *x1 = img.width, *y1 = img.height;
+        return;
+    }
+    double a = 1e300, b = 1e300, c = -1e300, d = -1e300;
+    for (const WindowVertex& v : w.verts) a = std::min(a, v.x), b = std::min(b, v.y), c = std::max(c, v.x), d = std::max(d, v.y);
+    *x0 = std::max(0.0, std::floor(a) - 1);
+    *y0 = std::max(0.0, std::floor(b) - 1);
+    *x1 = std::min(double(img.width), std::ceil(c) + 1);
+    *y1 = std::min(double(img.height), std::ceil(d) + 1);
+    if (*x1 - *x0 < 8) *x1 = std::min(double(img.width), *x0 + 8);
+    if (*y1 - *y0 < 6) *y1 = std::min(double(img.height), *y0 + 6);
+}
+
+}  // namespace
+
+void draw_stage(Ctx& x) {
+    Canvas& c = x.c;
+    const Where w = locate(x);
+    const Method m = x.step().method;
+    const bool phong = m == Method::phong, flat = m == Method::flat;
+    const Language lang = x.lang();
+
+    // 1. Grey (R = G = B everywhere the figure prints a colour): one number per colour.
+    bool all_grey = true;
+    for (const WindowVertex& v : w.verts) all_grey = all_grey && grey(v.I);
+    if (w.scanline) all_grey = all_grey && grey(w.scanline->p4.I) && grey(w.scanline->p5.I);
+    if (w.pixel) all_grey = all_grey && grey(w.pixel->sample.I) && grey(w.pixel->sample.color);
+    if (w.polygon && flat) all_grey = all_grey && grey(x.rec().polygon(*w.polygon).flat_I);
+    const std::string ch = all_grey ? ".r" : "";  // "{I4.r}" or "{I4}"
+
+    // 2. The caption: the step's formula with its numbers.
+    std::vector<std::string> caption;
+    const std::vector<WindowVertex>& vs = w.verts;
+    auto lbl = [&](std::uint16_t k) { return std::to_string(vs[k].label); };
+    auto edge_line = [&](int which) {
+        const EdgePoint& e = which == 4 ? w.scanline->p4 : w.scanline->p5;
+        const std::string n = std::to_string(which), t = lbl(e.top), b = lbl(e.bottom);
+        if (vs[e.top].label == 0 || vs[e.bottom].label == 0) return std::string();
+        const std::string q = phong ? "N" : "I";
+        const std::string c4 = phong ? "" : ch;
+        return q + n + " = w" + t + "·" + q + t + " + w" + b + "·" + q + b + " = {w" + n + "_top}·{" + q + t + c4 + "} + {w" + n +
+               "_bottom}·{" + q + b + c4 + "} = {" + q + n + c4 + "}";
+    };
+    if (w.pixel && !flat) {
+        if (phong) {
+            caption.push_back(x.fill("Np = w4·N4 + w5·N5 = {w4}·{N4} + {w5}·{N5} = {Np_raw}"));
+            caption.push_back(x.fill("Np/|Np| = {Np}"));
+            if (w.pixel->lit_here)
+                caption.push_back(x.fill(std::string("I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns] = {kaIa" + ch + "} + {diffuse" + ch +
+                                                     "} + {specular" + ch + "} = {I" + ch + "}")));
+        } else {
+            caption.push_back(x.fill("Ip = w4·I4 + w5·I5 = {w4}·{I4" + ch + "} + {w5}·{I5" + ch + "} = {Ip" + ch + "}"));
+            caption.push_back(x.fill("t = (xp − x4)/(x5 − x4) = ({xp} − {x4})/({x5} − {x4}) = {t}"));
+        }
+    } else if (w.scanline && !flat) {
+        caption.push_back(x.fill(edge_line(4)));
+        caption.push_back(x.fill(edge_line(5)));
+    } else if (w.polygon && flat) {
+        caption.push_back(x.w(W::stage_flat_caption));
+        if (m == Method::flat)
+            caption.push_back(x.fill("I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns] = {kaIa" + ch + "} + {diffuse" + ch + "} + {specular" + ch +
+                                     "} = {If" + ch + "}"));
+    } else if (w.polygon && phong) {
+        caption.push_back(x.w(W::phong_procedure));
+    } else if (w.polygon && m == Method::color) {
+        caption.push_back(x.w(W::color_caption));
+    } else if (w.polygon) {
+        caption.push_back(x.w(W::stage_model));
+        for (const WindowVertex& v : vs) {
+            if (v.label == 0) continue;
+            const std::string k = std::to_string(v.label);
+            caption.push_back(x.fill("I" + k + " = {kaIa@" + k + ch + "} + {diffuse@" + k + ch + "} + {specular@" + k + ch + "} = {I@" + k +
+                                     ch + "}"));
+        }
+    }
+    if (all_grey && !vs.empty() && m != Method::color) caption.push_back(x.w(W::grey_note));
+    // The heading names the focus.
+    std::string focus;
+    if (w.pixel) focus = subst(x.w(W::pixel_label), {std::to_string(w.pixel->sample.x), std::to_string(w.pixel->sample.y)});
+    else if (w.scanline) focus = subst(x.w(W::scanline_label), {std::to_string(w.scanline->y)});
+    else if (w.polygon) focus = subst(x.w(W::polygon_label), {std::to_string(x.rec().source_polygon(*w.polygon))});
+    else focus = x.w(W::stage_whole_image);
+    const double top = x.title(std::string(method_word(m, lang)) + ", " + focus);
+    const double cap_top = x.caption_box(caption, true);
+
+    // 3. Where the grid goes: the left part; the callouts the right.
+    const double mg = x.u() * 0.8;
+    const bool callouts_right = !vs.empty();
+    const double col_w = callouts_right ? std::max(x.size.width * 0.36, x.u() * 13) : 0;
+    const Rect area{mg, top, x.size.width - 2 * mg - col_w - (callouts_right ? mg : 0), cap_top - top - mg};
+    double bx0, by0, bx1, by1;
+    grid_bounds(x, w, &bx0, &by0, &bx1, &by1);
+    const double s = std::min(area.w / (bx1 - bx0), area.h / (by1 - by0));
+    const double ox = area.x + (area.w - s * (bx1 - bx0)) / 2, oy = area.y + (area.h - s * (by1 - by0)) / 2;
+    auto P = [&](double wx, double wy) { return Point{ox + (wx - bx0) * s, oy + (by1 - wy) * s}; };
+
+    // 4. Cells in the image's colours (runs of one colour as one rectangle); background as paper.
+    const Framebuffer& img = x.image();
+    const Rgba8 clear = to_rgba8(x.scene().clear_color);
+    c.push_clip(Rect{ox, oy, s * (bx1 - bx0), s * (by1 - by0)});
+    c.fill_rect(Rect{ox, oy, s * (bx1 - bx0), s * (by1 - by0)}, Color{clear.r, clear.g, clear.b});
+    const int ix0 = int(bx0), iy0 = int(by0), ix1 = int(bx1), iy1 = int(by1);
+    if (std::int64_t(ix1 - ix0) * (iy1 - iy0) <= 40000) {
+        for (int y = iy0; y < iy1; ++y) {
+            int xx = ix0;
+            while (xx < ix1) {
+                const Rgba8 px = img.at(xx, y);
+                int end = xx + 1;
+                while (end < ix1 && img.at(end, y) == px) ++end;
+                if (!(px == clear)) {
+                    const Point a = P(xx, y + 1), b = P(end, y);
+                    c.fill_rect(Rect{a.x, a.y, b.x - a.x + 0.5, b.y - a.y + 0.5}, Color{px.r, px.g, px.b});
+                }
+                xx = end;
+            }
+        }
+    } else {
+        c.image(img, Rect{ox - bx0 * s, oy - (img.height - by1) * s, img.width * s, img.height * s});
+    }
+    if (s >= 10) {
+        const Stroke g{kGrid, 2.0, false};
+        for (int i = ix0; i <= ix1; ++i) c.line(P(i, by0), P(i, by1), g);
+        for (int j = iy0; j <= iy1; ++j) c.line(P(bx0, j), P(bx1, j), g);
+    }
+    c.pop_clip();
+
+    // 5. Overlays: the polygon, the scanline with 4 and 5, pixel p, the normals (Phong).
+    std::vector<Callout> callouts;
+    const Color normal_color = okabe_ito::reddish_purple;
+    auto normal_arrow = [&](Point at, const glm::vec3& n, const std::string& name) {
+        const double len = std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
+        if (len <= 0) return;
+        const double k = x.u() * 3.0 / len;
+        const Point tip{at.x + n.x * k, at.y - n.y * k};
+        if (std::hypot(tip.x - at.x, tip.y - at.y) < x.u() * 0.4) {  // towards the viewer: a dot in a circle
+            const Stroke st = x.stroke(normal_color, 1.5);
+            c.circle(at, x.u() * 0.45, nullptr, &st);
+        } else {
+            c.arrow(at, tip, x.stroke(normal_color, 1.6), x.u() * 0.55);
+        }
+        c.text({tip.x + x.u() * 0.2, tip.y - x.u() * 0.2}, name, TextStyle{x.font(0.85, true), normal_color, HAlign::left, VAlign::bottom});
+    };
+    if (!vs.empty()) {
+        std::vector<Point> pts;
+        double cx = 0, cy = 0;
+        for (const WindowVertex& v : vs) pts.push_back(P(v.x, v.y)), cx += v.x, cy += v.y;
+        cx /= double(vs.size());
+        cy /= double(vs.size());
+        c.polyline(pts, Stroke{kPaper, x.stroke(kInk).width + 4, false}, true);
+        c.polyline(pts, x.stroke(kInk, 1.5), true);
+        const Point cc = P(cx, cy);
+        const PolygonTrace poly = x.rec().polygon(*w.polygon);
+        for (std::size_t i = 0; i < vs.size(); ++i) {
+            const Point p = pts[i];
+            c.circle(p, x.u() * 0.2, &kInk, nullptr);
+            if (vs[i].label == 0) continue;
+            double dx = p.x - cc.x, dy = p.y - cc.y;
+            const double len = std::max(1e-6, std::hypot(dx, dy));
+            dx /= len, dy /= len;
+            const std::string k = std::to_string(vs[i].label);
+            x.badge({p.x + dx * x.u() * 1.1, p.y + dy * x.u() * 1.1}, k, kPaper, kInk);
+            if (phong) normal_arrow(p, vs[i].N, "N" + k);
+            std::string line;
+            if (phong) line = x.try_fill("N" + k + " = {N" + k + "}");
+            else if (!flat) line = x.try_fill("I" + k + " = {I" + k + ch + "}");
+            else if (poly.flat_source == FlatSource::vertex && poly.flat_corner < vs.size() && i == poly.flat_corner)
+                line = x.try_fill("I = {If" + ch + "}");
+            if (!line.empty()) {
+                Callout co{p, {line}, kInk};
+                if (flat) co.lines.push_back(subst(x.w(W::stage_flat_at_vertex), {k}));
+                callouts.push_back(co);
+            }
+        }
+        if (flat && poly.flat_source == FlatSource::centroid) {
+            c.circle(cc, x.u() * 0.25, &kInk, nullptr);
+            callouts.push_back(Callout{cc, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk});
+        }
+    }
+    if (w.scanline) {
+        const ScanlineTrace& sl = *w.scanline;
+        const double y = sl.y + 0.5;
+        const Stroke cell_edge = x.stroke(kScanlineColor, 0.8);
+        if (s >= 10)
+            for (int i = sl.x_begin; i < sl.x_end; ++i) {
+                const Point a = P(i, sl.y + 1), b = P(i + 1, sl.y);
+                c.stroke_rect(Rect{a.x, a.y, b.x - a.x, b.y - a.y}, cell_edge);
+            }
+        const Point a = P(std::min(sl.p4.x, double(sl.x_begin)) - 1.0, y), b = P(std::max(sl.p5.x, double(sl.x_end)) + 1.0, y);
+        c.line(a, b, Stroke{kPaper, x.stroke(kScanlineColor, 1.5).width + 4, false});
+        c.line(a, b, x.stroke(kScanlineColor, 1.5));
+        for (int which = 4; which <= 5; ++which) {
+            const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
+            const Point p = P(e.x, y);
+            c.circle(p, x.u() * 0.3, &kScanlineColor, nullptr);
+            const std::string n = std::to_string(which);
+            x.badge({p.x + (which == 4 ? -1 : 1) * x.u() * 0.9, p.y - x.u() * 0.9}, n, kPaper, kScanlineColor);
+            if (phong) normal_arrow(p, e.N, "N" + n);
+            Callout co{p, {x.try_fill("x" + n + " = {x" + n + "}")}, kScanlineColor};
+            if (phong) co.lines.push_back(x.try_fill("N" + n + " = {N" + n + "}"));
+            else if (!flat) co.lines.push_back(x.try_fill("I" + n + " = {I" + n + ch + "}"));
+            callouts.push_back(co);
+        }
+    }
+    if (w.pixel) {
+        const PixelSample& ps = w.pixel->sample;
+        const Point a = P(ps.x, ps.y + 1), b = P(ps.x + 1, ps.y);
+        const double grow = s < 10 ? x.u() * 0.3 : 0;
+        const Rect cell{a.x - grow, a.y - grow, b.x - a.x + 2 * grow, b.y - a.y + 2 * grow};
+        c.stroke_rect(cell, Stroke{kPaper, x.stroke(kPixelColor, 1.5).width + 4, false});
+        c.stroke_rect(cell, x.stroke(kPixelColor, 1.5));
+        // The label below the cell, never over it.
+        x.badge({cell.center().x, cell.bottom() + x.u() * 0.75}, "p", kPaper, kPixelColor);
+        if (phong) normal_arrow(cell.center(), w.pixel->Np, "Np");
+        Callout co{cell.center(), {x.try_fill("p = ({x}, {y})")}, kPixelColor};
+        if (phong) {
+            co.lines.push_back(x.try_fill("Np = {Np}"));
+            if (w.pixel->lit_here) co.lines.push_back(x.try_fill("I = {I" + ch + "}"));
+        } else if (flat) {
+            co.lines.push_back(x.try_fill("I = {color" + ch + "}"));
+        } else {
+            co.lines.push_back(x.try_fill("w4 = {w4}   w5 = {w5}"));
+            co.lines.push_back(x.try_fill("Ip = {Ip" + ch + "}"));
+        }
+        co.lines.push_back(x.try_fill("RGBA 8 bits = {rgba8}"));
+        callouts.push_back(co);
+    }
+
+    // 6. The callouts: a column at the right in the order of their points (top to bottom), each
+    // with a leader line to its point.
+    if (!callouts_right || callouts.empty()) return;
+    std::stable_sort(callouts.begin(), callouts.end(), [](const Callout& a, const Callout& b) { return a.anchor.y < b.anchor.y; });
+    const Font f = x.font(0.95, false, true);
+    const double lead = f.size * 1.3, pad = x.u() * 0.35, gap = x.u() * 0.4;
+    const double cx0 = x.size.width - mg - col_w;
+    struct Box {
+        Rect r;
+        std::vector<std::string> lines;
+    };
+    std::vector<Box> boxes;
+    for (const Callout& co : callouts) {
+        Box b;
+        for (const std::string& l : co.lines)
+            for (const std::string& wl : x.wrap(l, f, col_w - 2 * pad)) b.lines.push_back(wl);
+        b.r = Rect{cx0, 0, col_w, double(b.lines.size()) * lead + 2 * pad};
+        boxes.push_back(b);
+    }
+    // Top to bottom, each at its point's height if it can be, then pushed up from the bottom.
+    double y = top;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        boxes[i].r.y = std::max(y, callouts[i].anchor.y - boxes[i].r.h / 2);
+        y = boxes[i].r.bottom() + gap;
+    }
+    double limit = cap_top - mg;
+    for (std::size_t i = boxes.size(); i-- > 0;) {
+        if (boxes[i].r.bottom() > limit) boxes[i].r.y = limit - boxes[i].r.h;
+        limit = boxes[i].r.y - gap;
+    }
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const Box& b = boxes[i];
+        const Callout& co = callouts[i];
+        Stroke leader = x.stroke(co.accent, 0.8);
+        leader.dashed = true;
+        c.line(co.anchor, {b.r.x, b.r.center().y}, leader);
+        c.fill_rect(b.r, kPaper);
+        c.stroke_rect(b.r, x.stroke(co.accent, 1.0));
+        double ty = b.r.y + pad + c.ascent(f);
+        for (const std::string& l : b.lines) {
+            c.text({b.r.x + pad, ty}, l, TextStyle{f, kInk, HAlign::left, VAlign::baseline});
+            ty += lead;
+        }
+    }
+}
+
+}  // namespace shadestep::fig

@@ -1,0 +1,106 @@
+// The vectors figure: N, L, V and H at the step's point (pixel p under Phong, the flat evaluation
+// point under flat, vertex 1 otherwise), drawn in the plane of N and L, with N.L, N.H, (N.H)^ns
+// and each term of the model, all from the lesson engine's placeholders at that site.
+#include "figures/common.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace shadestep::fig {
+
+void draw_vectors(Ctx& x) {
+    Canvas& c = x.c;
+    const Where w = locate(x);
+    const Method m = x.step().method;
+    const Language lang = x.lang();
+    // 1. The site and its evaluation.
+    Illumination ill;
+    std::string site, where;
+    bool have = false;
+    if (m == Method::phong && w.pixel && w.pixel->lit_here) {
+        ill = w.pixel->lighting, site = "@p", have = true;
+        where = subst(x.w(W::vectors_at_p), {std::to_string(w.pixel->sample.x), std::to_string(w.pixel->sample.y)});
+    } else if (m == Method::flat && w.polygon) {
+        ill = explain_flat(x.rec(), *w.polygon), site = "@flat", have = true;
+        where = x.w(W::vectors_at_flat);
+    } else if (m != Method::color && w.polygon) {
+        const std::size_t k = vertex_with_label(w.verts, 1);
+        if (k < w.verts.size() && explain_vertex(x.rec(), *w.polygon, std::uint32_t(k), &ill)) {
+            site = "@1", have = true;
+            where = subst(x.w(W::vectors_at_vertex), {"1"});
+        }
+    }
+    const double top = x.title(std::string(method_word(m, lang)) + (where.empty() ? "" : ", " + where));
+    if (!have || ill.lights.empty()) {
+        x.caption_box({x.w(W::no_pixel_lit)});
+        return;
+    }
+    const LightTerms& l0 = ill.lights[0];
+    const bool grey_all = ill.color.r == ill.color.g && ill.color.g == ill.color.b && l0.diffuse.r == l0.diffuse.g &&
+                          l0.specular.r == l0.specular.g && ill.global_ambient.r == ill.global_ambient.g;
+    const std::string ch = grey_all ? ".r" : "";
+    std::vector<std::string> caption = {x.w(W::vectors_projection)};
+    if (l0.N_dot_L <= 0) caption.push_back(x.w(W::vectors_unlit));
+    if (grey_all) caption.push_back(x.w(W::grey_note));
+    const double cap_top = x.caption_box(caption);
+
+    // 2. The drawing: N up, L to the left in the plane of N and L, V and H projected onto it.
+    const double mg = x.u() * 0.8;
+    const Rect area{mg, top, x.size.width * 0.48, cap_top - top - mg};
+    const glm::vec3 n = glm::normalize(ill.N);
+    glm::vec3 side = l0.L - glm::dot(l0.L, n) * n;
+    if (glm::length(side) < 1e-4f) side = ill.V - glm::dot(ill.V, n) * n;
+    if (glm::length(side) < 1e-4f) side = glm::vec3(1, 0, 0);
+    side = -glm::normalize(side);  // L points left
+    const double R = std::min(area.w * 0.42, area.h * 0.75);
+    const Point o{area.x + area.w / 2, area.y + area.h - x.u() * 1.2};
+    auto to2d = [&](const glm::vec3& v) { return Point{o.x + double(glm::dot(v, side)) * R, o.y - double(glm::dot(v, n)) * R}; };
+    c.line({area.x + area.w * 0.08, o.y}, {area.right() - area.w * 0.08, o.y}, x.stroke(kInk, 2.0));
+    c.circle(o, x.u() * 0.22, &kInk, nullptr);
+    struct Vec {
+        const char* name;
+        glm::vec3 v;
+        Color col;
+    };
+    const Vec vecs[] = {{"N", n, kInk},
+                        {"L", l0.L, okabe_ito::vermillion},
+                        {"V", ill.V, okabe_ito::blue},
+                        {"H", l0.H, okabe_ito::bluish_green}};
+    for (const Vec& v : vecs) {
+        const Point tip = to2d(v.v);
+        c.arrow(o, tip, x.stroke(v.col, 2.0), x.u() * 0.7);
+        const double dx = tip.x - o.x, dy = tip.y - o.y, len = std::max(1e-6, std::hypot(dx, dy));
+        c.text({tip.x + dx / len * x.u() * 0.8, tip.y + dy / len * x.u() * 0.8}, v.name,
+               TextStyle{x.font(1.2, true), v.col, HAlign::center, VAlign::middle});
+    }
+
+    // 3. The numbers at the site.
+    const Font f = x.font(0.95, false, true);
+    const double lead = f.size * 1.45;
+    double y = top + c.ascent(f);
+    const double tx = area.right() + mg;
+    auto row = [&](const std::string& text, Color col = kInk, bool bold = false) {
+        Font ff = f;
+        ff.bold = bold;
+        for (const std::string& l : x.wrap(text, ff, x.size.width - mg - tx)) {
+            c.text({tx, y}, l, TextStyle{ff, col, HAlign::left, VAlign::baseline});
+            y += lead;
+        }
+    };
+    row(x.fill("N = {N" + site + "}"), kInk);
+    row(x.fill("L = {L" + site + "}"), okabe_ito::vermillion);
+    row(x.fill("V = {V" + site + "}"), okabe_ito::blue);
+    row(x.fill("H = {H" + site + "}"), okabe_ito::bluish_green);
+    y += lead * 0.3;
+    row(x.fill("N.L = {N.L" + site + "}   N.H = {N.H" + site + "}"));
+    row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns}"));
+    y += lead * 0.3;
+    row(x.w(W::vectors_terms), kInk, true);
+    row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + site + ch + "}"));
+    row(std::string(x.w(W::term_diffuse)) + " = " + x.fill("{diffuse" + site + ch + "}"));
+    row(std::string(x.w(W::term_specular)) + " = " + x.fill("{specular" + site + ch + "}"));
+    row(std::string(x.w(W::term_sum)) + " = " + x.fill("{I" + site + ch + "}"), kInk, true);
+}
+
+}  // namespace shadestep::fig

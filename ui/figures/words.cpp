@@ -1,0 +1,115 @@
+#include "figures/words.hpp"
+
+#include <array>
+
+namespace shadestep::fig {
+
+namespace {
+
+struct Entry {
+    W id;
+    const char* pt;
+    const char* en;
+};
+
+constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
+    {W::method_flat, "flat", "flat"},
+    {W::method_gouraud, "Gouraud", "Gouraud"},
+    {W::method_phong, "Phong", "Phong"},
+    {W::method_color, "cor (posição)", "colour (position)"},
+    {W::opengl, "OpenGL", "OpenGL"},
+    {W::form_fixed, "função fixa do OpenGL", "OpenGL fixed function"},
+    {W::form_deck, "shader GLSL do deck", "the deck's GLSL shader"},
+    {W::form_deck_clamped, "shader do deck, pow(max(N.H, 0), ns)", "deck's shader, pow(max(N.H, 0), ns)"},
+    {W::viewer_infinite, "observador infinito", "infinite viewer"},
+    {W::viewer_local, "observador local", "local viewer"},
+    {W::axis_column, "coluna x (pixels)", "column x (pixels)"},
+    {W::axis_along_line, "distância ao longo da linha (pixels)", "distance along the line (pixels)"},
+    {W::axis_intensity, "intensidade", "intensity"},
+    {W::axis_derivative, "dI/dx", "dI/dx"},
+    {W::legend_perceived, "brilho percebido", "perceived brightness"},
+    {W::profile_row_title, "Intensidade ao longo da linha y = {}", "Intensity along row y = {}"},
+    {W::profile_line_title, "Intensidade de ({}, {}) a ({}, {})", "Intensity from ({}, {}) to ({}, {})"},
+    {W::derivative_title, "Primeira derivada (escala própria)", "First derivative (its own scale)"},
+    {W::silhouette_note, "os saltos na silhueta ficam fora da escala", "jumps at the silhouette are left off the scale"},
+    {W::perceived_caption,
+     "Brilho percebido: um modelo de inibição lateral, P = C + k (C − S) (C, S: o sinal borrado pelo centro e pela vizinhança). "
+     "Não é uma intensidade da imagem: onde a inclinação muda, o olho vê uma faixa mais clara ou mais escura que o sinal, "
+     "as bandas de Mach.",
+     "Perceived brightness: a lateral-inhibition model, P = C + k (C − S) (C, S: the signal blurred by the centre and the "
+     "surround). Not an intensity of the image: where the slope changes the eye sees a band brighter or darker than the "
+     "signal, the Mach bands."},
+    {W::edges_note, "linhas verticais: arestas entre polígonos", "vertical lines: edges between polygons"},
+    {W::compare_diff_title, "|{} − OpenGL|, ampliada", "|{} − OpenGL|, amplified"},
+    {W::compare_scale, "diferença por canal (1/255)", "channel difference (1/255)"},
+    {W::compare_equal, "igual", "equal"},
+    {W::compare_stats, "{} (núcleo) contra OpenGL: {} pixels comparados, {} % iguais; erro máximo {}/255, médio {}/255",
+     "{} (core) against OpenGL: {} pixels compared, {} % equal; largest error {}/255, mean {}/255"},
+    {W::compare_no_reference, "sem imagem do OpenGL para {}", "no OpenGL image for {}"},
+    {W::compare_same_size, "as imagens têm tamanhos diferentes", "the images differ in size"},
+    {W::compare_differs_by, "desenhado só por um", "drawn by one only"},
+    {W::vectors_at_p, "no pixel p = ({}, {})", "at pixel p = ({}, {})"},
+    {W::vectors_at_vertex, "no vértice {}", "at vertex {}"},
+    {W::vectors_at_flat, "no ponto da avaliação única (flat)", "at the single evaluation point (flat)"},
+    {W::vectors_projection, "desenho no plano de N e L; os números são os vetores em 3D (espaço do olho)",
+     "drawn in the plane of N and L; the numbers are the 3-D vectors (eye space)"},
+    {W::vectors_terms, "I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns]", "I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns]"},
+    {W::term_ambient, "ambiente ka·Ia", "ambient ka·Ia"},
+    {W::term_diffuse, "difusa Il·kd·(N.L)", "diffuse Il·kd·(N.L)"},
+    {W::term_specular, "especular Il·ks·(N.H)^ns", "specular Il·ks·(N.H)^ns"},
+    {W::term_sum, "soma I", "sum I"},
+    {W::vectors_unlit, "N.L ≤ 0: a luz não chega; sem brilho especular", "N.L ≤ 0: the light does not reach; no highlight"},
+    {W::stage_flat_at_vertex, "avaliado no vértice {}", "evaluated at vertex {}"},
+    {W::stage_flat_at_centroid, "avaliado no centro de massa", "evaluated at the centre of mass"},
+    {W::stage_flat_caption, "flat: uma avaliação do modelo para todo o polígono", "flat: one evaluation of the model for the whole polygon"},
+    {W::stage_model, "I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns]", "I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns]"},
+    {W::stage_whole_image, "a imagem inteira", "the whole image"},
+    {W::wireframe_caption, "(a) wireframe: as arestas dos {} polígonos", "(a) wireframe: the edges of the {} polygons"},
+    {W::wireframe_too_many, "{} polígonos: arestas demais para desenhar; a imagem no lugar",
+     "{} polygons: too many edges to draw; the image instead"},
+    {W::ramp_title, "Bandas de Mach: rampa", "Mach bands: a ramp"},
+    {W::staircase_title, "Bandas de Mach: escada de {} degraus", "Mach bands: a staircase of {} steps"},
+    {W::ramp_caption,
+     "Patamar escuro, rampa linear, patamar claro. A intensidade só muda de inclinação nos dois joelhos, e ali o olho vê uma "
+     "faixa escura e uma faixa clara que não estão na imagem.",
+     "A dark plateau, a linear ramp, a bright plateau. The intensity only changes slope at the two knees, and there the eye "
+     "sees a dark band and a bright band that are not in the image."},
+    {W::staircase_caption,
+     "Cada degrau tem intensidade constante, mas parece mais claro junto ao degrau mais escuro e mais escuro junto ao mais "
+     "claro: as bandas de Mach.",
+     "Each step has a constant intensity, yet looks brighter next to the darker step and darker next to the brighter one: "
+     "the Mach bands."},
+    {W::signal, "intensidade na imagem", "intensity in the image"},
+    {W::normalized, "normalizado", "normalized"},
+    {W::no_pixel_lit, "o modelo não é avaliado neste pixel", "the model is not evaluated at this pixel"},
+    {W::pixel_label, "pixel ({}, {})", "pixel ({}, {})"},
+    {W::scanline_label, "scanline y = {}", "scanline y = {}"},
+    {W::polygon_label, "polígono {}", "polygon {}"},
+    {W::grey_note, "luz e material cinza: R = G = B, um número por cor", "grey light and material: R = G = B, one number per colour"},
+    {W::phong_procedure, "Phong: N4, N5 nas arestas, Np = w4·N4 + w5·N5, Np/|Np|, e o modelo em cada pixel",
+     "Phong: N4, N5 on the edges, Np = w4·N4 + w5·N5, Np/|Np|, and the model at every pixel"},
+    {W::color_caption, "a cor de cada vértice é a sua posição, interpolada como o I de Gouraud",
+     "each vertex's colour is its position, interpolated as Gouraud's I"},
+}};
+
+constexpr bool in_order() {
+    for (std::size_t i = 0; i < kWords.size(); ++i)
+        if (std::size_t(kWords[i].id) != i) return false;
+    return true;
+}
+static_assert(in_order(), "kWords must list every W in enum order");
+
+}  // namespace
+
+const char* word(Language lang, W id) {
+    const Entry& e = kWords[std::size_t(id)];
+    return lang == Language::pt ? e.pt : e.en;
+}
+
+std::vector<std::string> all_words(Language lang) {
+    std::vector<std::string> out;
+    for (const Entry& e : kWords) out.emplace_back(lang == Language::pt ? e.pt : e.en);
+    return out;
+}
+
+}  // namespace shadestep::fig

@@ -1,0 +1,29 @@
+// The figures' own words in Brazilian Portuguese and English (the deck's terms in Portuguese: scanline,
+// intensidade, observador, Bandas de Mach). No widget label or hint of the window is among them
+// (tests/figures checks it against ui/strings).
+#pragma once
+
+#include "shadestep/lesson.hpp"
+
+#include <string>
+#include <vector>
+
+namespace shadestep::fig {
+
+enum class W {
+    method_flat, method_gouraud, method_phong, method_color, opengl,
+    form_fixed, form_deck, form_deck_clamped, viewer_infinite, viewer_local,
+    axis_column, axis_along_line, axis_intensity, axis_derivative, legend_perceived,
+    profile_row_title, profile_line_title, derivative_title, silhouette_note, perceived_caption, edges_note,
+    compare_diff_title, compare_scale, compare_equal, compare_stats, compare_no_reference, compare_same_size,
+    compare_differs_by, vectors_at_p, vectors_at_vertex, vectors_at_flat, vectors_projection, vectors_terms,
+    term_ambient, term_diffuse, term_specular, term_sum, vectors_unlit, stage_flat_at_vertex, stage_flat_at_centroid,
+    stage_flat_caption, stage_model, stage_whole_image, wireframe_caption, wireframe_too_many,
+    ramp_title, staircase_title, ramp_caption, staircase_caption, signal, normalized, no_pixel_lit,
+    pixel_label, scanline_label, polygon_label, grey_note, phong_procedure, color_caption, count
+};
+
+const char* word(Language lang, W id);
+std::vector<std::string> all_words(Language lang);
+
+}  // namespace shadestep::fig
