@@ -11,6 +11,7 @@ add_library(shadestep_figures STATIC
   figures/words.cpp
   figures/figures.cpp
   figures/stage_figure.cpp
+  figures/stage_overlay.cpp
   figures/vectors_figure.cpp
   figures/wireframe_figure.cpp
   figures/plot_figures.cpp
@@ -27,6 +28,7 @@ add_library(shadestep_ui STATIC
   src/formulas.cpp
   src/inspector.cpp
   src/compare_panel.cpp
+  src/imgui_canvas.cpp
   src/mach_panel.cpp
   src/controls_panel.cpp
   src/theme.cpp

@@ -110,7 +110,7 @@ double Ctx::title(const std::string& extra) {
     return m + paragraph(Rect{m, m, size.width - 2 * m, 0}, t, s, 1.2) + u() * 0.4;
 }
 
-double Ctx::caption_box(const std::vector<std::string>& lines, bool mono_first) {
+double Ctx::caption_box(const std::vector<std::string>& lines, bool mono) {
     const double m = u() * 0.8, pad = u() * 0.5;
     const double width = size.width - 2 * m - 2 * pad;
     struct L {
@@ -120,7 +120,7 @@ double Ctx::caption_box(const std::vector<std::string>& lines, bool mono_first) 
     std::vector<L> all;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         if (lines[i].empty()) continue;
-        const Font f = font(1.0, false, mono_first || i > 0 ? true : false);
+        const Font f = font(1.0, false, mono);
         for (const std::string& l : wrap(lines[i], f, width)) all.push_back(L{l, f});
     }
     if (all.empty()) return size.height - m;

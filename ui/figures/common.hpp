@@ -51,8 +51,8 @@ struct Ctx {
     double paragraph(Rect r, const std::string& text, const TextStyle& style, double leading = 1.3);
     // The figure's title at the top (the input's title): returns the y below it.
     double title(const std::string& extra = "");
-    // A caption box at the bottom holding `lines` (each wrapped): returns its top y.
-    double caption_box(const std::vector<std::string>& lines, bool mono_first = false);
+    // A caption box at the bottom holding `lines` (each wrapped; mono: formulas): returns its top y.
+    double caption_box(const std::vector<std::string>& lines, bool mono = false);
     // A label on a plate: text centred at `at`.
     void badge(Point at, const std::string& text, Color fg, Color bg, double scale = 0.9);
 };

@@ -111,7 +111,10 @@ void draw_compare(Ctx& x) {
         const int col = i % cols, row = i / cols;
         const double tx = mg + col * (cell_w + gap) + (cell_w - iw) / 2;
         const double ty = top + row * (head + cell_h + gap + (row > 0 ? 0 : 0));
-        c.text({tx, ty + c.ascent(tf)}, t.title, TextStyle{tf, t.accent, HAlign::left, VAlign::baseline});
+        // A swatch of the method's colour, the title in ink (yellow-orange text reads badly on white).
+        const double sw = tf.size * 0.8;
+        c.fill_rect(Rect{tx, ty + c.ascent(tf) - sw, sw, sw}, t.accent);
+        c.text({tx + sw * 1.4, ty + c.ascent(tf)}, t.title, TextStyle{tf, kInk, HAlign::left, VAlign::baseline});
         if (!t.sub.empty()) c.text({tx, ty + tf.size * 1.3 + c.ascent(sf)}, t.sub, TextStyle{sf, kInk, HAlign::left, VAlign::baseline});
         const Rect r{tx, ty + head, iw, ih};
         c.image(sharp(t.image, iw), r);
@@ -121,12 +124,12 @@ void draw_compare(Ctx& x) {
             const Font lf = x.font(0.75);
             double lx = tx, ly = r.bottom() + x.u() * 0.5;
             auto swatch = [&](Color sc, const std::string& label) {
-                const double sw = lf.size * 1.1;
-                c.fill_rect(Rect{lx, ly, sw, sw}, sc);
-                c.stroke_rect(Rect{lx, ly, sw, sw}, Stroke{kGrid, 2.0, false});
-                c.text({lx + sw * 1.25, ly + sw / 2}, label, TextStyle{lf, kInk, HAlign::left, VAlign::middle});
-                lx += sw * 1.25 + c.text_width(label, lf) + lf.size * 0.7;
-                if (lx > x.size.width - mg - lf.size * 6) lx = tx, ly += sw * 1.5;
+                const double box = lf.size * 1.1;
+                c.fill_rect(Rect{lx, ly, box, box}, sc);
+                c.stroke_rect(Rect{lx, ly, box, box}, Stroke{kGrid, 2.0, false});
+                c.text({lx + box * 1.25, ly + box / 2}, label, TextStyle{lf, kInk, HAlign::left, VAlign::middle});
+                lx += box * 1.25 + c.text_width(label, lf) + lf.size * 0.7;
+                if (lx > x.size.width - mg - lf.size * 6) lx = tx, ly += box * 1.5;
             };
             for (const Band& b : kBands) swatch(b.color, b.label[0] ? b.label : x.w(W::compare_equal));
             swatch(kOneOnly, x.w(W::compare_differs_by));

@@ -254,7 +254,7 @@ void draw_profile(Ctx& x) {
     const double cap_top = x.caption_box(caption);
     const double mg = x.u() * 0.8, left = x.u() * 4.0;
     const double label_h = x.u() * 2.6;
-    const double avail = cap_top - top - mg - 2 * label_h - x.u() * 2.0;
+    const double avail = cap_top - top - mg - x.u() * 1.6 - 2 * label_h - x.u() * 2.0;
     Plot p1, p2;
     p1.r = Rect{left, top + x.u() * 1.6, x.size.width - left - mg, avail * 0.6};
     p2.r = Rect{left, p1.r.bottom() + label_h + x.u() * 2.0, p1.r.w, avail * 0.4};
@@ -262,6 +262,8 @@ void draw_profile(Ctx& x) {
     p1.x1 = p2.x1 = along_row ? xb : double(n);
     range(top_series, &p1.y0, &p1.y1);
     range(der_series, &p2.y0, &p2.y1);
+    // The derivative's scale holds 0, so a constant slope reads as such and 8-bit steps stay small.
+    p2.y0 = std::min(p2.y0, 0.0), p2.y1 = std::max(p2.y1, 0.0);
     const std::string xl = x.w(along_row ? W::axis_column : W::axis_along_line);
     axes(x, p1, xl, x.w(W::axis_intensity));
     axes(x, p2, xl, x.w(W::axis_derivative));
@@ -278,23 +280,24 @@ void draw_profile(Ctx& x) {
 void draw_mach_demo(Ctx& x, bool staircase) {
     Canvas& c = x.c;
     const int steps = 6;
-    const int n = 600;
+    const double mg0 = x.u() * 0.8, left0 = x.u() * 4.0;
+    // One sample per figure unit across the strip; the surround a 25th of it, so the model's bands
+    // are as wide on the plot as the eye's on the strip.
+    const int n = std::max(64, int(x.size.width - left0 - mg0));
     const std::vector<double> signal = staircase ? ui::bands_steps(n, steps) : ui::bands_ramp(n);
-    const std::vector<double> seen = ui::perceived_brightness(signal, ui::LateralInhibition{0.0, 12.0, 0.6});
+    const std::vector<double> seen = ui::perceived_brightness(signal, ui::LateralInhibition{0.0, n / 25.0, 0.8});
     const double top = x.title(staircase ? subst(x.w(W::staircase_title), {std::to_string(steps)}) : std::string(x.w(W::ramp_title)));
     const double cap_top = x.caption_box({x.w(staircase ? W::staircase_caption : W::ramp_caption), x.w(W::perceived_caption)});
     const double mg = x.u() * 0.8, left = x.u() * 4.0;
     const double avail = cap_top - top - mg;
     // The strip: large, so the bands show to the eye.
     const Rect strip{left, top, x.size.width - left - mg, avail * 0.5};
-    const double cw = strip.w / n;
-    for (int i = 0; i < n;) {
-        int e = i + 1;
-        while (e < n && signal[std::size_t(e)] == signal[std::size_t(i)]) ++e;
+    Framebuffer strip_image(n, 1, Rgba8{});
+    for (int i = 0; i < n; ++i) {
         const auto g = std::uint8_t(std::lround(std::clamp(signal[std::size_t(i)], 0.0, 1.0) * 255));
-        c.fill_rect(Rect{strip.x + i * cw, strip.y, (e - i) * cw + 0.5, strip.h}, Color{g, g, g});
-        i = e;
+        strip_image.at(i, 0) = Rgba8{g, g, g, 255};
     }
+    c.image(strip_image, strip);
     Plot p;
     p.r = Rect{left, strip.bottom() + x.u() * 2.2, strip.w, avail * 0.5 - x.u() * 3.4};
     p.x0 = 0, p.x1 = n;

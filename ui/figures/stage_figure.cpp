@@ -3,6 +3,7 @@
 // scanline with points 4 and 5, pixel p; a column of callouts with the values the step discusses
 // (leader lines to their points); a caption box with the step's formula, numbers substituted.
 #include "figures/common.hpp"
+#include "figures/stage_overlay.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -149,94 +150,51 @@ void draw_stage(Ctx& x) {
     }
     c.pop_clip();
 
-    // 5. Overlays: the polygon, the scanline with 4 and 5, pixel p, the normals (Phong).
+    // 5. Overlays (the same code draws the window's stage): the polygon, the scanline with 4 and
+    // 5, pixel p, the normals (Phong); then a callout for each mark.
+    StageOverlay ov;
+    ov.verts = vs;
+    ov.scanline = w.scanline;
+    ov.pixel = w.pixel;
+    ov.method = m;
+    ov.ox = ox - bx0 * s;
+    ov.oy = oy + by1 * s;
+    ov.s = s;
+    ov.u = x.u();
+    const StageMarks marks = draw_stage_overlays(c, ov);
     std::vector<Callout> callouts;
-    const Color normal_color = okabe_ito::reddish_purple;
-    auto normal_arrow = [&](Point at, const glm::vec3& n, const std::string& name) {
-        const double len = std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
-        if (len <= 0) return;
-        const double k = x.u() * 3.0 / len;
-        const Point tip{at.x + n.x * k, at.y - n.y * k};
-        if (std::hypot(tip.x - at.x, tip.y - at.y) < x.u() * 0.4) {  // towards the viewer: a dot in a circle
-            const Stroke st = x.stroke(normal_color, 1.5);
-            c.circle(at, x.u() * 0.45, nullptr, &st);
-        } else {
-            c.arrow(at, tip, x.stroke(normal_color, 1.6), x.u() * 0.55);
-        }
-        c.text({tip.x + x.u() * 0.2, tip.y - x.u() * 0.2}, name, TextStyle{x.font(0.85, true), normal_color, HAlign::left, VAlign::bottom});
-    };
     if (!vs.empty()) {
-        std::vector<Point> pts;
-        double cx = 0, cy = 0;
-        for (const WindowVertex& v : vs) pts.push_back(P(v.x, v.y)), cx += v.x, cy += v.y;
-        cx /= double(vs.size());
-        cy /= double(vs.size());
-        c.polyline(pts, Stroke{kPaper, x.stroke(kInk).width + 4, false}, true);
-        c.polyline(pts, x.stroke(kInk, 1.5), true);
-        const Point cc = P(cx, cy);
         const PolygonTrace poly = x.rec().polygon(*w.polygon);
         for (std::size_t i = 0; i < vs.size(); ++i) {
-            const Point p = pts[i];
-            c.circle(p, x.u() * 0.2, &kInk, nullptr);
             if (vs[i].label == 0) continue;
-            double dx = p.x - cc.x, dy = p.y - cc.y;
-            const double len = std::max(1e-6, std::hypot(dx, dy));
-            dx /= len, dy /= len;
             const std::string k = std::to_string(vs[i].label);
-            x.badge({p.x + dx * x.u() * 1.1, p.y + dy * x.u() * 1.1}, k, kPaper, kInk);
-            if (phong) normal_arrow(p, vs[i].N, "N" + k);
             std::string line;
             if (phong) line = x.try_fill("N" + k + " = {N" + k + "}");
             else if (!flat) line = x.try_fill("I" + k + " = {I" + k + ch + "}");
             else if (poly.flat_source == FlatSource::vertex && poly.flat_corner < vs.size() && i == poly.flat_corner)
                 line = x.try_fill("I = {If" + ch + "}");
             if (!line.empty()) {
-                Callout co{p, {line}, kInk};
+                Callout co{marks.vertices[i], {line}, kInk};
                 if (flat) co.lines.push_back(subst(x.w(W::stage_flat_at_vertex), {k}));
                 callouts.push_back(co);
             }
         }
         if (flat && poly.flat_source == FlatSource::centroid) {
-            c.circle(cc, x.u() * 0.25, &kInk, nullptr);
-            callouts.push_back(Callout{cc, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk});
+            c.circle(marks.centroid, x.u() * 0.25, &kInk, nullptr);
+            callouts.push_back(Callout{marks.centroid, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk});
         }
     }
     if (w.scanline) {
-        const ScanlineTrace& sl = *w.scanline;
-        const double y = sl.y + 0.5;
-        const Stroke cell_edge = x.stroke(kScanlineColor, 0.8);
-        if (s >= 10)
-            for (int i = sl.x_begin; i < sl.x_end; ++i) {
-                const Point a = P(i, sl.y + 1), b = P(i + 1, sl.y);
-                c.stroke_rect(Rect{a.x, a.y, b.x - a.x, b.y - a.y}, cell_edge);
-            }
-        const Point a = P(std::min(sl.p4.x, double(sl.x_begin)) - 1.0, y), b = P(std::max(sl.p5.x, double(sl.x_end)) + 1.0, y);
-        c.line(a, b, Stroke{kPaper, x.stroke(kScanlineColor, 1.5).width + 4, false});
-        c.line(a, b, x.stroke(kScanlineColor, 1.5));
         for (int which = 4; which <= 5; ++which) {
-            const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
-            const Point p = P(e.x, y);
-            c.circle(p, x.u() * 0.3, &kScanlineColor, nullptr);
             const std::string n = std::to_string(which);
-            x.badge({p.x + (which == 4 ? -1 : 1) * x.u() * 0.9, p.y - x.u() * 0.9}, n, kPaper, kScanlineColor);
-            if (phong) normal_arrow(p, e.N, "N" + n);
-            Callout co{p, {x.try_fill("x" + n + " = {x" + n + "}")}, kScanlineColor};
+            Callout co{which == 4 ? marks.p4 : marks.p5, {x.try_fill("x" + n + " = {x" + n + "}")}, kScanlineColor};
             if (phong) co.lines.push_back(x.try_fill("N" + n + " = {N" + n + "}"));
             else if (!flat) co.lines.push_back(x.try_fill("I" + n + " = {I" + n + ch + "}"));
             callouts.push_back(co);
         }
     }
     if (w.pixel) {
-        const PixelSample& ps = w.pixel->sample;
-        const Point a = P(ps.x, ps.y + 1), b = P(ps.x + 1, ps.y);
-        const double grow = s < 10 ? x.u() * 0.3 : 0;
-        const Rect cell{a.x - grow, a.y - grow, b.x - a.x + 2 * grow, b.y - a.y + 2 * grow};
-        c.stroke_rect(cell, Stroke{kPaper, x.stroke(kPixelColor, 1.5).width + 4, false});
-        c.stroke_rect(cell, x.stroke(kPixelColor, 1.5));
-        // The label below the cell, never over it.
-        x.badge({cell.center().x, cell.bottom() + x.u() * 0.75}, "p", kPaper, kPixelColor);
-        if (phong) normal_arrow(cell.center(), w.pixel->Np, "Np");
-        Callout co{cell.center(), {x.try_fill("p = ({x}, {y})")}, kPixelColor};
+        Callout co{marks.pixel.center(), {x.try_fill("p = ({x}, {y})")}, kPixelColor};
         if (phong) {
             co.lines.push_back(x.try_fill("Np = {Np}"));
             if (w.pixel->lit_here) co.lines.push_back(x.try_fill("I = {I" + ch + "}"));

@@ -94,7 +94,7 @@ void draw_vectors(Ctx& x) {
     row(x.fill("H = {H" + site + "}"), okabe_ito::bluish_green);
     y += lead * 0.3;
     row(x.fill("N.L = {N.L" + site + "}   N.H = {N.H" + site + "}"));
-    row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns}"));
+    row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
     y += lead * 0.3;
     row(x.w(W::vectors_terms), kInk, true);
     row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + site + ch + "}"));

@@ -2,7 +2,10 @@
 #include "shadestep/ui/strings.hpp"
 
 #include "shadestep/ui/formulas.hpp"
+#include "shadestep/ui/imgui_canvas.hpp"
 #include "shadestep/ui/stepping.hpp"
+
+#include "figures/stage_overlay.hpp"
 
 #include <imgui_internal.h>
 
@@ -22,14 +25,6 @@ void fit_view(StageView* view, ImVec2 canvas, double x0, double y0, double x1, d
 namespace {
 
 ImU32 rgba(const Rgba8& c) { return IM_COL32(c.r, c.g, c.b, 255); }
-
-// A label with a plate behind it, so it reads on any cell colour.
-void label(ImDrawList* dl, ImVec2 at, const std::string& text, ImU32 fg, ImU32 bg) {
-    const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
-    const ImVec2 p(at.x - ts.x / 2, at.y - ts.y / 2);
-    dl->AddRectFilled(ImVec2(p.x - 3, p.y - 1), ImVec2(p.x + ts.x + 3, p.y + ts.y + 1), bg, 3.0f);
-    dl->AddText(p, fg, text.c_str());
-}
 
 struct Bounds {
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -75,7 +70,6 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
                                                 ImGuiButtonFlags_MouseButtonMiddle);
     const bool hovered = ImGui::IsItemHovered();
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    const ImGuiStyle& style = ImGui::GetStyle();
     const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
     if (data.traced == nullptr) {
         dl->AddRectFilled(c0, c1, canvas_bg);
@@ -229,15 +223,12 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     }
     dl->AddRect(T.to_screen(0, image.height), T.to_screen(image.width, 0), grid_col);
 
-    // --- Overlays: polygon outline and vertices, scanline with points 4 and 5, pixel p -------
-    const ImU32 ink = IM_COL32(20, 20, 20, 255);
-    const ImU32 halo = IM_COL32(255, 255, 255, 230);
-    const ImU32 accent = IM_COL32(0, 90, 200, 255);
-    const ImU32 hot = IM_COL32(220, 0, 90, 255);
-    const float thick = std::max(1.5f, style.FrameBorderSize + 2.0f) * std::max(1.0f, ImGui::GetFontSize() / 16.0f);
+    // --- Overlays, drawn by the figure code (ui/figures/stage_overlay.cpp) that draws the
+    // exported stage figure: polygon outline and vertices 1 2 3, scanline with points 4 and 5,
+    // pixel p, the normals under Phong. The screen and the figure cannot disagree.
+    const std::vector<WindowVertex> verts = ctx.polygon ? rec.polygon_vertices(*ctx.polygon) : std::vector<WindowVertex>{};
     // Labels only where they do not pile up: the polygon must be a few letters wide on screen.
     bool labels = true;
-    const std::vector<WindowVertex> verts = ctx.polygon ? rec.polygon_vertices(*ctx.polygon) : std::vector<WindowVertex>{};
     if (ctx.polygon) {
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
         for (const WindowVertex& v : verts) {
@@ -246,61 +237,18 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
         labels = std::max(x1 - x0, y1 - y0) * double(s) >= double(ImGui::GetFontSize()) * 4.0;
     }
     if (ctx.polygon && view->overlays) {
-        std::vector<ImVec2> pts;
-        double cx = 0, cy = 0;
-        for (const WindowVertex& v : verts) {
-            pts.push_back(T.to_screen(v.x, v.y));
-            cx += v.x;
-            cy += v.y;
-        }
-        if (!verts.empty()) {
-            cx /= double(verts.size());
-            cy /= double(verts.size());
-            dl->AddPolyline(pts.data(), int(pts.size()), halo, ImDrawFlags_Closed, thick + 2.0f);
-            dl->AddPolyline(pts.data(), int(pts.size()), ink, ImDrawFlags_Closed, thick);
-            const float r = ImGui::GetFontSize() * 0.9f;
-            for (std::size_t i = 0; i < verts.size(); ++i) {
-                const ImVec2 p = pts[i];
-                const ImVec2 cc = T.to_screen(cx, cy);
-                float dx = p.x - cc.x, dy = p.y - cc.y;
-                const float len = std::max(1e-3f, std::sqrt(dx * dx + dy * dy));
-                dx /= len;
-                dy /= len;
-                dl->AddCircleFilled(p, thick + 1.5f, ink);
-                if (labels) label(dl, ImVec2(p.x + dx * r * 1.3f, p.y + dy * r * 1.3f), vertex_name(verts[i]), IM_COL32_WHITE, ink);
-            }
-        }
-    }
-    if (ctx.scanline && view->overlays) {
-        const ScanlineTrace sl = rec.scanline(*ctx.scanline, verts);
-        const double y = sl.y + 0.5;
-        // The covered cells of this scanline, outlined (the pixels this scanline fills).
-        for (int x = sl.x_begin; x < sl.x_end; ++x) {
-            if (!cells) break;
-            dl->AddRect(T.to_screen(x, sl.y + 1), T.to_screen(x + 1, sl.y), accent, 0.0f, 0, 1.5f);
-        }
-        const ImVec2 a = T.to_screen(std::min(sl.p4.x, double(sl.x_begin)) - 1.0, y);
-        const ImVec2 b = T.to_screen(std::max(sl.p5.x, double(sl.x_end)) + 1.0, y);
-        dl->AddLine(a, b, halo, thick + 2.0f);
-        dl->AddLine(a, b, accent, thick);
-        const float r = std::max(4.0f, ImGui::GetFontSize() * 0.3f);
-        for (int which = 4; which <= 5; ++which) {
-            const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
-            const ImVec2 p = T.to_screen(e.x, y);
-            dl->AddCircleFilled(p, r + 1.5f, halo);
-            dl->AddCircleFilled(p, r, accent);
-            if (labels) label(dl, ImVec2(p.x + (which == 4 ? -1.0f : 1.0f) * ImGui::GetFontSize() * 1.2f, p.y - ImGui::GetFontSize() * 0.9f),
-                  std::to_string(which), IM_COL32_WHITE, accent);
-        }
-    }
-    if (ctx.pixel && view->overlays) {
-        const PixelRecord& p = rec.pixels[*ctx.pixel];
-        const int y = rec.scanline_row(p.scanline);
-        const ImVec2 a = T.to_screen(p.x, y + 1), b = T.to_screen(p.x + 1, y);
-        const float grow = cells ? 0.0f : 3.0f;
-        dl->AddRect(ImVec2(a.x - grow - 1, a.y - grow - 1), ImVec2(b.x + grow + 1, b.y + grow + 1), halo, 0.0f, 0, thick + 2.0f);
-        dl->AddRect(ImVec2(a.x - grow, a.y - grow), ImVec2(b.x + grow, b.y + grow), hot, 0.0f, 0, thick);
-        if (labels) label(dl, ImVec2((a.x + b.x) / 2, b.y + ImGui::GetFontSize() * 0.9f + grow), "p", IM_COL32_WHITE, hot);
+        fig::StageOverlay ov;
+        ov.verts = verts;
+        if (ctx.scanline) ov.scanline = rec.scanline(*ctx.scanline, verts);
+        if (ctx.pixel) ov.pixel = explain_pixel(rec, std::uint32_t(*ctx.pixel));
+        ov.method = rec.method;
+        ov.ox = T.origin.x;
+        ov.oy = T.origin.y;
+        ov.s = s;
+        ov.u = ImGui::GetFontSize();
+        ov.labels = labels;
+        ImGuiCanvas canvas(dl);
+        fig::draw_stage_overlays(canvas, ov);
     }
     dl->PopClipRect();
     return result;

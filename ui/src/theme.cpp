@@ -1,5 +1,7 @@
 #include "shadestep/ui/theme.hpp"
 
+#include "figures/palette.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -56,6 +58,11 @@ bool looks_like_font(const std::vector<char>& d) {
     return cmap && head && hhea && hmtx && maxp && ((glyf && loca) || cff);
 }
 }  // namespace
+
+std::uint32_t method_color(Method method) {
+    const fig::Color c = fig::method_color(method);
+    return IM_COL32(c.r, c.g, c.b, c.a);
+}
 
 std::string build_fonts(const FontOptions& o) {
     ImGuiIO& io = ImGui::GetIO();

@@ -9,6 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include "shadestep/scene.hpp"
+
+#include <cstdint>
+
 struct ImFont;
 
 namespace shadestep::ui {
@@ -25,6 +29,10 @@ struct FontOptions {
 std::string build_fonts(const FontOptions& options);
 // The mono font for formulas (the default font when it could not be loaded).
 ImFont* formula_font();
+
+// A method's colour in the Okabe-Ito colour-blind-safe palette (ui/figures/palette.hpp), as an
+// ImGui colour (IM_COL32 packing): the window's plots and legends use the figures' colours.
+std::uint32_t method_color(Method method);
 
 // Replace ImGui's style: presentation = light high-contrast, thicker borders; sizes scaled.
 void apply_theme(bool presentation, float scale);

@@ -1,0 +1,116 @@
+#include "figures/stage_overlay.hpp"
+
+#include "figures/palette.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace shadestep::fig {
+
+namespace {
+
+Stroke stroke(const StageOverlay& o, Color col, double scale) { return Stroke{col, std::max(2.0, o.u / 12.0 * scale), false}; }
+
+void badge(Canvas& c, const StageOverlay& o, Point at, const std::string& text, Color bg) {
+    Font f;
+    f.size = o.u * 0.9;
+    f.bold = true;
+    const double tw = c.text_width(text, f), pad = f.size * 0.3;
+    const double h = c.ascent(f) + c.descent(f);
+    c.fill_rect(Rect{at.x - tw / 2 - pad, at.y - h / 2 - pad * 0.5, tw + 2 * pad, h + pad}, bg);
+    c.text(at, text, TextStyle{f, kPaper, HAlign::center, VAlign::middle});
+}
+
+// A normal as an arrow of its x, y components (eye space: x right, y up, as the window), its
+// length growing with the tilt; one pointing at the viewer is a circled dot.
+void normal_arrow(Canvas& c, const StageOverlay& o, Point at, const glm::vec3& n, const std::string& name) {
+    const Color col = okabe_ito::reddish_purple;
+    const double len = std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
+    if (!(len > 0)) return;
+    const double xy = std::hypot(double(n.x), double(n.y)) / len;
+    Point tip = at;
+    if (xy < 0.05) {
+        const Stroke st = stroke(o, col, 1.5);
+        c.circle(at, o.u * 0.45, nullptr, &st);
+        tip = {at.x + o.u * 0.45, at.y - o.u * 0.45};
+    } else {
+        const double k = o.u * (1.2 + 4.0 * xy) / (xy * len);
+        tip = {at.x + n.x * k, at.y - n.y * k};
+        c.arrow(at, tip, Stroke{kPaper, stroke(o, col, 1.8).width + 3, false}, o.u * 0.6);
+        c.arrow(at, tip, stroke(o, col, 1.8), o.u * 0.6);
+    }
+    if (!o.labels) return;
+    const double dx = tip.x - at.x, dy = tip.y - at.y, d = std::max(1e-6, std::hypot(dx, dy));
+    Font f;
+    f.size = o.u * 0.85;
+    f.bold = true;
+    c.text({tip.x + dx / d * o.u * 0.9, tip.y + dy / d * o.u * 0.9}, name, TextStyle{f, col, HAlign::center, VAlign::middle});
+}
+
+}  // namespace
+
+StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o) {
+    StageMarks m;
+    const bool phong = o.method == Method::phong;
+    const std::vector<WindowVertex>& vs = o.verts;
+    // The polygon, its vertices 1 2 3 (labels outward from the centroid).
+    if (!vs.empty()) {
+        double cx = 0, cy = 0;
+        for (const WindowVertex& v : vs) m.vertices.push_back(o.at(v.x, v.y)), cx += v.x, cy += v.y;
+        cx /= double(vs.size());
+        cy /= double(vs.size());
+        m.centroid = o.at(cx, cy);
+        c.polyline(m.vertices, Stroke{kPaper, stroke(o, kInk, 1.5).width + 4, false}, true);
+        c.polyline(m.vertices, stroke(o, kInk, 1.5), true);
+        for (std::size_t i = 0; i < vs.size(); ++i) {
+            const Point p = m.vertices[i];
+            c.circle(p, o.u * 0.2, &kInk, nullptr);
+            if (vs[i].label == 0) continue;
+            double dx = p.x - m.centroid.x, dy = p.y - m.centroid.y;
+            const double len = std::max(1e-6, std::hypot(dx, dy));
+            dx /= len, dy /= len;
+            const std::string k = std::to_string(vs[i].label);
+            if (o.labels) badge(c, o, {p.x + dx * o.u * 1.1, p.y + dy * o.u * 1.1}, k, kInk);
+            if (phong) normal_arrow(c, o, p, vs[i].N, "N" + k);
+        }
+    }
+    // The scanline: its covered cells, the line, points 4 and 5.
+    if (o.scanline) {
+        const ScanlineTrace& sl = *o.scanline;
+        const double y = sl.y + 0.5;
+        if (o.s >= 10) {
+            const Stroke cell_edge = stroke(o, kScanlineColor, 0.8);
+            for (int i = sl.x_begin; i < sl.x_end; ++i) {
+                const Point a = o.at(i, sl.y + 1), b = o.at(i + 1, sl.y);
+                c.stroke_rect(Rect{a.x, a.y, b.x - a.x, b.y - a.y}, cell_edge);
+            }
+        }
+        const Point a = o.at(std::min(sl.p4.x, double(sl.x_begin)) - 1.0, y), b = o.at(std::max(sl.p5.x, double(sl.x_end)) + 1.0, y);
+        c.line(a, b, Stroke{kPaper, stroke(o, kScanlineColor, 1.5).width + 4, false});
+        c.line(a, b, stroke(o, kScanlineColor, 1.5));
+        for (int which = 4; which <= 5; ++which) {
+            const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
+            const Point p = o.at(e.x, y);
+            (which == 4 ? m.p4 : m.p5) = p;
+            c.circle(p, o.u * 0.3, &kScanlineColor, nullptr);
+            const std::string n = std::to_string(which);
+            if (o.labels) badge(c, o, {p.x + (which == 4 ? -1 : 1) * o.u * 0.9, p.y - o.u * 0.9}, n, kScanlineColor);
+            if (phong) normal_arrow(c, o, p, e.N, "N" + n);
+        }
+    }
+    // Pixel p: its cell outlined (grown when cells are small), the label below it.
+    if (o.pixel) {
+        const PixelSample& ps = o.pixel->sample;
+        const Point a = o.at(ps.x, ps.y + 1), b = o.at(ps.x + 1, ps.y);
+        const double grow = o.s < 10 ? o.u * 0.3 : 0;
+        m.pixel = Rect{a.x - grow, a.y - grow, b.x - a.x + 2 * grow, b.y - a.y + 2 * grow};
+        c.stroke_rect(m.pixel, Stroke{kPaper, stroke(o, kPixelColor, 2.5).width + 4, false});
+        c.stroke_rect(m.pixel, stroke(o, kPixelColor, 2.5));
+        if (o.labels) badge(c, o, {m.pixel.center().x, m.pixel.bottom() + o.u * 0.75}, "p", kPixelColor);
+        if (phong) normal_arrow(c, o, m.pixel.center(), o.pixel->Np, "Np");
+    }
+    return m;
+}
+
+}  // namespace shadestep::fig

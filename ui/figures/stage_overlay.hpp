@@ -1,0 +1,37 @@
+// The stage's overlays, shared by the exported stage figure and the window's stage panel (through
+// ui::ImGuiCanvas), so the two cannot disagree: the polygon's outline with vertices 1 2 3, the
+// scanline with its covered cells and points 4 and 5, pixel p (its label below the cell, never
+// over it), and under Phong the normals N1..N3, N4, N5, Np as arrows.
+#pragma once
+
+#include "figures/canvas.hpp"
+
+#include "shadestep/trace.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace shadestep::fig {
+
+struct StageOverlay {
+    std::vector<WindowVertex> verts;        // the focused polygon's window vertices (empty: none)
+    std::optional<ScanlineTrace> scanline;  // the focused scanline
+    std::optional<PixelTrace> pixel;        // the focused pixel
+    Method method = Method::gouraud;
+    // Window coordinates -> canvas: (ox + x s, oy - y s).
+    double ox = 0, oy = 0, s = 1;
+    double u = 24;                          // text size; marks scale with it
+    bool labels = true;                     // the 1 2 3 4 5 p labels and the normals' names
+    Point at(double x, double y) const { return {ox + x * s, oy - y * s}; }
+};
+
+// Where the marks landed (for callouts).
+struct StageMarks {
+    std::vector<Point> vertices;  // per window vertex
+    Point centroid, p4, p5;
+    Rect pixel;
+};
+
+StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o);
+
+}  // namespace shadestep::fig
