@@ -101,15 +101,20 @@ nlohmann::json trace(const std::string& args) {
     return nlohmann::json::parse(t.out);
 }
 
+// A colour (r, g, b) as the lessons print it: "(0,726; 0,433; 0,214)" in pt, "(0.726, 0.433, 0.214)" in en.
+std::string rgb(const nlohmann::json& v, Language lang) {
+    const char* sep = lang == Language::pt ? "; " : ", ";
+    return "(" + fmt(v[0].get<double>(), lang) + sep + fmt(v[1].get<double>(), lang) + sep + fmt(v[2].get<double>(), lang) + ")";
+}
+
 // The values the stage figure of deck-triangle pixel (8, 4) under Gouraud must print.
 std::vector<std::string> gouraud_pixel_values(Language lang) {
     const nlohmann::json tr = trace("--method gouraud --pixel 8,4");
     const auto& px = tr["pixels"][0];
     const auto& sl = tr["scanlines"][0];
     return {"x4 = " + fmt(sl["x4"].get<double>(), lang), "x5 = " + fmt(sl["x5"].get<double>(), lang),
-            "I4 = " + fmt(sl["I4"][0].get<double>(), lang), "I5 = " + fmt(sl["I5"][0].get<double>(), lang),
-            "Ip = " + fmt(px["Ip"][0].get<double>(), lang), "w4 = " + fmt(px["w4"].get<double>(), lang),
-            "w5 = " + fmt(px["w5"].get<double>(), lang)};
+            rgb(sl["I4"], lang), rgb(sl["I5"], lang), rgb(px["Ip"], lang),
+            "w4 = " + fmt(px["w4"].get<double>(), lang), "w5 = " + fmt(px["w5"].get<double>(), lang)};
 }
 
 }  // namespace
@@ -259,7 +264,7 @@ TEST(FigureWords, TheFiguresOwnWordsAreInTheirLanguage) {
     const std::vector<std::string> pt = fig::figure_words(Language::pt), en = fig::figure_words(Language::en);
     ASSERT_EQ(pt.size(), en.size());
     for (const std::string& w : pt)
-        for (const char* english : {" the ", " of ", "along", "light", "viewer", "image"})
+        for (const char* english : {" the ", " of ", " along ", " light ", "viewer"})
             EXPECT_EQ(w.find(english), std::string::npos) << w;
     for (const std::string& w : en)
         for (const char* portuguese : {" da ", " do ", "ção", "ões", "observador", "imagem"})

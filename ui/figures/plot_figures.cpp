@@ -232,7 +232,19 @@ void draw_profile(Ctx& x) {
     if (perceived) {
         for (std::size_t k = 0; k < methods.size(); ++k) {
             Series p;
-            p.v = ui::perceived_brightness(prof[k], ui::LateralInhibition{});
+            // The background is not part of the surface the eye compares: outside the covered
+            // samples the nearest covered value stands in (else the silhouette's jump would
+            // bend the model's curve at both ends).
+            std::vector<double> surface = prof[k];
+            std::optional<double> last;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (covered[i]) last = surface[i];
+                else if (last) surface[i] = *last;
+            }
+            const auto first = std::find(covered.begin(), covered.end(), true);
+            if (first != covered.end())
+                for (auto i = std::size_t(first - covered.begin()); i-- > 0;) surface[i] = surface[std::size_t(first - covered.begin())];
+            p.v = ui::perceived_brightness(surface, ui::LateralInhibition{});
             p.keep = covered;
             p.color = method_color(methods[k]);
             p.dashed = true;

@@ -47,7 +47,13 @@ void draw_stage(Ctx& x) {
     const Language lang = x.lang();
 
     // 1. Grey (R = G = B everywhere the figure prints a colour): one number per colour.
-    bool all_grey = true;
+    // Grey light and material (every colour the model mixes has R = G = B), and grey values.
+    const Scene& sc = x.scene();
+    auto grey3 = [](const glm::vec4& c) { return c.r == c.g && c.g == c.b; };
+    bool all_grey = grey3(sc.material.ambient) && grey3(sc.material.diffuse) && grey3(sc.material.specular) &&
+                    grey3(sc.material.emission) && grey3(sc.light_model.ambient);
+    for (const Light& l : sc.lights) all_grey = all_grey && grey3(l.ambient) && grey3(l.diffuse) && grey3(l.specular);
+    if (m == Method::color) all_grey = false;
     for (const WindowVertex& v : w.verts) all_grey = all_grey && grey(v.I);
     if (w.scanline) all_grey = all_grey && grey(w.scanline->p4.I) && grey(w.scanline->p5.I);
     if (w.pixel) all_grey = all_grey && grey(w.pixel->sample.I) && grey(w.pixel->sample.color);
@@ -95,8 +101,8 @@ void draw_stage(Ctx& x) {
         for (const WindowVertex& v : vs) {
             if (v.label == 0) continue;
             const std::string k = std::to_string(v.label);
-            caption.push_back(x.fill("I" + k + " = {kaIa@" + k + ch + "} + {diffuse@" + k + ch + "} + {specular@" + k + ch + "} = {I@" + k +
-                                     ch + "}"));
+            caption.push_back(x.fill("I" + k + " = {kaIa" + ch + "@" + k + "} + {diffuse" + ch + "@" + k + "} + {specular" + ch + "@" + k +
+                                     "} = {I" + ch + "@" + k + "}"));
         }
     }
     if (all_grey && !vs.empty() && m != Method::color) caption.push_back(x.w(W::grey_note));
@@ -161,7 +167,9 @@ void draw_stage(Ctx& x) {
     ov.oy = oy + by1 * s;
     ov.s = s;
     ov.u = x.u();
+    c.push_clip(area);
     const StageMarks marks = draw_stage_overlays(c, ov);
+    c.pop_clip();
     std::vector<Callout> callouts;
     if (!vs.empty()) {
         const PolygonTrace poly = x.rec().polygon(*w.polygon);
@@ -226,6 +234,21 @@ void draw_stage(Ctx& x) {
             for (const std::string& wl : x.wrap(l, f, col_w - 2 * pad)) b.lines.push_back(wl);
         b.r = Rect{cx0, 0, col_w, double(b.lines.size()) * lead + 2 * pad};
         boxes.push_back(b);
+    }
+    // Too many for the column (a small figure): the vertices' callouts go first when the step is
+    // about a scanline or pixel (its formula in the caption names them).
+    auto total = [&] {
+        double h = 0;
+        for (const Box& b : boxes) h += b.r.h + gap;
+        return h;
+    };
+    if (total() > cap_top - mg - top && (w.scanline || w.pixel)) {
+        std::vector<Box> kept_boxes;
+        std::vector<Callout> kept;
+        for (std::size_t i = 0; i < boxes.size(); ++i)
+            if (!(callouts[i].accent == kInk)) kept_boxes.push_back(boxes[i]), kept.push_back(callouts[i]);
+        boxes = kept_boxes;
+        callouts = kept;
     }
     // Top to bottom, each at its point's height if it can be, then pushed up from the bottom.
     double y = top;

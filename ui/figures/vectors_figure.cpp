@@ -37,8 +37,9 @@ void draw_vectors(Ctx& x) {
         return;
     }
     const LightTerms& l0 = ill.lights[0];
-    const bool grey_all = ill.color.r == ill.color.g && ill.color.g == ill.color.b && l0.diffuse.r == l0.diffuse.g &&
-                          l0.specular.r == l0.specular.g && ill.global_ambient.r == ill.global_ambient.g;
+    auto grey3 = [](const glm::vec4& c) { return c.r == c.g && c.g == c.b; };
+    bool grey_all = grey3(ill.color) && grey3(ill.global_ambient);
+    for (const LightTerms& t : ill.lights) grey_all = grey_all && grey3(t.ambient) && grey3(t.diffuse) && grey3(t.specular);
     const std::string ch = grey_all ? ".r" : "";
     std::vector<std::string> caption = {x.w(W::vectors_projection)};
     if (l0.N_dot_L <= 0) caption.push_back(x.w(W::vectors_unlit));
@@ -97,10 +98,10 @@ void draw_vectors(Ctx& x) {
     row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
     y += lead * 0.3;
     row(x.w(W::vectors_terms), kInk, true);
-    row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + site + ch + "}"));
-    row(std::string(x.w(W::term_diffuse)) + " = " + x.fill("{diffuse" + site + ch + "}"));
-    row(std::string(x.w(W::term_specular)) + " = " + x.fill("{specular" + site + ch + "}"));
-    row(std::string(x.w(W::term_sum)) + " = " + x.fill("{I" + site + ch + "}"), kInk, true);
+    row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + ch + site + "}"));
+    row(std::string(x.w(W::term_diffuse)) + " = " + x.fill("{diffuse" + ch + site + "}"));
+    row(std::string(x.w(W::term_specular)) + " = " + x.fill("{specular" + ch + site + "}"));
+    row(std::string(x.w(W::term_sum)) + " = " + x.fill("{I" + ch + site + "}"), kInk, true);
 }
 
 }  // namespace shadestep::fig
