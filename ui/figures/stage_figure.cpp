@@ -49,7 +49,7 @@ void draw_stage(Ctx& x) {
     // 1. Grey (R = G = B everywhere the figure prints a colour): one number per colour.
     // Grey light and material (every colour the model mixes has R = G = B), and grey values.
     const Scene& sc = x.scene();
-    auto grey3 = [](const glm::vec4& c) { return c.r == c.g && c.g == c.b; };
+    auto grey3 = [](const glm::vec4& v) { return v.r == v.g && v.g == v.b; };
     bool all_grey = grey3(sc.material.ambient) && grey3(sc.material.diffuse) && grey3(sc.material.specular) &&
                     grey3(sc.material.emission) && grey3(sc.light_model.ambient);
     for (const Light& l : sc.lights) all_grey = all_grey && grey3(l.ambient) && grey3(l.diffuse) && grey3(l.specular);

@@ -37,7 +37,7 @@ void draw_vectors(Ctx& x) {
         return;
     }
     const LightTerms& l0 = ill.lights[0];
-    auto grey3 = [](const glm::vec4& c) { return c.r == c.g && c.g == c.b; };
+    auto grey3 = [](const glm::vec4& v) { return v.r == v.g && v.g == v.b; };
     bool grey_all = grey3(ill.color) && grey3(ill.global_ambient);
     for (const LightTerms& t : ill.lights) grey_all = grey_all && grey3(t.ambient) && grey3(t.diffuse) && grey3(t.specular);
     const std::string ch = grey_all ? ".r" : "";
