@@ -165,7 +165,7 @@ TEST(FigurePdf, SameValuesAndThePageSize) {
         ASSERT_EQ(r.code, 0) << r.err;
         const Out info = run("pdfinfo " + pdf.string());
         ASSERT_EQ(info.code, 0) << info.err;
-        EXPECT_NE(info.out.find("Page size:      " + page), std::string::npos) << info.out;
+        EXPECT_TRUE(std::regex_search(info.out, std::regex("Page size: +" + page))) << info.out;
         const Out fonts = run("pdffonts " + pdf.string());
         EXPECT_NE(fonts.out.find("DejaVuSans"), std::string::npos) << fonts.out;  // embedded
         const Out text = run("pdftotext -raw " + pdf.string() + " -");
