@@ -221,6 +221,8 @@ TEST(FigurePng, MatchesGoldenImages) {
 std::vector<std::string> ui_phrases(Language lang) {
     std::vector<std::string> out;
     for (const ui::TextEntry& e : ui::text_table()) {
+        // The names of methods and lighting forms are the deck's vocabulary, shared on purpose.
+        if (e.id == ui::Text::model_items || e.id == ui::Text::method_items) continue;
         std::string s = lang == Language::pt ? e.pt : e.en;
         if (const auto h = s.find("###"); h != std::string::npos) s.resize(h);
         // Split at printf conversions, "{}" and the combo separators.
