@@ -5,6 +5,12 @@ add_library(shadestep_io STATIC io/png.cpp io/trace_format.cpp)
 target_include_directories(shadestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json shadestep_warnings)
 
+# Figures as files (issue 13): Cairo (libcairo2-dev) for PDF and PNG, an SVG writer with real text.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(shadestep_figure_file STATIC figure/figure_file.cpp)
+target_include_directories(shadestep_figure_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/figure)
+target_link_libraries(shadestep_figure_file PUBLIC shadestep_figures shadestep_io PRIVATE PkgConfig::CAIRO shadestep_warnings)
+
 add_subdirectory(gl)
 add_subdirectory(headless_ui)
 
@@ -16,7 +22,7 @@ add_subdirectory(headless_ui)
 # (cli/gl_backend_select.hpp).
 set(SHADESTEP_CLI_SOURCES cli/main.cpp cli/export.cpp cli/gl_backend_select.cpp)
 add_library(shadestep_cli_code OBJECT ${SHADESTEP_CLI_SOURCES})
-target_link_libraries(shadestep_cli_code PUBLIC shadestep_core shadestep_io shadestep_headless_ui_code CLI11::CLI11 PRIVATE shadestep_warnings)
+target_link_libraries(shadestep_cli_code PUBLIC shadestep_core shadestep_io shadestep_figure_file shadestep_headless_ui_code CLI11::CLI11 PRIVATE shadestep_warnings)
 string(REPLACE ";" "," built_csv "${SHADESTEP_GL_BUILT}")
 target_compile_definitions(shadestep_cli_code PRIVATE
   SHADESTEP_GL_BUILT="${built_csv}" SHADESTEP_GL_DEFAULT="${SHADESTEP_GL_DEFAULT}")

@@ -4,6 +4,23 @@
 # nothing of app/ (no upward dependency: the atomic file writes it needs are the core's).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev 1.86 (imported: SYSTEM includes)
 
+# shadestep_figures: the lesson figures drawn on a small Canvas interface (ui/figures; no ImGui),
+# with the profile maths they plot (src/profile.cpp has no ImGui either). Issue 13.
+add_library(shadestep_figures STATIC
+  figures/canvas.cpp
+  figures/common.cpp
+  figures/words.cpp
+  figures/figures.cpp
+  figures/stage_figure.cpp
+  figures/stage_overlay.cpp
+  figures/vectors_figure.cpp
+  figures/wireframe_figure.cpp
+  figures/plot_figures.cpp
+  figures/compare_figure.cpp
+  src/profile.cpp)
+target_include_directories(shadestep_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(shadestep_figures PUBLIC shadestep_core PRIVATE shadestep_warnings)
+
 add_library(shadestep_ui STATIC
   src/scene_doc.cpp
   src/session.cpp
@@ -11,8 +28,8 @@ add_library(shadestep_ui STATIC
   src/stage.cpp
   src/formulas.cpp
   src/inspector.cpp
-  src/profile.cpp
   src/compare_panel.cpp
+  src/imgui_canvas.cpp
   src/mach_panel.cpp
   src/controls_panel.cpp
   src/theme.cpp
@@ -24,7 +41,7 @@ add_library(shadestep_ui STATIC
   src/exercise_panel.cpp)
 target_include_directories(shadestep_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(shadestep_ui
-  PUBLIC shadestep_core PkgConfig::IMGUI nlohmann_json::nlohmann_json
+  PUBLIC shadestep_core shadestep_figures PkgConfig::IMGUI nlohmann_json::nlohmann_json
   PRIVATE shadestep_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(shadestep_ui PUBLIC Threads::Threads)

@@ -91,6 +91,30 @@ struct Claim {
     std::string place;          // its JSON pointer, "/steps/3/claims/0"
 };
 
+// A figure a step asks `shadestep export` for (issue 13; the figures are drawn by ui/figures).
+enum class FigureKind { stage, wireframe, vectors, profile, compare, mach_ramp, mach_staircase };
+inline constexpr FigureKind kFigureKinds[] = {FigureKind::stage,   FigureKind::wireframe, FigureKind::vectors,
+                                              FigureKind::profile, FigureKind::compare,   FigureKind::mach_ramp,
+                                              FigureKind::mach_staircase};
+// "stage", "wireframe", "vectors", "profile", "compare", "mach-ramp", "mach-staircase".
+inline const char* to_string(FigureKind k) {
+    switch (k) {
+        case FigureKind::stage: return "stage";
+        case FigureKind::wireframe: return "wireframe";
+        case FigureKind::vectors: return "vectors";
+        case FigureKind::profile: return "profile";
+        case FigureKind::compare: return "compare";
+        case FigureKind::mach_ramp: return "mach-ramp";
+        case FigureKind::mach_staircase: return "mach-staircase";
+    }
+    return "";
+}
+inline bool parse_figure_kind(const std::string& name, FigureKind* out) {
+    for (FigureKind k : kFigureKinds)
+        if (name == to_string(k)) return *out = k, true;
+    return false;
+}
+
 struct Question {
     LocalText prompt;
     LocalText answer;
@@ -124,6 +148,7 @@ struct LessonStep {
     std::vector<Claim> claims;
     std::vector<Question> questions;
     std::optional<ExerciseSpec> exercise;
+    std::vector<FigureKind> figures;        // "figures": what export draws (empty: the default by step kind)
     std::string place;                      // its JSON pointer, "/steps/3"
 };
 
@@ -187,6 +212,8 @@ std::optional<GlFeatureVersion> gl_feature_version(const std::string& feature);
 
 // The lecture's slide titles a lesson's "slides" may name.
 const std::vector<std::string>& deck_slide_titles();
+// A number as the lesson texts print it: `decimals` decimals, the decimal comma in pt ("0,794").
+std::string format_number(double value, int decimals, Language lang);
 
 // The names of quantities a placeholder may use (for documentation and tests).
 std::vector<std::string> placeholder_names();
