@@ -274,6 +274,9 @@ int exec_viewer(int argc, char** argv, int first_arg) {
 int main(int argc, char** argv) {
     if (argc == 1) return exec_viewer(argc, argv, 1);
     if (std::string(argv[1]) == "view") return exec_viewer(argc, argv, 2);
+    // Options with no subcommand ("shadestep --screenshot-dir DIR", "--presentation"): the window's.
+    if (const std::string first = argv[1]; first.size() > 1 && first[0] == '-' && first != "-h" && first != "--help" && first != "--version")
+        return exec_viewer(argc, argv, 1);
 
     CLI::App app{"shadestep: how a polygon's pixels get their colour (flat, Gouraud, Phong), step by step, as OpenGL computes it.\n"
                  "  shadestep                      open the visualizer on the first lesson\n"

@@ -7,6 +7,7 @@
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/paths.hpp"
 #include "shadestep/ui/session.hpp"
+#include "shadestep/ui/strings.hpp"
 #include "shadestep/ui/theme.hpp"
 #include "shadestep/ui/workspace.hpp"
 
@@ -18,6 +19,8 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -77,6 +80,8 @@ std::optional<ui::Key> key_of(int glfw_key) {
         case GLFW_KEY_E: return Key::language;
         case GLFW_KEY_H: return Key::toggle_lesson;
         case GLFW_KEY_TAB: return Key::keyboard_controls;
+        case GLFW_KEY_ESCAPE: return Key::escape;
+        case GLFW_KEY_A: return Key::answers;
         default: return std::nullopt;
     }
 }
@@ -94,29 +99,78 @@ struct App {
     GLFWwindow* window = nullptr;
     int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
     bool is_fullscreen = false;
+    // ImGui 1.86 reads keys as "down now": a key pressed and released between two frames (a quick
+    // Return in a field) would never be seen. Such a release waits for the next frame.
+    std::vector<int> down_since_frame;                  // keys handed to ImGui as pressed since the last NewFrame
+    std::vector<std::array<int, 3>> deferred_releases;  // key, scancode, mods
 };
 
-void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
+bool is_modifier(int key) {
+    return key == GLFW_KEY_LEFT_SHIFT || key == GLFW_KEY_RIGHT_SHIFT || key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL ||
+           key == GLFW_KEY_LEFT_ALT || key == GLFW_KEY_RIGHT_ALT || key == GLFW_KEY_LEFT_SUPER || key == GLFW_KEY_RIGHT_SUPER;
+}
+
+// Every key comes here first; ImGui sees only what is handed to it. In stepping (the default) the
+// widgets get no key, unless a field the mouse opened is being edited (then it gets the keys but
+// Tab and Esc). In widget mode (Tab) ImGui gets every key but Tab, Esc, F11, F12 and Ctrl+Q.
+// Tab and Esc never reach a widget: they return the keyboard to stepping (Esc also cancels the
+// edit of a field), so no field ever starts editing on Tab and no stepping key types into one.
+void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
     auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
-    if (app == nullptr || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
-    if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
-    // Tab handed the keyboard to the widgets: every other key is ImGui's navigation (its GLFW
-    // callback, chained after this one, receives it).
+    const bool have_imgui = ImGui::GetCurrentContext() != nullptr;
+    if (app == nullptr) return;
+    auto to_imgui = [&] {
+        if (!have_imgui) return;
+        if (action == GLFW_RELEASE &&
+            std::find(app->down_since_frame.begin(), app->down_since_frame.end(), key) != app->down_since_frame.end()) {
+            app->deferred_releases.push_back({key, scancode, mods});
+            return;
+        }
+        if (action == GLFW_PRESS) app->down_since_frame.push_back(key);
+        ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+    };
+    if (action == GLFW_RELEASE || is_modifier(key)) {  // ImGui's key-down table and modifiers stay true
+        to_imgui();
+        return;
+    }
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) {  // Ctrl+Q: quit, also while the widgets have the keyboard
         glfwSetWindowShouldClose(window, GLFW_TRUE);
         return;
     }
-    if (app->state.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F11 && key != GLFW_KEY_F12) return;
-    if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
-        app->state.show_help = !app->state.show_help;
+    const bool editing = have_imgui && ImGui::GetIO().WantTextInput;
+    ui::AppState& st = app->state;
+    if (key == GLFW_KEY_TAB) {
+        // Widget mode or an edit: back to stepping; stepping: into widget mode.
+        st.pending_keys.push_back(st.keyboard_controls || editing ? ui::Key::escape : ui::Key::keyboard_controls);
         return;
     }
     if (key == GLFW_KEY_ESCAPE) {
-        app->state.show_help = false;
+        if (editing) to_imgui();  // the field drops what was typed
+        st.pending_keys.push_back(ui::Key::escape);
+        return;
+    }
+    if (key == GLFW_KEY_F11 || key == GLFW_KEY_F12) {
+        st.pending_keys.push_back(key == GLFW_KEY_F11 ? ui::Key::fullscreen : ui::Key::screenshot);
+        return;
+    }
+    if (st.keyboard_controls || editing) {  // the widgets' keys
+        to_imgui();
+        return;
+    }
+    if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
+        st.show_help = !st.show_help;
         return;
     }
     if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
-    if (const std::optional<ui::Key> k = key_of(key)) app->state.pending_keys.push_back(*k);
+    if (const std::optional<ui::Key> k = key_of(key)) st.pending_keys.push_back(*k);
+}
+
+// Characters reach a field only while the widgets have the keyboard or a field is being edited.
+void on_char(GLFWwindow* window, unsigned int c) {
+    auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+    if (app == nullptr || ImGui::GetCurrentContext() == nullptr) return;
+    if (app->state.keyboard_controls || ImGui::GetIO().WantTextInput) ImGui_ImplGlfw_CharCallback(window, c);
 }
 
 void set_fullscreen(App* app, bool on) {
@@ -312,17 +366,20 @@ int run_view(const ViewOptions& o) {
         glfwTerminate();
         return 2;
     }
+    std::string shown_title = title;
     glfwMakeContextCurrent(app.window);
     const bool batch = o.frames > 0;
     glfwSwapInterval(batch ? 0 : 1);
     glfwSetWindowUserPointer(app.window, &app);
-    glfwSetKeyCallback(app.window, on_key);  // before ImGui's, which chains to it
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
     ImGui_ImplGlfw_InitForOpenGL(app.window, true);
+    // The keys and characters come to the app first, which hands ImGui only the widgets' ones.
+    glfwSetKeyCallback(app.window, on_key);
+    glfwSetCharCallback(app.window, on_char);
     ImGui_ImplOpenGL3_Init("#version 330");
 
     GlTextureStore textures;
@@ -377,9 +434,19 @@ int run_view(const ViewOptions& o) {
             glfwWaitEventsTimeout(0.1);  // minimised (0x0 framebuffer): no ImGui frame until it is back
             continue;
         }
+        // The title names what is open now (L / K change the lesson).
+        const std::string now = "shadestep - " + (player.has_lesson() ? player.file() : session.path()).filename().string();
+        if (now != shown_title) {
+            glfwSetWindowTitle(app.window, now.c_str());
+            shown_title = now;
+        }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        // This frame saw the keys pressed since the last one: their quick releases apply now.
+        app.down_since_frame.clear();
+        for (const auto& [key, scancode, mods] : std::exchange(app.deferred_releases, {}))
+            ImGui_ImplGlfw_KeyCallback(app.window, key, scancode, GLFW_RELEASE, mods);
         ui::Workspace(session, &app.state, textures, &cache, &player);
         ImGui::Render();
         int fw = 0, fh = 0;
@@ -399,8 +466,9 @@ int run_view(const ViewOptions& o) {
             // Named with the step as the toolbar shows it ("step 10 of 65").
             const std::filesystem::path path = screenshot_path(o.screenshot_dir, shown, app.state.step + 1);
             const Result<bool> w = write_back_buffer(path, fw, fh);
-            app.state.message = w ? "screenshot saved to " + path.string() : w.error().message();
-            std::fprintf(w ? stdout : stderr, "%s\n", app.state.message.c_str());
+            app.state.message = w ? ui::format(ui::tr(app.state.lang, ui::Text::message_screenshot_saved), path.string().c_str()) : w.error().message();
+            if (w) std::printf("screenshot saved to %s\n", path.string().c_str());  // the log's line, in one language for scripts
+            else std::fprintf(stderr, "%s\n", app.state.message.c_str());
             std::fflush(w ? stdout : stderr);
         }
         if (batch && frame == frames - 1) {

@@ -13,6 +13,7 @@ add_executable(shadestep_ui_tests
   test_cli_reference.cpp
   test_lessons_panel.cpp
   test_strings.cpp
+  test_layout.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view)
 target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)
@@ -21,6 +22,7 @@ target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_VIEW="$<TARGET_FILE:shadestep-view>"
   SHADESTEP_CLI="$<TARGET_FILE:shadestep>"
   SHADESTEP_WINDOW_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/window_session.sh"
+  SHADESTEP_KEYBOARD_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/keyboard_session.sh"
   SHADESTEP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   SHADESTEP_UI_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(shadestep_ui_tests shadestep-view shadestep)

@@ -412,6 +412,53 @@ TEST_F(UiHeadless, The400x400GaussianRendersOffTheUiThreadWithProgress) {
     save(frames(session, state, cache, 2), "gaussian-400-step.png");
 }
 
+// Issue 14 item 5: a re-render with another recording keeps the place in the picture: End stays
+// End, a pixel step stays on its pixel, and the scene's label names the mesh size shown.
+TEST_F(UiHeadless, AReRenderKeepsThePlaceAndTheLabelsStayTrue) {
+    Session session;
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    AppState state;
+    WorkspaceCache cache;
+    const Recording* rec = &session.view().traced->recording;
+    handle_key(Key::end, &state, rec);
+    frames(session, state, cache, 2);
+    SceneControls c = session.controls();
+    c.mesh_size = 60;
+    session.set_controls(c);
+    session.wait_idle();
+    frames(session, state, cache, 2);
+    rec = &session.view().traced->recording;
+    EXPECT_EQ(state.step, last_step(*rec)) << "End stays End";
+    const std::string text = drawn_text();
+    EXPECT_NE(text.find("60x60"), std::string::npos) << text;
+    EXPECT_EQ(text.find("40x40"), std::string::npos) << "the label still names the old mesh size";
+
+    // A pixel step in the middle of the picture: after 60 -> 50 the view is on the same pixel.
+    const std::size_t mid = step_forward(*rec, rec->step_count() / 2, StepUnit::pixel);
+    state.step = mid;
+    frames(session, state, cache, 1);
+    const PixelRecord& p = rec->pixels[rec->step(mid).index];
+    const int x = int(p.x), y = rec->scanline_row(p.scanline);
+    c.mesh_size = 50;
+    session.set_controls(c);
+    session.wait_idle();
+    frames(session, state, cache, 2);
+    rec = &session.view().traced->recording;
+    ASSERT_EQ(rec->step(state.step).kind, StepKind::pixel);
+    const PixelRecord& q = rec->pixels[rec->step(state.step).index];
+    EXPECT_EQ(int(q.x), x);
+    EXPECT_EQ(rec->scanline_row(q.scanline), y);
+
+    // The method changes the label's method word.
+    c.method = Method::flat;
+    session.set_controls(c);
+    session.wait_idle();
+    frames(session, state, cache, 2);
+    const std::string flat = drawn_text();
+    EXPECT_EQ(flat.find("gouraud"), std::string::npos) << flat;
+}
+
 TEST_F(UiHeadless, FrameTimesWhilePlayingAndDraggingOnTheGaussian) {
     Session session;
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());

@@ -1,6 +1,9 @@
 // Moving through a recording and the image after a step.
 #include "shadestep/ui/stepping.hpp"
+#include "shadestep/ui/app_state.hpp"
 #include "test_util.hpp"
+
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -86,6 +89,125 @@ TEST(UiStepping, PartialImageFillsInDrawingOrderAndEndsAsTheFramebuffer) {
     for (const Rgba8& c : partial.image().color) at_mid += c.a != 0;
     EXPECT_GT(at_mid, 0u);
     EXPECT_LT(at_mid, covered);
+}
+
+
+// The one stepping order, spelled out from the recording's records (not from its step index):
+// each polygon, then each of its scanlines followed by that scanline's pixels.
+std::vector<Step> order_of(const Recording& rec) {
+    std::vector<Step> order;
+    const auto& polygons = rec.polygon_records();
+    const auto& scanlines = rec.scanline_records();
+    for (std::size_t p = 0; p < polygons.size(); ++p) {
+        order.push_back(Step{StepKind::polygon, std::uint32_t(p)});
+        const std::size_t s_end = p + 1 < polygons.size() ? polygons[p + 1].first_scanline : scanlines.size();
+        for (std::size_t s = polygons[p].first_scanline; s < s_end; ++s) {
+            order.push_back(Step{StepKind::scanline, std::uint32_t(s)});
+            const std::size_t px_end = s + 1 < scanlines.size() ? scanlines[s + 1].first_pixel : rec.pixels.size();
+            for (std::size_t px = scanlines[s].first_pixel; px < px_end; ++px) order.push_back(Step{StepKind::pixel, std::uint32_t(px)});
+        }
+    }
+    return order;
+}
+
+// Where each key must go from position i of `order`, as the key table says.
+struct Expected {
+    std::size_t right, left, up, down, n, b;
+};
+Expected expected_at(const Recording& rec, const std::vector<Step>& order, std::size_t i) {
+    const std::size_t last = order.size() - 1;
+    Expected e{std::min(i + 1, last), i == 0 ? 0 : i - 1, i, 0, i, 0};
+    // The position of the scanline / polygon the step belongs to (itself when it is one).
+    std::size_t own_scanline = i, own_polygon = i;
+    while (own_polygon > 0 && order[own_polygon].kind != StepKind::polygon) --own_polygon;
+    if (order[i].kind == StepKind::pixel) {
+        own_scanline = i;
+        while (order[own_scanline].kind != StepKind::scanline) --own_scanline;
+    }
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+        if (order[j].kind == StepKind::scanline && e.up == i) e.up = j;
+        if (order[j].kind == StepKind::polygon && e.n == i) e.n = j;
+    }
+    for (std::size_t j = own_scanline; j-- > 0;) {
+        if (order[j].kind == StepKind::scanline) {
+            e.down = j;
+            break;
+        }
+    }
+    for (std::size_t j = own_polygon; j-- > 0;) {
+        if (order[j].kind == StepKind::polygon) {
+            e.b = j;
+            break;
+        }
+    }
+    (void)rec;
+    return e;
+}
+
+void walk_with_every_key(const Recording& rec, std::size_t max_steps) {
+    const std::vector<Step> order = order_of(rec);
+    ASSERT_EQ(order.size(), rec.step_count());
+    for (std::size_t i = 0; i < order.size(); ++i) {  // the recording's step i is the order's i-th
+        ASSERT_EQ(rec.step(i).kind, order[i].kind) << i;
+        ASSERT_EQ(rec.step(i).index, order[i].index) << i;
+    }
+    auto press = [&](Key k, std::size_t from) {
+        AppState s;
+        s.step = from;
+        handle_key(k, &s, &rec);
+        return s.step;
+    };
+    for (std::size_t i = 0; i < std::min(order.size(), max_steps); ++i) {
+        const Expected e = expected_at(rec, order, i);
+        ASSERT_EQ(press(Key::right, i), e.right) << "Right from step " << i;
+        ASSERT_EQ(press(Key::left, i), e.left) << "Left from step " << i;
+        ASSERT_EQ(press(Key::up, i), e.up) << "Up from step " << i;
+        ASSERT_EQ(press(Key::page_down, i), e.up) << "PageDown from step " << i;
+        ASSERT_EQ(press(Key::down, i), e.down) << "Down from step " << i;
+        ASSERT_EQ(press(Key::page_up, i), e.down) << "PageUp from step " << i;
+        ASSERT_EQ(press(Key::next_polygon, i), e.n) << "N from step " << i;
+        ASSERT_EQ(press(Key::previous_polygon, i), e.b) << "B from step " << i;
+        ASSERT_EQ(press(Key::home, i), 0u);
+        ASSERT_EQ(press(Key::end, i), order.size() - 1);
+    }
+}
+
+// The issue's three cases on the deck's triangle (1-based in the issue: 1 -> 2, 18 -> 19, Down
+// from a pixel of the third scanline to the second scanline), then every key from every step.
+TEST(UiStepping, EveryKeyMovesInTheOneOrderOnTheTriangle) {
+    const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
+    const Recording& rec = t.recording;
+    ASSERT_EQ(rec.polygon_count(), 1u);
+    ASSERT_GE(rec.scanline_count(), 3u);
+    AppState s;
+    handle_key(Key::right, &s, &rec);  // the polygon step -> its first scanline, not its first pixel
+    EXPECT_EQ(rec.step(s.step).kind, StepKind::scanline);
+    EXPECT_EQ(rec.step(s.step).index, 0u);
+    handle_key(Key::right, &s, &rec);  // -> that scanline's first pixel
+    EXPECT_EQ(rec.step(s.step).kind, StepKind::pixel);
+    EXPECT_EQ(rec.pixels[rec.step(s.step).index].scanline, 0u);
+    // The last pixel of scanline 1 -> scanline 2's step, not scanline 2's first pixel.
+    const std::size_t scan2 = rec.step_of(StepKind::scanline, 2);
+    s.step = scan2 - 1;
+    ASSERT_EQ(rec.step(s.step).kind, StepKind::pixel);
+    handle_key(Key::right, &s, &rec);
+    EXPECT_EQ(s.step, scan2);
+    // Down from a pixel of scanline 2 -> scanline 1's step, not scanline 2's own.
+    s.step = scan2 + 1;
+    ASSERT_EQ(rec.step(s.step).kind, StepKind::pixel);
+    handle_key(Key::down, &s, &rec);
+    EXPECT_EQ(s.step, rec.step_of(StepKind::scanline, 1));
+    handle_key(Key::up, &s, &rec);
+    EXPECT_EQ(s.step, scan2);
+    walk_with_every_key(rec, rec.step_count());
+}
+
+// Several polygons: N / B and the scanline keys across a polygon's boundary (the first 4000 steps
+// of the 40x40 Gaussian, a few dozen polygons).
+TEST(UiStepping, EveryKeyMovesInTheOneOrderAcrossPolygons) {
+    const Traced t = testing::trace_scene(testing::load("deck-gaussian-40.json"));
+    ASSERT_GT(t.recording.polygon_count(), 10u);
+    walk_with_every_key(t.recording, 4000);
 }
 
 }  // namespace

@@ -240,8 +240,8 @@ TEST_F(UiStringsHeadless, EveryTabShowsTheChosenLanguageOnly) {
         WorkspaceCache cache;
         frames(session, state, cache, 2);
         const std::string text = drawn_text();
-        EXPECT_EQ(testing::contains(text, "pixelseguinte/anterior"), lang == Language::pt) << text;
-        EXPECT_EQ(testing::contains(text, "next/previouspixel"), lang == Language::en) << text;
+        EXPECT_EQ(testing::contains(text, "passoseguinte/anterior"), lang == Language::pt) << text;
+        EXPECT_EQ(testing::contains(text, "next/previousstep"), lang == Language::en) << text;
         EXPECT_EQ(testing::contains(text, "idioma:português(pt-BR)/English"), lang == Language::pt) << text;
     }
 }

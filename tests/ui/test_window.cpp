@@ -156,13 +156,13 @@ TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
     // Up Up Up Right Right from the first step, as the toolbar numbers it (from 1).
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     std::size_t step = 0;
-    for (StepUnit u : {StepUnit::scanline, StepUnit::scanline, StepUnit::scanline, StepUnit::pixel, StepUnit::pixel})
-        step = step_forward(t.recording, step, u);
+    for (StepMove m : {StepMove::next_scanline, StepMove::next_scanline, StepMove::next_scanline, StepMove::next, StepMove::next})
+        step = move_step(t.recording, step, m);
     const auto name = [&](std::size_t shown, const char* suffix) {
         return out / ("shadestep-deck-triangle-step-" + std::to_string(shown) + suffix + ".png");
     };
     const std::filesystem::path first = name(step + 1, ""), resized = name(step + 1, "-2"),
-                                after = name(step_forward(t.recording, step, StepUnit::pixel) + 1, "");
+                                after = name(move_step(t.recording, step, StepMove::next) + 1, "");
     for (const auto& p : {first, resized, after}) {
         ASSERT_TRUE(std::filesystem::exists(p)) << p << "\n" << log;
         EXPECT_NE(log.find("screenshot saved to " + p.string()), std::string::npos) << log;
@@ -185,6 +185,35 @@ TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
         EXPECT_GT(colours.size(), 30u) << p;
         EXPECT_GE(filled, std::size_t(4)) << p;
     }
+    std::filesystem::remove_all(out);
+}
+
+// Issue 14 item 3: Tab, Tab, Right steps (the second Tab does not start editing a field), Esc
+// leaves widget mode, and no key typed in widget mode or after it edits a control.
+TEST(UiWindow, TheKeyboardIsNeverTrappedInTheWidgets) {
+    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!have("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = std::filesystem::temp_directory_path() / ("shadestep-keyboard-session-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(out);
+    std::filesystem::create_directories(out);
+    const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" bash ") + SHADESTEP_KEYBOARD_SESSION + " " +
+                            SHADESTEP_VIEW + " " + testing::lesson("deck-triangle.json").string() + " " + out.string() + " 2>&1";
+    int status = 0;
+    const std::string run_out = run(cmd, &status);
+    std::ifstream log_in(out / "log.txt");
+    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(status, 0) << run_out << log;
+    EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
+    std::ifstream before_in(out / "state-before.json"), after_in(out / "state.json");
+    const nlohmann::json before = nlohmann::json::parse(before_in), after = nlohmann::json::parse(after_in);
+    const std::size_t first = before.at("step").get<std::size_t>();
+    const auto shot = [&](std::size_t step) { return out / ("shadestep-deck-triangle-step-" + std::to_string(step + 1) + ".png"); };
+    EXPECT_TRUE(std::filesystem::exists(shot(first))) << log;
+    EXPECT_TRUE(std::filesystem::exists(shot(first + 1))) << "Tab, Tab, Right did not step\n" << log;
+    EXPECT_TRUE(std::filesystem::exists(shot(first + 2))) << "Tab, Esc, Right did not step\n" << log;
+    EXPECT_EQ(after.at("step").get<std::size_t>(), first + 2) << "a key typed in widget mode stepped";
+    EXPECT_EQ(after.at("controls"), before.at("controls")) << "a key edited a control";
+    EXPECT_EQ(after.at("tab"), before.at("tab")) << "1 2 3 in widget mode switched the tab";
     std::filesystem::remove_all(out);
 }
 

@@ -28,7 +28,7 @@ constexpr KeyName kKeyNames[] = {
     {"S", Key::save_state}, {"F11", Key::fullscreen}, {"J", Key::scroll_down}, {"U", Key::scroll_up},
     {"Enter", Key::next_lesson_step}, {"Backspace", Key::previous_lesson_step}, {"L", Key::next_lesson},
     {"K", Key::previous_lesson}, {"E", Key::language}, {"H", Key::toggle_lesson},
-    {"Tab", Key::keyboard_controls}, {"F12", Key::screenshot},
+    {"Tab", Key::keyboard_controls}, {"F12", Key::screenshot}, {"Esc", Key::escape}, {"A", Key::answers},
 };
 
 }  // namespace
@@ -51,7 +51,7 @@ Result<std::vector<Key>> parse_key_list(std::string_view list) {
         while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
         if (!item.empty()) {
             const std::optional<Key> k = parse_key_name(item);
-            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, J, U, Enter, Backspace, L, K, E, H, Tab, F12)"};
+            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, J, U, Enter, Backspace, L, K, E, H, Tab, F12, Esc, A)"};
             keys.push_back(*k);
         }
         start = end + 1;
@@ -77,6 +77,7 @@ std::vector<KeyHelp> key_help(Language lang) {
         {"] / [", Text::key_text_size},
         {"C I T", Text::key_panels},
         {"Enter / Backspace", Text::key_lesson_step},
+        {"A", Text::key_answers},
         {"L / K", Text::key_lesson},
         {"E", Text::key_language},
         {"H", Text::key_lesson_panel},
@@ -94,28 +95,21 @@ std::vector<KeyHelp> key_help(Language lang) {
 }
 
 void handle_key(Key key, AppState* s, const Recording* rec) {
-    auto move = [&](bool forward, StepUnit unit) {
-        if (rec == nullptr) return;
-        s->step = forward ? step_forward(*rec, s->step, unit) : step_backward(*rec, s->step, unit);
+    auto move = [&](StepMove m) {
+        if (rec != nullptr) s->step = move_step(*rec, s->step, m);
         s->playback.playing = false;
     };
     switch (key) {
-        case Key::right: move(true, StepUnit::pixel); break;
-        case Key::left: move(false, StepUnit::pixel); break;
+        case Key::right: move(StepMove::next); break;
+        case Key::left: move(StepMove::previous); break;
         case Key::up:
-        case Key::page_down: move(true, StepUnit::scanline); break;
+        case Key::page_down: move(StepMove::next_scanline); break;
         case Key::down:
-        case Key::page_up: move(false, StepUnit::scanline); break;
-        case Key::next_polygon: move(true, StepUnit::polygon); break;
-        case Key::previous_polygon: move(false, StepUnit::polygon); break;
-        case Key::home:
-            s->step = 0;
-            s->playback.playing = false;
-            break;
-        case Key::end:
-            if (rec) s->step = last_step(*rec);
-            s->playback.playing = false;
-            break;
+        case Key::page_up: move(StepMove::previous_scanline); break;
+        case Key::next_polygon: move(StepMove::next_polygon); break;
+        case Key::previous_polygon: move(StepMove::previous_polygon); break;
+        case Key::home: move(StepMove::first); break;
+        case Key::end: move(StepMove::last); break;
         case Key::space:
             if (rec && !s->playback.playing && s->step >= last_step(*rec)) s->step = 0;
             s->playback.playing = !s->playback.playing;
@@ -172,6 +166,17 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         }
         case Key::language: s->lang = s->lang == Language::pt ? Language::en : Language::pt; break;
         case Key::toggle_lesson: s->panels.lesson = !s->panels.lesson; break;
+        case Key::answers:
+            s->show_answers = !s->show_answers;
+            s->answers_changed = true;
+            break;
+        case Key::escape:
+            s->show_help = false;
+            if (s->keyboard_controls) {
+                s->keyboard_controls = false;
+                s->message.clear();
+            }
+            break;
         case Key::keyboard_controls:
             s->keyboard_controls = !s->keyboard_controls;
             if (s->keyboard_controls) s->panels.controls = true;  // something to drive

@@ -1,5 +1,7 @@
 #include "shadestep/ui/compare_panel.hpp"
 
+#include "shadestep/compare.hpp"
+
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
 
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 namespace shadestep::ui {
@@ -56,8 +59,8 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
     ImGui::Checkbox(tr(lang, Text::compare_reference), &view->show_reference);
     ImGui::SameLine();
     if (have_ref) {
-        ImGui::Text(tr(lang, Text::compare_reference_for), snap.reference.label.c_str(), method_label(snap.controls.method, lang));
-        WrappedText(diff_summary_text(d));
+        WrappedText(format(tr(lang, Text::compare_reference_for), snap.reference.label.c_str(), method_label(snap.controls.method, lang)));
+        WrappedText(localized(diff_summary_text(d), lang));
     } else {
         ImGui::PushTextWrapPos(0.0f);
         const char* why = !snap.reference_renderer       ? tr(lang, Text::compare_no_renderer)
@@ -73,10 +76,8 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
 
     const float line = ImGui::GetTextLineHeightWithSpacing();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float list_h = line * 6.5f;  // the value list under the images
     const int n = int(tiles.size());
-    const int cols = n <= 3 ? n : 3;
-    const int rows = (n + cols - 1) / cols;
+    const float list_h = line * (float(n) + 3.5f) + (have_ref && view->show_reference && d.diff ? line * 2.5f : 0.0f);  // the value list under the images: header, a row per image, the pixel line
     const Framebuffer* any = nullptr;
     for (const Tile& t : tiles) {
         if (t.image) any = t.image;
@@ -85,10 +86,23 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
         ImGui::TextDisabled("%s", tr(lang, Text::rendering));
         return false;
     }
+    // As many columns as make the images largest in the space there is (the images fill the width
+    // or the height, in desk and presentation alike).
     const float gap = ImGui::GetStyle().ItemSpacing.x;
-    const float cell_w = (avail.x - gap * float(cols - 1)) / float(cols);
-    const float cell_h = std::max(ImGui::GetFontSize() * 7.0f, (avail.y - list_h) / float(rows) - line - gap);
-    const float scale = std::max(0.01f, std::min(cell_w / float(any->width), cell_h / float(any->height)));
+    int cols = 1;
+    float scale = 0.0f, cell_w = avail.x;
+    for (int c = 1; c <= n; ++c) {
+        const int r = (n + c - 1) / c;
+        const float w = (avail.x - gap * float(c - 1)) / float(c);
+        const float h = std::max(ImGui::GetFontSize() * 4.0f, (avail.y - list_h) / float(r) - line - gap);
+        const float sc = std::min(w / float(any->width), h / float(any->height));
+        if (sc > scale) {
+            scale = sc;
+            cols = c;
+            cell_w = w;
+        }
+    }
+    scale = std::max(0.01f, scale);
     const ImVec2 img_size(std::floor(float(any->width) * scale), std::floor(float(any->height) * scale));
 
     if (!view->pinned) view->hover_valid = false;
@@ -98,7 +112,9 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
     for (int i = 0; i < n; ++i) {
         if (i % cols != 0) ImGui::SameLine();
         ImGui::BeginGroup();
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(cell_w, img_size.x));  // a long title wraps in its column
         ImGui::TextUnformatted(tiles[std::size_t(i)].title.c_str());
+        ImGui::PopTextWrapPos();
         const ImVec2 p = ImGui::GetCursorScreenPos();
         origins.push_back(p);
         if (tiles[std::size_t(i)].texture) {
@@ -127,6 +143,25 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
         }
         ImGui::Dummy(ImVec2(cell_w - img_size.x > 0 ? 0.0f : 0.0f, 0.0f));
         ImGui::EndGroup();
+    }
+    // The difference map's colour scale: black is equal, then 1, 2, 4 ... 128 levels of 255 (a
+    // plain black map is an image identical to OpenGL's, not a blank one).
+    if (have_ref && view->show_reference && d.diff) {
+        const float bar_w = std::min(avail.x, ImGui::GetFontSize() * 24.0f), bar_h = ImGui::GetFontSize() * 0.8f;
+        ImGui::TextUnformatted(tr(lang, Text::compare_diff_scale));
+        const ImVec2 b0 = ImGui::GetCursorScreenPos();
+        ImGui::Dummy(ImVec2(bar_w, bar_h + ImGui::GetTextLineHeight()));
+        const int levels[] = {0, 1, 2, 4, 8, 16, 32, 64, 128};
+        const float seg = bar_w / float(std::size(levels));
+        for (std::size_t k = 0; k < std::size(levels); ++k) {
+            const Rgba8 c = heat_color(levels[k]);
+            const float x = b0.x + float(k) * seg;
+            dl->AddRectFilled(ImVec2(x, b0.y), ImVec2(x + seg, b0.y + bar_h), IM_COL32(c.r, c.g, c.b, 255));
+            const std::string t = std::to_string(levels[k]);
+            const float tw = ImGui::CalcTextSize(t.c_str()).x;
+            dl->AddText(ImVec2(x + (seg - tw) / 2, b0.y + bar_h), ImGui::GetColorU32(ImGuiCol_Text), t.c_str());
+        }
+        dl->AddRect(b0, ImVec2(b0.x + bar_w, b0.y + bar_h), ImGui::GetColorU32(ImGuiCol_Border));
     }
     if (!origins.empty()) {
         view->first_origin = origins[0];

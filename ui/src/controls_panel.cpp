@@ -106,16 +106,24 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     if (ImGui::Button(mode)) handle_key(Key::presentation, s, rec);
     same_line_or_wrap(tr(lang, Text::button_keys), button_pad);
     if (ImGui::Button(tr(lang, Text::button_keys))) s->show_help = !s->show_help;
-    if (!s->message.empty()) {
+    if (!s->message.empty()) {  // the status line: on this row when it fits, else wrapped on rows of its own
         ImGui::SameLine();
-        ImGui::TextDisabled("%s", s->message.c_str());
+        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(s->message.c_str()).x) ImGui::NewLine();
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        WrappedText(s->message);
+        ImGui::PopStyleColor();
     }
     return edited;
 }
 
 bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     bool edited = false;
-    ImGui::PushItemWidth(-ImGui::GetFontSize() * 4.5f);
+    // The widgets leave room for the widest label (in either language's text, at this font size):
+    // no label is cut at 1024 px.
+    float label_w = ImGui::CalcTextSize("xyz").x;
+    for (Text t : {Text::control_method, Text::control_model, Text::control_flat_at, Text::control_cells, Text::control_normals})
+        label_w = std::max(label_w, ImGui::CalcTextSize(tr(lang, t), nullptr, true).x);
+    ImGui::PushItemWidth(-(label_w + ImGui::GetStyle().ItemInnerSpacing.x * 2.0f));
     int method = int(c->method);
     if (ImGui::Combo(tr(lang, Text::control_method), &method, tr(lang, Text::method_items))) {
         c->method = Method(method);
@@ -140,11 +148,19 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     edited |= ImGui::ColorEdit3("ks", &c->ks.x, ImGuiColorEditFlags_Float);
     edited |= ImGui::SliderFloat("ns", &c->ns, 0.0f, 128.0f, "%.1f");
     ImGui::Separator();
-    int viewer = c->local_viewer ? 1 : 0;
+    // The deck's GLSL shader computes V = -P (a local viewer) whatever the option says: the radio
+    // shows that and is off.
+    const bool shader = c->lighting != LightingForm::fixed_function;
+    int viewer = c->local_viewer || shader ? 1 : 0;
     ImGui::TextUnformatted(tr(lang, Text::heading_viewer));
+    ImGui::BeginDisabled(shader);
     if (ImGui::RadioButton(tr(lang, Text::viewer_infinite), viewer == 0)) viewer = 0;
     ImGui::SameLine();
+    if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(tr(lang, Text::viewer_local), nullptr, true).x + ImGui::GetFrameHeight() * 1.5f)
+        ImGui::NewLine();
     if (ImGui::RadioButton(tr(lang, Text::viewer_local), viewer == 1)) viewer = 1;
+    ImGui::EndDisabled();
+    if (shader) viewer = c->local_viewer ? 1 : 0;  // the option itself is kept for the fixed-function form
     if ((viewer == 1) != c->local_viewer) {
         c->local_viewer = viewer == 1;
         edited = true;
@@ -189,8 +205,10 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     if (snap.scene) {
         ImGui::Spacing();
         const std::size_t polygons = snap.scene->mesh.polygons.size();
-        ImGui::TextDisabled(tr(lang, polygons == 1 ? Text::scene_summary_one : Text::scene_summary), polygons, snap.scene->viewport.width,
-                            snap.scene->viewport.height);
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        WrappedTextF(tr(lang, polygons == 1 ? Text::scene_summary_one : Text::scene_summary), polygons, snap.scene->viewport.width,
+                     snap.scene->viewport.height);
+        ImGui::PopStyleColor();
     }
     return edited;
 }

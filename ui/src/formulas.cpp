@@ -15,6 +15,27 @@ std::string num(double v) {
     return buf;
 }
 
+std::string localized(std::string_view text, Language lang) {
+    std::string out(text);
+    if (lang != Language::pt) return out;
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    std::string sep;
+    sep.reserve(out.size() + 8);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        // ", " between numbers: "; " (before the decimal points turn into commas).
+        if (out[i] == ',' && i > 0 && digit(out[i - 1]) && i + 2 < out.size() && out[i + 1] == ' ' &&
+            (digit(out[i + 2]) || out[i + 2] == '-')) {
+            sep += ';';
+            continue;
+        }
+        sep += out[i];
+    }
+    for (std::size_t i = 1; i + 1 < sep.size(); ++i) {
+        if (sep[i] == '.' && digit(sep[i - 1]) && digit(sep[i + 1])) sep[i] = ',';
+    }
+    return sep;
+}
+
 std::string vec(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
 
 std::string vertex_name(const WindowVertex& v) { return v.label == 0 ? std::string("c") : std::to_string(v.label); }

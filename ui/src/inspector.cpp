@@ -7,30 +7,96 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cstdarg>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace shadestep::ui {
 
-void FormulaText(const Formula& formula) {
+void FormulaLineText(std::string_view text) {
+    const float width = ImGui::GetContentRegionAvail().x;
+    const auto measure = [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; };
+    if (width <= 0 || measure(text) <= width) {
+        ImGui::TextUnformatted(text.data(), text.data() + text.size());
+        return;
+    }
+    // The line's own indent, kept by its continuations, plus two spaces.
+    std::size_t lead = 0;
+    while (lead < text.size() && text[lead] == ' ') ++lead;
+    const std::string indent(lead + 2, ' ');
+    // Pieces: the line's columns (separated by three spaces or more) each on a line; a column that
+    // still does not fit is cut before each " = " (each "= ..." on its own line).
+    std::vector<std::string> columns;
+    std::size_t from = lead;
+    for (std::size_t at = text.find("   ", lead); at != std::string_view::npos; at = text.find("   ", from)) {
+        if (at > from) columns.emplace_back(text.substr(from, at - from));
+        from = text.find_first_not_of(' ', at);
+        if (from == std::string_view::npos) break;
+    }
+    if (from != std::string_view::npos && from < text.size()) columns.emplace_back(text.substr(from));
+    std::vector<std::string> pieces;
+    for (const std::string& col : columns) {
+        if (measure(std::string(lead, ' ') + col) <= width) {
+            pieces.push_back(col);
+            continue;
+        }
+        std::size_t f = 0;
+        for (std::size_t at = col.find(" = "); at != std::string::npos; at = col.find(" = ", at + 3)) {
+            if (at > f) pieces.push_back(col.substr(f, at - f));
+            f = at + 1;  // the next piece starts at its "="
+        }
+        pieces.push_back(col.substr(f));
+    }
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        // A column starts at the line's indent, an "= ..." piece under it, indented.
+        const bool result = pieces[i].rfind("= ", 0) == 0;
+        const std::string piece = (result ? indent : std::string(lead, ' ')) + pieces[i];
+        const std::string cont = indent + "  ";
+        bool first = true;
+        for (const auto& [a, b] : wrap_at_spaces(piece, width, measure)) {
+            const std::string l = (first ? std::string() : cont) + piece.substr(a, b - a);
+            ImGui::TextUnformatted(l.c_str());
+            first = false;
+        }
+    }
+}
+
+void LocalizedText(Language lang, const char* format, ...) {
+    char buf[2048];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buf, sizeof buf, format, args);
+    va_end(args);
+    FormulaLineText(localized(buf, lang));
+}
+
+void FormulaText(const Formula& formula, Language lang) {
     const ImVec4 accent = ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram);
     const ImVec4 dim = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
     ImGui::PushFont(formula_font());
     for (const FormulaLine& l : formula) {
+        const std::string text = localized(l.text, lang);
         switch (l.kind) {
             case LineKind::heading:
                 ImGui::Spacing();
-                ImGui::TextColored(accent, "%s", l.text.c_str());
+                ImGui::PushStyleColor(ImGuiCol_Text, accent);
+                WrappedText(text);
+                ImGui::PopStyleColor();
                 break;
-            case LineKind::note: ImGui::TextColored(dim, "%s", l.text.c_str()); break;
-            default: ImGui::TextUnformatted(l.text.c_str()); break;
+            case LineKind::note:
+                ImGui::PushStyleColor(ImGuiCol_Text, dim);
+                WrappedText(text);
+                ImGui::PopStyleColor();
+                break;
+            default: FormulaLineText(text); break;
         }
     }
     ImGui::PopFont();
 }
 
-void VectorDiagram(const Illumination& lit, float side) {
+void VectorDiagram(const Illumination& lit, float side, Language lang) {
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(side, side));
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -73,11 +139,37 @@ void VectorDiagram(const Illumination& lit, float side) {
         const ImVec2 ts = ImGui::CalcTextSize(a.name);
         dl->AddText(ImVec2(e.x + dx / len * ts.y * 0.8f - ts.x / 2, e.y + dy / len * ts.y * 0.8f - ts.y / 2), a.col, a.name);
     }
-    const std::string t = "N.L " + num(l.N_dot_L) + "  N.H " + num(l.N_dot_H);
+    const std::string t = localized("N.L " + num(l.N_dot_L) + "  N.H " + num(l.N_dot_H), lang);
     dl->AddText(ImVec2(p0.x + 6, o.y + 4), ImGui::GetColorU32(ImGuiCol_Text), t.c_str());
 }
 
 namespace {
+
+// Dim text with the numbers as `lang` writes them, broken to the panel.
+void DimText(Language lang, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+void DimText(Language lang, const char* fmt, ...) {
+    char buf[2048];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buf, sizeof buf, fmt, args);
+    va_end(args);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    FormulaLineText(localized(buf, lang));
+    ImGui::PopStyleColor();
+}
+
+// A pixel step's points 4 and 5 in one line, always in view (the derivation is folded below):
+// I4 and I5 (Gouraud, colour), N4 and N5 (Phong); flat interpolates nothing.
+void points_4_5_summary(const Recording& rec, std::uint32_t scanline, Language lang) {
+    if (rec.method == Method::flat) return;
+    const ScanlineTrace sl = rec.scanline(scanline);
+    const bool normals = rec.method == Method::phong;
+    const glm::vec3 a = normals ? sl.p4.N : glm::vec3(sl.p4.I), b = normals ? sl.p5.N : glm::vec3(sl.p5.I);
+    const std::string q = normals ? "N" : "I";
+    ImGui::PushFont(formula_font());
+    FormulaLineText(localized(q + "4 = " + vec(a) + "   " + q + "5 = " + vec(b), lang));
+    ImGui::PopFont();
+}
 
 bool averaged_normals(const SceneControls& c) {
     if (c.mesh_type == "deck-triangle") return false;
@@ -86,10 +178,10 @@ bool averaged_normals(const SceneControls& c) {
 }
 
 void lighting_section(const Recording& rec, const Illumination& lit, const InspectorView& view, Language lang) {
-    FormulaText(lighting_formula(rec, lit, lang));
+    FormulaText(lighting_formula(rec, lit, lang), lang);
     if (view.show_diagram) {
         const float side = std::min(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 12.0f);
-        VectorDiagram(lit, std::max(side, 80.0f));
+        VectorDiagram(lit, std::max(side, 80.0f), lang);
     }
 }
 
@@ -108,16 +200,16 @@ void deck_normal_section(const InspectorData& d, const WindowVertex& v) {
         const auto cell = static_cast<int>(v.mesh_vertex / 4);
         source = GaussianPoint{cell / std::max(size, 1) + 1, cell % std::max(size, 1) + 1};
     }
-    FormulaText(deck_normal_formula(deck_calculate_normal_at(size, source), d.controls.normals, *at, mv.normal, d.lang));
+    FormulaText(deck_normal_formula(deck_calculate_normal_at(size, source), d.controls.normals, *at, mv.normal, d.lang), d.lang);
     const VertexNormalExplain avg = explain_vertex_normal(mesh, mv.position, NormalOption::average);
     ImGui::TextDisabled("%s", tr(d.lang, Text::deck_normal_comparison));
-    FormulaText(vertex_normal_formula(avg, NormalOption::average, d.lang));
+    FormulaText(vertex_normal_formula(avg, NormalOption::average, d.lang), d.lang);
     const float lu = glm::length(mv.normal), la = glm::length(avg.N_V);
     if (lu > 0 && la > 0) {
         const double c = std::clamp(double(glm::dot(mv.normal, avg.N_V)) / (double(lu) * double(la)), -1.0, 1.0);
-        ImGui::TextDisabled(tr(d.lang, Text::normal_angle), num(std::acos(c) * 180.0 / 3.14159265358979323846).c_str());
+        DimText(d.lang, tr(d.lang, Text::normal_angle), num(std::acos(c) * 180.0 / 3.14159265358979323846).c_str());
     }
-    ImGui::TextDisabled(tr(d.lang, Text::object_space_note), vec(v.N).c_str());
+    DimText(d.lang, tr(d.lang, Text::object_space_note), vec(v.N).c_str());
 }
 
 void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
@@ -129,15 +221,15 @@ void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
     }
     if (!averaged_normals(d.controls)) {
         ImGui::Spacing();
-        ImGui::TextDisabled(tr(d.lang, Text::vertex_normal_given),
+        DimText(d.lang, tr(d.lang, Text::vertex_normal_given),
                             d.controls.mesh_type == "deck-triangle" ? tr(d.lang, Text::normals_given) : to_string(d.controls.normals));
-        ImGui::Text(tr(d.lang, Text::normal_eye_space), vec(v.N).c_str());
+        LocalizedText(d.lang, tr(d.lang, Text::normal_eye_space), vec(v.N).c_str());
         return;
     }
     if (v.label == 0 || v.mesh_vertex >= mesh.vertices.size()) return;
     const std::uint32_t position = mesh.vertices[v.mesh_vertex].position;
-    FormulaText(vertex_normal_formula(explain_vertex_normal(mesh, position, d.controls.normals), d.controls.normals, d.lang));
-    ImGui::TextDisabled(tr(d.lang, Text::object_space_note), vec(v.N).c_str());
+    FormulaText(vertex_normal_formula(explain_vertex_normal(mesh, position, d.controls.normals), d.controls.normals, d.lang), d.lang);
+    DimText(d.lang, tr(d.lang, Text::object_space_note), vec(v.N).c_str());
 }
 
 // A click that no step answers: outside the image, or on a pixel no polygon covers.
@@ -185,38 +277,39 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     }
     const std::size_t step = std::min(d.step, rec.step_count() - 1);
     const StepContext ctx = context_of(rec, step);
-    ImGui::Text(tr(d.lang, Text::inspector_step), step + 1, rec.step_count(),
+    LocalizedText(d.lang, tr(d.lang, Text::inspector_step), step + 1, rec.step_count(),
                 tr(d.lang, ctx.pixel ? Text::unit_pixel : ctx.scanline ? Text::unit_scanline : Text::unit_polygon),
                 method_label(rec.method, d.lang));
     ImGui::Separator();
 
     if (ctx.pixel) {
         const PixelTrace px = explain_pixel(rec, *ctx.pixel);
+        points_4_5_summary(rec, px.scanline, d.lang);
         if (ImGui::CollapsingHeader(tr(d.lang, Text::header_points_4_5))) {
-            FormulaText(edge_point_formula(rec, px.scanline, 4, d.lang));
-            FormulaText(edge_point_formula(rec, px.scanline, 5, d.lang));
+            FormulaText(edge_point_formula(rec, px.scanline, 4, d.lang), d.lang);
+            FormulaText(edge_point_formula(rec, px.scanline, 5, d.lang), d.lang);
         }
-        FormulaText(pixel_formula(rec, px, d.lang));
+        FormulaText(pixel_formula(rec, px, d.lang), d.lang);
         if (px.lit_here) {
             lighting_section(rec, px.lighting, *view, d.lang);
         } else if (rec.method == Method::gouraud) {
             ImGui::TextDisabled("%s", tr(d.lang, Text::gouraud_vertices_only));
         }
-        FormulaText(final_color_formula(px.sample.color, px.sample.rgba, d.lang));
-        ImGui::Text(tr(d.lang, Text::depth_line), num(px.sample.z).c_str(), px.sample.depth,
+        FormulaText(final_color_formula(px.sample.color, px.sample.rgba, d.lang), d.lang);
+        LocalizedText(d.lang, tr(d.lang, Text::depth_line), num(px.sample.z).c_str(), px.sample.depth,
                     tr(d.lang, px.sample.depth_passed ? Text::depth_passed : Text::depth_failed));
         return edited;
     }
     if (ctx.scanline) {
         const ScanlineSpan sl = rec.scanline_span(*ctx.scanline);
-        ImGui::Text(tr(d.lang, Text::scanline_line), sl.y, num(sl.y + 0.5).c_str(), sl.x_begin,
-                    sl.x_end - 1);
-        FormulaText(edge_point_formula(rec, *ctx.scanline, 4, d.lang));
-        FormulaText(edge_point_formula(rec, *ctx.scanline, 5, d.lang));
+        if (sl.x_end > sl.x_begin) LocalizedText(d.lang, tr(d.lang, Text::scanline_line), sl.y, num(sl.y + 0.5).c_str(), sl.x_begin, sl.x_end - 1);
+        else LocalizedText(d.lang, tr(d.lang, Text::scanline_covers_none), sl.y, num(sl.y + 0.5).c_str());
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 4, d.lang), d.lang);
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 5, d.lang), d.lang);
         return edited;
     }
     const std::uint32_t pi = *ctx.polygon;
-    FormulaText(polygon_formula(rec, pi, d.lang));
+    FormulaText(polygon_formula(rec, pi, d.lang), d.lang);
     const auto verts = rec.polygon_vertices(pi);
     if (verts.empty()) return edited;
     view->vertex = std::clamp(view->vertex, 0, int(verts.size()) - 1);
@@ -236,12 +329,21 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         ImGui::Spacing();
         ImGui::TextUnformatted(tr(d.lang, Text::flat_once));
         lighting_section(rec, flat, *view, d.lang);
-        FormulaText(final_color_formula(flat.color, to_rgba8(flat.color), d.lang));
+        FormulaText(final_color_formula(flat.color, to_rgba8(flat.color), d.lang), d.lang);
     } else {
         Illumination lit;
-        if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
+        if (rec.method == Method::phong) {
+            // Phong interpolates the vertices' normals: the model's I at a vertex is not used.
             ImGui::Spacing();
-            ImGui::Text(tr(d.lang, Text::vertex_from_model), vertex_name(v).c_str(), vertex_name(v).c_str());
+            const std::string n = vertex_name(v);
+            LocalizedText(d.lang, tr(d.lang, Text::vertex_phong), n.c_str(), n.c_str(), vec(v.N).c_str());
+            if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
+                const std::string header = format(tr(d.lang, Text::header_vertex_model_unused), n.c_str());
+                if (ImGui::CollapsingHeader(header.c_str())) lighting_section(rec, lit, *view, d.lang);
+            }
+        } else if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
+            ImGui::Spacing();
+            LocalizedText(d.lang, tr(d.lang, Text::vertex_from_model), vertex_name(v).c_str(), vertex_name(v).c_str());
             lighting_section(rec, lit, *view, d.lang);
         } else {
             ImGui::TextDisabled("%s", tr(d.lang, Text::vertex_from_clipping));

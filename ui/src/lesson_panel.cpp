@@ -41,7 +41,11 @@ bool is_lesson_file(const fs::path& path) {
     Result<json> j = read_json_object(path, "lesson file");
     if (!j) return false;
     const auto it = j->find("format");
-    return it != j->end() && it->is_string() && it->get<std::string>() == "shadestep-lesson";
+    if (it != j->end()) return it->is_string() && it->get<std::string>() == "shadestep-lesson";
+    // No "format" but a lesson's "steps": read as a lesson, whose reader says "format" is missing
+    // (as a scene it would only report an unknown key "steps").
+    const auto steps = j->find("steps");
+    return steps != j->end() && steps->is_array();
 }
 
 Result<StepDocument> step_document(const Lesson& lesson, const json& lesson_json, const fs::path& lesson_file, std::size_t k) {
@@ -162,6 +166,12 @@ bool LessonPlayer::previous_lesson(Session& session, AppState* state) {
     return false;
 }
 
+void LessonPlayer::return_to_step(AppState* state) const {
+    if (!focus_step_) return;
+    state->step = *focus_step_;
+    state->playback.playing = false;
+}
+
 bool LessonPlayer::apply(std::size_t k, Session& session, AppState* state) {
     message.clear();
     Result<StepDocument> doc = step_document(*lesson_, lesson_json_, file_, k);
@@ -213,6 +223,7 @@ bool LessonPlayer::apply(std::size_t k, Session& session, AppState* state) {
         state->mach.x_min = state->mach.x_max = 0;
     }
     pending_focus_ = true;
+    focus_step_.reset();
     texts_ = StepTexts{};
     texts_generation_ = ~std::uint64_t(0);
     update(session, state);
@@ -253,6 +264,7 @@ void LessonPlayer::update(Session& session, AppState* state) {
             }
             if (at) {
                 state->step = *at;
+                if (f.kind == FocusKind::polygon || f.kind == FocusKind::scanline || f.kind == FocusKind::pixel) focus_step_ = *at;
             } else {
                 state->step = 0;
                 message = tr(state->lang, Text::lesson_draws_nothing);
@@ -315,7 +327,10 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     // The lesson list.
     const std::optional<std::size_t> at = player.catalog_index();
     if (!player.catalog().empty()) {
-        const std::string preview = at ? entry_label(player.catalog()[*at], lang) : player.file().filename().string();
+        std::string preview = at ? entry_label(player.catalog()[*at], lang) : player.file().filename().string();
+        // A preview that does not fit the box: the file's name alone (the title is the heading below).
+        const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().FramePadding.x * 2;
+        if (ImGui::CalcTextSize(preview.c_str()).x > room) preview = player.file().stem().string();
         ImGui::SetNextItemWidth(-1.0f);
         if (ImGui::BeginCombo("##lessons", preview.c_str())) {
             for (std::size_t i = 0; i < player.catalog().size(); ++i) {
@@ -381,6 +396,12 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     char counter[96];
     std::snprintf(counter, sizeof counter, tr(lang, Text::lesson_step_counter), player.step() + 1, player.step_count());
     ImGui::TextDisabled("%s", counter);
+    // The recording shows another step than the one this text is about: say so, and how to return.
+    if (player.away(*state)) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
+        WrappedText(format(tr(lang, Text::lesson_left_step), *player.focus_step() + 1, state->step + 1));
+        ImGui::PopStyleColor();
+    }
     const StepTexts& t = player.texts();
     if (!t.ready) {
         WrappedText(tr(lang, Text::lesson_rendering_step));
@@ -396,6 +417,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
                 ImGui::Bullet();
                 WrappedText(t.questions[i].prompt);
                 ImGui::Indent();
+                if (state->answers_changed) ImGui::SetNextItemOpen(state->show_answers);  // A unfolds / folds them all
                 if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", tr(lang, Text::lesson_answer))) {
                     WrappedText(t.questions[i].answer);
                     ImGui::TreePop();

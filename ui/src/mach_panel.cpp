@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <string>
 
 namespace shadestep::ui {
@@ -21,7 +22,35 @@ struct Series {
     float thickness = 2.0f;
     double x_offset = 0.0;  // sample i is drawn at x = i + x_offset (0.5: pixel centres, 1.0: derivative)
     const char* name = "";
+    bool dashed = false;    // the perceived curves: dashed, so they are not mistaken for the intensity
 };
+
+// The plot's data area inside its box (the strip above a plot uses the same, so they line up).
+float plot_left() { return ImGui::GetFontSize() * 4.0f; }
+constexpr float kPlotRight = 6.0f;
+
+// A polyline drawn as dashes of `dash` screen pixels with gaps as long.
+void dashed_polyline(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 col, float thickness, float dash) {
+    bool on = true;
+    float left = dash;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+        ImVec2 a = pts[i - 1];
+        const ImVec2 b = pts[i];
+        float len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+        while (len > 0.0f) {
+            const float t = std::min(left, len);
+            const ImVec2 m(a.x + (b.x - a.x) * t / len, a.y + (b.y - a.y) * t / len);
+            if (on) dl->AddLine(a, m, col, thickness);
+            a = m;
+            len -= t;
+            left -= t;
+            if (left <= 0.0f) {
+                on = !on;
+                left = dash;
+            }
+        }
+    }
+}
 
 const ImU32 kMethodColor[3] = {IM_COL32(230, 120, 0, 255), IM_COL32(0, 150, 70, 255), IM_COL32(40, 80, 230, 255)};
 
@@ -32,8 +61,8 @@ void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double
     ImGui::InvisibleButton(id, size);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float font = ImGui::GetFontSize();
-    const float left = font * 4.0f, bottom = font * 1.4f;
-    const ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - 6, p0.y + size.y - bottom);
+    const float left = plot_left(), bottom = font * 1.4f;
+    const ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - kPlotRight, p0.y + size.y - bottom);
     dl->AddRectFilled(a, b, ImGui::GetColorU32(ImGuiCol_FrameBg));
     if (!(y1 > y0)) y1 = y0 + 1;
     if (!(x1 > x0)) x1 = x0 + 1;
@@ -83,16 +112,20 @@ void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double
         simplify_polyline(&curve, 0.25f);
         pts.resize(curve.size());
         for (std::size_t i = 0; i < curve.size(); ++i) pts[i] = ImVec2(curve[i].x, curve[i].y);
-        if (pts.size() >= 2) dl->AddPolyline(pts.data(), int(pts.size()), s.color, ImDrawFlags_None, s.thickness);
+        if (pts.size() >= 2 && s.dashed) dashed_polyline(dl, pts, s.color, s.thickness, std::max(4.0f, font * 0.45f));
+        else if (pts.size() >= 2) dl->AddPolyline(pts.data(), int(pts.size()), s.color, ImDrawFlags_None, s.thickness);
     }
     dl->PopClipRect();
     // Legend.
     float lx = a.x + 6;
     for (const Series& s : series) {
         if (s.v == nullptr || s.v->empty() || s.name[0] == 0) continue;
-        dl->AddLine(ImVec2(lx, a.y + font * 0.6f), ImVec2(lx + font, a.y + font * 0.6f), s.color, s.thickness + 1);
-        dl->AddText(ImVec2(lx + font * 1.2f, a.y + 1), text, s.name);
-        lx += font * 1.6f + ImGui::CalcTextSize(s.name).x + font;
+        const float sw = font * 1.6f;
+        if (lx + sw + ImGui::CalcTextSize(s.name).x > b.x) break;  // no legend entry runs off the plot
+        if (s.dashed) dashed_polyline(dl, {ImVec2(lx, a.y + font * 0.6f), ImVec2(lx + sw, a.y + font * 0.6f)}, s.color, s.thickness + 1, font * 0.3f);
+        else dl->AddLine(ImVec2(lx, a.y + font * 0.6f), ImVec2(lx + sw, a.y + font * 0.6f), s.color, s.thickness + 1);
+        dl->AddText(ImVec2(lx + sw + font * 0.2f, a.y + 1), text, s.name);
+        lx += sw + font * 0.6f + ImGui::CalcTextSize(s.name).x + font;
     }
 }
 
@@ -110,6 +143,12 @@ void range_of(const std::vector<Series>& series, double* lo, double* hi, double 
         }
     }
     if (*lo > *hi) *lo = 0, *hi = 1;
+    // A flat profile is drawn as flat: at least a span of 0.05 (else 0.999 .. 1.001 shows noise).
+    if (*hi - *lo < 0.05) {
+        const double mid = (*hi + *lo) / 2;
+        *lo = mid - 0.025;
+        *hi = mid + 0.025;
+    }
     const double pad = std::max(1e-3, (*hi - *lo) * 0.08);
     *lo -= pad;
     *hi += pad;
@@ -129,24 +168,34 @@ bool BandsDemo(MachView* view, Language lang) {
         edited |= ImGui::SliderInt(tr(lang, Text::mach_steps), &view->demo_steps, 2, 12);
     }
     const float w = ImGui::GetContentRegionAvail().x;
-    const int n = std::max(32, int(w / 2));
+    // A fixed number of samples (not one per two screen pixels): the surround's sigma, in
+    // samples, is then a visible part of the strip and the ramp's knees show their bands.
+    const int n = 96;
     const std::vector<double> signal = view->demo == 0 ? bands_ramp(n) : bands_steps(n, view->demo_steps);
     const std::vector<double> seen = perceived_brightness(signal, view->model);
-    // The strip itself.
+    // The strip itself, over the plot's data area below (sample i at the same x in both), and
+    // under it the model's perceived brightness as grey.
     const ImVec2 p = ImGui::GetCursorScreenPos();
-    const float h = ImGui::GetFontSize() * 3.0f;
-    ImGui::Dummy(ImVec2(w, h));
+    const float h = ImGui::GetFontSize() * 2.2f;
+    ImGui::Dummy(ImVec2(w, h * 1.5f));
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    const float cw = w / float(n);
+    const float x0 = p.x + plot_left(), cw = (w - plot_left() - kPlotRight) / float(n);
     for (int i = 0; i < n; ++i) {
         const int g = int(std::lround(std::clamp(signal[std::size_t(i)], 0.0, 1.0) * 255));
-        dl->AddRectFilled(ImVec2(p.x + float(i) * cw, p.y), ImVec2(p.x + float(i + 1) * cw + 1, p.y + h), IM_COL32(g, g, g, 255));
+        const int q = int(std::lround(std::clamp(seen[std::size_t(i)], 0.0, 1.0) * 255));
+        const float xa = x0 + float(i) * cw, xb = x0 + float(i + 1) * cw + 0.5f;
+        dl->AddRectFilled(ImVec2(xa, p.y), ImVec2(xb, p.y + h), IM_COL32(g, g, g, 255));
+        dl->AddRectFilled(ImVec2(xa, p.y + h), ImVec2(xb, p.y + h * 1.5f), IM_COL32(q, q, q, 255));
     }
     std::vector<Series> s = {{&signal, IM_COL32(120, 120, 120, 255), 2.0f, 0.5, tr(lang, Text::mach_intensity)},
-                             {&seen, IM_COL32(200, 0, 120, 255), 2.0f, 0.5, tr(lang, Text::mach_perceived_model)}};
+                             {&seen, IM_COL32(200, 0, 120, 255), 2.5f, 0.5, tr(lang, Text::mach_perceived_model), true}};
     double lo = 0, hi = 1;
     range_of(s, &lo, &hi);
-    Plot("##demo", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, ImGui::GetContentRegionAvail().y)), s, 0, n, lo, hi, nullptr);
+    Plot("##demo", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() * 3)), s, 0, n,
+         lo, hi, nullptr);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    WrappedText(tr(lang, Text::mach_perceived_range));
+    ImGui::PopStyleColor();
     return edited;
 }
 
@@ -317,8 +366,8 @@ bool MachPanel(const MachData& d, MachView* view) {
         if (prof[i].empty()) continue;
         seen[i] = perceived_brightness(prof[i], view->model);
         ImVec4 c = ImGui::ColorConvertU32ToFloat4(kMethodColor[i]);
-        c.w = 0.45f;
-        ps.push_back(Series{&seen[i], ImGui::ColorConvertFloat4ToU32(c), 3.0f, 0.5, ""});
+        c.w = 0.8f;
+        ps.push_back(Series{&seen[i], ImGui::ColorConvertFloat4ToU32(c), 2.5f, 0.5, "", true});
     }
     std::vector<int> edges;
     if (view->edges && snap->traced) {
@@ -334,6 +383,11 @@ bool MachPanel(const MachData& d, MachView* view) {
     const float w = ImGui::GetContentRegionAvail().x;
     ImGui::TextUnformatted(tr(lang, view->along_line ? Text::mach_plot_line : Text::mach_plot_row));
     Plot("##profile", ImVec2(w, std::max(ImGui::GetFontSize() * 9.0f, avail * 0.36f)), ps, x0, x1, lo, hi, &edges);
+    if (view->perceived) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        WrappedText(tr(lang, Text::mach_perceived_range));
+        ImGui::PopStyleColor();
+    }
     ImGui::TextUnformatted(tr(lang, view->along_line ? Text::mach_derivative_line : Text::mach_derivative_row));
     range_of(ds, &lo, &hi, x0, x1);
     Plot("##derivative", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, avail * 0.22f)), ds, x0, x1, lo, hi, &edges);

@@ -105,6 +105,15 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
             if (view->zoom <= 0.0f || resized || view->fitted_polygon != ctx.polygon) {
                 const Bounds b = polygon_bounds(rec, *ctx.polygon, image);
                 fit_view(view, size, b.x0, b.y0, b.x1, b.y1);
+                // The canvas shows more than the polygon's box: no part of the view lies off the
+                // image while the image could fill it (column 0 is not cut at the left while empty
+                // canvas shows at the right).
+                const auto keep_in = [](float c, double visible, double extent) {
+                    if (visible >= extent) return float(extent / 2);
+                    return float(std::clamp(double(c), visible / 2, extent - visible / 2));
+                };
+                view->center.x = keep_in(view->center.x, double(size.x) / double(view->zoom), double(image.width));
+                view->center.y = keep_in(view->center.y, double(size.y) / double(view->zoom), double(image.height));
                 view->fitted_polygon = ctx.polygon;
                 view->fitted_canvas = size;
             }

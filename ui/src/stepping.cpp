@@ -1,5 +1,6 @@
 #include "shadestep/ui/stepping.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace shadestep::ui {
@@ -76,6 +77,34 @@ std::size_t step_backward(const Recording& rec, std::size_t step, StepUnit unit)
     if (step > rec.step_count()) step = rec.step_count();
     const std::size_t i = count_before(rec, kind, step);  // the last of its kind before `step`
     return i == 0 ? 0 : rec.step_of(kind, std::uint32_t(i - 1));
+}
+
+std::size_t move_step(const Recording& rec, std::size_t step, StepMove move) {
+    if (rec.empty()) return 0;
+    const std::size_t last = last_step(rec);
+    step = std::min(step, last);
+    // The step of the scanline / polygon the step belongs to (itself when it is one).
+    const StepContext c = context_of(rec, step);
+    auto previous_of = [&](StepKind kind, std::optional<std::uint32_t> current) {
+        const std::size_t anchor = current ? rec.step_of(kind, *current) : step;
+        const std::size_t i = count_before(rec, kind, anchor);  // the records of `kind` before the anchor
+        return i == 0 ? std::size_t(0) : rec.step_of(kind, std::uint32_t(i - 1));
+    };
+    auto next_of = [&](StepKind kind) {
+        const std::size_t i = count_before(rec, kind, step + 1);  // the first of `kind` after the step
+        return i < count_of(rec, kind) ? rec.step_of(kind, std::uint32_t(i)) : step;
+    };
+    switch (move) {
+        case StepMove::next: return std::min(step + 1, last);
+        case StepMove::previous: return step == 0 ? 0 : step - 1;
+        case StepMove::next_scanline: return next_of(StepKind::scanline);
+        case StepMove::previous_scanline: return previous_of(StepKind::scanline, c.scanline);
+        case StepMove::next_polygon: return next_of(StepKind::polygon);
+        case StepMove::previous_polygon: return previous_of(StepKind::polygon, c.polygon);
+        case StepMove::first: return 0;
+        case StepMove::last: return last;
+    }
+    return step;
 }
 
 std::optional<std::size_t> step_for_pixel(const Recording& rec, int x, int y) {

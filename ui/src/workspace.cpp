@@ -7,8 +7,10 @@
 #include "shadestep/ui/theme.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID: leaving widget mode ends an edit
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -104,13 +106,33 @@ CompareData compare_data(const Snapshot& snap, const WorkspaceCache& cache, Lang
     return d;
 }
 
-MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step, const WorkspaceCache& cache) {
+// The row through the middle of what the recording covers (cached per recording).
+int middle_row(const Snapshot& snap, const Recording& rec, WorkspaceCache* cache) {
+    if (cache->middle_row_generation != snap.generation || cache->middle_row_count != rec.step_count()) {
+        int lo = 1 << 30, hi = -1;
+        for (const ScanlineRecord& sl : rec.scanline_records()) {
+            if (sl.x_end <= sl.x_begin) continue;
+            lo = std::min(lo, int(sl.y));
+            hi = std::max(hi, int(sl.y));
+        }
+        cache->middle_row = hi >= lo ? (lo + hi) / 2 : 0;
+        cache->middle_row_generation = snap.generation;
+        cache->middle_row_count = rec.step_count();
+    }
+    return cache->middle_row;
+}
+
+MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step, WorkspaceCache& cache) {
     MachData d;
     d.snapshot = &snap;
     d.images = cache.images;
     if (rec) {
         const StepContext ctx = context_of(*rec, step);
-        if (ctx.scanline) {
+        // At End (the whole picture drawn) the row crosses the object's middle, not the last
+        // scanline drawn (often the object's edge, a background row).
+        if (!rec->empty() && step >= last_step(*rec)) {
+            d.current_row = middle_row(snap, *rec, &cache);
+        } else if (ctx.scanline) {
             d.current_row = rec->scanline_row(*ctx.scanline);
         } else if (ctx.polygon) {
             // On the polygon itself (before its scanlines): the row through its middle.
@@ -151,7 +173,169 @@ void help_window(AppState* s) {
     ImGui::End();
 }
 
+// The scene's name with what the controls changed since it was written: the Gaussian's "40x40"
+// becomes the mesh size shown, the method and the normal option the ones rendered ("deck
+// triangle, gouraud" under flat says "flat").
+std::string scene_label(const std::string& name, const SceneControls& c) {
+    std::string out = name;
+    auto replace_word = [&](const std::string& from, const std::string& to) {
+        for (std::size_t at = out.find(from); at != std::string::npos; at = out.find(from, at + to.size())) {
+            const bool start = at == 0 || !std::isalnum(static_cast<unsigned char>(out[at - 1]));
+            const bool end = at + from.size() >= out.size() || !std::isalnum(static_cast<unsigned char>(out[at + from.size()]));
+            if (start && end) out.replace(at, from.size(), to);
+            else at += 1;
+        }
+    };
+    if (c.is_gaussian) {
+        for (std::size_t i = 0; i + 2 < out.size(); ++i) {  // the first "NxN"
+            if (!std::isdigit(static_cast<unsigned char>(out[i])) || (i > 0 && std::isalnum(static_cast<unsigned char>(out[i - 1])))) continue;
+            std::size_t j = i;
+            while (j < out.size() && std::isdigit(static_cast<unsigned char>(out[j]))) ++j;
+            if (j >= out.size() || out[j] != 'x') continue;
+            std::size_t k = j + 1;
+            while (k < out.size() && std::isdigit(static_cast<unsigned char>(out[k]))) ++k;
+            if (k == j + 1) continue;
+            const std::string size = std::to_string(c.mesh_size);
+            out.replace(i, k - i, size + "x" + size);
+            break;
+        }
+        for (NormalOption o : {NormalOption::deck_vertex, NormalOption::deck_face, NormalOption::analytic, NormalOption::average,
+                               NormalOption::area_weighted, NormalOption::angle_weighted, NormalOption::face}) {
+            if (o != c.normals) replace_word(std::string(to_string(o)) + " normals", std::string(to_string(c.normals)) + " normals");
+        }
+    }
+    for (Method m : {Method::flat, Method::gouraud, Method::phong, Method::color}) {
+        if (m != c.method) replace_word(to_string(m), to_string(c.method));
+    }
+    return out;
+}
+
+struct Rect {
+    ImVec2 min{0, 0}, max{0, 0};
+    ImVec2 size() const { return ImVec2(std::max(0.0f, max.x - min.x), std::max(0.0f, max.y - min.y)); }
+};
+constexpr float kStagePadding = 4.0f;  // the presentation stage's padding, whatever the text size
+
+// Where each panel goes (an empty rect: not shown).
+//  Desk: the toolbar across the top; scene controls on the left, the lesson on the right; in
+//    between the tab's panels (Step: stage and inspector side by side).
+//  Presentation: the room sees the stage. It takes the left 56% of the window at full height (its
+//    size does not depend on the text size); a right-hand column holds the toolbar, the lesson
+//    and the inspector, one above the other. The scene controls (C, Tab) sit left of the stage
+//    when shown. Compare and Mach bands take the stage's place (the whole width under the
+//    toolbar when no lesson is open).
+struct Layout {
+    Rect toolbar, controls, lesson, main, stage, inspector;
+};
+Layout layout(const AppState& s, ImVec2 ds, float font, float toolbar_height, bool lesson) {
+    Layout l;
+    float left = 0.0f;
+    if (s.panels.controls) {
+        const float w = std::min(std::clamp(ds.x * 0.22f, font * 15.0f, font * 24.0f), ds.x * 0.4f);
+        left = w;
+    }
+    // The column needs something in it besides the toolbar: the inspector or the lesson.
+    const bool column = s.presentation && ((s.tab == Tab::step && s.panels.inspector) || lesson);
+    if (column) {
+        const float column_w = std::floor(ds.x * 0.44f), column_x = ds.x - column_w;
+        const float top = s.panels.toolbar ? std::min(toolbar_height, ds.y * 0.5f) : 0.0f;
+        l.toolbar = Rect{ImVec2(column_x, 0), ImVec2(ds.x, top)};
+        l.controls = s.panels.controls ? Rect{ImVec2(0, 0), ImVec2(left, ds.y)} : Rect{};
+        l.main = Rect{ImVec2(left, 0), ImVec2(column_x, ds.y)};
+        const bool inspector = s.tab == Tab::step && s.panels.inspector;
+        const float split = lesson && inspector ? std::floor(top + (ds.y - top) * 0.45f) : lesson ? ds.y : top;
+        if (lesson) l.lesson = Rect{ImVec2(column_x, top), ImVec2(ds.x, split)};
+        if (inspector) l.inspector = Rect{ImVec2(column_x, split), ImVec2(ds.x, ds.y)};
+        l.stage = l.main;
+        return l;
+    }
+    const float top = s.panels.toolbar ? toolbar_height : 0.0f;
+    l.toolbar = Rect{ImVec2(0, 0), ImVec2(ds.x, top)};
+    if (s.panels.controls) l.controls = Rect{ImVec2(0, top), ImVec2(left, ds.y)};
+    float right = 0.0f;
+    if (lesson) {
+        right = std::clamp(ds.x * 0.26f, std::min(font * 16.0f, ds.x * 0.4f), font * 30.0f);
+        l.lesson = Rect{ImVec2(ds.x - right, top), ImVec2(ds.x, ds.y)};
+    }
+    l.main = Rect{ImVec2(left, top), ImVec2(std::max(left + 1.0f, ds.x - right), ds.y)};
+    l.stage = l.main;
+    if (s.tab == Tab::step && s.panels.inspector) {
+        const float stage_w = std::floor(l.main.size().x * 0.5f);
+        l.stage.max.x = l.main.min.x + stage_w;
+        l.inspector = Rect{ImVec2(l.stage.max.x, top), l.main.max};
+    }
+    return l;
+}
+
+// Widget mode (Tab) is visible whatever panels are shown: a badge over the top right corner.
+void widget_mode_badge(const AppState& s) {
+    if (!s.keyboard_controls) return;
+    const char* text = tr(s.lang, Text::badge_widgets);
+    const ImVec2 ds = ImGui::GetIO().DisplaySize;
+    const float pad = ImGui::GetFontSize() * 0.4f;
+    const float wrap = std::max(ImGui::GetFontSize() * 8.0f, ds.x * 0.5f - 2 * pad);
+    const ImVec2 size = ImGui::CalcTextSize(text, nullptr, false, wrap);
+    const ImVec2 max(ds.x - pad, pad + size.y + 2 * pad);
+    const ImVec2 min(max.x - size.x - 2 * pad, pad);
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    dl->AddRectFilled(min, max, IM_COL32(230, 120, 0, 255), pad);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(min.x + pad, min.y + pad), IM_COL32(0, 0, 0, 255), text, nullptr, wrap);
+}
+
 }  // namespace
+
+RecordingPlace place_of(const Recording& rec, std::size_t step) {
+    RecordingPlace p;
+    if (rec.empty()) return p;
+    step = std::min(step, last_step(rec));
+    p.valid = true;
+    p.step_count = rec.step_count();
+    p.at_end = step == last_step(rec);
+    p.fraction = double(step) / double(rec.step_count());
+    const Step st = rec.step(step);
+    p.kind = st.kind;
+    std::optional<std::uint32_t> pixel;
+    if (st.kind == StepKind::pixel) pixel = st.index;
+    if (st.kind == StepKind::scanline) {
+        const ScanlineSpan sl = rec.scanline_span(st.index);
+        if (sl.pixel_count > 0) pixel = sl.first_pixel + sl.pixel_count / 2;
+    }
+    if (st.kind == StepKind::polygon && rec.pixel_count() > 0) {
+        // The polygon's middle pixel (its pixels follow its step in order).
+        const std::size_t next = move_step(rec, step, StepMove::next_polygon);
+        const std::size_t end = next > step ? next : rec.step_count();
+        std::vector<std::uint32_t> mine;
+        for (std::size_t k = step + 1; k < end && mine.size() < 100000; ++k) {
+            const Step sk = rec.step(k);
+            if (sk.kind == StepKind::pixel) mine.push_back(sk.index);
+        }
+        if (!mine.empty()) pixel = mine[mine.size() / 2];
+    }
+    if (pixel) {
+        p.has_pixel = true;
+        p.x = int(rec.pixels[*pixel].x);
+        p.y = rec.scanline_row(rec.pixels[*pixel].scanline);
+    }
+    return p;
+}
+
+std::size_t step_at_place(const Recording& rec, const RecordingPlace& p) {
+    if (rec.empty() || !p.valid) return 0;
+    if (p.at_end) return last_step(rec);
+    std::optional<std::size_t> found;
+    if (p.has_pixel) {
+        for (int r = 0; r <= 16 && !found; ++r) {  // rings of growing radius around the pixel
+            for (int dy = -r; dy <= r && !found; ++dy)
+                for (int dx = -r; dx <= r && !found; ++dx)
+                    if (std::max(std::abs(dx), std::abs(dy)) == r) found = step_for_pixel(rec, p.x + dx, p.y + dy);
+        }
+    }
+    if (!found) return std::min(last_step(rec), std::size_t(p.fraction * double(rec.step_count())));
+    const StepContext c = context_of(rec, *found);
+    if (p.kind == StepKind::scanline && c.scanline) return rec.step_of(StepKind::scanline, *c.scanline);
+    if (p.kind == StepKind::polygon && c.polygon) return rec.step_of(StepKind::polygon, *c.polygon);
+    return *found;
+}
 
 void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson) {
     session.poll();
@@ -160,11 +344,19 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     const Snapshot snap = session.view();
     const Traced* traced = snap.traced.get();
     const Recording* rec = traced ? &traced->recording : nullptr;
+    // Another recording landed (a new mesh size, scene, lesson step): the view keeps its place in
+    // the picture rather than its step number. (The same number of steps is the same geometry:
+    // a light or material drag, another method; the step stays.)
+    if (rec != nullptr && cache->place.valid && cache->place.step_count != rec->step_count()) s->step = step_at_place(*rec, cache->place);
 
-    // Keys queued by the app. While the keyboard drives the widgets (Tab), only Tab and F11 are
-    // the app's: the others are ImGui's navigation keys.
+    // Keys queued by the app. While the keyboard drives the widgets (Tab), only Tab, Esc, F11 and
+    // F12 are the app's: the others are ImGui's navigation keys.
+    bool release_widgets = false;
     for (Key k : s->pending_keys) {
-        if (s->keyboard_controls && k != Key::keyboard_controls && k != Key::fullscreen) continue;
+        if (s->keyboard_controls && k != Key::keyboard_controls && k != Key::escape && k != Key::fullscreen && k != Key::screenshot)
+            continue;
+        // Back to stepping (Esc, or Tab out of widget mode): no widget keeps the keyboard.
+        if (k == Key::escape || (k == Key::keyboard_controls && s->keyboard_controls)) release_widgets = true;
         if (k == Key::save_state) {
             const std::filesystem::path path = s->state_path.empty() ? std::filesystem::path("shadestep-state.json") : s->state_path;
             const Result<bool> r = save_state_file(path, *s, session.path(), session.controls());
@@ -172,7 +364,9 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             continue;
         }
         if (lesson != nullptr) {
-            if (k == Key::next_lesson_step) lesson->next_step(session, s);
+            // Enter after stepping away from the lesson step's pixel (scanline, polygon) returns to it first.
+            if (k == Key::next_lesson_step && lesson->away(*s)) lesson->return_to_step(s);
+            else if (k == Key::next_lesson_step) lesson->next_step(session, s);
             if (k == Key::previous_lesson_step) lesson->previous_step(session, s);
             if (k == Key::next_lesson) lesson->next_lesson(session, s);
             if (k == Key::previous_lesson) lesson->previous_lesson(session, s);
@@ -189,6 +383,11 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     // appears for the first time this frame takes the focus after them).
     if (s->keyboard_controls && !cache->keyboard_controls) cache->focus_controls = 2;
     if (!s->keyboard_controls) cache->focus_controls = 0;
+    // Back to stepping: no widget keeps the keyboard (a field being edited ends, the focus goes).
+    if (release_widgets || (!s->keyboard_controls && cache->keyboard_controls)) {
+        ImGui::ClearActiveID();
+        ImGui::SetWindowFocus(nullptr);
+    }
     cache->keyboard_controls = s->keyboard_controls;
     const bool focus_controls = cache->focus_controls > 0;
     if (focus_controls) --cache->focus_controls;
@@ -201,47 +400,45 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     }
     const bool uploaded = upload_images(snap, textures, cache);
 
-    const ImVec2 ds = ImGui::GetIO().DisplaySize;
-    const float font = ImGui::GetFontSize();
-    float top = 0.0f;
+    const Layout lay = layout(*s, ImGui::GetIO().DisplaySize, ImGui::GetFontSize(), cache->toolbar_height,
+                              lesson != nullptr && lesson->has_lesson() && s->panels.lesson);
     if (s->panels.toolbar) {
-        ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-        ImGui::SetNextWindowSize(ImVec2(ds.x, 0.0f), ImGuiCond_Always);
+        ImGui::SetNextWindowPos(lay.toolbar.min, ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(lay.toolbar.size().x, 0.0f), ImGuiCond_Always);
         ImGui::Begin("shadestep", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_AlwaysAutoResize);
+        // Presentation: the toolbar is the lecturer's (the keys do the same), at about desk size,
+        // so the column keeps its height for the lesson and the inspector.
+        if (s->presentation) ImGui::SetWindowFontScale(std::clamp(1.25f / s->scale, 0.5f, 1.0f));
         TransportBar(rec, session.status(), s);
         cache->toolbar_height = ImGui::GetWindowHeight();
         ImGui::End();
-        top = cache->toolbar_height;
     }
-    float left = 0.0f;
     if (s->panels.controls) {
-        const float w = std::clamp(ds.x * 0.22f, font * 15.0f, font * 24.0f);
-        place(ImVec2(0, top), ImVec2(w, ds.y - top));
+        place(lay.controls.min, lay.controls.size());
         if (focus_controls) ImGui::SetNextWindowFocus();
         ImGui::Begin(tr(s->lang, Text::window_controls), nullptr, kFixed);
         SceneControls c = session.controls();
-        if (snap.scene) WrappedText(snap.scene->name);
+        if (snap.scene) WrappedText(scene_label(snap.scene->name, snap.controls));
         if (SceneControlsPanel(&c, snap, s->lang)) session.set_controls(c);
         ImGui::End();
-        left = w;
     }
-    float right = 0.0f;
-    if (lesson != nullptr && lesson->has_lesson() && s->panels.lesson) {
-        const float w = std::clamp(ds.x * 0.26f, std::min(font * 16.0f, ds.x * 0.4f), font * 30.0f);
-        place(ImVec2(ds.x - w, top), ImVec2(w, ds.y - top));
+    if (lay.lesson.size().y > 0) {
+        place(lay.lesson.min, lay.lesson.size());
         ImGui::Begin(tr(s->lang, Text::window_lesson), nullptr, kFixed);
         LessonPanel(*lesson, session, s);
         ImGui::End();
-        right = w;
     }
-    const ImVec2 main_pos(left, top), main_size(std::max(1.0f, ds.x - left - right), ds.y - top);
+    const ImVec2 main_pos = lay.main.min, main_size = lay.main.size();
 
     if (s->tab == Tab::step) {
-        float stage_w = main_size.x;
-        if (s->panels.inspector) stage_w = std::floor(main_size.x * (s->presentation ? 0.42f : 0.52f));
-        place(main_pos, ImVec2(stage_w, main_size.y));
-        ImGui::Begin(tr(s->lang, Text::window_stage), nullptr, kFixed);
-        {
+        // The stage's canvas does not depend on the text size in presentation: no title bar, no
+        // header (its buttons are keys: F, G, O, + / -), a fixed padding.
+        const bool bare = s->presentation;
+        place(lay.stage.min, lay.stage.size());
+        if (bare) ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(kStagePadding, kStagePadding));
+        ImGui::Begin(tr(s->lang, Text::window_stage), nullptr, kFixed | (bare ? ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar : 0));
+        if (bare) ImGui::PopStyleVar();
+        if (!bare) {
             // Header widgets, wrapping to a new line rather than running off the panel.
             auto next = [](const char* label, float extra) {
                 ImGui::SameLine();
@@ -274,6 +471,9 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
                 next(buf, 0);
                 ImGui::TextUnformatted(buf);
             }
+        }
+        {
+            const Language lang = s->lang;
             if (traced && stage_needs_texture(s->stage, traced->image) && cache->partial_uploaded != cache->partial.revision() &&
                 (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
                 cache->partial_texture = textures.upload("partial", cache->partial.image());
@@ -290,9 +490,9 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             }
         }
         ImGui::End();
-        if (s->panels.inspector) {
-            place(ImVec2(main_pos.x + stage_w, main_pos.y), ImVec2(main_size.x - stage_w, main_size.y));
-            ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | ImGuiWindowFlags_HorizontalScrollbar);
+        if (s->panels.inspector && lay.inspector.size().y > 0) {
+            place(lay.inspector.min, lay.inspector.size());
+            ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed);
             InspectorData d;
             d.traced = traced;
             d.scene = snap.scene.get();
@@ -318,6 +518,12 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         ImGui::End();
     }
     help_window(s);
+    widget_mode_badge(*s);
+    s->answers_changed = false;
+    if (rec != nullptr && (!cache->place.valid || cache->place_step != s->step || cache->place.step_count != rec->step_count())) {
+        cache->place = place_of(*rec, s->step);
+        cache->place_step = s->step;
+    }
 }
 
 }  // namespace shadestep::ui

@@ -49,10 +49,12 @@ enum class Key {
     toggle_lesson,                     // H: show / hide the lesson panel
     keyboard_controls,                 // Tab: the keyboard drives the panels' widgets, or stepping
     screenshot,                        // F12: the window app saves what is on screen as a PNG
+    escape,                            // Esc: closes the key table and returns the keyboard to stepping
+    answers,                           // A: unfold / fold the lesson's answers
 };
 // "Right", "Left", "Up", "Down", "Space", "PageUp", "PageDown", "Home", "End", "N", "B", "G",
 // "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11",
-// "J", "U", "Enter", "Backspace", "L", "K", "E", "H", "Tab", "F12".
+// "J", "U", "Enter", "Backspace", "L", "K", "E", "H", "Tab", "F12", "Esc", "A".
 std::optional<Key> parse_key_name(std::string_view name);
 // "Right,Right,Space": every name must parse (error names the bad one).
 Result<std::vector<Key>> parse_key_list(std::string_view list);
@@ -77,9 +79,12 @@ struct AppState {
     bool fullscreen = false;        // the window app follows it (F11)
     bool show_help = false;         // key table
     // Tab: the keyboard drives the panels' widgets (ImGui's keyboard navigation: arrows move
-    // between widgets and change a slider, Space / Enter activate, Esc backs out) instead of the
-    // stepping keys, which are ignored until Tab (or Esc on no widget) returns. Not saved.
+    // between widgets and change a slider, Space / Enter activate) instead of the stepping keys,
+    // which are ignored until Tab or Esc returns the keyboard to stepping (always: Tab and Esc
+    // never reach a widget, and leaving ends any field's edit). A badge says so. Not saved.
     bool keyboard_controls = false;
+    bool show_answers = false;      // A: the lesson's answers unfolded (the panel applies it once: answers_changed)
+    bool answers_changed = false;   // set by A, cleared by the workspace after the frame
     std::filesystem::path state_path;  // where S saves ("" = shadestep-state.json in the cwd)
     std::string message;            // one status line (saved to..., errors)
     bool screenshot_requested = false;  // F12: the window app writes the next frame to a PNG and clears this

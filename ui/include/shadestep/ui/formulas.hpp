@@ -14,6 +14,7 @@
 #include "shadestep/render.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace shadestep::ui {
@@ -21,6 +22,11 @@ namespace shadestep::ui {
 // Every formula's words are in `lang` (its symbols and numbers are the same in both).
 // Numbers as the inspector prints them: fixed 4 decimals ("0.6543", "-1.2500").
 std::string num(double v);
+// Numbers as `lang` writes them: in Portuguese the decimal comma ("0,6543"), and the list
+// separator between numbers becomes "; " ("(0,1000; 0,2000; 0,3000)"); English unchanged. Only a
+// '.' between two digits and a ", " between a digit and a digit or '-' change, so words, "N.L",
+// file names ("deck-40.json") and sentences stay as they are.
+std::string localized(std::string_view text, Language lang);
 // A vector "(0.1000, 0.2000, 0.3000)".
 std::string vec(const glm::vec3& v);
 // The deck's name of a polygon vertex: its label "1", "2", "3" ("c" for a vertex made by clipping).

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace shadestep::ui {
 
@@ -39,9 +40,19 @@ bool InspectorPanel(const InspectorData& data, InspectorView* view);
 // and report the window's scroll position in *scroll_y.
 void KeyboardScroll(int* lines, float* scroll_y);
 
-// Draw a formula's lines (headings in the accent colour).
-void FormulaText(const Formula& formula);
+// Draw a formula's lines (headings in the accent colour), numbers as `lang` writes them. A line
+// wider than the panel is broken before each " = " (each result on its own, indented line), then
+// at spaces: the panel never scrolls sideways.
+void FormulaText(const Formula& formula, Language lang);
+// One line of text broken that way (in the current font and colour).
+void FormulaLineText(std::string_view text);
+// printf text with the numbers as `lang` writes them, broken as FormulaLineText does.
+void LocalizedText(Language lang, const char* format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
 // The N, L, V, H diagram of one evaluation, `side` pixels square, in the current window.
-void VectorDiagram(const Illumination& lit, float side);
+void VectorDiagram(const Illumination& lit, float side, Language lang);
 
 }  // namespace shadestep::ui

@@ -84,6 +84,12 @@ public:
     bool focus_pending() const { return pending_focus_; }
     // Keep the saved recording step (a state file): the step's focus is not applied.
     void keep_recording_step() { pending_focus_ = false; }
+    // Issue 14 item 6: the recording step the lesson step points at (its polygon, scanline or
+    // pixel), once applied; the view has left it when the recording shows another step. Enter then
+    // returns to it (return_to_step) instead of going on to the next lesson step.
+    std::optional<std::size_t> focus_step() const { return focus_step_; }
+    bool away(const AppState& state) const { return focus_step_ && state.step != *focus_step_; }
+    void return_to_step(AppState* state) const;
 
     void set_catalog(std::vector<LessonEntry> catalog) { catalog_ = std::move(catalog); }
     const std::vector<LessonEntry>& catalog() const { return catalog_; }
@@ -103,6 +109,7 @@ private:
     std::vector<LessonEntry> catalog_;
     std::uint64_t doc_generation_ = 0;  // the session request that renders this step's scene
     bool pending_focus_ = false;
+    std::optional<std::size_t> focus_step_;  // see focus_step()
     StepTexts texts_;
     std::uint64_t texts_generation_ = ~std::uint64_t(0);
     std::size_t texts_step_ = ~std::size_t(0);

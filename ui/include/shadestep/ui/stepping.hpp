@@ -27,6 +27,17 @@ StepContext context_of(const Recording& recording, std::size_t step);
 std::size_t step_forward(const Recording& recording, std::size_t step, StepUnit unit);
 std::size_t step_backward(const Recording& recording, std::size_t step, StepUnit unit);
 std::size_t last_step(const Recording& recording);
+
+// The stepping keys' moves, in the recording's one order: polygon, its first scanline, that
+// scanline's pixels, its next scanline, ..., the next polygon. Every move stays put at the ends.
+//  next / previous:                   the next / previous step of any kind (Right / Left);
+//  next_scanline / previous_scanline: the step of the scanline after / before the current one,
+//    the current one being the step's scanline (on a polygon step: the next scanline is its
+//    first, the previous one the last scanline before it) (Up / Down, PageDown / PageUp);
+//  next_polygon / previous_polygon:   the same for polygons (N / B);
+//  first / last:                      step 0 / the last step (Home / End).
+enum class StepMove { next, previous, next_scanline, previous_scanline, next_polygon, previous_polygon, first, last };
+std::size_t move_step(const Recording& recording, std::size_t step, StepMove move);
 // The step that drew pixel (x, y) last (the one whose colour is on screen), if any.
 std::optional<std::size_t> step_for_pixel(const Recording& recording, int x, int y);
 

@@ -76,6 +76,9 @@ enum class Text {
     key_pixel, key_scanline, key_clickers, key_polygon, key_first_last, key_play, key_speed, key_tabs, key_grid,
     key_overlays, key_stage_mode, key_zoom, key_presentation, key_text_size, key_panels, key_lesson_step,
     key_lesson, key_language, key_lesson_panel, key_save, key_fullscreen, key_screenshot, key_quit, key_scroll, key_keyboard, key_mouse,
+    // Issue 14 (the window in a classroom and at a desk).
+    badge_widgets, message_screenshot_saved, scanline_covers_none, vertex_phong, header_vertex_model_unused,
+    lesson_left_step, mach_perceived_range, compare_diff_scale, key_answers,
     count
 };
 

@@ -17,8 +17,29 @@
 
 namespace shadestep::ui {
 
+// Where the view is in the recording, in the picture's terms (issue 14 item 5): a re-render
+// with another recording (a new mesh size, another scene) puts the view back at the same place.
+struct RecordingPlace {
+    bool valid = false;
+    std::size_t step_count = 0;      // the recording it was taken in
+    bool at_end = false;             // End stays End
+    StepKind kind = StepKind::polygon;
+    int x = 0, y = 0;                // a pixel of the step: its own, its scanline's middle, its polygon's first
+    bool has_pixel = false;
+    double fraction = 0;             // step / step_count: the last resort
+};
+RecordingPlace place_of(const Recording& recording, std::size_t step);
+// The step of `recording` at `place`: the last step for End; the same pixel's step (its scanline's,
+// its polygon's for those kinds), else the nearest pixel's within 16 pixels; else the same fraction.
+std::size_t step_at_place(const Recording& recording, const RecordingPlace& place);
+
 // UI-thread caches: the partial image and which images are on the GPU already.
 struct WorkspaceCache {
+    RecordingPlace place;  // last frame's place (see RecordingPlace)
+    std::size_t place_step = 0;  // the step it was taken at
+    int middle_row = 0;          // the Mach profile's row at End: the covered rows' middle
+    std::uint64_t middle_row_generation = ~std::uint64_t(0);
+    std::size_t middle_row_count = 0;
     PartialImage partial;
     std::uint64_t partial_uploaded = ~std::uint64_t(0);
     Texture partial_texture;

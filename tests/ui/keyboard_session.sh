@@ -1,0 +1,33 @@
+#!/bin/bash
+# The keyboard is never trapped (issue 14 item 3), through the X server (run inside xvfb-run; needs
+# xdotool): real key presses go through GLFW and the app's key routing, as a student's do.
+#   F12, S           the first step's screenshot and the state (controls as opened)
+#   Tab Tab Right F12  into widget mode and straight out again: Right steps (the second Tab
+#                      must not start editing the light's x field)
+#   Tab Escape Right F12  Esc leaves widget mode too
+#   Tab 1 2 3 Escape   in widget mode no key is a stepping key (and 1 2 3 must not be typed
+#                      into a field: the state's controls are compared afterwards)
+#   S, Ctrl+Q
+# Usage: keyboard_session.sh SHADESTEP_VIEW SCENE OUT_DIR   (OUT_DIR/log.txt gets the app's output)
+set -u
+view=$1 scene=$2 out=$3
+"$view" "$scene" --screenshot-dir "$out" --state "$out/state.json" > "$out/log.txt" 2>&1 &
+pid=$!
+fail() { echo "keyboard_session: $*" >> "$out/log.txt"; kill "$pid" 2>/dev/null; exit 1; }
+w=$(timeout 60 xdotool search --sync --onlyvisible --name '^shadestep - ' | head -1)
+[ -n "$w" ] || fail "no shadestep window appeared"
+xdotool windowfocus --sync "$w" || fail "cannot focus the window"
+sleep 0.5
+xdotool key --delay 150 F12 s
+sleep 0.5
+cp "$out/state.json" "$out/state-before.json" || fail "S saved no state file"
+xdotool key --delay 150 Tab Tab Right F12
+sleep 0.3
+xdotool key --delay 150 Tab Escape Right F12
+sleep 0.3
+xdotool key --delay 150 Tab 1 2 3 Escape s
+sleep 0.5
+xdotool key ctrl+q
+timeout 60 tail --pid="$pid" -f /dev/null || fail "Ctrl+Q did not end the app"
+wait "$pid"
+echo "exit $?" >> "$out/log.txt"

@@ -1,0 +1,180 @@
+// Issue 14 items 1 and 2: the window's layout in a classroom (presentation) and at a desk. From the
+// ImGui draw lists of real frames: no glyph of any text lies outside the clip rectangle of its
+// panel (a label cut at a panel's edge), no panel scrolls sideways, the presentation stage takes
+// at least half the window, and its cells do not shrink when the text grows.
+#include "headless_suite.hpp"
+#include "png.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <array>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace shadestep::ui {
+namespace {
+
+// Glyph quads drawn (even partly) outside the clip rectangle they were drawn with: text cut at a
+// panel's edge. Across every window; vertically only in windows that cannot scroll (a scrolling
+// panel's last line may be half in view). Returns one description per window with cut text.
+std::vector<std::string> cut_text() {
+    std::map<std::array<float, 4>, unsigned> glyphs;
+    for (ImFont* font : ImGui::GetIO().Fonts->Fonts)
+        for (const ImFontGlyph& g : font->Glyphs)
+            if (g.Visible) glyphs[{g.U0, g.V0, g.U1, g.V1}] = g.Codepoint;
+    std::vector<std::string> out;
+    for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+        if (!w->WasActive || w->Hidden || w->DrawList == nullptr) continue;
+        const ImDrawList& dl = *w->DrawList;
+        const bool scrolls_y = w->ScrollMax.y > 0.0f;
+        std::string cut;
+        int count = 0;
+        for (const ImDrawCmd& cmd : dl.CmdBuffer) {
+            const ImVec4 c = cmd.ClipRect;
+            for (unsigned i = cmd.IdxOffset; i + 5 < cmd.IdxOffset + cmd.ElemCount;) {
+                const ImDrawIdx* idx = dl.IdxBuffer.Data + i;
+                const unsigned v0 = unsigned(idx[0]) + cmd.VtxOffset;
+                const bool quad = idx[1] == idx[0] + 1 && idx[2] == idx[0] + 2 && idx[3] == idx[0] && idx[4] == idx[0] + 2 &&
+                                  idx[5] == idx[0] + 3 && v0 + 3 < unsigned(dl.VtxBuffer.Size);
+                if (!quad) {
+                    i += 3;
+                    continue;
+                }
+                const ImDrawVert* v = dl.VtxBuffer.Data + v0;
+                const auto g = glyphs.find({v[0].uv.x, v[0].uv.y, v[2].uv.x, v[2].uv.y});
+                if (g == glyphs.end()) {
+                    // A font-atlas quad that is not a whole glyph: a glyph cut on the CPU to a
+                    // widget's frame (ImGui's RenderTextClipped), i.e. a label that does not fit.
+                    // (The atlas's white pixel has one uv for all four corners.)
+                    if (cmd.TextureId == ImGui::GetIO().Fonts->TexID && (v[0].uv.x != v[2].uv.x || v[0].uv.y != v[2].uv.y)) {
+                        if (count < 40) cut += '~';
+                        ++count;
+                    }
+                    i += 6;
+                    continue;
+                }
+                const float x0 = v[0].pos.x, x1 = v[2].pos.x, y0 = v[0].pos.y, y1 = v[2].pos.y;
+                const float slack = 0.5f;
+                const bool out_x = x0 < c.x - slack || x1 > c.z + slack;
+                const bool out_y = !scrolls_y && (y0 < c.y - slack || y1 > c.w + slack);
+                if ((out_x || out_y) && g->second > ' ') {
+                    if (count < 40) cut += char(g->second < 0x80 ? g->second : '?');
+                    ++count;
+                }
+                i += 6;
+            }
+        }
+        if (count > 0) out.push_back(std::string(w->Name) + ": " + std::to_string(count) + " glyphs cut (\"" + cut + "\")");
+    }
+    return out;
+}
+
+// Panels that scroll sideways.
+std::vector<std::string> sideways() {
+    std::vector<std::string> out;
+    for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+        if (!w->WasActive || w->Hidden) continue;
+        if (w->ScrollMax.x > 0.0f) out.push_back(std::string(w->Name) + " scrolls sideways by " + std::to_string(w->ScrollMax.x) + " px");
+    }
+    return out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::ostringstream o;
+    for (const std::string& s : v) o << "\n  " << s;
+    return o.str();
+}
+
+template <int W, int H>
+class Layout : public testing::HeadlessSuite<W, H> {
+protected:
+    using Base = testing::HeadlessSuite<W, H>;
+    // A lesson at a pixel step (every inspector section on), in presentation or at the desk, at
+    // w x h and text scale `scale`, on tab `tab`: the frame's problems, and the stage's cell size.
+    struct Seen {
+        std::vector<std::string> cut, sideways;
+        float zoom = 0, stage_w = 0;
+    };
+    static Seen look(const char* lesson_file, bool presentation, float scale, int w, int h, Tab tab, Language lang,
+                     const std::string& png = "") {
+        Session session;
+        AppState state;
+        LessonPlayer player;
+        WorkspaceCache cache;
+        const Result<bool> opened = player.open(std::filesystem::path(SHADESTEP_LESSONS) / lesson_file, 0, session, &state);
+        EXPECT_TRUE(opened.ok()) << (opened ? "" : opened.error().message());
+        session.wait_idle();
+        if (presentation) handle_key(Key::presentation, &state, nullptr);
+        state.scale = scale;
+        state.fonts_dirty = true;
+        state.lang = lang;
+        Base::frames(session, state, cache, 2, &player, w, h);
+        // A pixel step in the middle of the recording.
+        const Recording& rec = session.view().traced->recording;
+        state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
+        state.tab = tab;
+        const Framebuffer f = Base::frames(session, state, cache, 4, &player, w, h);
+        if (!png.empty()) EXPECT_TRUE(io::write_png(testing::out_dir() / png, f).ok());
+        ImGui::SetCurrentContext(Base::ui_->imgui());
+        Seen seen;
+        seen.cut = cut_text();
+        seen.sideways = sideways();
+        seen.zoom = state.stage.zoom;
+        if (ImGuiWindow* stage = ImGui::FindWindowByName("###Stage")) seen.stage_w = stage->Size.x;
+        return seen;
+    }
+    // Presentation at w x h, scale 1 to 3, Step and Compare tabs: nothing cut, nothing sideways, the
+    // stage at least half the window and its cells as large at 3x as at 1x.
+    static void presentation_at(int w, int h) {
+        float previous_zoom = 0;
+        for (float scale : {1.0f, 2.0f, 3.0f}) {
+            const std::string name = "layout-presentation-" + std::to_string(w) + "x" + std::to_string(h) + "-" +
+                                     std::to_string(int(scale)) + "x";
+            const Seen step = look("06-gouraud-scanline.json", true, scale, w, h, Tab::step, Language::pt, name + ".png");
+            EXPECT_TRUE(step.cut.empty()) << name << joined(step.cut);
+            EXPECT_TRUE(step.sideways.empty()) << name << joined(step.sideways);
+            EXPECT_GE(step.stage_w, 0.5f * float(w)) << name;
+            EXPECT_GE(step.zoom, previous_zoom - 1e-3f) << name << ": the stage's cells shrank as the text grew";
+            previous_zoom = step.zoom;
+            const Seen compare = look("06-gouraud-scanline.json", true, scale, w, h, Tab::compare, Language::pt, name + "-compare.png");
+            EXPECT_TRUE(compare.cut.empty()) << name << " compare" << joined(compare.cut);
+            EXPECT_TRUE(compare.sideways.empty()) << name << " compare" << joined(compare.sideways);
+        }
+    }
+};
+
+using Layout720 = Layout<1280, 720>;
+using Layout768 = Layout<1366, 768>;
+using Layout1080 = Layout<1920, 1080>;
+using Layout2160 = Layout<3840, 2160>;
+using Desk = Layout<1366, 800>;
+
+TEST_F(Layout720, PresentationGivesTheRoomTheStage) { presentation_at(1280, 720); }
+TEST_F(Layout768, PresentationGivesTheRoomTheStage) { presentation_at(1366, 768); }
+TEST_F(Layout1080, PresentationGivesTheRoomTheStage) { presentation_at(1920, 1080); }
+TEST_F(Layout2160, PresentationGivesTheRoomTheStage) { presentation_at(3840, 2160); }
+
+// Item 2: at the desk, from 1024x768 up, no panel scrolls sideways and no label is cut, in both
+// languages, on every tab.
+TEST_F(Desk, NoSidewaysScrollingFrom1024x768Up) {
+    for (const auto& [w, h] : {std::pair{1024, 768}, std::pair{1280, 800}, std::pair{1366, 768}}) {
+        for (Language lang : {Language::pt, Language::en}) {
+            for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
+                const std::string name = "layout-desk-" + std::to_string(w) + "x" + std::to_string(h) + "-" +
+                                         (lang == Language::pt ? "pt" : "en") + "-" + std::to_string(int(tab));
+                const Seen seen = look("06-gouraud-scanline.json", false, 1.0f, w, h, tab, lang, name + ".png");
+                EXPECT_TRUE(seen.cut.empty()) << name << joined(seen.cut);
+                EXPECT_TRUE(seen.sideways.empty()) << name << joined(seen.sideways);
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace shadestep::ui
