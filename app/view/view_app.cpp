@@ -138,11 +138,18 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
         glfwSetWindowShouldClose(window, GLFW_TRUE);
         return;
     }
-    const bool editing = have_imgui && ImGui::GetIO().WantTextInput;
     ui::AppState& st = app->state;
+    // The mode as it stands after the keys queued for the next frame (Esc then S typed within one
+    // frame: S is a stepping-mode key already).
+    bool widgets = st.keyboard_controls;
+    for (ui::Key k : st.pending_keys) {
+        if (k == ui::Key::escape) widgets = false;
+        if (k == ui::Key::keyboard_controls) widgets = !widgets;
+    }
+    const bool editing = have_imgui && ImGui::GetIO().WantTextInput && widgets == st.keyboard_controls;
     if (key == GLFW_KEY_TAB) {
         // Widget mode or an edit: back to stepping; stepping: into widget mode.
-        st.pending_keys.push_back(st.keyboard_controls || editing ? ui::Key::escape : ui::Key::keyboard_controls);
+        st.pending_keys.push_back(widgets || editing ? ui::Key::escape : ui::Key::keyboard_controls);
         return;
     }
     if (key == GLFW_KEY_ESCAPE) {
@@ -154,7 +161,7 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
         st.pending_keys.push_back(key == GLFW_KEY_F11 ? ui::Key::fullscreen : ui::Key::screenshot);
         return;
     }
-    if (st.keyboard_controls || editing) {  // the widgets' keys
+    if (widgets || editing) {  // the widgets' keys
         to_imgui();
         return;
     }

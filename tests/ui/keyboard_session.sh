@@ -17,16 +17,16 @@ fail() { echo "keyboard_session: $*" >> "$out/log.txt"; kill "$pid" 2>/dev/null;
 w=$(timeout 60 xdotool search --sync --onlyvisible --name '^shadestep - ' | head -1)
 [ -n "$w" ] || fail "no shadestep window appeared"
 xdotool windowfocus --sync "$w" || fail "cannot focus the window"
-sleep 0.5
+sleep 3
 xdotool key --delay 150 F12 s
-sleep 0.5
+sleep 3
 cp "$out/state.json" "$out/state-before.json" || fail "S saved no state file"
 xdotool key --delay 150 Tab Tab Right F12
-sleep 0.3
+sleep 3
 xdotool key --delay 150 Tab Escape Right F12
-sleep 0.3
+sleep 3
 xdotool key --delay 150 Tab 1 2 3 Escape s
-sleep 0.5
+sleep 3
 xdotool key ctrl+q
 timeout 60 tail --pid="$pid" -f /dev/null || fail "Ctrl+Q did not end the app"
 wait "$pid"

@@ -124,7 +124,7 @@ Expected expected_at(const Recording& rec, const std::vector<Step>& order, std::
         own_scanline = i;
         while (order[own_scanline].kind != StepKind::scanline) --own_scanline;
     }
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
+    for (std::size_t j = i + 1; j < order.size() && (e.up == i || e.n == i); ++j) {
         if (order[j].kind == StepKind::scanline && e.up == i) e.up = j;
         if (order[j].kind == StepKind::polygon && e.n == i) e.n = j;
     }
