@@ -79,6 +79,9 @@ enum class Text {
     // Issue 15: the exercise in the lesson panel.
     ex_heading, ex_solved, ex_seed, ex_seed_new, ex_answer, ex_check, ex_hint, ex_no_more_hints, ex_tolerance,
     ex_exact, ex_progress, ex_not_ready,
+    // Issue 14 (the window in a classroom and at a desk).
+    badge_widgets, message_screenshot_saved, scanline_covers_none, vertex_phong, header_vertex_model_unused,
+    lesson_left_step, mach_perceived_range, compare_diff_scale, key_answers,
     count
 };
 
