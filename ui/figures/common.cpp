@@ -34,12 +34,13 @@ const char* lighting_word(LightingForm f, Language lang) {
         case LightingForm::fixed_function: return word(lang, W::form_fixed);
         case LightingForm::deck_shader: return word(lang, W::form_deck);
         case LightingForm::deck_shader_clamped: return word(lang, W::form_deck_clamped);
+        case LightingForm::phong_reflection: return word(lang, W::form_phong_reflection);
     }
     return "";
 }
 
 bool viewer_local(const Scene& s) {
-    return s.light_model.local_viewer || s.shading.lighting != LightingForm::fixed_function;
+    return s.light_model.local_viewer || !fixed_equation(s.shading.lighting);
 }
 
 std::string Ctx::fill(const std::string& text) {

@@ -12,7 +12,7 @@ namespace shadestep::fig {
 
 enum class W {
     method_flat, method_gouraud, method_phong, method_color, opengl,
-    form_fixed, form_deck, form_deck_clamped, viewer_infinite, viewer_local,
+    form_fixed, form_deck, form_deck_clamped, form_phong_reflection, viewer_infinite, viewer_local,
     axis_column, axis_along_line, axis_intensity, axis_derivative, legend_perceived,
     profile_row_title, profile_line_title, derivative_title, silhouette_note, perceived_caption, edges_note,
     compare_diff_title, compare_scale, compare_equal, compare_stats, compare_no_reference, compare_same_size,
