@@ -21,6 +21,13 @@ target_compile_options(shadestep_warnings INTERFACE
   -ffp-contract=off
   $<$<BOOL:${SHADESTEP_WERROR}>:-Werror>)
 
+# The browser build (emscripten) has its own targets: app/web/web.cmake.
+option(SHADESTEP_WEB "Build the WebAssembly site and its node tests (configure with emcmake)" OFF)
+if(SHADESTEP_WEB)
+  include(app/web/web.cmake)
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)                 # libglm-dev
 find_package(nlohmann_json 3.10 REQUIRED)  # nlohmann-json3-dev

@@ -1,5 +1,7 @@
 #include "trace_format.hpp"
 
+#include "shadestep/float_chars.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <charconv>
@@ -18,7 +20,7 @@ namespace {
 json num(float f) {
     if (!std::isfinite(f)) return nullptr;
     char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, f);
+    const auto r = chars::to_chars(buf, buf + sizeof buf, f);
     *r.ptr = '\0';
     return std::strtod(buf, nullptr);
 }

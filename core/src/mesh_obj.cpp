@@ -1,6 +1,7 @@
 // Wavefront OBJ: a strict line-by-line pre-scan (tinyobjloader reads bad numbers as 0 and
 // accepts indices that point nowhere), then tinyobjloader with triangulation off.
 #include "shadestep/mesh.hpp"
+#include "shadestep/float_chars.hpp"
 
 #include <tiny_obj_loader.h>
 
@@ -91,7 +92,7 @@ std::optional<std::string> parse_number(std::string_view token, const std::strin
     std::string_view digits = token;
     if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') digits.remove_prefix(1);
     double value = 0.0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    const auto [end, ec] = chars::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec == std::errc::result_out_of_range) return what + " " + quoted(token) + " is out of range for a float";
     if (ec != std::errc() || end != digits.data() + digits.size()) return what + " " + quoted(token) + " is not a number";
     if (std::isnan(value)) return what + " is NaN; coordinates must be finite numbers";

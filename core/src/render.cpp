@@ -351,9 +351,15 @@ public:
     // Returns false when cancelled through `control`. Only band 0 reports progress.
     template <class Sink>
     bool run(Framebuffer& fb, Sink& sink, RenderControl* control) {
+        return run_range(fb, sink, control, 0, scene_.mesh.polygons.size());
+    }
+    // The source polygons [begin, end) only: a render in slices (SlicedRender) calls it with
+    // consecutive ranges on the same rasterizer and sink, which is the same as one run().
+    template <class Sink>
+    bool run_range(Framebuffer& fb, Sink& sink, RenderControl* control, std::size_t begin, std::size_t end) {
         const Mesh& mesh = scene_.mesh;
         const bool report = band_.index == 0;
-        for (std::uint32_t k = 0; k < mesh.polygons.size(); ++k) {
+        for (auto k = std::uint32_t(begin); k < end; ++k) {
             if (control) {
                 if (report) control->polygons_done.store(k, std::memory_order_relaxed);
                 if (control->cancel.load(std::memory_order_relaxed)) return false;
@@ -374,7 +380,7 @@ public:
             }
             if (sink.stopped()) return true;
         }
-        if (control && report) control->polygons_done.store(mesh.polygons.size(), std::memory_order_relaxed);
+        if (control && report) control->polygons_done.store(end, std::memory_order_relaxed);
         return true;
     }
 
@@ -713,8 +719,10 @@ void render_into(Framebuffer& fb, const Scene& scene, const RenderOptions& optio
     draw(fb, reuse, scene, options, control);
 }
 
-std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter,
-                                             RenderControl* control) {
+namespace {
+// render_traced_into's start: `out`'s image cleared (its memory kept when it has the size) and
+// its recording emptied, with the scene's state written in.
+void begin_recording(Traced& out, const Scene& scene) {
     const Viewport& vp = scene.viewport;
     Framebuffer& fb = out.image;
     const int width = vp.x + vp.width, height = vp.y + vp.height;
@@ -737,6 +745,14 @@ std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, co
     rec.normal_matrix = normal_matrix(rec.modelview);
     rec.normalize = scene.normalize;
     rec.clear();  // emptied, the memory kept
+}
+}  // namespace
+
+std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter,
+                                             RenderControl* control) {
+    begin_recording(out, scene);
+    Recording& rec = out.recording;
+    Framebuffer& fb = out.image;
     auto fail = [&](InputError e) {
         rec.clear();
         return std::optional<InputError>(std::move(e));
@@ -791,6 +807,116 @@ detail::SinkLog detail::sink_log(const Scene& scene) {
     LoggingSink sink{log};
     rasterizer.run(fb, sink, nullptr);
     return log;
+}
+
+// --- Rendering in slices ---------------------------------------------------------------------
+
+struct SlicedRender::State {
+    enum class Pass { count, record, image, done };
+    const Scene& scene;
+    Framebuffer& fb;
+    TraceFilter filter;
+    Prepared prepared;
+    Pass pass;
+    std::size_t next = 0;  // the next source polygon of the current pass
+    std::optional<CountingSink> count;
+    std::optional<Rasterizer> rasterizer;
+    std::optional<Recorder> recorder;
+    Recording* rec = nullptr;
+    std::optional<InputError> error;
+    NullSink null_sink;
+
+    State(const Scene& s, Framebuffer& target, const TraceFilter& f, Pass first)
+        : scene(s), fb(target), filter(f), prepared(prepare(s, 1)), pass(first) {}
+    void fail(InputError e) {
+        if (rec) rec->clear();
+        error = std::move(e);
+        pass = Pass::done;
+    }
+    // The recording pass (after the count, when there is one): as render_traced_into.
+    void start_recording() {
+        if (count) {
+            if (count->bytes() > filter.max_bytes) return fail(over_cap(scene, filter));
+            rec->polygon_records().reserve(count->polygons);
+            rec->corner_records().reserve(count->corners);
+            rec->vertex_records().reserve(count->vertices);
+            rec->position_records().reserve(count->positions);
+            rec->scanline_records().reserve(count->scanlines);
+            rec->pixels.reserve(count->pixels);
+        }
+        rasterizer.emplace(scene, prepared, Band{scene.viewport.y, 1, 0});
+        recorder.emplace(*rec, filter, scene.mesh, count ? &*count : nullptr);
+        pass = Pass::record;
+        next = 0;
+    }
+};
+
+SlicedRender::SlicedRender(Framebuffer& target, const Scene& scene) {
+    const Viewport& vp = scene.viewport;
+    const int width = vp.x + vp.width, height = vp.y + vp.height;
+    const bool reuse = target.width == width && target.height == height &&
+                       target.color.size() == std::size_t(width) * std::size_t(height) &&
+                       target.depth.size() == target.color.size();
+    if (reuse) {
+        std::fill(target.color.begin(), target.color.end(), to_rgba8(scene.clear_color));
+        std::fill(target.depth.begin(), target.depth.end(), kDepthClear);
+    } else {
+        target = make_framebuffer(scene);
+    }
+    state_ = std::make_unique<State>(scene, target, TraceFilter{}, State::Pass::image);
+    state_->rasterizer.emplace(scene, state_->prepared, Band{scene.viewport.y, 1, 0});
+}
+
+SlicedRender::SlicedRender(Traced& target, const Scene& scene, const TraceFilter& filter) {
+    begin_recording(target, scene);
+    const bool everything = !filter.polygon && !filter.row && !filter.column;
+    state_ = std::make_unique<State>(scene, target.image, filter, State::Pass::count);
+    state_->rec = &target.recording;
+    if (everything) {
+        state_->count.emplace(scene.mesh);
+        state_->rasterizer.emplace(scene, state_->prepared, Band{scene.viewport.y, 1, 0});
+    } else {
+        state_->start_recording();
+    }
+}
+
+SlicedRender::~SlicedRender() = default;
+SlicedRender::SlicedRender(SlicedRender&&) noexcept = default;
+SlicedRender& SlicedRender::operator=(SlicedRender&&) noexcept = default;
+
+bool SlicedRender::advance(std::size_t polygons) {
+    State& st = *state_;
+    const std::size_t total = st.scene.mesh.polygons.size();
+    while (polygons > 0 && st.pass != State::Pass::done) {
+        const std::size_t end = std::min(total, st.next + std::min(polygons, total - st.next));
+        polygons -= end - st.next;
+        switch (st.pass) {
+            case State::Pass::count: st.rasterizer->run_range(st.fb, *st.count, nullptr, st.next, end); break;
+            case State::Pass::record: st.rasterizer->run_range(st.fb, *st.recorder, nullptr, st.next, end); break;
+            case State::Pass::image: st.rasterizer->run_range(st.fb, st.null_sink, nullptr, st.next, end); break;
+            case State::Pass::done: break;
+        }
+        st.next = end;
+        if (st.pass == State::Pass::record && st.recorder->stopped()) {
+            st.fail(over_cap(st.scene, st.filter));
+        } else if (st.next >= total) {
+            if (st.pass == State::Pass::count) st.start_recording();
+            else st.pass = State::Pass::done;
+        }
+    }
+    return done();
+}
+
+bool SlicedRender::done() const { return state_->pass == State::Pass::done; }
+const std::optional<InputError>& SlicedRender::error() const { return state_->error; }
+
+float SlicedRender::progress() const {
+    const State& st = *state_;
+    if (st.pass == State::Pass::done) return 1.0f;
+    const double total = double(std::max<std::size_t>(1, st.scene.mesh.polygons.size()));
+    const double within = double(st.next) / total;
+    if (st.count) return float(st.pass == State::Pass::count ? within / 2 : 0.5 + within / 2);  // two passes
+    return float(within);
 }
 
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {

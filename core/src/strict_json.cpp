@@ -1,6 +1,8 @@
 // Strict JSON reading shared by the scene and lesson readers: see strict_json.hpp.
 #include "strict_json.hpp"
 
+#include "shadestep/float_chars.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -29,7 +31,7 @@ std::string pointer_token(std::string_view key) {
 
 std::string number_text(double v) {
     char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    const auto result = chars::to_chars(buffer, buffer + sizeof buffer, v);
     return std::string(buffer, result.ptr);
 }
 

@@ -2,6 +2,7 @@
 
 #include "shadestep/compare.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #if defined(__linux__)
@@ -15,13 +16,16 @@ namespace shadestep::ui {
 namespace {
 // Recordings above this are dropped after use rather than kept for the next render.
 constexpr std::size_t kMaxSpareRecordingBytes = std::size_t(96) << 20;
+void compare_with_reference(Snapshot& s, const Scene& scene);
 }  // namespace
 
-Session::Session(ReferenceRenderer reference) : reference_(std::move(reference)) {
-    thread_ = std::thread([this] { worker_loop(); });
+Session::Session(ReferenceRenderer reference, SessionThreading threading)
+    : reference_(std::move(reference)), threading_(threading) {
+    if (threading_ == SessionThreading::worker) thread_ = std::thread([this] { worker_loop(); });
 }
 
 Session::~Session() {
+    if (threading_ == SessionThreading::on_poll) return;  // no thread; the job is dropped
     {
         std::lock_guard lock(mutex_);
         quit_ = true;
@@ -191,24 +195,7 @@ void Session::run(const Request& r, RenderControl& control) {
         }
         s.reference = reference_(r.doc, *scene_ptr, r.base_dir);
         if (control.cancel) return;
-        // The comparison is computed here, off the UI thread (640,000 pixels for the deck's Gaussian).
-        s.diff.reset();
-        s.diff_summary.clear();
-        s.diff_stats.reset();
-        const Framebuffer* ref = s.reference.image.get();
-        const Framebuffer* core = s.traced ? &s.traced->image : nullptr;
-        if (ref != nullptr && core != nullptr) {
-            if (core->width == ref->width && core->height == ref->height) {
-                CompareOptions opt;
-                opt.compare_alpha = false;
-                s.diff = std::make_shared<const Framebuffer>(diff_heat_map(*core, *ref, opt));
-                s.diff_stats = compare_images(*core, *ref, to_rgba8(scene_ptr->clear_color), opt);
-                s.diff_summary = s.diff_stats->summary();
-            } else {
-                s.diff_summary = "OpenGL's image is " + std::to_string(ref->width) + "x" + std::to_string(ref->height) + ", the core's " +
-                                 std::to_string(core->width) + "x" + std::to_string(core->height) + ": no diff";
-            }
-        }
+        compare_with_reference(s, *scene_ptr);
     } else {
         s.reference = ReferenceImage{nullptr, "", "this app has no OpenGL reference renderer"};
         s.reference_renderer = false;
@@ -219,7 +206,166 @@ void Session::run(const Request& r, RenderControl& control) {
     working_ = s;
 }
 
+namespace {
+// The comparison of the core's image with OpenGL's (640,000 pixels for the deck's Gaussian),
+// computed where the render runs (the worker), not on the UI thread.
+void compare_with_reference(Snapshot& s, const Scene& scene) {
+    s.diff.reset();
+    s.diff_summary.clear();
+    s.diff_stats.reset();
+    const Framebuffer* ref = s.reference.image.get();
+    const Framebuffer* core = s.traced ? &s.traced->image : nullptr;
+    if (ref != nullptr && core != nullptr) {
+        if (core->width == ref->width && core->height == ref->height) {
+            CompareOptions opt;
+            opt.compare_alpha = false;
+            s.diff = std::make_shared<const Framebuffer>(diff_heat_map(*core, *ref, opt));
+            s.diff_stats = compare_images(*core, *ref, to_rgba8(scene.clear_color), opt);
+            s.diff_summary = s.diff_stats->summary();
+        } else {
+            s.diff_summary = "OpenGL's image is " + std::to_string(ref->width) + "x" + std::to_string(ref->height) + ", the core's " +
+                             std::to_string(core->width) + "x" + std::to_string(core->height) + ": no diff";
+        }
+    }
+}
+}  // namespace
+
+// --- on_poll: the same stages as run(), a slice at a time on the calling thread --------------------
+
+struct Session::InlineJob {
+    Request request;
+    Snapshot s;
+    int stage = 0;  // 0 the scene, 1 the recording, 2..4 kCompareMethods' images, 5 the reference
+    std::shared_ptr<const Scene> scene;
+    std::shared_ptr<Traced> traced;
+    std::shared_ptr<Framebuffer> image;
+    std::optional<Scene> variant;  // the image stage's scene (its method), drawn by `render`
+    std::optional<SlicedRender> render;
+};
+
+void Session::run_inline(std::chrono::steady_clock::time_point deadline) {
+    constexpr std::size_t kSlicePolygons = 256;  // polygons between looks at the clock
+    auto finish = [&] {
+        inline_job_.reset();
+        running_ = false;
+    };
+    auto set_stage = [&](int index, std::string name, Method method = Method::gouraud) {
+        stage_index_ = index;
+        stage_count_ = 5;
+        stage_name_ = std::move(name);
+        stage_method_ = method;
+    };
+    do {
+        // A newer request replaces the job, except while it records the same mesh (the recording
+        // finishes first and is shown, as the worker does).
+        if (pending_) {
+            const SceneControls& next = pending_->controls;
+            const bool keep = inline_job_ && inline_job_->stage == 1 &&
+                              inline_job_->request.controls.mesh_size == next.mesh_size &&
+                              inline_job_->request.controls.normals == next.normals;
+            if (!keep) {
+                finish();
+                inline_job_ = std::make_unique<InlineJob>();
+                inline_job_->request = std::move(*pending_);
+                pending_.reset();
+                running_ = true;
+                active_controls_ = inline_job_->request.controls;
+                Snapshot& snap = inline_job_->s;
+                snap = published_ ? *published_ : working_;
+                snap.generation = inline_job_->request.generation;
+                snap.controls = inline_job_->request.controls;
+                snap.complete = false;
+                snap.scene_error.clear();
+                set_stage(0, "reading the scene");
+            }
+        }
+        if (!inline_job_) return;
+        InlineJob& job = *inline_job_;
+        Snapshot& snap = job.s;
+        const Request& r = job.request;
+
+        if (job.stage == 0) {  // the scene (a generated mesh is made whole: it cannot be cut)
+            Result<Scene> scene = scene_from_doc(r.doc, r.file.string(), r.base_dir);
+            if (!scene) {
+                snap.scene_error = scene.error().message();
+                snap.complete = true;
+                publish(snap);
+                finish();
+                continue;
+            }
+            job.scene = std::make_shared<const Scene>(std::move(*scene));
+            snap.scene = job.scene;
+            snap.traced.reset();
+            job.traced = traced_pool_.take();
+            job.render.emplace(*job.traced, *job.scene, TraceFilter{});
+            active_polygons_ = std::max<std::size_t>(1, job.scene->mesh.polygons.size());
+            set_stage(1, std::string("recording ") + method_label(r.controls.method), r.controls.method);
+            job.stage = 1;
+            continue;
+        }
+        if (job.render && !job.render->advance(kSlicePolygons)) continue;  // more of this stage
+
+        if (job.stage == 1) {
+            const std::optional<InputError> failed = job.render->error();
+            job.render.reset();
+            if (failed || job.traced->recording.bytes() > kMaxSpareRecordingBytes) traced_pool_.forget(job.traced);
+            if (!failed) {
+                snap.traced = job.traced;
+                snap.trace_error.clear();
+            } else {
+                snap.traced.reset();
+                snap.trace_error = failed->message();
+            }
+            job.traced.reset();
+            publish(snap);
+            if (pending_) {  // a newer request supersedes the remaining stages
+                finish();
+                continue;
+            }
+            job.stage = 2;
+        } else if (job.stage >= 2 && job.stage <= 4 && job.image) {  // an image just finished
+            snap.images[std::size_t(job.stage - 2)] = job.image;
+            job.image.reset();
+            job.variant.reset();
+            publish(snap);
+            ++job.stage;
+        }
+        // The next image to draw (the current method's is the recording's).
+        while (job.stage >= 2 && job.stage <= 4) {
+            const std::size_t i = std::size_t(job.stage - 2);
+            const Method m = kCompareMethods[i];
+            if (snap.traced && m == r.controls.method) {
+                snap.images[i] = std::shared_ptr<const Framebuffer>(snap.traced, &snap.traced->image);
+                ++job.stage;
+                continue;
+            }
+            set_stage(job.stage, std::string(method_label(m)) + " image", m);
+            job.variant.emplace(*job.scene);
+            job.variant->shading.method = m;
+            job.image = image_pool_.take();
+            job.render.emplace(*job.image, *job.variant);
+            break;
+        }
+        if (job.render) continue;
+
+        // The reference (an app that has one: drawn whole), then the snapshot is complete.
+        if (reference_) {
+            set_stage(4, "OpenGL reference");
+            snap.reference = reference_(r.doc, *job.scene, r.base_dir);
+            compare_with_reference(snap, *job.scene);
+        } else {
+            snap.reference = ReferenceImage{nullptr, "", "this app has no OpenGL reference renderer"};
+            snap.reference_renderer = false;
+        }
+        snap.complete = true;
+        publish(snap);
+        working_ = snap;
+        finish();
+    } while (std::chrono::steady_clock::now() < deadline);
+}
+
 bool Session::poll() {
+    if (threading_ == SessionThreading::on_poll) run_inline(std::chrono::steady_clock::now() + poll_budget_);
     std::lock_guard lock(mutex_);
     if (!published_) return false;
     view_ = std::move(*published_);
@@ -235,6 +381,7 @@ RenderStatus Session::status() const {
     if (!st.busy) return st;
     float within = 0.0f;
     if (active_) within = float(double(active_->polygons_done.load()) / double(active_polygons_));
+    if (inline_job_ && inline_job_->render) within = inline_job_->render->progress();
     if (within > 1.0f) within = 1.0f;
     st.progress = (float(stage_index_) + within) / float(stage_count_);
     st.stage = stage_name_;
@@ -244,6 +391,11 @@ RenderStatus Session::status() const {
 }
 
 void Session::wait_idle() {
+    if (threading_ == SessionThreading::on_poll) {
+        while (inline_job_ || pending_) run_inline(std::chrono::steady_clock::time_point::max());
+        poll();
+        return;
+    }
     {
         std::unique_lock lock(mutex_);
         idle_.wait(lock, [&] { return !running_ && !pending_.has_value(); });

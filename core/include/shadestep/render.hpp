@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -52,6 +53,32 @@ Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter = {},
 // the error, and `out` holds an empty recording.
 std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter = {},
                                              RenderControl* control = nullptr);
+
+// A render a slice at a time, on the calling thread: a single-threaded page (the browser build)
+// draws some polygons per frame and stays responsive. The image, and the recording, are the
+// same bit for bit as render_into (one thread) / render_traced_into's, whatever the slices
+// (tests/test_sliced_render.cpp). `scene` and `target` must outlive it; the target is cleared
+// (or sized) at construction and complete once done().
+class SlicedRender {
+public:
+    SlicedRender(Framebuffer& target, const Scene& scene);                                // image only
+    SlicedRender(Traced& target, const Scene& scene, const TraceFilter& filter = {});    // with its recording
+    ~SlicedRender();
+    SlicedRender(SlicedRender&&) noexcept;
+    SlicedRender& operator=(SlicedRender&&) noexcept;
+
+    // Draw at most `polygons` more source polygons (a full recording counts each polygon twice:
+    // a counting pass, then the recording pass). True once finished.
+    bool advance(std::size_t polygons);
+    bool done() const;
+    // Once done: render_traced_into's result (the recording cap's message; the recording then empty).
+    const std::optional<InputError>& error() const;
+    float progress() const;  // 0..1
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 namespace detail {
 // Everything the rasterizer hands a recording's sink, kept whole as it was computed: for the test

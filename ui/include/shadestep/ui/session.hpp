@@ -99,9 +99,15 @@ private:
     std::vector<std::shared_ptr<T>> items_;
 };
 
+// Where the session renders. worker: a std::thread (the window app, the headless tests).
+// on_poll: on the calling thread inside poll(), at most a time budget per call, a slice of
+// polygons at a time (core SlicedRender): a single-threaded build (the browser page, no threads)
+// stays responsive while a 400x400 Gaussian renders; the results are the same bit for bit.
+enum class SessionThreading { worker, on_poll };
+
 class Session {
 public:
-    explicit Session(ReferenceRenderer reference = {});
+    explicit Session(ReferenceRenderer reference = {}, SessionThreading threading = SessionThreading::worker);
     ~Session();
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
@@ -135,7 +141,11 @@ public:
     void set_reference_delay(std::chrono::milliseconds delay) { reference_delay_ = delay; }
 
     // Block until the worker is idle and poll() (tests, headless export, --frames runs).
+    // on_poll: runs the whole render here.
     void wait_idle();
+    // on_poll: how long one poll() may render (default 8 ms; a scene's reading is not cut).
+    void set_poll_budget(std::chrono::microseconds budget) { poll_budget_ = budget; }
+    SessionThreading threading() const { return threading_; }
 
 private:
     struct Request {
@@ -149,6 +159,9 @@ private:
     void worker_loop();
     void run(const Request& request, RenderControl& control);
     void publish(const Snapshot& snapshot);
+    // on_poll: the render in progress, a stage and a slice at a time (the same stages as run()).
+    struct InlineJob;
+    void run_inline(std::chrono::steady_clock::time_point deadline);
 
     ReferenceRenderer reference_;
     std::chrono::milliseconds reference_delay_{0};
@@ -178,6 +191,9 @@ private:
     ReusePool<Traced> traced_pool_{2};
     ReusePool<Framebuffer> image_pool_{4};
     std::thread thread_;
+    SessionThreading threading_ = SessionThreading::worker;
+    std::chrono::microseconds poll_budget_{8000};
+    std::unique_ptr<InlineJob> inline_job_;
 };
 
 }  // namespace shadestep::ui

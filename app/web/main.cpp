@@ -1,0 +1,369 @@
+// shadestep in the browser: the window app's loop (app/view/view_app.cpp) as an emscripten main
+// loop around the same ui::Workspace, with GLFW (emscripten's -sUSE_GLFW=3), WebGL2 and ImGui's
+// glfw + OpenGL3 (ES3) backends. The session renders on this thread, in slices inside poll()
+// (SessionThreading::on_poll: a single-threaded build has no threads). Lessons and fonts are
+// preloaded into the page's file system (/lessons, the DejaVu paths). Steps:
+//   1. C functions the page's JavaScript calls (index.html): open a picked file, download a PNG,
+//      the test object's state (window.shadestep in index.html).
+//   2. The frame: keys, poll, fonts, the ImGui frame, the screenshot, the saved state.
+//   3. main: state from localStorage, the language from the browser, the first lesson.
+#include "gl_texture_store.hpp"
+#include "png.hpp"
+#include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/session.hpp"
+#include "shadestep/ui/theme.hpp"
+#include "shadestep/ui/workspace.hpp"
+
+#include <emscripten/emscripten.h>
+#include <emscripten/html5.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <GLES3/gl3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace shadestep;
+namespace fs = std::filesystem;
+
+constexpr const char* kLessonsDir = "/lessons";
+constexpr const char* kShotFile = "/tmp/shadestep-view.png";
+
+// Browser keys (GLFW's codes in emscripten) -> the app's keys, as in the window app.
+std::optional<ui::Key> key_of(int glfw_key) {
+    using ui::Key;
+    static const std::pair<int, Key> table[] = {
+        {GLFW_KEY_SPACE, Key::space},         {GLFW_KEY_LEFT, Key::left},           {GLFW_KEY_RIGHT, Key::right},
+        {GLFW_KEY_UP, Key::up},               {GLFW_KEY_DOWN, Key::down},           {GLFW_KEY_PAGE_UP, Key::page_up},
+        {GLFW_KEY_PAGE_DOWN, Key::page_down}, {GLFW_KEY_HOME, Key::home},           {GLFW_KEY_END, Key::end},
+        {GLFW_KEY_N, Key::next_polygon},      {GLFW_KEY_B, Key::previous_polygon},  {GLFW_KEY_G, Key::grid},
+        {GLFW_KEY_F, Key::fit},               {GLFW_KEY_P, Key::presentation},      {GLFW_KEY_O, Key::overlays},
+        {GLFW_KEY_C, Key::toggle_controls},   {GLFW_KEY_I, Key::toggle_inspector},  {GLFW_KEY_T, Key::toggle_toolbar},
+        {GLFW_KEY_1, Key::tab_step},          {GLFW_KEY_2, Key::tab_compare},       {GLFW_KEY_3, Key::tab_mach},
+        {GLFW_KEY_EQUAL, Key::zoom_in},       {GLFW_KEY_KP_ADD, Key::zoom_in},      {GLFW_KEY_MINUS, Key::zoom_out},
+        {GLFW_KEY_KP_SUBTRACT, Key::zoom_out}, {GLFW_KEY_RIGHT_BRACKET, Key::scale_up}, {GLFW_KEY_LEFT_BRACKET, Key::scale_down},
+        {GLFW_KEY_PERIOD, Key::faster},       {GLFW_KEY_COMMA, Key::slower},        {GLFW_KEY_F12, Key::screenshot},
+        {GLFW_KEY_J, Key::scroll_down},       {GLFW_KEY_U, Key::scroll_up},         {GLFW_KEY_ENTER, Key::next_lesson_step},
+        {GLFW_KEY_KP_ENTER, Key::next_lesson_step}, {GLFW_KEY_BACKSPACE, Key::previous_lesson_step},
+        {GLFW_KEY_L, Key::next_lesson},       {GLFW_KEY_K, Key::previous_lesson},   {GLFW_KEY_E, Key::language},
+        {GLFW_KEY_H, Key::toggle_lesson},     {GLFW_KEY_TAB, Key::keyboard_controls}};
+    for (const auto& [code, key] : table) {
+        if (code == glfw_key) return key;
+    }
+    return std::nullopt;  // S (save) and F11 (fullscreen) are the browser's: localStorage, F11
+}
+
+struct Page {
+    ui::AppState state;
+    ui::Session session{{}, ui::SessionThreading::on_poll};
+    ui::LessonPlayer player;
+    std::unique_ptr<GlTextureStore> textures;
+    ui::WorkspaceCache cache;
+    GLFWwindow* window = nullptr;
+    std::uint64_t frames = 0;
+    double first_frame_ms = -1;      // emscripten_get_now() at the end of the first frame
+    std::vector<double> frame_ms;    // the page's own work per frame (poll + ImGui + uploads)
+    std::string saved_state;         // the last state written to localStorage
+    double last_save_ms = 0;
+    std::string test_json;           // shadestep_test_state's buffer
+};
+Page* g_page = nullptr;  // the emscripten main loop and the page's JavaScript reach the page here
+
+// --- 1. Called from the page's JavaScript ---------------------------------------------------------
+
+EM_JS(void, js_save_state, (const char* json), { try { localStorage.setItem("shadestep-state", UTF8ToString(json)); } catch (e) {} });
+EM_JS(char*, js_load_state, (), {
+    let s = null;
+    try { s = localStorage.getItem("shadestep-state"); } catch (e) {}
+    if (s === null) return 0;
+    const n = lengthBytesUTF8(s) + 1;
+    const p = _malloc(n);
+    stringToUTF8(s, p, n);
+    return p;
+});
+EM_JS(int, js_browser_is_portuguese, (), {
+    const l = (navigator.languages && navigator.languages[0]) || navigator.language || "";
+    return l.toLowerCase().startsWith("pt") ? 1 : 0;
+});
+EM_JS(void, js_download, (const char* path, const char* name), {
+    const data = FS.readFile(UTF8ToString(path));
+    const url = URL.createObjectURL(new Blob([data], { type: "image/png" }));
+    const a = document.createElement("a");
+    a.href = url;
+    a.download = UTF8ToString(name);
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+});
+EM_JS(void, js_status, (const char* text), { if (Module.onStatus) Module.onStatus(UTF8ToString(text)); });
+EM_JS(int, js_canvas_width, (), { return Module.canvas.clientWidth || window.innerWidth; });
+EM_JS(int, js_canvas_height, (), { return Module.canvas.clientHeight || window.innerHeight; });
+
+std::string rgba_json(const Rgba8& c) {
+    return "[" + std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b) + "," + std::to_string(c.a) + "]";
+}
+
+}  // namespace
+
+extern "C" {
+
+// A file the user picked (index.html wrote it, and any files picked with it, into /user/): a
+// lesson or a scene, through the same strict readers; on error the reader's one line is shown
+// and nothing else changes.
+EMSCRIPTEN_KEEPALIVE int shadestep_open_file(const char* path_text) {
+    Page& p = *g_page;
+    const fs::path path(path_text);
+    Result<bool> opened = ui::is_lesson_file(path) ? p.player.open(path, 0, p.session, &p.state) : p.session.open(path);
+    p.state.message = opened ? "opened " + path.filename().string() : opened.error().message();
+    js_status(p.state.message.c_str());
+    return opened ? 1 : 0;
+}
+
+// The button beside F12: the next frame is downloaded as a PNG.
+EMSCRIPTEN_KEEPALIVE void shadestep_request_screenshot() { g_page->state.screenshot_requested = true; }
+
+// For the browser test (and the curious): the page's state as JSON.
+EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
+    Page& p = *g_page;
+    using nlohmann::json;
+    json j;
+    j["frames"] = p.frames;
+    j["first_frame_ms"] = p.first_frame_ms;
+    j["lesson"] = p.player.has_lesson() ? p.player.file().filename().string() : "";
+    j["lesson_step"] = p.player.step();
+    j["lesson_steps"] = p.player.step_count();
+    j["step"] = p.state.step;
+    j["language"] = p.state.lang == Language::pt ? "pt" : "en";
+    j["presentation"] = p.state.presentation;
+    j["message"] = p.state.message;
+    const ui::RenderStatus st = p.session.status();
+    j["busy"] = st.busy;
+    const ui::Snapshot& view = p.session.view();
+    const Traced* traced = view.traced.get();
+    j["steps"] = traced ? traced->recording.step_count() : 0;
+    j["image"] = traced ? json::array({traced->image.width, traced->image.height}) : json();
+    const ui::StageView& stage = p.state.stage;
+    j["stage"] = {{"min", {stage.canvas_min.x, stage.canvas_min.y}}, {"max", {stage.canvas_max.x, stage.canvas_max.y}},
+                  {"origin", {stage.transform.origin.x, stage.transform.origin.y}}, {"scale", stage.transform.scale}};
+    if (stage.picked) {
+        const ui::PixelPick& pick = *stage.picked;
+        j["pixel"] = {{"x", pick.x}, {"y", pick.y}, {"in_image", pick.in_image}};
+        if (traced && pick.in_image) j["pixel"]["rgba"] = json::parse(rgba_json(traced->image.at(pick.x, pick.y)));
+    } else {
+        j["pixel"] = nullptr;
+    }
+    std::vector<double> v = p.frame_ms;
+    std::sort(v.begin(), v.end());
+    j["frame_ms_median"] = v.empty() ? 0.0 : v[v.size() / 2];
+    p.test_json = j.dump();
+    return p.test_json.c_str();
+}
+
+// The core's rgba8 of image pixel (x, y) of the current recording's full image, as "[r,g,b,a]".
+EMSCRIPTEN_KEEPALIVE const char* shadestep_core_rgba(int x, int y) {
+    Page& p = *g_page;
+    const Traced* traced = p.session.view().traced.get();
+    if (traced == nullptr || x < 0 || y < 0 || x >= traced->image.width || y >= traced->image.height) p.test_json = "null";
+    else p.test_json = rgba_json(traced->image.at(x, y));
+    return p.test_json.c_str();
+}
+
+}  // extern "C"
+
+namespace {
+
+void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
+    auto* p = static_cast<Page*>(glfwGetWindowUserPointer(window));
+    if (p == nullptr || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
+    if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
+    if (p->state.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F12) return;
+    if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
+        p->state.show_help = !p->state.show_help;
+        return;
+    }
+    if (key == GLFW_KEY_ESCAPE) {
+        p->state.show_help = false;
+        return;
+    }
+    if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
+    if (const std::optional<ui::Key> k = key_of(key)) p->state.pending_keys.push_back(*k);
+}
+
+// The canvas follows the browser window.
+EM_BOOL on_resize(int, const EmscriptenUiEvent*, void* data) {
+    auto* p = static_cast<Page*>(data);
+    glfwSetWindowSize(p->window, js_canvas_width(), js_canvas_height());
+    return EM_FALSE;
+}
+
+// The view as shown (the back buffer, before the swap) downloaded as a PNG.
+void download_view(Page& p, int width, int height) {
+    Framebuffer shot(width, height, Rgba8{});
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, shot.color.data());
+    for (Rgba8& c : shot.color) c.a = 255;
+    const Result<bool> w = io::write_png(kShotFile, shot);
+    if (!w) {
+        p.state.message = w.error().message();
+        return;
+    }
+    const fs::path shown = p.player.has_lesson() ? p.player.file() : p.session.path();
+    const std::string name = "shadestep-" + shown.stem().string() + "-step-" + std::to_string(p.state.step + 1) + ".png";
+    js_download(kShotFile, name.c_str());
+    p.state.message = "downloaded " + name;
+}
+
+// --- 2. One frame ---------------------------------------------------------------------------------
+
+void frame() {
+    Page& p = *g_page;
+    const double t0 = emscripten_get_now();
+    glfwPollEvents();
+    if (p.state.fonts_dirty) {
+        ui::apply_theme(p.state.presentation, p.state.scale);
+        ui::FontOptions fo;
+        fo.scale = p.state.scale;
+        const std::string warning = ui::build_fonts(fo);
+        if (!warning.empty()) {
+            std::fprintf(stderr, "shadestep: %s\n", warning.c_str());
+            p.state.message = warning;
+        }
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+        p.state.fonts_dirty = false;
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    // ImGui 1.86 asserts on a zero delta: headless Chromium's clock can repeat a value.
+    if (ImGui::GetIO().DeltaTime <= 0.0f) ImGui::GetIO().DeltaTime = 1.0f / 1000.0f;
+    ImGui::NewFrame();
+    ui::Workspace(p.session, &p.state, *p.textures, &p.cache, &p.player);
+    ImGui::Render();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(p.window, &fw, &fh);
+    glViewport(0, 0, fw, fh);
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (p.state.screenshot_requested) {
+        p.state.screenshot_requested = false;
+        download_view(p, fw, fh);
+    }
+    const double t1 = emscripten_get_now();
+    if (p.frames > 0) p.frame_ms.push_back(t1 - t0);  // the first frame builds the font atlas
+    if (p.frame_ms.size() > 600) p.frame_ms.erase(p.frame_ms.begin());
+    if (p.frames == 0) p.first_frame_ms = t1;
+    ++p.frames;
+    // The state (lesson, step, language, view) in localStorage, when it changed (at most twice a second).
+    if (t1 - p.last_save_ms > 500) {
+        p.last_save_ms = t1;
+        const std::string json = ui::state_to_json(p.state, p.session.path(), p.session.controls()).dump();
+        if (json != p.saved_state) {
+            js_save_state(json.c_str());
+            p.saved_state = json;
+        }
+    }
+}
+
+}  // namespace
+
+// --- 3. Start ---------------------------------------------------------------------------------------
+
+int main() {
+    static Page page;  // lives as long as the page
+    g_page = &page;
+    Page& p = page;
+    if (!glfwInit()) {
+        std::fprintf(stderr, "shadestep: glfwInit failed\n");
+        return 1;
+    }
+    p.state.lang = js_browser_is_portuguese() ? Language::pt : Language::en;
+
+    // The saved state's lesson and step (and its view), else the first lesson.
+    p.player.set_catalog(ui::list_lessons(kLessonsDir));
+    fs::path lesson_file;
+    std::size_t lesson_step = 0;
+    std::optional<ui::SceneControls> saved_controls;
+    bool saved_recording_step = false;
+    if (char* saved = js_load_state()) {
+        const std::string text(saved);
+        std::free(saved);
+        const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+        ui::AppState restored = p.state;
+        if (!j.is_discarded()) {
+            Result<ui::LoadedState> loaded = ui::state_from_json(j, "localStorage", &restored, ui::SceneControls{});
+            std::error_code ec;
+            if (loaded && !loaded->lesson.empty() && fs::exists(loaded->lesson, ec)) {
+                p.state = restored;
+                lesson_file = loaded->lesson;
+                lesson_step = loaded->lesson_step;
+                saved_controls = loaded->controls;
+                saved_recording_step = loaded->has_step;
+            }
+        }
+    }
+    p.state.state_path = "/tmp/shadestep-state.json";
+    if (lesson_file.empty()) {
+        for (const ui::LessonEntry& e : p.player.catalog()) {
+            if (e.error.empty()) {
+                lesson_file = e.file;
+                break;
+            }
+        }
+    }
+    if (lesson_file.empty()) {
+        std::fprintf(stderr, "shadestep: no lesson in %s\n", kLessonsDir);
+        return 1;
+    }
+    if (Result<bool> opened = p.player.open(lesson_file, lesson_step, p.session, &p.state); !opened) {
+        std::fprintf(stderr, "shadestep: %s\n", opened.error().message().c_str());
+        return 1;
+    }
+    if (saved_controls) {
+        ui::SceneControls c = *saved_controls;
+        c.is_gaussian = p.session.controls().is_gaussian;
+        c.mesh_type = p.session.controls().mesh_type;
+        if (!c.is_gaussian) {
+            c.normals = p.session.controls().normals;
+            c.mesh_size = p.session.controls().mesh_size;
+        }
+        p.session.set_controls(c);
+        if (saved_recording_step) p.player.keep_recording_step();
+    }
+
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+    p.window = glfwCreateWindow(js_canvas_width(), js_canvas_height(), "shadestep", nullptr, nullptr);
+    if (p.window == nullptr) {
+        std::fprintf(stderr, "shadestep: cannot create a WebGL2 context\n");
+        return 1;
+    }
+    glfwMakeContextCurrent(p.window);
+    glfwSetWindowUserPointer(p.window, &p);
+    glfwSetKeyCallback(p.window, on_key);  // before ImGui's, which chains to it
+    emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, &p, EM_FALSE, on_resize);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // MEMFS does not persist; the state lives in localStorage
+    ImGui_ImplGlfw_InitForOpenGL(p.window, true);
+    ImGui_ImplOpenGL3_Init("#version 300 es");
+    p.textures = std::make_unique<GlTextureStore>();
+    emscripten_set_main_loop(frame, 0, false);
+    return 0;
+}

@@ -1,0 +1,180 @@
+// The page in a real browser: Debian's chromium-headless-shell (SwiftShader WebGL2) driven
+// through the DevTools protocol with puppeteer-core. Serves the site on a free localhost port,
+// loads it, waits for the first frames, presses Right, Enter, E and P, clicks a pixel of the
+// stage, and checks each effect through window.shadestep (index.html); the clicked pixel's
+// colour in a screenshot equals the core's rgba8; a broken scene from the file picker shows the
+// reader's one line and changes nothing; the console shows no error.
+//   node browser_test.mjs SITE_DIR [OUT_DIR]     (OUT_DIR: screenshots, default SITE_DIR/../browser-test)
+import http from "node:http";
+import fs from "node:fs";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import puppeteer from "puppeteer-core";
+import { PNG } from "pngjs";
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const site = path.resolve(process.argv[2] || path.join(here, "../../build-web/site"));
+const out = path.resolve(process.argv[3] || path.join(site, "../browser-test"));
+const chromium = process.env.SHADESTEP_CHROMIUM || "/usr/bin/chromium-headless-shell";
+const badScene = path.join(here, "../data/scenes/bad/trailing-comma.json");
+fs.mkdirSync(out, { recursive: true });
+
+let failures = 0;
+function check(ok, what, detail = "") {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}${detail ? ": " + detail : ""}`);
+  if (!ok) failures++;
+  return ok;
+}
+
+// --- A static server on a free port (what any static web host does) ---
+const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".data": "application/octet-stream" };
+const server = http.createServer((req, res) => {
+  const name = decodeURIComponent(new URL(req.url, "http://x").pathname);
+  const file = path.join(site, name === "/" ? "index.html" : name);
+  if (!file.startsWith(site) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+    res.writeHead(404).end("not found");
+    return;
+  }
+  res.writeHead(200, { "Content-Type": types[path.extname(file)] || "application/octet-stream" });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((r) => server.listen(0, "127.0.0.1", r));
+const url = `http://127.0.0.1:${server.address().port}/`;
+
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: "shell",
+  args: ["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--lang=pt-BR"],
+});
+const errors = [];
+try {
+  const page = await browser.newPage();
+  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  // The browser's language: Brazilian Portuguese (the page follows navigator.language).
+  await page.evaluateOnNewDocument(() => {
+    Object.defineProperty(navigator, "language", { get: () => "pt-BR" });
+    Object.defineProperty(navigator, "languages", { get: () => ["pt-BR", "pt"] });
+  });
+  await page.setViewport({ width: 1280, height: 720 });
+  const t0 = Date.now();
+  await page.goto(url, { waitUntil: "load" });
+  const state = () => page.evaluate(() => window.shadestep.state());
+  const ready = () => page.waitForFunction(() => {
+    try { const s = window.shadestep.state(); return s.frames > 3 && !s.busy; } catch (e) { return false; }
+  }, { timeout: 60000, polling: 50 });
+  const until = (f, arg) => page.waitForFunction(f, { timeout: 15000, polling: 50 }, arg).then(() => true, () => false);
+  await ready();
+  let s = await state();
+  console.log(`first frame ${s.first_frame_ms.toFixed(0)} ms after navigation; ready after ${Date.now() - t0} ms`);
+
+  // Not blank: the canvas shows the lesson (many colours), not one flat colour.
+  const colours = (png) => {
+    const set = new Set();
+    for (let i = 0; i < png.data.length; i += 4 * 97) set.add(png.data.readUInt32BE(i));
+    return set.size;
+  };
+  let png = PNG.sync.read(await page.screenshot({ type: "png" }));
+  check(colours(png) > 30, "the page is not blank", `${colours(png)} colours sampled`);
+  check(s.lesson === "01-illumination.json" && s.lesson_step === 0, "lesson 01 at its first step", `${s.lesson} step ${s.lesson_step}`);
+  check(s.language === "pt", "language from the browser (pt-BR)", s.language);
+  check(s.steps > 0, "a recording is shown", `${s.steps} steps`);
+
+  // Right: one step of the recording.
+  const step0 = s.step;
+  await page.keyboard.press("ArrowRight");
+  check(await until((k) => window.shadestep.state().step === k + 1, step0), "Right moves one step", `${step0} -> ${(await state()).step}`);
+
+  // Enter: the lesson's next step.
+  await page.keyboard.press("Enter");
+  check(await until(() => window.shadestep.state().lesson_step === 1), "Enter: the lesson's next step", `${(await state()).lesson_step}`);
+  await ready();
+
+  // E: the language switches.
+  await page.keyboard.press("KeyE");
+  check(await until(() => window.shadestep.state().language === "en"), "E switches to English", (await state()).language);
+
+  // P: presentation mode.
+  await page.keyboard.press("KeyP");
+  check(await until(() => window.shadestep.state().presentation === true), "P: presentation mode", String((await state()).presentation));
+  await ready();
+  await page.screenshot({ path: path.join(out, "page-1280x720.png") });
+
+  // The full image (End) without overlays (O), then a click on a pixel of the stage.
+  await page.keyboard.press("End");
+  await page.keyboard.press("KeyO");
+  await new Promise((r) => setTimeout(r, 500));
+  await ready();
+  s = await state();
+  const [w, h] = s.image;
+  const st = s.stage;
+  const toScreen = (x, y) => [st.origin[0] + (x + 0.5) * st.scale, st.origin[1] - (y + 0.5) * st.scale];
+  const visible = ([sx, sy]) => sx > st.min[0] + 4 && sx < st.max[0] - 4 && sy > st.min[1] + 4 && sy < st.max[1] - 4;
+  // A lit pixel near the middle of what the stage shows (not the clear colour).
+  const cx = Math.floor(((st.min[0] + st.max[0]) / 2 - st.origin[0]) / st.scale);
+  const cy = Math.floor((st.origin[1] - (st.min[1] + st.max[1]) / 2) / st.scale);
+  const clear = await page.evaluate(() => window.shadestep.coreRgba(0, 0));
+  let pick = null;
+  for (let r = 0; r < 40 && !pick; r++) {
+    for (const [dx, dy] of [[r, 0], [-r, 0], [0, r], [0, -r], [r, r], [-r, -r]]) {
+      const x = Math.min(w - 1, Math.max(0, cx + dx)), y = Math.min(h - 1, Math.max(0, cy + dy));
+      const c = await page.evaluate((a, b) => window.shadestep.coreRgba(a, b), x, y);
+      if (c && visible(toScreen(x, y)) && c.join() !== clear.join()) { pick = [x, y]; break; }
+    }
+  }
+  if (check(pick !== null, "a lit pixel is visible on the stage", JSON.stringify(st))) {
+    const [sx, sy] = toScreen(...pick);
+    await page.mouse.move(sx, sy);
+    await page.mouse.down();
+    await new Promise((r) => setTimeout(r, 120));  // held across frames (ImGui 1.86 has no input queue)
+    await page.mouse.up();
+    const clicked = await until((p) => { const q = window.shadestep.state().pixel; return q && q.x === p[0] && q.y === p[1]; }, pick);
+    s = await state();
+    check(clicked, "the click selects that pixel", `${JSON.stringify(pick)} -> ${JSON.stringify(s.pixel)}`);
+    // Its colour on screen (inside its cell, off the grid lines and the sample dot) = the core's rgba8.
+    await page.mouse.move(5, 5);
+    await new Promise((r) => setTimeout(r, 300));
+    png = PNG.sync.read(await page.screenshot({ type: "png" }));
+    const off = st.scale >= 8 ? st.scale * 0.3 : 0;
+    const px = Math.floor(sx + off), py = Math.floor(sy + off);
+    const i = (py * png.width + px) * 4;
+    const onScreen = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    const core = await page.evaluate((a, b) => window.shadestep.coreRgba(a, b), pick[0], pick[1]);
+    check(core && onScreen.join() === core.slice(0, 3).join(), "the screenshot's colour of that pixel is the core's rgba8",
+          `screen ${onScreen} at (${px},${py}), core ${core}, state ${JSON.stringify(s.pixel && s.pixel.rgba)}`);
+    check(s.pixel && s.pixel.rgba && s.pixel.rgba.join() === core.join(), "the test object reports the same rgba8");
+  }
+
+  // A broken scene from the file picker: the reader's one line, nothing else changes.
+  const before = await state();
+  const input = await page.$("#file");
+  await input.uploadFile(badScene);
+  const shown = await until(() => /trailing-comma\.json/.test(document.getElementById("status").textContent));
+  const status = await page.evaluate(() => document.getElementById("status").textContent);
+  const after = await state();
+  check(shown && status.startsWith("/user/trailing-comma.json:") && !status.includes("\n"),
+        "a broken scene shows the reader's one-line message", status);
+  check(after.lesson === before.lesson && after.lesson_step === before.lesson_step && after.steps === before.steps,
+        "and nothing else changes", `${after.lesson} ${after.lesson_step} ${after.steps}`);
+  const frames = after.frames;
+  check(await until((f) => window.shadestep.state().frames > f + 5, frames), "the page keeps running after it");
+
+  // The state in localStorage: a reload comes back to the same lesson step and language.
+  await new Promise((r) => setTimeout(r, 800));
+  await page.reload({ waitUntil: "load" });
+  await ready();
+  s = await state();
+  check(s.lesson === before.lesson && s.lesson_step === before.lesson_step && s.language === "en",
+        "a reload keeps lesson, step and language (localStorage)", `${s.lesson} ${s.lesson_step} ${s.language}`);
+  console.log(`page CPU per frame (median of the last frames): ${s.frame_ms_median.toFixed(2)} ms`);
+
+  await page.setViewport({ width: 1920, height: 1080 });
+  await new Promise((r) => setTimeout(r, 800));
+  await page.screenshot({ path: path.join(out, "page-1920x1080.png") });
+  check(errors.length === 0, "no error in the console", errors.join(" | "));
+} finally {
+  await browser.close();
+  server.close();
+}
+console.log(failures === 0 ? `browser test passed (screenshots in ${out})` : `${failures} check(s) FAILED`);
+process.exit(failures === 0 ? 0 : 1);
