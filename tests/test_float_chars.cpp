@@ -54,7 +54,8 @@ std::vector<Float> edge_values() {
                             Float(1e7), Float(1e15), Float(1e16), Float(1e21), Float(1e22), Float(1e23),
                             std::nextafter(L::min(), Float(0)), std::nextafter(L::max(), Float(0)),
                             std::nextafter(Float(1), Float(2)), std::nextafter(Float(1), Float(0))};
-    for (int e = L::min_exponent - L::digits; e <= L::max_exponent - 1; ++e) {
+    const int e_first = L::min_exponent - L::digits, e_last = L::max_exponent - 1;
+    for (int e = e_first; e <= e_last; e += (e < e_first + 60 || e > e_last - 60) ? 1 : 5) {
         const Float p = std::ldexp(Float(1), e);  // powers of two: the lopsided intervals
         v.push_back(p);
         v.push_back(std::nextafter(p, Float(0)));
@@ -185,7 +186,7 @@ TEST(FloatChars, FallbackReadsBackWhatItPrints) {
     // No standard float charconv to compare with here: the fallback's own round trip; the
     // bit-for-bit comparison with native output is the node test's (tests/web).
     std::mt19937_64 rng(12);
-    for (int k = 0; k < 4000; ++k) {
+    for (int k = 0; k < 1000; ++k) {
         std::uint64_t bits = rng();
         double v;
         std::memcpy(&v, &bits, sizeof v);

@@ -22,9 +22,10 @@ target_link_options(shadestep_web PRIVATE
   -sINITIAL_MEMORY=64MB -sTOTAL_STACK=1MB
   -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_shadestep_open_file,_shadestep_request_screenshot,_shadestep_test_state,_shadestep_core_rgba
   "-sEXPORTED_RUNTIME_METHODS=FS,ccall,cwrap,UTF8ToString"
-  --preload-file ${PROJECT_SOURCE_DIR}/lessons@/lessons
-  --preload-file ${dejavu}/DejaVuSans.ttf@${dejavu}/DejaVuSans.ttf
-  --preload-file ${dejavu}/DejaVuSansMono.ttf@${dejavu}/DejaVuSansMono.ttf)
+  # SHELL: keeps each --preload-file (CMake removes repeated options otherwise)
+  "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/lessons@/lessons"
+  "SHELL:--preload-file ${dejavu}/DejaVuSans.ttf@${dejavu}/DejaVuSans.ttf"
+  "SHELL:--preload-file ${dejavu}/DejaVuSansMono.ttf@${dejavu}/DejaVuSansMono.ttf")
 set_target_properties(shadestep_web PROPERTIES OUTPUT_NAME app SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${site})
 set_property(TARGET shadestep_web APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/lessons)
 add_custom_command(TARGET shadestep_web POST_BUILD

@@ -45,5 +45,9 @@ target_compile_definitions(shadestep_web_core_tests PRIVATE
   SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
   SHADESTEP_CLI="")
 target_link_options(shadestep_web_core_tests PRIVATE ${node_link} -sTOTAL_STACK=4MB)
-add_test(NAME WebCore.PortableTestsUnderNode COMMAND ${SHADESTEP_NODE} $<TARGET_FILE:shadestep_web_core_tests>)
+# The sliced recording's comparison (minutes in wasm: whole recordings of the 40x40 Gaussian,
+# slice by slice) runs natively; the wasm core's recordings are compared with native ones by
+# WebCore.SameBitsAsNative.
+add_test(NAME WebCore.PortableTestsUnderNode COMMAND ${SHADESTEP_NODE} $<TARGET_FILE:shadestep_web_core_tests>
+         --gtest_filter=-SlicedRender.RecordingEqualsOneRenderTraced)
 set_tests_properties(WebCore.PortableTestsUnderNode PROPERTIES TIMEOUT 900)

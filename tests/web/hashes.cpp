@@ -140,7 +140,8 @@ void conversions() {
             double v = 42.0;
             const auto p = chars::from_chars(buffer, buffer + len, v);
             const std::int64_t used = p.ptr - buffer;
-            const int ec = static_cast<int>(p.ec);
+            // errno values differ between C libraries (EINVAL: 22 in glibc, 28 in emscripten's musl).
+            const int ec = p.ec == std::errc() ? 0 : p.ec == std::errc::invalid_argument ? 1 : 2;
             parsed.add(&used, sizeof used);
             parsed.add(&ec, sizeof ec);
             if (v == v) parsed.add(&v, sizeof v);

@@ -325,6 +325,7 @@ void Session::run_inline(std::chrono::steady_clock::time_point deadline) {
             job.stage = 2;
         } else if (job.stage >= 2 && job.stage <= 4 && job.image) {  // an image just finished
             snap.images[std::size_t(job.stage - 2)] = job.image;
+            job.render.reset();
             job.image.reset();
             job.variant.reset();
             publish(snap);
