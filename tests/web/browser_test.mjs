@@ -80,10 +80,18 @@ try {
   check(s.language === "pt", "language from the browser (pt-BR)", s.language);
   check(s.steps > 0, "a recording is shown", `${s.steps} steps`);
 
-  // Right: one step of the recording.
+  // Right: the next pixel of the recording (from the polygon's step: past its first scanline's
+  // step), Right again, Left back to the first one.
   const step0 = s.step;
   await page.keyboard.press("ArrowRight");
-  check(await until((k) => window.shadestep.state().step === k + 1, step0), "Right moves one step", `${step0} -> ${(await state()).step}`);
+  const right1 = await until((k) => window.shadestep.state().step > k, step0);
+  const step1 = (await state()).step;
+  await page.keyboard.press("ArrowRight");
+  const right2 = await until((k) => window.shadestep.state().step > k, step1);
+  const step2 = (await state()).step;
+  await page.keyboard.press("ArrowLeft");
+  const left = await until((k) => window.shadestep.state().step === k, step1);
+  check(right1 && right2 && left, "Right, Right, Left step through the pixels", `${step0} -> ${step1} -> ${step2} -> ${(await state()).step}`);
 
   // Enter: the lesson's next step.
   await page.keyboard.press("Enter");
@@ -122,9 +130,20 @@ try {
       if (c && visible(toScreen(x, y)) && c.join() !== clear.join()) { pick = [x, y]; break; }
     }
   }
+  // The layout may move a little when the mouse hovers the stage (the status line): aim again
+  // with the transform of the frame under the mouse.
+  const aim = async (p) => {
+    let at = null;
+    for (let k = 0; k < 3; k++) {
+      const t = (await state()).stage;
+      at = [t.origin[0] + (p[0] + 0.5) * t.scale, t.origin[1] - (p[1] + 0.5) * t.scale];
+      await page.mouse.move(at[0], at[1]);
+      await new Promise((r) => setTimeout(r, 200));
+    }
+    return at;
+  };
   if (check(pick !== null, "a lit pixel is visible on the stage", JSON.stringify(st))) {
-    const [sx, sy] = toScreen(...pick);
-    await page.mouse.move(sx, sy);
+    await aim(pick);
     await page.mouse.down();
     await new Promise((r) => setTimeout(r, 120));  // held across frames (ImGui 1.86 has no input queue)
     await page.mouse.up();
@@ -134,8 +153,10 @@ try {
     // Its colour on screen (inside its cell, off the grid lines and the sample dot) = the core's rgba8.
     await page.mouse.move(5, 5);
     await new Promise((r) => setTimeout(r, 300));
+    const t = (await state()).stage;  // the transform of the frame being captured
+    const [sx, sy] = [t.origin[0] + (pick[0] + 0.5) * t.scale, t.origin[1] - (pick[1] + 0.5) * t.scale];
     png = PNG.sync.read(await page.screenshot({ type: "png" }));
-    const off = st.scale >= 8 ? st.scale * 0.3 : 0;
+    const off = t.scale >= 8 ? t.scale * 0.3 : 0;
     const px = Math.floor(sx + off), py = Math.floor(sy + off);
     const i = (py * png.width + px) * 4;
     const onScreen = [png.data[i], png.data[i + 1], png.data[i + 2]];
