@@ -26,3 +26,4 @@ add_subdirectory(fuzz)
 add_subdirectory(install)  # the install tree and the .deb (packaging/)
 add_subdirectory(docs)     # every relative link in every .md resolves
 add_subdirectory(figures)
+add_subdirectory(web)

@@ -1,8 +1,10 @@
 # shadestep_ui: Dear ImGui panels over the core's data. No window code, no GLFW, no GL headers:
 # images reach the panels as texture handles through ui/texture.hpp, which each app implements
-# for its GL backend (app/view: OpenGL 3 via GLFW; app/headless_ui: OpenGL 2, headless). It links
-# nothing of app/ (no upward dependency: the atomic file writes it needs are the core's).
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev 1.86 (imported: SYSTEM includes)
+# for its GL backend (app/view: OpenGL 3 via GLFW; app/headless_ui: OpenGL 2, headless; app/web:
+# WebGL2). It links nothing of app/ (no upward dependency: the atomic file writes it needs are the core's).
+if(NOT TARGET PkgConfig::IMGUI)  # the web build (app/web) brings its own, compiled from source
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev 1.86 (imported: SYSTEM includes)
+endif()
 
 # shadestep_figures: the lesson figures drawn on a small Canvas interface (ui/figures; no ImGui),
 # with the profile maths they plot (src/profile.cpp has no ImGui either). Issue 13.
@@ -43,8 +45,10 @@ target_include_directories(shadestep_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(shadestep_ui
   PUBLIC shadestep_core shadestep_figures PkgConfig::IMGUI nlohmann_json::nlohmann_json
   PRIVATE shadestep_warnings)
-find_package(Threads REQUIRED)
-target_link_libraries(shadestep_ui PUBLIC Threads::Threads)
+if(NOT SHADESTEP_WEB)  # the web build is single-threaded (SessionThreading::on_poll)
+  find_package(Threads REQUIRED)
+  target_link_libraries(shadestep_ui PUBLIC Threads::Threads)
+endif()
 # Where the programs of THIS build find the lessons (ui/include/shadestep/ui/paths.hpp): an
 # executable inside this binary folder reads this source tree's lessons, any other one (installed)
 # <prefix>/share/shadestep/lessons. Only paths.cpp sees the two paths.
