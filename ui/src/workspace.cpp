@@ -464,12 +464,17 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             const std::string zoom = format(tr(lang, Text::stage_px_per_cell), 100.0);
             next(zoom.c_str(), 0);
             ImGui::TextDisabled(tr(lang, Text::stage_px_per_cell), double(s->stage.zoom));
+            // The hovered pixel's value, in a slot that is always there: the header's height (and
+            // so the canvas under the mouse) must not change when the mouse enters the stage.
+            const char* widest = "(0000, 0000) = 255 255 255";
+            next(widest, 0);
             if (s->stage.hovered_valid && rec) {
                 const Rgba8 c = traced->image.at(s->stage.hovered_x, s->stage.hovered_y);
                 char buf[64];
                 std::snprintf(buf, sizeof buf, "(%d, %d) = %d %d %d", s->stage.hovered_x, s->stage.hovered_y, c.r, c.g, c.b);
-                next(buf, 0);
                 ImGui::TextUnformatted(buf);
+            } else {
+                ImGui::Dummy(ImVec2(ImGui::CalcTextSize(widest).x, ImGui::GetTextLineHeight()));
             }
         }
         {
