@@ -28,7 +28,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # beside them what is loaded by name at run time: Mesa's EGL vendor and DRI drivers (llvmpipe) and
 # the DejaVu fonts the UI opens from /usr/share/fonts.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(shadestep_runtime_depends "fonts-dejavu-core, libgl1-mesa-dri")
+set(shadestep_runtime_depends "fonts-dejavu-core, libgl1-mesa-dri, libgl1")  # libgl1: GLFW dlopens libGL.so.1 for the window
 if("egl" IN_LIST SHADESTEP_GL_BUILT)
   string(APPEND shadestep_runtime_depends ", libegl-mesa0")
 endif()

@@ -538,7 +538,7 @@ std::vector<BadCase> BadCases() {
         {"bad method", tri + R"("shading": {"method": "gourad"}})", "", "/shading/method",
          "expected one of \"flat\", \"gouraud\", \"phong\", \"color\", got \"gourad\""},
         {"bad lighting form", tri + R"("shading": {"lighting": "phong"}})", "", "/shading/lighting",
-         "expected one of \"fixed-function\", \"deck-shader\", \"deck-shader-clamped\", got \"phong\""},
+         "expected one of \"fixed-function\", \"deck-shader\", \"deck-shader-clamped\", \"phong-reflection\", got \"phong\""},
         // camera
         {"ortho left == right", tri + R"("camera": {"ortho": {"left": 0.5, "right": 0.5}}})", "", "/camera/ortho/right",
          "right must differ from left"},

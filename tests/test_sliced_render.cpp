@@ -78,7 +78,12 @@ TEST(SlicedRender, RecordingEqualsOneRenderTraced) {
             // (the Gaussian's 800x800) is compared by its counts and its pixels' explanations.
             const bool small = f > 0 || whole->recording.pixel_count() < 20000;
             const std::string expected = small ? io::trace_to_json(whole->recording, "s") : "";
-            for (const std::size_t slice : {std::size_t(1), std::size_t(5), std::size_t(1000000)}) {
+            // Every slice size on the small scenes; on the Gaussian's 3,200 polygons two sizes (the
+            // whole test stays within the sanitizer suite's time).
+            const std::vector<std::size_t> slices = scene->mesh.polygons.size() > 500
+                                                        ? std::vector<std::size_t>{97, 1000000}
+                                                        : std::vector<std::size_t>{1, 5, 1000000};
+            for (const std::size_t slice : slices) {
                 Traced sliced;
                 SlicedRender r(sliced, *scene, filters[f]);
                 float last = 0.0f;

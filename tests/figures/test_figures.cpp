@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -231,6 +233,10 @@ std::vector<std::string> ui_phrases(Language lang) {
             std::string piece = *it;
             while (!piece.empty() && (piece.back() == ' ' || piece.back() == ':' || piece.back() == '(')) piece.pop_back();
             while (!piece.empty() && (piece.front() == ' ' || piece.front() == ')')) piece.erase(0, 1);
+            // The lecture's own terms, which the window's labels also use on purpose.
+            static const std::vector<std::string> kLectureTerms = {"Bandas de Mach", "Mach bands", "ao longo da linha",
+                                                                    "along the line"};
+            if (std::find(kLectureTerms.begin(), kLectureTerms.end(), piece) != kLectureTerms.end()) continue;
             if (piece.size() >= 12 && piece.find(' ') != std::string::npos) out.push_back(piece);
         }
     }
@@ -327,7 +333,7 @@ TEST_P(EveryLessonStep, ExportsItsFigures) {
                 ASSERT_TRUE(fs::exists(f)) << f;
                 ++figures;
                 const std::vector<std::string> texts = svg_texts(slurp(f));
-                EXPECT_GE(texts.size(), 2u) << f;
+                EXPECT_GE(texts.size(), 1u) << f;  // at least its title (a whole-image stage has no callout)
                 const std::string text = joined(texts);
                 // Decimal marks (the figure's own; a scene name such as "deck-gaussian-40.json" has none).
                 EXPECT_FALSE(std::regex_search(text, wrong_mark)) << f << ":\n" << text;

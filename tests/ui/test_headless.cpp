@@ -85,7 +85,9 @@ TEST_F(UiHeadless, StageCellsAreTheCoreFramebufferForTheDeckTriangle) {
     save(g, "triangle-stage-step.png");
     const CellCheck d = check_cells(g, t, cache.partial.image(), state.stage);
     EXPECT_GT(d.checked, 3u);
-    EXPECT_GE(double(d.equal), 0.6 * double(d.checked));  // the rest are under the outline / p marker
+    // The rest are under the outline, the p marker and the current scanline's band, which runs
+    // through the centres of that row's cells (ui/figures/stage_overlay.cpp).
+    EXPECT_GE(double(d.equal), 0.5 * double(d.checked));
     const ImU32 bg = ImGui::GetColorU32(ImGuiCol_WindowBg);
     std::size_t pending = 0, pending_empty = 0;
     for (int y = 0; y < t.image.height; ++y) {
@@ -189,7 +191,7 @@ TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
     const Recording& rec = session.view().traced->recording;
     AppState state;
     WorkspaceCache cache;
-    frames(session, state, cache, 2);
+    frames(session, state, cache, 6);
     const PixelRecord& target = rec.pixels[20];
     const int ty = rec.scanline_row(target.scanline);
     const ImVec2 c = state.stage.transform.cell_center(target.x, ty);

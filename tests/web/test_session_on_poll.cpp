@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 namespace {
@@ -22,7 +23,23 @@ void expect_same_snapshot(const ui::Snapshot& a, const ui::Snapshot& b) {
     ASSERT_TRUE(a.traced && b.traced);
     EXPECT_TRUE(a.traced->image.color == b.traced->image.color);
     EXPECT_TRUE(a.traced->image.depth == b.traced->image.depth);
-    EXPECT_EQ(io::trace_to_json(a.traced->recording, "s"), io::trace_to_json(b.traced->recording, "s"));
+    // The recording: its size and counts, and every 97th pixel re-derived (a JSON of a whole
+    // 800x800 recording takes minutes under the sanitizers; tests/test_sliced_render.cpp compares
+    // the JSON of the sliced core render for smaller recordings).
+    const Recording& ra = a.traced->recording;
+    const Recording& rb = b.traced->recording;
+    EXPECT_EQ(ra.bytes(), rb.bytes());
+    EXPECT_EQ(ra.step_count(), rb.step_count());
+    ASSERT_EQ(ra.pixel_count(), rb.pixel_count());
+    for (std::uint32_t k = 0; k < std::uint32_t(ra.pixel_count()); k += 97) {
+        const PixelTrace pa = explain_pixel(ra, k), pb = explain_pixel(rb, k);
+        ASSERT_EQ(pa.polygon, pb.polygon) << k;
+        ASSERT_EQ(pa.scanline, pb.scanline) << k;
+        ASSERT_EQ(pa.sample.x, pb.sample.x) << k;
+        ASSERT_EQ(pa.sample.y, pb.sample.y) << k;
+        ASSERT_EQ(pa.sample.t, pb.sample.t) << k;
+        ASSERT_TRUE(pa.sample.rgba == pb.sample.rgba) << k;
+    }
     EXPECT_EQ(a.trace_error, b.trace_error);
     EXPECT_EQ(a.scene_error, b.scene_error);
     EXPECT_EQ(a.controls, b.controls);

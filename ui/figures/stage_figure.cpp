@@ -99,7 +99,9 @@ void draw_stage(Ctx& x) {
     } else if (w.polygon) {
         caption.push_back(x.w(W::stage_model));
         for (const WindowVertex& v : vs) {
-            if (v.label == 0) continue;
+            // The lesson engine's placeholder sites are the deck's vertices @1 @2 @3: a quad's
+            // fourth corner (and a vertex made by clipping, label 0) gets no caption line.
+            if (v.label == 0 || v.label > 3) continue;
             const std::string k = std::to_string(v.label);
             caption.push_back(x.fill("I" + k + " = {kaIa" + ch + "@" + k + "} + {diffuse" + ch + "@" + k + "} + {specular" + ch + "@" + k +
                                      "} = {I" + ch + "@" + k + "}"));
