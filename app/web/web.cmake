@@ -45,7 +45,7 @@ set_property(TARGET PkgConfig::STB PROPERTY INTERFACE_LINK_LIBRARIES shadestep_t
 
 enable_testing()
 add_subdirectory(core)
-add_library(shadestep_io STATIC app/io/atomic_file.cpp app/io/png.cpp app/io/trace_format.cpp)
+add_library(shadestep_io STATIC app/io/png.cpp app/io/trace_format.cpp)  # the atomic writes are the core's (core/src/atomic_file.cpp)
 target_include_directories(shadestep_io PUBLIC ${PROJECT_SOURCE_DIR}/app/io)
 target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json shadestep_warnings)
 
