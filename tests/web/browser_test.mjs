@@ -93,7 +93,11 @@ try {
   const left = await until((k) => window.shadestep.state().step === k, step1);
   check(right1 && right2 && left, "Right, Right, Left step through the pixels", `${step0} -> ${step1} -> ${step2} -> ${(await state()).step}`);
 
-  // Enter: the lesson's next step.
+  // Enter, away from the lesson step's view: back to it first (the panel says "Enter returns").
+  await page.keyboard.press("Enter");
+  check(await until((k) => { const q = window.shadestep.state(); return q.step === k && q.lesson_step === 0; }, step0),
+        "Enter after stepping away: back to the lesson step's view", `${(await state()).step} (lesson step ${(await state()).lesson_step})`);
+  // Enter again: the lesson's next step.
   await page.keyboard.press("Enter");
   check(await until(() => window.shadestep.state().lesson_step === 1), "Enter: the lesson's next step", `${(await state()).lesson_step}`);
   await ready();
