@@ -18,6 +18,7 @@
 // is "4.5 (Compatibility Profile) Mesa 22.3.6" on llvmpipe: fixed-function lighting and GLSL 1.10
 // work as through OSMesa (the oracle suite passes through both: ctest's EGL.* tests).
 #include "shadestep/gl/headless_context.hpp"
+#include "current_context.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -82,26 +83,9 @@ public:
     bool make_current() override { return eglMakeCurrent(display_, surface_, surface_, ctx_) == EGL_TRUE; }
 
     // The same read-back as OSMesa's (osmesa_context.cpp): rows bottom-up, depth's top 24 bits.
-    Framebuffer read_back() override {
-        glFinish();
-        Framebuffer fb(width_, height_, Rgba8{});
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-        glPixelStorei(GL_PACK_SKIP_ROWS, 0);
-        glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
-        static_assert(sizeof(Rgba8) == 4);
-        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, fb.color.data());
-        std::vector<GLuint> depth(fb.depth.size());
-        glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
-        for (std::size_t i = 0; i < depth.size(); ++i) fb.depth[i] = depth[i] >> 8;
-        return fb;
-    }
+    Framebuffer read_back() override { return detail::read_back_current(width_, height_); }
 
-    std::string description() const override {
-        const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-        const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-        return std::string(renderer ? renderer : "?") + " | " + (version ? version : "?");
-    }
+    std::string description() const override { return detail::describe_current(); }
 
 private:
     EGLDisplay display_;

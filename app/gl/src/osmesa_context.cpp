@@ -2,6 +2,7 @@
 // headless_context.hpp for why it sits behind an interface and how LP_PERF is handled. Linked
 // with libOSMesa only, never with GLVND's libGL/libOpenGL (both export gl*).
 #include "shadestep/gl/headless_context.hpp"
+#include "current_context.hpp"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -41,28 +42,9 @@ public:
         return true;
     }
 
-    Framebuffer read_back() override {
-        glFinish();
-        Framebuffer fb(width_, height_, Rgba8{});
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-        glPixelStorei(GL_PACK_SKIP_ROWS, 0);
-        glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
-        static_assert(sizeof(Rgba8) == 4);
-        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, fb.color.data());
-        // Depth: GL_UNSIGNED_INT scales the 24-bit value d to 32 bits as (d << 8) | (d >> 16)
-        // (Mesa's Z24 unpack); the top 24 bits are the stored value exactly.
-        std::vector<GLuint> depth(fb.depth.size());
-        glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
-        for (std::size_t i = 0; i < depth.size(); ++i) fb.depth[i] = depth[i] >> 8;
-        return fb;
-    }
+    Framebuffer read_back() override { return detail::read_back_current(width_, height_); }
 
-    std::string description() const override {
-        const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-        const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-        return std::string(renderer ? renderer : "?") + " | " + (version ? version : "?");
-    }
+    std::string description() const override { return detail::describe_current(); }
 
 private:
     OSMesaContext ctx_;
