@@ -13,14 +13,14 @@ add_library(PkgConfig::IMGUI ALIAS shadestep_web_imgui)  # the name ui/CMakeList
 add_subdirectory(${PROJECT_SOURCE_DIR}/ui ${CMAKE_BINARY_DIR}/ui)
 
 set(site ${CMAKE_BINARY_DIR}/site)
-add_executable(shadestep_web main.cpp ${PROJECT_SOURCE_DIR}/app/gl_texture/gl_texture_store.cpp)
+add_executable(shadestep_web main.cpp webgl_reference.cpp ${PROJECT_SOURCE_DIR}/app/gl_texture/gl_texture_store.cpp)
 target_include_directories(shadestep_web PRIVATE ${PROJECT_SOURCE_DIR}/app/gl_texture)
 target_link_libraries(shadestep_web PRIVATE shadestep_ui shadestep_io shadestep_web_imgui shadestep_warnings)
 set(dejavu /usr/share/fonts/truetype/dejavu)
 target_link_options(shadestep_web PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sENVIRONMENT=web
   -sINITIAL_MEMORY=64MB -sTOTAL_STACK=1MB
-  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_shadestep_open_file,_shadestep_request_screenshot,_shadestep_test_state,_shadestep_core_rgba
+  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_shadestep_open_file,_shadestep_request_screenshot,_shadestep_test_state,_shadestep_core_rgba,_shadestep_reference_stats,_shadestep_time_render
   "-sEXPORTED_RUNTIME_METHODS=FS,ccall,cwrap,UTF8ToString"
   # SHELL: keeps each --preload-file (CMake removes repeated options otherwise)
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/lessons@/lessons"

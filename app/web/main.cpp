@@ -2,18 +2,25 @@
 // loop around the same ui::Workspace, with GLFW (emscripten's -sUSE_GLFW=3), WebGL2 and ImGui's
 // glfw + OpenGL3 (ES3) backends. The session renders on this thread, in slices inside poll()
 // (SessionThreading::on_poll: a single-threaded build has no threads). Lessons and fonts are
-// preloaded into the page's file system (/lessons, the DejaVu paths). Steps:
+// preloaded into the page's file system (/lessons, the DejaVu paths). The Compare tab's OpenGL
+// reference is drawn with WebGL2 on the page's context (webgl_reference.hpp), inside poll() on this
+// thread. Steps:
 //   1. C functions the page's JavaScript calls (index.html): open a picked file, download a PNG,
-//      the test object's state (window.shadestep in index.html).
+//      the test object's state (window.shadestep in index.html), and for the browser test and the
+//      budget script: the core against the WebGL reference for a scene, the core's render time.
 //   2. The frame: keys, poll, fonts, the ImGui frame, the screenshot, the saved state.
 //   3. main: state from localStorage, the language from the browser, the first lesson.
 #include "gl_texture_store.hpp"
 #include "png.hpp"
+#include "shadestep/compare.hpp"
+#include "shadestep/render.hpp"
+#include "shadestep/scene_io.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/theme.hpp"
 #include "shadestep/ui/workspace.hpp"
+#include "webgl_reference.hpp"
 
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
@@ -67,7 +74,8 @@ std::optional<ui::Key> key_of(int glfw_key) {
 
 struct Page {
     ui::AppState state;
-    ui::Session session{{}, ui::SessionThreading::on_poll};
+    web::WebGlReference reference;  // before the session, which draws with it
+    ui::Session session{web::webgl_reference_renderer(reference), ui::SessionThreading::on_poll};
     ui::LessonPlayer player;
     std::unique_ptr<GlTextureStore> textures;
     ui::WorkspaceCache cache;
@@ -116,6 +124,14 @@ std::string rgba_json(const Rgba8& c) {
     return "[" + std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b) + "," + std::to_string(c.a) + "]";
 }
 
+// The numbers of a comparison of the core with the reference, as the Compare tab has them.
+nlohmann::json stats_json(const CompareStats& st) {
+    return {{"compared", st.pixels_compared},       {"equal", st.pixels_equal},
+            {"equal_fraction", st.equal_fraction()}, {"max", st.max_abs_error},
+            {"mean", st.mean_abs_error},             {"coverage_mismatches", st.coverage_mismatches},
+            {"covered", st.covered_either},          {"summary", st.summary()}};
+}
+
 }  // namespace
 
 extern "C" {
@@ -151,7 +167,13 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
     j["message"] = p.state.message;
     const ui::RenderStatus st = p.session.status();
     j["busy"] = st.busy;
+    j["tab"] = p.state.tab == ui::Tab::compare ? "compare" : p.state.tab == ui::Tab::mach ? "mach" : "step";
     const ui::Snapshot& view = p.session.view();
+    j["complete"] = view.complete;
+    j["reference"] = {{"present", view.reference.image != nullptr}, {"label", view.reference.label},
+                      {"reason", view.reference.reason},
+                      {"stats", view.diff_stats ? stats_json(*view.diff_stats) : json()},
+                      {"diff_map", view.diff != nullptr}};
     const Traced* traced = view.traced.get();
     j["steps"] = traced ? traced->recording.step_count() : 0;
     j["image"] = traced ? json::array({traced->image.width, traced->image.height}) : json();
@@ -178,6 +200,60 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_core_rgba(int x, int y) {
     const Traced* traced = p.session.view().traced.get();
     if (traced == nullptr || x < 0 || y < 0 || x >= traced->image.width || y >= traced->image.height) p.test_json = "null";
     else p.test_json = rgba_json(traced->image.at(x, y));
+    return p.test_json.c_str();
+}
+
+// The core against the WebGL reference for a scene file of the page's file system, with its
+// method and lighting form set ("gouraud", "fixed-function", ...): JSON with the reference's
+// label (or why there is none) and the statistics the Compare tab shows (compare_images).
+EMSCRIPTEN_KEEPALIVE const char* shadestep_reference_stats(const char* scene_path, const char* method, const char* lighting) {
+    Page& p = *g_page;
+    using nlohmann::json;
+    json j;
+    Result<Scene> scene = load_scene(scene_path);
+    Method m{};
+    LightingForm l{};
+    if (!scene) j["error"] = scene.error().message();
+    else if (!parse_method(method, &m)) j["error"] = std::string("unknown method ") + method;
+    else if (!parse_lighting_form(lighting, &l)) j["error"] = std::string("unknown lighting form ") + lighting;
+    else {
+        scene->shading.method = m;
+        scene->shading.lighting = l;
+        const Framebuffer core = render(*scene);
+        const ui::ReferenceImage ref = p.reference.render(*scene);
+        j["label"] = ref.label;
+        j["reason"] = ref.reason;
+        if (ref.image) {
+            CompareOptions opt;
+            opt.compare_alpha = false;  // as the Compare tab
+            j["stats"] = stats_json(compare_images(core, *ref.image, to_rgba8(scene->clear_color), opt));
+        }
+    }
+    p.test_json = j.dump();
+    return p.test_json.c_str();
+}
+
+// The core's render of a scene file, `repeats` times: the median and all times in ms (the
+// budget script puts it beside the native build's time for the same scene).
+EMSCRIPTEN_KEEPALIVE const char* shadestep_time_render(const char* scene_path, int repeats) {
+    Page& p = *g_page;
+    nlohmann::json j;
+    Result<Scene> scene = load_scene(scene_path);
+    if (!scene) {
+        j["error"] = scene.error().message();
+    } else {
+        std::vector<double> ms;
+        for (int i = 0; i < repeats; ++i) {
+            const double t0 = emscripten_get_now();
+            const Framebuffer image = render(*scene);
+            ms.push_back(emscripten_get_now() - t0);
+            if (image.width == 0) break;
+        }
+        j["ms"] = ms;
+        std::sort(ms.begin(), ms.end());
+        j["median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+    }
+    p.test_json = j.dump();
     return p.test_json.c_str();
 }
 
