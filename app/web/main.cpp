@@ -46,7 +46,6 @@ using namespace shadestep;
 namespace fs = std::filesystem;
 
 constexpr const char* kLessonsDir = "/lessons";
-constexpr const char* kShotFile = "/tmp/shadestep-view.png";
 
 // Browser keys (GLFW's codes in emscripten) -> the app's keys, as in the window app.
 std::optional<ui::Key> key_of(int glfw_key) {
@@ -105,9 +104,12 @@ EM_JS(int, js_browser_is_portuguese, (), {
     const l = (navigator.languages && navigator.languages[0]) || navigator.language || "";
     return l.toLowerCase().startsWith("pt") ? 1 : 0;
 });
-EM_JS(void, js_download, (const char* path, const char* name), {
-    const data = FS.readFile(UTF8ToString(path));
-    const url = URL.createObjectURL(new Blob([data], { type: "image/png" }));
+// The PNG's bytes straight from the wasm heap (not through a file: in emscripten 3.1.6's MEMFS a
+// file written atomically - mkstemp, then rename - is listed by readdir but FS.readFile says
+// ENOENT, and the uncaught error stopped the main loop).
+EM_JS(void, js_download, (const char* data, int size, const char* name), {
+    const bytes = HEAPU8.slice(data, data + size);
+    const url = URL.createObjectURL(new Blob([bytes], { type: "image/png" }));
     const a = document.createElement("a");
     a.href = url;
     a.download = UTF8ToString(name);
@@ -129,7 +131,8 @@ nlohmann::json stats_json(const CompareStats& st) {
     return {{"compared", st.pixels_compared},       {"equal", st.pixels_equal},
             {"equal_fraction", st.equal_fraction()}, {"max", st.max_abs_error},
             {"mean", st.mean_abs_error},             {"coverage_mismatches", st.coverage_mismatches},
-            {"covered", st.covered_either},          {"summary", st.summary()}};
+            {"covered", st.covered_either},          {"over_1", st.pixels_over(1)},
+            {"over_8", st.pixels_over(8)},           {"summary", st.summary()}};
 }
 
 }  // namespace
@@ -291,14 +294,10 @@ void download_view(Page& p, int width, int height) {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, shot.color.data());
     for (Rgba8& c : shot.color) c.a = 255;
-    const Result<bool> w = io::write_png(kShotFile, shot);
-    if (!w) {
-        p.state.message = w.error().message();
-        return;
-    }
+    const std::string png = io::encode_png(shot);
     const fs::path shown = p.player.has_lesson() ? p.player.file() : p.session.path();
     const std::string name = "shadestep-" + shown.stem().string() + "-step-" + std::to_string(p.state.step + 1) + ".png";
-    js_download(kShotFile, name.c_str());
+    js_download(png.data(), int(png.size()), name.c_str());
     p.state.message = "downloaded " + name;
 }
 

@@ -412,8 +412,8 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
     }
     const Method method = choice.method;
     const bool emulated = method == Method::flat || method == Method::smooth;
-    out.label = std::string(method_name(method)) + (emulated ? " (fixed function emulated in GLSL ES)" : " (the deck's GLSL, ES 3.00)") +
-                ", WebGL2: " + renderer();
+    out.label = std::string(method_name(method)) + (emulated ? " (emulated fixed function)" : " (deck's GLSL in ES 3.00)") +
+                " on WebGL2 " + renderer();
     if (scene.lights.size() > 8) {
         out.reason = "the scene has " + std::to_string(scene.lights.size()) + " lights; OpenGL has 8";
         return out;

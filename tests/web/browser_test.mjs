@@ -3,7 +3,12 @@
 // loads it, waits for the first frames, presses Right, Enter, E and P, clicks a pixel of the
 // stage, and checks each effect through window.shadestep (index.html); the clicked pixel's
 // colour in a screenshot equals the core's rgba8; a broken scene from the file picker shows the
-// reader's one line and changes nothing; the console shows no error.
+// reader's one line and changes nothing; the console shows no error. The Compare tab (2) shows
+// the WebGL2 reference, labelled with the browser's renderer, with difference statistics within
+// the measured tolerances (below), and the core against the reference for the deck's triangle and
+// 40x40 Gaussian in every method stays within them; a broken lesson opened through the page's
+// file picker (the browser's file chooser) shows its one-line message and changes nothing; the
+// PNG download (F12) holds the pixels of the view.
 //   node browser_test.mjs SITE_DIR [OUT_DIR]     (OUT_DIR: screenshots, default SITE_DIR/../browser-test)
 import http from "node:http";
 import fs from "node:fs";
@@ -17,6 +22,7 @@ const site = path.resolve(process.argv[2] || path.join(here, "../../build-web/si
 const out = path.resolve(process.argv[3] || path.join(site, "../browser-test"));
 const chromium = process.env.SHADESTEP_CHROMIUM || "/usr/bin/chromium-headless-shell";
 const badScene = path.join(here, "../data/scenes/bad/trailing-comma.json");
+const badLesson = path.join(here, "../data/bad_lessons/bad-method.json");
 fs.mkdirSync(out, { recursive: true });
 
 let failures = 0;
@@ -168,6 +174,111 @@ try {
     check(core && onScreen.join() === core.slice(0, 3).join(), "the screenshot's colour of that pixel is the core's rgba8",
           `screen ${onScreen} at (${px},${py}), core ${core}, state ${JSON.stringify(s.pixel && s.pixel.rgba)}`);
     check(s.pixel && s.pixel.rgba && s.pixel.rgba.join() === core.join(), "the test object reports the same rgba8");
+  }
+
+  // --- The Compare tab: the WebGL2 reference (issue 12, item 4) ---
+  // The renderer's name as this browser gives it to any page (read here on a canvas of our own,
+  // not through the page's code).
+  const rendererName = await page.evaluate(() => {
+    const gl = document.createElement("canvas").getContext("webgl2");
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    return String((info && gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) || gl.getParameter(gl.RENDERER));
+  });
+  await page.keyboard.press("KeyP");  // the desk layout for the Compare tab's screenshot
+  check(await until(() => window.shadestep.state().presentation === false), "P again: the desk layout");
+  await page.keyboard.press("Digit2");
+  const compared = await until(() => { const q = window.shadestep.state(); return q.tab === "compare" && q.complete && q.reference.present; });
+  s = await state();
+  const ref = s.reference;
+  check(compared, "2: the Compare tab shows the WebGL2 reference", JSON.stringify(ref));
+  check(ref.label.endsWith("on WebGL2 " + rendererName), "its label names the browser's renderer", `${ref.label} / ${rendererName}`);
+  check(/^gl-(flat|smooth) \(emulated fixed function\) on WebGL2 /.test(ref.label) || /^gl-(phong|phong-clamped|vertex-color) \(deck's GLSL in ES 3\.00\) on WebGL2 /.test(ref.label),
+        "the label says which program drew it (fixed function: an emulation)", ref.label);
+  // Tolerances from measurement in SwiftShader (app/web/README.md, Measured): on the deck's
+  // triangle every method gave at most 1/255 and 1 pixel covered by only one of the two (54
+  // compared); on the 40x40 Gaussian at most 0.16% of the compared pixels (flat; the others at
+  // most 0.002%) differed by more than 1/255, the mean channel difference was at most 0.0126 and
+  // at most 35 pixels were covered by one only (a few pixels where the two rasterizers pick
+  // another triangle differ by up to 166/255). The bounds below are 2-3 times that; a wrong
+  // matrix, light, provoking vertex or equation moves thousands of pixels by far more.
+  const st0 = ref.stats;
+  check(st0 && ref.diff_map && st0.compared > 40 && st0.max <= 1 && st0.coverage_mismatches <= 1 && st0.equal_fraction >= 0.7,
+        "lesson 01: the core vs the reference within 1/255, at most 1 coverage mismatch, >= 70% equal", st0 && st0.summary);
+  await new Promise((r) => setTimeout(r, 300));
+  await page.screenshot({ path: path.join(out, "compare-1280x720.png") });
+  const refStats = (scene, method, lighting) => page.evaluate((a, b, c) =>
+    JSON.parse(Module.UTF8ToString(Module.ccall("shadestep_reference_stats", "number", ["string", "string", "string"], [a, b, c]))),
+    `/lessons/scenes/${scene}.json`, method, lighting);
+  for (const [method, lighting] of [["flat", "fixed-function"], ["gouraud", "fixed-function"], ["phong", "deck-shader"],
+                                    ["phong", "deck-shader-clamped"], ["color", "fixed-function"]]) {
+    const t = await refStats("deck-triangle", method, lighting);
+    check(t.stats && t.stats.max <= 1 && t.stats.coverage_mismatches <= 1 && t.stats.compared > 40,
+          `deck triangle, ${method} (${lighting}): within 1/255`, t.stats ? t.stats.summary : JSON.stringify(t));
+    const g = await refStats("deck-gaussian-40", method, lighting);
+    const share = g.stats ? g.stats.over_1 / g.stats.compared : 1;
+    check(g.stats && g.stats.compared > 100000 && share <= 0.005 && g.stats.mean <= 0.025 && g.stats.coverage_mismatches <= 100,
+          `Gaussian 40x40, ${method} (${lighting}): <= 0.5% of pixels over 1/255, mean <= 0.025, <= 100 coverage mismatches`,
+          g.stats ? `${g.stats.summary}; ${(100 * share).toFixed(3)}% over 1/255, ${g.stats.over_8} over 8/255` : JSON.stringify(g));
+  }
+  await page.keyboard.press("Digit1");
+  check(await until(() => window.shadestep.state().tab === "step"), "1: back to the Step tab");
+  await ready();
+
+  // --- A broken lesson through the page's file picker: its one line, nothing else changes ---
+  {
+    const before = await state();
+    const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 15000 }), page.click("#bar label")]);
+    await chooser.accept([badLesson]);
+    const shown = await until(() => /bad-method\.json/.test(document.getElementById("status").textContent));
+    const status = await page.evaluate(() => document.getElementById("status").textContent);
+    await new Promise((r) => setTimeout(r, 300));
+    const after = await state();
+    const expected = '/user/bad-method.json:/steps/0/method: expected one of "flat", "gouraud", "phong", "color", got "toon"';
+    check(shown && status === expected, "a broken lesson from the file chooser shows the reader's one line", status);
+    const same = ["lesson", "lesson_step", "lesson_steps", "step", "steps", "language", "presentation", "tab"].filter((k) => after[k] !== before[k]);
+    check(same.length === 0 && after.message === status, "and nothing else changes", same.length ? same.map((k) => `${k} ${before[k]} -> ${after[k]}`).join(", ") : "");
+  }
+
+  // --- The PNG download (F12) holds the view's pixels ---
+  {
+    const downloads = path.join(out, "downloads");
+    fs.rmSync(downloads, { recursive: true, force: true });
+    fs.mkdirSync(downloads, { recursive: true });
+    const cdp = await browser.target().createCDPSession();
+    await cdp.send("Browser.setDownloadBehavior", { behavior: "allow", downloadPath: downloads });
+    await page.mouse.move(640, 5);
+    await new Promise((r) => setTimeout(r, 500));
+    await ready();
+    const view = PNG.sync.read(await page.screenshot({ type: "png" }));
+    await page.keyboard.press("F12");
+    let file = null;
+    for (let k = 0; k < 100 && !file; k++) {
+      await new Promise((r) => setTimeout(r, 100));
+      file = fs.readdirSync(downloads).find((f) => /^shadestep-.*\.png$/.test(f)) || null;
+    }
+    if (check(file !== null, "F12 downloads a PNG", file || "nothing in " + downloads)) {
+      await new Promise((r) => setTimeout(r, 200));  // written whole
+      const shot = PNG.sync.read(fs.readFileSync(path.join(downloads, file)));
+      // The page's HTML bar (status, Open, PNG) lies over the canvas in the screenshot, not in the view.
+      const bar = await page.evaluate(() => { const r = document.getElementById("bar").getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; });
+      let differ = 0, total = 0, first = "";
+      if (shot.width === view.width && shot.height === view.height) {
+        for (let y = 0; y < view.height; y++) {
+          for (let x = 0; x < view.width; x++) {
+            if (x >= bar[0] - 2 && x <= bar[2] + 2 && y >= bar[1] - 2 && y <= bar[3] + 2) continue;
+            const i = (y * view.width + x) * 4;
+            total++;
+            if (shot.data[i] !== view.data[i] || shot.data[i + 1] !== view.data[i + 1] || shot.data[i + 2] !== view.data[i + 2]) {
+              if (!differ) first = `(${x},${y}) png ${[shot.data[i], shot.data[i + 1], shot.data[i + 2]]} screen ${[view.data[i], view.data[i + 1], view.data[i + 2]]}`;
+              differ++;
+            }
+          }
+        }
+      }
+      check(shot.width === view.width && shot.height === view.height && total > 0 && differ === 0,
+            "the PNG's pixels are the view's (the screenshot outside the HTML bar)",
+            `${shot.width}x${shot.height} vs ${view.width}x${view.height}, ${differ} of ${total} differ ${first}`);
+    }
   }
 
   // A broken scene from the file picker: the reader's one line, nothing else changes.

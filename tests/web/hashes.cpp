@@ -1,6 +1,9 @@
 // shadestep_web_hashes: one line per result of the core, for comparing the native build with the
 // wasm build under node (tests/web/CMakeLists.txt, test WebCore.SameBitsAsNative).
 //   shadestep_web_hashes [ROOT]   ROOT holds lessons/ and tests/data/scenes/ (default: cwd)
+//   shadestep_web_hashes --time SCENE [N]   the core's render of SCENE N times (default 15): one
+//                                 JSON line with the median and every time in ms (the budget script
+//                                 tests/web/budget.mjs puts it beside the page's time)
 // Lines: every lesson step (image, trace JSON, pt and en texts, claims), every scene of
 // lessons/scenes and tests/data/scenes/{good,bad} (image, full trace JSON or the error), and
 // float <-> text conversions (std natively, the portable fallback in wasm). Hashes are FNV-1a 64
@@ -12,6 +15,8 @@
 #include "trace_format.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
@@ -154,7 +159,29 @@ void conversions() {
 
 }  // namespace
 
+// --time: render() of the scene, as the page's shadestep_time_render does (app/web/main.cpp).
+int time_render(const char* scene_path, int repeats) {
+    Result<Scene> scene = load_scene(scene_path);
+    if (!scene) {
+        std::fprintf(stderr, "%s\n", scene.error().message().c_str());
+        return 1;
+    }
+    std::vector<double> ms;
+    for (int i = 0; i < repeats; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Framebuffer image = render(*scene);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        if (image.width == 0) return 1;
+    }
+    std::string all;
+    for (double v : ms) all += (all.empty() ? "" : ",") + std::to_string(v);
+    std::sort(ms.begin(), ms.end());
+    std::printf("{\"median_ms\":%.4f,\"ms\":[%s]}\n", ms[ms.size() / 2], all.c_str());
+    return 0;
+}
+
 int main(int argc, char** argv) {
+    if (argc > 2 && std::strcmp(argv[1], "--time") == 0) return time_render(argv[2], argc > 3 ? std::max(1, std::atoi(argv[3])) : 15);
     if (argc > 1) fs::current_path(argv[1]);
     conversions();
     lessons();

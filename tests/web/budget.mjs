@@ -1,0 +1,141 @@
+// The page's budgets (issue 12, item 7), measured in one real run: not a test (no ctest, no
+// timing assertion), a benchmark that prints a table and says plainly which budget is missed.
+//   node budget.mjs SITE_DIR NATIVE_TOOL     (NATIVE_TOOL: the native build's shadestep_web_hashes)
+// Measures:
+//   1. the site's size, each file gzip -9 (budget: 3 MB, 3,000,000 bytes, for the whole site);
+//   2. the first frame after navigation on localhost in headless Chromium (SwiftShader): the page's
+//      performance.now() at the end of its first frame (budget 1.5 s), in 3 fresh browser contexts;
+//   3. the core's render of the deck's 40x40 Gaussian (lessons/scenes/deck-gaussian-40.json):
+//      the native tool and the wasm in the page, one after the other in this run, median of 15
+//      each (budget: wasm at most 1.5x native);
+//   4. lesson 01: the page's own CPU time per frame (poll + ImGui frame + uploads, measured inside
+//      the page, median; budget 8 ms) and beside it the whole frame time (the interval between
+//      requestAnimationFrame callbacks over 5 s, median), in Chromium's software WebGL.
+// Exit status 1 when a budget is missed, 2 when something could not be measured.
+import http from "node:http";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import zlib from "node:zlib";
+import { execFileSync } from "node:child_process";
+import { fileURLToPath } from "node:url";
+import puppeteer from "puppeteer-core";
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, "../..");
+const site = path.resolve(process.argv[2] || path.join(root, "build-web/site"));
+const nativeTool = path.resolve(process.argv[3] || path.join(root, "build/tests/web/shadestep_web_hashes"));
+const chromium = process.env.SHADESTEP_CHROMIUM || "/usr/bin/chromium-headless-shell";
+const gaussian = "lessons/scenes/deck-gaussian-40.json";
+const median = (v) => { const a = [...v].sort((x, y) => x - y); return a[Math.floor(a.length / 2)]; };
+
+const rows = [];  // [what, measured, budget, verdict]
+let missed = 0;
+function row(what, measured, budget, ok) {
+  rows.push([what, measured, budget, ok === null ? "" : ok ? "met" : "MISSED"]);
+  if (ok === false) missed++;
+}
+
+// --- 1. Size ---
+let raw = 0, gz = 0;
+const sizes = [];
+for (const f of fs.readdirSync(site).filter((n) => fs.statSync(path.join(site, n)).isFile()).sort()) {
+  const data = fs.readFileSync(path.join(site, f));
+  const z = zlib.gzipSync(data, { level: 9 }).length;
+  raw += data.length;
+  gz += z;
+  sizes.push(`${f} ${(data.length / 1e6).toFixed(2)} MB (${(z / 1e6).toFixed(2)} gzip)`);
+}
+row("site size, gzip -9 per file, summed", `${(gz / 1e6).toFixed(2)} MB (${(raw / 1e6).toFixed(2)} MB raw: ${sizes.join(", ")})`, "3 MB", gz <= 3e6);
+
+// --- A static server on a free port ---
+const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".data": "application/octet-stream" };
+const server = http.createServer((req, res) => {
+  const name = decodeURIComponent(new URL(req.url, "http://x").pathname);
+  const file = path.join(site, name === "/" ? "index.html" : name);
+  if (!file.startsWith(site) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+    res.writeHead(404).end("not found");
+    return;
+  }
+  res.writeHead(200, { "Content-Type": types[path.extname(file)] || "application/octet-stream" });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((r) => server.listen(0, "127.0.0.1", r));
+const url = `http://127.0.0.1:${server.address().port}/`;
+
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: "shell",
+  args: ["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
+});
+const version = await browser.version();
+let failed = false;
+try {
+  // A fresh context (no cache, no localStorage: lesson 01's first step) and the page at 1280x720.
+  const open = async () => {
+    const context = await browser.createBrowserContext();
+    const page = await context.newPage();
+    await page.setViewport({ width: 1280, height: 720 });
+    await page.goto(url, { waitUntil: "load" });
+    await page.waitForFunction(() => { try { const s = window.shadestep.state(); return s.frames > 3 && !s.busy; } catch (e) { return false; } },
+                               { timeout: 120000, polling: 50 });
+    return { context, page, state: () => page.evaluate(() => window.shadestep.state()) };
+  };
+
+  // --- 2. First frame ---
+  const firsts = [];
+  for (let k = 0; k < 3; k++) {
+    const p = await open();
+    firsts.push((await p.state()).first_frame_ms);
+    await p.context.close();
+  }
+  row("first frame after navigation (3 fresh contexts, median)", `${median(firsts).toFixed(0)} ms (${firsts.map((v) => v.toFixed(0)).join(", ")})`,
+      "1.5 s", median(firsts) <= 1500);
+
+  // --- 4. Lesson 01: the page's CPU per frame and the whole frame ---
+  const p = await open();
+  const s0 = await p.state();
+  if (s0.lesson !== "01-illumination.json") throw new Error(`expected lesson 01, the page shows ${s0.lesson}`);
+  await p.page.mouse.move(640, 5);
+  const intervals = await p.page.evaluate(() => new Promise((resolve) => {
+    const v = [];
+    let last = 0;
+    const end = performance.now() + 5000;
+    const tick = (t) => {
+      if (last) v.push(t - last);
+      last = t;
+      if (t < end) requestAnimationFrame(tick);
+      else resolve(v);
+    };
+    requestAnimationFrame(tick);
+  }));
+  const s1 = await p.state();
+  const whole = median(intervals);
+  row("lesson 01: the page's own CPU per frame (inside the page, median)", `${s1.frame_ms_median.toFixed(2)} ms`, "8 ms", s1.frame_ms_median <= 8);
+  row("lesson 01: whole frame (requestAnimationFrame interval, median over 5 s)",
+      `${whole.toFixed(1)} ms (${(1000 / whole).toFixed(1)} frames/s, ${intervals.length} frames)`, "stated beside it", null);
+
+  // --- 3. The 40x40 Gaussian: native, then wasm in the page ---
+  const nativeRun = JSON.parse(execFileSync(nativeTool, ["--time", path.join(root, gaussian), "15"], { encoding: "utf8" }));
+  const wasmRun = await p.page.evaluate((f) => JSON.parse(Module.UTF8ToString(Module.ccall("shadestep_time_render", "number", ["string", "number"], [f, 15]))),
+                                        "/" + gaussian);
+  if (wasmRun.error) throw new Error(wasmRun.error);
+  const ratio = wasmRun.median_ms / nativeRun.median_ms;
+  row("40x40 Gaussian at 800x800, core render (median of 15)",
+      `wasm in Chromium ${wasmRun.median_ms.toFixed(1)} ms, native ${nativeRun.median_ms.toFixed(1)} ms: ${ratio.toFixed(2)}x`, "1.5x", ratio <= 1.5);
+  await p.context.close();
+} catch (e) {
+  console.error(`budget: could not measure: ${e.message}`);
+  failed = true;
+} finally {
+  await browser.close();
+  server.close();
+}
+
+const load = os.loadavg().map((v) => v.toFixed(1)).join(" ");
+console.log(`\n${new Date().toISOString().slice(0, 10)}, ${os.cpus().length} x ${os.cpus()[0].model}, load average ${load}, ${version} (SwiftShader)\n`);
+console.log("| what | measured | budget | |");
+console.log("|---|---|---|---|");
+for (const r of rows) console.log(`| ${r.join(" | ")} |`);
+for (const r of rows) if (r[3] === "MISSED") console.log(`budget MISSED: ${r[0]}: ${r[1]} (budget ${r[2]})`);
+process.exit(failed ? 2 : missed ? 1 : 0);
