@@ -82,6 +82,11 @@ struct Page {
     std::uint64_t frames = 0;
     double first_frame_ms = -1;      // emscripten_get_now() at the end of the first frame
     std::vector<double> frame_ms;    // the page's own work per frame (poll + ImGui + uploads)
+    // The same split in three: events and fonts; the ImGui frame (the workspace: the session's
+    // poll, the panels, the texture uploads); the draw (clear + ImGui's OpenGL3 backend).
+    // own_ms: the first two, the page's own CPU work; the draw's GL calls also wait for the GPU
+    // process (in SwiftShader, the software renderer drawing the frames before).
+    std::vector<double> events_ms, workspace_ms, draw_ms, own_ms;
     std::string saved_state;         // the last state written to localStorage
     double last_save_ms = 0;
     std::string test_json;           // shadestep_test_state's buffer
@@ -190,9 +195,14 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
     } else {
         j["pixel"] = nullptr;
     }
-    std::vector<double> v = p.frame_ms;
-    std::sort(v.begin(), v.end());
-    j["frame_ms_median"] = v.empty() ? 0.0 : v[v.size() / 2];
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    j["frame_ms_median"] = median(p.frame_ms);
+    j["frame_parts_ms_median"] = {{"events", median(p.events_ms)}, {"workspace", median(p.workspace_ms)}, {"draw", median(p.draw_ms)}};
+    j["own_ms_median"] = median(p.own_ms);
+    j["frame_samples"] = p.frame_ms.size();
     p.test_json = j.dump();
     return p.test_json.c_str();
 }
@@ -320,6 +330,7 @@ void frame() {
         ImGui_ImplOpenGL3_CreateFontsTexture();
         p.state.fonts_dirty = false;
     }
+    const double t_events = emscripten_get_now();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     // ImGui 1.86 asserts on a zero delta: headless Chromium's clock can repeat a value.
@@ -327,6 +338,7 @@ void frame() {
     ImGui::NewFrame();
     ui::Workspace(p.session, &p.state, *p.textures, &p.cache, &p.player);
     ImGui::Render();
+    const double t_workspace = emscripten_get_now();
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(p.window, &fw, &fh);
     glViewport(0, 0, fw, fh);
@@ -339,8 +351,15 @@ void frame() {
         download_view(p, fw, fh);
     }
     const double t1 = emscripten_get_now();
-    if (p.frames > 0) p.frame_ms.push_back(t1 - t0);  // the first frame builds the font atlas
-    if (p.frame_ms.size() > 600) p.frame_ms.erase(p.frame_ms.begin());
+    if (p.frames > 0) {  // the first frame builds the font atlas
+        const std::pair<std::vector<double>*, double> parts[] = {
+            {&p.frame_ms, t1 - t0}, {&p.events_ms, t_events - t0}, {&p.workspace_ms, t_workspace - t_events}, {&p.draw_ms, t1 - t_workspace},
+            {&p.own_ms, t_workspace - t0}};
+        for (const auto& [v, ms] : parts) {
+            v->push_back(ms);
+            if (v->size() > 600) v->erase(v->begin());
+        }
+    }
     if (p.frames == 0) p.first_frame_ms = t1;
     ++p.frames;
     // The state (lesson, step, language, view) in localStorage, when it changed (at most twice a second).

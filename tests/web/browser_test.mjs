@@ -302,7 +302,8 @@ try {
   s = await state();
   check(s.lesson === before.lesson && s.lesson_step === before.lesson_step && s.language === "en",
         "a reload keeps lesson, step and language (localStorage)", `${s.lesson} ${s.lesson_step} ${s.language}`);
-  console.log(`page CPU per frame (median of the last frames): ${s.frame_ms_median.toFixed(2)} ms`);
+  console.log(`page CPU per frame (medians of the last frames): own work ${s.own_ms_median.toFixed(2)} ms, ` +
+              `its WebGL draw ${s.frame_parts_ms_median.draw.toFixed(2)} ms, the whole frame ${s.frame_ms_median.toFixed(2)} ms`);
 
   await page.setViewport({ width: 1920, height: 1080 });
   await new Promise((r) => setTimeout(r, 800));

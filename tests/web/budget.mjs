@@ -6,11 +6,15 @@
 //   2. the first frame after navigation on localhost in headless Chromium (SwiftShader): the page's
 //      performance.now() at the end of its first frame (budget 1.5 s), in 3 fresh browser contexts;
 //   3. the core's render of the deck's 40x40 Gaussian (lessons/scenes/deck-gaussian-40.json):
-//      the native tool and the wasm in the page, one after the other in this run, median of 15
-//      each (budget: wasm at most 1.5x native);
-//   4. lesson 01: the page's own CPU time per frame (poll + ImGui frame + uploads, measured inside
-//      the page, median; budget 8 ms) and beside it the whole frame time (the interval between
+//      the native tool and the wasm in the page taking turns in this run (3 rounds of 5 each,
+//      after a warm-up), median of 15 each (budget: wasm at most 1.5x native);
+//   4. lesson 01: the page's own CPU time per frame (events, the ImGui frame with the session's
+//      poll and the texture uploads, measured inside the page, median; budget 8 ms) and beside it
+//      the draw (ImGui's WebGL calls, which in SwiftShader wait for the software renderer), the
+//      whole frame inside the page, and the whole frame time (the interval between
 //      requestAnimationFrame callbacks over 5 s, median), in Chromium's software WebGL.
+// Times are wall-clock (a page has no CPU-time clock): on a loaded machine they include the time
+// the page's thread waited for a core, so the load average is printed with them.
 // Exit status 1 when a budget is missed, 2 when something could not be measured.
 import http from "node:http";
 import fs from "node:fs";
@@ -29,6 +33,7 @@ const chromium = process.env.SHADESTEP_CHROMIUM || "/usr/bin/chromium-headless-s
 const gaussian = "lessons/scenes/deck-gaussian-40.json";
 const median = (v) => { const a = [...v].sort((x, y) => x - y); return a[Math.floor(a.length / 2)]; };
 
+const loadBefore = os.loadavg().map((v) => v.toFixed(1)).join(" ");
 const rows = [];  // [what, measured, budget, verdict]
 let missed = 0;
 function row(what, measured, budget, ok) {
@@ -111,18 +116,33 @@ try {
   }));
   const s1 = await p.state();
   const whole = median(intervals);
-  row("lesson 01: the page's own CPU per frame (inside the page, median)", `${s1.frame_ms_median.toFixed(2)} ms`, "8 ms", s1.frame_ms_median <= 8);
+  const parts = s1.frame_parts_ms_median;
+  row("lesson 01: the page's own CPU per frame: events + the ImGui frame with the session's poll and the uploads (inside the page, median)",
+      `${s1.own_ms_median.toFixed(2)} ms (events ${parts.events.toFixed(2)}, ImGui frame ${parts.workspace.toFixed(2)}; ${s1.frame_samples} frames)`,
+      "8 ms", s1.own_ms_median <= 8);
+  row("lesson 01: beside it, the draw (glClear + ImGui's OpenGL3 backend: its WebGL calls, which wait for SwiftShader) and the whole measured frame (medians)",
+      `draw ${parts.draw.toFixed(2)} ms, whole frame inside the page ${s1.frame_ms_median.toFixed(2)} ms`, "stated beside it", null);
   row("lesson 01: whole frame (requestAnimationFrame interval, median over 5 s)",
       `${whole.toFixed(1)} ms (${(1000 / whole).toFixed(1)} frames/s, ${intervals.length} frames)`, "stated beside it", null);
 
-  // --- 3. The 40x40 Gaussian: native, then wasm in the page ---
-  const nativeRun = JSON.parse(execFileSync(nativeTool, ["--time", path.join(root, gaussian), "15"], { encoding: "utf8" }));
-  const wasmRun = await p.page.evaluate((f) => JSON.parse(Module.UTF8ToString(Module.ccall("shadestep_time_render", "number", ["string", "number"], [f, 15]))),
-                                        "/" + gaussian);
-  if (wasmRun.error) throw new Error(wasmRun.error);
-  const ratio = wasmRun.median_ms / nativeRun.median_ms;
-  row("40x40 Gaussian at 800x800, core render (median of 15)",
-      `wasm in Chromium ${wasmRun.median_ms.toFixed(1)} ms, native ${nativeRun.median_ms.toFixed(1)} ms: ${ratio.toFixed(2)}x`, "1.5x", ratio <= 1.5);
+  // --- 3. The 40x40 Gaussian: native and wasm in the page, taking turns (3 rounds of 5 renders
+  // each) so that the machine's load falls on both alike ---
+  // Warm-up first, not timed: 5 renders in the page (V8 compiles wasm with its baseline compiler
+  // first and optimizes hot functions later) and 2 natively, as the --time tool renders in-process.
+  await p.page.evaluate((f) => Module.ccall("shadestep_time_render", "number", ["string", "number"], [f, 5]), "/" + gaussian);
+  const nativeMs = [], wasmMs = [];
+  for (let round = 0; round < 3; round++) {
+    const n = JSON.parse(execFileSync(nativeTool, ["--time", path.join(root, gaussian), "7"], { encoding: "utf8" }));
+    n.ms = n.ms.slice(2);  // its first 2: the warm-up
+    const w = await p.page.evaluate((f) => JSON.parse(Module.UTF8ToString(Module.ccall("shadestep_time_render", "number", ["string", "number"], [f, 5]))),
+                                    "/" + gaussian);
+    if (w.error) throw new Error(w.error);
+    nativeMs.push(...n.ms);
+    wasmMs.push(...w.ms);
+  }
+  const ratio = median(wasmMs) / median(nativeMs);
+  row("40x40 Gaussian at 800x800, core render (median of 15, native and wasm taking turns)",
+      `wasm in Chromium ${median(wasmMs).toFixed(1)} ms, native ${median(nativeMs).toFixed(1)} ms: ${ratio.toFixed(2)}x`, "1.5x", ratio <= 1.5);
   await p.context.close();
 } catch (e) {
   console.error(`budget: could not measure: ${e.message}`);
@@ -133,7 +153,7 @@ try {
 }
 
 const load = os.loadavg().map((v) => v.toFixed(1)).join(" ");
-console.log(`\n${new Date().toISOString().slice(0, 10)}, ${os.cpus().length} x ${os.cpus()[0].model}, load average ${load}, ${version} (SwiftShader)\n`);
+console.log(`\n${new Date().toISOString().slice(0, 10)}, ${os.cpus().length} x ${os.cpus()[0].model}, load average ${loadBefore} before and ${load} after, ${version} (SwiftShader)\n`);
 console.log("| what | measured | budget | |");
 console.log("|---|---|---|---|");
 for (const r of rows) console.log(`| ${r.join(" | ")} |`);
