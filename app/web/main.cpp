@@ -232,8 +232,12 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_reference_stats(const char* scene_pat
     else {
         scene->shading.method = m;
         scene->shading.lighting = l;
+        const double t0 = emscripten_get_now();
         const Framebuffer core = render(*scene);
+        const double t1 = emscripten_get_now();
         const ui::ReferenceImage ref = p.reference.render(*scene);
+        j["core_ms"] = t1 - t0;
+        j["reference_ms"] = emscripten_get_now() - t1;  // the draw, the read-back (waits for the GPU)
         j["label"] = ref.label;
         j["reason"] = ref.reason;
         if (ref.image) {

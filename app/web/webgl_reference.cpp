@@ -379,7 +379,6 @@ struct WebGlReference::Gl {
     std::array<std::string, kMethods> errors;  // a program that did not build: why
     GLuint vao = 0, buffer = 0, fbo = 0, color = 0, depth = 0;
     int width = 0, height = 0;
-    std::vector<GLfloat> vertices;  // x y z nx ny nz per vertex, three per triangle
 };
 
 WebGlReference::~WebGlReference() {
@@ -582,12 +581,12 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
     // asks for GL_FIRST_VERTEX_CONVENTION, the same triangle goes in as (ck, ck+1, c0) (same winding).
     const Mesh& mesh = scene.mesh;
     const bool first_provokes = method == Method::flat && scene.shading.flat_vertex == FlatVertex::first;
-    g.vertices.clear();
-    g.vertices.reserve(mesh.triangle_count() * 18);
+    std::vector<GLfloat> vertices;  // x y z nx ny nz per vertex, three per triangle (not kept: 23 MB for the 400x400 Gaussian)
+    vertices.reserve(mesh.triangle_count() * 18);
     auto emit = [&](std::uint32_t vertex_index) {
         const Vertex& v = mesh.vertices[vertex_index];
         const glm::vec3& p = mesh.positions[v.position];
-        g.vertices.insert(g.vertices.end(), {p.x, p.y, p.z, v.normal.x, v.normal.y, v.normal.z});
+        vertices.insert(vertices.end(), {p.x, p.y, p.z, v.normal.x, v.normal.y, v.normal.z});
     };
     for (const Polygon& poly : mesh.polygons) {
         const auto corners = mesh.corners(poly);
@@ -605,18 +604,19 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
     }
     glBindVertexArray(g.vao);
     glBindBuffer(GL_ARRAY_BUFFER, g.buffer);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.vertices.size() * sizeof(GLfloat)), g.vertices.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(GLfloat)), vertices.data(), GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(GLfloat), nullptr);  // w = 1, as glVertex3f
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(GLfloat), reinterpret_cast<const void*>(3 * sizeof(GLfloat)));
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(g.vertices.size() / 6));
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size() / 6));
 
     Framebuffer image(width, height, Rgba8{});
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.color.data());
     const std::string error = take_gl_error();
+    glBufferData(GL_ARRAY_BUFFER, 0, nullptr, GL_STREAM_DRAW);  // the vertices' storage is not kept either
     glDisableVertexAttribArray(0);
     glDisableVertexAttribArray(1);
     restore();
