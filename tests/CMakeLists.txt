@@ -25,5 +25,6 @@ add_subdirectory(bench)
 add_subdirectory(fuzz)
 add_subdirectory(install)  # the install tree and the .deb (packaging/)
 add_subdirectory(docs)     # every relative link in every .md resolves
+add_subdirectory(style)    # no function over 120 lines
 add_subdirectory(figures)
 add_subdirectory(web)

@@ -276,45 +276,39 @@ std::vector<fs::path> default_lessons(const fs::path& lessons_dir) {
     return out;
 }
 
-int run_export(const ExportOptions& opt) {
-    // 1. Everything is checked before anything is drawn: the folder, then every lesson.
-    {
-        std::error_code ec;
-        fs::create_directories(opt.out, ec);
-        if (ec) return fail(opt.out.string() + ": cannot create the output folder: " + ec.message());
-        if (Result<bool> w = io::check_writable_dir(opt.out); !w) return fail(w.error().message());
-    }
-    const std::vector<fs::path> files = opt.lessons.empty() ? default_lessons(opt.lessons_dir) : opt.lessons;
-    if (files.empty()) return fail(opt.lessons_dir.string() + ": no lesson files (*.json) to export");
-    std::vector<Lesson> lessons;
-    for (const fs::path& f : files) {
-        Result<Lesson> l = load_lesson(f);
-        if (!l) return fail(l.error().message());
-        lessons.push_back(std::move(*l));
-    }
-    const Language lang = opt.lang;
-    const bool pt = lang == Language::pt;
-    Writer w{opt.out, {}};
+namespace {
 
-    std::ostringstream html;
-    html << "<!doctype html>\n<html lang=\"" << (pt ? "pt-BR" : "en") << "\">\n<head>\n<meta charset=\"utf-8\">\n"
-         << "<title>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</title>\n"
-         << "<style>body{font-family:'DejaVu Sans',sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;"
-            "color:#111}figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ccc;image-rendering:pixelated}"
-            "figcaption{color:#333}h2{border-bottom:2px solid #333;margin-top:2em}.files a{margin-right:1em}"
-            "code{background:#eee;padding:0 .2em}</style>\n</head>\n<body>\n"
-         << "<h1>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</h1>\n";
-    // Which headless backend drew the OpenGL reference (SHADESTEP_GL, app/cli/gl_backend_select.hpp).
-    std::cerr << "shadestep: export: the OpenGL reference is drawn by Mesa llvmpipe through " << gl::backend_label() << "\n";
-    html << "<p class=\"gl-backend\">" << (pt ? "Referência OpenGL: Mesa llvmpipe via " : "OpenGL reference: Mesa llvmpipe through ")
-         << gl::backend_label() << "</p>\n";
+InputError failure(std::string message) { return InputError{"", "", std::move(message)}; }
+
+// One export: the output folder's writer, the index.html and figures.tex being written, and the
+// steps of the export, each named after what it writes.
+class Export {
+public:
+    explicit Export(const ExportOptions& opt) : opt_(opt), lang_(opt.lang), w_{opt.out, {}}, reference_(gl_reference()) {}
+
+    // The head of index.html, and which backend draws the OpenGL reference.
+    void begin() {
+        const bool pt = lang_ == Language::pt;
+        html_ << "<!doctype html>\n<html lang=\"" << (pt ? "pt-BR" : "en") << "\">\n<head>\n<meta charset=\"utf-8\">\n"
+              << "<title>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</title>\n"
+              << "<style>body{font-family:'DejaVu Sans',sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;"
+                 "color:#111}figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ccc;image-rendering:pixelated}"
+                 "figcaption{color:#333}h2{border-bottom:2px solid #333;margin-top:2em}.files a{margin-right:1em}"
+                 "code{background:#eee;padding:0 .2em}</style>\n</head>\n<body>\n"
+              << "<h1>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</h1>\n";
+        // Which headless backend drew the OpenGL reference (SHADESTEP_GL, app/cli/gl_backend_select.hpp).
+        std::cerr << "shadestep: export: the OpenGL reference is drawn by Mesa llvmpipe through " << gl::backend_label() << "\n";
+        html_ << "<p class=\"gl-backend\">" << (pt ? "Referência OpenGL: Mesa llvmpipe via " : "OpenGL reference: Mesa llvmpipe through ")
+              << gl::backend_label() << "</p>\n";
+    }
 
     // 2. The deck's figures, drawn with real OpenGL as the deck's programs draw them.
-    if (opt.deck_figures) {
+    Result<bool> deck() {
+        const bool pt = lang_ == Language::pt;
         const std::vector<DeckFigure> figs = deck_figures();
         std::cerr << "shadestep: export: the deck's figures (" << figs.size() << ")\n";
-        html << "<h2 id=\"deck\">" << (pt ? "As figuras do deck" : "The deck's figures") << "</h2>\n<p>"
-             << (pt ? "Desenhadas com OpenGL (Mesa llvmpipe, sem janela), como os programas do deck; ao lado, quanto o "
+        html_ << "<h2 id=\"deck\">" << (pt ? "As figuras do deck" : "The deck's figures") << "</h2>\n<p>"
+              << (pt ? "Desenhadas com OpenGL (Mesa llvmpipe, sem janela), como os programas do deck; ao lado, quanto o "
                       "núcleo do shadestep reproduz cada uma."
                     : "Drawn with OpenGL (Mesa llvmpipe, headless), as the deck's programs draw them; with how closely "
                       "shadestep's core reproduces each.")
@@ -322,13 +316,13 @@ int run_export(const ExportOptions& opt) {
         for (const DeckFigure& fig : figs) {
             Result<Scene> scene = fig.gaussian > 0
                                       ? Result<Scene>(deck_gaussian_scene(fig.gaussian, fig.normals, Method::gouraud))
-                                      : load_scene(opt.lessons_dir / "scenes" / fig.scene);
-            if (!scene) return fail(scene.error().message());
+                                      : load_scene(opt_.lessons_dir / "scenes" / fig.scene);
+            if (!scene) return scene.error();
             std::vector<Framebuffer> images;
             std::string stats;
             for (gl::GlMethod m : fig.methods) {
                 Result<Framebuffer> img = gl::gl_render(*scene, m);
-                if (!img) return fail(img.error().message());
+                if (!img) return img.error();
                 Scene core_scene = *scene;
                 if (const auto cm = core_twin(m, &core_scene)) {
                     core_scene.shading.method = *cm;
@@ -346,109 +340,161 @@ int run_export(const ExportOptions& opt) {
             }
             std::vector<const Framebuffer*> parts;
             for (const Framebuffer& f : images) parts.push_back(&f);
-            if (!w.png(fs::path("deck") / fig.file, parts.size() == 1 ? images[0] : side_by_side(parts, 16)))
-                return fail(w.error);
-            html << "<figure><img src=\"deck/" << fig.file << "\" alt=\"" << html_escape(fig.slide) << "\">\n<figcaption><b>"
-                 << html_escape(fig.slide) << "</b><br>" << html_escape(pt ? fig.caption_pt : fig.caption_en)
-                 << (stats.empty() ? "" : "<br><small>" + html_escape(stats) + "</small>") << "</figcaption></figure>\n";
+            if (!w_.png(fs::path("deck") / fig.file, parts.size() == 1 ? images[0] : side_by_side(parts, 16)))
+                return failure(w_.error);
+            html_ << "<figure><img src=\"deck/" << fig.file << "\" alt=\"" << html_escape(fig.slide) << "\">\n<figcaption><b>"
+                  << html_escape(fig.slide) << "</b><br>" << html_escape(pt ? fig.caption_pt : fig.caption_en)
+                  << (stats.empty() ? "" : "<br><small>" + html_escape(stats) + "</small>") << "</figcaption></figure>\n";
         }
+        return true;
     }
 
     // 3. Each lesson step: its render, the trace of what it shows, the figures it asks for (or
     // the default by step kind) in every asked format, its narrative.
-    std::ostringstream tex;
-    tex << "% shadestep: the lesson figures for LaTeX and Beamer (\\usepackage{graphicx}); paths relative to this file.\n";
-    const auto t_start = std::chrono::steady_clock::now();
-    std::vector<double> lesson_seconds;
-    const fig::ReferenceFn reference = gl_reference();
-    std::size_t figure_files = 0;
-    const auto in_formats = [&](figure::Format f) { return std::find(opt.formats.begin(), opt.formats.end(), f) != opt.formats.end(); };
-    for (std::size_t li = 0; li < lessons.size(); ++li) {
-        const Lesson& lesson = lessons[li];
-        const std::string stem = files[li].stem().string();
+    Result<bool> lesson(const Lesson& lesson, const std::string& stem, std::size_t li, std::size_t count) {
         const auto t_lesson = std::chrono::steady_clock::now();
-        std::cerr << "shadestep: export: [" << (li + 1) << "/" << lessons.size() << "] " << stem << ": "
-                  << lesson.steps.size() << " steps\n";
-        html << "<h2 id=\"" << html_escape(stem) << "\">" << html_escape(lesson.title.in(lang)) << "</h2>\n";
-        if (!lesson.summary.in(lang).empty()) html << html_paragraphs(lesson.summary.in(lang)) << "\n";
-        tex << "\n% " << stem << ": " << lesson.title.in(lang) << "\n";
-        for (std::size_t si = 0; si < lesson.steps.size(); ++si) {
-            const LessonStep& step = lesson.steps[si];
-            Result<StepRender> r = render_step(lesson, si);
-            if (!r) return fail(r.error().message());
-            Result<std::string> text = render_text(lesson, si, lang, *r);
-            if (!text) return fail(text.error().message());
-            char base[32];
-            std::snprintf(base, sizeof base, "step-%02zu", si + 1);
-            const fs::path dir = stem;
-            const std::string png = std::string(base) + "-render.png", csv = std::string(base) + "-trace.csv",
-                              json = std::string(base) + "-trace.json";
-            w.png(dir / png, enlarge(r->traced.image, int(opt.size.width), int(opt.size.height)));
-            w.write(dir / csv, io::trace_to_csv(r->traced.recording));
-            w.write(dir / json, io::trace_to_json(r->traced.recording, r->scene.name));
-            if (!w.error.empty()) return fail(w.error);
-            const std::string step_title = lesson.title.in(lang) + " — " + std::to_string(si + 1) + ". " + step.title.in(lang);
-            html << "<h3>" << (si + 1) << ". " << html_escape(step.title.in(lang)) << "</h3>\n"
-                 << "<figure><img src=\"" << html_escape(stem) << "/" << png << "\" alt=\""
-                 << html_escape(step.title.in(lang)) << "\"><figcaption>" << html_paragraphs(*text)
-                 << "</figcaption></figure>\n<p class=\"files\"><a href=\"" << html_escape(stem) << "/" << csv
-                 << "\">trace CSV</a><a href=\"" << html_escape(stem) << "/" << json << "\">trace JSON</a> <code>"
-                 << to_string(r->scene.shading.method) << "</code></p>\n";
-
-            // The step's figures, drawn from its recording in every asked format.
-            fig::FigureInput in;
-            in.lesson = &lesson;
-            in.step = si;
-            in.render = &*r;
-            in.lang = lang;
-            in.reference = reference;
-            in.title = step.title.in(lang);
-            for (FigureKind kind : fig::step_figures(step)) {
-                const std::string name = std::string(base) + "-" + fig::figure_name(kind);
-                for (figure::Format f : opt.formats) {
-                    Result<std::string> bytes =
-                        figure::render_figure(f, opt.size, step_title, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt.size); });
-                    if (!bytes) return fail(bytes.error().message());
-                    if (!w.write(dir / (name + "." + figure::to_string(f)), *bytes)) return fail(w.error);
-                    ++figure_files;
-                }
-                const bool has = in_formats(figure::Format::svg);
-                const std::string shown = name + "." + (has ? "svg" : in_formats(figure::Format::png) ? "png" : "pdf");
-                const std::string cap = figure_caption(kind, lang);
-                html << "<figure>";
-                if (has || in_formats(figure::Format::png))
-                    html << "<img src=\"" << html_escape(stem) << "/" << shown << "\" alt=\"" << html_escape(cap) << "\">";
-                html << "<figcaption>" << html_escape(cap) << " <span class=\"files\">";
-                for (figure::Format f : opt.formats)
-                    html << "<a href=\"" << html_escape(stem) << "/" << name << "." << figure::to_string(f) << "\">"
-                         << figure::to_string(f) << "</a>";
-                html << "</span></figcaption></figure>\n";
-                if (in_formats(figure::Format::pdf) || in_formats(figure::Format::png)) {
-                    tex << "\\begin{figure}[htbp]\n  \\centering\n  \\includegraphics[width=\\linewidth]{" << stem << "/" << name << "."
-                        << (in_formats(figure::Format::pdf) ? "pdf" : "png") << "}\n  \\caption{" << tex_escape(step_title) << ": "
-                        << tex_escape(cap) << "}\n  \\label{fig:" << stem << "-" << base << "-" << fig::figure_name(kind) << "}\n\\end{figure}\n";
-                } else {
-                    tex << "% " << stem << "/" << name << ".svg: SVG only (\\includesvg from the svg package, or export --format pdf)\n";
-                }
-            }
-            for (const Question& q : step.questions)
-                html << "<details><summary>" << html_escape(q.prompt.in(lang)) << "</summary>"
-                     << html_paragraphs(q.answer.in(lang)) << "</details>\n";
+        if (li == 0) {
+            t_start_ = t_lesson;
+            tex_ << "% shadestep: the lesson figures for LaTeX and Beamer (\\usepackage{graphicx}); paths relative to this file.\n";
         }
-        lesson_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lesson).count());
+        std::cerr << "shadestep: export: [" << (li + 1) << "/" << count << "] " << stem << ": "
+                  << lesson.steps.size() << " steps\n";
+        html_ << "<h2 id=\"" << html_escape(stem) << "\">" << html_escape(lesson.title.in(lang_)) << "</h2>\n";
+        if (!lesson.summary.in(lang_).empty()) html_ << html_paragraphs(lesson.summary.in(lang_)) << "\n";
+        tex_ << "\n% " << stem << ": " << lesson.title.in(lang_) << "\n";
+        for (std::size_t si = 0; si < lesson.steps.size(); ++si)
+            if (auto done = step(lesson, stem, si); !done) return done.error();
+        lesson_seconds_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lesson).count());
+        return true;
     }
-    {
+
+    // figures.tex and index.html, and the times on stderr.
+    Result<bool> finish(std::size_t lessons) {
         std::ostringstream times;
         times.precision(2);
         times << std::fixed;
-        for (std::size_t i = 0; i < lesson_seconds.size(); ++i) times << (i ? ", " : "") << lesson_seconds[i];
-        std::cerr << "shadestep: export: " << lessons.size() << " lessons, " << figure_files << " figure files in " << std::fixed
-                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count() << " s (per lesson: "
+        for (std::size_t i = 0; i < lesson_seconds_.size(); ++i) times << (i ? ", " : "") << lesson_seconds_[i];
+        std::cerr << "shadestep: export: " << lessons << " lessons, " << figure_files_ << " figure files in " << std::fixed
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count() << " s (per lesson: "
                   << times.str() << " s)\n";
+        if (!w_.write("figures.tex", tex_.str())) return failure(w_.error);
+        html_ << "</body>\n</html>\n";
+        if (!w_.write("index.html", html_.str())) return failure(w_.error);
+        return true;
     }
-    if (!w.write("figures.tex", tex.str())) return fail(w.error);
-    html << "</body>\n</html>\n";
-    if (!w.write("index.html", html.str())) return fail(w.error);
+
+private:
+    bool in_format(figure::Format f) const { return std::find(opt_.formats.begin(), opt_.formats.end(), f) != opt_.formats.end(); }
+
+    // One step: its render, trace files and narrative, then its figures and questions.
+    Result<bool> step(const Lesson& lesson, const std::string& stem, std::size_t si) {
+        const LessonStep& step = lesson.steps[si];
+        Result<StepRender> r = render_step(lesson, si);
+        if (!r) return r.error();
+        Result<std::string> text = render_text(lesson, si, lang_, *r);
+        if (!text) return text.error();
+        char base[32];
+        std::snprintf(base, sizeof base, "step-%02zu", si + 1);
+        const fs::path dir = stem;
+        const std::string png = std::string(base) + "-render.png", csv = std::string(base) + "-trace.csv",
+                          json = std::string(base) + "-trace.json";
+        w_.png(dir / png, enlarge(r->traced.image, int(opt_.size.width), int(opt_.size.height)));
+        w_.write(dir / csv, io::trace_to_csv(r->traced.recording));
+        w_.write(dir / json, io::trace_to_json(r->traced.recording, r->scene.name));
+        if (!w_.error.empty()) return failure(w_.error);
+        const std::string step_title = lesson.title.in(lang_) + " — " + std::to_string(si + 1) + ". " + step.title.in(lang_);
+        html_ << "<h3>" << (si + 1) << ". " << html_escape(step.title.in(lang_)) << "</h3>\n"
+              << "<figure><img src=\"" << html_escape(stem) << "/" << png << "\" alt=\""
+              << html_escape(step.title.in(lang_)) << "\"><figcaption>" << html_paragraphs(*text)
+              << "</figcaption></figure>\n<p class=\"files\"><a href=\"" << html_escape(stem) << "/" << csv
+              << "\">trace CSV</a><a href=\"" << html_escape(stem) << "/" << json << "\">trace JSON</a> <code>"
+              << to_string(r->scene.shading.method) << "</code></p>\n";
+
+        // The step's figures, drawn from its recording in every asked format.
+        fig::FigureInput in;
+        in.lesson = &lesson;
+        in.step = si;
+        in.render = &*r;
+        in.lang = lang_;
+        in.reference = reference_;
+        in.title = step.title.in(lang_);
+        for (FigureKind kind : fig::step_figures(step))
+            if (auto drawn = step_figure(kind, in, stem, base, step_title); !drawn) return drawn.error();
+        for (const Question& q : step.questions)
+            html_ << "<details><summary>" << html_escape(q.prompt.in(lang_)) << "</summary>"
+                  << html_paragraphs(q.answer.in(lang_)) << "</details>\n";
+        return true;
+    }
+
+    // One figure of a step in every asked format, its entry in index.html and in figures.tex.
+    Result<bool> step_figure(FigureKind kind, const fig::FigureInput& in, const std::string& stem, const char* base,
+                             const std::string& step_title) {
+        const fs::path dir = stem;
+    const std::string name = std::string(base) + "-" + fig::figure_name(kind);
+    for (figure::Format f : opt_.formats) {
+        Result<std::string> bytes =
+            figure::render_figure(f, opt_.size, step_title, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt_.size); });
+        if (!bytes) return bytes.error();
+        if (!w_.write(dir / (name + "." + figure::to_string(f)), *bytes)) return failure(w_.error);
+        ++figure_files_;
+    }
+    const bool has = in_format(figure::Format::svg);
+    const std::string shown = name + "." + (has ? "svg" : in_format(figure::Format::png) ? "png" : "pdf");
+    const std::string cap = figure_caption(kind, lang_);
+    html_ << "<figure>";
+    if (has || in_format(figure::Format::png))
+        html_ << "<img src=\"" << html_escape(stem) << "/" << shown << "\" alt=\"" << html_escape(cap) << "\">";
+    html_ << "<figcaption>" << html_escape(cap) << " <span class=\"files\">";
+    for (figure::Format f : opt_.formats)
+        html_ << "<a href=\"" << html_escape(stem) << "/" << name << "." << figure::to_string(f) << "\">"
+              << figure::to_string(f) << "</a>";
+    html_ << "</span></figcaption></figure>\n";
+    if (in_format(figure::Format::pdf) || in_format(figure::Format::png)) {
+        tex_ << "\\begin{figure}[htbp]\n  \\centering\n  \\includegraphics[width=\\linewidth]{" << stem << "/" << name << "."
+             << (in_format(figure::Format::pdf) ? "pdf" : "png") << "}\n  \\caption{" << tex_escape(step_title) << ": "
+             << tex_escape(cap) << "}\n  \\label{fig:" << stem << "-" << base << "-" << fig::figure_name(kind) << "}\n\\end{figure}\n";
+    } else {
+        tex_ << "% " << stem << "/" << name << ".svg: SVG only (\\includesvg from the svg package, or export --format pdf)\n";
+    }
+        return true;
+    }
+
+    const ExportOptions& opt_;
+    const Language lang_;
+    Writer w_;
+    const fig::ReferenceFn reference_;
+    std::ostringstream html_, tex_;
+    std::chrono::steady_clock::time_point t_start_;  // the first lesson's start
+    std::vector<double> lesson_seconds_;
+    std::size_t figure_files_ = 0;
+};
+
+}  // namespace
+
+int run_export(const ExportOptions& opt) {
+    // 1. Everything is checked before anything is drawn: the folder, then every lesson.
+    {
+        std::error_code ec;
+        fs::create_directories(opt.out, ec);
+        if (ec) return fail(opt.out.string() + ": cannot create the output folder: " + ec.message());
+        if (Result<bool> w = io::check_writable_dir(opt.out); !w) return fail(w.error().message());
+    }
+    const std::vector<fs::path> files = opt.lessons.empty() ? default_lessons(opt.lessons_dir) : opt.lessons;
+    if (files.empty()) return fail(opt.lessons_dir.string() + ": no lesson files (*.json) to export");
+    std::vector<Lesson> lessons;
+    for (const fs::path& f : files) {
+        Result<Lesson> l = load_lesson(f);
+        if (!l) return fail(l.error().message());
+        lessons.push_back(std::move(*l));
+    }
+    Export exp(opt);
+    exp.begin();
+    if (opt.deck_figures)
+        if (auto done = exp.deck(); !done) return fail(done.error().message());
+    for (std::size_t li = 0; li < lessons.size(); ++li)
+        if (auto done = exp.lesson(lessons[li], files[li].stem().string(), li, lessons.size()); !done)
+            return fail(done.error().message());
+    if (auto done = exp.finish(lessons.size()); !done) return fail(done.error().message());
     std::cout << "wrote " << (opt.out / "index.html").string() << " and figures.tex (" << lessons.size() << " lessons"
               << (opt.deck_figures ? ", the deck's figures in deck/" : "") << ")\n";
     return 0;

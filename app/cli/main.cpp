@@ -273,6 +273,115 @@ int exec_viewer(int argc, char** argv, int first_arg) {
                 " (headless: use shadestep render)");
 }
 
+// --lang: pt | en.
+bool parse_lang(const std::string& l, Language* out) {
+    if (l == "pt") return *out = Language::pt, true;
+    if (l == "en") return *out = Language::en, true;
+    return false;
+}
+
+// `shadestep export`: its options as typed, then checked into cli::ExportOptions.
+struct ExportArgs {
+    std::vector<std::string> lessons;
+    std::string out, size = "16:9", lang = "pt", format = "svg,pdf,png";
+    bool no_deck = false;
+    CLI::App* add_to(CLI::App& app) {
+        CLI::App* cmd = app.add_subcommand(
+            "export", "Write every lesson step's figures and traces, the deck's own figures, and an index.html (headless)");
+        cmd->add_option("lessons", lessons, "lesson files (default: every lesson in lessons/)");
+        cmd->add_option("--out", out, "output folder (created if missing)")->required();
+        cmd->add_option("--size", size, "figure size: 16:9 (1920x1080, default), 4:3 (1440x1080), column (a handout column) or WxH");
+        cmd->add_option("--format", format, "figure formats, comma-separated: svg, pdf, png (default all three)");
+        cmd->add_option("--lang", lang, "pt (Brazilian Portuguese, the deck's language) | en");
+        cmd->add_flag("--no-deck-figures", no_deck, "leave out the deck's own figures (deck/)");
+        return cmd;
+    }
+};
+
+int start_export(const ExportArgs& a) {
+    cli::ExportOptions eo;
+    eo.lessons_dir = find_lessons_dir();
+    // A lesson given by name only (01-illumination.json) that is not in the current folder is
+    // the lessons folder's, so an installed shadestep exports its own lessons from anywhere.
+    for (const std::string& l : a.lessons) {
+        std::error_code ec;
+        const bool here = fs::exists(l, ec) || fs::path(l).has_parent_path();
+        eo.lessons.push_back(here ? fs::path(l) : eo.lessons_dir / l);
+    }
+    eo.out = a.out;
+    Result<fig::FigureSize> size = fig::parse_figure_size(a.size);
+    if (!size) return fail("export: --size " + size.error().reason);
+    eo.size = *size;
+    eo.formats.clear();
+    std::stringstream list(a.format);
+    for (std::string item; std::getline(list, item, ',');) {
+        figure::Format f;
+        if (!figure::parse_format(item, &f)) return fail("export: --format '" + a.format + "': expected a list of svg, pdf, png");
+        if (std::find(eo.formats.begin(), eo.formats.end(), f) == eo.formats.end()) eo.formats.push_back(f);
+    }
+    if (eo.formats.empty()) return fail("export: --format '" + a.format + "': expected a list of svg, pdf, png");
+    if (!parse_lang(a.lang, &eo.lang)) return fail("export: --lang must be pt or en, got '" + a.lang + "'");
+    eo.deck_figures = !a.no_deck;
+    return cli::run_export(eo);
+}
+
+// `shadestep figure`: its options as typed, then checked into cli::FigureOptions.
+struct FigureArgs {
+    std::string scene, kind = "stage", pixel, method, lang = "pt", size = "16:9", out, title;
+    int scanline = -1;
+    long long polygon = -1;
+    CLI::App* add_to(CLI::App& app) {
+        CLI::App* cmd = app.add_subcommand(
+            "figure", "Draw one lesson figure of your own scene (stage, wireframe, vectors, profile, compare) as SVG, PDF or PNG");
+        cmd->add_option("scene", scene, "scene file (JSON)")->required();
+        cmd->add_option("--kind", kind, "stage | wireframe | vectors | profile | compare | mach-ramp | mach-staircase (default stage)");
+        cmd->add_option("--pixel", pixel, "X,Y: the pixel p (window coordinates, origin bottom-left)");
+        cmd->add_option("--scanline", scanline, "row Y: the scanline");
+        cmd->add_option("--polygon", polygon, "polygon index K (0-based)");
+        cmd->add_option("--method", method, "flat | gouraud | phong | color (default: the scene's)");
+        cmd->add_option("--lang", lang, "pt | en (every word and number: decimal comma in pt)");
+        cmd->add_option("--size", size, "16:9 (default) | 4:3 | column | WxH");
+        cmd->add_option("--title", title, "a title line at the top (default: none)");
+        cmd->add_option("-o,--output", out, "FIG.svg, FIG.pdf or FIG.png (the extension picks the format; written atomically)")->required();
+        return cmd;
+    }
+};
+
+int start_figure(const FigureArgs& a) {
+    cli::FigureOptions fo;
+    fo.scene = a.scene;
+    if (!parse_figure_kind(a.kind, &fo.kind))
+        return fail("figure: unknown --kind '" + a.kind + "' (expected stage, wireframe, vectors, profile, compare, mach-ramp, mach-staircase)");
+    const int chosen = int(!a.pixel.empty()) + int(a.scanline >= 0) + int(a.polygon >= 0);
+    if (chosen > 1) return fail("figure: give at most one of --pixel X,Y, --scanline Y, --polygon K");
+    if (!a.pixel.empty()) {
+        const auto xy = parse_pair(a.pixel);
+        if (!xy) return fail("figure: --pixel '" + a.pixel + "': expected X,Y");
+        fo.focus.kind = FocusKind::pixel;
+        fo.focus.x = xy->first;
+        fo.focus.y = xy->second;
+    } else if (a.scanline >= 0) {
+        fo.focus.kind = FocusKind::scanline;
+        fo.focus.y = a.scanline;
+    } else if (a.polygon >= 0) {
+        if (a.polygon > 0xFFFFFFFFLL) return fail("figure: --polygon " + std::to_string(a.polygon) + " does not exist");
+        fo.focus.kind = FocusKind::polygon;
+        fo.focus.polygon = std::uint32_t(a.polygon);
+    }
+    if (!a.method.empty()) {
+        Method m;
+        if (!parse_method(a.method, &m)) return fail("figure: unknown --method '" + a.method + "' (expected flat, gouraud, phong, color)");
+        fo.method = m;
+    }
+    if (!parse_lang(a.lang, &fo.lang)) return fail("figure: --lang must be pt or en, got '" + a.lang + "'");
+    Result<fig::FigureSize> size = fig::parse_figure_size(a.size);
+    if (!size) return fail("figure: --size " + size.error().reason);
+    fo.size = *size;
+    fo.out = a.out;
+    fo.title = a.title;
+    return cli::run_figure(fo);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -321,33 +430,10 @@ int main(int argc, char** argv) {
     LimitArgs lim;
     for (CLI::App* cmd : {render_cmd, trace_cmd, compare_cmd}) lim.add_to(cmd);
 
-    CLI::App* export_cmd = app.add_subcommand(
-        "export", "Write every lesson step's figures and traces, the deck's own figures, and an index.html (headless)");
-    std::vector<std::string> export_lessons;
-    std::string export_out, export_size = "16:9", export_lang = "pt", export_format = "svg,pdf,png";
-    bool no_deck = false;
-    export_cmd->add_option("lessons", export_lessons, "lesson files (default: every lesson in lessons/)");
-    export_cmd->add_option("--out", export_out, "output folder (created if missing)")->required();
-    export_cmd->add_option("--size", export_size, "figure size: 16:9 (1920x1080, default), 4:3 (1440x1080), column (a handout column) or WxH");
-    export_cmd->add_option("--format", export_format, "figure formats, comma-separated: svg, pdf, png (default all three)");
-    export_cmd->add_option("--lang", export_lang, "pt (Brazilian Portuguese, the deck's language) | en");
-    export_cmd->add_flag("--no-deck-figures", no_deck, "leave out the deck's own figures (deck/)");
-
-    CLI::App* figure_cmd = app.add_subcommand(
-        "figure", "Draw one lesson figure of your own scene (stage, wireframe, vectors, profile, compare) as SVG, PDF or PNG");
-    std::string fig_scene, fig_kind = "stage", fig_pixel, fig_method, fig_lang = "pt", fig_size = "16:9", fig_out, fig_title;
-    int fig_scanline = -1;
-    long long fig_polygon = -1;
-    figure_cmd->add_option("scene", fig_scene, "scene file (JSON)")->required();
-    figure_cmd->add_option("--kind", fig_kind, "stage | wireframe | vectors | profile | compare | mach-ramp | mach-staircase (default stage)");
-    figure_cmd->add_option("--pixel", fig_pixel, "X,Y: the pixel p (window coordinates, origin bottom-left)");
-    figure_cmd->add_option("--scanline", fig_scanline, "row Y: the scanline");
-    figure_cmd->add_option("--polygon", fig_polygon, "polygon index K (0-based)");
-    figure_cmd->add_option("--method", fig_method, "flat | gouraud | phong | color (default: the scene's)");
-    figure_cmd->add_option("--lang", fig_lang, "pt | en (every word and number: decimal comma in pt)");
-    figure_cmd->add_option("--size", fig_size, "16:9 (default) | 4:3 | column | WxH");
-    figure_cmd->add_option("--title", fig_title, "a title line at the top (default: none)");
-    figure_cmd->add_option("-o,--output", fig_out, "FIG.svg, FIG.pdf or FIG.png (the extension picks the format; written atomically)")->required();
+    ExportArgs export_args;
+    CLI::App* export_cmd = export_args.add_to(app);
+    FigureArgs figure_args;
+    CLI::App* figure_cmd = figure_args.add_to(app);
 
     try {
         app.parse(argc, argv);
@@ -362,70 +448,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return run_render(scene_path, ov, lim, out_png);
     if (trace_cmd->parsed()) return run_trace(scene_path, ov, lim, targs);
     if (compare_cmd->parsed()) return run_compare(scene_path, ov, lim, diff_png);
-    auto parse_lang = [](const std::string& l, Language* out) {
-        if (l == "pt") return *out = Language::pt, true;
-        if (l == "en") return *out = Language::en, true;
-        return false;
-    };
-    if (export_cmd->parsed()) {
-        cli::ExportOptions eo;
-        eo.lessons_dir = find_lessons_dir();
-        // A lesson given by name only (01-illumination.json) that is not in the current folder is
-        // the lessons folder's, so an installed shadestep exports its own lessons from anywhere.
-        for (const std::string& l : export_lessons) {
-            std::error_code ec;
-            const bool here = fs::exists(l, ec) || fs::path(l).has_parent_path();
-            eo.lessons.push_back(here ? fs::path(l) : eo.lessons_dir / l);
-        }
-        eo.out = export_out;
-        Result<fig::FigureSize> size = fig::parse_figure_size(export_size);
-        if (!size) return fail("export: --size " + size.error().reason);
-        eo.size = *size;
-        eo.formats.clear();
-        std::stringstream list(export_format);
-        for (std::string item; std::getline(list, item, ',');) {
-            figure::Format f;
-            if (!figure::parse_format(item, &f)) return fail("export: --format '" + export_format + "': expected a list of svg, pdf, png");
-            if (std::find(eo.formats.begin(), eo.formats.end(), f) == eo.formats.end()) eo.formats.push_back(f);
-        }
-        if (eo.formats.empty()) return fail("export: --format '" + export_format + "': expected a list of svg, pdf, png");
-        if (!parse_lang(export_lang, &eo.lang)) return fail("export: --lang must be pt or en, got '" + export_lang + "'");
-        eo.deck_figures = !no_deck;
-        return cli::run_export(eo);
-    }
-    if (figure_cmd->parsed()) {
-        cli::FigureOptions fo;
-        fo.scene = fig_scene;
-        if (!parse_figure_kind(fig_kind, &fo.kind))
-            return fail("figure: unknown --kind '" + fig_kind + "' (expected stage, wireframe, vectors, profile, compare, mach-ramp, mach-staircase)");
-        const int chosen = int(!fig_pixel.empty()) + int(fig_scanline >= 0) + int(fig_polygon >= 0);
-        if (chosen > 1) return fail("figure: give at most one of --pixel X,Y, --scanline Y, --polygon K");
-        if (!fig_pixel.empty()) {
-            const auto xy = parse_pair(fig_pixel);
-            if (!xy) return fail("figure: --pixel '" + fig_pixel + "': expected X,Y");
-            fo.focus.kind = FocusKind::pixel;
-            fo.focus.x = xy->first;
-            fo.focus.y = xy->second;
-        } else if (fig_scanline >= 0) {
-            fo.focus.kind = FocusKind::scanline;
-            fo.focus.y = fig_scanline;
-        } else if (fig_polygon >= 0) {
-            if (fig_polygon > 0xFFFFFFFFLL) return fail("figure: --polygon " + std::to_string(fig_polygon) + " does not exist");
-            fo.focus.kind = FocusKind::polygon;
-            fo.focus.polygon = std::uint32_t(fig_polygon);
-        }
-        if (!fig_method.empty()) {
-            Method m;
-            if (!parse_method(fig_method, &m)) return fail("figure: unknown --method '" + fig_method + "' (expected flat, gouraud, phong, color)");
-            fo.method = m;
-        }
-        if (!parse_lang(fig_lang, &fo.lang)) return fail("figure: --lang must be pt or en, got '" + fig_lang + "'");
-        Result<fig::FigureSize> size = fig::parse_figure_size(fig_size);
-        if (!size) return fail("figure: --size " + size.error().reason);
-        fo.size = *size;
-        fo.out = fig_out;
-        fo.title = fig_title;
-        return cli::run_figure(fo);
-    }
+    if (export_cmd->parsed()) return start_export(export_args);
+    if (figure_cmd->parsed()) return start_figure(figure_args);
     return fail("no command given (see shadestep --help)");
 }

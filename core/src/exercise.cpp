@@ -130,141 +130,182 @@ struct Worked {
         var = *r_;                             \
     }
 
-Result<Worked> work(const Answer& a, const At& at, Language lang) {
+// Points 4 and 5: I4 (or N4) from the edge's two ends, the deck's edge weights.
+Result<Worked> work_edge(const Answer& a, const At& at, Language lang) {
     Worked w;
     const std::string c = comp(a);
     auto n3 = [&](double d) { return num(d, 3, lang); };
-    switch (a.kind) {
-        case Kind::edge_I:
-        case Kind::edge_N: {
-            // The deck: I4 = (y4 - y2)/(y1 - y2) I1 + (y1 - y4)/(y1 - y2) I2, 1 the edge's top end, 2 its bottom.
-            const std::string p = a.base.substr(1);  // "4" or "5"
-            const std::string v = a.base.substr(0, 1);  // "I" or "N"
-            SHADESTEP_READ(value, a.base + c);
-            SHADESTEP_READ(top, "top" + p);
-            SHADESTEP_READ(bottom, "bottom" + p);
-            SHADESTEP_READ(w_top, "w" + p + "_top");
-            SHADESTEP_READ(w_bottom, "w" + p + "_bottom");
-            const std::string t = std::to_string(int(top)), b = std::to_string(int(bottom));
-            SHADESTEP_READ(v_top, v + t + c);
-            SHADESTEP_READ(v_bottom, v + b + c);
-            w.expected = value;
-            w.formula = a.base + c + " = (y" + p + " − y" + b + ")/(y" + t + " − y" + b + ") · " + v + t + c + " + (y" + t +
-                        " − y" + p + ")/(y" + t + " − y" + b + ") · " + v + b + c + " = " + n3(w_top) + " · " + n3(v_top) +
-                        " + " + n3(w_bottom) + " · " + n3(v_bottom) + " = " + n3(value);
-            w.mistakes.push_back({ExerciseMistake::swapped_weights, w_bottom * v_top + w_top * v_bottom});
-            break;
-        }
-        case Kind::Ip: {
-            SHADESTEP_READ(value, "Ip" + c);
-            SHADESTEP_READ(w4, "w4");
-            SHADESTEP_READ(w5, "w5");
-            SHADESTEP_READ(i4, "I4" + c);
-            SHADESTEP_READ(i5, "I5" + c);
-            w.expected = value;
-            w.formula = "Ip" + c + " = (x5 − xp)/(x5 − x4) · I4" + c + " + (xp − x4)/(x5 − x4) · I5" + c + " = " + n3(w4) +
-                        " · " + n3(i4) + " + " + n3(w5) + " · " + n3(i5) + " = " + n3(value);
-            w.mistakes.push_back({ExerciseMistake::swapped_weights, w5 * i4 + w4 * i5});
-            break;
-        }
-        case Kind::Np: {
-            SHADESTEP_READ(value, "Np" + c);
-            SHADESTEP_READ(raw, "Np_raw" + c);
-            SHADESTEP_READ(w4, "w4");
-            SHADESTEP_READ(w5, "w5");
-            glm::dvec3 n4(0.0), n5(0.0);
-            for (int k = 0; k < 3; ++k) {
-                const std::string xyz(1, "xyz"[k]);
-                SHADESTEP_READ(a4, "N4." + xyz);
-                SHADESTEP_READ(a5, "N5." + xyz);
-                n4[k] = a4;
-                n5[k] = a5;
-            }
-            const int k = component_index(a.component);
-            const glm::dvec3 sum = w4 * n4 + w5 * n5;
-            const glm::dvec3 swapped = w5 * n4 + w4 * n5;
-            w.expected = value;
-            w.formula = "Np = normalize(w4 · N4 + w5 · N5); w4 · N4" + c + " + w5 · N5" + c + " = " + n3(w4) + " · " +
-                        n3(n4[k]) + " + " + n3(w5) + " · " + n3(n5[k]) + " = " + n3(raw) + pick(lang, "; comprimento ", "; length ") +
-                        n3(glm::length(sum)) + "; Np" + c + " = " + n3(raw) + " / " + n3(glm::length(sum)) + " = " + n3(value);
-            w.mistakes.push_back({ExerciseMistake::not_renormalized, raw});
-            if (glm::length(swapped) > 0) w.mistakes.push_back({ExerciseMistake::swapped_weights, glm::normalize(swapped)[k]});
-            break;
-        }
-        case Kind::weight: {
-            SHADESTEP_READ(value, a.base);
-            SHADESTEP_READ(x4, "x4");
-            SHADESTEP_READ(x5, "x5");
-            SHADESTEP_READ(xp, "xp");
-            SHADESTEP_READ(other, a.base == "w4" ? "w5" : "w4");
-            w.expected = value;
-            if (a.base == "w4") {
-                w.formula = "w4 = (x5 − xp)/(x5 − x4) = (" + n3(x5) + " − " + n3(xp) + ")/(" + n3(x5) + " − " + n3(x4) + ") = " + n3(value);
-            } else {
-                w.formula = "w5 = (xp − x4)/(x5 − x4) = (" + n3(xp) + " − " + n3(x4) + ")/(" + n3(x5) + " − " + n3(x4) + ") = " + n3(value);
-            }
-            w.mistakes.push_back({ExerciseMistake::other_weight, other});
-            break;
-        }
-        case Kind::NL: {
-            SHADESTEP_READ(value, "N.L" + a.site);
-            std::array<double, 3> n{}, l{};
-            for (int k = 0; k < 3; ++k) {
-                const std::string xyz(1, "xyz"[k]);
-                SHADESTEP_READ(nk, "N." + xyz + a.site);
-                SHADESTEP_READ(lk, "L." + xyz + a.site);
-                n[std::size_t(k)] = nk;
-                l[std::size_t(k)] = lk;
-            }
-            w.expected = value;
-            w.formula = "N·L = Nx·Lx + Ny·Ly + Nz·Lz = " + n3(n[0]) + " · " + n3(l[0]) + " + " + n3(n[1]) + " · " + n3(l[1]) +
-                        " + " + n3(n[2]) + " · " + n3(l[2]) + " = " + n3(value);
-            break;
-        }
-        case Kind::NHns: {
-            SHADESTEP_READ(value, "N.H^ns" + a.site);
-            SHADESTEP_READ(nh, "N.H" + a.site);
-            SHADESTEP_READ(ns, "ns");
-            w.expected = value;
-            w.formula = "(N·H)^ns = " + num(nh, 4, lang) + "^" + num(ns, 0, lang) + " = " + n3(value);
-            w.mistakes.push_back({ExerciseMistake::no_power, nh});
-            w.mistakes.push_back({ExerciseMistake::times_ns, nh * ns});
-            break;
-        }
-        case Kind::rgba8: {
-            SHADESTEP_READ(value, "rgba8" + c);
-            SHADESTEP_READ(color, "color" + c);
-            const double scaled = 255.0 * std::clamp(color, 0.0, 1.0);
-            w.expected = value;
-            w.formula = pick(lang, "rgba8", "rgba8") + c + " = round(255 · " + num(color, 4, lang) + ") = round(" +
-                        num(scaled, 2, lang) + ") = " + num(value, 0, lang);
-            w.mistakes.push_back({ExerciseMistake::truncated, std::floor(scaled)});
-            w.mistakes.push_back({ExerciseMistake::times_256, std::floor(256.0 * std::clamp(color, 0.0, 1.0))});
-            break;
-        }
-        case Kind::x_begin:
-        case Kind::x_last: {
-            const bool begin = a.kind == Kind::x_begin;
-            SHADESTEP_READ(edge, begin ? "x4" : "x5");
-            SHADESTEP_READ(end, begin ? "x_begin" : "x_end");
-            w.expected = begin ? end : end - 1;
-            if (begin) {
-                w.formula = pick(lang, "o primeiro pixel cujo centro x + 0,5 não fica à esquerda de x4: x_begin = ⌈x4 − 0,5⌉ = ⌈",
-                                 "the first pixel whose centre x + 0.5 is not left of x4: x_begin = ⌈x4 − 0.5⌉ = ⌈") +
-                            n3(edge - 0.5) + "⌉ = " + num(w.expected, 0, lang);
-                w.mistakes.push_back({ExerciseMistake::off_by_one, w.expected - 1});
-                w.mistakes.push_back({ExerciseMistake::off_by_one, w.expected + 1});
-            } else {
-                w.formula = pick(lang, "o último pixel cujo centro fica à esquerda de x5: x_end = ⌈x5 − 0,5⌉ = ⌈",
-                                 "the last pixel whose centre is left of x5: x_end = ⌈x5 − 0.5⌉ = ⌈") +
-                            n3(edge - 0.5) + "⌉ = " + num(end, 0, lang) + pick(lang, " (exclusivo), e o último é x_end − 1 = ", " (exclusive), and the last is x_end − 1 = ") +
-                            num(w.expected, 0, lang);
-                w.mistakes.push_back({ExerciseMistake::off_by_one, end});
-            }
-            break;
-        }
+    // The deck: I4 = (y4 - y2)/(y1 - y2) I1 + (y1 - y4)/(y1 - y2) I2, 1 the edge's top end, 2 its bottom.
+    const std::string p = a.base.substr(1);  // "4" or "5"
+    const std::string v = a.base.substr(0, 1);  // "I" or "N"
+    SHADESTEP_READ(value, a.base + c);
+    SHADESTEP_READ(top, "top" + p);
+    SHADESTEP_READ(bottom, "bottom" + p);
+    SHADESTEP_READ(w_top, "w" + p + "_top");
+    SHADESTEP_READ(w_bottom, "w" + p + "_bottom");
+    const std::string t = std::to_string(int(top)), b = std::to_string(int(bottom));
+    SHADESTEP_READ(v_top, v + t + c);
+    SHADESTEP_READ(v_bottom, v + b + c);
+    w.expected = value;
+    w.formula = a.base + c + " = (y" + p + " − y" + b + ")/(y" + t + " − y" + b + ") · " + v + t + c + " + (y" + t +
+                " − y" + p + ")/(y" + t + " − y" + b + ") · " + v + b + c + " = " + n3(w_top) + " · " + n3(v_top) +
+                " + " + n3(w_bottom) + " · " + n3(v_bottom) + " = " + n3(value);
+    w.mistakes.push_back({ExerciseMistake::swapped_weights, w_bottom * v_top + w_top * v_bottom});
+    return w;
+}
+
+// Gouraud's pixel p: Ip = w4 I4 + w5 I5.
+Result<Worked> work_pixel_I(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    const std::string c = comp(a);
+    auto n3 = [&](double d) { return num(d, 3, lang); };
+    SHADESTEP_READ(value, "Ip" + c);
+    SHADESTEP_READ(w4, "w4");
+    SHADESTEP_READ(w5, "w5");
+    SHADESTEP_READ(i4, "I4" + c);
+    SHADESTEP_READ(i5, "I5" + c);
+    w.expected = value;
+    w.formula = "Ip" + c + " = (x5 − xp)/(x5 − x4) · I4" + c + " + (xp − x4)/(x5 − x4) · I5" + c + " = " + n3(w4) +
+                " · " + n3(i4) + " + " + n3(w5) + " · " + n3(i5) + " = " + n3(value);
+    w.mistakes.push_back({ExerciseMistake::swapped_weights, w5 * i4 + w4 * i5});
+    return w;
+}
+
+// Phong's pixel p: Np = normalize(w4 N4 + w5 N5).
+Result<Worked> work_pixel_N(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    const std::string c = comp(a);
+    auto n3 = [&](double d) { return num(d, 3, lang); };
+    SHADESTEP_READ(value, "Np" + c);
+    SHADESTEP_READ(raw, "Np_raw" + c);
+    SHADESTEP_READ(w4, "w4");
+    SHADESTEP_READ(w5, "w5");
+    glm::dvec3 n4(0.0), n5(0.0);
+    for (int k = 0; k < 3; ++k) {
+        const std::string xyz(1, "xyz"[k]);
+        SHADESTEP_READ(a4, "N4." + xyz);
+        SHADESTEP_READ(a5, "N5." + xyz);
+        n4[k] = a4;
+        n5[k] = a5;
+    }
+    const int k = component_index(a.component);
+    const glm::dvec3 sum = w4 * n4 + w5 * n5;
+    const glm::dvec3 swapped = w5 * n4 + w4 * n5;
+    w.expected = value;
+    w.formula = "Np = normalize(w4 · N4 + w5 · N5); w4 · N4" + c + " + w5 · N5" + c + " = " + n3(w4) + " · " +
+                n3(n4[k]) + " + " + n3(w5) + " · " + n3(n5[k]) + " = " + n3(raw) + pick(lang, "; comprimento ", "; length ") +
+                n3(glm::length(sum)) + "; Np" + c + " = " + n3(raw) + " / " + n3(glm::length(sum)) + " = " + n3(value);
+    w.mistakes.push_back({ExerciseMistake::not_renormalized, raw});
+    if (glm::length(swapped) > 0) w.mistakes.push_back({ExerciseMistake::swapped_weights, glm::normalize(swapped)[k]});
+    return w;
+}
+
+// The span weights w4 = (x5 - xp)/(x5 - x4) and w5 = (xp - x4)/(x5 - x4).
+Result<Worked> work_weight(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    auto n3 = [&](double d) { return num(d, 3, lang); };
+    SHADESTEP_READ(value, a.base);
+    SHADESTEP_READ(x4, "x4");
+    SHADESTEP_READ(x5, "x5");
+    SHADESTEP_READ(xp, "xp");
+    SHADESTEP_READ(other, a.base == "w4" ? "w5" : "w4");
+    w.expected = value;
+    if (a.base == "w4") {
+        w.formula = "w4 = (x5 − xp)/(x5 − x4) = (" + n3(x5) + " − " + n3(xp) + ")/(" + n3(x5) + " − " + n3(x4) + ") = " + n3(value);
+    } else {
+        w.formula = "w5 = (xp − x4)/(x5 − x4) = (" + n3(xp) + " − " + n3(x4) + ")/(" + n3(x5) + " − " + n3(x4) + ") = " + n3(value);
+    }
+    w.mistakes.push_back({ExerciseMistake::other_weight, other});
+    return w;
+}
+
+// The diffuse term's N.L.
+Result<Worked> work_n_dot_l(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    auto n3 = [&](double d) { return num(d, 3, lang); };
+    SHADESTEP_READ(value, "N.L" + a.site);
+    std::array<double, 3> n{}, l{};
+    for (int k = 0; k < 3; ++k) {
+        const std::string xyz(1, "xyz"[k]);
+        SHADESTEP_READ(nk, "N." + xyz + a.site);
+        SHADESTEP_READ(lk, "L." + xyz + a.site);
+        n[std::size_t(k)] = nk;
+        l[std::size_t(k)] = lk;
+    }
+    w.expected = value;
+    w.formula = "N·L = Nx·Lx + Ny·Ly + Nz·Lz = " + n3(n[0]) + " · " + n3(l[0]) + " + " + n3(n[1]) + " · " + n3(l[1]) +
+                " + " + n3(n[2]) + " · " + n3(l[2]) + " = " + n3(value);
+    return w;
+}
+
+// The specular term's (N.H)^ns.
+Result<Worked> work_specular_power(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    auto n3 = [&](double d) { return num(d, 3, lang); };
+    SHADESTEP_READ(value, "N.H^ns" + a.site);
+    SHADESTEP_READ(nh, "N.H" + a.site);
+    SHADESTEP_READ(ns, "ns");
+    w.expected = value;
+    w.formula = "(N·H)^ns = " + num(nh, 4, lang) + "^" + num(ns, 0, lang) + " = " + n3(value);
+    w.mistakes.push_back({ExerciseMistake::no_power, nh});
+    w.mistakes.push_back({ExerciseMistake::times_ns, nh * ns});
+    return w;
+}
+
+// The colour written: round(255 c).
+Result<Worked> work_rgba8(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    const std::string c = comp(a);
+    SHADESTEP_READ(value, "rgba8" + c);
+    SHADESTEP_READ(color, "color" + c);
+    const double scaled = 255.0 * std::clamp(color, 0.0, 1.0);
+    w.expected = value;
+    w.formula = pick(lang, "rgba8", "rgba8") + c + " = round(255 · " + num(color, 4, lang) + ") = round(" +
+                num(scaled, 2, lang) + ") = " + num(value, 0, lang);
+    w.mistakes.push_back({ExerciseMistake::truncated, std::floor(scaled)});
+    w.mistakes.push_back({ExerciseMistake::times_256, std::floor(256.0 * std::clamp(color, 0.0, 1.0))});
+    return w;
+}
+
+// The span's first covered column (x_begin) or its last (x_end - 1).
+Result<Worked> work_span_column(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    auto n3 = [&](double d) { return num(d, 3, lang); };
+    const bool begin = a.kind == Kind::x_begin;
+    SHADESTEP_READ(edge, begin ? "x4" : "x5");
+    SHADESTEP_READ(end, begin ? "x_begin" : "x_end");
+    w.expected = begin ? end : end - 1;
+    if (begin) {
+        w.formula = pick(lang, "o primeiro pixel cujo centro x + 0,5 não fica à esquerda de x4: x_begin = ⌈x4 − 0,5⌉ = ⌈",
+                         "the first pixel whose centre x + 0.5 is not left of x4: x_begin = ⌈x4 − 0.5⌉ = ⌈") +
+                    n3(edge - 0.5) + "⌉ = " + num(w.expected, 0, lang);
+        w.mistakes.push_back({ExerciseMistake::off_by_one, w.expected - 1});
+        w.mistakes.push_back({ExerciseMistake::off_by_one, w.expected + 1});
+    } else {
+        w.formula = pick(lang, "o último pixel cujo centro fica à esquerda de x5: x_end = ⌈x5 − 0,5⌉ = ⌈",
+                         "the last pixel whose centre is left of x5: x_end = ⌈x5 − 0.5⌉ = ⌈") +
+                    n3(edge - 0.5) + "⌉ = " + num(end, 0, lang) + pick(lang, " (exclusivo), e o último é x_end − 1 = ", " (exclusive), and the last is x_end − 1 = ") +
+                    num(w.expected, 0, lang);
+        w.mistakes.push_back({ExerciseMistake::off_by_one, end});
     }
     return w;
+}
+
+// The expected value, the formula with the numbers, and the known mistakes of an answer.
+Result<Worked> work(const Answer& a, const At& at, Language lang) {
+    switch (a.kind) {
+        case Kind::edge_I: return work_edge(a, at, lang);
+        case Kind::edge_N: return work_edge(a, at, lang);
+        case Kind::Ip: return work_pixel_I(a, at, lang);
+        case Kind::Np: return work_pixel_N(a, at, lang);
+        case Kind::weight: return work_weight(a, at, lang);
+        case Kind::NL: return work_n_dot_l(a, at, lang);
+        case Kind::NHns: return work_specular_power(a, at, lang);
+        case Kind::rgba8: return work_rgba8(a, at, lang);
+        case Kind::x_begin: return work_span_column(a, at, lang);
+        case Kind::x_last: return work_span_column(a, at, lang);
+    }
+    return Worked{};
 }
 
 #undef SHADESTEP_READ

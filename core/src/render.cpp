@@ -1,14 +1,22 @@
-// The scanline rasterizer. One polygon at a time, as the deck describes it:
-//   light the vertices (Gouraud) / keep their normals (Phong)  ->  clip  ->  window coordinates
-//   for each scanline: find points 4 and 5 on the two active edges, interpolate I (or N) to them,
-//   then along the span to each pixel p; shade p; depth test; write.
+// The deck's procedure, one polygon at a time:
+//   prepare: light the vertices (Gouraud) / keep their normals (Phong), per vertex, once;
+//   draw a polygon: clip, window coordinates (vertex_stage.hpp);
+//   scan it: for each scanline, points 4 and 5 on the two active edges, I (or N) interpolated to
+//   them (raster_steps.hpp: edge_point), then along the span to each pixel p, shaded, depth
+//   tested and written (span_lanes.hpp: the same steps a block of pixels at a time);
+// and the public API (render, render_into, render_traced). What each step hands on goes to a
+// sink (sinks.hpp: the image only, a count, a recording); a render in slices is
+// sliced_render.cpp.
 // OpenGL's conventions throughout: pixel centres at +0.5, vertices snapped to 1/256 pixel for
 // coverage with exact integer edge tests, the fill rule that draws a centre on an edge only for a
 // left edge or a bottom horizontal edge, GL_LESS on a 24-bit depth buffer, round-to-nearest-even
 // to 8 bits. Window coordinates have their origin at the bottom-left.
 #include "shadestep/render.hpp"
 
+#include "rasterizer.hpp"
 #include "raster_steps.hpp"
+#include "sinks.hpp"
+#include "span_lanes.hpp"
 #include "vertex_stage.hpp"
 
 #include <algorithm>
@@ -26,8 +34,15 @@ namespace shadestep {
 
 namespace {
 
+using detail::ActiveEdge;
+using detail::Band;
+using detail::CountingSink;
 using detail::edge_point;
 using detail::normalize_or_zero;
+using detail::NullSink;
+using detail::Prepared;
+using detail::Rasterizer;
+using detail::Recorder;
 using detail::ShadeContext;
 
 // floor(a / b) and ceil(a / b) for b > 0 in exact integer arithmetic.
@@ -49,13 +64,9 @@ std::int64_t first_column_at_or_right(const WindowVertex& T, const WindowVertex&
 
 using detail::PositionData;
 using detail::VertexData;
-
-// Everything the polygons share, read-only while they are drawn (by one thread or several).
-struct Prepared {
-    ShadeContext ctx;
-    std::vector<PositionData> positions;
-    std::vector<VertexData> vertices;
-};
+using detail::begin_recording;
+using detail::make_framebuffer;
+using detail::prepare;
 
 // Run f(begin, end) over [0, n) cut into `threads` contiguous ranges, the first on this thread.
 // A range is at least 16384 items long: starting a thread costs more than a shorter one saves.
@@ -68,177 +79,14 @@ void parallel_ranges(std::size_t n, int threads, F f) {
     for (std::thread& th : pool) th.join();
 }
 
-struct NullSink {
-    static constexpr bool enabled = false;  // nothing recorded: the fast path
-    static constexpr bool draws = true;     // pixels shaded and written
-    void polygon(const PolygonView&) {}
-    void scanline(const ScanlineTrace&) {}
-    void pixel(int, bool, Rgba8) {}
-    bool stopped() const { return false; }
-};
+}  // namespace
 
-// A dry run before a full recording: how many polygons, corners, vertex records, positions,
-// scanlines and pixels it will hold, from the same walk over the polygons and rows without
-// shading a pixel, so that the recording's arrays are allocated once at their final size (and a
-// recording over the memory cap fails before anything is recorded). A full recording shares one
-// vertex record per mesh vertex (and one position per mesh position) between the polygons that
-// use it: the slots, numbered in order of first use, are handed to the Recorder, which meets the
-// vertices in the same order.
-struct CountingSink {
-    static constexpr bool enabled = false;
-    static constexpr bool draws = false;
-    explicit CountingSink(const Mesh& mesh)
-        : mesh_(mesh), vertex_slot(mesh.vertices.size(), kNone), position_slot(mesh.positions.size(), kNone) {}
-    static constexpr std::uint32_t kNone = ~std::uint32_t(0);
-    std::size_t polygons = 0, corners = 0, vertices = 0, positions = 0, scanlines = 0, pixels = 0;
-    void polygon(const PolygonView& view) {
-        ++polygons;
-        corners += view.corners.size();
-        for (std::uint32_t v : view.corners) {
-            if (vertex_slot[v] != kNone) continue;
-            vertex_slot[v] = std::uint32_t(vertices++);
-            std::uint32_t& p = position_slot[mesh_.vertices[v].position];
-            if (p == kNone) p = std::uint32_t(positions++);
-        }
-    }
-    void scanline(const ScanlineTrace& s) {
-        ++scanlines;
-        pixels += std::size_t(s.x_end - s.x_begin);
-    }
-    void pixel(int, bool, Rgba8) {}
-    bool stopped() const { return false; }
-    std::size_t bytes() const {  // as Recorder::account adds them up
-        return polygons * sizeof(PolygonRecord) + corners * sizeof(std::uint32_t) + vertices * sizeof(VertexRecord) +
-               positions * sizeof(glm::vec3) + scanlines * sizeof(ScanlineRecord) + pixels * sizeof(PixelRecord);
-    }
-
-    const Mesh& mesh_;
-    std::vector<std::uint32_t> vertex_slot, position_slot;  // per mesh vertex / position, kNone if unused
-};
-
-// Records what the filter asks for. A polygon (or scanline) is committed lazily, when the first
-// scanline (or pixel) the filter wants arrives, so a one-pixel trace of a big mesh stays small.
-// Given the counting pass's slots (a full recording), vertex records are shared between
-// polygons; otherwise each committed polygon gets its own.
-class Recorder {
-public:
-    static constexpr bool enabled = true;
-    static constexpr bool draws = true;
-    Recorder(Recording& r, const TraceFilter& f, const Mesh& mesh, const CountingSink* slots)
-        : rec_(r), filter_(f), mesh_(mesh), slots_(slots) {}
-
-    void polygon(const PolygonView& view) {
-        pending_polygon_ = view.info;
-        pending_corners_.assign(view.corners.begin(), view.corners.end());
-        pending_fan_ = view.fan;
-        polygon_committed_ = false;
-        scanline_wanted_ = false;
-        polygon_wanted_ = !filter_.polygon || *filter_.polygon == view.info.source_polygon;
-        if (polygon_wanted_ && !filter_.row) commit_polygon();
-    }
-    void scanline(const ScanlineTrace& s) {
-        scanline_committed_ = false;
-        scanline_wanted_ = polygon_wanted_ && (!filter_.row || *filter_.row == s.y);
-        if (!scanline_wanted_) return;
-        assert(s.y >= 0 && s.y <= 0xffff && s.x_begin >= 0 && s.x_end <= 0xffff && "rows and columns of the window");
-        pending_scanline_ = ScanlineRecord{std::uint8_t(s.p4.top),   std::uint8_t(s.p4.bottom), std::uint8_t(s.p5.top),
-                                           std::uint8_t(s.p5.bottom), std::uint16_t(s.y),        std::uint16_t(s.x_begin),
-                                           std::uint16_t(s.x_end),    0};
-        if (!filter_.column) commit_scanline();
-    }
-    // A fragment: its column, whether it passed the depth test, its colour (the rest of its
-    // PixelSample is re-derived by explain_pixel).
-    void pixel(int x, bool depth_passed, Rgba8 rgba) {
-        if (!scanline_wanted_ || (filter_.column && *filter_.column != x)) return;
-        commit_scanline();
-        rec_.pixels.push_back(PixelRecord{std::uint32_t(rec_.scanline_records().size() - 1), std::uint16_t(x), depth_passed, rgba});
-        account(sizeof(PixelRecord));
-    }
-    bool stopped() const { return stopped_; }
-
-private:
-    void commit_polygon() {
-        if (polygon_committed_) return;
-        polygon_committed_ = true;
-        std::vector<std::uint32_t>& corners = rec_.corner_records();
-        std::vector<VertexRecord>& vertices = rec_.vertex_records();
-        std::vector<glm::vec3>& positions = rec_.position_records();
-        PolygonRecord p;
-        p.source_polygon = pending_polygon_.source_polygon;
-        p.first_corner = std::uint32_t(corners.size());
-        p.first_scanline = std::uint32_t(rec_.scanline_records().size());
-        p.corner_count = std::uint8_t(pending_corners_.size());
-        p.fan = std::uint8_t(pending_fan_);
-        p.vertex_count = std::uint8_t(pending_polygon_.vertex_count);
-        p.flags = std::uint8_t((pending_polygon_.zero_area ? PolygonRecord::kZeroArea : 0) |
-                               (pending_polygon_.clipped ? PolygonRecord::kClipped : 0) |
-                               (pending_polygon_.culled ? PolygonRecord::kCulled : 0) |
-                               (pending_polygon_.nonconvex ? PolygonRecord::kNonconvex : 0));
-        std::size_t added = sizeof(PolygonRecord) + pending_corners_.size() * sizeof(std::uint32_t);
-        for (std::uint32_t v : pending_corners_) {
-            const Vertex& mv = mesh_.vertices[v];
-            if (slots_) {  // shared: the slot numbers of the counting pass, met in the same order
-                const std::uint32_t slot = slots_->vertex_slot[v];
-                assert(slot <= vertices.size() && "the recording meets the vertices in the counting pass's order");
-                if (slot == vertices.size()) {
-                    const std::uint32_t pos = slots_->position_slot[mv.position];
-                    assert(pos <= positions.size());
-                    if (pos == positions.size()) {
-                        positions.push_back(mesh_.positions[mv.position]);
-                        added += sizeof(glm::vec3);
-                    }
-                    vertices.push_back(VertexRecord{v, pos, mv.normal});
-                    added += sizeof(VertexRecord);
-                }
-                corners.push_back(slot);
-            } else {  // this polygon's own
-                positions.push_back(mesh_.positions[mv.position]);
-                vertices.push_back(VertexRecord{v, std::uint32_t(positions.size() - 1), mv.normal});
-                corners.push_back(std::uint32_t(vertices.size() - 1));
-                added += sizeof(glm::vec3) + sizeof(VertexRecord);
-            }
-        }
-        rec_.polygon_records().push_back(p);
-        if (!slots_) {  // not every polygon recorded: its number apart
-            rec_.polygon_numbers().push_back(pending_polygon_.polygon);
-            added += sizeof(std::uint32_t);
-        } else {
-            assert(pending_polygon_.polygon == rec_.polygon_records().size() - 1 && "a full recording holds every polygon");
-        }
-        account(added);
-    }
-    void commit_scanline() {
-        if (scanline_committed_) return;
-        scanline_committed_ = true;
-        commit_polygon();
-        ScanlineRecord s = pending_scanline_;
-        s.first_pixel = std::uint32_t(rec_.pixels.size());
-        rec_.scanline_records().push_back(s);
-        account(sizeof(ScanlineRecord));
-    }
-    void account(std::size_t bytes) {
-        bytes_ += bytes;
-        if (bytes_ > filter_.max_bytes) stopped_ = true;
-    }
-
-    Recording& rec_;
-    const TraceFilter& filter_;
-    const Mesh& mesh_;
-    const CountingSink* slots_;
-    PolygonTrace pending_polygon_;
-    std::vector<std::uint32_t> pending_corners_;
-    std::uint32_t pending_fan_ = 0;
-    ScanlineRecord pending_scanline_;
-    bool polygon_wanted_ = false, polygon_committed_ = false;
-    bool scanline_wanted_ = false, scanline_committed_ = false;
-    bool stopped_ = false;
-    std::size_t bytes_ = 0;
-};
+// --- Prepare ---------------------------------------------------------------------------------------
 
 // Per vertex: eye-space position and normal (the normal matrix applied; GL_NORMALIZE
 // renormalizes for fixed function only: the deck's vertex shader passes it on as it is),
 // clip-space position, and the vertex colour I the method needs. Split over `threads` by range.
-Prepared prepare(const Scene& scene, int threads) {
+Prepared detail::prepare(const Scene& scene, int threads) {
     Prepared pr;
     const glm::mat4 MV = scene.camera.modelview();
     const glm::mat4 MVP = scene.camera.projection(scene.viewport) * MV;
@@ -313,327 +161,210 @@ Prepared prepare(const Scene& scene, int threads) {
     return pr;
 }
 
-// Which rows a rasterizer fills: blocks of kBandRows rows dealt round-robin to `count` threads
-// (band `index` owns the blocks index, index + count, ...), so that a surface filling only part
-// of the window still keeps every thread busy. One band (count 1) owns every row.
-struct Band {
-    static constexpr int kBandRows = 16;
-    int origin = 0;  // the viewport's first row
-    int count = 1, index = 0;
-    bool owns(std::int64_t row) const { return ((row - origin) / kBandRows) % count == index; }
-    // The first owned row at or after `row` (row >= origin).
-    std::int64_t next_owned(std::int64_t row) const {
-        const std::int64_t block = (row - origin) / kBandRows;
-        const std::int64_t skip = (index - block % count + count) % count;
-        return skip == 0 ? row : origin + (block + skip) * kBandRows;
-    }
-};
+// --- Draw a polygon ----------------------------------------------------------------------------
 
-// A polygon edge that a scanline can cross: rows with y_lo <= yc < y_hi (snapped, fixed point).
-struct ActiveEdge {
-    std::int64_t y_lo = 0, y_hi = 0;
-    std::uint16_t top = 0, bottom = 0;  // its ends, as indices into the polygon's window vertices
-    bool left = false;                  // point 4's edge (else point 5's)
-    bool covers(std::int64_t yc) const { return yc >= y_lo && yc < y_hi; }
-};
-
-class Rasterizer {
-public:
-    Rasterizer(const Scene& scene, const Prepared& prepared, Band band)
-        : scene_(scene), ctx_(prepared.ctx), positions_(prepared.positions), vertices_(prepared.vertices), band_(band) {
-#if SHADESTEP_SPAN_AVX2
-        avx2_ = __builtin_cpu_supports("avx2");
-#endif
-    }
-
-    const ShadeContext& context() const { return ctx_; }
-
-    // Returns false when cancelled through `control`. Only band 0 reports progress.
-    template <class Sink>
-    bool run(Framebuffer& fb, Sink& sink, RenderControl* control) {
-        return run_range(fb, sink, control, 0, scene_.mesh.polygons.size());
-    }
-    // The source polygons [begin, end) only: a render in slices (SlicedRender) calls it with
-    // consecutive ranges on the same rasterizer and sink, which is the same as one run().
-    template <class Sink>
-    bool run_range(Framebuffer& fb, Sink& sink, RenderControl* control, std::size_t begin, std::size_t end) {
-        const Mesh& mesh = scene_.mesh;
-        const bool report = band_.index == 0;
-        for (auto k = std::uint32_t(begin); k < end; ++k) {
-            if (control) {
-                if (report) control->polygons_done.store(k, std::memory_order_relaxed);
-                if (control->cancel.load(std::memory_order_relaxed)) return false;
-            }
-            const Polygon& poly = mesh.polygons[k];
-            const auto corners = mesh.corners(poly);
-            if (poly.count > 3 && scene_.shading.polygon_fill == PolygonFill::fan) {
-                // Mesa draws GL_POLYGON as the fan (c0, ck, ck+1); each triangle is its own polygon.
-                for (std::uint32_t c = 1; c + 1 < poly.count; ++c) {
-                    const std::uint32_t tri[3] = {0, c, c + 1};
-                    draw_polygon(k, corners, tri, c, fb, sink);
-                    if (sink.stopped()) return true;
-                }
-            } else {
-                corner_order_.resize(poly.count);
-                for (std::uint32_t c = 0; c < poly.count; ++c) corner_order_[c] = c;
-                draw_polygon(k, corners, corner_order_, 0, fb, sink);
-            }
-            if (sink.stopped()) return true;
+template <class Sink>
+bool detail::Rasterizer::run_range(Framebuffer& fb, Sink& sink, RenderControl* control, std::size_t begin, std::size_t end) {
+    const Mesh& mesh = scene_.mesh;
+    const bool report = band_.index == 0;
+    for (auto k = std::uint32_t(begin); k < end; ++k) {
+        if (control) {
+            if (report) control->polygons_done.store(k, std::memory_order_relaxed);
+            if (control->cancel.load(std::memory_order_relaxed)) return false;
         }
-        if (control && report) control->polygons_done.store(end, std::memory_order_relaxed);
-        return true;
-    }
-
-private:
-    // One polygon: corners[order[i]] in drawing order, labelled with their corner numbers 1, 2, 3...
-    // `fan`: 0 for a polygon drawn whole, c for the fan triangle (0, c, c+1) of a bigger one.
-    template <class Sink>
-    void draw_polygon(std::uint32_t source, std::span<const std::uint32_t> corners, std::span<const std::uint32_t> order,
-                      std::uint32_t fan, Framebuffer& fb, Sink& sink) {
-        PolygonTrace info;
-        info.polygon = polygon_counter_++;
-        info.source_polygon = source;
-
-        // Gather the corners and their clip codes (computed once per position, see prepare()).
-        corner_vertex_.clear();
-        for (std::uint32_t c : order) corner_vertex_.push_back(corners[c]);
-        auto corner = [this](std::size_t i) {
-            const VertexData& d = vertices_[corner_vertex_[i]];
-            return std::pair<const VertexData&, const PositionData&>(d, positions_[d.position]);
-        };
-        assembler_.gather(corner_vertex_.size(), corner);
-
-        // The fast path: a polygon with no pixel row in this thread's band (between two rows'
-        // centres, or another thread's rows) draws nothing here; nothing else is computed for it.
-        // (Not for a recording, nor for its counting pass: every polygon is recorded.)
-        if constexpr (!Sink::enabled && Sink::draws) {
-            if (assembler_.inside() && assembler_.w_positive && !touches_band()) return;
-        }
-
-        // The flat evaluation, clipping, window coordinates, area and convexity.
-        assembler_.assemble(ctx_, scene_.viewport, scene_.shading.flat_vertex, order, corner_vertex_, corner, info);
-        const glm::vec4 flat_I = assembler_.flat_I;
-        const std::int64_t area2 = assembler_.area2;
-        sink.polygon(PolygonView{info, window_, corner_vertex_, fan});
-        if (info.culled || info.zero_area) return;
-
-        if (assembler_.convex) {
-            index_.resize(window_.size());
-            for (std::size_t i = 0; i < window_.size(); ++i) index_[i] = std::uint16_t(i);
-            scan_convex(info.polygon, index_, area2 > 0, flat_I, fb, sink);
+        const Polygon& poly = mesh.polygons[k];
+        const auto corners = mesh.corners(poly);
+        if (poly.count > 3 && scene_.shading.polygon_fill == PolygonFill::fan) {
+            // Mesa draws GL_POLYGON as the fan (c0, ck, ck+1); each triangle is its own polygon.
+            for (std::uint32_t c = 1; c + 1 < poly.count; ++c) {
+                const std::uint32_t tri[3] = {0, c, c + 1};
+                draw_polygon(k, corners, tri, c, fb, sink);
+                if (sink.stopped()) return true;
+            }
         } else {
-            // Not convex on screen (scanline fill of a non-planar or bent polygon): draw its fan.
-            for (std::size_t c = 1; c + 1 < window_.size(); ++c) {
-                const std::uint16_t tri[3] = {0, std::uint16_t(c), std::uint16_t(c + 1)};
-                const WindowVertex &a = window_[0], &b = window_[c], &d = window_[c + 1];
-                const std::int64_t t2 = (b.x_fixed - a.x_fixed) * (d.y_fixed - a.y_fixed) -
-                                        (d.x_fixed - a.x_fixed) * (b.y_fixed - a.y_fixed);
-                if (t2 != 0) scan_convex(info.polygon, tri, t2 > 0, flat_I, fb, sink);
-            }
+            corner_order_.resize(poly.count);
+            for (std::uint32_t c = 0; c < poly.count; ++c) corner_order_[c] = c;
+            draw_polygon(k, corners, corner_order_, 0, fb, sink);
         }
+        if (sink.stopped()) return true;
+    }
+    if (control && report) control->polygons_done.store(end, std::memory_order_relaxed);
+    return true;
+}
+
+// One polygon: corners[order[i]] in drawing order, labelled with their corner numbers 1, 2, 3...
+// `fan`: 0 for a polygon drawn whole, c for the fan triangle (0, c, c+1) of a bigger one.
+template <class Sink>
+void detail::Rasterizer::draw_polygon(std::uint32_t source, std::span<const std::uint32_t> corners,
+                                      std::span<const std::uint32_t> order, std::uint32_t fan, Framebuffer& fb,
+                                      Sink& sink) {
+    PolygonTrace info;
+    info.polygon = polygon_counter_++;
+    info.source_polygon = source;
+
+    // Gather the corners and their clip codes (computed once per position, see prepare()).
+    corner_vertex_.clear();
+    for (std::uint32_t c : order) corner_vertex_.push_back(corners[c]);
+    auto corner = [this](std::size_t i) {
+        const VertexData& d = vertices_[corner_vertex_[i]];
+        return std::pair<const VertexData&, const PositionData&>(d, positions_[d.position]);
+    };
+    assembler_.gather(corner_vertex_.size(), corner);
+
+    // The fast path: a polygon with no pixel row in this thread's band (between two rows'
+    // centres, or another thread's rows) draws nothing here; nothing else is computed for it.
+    // (Not for a recording, nor for its counting pass: every polygon is recorded.)
+    if constexpr (!Sink::enabled && Sink::draws) {
+        if (assembler_.inside() && assembler_.w_positive && !touches_band()) return;
     }
 
-    // The deck's scanline loop over one convex polygon (vertices window_[idx[i]] in order).
-    template <class Sink>
-    void scan_convex(std::uint32_t polygon, std::span<const std::uint16_t> idx, bool ccw, const glm::vec4& flat_I,
-                     Framebuffer& fb, Sink& sink) {
-        const Viewport& vp = scene_.viewport;
-        const std::size_t n = idx.size();
-        std::int64_t y_min = window_[idx[0]].y_fixed, y_max = y_min;
-        for (std::uint16_t i : idx) {
-            y_min = std::min(y_min, window_[i].y_fixed);
-            y_max = std::max(y_max, window_[i].y_fixed);
+    // The flat evaluation, clipping, window coordinates, area and convexity.
+    assembler_.assemble(ctx_, scene_.viewport, scene_.shading.flat_vertex, order, corner_vertex_, corner, info);
+    const glm::vec4 flat_I = assembler_.flat_I;
+    const std::int64_t area2 = assembler_.area2;
+    sink.polygon(PolygonView{info, window_, corner_vertex_, fan});
+    if (info.culled || info.zero_area) return;
+
+    if (assembler_.convex) {
+        index_.resize(window_.size());
+        for (std::size_t i = 0; i < window_.size(); ++i) index_[i] = std::uint16_t(i);
+        scan_convex(info.polygon, index_, area2 > 0, flat_I, fb, sink);
+    } else {
+        // Not convex on screen (scanline fill of a non-planar or bent polygon): draw its fan.
+        for (std::size_t c = 1; c + 1 < window_.size(); ++c) {
+            const std::uint16_t tri[3] = {0, std::uint16_t(c), std::uint16_t(c + 1)};
+            const WindowVertex &a = window_[0], &b = window_[c], &d = window_[c + 1];
+            const std::int64_t t2 = (b.x_fixed - a.x_fixed) * (d.y_fixed - a.y_fixed) -
+                                    (d.x_fixed - a.x_fixed) * (b.y_fixed - a.y_fixed);
+            if (t2 != 0) scan_convex(info.polygon, tri, t2 > 0, flat_I, fb, sink);
         }
-        // Rows whose centre y + 0.5 lies in [y_min, y_max): the bottom is in, the top is out.
-        const std::int64_t half = kSubpixelOne / 2;
-        const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
-        const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
-        if (row_first >= row_end) return;  // no pixel centre row inside (a polygon thinner than a pixel)
+    }
+}
 
-        // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
-        const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
-        const bool want_N = Sink::enabled || ctx_.method == Method::phong;
-        detail::Uints flat_rgba{};  // flat: the polygon's colour as written, in every lane
-        if (ctx_.method == Method::flat) {
-            const Rgba8 c = detail::rgba8(flat_I);
-            flat_rgba += std::uint32_t(c.r) | std::uint32_t(c.g) << 8 | std::uint32_t(c.b) << 16 | std::uint32_t(c.a) << 24;
+// Whether the polygon of corner_vertex_ (all inside the view volume) covers a row of this band.
+bool detail::Rasterizer::touches_band() const {
+    std::int64_t y_min = positions_[vertices_[corner_vertex_[0]].position].y_fixed, y_max = y_min;
+    for (std::uint32_t v : corner_vertex_) {
+        y_min = std::min(y_min, positions_[vertices_[v].position].y_fixed);
+        y_max = std::max(y_max, positions_[vertices_[v].position].y_fixed);
+    }
+    const Viewport& vp = scene_.viewport;
+    const std::int64_t half = kSubpixelOne / 2;
+    const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
+    const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
+    return row_first < row_end && band_.next_owned(row_first) < row_end;
+}
+
+// --- Scan it: points 4 and 5, the span -------------------------------------------------------------
+
+// The deck's scanline loop over one convex polygon (vertices window_[idx[i]] in order).
+template <class Sink>
+void detail::Rasterizer::scan_convex(std::uint32_t polygon, std::span<const std::uint16_t> idx, bool ccw,
+                                     const glm::vec4& flat_I, Framebuffer& fb, Sink& sink) {
+    const Viewport& vp = scene_.viewport;
+    const std::size_t n = idx.size();
+    std::int64_t y_min = window_[idx[0]].y_fixed, y_max = y_min;
+    for (std::uint16_t i : idx) {
+        y_min = std::min(y_min, window_[i].y_fixed);
+        y_max = std::max(y_max, window_[i].y_fixed);
+    }
+    // Rows whose centre y + 0.5 lies in [y_min, y_max): the bottom is in, the top is out.
+    const std::int64_t half = kSubpixelOne / 2;
+    const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
+    const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
+    if (row_first >= row_end) return;  // no pixel centre row inside (a polygon thinner than a pixel)
+
+    // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
+    const bool want_I = Sink::enabled || ctx_.method == Method::gouraud || ctx_.method == Method::color;
+    const bool want_N = Sink::enabled || ctx_.method == Method::phong;
+    detail::Uints flat_rgba{};  // flat: the polygon's colour as written, in every lane
+    if (ctx_.method == Method::flat) {
+        const Rgba8 c = detail::rgba8(flat_I);
+        flat_rgba += std::uint32_t(c.r) | std::uint32_t(c.g) << 8 | std::uint32_t(c.b) << 16 | std::uint32_t(c.a) << 24;
+    }
+
+    // The polygon's edges that can be active (not horizontal), with their ends sorted once:
+    // top = larger y (the deck's 1 and 2 in I4 = w1 I1 + w2 I2). In a counter-clockwise
+    // polygon the edges going down are on the left (point 4).
+    edges_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint16_t a = idx[i], b = idx[(i + 1) % n];
+        if (window_[a].y_fixed == window_[b].y_fixed) continue;  // horizontal edges are never active
+        const bool down = window_[a].y_fixed > window_[b].y_fixed;
+        const std::uint16_t top = down ? a : b, bottom = down ? b : a;
+        edges_.push_back(ActiveEdge{window_[bottom].y_fixed, window_[top].y_fixed, top, bottom, down == ccw});
+    }
+    const ActiveEdge* left = nullptr;   // the edges of point 4 and point 5 on the current scanline,
+    const ActiveEdge* right = nullptr;  // kept from row to row while the scanline stays on them
+
+    for (std::int64_t row = row_first; row < row_end; ++row) {
+        if (sink.stopped()) return;
+        if (!band_.owns(row)) {  // another thread's rows (never with one thread)
+            row = band_.next_owned(row) - 1;
+            continue;
         }
-
-        // The polygon's edges that can be active (not horizontal), with their ends sorted once:
-        // top = larger y (the deck's 1 and 2 in I4 = w1 I1 + w2 I2). In a counter-clockwise
-        // polygon the edges going down are on the left (point 4).
-        edges_.clear();
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::uint16_t a = idx[i], b = idx[(i + 1) % n];
-            if (window_[a].y_fixed == window_[b].y_fixed) continue;  // horizontal edges are never active
-            const bool down = window_[a].y_fixed > window_[b].y_fixed;
-            const std::uint16_t top = down ? a : b, bottom = down ? b : a;
-            edges_.push_back(ActiveEdge{window_[bottom].y_fixed, window_[top].y_fixed, top, bottom, down == ccw});
+        const std::int64_t yc = row * kSubpixelOne + half;
+        // The two active edges: their snapped ends straddle the scanline (half-open in y).
+        if (!(left && left->covers(yc) && right && right->covers(yc))) {
+            left = right = nullptr;
+            for (const ActiveEdge& e : edges_)
+                if (e.covers(yc)) (e.left ? left : right) = &e;
         }
-        const ActiveEdge* left = nullptr;   // the edges of point 4 and point 5 on the current scanline,
-        const ActiveEdge* right = nullptr;  // kept from row to row while the scanline stays on them
+        if (!left || !right) continue;  // unreachable for a convex polygon; never divide by zero
+        const std::uint16_t lt = left->top, lb = left->bottom, rt = right->top, rb = right->bottom;
 
-        for (std::int64_t row = row_first; row < row_end; ++row) {
-            if (sink.stopped()) return;
-            if (!band_.owns(row)) {  // another thread's rows (never with one thread)
-                row = band_.next_owned(row) - 1;
-                continue;
-            }
-            const std::int64_t yc = row * kSubpixelOne + half;
-            // The two active edges: their snapped ends straddle the scanline (half-open in y).
-            if (!(left && left->covers(yc) && right && right->covers(yc))) {
-                left = right = nullptr;
-                for (const ActiveEdge& e : edges_)
-                    if (e.covers(yc)) (e.left ? left : right) = &e;
-            }
-            if (!left || !right) continue;  // unreachable for a convex polygon; never divide by zero
-            const std::uint16_t lt = left->top, lb = left->bottom, rt = right->top, rb = right->bottom;
+        ScanlineTrace s;
+        s.polygon = polygon;
+        s.y = int(row);
+        // Points 4 and 5: interpolate along each active edge to the scanline.
+        const double y_centre = double(row) + 0.5;
+        s.p4 = edge_point(window_, lt, lb, y_centre, ctx_.interpolation, want_I, want_N);
+        s.p5 = edge_point(window_, rt, rb, y_centre, ctx_.interpolation, want_I, want_N);
+        // The covered pixels, from the exact snapped edges, cut to the viewport.
+        const std::int64_t x_begin = first_column_at_or_right(window_[lt], window_[lb], yc);
+        const std::int64_t x_end = first_column_at_or_right(window_[rt], window_[rb], yc);
+        s.x_begin = int(std::clamp<std::int64_t>(x_begin, vp.x, vp.x + vp.width));
+        s.x_end = int(std::clamp<std::int64_t>(x_end, vp.x, vp.x + vp.width));
+        if (s.x_end < s.x_begin) s.x_end = s.x_begin;
+        sink.scanline(s);
+        if constexpr (!Sink::draws) continue;
 
-            ScanlineTrace s;
-            s.polygon = polygon;
-            s.y = int(row);
-            // Points 4 and 5: interpolate along each active edge to the scanline.
-            const double y_centre = double(row) + 0.5;
-            s.p4 = edge_point(window_, lt, lb, y_centre, ctx_.interpolation, want_I, want_N);
-            s.p5 = edge_point(window_, rt, rb, y_centre, ctx_.interpolation, want_I, want_N);
-            // The covered pixels, from the exact snapped edges, cut to the viewport.
-            const std::int64_t x_begin = first_column_at_or_right(window_[lt], window_[lb], yc);
-            const std::int64_t x_end = first_column_at_or_right(window_[rt], window_[rb], yc);
-            s.x_begin = int(std::clamp<std::int64_t>(x_begin, vp.x, vp.x + vp.width));
-            s.x_end = int(std::clamp<std::int64_t>(x_end, vp.x, vp.x + vp.width));
-            if (s.x_end < s.x_begin) s.x_end = s.x_begin;
-            sink.scanline(s);
-            if constexpr (!Sink::draws) continue;
-
-            // Along the scanline: each pixel p between points 4 and 5.
-            Rgba8* const color_row = fb.color.data() + fb.index(0, s.y);
-            std::uint32_t* const depth_row = fb.depth.data() + fb.index(0, s.y);
+        // Along the scanline: each pixel p between points 4 and 5.
+        Rgba8* const color_row = fb.color.data() + fb.index(0, s.y);
+        std::uint32_t* const depth_row = fb.depth.data() + fb.index(0, s.y);
 #if SHADESTEP_SPAN_AVX2
-            if (avx2_) {
-                span_avx2(s, flat_rgba, fb.width, color_row, depth_row, sink);
-                continue;
-            }
-#endif
-            span(s, flat_rgba, fb.width, color_row, depth_row, sink);
+        if (avx2_) {
+            span_avx2(s, flat_rgba, fb.width, color_row, depth_row, sink);
+            continue;
         }
+#endif
+        span(s, flat_rgba, fb.width, color_row, depth_row, sink);
     }
+}
 
-    // Along one scanline: the same steps as shade_pixel, a block of kLanes pixels at a time
-    // (raster_steps.hpp), with the depth test first. The fast path does not shade a block none of
-    // whose fragments passes it (they would not be written); a recording shades every fragment
-    // and hands each to the sink in order: its x, whether it passed, its 8-bit colour (what
-    // explain_pixel re-derives from the scanline). A block reads and writes back its kLanes
-    // pixels of the row whole, a lane that is not drawn (past the span, or behind) keeping what
-    // was there; the last block of a row that would reach past the framebuffer's width goes pixel
-    // by pixel.
-    template <class Sink>
-    void span(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width, Rgba8* color_row,
-              std::uint32_t* depth_row, Sink& sink) {
-        span_steps(s, flat_rgba, width, color_row, depth_row, sink);
-    }
+// Along one scanline: span_lanes.hpp, compiled once more for AVX2 where the CPU has it.
+template <class Sink>
+void detail::Rasterizer::span(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width, Rgba8* color_row,
+                      std::uint32_t* depth_row, Sink& sink) {
+    detail::span_lanes(ctx_, scene_.depth_test, s, flat_rgba, width, color_row, depth_row, sink);
+}
 #if SHADESTEP_SPAN_AVX2
-    template <class Sink>
-    [[gnu::target("avx2")]] void span_avx2(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width,
-                                           Rgba8* color_row, std::uint32_t* depth_row, Sink& sink) {
-        span_steps(s, flat_rgba, width, color_row, depth_row, sink);
-    }
+template <class Sink>
+void detail::Rasterizer::span_avx2(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width, Rgba8* color_row,
+                           std::uint32_t* depth_row, Sink& sink) {
+    detail::span_lanes(ctx_, scene_.depth_test, s, flat_rgba, width, color_row, depth_row, sink);
+}
 #endif
-    template <class Sink>
-    [[gnu::always_inline]] void span_steps(const ScanlineTrace& s, const detail::Uints& flat_rgba, int width,
-                                           Rgba8* color_row, std::uint32_t* depth_row, Sink& sink) {
-        using detail::Ints;
-        using detail::Uints;
-        constexpr int kBlock = detail::kLanes;
-        const bool depth_test = scene_.depth_test;
-        const Ints lanes = detail::lane_index();
-        detail::SpanBlock b;
-        auto record = [&](int x0, const Ints& drawn, const Uints& rgba) {
-            if constexpr (Sink::enabled) {
-                for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
-                    Rgba8 c;
-                    const std::uint32_t packed = rgba[l];
-                    std::memcpy(static_cast<void*>(&c), &packed, sizeof c);
-                    sink.pixel(x0 + l, drawn[l] != 0, c);
-                }
-            }
-        };
-        for (int x0 = s.x_begin; x0 < s.x_end; x0 += kBlock) {
-            detail::block_weights(s, x0, b);
-            Ints drawn = lanes < s.x_end - x0;  // in the span
-            if (x0 + kBlock > width) {  // the row's last pixels: one at a time
-                for (int l = 0; l < kBlock && x0 + l < s.x_end; ++l) {
-                    const std::uint32_t depth = std::uint32_t(b.depth[l]);
-                    const bool pass = !depth_test || depth < depth_row[x0 + l];  // GL_LESS
-                    if (pass && depth_test) depth_row[x0 + l] = depth;
-                    if (!pass) drawn[l] = 0;
-                }
-                if (!Sink::enabled && !detail::any_lane(drawn)) continue;
-                Uints rgba = flat_rgba;
-                if (ctx_.method != Method::flat) {
-                    detail::shade_block(ctx_, s, b);
-                    detail::pack_rgba8(b, rgba);
-                }
-                for (int l = 0; l < kBlock; ++l)
-                    if (drawn[l]) {
-                        const std::uint32_t packed = rgba[l];
-                        std::memcpy(static_cast<void*>(color_row + x0 + l), &packed, sizeof(Rgba8));
-                    }
-                record(x0, drawn, rgba);
-                continue;
-            }
-            if (depth_test) {
-                Ints stored;  // 24-bit values: the signed comparison is the unsigned one
-                std::memcpy(&stored, depth_row + x0, sizeof stored);
-                drawn &= b.depth < stored;  // GL_LESS
-                const Ints depth = drawn ? b.depth : stored;
-                std::memcpy(depth_row + x0, &depth, sizeof depth);
-            }
-            if (!Sink::enabled && !detail::any_lane(drawn)) continue;
-            Uints rgba = flat_rgba;
-            if (ctx_.method != Method::flat) {
-                detail::shade_block(ctx_, s, b);
-                detail::pack_rgba8(b, rgba);
-            }
-            Uints stored;
-            std::memcpy(&stored, static_cast<const void*>(color_row + x0), sizeof stored);
-            const Uints written = drawn ? rgba : stored;
-            std::memcpy(static_cast<void*>(color_row + x0), &written, sizeof written);
-            record(x0, drawn, rgba);
-        }
-    }
 
-    // Whether the polygon of corner_vertex_ (all inside the view volume) covers a row of this band.
-    bool touches_band() const {
-        std::int64_t y_min = positions_[vertices_[corner_vertex_[0]].position].y_fixed, y_max = y_min;
-        for (std::uint32_t v : corner_vertex_) {
-            y_min = std::min(y_min, positions_[vertices_[v].position].y_fixed);
-            y_max = std::max(y_max, positions_[vertices_[v].position].y_fixed);
-        }
-        const Viewport& vp = scene_.viewport;
-        const std::int64_t half = kSubpixelOne / 2;
-        const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
-        const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
-        return row_first < row_end && band_.next_owned(row_first) < row_end;
-    }
+// The rasterizer for each sink (sinks.hpp); sliced_render.cpp and sinks.cpp run it too.
+template bool detail::Rasterizer::run_range(Framebuffer&, NullSink&, RenderControl*, std::size_t, std::size_t);
+template bool detail::Rasterizer::run_range(Framebuffer&, CountingSink&, RenderControl*, std::size_t, std::size_t);
+template bool detail::Rasterizer::run_range(Framebuffer&, Recorder&, RenderControl*, std::size_t, std::size_t);
+template bool detail::Rasterizer::run_range(Framebuffer&, detail::LoggingSink&, RenderControl*, std::size_t, std::size_t);
 
-    const Scene& scene_;
-    const ShadeContext& ctx_;
-    const std::vector<PositionData>& positions_;
-    const std::vector<VertexData>& vertices_;
-    Band band_;
-#if SHADESTEP_SPAN_AVX2
-    bool avx2_ = false;  // the span loop's AVX2 build can run here
-#endif
-    std::uint32_t polygon_counter_ = 0;
-    // Buffers reused across polygons: no allocation per polygon once warmed up.
-    detail::PolygonAssembler assembler_;
-    std::vector<WindowVertex>& window_ = assembler_.window;
-    std::vector<std::uint16_t> index_;
-    std::vector<ActiveEdge> edges_;
-    std::vector<std::uint32_t> corner_order_;
-    std::vector<std::uint32_t> corner_vertex_;
-};
+// --- The public API ------------------------------------------------------------------------------
 
+namespace {
 // "1024 MiB", "0.29 MiB": a cap under 1 MiB is not printed as 0.
 std::string mib(std::size_t bytes) {
     const double m = double(bytes) / double(1u << 20);
@@ -641,20 +372,19 @@ std::string mib(std::size_t bytes) {
     std::snprintf(buf, sizeof buf, m >= 10.0 ? "%.0f MiB" : "%.2f MiB", m);
     return buf;
 }
+}  // namespace
 
-InputError over_cap(const Scene& scene, const TraceFilter& filter) {
+InputError detail::over_cap(const Scene& scene, const TraceFilter& filter) {
     return InputError{scene.name, "",
                       "the recording would need more than its cap of " + mib(filter.max_bytes) +
                           " (raise the cap, or trace one polygon, scanline or pixel)"};
 }
 
-Framebuffer make_framebuffer(const Scene& scene) {
+Framebuffer detail::make_framebuffer(const Scene& scene) {
     const Viewport& vp = scene.viewport;
     assert(vp.width > 0 && vp.height > 0 && vp.x >= 0 && vp.y >= 0 && "viewport validated by the scene loader");
     return Framebuffer(vp.x + vp.width, vp.y + vp.height, to_rgba8(scene.clear_color));
 }
-
-}  // namespace
 
 Framebuffer render(const Scene& scene, RenderControl* control) { return render(scene, RenderOptions{}, control); }
 
@@ -719,10 +449,7 @@ void render_into(Framebuffer& fb, const Scene& scene, const RenderOptions& optio
     draw(fb, reuse, scene, options, control);
 }
 
-namespace {
-// render_traced_into's start: `out`'s image cleared (its memory kept when it has the size) and
-// its recording emptied, with the scene's state written in.
-void begin_recording(Traced& out, const Scene& scene) {
+void detail::begin_recording(Traced& out, const Scene& scene) {
     const Viewport& vp = scene.viewport;
     Framebuffer& fb = out.image;
     const int width = vp.x + vp.width, height = vp.y + vp.height;
@@ -746,7 +473,6 @@ void begin_recording(Traced& out, const Scene& scene) {
     rec.normalize = scene.normalize;
     rec.clear();  // emptied, the memory kept
 }
-}  // namespace
 
 std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter,
                                              RenderControl* control) {
@@ -765,7 +491,7 @@ std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, co
         count.emplace(scene.mesh);
         Rasterizer counter(scene, prepared, Band{scene.viewport.y, 1, 0});
         if (!counter.run(fb, *count, control)) return fail(InputError{scene.name, "", "cancelled"});
-        if (count->bytes() > filter.max_bytes) return fail(over_cap(scene, filter));
+        if (count->bytes() > filter.max_bytes) return fail(detail::over_cap(scene, filter));
         rec.polygon_records().reserve(count->polygons);
         rec.corner_records().reserve(count->corners);
         rec.vertex_records().reserve(count->vertices);
@@ -776,147 +502,8 @@ std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, co
     Rasterizer rasterizer(scene, prepared, Band{scene.viewport.y, 1, 0});
     Recorder recorder(rec, filter, scene.mesh, count ? &*count : nullptr);
     if (!rasterizer.run(fb, recorder, control)) return fail(InputError{scene.name, "", "cancelled"});
-    if (recorder.stopped()) return fail(over_cap(scene, filter));
+    if (recorder.stopped()) return fail(detail::over_cap(scene, filter));
     return std::nullopt;
-}
-
-namespace {
-// What detail::sink_log keeps: every struct the rasterizer hands its sink, whole.
-struct LoggingSink {
-    static constexpr bool enabled = true;  // as a Recorder: every attribute at points 4 and 5
-    static constexpr bool draws = true;
-    detail::SinkLog& log;
-    void polygon(const PolygonView& view) {
-        log.polygons.push_back({view.info, std::vector<WindowVertex>(view.vertices.begin(), view.vertices.end())});
-    }
-    void scanline(const ScanlineTrace& s) {
-        log.scanlines.push_back(s);
-        log.scanlines.back().polygon = std::uint32_t(log.polygons.size() - 1);
-        log.scanline_first_pixel.push_back(std::uint32_t(log.pixels.size()));
-    }
-    void pixel(int x, bool depth_passed, Rgba8 rgba) { log.pixels.push_back({x, depth_passed, rgba}); }
-    bool stopped() const { return false; }
-};
-}  // namespace
-
-detail::SinkLog detail::sink_log(const Scene& scene) {
-    SinkLog log;
-    Framebuffer fb = make_framebuffer(scene);
-    const Prepared prepared = prepare(scene, 1);
-    Rasterizer rasterizer(scene, prepared, Band{scene.viewport.y, 1, 0});
-    LoggingSink sink{log};
-    rasterizer.run(fb, sink, nullptr);
-    return log;
-}
-
-// --- Rendering in slices ---------------------------------------------------------------------
-
-struct SlicedRender::State {
-    enum class Pass { count, record, image, done };
-    const Scene& scene;
-    Framebuffer& fb;
-    TraceFilter filter;
-    Prepared prepared;
-    Pass pass;
-    std::size_t next = 0;  // the next source polygon of the current pass
-    std::optional<CountingSink> count;
-    std::optional<Rasterizer> rasterizer;
-    std::optional<Recorder> recorder;
-    Recording* rec = nullptr;
-    std::optional<InputError> error;
-    NullSink null_sink;
-
-    State(const Scene& s, Framebuffer& target, const TraceFilter& f, Pass first)
-        : scene(s), fb(target), filter(f), prepared(prepare(s, 1)), pass(first) {}
-    void fail(InputError e) {
-        if (rec) rec->clear();
-        error = std::move(e);
-        pass = Pass::done;
-    }
-    // The recording pass (after the count, when there is one): as render_traced_into.
-    void start_recording() {
-        if (count) {
-            if (count->bytes() > filter.max_bytes) return fail(over_cap(scene, filter));
-            rec->polygon_records().reserve(count->polygons);
-            rec->corner_records().reserve(count->corners);
-            rec->vertex_records().reserve(count->vertices);
-            rec->position_records().reserve(count->positions);
-            rec->scanline_records().reserve(count->scanlines);
-            rec->pixels.reserve(count->pixels);
-        }
-        rasterizer.emplace(scene, prepared, Band{scene.viewport.y, 1, 0});
-        recorder.emplace(*rec, filter, scene.mesh, count ? &*count : nullptr);
-        pass = Pass::record;
-        next = 0;
-    }
-};
-
-SlicedRender::SlicedRender(Framebuffer& target, const Scene& scene) {
-    const Viewport& vp = scene.viewport;
-    const int width = vp.x + vp.width, height = vp.y + vp.height;
-    const bool reuse = target.width == width && target.height == height &&
-                       target.color.size() == std::size_t(width) * std::size_t(height) &&
-                       target.depth.size() == target.color.size();
-    if (reuse) {
-        std::fill(target.color.begin(), target.color.end(), to_rgba8(scene.clear_color));
-        std::fill(target.depth.begin(), target.depth.end(), kDepthClear);
-    } else {
-        target = make_framebuffer(scene);
-    }
-    state_ = std::make_unique<State>(scene, target, TraceFilter{}, State::Pass::image);
-    state_->rasterizer.emplace(scene, state_->prepared, Band{scene.viewport.y, 1, 0});
-}
-
-SlicedRender::SlicedRender(Traced& target, const Scene& scene, const TraceFilter& filter) {
-    begin_recording(target, scene);
-    const bool everything = !filter.polygon && !filter.row && !filter.column;
-    state_ = std::make_unique<State>(scene, target.image, filter, State::Pass::count);
-    state_->rec = &target.recording;
-    if (everything) {
-        state_->count.emplace(scene.mesh);
-        state_->rasterizer.emplace(scene, state_->prepared, Band{scene.viewport.y, 1, 0});
-    } else {
-        state_->start_recording();
-    }
-}
-
-SlicedRender::~SlicedRender() = default;
-SlicedRender::SlicedRender(SlicedRender&&) noexcept = default;
-SlicedRender& SlicedRender::operator=(SlicedRender&&) noexcept = default;
-
-bool SlicedRender::advance(std::size_t polygons) {
-    State& st = *state_;
-    const std::size_t total = st.scene.mesh.polygons.size();
-    while (polygons > 0 && st.pass != State::Pass::done) {
-        const std::size_t end = std::min(total, st.next + std::min(polygons, total - st.next));
-        polygons -= end - st.next;
-        switch (st.pass) {
-            case State::Pass::count: st.rasterizer->run_range(st.fb, *st.count, nullptr, st.next, end); break;
-            case State::Pass::record: st.rasterizer->run_range(st.fb, *st.recorder, nullptr, st.next, end); break;
-            case State::Pass::image: st.rasterizer->run_range(st.fb, st.null_sink, nullptr, st.next, end); break;
-            case State::Pass::done: break;
-        }
-        st.next = end;
-        if (st.pass == State::Pass::record && st.recorder->stopped()) {
-            st.fail(over_cap(st.scene, st.filter));
-        } else if (st.next >= total) {
-            if (st.pass == State::Pass::count) st.start_recording();
-            else st.pass = State::Pass::done;
-        }
-    }
-    return done();
-}
-
-bool SlicedRender::done() const { return state_->pass == State::Pass::done; }
-const std::optional<InputError>& SlicedRender::error() const { return state_->error; }
-
-float SlicedRender::progress() const {
-    const State& st = *state_;
-    if (st.pass == State::Pass::done) return 1.0f;
-    const double total = double(std::max<std::size_t>(1, st.scene.mesh.polygons.size()));
-    const double within = double(st.next) / total;
-    if (st.count) return float(st.pass == State::Pass::count ? within / 2 : 0.5 + within / 2);  // two passes
-    return float(within);
 }
 
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {

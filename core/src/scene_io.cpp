@@ -137,8 +137,17 @@ bool finite(const glm::vec4& v) {
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(const glm::mat4& m) { return finite(m[0]) && finite(m[1]) && finite(m[2]) && finite(m[3]); }
 
+// Appended piece by piece: gcc 12 at -O3 reports a false -Wrestrict inside the inlined
+// `const char* + std::string&&` of one long expression (under -Werror it stops a Release build).
 std::string vec_text(const glm::vec3& v) {
-    return "(" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + ")";
+    std::string text = "(";
+    text += number_text(v.x);
+    text += ", ";
+    text += number_text(v.y);
+    text += ", ";
+    text += number_text(v.z);
+    text += ")";
+    return text;
 }
 
 // --- Sections ------------------------------------------------------------------------------------

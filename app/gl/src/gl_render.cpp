@@ -220,8 +220,8 @@ struct ShaderTexts {
     std::string_view vertex, fragment;  // file texts; readShader() is applied to them
 };
 
-Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, GlMethod method, const ShaderTexts* custom,
-                                std::vector<FeedbackPolygon>* feedback = nullptr) {
+// The context fits the scene's window and OpenGL can draw it; returns GL_MAX_LIGHTS.
+Result<GLint> check_context(HeadlessContext& context, const Scene& scene, GlMethod method) {
     const Viewport& vp = scene.viewport;
     if (context.width() != vp.x + vp.width || context.height() != vp.y + vp.height)
         return gl_error("the context is " + std::to_string(context.width()) + "x" + std::to_string(context.height()) +
@@ -235,9 +235,11 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
                         std::to_string(max_lights));
     if (method == GlMethod::gl_flat && scene.shading.flat_vertex == FlatVertex::centroid)
         return gl_error("gl-flat: flat shading at the centroid has no OpenGL counterpart");
-    take_gl_error();  // start clean
+    return max_lights;
+}
 
-    // State that is OpenGL's default but might have been changed by an earlier draw in this context.
+// State that is OpenGL's default but might have been changed by an earlier draw in this context.
+void reset_state() {
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
@@ -254,12 +256,13 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
     glUseProgram(0);
+}
 
-    // glViewport / glDepthRange
+// init(): glViewport / glDepthRange, gl.glClearColor(...); gl.glEnable(GL.GL_DEPTH_TEST)
+void init_window(const Scene& scene) {
+    const Viewport& vp = scene.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glDepthRange(double(vp.depth_near), double(vp.depth_far));
-
-    // gl.glClearColor(...); gl.glEnable(GL.GL_DEPTH_TEST)
     const glm::vec4& cc = scene.clear_color;
     glClearColor(cc.r, cc.g, cc.b, cc.a);
     glClearDepth(1.0);
@@ -269,9 +272,10 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
     } else {
         glDisable(GL_DEPTH_TEST);
     }
+}
 
-    // gl.glMatrixMode(GL.GL_PROJECTION); gl.glLoadIdentity(); gl.glOrtho(...) or gluPerspective(...)
-    const Camera& cam = scene.camera;
+// gl.glMatrixMode(GL.GL_PROJECTION); gl.glLoadIdentity(); gl.glOrtho(...) or gluPerspective(...)
+void load_projection(const Camera& cam, const Viewport& vp) {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     if (cam.perspective) {
@@ -282,11 +286,14 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
         glOrtho(double(cam.left), double(cam.right), double(cam.bottom), double(cam.top), double(cam.near_val),
                 double(cam.far_val));
     }
+}
 
-    // lighting(): as the deck's init() calls it, after gluLookAt: a position or spot direction the
-    // scene gave in world space is issued under the camera's modelview and OpenGL transforms it
-    // itself; values given in eye space (or left at GL's initial eye-space values) go in under an
-    // identity modelview. (GL multiplies GL_POSITION by the modelview, GL_SPOT_DIRECTION by its 3x3.)
+// lighting(): as the deck's init() calls it, after gluLookAt: a position or spot direction the
+// scene gave in world space is issued under the camera's modelview and OpenGL transforms it
+// itself; values given in eye space (or left at GL's initial eye-space values) go in under an
+// identity modelview. (GL multiplies GL_POSITION by the modelview, GL_SPOT_DIRECTION by its 3x3.)
+Result<bool> set_lights(const Scene& scene, GLint max_lights) {
+    const Camera& cam = scene.camera;
     glMatrixMode(GL_MODELVIEW);
     for (GLint i = 0; i < max_lights; ++i) {
         const GLenum id = GLenum(GL_LIGHT0 + i);
@@ -328,9 +335,13 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
     if (std::string e = take_gl_error(); !e.empty())
         return gl_error("setting the lights: " + e + " (spot cutoff must be in [0,90] or 180, exponent in [0,128], "
                         "attenuation >= 0)");
+    return true;
+}
 
-    // gl.glMaterialfv(GL.GL_FRONT, ...): FRONT_AND_BACK, as no two-sided lighting is used the
-    // back material is never read and the result equals GL_FRONT.
+// gl.glMaterialfv(GL.GL_FRONT, ...): FRONT_AND_BACK, as no two-sided lighting is used the
+// back material is never read and the result equals GL_FRONT.
+// Then gl.glShadeModel(GL.GL_FLAT / GL.GL_SMOOTH); gl.glEnable(GL.GL_NORMALIZE).
+Result<bool> set_material_and_shade_model(const Scene& scene, GlMethod method) {
     const Material& m = scene.material;
     set_material(GL_AMBIENT, m.ambient);
     set_material(GL_DIFFUSE, m.diffuse);
@@ -338,16 +349,16 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
     set_material(GL_EMISSION, m.emission);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
     if (std::string e = take_gl_error(); !e.empty()) return gl_error("setting the material: " + e + " (shininess must be in [0,128])");
-
-    // gl.glShadeModel(GL.GL_FLAT / GL.GL_SMOOTH); gl.glEnable(GL.GL_NORMALIZE)
     glShadeModel(method == GlMethod::gl_flat ? GL_FLAT : GL_SMOOTH);
     glProvokingVertex(scene.shading.flat_vertex == FlatVertex::first ? GL_FIRST_VERTEX_CONVENTION
                                                                       : GL_LAST_VERTEX_CONVENTION);
     if (scene.normalize) glEnable(GL_NORMALIZE);
     else glDisable(GL_NORMALIZE);
+    return true;
+}
 
-    // shader(drawable): the GLSL methods.
-    Program program;
+// shader(drawable): the GLSL methods (or the caller's own shaders).
+Result<bool> use_method_shaders(Program& program, GlMethod method, const ShaderTexts* custom) {
     if (custom != nullptr) {
         if (auto used = use_deck_shaders(program, "custom vertex shader", "custom fragment shader", custom->vertex,
                                          custom->fragment);
@@ -363,22 +374,13 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
         if (auto used = use_deck_shaders(program, vs, fs, embedded_shader(vs), embedded_shader(fs)); !used)
             return used.error();
     }
+    return true;
+}
 
-    // gluLookAt(eye, center, up) on the modelview.
-    load_camera_modelview(cam);
-
-    // display(): glClear, then the polygons as GL_TRIANGLES, polygons of more than 3 corners as
-    // fans (c0, ck, ck+1) - shadestep::triangulate_fan's order, so each triangle's LAST corner is
-    // its provoking vertex - with glNormal3f before every glVertex3f.
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    const Mesh& mesh = scene.mesh;
-    std::vector<GLfloat> feedback_buffer;
-    if (feedback != nullptr) {
-        // GL_3D: x_w, y_w, z_w per vertex, after clipping (one GL_POLYGON_TOKEN per triangle).
-        feedback_buffer.resize(mesh.triangle_count() * 64 + 1024);
-        glFeedbackBuffer(GLsizei(feedback_buffer.size()), GL_3D, feedback_buffer.data());
-        glRenderMode(GL_FEEDBACK);
-    }
+// display()'s polygons: as GL_TRIANGLES, polygons of more than 3 corners as fans (c0, ck, ck+1) -
+// shadestep::triangulate_fan's order, so each triangle's LAST corner is its provoking vertex -
+// with glNormal3f before every glVertex3f; the wireframe as line loops.
+void draw_mesh(const Mesh& mesh, GlMethod method) {
     auto emit = [&](std::uint32_t vertex_index) {
         const Vertex& v = mesh.vertices[vertex_index];
         const glm::vec3& p = mesh.positions[v.position];
@@ -406,21 +408,54 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
         }
         glEnd();
     }
+}
 
+// The polygons after clipping, in window coordinates, from GL_3D feedback.
+Result<bool> read_feedback(const std::vector<GLfloat>& feedback_buffer, std::vector<FeedbackPolygon>* feedback) {
+    const GLint used = glRenderMode(GL_RENDER);
+    if (used < 0) return gl_error("the feedback buffer overflowed");
+    feedback->clear();
+    for (GLint i = 0; i < used;) {
+        const auto token = GLint(feedback_buffer[std::size_t(i++)]);
+        if (token != GL_POLYGON_TOKEN) return gl_error("unexpected feedback token " + std::to_string(token));
+        const auto n = GLint(feedback_buffer[std::size_t(i++)]);
+        FeedbackPolygon poly;
+        for (GLint k = 0; k < n; ++k, i += 3)
+            poly.window.push_back({feedback_buffer[std::size_t(i)], feedback_buffer[std::size_t(i + 1)],
+                                   feedback_buffer[std::size_t(i + 2)]});
+        feedback->push_back(std::move(poly));
+    }
+    return true;
+}
+
+Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, GlMethod method, const ShaderTexts* custom,
+                                std::vector<FeedbackPolygon>* feedback = nullptr) {
+    Result<GLint> max_lights = check_context(context, scene, method);
+    if (!max_lights) return max_lights.error();
+    take_gl_error();  // start clean
+    reset_state();
+    init_window(scene);
+    load_projection(scene.camera, scene.viewport);
+    if (auto lit = set_lights(scene, *max_lights); !lit) return lit.error();
+    if (auto set = set_material_and_shade_model(scene, method); !set) return set.error();
+    Program program;
+    if (auto used = use_method_shaders(program, method, custom); !used) return used.error();
+
+    // gluLookAt(eye, center, up) on the modelview.
+    load_camera_modelview(scene.camera);
+
+    // display(): glClear, then the polygons.
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    std::vector<GLfloat> feedback_buffer;
     if (feedback != nullptr) {
-        const GLint used = glRenderMode(GL_RENDER);
-        if (used < 0) return gl_error("the feedback buffer overflowed");
-        feedback->clear();
-        for (GLint i = 0; i < used;) {
-            const auto token = GLint(feedback_buffer[std::size_t(i++)]);
-            if (token != GL_POLYGON_TOKEN) return gl_error("unexpected feedback token " + std::to_string(token));
-            const auto n = GLint(feedback_buffer[std::size_t(i++)]);
-            FeedbackPolygon poly;
-            for (GLint k = 0; k < n; ++k, i += 3)
-                poly.window.push_back({feedback_buffer[std::size_t(i)], feedback_buffer[std::size_t(i + 1)],
-                                       feedback_buffer[std::size_t(i + 2)]});
-            feedback->push_back(std::move(poly));
-        }
+        // GL_3D: x_w, y_w, z_w per vertex, after clipping (one GL_POLYGON_TOKEN per triangle).
+        feedback_buffer.resize(scene.mesh.triangle_count() * 64 + 1024);
+        glFeedbackBuffer(GLsizei(feedback_buffer.size()), GL_3D, feedback_buffer.data());
+        glRenderMode(GL_FEEDBACK);
+    }
+    draw_mesh(scene.mesh, method);
+    if (feedback != nullptr) {
+        if (auto read = read_feedback(feedback_buffer, feedback); !read) return read.error();
     }
 
     // gl.glFlush() -> glFinish + glReadPixels.

@@ -199,6 +199,23 @@ Result<double> placeholder_value(const Lesson& lesson, std::size_t step, const F
 // The recording filter for a focus (step_filter uses the step's own).
 TraceFilter focus_filter(const Focus& focus);
 
+// A focus found in a recording, its values re-derived from the recording once: the polygon (the
+// recording's index of it and its window vertices), its scanline and its pixel, as deep as the
+// focus goes (a scanline focus has no pixel). At a pixel it is the visible fragment: the last one
+// that passed the depth test, else the last one. The placeholders, the figures and the panels
+// read the same focus from this.
+struct FocusTrace {
+    std::optional<PolygonTrace> polygon;
+    std::uint32_t polygon_index = 0;
+    std::vector<WindowVertex> vertices;  // the polygon's
+    std::optional<ScanlineTrace> scanline;
+    std::optional<PixelTrace> pixel;
+};
+// The focus in `recording` (a full recording, or one filtered for it by focus_filter); an error
+// (file and place empty: the caller names them) when the recording does not hold it, e.g. "no
+// polygon covers pixel (3, 4)". No focus, or a profile line, finds an empty FocusTrace.
+Result<FocusTrace> locate_focus(const Focus& focus, const Recording& recording);
+
 // Check the step's claims against its render; one InputError per claim that does not hold.
 std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, const Scene& scene, const Framebuffer& image);
 

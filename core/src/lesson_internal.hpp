@@ -1,0 +1,83 @@
+// What the lesson engine's files share (lesson_read.cpp, lesson_placeholders.cpp,
+// lesson_claims.cpp, lesson_text.cpp): a placeholder, parsed; whether a step can provide it; its
+// value; and the check that every number a text writes is a placeholder or a claim.
+// Internal header: not part of the public API.
+#pragma once
+
+#include "shadestep/lesson.hpp"
+
+#include "strict_json.hpp"
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadestep::lesson_detail {
+
+// --- Placeholders ---------------------------------------------------------------------------------
+//
+//   {NAME}  {NAME.COMPONENT}  {NAME@SITE}  {NAME:.Nf}  (and combinations, in that order)
+//   "{{" and "}}" are literal braces.
+
+enum class Level { scene, polygon, scanline, pixel, lighting };
+enum class Type { real, integer, vec3, color, rgba8 };
+enum class Only { any, not_phong, phong };
+
+struct QuantityInfo {
+    const char* name;
+    Level level;
+    Type type;
+    Only only;
+};
+
+
+// The quantity a placeholder names (lesson_placeholders.cpp: the table), or nullptr.
+const QuantityInfo* find_quantity(std::string_view name);
+
+struct Placeholder {
+    const QuantityInfo* quantity = nullptr;
+    int component = -1;   // 0..3, -1: the whole value
+    std::string site;     // "", "p", "flat", "1", "2", "3"
+    int decimals = -1;    // -1: default
+};
+
+// A text as literal pieces and placeholders.
+struct Piece {
+    bool is_placeholder = false;
+    std::string literal;
+    std::string source;  // the placeholder as written
+    Placeholder placeholder;
+};
+
+// Parses a placeholder's body ("Ip.r@1:.3f" without the braces); returns an error reason or "".
+std::string parse_placeholder(const std::string& body, Placeholder* out);
+// Splits a text into literal pieces and placeholders; returns an error reason or "".
+std::string split_text(const std::string& text, std::vector<Piece>* pieces);
+// The site a lighting placeholder uses ("" when it has none and none applies).
+std::string effective_site(const Placeholder& p, const LessonStep& step);
+// Can this step provide this placeholder? Returns an error reason or "".
+std::string check_available(const Placeholder& p, const LessonStep& step);
+
+// A placeholder's value.
+struct Value {
+    Type type = Type::real;
+    std::array<double, 4> v{};
+};
+// The number as the lesson texts print it (format_number).
+std::string number(double d, int decimals, Language lang);
+// The value, or one of its components, as the text prints it.
+std::string format_value(const Value& value, int component, int decimals, Language lang);
+// The placeholder's value at the step's focus `at` (found by locate_focus); returns an error
+// reason or "" and sets *out.
+std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& scene, const Recording& rec,
+                    const FocusTrace& at, Value* out);
+
+// lesson_claims.cpp: every number written in `literal_text` (the text without its placeholders)
+// is covered by one of the claims; returns an error reason or "".
+std::string check_numbers(const std::string& literal_text, const std::vector<Claim>& claims);
+// Validates one text of a step: placeholders parse, exist for this step, numbers are covered;
+// fails at `where`.
+void check_text(const std::string& text, const strict_json::Node& where, const LessonStep& step);
+
+}  // namespace shadestep::lesson_detail

@@ -1,0 +1,101 @@
+// The lesson engine's texts: a step's text with its placeholders filled from a recording
+// (render_text, render_text_at), and one placeholder's number (placeholder_value).
+#include "shadestep/lesson.hpp"
+
+#include "lesson_internal.hpp"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace shadestep {
+
+namespace {
+
+using namespace lesson_detail;
+
+Result<std::string> fill_text(const std::string& file, const LessonStep& step, const std::string& text, Language lang,
+                              const Scene& scene, const Recording& recording, const std::string& where) {
+    const std::string place = step.place + where;
+    std::vector<Piece> pieces;
+    if (std::string reason = split_text(text, &pieces); !reason.empty()) return InputError{file, place, reason};
+    FocusTrace at;
+    bool located = false;
+    std::string out;
+    for (const Piece& piece : pieces) {
+        if (!piece.is_placeholder) {
+            out += piece.literal;
+            continue;
+        }
+        const Placeholder& p = piece.placeholder;
+        if (std::string reason = check_available(p, step); !reason.empty()) {
+            return InputError{file, place, "placeholder " + piece.source + ": " + reason};
+        }
+        if (!located && p.quantity->level != Level::scene) {
+            Result<FocusTrace> found = locate_focus(step.show, recording);
+            if (!found) return InputError{file, place, "placeholder " + piece.source + ": " + found.error().reason};
+            at = std::move(found).value();
+            located = true;
+        }
+        Value v;
+        if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
+            return InputError{file, place, "placeholder " + piece.source + ": " + reason};
+        }
+        out += format_value(v, p.component, p.decimals, lang);
+    }
+    return out;
+}
+
+LessonStep focused_copy(const LessonStep& step, const Focus& focus) {
+    LessonStep s;
+    s.method = step.method;
+    s.shading = step.shading;
+    s.scene = step.scene;
+    s.show = focus;
+    s.place = step.place;
+    return s;
+}
+
+
+}  // namespace
+
+
+Result<std::string> render_text(const Lesson& lesson, std::size_t step, const std::string& text, Language lang,
+                                const Scene& scene, const Recording& recording, const std::string& where) {
+    return fill_text(lesson.file, lesson.steps.at(step), text, lang, scene, recording, where);
+}
+
+Result<std::string> render_text_at(const Lesson& lesson, std::size_t step, const Focus& focus, const std::string& text,
+                                   Language lang, const Scene& scene, const Recording& recording, const std::string& where) {
+    return fill_text(lesson.file, focused_copy(lesson.steps.at(step), focus), text, lang, scene, recording, where);
+}
+
+Result<double> placeholder_value(const Lesson& lesson, std::size_t step_index, const Focus& focus, const std::string& expr,
+                                 const Scene& scene, const Recording& recording) {
+    const LessonStep step = focused_copy(lesson.steps.at(step_index), focus);
+    Placeholder p;
+    if (std::string reason = parse_placeholder(expr, &p); !reason.empty()) return InputError{lesson.file, step.place, reason};
+    if (std::string reason = check_available(p, step); !reason.empty()) return InputError{lesson.file, step.place, reason};
+    FocusTrace at;
+    if (p.quantity->level != Level::scene) {
+        Result<FocusTrace> found = locate_focus(step.show, recording);
+        if (!found) return InputError{lesson.file, step.place, found.error().reason};
+        at = std::move(found).value();
+    }
+    Value v;
+    if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
+        return InputError{lesson.file, step.place, reason};
+    }
+    const bool whole_vector = p.component < 0 && v.type != Type::real && v.type != Type::integer;
+    if (whole_vector) return InputError{lesson.file, step.place, "\"" + expr + "\" is not one number (name a component)"};
+    return v.v[std::size_t(std::max(p.component, 0))];
+}
+
+Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language lang, const StepRender& render) {
+    const LessonStep& s = lesson.steps.at(step);
+    return render_text(lesson, step, s.text.in(lang), lang, render.scene, render.traced.recording,
+                       lang == Language::pt ? "/text/pt" : "/text/en");
+}
+
+}  // namespace shadestep
