@@ -113,10 +113,17 @@ Decimal scientific(double d, int precision) {
 }
 
 // The decimal's text in %e form, for reading back.
+// Appended piece by piece: gcc 12 at -O3 reports a false -Wrestrict inside the inlined
+// `const char* + std::string&&` (under -Werror it stops a Release build).
 std::string scientific_text(const Decimal& dec) {
     std::string s(1, dec.digits[0]);
-    if (dec.digits.size() > 1) s += "." + dec.digits.substr(1);
-    return s + "e" + std::to_string(dec.exponent);
+    if (dec.digits.size() > 1) {
+        s += '.';
+        s.append(dec.digits, 1, std::string::npos);
+    }
+    s += 'e';
+    s += std::to_string(dec.exponent);
+    return s;
 }
 
 // The decimal one unit higher or lower in its last digit (same digit count, carries into the
@@ -188,7 +195,10 @@ std::to_chars_result shortest_chars(char* first, char* last, Float v) {
     const int e = dec.exponent;
 
     std::string sci(1, dec.digits[0]);
-    if (n > 1) sci += "." + dec.digits.substr(1);
+    if (n > 1) {  // appended, not "." + substr: as in scientific_text
+        sci += '.';
+        sci.append(dec.digits, 1, std::string::npos);
+    }
     const int magnitude = e < 0 ? -e : e;
     sci += e < 0 ? "e-" : "e+";
     if (magnitude < 10) sci += "0";

@@ -122,7 +122,11 @@ std::string parse_placeholder(const std::string& body, Placeholder* out) {
             const QuantityInfo* q = find_quantity(std::string_view(rest).substr(0, dot));
             if (q != nullptr) {
                 const int c = component_index(q->type, std::string_view(rest).substr(dot + 1));
-                if (c < 0) return "\"" + rest.substr(dot + 1) + "\" is not a component of " + q->name;
+                if (c < 0) {  // appended, not "\"" + substr: gcc 12 -O3's false -Wrestrict (scene_io.cpp vec_text)
+                    std::string reason = "\"";
+                    reason.append(rest, dot + 1, std::string::npos);
+                    return reason + "\" is not a component of " + q->name;
+                }
                 out->quantity = q;
                 out->component = c;
             }

@@ -1,5 +1,5 @@
 // Strict JSON reading shared by the scene reader (scene_io.cpp) and the lesson reader
-// (lesson.cpp). Internal to the core: not installed with the public headers.
+// (lesson_read.cpp). Internal to the core: not installed with the public headers.
 //
 // Two stages. (1) parse(): a SAX handler builds the nlohmann DOM while tracking the JSON pointer
 // of the value being read, so that syntax errors come back as "LINE:COL" and the errors nlohmann
