@@ -178,12 +178,14 @@ private:
         std::string out;
         for (std::size_t i = 0; i < frames_.size(); ++i) {
             const Frame& f = frames_[i];
+            // '/' appended on its own, not "/" + token: gcc 12 -O3's false -Wrestrict (scene_io.cpp vec_text).
+            out += '/';
             if (f.node->is_object()) {
-                out += "/" + pointer_token(f.key);
+                out += pointer_token(f.key);
             } else {
                 // Inner frames' child is already stored (last element); the top's is the next one.
                 const std::size_t index = i + 1 == frames_.size() ? f.node->size() : f.node->size() - 1;
-                out += "/" + std::to_string(index);
+                out += std::to_string(index);
             }
         }
         return out;
