@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -267,6 +268,11 @@ public:
             --open_groups_;
         }
     }
+    void begin_group(std::string_view name) override {
+        out_ << "<g class=\"" << xml(name) << "\">\n";
+        ++open_groups_;
+    }
+    void end_group() override { pop_clip(); }
 
 private:
     static std::string points(std::span<const Point> pts) {
@@ -289,6 +295,65 @@ private:
     std::ostringstream out_;
     Metrics metrics_;
     int clips_ = 0, open_groups_ = 0;
+};
+
+// Records every primitive (Item) instead of drawing it; text measured with the same metrics.
+class RecordingCanvas final : public fig::Canvas {
+public:
+    std::vector<Item> items;
+    void polyline(std::span<const Point> pts, const Stroke& s, bool closed) override {
+        Item it = base(Item::Kind::polyline, pts);
+        it.closed = closed, it.dashed = s.dashed;
+        items.push_back(it);
+    }
+    void fill_polygon(std::span<const Point> pts, Color) override { items.push_back(base(Item::Kind::polygon, pts)); }
+    void circle(Point c, double r, const Color*, const Stroke*) override {
+        Item it;
+        it.kind = Item::Kind::circle, it.group = group();
+        it.points = {c};
+        it.box = Rect{c.x - r, c.y - r, 2 * r, 2 * r};
+        items.push_back(it);
+    }
+    void text(Point at, std::string_view s, const TextStyle& style) override {
+        const Point p = baseline_point(metrics_, at, s, style, true);
+        const cairo_font_extents_t fe = metrics_.extents(style.font);
+        Item it;
+        it.kind = Item::Kind::text, it.group = group(), it.text = std::string(s);
+        it.box = Rect{p.x, p.y - fe.ascent, metrics_.width(s, style.font), fe.ascent + fe.descent};
+        items.push_back(it);
+    }
+    double text_width(std::string_view s, const Font& f) override { return metrics_.width(s, f); }
+    double ascent(const Font& f) override { return metrics_.extents(f).ascent; }
+    double descent(const Font& f) override { return metrics_.extents(f).descent; }
+    void image(const Framebuffer&, Rect dest) override {
+        Item it;
+        it.kind = Item::Kind::image, it.group = group(), it.box = dest;
+        items.push_back(it);
+    }
+    void push_clip(Rect) override { groups_.push_back(std::nullopt); }
+    void pop_clip() override {
+        if (!groups_.empty()) groups_.pop_back();
+    }
+    void begin_group(std::string_view name) override { groups_.push_back(std::string(name)); }
+    void end_group() override { pop_clip(); }
+
+private:
+    std::string group() const {
+        for (auto it = groups_.rbegin(); it != groups_.rend(); ++it)
+            if (*it) return **it;
+        return "";
+    }
+    Item base(Item::Kind k, std::span<const Point> pts) const {
+        Item it;
+        it.kind = k, it.group = group();
+        it.points.assign(pts.begin(), pts.end());
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        for (const Point& p : pts) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+        if (!pts.empty()) it.box = Rect{x0, y0, x1 - x0, y1 - y0};
+        return it;
+    }
+    Metrics metrics_;
+    std::vector<std::optional<std::string>> groups_;  // nullopt: a clip
 };
 
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
@@ -319,6 +384,12 @@ bool format_from_path(const std::filesystem::path& path, Format* out) {
     ext.erase(0, 1);
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return parse_format(ext, out);
+}
+
+Result<std::vector<Item>> record_figure(const fig::FigureSize&, const DrawFn& draw) {
+    RecordingCanvas canvas;
+    if (Result<bool> r = draw(canvas); !r) return r.error();
+    return std::move(canvas.items);
 }
 
 Result<std::string> render_figure(Format format, const fig::FigureSize& size, const std::string& title, const DrawFn& draw) {

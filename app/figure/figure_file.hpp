@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace shadestep::figure {
 
@@ -21,6 +22,18 @@ bool parse_format(const std::string& name, Format* out);
 bool format_from_path(const std::filesystem::path& path, Format* out);
 
 using DrawFn = std::function<Result<bool>(fig::Canvas&)>;
+
+// What a figure drew, item by item, in figure units (for tests that check its geometry): every
+// primitive with the innermost group it was drawn in (Canvas::begin_group; "" outside any).
+struct Item {
+    enum class Kind { polyline, polygon, circle, text, image } kind = Kind::polyline;
+    std::string group;
+    std::vector<fig::Point> points;  // polyline / polygon corners (a closed polyline repeats none)
+    bool closed = false, dashed = false;
+    fig::Rect box;                   // the item's bounds (text: its ink box from the font's metrics)
+    std::string text;
+};
+Result<std::vector<Item>> record_figure(const fig::FigureSize& size, const DrawFn& draw);
 // The figure's bytes in `format`; `title` goes in the file's metadata.
 Result<std::string> render_figure(Format format, const fig::FigureSize& size, const std::string& title, const DrawFn& draw);
 

@@ -364,3 +364,165 @@ TEST(FigureExport, AllThreeFormatsIndexAndTex) {
     EXPECT_NE(tex.find("\\includegraphics[width=\\linewidth]{06-gouraud-scanline/step-02-stage.pdf}"), std::string::npos) << tex;
     EXPECT_NE(tex.find("\\caption{"), std::string::npos);
 }
+
+// ---- Leader lines (geometry from the canvas's items) ----------------------------------------------
+
+namespace {
+
+using fig::Point;
+using fig::Rect;
+
+bool proper_cross(Point a, Point b, Point c, Point d) {
+    auto side = [](Point p, Point q, Point r) {
+        const double v = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+        return v > 1e-9 ? 1 : v < -1e-9 ? -1 : 0;
+    };
+    return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+}
+
+// Whether segment a-b has a point strictly inside r (sampled finely: exact enough at 0.25 units).
+bool enters(Point a, Point b, const Rect& r) {
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const int n = std::max(2, int(len / 0.25));
+    for (int i = 0; i <= n; ++i) {
+        const double t = double(i) / n, x = a.x + (b.x - a.x) * t, y = a.y + (b.y - a.y) * t;
+        if (x > r.x + 0.01 && x < r.right() - 0.01 && y > r.y + 0.01 && y < r.bottom() - 0.01) return true;
+    }
+    return false;
+}
+
+struct StageGeometry {
+    std::vector<std::vector<Point>> leaders;
+    std::vector<Rect> labels, marks, callouts;
+};
+
+StageGeometry stage_geometry(const std::vector<figure::Item>& items) {
+    StageGeometry g;
+    for (const figure::Item& it : items) {
+        if (it.group == "leader" && it.kind == figure::Item::Kind::polyline) g.leaders.push_back(it.points);
+        else if (it.group == "label") g.labels.push_back(it.box);
+        else if (it.group == "mark" || it.group == "mark-p") g.marks.push_back(it.box);
+        else if (it.group == "callout" && it.kind == figure::Item::Kind::polygon) g.callouts.push_back(it.box);
+    }
+    return g;
+}
+
+// Every way a leader can go wrong, as one line each ("" when it is right).
+std::vector<std::string> leader_faults(const StageGeometry& g) {
+    std::vector<std::string> out;
+    auto segs = [](const std::vector<Point>& l) {
+        std::vector<std::pair<Point, Point>> s;
+        for (std::size_t i = 0; i + 1 < l.size(); ++i) s.push_back({l[i], l[i + 1]});
+        return s;
+    };
+    for (std::size_t i = 0; i < g.leaders.size(); ++i) {
+        const std::vector<Point>& l = g.leaders[i];
+        if (l.size() < 2) {
+            out.push_back("leader " + std::to_string(i) + " has fewer than two points");
+            continue;
+        }
+        for (std::size_t j = i + 1; j < g.leaders.size(); ++j)
+            for (const auto& [a, b] : segs(l))
+                for (const auto& [c, d] : segs(g.leaders[j]))
+                    if (proper_cross(a, b, c, d)) out.push_back("leaders " + std::to_string(i) + " and " + std::to_string(j) + " cross");
+        for (const auto& [a, b] : segs(l)) {
+            for (const Rect& r : g.labels)
+                if (enters(a, b, r)) out.push_back("leader " + std::to_string(i) + " crosses a label");
+            // A mark the leader starts in is one its own mark overlaps (point 4 inside pixel p's
+            // cell): it has to leave it. Its own mark it starts outside of.
+            for (const Rect& r : g.marks) {
+                const bool starts_in = l.front().x > r.x && l.front().x < r.right() && l.front().y > r.y && l.front().y < r.bottom();
+                if (!starts_in && enters(a, b, r)) out.push_back("leader " + std::to_string(i) + " covers a mark (its own or another)");
+            }
+            for (const Rect& r : g.callouts)
+                if (enters(a, b, r)) out.push_back("leader " + std::to_string(i) + " runs through a callout box");
+        }
+        // It ends on the left edge of a callout box and starts next to a mark.
+        const Point end = l.back(), start = l.front();
+        const bool on_box = std::any_of(g.callouts.begin(), g.callouts.end(), [&](const Rect& r) {
+            return std::fabs(end.x - r.x) < 0.01 && end.y > r.y && end.y < r.bottom();
+        });
+        if (!on_box) out.push_back("leader " + std::to_string(i) + " does not end on a callout box");
+        // Its own mark: one it starts just outside of (within 12 units), never inside.
+        const bool near_mark = std::any_of(g.marks.begin(), g.marks.end(), [&](const Rect& r) {
+            const bool in = start.x > r.x && start.x < r.right() && start.y > r.y && start.y < r.bottom();
+            return !in && start.x >= r.x - 12 && start.x <= r.right() + 12 && start.y >= r.y - 12 && start.y <= r.bottom() + 12;
+        });
+        if (!near_mark) out.push_back("leader " + std::to_string(i) + " does not start at the outline of a mark");
+    }
+    if (g.leaders.size() != g.callouts.size())
+        out.push_back(std::to_string(g.leaders.size()) + " leaders for " + std::to_string(g.callouts.size()) + " callouts");
+    return out;
+}
+
+std::vector<figure::Item> record_stage(const Lesson& lesson, std::size_t step, const StepRender& r, Language lang,
+                                       const fig::FigureSize& size) {
+    fig::FigureInput in;
+    in.lesson = &lesson;
+    in.step = step;
+    in.render = &r;
+    in.lang = lang;
+    in.title = lesson.steps[step].title.in(lang);
+    Result<std::vector<figure::Item>> items =
+        figure::record_figure(size, [&](fig::Canvas& c) { return fig::draw_figure(c, FigureKind::stage, in, size); });
+    EXPECT_TRUE(items.ok()) << lesson.file << " step " << step + 1;
+    return items.ok() ? *items : std::vector<figure::Item>{};
+}
+
+}  // namespace
+
+// The checker itself: a leader drawn through a label, across another leader and over its own
+// pixel is caught (so the next test cannot pass by finding nothing).
+TEST(FigureLeaders, TheCheckCatchesEachFault) {
+    StageGeometry g;
+    g.callouts = {Rect{100, 0, 50, 20}, Rect{100, 30, 50, 20}};
+    g.marks = {Rect{0, 5, 10, 10}, Rect{0, 35, 10, 10}};
+    g.leaders = {{Point{12, 10}, Point{100, 40}}, {Point{12, 40}, Point{100, 10}}};  // crossing
+    std::vector<std::string> f = leader_faults(g);
+    EXPECT_NE(std::find(f.begin(), f.end(), "leaders 0 and 1 cross"), f.end());
+    g.leaders = {{Point{5, 10}, Point{100, 10}}, {Point{12, 40}, Point{100, 40}}};  // starts inside its mark
+    f = leader_faults(g);
+    EXPECT_NE(std::find(f.begin(), f.end(), "leader 0 does not start at the outline of a mark"), f.end());
+    g.leaders = {{Point{12, 10}, Point{100, 10}}, {Point{12, 40}, Point{50, 40}, Point{5, 40}, Point{100, 40}}};  // back over its own mark
+    f = leader_faults(g);
+    EXPECT_NE(std::find(f.begin(), f.end(), "leader 1 covers a mark (its own or another)"), f.end());
+    g.leaders = {{Point{12, 10}, Point{100, 10}}, {Point{12, 40}, Point{100, 40}}};
+    g.labels = {Rect{40, 35, 10, 10}};
+    f = leader_faults(g);
+    EXPECT_NE(std::find(f.begin(), f.end(), "leader 1 crosses a label"), f.end());
+    g.labels.clear();
+    g.leaders = {{Point{12, 10}, Point{100, 10}}, {Point{12, 40}, Point{100, 40}}};
+    EXPECT_TRUE(leader_faults(g).empty());
+}
+
+// Every stage figure of every lesson step, both languages, slide and handout column: no leader
+// crosses another leader, a label (1 2 3 4 5 p, the normals' names), a mark or a callout box, none
+// covers the mark it points at, and each runs from next to a mark to its callout box.
+TEST(FigureLeaders, NoLeaderCrossesAnotherALabelOrItsPixel) {
+    std::size_t figures = 0, leaders = 0;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(kLessons))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& file : files) {
+        const Result<Lesson> lesson = load_lesson(file);
+        ASSERT_TRUE(lesson.ok()) << file;
+        for (std::size_t s = 0; s < lesson->steps.size(); ++s) {
+            const std::vector<FigureKind> kinds = fig::step_figures(lesson->steps[s]);
+            if (std::find(kinds.begin(), kinds.end(), FigureKind::stage) == kinds.end()) continue;
+            const Result<StepRender> r = render_step(*lesson, s);
+            ASSERT_TRUE(r.ok()) << file << " step " << s + 1;
+            for (Language lang : {Language::pt, Language::en})
+                for (const char* size : {"16:9", "column"}) {
+                    const StageGeometry g = stage_geometry(record_stage(*lesson, s, *r, lang, *fig::parse_figure_size(size)));
+                    ++figures;
+                    leaders += g.leaders.size();
+                    for (const std::string& fault : leader_faults(g))
+                        ADD_FAILURE() << file.filename() << " step " << s + 1 << " " << (lang == Language::pt ? "pt " : "en ") << size
+                                      << ": " << fault;
+                }
+        }
+    }
+    EXPECT_GE(figures, 4u * 60u);
+    EXPECT_GE(leaders, 4u * 200u);
+}

@@ -71,6 +71,11 @@ public:
     // Clipping to a rectangle, nested.
     virtual void push_clip(Rect r) = 0;
     virtual void pop_clip() = 0;
+    // A named group of what follows, nested with clips ("leader", "callout", "label", "mark",
+    // "mark-p"): an SVG <g class="..."> (so a figure's parts can be picked in Inkscape and told
+    // apart by the tests); backends without groups ignore it.
+    virtual void begin_group(std::string_view name) { (void)name; }
+    virtual void end_group() {}
 
     // Helpers drawn with the primitives above.
     void line(Point a, Point b, const Stroke& s) {

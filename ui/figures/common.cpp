@@ -73,6 +73,23 @@ std::vector<std::string> Ctx::wrap(const std::string& text, const Font& f, doubl
         }
     }
     words.push_back(cur);
+    // No break after "=": it goes with its right-hand side, and a short right-hand side ("120",
+    // "5,267") with its left-hand side too, so "y = 120" is never split.
+    for (std::size_t i = 0; i + 1 < words.size();) {
+        if (words[i] != "=") {
+            ++i;
+            continue;
+        }
+        const bool short_rhs = words[i + 1].size() <= 6;
+        words[i] += " " + words[i + 1];
+        words.erase(words.begin() + std::ptrdiff_t(i) + 1);
+        if (short_rhs && i > 0) {
+            words[i - 1] += " " + words[i];
+            words.erase(words.begin() + std::ptrdiff_t(i));
+        } else {
+            ++i;
+        }
+    }
     std::vector<std::string> lines;
     std::string line;
     for (const std::string& wd : words) {

@@ -26,6 +26,7 @@ struct Ctx {
     const Recording& rec() const { return in.render->traced.recording; }
     const Framebuffer& image() const { return in.render->traced.image; }
     const char* w(W id) const { return word(in.lang, id); }
+    const char* w(W id, long long n) const { return word(in.lang, id, n); }  // a word that counts n things
     double u() const { return size.base_text(); }  // the base text size; other sizes are multiples
 
     // A text with placeholders ({I4}, {N.L@p}) filled from the step's recording, as the lesson's

@@ -85,7 +85,7 @@ void draw_compare(Ctx& x) {
                 diff.at(xx, yy) = Rgba8{col.r, col.g, col.b, 255};
             }
         tiles.push_back(Tile{subst(x.w(W::compare_diff_title), {method_word(step.method, lang)}), x.w(W::compare_scale), diff, kInk, true});
-        caption.push_back(subst(x.w(W::compare_stats),
+        caption.push_back(subst(x.w(W::compare_stats, (long long)st.pixels_compared),
                                 {method_word(step.method, lang), std::to_string(st.pixels_compared), x.num(100.0 * st.equal_fraction(), 2),
                                  std::to_string(st.max_abs_error), x.num(st.mean_abs_error, 4)}));
     } else {

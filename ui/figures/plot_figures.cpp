@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <unordered_map>
 
 namespace shadestep::fig {
 
@@ -106,8 +107,10 @@ void legend(Ctx& x, const Plot& p, const std::vector<Series>& series) {
         Stroke st = x.stroke(it->color, 2.5);
         st.dashed = it->dashed;
         const double ly = p.r.y - x.u() * 0.3 - f.size * 0.35;
-        c.line({xr - tw - x.u() * 1.9, ly}, {xr - tw - x.u() * 0.4, ly}, st);
-        xr -= tw + x.u() * 2.8;
+        // A dashed sample is exactly dash, gap, dash long (the dash pattern is 4 widths on, 3 off).
+        const double len = it->dashed ? st.width * 11 : x.u() * 1.5;
+        c.line({xr - tw - x.u() * 0.4 - len, ly}, {xr - tw - x.u() * 0.4, ly}, st);
+        xr -= tw + x.u() * 1.3 + len;
     }
 }
 
@@ -123,6 +126,62 @@ void range(const std::vector<Series>& series, double* lo, double* hi) {
     if (*lo > *hi) *lo = 0, *hi = 1;
     const double pad = std::max(1e-4, (*hi - *lo) * 0.08);
     *lo -= pad, *hi += pad;
+}
+
+// The profile of one method at the samples `at`: from a recording of the row (or of everything,
+// for a slanted line), each sample's visible fragment (the last one drawn there that passed the
+// depth test), its floating-point colour clamped to [0, 1] as the 8-bit conversion clamps it, as
+// luminance (Rec. 601 weights, as ui::luminance); uncovered samples hold 0 and covered = false.
+struct FloatProfile {
+    std::vector<double> v;
+    std::vector<bool> covered;
+    std::vector<std::int64_t> owner;  // the covering polygon (PolygonTrace::polygon), -1 for none
+};
+FloatProfile float_profile(const Scene& scene, Method m, std::optional<int> row, const std::vector<ui::LinePixel>& at) {
+    FloatProfile out;
+    out.v.assign(at.size(), 0.0);
+    out.covered.assign(at.size(), false);
+    out.owner.assign(at.size(), -1);
+    Scene s2 = scene;
+    s2.shading.method = m;
+    TraceFilter filter;
+    filter.row = row;
+    Result<Traced> t = render_traced(s2, filter);
+    if (!t) return out;
+    const Recording& rec = t->recording;
+    const int w = scene.viewport.width, h = scene.viewport.height, x0 = scene.viewport.x, y0 = scene.viewport.y;
+    auto key = [&](int x, int y) { return std::size_t(y - y0) * std::size_t(w) + std::size_t(x - x0); };
+    std::unordered_map<std::size_t, std::vector<std::size_t>> wanted;  // pixel -> samples there
+    for (std::size_t i = 0; i < at.size(); ++i)
+        if (at[i].x >= x0 && at[i].x < x0 + w && at[i].y >= y0 && at[i].y < y0 + h) wanted[key(at[i].x, at[i].y)].push_back(i);
+    std::unordered_map<std::size_t, std::uint32_t> visible;  // pixel -> its last depth-passing fragment
+    for (std::uint32_t si = 0; si < rec.scanline_count(); ++si) {
+        const ScanlineSpan sl = rec.scanline_span(si);
+        for (std::uint32_t k = 0; k < sl.pixel_count; ++k) {
+            const std::uint32_t pi = sl.first_pixel + k;
+            const PixelRecord& p = rec.pixels[pi];
+            if (!p.depth_passed) continue;
+            const std::size_t kk = key(p.x, sl.y);
+            if (wanted.count(kk)) visible[kk] = pi;
+        }
+    }
+    for (const auto& [kk, samples] : wanted) {
+        const auto it = visible.find(kk);
+        if (it == visible.end()) continue;
+        const PixelTrace e = explain_pixel(rec, it->second);
+        double c[3];
+        for (int ch = 0; ch < 3; ++ch) {
+            const double v = e.sample.color[ch];
+            // A NaN colour (the deck's shader) is written as the 8-bit value says.
+            c[ch] = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : ui::luminance(e.sample.rgba, ch);
+        }
+        for (std::size_t i : samples) {
+            out.v[i] = 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+            out.covered[i] = true;
+            out.owner[i] = rec.polygon_number(e.polygon);
+        }
+    }
+    return out;
 }
 
 bool mentions_mach(const Ctx& x) {
@@ -169,46 +228,28 @@ void draw_profile(Ctx& x) {
             if (!(img0.at(i, row) == clear)) lo = std::min(lo, i), hi = std::max(hi, i);
         if (hi >= lo) xa = std::max(0, lo - 3), xb = std::min(img0.width, hi + 4);
     }
-    // 2. The images and their profiles.
-    std::vector<Framebuffer> images;
-    for (Method m : methods) {
-        if (m == step.method) {
-            images.push_back(img0);
-        } else {
-            Scene s2 = scene;
-            s2.shading.method = m;
-            images.push_back(render(s2));
-        }
-    }
+    // 2. Each method's profile: the intensities the core computed at the samples, in floating
+    // point before the 8-bit conversion (so the derivative is the slope of the interpolation, not
+    // the rounding's steps), which samples a polygon covers, and where the covering polygon changes.
     std::vector<std::vector<double>> prof;
     std::vector<bool> covered;
-    for (const Framebuffer& im : images) {
-        std::vector<double> v;
-        if (along_row)
-            for (int i = xa; i < xb; ++i) v.push_back(ui::luminance(im.at(i, row)));
-        else
-            v = ui::line_profile(im, line);
-        prof.push_back(v);
-    }
-    {
-        const Framebuffer& im = images.front();
-        if (along_row)
-            for (int i = xa; i < xb; ++i) covered.push_back(!(im.at(i, row) == clear));
-        else
-            for (const ui::LinePixel& p : ui::line_pixels(line, im.width, im.height)) covered.push_back(!(im.at(p.x, p.y) == clear));
+    std::vector<int> edges;
+    std::vector<ui::LinePixel> at;
+    if (along_row)
+        for (int i = xa; i < xb; ++i) at.push_back(ui::LinePixel{i, row});
+    else
+        at = ui::line_pixels(line, img0.width, img0.height);
+    for (Method m : methods) {
+        const FloatProfile fp = float_profile(scene, m, along_row ? std::optional<int>(row) : std::nullopt, at);
+        if (prof.empty()) {
+            covered = fp.covered;
+            for (std::size_t i = 1; i < at.size(); ++i)
+                if (covered[i] && covered[i - 1] && fp.owner[i] != fp.owner[i - 1] && (edges.empty() || edges.back() + 1 < int(i)))
+                    edges.push_back(int(i));
+        }
+        prof.push_back(fp.v);
     }
     const std::size_t n = prof.front().size();
-    // Polygon edges along the row, from a recording of that row.
-    std::vector<int> edges;
-    if (along_row) {
-        TraceFilter filter;
-        filter.row = row;
-        Scene s2 = scene;
-        if (Result<Traced> t = render_traced(s2, filter)) {
-            for (int e : ui::polygon_edges(t->recording, row, img0.width))
-                if (e > xa && e < xb && covered[std::size_t(e - xa)] && covered[std::size_t(e - xa - 1)]) edges.push_back(e - xa);
-        }
-    }
     const bool perceived = x.in.perceived.value_or(mentions_mach(x));
 
     // 3. The series.
@@ -261,7 +302,7 @@ void draw_profile(Ctx& x) {
     const double top = x.title(what);
     std::vector<std::string> caption;
     if (!edges.empty()) caption.push_back(x.w(W::edges_note));
-    caption.push_back(std::string(x.w(W::derivative_title)) + ": " + x.w(W::silhouette_note));
+    caption.push_back(x.w(W::derivative_method));
     if (perceived) caption.push_back(x.w(W::perceived_caption));
     const double cap_top = x.caption_box(caption);
     const double mg = x.u() * 0.8, left = x.u() * 4.0;
@@ -298,7 +339,7 @@ void draw_mach_demo(Ctx& x, bool staircase) {
     const int n = std::max(64, int(x.size.width - left0 - mg0));
     const std::vector<double> signal = staircase ? ui::bands_steps(n, steps) : ui::bands_ramp(n);
     const std::vector<double> seen = ui::perceived_brightness(signal, ui::LateralInhibition{0.0, n / 25.0, 0.8});
-    const double top = x.title(staircase ? subst(x.w(W::staircase_title), {std::to_string(steps)}) : std::string(x.w(W::ramp_title)));
+    const double top = x.title(staircase ? subst(x.w(W::staircase_title, steps), {std::to_string(steps)}) : std::string(x.w(W::ramp_title)));
     const double cap_top = x.caption_box({x.w(staircase ? W::staircase_caption : W::ramp_caption), x.w(W::perceived_caption)});
     const double mg = x.u() * 0.8, left = x.u() * 4.0;
     const double avail = cap_top - top - mg;

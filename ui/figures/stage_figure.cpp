@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace shadestep::fig {
 
@@ -16,7 +17,103 @@ struct Callout {
     Point anchor;                   // the point it speaks about, figure units
     std::vector<std::string> lines;
     Color accent;
+    double radius = 0;              // the mark at the anchor: a dot of this radius ...
+    std::optional<Rect> cell;       // ... or pixel p's cell
 };
+
+// --- Leader lines: routed so that none crosses another, a label, another mark or a callout
+// box, and none covers the mark it points at (it starts at the mark's outline).
+
+bool segments_cross(Point a, Point b, Point c, Point d) {
+    auto orient = [](Point p, Point q, Point r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
+    const double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
+    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+// Whether segment a-b passes through the rectangle's interior (Liang-Barsky).
+bool segment_hits_rect(Point a, Point b, const Rect& r) {
+    double t0 = 0, t1 = 1;
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - r.x, r.right() - a.x, a.y - r.y, r.bottom() - a.y};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0) {
+            if (q[i] <= 0) return false;
+            continue;
+        }
+        const double t = q[i] / p[i];
+        if (p[i] < 0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+        if (t0 >= t1) return false;
+    }
+    return true;
+}
+
+// Where a ray from the centre of `r` towards `to` leaves it.
+Point leave_rect(const Rect& r, Point to, double gap) {
+    const Point c = r.center();
+    const double dx = to.x - c.x, dy = to.y - c.y;
+    const double tx = dx != 0 ? (r.w / 2 + gap) / std::fabs(dx) : 1e300, ty = dy != 0 ? (r.h / 2 + gap) / std::fabs(dy) : 1e300;
+    const double t = std::min(tx, ty);
+    return {c.x + dx * t, c.y + dy * t};
+}
+
+Rect grown(const Rect& r, double g) { return Rect{r.x - g, r.y - g, r.w + 2 * g, r.h + 2 * g}; }
+
+struct Leader {
+    std::vector<Point> points;  // from the mark's outline to the box
+    int collisions = 0;         // what it could not avoid crossing
+};
+
+// The route for a callout: straight, or first vertically out of the marks' row and then to the
+// box (a bend), whichever crosses nothing; among those, the shortest.
+Leader route_leader(const Callout& co, const Rect& box, double port_pad, const std::vector<Rect>& obstacles,
+                    const std::vector<Leader>& placed, double step, double gap) {
+    auto start_towards = [&](Point to) {
+        if (co.cell) return leave_rect(*co.cell, to, gap);
+        const double dx = to.x - co.anchor.x, dy = to.y - co.anchor.y, d = std::max(1e-9, std::hypot(dx, dy));
+        return Point{co.anchor.x + dx / d * (co.radius + gap), co.anchor.y + dy / d * (co.radius + gap)};
+    };
+    auto port = [&](double y) { return Point{box.x, std::clamp(y, box.y + port_pad, box.bottom() - port_pad)}; };
+    auto collisions = [&](const std::vector<Point>& pts) {
+        int n = 0;
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+            for (const Rect& r : obstacles) n += segment_hits_rect(pts[i], pts[i + 1], r);
+            for (const Leader& l : placed)
+                for (std::size_t j = 0; j + 1 < l.points.size(); ++j) n += segments_cross(pts[i], pts[i + 1], l.points[j], l.points[j + 1]);
+        }
+        // A bend inside its own mark would run back over it.
+        if (co.cell)
+            for (std::size_t i = 1; i + 1 < pts.size(); ++i) n += segment_hits_rect(pts[i], pts[i + 1], *co.cell);
+        return n;
+    };
+    auto length = [](const std::vector<Point>& pts) {
+        double l = 0;
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) l += std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
+        return l;
+    };
+    std::vector<std::vector<Point>> candidates;
+    {
+        const Point e = port(co.anchor.y);
+        candidates.push_back({start_towards(e), e});
+    }
+    const double half = co.cell ? co.cell->h / 2 : co.radius;
+    for (int k = 1; k <= 24; ++k)
+        for (int sign : {-1, 1})
+            for (double slant : {0.0, 1.0, -1.0}) {
+                // Straight up or down, or slanted 45 degrees right or left, then to the box.
+                const double dy = sign * (half + gap + k * step);
+                const Point bend{co.anchor.x + slant * std::fabs(dy), co.anchor.y + dy};
+                if (bend.x >= box.x) continue;
+                candidates.push_back({start_towards(bend), bend, port(bend.y)});
+            }
+    double best = 1e300;
+    Leader out;
+    for (const auto& pts : candidates) {
+        const double cost = collisions(pts) * 1e6 + length(pts) + double(pts.size() - 2) * step;
+        if (cost < best) best = cost, out.points = pts, out.collisions = collisions(pts);
+    }
+    return out;
+}
 
 bool grey(const glm::vec4& c) { return c.r == c.g && c.g == c.b; }
 
@@ -184,27 +281,31 @@ void draw_stage(Ctx& x) {
             else if (poly.flat_source == FlatSource::vertex && poly.flat_corner < vs.size() && i == poly.flat_corner)
                 line = x.try_fill("I = {If" + ch + "}");
             if (!line.empty()) {
-                Callout co{marks.vertices[i], {line}, kInk};
+                Callout co{marks.vertices[i], {line}, kInk, marks.vertex_radius, std::nullopt};
                 if (flat) co.lines.push_back(subst(x.w(W::stage_flat_at_vertex), {k}));
                 callouts.push_back(co);
             }
         }
         if (flat && poly.flat_source == FlatSource::centroid) {
+            c.begin_group("mark");
             c.circle(marks.centroid, x.u() * 0.25, &kInk, nullptr);
-            callouts.push_back(Callout{marks.centroid, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk});
+            c.end_group();
+            callouts.push_back(
+                Callout{marks.centroid, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk, x.u() * 0.25, std::nullopt});
         }
     }
     if (w.scanline) {
         for (int which = 4; which <= 5; ++which) {
             const std::string n = std::to_string(which);
-            Callout co{which == 4 ? marks.p4 : marks.p5, {x.try_fill("x" + n + " = {x" + n + "}")}, kScanlineColor};
+            Callout co{which == 4 ? marks.p4 : marks.p5, {x.try_fill("x" + n + " = {x" + n + "}")}, kScanlineColor, marks.point_radius,
+                       std::nullopt};
             if (phong) co.lines.push_back(x.try_fill("N" + n + " = {N" + n + "}"));
             else if (!flat) co.lines.push_back(x.try_fill("I" + n + " = {I" + n + ch + "}"));
             callouts.push_back(co);
         }
     }
     if (w.pixel) {
-        Callout co{marks.pixel.center(), {x.try_fill("p = ({x}, {y})")}, kPixelColor};
+        Callout co{marks.pixel.center(), {x.try_fill("p = ({x}, {y})")}, kPixelColor, 0, marks.pixel};
         if (phong) {
             co.lines.push_back(x.try_fill("Np = {Np}"));
             if (w.pixel->lit_here) co.lines.push_back(x.try_fill("I = {I" + ch + "}"));
@@ -219,7 +320,8 @@ void draw_stage(Ctx& x) {
     }
 
     // 6. The callouts: a column at the right in the order of their points (top to bottom), each
-    // with a leader line to its point.
+    // with a leader line to its point's outline, routed around the labels, the other marks and
+    // the other leaders.
     if (!callouts_right || callouts.empty()) return;
     std::stable_sort(callouts.begin(), callouts.end(), [](const Callout& a, const Callout& b) { return a.anchor.y < b.anchor.y; });
     const Font f = x.font(0.95, false, true);
@@ -252,23 +354,96 @@ void draw_stage(Ctx& x) {
         boxes = kept_boxes;
         callouts = kept;
     }
-    // Top to bottom, each at its point's height if it can be, then pushed up from the bottom.
-    double y = top;
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-        boxes[i].r.y = std::max(y, callouts[i].anchor.y - boxes[i].r.h / 2);
-        y = boxes[i].r.bottom() + gap;
+    // What a leader must not cross: the labels, the marks it does not point at, the boxes.
+    const double mark_gap = x.u() * 0.1;
+    auto inside = [](const Rect& r, Point p) { return p.x > r.x && p.x < r.right() && p.y > r.y && p.y < r.bottom(); };
+    auto mark_of = [&](const Callout& co) {
+        return co.cell ? grown(*co.cell, mark_gap)
+                       : grown(Rect{co.anchor.x - co.radius, co.anchor.y - co.radius, 2 * co.radius, 2 * co.radius}, mark_gap);
+    };
+    // One layout for an order of the boxes in the column: top to bottom, each at its point's
+    // height if it can be, then pushed up from the bottom; then the leaders routed.
+    struct Layout {
+        std::vector<std::size_t> seq;  // callout index of each box, top to bottom
+        std::vector<Rect> rects;       // per callout
+        std::vector<Leader> leaders;   // per callout
+        int collisions = 0;
+    };
+    auto lay_out = [&](const std::vector<std::size_t>& seq) {
+        Layout L;
+        L.seq = seq;
+        L.rects.resize(callouts.size());
+        L.leaders.resize(callouts.size());
+        double y = top;
+        for (std::size_t i : seq) {
+            Rect r = boxes[i].r;
+            r.y = std::max(y, callouts[i].anchor.y - r.h / 2);
+            L.rects[i] = r;
+            y = r.bottom() + gap;
+        }
+        double limit = cap_top - mg;
+        for (std::size_t k = seq.size(); k-- > 0;) {
+            Rect& r = L.rects[seq[k]];
+            if (r.bottom() > limit) r.y = limit - r.h;
+            limit = r.y - gap;
+        }
+        auto route = [&](std::size_t i, const std::vector<Leader>& others) {
+            std::vector<Rect> obstacles = marks.labels;
+            for (std::size_t k = 0; k < callouts.size(); ++k) {
+                if (k == i) continue;
+                obstacles.push_back(grown(L.rects[k], mark_gap));
+                // A mark its point lies in (point 4 in pixel p's cell) it leaves anyway.
+                const Rect mk = mark_of(callouts[k]);
+                if (!inside(mk, callouts[i].anchor)) obstacles.push_back(mk);
+            }
+            return route_leader(callouts[i], L.rects[i], pad, obstacles, others, x.u() * 0.6, x.u() * 0.15);
+        };
+        // The leaders nearest the column first (they have the fewest ways round), then each again
+        // around all the others (one placed early did not know the later ones).
+        std::vector<std::size_t> order(callouts.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return callouts[a].anchor.x > callouts[b].anchor.x; });
+        std::vector<Leader> placed;
+        for (std::size_t i : order) {
+            L.leaders[i] = route(i, placed);
+            placed.push_back(L.leaders[i]);
+        }
+        for (int round = 0; round < 2; ++round)
+            for (std::size_t i : order) {
+                std::vector<Leader> others;
+                for (std::size_t k = 0; k < callouts.size(); ++k)
+                    if (k != i) others.push_back(L.leaders[k]);
+                L.leaders[i] = route(i, others);
+            }
+        L.collisions = 0;
+        for (const Leader& l : L.leaders) L.collisions += l.collisions;
+        return L;
+    };
+    std::vector<std::size_t> seq(callouts.size());
+    for (std::size_t i = 0; i < seq.size(); ++i) seq[i] = i;
+    Layout best = lay_out(seq);
+    // While something is crossed: neighbours in the column swapped, when that crosses less.
+    for (int round = 0; round < 4 && best.collisions > 0; ++round) {
+        bool better = false;
+        for (std::size_t k = 0; k + 1 < seq.size() && best.collisions > 0; ++k) {
+            std::vector<std::size_t> trial = best.seq;
+            std::swap(trial[k], trial[k + 1]);
+            Layout t = lay_out(trial);
+            if (t.collisions < best.collisions) best = std::move(t), better = true;
+        }
+        if (!better) break;
     }
-    double limit = cap_top - mg;
-    for (std::size_t i = boxes.size(); i-- > 0;) {
-        if (boxes[i].r.bottom() > limit) boxes[i].r.y = limit - boxes[i].r.h;
-        limit = boxes[i].r.y - gap;
-    }
+    for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i].r = best.rects[i];
+    const std::vector<Leader>& leaders = best.leaders;
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         const Box& b = boxes[i];
         const Callout& co = callouts[i];
         Stroke leader = x.stroke(co.accent, 0.8);
         leader.dashed = true;
-        c.line(co.anchor, {b.r.x, b.r.center().y}, leader);
+        c.begin_group("leader");
+        c.polyline(leaders[i].points, leader);
+        c.end_group();
+        c.begin_group("callout");
         c.fill_rect(b.r, kPaper);
         c.stroke_rect(b.r, x.stroke(co.accent, 1.0));
         double ty = b.r.y + pad + c.ascent(f);
@@ -276,6 +451,7 @@ void draw_stage(Ctx& x) {
             c.text({b.r.x + pad, ty}, l, TextStyle{f, kInk, HAlign::left, VAlign::baseline});
             ty += lead;
         }
+        c.end_group();
     }
 }
 

@@ -12,19 +12,23 @@ namespace {
 
 Stroke stroke(const StageOverlay& o, Color col, double scale) { return Stroke{col, std::max(2.0, o.u / 12.0 * scale), false}; }
 
-void badge(Canvas& c, const StageOverlay& o, Point at, const std::string& text, Color bg) {
+Rect badge(Canvas& c, const StageOverlay& o, Point at, const std::string& text, Color bg) {
     Font f;
     f.size = o.u * 0.9;
     f.bold = true;
     const double tw = c.text_width(text, f), pad = f.size * 0.3;
     const double h = c.ascent(f) + c.descent(f);
-    c.fill_rect(Rect{at.x - tw / 2 - pad, at.y - h / 2 - pad * 0.5, tw + 2 * pad, h + pad}, bg);
+    const Rect plate{at.x - tw / 2 - pad, at.y - h / 2 - pad * 0.5, tw + 2 * pad, h + pad};
+    c.begin_group("label");
+    c.fill_rect(plate, bg);
     c.text(at, text, TextStyle{f, kPaper, HAlign::center, VAlign::middle});
+    c.end_group();
+    return plate;
 }
 
 // A normal as an arrow of its x, y components (eye space: x right, y up, as the window), its
 // length growing with the tilt; one pointing at the viewer is a circled dot.
-void normal_arrow(Canvas& c, const StageOverlay& o, Point at, const glm::vec3& n, const std::string& name) {
+void normal_arrow(Canvas& c, const StageOverlay& o, Point at, const glm::vec3& n, const std::string& name, StageMarks& m) {
     const Color col = okabe_ito::reddish_purple;
     const double len = std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
     if (!(len > 0)) return;
@@ -45,7 +49,12 @@ void normal_arrow(Canvas& c, const StageOverlay& o, Point at, const glm::vec3& n
     Font f;
     f.size = o.u * 0.85;
     f.bold = true;
-    c.text({tip.x + dx / d * o.u * 0.9, tip.y + dy / d * o.u * 0.9}, name, TextStyle{f, col, HAlign::center, VAlign::middle});
+    const Point lp{tip.x + dx / d * o.u * 0.9, tip.y + dy / d * o.u * 0.9};
+    const double tw = c.text_width(name, f), th = c.ascent(f) + c.descent(f);
+    m.labels.push_back(Rect{lp.x - tw / 2, lp.y - th / 2, tw, th});
+    c.begin_group("label");
+    c.text(lp, name, TextStyle{f, col, HAlign::center, VAlign::middle});
+    c.end_group();
 }
 
 }  // namespace
@@ -63,16 +72,19 @@ StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o) {
         m.centroid = o.at(cx, cy);
         c.polyline(m.vertices, Stroke{kPaper, stroke(o, kInk, 1.5).width + 4, false}, true);
         c.polyline(m.vertices, stroke(o, kInk, 1.5), true);
+        m.vertex_radius = o.u * 0.2;
         for (std::size_t i = 0; i < vs.size(); ++i) {
             const Point p = m.vertices[i];
-            c.circle(p, o.u * 0.2, &kInk, nullptr);
+            c.begin_group("mark");
+            c.circle(p, m.vertex_radius, &kInk, nullptr);
+            c.end_group();
             if (vs[i].label == 0) continue;
             double dx = p.x - m.centroid.x, dy = p.y - m.centroid.y;
             const double len = std::max(1e-6, std::hypot(dx, dy));
             dx /= len, dy /= len;
             const std::string k = std::to_string(vs[i].label);
-            if (o.labels) badge(c, o, {p.x + dx * o.u * 1.1, p.y + dy * o.u * 1.1}, k, kInk);
-            if (phong) normal_arrow(c, o, p, vs[i].N, "N" + k);
+            if (o.labels) m.labels.push_back(badge(c, o, {p.x + dx * o.u * 1.1, p.y + dy * o.u * 1.1}, k, kInk));
+            if (phong) normal_arrow(c, o, p, vs[i].N, "N" + k, m);
         }
     }
     // The scanline: its covered cells, the line, points 4 and 5.
@@ -93,10 +105,13 @@ StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o) {
             const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
             const Point p = o.at(e.x, y);
             (which == 4 ? m.p4 : m.p5) = p;
-            c.circle(p, o.u * 0.3, &kScanlineColor, nullptr);
+            m.point_radius = o.u * 0.3;
+            c.begin_group("mark");
+            c.circle(p, m.point_radius, &kScanlineColor, nullptr);
+            c.end_group();
             const std::string n = std::to_string(which);
-            if (o.labels) badge(c, o, {p.x + (which == 4 ? -1 : 1) * o.u * 0.9, p.y - o.u * 0.9}, n, kScanlineColor);
-            if (phong) normal_arrow(c, o, p, e.N, "N" + n);
+            if (o.labels) m.labels.push_back(badge(c, o, {p.x + (which == 4 ? -1 : 1) * o.u * 0.9, p.y - o.u * 0.9}, n, kScanlineColor));
+            if (phong) normal_arrow(c, o, p, e.N, "N" + n, m);
         }
     }
     // Pixel p: its cell outlined (grown when cells are small), the label below it.
@@ -105,10 +120,12 @@ StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o) {
         const Point a = o.at(ps.x, ps.y + 1), b = o.at(ps.x + 1, ps.y);
         const double grow = o.s < 10 ? o.u * 0.3 : 0;
         m.pixel = Rect{a.x - grow, a.y - grow, b.x - a.x + 2 * grow, b.y - a.y + 2 * grow};
+        c.begin_group("mark-p");
         c.stroke_rect(m.pixel, Stroke{kPaper, stroke(o, kPixelColor, 2.5).width + 4, false});
         c.stroke_rect(m.pixel, stroke(o, kPixelColor, 2.5));
-        if (o.labels) badge(c, o, {m.pixel.center().x, m.pixel.bottom() + o.u * 0.75}, "p", kPixelColor);
-        if (phong) normal_arrow(c, o, m.pixel.center(), o.pixel->Np, "Np");
+        c.end_group();
+        if (o.labels) m.labels.push_back(badge(c, o, {m.pixel.center().x, m.pixel.bottom() + o.u * 0.75}, "p", kPixelColor));
+        if (phong) normal_arrow(c, o, m.pixel.center(), o.pixel->Np, "Np", m);
     }
     return m;
 }

@@ -30,6 +30,8 @@ struct StageMarks {
     std::vector<Point> vertices;  // per window vertex
     Point centroid, p4, p5;
     Rect pixel;
+    double vertex_radius = 0, point_radius = 0;  // the dots of 1 2 3 and of 4 5
+    std::vector<Rect> labels;                    // the plates of 1 2 3 4 5 p and the normals' names
 };
 
 StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o);

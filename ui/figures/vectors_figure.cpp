@@ -64,10 +64,12 @@ void draw_vectors(Ctx& x) {
         glm::vec3 v;
         Color col;
     };
+    // Phong's original specular (R.V)^ns draws R where OpenGL's equation draws H.
+    const bool reflection = x.scene().shading.lighting == LightingForm::phong_reflection;
     const Vec vecs[] = {{"N", n, kInk},
                         {"L", l0.L, okabe_ito::vermillion},
                         {"V", ill.V, okabe_ito::blue},
-                        {"H", l0.H, okabe_ito::bluish_green}};
+                        {reflection ? "R" : "H", reflection ? l0.R : l0.H, okabe_ito::bluish_green}};
     for (const Vec& v : vecs) {
         const Point tip = to2d(v.v);
         c.arrow(o, tip, x.stroke(v.col, 2.0), x.u() * 0.7);
@@ -92,15 +94,24 @@ void draw_vectors(Ctx& x) {
     row(x.fill("N = {N" + site + "}"), kInk);
     row(x.fill("L = {L" + site + "}"), okabe_ito::vermillion);
     row(x.fill("V = {V" + site + "}"), okabe_ito::blue);
-    row(x.fill("H = {H" + site + "}"), okabe_ito::bluish_green);
-    y += lead * 0.3;
-    row(x.fill("N.L = {N.L" + site + "}   N.H = {N.H" + site + "}"));
-    row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
-    y += lead * 0.3;
-    row(x.w(W::vectors_terms), kInk, true);
+    if (reflection) {
+        row(x.fill("R = {R" + site + "}"), okabe_ito::bluish_green);
+        y += lead * 0.3;
+        row(x.fill("N.L = {N.L" + site + "}   R.V = {R.V" + site + "}"));
+        row(x.fill("(R.V)^ns = {R.V^ns" + site + "}   ns = {ns:.0f}"));
+        y += lead * 0.3;
+        row(x.w(W::vectors_terms_reflection), kInk, true);
+    } else {
+        row(x.fill("H = {H" + site + "}"), okabe_ito::bluish_green);
+        y += lead * 0.3;
+        row(x.fill("N.L = {N.L" + site + "}   N.H = {N.H" + site + "}"));
+        row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
+        y += lead * 0.3;
+        row(x.w(W::vectors_terms), kInk, true);
+    }
     row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + ch + site + "}"));
     row(std::string(x.w(W::term_diffuse)) + " = " + x.fill("{diffuse" + ch + site + "}"));
-    row(std::string(x.w(W::term_specular)) + " = " + x.fill("{specular" + ch + site + "}"));
+    row(std::string(x.w(reflection ? W::term_specular_reflection : W::term_specular)) + " = " + x.fill("{specular" + ch + site + "}"));
     row(std::string(x.w(W::term_sum)) + " = " + x.fill("{I" + ch + site + "}"), kInk, true);
 }
 

@@ -36,7 +36,7 @@ void draw_wireframe(Ctx& x) {
     const std::string n = std::to_string(mesh.polygons.size());
     const double top = x.title();
     const bool too_many = edges.size() > kMaxWireframeEdges;
-    const double cap_top = x.caption_box({subst(x.w(too_many ? W::wireframe_too_many : W::wireframe_caption), {n})});
+    const double cap_top = x.caption_box({subst(x.w(too_many ? W::wireframe_too_many : W::wireframe_caption, (long long)mesh.polygons.size()), {n})});
     // 2. The viewport fitted into the area, y up.
     const double mg = x.u() * 0.8;
     const Rect area{mg, top, x.size.width - 2 * mg, cap_top - top - mg};

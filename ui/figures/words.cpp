@@ -10,6 +10,8 @@ struct Entry {
     W id;
     const char* pt;
     const char* en;
+    const char* pt_one = nullptr;  // the singular, for a word that counts (n = 1)
+    const char* en_one = nullptr;
 };
 
 constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
@@ -31,8 +33,6 @@ constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
     {W::legend_perceived, "brilho percebido", "perceived brightness"},
     {W::profile_row_title, "Intensidade ao longo da linha y = {}", "Intensity along row y = {}"},
     {W::profile_line_title, "Intensidade de ({}, {}) a ({}, {})", "Intensity from ({}, {}) to ({}, {})"},
-    {W::derivative_title, "Primeira derivada (escala própria)", "First derivative (its own scale)"},
-    {W::silhouette_note, "os saltos na silhueta ficam fora da escala", "jumps at the silhouette are left off the scale"},
     {W::perceived_caption,
      "Brilho percebido: um modelo de inibição lateral, P = C + k (C − S) (C, S: o sinal borrado pelo centro e pela vizinhança). "
      "Não é uma intensidade da imagem: onde a inclinação muda, o olho vê uma faixa mais clara ou mais escura que o sinal, "
@@ -45,7 +45,9 @@ constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
     {W::compare_scale, "diferença por canal (1/255)", "channel difference (1/255)"},
     {W::compare_equal, "igual", "equal"},
     {W::compare_stats, "{} (núcleo) contra OpenGL: {} pixels comparados, {} % iguais; erro máximo {}/255, médio {}/255",
-     "{} (core) against OpenGL: {} pixels compared, {} % equal; largest error {}/255, mean {}/255"},
+     "{} (core) against OpenGL: {} pixels compared, {} % equal; largest error {}/255, mean {}/255",
+     "{} (núcleo) contra OpenGL: {} pixel comparado, {} % igual; erro máximo {}/255, médio {}/255",
+     "{} (core) against OpenGL: {} pixel compared, {} % equal; largest error {}/255, mean {}/255"},
     {W::compare_no_reference, "sem imagem do OpenGL para {}", "no OpenGL image for {}"},
     {W::compare_same_size, "as imagens têm tamanhos diferentes", "the images differ in size"},
     {W::compare_differs_by, "desenhado só por um", "drawn by one only"},
@@ -65,11 +67,14 @@ constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
     {W::stage_flat_caption, "flat: uma avaliação do modelo para todo o polígono", "flat: one evaluation of the model for the whole polygon"},
     {W::stage_model, "I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns]", "I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns]"},
     {W::stage_whole_image, "a imagem inteira", "the whole image"},
-    {W::wireframe_caption, "(a) wireframe: as arestas dos {} polígonos", "(a) wireframe: the edges of the {} polygons"},
+    {W::wireframe_caption, "(a) wireframe: as arestas dos {} polígonos", "(a) wireframe: the edges of the {} polygons",
+     "(a) wireframe: as arestas de {} polígono", "(a) wireframe: the edges of {} polygon"},
     {W::wireframe_too_many, "{} polígonos: arestas demais para desenhar; a imagem no lugar",
-     "{} polygons: too many edges to draw; the image instead"},
+     "{} polygons: too many edges to draw; the image instead", "{} polígono: arestas demais para desenhar; a imagem no lugar",
+     "{} polygon: too many edges to draw; the image instead"},
     {W::ramp_title, "Bandas de Mach: rampa", "Mach bands: a ramp"},
-    {W::staircase_title, "Bandas de Mach: escada de {} degraus", "Mach bands: a staircase of {} steps"},
+    {W::staircase_title, "Bandas de Mach: escada de {} degraus", "Mach bands: a staircase of {} steps",
+     "Bandas de Mach: escada de {} degrau", "Mach bands: a staircase of {} step"},
     {W::ramp_caption,
      "Patamar escuro, rampa linear, patamar claro. A intensidade só muda de inclinação nos dois joelhos, e ali o olho vê uma "
      "faixa escura e uma faixa clara que não estão na imagem.",
@@ -91,6 +96,13 @@ constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
      "Phong: N4, N5 on the edges, Np = w4·N4 + w5·N5, Np/|Np|, and the model at every pixel"},
     {W::color_caption, "a cor de cada vértice é a sua posição, interpolada como o I de Gouraud",
      "each vertex's colour is its position, interpolated as Gouraud's I"},
+    {W::vectors_terms_reflection, "I = ka·Ia + Il [kd (N.L) + ks (R.V)^ns]", "I = ka·Ia + Il [kd (N.L) + ks (R.V)^ns]"},
+    {W::term_specular_reflection, "especular Il·ks·(R.V)^ns", "specular Il·ks·(R.V)^ns"},
+    {W::derivative_method,
+     "Primeira derivada dI/dx = I(x+1) − I(x), das intensidades em ponto flutuante que o núcleo calcula, antes do "
+     "arredondamento para 8 bits (escala própria; os saltos na silhueta ficam fora)",
+     "First derivative dI/dx = I(x+1) − I(x), of the floating-point intensities the core computes, before rounding to "
+     "8 bits (its own scale; jumps at the silhouette left out)"},
 }};
 
 constexpr bool in_order() {
@@ -107,9 +119,20 @@ const char* word(Language lang, W id) {
     return lang == Language::pt ? e.pt : e.en;
 }
 
+const char* word(Language lang, W id, long long n) {
+    const Entry& e = kWords[std::size_t(id)];
+    const char* one = lang == Language::pt ? e.pt_one : e.en_one;
+    return n == 1 && one ? one : word(lang, id);
+}
+
+bool counts(W id) { return kWords[std::size_t(id)].pt_one != nullptr && kWords[std::size_t(id)].en_one != nullptr; }
+
 std::vector<std::string> all_words(Language lang) {
     std::vector<std::string> out;
-    for (const Entry& e : kWords) out.emplace_back(lang == Language::pt ? e.pt : e.en);
+    for (const Entry& e : kWords) {
+        out.emplace_back(lang == Language::pt ? e.pt : e.en);
+        if (const char* one = lang == Language::pt ? e.pt_one : e.en_one) out.emplace_back(one);
+    }
     return out;
 }
 
