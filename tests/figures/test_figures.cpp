@@ -8,8 +8,10 @@
 //  - bad input: one line, exit 2, nothing written.
 #include "figure_file.hpp"
 #include "figures/figures.hpp"
+#include "figures/words.hpp"
 #include "png.hpp"
 
+#include "shadestep/scene_io.hpp"
 #include "shadestep/ui/strings.hpp"
 
 #include <gtest/gtest.h>
@@ -337,6 +339,9 @@ TEST_P(EveryLessonStep, ExportsItsFigures) {
                 const std::string text = joined(texts);
                 // Decimal marks (the figure's own; a scene name such as "deck-gaussian-40.json" has none).
                 EXPECT_FALSE(std::regex_search(text, wrong_mark)) << f << ":\n" << text;
+                // A count of one with a plural noun ("dos 1 polígonos").
+                static const std::regex one_plural("(^|[^0-9,.])1 (polígonos|pixels|degraus|polygons|steps)");
+                EXPECT_FALSE(std::regex_search(text, one_plural)) << f << ":\n" << text;
             }
         }
     }
@@ -525,4 +530,135 @@ TEST(FigureLeaders, NoLeaderCrossesAnotherALabelOrItsPixel) {
     }
     EXPECT_GE(figures, 4u * 60u);
     EXPECT_GE(leaders, 4u * 200u);
+}
+
+// ---- The profile's derivative is the interpolation's slope, not the 8-bit rounding's ------------
+
+namespace {
+
+std::vector<figure::Item> record_kind(const std::string& lesson_file, std::size_t step, FigureKind kind) {
+    const Result<Lesson> lesson = load_lesson(lesson_file);
+    EXPECT_TRUE(lesson.ok()) << lesson_file;
+    if (!lesson.ok()) return {};
+    const Result<StepRender> r = render_step(*lesson, step);
+    EXPECT_TRUE(r.ok());
+    if (!r.ok()) return {};
+    fig::FigureInput in;
+    in.lesson = &*lesson;
+    in.step = step;
+    in.render = &*r;
+    in.lang = Language::en;
+    const fig::FigureSize size = *fig::parse_figure_size("16:9");
+    Result<std::vector<figure::Item>> items = figure::record_figure(size, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, size); });
+    EXPECT_TRUE(items.ok());
+    return items.ok() ? *items : std::vector<figure::Item>{};
+}
+
+// The solid curves of a group, as one list of points per polyline.
+std::vector<std::vector<Point>> curves_in(const std::vector<figure::Item>& items, const std::string& group) {
+    std::vector<std::vector<Point>> out;
+    for (const figure::Item& it : items)
+        if (it.group == group && it.kind == figure::Item::Kind::polyline && !it.dashed) out.push_back(it.points);
+    return out;
+}
+
+}  // namespace
+
+// The deck's triangle on scanline 4 under Gouraud is one linear function of x: its derivative
+// is one constant, a horizontal line (8-bit values would make it alternate between two levels).
+TEST(FigureProfile, DerivativeOfOneTriangleIsConstant) {
+    const Result<Scene> scene = load_scene(kTriangle);
+    ASSERT_TRUE(scene.ok());
+    Focus f;
+    f.kind = FocusKind::scanline;
+    f.y = 4;
+    const Lesson lesson = fig::single_step_lesson(*scene, f, Method::gouraud);
+    const Result<StepRender> r = render_step(lesson, 0);
+    ASSERT_TRUE(r.ok());
+    fig::FigureInput in;
+    in.lesson = &lesson;
+    in.render = &*r;
+    const fig::FigureSize size = *fig::parse_figure_size("16:9");
+    const Result<std::vector<figure::Item>> items =
+        figure::record_figure(size, [&](fig::Canvas& c) { return fig::draw_figure(c, FigureKind::profile, in, size); });
+    ASSERT_TRUE(items.ok());
+    const auto der = curves_in(*items, "derivative");
+    ASSERT_EQ(der.size(), 1u);
+    ASSERT_GE(der[0].size(), 4u);  // the row's covered pixels 5..10: 5 differences
+    // (0.01 units: the core's float32 arithmetic; one 8-bit step would move a point by ~100 units.)
+    for (const Point& p : der[0]) EXPECT_NEAR(p.y, der[0][0].y, 0.01);
+    // And the intensity itself a straight line.
+    const auto in_curve = curves_in(*items, "intensity");
+    ASSERT_EQ(in_curve.size(), 1u);
+    const auto& c = in_curve[0];
+    const double slope = (c.back().y - c.front().y) / (c.back().x - c.front().x);
+    for (const Point& p : c) EXPECT_NEAR(p.y, c.front().y + slope * (p.x - c.front().x), 0.01);
+}
+
+// Lesson 08 step 2 (the sphere under Gouraud, 220 pixels): the derivative is piecewise constant,
+// changing only at the polygon edges the figure marks, not at nearly every pixel as the rounding
+// to 8 bits makes it.
+TEST(FigureProfile, DerivativeChangesOnlyAtEdges) {
+    const std::vector<figure::Item> items = record_kind(kLessons + "/08-mach-bands.json", 1, FigureKind::profile);
+    const auto der = curves_in(items, "derivative");
+    ASSERT_EQ(der.size(), 1u);
+    std::vector<double> edges;
+    for (const figure::Item& it : items)
+        if (it.group == "edge") edges.push_back(it.points[0].x);
+    ASSERT_GE(edges.size(), 2u * 2u);  // (one line on each plot per edge)
+    ASSERT_GE(der[0].size(), 200u);
+    const double sample = der[0][1].x - der[0][0].x;
+    std::size_t changes = 0;
+    for (std::size_t i = 1; i < der[0].size(); ++i) {
+        if (std::fabs(der[0][i].y - der[0][i - 1].y) <= 0.5) continue;
+        ++changes;
+        // Within the changeover after an edge line: two samples (three where two edges one pixel
+        // apart are drawn as one line).
+        const double at = der[0][i].x;
+        const bool near_edge = std::any_of(edges.begin(), edges.end(), [&](double e) { return at >= e - 0.5 * sample && at <= e + 2.5 * sample; });
+        EXPECT_TRUE(near_edge) << "the derivative changes at x = " << at << " (figure units), away from every edge";
+    }
+    EXPECT_GE(changes, 3u);
+}
+
+// ---- Counted words agree with their number --------------------------------------------------------
+
+TEST(FigureWords, ACountOfOneTakesTheSingular) {
+    // The deck's triangle is one polygon; the low sphere many.
+    const Result<Scene> sphere = load_scene(kLessons + "/scenes/low-sphere.json");
+    ASSERT_TRUE(sphere.ok());
+    const std::string many = std::to_string(sphere->mesh.polygons.size());
+    struct Case {
+        std::string scene, lang, says, never;
+    };
+    const Case cases[] = {
+        {kTriangle, "pt", "(a) wireframe: as arestas de 1 polígono", "polígonos"},
+        {kTriangle, "en", "(a) wireframe: the edges of 1 polygon", "polygons"},
+        {kLessons + "/scenes/low-sphere.json", "pt", "(a) wireframe: as arestas dos " + many + " polígonos", "1 polígono"},
+        {kLessons + "/scenes/low-sphere.json", "en", "(a) wireframe: the edges of the " + many + " polygons", "1 polygon"},
+    };
+    for (const Case& c : cases) {
+        const fs::path svg = temp_dir("wire-" + c.lang + "-" + fs::path(c.scene).stem().string() + ".svg");
+        const Out r = cli("figure " + c.scene + " --kind wireframe --lang " + c.lang + " -o " + svg.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::string text = joined(svg_texts(slurp(svg)));
+        EXPECT_NE(text.find(c.says), std::string::npos) << text;
+        EXPECT_EQ(text.find(c.never), std::string::npos) << text;
+    }
+    // Every counting word has both forms in both languages, and they differ.
+    std::size_t counting = 0;
+    for (int i = 0; i < int(fig::W::count); ++i) {
+        const auto id = fig::W(i);
+        if (!fig::counts(id)) continue;
+        ++counting;
+        for (Language lang : {Language::pt, Language::en}) {
+            EXPECT_STRNE(fig::word(lang, id, 1), fig::word(lang, id, 2));
+            EXPECT_STREQ(fig::word(lang, id, 0), fig::word(lang, id, 2));  // "0 polígonos", "0 polygons"
+            EXPECT_STREQ(fig::word(lang, id, 2), fig::word(lang, id));
+        }
+    }
+    EXPECT_EQ(counting, 4u);  // wireframe (two), the staircase's steps, the compared pixels
+    EXPECT_STREQ(fig::word(Language::pt, fig::W::compare_stats, 1),
+                 "{} (núcleo) contra OpenGL: {} pixel comparado, {} % igual; erro máximo {}/255, médio {}/255");
+    EXPECT_STREQ(fig::word(Language::en, fig::W::staircase_title, 1), "Mach bands: a staircase of {} step");
 }

@@ -320,13 +320,19 @@ void draw_profile(Ctx& x) {
     const std::string xl = x.w(along_row ? W::axis_column : W::axis_along_line);
     axes(x, p1, xl, x.w(W::axis_intensity));
     axes(x, p2, xl, x.w(W::axis_derivative));
+    c.begin_group("edge");
     for (int e : edges) {
         Stroke st{kGrid, 2.0, true};
         c.line(p1.at(p1.x0 + e, p1.y0), p1.at(p1.x0 + e, p1.y1), st);
         c.line(p2.at(p2.x0 + e, p2.y0), p2.at(p2.x0 + e, p2.y1), st);
     }
+    c.end_group();
+    c.begin_group("intensity");
     curves(x, p1, top_series);
+    c.end_group();
+    c.begin_group("derivative");
     curves(x, p2, der_series);
+    c.end_group();
     legend(x, p1, top_series);
 }
 
