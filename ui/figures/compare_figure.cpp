@@ -89,7 +89,11 @@ void draw_compare(Ctx& x) {
                                 {method_word(step.method, lang), std::to_string(st.pixels_compared), x.num(100.0 * st.equal_fraction(), 2),
                                  std::to_string(st.max_abs_error), x.num(st.mean_abs_error, 4)}));
     } else {
-        caption.push_back(subst(x.w(W::compare_no_reference), {method_word(step.method, lang)}));
+        // Why there is none: OpenGL has no such method or equation.
+        const W why = scene.shading.lighting == LightingForm::phong_reflection ? W::compare_no_reflection
+                      : step.method == Method::phong && scene.shading.lighting == LightingForm::fixed_function ? W::compare_no_fixed_phong
+                                                                                                                : W::compare_no_reference;
+        caption.push_back(subst(x.w(why), {method_word(step.method, lang)}));
     }
 
     // 2. Layout: up to three tiles a row, each with two title lines; the legend under the diff.
@@ -98,24 +102,44 @@ void draw_compare(Ctx& x) {
     const double mg = x.u() * 0.8, gap = x.u() * 0.8;
     const int n = int(tiles.size()), cols = std::min(n, 3), rows = (n + cols - 1) / cols;
     const Font tf = x.font(1.0, true), sf = x.font(0.8);
-    const double head = tf.size * 1.3 + sf.size * 1.3;
+    const double cell_w0 = (x.size.width - 2 * mg - gap * (cols - 1)) / cols;
+    // Each tile's second line (lighting form, viewer) wrapped to its column, never past it.
+    std::size_t sub_lines = 1;
+    std::vector<std::vector<std::string>> subs;
+    for (const Tile& t : tiles) {
+        subs.push_back(t.sub.empty() ? std::vector<std::string>{} : x.wrap(t.sub, sf, cell_w0));
+        sub_lines = std::max(sub_lines, subs.back().size());
+    }
+    const double head = tf.size * 1.3 + sf.size * 1.3 * double(sub_lines);
     const bool has_legend = std::any_of(tiles.begin(), tiles.end(), [](const Tile& t) { return t.legend; });
     const double legend_h = has_legend ? x.u() * 2.6 : 0;
-    const double cell_w = (x.size.width - 2 * mg - gap * (cols - 1)) / cols;
+    const double cell_w = cell_w0;
     const double cell_h = (cap_top - top - mg - gap * (rows - 1) - legend_h) / rows - head;
     const Framebuffer& any = tiles.front().image;
     const double k = std::max(0.01, std::min(cell_w / any.width, cell_h / any.height));
     const double iw = any.width * k, ih = any.height * k;
+    // The rows as tall as their images, the block centred between the title and the caption.
+    const double block = rows * (head + ih) + (rows - 1) * gap + legend_h;
+    const double y0 = top + std::max(0.0, (cap_top - mg - top - block) / 2);
     for (int i = 0; i < n; ++i) {
         const Tile& t = tiles[std::size_t(i)];
         const int col = i % cols, row = i / cols;
-        const double tx = mg + col * (cell_w + gap) + (cell_w - iw) / 2;
-        const double ty = top + row * (head + cell_h + gap + (row > 0 ? 0 : 0));
+        const double cx = mg + col * (cell_w + gap);
+        const double tx = cx + (cell_w - iw) / 2;
+        // The text starts where the image does, or further left when it would not fit.
+        double text_w = c.text_width(t.title, tf) + tf.size * 1.2;
+        for (const std::string& l : subs[std::size_t(i)]) text_w = std::max(text_w, c.text_width(l, sf));
+        const double text_x = std::max(cx, std::min(tx, cx + cell_w - text_w));
+        const double ty = y0 + row * (head + ih + gap);
         // A swatch of the method's colour, the title in ink (yellow-orange text reads badly on white).
         const double sw = tf.size * 0.8;
-        c.fill_rect(Rect{tx, ty + c.ascent(tf) - sw, sw, sw}, t.accent);
-        c.text({tx + sw * 1.4, ty + c.ascent(tf)}, t.title, TextStyle{tf, kInk, HAlign::left, VAlign::baseline});
-        if (!t.sub.empty()) c.text({tx, ty + tf.size * 1.3 + c.ascent(sf)}, t.sub, TextStyle{sf, kInk, HAlign::left, VAlign::baseline});
+        c.fill_rect(Rect{text_x, ty + c.ascent(tf) - sw, sw, sw}, t.accent);
+        c.text({text_x + sw * 1.4, ty + c.ascent(tf)}, t.title, TextStyle{tf, kInk, HAlign::left, VAlign::baseline});
+        double sy = ty + tf.size * 1.3 + c.ascent(sf);
+        for (const std::string& l : subs[std::size_t(i)]) {
+            c.text({text_x, sy}, l, TextStyle{sf, kInk, HAlign::left, VAlign::baseline});
+            sy += sf.size * 1.3;
+        }
         const Rect r{tx, ty + head, iw, ih};
         c.image(sharp(t.image, iw), r);
         c.stroke_rect(r, x.stroke(kGrid, 0.6));

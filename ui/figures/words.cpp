@@ -103,6 +103,10 @@ constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
      "arredondamento para 8 bits (escala própria; os saltos na silhueta ficam fora)",
      "First derivative dI/dx = I(x+1) − I(x), of the floating-point intensities the core computes, before rounding to "
      "8 bits (its own scale; jumps at the silhouette left out)"},
+    {W::compare_no_fixed_phong, "sem imagem do OpenGL: a função fixa do OpenGL não tem {} (só GL_FLAT e GL_SMOOTH)",
+     "no OpenGL image: OpenGL's fixed function has no {} (only GL_FLAT and GL_SMOOTH)"},
+    {W::compare_no_reflection, "sem imagem do OpenGL: nenhuma equação do OpenGL usa o especular original de Phong, (R.V)^ns",
+     "no OpenGL image: no OpenGL equation uses Phong's original specular, (R.V)^ns"},
 }};
 
 constexpr bool in_order() {

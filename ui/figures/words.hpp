@@ -21,7 +21,8 @@ enum class W {
     stage_flat_caption, stage_model, stage_whole_image, wireframe_caption, wireframe_too_many,
     ramp_title, staircase_title, ramp_caption, staircase_caption, signal, normalized, no_pixel_lit,
     pixel_label, scanline_label, polygon_label, grey_note, phong_procedure, color_caption,
-    vectors_terms_reflection, term_specular_reflection, derivative_method, count
+    vectors_terms_reflection, term_specular_reflection, derivative_method, compare_no_fixed_phong, compare_no_reflection,
+    count
 };
 
 const char* word(Language lang, W id);
