@@ -432,7 +432,11 @@ std::vector<std::string> leader_faults(const StageGeometry& g) {
                     if (proper_cross(a, b, c, d)) out.push_back("leaders " + std::to_string(i) + " and " + std::to_string(j) + " cross");
         for (const auto& [a, b] : segs(l)) {
             for (const Rect& r : g.labels)
-                if (enters(a, b, r)) out.push_back("leader " + std::to_string(i) + " crosses a label");
+                if (enters(a, b, r)) {
+                    out.push_back("leader " + std::to_string(i) + " crosses a label");
+                    std::fprintf(stderr, "  (leader %zu from (%.0f, %.0f) to (%.0f, %.0f) crosses the label at (%.0f, %.0f) %.0f x %.0f)\n", i,
+                                 a.x, a.y, b.x, b.y, r.x, r.y, r.w, r.h);
+                }
             // A mark the leader starts in is one its own mark overlaps (point 4 inside pixel p's
             // cell): it has to leave it. Its own mark it starts outside of.
             for (const Rect& r : g.marks) {

@@ -67,7 +67,7 @@ void draw_compare(Ctx& x) {
         ref.reset();
     }
     if (ref) {
-        tiles.push_back(Tile{std::string(x.w(W::opengl)) + " " + ref->label, form, ref->image, kOpenGlColor});
+        tiles.push_back(Tile{std::string(x.w(W::opengl)) + " " + ref->label, step.method == Method::color ? "" : form, ref->image, kOpenGlColor});
         const Framebuffer& core = x.image();
         const CompareStats st = compare_images(core, ref->image, clear);
         const PixelMask ca = coverage_from_clear(core, clear), cb = coverage_from_clear(ref->image, clear);
@@ -104,13 +104,16 @@ void draw_compare(Ctx& x) {
     const Font tf = x.font(1.0, true), sf = x.font(0.8);
     const double cell_w0 = (x.size.width - 2 * mg - gap * (cols - 1)) / cols;
     // Each tile's second line (lighting form, viewer) wrapped to its column, never past it.
-    std::size_t sub_lines = 1;
-    std::vector<std::vector<std::string>> subs;
+    // And its title (after the swatch) wrapped the same way.
+    std::size_t sub_lines = 1, title_lines = 1;
+    std::vector<std::vector<std::string>> subs, titles;
     for (const Tile& t : tiles) {
         subs.push_back(t.sub.empty() ? std::vector<std::string>{} : x.wrap(t.sub, sf, cell_w0));
+        titles.push_back(x.wrap(t.title, tf, cell_w0 - tf.size * 1.2));
         sub_lines = std::max(sub_lines, subs.back().size());
+        title_lines = std::max(title_lines, titles.back().size());
     }
-    const double head = tf.size * 1.3 + sf.size * 1.3 * double(sub_lines);
+    const double head = tf.size * 1.3 * double(title_lines) + sf.size * 1.3 * double(sub_lines);
     const bool has_legend = std::any_of(tiles.begin(), tiles.end(), [](const Tile& t) { return t.legend; });
     const double legend_h = has_legend ? x.u() * 2.6 : 0;
     const double cell_w = cell_w0;
@@ -127,15 +130,20 @@ void draw_compare(Ctx& x) {
         const double cx = mg + col * (cell_w + gap);
         const double tx = cx + (cell_w - iw) / 2;
         // The text starts where the image does, or further left when it would not fit.
-        double text_w = c.text_width(t.title, tf) + tf.size * 1.2;
+        double text_w = 0;
+        for (const std::string& l : titles[std::size_t(i)]) text_w = std::max(text_w, c.text_width(l, tf) + tf.size * 1.2);
         for (const std::string& l : subs[std::size_t(i)]) text_w = std::max(text_w, c.text_width(l, sf));
         const double text_x = std::max(cx, std::min(tx, cx + cell_w - text_w));
         const double ty = y0 + row * (head + ih + gap);
         // A swatch of the method's colour, the title in ink (yellow-orange text reads badly on white).
         const double sw = tf.size * 0.8;
         c.fill_rect(Rect{text_x, ty + c.ascent(tf) - sw, sw, sw}, t.accent);
-        c.text({text_x + sw * 1.4, ty + c.ascent(tf)}, t.title, TextStyle{tf, kInk, HAlign::left, VAlign::baseline});
-        double sy = ty + tf.size * 1.3 + c.ascent(sf);
+        double sy = ty + c.ascent(tf);
+        for (const std::string& l : titles[std::size_t(i)]) {
+            c.text({text_x + sw * 1.4, sy}, l, TextStyle{tf, kInk, HAlign::left, VAlign::baseline});
+            sy += tf.size * 1.3;
+        }
+        sy = ty + tf.size * 1.3 * double(title_lines) + c.ascent(sf);
         for (const std::string& l : subs[std::size_t(i)]) {
             c.text({text_x, sy}, l, TextStyle{sf, kInk, HAlign::left, VAlign::baseline});
             sy += sf.size * 1.3;

@@ -30,9 +30,11 @@ namespace shadestep::fig {
 struct FigureSize {
     double width = 1920, height = 1080;  // units; the PNG has this many pixels
     double pdf_points_per_unit = 0.5;     // 16:9: a 960 x 540 pt page
-    // The smallest text and line width, in units (24 px and 2 px at 1920 wide, more for small figures).
-    double min_text() const { return 24.0; }
-    double base_text() const { return std::max(24.0, 30.0 * std::min(width / 1920.0, height / 1080.0)); }
+    // The smallest text, in units: 24 (24 px at 1920 wide, readable from the back of a room; and
+    // on a handout column, 960 wide, 24 units are 6.3 pt); a figure narrower than a column
+    // (a 640 x 360 web image) scales it down with its width, so its layout still fits.
+    double min_text() const { return std::min(24.0, 24.0 * width / 960.0); }
+    double base_text() const { return std::max(min_text(), 30.0 * std::min(width / 1920.0, height / 1080.0)); }
 };
 // "16:9" (1920x1080, slide), "4:3" (1440x1080), "column" (960x720, a 3.5 in handout column),
 // "WxH" (each side 320..8192). Errors say what is expected.

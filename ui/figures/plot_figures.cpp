@@ -317,6 +317,11 @@ void draw_profile(Ctx& x) {
     range(der_series, &p2.y0, &p2.y1);
     // The derivative's scale holds 0, so a constant slope reads as such and 8-bit steps stay small.
     p2.y0 = std::min(p2.y0, 0.0), p2.y1 = std::max(p2.y1, 0.0);
+    {
+        // A margin on both sides (a constant slope is not drawn on the frame).
+        const double pad = (p2.y1 - p2.y0) * 0.08;
+        p2.y1 += pad, p2.y0 -= pad;
+    }
     const std::string xl = x.w(along_row ? W::axis_column : W::axis_along_line);
     axes(x, p1, xl, x.w(W::axis_intensity));
     axes(x, p2, xl, x.w(W::axis_derivative));

@@ -97,15 +97,26 @@ Leader route_leader(const Callout& co, const Rect& box, double port_pad, const s
         candidates.push_back({start_towards(e), e});
     }
     const double half = co.cell ? co.cell->h / 2 : co.radius;
-    for (int k = 1; k <= 24; ++k)
+    for (int k = 1; k <= 40; ++k)
         for (int sign : {-1, 1})
-            for (double slant : {0.0, 1.0, -1.0}) {
+            for (double slant : {0.0, 1.0, -1.0, 0.5, -0.5, 2.0, -2.0}) {
                 // Straight up or down, or slanted 45 degrees right or left, then to the box.
                 const double dy = sign * (half + gap + k * step);
                 const Point bend{co.anchor.x + slant * std::fabs(dy), co.anchor.y + dy};
                 if (bend.x >= box.x) continue;
                 candidates.push_back({start_towards(bend), bend, port(bend.y)});
+                // Or on from the bend horizontally to just before the column, then to the box.
+                const Point level{box.x - step * 2, bend.y};
+                if (level.x > bend.x && (bend.y < box.y + port_pad || bend.y > box.bottom() - port_pad))
+                    candidates.push_back({start_towards(bend), bend, level, port(bend.y)});
             }
+    // Or first along the mark's row to the right, then to the box.
+    for (int k = 1; k <= 40; ++k) {
+        const Point bend{co.anchor.x + half + gap + k * step, co.anchor.y};
+        if (bend.x >= box.x - step) break;
+        candidates.push_back({start_towards(bend), bend, port(box.y + box.h / 2)});
+        candidates.push_back({start_towards(bend), bend, port(bend.y)});
+    }
     double best = 1e300;
     Leader out;
     for (const auto& pts : candidates) {
@@ -221,8 +232,11 @@ void draw_stage(Ctx& x) {
     const Rect area{mg, top, x.size.width - 2 * mg - col_w - (callouts_right ? mg : 0), cap_top - top - mg};
     double bx0, by0, bx1, by1;
     grid_bounds(x, w, &bx0, &by0, &bx1, &by1);
-    const double s = std::min(area.w / (bx1 - bx0), area.h / (by1 - by0));
-    const double ox = area.x + (area.w - s * (bx1 - bx0)) / 2, oy = area.y + (area.h - s * (by1 - by0)) / 2;
+    // The grid inside the area with room around it for the labels of vertices on its border.
+    const double inset = x.u() * 1.3;
+    const Rect grid_area{area.x + inset, area.y + inset, std::max(1.0, area.w - 2 * inset), std::max(1.0, area.h - 2 * inset)};
+    const double s = std::min(grid_area.w / (bx1 - bx0), grid_area.h / (by1 - by0));
+    const double ox = grid_area.x + (grid_area.w - s * (bx1 - bx0)) / 2, oy = grid_area.y + (grid_area.h - s * (by1 - by0)) / 2;
     auto P = [&](double wx, double wy) { return Point{ox + (wx - bx0) * s, oy + (by1 - wy) * s}; };
 
     // 4. Cells in the image's colours (runs of one colour as one rectangle); background as paper.
@@ -422,15 +436,16 @@ void draw_stage(Ctx& x) {
     std::vector<std::size_t> seq(callouts.size());
     for (std::size_t i = 0; i < seq.size(); ++i) seq[i] = i;
     Layout best = lay_out(seq);
-    // While something is crossed: neighbours in the column swapped, when that crosses less.
-    for (int round = 0; round < 4 && best.collisions > 0; ++round) {
+    // While something is crossed: two boxes of the column swapped, when that crosses less.
+    for (int round = 0; round < 8 && best.collisions > 0; ++round) {
         bool better = false;
-        for (std::size_t k = 0; k + 1 < seq.size() && best.collisions > 0; ++k) {
-            std::vector<std::size_t> trial = best.seq;
-            std::swap(trial[k], trial[k + 1]);
-            Layout t = lay_out(trial);
-            if (t.collisions < best.collisions) best = std::move(t), better = true;
-        }
+        for (std::size_t a = 0; a + 1 < seq.size() && best.collisions > 0; ++a)
+            for (std::size_t b = a + 1; b < seq.size() && best.collisions > 0; ++b) {
+                std::vector<std::size_t> trial = best.seq;
+                std::swap(trial[a], trial[b]);
+                Layout t = lay_out(trial);
+                if (t.collisions < best.collisions) best = std::move(t), better = true;
+            }
         if (!better) break;
     }
     for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i].r = best.rects[i];

@@ -12,13 +12,22 @@ namespace {
 
 Stroke stroke(const StageOverlay& o, Color col, double scale) { return Stroke{col, std::max(2.0, o.u / 12.0 * scale), false}; }
 
-Rect badge(Canvas& c, const StageOverlay& o, Point at, const std::string& text, Color bg) {
+Rect plate_of(Canvas& c, const StageOverlay& o, Point at, const std::string& text) {
     Font f;
     f.size = o.u * 0.9;
     f.bold = true;
     const double tw = c.text_width(text, f), pad = f.size * 0.3;
     const double h = c.ascent(f) + c.descent(f);
-    const Rect plate{at.x - tw / 2 - pad, at.y - h / 2 - pad * 0.5, tw + 2 * pad, h + pad};
+    return Rect{at.x - tw / 2 - pad, at.y - h / 2 - pad * 0.5, tw + 2 * pad, h + pad};
+}
+
+bool overlaps(const Rect& a, const Rect& b) { return a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom(); }
+
+Rect badge(Canvas& c, const StageOverlay& o, Point at, const std::string& text, Color bg) {
+    Font f;
+    f.size = o.u * 0.9;
+    f.bold = true;
+    const Rect plate = plate_of(c, o, at, text);
     c.begin_group("label");
     c.fill_rect(plate, bg);
     c.text(at, text, TextStyle{f, kPaper, HAlign::center, VAlign::middle});
@@ -49,9 +58,23 @@ void normal_arrow(Canvas& c, const StageOverlay& o, Point at, const glm::vec3& n
     Font f;
     f.size = o.u * 0.85;
     f.bold = true;
-    const Point lp{tip.x + dx / d * o.u * 0.9, tip.y + dy / d * o.u * 0.9};
+    // Beyond the tip; further out, or beside it, when another label is there ("Np" next to "N5").
     const double tw = c.text_width(name, f), th = c.ascent(f) + c.descent(f);
-    m.labels.push_back(Rect{lp.x - tw / 2, lp.y - th / 2, tw, th});
+    auto box_at = [&](Point q) { return Rect{q.x - tw / 2, q.y - th / 2, tw, th}; };
+    auto hits = [&](const Rect& r) {
+        return std::any_of(m.labels.begin(), m.labels.end(),
+                           [&](const Rect& q) { return r.x < q.right() && q.x < r.right() && r.y < q.bottom() && q.y < r.bottom(); });
+    };
+    const double ux = dx / d, uy = dy / d;
+    const Point lp = [&] {
+        for (double along : {0.9, 1.8, 2.7})
+            for (double across : {0.0, 1.2, -1.2, 2.4, -2.4}) {
+                const Point q{tip.x + ux * o.u * along - uy * o.u * across, tip.y + uy * o.u * along + ux * o.u * across};
+                if (!hits(box_at(q))) return q;
+            }
+        return Point{tip.x + ux * o.u * 0.9, tip.y + uy * o.u * 0.9};
+    }();
+    m.labels.push_back(box_at(lp));
     c.begin_group("label");
     c.text(lp, name, TextStyle{f, col, HAlign::center, VAlign::middle});
     c.end_group();
@@ -83,8 +106,9 @@ StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o) {
             const double len = std::max(1e-6, std::hypot(dx, dy));
             dx /= len, dy /= len;
             const std::string k = std::to_string(vs[i].label);
-            if (o.labels) m.labels.push_back(badge(c, o, {p.x + dx * o.u * 1.1, p.y + dy * o.u * 1.1}, k, kInk));
+            // The normal first: the label, on top, stays readable where the arrow runs under it.
             if (phong) normal_arrow(c, o, p, vs[i].N, "N" + k, m);
+            if (o.labels) m.labels.push_back(badge(c, o, {p.x + dx * o.u * 1.1, p.y + dy * o.u * 1.1}, k, kInk));
         }
     }
     // The scanline: its covered cells, the line, points 4 and 5.
@@ -110,7 +134,18 @@ StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o) {
             c.circle(p, m.point_radius, &kScanlineColor, nullptr);
             c.end_group();
             const std::string n = std::to_string(which);
-            if (o.labels) m.labels.push_back(badge(c, o, {p.x + (which == 4 ? -1 : 1) * o.u * 0.9, p.y - o.u * 0.9}, n, kScanlineColor));
+            if (o.labels) {
+                // Above the point, outward; higher, or below, when a vertex's label is there (a
+                // point on a vertex).
+                const double sx = (which == 4 ? -1 : 1) * o.u * 0.9;
+                Point at{p.x + sx, p.y - o.u * 0.9};
+                for (double dy : {-0.9, -2.0, 0.9, 2.0, -3.1}) {
+                    at = Point{p.x + sx, p.y + dy * o.u};
+                    const Rect r = plate_of(c, o, at, n);
+                    if (std::none_of(m.labels.begin(), m.labels.end(), [&](const Rect& q) { return overlaps(r, q); })) break;
+                }
+                m.labels.push_back(badge(c, o, at, n, kScanlineColor));
+            }
             if (phong) normal_arrow(c, o, p, e.N, "N" + n, m);
         }
     }

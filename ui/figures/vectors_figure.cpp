@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <vector>
 
 namespace shadestep::fig {
 
@@ -55,7 +56,9 @@ void draw_vectors(Ctx& x) {
     if (glm::length(side) < 1e-4f) side = glm::vec3(1, 0, 0);
     side = -glm::normalize(side);  // L points left
     const double R = std::min(area.w * 0.42, area.h * 0.75);
-    const Point o{area.x + area.w / 2, area.y + area.h - x.u() * 1.2};
+    // The drawing (the vectors reach at most R above the surface, their names 1.5u more) centred
+    // in its area's height.
+    const Point o{area.x + area.w / 2, std::min(area.y + area.h - x.u() * 1.2, area.y + (area.h + R + x.u() * 1.5) / 2)};
     auto to2d = [&](const glm::vec3& v) { return Point{o.x + double(glm::dot(v, side)) * R, o.y - double(glm::dot(v, n)) * R}; };
     c.line({area.x + area.w * 0.08, o.y}, {area.right() - area.w * 0.08, o.y}, x.stroke(kInk, 2.0));
     c.circle(o, x.u() * 0.22, &kInk, nullptr);
@@ -70,12 +73,20 @@ void draw_vectors(Ctx& x) {
                         {"L", l0.L, okabe_ito::vermillion},
                         {"V", ill.V, okabe_ito::blue},
                         {reflection ? "R" : "H", reflection ? l0.R : l0.H, okabe_ito::bluish_green}};
+    // Each name beyond its arrow's tip; a name that would touch one already placed (V next to N)
+    // moves sideways, away from it, until it does not.
+    const Font nf = x.font(1.2, true);
+    std::vector<Point> names;
     for (const Vec& v : vecs) {
         const Point tip = to2d(v.v);
         c.arrow(o, tip, x.stroke(v.col, 2.0), x.u() * 0.7);
         const double dx = tip.x - o.x, dy = tip.y - o.y, len = std::max(1e-6, std::hypot(dx, dy));
-        c.text({tip.x + dx / len * x.u() * 0.8, tip.y + dy / len * x.u() * 0.8}, v.name,
-               TextStyle{x.font(1.2, true), v.col, HAlign::center, VAlign::middle});
+        Point at{tip.x + dx / len * x.u() * 0.8, tip.y + dy / len * x.u() * 0.8};
+        const double room = nf.size * 1.1;
+        for (const Point& q : names)
+            if (std::fabs(at.x - q.x) < room && std::fabs(at.y - q.y) < room) at.x = q.x + (at.x < q.x ? -room : room);
+        names.push_back(at);
+        c.text(at, v.name, TextStyle{nf, v.col, HAlign::center, VAlign::middle});
     }
 
     // 3. The numbers at the site.
