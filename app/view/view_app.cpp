@@ -428,7 +428,7 @@ int run_view(const ViewOptions& o) {
             const std::string warning = ui::build_fonts(fo);
             if (!warning.empty()) {
                 std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
-                app.state.message = warning;
+                app.state.message = ui::format(ui::tr(app.state.lang, ui::Text::message_fonts_fallback), warning.c_str());
             }
             ImGui_ImplOpenGL3_DestroyFontsTexture();
             ImGui_ImplOpenGL3_CreateFontsTexture();
@@ -473,9 +473,10 @@ int run_view(const ViewOptions& o) {
             // Named with the step as the toolbar shows it ("step 10 of 65").
             const std::filesystem::path path = screenshot_path(o.screenshot_dir, shown, app.state.step + 1);
             const Result<bool> w = write_back_buffer(path, fw, fh);
-            app.state.message = w ? ui::format(ui::tr(app.state.lang, ui::Text::message_screenshot_saved), path.string().c_str()) : w.error().message();
+            app.state.message = w ? ui::format(ui::tr(app.state.lang, ui::Text::message_screenshot_saved), path.string().c_str())
+                                  : ui::format(ui::tr(app.state.lang, ui::Text::message_screenshot_not_saved), w.error().message().c_str());
             if (w) std::printf("screenshot saved to %s\n", path.string().c_str());  // the log's line, in one language for scripts
-            else std::fprintf(stderr, "%s\n", app.state.message.c_str());
+            else std::fprintf(stderr, "%s\n", w.error().message().c_str());
             std::fflush(w ? stdout : stderr);
         }
         if (batch && frame == frames - 1) {

@@ -191,7 +191,7 @@ TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
     const Recording& rec = session.view().traced->recording;
     AppState state;
     WorkspaceCache cache;
-    frames(session, state, cache, 6);
+    frames(session, state, cache, 1);  // the layout is right on the first frame
     const PixelRecord& target = rec.pixels[20];
     const int ty = rec.scanline_row(target.scanline);
     const ImVec2 c = state.stage.transform.cell_center(target.x, ty);

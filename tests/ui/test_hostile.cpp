@@ -79,8 +79,6 @@ TEST_F(UiHostile, ResizedTo1x1AndBackOnEveryTabAndMode) {
                 state.stage.mode = mode;
                 state.step = 40;
                 WorkspaceCache cache;
-                // The layout settles in a few frames (the toolbar's auto-sized height is last frame's).
-                for (int settle = 0; settle < 4; ++settle) ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
                 Result<Framebuffer> before = frame(session, state, cache, kW, kH);
                 ASSERT_TRUE(before.ok()) << before.error().message();
                 const float zoom_before = state.stage.zoom;
@@ -90,7 +88,6 @@ TEST_F(UiHostile, ResizedTo1x1AndBackOnEveryTabAndMode) {
                     ASSERT_TRUE(f.ok()) << scene << " " << w << "x" << h << ": " << f.error().message();
                     EXPECT_EQ(f->width, w);
                 }
-                for (int settle = 0; settle < 4; ++settle) ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
                 Result<Framebuffer> after = frame(session, state, cache, kW, kH);
                 ASSERT_TRUE(after.ok());
                 // Back at full size the UI is whole again: as many colours as before, the same step.
@@ -165,8 +162,8 @@ TEST_F(UiHostile, ClickingAPixelOutsideEveryPolygonIsExplainedAndChangesNothing)
     state.stage.mode = StageMode::mesh;  // the whole viewport on the stage
     state.step = 7;
     WorkspaceCache cache;
-    // The layout settles in a few frames (the toolbar's auto-sized height is last frame's).
-    for (int settle = 0; settle < 6; ++settle) ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
+    // One frame places the stage (the layout is right on the first frame).
+    ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
     auto click = [&](ImVec2 at) {
         ui_->set_mouse(at.x, at.y, true);
         ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());

@@ -75,6 +75,46 @@ std::vector<std::string> cut_text() {
     return out;
 }
 
+// Numbers drawn with a decimal point ("0.50": a digit, '.', a digit, side by side on one line),
+// in any window's draw list or the foreground list: in Portuguese every number is written with
+// the decimal comma. Each hit names the window and the text around it.
+std::vector<std::string> decimal_points() {
+    std::map<std::array<float, 4>, unsigned> glyphs;
+    for (ImFont* font : ImGui::GetIO().Fonts->Fonts)
+        for (const ImFontGlyph& g : font->Glyphs)
+            if (g.Visible) glyphs[{g.U0, g.V0, g.U1, g.V1}] = g.Codepoint;
+    struct Glyph {
+        unsigned c;
+        float x0, x1, y0;
+    };
+    std::vector<std::string> out;
+    const ImDrawData* data = ImGui::GetDrawData();
+    if (data == nullptr) return {"no draw data"};
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+        const ImDrawList& dl = *data->CmdLists[l];
+        std::vector<Glyph> seen;
+        for (int i = 0; i + 3 < dl.VtxBuffer.Size; ++i) {
+            const ImDrawVert* v = dl.VtxBuffer.Data + i;
+            const auto it = glyphs.find({v[0].uv.x, v[0].uv.y, v[2].uv.x, v[2].uv.y});
+            if (it == glyphs.end() || v[1].uv.y != v[0].uv.y || v[3].uv.x != v[0].uv.x) continue;
+            seen.push_back(Glyph{it->second, v[0].pos.x, v[2].pos.x, v[0].pos.y});
+            i += 3;
+        }
+        const float near = ImGui::GetFontSize() * 0.2f;
+        const auto digit = [](unsigned c) { return c >= '0' && c <= '9'; };
+        for (std::size_t i = 0; i + 2 < seen.size(); ++i) {
+            // Side by side: each glyph starts right after the one before, the two digits on one line.
+            if (!digit(seen[i].c) || seen[i + 1].c != '.' || !digit(seen[i + 2].c)) continue;
+            if (seen[i + 1].x0 - seen[i].x1 > near || seen[i + 2].x0 - seen[i + 1].x1 > near || seen[i + 2].x0 < seen[i].x0) continue;
+            if (std::abs(seen[i + 2].y0 - seen[i].y0) > near) continue;
+            std::string around;
+            for (std::size_t k = i >= 6 ? i - 6 : 0; k < std::min(seen.size(), i + 9); ++k) around += char(seen[k].c < 0x80 ? seen[k].c : '?');
+            out.push_back(std::string(dl._OwnerName ? dl._OwnerName : "?") + ": \"" + around + "\"");
+        }
+    }
+    return out;
+}
+
 // Panels that scroll sideways.
 std::vector<std::string> sideways() {
     std::vector<std::string> out;
@@ -98,12 +138,12 @@ protected:
     // A lesson at a pixel step (every inspector section on), in presentation or at the desk, at
     // w x h and text scale `scale`, on tab `tab`: the frame's problems, and the stage's cell size.
     struct Seen {
-        std::vector<std::string> cut, sideways;
+        std::vector<std::string> cut, sideways, decimal_points;
         float zoom = 0, stage_w = 0;
     };
     static Seen look(const char* lesson_file, bool presentation, float scale, int w, int h, Tab tab, Language lang,
                      const std::string& png = "") {
-        Session session;
+        Session session(headless_ui::gl_reference_renderer());  // Compare shows OpenGL's image and the difference map
         AppState state;
         LessonPlayer player;
         WorkspaceCache cache;
@@ -119,7 +159,11 @@ protected:
         const Recording& rec = session.view().traced->recording;
         state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
         state.tab = tab;
-        const Framebuffer f = Base::frames(session, state, cache, 3, &player, w, h);
+        // The layout is right on the first frame (Desk.TheLayoutIsRightOnTheFirstFrame), but ImGui
+        // computes a window's scroll range and scrollbar at Begin from the previous frame's
+        // content, so the checks read the third frame. Compare and Mach bands also wait for their
+        // images, which reach the GPU one a frame.
+        const Framebuffer f = Base::frames(session, state, cache, tab == Tab::step ? 3 : 7, &player, w, h);
         if (!png.empty()) {
             EXPECT_TRUE(io::write_png(testing::out_dir() / png, f).ok());
         }
@@ -127,6 +171,7 @@ protected:
         Seen seen;
         seen.cut = cut_text();
         seen.sideways = sideways();
+        seen.decimal_points = decimal_points();
         seen.zoom = state.stage.zoom;
         if (ImGuiWindow* stage = ImGui::FindWindowByName("###Stage")) seen.stage_w = stage->Size.x;
         return seen;
@@ -185,6 +230,67 @@ TEST_F(Desk, DISABLED_NoSidewaysScrollingFrom1024x768Up) {  // not run yet this 
                 const Seen seen = look("06-gouraud-scanline.json", false, 1.0f, w, h, tab, lang, name + ".png");
                 EXPECT_TRUE(seen.cut.empty()) << name << joined(seen.cut);
                 EXPECT_TRUE(seen.sideways.empty()) << name << joined(seen.sideways);
+            }
+        }
+    }
+}
+
+// Issue 14 item 8: in Portuguese no number drawn anywhere has a decimal point (the scene
+// controls' fields, the Mach bands' axes and sliders, the inspector, the compare values), at the
+// desk and in presentation, on every tab; in English the same frames do print "0.5000" (the
+// check finds points where there are some).
+TEST_F(Desk, PortugueseNumbersHaveTheDecimalCommaEverywhere) {
+    for (bool presentation : {false, true}) {
+        for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
+            const std::string name = std::string(presentation ? "presentation" : "desk") + "-tab-" + std::to_string(int(tab));
+            const Seen pt = look("06-gouraud-scanline.json", presentation, 1.0f, 1366, 800, tab, Language::pt, "decimal-pt-" + name + ".png");
+            EXPECT_TRUE(pt.decimal_points.empty()) << name << joined(pt.decimal_points);
+        }
+    }
+    const Seen en = look("06-gouraud-scanline.json", false, 1.0f, 1366, 800, Tab::step, Language::en);
+    EXPECT_FALSE(en.decimal_points.empty()) << "English frames print decimal points: the check sees none";
+}
+
+// The mechanism under items 1 and 2: the toolbar's height is measured before the panels under
+// it are placed, so a fresh window (a new cache, the toolbar never drawn) has every panel in its
+// place on the first frame: the second frame moves and resizes nothing, and the panels start
+// right under the toolbar (at the desk) or beside the stage (presentation).
+TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
+    for (bool presentation : {false, true}) {
+        for (float scale : {1.0f, 2.0f}) {
+            Session session;
+            AppState state;
+            LessonPlayer player;
+            WorkspaceCache cache;
+            ASSERT_TRUE(player.open(std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 0, session, &state).ok());
+            session.wait_idle();
+            if (presentation) handle_key(Key::presentation, &state, nullptr);
+            state.scale = scale;
+            state.fonts_dirty = true;
+            const auto boxes = [] {
+                std::map<std::string, std::array<float, 4>> out;
+                for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows)
+                    if (w->Active && !w->Hidden && w->ParentWindow == nullptr && std::string(w->Name).rfind("##", 0) != 0)
+                        out[w->Name] = {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
+                return out;
+            };
+            frames(session, state, cache, 1, &player, 1366, 800);
+            ImGui::SetCurrentContext(ui_->imgui());
+            const auto first = boxes();
+            frames(session, state, cache, 1, &player, 1366, 800);
+            ImGui::SetCurrentContext(ui_->imgui());
+            const auto second = boxes();
+            const std::string name = std::string(presentation ? "presentation " : "desk ") + std::to_string(int(scale)) + "x";
+            ASSERT_TRUE(first.count("shadestep")) << name;
+            EXPECT_EQ(first, second) << name << ": the second frame moved or resized a panel";
+            const float toolbar_bottom = first.at("shadestep")[1] + first.at("shadestep")[3];
+            EXPECT_GT(toolbar_bottom, ImGui::GetFrameHeight()) << name;
+            for (const auto& [window, box] : first) {
+                if (window == "shadestep") continue;
+                const bool beside_the_stage = presentation && box[0] < first.at("shadestep")[0];  // the stage, the controls
+                if (!beside_the_stage) {
+                    EXPECT_GE(box[1], toolbar_bottom - 0.5f) << name << ": " << window << " starts under the toolbar";
+                }
             }
         }
     }

@@ -2,6 +2,7 @@
 
 #include "shadestep/compare.hpp"
 
+#include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
 
@@ -57,9 +58,10 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
     }
     const bool have_ref = d.reference && snap.reference.image;
     ImGui::Checkbox(tr(lang, Text::compare_reference), &view->show_reference);
-    ImGui::SameLine();
     if (have_ref) {
-        WrappedText(format(tr(lang, Text::compare_reference_for), snap.reference.label.c_str(), method_label(snap.controls.method, lang)));
+        const std::string for_what = format(tr(lang, Text::compare_reference_for), snap.reference.label.c_str(), method_label(snap.controls.method, lang));
+        SameLineIfFits(ImGui::CalcTextSize(for_what.c_str()).x);
+        WrappedText(for_what);
         WrappedText(localized(diff_summary_text(d), lang));
     } else {
         ImGui::PushTextWrapPos(0.0f);
@@ -148,7 +150,7 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
     // plain black map is an image identical to OpenGL's, not a blank one).
     if (have_ref && view->show_reference && d.diff) {
         const float bar_w = std::min(avail.x, ImGui::GetFontSize() * 24.0f), bar_h = ImGui::GetFontSize() * 0.8f;
-        ImGui::TextUnformatted(tr(lang, Text::compare_diff_scale));
+        WrappedText(tr(lang, Text::compare_diff_scale));
         const ImVec2 b0 = ImGui::GetCursorScreenPos();
         ImGui::Dummy(ImVec2(bar_w, bar_h + ImGui::GetTextLineHeight()));
         const int levels[] = {0, 1, 2, 4, 8, 16, 32, 64, 128};
@@ -179,8 +181,8 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
                         0.0f, 0, 2.0f);
         }
         ImGui::Separator();
-        ImGui::Text(tr(lang, Text::compare_pixel), view->hover_x, view->hover_y,
-                    tr(lang, view->pinned ? Text::compare_pinned : Text::compare_click_to_pin));
+        WrappedText(format(tr(lang, Text::compare_pixel), view->hover_x, view->hover_y,
+                           tr(lang, view->pinned ? Text::compare_pinned : Text::compare_click_to_pin)));
         if (ImGui::BeginTable("values", 5, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
             ImGui::TableSetupColumn(tr(lang, Text::column_image));
             ImGui::TableSetupColumn("R");
@@ -201,13 +203,13 @@ bool ComparePanel(const CompareData& d, CompareView* view) {
                 ImGui::TableNextColumn();
                 ImGui::Text("%d", c.b);
                 ImGui::TableNextColumn();
-                ImGui::Text("%.1f", (0.299 * c.r + 0.587 * c.g + 0.114 * c.b));
+                ImGui::TextUnformatted(localized(format("%.1f", 0.299 * c.r + 0.587 * c.g + 0.114 * c.b), lang).c_str());
             }
             ImGui::EndTable();
         }
     } else {
         ImGui::Separator();
-        ImGui::TextDisabled("%s", tr(lang, Text::compare_hover_hint));
+        DimWrappedText(tr(lang, Text::compare_hover_hint));
     }
     return edited;
 }

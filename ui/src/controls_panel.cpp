@@ -5,9 +5,11 @@
 #include "shadestep/ui/theme.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // FindRenderedTextEnd
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace shadestep::ui {
@@ -70,7 +72,7 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     // Speed and unit (keys . and , change the speed; in presentation they give way to the tabs).
     if (!s->presentation) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-        if (ImGui::SliderFloat("##speed", &s->playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) edited = true;
+        if (LocalizedSliderFloat(lang, "##speed", &s->playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) edited = true;
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_speed));
         ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
@@ -124,19 +126,39 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     for (Text t : {Text::control_method, Text::control_model, Text::control_flat_at, Text::control_cells, Text::control_normals})
         label_w = std::max(label_w, ImGui::CalcTextSize(tr(lang, t), nullptr, true).x);
     ImGui::PushItemWidth(-(label_w + ImGui::GetStyle().ItemInnerSpacing.x * 2.0f));
+    // A narrow panel (1024 px, or large text) puts the combos' labels above them, so the longest
+    // choice ("função fixa do OpenGL") is not cut by the label beside it.
+    float widest = 0.0f;
+    for (Text items : {Text::method_items, Text::model_items, Text::flat_at_items})
+        for (const char* it = tr(lang, items); *it != 0; it += std::strlen(it) + 1) widest = std::max(widest, ImGui::CalcTextSize(it).x);
+    for (NormalOption o : {NormalOption::deck_vertex, NormalOption::deck_face, NormalOption::analytic, NormalOption::average,
+                           NormalOption::area_weighted, NormalOption::angle_weighted, NormalOption::face})
+        widest = std::max(widest, ImGui::CalcTextSize(to_string(o)).x);
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const bool labels_above = ImGui::GetContentRegionAvail().x <
+                              label_w + st.ItemInnerSpacing.x * 2.0f + widest + st.FramePadding.x * 2.0f + ImGui::GetFrameHeight();
+    std::string label_buf;
+    const auto labelled = [&](Text t) -> const char* {
+        if (!labels_above) return tr(lang, t);
+        const char* text = tr(lang, t);
+        ImGui::TextUnformatted(text, ImGui::FindRenderedTextEnd(text));  // without its "###id"
+        ImGui::SetNextItemWidth(-FLT_MIN);
+        label_buf = std::string("##") + std::to_string(int(t));
+        return label_buf.c_str();
+    };
     int method = int(c->method);
-    if (ImGui::Combo(tr(lang, Text::control_method), &method, tr(lang, Text::method_items))) {
+    if (ImGui::Combo(labelled(Text::control_method), &method, tr(lang, Text::method_items))) {
         c->method = Method(method);
         edited = true;
     }
     int form = int(c->lighting);
-    if (ImGui::Combo(tr(lang, Text::control_model), &form, tr(lang, Text::model_items))) {
+    if (ImGui::Combo(labelled(Text::control_model), &form, tr(lang, Text::model_items))) {
         c->lighting = LightingForm(form);
         edited = true;
     }
     ImGui::Separator();
     ImGui::TextUnformatted(tr(lang, c->light_in_world ? Text::light_position_world : Text::light_position_eye));
-    edited |= ImGui::DragFloat3("xyz", &c->light_position.x, 0.02f, -10.0f, 10.0f, "%.2f");
+    edited |= LocalizedDragFloat3(lang, "xyz", &c->light_position.x, 0.02f, -10.0f, 10.0f, "%.2f");
     bool directional = c->light_position.w == 0.0f;
     if (ImGui::Checkbox(tr(lang, Text::control_directional), &directional)) {
         c->light_position.w = directional ? 0.0f : 1.0f;
@@ -144,9 +166,9 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     }
     ImGui::Separator();
     ImGui::TextUnformatted(tr(lang, Text::heading_material));
-    edited |= ImGui::ColorEdit3("kd", &c->kd.x, ImGuiColorEditFlags_Float);
-    edited |= ImGui::ColorEdit3("ks", &c->ks.x, ImGuiColorEditFlags_Float);
-    edited |= ImGui::SliderFloat("ns", &c->ns, 0.0f, 128.0f, "%.1f");
+    edited |= LocalizedColorEdit3(lang, "kd", &c->kd.x);
+    edited |= LocalizedColorEdit3(lang, "ks", &c->ks.x);
+    edited |= LocalizedSliderFloat(lang, "ns", &c->ns, 0.0f, 128.0f, "%.1f");
     ImGui::Separator();
     // The deck's GLSL shader computes V = -P (a local viewer) whatever the option says: the radio
     // shows that and is off.
@@ -166,7 +188,7 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
         edited = true;
     }
     int flat = int(c->flat_vertex);
-    if (ImGui::Combo(tr(lang, Text::control_flat_at), &flat, tr(lang, Text::flat_at_items))) {
+    if (ImGui::Combo(labelled(Text::control_flat_at), &flat, tr(lang, Text::flat_at_items))) {
         c->flat_vertex = FlatVertex(flat);
         edited = true;
     }
@@ -174,7 +196,7 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
         ImGui::Separator();
         ImGui::TextUnformatted(tr(lang, Text::heading_gaussian));
         int size = c->mesh_size;
-        ImGui::SliderInt(tr(lang, Text::control_cells), &size, 40, 400, tr(lang, Text::cells_format), ImGuiSliderFlags_AlwaysClamp);
+        ImGui::SliderInt(labelled(Text::control_cells), &size, 40, 400, tr(lang, Text::cells_format), ImGuiSliderFlags_AlwaysClamp);
         // Rebuilding a 400x400 mesh per slider tick is wasteful: apply when released.
         if (ImGui::IsItemDeactivatedAfterEdit() || (!ImGui::IsItemActive() && size != c->mesh_size)) {
             c->mesh_size = size;
@@ -183,7 +205,7 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
         const NormalOption options[] = {NormalOption::deck_vertex, NormalOption::deck_face, NormalOption::analytic,
                                         NormalOption::average, NormalOption::area_weighted, NormalOption::angle_weighted,
                                         NormalOption::face};
-        if (ImGui::BeginCombo(tr(lang, Text::control_normals), to_string(c->normals))) {
+        if (ImGui::BeginCombo(labelled(Text::control_normals), to_string(c->normals))) {
             for (NormalOption o : options) {
                 if (ImGui::Selectable(to_string(o), o == c->normals)) {
                     c->normals = o;

@@ -8,9 +8,12 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <random>
 
 namespace shadestep::ui {
@@ -104,12 +107,13 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     ImGui::TextUnformatted(tr(lang, Text::ex_heading));
     ImGui::PopStyleColor();
     if (solved) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("(%s)", tr(lang, Text::ex_solved));
+        const std::string label = std::string("(") + tr(lang, Text::ex_solved) + ")";
+        SameLineIfFits(ImGui::CalcTextSize(label.c_str()).x);
+        ImGui::TextDisabled("%s", label.c_str());
     }
     if (d.solved != nullptr) {
         const auto [total, done] = exercise_progress(*d.lesson, *d.solved);
-        ImGui::TextDisabled("%s", format(tr(lang, Text::ex_progress), done, total).c_str());
+        DimWrappedText(format(tr(lang, Text::ex_progress), done, total));
     }
     if (!v->instance) {
         WrappedText(v->error.empty() ? tr(lang, Text::ex_not_ready) : v->error);
@@ -118,16 +122,22 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     }
     const ExerciseInstance& ex = *v->instance;
     WrappedText(ex.prompt);
-    ImGui::TextDisabled("%s", ex.tolerance > 0 ? format(tr(lang, Text::ex_tolerance), printed(ex.tolerance, 3, lang).c_str()).c_str()
-                                               : tr(lang, Text::ex_exact));
+    DimWrappedText(ex.tolerance > 0 ? format(tr(lang, Text::ex_tolerance), printed(ex.tolerance, 3, lang).c_str())
+                                    : std::string(tr(lang, Text::ex_exact)));
     // The answer: Enter checks (the window's stepping keys are off while the field has the keyboard).
     if (v->focus_input) {
         ImGui::SetKeyboardFocusHere();
         v->focus_input = false;
     }
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const auto field_width = [&](Text label) {
+        const float room = ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(tr(lang, label), nullptr, true).x - st.ItemInnerSpacing.x;
+        return std::max(ImGui::GetFontSize() * 3.0f, std::min(ImGui::GetFontSize() * 8.0f, room));
+    };
+    const auto button_width = [&](Text label) { return ImGui::CalcTextSize(tr(lang, label), nullptr, true).x + st.FramePadding.x * 2.0f; };
+    ImGui::SetNextItemWidth(field_width(Text::ex_answer));
     const bool enter = ImGui::InputText(tr(lang, Text::ex_answer), v->input.data(), v->input.size(), ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::SameLine();
+    SameLineIfFits(button_width(Text::ex_check));
     const bool clicked = ImGui::Button(tr(lang, Text::ex_check));
     if (enter || clicked) {
         out = submit_answer(d, v);
@@ -152,13 +162,13 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     if (ImGui::Button(hint_label.c_str())) ++v->hints_shown;
     ImGui::EndDisabled();
     // The seed: typed (Enter) or picked by the app.
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    ImGui::SetNextItemWidth(field_width(Text::ex_seed));
     if (ImGui::InputText(tr(lang, Text::ex_seed), v->seed_text.data(), v->seed_text.size(),
                          ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsDecimal)) {
         if (const std::optional<std::uint64_t> s = read_seed(v->seed_text.data())) out.seed = *s;
         else set_text(&v->seed_text, d.seed);
     }
-    ImGui::SameLine();
+    SameLineIfFits(button_width(Text::ex_seed_new));
     if (ImGui::Button(tr(lang, Text::ex_seed_new))) {
         std::random_device rd;
         out.seed = (std::uint64_t(rd()) << 32 | rd()) % 1000000 + 1;  // short enough to read out in class

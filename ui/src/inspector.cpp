@@ -55,7 +55,8 @@ void FormulaLineText(std::string_view text) {
         const std::string piece = (result ? indent : std::string(lead, ' ')) + pieces[i];
         const std::string cont = indent + "  ";
         bool first = true;
-        for (const auto& [a, b] : wrap_at_spaces(piece, width, measure)) {
+        // Narrower by the continuation's indent, so that the continued lines fit too.
+        for (const auto& [a, b] : wrap_at_spaces(piece, std::max(width * 0.5f, width - measure(cont)), measure)) {
             const std::string l = (first ? std::string() : cont) + piece.substr(a, b - a);
             ImGui::TextUnformatted(l.c_str());
             first = false;
@@ -202,7 +203,7 @@ void deck_normal_section(const InspectorData& d, const WindowVertex& v) {
     }
     FormulaText(deck_normal_formula(deck_calculate_normal_at(size, source), d.controls.normals, *at, mv.normal, d.lang), d.lang);
     const VertexNormalExplain avg = explain_vertex_normal(mesh, mv.position, NormalOption::average);
-    ImGui::TextDisabled("%s", tr(d.lang, Text::deck_normal_comparison));
+    DimWrappedText(tr(d.lang, Text::deck_normal_comparison));
     FormulaText(vertex_normal_formula(avg, NormalOption::average, d.lang), d.lang);
     const float lu = glm::length(mv.normal), la = glm::length(avg.N_V);
     if (lu > 0 && la > 0) {
@@ -260,7 +261,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     KeyboardScroll(&view->scroll_lines, &view->scroll_y);
     view->notice.clear();
     if (d.traced == nullptr) {
-        ImGui::TextDisabled("%s", tr(d.lang, Text::no_recording_yet));
+        DimWrappedText(tr(d.lang, Text::no_recording_yet));
         return false;
     }
     const Recording& rec = d.traced->recording;
@@ -272,7 +273,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     if (rec.empty()) {
         const std::string empty = tr(d.lang, Text::recording_empty);
         view->notice += (view->notice.empty() ? "" : "\n") + empty;
-        ImGui::TextDisabled("%s", empty.c_str());
+        DimWrappedText(empty);
         return false;
     }
     const std::size_t step = std::min(d.step, rec.step_count() - 1);
@@ -293,7 +294,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         if (px.lit_here) {
             lighting_section(rec, px.lighting, *view, d.lang);
         } else if (rec.method == Method::gouraud) {
-            ImGui::TextDisabled("%s", tr(d.lang, Text::gouraud_vertices_only));
+            DimWrappedText(tr(d.lang, Text::gouraud_vertices_only));
         }
         FormulaText(final_color_formula(px.sample.color, px.sample.rgba, d.lang), d.lang);
         LocalizedText(d.lang, tr(d.lang, Text::depth_line), num(px.sample.z).c_str(), px.sample.depth,
@@ -327,7 +328,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     if (rec.method == Method::flat) {
         const Illumination flat = explain_flat(rec, pi);
         ImGui::Spacing();
-        ImGui::TextUnformatted(tr(d.lang, Text::flat_once));
+        WrappedText(tr(d.lang, Text::flat_once));
         lighting_section(rec, flat, *view, d.lang);
         FormulaText(final_color_formula(flat.color, to_rgba8(flat.color), d.lang), d.lang);
     } else {
@@ -346,7 +347,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
             LocalizedText(d.lang, tr(d.lang, Text::vertex_from_model), vertex_name(v).c_str(), vertex_name(v).c_str());
             lighting_section(rec, lit, *view, d.lang);
         } else {
-            ImGui::TextDisabled("%s", tr(d.lang, Text::vertex_from_clipping));
+            DimWrappedText(tr(d.lang, Text::vertex_from_clipping));
         }
     }
     vertex_normal_section(d, v);

@@ -324,6 +324,11 @@ std::string entry_label(const LessonEntry& e, Language lang) {
 void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     const Language lang = state->lang;
     ImGui::PushID("lesson-panel");
+    // Presentation: the lesson list, the language switch and the buttons are the lecturer's (the
+    // keys do the same: L / K, E, Enter / Backspace), at desk text size like the toolbar, so the
+    // column's height goes to the lesson's text.
+    const float controls_scale = state->presentation ? std::clamp(1.0f / state->scale, 0.3f, 1.0f) : 1.0f;
+    PushWidgetScale(controls_scale);
     // The lesson list.
     const std::optional<std::size_t> at = player.catalog_index();
     if (!player.catalog().empty()) {
@@ -351,11 +356,12 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     // The language switch.
     int l = lang == Language::pt ? 0 : 1;
     ImGui::RadioButton("Português (pt-BR)", &l, 0);
-    ImGui::SameLine();
+    SameLineIfFits(ImGui::CalcTextSize("English").x + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
     ImGui::RadioButton("English", &l, 1);
     state->lang = l == 0 ? Language::pt : Language::en;
 
     if (!player.has_lesson()) {
+        PopWidgetScale(controls_scale);
         WrappedText(tr(lang, Text::lesson_none_open));
         if (!player.message.empty()) WrappedText(player.message);
         ImGui::PopID();
@@ -385,6 +391,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     ImGui::BeginDisabled(!has_next_lesson);
     if (ImGui::Button(tr(lang, Text::lesson_next_lesson))) player.next_lesson(session, state);
     ImGui::EndDisabled();
+    PopWidgetScale(controls_scale);
     ImGui::Separator();
 
     if (!player.has_lesson()) {
@@ -395,7 +402,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     heading(lesson.title.in(lang));
     char counter[96];
     std::snprintf(counter, sizeof counter, tr(lang, Text::lesson_step_counter), player.step() + 1, player.step_count());
-    ImGui::TextDisabled("%s", counter);
+    DimWrappedText(counter);
     // The recording shows another step than the one this text is about: say so, and how to return.
     if (player.away(*state)) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
@@ -411,7 +418,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
         WrappedText(t.text);
         if (!t.questions.empty()) {
             ImGui::Spacing();
-            ImGui::TextUnformatted(tr(lang, Text::lesson_questions));
+            WrappedText(tr(lang, Text::lesson_questions));
             for (std::size_t i = 0; i < t.questions.size(); ++i) {
                 ImGui::PushID(int(i));
                 ImGui::Bullet();

@@ -1,5 +1,6 @@
 #include "shadestep/ui/mach_panel.hpp"
 
+#include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
 
@@ -56,7 +57,7 @@ const ImU32 kMethodColor[3] = {IM_COL32(230, 120, 0, 255), IM_COL32(0, 150, 70, 
 
 // A line plot drawn with ImDrawList: x over [x0, x1), y over [y0, y1], vertical markers at `edges`.
 void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double x0, double x1, double y0, double y1,
-          const std::vector<int>* edges) {
+          const std::vector<int>* edges, Language lang) {
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton(id, size);
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -78,8 +79,9 @@ void Plot(const char* id, ImVec2 size, const std::vector<Series>& series, double
         dl->AddLine(ImVec2(a.x, Y(y)), ImVec2(b.x, Y(y)), grid, 1.0f);
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.*f", decimals, std::fabs(y) < 1e-12 ? 0.0 : y);
-        const ImVec2 ts = ImGui::CalcTextSize(buf);
-        dl->AddText(ImVec2(a.x - ts.x - 4, Y(y) - ts.y / 2), text, buf);
+        const std::string label = localized(buf, lang);  // pt: "0,25"
+        const ImVec2 ts = ImGui::CalcTextSize(label.c_str());
+        dl->AddText(ImVec2(a.x - ts.x - 4, Y(y) - ts.y / 2), text, label.c_str());
     }
     for (int i = 0; i <= 4; ++i) {
         const double x = x0 + (x1 - x0) * i / 4.0;
@@ -158,7 +160,7 @@ void range_of(const std::vector<Series>& series, double* lo, double* hi, double 
 
 bool BandsDemo(MachView* view, Language lang) {
     bool edited = false;
-    ImGui::TextUnformatted(tr(lang, Text::mach_synthetic));
+    WrappedText(tr(lang, Text::mach_synthetic));
     edited |= ImGui::RadioButton(tr(lang, Text::mach_ramp), &view->demo, 0);
     ImGui::SameLine();
     edited |= ImGui::RadioButton(tr(lang, Text::mach_staircase), &view->demo, 1);
@@ -192,7 +194,7 @@ bool BandsDemo(MachView* view, Language lang) {
     double lo = 0, hi = 1;
     range_of(s, &lo, &hi);
     Plot("##demo", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() * 3)), s, 0, n,
-         lo, hi, nullptr);
+         lo, hi, nullptr, lang);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     WrappedText(tr(lang, Text::mach_perceived_range));
     ImGui::PopStyleColor();
@@ -219,13 +221,14 @@ bool MachPanel(const MachData& d, MachView* view) {
     view->row = std::clamp(view->row, 0, any->height - 1);
 
     edited |= ImGui::Checkbox(tr(lang, Text::mach_follow_scanline), &view->follow_scanline);
-    ImGui::SameLine();
+    const ImGuiStyle& st = ImGui::GetStyle();
+    SameLineIfFits(ImGui::GetFontSize() * 10 + st.ItemInnerSpacing.x + ImGui::CalcTextSize(tr(lang, Text::mach_row), nullptr, true).x);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
     if (ImGui::SliderInt(tr(lang, Text::mach_row), &view->row, 0, any->height - 1)) {
         view->follow_scanline = false;
         edited = true;
     }
-    ImGui::SameLine();
+    SameLineIfFits(ImGui::GetFontSize() * 7);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
     int ch = view->channel + 1;
     if (ImGui::Combo("##channel", &ch, tr(lang, Text::mach_channel_items))) {
@@ -247,35 +250,35 @@ bool MachPanel(const MachData& d, MachView* view) {
     }
     if (ImGui::CollapsingHeader(tr(lang, Text::mach_model_and_range), view->compact ? ImGuiTreeNodeFlags_None : ImGuiTreeNodeFlags_DefaultOpen)) {
         edited |= ImGui::Checkbox(tr(lang, Text::mach_edges), &view->edges);
-        ImGui::SameLine();
+        SameLineIfFits(ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize(tr(lang, Text::mach_perceived), nullptr, true).x);
         edited |= ImGui::Checkbox(tr(lang, Text::mach_perceived), &view->perceived);
         const float slider = ImGui::GetFontSize() * 7 + ImGui::CalcTextSize(tr(lang, Text::mach_surround_sigma), nullptr, true).x;
         ImGui::SameLine();
         if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
         float sc = float(view->model.sigma_center), ss = float(view->model.sigma_surround), k = float(view->model.strength);
-        if (ImGui::SliderFloat(tr(lang, Text::mach_centre_sigma), &sc, 0.0f, 4.0f, "%.1f")) view->model.sigma_center = sc, edited = true;
+        if (LocalizedSliderFloat(lang, tr(lang, Text::mach_centre_sigma), &sc, 0.0f, 4.0f, "%.1f")) view->model.sigma_center = sc, edited = true;
         ImGui::SameLine();
         if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
-        if (ImGui::SliderFloat(tr(lang, Text::mach_surround_sigma), &ss, 1.0f, 40.0f, "%.1f")) view->model.sigma_surround = ss, edited = true;
+        if (LocalizedSliderFloat(lang, tr(lang, Text::mach_surround_sigma), &ss, 1.0f, 40.0f, "%.1f")) view->model.sigma_surround = ss, edited = true;
         ImGui::SameLine();
         if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
-        if (ImGui::SliderFloat("k", &k, 0.0f, 2.0f, "%.2f")) view->model.strength = k, edited = true;
+        if (LocalizedSliderFloat(lang, "k", &k, 0.0f, 2.0f, "%.2f")) view->model.strength = k, edited = true;
 
         if (!view->along_line) {  // the columns of a row (a line is plotted whole)
             ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12);
             if (ImGui::DragIntRange2(tr(lang, Text::mach_columns), &view->x_min, &view->x_max, 1.0f, 0, any->width, tr(lang, Text::mach_from),
                                      tr(lang, Text::mach_to))) edited = true;
-            ImGui::SameLine();
+            SameLineIfFits(ImGui::CalcTextSize(tr(lang, Text::mach_whole_row), nullptr, true).x + st.FramePadding.x * 2);
             if (ImGui::Button(tr(lang, Text::mach_whole_row))) {
                 view->x_min = 0;
                 view->x_max = any->width;
                 edited = true;
             }
             if (d.current_x) {
-                ImGui::SameLine();
+                SameLineIfFits(ImGui::CalcTextSize(tr(lang, Text::mach_around_p), nullptr, true).x + st.FramePadding.x * 2);
                 if (ImGui::Button(tr(lang, Text::mach_around_p))) {
                     view->x_min = std::max(0, *d.current_x - 40);
                     view->x_max = std::min(any->width, *d.current_x + 40);
@@ -347,7 +350,7 @@ bool MachPanel(const MachData& d, MachView* view) {
         edited = true;
     }
     if (view->along_line) {
-        WrappedTextF(tr(lang, Text::mach_line_text), L.ax, L.ay, L.bx, L.by, L.length());
+        WrappedText(localized(format(tr(lang, Text::mach_line_text), L.ax, L.ay, L.bx, L.by, L.length()), lang));
     } else {
         WrappedTextF(tr(lang, Text::mach_row_text), view->row);
     }
@@ -381,16 +384,16 @@ bool MachPanel(const MachData& d, MachView* view) {
     range_of(ps, &lo, &hi, x0, x1);
     const float avail = std::max(ImGui::GetContentRegionAvail().y, ImGui::GetFontSize() * 24.0f);
     const float w = ImGui::GetContentRegionAvail().x;
-    ImGui::TextUnformatted(tr(lang, view->along_line ? Text::mach_plot_line : Text::mach_plot_row));
-    Plot("##profile", ImVec2(w, std::max(ImGui::GetFontSize() * 9.0f, avail * 0.36f)), ps, x0, x1, lo, hi, &edges);
+    WrappedText(tr(lang, view->along_line ? Text::mach_plot_line : Text::mach_plot_row));
+    Plot("##profile", ImVec2(w, std::max(ImGui::GetFontSize() * 9.0f, avail * 0.36f)), ps, x0, x1, lo, hi, &edges, lang);
     if (view->perceived) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
         WrappedText(tr(lang, Text::mach_perceived_range));
         ImGui::PopStyleColor();
     }
-    ImGui::TextUnformatted(tr(lang, view->along_line ? Text::mach_derivative_line : Text::mach_derivative_row));
+    WrappedText(tr(lang, view->along_line ? Text::mach_derivative_line : Text::mach_derivative_row));
     range_of(ds, &lo, &hi, x0, x1);
-    Plot("##derivative", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, avail * 0.22f)), ds, x0, x1, lo, hi, &edges);
+    Plot("##derivative", ImVec2(w, std::max(ImGui::GetFontSize() * 7.0f, avail * 0.22f)), ds, x0, x1, lo, hi, &edges, lang);
     ImGui::Separator();
     edited |= BandsDemo(view, lang);
     return edited;

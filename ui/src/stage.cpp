@@ -81,6 +81,11 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     const Recording& rec = traced.recording;
     const Framebuffer& image = data.partial ? *data.partial : traced.image;
     const StepContext ctx = context_of(rec, data.step);
+    const float u = data.mark_size > 0.0f ? data.mark_size : ImGui::GetFontSize();
+    // The fit leaves room around the polygon (or image) for the labels outside its vertices: a
+    // vertex label's far side lies about 1.6 u beyond its vertex (ui/figures/stage_overlay.cpp).
+    const float label_room = 1.8f * u;
+    const ImVec2 fit_size(std::max(8.0f, size.x - 2.0f * label_room), std::max(8.0f, size.y - 2.0f * label_room));
 
     // --- Fit: on request, or to follow the current polygon ---------------------------------
     // A view that is no view (a state file's or an arithmetic accident's): fit again.
@@ -98,13 +103,14 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
         if (view->mode == StageMode::polygon && ctx.polygon) {
             if (view->zoom <= 0.0f || resized || view->fitted_polygon != ctx.polygon) {
                 const Bounds b = polygon_bounds(rec, *ctx.polygon, image);
-                fit_view(view, size, b.x0, b.y0, b.x1, b.y1);
+                fit_view(view, fit_size, b.x0, b.y0, b.x1, b.y1);
                 // The canvas shows more than the polygon's box: no part of the view lies off the
-                // image while the image could fill it (column 0 is not cut at the left while empty
-                // canvas shows at the right).
-                const auto keep_in = [](float c, double visible, double extent) {
-                    if (visible >= extent) return float(extent / 2);
-                    return float(std::clamp(double(c), visible / 2, extent - visible / 2));
+                // image (beyond the labels' room) while the image could fill it (column 0 is not
+                // cut at the left while empty canvas shows at the right).
+                const double room = double(label_room) / double(view->zoom);
+                const auto keep_in = [room](float c, double visible, double extent) {
+                    if (visible >= extent + 2 * room) return float(extent / 2);
+                    return float(std::clamp(double(c), visible / 2 - room, extent - visible / 2 + room));
                 };
                 view->center.x = keep_in(view->center.x, double(size.x) / double(view->zoom), double(image.width));
                 view->center.y = keep_in(view->center.y, double(size.y) / double(view->zoom), double(image.height));
@@ -112,12 +118,12 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
                 view->fitted_canvas = size;
             }
         } else if (view->zoom <= 0.0f || resized) {
-            fit_view(view, size, 0, 0, image.width, image.height);
+            fit_view(view, fit_size, 0, 0, image.width, image.height);
             view->fitted_canvas = size;
         }
     }
     if (view->zoom <= 0.0f) {
-        fit_view(view, size, 0, 0, image.width, image.height);
+        fit_view(view, fit_size, 0, 0, image.width, image.height);
         view->fitted_canvas = size;
     }
 
@@ -243,7 +249,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
         for (const WindowVertex& v : verts) {
             x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
         }
-        labels = std::max(x1 - x0, y1 - y0) * double(s) >= double(ImGui::GetFontSize()) * 4.0;
+        labels = std::max(x1 - x0, y1 - y0) * double(s) >= double(u) * 4.0;
     }
     if (ctx.polygon && view->overlays) {
         fig::StageOverlay ov;
@@ -254,7 +260,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
         ov.ox = T.origin.x;
         ov.oy = T.origin.y;
         ov.s = s;
-        ov.u = ImGui::GetFontSize();
+        ov.u = u;
         ov.labels = labels;
         ImGuiCanvas canvas(dl);
         fig::draw_stage_overlays(canvas, ov);

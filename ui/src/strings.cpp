@@ -320,6 +320,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::compare_diff_scale, "Escala do mapa de diferenças: maior diferença por canal, em níveis de 255 (preto = idêntico ao OpenGL)",
      "Difference map scale: largest difference per channel, in levels of 255 (black = identical to OpenGL)"},
     {T::key_answers, "lição: mostrar / ocultar as respostas das perguntas", "lesson: show / hide the questions' answers"},
+    // Issue 14, session 5: status lines.
+    {T::message_state_not_saved, "estado não salvo: %s", "state not saved: %s"},
+    {T::message_screenshot_not_saved, "captura não salva: %s", "screenshot not saved: %s"},
+    {T::message_fonts_fallback, "fontes: %s", "fonts: %s"},
 }};
 
 constexpr bool in_enum_order() {

@@ -1,8 +1,10 @@
 #include "shadestep/ui/theme.hpp"
 
 #include "figures/palette.hpp"
+#include "shadestep/ui/formulas.hpp"  // localized
 
 #include <imgui.h>
+#include <imgui_internal.h>  // TempInputIsActive, RenderTextClipped
 
 #include <algorithm>
 #include <cstdarg>
@@ -191,6 +193,133 @@ void WrappedTextF(const char* format, ...) {
     std::vsnprintf(buf, sizeof buf, format, args);
     va_end(args);
     WrappedText(buf);
+}
+
+void PushWidgetScale(float factor) {
+    ImGui::SetWindowFontScale(factor);
+    if (factor == 1.0f) return;
+    const ImGuiStyle& st = ImGui::GetStyle();
+    ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(st.FramePadding.x * factor, st.FramePadding.y * factor));
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(st.ItemSpacing.x * factor, st.ItemSpacing.y * factor));
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemInnerSpacing, ImVec2(st.ItemInnerSpacing.x * factor, st.ItemInnerSpacing.y * factor));
+}
+
+void PopWidgetScale(float factor) {
+    if (factor != 1.0f) ImGui::PopStyleVar(3);
+    ImGui::SetWindowFontScale(1.0f);
+}
+
+void SameLineIfFits(float width) {
+    ImGui::SameLine();
+    if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();
+}
+
+void DimWrappedText(std::string_view text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    WrappedText(text);
+    ImGui::PopStyleColor();
+}
+
+namespace {
+
+// `widget` (one slider or drag labelled `label`, width CalcItemWidth()) with its value drawn by
+// `lang`'s rules: ImGui's value text is hidden (a transparent text colour draws no glyph), then
+// the localized text is drawn centred in the frame and the visible part of the label after it.
+template <class Widget>
+bool localized_value(Language lang, const char* label, const char* format, const float& value, Widget widget) {
+    if (lang == Language::en) return widget();
+    const ImGuiID id = ImGui::GetID(label);
+    if (ImGui::TempInputIsActive(id)) return widget();  // typing: ImGui's text field
+    const float frame_w = ImGui::CalcItemWidth();
+    ImVec4 hidden = ImGui::GetStyleColorVec4(ImGuiCol_Text);
+    hidden.w = 0.0f;
+    ImGui::PushStyleColor(ImGuiCol_Text, hidden);
+    const bool edited = widget();
+    ImGui::PopStyleColor();
+    if (!ImGui::IsItemVisible()) return edited;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, double(value));
+    const std::string text = localized(buf, lang);
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 max(min.x + frame_w, min.y + ImGui::GetFrameHeight());
+    ImGui::RenderTextClipped(min, max, text.c_str(), nullptr, nullptr, ImVec2(0.5f, 0.5f));
+    const char* label_end = ImGui::FindRenderedTextEnd(label);
+    if (label_end != label) {
+        const ImGuiStyle& st = ImGui::GetStyle();
+        ImGui::RenderText(ImVec2(max.x + st.ItemInnerSpacing.x, min.y + st.FramePadding.y), label, label_end);
+    }
+    return edited;
+}
+
+}  // namespace
+
+bool LocalizedSliderFloat(Language lang, const char* label, float* v, float v_min, float v_max, const char* format, int flags) {
+    return localized_value(lang, label, format, *v, [&] { return ImGui::SliderFloat(label, v, v_min, v_max, format, flags); });
+}
+
+bool LocalizedDragFloat(Language lang, const char* label, float* v, float speed, float v_min, float v_max, const char* format) {
+    return localized_value(lang, label, format, *v, [&] { return ImGui::DragFloat(label, v, speed, v_min, v_max, format); });
+}
+
+namespace {
+
+// Three localized drags in ImGui's DragFloat3 layout, the i-th with format `formats[i]`.
+bool drag3(Language lang, const char* label, float v[3], float speed, float v_min, float v_max, const char* const* formats) {
+    bool edited = false;
+    const ImGuiStyle& st = ImGui::GetStyle();
+    ImGui::BeginGroup();
+    ImGui::PushID(label);
+    ImGui::PushMultiItemsWidths(3, ImGui::CalcItemWidth());
+    for (int i = 0; i < 3; ++i) {
+        ImGui::PushID(i);
+        if (i > 0) ImGui::SameLine(0, st.ItemInnerSpacing.x);
+        edited |= LocalizedDragFloat(lang, "##v", &v[i], speed, v_min, v_max, formats[i]);
+        ImGui::PopID();
+        ImGui::PopItemWidth();
+    }
+    ImGui::PopID();
+    const char* label_end = ImGui::FindRenderedTextEnd(label);
+    if (label_end != label) {
+        ImGui::SameLine(0, st.ItemInnerSpacing.x);
+        ImGui::TextEx(label, label_end);
+    }
+    ImGui::EndGroup();
+    return edited;
+}
+
+}  // namespace
+
+bool LocalizedDragFloat3(Language lang, const char* label, float v[3], float speed, float v_min, float v_max, const char* format) {
+    const char* const formats[3] = {format, format, format};
+    return drag3(lang, label, v, speed, v_min, v_max, formats);
+}
+
+bool LocalizedColorEdit3(Language lang, const char* label, float rgb[3]) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float swatch = ImGui::GetFrameHeight();
+    ImGui::BeginGroup();
+    ImGui::PushID(label);
+    ImGui::PushItemWidth(std::max(1.0f, ImGui::CalcItemWidth() - swatch - st.ItemInnerSpacing.x));
+    // The channel prefixes when three fields have room for them (as ImGui's ColorEdit3 decides),
+    // else the bare values, else two decimals.
+    const float one = (ImGui::CalcItemWidth() - st.ItemInnerSpacing.x * 2.0f) / 3.0f - st.FramePadding.x * 2.0f;
+    const char* const prefixed[3] = {"R:%0.3f", "G:%0.3f", "B:%0.3f"};
+    const char* const bare[3] = {"%0.3f", "%0.3f", "%0.3f"};
+    const char* const short2[3] = {"%0.2f", "%0.2f", "%0.2f"};
+    const char* const* formats = one >= ImGui::CalcTextSize("M:0,000").x ? prefixed : one >= ImGui::CalcTextSize("0,000").x ? bare : short2;
+    const bool edited = drag3(lang, "##rgb", rgb, 1.0f / 255.0f, 0.0f, 1.0f, formats);
+    ImGui::PopItemWidth();
+    ImGui::SameLine(0, st.ItemInnerSpacing.x);
+    ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop,
+                       ImVec2(swatch, swatch));
+    ImGui::PopID();
+    const char* label_end = ImGui::FindRenderedTextEnd(label);
+    if (label_end != label) {
+        ImGui::SameLine(0, st.ItemInnerSpacing.x);
+        ImGui::TextEx(label, label_end);
+    }
+    ImGui::EndGroup();
+    return edited;
 }
 
 }  // namespace shadestep::ui

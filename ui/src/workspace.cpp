@@ -1,6 +1,7 @@
 #include "shadestep/ui/workspace.hpp"
 
 #include "shadestep/ui/controls_panel.hpp"
+#include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
 
@@ -360,7 +361,8 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         if (k == Key::save_state) {
             const std::filesystem::path path = s->state_path.empty() ? std::filesystem::path("shadestep-state.json") : s->state_path;
             const Result<bool> r = save_state_file(path, *s, session.path(), session.controls());
-            s->message = r ? format(tr(s->lang, Text::message_state_saved), path.string().c_str()) : r.error().message();
+            s->message = r ? format(tr(s->lang, Text::message_state_saved), path.string().c_str())
+                           : format(tr(s->lang, Text::message_state_not_saved), r.error().message().c_str());
             continue;
         }
         if (lesson != nullptr) {
@@ -400,19 +402,32 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     }
     const bool uploaded = upload_images(snap, textures, cache);
 
-    const Layout lay = layout(*s, ImGui::GetIO().DisplaySize, ImGui::GetFontSize(), cache->toolbar_height,
-                              lesson != nullptr && lesson->has_lesson() && s->panels.lesson);
+    const ImVec2 ds = ImGui::GetIO().DisplaySize;
+    const bool lesson_shown = lesson != nullptr && lesson->has_lesson() && s->panels.lesson;
     if (s->panels.toolbar) {
-        ImGui::SetNextWindowPos(lay.toolbar.min, ImGuiCond_Always);
-        ImGui::SetNextWindowSize(ImVec2(lay.toolbar.size().x, 0.0f), ImGuiCond_Always);
-        ImGui::Begin("shadestep", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_AlwaysAutoResize);
+        // The toolbar's height is this frame's, so the panels under it are in place on the first
+        // frame: it is drawn first, in a window taller than it needs (no background: the spare
+        // room draws nothing), then measured, and its window shrinks to what it holds (the
+        // rectangle the mouse hovers in the next frame). Its left edge and width do not depend on
+        // its height.
+        const Rect bar = layout(*s, ds, ImGui::GetFontSize(), 0.0f, lesson_shown).toolbar;
+        const float room = s->presentation ? ds.y * 0.5f : ds.y;
+        place(bar.min, ImVec2(bar.size().x, room));
+        ImGui::Begin("shadestep", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
         // Presentation: the toolbar is the lecturer's (the keys do the same), at about desk size,
         // so the column keeps its height for the lesson and the inspector.
-        if (s->presentation) ImGui::SetWindowFontScale(std::clamp(1.25f / s->scale, 0.5f, 1.0f));
+        const float bar_scale = s->presentation ? std::clamp(1.0f / s->scale, 0.3f, 1.0f) : 1.0f;
+        PushWidgetScale(bar_scale);
         TransportBar(rec, session.status(), s);
-        cache->toolbar_height = ImGui::GetWindowHeight();
+        ImGuiWindow* bar_window = ImGui::GetCurrentWindow();
+        const float used = std::min(room, std::ceil(bar_window->DC.CursorMaxPos.y - bar_window->Pos.y + ImGui::GetStyle().WindowPadding.y));
+        bar_window->Size.y = bar_window->SizeFull.y = used;
+        bar_window->OuterRectClipped.Max.y = std::min(bar_window->OuterRectClipped.Max.y, bar_window->Pos.y + used);
+        cache->toolbar_height = used;
+        PopWidgetScale(bar_scale);
         ImGui::End();
     }
+    const Layout lay = layout(*s, ds, ImGui::GetFontSize(), cache->toolbar_height, lesson_shown);
     if (s->panels.controls) {
         place(lay.controls.min, lay.controls.size());
         if (focus_controls) ImGui::SetNextWindowFocus();
@@ -424,7 +439,10 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     }
     if (lay.lesson.size().y > 0) {
         place(lay.lesson.min, lay.lesson.size());
-        ImGui::Begin(tr(s->lang, Text::window_lesson), nullptr, kFixed);
+        // Presentation: the column's panels have no title bar (at 3x two of them took a fifth of
+        // a 720-pixel column); the lesson panel starts with its language switch, the inspector
+        // with "Traço: passo k de n".
+        ImGui::Begin(tr(s->lang, Text::window_lesson), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
         LessonPanel(*lesson, session, s);
         ImGui::End();
     }
@@ -463,7 +481,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             if (ImGui::Button(tr(lang, Text::stage_fit))) s->stage.zoom = 0.0f;
             const std::string zoom = format(tr(lang, Text::stage_px_per_cell), 100.0);
             next(zoom.c_str(), 0);
-            ImGui::TextDisabled(tr(lang, Text::stage_px_per_cell), double(s->stage.zoom));
+            ImGui::TextDisabled("%s", localized(format(tr(lang, Text::stage_px_per_cell), double(s->stage.zoom)), lang).c_str());
             // The hovered pixel's value, in a slot that is always there: the header's height (and
             // so the canvas under the mouse) must not change when the mouse enters the stage.
             const char* widest = "(0000, 0000) = 255 255 255";
@@ -474,7 +492,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
                 std::snprintf(buf, sizeof buf, "(%d, %d) = %d %d %d", s->stage.hovered_x, s->stage.hovered_y, c.r, c.g, c.b);
                 ImGui::TextUnformatted(buf);
             } else {
-                ImGui::Dummy(ImVec2(ImGui::CalcTextSize(widest).x, ImGui::GetTextLineHeight()));
+                ImGui::Dummy(ImVec2(std::min(ImGui::CalcTextSize(widest).x, ImGui::GetContentRegionAvail().x), ImGui::GetTextLineHeight()));
             }
         }
         {
@@ -484,7 +502,10 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
                 cache->partial_texture = textures.upload("partial", cache->partial.image());
                 cache->partial_uploaded = cache->partial.revision();
             }
-            const StageData data = stage_data(traced, *s, *cache);
+            StageData data = stage_data(traced, *s, *cache);
+            // Presentation: the marks and labels take their size from the canvas, not the text
+            // size, so ] / [ change neither the cells nor the labels the room reads.
+            if (bare) data.mark_size = std::clamp(std::min(lay.stage.size().x, lay.stage.size().y) / 28.0f, 14.0f, 44.0f);
             if (!traced && !snap.trace_error.empty()) {
                 WrappedTextF(tr(lang, Text::no_recording), snap.trace_error.c_str());
             }
@@ -497,7 +518,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         ImGui::End();
         if (s->panels.inspector && lay.inspector.size().y > 0) {
             place(lay.inspector.min, lay.inspector.size());
-            ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed);
+            ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
             InspectorData d;
             d.traced = traced;
             d.scene = snap.scene.get();

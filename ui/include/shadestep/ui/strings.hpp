@@ -82,6 +82,9 @@ enum class Text {
     // Issue 14 (the window in a classroom and at a desk).
     badge_widgets, message_screenshot_saved, scanline_covers_none, vertex_phong, header_vertex_model_unused,
     lesson_left_step, mach_perceived_range, compare_diff_scale, key_answers,
+    // Issue 14, session 5: every status line in the UI's language (the error after it is the
+    // reader's or writer's own, naming file and place).
+    message_state_not_saved, message_screenshot_not_saved, message_fonts_fallback,
     count
 };
 

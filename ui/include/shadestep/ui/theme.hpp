@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "shadestep/lesson.hpp"  // Language
 #include "shadestep/scene.hpp"
 
 #include <cstdint>
@@ -50,5 +51,30 @@ void WrappedTextF(const char* format, ...)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
+
+// Widgets at `factor` of the current size: the window's font scale and the style's frame
+// padding and item spacings (presentation draws the lecturer's toolbar and the lesson panel's
+// buttons at desk size, factor 1 / scale). Pop with PopWidgetScale() before the window ends;
+// factor 1 sets the font scale back to 1 and pushes nothing else.
+void PushWidgetScale(float factor);
+void PopWidgetScale(float factor);
+
+// The next item on this line when `width` more pixels fit in the window, else on the next line.
+void SameLineIfFits(float width);
+// WrappedText in the dim (disabled) text colour.
+void DimWrappedText(std::string_view text);
+
+// ImGui's sliders and drags print their value with printf, a decimal point. These print it as
+// `lang` writes numbers (pt: "0,50"): ImGui's own value text is not drawn and the localized one
+// is drawn in its place, centred in the frame as ImGui centres it. While the field is being
+// typed into (Ctrl+click, double click) it is ImGui's text field (ImGui 1.86 takes a decimal
+// point there, not a comma). Same arguments and results as ImGui's.
+bool LocalizedSliderFloat(Language lang, const char* label, float* v, float v_min, float v_max, const char* format, int flags = 0);
+bool LocalizedDragFloat(Language lang, const char* label, float* v, float speed, float v_min, float v_max, const char* format);
+// Three drags side by side, the label after them (ImGui's DragFloat3).
+bool LocalizedDragFloat3(Language lang, const char* label, float v[3], float speed, float v_min, float v_max, const char* format);
+// A colour as three 0..1 drags "R:0,500" "G:..." "B:..." and a swatch (ImGui's ColorEdit3 with
+// ImGuiColorEditFlags_Float, without its picker, whose numbers are ImGui's).
+bool LocalizedColorEdit3(Language lang, const char* label, float rgb[3]);
 
 }  // namespace shadestep::ui

@@ -52,7 +52,7 @@ struct WorkspaceCache {
     const Framebuffer* diff_source = nullptr;
     std::string diff_summary;
     std::optional<CompareStats> diff_stats;
-    float toolbar_height = 0.0f;  // last frame's
+    float toolbar_height = 0.0f;  // this frame's, measured before the other panels are laid out
     bool keyboard_controls = false;  // last frame's AppState::keyboard_controls
     int focus_controls = 0;          // frames left to give the controls the focus (Tab just pressed)
 };
