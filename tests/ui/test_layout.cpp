@@ -209,18 +209,20 @@ TEST_F(Layout768, PresentationGivesTheRoomTheStage) { presentation_at(1366, 768,
 TEST_F(Layout1080, PresentationGivesTheRoomTheStage) { presentation_at(1920, 1080, false); }
 TEST_F(Layout2160, PresentationGivesTheRoomTheStage) { presentation_at(3840, 2160, false); }
 
-// Not met yet (issue 14 items 1 and 2 are partly done; run with --gtest_also_run_disabled_tests):
-// at 1280x720 and 1366x768 the stage's vertex label 3 is cut at the canvas edge, the inspector,
-// the lesson panel and the toolbar are wider than their panels at 2x-3x (content ImGui clips), and
-// the Compare images overflow the panel at 2x-3x.
+// At 1920x1080 and 3840x2160, scale 1 to 3: nothing cut, nothing sideways.
+TEST_F(Layout1080, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1920, 1080, true); }
+TEST_F(Layout2160, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(3840, 2160, true); }
+// Not met yet (run with --gtest_also_run_disabled_tests): no label is cut any more, but at
+// 1280x720 and 1366x768 at 3x the lesson panel is 24 px wider than itself (one item not yet
+// found), and at 1366x768 the toolbar is 3-4 px wider than the column.
 TEST_F(Layout720, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1280, 720, true); }
 TEST_F(Layout768, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1366, 768, true); }
-TEST_F(Layout1080, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1920, 1080, true); }
-TEST_F(Layout2160, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(3840, 2160, true); }
 
 // Item 2: at the desk, from 1024x768 up, no panel scrolls sideways and no label is cut, in both
 // languages, on every tab.
-TEST_F(Desk, DISABLED_NoSidewaysScrollingFrom1024x768Up) {  // not run yet this session (see above)
+// Not met yet: every panel passes but the desk stage at 1024x768, whose header is 5 px wider
+// than the panel (the item not yet found).
+TEST_F(Desk, DISABLED_NoSidewaysScrollingFrom1024x768Up) {
     for (const auto& [w, h] : {std::pair{1024, 768}, std::pair{1280, 800}, std::pair{1366, 768}}) {
         for (Language lang : {Language::pt, Language::en}) {
             for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {

@@ -286,7 +286,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     if (ctx.pixel) {
         const PixelTrace px = explain_pixel(rec, *ctx.pixel);
         points_4_5_summary(rec, px.scanline, d.lang);
-        if (ImGui::CollapsingHeader(tr(d.lang, Text::header_points_4_5))) {
+        if (WrappedCollapsingHeader(tr(d.lang, Text::header_points_4_5))) {
             FormulaText(edge_point_formula(rec, px.scanline, 4, d.lang), d.lang);
             FormulaText(edge_point_formula(rec, px.scanline, 5, d.lang), d.lang);
         }
@@ -340,7 +340,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
             LocalizedText(d.lang, tr(d.lang, Text::vertex_phong), n.c_str(), n.c_str(), vec(v.N).c_str());
             if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
                 const std::string header = format(tr(d.lang, Text::header_vertex_model_unused), n.c_str());
-                if (ImGui::CollapsingHeader(header.c_str())) lighting_section(rec, lit, *view, d.lang);
+                if (WrappedCollapsingHeader(header.c_str())) lighting_section(rec, lit, *view, d.lang);
             }
         } else if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
             ImGui::Spacing();

@@ -248,7 +248,7 @@ bool MachPanel(const MachData& d, MachView* view) {
         view->x_min = 0;
         view->x_max = any->width;
     }
-    if (ImGui::CollapsingHeader(tr(lang, Text::mach_model_and_range), view->compact ? ImGuiTreeNodeFlags_None : ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (WrappedCollapsingHeader(tr(lang, Text::mach_model_and_range), view->compact ? ImGuiTreeNodeFlags_None : ImGuiTreeNodeFlags_DefaultOpen)) {
         edited |= ImGui::Checkbox(tr(lang, Text::mach_edges), &view->edges);
         SameLineIfFits(ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize(tr(lang, Text::mach_perceived), nullptr, true).x);
         edited |= ImGui::Checkbox(tr(lang, Text::mach_perceived), &view->perceived);
@@ -344,7 +344,7 @@ bool MachPanel(const MachData& d, MachView* view) {
         view->along_line = false;
         edited = true;
     }
-    ImGui::SameLine();
+    SameLineIfFits(ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize(tr(lang, Text::mach_along_line), nullptr, true).x);
     if (ImGui::RadioButton(tr(lang, Text::mach_along_line), view->along_line)) {
         view->along_line = true;
         edited = true;

@@ -209,6 +209,22 @@ void PopWidgetScale(float factor) {
     ImGui::SetWindowFontScale(1.0f);
 }
 
+bool WrappedCollapsingHeader(const char* label, int flags) {
+    const char* end = ImGui::FindRenderedTextEnd(label);
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float arrow = ImGui::GetFontSize() + st.FramePadding.x * 3.0f;  // ImGui's: padding, arrow, padding
+    if (ImGui::CalcTextSize(label, end).x + arrow + st.FramePadding.x <= ImGui::GetContentRegionAvail().x)
+        return ImGui::CollapsingHeader(label, flags);
+    // The same id as the plain header's ("###x" when the label has one), no visible label.
+    const char* id = std::strstr(label, "###");
+    const std::string hidden = id != nullptr ? std::string(id) : "###" + std::string(label);
+    const float x = ImGui::GetCursorPosX();
+    const bool open = ImGui::CollapsingHeader(hidden.c_str(), flags);
+    ImGui::SameLine(x + arrow);
+    WrappedText(std::string_view(label, std::size_t(end - label)));
+    return open;
+}
+
 void SameLineIfFits(float width) {
     ImGui::SameLine();
     if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();

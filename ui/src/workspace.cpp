@@ -454,7 +454,10 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         const bool bare = s->presentation;
         place(lay.stage.min, lay.stage.size());
         if (bare) ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(kStagePadding, kStagePadding));
-        ImGui::Begin(tr(s->lang, Text::window_stage), nullptr, kFixed | (bare ? ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar : 0));
+        // No scrollbar in either mode: the canvas fills what the header leaves (a scrollbar that a
+        // rounding pixel of height brought in would narrow the canvas and scroll it sideways).
+        ImGui::Begin(tr(s->lang, Text::window_stage), nullptr,
+                     kFixed | ImGuiWindowFlags_NoScrollbar | (bare ? ImGuiWindowFlags_NoTitleBar : 0));
         if (bare) ImGui::PopStyleVar();
         if (!bare) {
             // Header widgets, wrapping to a new line rather than running off the panel.
@@ -479,7 +482,8 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             ImGui::Checkbox(tr(lang, Text::stage_overlays), &s->stage.overlays);
             next(tr(lang, Text::stage_fit), ImGui::GetStyle().FramePadding.x * 2);
             if (ImGui::Button(tr(lang, Text::stage_fit))) s->stage.zoom = 0.0f;
-            const std::string zoom = format(tr(lang, Text::stage_px_per_cell), 100.0);
+            // The widest the zoom prints ("%.3g": "88,8", "0,05", "400"), as `lang` writes it.
+            const std::string zoom = localized(format(tr(lang, Text::stage_px_per_cell), 88.8), lang);
             next(zoom.c_str(), 0);
             ImGui::TextDisabled("%s", localized(format(tr(lang, Text::stage_px_per_cell), double(s->stage.zoom)), lang).c_str());
             // The hovered pixel's value, in a slot that is always there: the header's height (and

@@ -59,6 +59,11 @@ void WrappedTextF(const char* format, ...)
 void PushWidgetScale(float factor);
 void PopWidgetScale(float factor);
 
+// ImGui's CollapsingHeader, whose label wraps instead of making the panel wider than itself
+// (ImGui sizes a header's item by its whole label, so a long one scrolls the panel sideways):
+// a label that does not fit is drawn wrapped, its first line on the header bar.
+bool WrappedCollapsingHeader(const char* label, int flags = 0);
+
 // The next item on this line when `width` more pixels fit in the window, else on the next line.
 void SameLineIfFits(float width);
 // WrappedText in the dim (disabled) text colour.
