@@ -379,7 +379,223 @@ struct WebGlReference::Gl {
     std::array<std::string, kMethods> errors;  // a program that did not build: why
     GLuint vao = 0, buffer = 0, fbo = 0, color = 0, depth = 0;
     int width = 0, height = 0;
+
+    Gl() {
+        glGenVertexArrays(1, &vao);
+        glGenBuffers(1, &buffer);
+        glGenFramebuffers(1, &fbo);
+        glGenRenderbuffers(1, &color);
+        glGenRenderbuffers(1, &depth);
+    }
+    // The method's program, built on first use (0: it did not build; errors[] says why).
+    GLuint program(Method method);
+    // The FBO bound, sized width x height; "" or why it cannot be used.
+    std::string bind_target(int width, int height);
 };
+
+GLuint WebGlReference::Gl::program(Method method) {
+    const std::size_t mi = std::size_t(method);
+    if (programs[mi] != 0 || !errors[mi].empty()) return programs[mi];
+    std::string error;
+    GLuint p = 0;
+    switch (method) {
+        case Method::flat:
+            p = build_program(std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionVertex,
+                              std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionFragment,
+                              "fixed-function emulation (flat)", &error);
+            break;
+        case Method::smooth:
+            p = build_program(std::string("#version 300 es\n") + kFixedFunctionVertex,
+                              std::string("#version 300 es\n") + kFixedFunctionFragment, "fixed-function emulation (smooth)", &error);
+            break;
+        case Method::phong:
+            p = build_program(kPhongVertex, std::string("#version 300 es\n") + kPhongFragment, "deck's Phong", &error);
+            break;
+        case Method::phong_clamped:
+            p = build_program(kPhongVertex, std::string("#version 300 es\n#define PHONG_CLAMPED 1\n") + kPhongFragment,
+                              "deck's Phong (clamped)", &error);
+            break;
+        case Method::vertex_color: p = build_program(kVertexColorVertex, kVertexColorFragment, "deck's vertex_color", &error); break;
+    }
+    programs[mi] = p;
+    errors[mi] = error;
+    return p;
+}
+
+std::string WebGlReference::Gl::bind_target(int w, int h) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    if (w <= 0 || h <= 0 || w > max_size || h > max_size)
+        return "the window is " + std::to_string(w) + "x" + std::to_string(h) + "; this WebGL allows up to " + std::to_string(max_size);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    if (width != w || height != h) {
+        glBindRenderbuffer(GL_RENDERBUFFER, color);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+        glBindRenderbuffer(GL_RENDERBUFFER, depth);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+        width = w;
+        height = h;
+    }
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return "the WebGL framebuffer object for the reference is incomplete";
+    return {};
+}
+
+namespace {
+
+// The page's state back: its own framebuffer, no depth test, dithering as GL starts.
+void restore_page_state() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glUseProgram(0);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_DITHER);
+}
+
+// The state the draw depends on, set explicitly (the page's ImGui frame set its own).
+void set_draw_state(const Scene& scene) {
+    const Viewport& vp = scene.viewport;
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glDisable(GL_DITHER);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glDepthRangef(vp.depth_near, vp.depth_far);
+    const glm::vec4& cc = scene.clear_color;
+    glClearColor(cc.r, cc.g, cc.b, cc.a);
+    glClearDepthf(1.0f);
+    if (scene.depth_test) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+    } else {
+        glDisable(GL_DEPTH_TEST);
+    }
+}
+
+// The emulation's uniforms: the whole of OpenGL 2.1's light model, every light.
+void set_fixed_function_uniforms(GLuint program, const Scene& scene, const std::vector<glm::vec4>& positions,
+                                 const std::vector<glm::vec3>& spots) {
+    auto loc = [&](const std::string& name) { return glGetUniformLocation(program, name.c_str()); };
+    auto vec4 = [&](const char* name, const glm::vec4& v) { glUniform4f(loc(name), v.x, v.y, v.z, v.w); };
+    const Material& m = scene.material;
+    glUniform1i(loc("u_normalize"), scene.normalize ? 1 : 0);
+    glUniform1i(loc("u_local_viewer"), scene.light_model.local_viewer ? 1 : 0);
+    vec4("u_model_ambient", scene.light_model.ambient);
+    vec4("u_ambient", m.ambient);
+    vec4("u_diffuse", m.diffuse);
+    vec4("u_specular", m.specular);
+    vec4("u_emission", m.emission);
+    glUniform1f(loc("u_shininess"), m.shininess);
+    glUniform1i(loc("u_lights"), GLint(scene.lights.size()));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& l = scene.lights[i];
+        const std::string k = "[" + std::to_string(i) + "]";
+        glUniform4fv(loc("u_light_position" + k), 1, &positions[i].x);
+        glUniform4fv(loc("u_light_ambient" + k), 1, &l.ambient.x);
+        glUniform4fv(loc("u_light_diffuse" + k), 1, &l.diffuse.x);
+        glUniform4fv(loc("u_light_specular" + k), 1, &l.specular.x);
+        glUniform3fv(loc("u_spot_direction" + k), 1, &spots[i].x);
+        glUniform1f(loc("u_spot_exponent" + k), l.spot_exponent);
+        glUniform1f(loc("u_spot_cutoff" + k), l.spot_cutoff);
+        glUniform3f(loc("u_attenuation" + k), l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation);
+    }
+}
+
+// The matrices and lights (glLightfv multiplies GL_POSITION by the modelview current at the
+// call, GL_SPOT_DIRECTION by its 3x3: the scene's world-space values go in under gluLookAt).
+void set_uniforms(GLuint program, const Scene& scene, Method method) {
+    const glm::mat4 modelview = look_at(scene.camera);
+    const glm::mat4 mvp = projection(scene.camera, scene.viewport) * modelview;
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(modelview)));
+    glUseProgram(program);
+    auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
+    auto vec4 = [&](const char* name, const glm::vec4& v) { glUniform4f(loc(name), v.x, v.y, v.z, v.w); };
+    glUniformMatrix4fv(loc("u_modelview_projection"), 1, GL_FALSE, &mvp[0][0]);
+    glUniformMatrix4fv(loc("u_modelview"), 1, GL_FALSE, &modelview[0][0]);
+    glUniformMatrix3fv(loc("u_normal_matrix"), 1, GL_FALSE, &normal_matrix[0][0]);
+    std::vector<glm::vec4> positions;
+    std::vector<glm::vec3> spots;
+    for (const Light& l : scene.lights) {
+        positions.push_back(l.world_position ? modelview * *l.world_position : l.position);
+        spots.push_back(l.world_spot_direction ? glm::mat3(modelview) * *l.world_spot_direction : l.spot_direction);
+    }
+    const Material& m = scene.material;
+    if (method == Method::flat || method == Method::smooth) {
+        set_fixed_function_uniforms(program, scene, positions, spots);
+    } else if (method != Method::vertex_color) {
+        const Light& l0 = scene.lights[0];
+        vec4("u_light0_position", positions[0]);
+        vec4("u_light0_ambient", l0.ambient);
+        vec4("u_light0_diffuse", l0.diffuse);
+        vec4("u_light0_specular", l0.specular);
+        vec4("u_front_ambient", m.ambient);
+        vec4("u_front_diffuse", m.diffuse);
+        vec4("u_front_specular", m.specular);
+        glUniform1f(loc("u_front_shininess"), m.shininess);
+    }
+}
+
+// The polygons as GL_TRIANGLES, fans (c0, ck, ck+1) as on the desktop, so each triangle's last
+// corner is its provoking vertex. WebGL's provoking vertex is always the last: where the scene
+// asks for GL_FIRST_VERTEX_CONVENTION, the same triangle goes in as (ck, ck+1, c0) (same winding).
+// x y z nx ny nz per vertex, three per triangle (not kept: 23 MB for the 400x400 Gaussian).
+std::vector<GLfloat> triangle_vertices(const Scene& scene, Method method) {
+    const Mesh& mesh = scene.mesh;
+    const bool first_provokes = method == Method::flat && scene.shading.flat_vertex == FlatVertex::first;
+    std::vector<GLfloat> vertices;
+    vertices.reserve(mesh.triangle_count() * 18);
+    auto emit = [&](std::uint32_t vertex_index) {
+        const Vertex& v = mesh.vertices[vertex_index];
+        const glm::vec3& p = mesh.positions[v.position];
+        vertices.insert(vertices.end(), {p.x, p.y, p.z, v.normal.x, v.normal.y, v.normal.z});
+    };
+    for (const Polygon& poly : mesh.polygons) {
+        const auto corners = mesh.corners(poly);
+        for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
+            if (first_provokes) {
+                emit(corners[k]);
+                emit(corners[k + 1]);
+                emit(corners[0]);
+            } else {
+                emit(corners[0]);
+                emit(corners[k]);
+                emit(corners[k + 1]);
+            }
+        }
+    }
+    return vertices;
+}
+
+// Clear, draw the triangles from `buffer` through `vao`, read the FBO back; "" or the GL error.
+std::string draw_and_read(GLuint vao, GLuint buffer, const std::vector<GLfloat>& vertices, Framebuffer& image) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(GLfloat)), vertices.data(), GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(GLfloat), nullptr);  // w = 1, as glVertex3f
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(GLfloat), reinterpret_cast<const void*>(3 * sizeof(GLfloat)));
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size() / 6));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.color.data());
+    std::string error = take_gl_error();
+    glBufferData(GL_ARRAY_BUFFER, 0, nullptr, GL_STREAM_DRAW);  // the vertices' storage is not kept either
+    glDisableVertexAttribArray(0);
+    glDisableVertexAttribArray(1);
+    return error;
+}
+
+}  // namespace
 
 WebGlReference::~WebGlReference() {
     if (gl_ == nullptr) return;
@@ -417,209 +633,30 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
         out.reason = "the scene has " + std::to_string(scene.lights.size()) + " lights; OpenGL has 8";
         return out;
     }
-    if (method == Method::phong || method == Method::phong_clamped) {
-        if (scene.lights.empty()) {
-            out.reason = "the deck's shader reads gl_LightSource[0]; the scene has no light";
-            return out;
-        }
-    }
-
-    if (gl_ == nullptr) {
-        gl_ = new Gl;
-        glGenVertexArrays(1, &gl_->vao);
-        glGenBuffers(1, &gl_->buffer);
-        glGenFramebuffers(1, &gl_->fbo);
-        glGenRenderbuffers(1, &gl_->color);
-        glGenRenderbuffers(1, &gl_->depth);
-    }
-    Gl& g = *gl_;
-    const int mi = int(method);
-    if (g.programs[std::size_t(mi)] == 0 && g.errors[std::size_t(mi)].empty()) {
-        std::string error;
-        GLuint p = 0;
-        switch (method) {
-            case Method::flat:
-                p = build_program(std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionVertex,
-                                  std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionFragment,
-                                  "fixed-function emulation (flat)", &error);
-                break;
-            case Method::smooth:
-                p = build_program(std::string("#version 300 es\n") + kFixedFunctionVertex,
-                                  std::string("#version 300 es\n") + kFixedFunctionFragment, "fixed-function emulation (smooth)", &error);
-                break;
-            case Method::phong:
-                p = build_program(kPhongVertex, std::string("#version 300 es\n") + kPhongFragment, "deck's Phong", &error);
-                break;
-            case Method::phong_clamped:
-                p = build_program(kPhongVertex, std::string("#version 300 es\n#define PHONG_CLAMPED 1\n") + kPhongFragment,
-                                  "deck's Phong (clamped)", &error);
-                break;
-            case Method::vertex_color: p = build_program(kVertexColorVertex, kVertexColorFragment, "deck's vertex_color", &error); break;
-        }
-        g.programs[std::size_t(mi)] = p;
-        g.errors[std::size_t(mi)] = error;
-    }
-    if (g.programs[std::size_t(mi)] == 0) {
-        out.reason = g.errors[std::size_t(mi)];
+    if ((method == Method::phong || method == Method::phong_clamped) && scene.lights.empty()) {
+        out.reason = "the deck's shader reads gl_LightSource[0]; the scene has no light";
         return out;
     }
-    const GLuint program = g.programs[std::size_t(mi)];
-
+    if (gl_ == nullptr) gl_ = new Gl;
+    Gl& g = *gl_;
+    const GLuint program = g.program(method);
+    if (program == 0) {
+        out.reason = g.errors[std::size_t(method)];
+        return out;
+    }
     const Viewport& vp = scene.viewport;
     const int width = vp.x + vp.width, height = vp.y + vp.height;
-    GLint max_size = 0;
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
-    if (width <= 0 || height <= 0 || width > max_size || height > max_size) {
-        out.reason = "the window is " + std::to_string(width) + "x" + std::to_string(height) + "; this WebGL allows up to " +
-                     std::to_string(max_size);
-        return out;
-    }
     take_gl_error();  // start clean
-    glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
-    if (g.width != width || g.height != height) {
-        glBindRenderbuffer(GL_RENDERBUFFER, g.color);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-        glBindRenderbuffer(GL_RENDERBUFFER, g.depth);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-        glBindRenderbuffer(GL_RENDERBUFFER, 0);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth);
-        g.width = width;
-        g.height = height;
-    }
-    auto restore = [&] {  // the page's state: its own framebuffer, no depth test, dithering as GL starts
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glBindVertexArray(0);
-        glBindBuffer(GL_ARRAY_BUFFER, 0);
-        glUseProgram(0);
-        glDisable(GL_DEPTH_TEST);
-        glEnable(GL_DITHER);
-    };
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        restore();
-        out.reason = "the WebGL framebuffer object for the reference is incomplete";
+    if (std::string why = g.bind_target(width, height); !why.empty()) {
+        restore_page_state();
+        out.reason = why;
         return out;
     }
-
-    // The state the draw depends on, set explicitly (the page's ImGui frame set its own).
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
-    glDisable(GL_DITHER);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glViewport(vp.x, vp.y, vp.width, vp.height);
-    glDepthRangef(vp.depth_near, vp.depth_far);
-    const glm::vec4& cc = scene.clear_color;
-    glClearColor(cc.r, cc.g, cc.b, cc.a);
-    glClearDepthf(1.0f);
-    if (scene.depth_test) {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-    } else {
-        glDisable(GL_DEPTH_TEST);
-    }
-
-    // The matrices and lights (glLightfv multiplies GL_POSITION by the modelview current at the
-    // call, GL_SPOT_DIRECTION by its 3x3: the scene's world-space values go in under gluLookAt).
-    const glm::mat4 modelview = look_at(scene.camera);
-    const glm::mat4 mvp = projection(scene.camera, vp) * modelview;
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(modelview)));
-    glUseProgram(program);
-    auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-    auto vec4 = [&](const char* name, const glm::vec4& v) { glUniform4f(loc(name), v.x, v.y, v.z, v.w); };
-    glUniformMatrix4fv(loc("u_modelview_projection"), 1, GL_FALSE, &mvp[0][0]);
-    glUniformMatrix4fv(loc("u_modelview"), 1, GL_FALSE, &modelview[0][0]);
-    glUniformMatrix3fv(loc("u_normal_matrix"), 1, GL_FALSE, &normal_matrix[0][0]);
-    std::vector<glm::vec4> positions;
-    std::vector<glm::vec3> spots;
-    for (const Light& l : scene.lights) {
-        positions.push_back(l.world_position ? modelview * *l.world_position : l.position);
-        spots.push_back(l.world_spot_direction ? glm::mat3(modelview) * *l.world_spot_direction : l.spot_direction);
-    }
-    const Material& m = scene.material;
-    if (emulated) {
-        glUniform1i(loc("u_normalize"), scene.normalize ? 1 : 0);
-        glUniform1i(loc("u_local_viewer"), scene.light_model.local_viewer ? 1 : 0);
-        vec4("u_model_ambient", scene.light_model.ambient);
-        vec4("u_ambient", m.ambient);
-        vec4("u_diffuse", m.diffuse);
-        vec4("u_specular", m.specular);
-        vec4("u_emission", m.emission);
-        glUniform1f(loc("u_shininess"), m.shininess);
-        glUniform1i(loc("u_lights"), GLint(scene.lights.size()));
-        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-            const Light& l = scene.lights[i];
-            const std::string k = "[" + std::to_string(i) + "]";
-            auto at = [&](const char* base) { return loc((base + k).c_str()); };
-            glUniform4fv(at("u_light_position"), 1, &positions[i].x);
-            glUniform4fv(at("u_light_ambient"), 1, &l.ambient.x);
-            glUniform4fv(at("u_light_diffuse"), 1, &l.diffuse.x);
-            glUniform4fv(at("u_light_specular"), 1, &l.specular.x);
-            glUniform3fv(at("u_spot_direction"), 1, &spots[i].x);
-            glUniform1f(at("u_spot_exponent"), l.spot_exponent);
-            glUniform1f(at("u_spot_cutoff"), l.spot_cutoff);
-            glUniform3f(at("u_attenuation"), l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation);
-        }
-    } else if (method != Method::vertex_color) {
-        const Light& l0 = scene.lights[0];
-        vec4("u_light0_position", positions[0]);
-        vec4("u_light0_ambient", l0.ambient);
-        vec4("u_light0_diffuse", l0.diffuse);
-        vec4("u_light0_specular", l0.specular);
-        vec4("u_front_ambient", m.ambient);
-        vec4("u_front_diffuse", m.diffuse);
-        vec4("u_front_specular", m.specular);
-        glUniform1f(loc("u_front_shininess"), m.shininess);
-    }
-
-    // The polygons as GL_TRIANGLES, fans (c0, ck, ck+1) as on the desktop, so each triangle's last
-    // corner is its provoking vertex. WebGL's provoking vertex is always the last: where the scene
-    // asks for GL_FIRST_VERTEX_CONVENTION, the same triangle goes in as (ck, ck+1, c0) (same winding).
-    const Mesh& mesh = scene.mesh;
-    const bool first_provokes = method == Method::flat && scene.shading.flat_vertex == FlatVertex::first;
-    std::vector<GLfloat> vertices;  // x y z nx ny nz per vertex, three per triangle (not kept: 23 MB for the 400x400 Gaussian)
-    vertices.reserve(mesh.triangle_count() * 18);
-    auto emit = [&](std::uint32_t vertex_index) {
-        const Vertex& v = mesh.vertices[vertex_index];
-        const glm::vec3& p = mesh.positions[v.position];
-        vertices.insert(vertices.end(), {p.x, p.y, p.z, v.normal.x, v.normal.y, v.normal.z});
-    };
-    for (const Polygon& poly : mesh.polygons) {
-        const auto corners = mesh.corners(poly);
-        for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
-            if (first_provokes) {
-                emit(corners[k]);
-                emit(corners[k + 1]);
-                emit(corners[0]);
-            } else {
-                emit(corners[0]);
-                emit(corners[k]);
-                emit(corners[k + 1]);
-            }
-        }
-    }
-    glBindVertexArray(g.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, g.buffer);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(GLfloat)), vertices.data(), GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(GLfloat), nullptr);  // w = 1, as glVertex3f
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(GLfloat), reinterpret_cast<const void*>(3 * sizeof(GLfloat)));
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size() / 6));
-
+    set_draw_state(scene);
+    set_uniforms(program, scene, method);
     Framebuffer image(width, height, Rgba8{});
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.color.data());
-    const std::string error = take_gl_error();
-    glBufferData(GL_ARRAY_BUFFER, 0, nullptr, GL_STREAM_DRAW);  // the vertices' storage is not kept either
-    glDisableVertexAttribArray(0);
-    glDisableVertexAttribArray(1);
-    restore();
+    const std::string error = draw_and_read(g.vao, g.buffer, triangle_vertices(scene, method), image);
+    restore_page_state();
     if (!error.empty()) {
         out.reason = "drawing the WebGL reference: " + error;
         return out;

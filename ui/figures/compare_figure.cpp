@@ -31,14 +31,37 @@ Color band_color(int e) {
     return kBands[6].color;
 }
 
-}  // namespace
+struct Tile {
+    std::string title, sub;
+    Framebuffer image;
+    Color accent;
+    bool legend = false;
+};
 
-void draw_compare(Ctx& x) {
-    Canvas& c = x.c;
+// The difference of the core's image and OpenGL's, amplified on kBands' scale.
+Framebuffer difference_image(const Framebuffer& core, const Framebuffer& gl, Rgba8 clear) {
+    const PixelMask ca = coverage_from_clear(core, clear), cb = coverage_from_clear(gl, clear);
+    Framebuffer diff(core.width, core.height, Rgba8{255, 255, 255, 255});
+    for (int yy = 0; yy < core.height; ++yy)
+        for (int xx = 0; xx < core.width; ++xx) {
+            const bool a = ca.at(xx, yy), b = cb.at(xx, yy);
+            if (!a && !b) continue;
+            Color col = kOneOnly;
+            if (a && b) {
+                const Rgba8 p = core.at(xx, yy), q = gl.at(xx, yy);
+                const int e = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)});
+                col = band_color(e);
+            }
+            diff.at(xx, yy) = Rgba8{col.r, col.g, col.b, 255};
+        }
+    return diff;
+}
+
+// 1. The tiles: the methods, then OpenGL, then the difference; the caption's lines beside them.
+std::vector<Tile> compare_tiles(Ctx& x, std::vector<std::string>& caption) {
     const LessonStep& step = x.step();
     const Scene& scene = x.scene();
     const Language lang = x.lang();
-    // 1. The tiles: the methods, then OpenGL, then the difference.
     std::vector<Method> methods;
     if (step.method == Method::color) methods.push_back(Method::color);
     else methods = {Method::flat, Method::gouraud, Method::phong};
@@ -46,12 +69,6 @@ void draw_compare(Ctx& x) {
         methods.push_back(*step.compare_method);
     const std::string form = std::string(lighting_word(scene.shading.lighting, lang)) + ", " +
                              x.w(viewer_local(scene) ? W::viewer_local : W::viewer_infinite);
-    struct Tile {
-        std::string title, sub;
-        Framebuffer image;
-        Color accent;
-        bool legend = false;
-    };
     std::vector<Tile> tiles;
     for (Method m : methods) {
         Scene s2 = scene;
@@ -60,7 +77,6 @@ void draw_compare(Ctx& x) {
                              method_color(m)});
     }
     std::optional<Reference> ref = x.in.reference ? x.in.reference(scene) : std::nullopt;
-    std::vector<std::string> caption;
     const Rgba8 clear = to_rgba8(scene.clear_color);
     if (ref && (ref->image.width != x.image().width || ref->image.height != x.image().height)) {
         caption.push_back(x.w(W::compare_same_size));
@@ -68,23 +84,9 @@ void draw_compare(Ctx& x) {
     }
     if (ref) {
         tiles.push_back(Tile{std::string(x.w(W::opengl)) + " " + ref->label, step.method == Method::color ? "" : form, ref->image, kOpenGlColor});
-        const Framebuffer& core = x.image();
-        const CompareStats st = compare_images(core, ref->image, clear);
-        const PixelMask ca = coverage_from_clear(core, clear), cb = coverage_from_clear(ref->image, clear);
-        Framebuffer diff(core.width, core.height, Rgba8{255, 255, 255, 255});
-        for (int yy = 0; yy < core.height; ++yy)
-            for (int xx = 0; xx < core.width; ++xx) {
-                const bool a = ca.at(xx, yy), b = cb.at(xx, yy);
-                if (!a && !b) continue;
-                Color col = kOneOnly;
-                if (a && b) {
-                    const Rgba8 p = core.at(xx, yy), q = ref->image.at(xx, yy);
-                    const int e = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)});
-                    col = band_color(e);
-                }
-                diff.at(xx, yy) = Rgba8{col.r, col.g, col.b, 255};
-            }
-        tiles.push_back(Tile{subst(x.w(W::compare_diff_title), {method_word(step.method, lang)}), x.w(W::compare_scale), diff, kInk, true});
+        const CompareStats st = compare_images(x.image(), ref->image, clear);
+        tiles.push_back(Tile{subst(x.w(W::compare_diff_title), {method_word(step.method, lang)}), x.w(W::compare_scale),
+                             difference_image(x.image(), ref->image, clear), kInk, true});
         caption.push_back(subst(x.w(W::compare_stats, (long long)st.pixels_compared),
                                 {method_word(step.method, lang), std::to_string(st.pixels_compared), x.num(100.0 * st.equal_fraction(), 2),
                                  std::to_string(st.max_abs_error), x.num(st.mean_abs_error, 4)}));
@@ -95,78 +97,104 @@ void draw_compare(Ctx& x) {
                                                                                                                 : W::compare_no_reference;
         caption.push_back(subst(x.w(why), {method_word(step.method, lang)}));
     }
+    return tiles;
+}
 
-    // 2. Layout: up to three tiles a row, each with two title lines; the legend under the diff.
-    const double top = x.title();
-    const double cap_top = x.caption_box(caption);
-    const double mg = x.u() * 0.8, gap = x.u() * 0.8;
-    const int n = int(tiles.size()), cols = std::min(n, 3), rows = (n + cols - 1) / cols;
-    const Font tf = x.font(1.0, true), sf = x.font(0.8);
-    const double cell_w0 = (x.size.width - 2 * mg - gap * (cols - 1)) / cols;
+// 2. The grid: up to three tiles a row, each with its wrapped title and second line.
+struct TileGrid {
+    int cols = 1, rows = 1;
+    double mg = 0, gap = 0, cell_w = 0, iw = 0, ih = 0, head = 0, y0 = 0;
+    std::size_t title_lines = 1;
+    Font tf, sf;
+    std::vector<std::vector<std::string>> subs, titles;
+};
+
+TileGrid lay_out(Ctx& x, const std::vector<Tile>& tiles, double top, double cap_top) {
+    TileGrid g;
+    g.mg = x.u() * 0.8, g.gap = x.u() * 0.8;
+    const int n = int(tiles.size());
+    g.cols = std::min(n, 3), g.rows = (n + g.cols - 1) / g.cols;
+    g.tf = x.font(1.0, true), g.sf = x.font(0.8);
+    g.cell_w = (x.size.width - 2 * g.mg - g.gap * (g.cols - 1)) / g.cols;
     // Each tile's second line (lighting form, viewer) wrapped to its column, never past it.
     // And its title (after the swatch) wrapped the same way.
-    std::size_t sub_lines = 1, title_lines = 1;
-    std::vector<std::vector<std::string>> subs, titles;
+    std::size_t sub_lines = 1;
     for (const Tile& t : tiles) {
-        subs.push_back(t.sub.empty() ? std::vector<std::string>{} : x.wrap(t.sub, sf, cell_w0));
-        titles.push_back(x.wrap(t.title, tf, cell_w0 - tf.size * 1.2));
-        sub_lines = std::max(sub_lines, subs.back().size());
-        title_lines = std::max(title_lines, titles.back().size());
+        g.subs.push_back(t.sub.empty() ? std::vector<std::string>{} : x.wrap(t.sub, g.sf, g.cell_w));
+        g.titles.push_back(x.wrap(t.title, g.tf, g.cell_w - g.tf.size * 1.2));
+        sub_lines = std::max(sub_lines, g.subs.back().size());
+        g.title_lines = std::max(g.title_lines, g.titles.back().size());
     }
-    const double head = tf.size * 1.3 * double(title_lines) + sf.size * 1.3 * double(sub_lines);
+    g.head = g.tf.size * 1.3 * double(g.title_lines) + g.sf.size * 1.3 * double(sub_lines);
     const bool has_legend = std::any_of(tiles.begin(), tiles.end(), [](const Tile& t) { return t.legend; });
     const double legend_h = has_legend ? x.u() * 2.6 : 0;
-    const double cell_w = cell_w0;
-    const double cell_h = (cap_top - top - mg - gap * (rows - 1) - legend_h) / rows - head;
+    const double cell_h = (cap_top - top - g.mg - g.gap * (g.rows - 1) - legend_h) / g.rows - g.head;
     const Framebuffer& any = tiles.front().image;
-    const double k = std::max(0.01, std::min(cell_w / any.width, cell_h / any.height));
-    const double iw = any.width * k, ih = any.height * k;
+    const double k = std::max(0.01, std::min(g.cell_w / any.width, cell_h / any.height));
+    g.iw = any.width * k, g.ih = any.height * k;
     // The rows as tall as their images, the block centred between the title and the caption.
-    const double block = rows * (head + ih) + (rows - 1) * gap + legend_h;
-    const double y0 = top + std::max(0.0, (cap_top - mg - top - block) / 2);
-    for (int i = 0; i < n; ++i) {
-        const Tile& t = tiles[std::size_t(i)];
-        const int col = i % cols, row = i / cols;
-        const double cx = mg + col * (cell_w + gap);
-        const double tx = cx + (cell_w - iw) / 2;
-        // The text starts where the image does, or further left when it would not fit.
-        double text_w = 0;
-        for (const std::string& l : titles[std::size_t(i)]) text_w = std::max(text_w, c.text_width(l, tf) + tf.size * 1.2);
-        for (const std::string& l : subs[std::size_t(i)]) text_w = std::max(text_w, c.text_width(l, sf));
-        const double text_x = std::max(cx, std::min(tx, cx + cell_w - text_w));
-        const double ty = y0 + row * (head + ih + gap);
-        // A swatch of the method's colour, the title in ink (yellow-orange text reads badly on white).
-        const double sw = tf.size * 0.8;
-        c.fill_rect(Rect{text_x, ty + c.ascent(tf) - sw, sw, sw}, t.accent);
-        double sy = ty + c.ascent(tf);
-        for (const std::string& l : titles[std::size_t(i)]) {
-            c.text({text_x + sw * 1.4, sy}, l, TextStyle{tf, kInk, HAlign::left, VAlign::baseline});
-            sy += tf.size * 1.3;
-        }
-        sy = ty + tf.size * 1.3 * double(title_lines) + c.ascent(sf);
-        for (const std::string& l : subs[std::size_t(i)]) {
-            c.text({text_x, sy}, l, TextStyle{sf, kInk, HAlign::left, VAlign::baseline});
-            sy += sf.size * 1.3;
-        }
-        const Rect r{tx, ty + head, iw, ih};
-        c.image(sharp(t.image, iw), r);
-        c.stroke_rect(r, x.stroke(kGrid, 0.6));
-        if (t.legend) {
-            // Swatches with their ranges, then "drawn by one only".
-            const Font lf = x.font(0.75);
-            double lx = tx, ly = r.bottom() + x.u() * 0.5;
-            auto swatch = [&](Color sc, const std::string& label) {
-                const double box = lf.size * 1.1;
-                c.fill_rect(Rect{lx, ly, box, box}, sc);
-                c.stroke_rect(Rect{lx, ly, box, box}, Stroke{kGrid, 2.0, false});
-                c.text({lx + box * 1.25, ly + box / 2}, label, TextStyle{lf, kInk, HAlign::left, VAlign::middle});
-                lx += box * 1.25 + c.text_width(label, lf) + lf.size * 0.7;
-                if (lx > x.size.width - mg - lf.size * 6) lx = tx, ly += box * 1.5;
-            };
-            for (const Band& b : kBands) swatch(b.color, b.label[0] ? b.label : x.w(W::compare_equal));
-            swatch(kOneOnly, x.w(W::compare_differs_by));
-        }
+    const double block = g.rows * (g.head + g.ih) + (g.rows - 1) * g.gap + legend_h;
+    g.y0 = top + std::max(0.0, (cap_top - g.mg - top - block) / 2);
+    return g;
+}
+
+// The difference scale under the difference tile: swatches with their ranges, then "drawn by one only".
+void draw_legend(Ctx& x, const TileGrid& g, double tx, double bottom) {
+    Canvas& c = x.c;
+    const Font lf = x.font(0.75);
+    double lx = tx, ly = bottom + x.u() * 0.5;
+    auto swatch = [&](Color sc, const std::string& label) {
+        const double box = lf.size * 1.1;
+        c.fill_rect(Rect{lx, ly, box, box}, sc);
+        c.stroke_rect(Rect{lx, ly, box, box}, Stroke{kGrid, 2.0, false});
+        c.text({lx + box * 1.25, ly + box / 2}, label, TextStyle{lf, kInk, HAlign::left, VAlign::middle});
+        lx += box * 1.25 + c.text_width(label, lf) + lf.size * 0.7;
+        if (lx > x.size.width - g.mg - lf.size * 6) lx = tx, ly += box * 1.5;
+    };
+    for (const Band& b : kBands) swatch(b.color, b.label[0] ? b.label : x.w(W::compare_equal));
+    swatch(kOneOnly, x.w(W::compare_differs_by));
+}
+
+// 3. One tile: the method's swatch and title, its second line, the image, the legend if any.
+void draw_tile(Ctx& x, const TileGrid& g, const Tile& t, std::size_t i) {
+    Canvas& c = x.c;
+    const int col = int(i) % g.cols, row = int(i) / g.cols;
+    const double cx = g.mg + col * (g.cell_w + g.gap);
+    const double tx = cx + (g.cell_w - g.iw) / 2;
+    // The text starts where the image does, or further left when it would not fit.
+    double text_w = 0;
+    for (const std::string& l : g.titles[i]) text_w = std::max(text_w, c.text_width(l, g.tf) + g.tf.size * 1.2);
+    for (const std::string& l : g.subs[i]) text_w = std::max(text_w, c.text_width(l, g.sf));
+    const double text_x = std::max(cx, std::min(tx, cx + g.cell_w - text_w));
+    const double ty = g.y0 + row * (g.head + g.ih + g.gap);
+    // A swatch of the method's colour, the title in ink (yellow-orange text reads badly on white).
+    const double sw = g.tf.size * 0.8;
+    c.fill_rect(Rect{text_x, ty + c.ascent(g.tf) - sw, sw, sw}, t.accent);
+    double sy = ty + c.ascent(g.tf);
+    for (const std::string& l : g.titles[i]) {
+        c.text({text_x + sw * 1.4, sy}, l, TextStyle{g.tf, kInk, HAlign::left, VAlign::baseline});
+        sy += g.tf.size * 1.3;
     }
+    sy = ty + g.tf.size * 1.3 * double(g.title_lines) + c.ascent(g.sf);
+    for (const std::string& l : g.subs[i]) {
+        c.text({text_x, sy}, l, TextStyle{g.sf, kInk, HAlign::left, VAlign::baseline});
+        sy += g.sf.size * 1.3;
+    }
+    const Rect r{tx, ty + g.head, g.iw, g.ih};
+    c.image(sharp(t.image, g.iw), r);
+    c.stroke_rect(r, x.stroke(kGrid, 0.6));
+    if (t.legend) draw_legend(x, g, tx, r.bottom());
+}
+
+}  // namespace
+
+void draw_compare(Ctx& x) {
+    std::vector<std::string> caption;
+    const std::vector<Tile> tiles = compare_tiles(x, caption);
+    const double top = x.title();
+    const double cap_top = x.caption_box(caption);
+    const TileGrid g = lay_out(x, tiles, top, cap_top);
+    for (std::size_t i = 0; i < tiles.size(); ++i) draw_tile(x, g, tiles[i], i);
 }
 
 }  // namespace shadestep::fig
