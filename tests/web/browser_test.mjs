@@ -108,6 +108,29 @@ try {
   check(await until(() => window.shadestep.state().lesson_step === 1), "Enter: the lesson's next step", `${(await state()).lesson_step}`);
   await ready();
 
+  // The whole of lesson 01 in Portuguese with the keyboard alone: Enter to its last step (its
+  // exercises included), then Backspace back to step 2 for the checks below.
+  {
+    const total = (await state()).lesson_steps;
+    const walked = [];
+    let ok = total > 2;
+    for (let k = 2; k < total && ok; ++k) {
+      await page.keyboard.press("Enter");
+      ok = await until((n) => window.shadestep.state().lesson_step === n, k);
+      await ready();
+      walked.push((await state()).lesson_step + 1);
+    }
+    const end = await state();
+    check(ok && end.lesson_step === total - 1 && end.lesson === "01-illumination.json" && end.language === "pt",
+          "Enter walks lesson 01 to its last step, in Portuguese", `steps ${walked.join(" ")} of ${total} (${end.lesson}, ${end.language})`);
+    for (let k = end.lesson_step - 1; k >= 1 && ok; --k) {
+      await page.keyboard.press("Backspace");
+      ok = await until((n) => window.shadestep.state().lesson_step === n, k);
+    }
+    await ready();
+    check(ok && (await state()).lesson_step === 1, "Backspace walks it back to step 2", `${(await state()).lesson_step}`);
+  }
+
   // E: the language switches.
   await page.keyboard.press("KeyE");
   check(await until(() => window.shadestep.state().language === "en"), "E switches to English", (await state()).language);
