@@ -165,48 +165,13 @@ void Ctx::badge(Point at, const std::string& text, Color fg, Color bg, double sc
 
 Where locate(const Ctx& x) {
     Where w;
-    const Recording& rec = x.rec();
-    const Focus& f = x.step().show;
-    auto take = [&](std::uint32_t i) {
-        w.polygon = i;
-        w.verts = rec.polygon_vertices(i);
-    };
-    switch (f.kind) {
-        case FocusKind::none:
-        case FocusKind::profile: break;
-        case FocusKind::polygon:
-            for (std::uint32_t i = 0; i < rec.polygon_count(); ++i)
-                if (rec.source_polygon(i) == *f.polygon) {
-                    take(i);
-                    break;
-                }
-            break;
-        case FocusKind::scanline:
-            for (std::uint32_t i = 0; i < rec.scanline_count(); ++i) {
-                const ScanlineSpan s = rec.scanline_span(i);
-                if (s.y != f.y || (f.polygon && rec.source_polygon(s.polygon) != *f.polygon)) continue;
-                take(s.polygon);
-                w.scanline = rec.scanline(i, w.verts);
-                break;
-            }
-            break;
-        case FocusKind::pixel: {
-            const std::vector<std::size_t> steps = rec.steps_at_pixel(f.x, f.y);
-            if (steps.empty()) break;
-            std::uint32_t chosen = rec.step(steps.back()).index;
-            for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
-                const std::uint32_t p = rec.step(*it).index;
-                if (rec.pixels[p].depth_passed) {
-                    chosen = p;
-                    break;
-                }
-            }
-            w.pixel = explain_pixel(rec, chosen);
-            take(w.pixel->polygon);
-            w.scanline = rec.scanline(w.pixel->scanline, w.verts);
-            break;
-        }
-    }
+    Result<FocusTrace> found = locate_focus(x.step().show, x.rec());
+    if (!found) return w;  // the recording does not hold the focus: the figure draws without it
+    const FocusTrace& t = found.value();
+    if (t.polygon) w.polygon = t.polygon_index;
+    w.verts = t.vertices;
+    w.scanline = t.scanline;
+    w.pixel = t.pixel;
     return w;
 }
 

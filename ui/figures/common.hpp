@@ -64,7 +64,7 @@ const char* lighting_word(LightingForm f, Language lang);
 // Whether the viewer is local for a scene (the deck's shader always is).
 bool viewer_local(const Scene& s);
 
-// The step's focus found in its recording (as the lesson engine finds it).
+// The step's focus found in its recording, by the lesson engine's own locate_focus.
 struct Where {
     std::optional<std::uint32_t> polygon;  // index in the recording
     std::vector<WindowVertex> verts;
