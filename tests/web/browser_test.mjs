@@ -10,12 +10,12 @@
 // file picker (the browser's file chooser) shows its one-line message and changes nothing; the
 // PNG download (F12) holds the pixels of the view.
 //   node browser_test.mjs SITE_DIR [OUT_DIR]     (OUT_DIR: screenshots, default SITE_DIR/../browser-test)
-import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import puppeteer from "puppeteer-core";
 import { PNG } from "pngjs";
+import { serve } from "./static_server.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const site = path.resolve(process.argv[2] || path.join(here, "../../build-web/site"));
@@ -32,20 +32,8 @@ function check(ok, what, detail = "") {
   return ok;
 }
 
-// --- A static server on a free port (what any static web host does) ---
-const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".data": "application/octet-stream" };
-const server = http.createServer((req, res) => {
-  const name = decodeURIComponent(new URL(req.url, "http://x").pathname);
-  const file = path.join(site, name === "/" ? "index.html" : name);
-  if (!file.startsWith(site) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
-    res.writeHead(404).end("not found");
-    return;
-  }
-  res.writeHead(200, { "Content-Type": types[path.extname(file)] || "application/octet-stream" });
-  fs.createReadStream(file).pipe(res);
-});
-await new Promise((r) => server.listen(0, "127.0.0.1", r));
-const url = `http://127.0.0.1:${server.address().port}/`;
+// --- The site on a static server (static_server.mjs) ---
+const { server, url } = await serve(site);
 
 const browser = await puppeteer.launch({
   executablePath: chromium,

@@ -16,7 +16,6 @@
 // Times are wall-clock (a page has no CPU-time clock): on a loaded machine they include the time
 // the page's thread waited for a core, so the load average is printed with them.
 // Exit status 1 when a budget is missed, 2 when something could not be measured.
-import http from "node:http";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
@@ -24,6 +23,7 @@ import zlib from "node:zlib";
 import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import puppeteer from "puppeteer-core";
+import { serve } from "./static_server.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, "../..");
@@ -53,20 +53,8 @@ for (const f of fs.readdirSync(site).filter((n) => fs.statSync(path.join(site, n
 }
 row("site size, gzip -9 per file, summed", `${(gz / 1e6).toFixed(2)} MB (${(raw / 1e6).toFixed(2)} MB raw: ${sizes.join(", ")})`, "3 MB", gz <= 3e6);
 
-// --- A static server on a free port ---
-const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".data": "application/octet-stream" };
-const server = http.createServer((req, res) => {
-  const name = decodeURIComponent(new URL(req.url, "http://x").pathname);
-  const file = path.join(site, name === "/" ? "index.html" : name);
-  if (!file.startsWith(site) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
-    res.writeHead(404).end("not found");
-    return;
-  }
-  res.writeHead(200, { "Content-Type": types[path.extname(file)] || "application/octet-stream" });
-  fs.createReadStream(file).pipe(res);
-});
-await new Promise((r) => server.listen(0, "127.0.0.1", r));
-const url = `http://127.0.0.1:${server.address().port}/`;
+// --- The site on a static server (static_server.mjs) ---
+const { server, url } = await serve(site);
 
 const browser = await puppeteer.launch({
   executablePath: chromium,
