@@ -279,6 +279,14 @@ bool LocalizedDragFloat(Language lang, const char* label, float* v, float speed,
 
 namespace {
 
+// A widget group's label after it, as ImGui draws one ("##" and what follows it hidden).
+void trailing_label(const char* label) {
+    const char* label_end = ImGui::FindRenderedTextEnd(label);
+    if (label_end == label) return;
+    ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextEx(label, label_end);
+}
+
 // Three localized drags in ImGui's DragFloat3 layout, the i-th with format `formats[i]`.
 bool drag3(Language lang, const char* label, float v[3], float speed, float v_min, float v_max, const char* const* formats) {
     bool edited = false;
@@ -294,11 +302,7 @@ bool drag3(Language lang, const char* label, float v[3], float speed, float v_mi
         ImGui::PopItemWidth();
     }
     ImGui::PopID();
-    const char* label_end = ImGui::FindRenderedTextEnd(label);
-    if (label_end != label) {
-        ImGui::SameLine(0, st.ItemInnerSpacing.x);
-        ImGui::TextEx(label, label_end);
-    }
+    trailing_label(label);
     ImGui::EndGroup();
     return edited;
 }
@@ -329,11 +333,7 @@ bool LocalizedColorEdit3(Language lang, const char* label, float rgb[3]) {
     ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop,
                        ImVec2(swatch, swatch));
     ImGui::PopID();
-    const char* label_end = ImGui::FindRenderedTextEnd(label);
-    if (label_end != label) {
-        ImGui::SameLine(0, st.ItemInnerSpacing.x);
-        ImGui::TextEx(label, label_end);
-    }
+    trailing_label(label);
     ImGui::EndGroup();
     return edited;
 }
