@@ -28,6 +28,8 @@
 #include <ctime>
 #include <thread>
 #include <map>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace shadestep::view {
@@ -236,70 +238,122 @@ struct FrameStats {
     }
 };
 
-}  // namespace
+// Issue 14 item 10: how long a control change takes to show its image (and its recording) in
+// this window. Each new request's generation is noted when the frame sees it; a frame whose
+// view holds the image (or the recording) of a newer generation than the last one shown adds
+// the time from that generation's request to the end of the frame that draws it.
+class ImageLatency {
+public:
+    using Clock = std::chrono::steady_clock;
+    explicit ImageLatency(std::uint64_t ignore_up_to) : image_shown_(ignore_up_to), recording_shown_(ignore_up_to), noted_(ignore_up_to) {}
+    void note_request(std::uint64_t generation, Clock::time_point now) {
+        if (generation <= noted_) return;
+        requested_[generation] = now;
+        noted_ = generation;
+        ++requests_;
+    }
+    void note_view(const ui::Snapshot& v, Clock::time_point now) {
+        const auto at = requested_.find(v.generation);
+        if (at == requested_.end()) return;
+        if (v.image && v.generation > image_shown_) {
+            image_ms_.push_back(ms(now - at->second));
+            if (last_image_) between_ms_.push_back(ms(now - *last_image_));
+            last_image_ = now;
+            image_shown_ = v.generation;
+        }
+        if (v.traced && v.generation > recording_shown_) {
+            recording_ms_.push_back(ms(now - at->second));
+            recording_shown_ = v.generation;
+        }
+        // Requests older than the newest shown recording can land no more.
+        requested_.erase(requested_.begin(), requested_.lower_bound(std::min(image_shown_, recording_shown_)));
+    }
+    void print() const {
+        std::printf("new images: %zu of %zu requests shown; request to image: %s; between new images: %s; "
+                    "request to recording: %s (%zu recordings)\n",
+                    image_ms_.size(), requests_, summary(image_ms_).c_str(), summary(between_ms_).c_str(),
+                    summary(recording_ms_).c_str(), recording_ms_.size());
+    }
 
-int run_view(const ViewOptions& o) {
-    const std::filesystem::path exe_dir = ui::executable_dir();
-    // A display first: without one, say where the headless path is.
+private:
+    static double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+    static std::string summary(std::vector<double> v) {
+        if (v.empty()) return "none";
+        std::sort(v.begin(), v.end());
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "median %.0f ms, max %.0f ms", v[(v.size() - 1) / 2], v.back());
+        return buf;
+    }
+    std::uint64_t image_shown_, recording_shown_, noted_;
+    std::size_t requests_ = 0;
+    std::map<std::uint64_t, Clock::time_point> requested_;
+    std::optional<Clock::time_point> last_image_;
+    std::vector<double> image_ms_, between_ms_, recording_ms_;
+};
+
+// A display and GLFW, or the exit code (2) after saying where the headless path is.
+std::optional<int> start_glfw() {
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((display == nullptr || *display == 0) && (wayland == nullptr || *wayland == 0)) {
-        std::fprintf(stderr,
-                     "shadestep-view: no display (DISPLAY is not set); %s\n", kNoWindowHint);
+        std::fprintf(stderr, "shadestep-view: no display (DISPLAY is not set); %s\n", kNoWindowHint);
         return 2;
     }
     if (!glfwInit()) {
-        std::fprintf(stderr,
-                     "shadestep-view: cannot open a window (glfwInit failed: no usable display); %s\n", kNoWindowHint);
+        std::fprintf(stderr, "shadestep-view: cannot open a window (glfwInit failed: no usable display); %s\n", kNoWindowHint);
         return 2;
     }
+    return std::nullopt;
+}
 
-    App app;
-    ui::Session session(cli_reference_renderer(exe_dir / "shadestep"));
-    session.set_reference_delay(std::chrono::milliseconds(300));  // after a drag settles
-
-    // What to open: the command line's lesson or scene, else the state file's lesson or scene,
-    // else the first lesson of lessons/.
-    ui::LessonPlayer player;
+// What the window opens: the command line's lesson or scene, else the state file's lesson or
+// scene, else the first lesson of lessons/ (chosen later, from the catalog).
+struct Startup {
     std::filesystem::path scene, lesson_file;
     std::size_t lesson_step = 0;
     std::optional<ui::LoadedState> loaded_state;
-    auto quit = [&](const std::string& message) {
-        std::fprintf(stderr, "shadestep-view: %s\n", message.c_str());
-        glfwTerminate();
-        return 2;
-    };
+    bool from_state = false;  // the state file's own lesson / scene is opened: its view, step and controls apply
+};
+
+Result<Startup> choose_startup(const ViewOptions& o, ui::AppState* state) {
+    Startup st;
     if (!o.state.empty()) {
-        app.state.state_path = o.state;
+        state->state_path = o.state;
         std::error_code ec;
         if (std::filesystem::exists(o.state, ec)) {
-            Result<ui::LoadedState> loaded = ui::load_state_file(o.state, &app.state, ui::SceneControls{});
-            if (!loaded) return quit(loaded.error().message());
-            loaded_state = *loaded;
+            Result<ui::LoadedState> loaded = ui::load_state_file(o.state, state, ui::SceneControls{});
+            if (!loaded) return loaded.error();
+            st.loaded_state = *loaded;
         }
     }
-    bool from_state = false;  // the state file's own lesson / scene is opened: its view, step and controls apply
+    const std::optional<ui::LoadedState>& ls = st.loaded_state;
     if (!o.scene.empty()) {
         if (ui::is_lesson_file(o.scene)) {
-            lesson_file = o.scene;
+            st.lesson_file = o.scene;
             std::error_code ec;
-            if (loaded_state && !loaded_state->lesson.empty() && std::filesystem::equivalent(loaded_state->lesson, o.scene, ec)) {
-                lesson_step = loaded_state->lesson_step;
-                from_state = true;
+            if (ls && !ls->lesson.empty() && std::filesystem::equivalent(ls->lesson, o.scene, ec)) {
+                st.lesson_step = ls->lesson_step;
+                st.from_state = true;
             }
         } else {
-            scene = o.scene;
-            from_state = loaded_state && loaded_state->lesson.empty();
+            st.scene = o.scene;
+            st.from_state = ls && ls->lesson.empty();
         }
-    } else if (loaded_state && !loaded_state->lesson.empty()) {
-        lesson_file = loaded_state->lesson;
-        lesson_step = loaded_state->lesson_step;
-        from_state = true;
-    } else if (loaded_state && !loaded_state->scene.empty()) {
-        scene = loaded_state->scene;
-        from_state = true;
+    } else if (ls && !ls->lesson.empty()) {
+        st.lesson_file = ls->lesson;
+        st.lesson_step = ls->lesson_step;
+        st.from_state = true;
+    } else if (ls && !ls->scene.empty()) {
+        st.scene = ls->scene;
+        st.from_state = true;
     }
-    // The lesson folder: the opened lesson's, or the one beside the executable.
+    return st;
+}
+
+// The lesson catalog (the opened lesson's folder, or the one beside the executable), the
+// default lesson when nothing was named, and the lesson or scene opened. An error message, or "".
+std::string open_startup(Startup* st, const std::filesystem::path& exe_dir, ui::LessonPlayer* player, ui::Session* session,
+                         ui::AppState* state) {
     std::filesystem::path lessons_dir;
     for (const std::filesystem::path& d : ui::lesson_dirs(exe_dir)) {
         std::error_code ec;
@@ -308,217 +362,295 @@ int run_view(const ViewOptions& o) {
             break;
         }
     }
-    if (!lesson_file.empty()) lessons_dir = lesson_file.parent_path();
-    if (!lessons_dir.empty()) player.set_catalog(ui::list_lessons(lessons_dir));
-    if (scene.empty() && lesson_file.empty()) {
-        for (const ui::LessonEntry& e : player.catalog()) {
+    if (!st->lesson_file.empty()) lessons_dir = st->lesson_file.parent_path();
+    if (!lessons_dir.empty()) player->set_catalog(ui::list_lessons(lessons_dir));
+    if (st->scene.empty() && st->lesson_file.empty()) {
+        for (const ui::LessonEntry& e : player->catalog()) {
             if (e.error.empty()) {
-                lesson_file = e.file;
+                st->lesson_file = e.file;
                 break;
             }
         }
-        if (lesson_file.empty())
-            return quit("no lesson found near " + exe_dir.string() +
-                        " (looked in ../../lessons, ../lessons, ../share/shadestep/lessons); give a lesson or scene file");
+        if (st->lesson_file.empty())
+            return "no lesson found near " + exe_dir.string() +
+                   " (looked in ../../lessons, ../lessons, ../share/shadestep/lessons); give a lesson or scene file";
     }
-    if (!lesson_file.empty()) {
-        if (Result<bool> opened = player.open(lesson_file, lesson_step, session, &app.state); !opened)
-            return quit(opened.error().message());
-    } else if (Result<bool> opened = session.open(scene); !opened) {
-        return quit(opened.error().message());
+    if (!st->lesson_file.empty()) {
+        if (Result<bool> opened = player->open(st->lesson_file, st->lesson_step, *session, state); !opened) return opened.error().message();
+    } else if (Result<bool> opened = session->open(st->scene); !opened) {
+        return opened.error().message();
     }
-    // The state file's view of that lesson step or scene: read again over what the step set.
+    return "";
+}
+
+// The state file's view of the opened lesson step or scene, read again over what the step set,
+// then the command line's scale and presentation mode.
+void apply_state_and_options(const ViewOptions& o, const Startup& st, ui::LessonPlayer* player, ui::Session* session,
+                             ui::AppState* state) {
     std::optional<ui::SceneControls> state_controls;
-    if (from_state && loaded_state) {
-        if (Result<ui::LoadedState> again = ui::load_state_file(o.state, &app.state, ui::SceneControls{}); again) {
+    if (st.from_state && st.loaded_state) {
+        if (Result<ui::LoadedState> again = ui::load_state_file(o.state, state, ui::SceneControls{}); again) {
             state_controls = again->controls;
-            if (again->has_step) player.keep_recording_step();
+            if (again->has_step) player->keep_recording_step();
         }
     }
     if (state_controls) {
         ui::SceneControls c = *state_controls;
-        c.is_gaussian = session.controls().is_gaussian;
-        c.mesh_type = session.controls().mesh_type;
+        c.is_gaussian = session->controls().is_gaussian;
+        c.mesh_type = session->controls().mesh_type;
         if (!c.is_gaussian) {
-            c.normals = session.controls().normals;
-            c.mesh_size = session.controls().mesh_size;
+            c.normals = session->controls().normals;
+            c.mesh_size = session->controls().mesh_size;
         }
-        session.set_controls(c);
+        session->set_controls(c);
     }
-    if (o.scale > 0) app.state.scale = o.scale;
+    if (o.scale > 0) state->scale = o.scale;
     if (o.presentation) {
-        app.state.presentation = true;
-        app.state.panels.controls = false;  // as the P key does: the projector needs the room
-        if (o.scale <= 0) app.state.scale = std::max(app.state.scale, 2.0f);
+        state->presentation = true;
+        state->panels.controls = false;  // as the P key does: the projector needs the room
+        if (o.scale <= 0) state->scale = std::max(state->scale, 2.0f);
     }
-    std::vector<ui::Key> inject;
-    if (!o.keys.empty()) {
-        Result<std::vector<ui::Key>> keys = ui::parse_key_list(o.keys);
-        if (!keys) {
-            std::fprintf(stderr, "shadestep-view: %s\n", keys.error().message().c_str());
-            glfwTerminate();
-            return 2;
-        }
-        inject = *keys;
-    }
+}
 
+// The OpenGL 3.3 window with ImGui on it (the keys and characters come to the app first, which
+// hands ImGui only the widgets' ones). False, after saying why, when there is none.
+bool create_window(const ViewOptions& o, App* app, const std::string& title) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    const std::string title = "shadestep - " + (lesson_file.empty() ? scene : lesson_file).filename().string();
-    app.window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
-    if (app.window == nullptr) {
+    app->window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
+    if (app->window == nullptr) {
         std::fprintf(stderr, "shadestep-view: cannot create an OpenGL 3.3 window; %s\n", kNoWindowHint);
-        glfwTerminate();
-        return 2;
+        return false;
     }
-    std::string shown_title = title;
-    glfwMakeContextCurrent(app.window);
-    const bool batch = o.frames > 0;
-    glfwSwapInterval(batch ? 0 : 1);
-    glfwSetWindowUserPointer(app.window, &app);
-
+    glfwMakeContextCurrent(app->window);
+    glfwSwapInterval(o.frames > 0 ? 0 : 1);
+    glfwSetWindowUserPointer(app->window, app);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    ImGui_ImplGlfw_InitForOpenGL(app.window, true);
-    // The keys and characters come to the app first, which hands ImGui only the widgets' ones.
-    glfwSetKeyCallback(app.window, on_key);
-    glfwSetCharCallback(app.window, on_char);
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui_ImplGlfw_InitForOpenGL(app->window, true);
+    glfwSetKeyCallback(app->window, on_key);
+    glfwSetCharCallback(app->window, on_char);
     ImGui_ImplOpenGL3_Init("#version 330");
+    if (o.fullscreen) app->state.fullscreen = true;
+    return true;
+}
 
-    GlTextureStore textures;
-    ui::WorkspaceCache cache;
-    if (o.fullscreen) app.state.fullscreen = true;
+// The frame loop and what it measures.
+class FrameLoop {
+public:
+    FrameLoop(const ViewOptions& o, App* app, ui::Session* session, ui::LessonPlayer* player, std::vector<ui::Key> inject,
+              std::string title)
+        : o_(o), app_(*app), session_(*session), player_(*player), inject_(std::move(inject)), shown_title_(std::move(title)),
+          latency_(session->generation()) {}
+    int run();
+    void print_frame_times() const;
 
-    if (!o.screenshot.empty()) session.wait_idle();  // a deterministic picture: everything rendered first
-    const int frames = batch ? std::max(o.frames, int(inject.size()) + 2) : 0;
-    FrameStats stats, cpu_stats, period_stats;
-    std::vector<double> triangles;  // ImGui triangles drawn per frame
-    int exit_code = 0;
-    std::chrono::steady_clock::time_point previous_start{};
-    double process_cpu_at_warm = 0;  // the process's CPU time (every thread: UI, worker, llvmpipe's)
-    float drag_phase = 0.0f;
-    const auto first_start = std::chrono::steady_clock::now();
-    for (int frame = 0; !glfwWindowShouldClose(app.window); ++frame) {
+private:
+    using Clock = std::chrono::steady_clock;
+    void input(int frame);
+    void rebuild_fonts();
+    void draw(int fw, int fh);
+    void save_f12_screenshot(int fw, int fh);
+    void write_batch_screenshot(int fw, int fh);
+
+    const ViewOptions& o_;
+    App& app_;
+    ui::Session& session_;
+    ui::LessonPlayer& player_;
+    std::vector<ui::Key> inject_;
+    std::string shown_title_;
+    GlTextureStore textures_;
+    ui::WorkspaceCache cache_;
+    FrameStats stats_, cpu_stats_, period_stats_;
+    std::vector<double> triangles_;  // ImGui triangles drawn per frame
+    double process_cpu_at_warm_ = 0;  // the process's CPU time (every thread: UI, worker, llvmpipe's)
+    float drag_phase_ = 0.0f;
+    int exit_code_ = 0;
+    ImageLatency latency_;
+};
+
+// The frame's events, an injected key (--keys) and the simulated drag (--drag-light).
+void FrameLoop::input(int frame) {
+    glfwPollEvents();
+    if (std::size_t(frame) < inject_.size()) on_key(app_.window, glfw_key_of(inject_[std::size_t(frame)]), 0, GLFW_PRESS, 0);
+    if (o_.drag_light) {
+        ui::SceneControls c = session_.controls();
+        drag_phase_ += 0.05f;
+        c.light_position.x = 1.0f + 0.5f * std::sin(drag_phase_);
+        session_.set_controls(c);
+        latency_.note_request(session_.generation(), Clock::now());
+    }
+    if (app_.state.fullscreen != app_.is_fullscreen) set_fullscreen(&app_, app_.state.fullscreen);
+}
+
+void FrameLoop::rebuild_fonts() {
+    ui::apply_theme(app_.state.presentation, app_.state.scale);
+    ui::FontOptions fo;
+    fo.scale = app_.state.scale;
+    const std::string warning = ui::build_fonts(fo);
+    if (!warning.empty()) {
+        std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
+        app_.state.message = ui::format(ui::tr(app_.state.lang, ui::Text::message_fonts_fallback), warning.c_str());
+    }
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    app_.state.fonts_dirty = false;
+}
+
+// One ImGui frame: the title, the workspace, the draw.
+void FrameLoop::draw(int fw, int fh) {
+    // The title names what is open now (L / K change the lesson).
+    const std::string now = "shadestep - " + (player_.has_lesson() ? player_.file() : session_.path()).filename().string();
+    if (now != shown_title_) {
+        glfwSetWindowTitle(app_.window, now.c_str());
+        shown_title_ = now;
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    // This frame saw the keys pressed since the last one: their quick releases apply now.
+    app_.down_since_frame.clear();
+    for (const auto& [key, scancode, mods] : std::exchange(app_.deferred_releases, {}))
+        ImGui_ImplGlfw_KeyCallback(app_.window, key, scancode, GLFW_RELEASE, mods);
+    ui::Workspace(session_, &app_.state, textures_, &cache_, &player_);
+    latency_.note_request(session_.generation(), Clock::now());  // a widget's edit this frame
+    ImGui::Render();
+    glViewport(0, 0, fw, fh);
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (o_.frame_times) glFinish();
+}
+
+void FrameLoop::save_f12_screenshot(int fw, int fh) {
+    app_.state.screenshot_requested = false;
+    const std::filesystem::path shown = player_.has_lesson() ? player_.file() : session_.path();
+    // Named with the step as the toolbar shows it ("step 10 of 65").
+    const std::filesystem::path path = screenshot_path(o_.screenshot_dir, shown, app_.state.step + 1);
+    const Result<bool> w = write_back_buffer(path, fw, fh);
+    app_.state.message = w ? ui::format(ui::tr(app_.state.lang, ui::Text::message_screenshot_saved), path.string().c_str())
+                           : ui::format(ui::tr(app_.state.lang, ui::Text::message_screenshot_not_saved), w.error().message().c_str());
+    if (w) std::printf("screenshot saved to %s\n", path.string().c_str());  // the log's line, in one language for scripts
+    else std::fprintf(stderr, "%s\n", w.error().message().c_str());
+    std::fflush(w ? stdout : stderr);
+}
+
+void FrameLoop::write_batch_screenshot(int fw, int fh) {
+    const Result<bool> w = write_back_buffer(o_.screenshot, fw, fh);
+    if (!w) {
+        std::fprintf(stderr, "shadestep-view: %s\n", w.error().message().c_str());
+        exit_code_ = 1;
+        return;
+    }
+    std::printf("screenshot %s (%dx%d, step %zu", o_.screenshot.c_str(), fw, fh, app_.state.step);
+    if (player_.has_lesson())
+        std::printf(", lesson %s step %zu of %zu", player_.file().filename().c_str(), player_.step() + 1, player_.step_count());
+    std::printf(")\n");
+}
+
+int FrameLoop::run() {
+    const bool batch = o_.frames > 0;
+    if (!o_.screenshot.empty()) session_.wait_idle();  // a deterministic picture: everything rendered first
+    const int frames = batch ? std::max(o_.frames, int(inject_.size()) + 2) : 0;
+    Clock::time_point previous_start{};
+    const auto first_start = Clock::now();
+    for (int frame = 0; !glfwWindowShouldClose(app_.window); ++frame) {
         // Paced: frame k starts at k/60 s, as with a 60 Hz display's vsync (Xvfb has none); a frame
         // that ran late starts the next one at once.
-        if (batch && o.paced)
-            std::this_thread::sleep_until(first_start + std::chrono::microseconds(std::int64_t(frame) * 1000000 / 60));
-        const auto t0 = std::chrono::steady_clock::now();
-        if (frame > 0) period_stats.work_ms.push_back(std::chrono::duration<double, std::milli>(t0 - previous_start).count());
+        if (batch && o_.paced) std::this_thread::sleep_until(first_start + std::chrono::microseconds(std::int64_t(frame) * 1000000 / 60));
+        const auto t0 = Clock::now();
+        if (frame > 0) period_stats_.work_ms.push_back(std::chrono::duration<double, std::milli>(t0 - previous_start).count());
         previous_start = t0;
         const double cpu0 = thread_cpu_ms();
-        if (frame == 3) process_cpu_at_warm = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
-        glfwPollEvents();
-        if (std::size_t(frame) < inject.size()) on_key(app.window, glfw_key_of(inject[std::size_t(frame)]), 0, GLFW_PRESS, 0);
-        if (o.drag_light) {
-            ui::SceneControls c = session.controls();
-            drag_phase += 0.05f;
-            c.light_position.x = 1.0f + 0.5f * std::sin(drag_phase);
-            session.set_controls(c);
-        }
-        if (app.state.fullscreen != app.is_fullscreen) set_fullscreen(&app, app.state.fullscreen);
-        if (app.state.fonts_dirty) {
-            ui::apply_theme(app.state.presentation, app.state.scale);
-            ui::FontOptions fo;
-            fo.scale = app.state.scale;
-            const std::string warning = ui::build_fonts(fo);
-            if (!warning.empty()) {
-                std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
-                app.state.message = ui::format(ui::tr(app.state.lang, ui::Text::message_fonts_fallback), warning.c_str());
-            }
-            ImGui_ImplOpenGL3_DestroyFontsTexture();
-            ImGui_ImplOpenGL3_CreateFontsTexture();
-            app.state.fonts_dirty = false;
-        }
-        if (batch && frame == frames - 1 && !o.screenshot.empty()) session.wait_idle();
-        int mw = 0, mh = 0;
-        glfwGetFramebufferSize(app.window, &mw, &mh);
-        if ((mw <= 0 || mh <= 0) && !batch) {
+        if (frame == 3) process_cpu_at_warm_ = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
+        input(frame);
+        if (app_.state.fonts_dirty) rebuild_fonts();
+        const bool last = batch && frame == frames - 1;
+        if (last && !o_.screenshot.empty()) session_.wait_idle();
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(app_.window, &fw, &fh);
+        if ((fw <= 0 || fh <= 0) && !batch) {
             glfwWaitEventsTimeout(0.1);  // minimised (0x0 framebuffer): no ImGui frame until it is back
             continue;
         }
-        // The title names what is open now (L / K change the lesson).
-        const std::string now = "shadestep - " + (player.has_lesson() ? player.file() : session.path()).filename().string();
-        if (now != shown_title) {
-            glfwSetWindowTitle(app.window, now.c_str());
-            shown_title = now;
-        }
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-        ImGui::NewFrame();
-        // This frame saw the keys pressed since the last one: their quick releases apply now.
-        app.down_since_frame.clear();
-        for (const auto& [key, scancode, mods] : std::exchange(app.deferred_releases, {}))
-            ImGui_ImplGlfw_KeyCallback(app.window, key, scancode, GLFW_RELEASE, mods);
-        ui::Workspace(session, &app.state, textures, &cache, &player);
-        ImGui::Render();
-        int fw = 0, fh = 0;
-        glfwGetFramebufferSize(app.window, &fw, &fh);
-        glViewport(0, 0, fw, fh);
-        const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-        glClearColor(bg.x, bg.y, bg.z, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        if (o.frame_times) glFinish();
-        stats.work_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        cpu_stats.work_ms.push_back(thread_cpu_ms() - cpu0);
-        triangles.push_back(double(ImGui::GetDrawData()->TotalIdxCount / 3));
-        if (app.state.screenshot_requested) {
-            app.state.screenshot_requested = false;
-            const std::filesystem::path shown = player.has_lesson() ? player.file() : session.path();
-            // Named with the step as the toolbar shows it ("step 10 of 65").
-            const std::filesystem::path path = screenshot_path(o.screenshot_dir, shown, app.state.step + 1);
-            const Result<bool> w = write_back_buffer(path, fw, fh);
-            app.state.message = w ? ui::format(ui::tr(app.state.lang, ui::Text::message_screenshot_saved), path.string().c_str())
-                                  : ui::format(ui::tr(app.state.lang, ui::Text::message_screenshot_not_saved), w.error().message().c_str());
-            if (w) std::printf("screenshot saved to %s\n", path.string().c_str());  // the log's line, in one language for scripts
-            else std::fprintf(stderr, "%s\n", w.error().message().c_str());
-            std::fflush(w ? stdout : stderr);
-        }
-        if (batch && frame == frames - 1) {
-            if (!o.screenshot.empty()) {
-                const Result<bool> w = write_back_buffer(o.screenshot, fw, fh);
-                if (!w) {
-                    std::fprintf(stderr, "shadestep-view: %s\n", w.error().message().c_str());
-                    exit_code = 1;
-                } else {
-                    std::printf("screenshot %s (%dx%d, step %zu", o.screenshot.c_str(), fw, fh, app.state.step);
-                    if (player.has_lesson())
-                        std::printf(", lesson %s step %zu of %zu", player.file().filename().c_str(), player.step() + 1, player.step_count());
-                    std::printf(")\n");
-                }
-            }
-            glfwSwapBuffers(app.window);
-            break;
-        }
-        glfwSwapBuffers(app.window);
+        draw(fw, fh);
+        stats_.work_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        cpu_stats_.work_ms.push_back(thread_cpu_ms() - cpu0);
+        triangles_.push_back(double(ImGui::GetDrawData()->TotalIdxCount / 3));
+        if (app_.state.screenshot_requested) save_f12_screenshot(fw, fh);
+        if (last && !o_.screenshot.empty()) write_batch_screenshot(fw, fh);
+        glfwSwapBuffers(app_.window);
+        latency_.note_view(session_.view(), Clock::now());  // what this frame showed
+        if (last) break;
     }
-    if (o.frame_times) {
-        // The first frames build fonts and upload every texture: reported apart.
-        FrameStats warm, warm_cpu;
-        const std::size_t skip = std::min<std::size_t>(3, stats.work_ms.size());
-        warm.work_ms.assign(stats.work_ms.begin() + std::ptrdiff_t(skip), stats.work_ms.end());
-        warm_cpu.work_ms.assign(cpu_stats.work_ms.begin() + std::ptrdiff_t(skip), cpu_stats.work_ms.end());
-        const std::string what = std::string(o.drag_light ? "dragging the light" : !o.keys.empty() ? "after --keys" : "idle") +
-                                 (o.paced ? ", paced at 60 Hz" : ", back to back");
-        warm.print((what + ", wall clock").c_str());
-        warm_cpu.print((what + ", UI-thread CPU").c_str());
-        // Start to start: the work above plus the buffer swap (the copy to the X server).
-        FrameStats warm_period;
-        if (!o.paced && period_stats.work_ms.size() > skip)  // paced, the period is the pacing's
-            warm_period.work_ms.assign(period_stats.work_ms.begin() + std::ptrdiff_t(skip), period_stats.work_ms.end());
-        warm_period.print((what + ", frame period with the swap").c_str());
-        double tri = 0;
-        for (std::size_t i = skip; i < triangles.size(); ++i) tri += triangles[i];
-        if (triangles.size() > skip) {
-            const double n = double(triangles.size() - skip);
-            std::printf("triangles drawn per frame: mean %.0f; process CPU time per frame (all threads): %.2f ms\n", tri / n,
-                        (cpu_ms(CLOCK_PROCESS_CPUTIME_ID) - process_cpu_at_warm) / n);
-        }
+    return exit_code_;
+}
+
+void FrameLoop::print_frame_times() const {
+    // The first frames build fonts and upload every texture: reported apart.
+    FrameStats warm, warm_cpu;
+    const std::size_t skip = std::min<std::size_t>(3, stats_.work_ms.size());
+    warm.work_ms.assign(stats_.work_ms.begin() + std::ptrdiff_t(skip), stats_.work_ms.end());
+    warm_cpu.work_ms.assign(cpu_stats_.work_ms.begin() + std::ptrdiff_t(skip), cpu_stats_.work_ms.end());
+    const std::string what = std::string(o_.drag_light ? "dragging the light" : !o_.keys.empty() ? "after --keys" : "idle") +
+                             (o_.paced ? ", paced at 60 Hz" : ", back to back");
+    warm.print((what + ", wall clock").c_str());
+    warm_cpu.print((what + ", UI-thread CPU").c_str());
+    // Start to start: the work above plus the buffer swap (the copy to the X server).
+    FrameStats warm_period;
+    if (!o_.paced && period_stats_.work_ms.size() > skip)  // paced, the period is the pacing's
+        warm_period.work_ms.assign(period_stats_.work_ms.begin() + std::ptrdiff_t(skip), period_stats_.work_ms.end());
+    warm_period.print((what + ", frame period with the swap").c_str());
+    double tri = 0;
+    for (std::size_t i = skip; i < triangles_.size(); ++i) tri += triangles_[i];
+    if (triangles_.size() > skip) {
+        const double n = double(triangles_.size() - skip);
+        std::printf("triangles drawn per frame: mean %.0f; process CPU time per frame (all threads): %.2f ms\n", tri / n,
+                    (cpu_ms(CLOCK_PROCESS_CPUTIME_ID) - process_cpu_at_warm_) / n);
+    }
+    latency_.print();
+}
+
+}  // namespace
+
+int run_view(const ViewOptions& o) {
+    const std::filesystem::path exe_dir = ui::executable_dir();
+    if (const std::optional<int> no_window = start_glfw()) return *no_window;  // a display first
+
+    App app;
+    ui::Session session(cli_reference_renderer(exe_dir / "shadestep"));
+    session.set_reference_delay(std::chrono::milliseconds(300));  // after a drag settles
+    ui::LessonPlayer player;
+    auto quit = [&](const std::string& message) {
+        std::fprintf(stderr, "shadestep-view: %s\n", message.c_str());
+        glfwTerminate();
+        return 2;
+    };
+    Result<Startup> startup = choose_startup(o, &app.state);
+    if (!startup) return quit(startup.error().message());
+    Startup st = *startup;
+    if (const std::string error = open_startup(&st, exe_dir, &player, &session, &app.state); !error.empty()) return quit(error);
+    apply_state_and_options(o, st, &player, &session, &app.state);
+    std::vector<ui::Key> inject;
+    if (!o.keys.empty()) {
+        Result<std::vector<ui::Key>> keys = ui::parse_key_list(o.keys);
+        if (!keys) return quit(keys.error().message());
+        inject = *keys;
+    }
+    const std::string title = "shadestep - " + (st.lesson_file.empty() ? st.scene : st.lesson_file).filename().string();
+    if (!create_window(o, &app, title)) {
+        glfwTerminate();
+        return 2;
+    }
+    int exit_code = 0;
+    {
+        FrameLoop loop(o, &app, &session, &player, std::move(inject), title);
+        exit_code = loop.run();
+        if (o.frame_times) loop.print_frame_times();
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

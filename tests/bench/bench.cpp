@@ -22,7 +22,15 @@
 //                  glReadPixels is NOT included (the context's read_back stops the clock at glFinish);
 //   ui/tN/...      one headless frame of the visualizer (HeadlessUi::frame: ImGui build + GL 2 draw,
 //                  glFinish; the read back apart in counters) on the 40x40 Gaussian at 1280x800, step,
-//                  compare and Mach-band tabs, if shadestep_headless_ui exists.
+//                  compare and Mach-band tabs, if shadestep_headless_ui exists;
+//   session-image/g400/800x800/smooth
+//                  a light-direction change on the deck's 400x400 Gaussian (Gouraud, as the scene
+//                  file) in ui::Session, from set_controls until the session's view holds the new
+//                  image (the fast path's preview, its recording still being made on the worker);
+//                  session-image-with-recording/...: the same with the preview off
+//                  (set_preview_min_polygons at its maximum: the image lands with its recording,
+//                  as before issue 14 item 10). Reported with the ratio to llvmpipe's frame of
+//                  the same scene in the same run (gl/tN/g400/800x800/smooth).
 #include "shadestep/gl/gl_render.hpp"
 #include "shadestep/gl/headless_context.hpp"
 #include "shadestep/render.hpp"
@@ -30,6 +38,7 @@
 
 #ifdef SHADESTEP_BENCH_UI
 #include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/ui/session.hpp"
 #include "shadestep/ui/workspace.hpp"
 #endif
 
@@ -38,6 +47,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +57,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -272,6 +283,39 @@ void bench_ui(benchmark::State& state, ui::Tab tab) {
     state.counters["read_back_ms"] = read_back / n;
     state.counters["with_read_back_ms"] = with_read_back / n;
 }
+
+// A light-direction change on the 400x400 Gaussian until the session shows the new image, as the
+// window's UI thread sees it (polling every half millisecond). Between changes the worker goes
+// on with the recording of the last one, which the next change cancels (with the preview) or
+// waits for (without: the recording keeps, as a drag's did before).
+void bench_session_image(benchmark::State& state, bool preview) {
+    ui::Session session;
+    if (!preview) session.set_preview_min_polygons(~std::size_t(0));
+    if (auto opened = session.open(std::string(SHADESTEP_BENCH_LESSONS) + "/scenes/deck-gaussian-400.json"); !opened) {
+        state.SkipWithError(opened.error().reason.c_str());
+        return;
+    }
+    session.wait_idle();
+    float phase = 0.0f;
+    for (auto _ : state) {
+        ui::SceneControls c = session.controls();
+        phase += 0.3f;
+        c.light_position.x = 1.0f + 0.5f * std::sin(phase);
+        const Clock::time_point start = Clock::now();
+        session.set_controls(c);
+        const std::uint64_t wanted = session.generation();
+        while (!(session.view().generation == wanted && session.view().image)) {
+            session.poll();
+            std::this_thread::sleep_for(std::chrono::microseconds(500));
+        }
+        state.SetIterationTime(std::chrono::duration<double>(Clock::now() - start).count());
+        if (!session.view().scene_error.empty()) {
+            state.SkipWithError(session.view().scene_error.c_str());
+            break;
+        }
+    }
+    session.wait_idle();  // the last recording, outside the clock
+}
 #endif
 
 // ---- the summary ------------------------------------------------------------------------------
@@ -403,6 +447,25 @@ void print_table(const Table& t, bool cpu) {
             other = true;
             std::cout << "| " << k << " | " << fmt(v.ms) << " |\n";
         }
+    // A light change until the image is ready, against llvmpipe's frame of the same scene.
+    bool session = false;
+    for (const auto& [k, v] : t) {
+        if (k.rfind("session-", 0) != 0) continue;
+        if (!session) {
+            std::cout << "\n| light change on the 400x400 Gaussian until the image is ready | ms |";
+            for (int n : threads) std::cout << " llvmpipe " << n << "t frame ms | ratio " << n << "t |";
+            std::cout << "\n|---|---:|";
+            for (std::size_t i = 0; i < threads.size(); ++i) std::cout << "---:|---:|";
+            std::cout << "\n";
+        }
+        session = true;
+        std::cout << "| " << k << " | " << fmt(v.ms) << " |";
+        for (int n : threads) {
+            const Entry* g = get("gl/t" + std::to_string(n) + "/g400/800x800/smooth");
+            std::cout << ' ' << (g ? fmt(g->ms) : "-") << " | " << (g && g->ms > 0 ? fmt(v.ms / g->ms, "%.2fx") : "-") << " |";
+        }
+        std::cout << "\n";
+    }
     std::cout << std::flush;
 }
 void print_tables(const Table& t) {
@@ -459,6 +522,17 @@ void register_cases() {
     benchmark::RegisterBenchmark(("ui/" + t + "/g40/1280x800/mach-tab").c_str(), bench_ui, ui::Tab::mach)
         ->Unit(benchmark::kMillisecond)
         ->UseManualTime();
+    // The session's preview renders with up to 2 threads whatever --threads says (as in the window).
+    if (g_threads == 1) {
+        benchmark::RegisterBenchmark("session-image/g400/800x800/smooth", bench_session_image, true)
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime()
+            ->Iterations(10);
+        benchmark::RegisterBenchmark("session-image-with-recording/g400/800x800/smooth", bench_session_image, false)
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime()
+            ->Iterations(4);
+    }
 #endif
 }
 

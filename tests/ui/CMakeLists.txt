@@ -16,6 +16,7 @@ add_executable(shadestep_ui_tests
   test_exercise_panel.cpp
   test_layout.cpp
   test_smaller_defects.cpp
+  test_session.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view)
 target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)

@@ -3,6 +3,7 @@
 #include "shadestep/compare.hpp"
 
 #include <algorithm>
+#include <thread>
 #include <utility>
 
 #if defined(__linux__)
@@ -73,11 +74,12 @@ void Session::request() {
     r.base_dir = base_dir_;
     {
         std::lock_guard lock(mutex_);
-        // A render recording the same mesh finishes its recording first (so a drag shows results
-        // while it goes on; the later stages are skipped for the newest request). A different
-        // mesh (size, normals) or any later stage is cancelled at once.
+        // A render of the same mesh finishes the stage that keeps first (so a drag shows results
+        // while it goes on; the later stages are skipped for the newest request): the preview
+        // image, or the recording of a scene that has no preview. A different mesh (size,
+        // normals) or any other stage (a large scene's recording) is cancelled at once.
         const bool same_mesh = active_controls_.mesh_size == r.controls.mesh_size && active_controls_.normals == r.controls.normals;
-        if (active_ && !(stage_index_ == 1 && same_mesh)) active_->cancel = true;
+        if (active_ && !(stage_keeps_ && same_mesh)) active_->cancel = true;
         pending_ = std::move(r);
     }
     wake_.notify_all();
@@ -99,6 +101,8 @@ void Session::worker_loop() {
         active_ = control;
         active_controls_ = r.controls;
         stage_index_ = 0;
+        stage_order_ = 0;
+        stage_keeps_ = false;
         lock.unlock();
         run(r, *control);
         lock.lock();
@@ -113,16 +117,39 @@ void Session::publish(const Snapshot& snapshot) {
     published_ = snapshot;
 }
 
-void Session::run(const Request& r, RenderControl& control) {
-    auto set_stage = [&](int index, int count, std::string name, std::size_t polygons, Method method = Method::gouraud) {
-        std::lock_guard lock(mutex_);
-        stage_index_ = index;
-        stage_count_ = count;
-        stage_name_ = std::move(name);
-        stage_method_ = method;
-        active_polygons_ = polygons == 0 ? 1 : polygons;
-        control.polygons_done = 0;
-    };
+namespace {
+// The progress bar's stages: the scene, the preview image, the recording, the three images, the reference.
+constexpr int kStageCount = 7;
+constexpr int kOrderScene = 0, kOrderPreview = 1, kOrderRecording = 2, kOrderImages = 3, kOrderReference = 6;
+// The UI's words for a stage (RenderStatus::stage_index).
+constexpr int kIndexScene = 0, kIndexRecording = 1, kIndexImage = 2, kIndexReference = 4;
+
+std::size_t compare_index(Method m) {
+    for (std::size_t i = 0; i < kCompareMethods.size(); ++i)
+        if (kCompareMethods[i] == m) return i;
+    return kCompareMethods.size();
+}
+// The preview's threads: both cores of a small machine, the UI thread still runs first (nice).
+int preview_threads() { return int(std::clamp(std::thread::hardware_concurrency(), 1u, 2u)); }
+// A scene's mesh depends on its "mesh" key alone; an OBJ's file is read again each time (it may
+// have changed on disk).
+bool mesh_reusable(const nlohmann::json& mesh) {
+    return mesh.is_object() && !(mesh.contains("type") && mesh["type"] == "obj");
+}
+}  // namespace
+
+void Session::set_stage(int index, int order, std::string name, Method method, bool keeps) {
+    std::lock_guard lock(mutex_);
+    stage_index_ = index;
+    stage_order_ = order;
+    stage_count_ = kStageCount;
+    stage_name_ = std::move(name);
+    stage_method_ = method;
+    stage_keeps_ = keeps;
+    if (active_) active_->polygons_done = 0;
+}
+
+Snapshot Session::start_snapshot(const Request& r) {
     // Start from what is on screen, so the UI keeps showing the last images until new ones land.
     Snapshot s;
     {
@@ -133,73 +160,142 @@ void Session::run(const Request& r, RenderControl& control) {
     s.controls = r.controls;
     s.complete = false;
     s.scene_error.clear();
+    return s;
+}
 
-    set_stage(0, 5, "reading the scene", 1);
-    Result<Scene> scene = scene_from_doc(r.doc, r.file.string(), r.base_dir);
-    if (!scene) {
-        s.scene_error = scene.error().message();
-        s.complete = true;
-        publish(s);
-        return;
+std::shared_ptr<const Scene> Session::make_scene(const Request& r, Snapshot* s) {
+    set_stage(kIndexScene, kOrderScene, "reading the scene", r.controls.method, false);
+    const nlohmann::json* mesh = r.doc.contains("mesh") ? &r.doc["mesh"] : nullptr;
+    Result<Scene> scene = InputError{};
+    const bool reuse = cached_scene_ && mesh != nullptr && mesh_reusable(*mesh) && *mesh == cached_mesh_ && r.base_dir == cached_base_dir_;
+    if (reuse) {
+        // The same mesh key: everything else is read again, the mesh is the one made last time.
+        nlohmann::json without_mesh = r.doc;
+        without_mesh["mesh"] = nlohmann::json{{"type", "deck-triangle"}};
+        scene = scene_from_doc(without_mesh, r.file.string(), r.base_dir);
+        if (scene) scene->mesh = cached_scene_->mesh;
+    } else {
+        scene = scene_from_doc(r.doc, r.file.string(), r.base_dir);
     }
-    auto scene_ptr = std::make_shared<const Scene>(std::move(*scene));
-    s.scene = scene_ptr;
-    const std::size_t polygons = scene_ptr->mesh.polygons.size();
-    if (control.cancel) return;
+    if (!scene) {
+        s->scene_error = scene.error().message();
+        s->recording_pending = false;  // nothing is being recorded for these controls
+        s->complete = true;
+        publish(*s);
+        return nullptr;
+    }
+    auto made = std::make_shared<const Scene>(std::move(*scene));
+    s->scene = made;
+    if (mesh != nullptr && mesh_reusable(*mesh)) {
+        cached_mesh_ = *mesh;
+        cached_base_dir_ = r.base_dir;
+        cached_scene_ = made;
+    } else {
+        cached_scene_.reset();
+    }
+    {
+        std::lock_guard lock(mutex_);
+        active_polygons_ = std::max<std::size_t>(1, made->mesh.polygons.size());
+    }
+    return made;
+}
 
-    set_stage(1, 5, std::string("recording ") + method_label(r.controls.method), polygons, r.controls.method);
-    // Into a recording nobody holds any more (this run's copy of the old one let go first; the
-    // old images stay on screen until the new ones land).
-    s.traced.reset();
-    const std::shared_ptr<Traced> target = traced_pool_.take();
-    const std::optional<InputError> failed = render_traced_into(*target, *scene_ptr, TraceFilter{}, &control);
+void Session::land_recording(Snapshot* s, const std::shared_ptr<Traced>& target, const std::optional<InputError>& failed) {
     // A recording too large to keep as a spare is not kept (the 400x400 Gaussian's is hundreds of MiB).
     if (failed || target->recording.bytes() > kMaxSpareRecordingBytes) traced_pool_.forget(target);
-    if (control.cancel) return;
+    s->recording_pending = false;
     if (!failed) {
-        s.traced = target;
-        s.trace_error.clear();
+        s->traced = target;
+        s->trace_error.clear();
+        // The preview, when there was one, is this image bit for bit: it stays (no new upload).
+        if (!s->image) s->image = std::shared_ptr<const Framebuffer>(s->traced, &s->traced->image);
     } else {
-        s.traced.reset();
-        s.trace_error = failed->message();
+        s->traced.reset();
+        s->trace_error = failed->message();
     }
+}
+
+void Session::land_reference(Snapshot* s, const Request& r, const Scene& scene) {
+    if (reference_) {
+        s->reference = reference_(r.doc, scene, r.base_dir);
+        compare_with_reference(*s, scene);
+    } else {
+        s->reference = ReferenceImage{nullptr, "", "this app has no OpenGL reference renderer"};
+        s->reference_renderer = false;
+    }
+}
+
+void Session::render_images(Snapshot* s, const Request& r, const Scene& scene, RenderControl& control) {
+    for (std::size_t i = 0; i < kCompareMethods.size(); ++i) {
+        const Method m = kCompareMethods[i];
+        if (s->image && m == r.controls.method) {
+            s->images[i] = s->image;
+            continue;
+        }
+        set_stage(kIndexImage, kOrderImages + int(i), std::string(method_label(m)) + " image", m, false);
+        Scene variant = scene;
+        variant.shading.method = m;
+        const std::shared_ptr<Framebuffer> image = image_pool_.take();
+        render_into(*image, variant, RenderOptions{}, &control);
+        if (control.cancel) return;
+        s->images[i] = image;
+        publish(*s);
+    }
+}
+
+void Session::run(const Request& r, RenderControl& control) {
+    Snapshot s = start_snapshot(r);
+    const std::shared_ptr<const Scene> scene = make_scene(r, &s);
+    if (!scene || control.cancel) return;
+    const Method method = r.controls.method;
+    // The old recording and image let go (the UI keeps its own copy until the new ones land).
+    s.traced.reset();
+    s.image.reset();
+    const bool preview = wants_preview(*scene);
+    if (preview) {
+        // The fast path's image first: shown while the recording is made.
+        set_stage(kIndexImage, kOrderPreview, std::string(method_label(method)) + " image", method, true);
+        const std::shared_ptr<Framebuffer> image = image_pool_.take();
+        RenderOptions options;
+        options.threads = preview_threads();
+        render_into(*image, *scene, options, &control);
+        if (control.cancel) return;
+        s.image = image;
+        s.recording_pending = true;
+        if (const std::size_t i = compare_index(method); i < kCompareMethods.size()) s.images[i] = image;
+        publish(s);
+        std::lock_guard lock(mutex_);
+        if (pending_) return;  // a newer request (the drag goes on): its image next, the recording later
+    }
+
+    set_stage(kIndexRecording, kOrderRecording, std::string("recording ") + method_label(method), method, !preview);
+    // Into a recording nobody holds any more.
+    const std::shared_ptr<Traced> target = traced_pool_.take();
+    const std::optional<InputError> failed = render_traced_into(*target, *scene, TraceFilter{}, &control);
+    if (control.cancel) {
+        traced_pool_.forget(target);
+        return;
+    }
+    land_recording(&s, target, failed);
     publish(s);
     {
         // A newer request is waiting: it supersedes the remaining stages of this one.
         std::lock_guard lock(mutex_);
         if (pending_) return;
     }
-
-    for (std::size_t i = 0; i < kCompareMethods.size(); ++i) {
-        const Method m = kCompareMethods[i];
-        if (s.traced && m == r.controls.method) {
-            s.images[i] = std::shared_ptr<const Framebuffer>(s.traced, &s.traced->image);
-            continue;
-        }
-        set_stage(2 + int(i), 5, std::string(method_label(m)) + " image", polygons, m);
-        Scene variant = *scene_ptr;
-        variant.shading.method = m;
-        const std::shared_ptr<Framebuffer> image = image_pool_.take();
-        render_into(*image, variant, RenderOptions{}, &control);
-        if (control.cancel) return;
-        s.images[i] = image;
-        publish(s);
-    }
+    render_images(&s, r, *scene, control);
+    if (control.cancel) return;
 
     if (reference_) {
-        set_stage(4, 5, "OpenGL reference", 1);
+        set_stage(kIndexReference, kOrderReference, "OpenGL reference", method, false);
         if (reference_delay_.count() > 0) {
             // A newer request within the delay (a drag going on) supersedes this reference.
             std::unique_lock lock(mutex_);
             if (wake_.wait_for(lock, reference_delay_, [&] { return quit_ || pending_.has_value(); })) return;
         }
-        s.reference = reference_(r.doc, *scene_ptr, r.base_dir);
-        if (control.cancel) return;
-        compare_with_reference(s, *scene_ptr);
-    } else {
-        s.reference = ReferenceImage{nullptr, "", "this app has no OpenGL reference renderer"};
-        s.reference_renderer = false;
     }
+    land_reference(&s, r, *scene);
+    if (control.cancel) return;
     s.complete = true;
     publish(s);
     std::lock_guard lock(mutex_);
@@ -214,7 +310,7 @@ void compare_with_reference(Snapshot& s, const Scene& scene) {
     s.diff_summary.clear();
     s.diff_stats.reset();
     const Framebuffer* ref = s.reference.image.get();
-    const Framebuffer* core = s.traced ? &s.traced->image : nullptr;
+    const Framebuffer* core = s.image ? s.image.get() : s.traced ? &s.traced->image : nullptr;
     if (ref != nullptr && core != nullptr) {
         if (core->width == ref->width && core->height == ref->height) {
             CompareOptions opt;
@@ -233,135 +329,151 @@ void compare_with_reference(Snapshot& s, const Scene& scene) {
 // --- on_poll: the same stages as run(), a slice at a time on the calling thread --------------------
 
 struct Session::InlineJob {
+    enum class Stage { scene, preview, recording, images, reference };
     Request request;
     Snapshot s;
-    int stage = 0;  // 0 the scene, 1 the recording, 2..4 kCompareMethods' images, 5 the reference
+    Stage stage = Stage::scene;
+    std::size_t next_image = 0;  // images: the next of kCompareMethods to draw
     std::shared_ptr<const Scene> scene;
     std::shared_ptr<Traced> traced;
-    std::shared_ptr<Framebuffer> image;
-    std::optional<Scene> variant;  // the image stage's scene (its method), drawn by `render`
+    std::shared_ptr<Framebuffer> image;  // the preview or an image stage's target
+    std::optional<Scene> variant;        // an image stage's scene (its method), drawn by `render`
     std::optional<SlicedRender> render;
 };
 
+void Session::inline_finish_job() {
+    // A recording left half made is not kept as a spare (as the worker's cancelled one).
+    if (inline_job_ && inline_job_->traced) traced_pool_.forget(inline_job_->traced);
+    inline_job_.reset();
+    running_ = false;
+}
+
+// A newer request replaces the job, except while a stage that keeps (the preview image; the
+// recording when there is none) works on the same mesh: that stage finishes first, as the
+// worker's does. True when a job is there to run.
+bool Session::take_inline_request() {
+    if (pending_) {
+        const SceneControls& next = pending_->controls;
+        const bool keep = inline_job_ && stage_keeps_ && inline_job_->request.controls.mesh_size == next.mesh_size &&
+                          inline_job_->request.controls.normals == next.normals;
+        if (!keep) {
+            inline_finish_job();
+            inline_job_ = std::make_unique<InlineJob>();
+            inline_job_->request = std::move(*pending_);
+            pending_.reset();
+            running_ = true;
+            active_controls_ = inline_job_->request.controls;
+            inline_job_->s = start_snapshot(inline_job_->request);
+        }
+    }
+    return inline_job_ != nullptr;
+}
+
+// The scene (a generated mesh is made whole: it cannot be cut), then the preview or the recording.
+void Session::inline_scene(InlineJob& job) {
+    job.scene = make_scene(job.request, &job.s);
+    if (!job.scene) {
+        inline_finish_job();
+        return;
+    }
+    job.s.traced.reset();
+    job.s.image.reset();
+    const Method method = job.request.controls.method;
+    if (wants_preview(*job.scene)) {
+        set_stage(kIndexImage, kOrderPreview, std::string(method_label(method)) + " image", method, true);
+        job.image = image_pool_.take();
+        job.render.emplace(*job.image, *job.scene);
+        job.stage = InlineJob::Stage::preview;
+        return;
+    }
+    set_stage(kIndexRecording, kOrderRecording, std::string("recording ") + method_label(method), method, true);
+    job.traced = traced_pool_.take();
+    job.render.emplace(*job.traced, *job.scene, TraceFilter{});
+    job.stage = InlineJob::Stage::recording;
+}
+
+// The render of the job's stage just finished: into the snapshot, and the next stage.
+void Session::inline_stage_done(InlineJob& job) {
+    Snapshot& snap = job.s;
+    const Method method = job.request.controls.method;
+    if (job.stage == InlineJob::Stage::preview) {
+        job.render.reset();
+        snap.image = job.image;
+        snap.recording_pending = true;
+        if (const std::size_t i = compare_index(method); i < kCompareMethods.size()) snap.images[i] = job.image;
+        job.image.reset();
+        publish(snap);
+        set_stage(kIndexRecording, kOrderRecording, std::string("recording ") + method_label(method), method, false);
+        job.traced = traced_pool_.take();
+        job.render.emplace(*job.traced, *job.scene, TraceFilter{});
+        job.stage = InlineJob::Stage::recording;
+        return;
+    }
+    if (job.stage == InlineJob::Stage::recording) {
+        const std::optional<InputError> failed = job.render->error();
+        job.render.reset();
+        land_recording(&snap, job.traced, failed);
+        job.traced.reset();
+        publish(snap);
+        if (pending_) {  // a newer request supersedes the remaining stages
+            inline_finish_job();
+            return;
+        }
+        job.stage = InlineJob::Stage::images;
+        job.next_image = 0;
+        return;
+    }
+    // An image just finished.
+    snap.images[job.next_image] = job.image;
+    job.render.reset();
+    job.image.reset();
+    job.variant.reset();
+    publish(snap);
+    ++job.next_image;
+}
+
+// The next image to draw (the current method's is the preview's or the recording's), or the
+// reference once all three are there.
+void Session::inline_next_render(InlineJob& job) {
+    Snapshot& snap = job.s;
+    const Request& r = job.request;
+    while (job.next_image < kCompareMethods.size()) {
+        const std::size_t i = job.next_image;
+        const Method m = kCompareMethods[i];
+        if (snap.image && m == r.controls.method) {
+            snap.images[i] = snap.image;
+            ++job.next_image;
+            continue;
+        }
+        set_stage(kIndexImage, kOrderImages + int(i), std::string(method_label(m)) + " image", m, false);
+        job.variant.emplace(*job.scene);
+        job.variant->shading.method = m;
+        job.image = image_pool_.take();
+        job.render.emplace(*job.image, *job.variant);
+        return;
+    }
+    // The reference (an app that has one: drawn whole), then the snapshot is complete.
+    if (reference_) set_stage(kIndexReference, kOrderReference, "OpenGL reference", r.controls.method, false);
+    land_reference(&snap, r, *job.scene);
+    snap.complete = true;
+    publish(snap);
+    working_ = snap;
+    inline_finish_job();
+}
+
 void Session::run_inline(std::chrono::steady_clock::time_point deadline) {
     constexpr std::size_t kSlicePolygons = 256;  // polygons between looks at the clock
-    auto finish = [&] {
-        inline_job_.reset();
-        running_ = false;
-    };
-    auto set_stage = [&](int index, std::string name, Method method = Method::gouraud) {
-        stage_index_ = index;
-        stage_count_ = 5;
-        stage_name_ = std::move(name);
-        stage_method_ = method;
-    };
     do {
-        // A newer request replaces the job, except while it records the same mesh (the recording
-        // finishes first and is shown, as the worker does).
-        if (pending_) {
-            const SceneControls& next = pending_->controls;
-            const bool keep = inline_job_ && inline_job_->stage == 1 &&
-                              inline_job_->request.controls.mesh_size == next.mesh_size &&
-                              inline_job_->request.controls.normals == next.normals;
-            if (!keep) {
-                finish();
-                inline_job_ = std::make_unique<InlineJob>();
-                inline_job_->request = std::move(*pending_);
-                pending_.reset();
-                running_ = true;
-                active_controls_ = inline_job_->request.controls;
-                Snapshot& snap = inline_job_->s;
-                snap = published_ ? *published_ : working_;
-                snap.generation = inline_job_->request.generation;
-                snap.controls = inline_job_->request.controls;
-                snap.complete = false;
-                snap.scene_error.clear();
-                set_stage(0, "reading the scene");
-            }
-        }
-        if (!inline_job_) return;
+        if (!take_inline_request()) return;
         InlineJob& job = *inline_job_;
-        Snapshot& snap = job.s;
-        const Request& r = job.request;
-
-        if (job.stage == 0) {  // the scene (a generated mesh is made whole: it cannot be cut)
-            Result<Scene> scene = scene_from_doc(r.doc, r.file.string(), r.base_dir);
-            if (!scene) {
-                snap.scene_error = scene.error().message();
-                snap.complete = true;
-                publish(snap);
-                finish();
-                continue;
-            }
-            job.scene = std::make_shared<const Scene>(std::move(*scene));
-            snap.scene = job.scene;
-            snap.traced.reset();
-            job.traced = traced_pool_.take();
-            job.render.emplace(*job.traced, *job.scene, TraceFilter{});
-            active_polygons_ = std::max<std::size_t>(1, job.scene->mesh.polygons.size());
-            set_stage(1, std::string("recording ") + method_label(r.controls.method), r.controls.method);
-            job.stage = 1;
+        if (job.stage == InlineJob::Stage::scene) {
+            inline_scene(job);
             continue;
         }
         if (job.render && !job.render->advance(kSlicePolygons)) continue;  // more of this stage
-
-        if (job.stage == 1) {
-            const std::optional<InputError> failed = job.render->error();
-            job.render.reset();
-            if (failed || job.traced->recording.bytes() > kMaxSpareRecordingBytes) traced_pool_.forget(job.traced);
-            if (!failed) {
-                snap.traced = job.traced;
-                snap.trace_error.clear();
-            } else {
-                snap.traced.reset();
-                snap.trace_error = failed->message();
-            }
-            job.traced.reset();
-            publish(snap);
-            if (pending_) {  // a newer request supersedes the remaining stages
-                finish();
-                continue;
-            }
-            job.stage = 2;
-        } else if (job.stage >= 2 && job.stage <= 4 && job.image) {  // an image just finished
-            snap.images[std::size_t(job.stage - 2)] = job.image;
-            job.render.reset();
-            job.image.reset();
-            job.variant.reset();
-            publish(snap);
-            ++job.stage;
-        }
-        // The next image to draw (the current method's is the recording's).
-        while (job.stage >= 2 && job.stage <= 4) {
-            const std::size_t i = std::size_t(job.stage - 2);
-            const Method m = kCompareMethods[i];
-            if (snap.traced && m == r.controls.method) {
-                snap.images[i] = std::shared_ptr<const Framebuffer>(snap.traced, &snap.traced->image);
-                ++job.stage;
-                continue;
-            }
-            set_stage(job.stage, std::string(method_label(m)) + " image", m);
-            job.variant.emplace(*job.scene);
-            job.variant->shading.method = m;
-            job.image = image_pool_.take();
-            job.render.emplace(*job.image, *job.variant);
-            break;
-        }
-        if (job.render) continue;
-
-        // The reference (an app that has one: drawn whole), then the snapshot is complete.
-        if (reference_) {
-            set_stage(4, "OpenGL reference");
-            snap.reference = reference_(r.doc, *job.scene, r.base_dir);
-            compare_with_reference(snap, *job.scene);
-        } else {
-            snap.reference = ReferenceImage{nullptr, "", "this app has no OpenGL reference renderer"};
-            snap.reference_renderer = false;
-        }
-        snap.complete = true;
-        publish(snap);
-        working_ = snap;
-        finish();
+        if (job.render) inline_stage_done(job);
+        if (!inline_job_) continue;
+        if (job.stage == InlineJob::Stage::images && !job.render) inline_next_render(job);
     } while (std::chrono::steady_clock::now() < deadline);
 }
 
@@ -384,7 +496,7 @@ RenderStatus Session::status() const {
     if (active_) within = float(double(active_->polygons_done.load()) / double(active_polygons_));
     if (inline_job_ && inline_job_->render) within = inline_job_->render->progress();
     if (within > 1.0f) within = 1.0f;
-    st.progress = (float(stage_index_) + within) / float(stage_count_);
+    st.progress = (float(stage_order_) + within) / float(stage_count_);
     st.stage = stage_name_;
     st.stage_index = stage_index_;
     st.stage_method = stage_method_;

@@ -324,6 +324,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::message_state_not_saved, "estado não salvo: %s", "state not saved: %s"},
     {T::message_screenshot_not_saved, "captura não salva: %s", "screenshot not saved: %s"},
     {T::message_fonts_fallback, "fontes: %s", "fonts: %s"},
+    // Issue 14 item 10: the image first, the recording after.
+    {T::recording_pending, "Gravando o traço... A imagem já é a destes controles; os passos e os números aparecem quando a gravação terminar.",
+     "Recording... The image is already these controls' one; the steps and their numbers appear once the recording is complete."},
+    {T::recording_pending_stage, "gravando... (imagem da renderização rápida)", "recording... (the fast path's image)"},
 }};
 
 constexpr bool in_enum_order() {

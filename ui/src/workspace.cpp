@@ -71,6 +71,21 @@ bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache*
     return true;
 }
 
+// The current method's image while its recording is made (issue 14 item 10): its Compare
+// texture, once uploaded (null for a method the Compare tab does not show).
+const Texture* preview_texture(const Snapshot& snap, const WorkspaceCache& cache) {
+    for (std::size_t i = 0; i < kCompareMethods.size(); ++i)
+        if (kCompareMethods[i] == snap.controls.method && snap.image && cache.uploaded[i] == snap.image.get() && cache.images[i])
+            return &cache.images[i];
+    return nullptr;
+}
+void PreviewImage(const Texture& t, const char* caption) {
+    ImGui::TextDisabled("%s", caption);
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float k = std::max(0.0f, std::min(avail.x / float(std::max(t.w, 1)), avail.y / float(std::max(t.h, 1))));
+    ImGui::Image(t.id, ImVec2(float(t.w) * k, float(t.h) * k));
+}
+
 // The stage draws the partial image as a texture when zoomed out, and also when more cells are
 // visible than a draw list's 16-bit indices hold (kMaxStageCells): then it needs the upload.
 // From the last frame's canvas, so 2000 cells early rather than late.
@@ -513,16 +528,23 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             if (!traced && !snap.trace_error.empty()) {
                 WrappedTextF(tr(lang, Text::no_recording), snap.trace_error.c_str());
             }
-            const StageResult r = StagePanel(data, &s->stage);
-            if (r.jump_to) {
-                s->step = *r.jump_to;
-                s->playback.playing = false;
+            // Issue 14 item 10: a large scene's image lands before its recording; until the
+            // recording is there the stage shows that image whole (no steps to draw yet).
+            if (!traced && snap.recording_pending && preview_texture(snap, *cache)) {
+                PreviewImage(*preview_texture(snap, *cache), tr(lang, Text::recording_pending_stage));
+            } else {
+                const StageResult r = StagePanel(data, &s->stage);
+                if (r.jump_to) {
+                    s->step = *r.jump_to;
+                    s->playback.playing = false;
+                }
             }
         }
         ImGui::End();
         if (s->panels.inspector && lay.inspector.size().y > 0) {
             place(lay.inspector.min, lay.inspector.size());
             ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
+            if (!traced && snap.recording_pending) WrappedText(tr(s->lang, Text::recording_pending));  // no numbers yet
             InspectorData d;
             d.traced = traced;
             d.scene = snap.scene.get();
@@ -530,7 +552,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
             d.step = s->step;
             d.picked = s->stage.picked;
             d.lang = s->lang;
-            InspectorPanel(d, &s->inspector);
+            if (traced || !snap.recording_pending) InspectorPanel(d, &s->inspector);
             ImGui::End();
         }
     } else if (s->tab == Tab::compare) {

@@ -3,6 +3,12 @@
 // one, OpenGL's image. Rendering runs on a worker thread (std::thread + RenderControl for
 // progress and cancel); the UI thread only swaps in finished results in poll(), so it never
 // waits for a render. Plain data behind accessors; the panels get const references.
+//
+// A large scene (the 400x400 Gaussian) shows its image before its recording: the core's fast
+// path draws the current method's image first (Snapshot::image, with recording_pending set and
+// no recording), then the recording is made (the same image bit for bit, and the same recording
+// as render_traced_into's). A newer request cancels that recording, so a light drag shows a new
+// image every fast-path render and the recording fills in once the drag stops.
 #pragma once
 
 #include "shadestep/compare.hpp"
@@ -49,6 +55,12 @@ struct Snapshot {
     std::string scene_error;                               // the reader's message for a bad edit
     std::shared_ptr<const Traced> traced;                  // the current method with its recording
     std::string trace_error;                               // e.g. the recording cap
+    // The current method's image of these controls (the fast path's, or the recording's own):
+    // set before the recording lands when recording_pending.
+    std::shared_ptr<const Framebuffer> image;
+    // The recording of these controls is being made: `traced` is null meanwhile (never the
+    // recording of older controls), so no step, pixel or number is shown from it.
+    bool recording_pending = false;
     std::array<std::shared_ptr<const Framebuffer>, 3> images;  // kCompareMethods
     ReferenceImage reference;                              // OpenGL, current method
     std::shared_ptr<const Framebuffer> diff;               // heat map of |core - OpenGL| (null: no reference)
@@ -145,6 +157,10 @@ public:
     void wait_idle();
     // on_poll: how long one poll() may render (default 8 ms; a scene's reading is not cut).
     void set_poll_budget(std::chrono::microseconds budget) { poll_budget_ = budget; }
+    // A scene with at least this many polygons shows the fast path's image before its recording
+    // (default 20,000: the 400x400 Gaussian's 320,000, not the 40x40's 3,200, whose recording
+    // takes about 20 ms and lands within the drag's frames). 0: every scene (tests).
+    void set_preview_min_polygons(std::size_t polygons) { preview_min_polygons_ = polygons; }
     SessionThreading threading() const { return threading_; }
 
 private:
@@ -159,9 +175,29 @@ private:
     void worker_loop();
     void run(const Request& request, RenderControl& control);
     void publish(const Snapshot& snapshot);
+    // The render side's stages (worker thread, or the poll() thread on_poll).
+    // The snapshot a render starts from: what is on screen, with the request's controls.
+    Snapshot start_snapshot(const Request& request);
+    // The request's scene; the previous scene's mesh when the mesh key did not change (a light
+    // drag does not make the 400x400 Gaussian again). Null, with s->scene_error, on bad input.
+    std::shared_ptr<const Scene> make_scene(const Request& request, Snapshot* s);
+    bool wants_preview(const Scene& scene) const { return scene.mesh.polygons.size() >= preview_min_polygons_; }
+    // The recording's outcome into the snapshot: traced (or the error), the image, pending off.
+    void land_recording(Snapshot* s, const std::shared_ptr<Traced>& target, const std::optional<InputError>& failed);
+    void land_reference(Snapshot* s, const Request& request, const Scene& scene);
+    // Stage bookkeeping: index for the UI's words (0 scene, 1 recording, 2..3 an image, 4 the
+    // reference), `order` for the progress bar, `keeps`: a newer request for the same mesh lets
+    // this stage finish (the preview image; the recording when there is no preview).
+    void set_stage(int index, int order, std::string name, Method method, bool keeps);
+    void render_images(Snapshot* s, const Request& request, const Scene& scene, RenderControl& control);
     // on_poll: the render in progress, a stage and a slice at a time (the same stages as run()).
     struct InlineJob;
     void run_inline(std::chrono::steady_clock::time_point deadline);
+    bool take_inline_request();
+    void inline_scene(InlineJob& job);
+    void inline_stage_done(InlineJob& job);
+    void inline_next_render(InlineJob& job);
+    void inline_finish_job();
 
     ReferenceRenderer reference_;
     std::chrono::milliseconds reference_delay_{0};
@@ -182,7 +218,13 @@ private:
     std::shared_ptr<RenderControl> active_;
     SceneControls active_controls_;  // what the running render renders
     std::size_t active_polygons_ = 1;
-    int stage_index_ = 0, stage_count_ = 1;
+    int stage_index_ = 0, stage_order_ = 0, stage_count_ = 1;
+    bool stage_keeps_ = false;
+    std::size_t preview_min_polygons_ = 20000;
+    // Render side only: the last scene made, by its mesh key (make_scene).
+    nlohmann::json cached_mesh_;
+    std::filesystem::path cached_base_dir_;
+    std::shared_ptr<const Scene> cached_scene_;
     std::string stage_name_;
     Method stage_method_ = Method::gouraud;
     std::optional<Snapshot> published_;

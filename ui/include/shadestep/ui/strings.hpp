@@ -85,6 +85,8 @@ enum class Text {
     // Issue 14, session 5: every status line in the UI's language (the error after it is the
     // reader's or writer's own, naming file and place).
     message_state_not_saved, message_screenshot_not_saved, message_fonts_fallback,
+    // Issue 14 item 10: a large scene's image is shown before its recording is complete.
+    recording_pending, recording_pending_stage,
     count
 };
 
