@@ -1,6 +1,6 @@
 // shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]
 //                [--screenshot OUT.png --frames N] [--keys "Right,Right,Space"] [--frame-times]
-//                [--drag-light] [--size WxH] [--screenshot-dir DIR] [--paced]
+//                [--drag-light] [--size WxH] [--screenshot-dir DIR] [--paced] [--no-preview]
 #include "view_app.hpp"
 
 #include <cstdio>
@@ -15,7 +15,7 @@ void usage(FILE* out) {
                  "usage: shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]\n"
                  "                      [--screenshot OUT.png --frames N] [--keys \"Right,Right,Space\"]\n"
                  "                      [--frame-times] [--drag-light] [--size WxH] [--screenshot-dir DIR]\n"
-                 "                      [--paced]\n"
+                 "                      [--paced] [--no-preview]\n"
                  "Steps through the surface-rendering lecture's interpolation: press Right for the next pixel,\n"
                  "Up for the next scanline, Space to play, ? for every key, F12 for a screenshot (into\n"
                  "--screenshot-dir, default the current folder), Ctrl+Q to quit.\n");
@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
             o.drag_light = true;
         } else if (a == "--paced") {
             o.paced = true;
+        } else if (a == "--no-preview") {
+            o.no_preview = true;
         } else if (a == "--scale") {
             if (!parse_float(value("--scale"), &o.scale) || o.scale < 1.0f || o.scale > 3.0f) {
                 std::fprintf(stderr, "shadestep-view: --scale expects a number from 1 to 3\n");

@@ -624,6 +624,7 @@ int run_view(const ViewOptions& o) {
     App app;
     ui::Session session(cli_reference_renderer(exe_dir / "shadestep"));
     session.set_reference_delay(std::chrono::milliseconds(300));  // after a drag settles
+    if (o.no_preview) session.set_preview_min_polygons(~std::size_t(0));
     ui::LessonPlayer player;
     auto quit = [&](const std::string& message) {
         std::fprintf(stderr, "shadestep-view: %s\n", message.c_str());

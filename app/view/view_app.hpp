@@ -21,6 +21,8 @@ struct ViewOptions {
     bool drag_light = false;            // move the light control every frame (a simulated drag, for timing)
     bool paced = false;                 // --frames runs start a frame every 1/60 s, as a 60 Hz display's
                                         // vsync would (default: back to back, a stress test)
+    bool no_preview = false;            // for timing: a large scene's image lands with its recording, not
+                                        // before it (the order before issue 14 item 10)
     int width = 1280, height = 800;     // window size
 };
 

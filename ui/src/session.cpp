@@ -75,8 +75,8 @@ void Session::request() {
     {
         std::lock_guard lock(mutex_);
         // A render of the same mesh finishes the stage that keeps first (so a drag shows results
-        // while it goes on; the later stages are skipped for the newest request): the preview
-        // image, or the recording of a scene that has no preview. A different mesh (size,
+        // while it goes on; the later stages are skipped for the newest request): the scene, the
+        // preview image, or the recording of a scene that has no preview. A different mesh (size,
         // normals) or any other stage (a large scene's recording) is cancelled at once.
         const bool same_mesh = active_controls_.mesh_size == r.controls.mesh_size && active_controls_.normals == r.controls.normals;
         if (active_ && !(stage_keeps_ && same_mesh)) active_->cancel = true;
@@ -102,7 +102,7 @@ void Session::worker_loop() {
         active_controls_ = r.controls;
         stage_index_ = 0;
         stage_order_ = 0;
-        stage_keeps_ = false;
+        stage_keeps_ = true;  // the scene's stage (make_scene)
         lock.unlock();
         run(r, *control);
         lock.lock();
@@ -164,7 +164,9 @@ Snapshot Session::start_snapshot(const Request& r) {
 }
 
 std::shared_ptr<const Scene> Session::make_scene(const Request& r, Snapshot* s) {
-    set_stage(kIndexScene, kOrderScene, "reading the scene", r.controls.method, false);
+    // Kept for the same mesh: under load a scene read longer than a frame would otherwise be
+    // cancelled by every frame of a drag, and no image would ever land.
+    set_stage(kIndexScene, kOrderScene, "reading the scene", r.controls.method, true);
     const nlohmann::json* mesh = r.doc.contains("mesh") ? &r.doc["mesh"] : nullptr;
     Result<Scene> scene = InputError{};
     const bool reuse = cached_scene_ && mesh != nullptr && mesh_reusable(*mesh) && *mesh == cached_mesh_ && r.base_dir == cached_base_dir_;

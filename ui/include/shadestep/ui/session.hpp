@@ -187,7 +187,7 @@ private:
     void land_reference(Snapshot* s, const Request& request, const Scene& scene);
     // Stage bookkeeping: index for the UI's words (0 scene, 1 recording, 2..3 an image, 4 the
     // reference), `order` for the progress bar, `keeps`: a newer request for the same mesh lets
-    // this stage finish (the preview image; the recording when there is no preview).
+    // this stage finish (the scene, the preview image; the recording when there is no preview).
     void set_stage(int index, int order, std::string name, Method method, bool keeps);
     void render_images(Snapshot* s, const Request& request, const Scene& scene, RenderControl& control);
     // on_poll: the render in progress, a stage and a slice at a time (the same stages as run()).
