@@ -178,7 +178,7 @@ protected:
     }
     // Presentation at w x h, scale 1 to 3: the stage at least half the window and its cells as
     // large at 3x as at 1x. `strict`: also nothing cut and nothing sideways, on the Step and
-    // Compare tabs (not met yet: see the DISABLED_ tests below).
+    // Compare tabs.
     static void presentation_at(int w, int h, bool strict) {
         float previous_zoom = 0;
         for (float scale : {1.0f, 2.0f, 3.0f}) {
@@ -209,20 +209,21 @@ TEST_F(Layout768, PresentationGivesTheRoomTheStage) { presentation_at(1366, 768,
 TEST_F(Layout1080, PresentationGivesTheRoomTheStage) { presentation_at(1920, 1080, false); }
 TEST_F(Layout2160, PresentationGivesTheRoomTheStage) { presentation_at(3840, 2160, false); }
 
-// At 1920x1080 and 3840x2160, scale 1 to 3: nothing cut, nothing sideways.
+// At 1280x720, 1366x768, 1920x1080 and 3840x2160, scale 1 to 3: nothing cut, nothing sideways.
+// (1280x720 and 1366x768 caught the wrap that widened a panel by its item spacing: a row's item
+// that did not fit went to the next line by SameLine() then NewLine(), and ImGui's NewLine
+// counts the cursor after SameLine, the last item's end plus the spacing, as content: the lesson
+// panel's exercise buttons at 3x scrolled it sideways by 24 px, the toolbar's tabs at 1366x768
+// by 3-4 px. SameLineIfFits decides before SameLine.)
+TEST_F(Layout720, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1280, 720, true); }
+TEST_F(Layout768, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1366, 768, true); }
 TEST_F(Layout1080, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1920, 1080, true); }
 TEST_F(Layout2160, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(3840, 2160, true); }
-// Not met yet (run with --gtest_also_run_disabled_tests): no label is cut any more, but at
-// 1280x720 and 1366x768 at 3x the lesson panel is 24 px wider than itself (one item not yet
-// found), and at 1366x768 the toolbar is 3-4 px wider than the column.
-TEST_F(Layout720, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1280, 720, true); }
-TEST_F(Layout768, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1366, 768, true); }
 
 // Item 2: at the desk, from 1024x768 up, no panel scrolls sideways and no label is cut, in both
-// languages, on every tab.
-// Not met yet: every panel passes but the desk stage at 1024x768, whose header is 5 px wider
-// than the panel (the item not yet found).
-TEST_F(Desk, DISABLED_NoSidewaysScrollingFrom1024x768Up) {
+// languages, on every tab. (At 1024x768 the stage's header wrapped its last widget by SameLine
+// then NewLine and was 5 px wider than the panel: the same cause as above.)
+TEST_F(Desk, NoSidewaysScrollingFrom1024x768Up) {
     for (const auto& [w, h] : {std::pair{1024, 768}, std::pair{1280, 800}, std::pair{1366, 768}}) {
         for (Language lang : {Language::pt, Language::en}) {
             for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {

@@ -22,10 +22,7 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     // labels are longer; at 3x the buttons may not fit one row).
     const ImGuiStyle& style = ImGui::GetStyle();
     const float button_pad = style.FramePadding.x * 2.0f, radio_pad = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;
-    auto same_line_or_wrap = [](const char* label, float pad) {
-        ImGui::SameLine();
-        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(label, nullptr, true).x + pad) ImGui::NewLine();
-    };
+    auto same_line_or_wrap = [](const char* label, float pad) { SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + pad); };
     auto button = [&](Text label, Key key, Text tip) {
         same_line_or_wrap(tr(lang, label), button_pad);
         if (ImGui::Button(tr(lang, label))) {
@@ -57,8 +54,7 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
 
     // The timeline fills the rest of the first row (or a row of its own when that is too short).
     int step = int(std::min(s->step, n == 0 ? 0 : n - 1)) + 1;  // shown 1-based, as the inspector
-    ImGui::SameLine();
-    if (ImGui::GetContentRegionAvail().x < ImGui::GetFontSize() * 12.0f) ImGui::NewLine();
+    SameLineIfFits(ImGui::GetFontSize() * 12.0f);
     ImGui::SetNextItemWidth(-1.0f);
     char fmt[96];
     std::snprintf(fmt, sizeof fmt, tr(lang, Text::timeline_format), n);
@@ -74,14 +70,13 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
         if (LocalizedSliderFloat(lang, "##speed", &s->playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) edited = true;
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_speed));
-        ImGui::SameLine();
+        SameLineIfFits(ImGui::GetFontSize() * 6.0f);
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
         int unit = int(s->playback.unit);
         if (ImGui::Combo("##unit", &unit, tr(lang, Text::unit_items))) {
             s->playback.unit = StepUnit(unit);
             edited = true;
         }
-        ImGui::SameLine();
     }
     if (status.busy) {
         std::string stage;
@@ -91,13 +86,14 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
             case 4: stage = tr(lang, Text::stage_reference); break;
             default: stage = format(tr(lang, Text::stage_image), method_label(status.stage_method, lang)); break;
         }
+        if (!s->presentation) SameLineIfFits(ImGui::GetFontSize() * 14.0f);  // (presentation: after the timeline, a row of its own)
         ImGui::ProgressBar(status.progress, ImVec2(ImGui::GetFontSize() * 14.0f, 0), stage.c_str());
-        ImGui::SameLine();
     }
     const char* tabs[] = {tr(lang, Text::tab_step), tr(lang, Text::tab_compare), tr(lang, Text::tab_mach)};
     for (int i = 0; i < 3; ++i) {
-        if (i > 0) same_line_or_wrap(tabs[i], radio_pad);
-        else if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(tabs[i], nullptr, true).x + radio_pad) ImGui::NewLine();
+        // The first tab follows the speed and unit (desk) or the progress bar when it fits; in
+        // presentation without a progress bar it starts the row under the timeline.
+        if (i > 0 || !s->presentation || status.busy) same_line_or_wrap(tabs[i], radio_pad);
         if (ImGui::RadioButton(tabs[i], int(s->tab) == i)) {
             s->tab = Tab(i);
             edited = true;
@@ -109,8 +105,7 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
     same_line_or_wrap(tr(lang, Text::button_keys), button_pad);
     if (ImGui::Button(tr(lang, Text::button_keys))) s->show_help = !s->show_help;
     if (!s->message.empty()) {  // the status line: on this row when it fits, else wrapped on rows of its own
-        ImGui::SameLine();
-        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(s->message.c_str()).x) ImGui::NewLine();
+        SameLineIfFits(ImGui::CalcTextSize(s->message.c_str()).x);
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
         WrappedText(s->message);
         ImGui::PopStyleColor();
@@ -177,9 +172,7 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     ImGui::TextUnformatted(tr(lang, Text::heading_viewer));
     ImGui::BeginDisabled(shader);
     if (ImGui::RadioButton(tr(lang, Text::viewer_infinite), viewer == 0)) viewer = 0;
-    ImGui::SameLine();
-    if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(tr(lang, Text::viewer_local), nullptr, true).x + ImGui::GetFrameHeight() * 1.5f)
-        ImGui::NewLine();
+    SameLineIfFits(ImGui::CalcTextSize(tr(lang, Text::viewer_local), nullptr, true).x + ImGui::GetFrameHeight() * 1.5f);
     if (ImGui::RadioButton(tr(lang, Text::viewer_local), viewer == 1)) viewer = 1;
     ImGui::EndDisabled();
     if (shader) viewer = c->local_viewer ? 1 : 0;  // the option itself is kept for the fixed-function form

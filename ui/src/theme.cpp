@@ -226,8 +226,13 @@ bool WrappedCollapsingHeader(const char* label, int flags) {
 }
 
 void SameLineIfFits(float width) {
-    ImGui::SameLine();
-    if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();
+    // Decided before SameLine, from the last item's right edge: SameLine then NewLine would leave
+    // ImGui's NewLine recording the cursor after SameLine (the last item's end plus the item
+    // spacing) as content, so a row whose last item ends within one spacing of the edge made the
+    // window that much wider than itself (it scrolled sideways by up to ItemSpacing.x: 8 px at
+    // 1x, 24 px at 3x).
+    const float right = ImGui::GetCursorScreenPos().x + ImGui::GetContentRegionAvail().x;
+    if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
 }
 
 void DimWrappedText(std::string_view text) {

@@ -461,11 +461,7 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         if (bare) ImGui::PopStyleVar();
         if (!bare) {
             // Header widgets, wrapping to a new line rather than running off the panel.
-            auto next = [](const char* label, float extra) {
-                ImGui::SameLine();
-                const float w = ImGui::CalcTextSize(label, nullptr, true).x + extra;
-                if (ImGui::GetContentRegionAvail().x < w) ImGui::NewLine();
-            };
+            auto next = [](const char* label, float extra) { SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + extra); };
             const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
             int mode = int(s->stage.mode);
             const Language lang = s->lang;

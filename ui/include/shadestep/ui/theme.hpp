@@ -65,6 +65,8 @@ void PopWidgetScale(float factor);
 bool WrappedCollapsingHeader(const char* label, int flags = 0);
 
 // The next item on this line when `width` more pixels fit in the window, else on the next line.
+// Use it instead of SameLine() followed by a NewLine() when the item does not fit: that pair
+// counts the item spacing after the last item as content and widens the window by it.
 void SameLineIfFits(float width);
 // WrappedText in the dim (disabled) text colour.
 void DimWrappedText(std::string_view text);
