@@ -254,13 +254,18 @@ TEST_F(Desk, PortugueseNumbersHaveTheDecimalCommaEverywhere) {
     EXPECT_FALSE(en.decimal_points.empty()) << "English frames print decimal points: the check sees none";
 }
 
-// The mechanism under items 1 and 2: the toolbar's height is measured before the panels under
-// it are placed, so a fresh window (a new cache, the toolbar never drawn) has every panel in its
-// place on the first frame: the second frame moves and resizes nothing, and the panels start
-// right under the toolbar (at the desk) or beside the stage (presentation).
+// The mechanism under items 1 and 2: the toolbar is laid out before it is drawn and the panels
+// under it are placed (LayOutTransportBar), so a fresh window (a new cache, the toolbar never
+// drawn) has every panel in its place on the first frame: the second frame moves and resizes
+// nothing, and the panels start right under the toolbar (at the desk) or beside the stage
+// (presentation). The toolbar's window is as tall as the rows ImGui drew in it: no vertical
+// scroll range, and its content ends at its bottom padding (within the pixel ImGui's floored
+// content size loses), with a status line that wraps over several rows and without.
 TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
     for (bool presentation : {false, true}) {
-        for (float scale : {1.0f, 2.0f}) {
+        for (float scale : {1.0f, 2.0f, 3.0f}) {
+          float plain_rows = 0;  // the toolbar's content height without a status line
+          for (bool message : {false, true}) {
             Session session;
             AppState state;
             LessonPlayer player;
@@ -270,6 +275,10 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
             if (presentation) handle_key(Key::presentation, &state, nullptr);
             state.scale = scale;
             state.fonts_dirty = true;
+            if (message) {
+                state.message = "captura salva em /tmp/uma/pasta/bem/comprida/para/que/a/linha/de/estado/quebre/em/varias/linhas/"
+                                "shadestep-deck-triangle-gouraud-step-16.png (1366x800, passo 16, lição 06-gouraud-scanline.json passo 2 de 5)";
+            }
             const auto boxes = [] {
                 std::map<std::string, std::array<float, 4>> out;
                 for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows)
@@ -283,9 +292,24 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
             frames(session, state, cache, 1, &player, 1366, 800);
             ImGui::SetCurrentContext(ui_->imgui());
             const auto second = boxes();
-            const std::string name = std::string(presentation ? "presentation " : "desk ") + std::to_string(int(scale)) + "x";
+            const std::string name = std::string(presentation ? "presentation " : "desk ") + std::to_string(int(scale)) + "x" +
+                                     (message ? " with a status line" : "");
             ASSERT_TRUE(first.count("shadestep")) << name;
             EXPECT_EQ(first, second) << name << ": the second frame moved or resized a panel";
+            // (ContentSize is the first frame's content, read at the second frame's Begin.)
+            const ImGuiWindow* bar = ImGui::FindWindowByName("shadestep");
+            ASSERT_NE(bar, nullptr) << name;
+            EXPECT_EQ(bar->ScrollMax.y, 0.0f) << name << ": the toolbar's rows are taller than its window";
+            const float room = bar->Size.y - 2.0f * bar->WindowPadding.y - bar->ContentSize.y;
+            EXPECT_GE(room, 0.0f) << name;
+            EXPECT_LT(room, 1.0f) << name << ": the toolbar's window is taller than its rows";
+            // The status line wraps onto rows of its own: at least two more rows than without it.
+            if (!message) plain_rows = bar->ContentSize.y;
+            if (message) {
+                const float bar_font = ImGui::GetFontSize() * (presentation ? 1.0f / scale : 1.0f);  // desk size in presentation
+                EXPECT_GE(bar->ContentSize.y, plain_rows + 2.0f * bar_font)
+                    << name << ": the status line did not wrap";
+            }
             const float toolbar_bottom = first.at("shadestep")[1] + first.at("shadestep")[3];
             EXPECT_GT(toolbar_bottom, ImGui::GetFrameHeight()) << name;
             for (const auto& [window, box] : first) {
@@ -295,6 +319,7 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
                     EXPECT_GE(box[1], toolbar_bottom - 0.5f) << name << ": " << window << " starts under the toolbar";
                 }
             }
+          }
         }
     }
 }

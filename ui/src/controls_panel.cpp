@@ -8,75 +8,66 @@
 #include <imgui_internal.h>  // FindRenderedTextEnd
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <string>
 
 namespace shadestep::ui {
 
-bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s) {
-    bool edited = false;
-    const std::size_t n = rec ? rec->step_count() : 0;
-    const Language lang = s->lang;
-    // On the same line, or on a new one when the widget would run off the bar (the Portuguese
-    // labels are longer; at 3x the buttons may not fit one row).
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float button_pad = style.FramePadding.x * 2.0f, radio_pad = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;
-    auto same_line_or_wrap = [](const char* label, float pad) { SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + pad); };
-    auto button = [&](Text label, Key key, Text tip) {
-        same_line_or_wrap(tr(lang, label), button_pad);
-        if (ImGui::Button(tr(lang, label))) {
-            handle_key(key, s, rec);
-            edited = true;
-        }
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, tip));
-    };
-    ImGui::BeginDisabled(rec == nullptr || n == 0);
-    if (ImGui::Button("|<")) {
-        handle_key(Key::home, s, rec);
-        edited = true;
-    }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_first_step));
-    button(Text::button_previous_polygon, Key::previous_polygon, Text::tip_previous_polygon);
-    button(Text::button_previous_line, Key::down, Text::tip_previous_line);
-    button(Text::button_previous_pixel, Key::left, Text::tip_previous_pixel);
-    button(s->playback.playing ? Text::button_pause : Text::button_play, Key::space, Text::tip_play_pause);
-    button(Text::button_next_pixel, Key::right, Text::tip_next_pixel);
-    button(Text::button_next_line, Key::up, Text::tip_next_line);
-    button(Text::button_next_polygon, Key::next_polygon, Text::tip_next_polygon);
-    same_line_or_wrap(">|", button_pad);
-    if (ImGui::Button(">|")) {
-        handle_key(Key::end, s, rec);
-        edited = true;
-    }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_last_step));
-    ImGui::EndDisabled();
+namespace {
 
-    // The timeline fills the rest of the first row (or a row of its own when that is too short).
-    int step = int(std::min(s->step, n == 0 ? 0 : n - 1)) + 1;  // shown 1-based, as the inspector
-    SameLineIfFits(ImGui::GetFontSize() * 12.0f);
-    ImGui::SetNextItemWidth(-1.0f);
-    char fmt[96];
-    std::snprintf(fmt, sizeof fmt, tr(lang, Text::timeline_format), n);
-    ImGui::BeginDisabled(n == 0);
-    if (ImGui::SliderInt("##timeline", &step, 1, n == 0 ? 1 : int(n), fmt, ImGuiSliderFlags_AlwaysClamp)) {
-        s->step = std::size_t(step - 1);
-        s->playback.playing = false;
-        edited = true;
+// The sizes ImGui gives the toolbar's widgets at a widget scale (PushWidgetScale's factor), from
+// the public style and font: what the toolbar window will see once it has begun.
+struct BarMetrics {
+    ImFont* font = nullptr;
+    float font_size = 0, frame_height = 0;
+    ImVec2 frame_padding, spacing, inner_spacing;
+    explicit BarMetrics(float scale) {
+        const ImGuiStyle& st = ImGui::GetStyle();
+        font = ImGui::GetFont();
+        // A window's font size: the font's at the global scale, times the window's font scale.
+        font_size = std::max(1.0f, ImGui::GetIO().FontGlobalScale * font->FontSize * font->Scale) * scale;
+        const float f = scale;
+        frame_padding = scale == 1.0f ? st.FramePadding : ImVec2(st.FramePadding.x * f, st.FramePadding.y * f);
+        spacing = scale == 1.0f ? st.ItemSpacing : ImVec2(st.ItemSpacing.x * f, st.ItemSpacing.y * f);
+        inner_spacing = scale == 1.0f ? st.ItemInnerSpacing : ImVec2(st.ItemInnerSpacing.x * f, st.ItemInnerSpacing.y * f);
+        frame_height = font_size + frame_padding.y * 2.0f;
     }
-    ImGui::EndDisabled();
+    // ImGui::CalcTextSize's width (rounded up as it rounds), of the text before any "##".
+    float text(std::string_view t) const {
+        const std::size_t hidden = t.find("##");
+        if (hidden != std::string_view::npos) t = t.substr(0, hidden);
+        if (t.empty()) return 0.0f;
+        return std::floor(font->CalcTextSizeA(font_size, FLT_MAX, 0.0f, t.data(), t.data() + t.size()).x + 0.95f);
+    }
+    float button(const char* label) const { return text(label) + frame_padding.x * 2.0f; }
+    float radio(const char* label) const { return frame_height + inner_spacing.x + text(label); }
+};
+
+using W = ToolbarLayout::Widget;
+
+// The toolbar's widgets in drawing order, with their widths (before the rows are decided).
+std::vector<ToolbarLayout::Item> toolbar_items(const RenderStatus& status, const AppState& s, const BarMetrics& m) {
+    const Language lang = s.lang;
+    std::vector<ToolbarLayout::Item> items;
+    const auto add = [&](W what, const char* label, float width) { items.push_back(ToolbarLayout::Item{what, label, width}); };
+    const auto button = [&](W what, Text label) { add(what, tr(lang, label), m.button(tr(lang, label))); };
+    add(W::first_step, "|<", m.button("|<"));
+    button(W::previous_polygon, Text::button_previous_polygon);
+    button(W::previous_line, Text::button_previous_line);
+    button(W::previous_pixel, Text::button_previous_pixel);
+    button(W::play, s.playback.playing ? Text::button_pause : Text::button_play);
+    button(W::next_pixel, Text::button_next_pixel);
+    button(W::next_line, Text::button_next_line);
+    button(W::next_polygon, Text::button_next_polygon);
+    add(W::last_step, ">|", m.button(">|"));
+    // The timeline fills the rest of its row (a row of its own when less than 12 letters are left).
+    add(W::timeline, "##timeline", m.font_size * 12.0f);
     // Speed and unit (keys . and , change the speed; in presentation they give way to the tabs).
-    if (!s->presentation) {
-        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-        if (LocalizedSliderFloat(lang, "##speed", &s->playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) edited = true;
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_speed));
-        SameLineIfFits(ImGui::GetFontSize() * 6.0f);
-        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
-        int unit = int(s->playback.unit);
-        if (ImGui::Combo("##unit", &unit, tr(lang, Text::unit_items))) {
-            s->playback.unit = StepUnit(unit);
-            edited = true;
-        }
+    if (!s.presentation) {
+        add(W::speed, "##speed", std::floor(m.font_size * 7.0f));
+        add(W::unit, "##unit", std::floor(m.font_size * 6.0f));
     }
     if (status.busy) {
         std::string stage;
@@ -86,29 +77,149 @@ bool TransportBar(const Recording* rec, const RenderStatus& status, AppState* s)
             case 4: stage = tr(lang, Text::stage_reference); break;
             default: stage = format(tr(lang, Text::stage_image), method_label(status.stage_method, lang)); break;
         }
-        if (!s->presentation) SameLineIfFits(ImGui::GetFontSize() * 14.0f);  // (presentation: after the timeline, a row of its own)
-        ImGui::ProgressBar(status.progress, ImVec2(ImGui::GetFontSize() * 14.0f, 0), stage.c_str());
+        add(W::progress, "", m.font_size * 14.0f);
+        items.back().text = stage;
     }
-    const char* tabs[] = {tr(lang, Text::tab_step), tr(lang, Text::tab_compare), tr(lang, Text::tab_mach)};
-    for (int i = 0; i < 3; ++i) {
-        // The first tab follows the speed and unit (desk) or the progress bar when it fits; in
-        // presentation without a progress bar it starts the row under the timeline.
-        if (i > 0 || !s->presentation || status.busy) same_line_or_wrap(tabs[i], radio_pad);
-        if (ImGui::RadioButton(tabs[i], int(s->tab) == i)) {
-            s->tab = Tab(i);
-            edited = true;
+    const Text tabs[] = {Text::tab_step, Text::tab_compare, Text::tab_mach};
+    const W tab_widgets[] = {W::tab_step, W::tab_compare, W::tab_mach};
+    for (int i = 0; i < 3; ++i) add(tab_widgets[i], tr(lang, tabs[i]), m.radio(tr(lang, tabs[i])));
+    button(W::mode, s.presentation ? Text::button_desk_mode : Text::button_presentation);
+    button(W::keys, Text::button_keys);
+    if (!s.message.empty()) {
+        add(W::message, "", m.text(s.message));
+        items.back().text = s.message;
+    }
+    return items;
+}
+
+}  // namespace
+
+ToolbarLayout LayOutTransportBar(const RenderStatus& status, const AppState& s, float width, float scale) {
+    const BarMetrics m(scale);
+    ToolbarLayout out;
+    out.items = toolbar_items(status, s, m);
+    out.progress = status.progress;
+    // Rows as ImGui places them: an item follows the one before (after the item spacing) when it
+    // fits before the right edge, else starts a row; each row's top is the one before's bottom
+    // plus the spacing, floored (ImGui's ItemSize).
+    float x = 0.0f, row_top = 0.0f, row_height = 0.0f, bottom = 0.0f;
+    bool row_open = false;
+    const auto close_row = [&] {
+        if (!row_open) return;
+        bottom = row_top + row_height;
+        row_top = std::floor(row_top + row_height + m.spacing.y);
+        row_open = false;
+    };
+    for (ToolbarLayout::Item& item : out.items) {
+        item.new_row = !row_open || x + m.spacing.x + item.width > width;
+        if (item.new_row) {
+            close_row();
+            x = 0.0f;
+        } else {
+            x += m.spacing.x;
+        }
+        row_open = true;
+        row_height = std::max(item.new_row ? 0.0f : row_height, m.frame_height);
+        if (item.what == W::timeline) {
+            x = width;  // it fills the row
+        } else if (item.what == W::message && item.new_row) {
+            // On rows of its own, wrapped at spaces (WrappedText): a text line each.
+            const auto lines = wrap_at_spaces(item.text, width, [&](std::string_view t) { return m.text(t); });
+            row_height = m.font_size;
+            for (std::size_t k = 1; k < lines.size(); ++k) {
+                close_row();
+                row_open = true;
+            }
+            x = width;
+        } else {
+            x += item.width;
         }
     }
-    const char* mode = tr(lang, s->presentation ? Text::button_desk_mode : Text::button_presentation);
-    same_line_or_wrap(mode, button_pad);
-    if (ImGui::Button(mode)) handle_key(Key::presentation, s, rec);
-    same_line_or_wrap(tr(lang, Text::button_keys), button_pad);
-    if (ImGui::Button(tr(lang, Text::button_keys))) s->show_help = !s->show_help;
-    if (!s->message.empty()) {  // the status line: on this row when it fits, else wrapped on rows of its own
-        SameLineIfFits(ImGui::CalcTextSize(s->message.c_str()).x);
-        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        WrappedText(s->message);
-        ImGui::PopStyleColor();
+    close_row();
+    out.height = bottom;
+    return out;
+}
+
+bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout) {
+    bool edited = false;
+    const std::size_t n = rec ? rec->step_count() : 0;
+    const Language lang = s->lang;
+    const auto key_button = [&](const ToolbarLayout::Item& item, Key key, Text tip) {
+        if (ImGui::Button(item.label)) {
+            handle_key(key, s, rec);
+            edited = true;
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, tip));
+    };
+    for (const ToolbarLayout::Item& item : layout.items) {
+        if (!item.new_row) ImGui::SameLine();
+        switch (item.what) {
+            case W::first_step:
+                ImGui::BeginDisabled(n == 0);
+                key_button(item, Key::home, Text::tip_first_step);
+                break;
+            case W::previous_polygon: key_button(item, Key::previous_polygon, Text::tip_previous_polygon); break;
+            case W::previous_line: key_button(item, Key::down, Text::tip_previous_line); break;
+            case W::previous_pixel: key_button(item, Key::left, Text::tip_previous_pixel); break;
+            case W::play: key_button(item, Key::space, Text::tip_play_pause); break;
+            case W::next_pixel: key_button(item, Key::right, Text::tip_next_pixel); break;
+            case W::next_line: key_button(item, Key::up, Text::tip_next_line); break;
+            case W::next_polygon: key_button(item, Key::next_polygon, Text::tip_next_polygon); break;
+            case W::last_step:
+                key_button(item, Key::end, Text::tip_last_step);
+                ImGui::EndDisabled();
+                break;
+            case W::timeline: {
+                int step = int(std::min(s->step, n == 0 ? 0 : n - 1)) + 1;  // shown 1-based, as the inspector
+                char fmt[96];
+                std::snprintf(fmt, sizeof fmt, tr(lang, Text::timeline_format), n);
+                ImGui::SetNextItemWidth(-1.0f);
+                ImGui::BeginDisabled(n == 0);
+                if (ImGui::SliderInt(item.label, &step, 1, n == 0 ? 1 : int(n), fmt, ImGuiSliderFlags_AlwaysClamp)) {
+                    s->step = std::size_t(step - 1);
+                    s->playback.playing = false;
+                    edited = true;
+                }
+                ImGui::EndDisabled();
+                break;
+            }
+            case W::speed:
+                ImGui::SetNextItemWidth(item.width);
+                if (LocalizedSliderFloat(lang, item.label, &s->playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) {
+                    edited = true;
+                }
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_speed));
+                break;
+            case W::unit: {
+                ImGui::SetNextItemWidth(item.width);
+                int unit = int(s->playback.unit);
+                if (ImGui::Combo(item.label, &unit, tr(lang, Text::unit_items))) {
+                    s->playback.unit = StepUnit(unit);
+                    edited = true;
+                }
+                break;
+            }
+            case W::progress: ImGui::ProgressBar(layout.progress, ImVec2(item.width, 0), item.text.c_str()); break;
+            case W::tab_step:
+            case W::tab_compare:
+            case W::tab_mach: {
+                const int i = int(item.what) - int(W::tab_step);
+                if (ImGui::RadioButton(item.label, int(s->tab) == i)) {
+                    s->tab = Tab(i);
+                    edited = true;
+                }
+                break;
+            }
+            case W::mode:
+                if (ImGui::Button(item.label)) handle_key(Key::presentation, s, rec);
+                break;
+            case W::keys:
+                if (ImGui::Button(item.label)) s->show_help = !s->show_help;
+                break;
+            case W::message:  // the status line: on this row when it fits, else wrapped on rows of its own
+                DimWrappedText(item.text);
+                break;
+        }
     }
     return edited;
 }

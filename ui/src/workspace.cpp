@@ -222,7 +222,8 @@ constexpr float kStagePadding = 4.0f;  // the presentation stage's padding, what
 //    between the tab's panels (Step: stage and inspector side by side).
 //  Presentation: the room sees the stage. It takes the left 56% of the window at full height (its
 //    size does not depend on the text size); a right-hand column holds the toolbar, the lesson
-//    and the inspector, one above the other. The scene controls (C, Tab) sit left of the stage
+//    (60% of what the toolbar leaves: at 1280x720 and 2x it shows several lines of the lesson's
+//    text under its title) and the inspector, one above the other. The scene controls (C, Tab) sit left of the stage
 //    when shown. Compare and Mach bands take the stage's place (the whole width under the
 //    toolbar when no lesson is open).
 struct Layout {
@@ -244,7 +245,7 @@ Layout layout(const AppState& s, ImVec2 ds, float font, float toolbar_height, bo
         l.controls = s.panels.controls ? Rect{ImVec2(0, 0), ImVec2(left, ds.y)} : Rect{};
         l.main = Rect{ImVec2(left, 0), ImVec2(column_x, ds.y)};
         const bool inspector = s.tab == Tab::step && s.panels.inspector;
-        const float split = lesson && inspector ? std::floor(top + (ds.y - top) * 0.45f) : lesson ? ds.y : top;
+        const float split = lesson && inspector ? std::floor(top + (ds.y - top) * 0.6f) : lesson ? ds.y : top;
         if (lesson) l.lesson = Rect{ImVec2(column_x, top), ImVec2(ds.x, split)};
         if (inspector) l.inspector = Rect{ImVec2(column_x, split), ImVec2(ds.x, ds.y)};
         l.stage = l.main;
@@ -338,20 +339,12 @@ std::size_t step_at_place(const Recording& rec, const RecordingPlace& p) {
     return *found;
 }
 
-void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson) {
-    session.poll();
-    // A copy: a lesson step opened during this frame (a key, a button) replaces the session's
-    // view, and this frame keeps drawing the images it started with.
-    const Snapshot snap = session.view();
-    const Traced* traced = snap.traced.get();
-    const Recording* rec = traced ? &traced->recording : nullptr;
-    // Another recording landed (a new mesh size, scene, lesson step): the view keeps its place in
-    // the picture rather than its step number. (The same number of steps is the same geometry:
-    // a light or material drag, another method; the step stays.)
-    if (rec != nullptr && cache->place.valid && cache->place.step_count != rec->step_count()) s->step = step_at_place(*rec, cache->place);
+namespace {
 
-    // Keys queued by the app. While the keyboard drives the widgets (Tab), only Tab, Esc, F11 and
-    // F12 are the app's: the others are ImGui's navigation keys.
+// The keys the app queued this frame: stepping and view keys, the lesson's keys, S. While the
+// keyboard drives the widgets (Tab), only Tab, Esc, F11 and F12 are the app's: the others are
+// ImGui's navigation keys. Returns true when a key hands the keyboard back to stepping.
+bool apply_keys(Session& session, AppState* s, LessonPlayer* lesson, const Recording* rec) {
     bool release_widgets = false;
     for (Key k : s->pending_keys) {
         if (s->keyboard_controls && k != Key::keyboard_controls && k != Key::escape && k != Key::fullscreen && k != Key::screenshot)
@@ -376,23 +369,202 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
         handle_key(k, s, rec);
     }
     s->pending_keys.clear();
-    if (lesson != nullptr) lesson->update(session, s);
+    return release_widgets;
+}
+
+// Widget mode (Tab) on or off: ImGui's keyboard navigation follows it, and back in stepping no
+// widget keeps the keyboard. Returns true while the scene controls are to take the focus.
+bool keyboard_mode(const AppState& s, WorkspaceCache* cache, bool release_widgets) {
     ImGuiIO& io = ImGui::GetIO();
     // ImGui asserts when keyboard navigation is on without a key map (a headless renderer has none).
-    if (s->keyboard_controls && io.KeyMap[ImGuiKey_Space] != -1) io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+    if (s.keyboard_controls && io.KeyMap[ImGuiKey_Space] != -1) io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
     else io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
     // Tab just pressed: the controls take the focus, this frame and the next (a window that
     // appears for the first time this frame takes the focus after them).
-    if (s->keyboard_controls && !cache->keyboard_controls) cache->focus_controls = 2;
-    if (!s->keyboard_controls) cache->focus_controls = 0;
+    if (s.keyboard_controls && !cache->keyboard_controls) cache->focus_controls = 2;
+    if (!s.keyboard_controls) cache->focus_controls = 0;
     // Back to stepping: no widget keeps the keyboard (a field being edited ends, the focus goes).
-    if (release_widgets || (!s->keyboard_controls && cache->keyboard_controls)) {
+    if (release_widgets || (!s.keyboard_controls && cache->keyboard_controls)) {
         ImGui::ClearActiveID();
         ImGui::SetWindowFocus(nullptr);
     }
-    cache->keyboard_controls = s->keyboard_controls;
+    cache->keyboard_controls = s.keyboard_controls;
     const bool focus_controls = cache->focus_controls > 0;
     if (focus_controls) --cache->focus_controls;
+    return focus_controls;
+}
+
+// The toolbar, laid out first (LayOutTransportBar) so its window has its height on the first
+// frame and the panels under it are placed in the same frame. Returns that height.
+float toolbar_window(const Recording* rec, const RenderStatus& status, AppState* s, ImVec2 ds, bool lesson_shown) {
+    // Its left edge and width do not depend on its height.
+    const Rect bar = layout(*s, ds, ImGui::GetFontSize(), 0.0f, lesson_shown).toolbar;
+    // Presentation: the toolbar is the lecturer's (the keys do the same), at about desk size, its
+    // padding too, so the column keeps its height for the lesson and the inspector.
+    const float bar_scale = s->presentation ? std::clamp(1.0f / s->scale, 0.3f, 1.0f) : 1.0f;
+    const ImVec2 style_padding = ImGui::GetStyle().WindowPadding;
+    const ImVec2 padding(std::floor(style_padding.x * bar_scale), std::floor(style_padding.y * bar_scale));
+    const float width = std::floor(bar.size().x);
+    const ToolbarLayout rows = LayOutTransportBar(status, *s, std::max(1.0f, width - 2.0f * padding.x), bar_scale);
+    const float room = s->presentation ? ds.y * 0.5f : ds.y;
+    const float height = std::min(room, std::ceil(rows.height + 2.0f * padding.y));
+    place(bar.min, ImVec2(width, height));
+    // (ImGui makes a window at least the style's WindowMinSize, at 3x 96 px: the desk's, too.)
+    const ImVec2 min_size = ImGui::GetStyle().WindowMinSize;
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, padding);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(std::floor(min_size.x * bar_scale), std::floor(min_size.y * bar_scale)));
+    ImGui::Begin("shadestep", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+    ImGui::PopStyleVar(2);
+    PushWidgetScale(bar_scale);
+    TransportBar(rec, s, rows);
+    PopWidgetScale(bar_scale);
+    ImGui::End();
+    return height;
+}
+
+void controls_window(Session& session, const Snapshot& snap, const AppState& s, const Rect& where, bool focus) {
+    place(where.min, where.size());
+    if (focus) ImGui::SetNextWindowFocus();
+    ImGui::Begin(tr(s.lang, Text::window_controls), nullptr, kFixed);
+    SceneControls c = session.controls();
+    if (snap.scene) WrappedText(scene_label(snap.scene->name, snap.controls));
+    if (SceneControlsPanel(&c, snap, s.lang)) session.set_controls(c);
+    ImGui::End();
+}
+
+void lesson_window(LessonPlayer& lesson, Session& session, AppState* s, const Rect& where) {
+    place(where.min, where.size());
+    // Presentation: the column's panels have no title bar (at 3x two of them took a fifth of a
+    // 720-pixel column); the lesson panel starts with its language switch, the inspector with
+    // "Traço: passo k de n".
+    ImGui::Begin(tr(s->lang, Text::window_lesson), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
+    LessonPanel(lesson, session, s);
+    ImGui::End();
+}
+
+// The desk stage's header: polygon / whole mesh, grid, overlays, fit, the zoom and the hovered
+// pixel's value, each widget wrapping to a new row rather than running off the panel.
+void stage_header(AppState* s, const Traced* traced) {
+    auto next = [](const char* label, float extra) { SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + extra); };
+    const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
+    int mode = int(s->stage.mode);
+    const Language lang = s->lang;
+    if (ImGui::RadioButton(tr(lang, Text::stage_polygon), mode == 0)) mode = 0;
+    next(tr(lang, Text::stage_whole_mesh), box);
+    if (ImGui::RadioButton(tr(lang, Text::stage_whole_mesh), mode == 1)) mode = 1;
+    if (mode != int(s->stage.mode)) {
+        s->stage.mode = StageMode(mode);
+        s->stage.zoom = 0.0f;
+    }
+    next(tr(lang, Text::stage_grid), box);
+    ImGui::Checkbox(tr(lang, Text::stage_grid), &s->stage.grid);
+    next(tr(lang, Text::stage_overlays), box);
+    ImGui::Checkbox(tr(lang, Text::stage_overlays), &s->stage.overlays);
+    next(tr(lang, Text::stage_fit), ImGui::GetStyle().FramePadding.x * 2);
+    if (ImGui::Button(tr(lang, Text::stage_fit))) s->stage.zoom = 0.0f;
+    // The widest the zoom prints ("%.3g": "88,8", "0,05", "400"), as `lang` writes it.
+    const std::string zoom = localized(format(tr(lang, Text::stage_px_per_cell), 88.8), lang);
+    next(zoom.c_str(), 0);
+    ImGui::TextDisabled("%s", localized(format(tr(lang, Text::stage_px_per_cell), double(s->stage.zoom)), lang).c_str());
+    // The hovered pixel's value, in a slot that is always there: the header's height (and so the
+    // canvas under the mouse) must not change when the mouse enters the stage.
+    const char* widest = "(0000, 0000) = 255 255 255";
+    next(widest, 0);
+    if (s->stage.hovered_valid && traced != nullptr) {
+        const Rgba8 c = traced->image.at(s->stage.hovered_x, s->stage.hovered_y);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "(%d, %d) = %d %d %d", s->stage.hovered_x, s->stage.hovered_y, c.r, c.g, c.b);
+        ImGui::TextUnformatted(buf);
+    } else {
+        ImGui::Dummy(ImVec2(std::min(ImGui::CalcTextSize(widest).x, ImGui::GetContentRegionAvail().x), ImGui::GetTextLineHeight()));
+    }
+}
+
+// The stage's window. `uploaded`: an image went to the GPU this frame (the partial image then
+// waits for the next one, unless it never went).
+void stage_window(const Snapshot& snap, AppState* s, TextureStore& textures, WorkspaceCache* cache, const Rect& where, bool uploaded) {
+    const Traced* traced = snap.traced.get();
+    // The stage's canvas does not depend on the text size in presentation: no title bar, no
+    // header (its buttons are keys: F, G, O, + / -), a fixed padding.
+    const bool bare = s->presentation;
+    place(where.min, where.size());
+    if (bare) ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(kStagePadding, kStagePadding));
+    // No scrollbar in either mode: the canvas fills what the header leaves (a scrollbar that a
+    // rounding pixel of height brought in would narrow the canvas and scroll it sideways).
+    ImGui::Begin(tr(s->lang, Text::window_stage), nullptr, kFixed | ImGuiWindowFlags_NoScrollbar | (bare ? ImGuiWindowFlags_NoTitleBar : 0));
+    if (bare) ImGui::PopStyleVar();
+    if (!bare) stage_header(s, traced);
+    if (traced && stage_needs_texture(s->stage, traced->image) && cache->partial_uploaded != cache->partial.revision() &&
+        (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
+        cache->partial_texture = textures.upload("partial", cache->partial.image());
+        cache->partial_uploaded = cache->partial.revision();
+    }
+    StageData data = stage_data(traced, *s, *cache);
+    // Presentation: the marks and labels take their size from the canvas, not the text size, so
+    // ] / [ change neither the cells nor the labels the room reads.
+    if (bare) data.mark_size = std::clamp(std::min(where.size().x, where.size().y) / 28.0f, 14.0f, 44.0f);
+    if (!traced && !snap.trace_error.empty()) WrappedTextF(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
+    const StageResult r = StagePanel(data, &s->stage);
+    if (r.jump_to) {
+        s->step = *r.jump_to;
+        s->playback.playing = false;
+    }
+    ImGui::End();
+}
+
+void inspector_window(const Snapshot& snap, AppState* s, const Rect& where) {
+    place(where.min, where.size());
+    ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
+    InspectorData d;
+    d.traced = snap.traced.get();
+    d.scene = snap.scene.get();
+    d.controls = snap.controls;
+    d.step = s->step;
+    d.picked = s->stage.picked;
+    d.lang = s->lang;
+    InspectorPanel(d, &s->inspector);
+    ImGui::End();
+}
+
+// The tab's panels: Step (stage and inspector), Compare or Mach bands.
+void tab_windows(const Snapshot& snap, AppState* s, TextureStore& textures, WorkspaceCache* cache, const Layout& lay, bool uploaded) {
+    if (s->tab == Tab::step) {
+        stage_window(snap, s, textures, cache, lay.stage, uploaded);
+        if (s->panels.inspector && lay.inspector.size().y > 0) inspector_window(snap, s, lay.inspector);
+        return;
+    }
+    place(lay.main.min, lay.main.size());
+    if (s->tab == Tab::compare) {
+        ImGui::Begin(tr(s->lang, Text::window_compare), nullptr, kFixed);
+        ComparePanel(compare_data(snap, *cache, s->lang), &s->compare);
+    } else {
+        ImGui::Begin(tr(s->lang, Text::window_mach), nullptr, kFixed);
+        s->mach.compact = s->presentation;
+        const Recording* rec = snap.traced ? &snap.traced->recording : nullptr;
+        MachData md = mach_data(snap, rec, s->step, *cache);
+        md.lang = s->lang;
+        MachPanel(md, &s->mach);
+    }
+    ImGui::End();
+}
+
+}  // namespace
+
+void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson) {
+    session.poll();
+    // A copy: a lesson step opened during this frame (a key, a button) replaces the session's
+    // view, and this frame keeps drawing the images it started with.
+    const Snapshot snap = session.view();
+    const Traced* traced = snap.traced.get();
+    const Recording* rec = traced ? &traced->recording : nullptr;
+    // Another recording landed (a new mesh size, scene, lesson step): the view keeps its place in
+    // the picture rather than its step number. (The same number of steps is the same geometry:
+    // a light or material drag, another method; the step stays.)
+    if (rec != nullptr && cache->place.valid && cache->place.step_count != rec->step_count()) s->step = step_at_place(*rec, cache->place);
+
+    const bool release_widgets = apply_keys(session, s, lesson, rec);
+    if (lesson != nullptr) lesson->update(session, s);
+    const bool focus_controls = keyboard_mode(*s, cache, release_widgets);
 
     // Playback and the step's bounds.
     if (rec != nullptr) {
@@ -404,145 +576,11 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
 
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
     const bool lesson_shown = lesson != nullptr && lesson->has_lesson() && s->panels.lesson;
-    if (s->panels.toolbar) {
-        // The toolbar's height is this frame's, so the panels under it are in place on the first
-        // frame: it is drawn first, in a window taller than it needs (no background: the spare
-        // room draws nothing), then measured, and its window shrinks to what it holds (the
-        // rectangle the mouse hovers in the next frame). Its left edge and width do not depend on
-        // its height.
-        const Rect bar = layout(*s, ds, ImGui::GetFontSize(), 0.0f, lesson_shown).toolbar;
-        const float room = s->presentation ? ds.y * 0.5f : ds.y;
-        place(bar.min, ImVec2(bar.size().x, room));
-        ImGui::Begin("shadestep", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-        // Presentation: the toolbar is the lecturer's (the keys do the same), at about desk size,
-        // so the column keeps its height for the lesson and the inspector.
-        const float bar_scale = s->presentation ? std::clamp(1.0f / s->scale, 0.3f, 1.0f) : 1.0f;
-        PushWidgetScale(bar_scale);
-        TransportBar(rec, session.status(), s);
-        ImGuiWindow* bar_window = ImGui::GetCurrentWindow();
-        const float used = std::min(room, std::ceil(bar_window->DC.CursorMaxPos.y - bar_window->Pos.y + ImGui::GetStyle().WindowPadding.y));
-        bar_window->Size.y = bar_window->SizeFull.y = used;
-        bar_window->OuterRectClipped.Max.y = std::min(bar_window->OuterRectClipped.Max.y, bar_window->Pos.y + used);
-        cache->toolbar_height = used;
-        PopWidgetScale(bar_scale);
-        ImGui::End();
-    }
+    cache->toolbar_height = s->panels.toolbar ? toolbar_window(rec, session.status(), s, ds, lesson_shown) : 0.0f;
     const Layout lay = layout(*s, ds, ImGui::GetFontSize(), cache->toolbar_height, lesson_shown);
-    if (s->panels.controls) {
-        place(lay.controls.min, lay.controls.size());
-        if (focus_controls) ImGui::SetNextWindowFocus();
-        ImGui::Begin(tr(s->lang, Text::window_controls), nullptr, kFixed);
-        SceneControls c = session.controls();
-        if (snap.scene) WrappedText(scene_label(snap.scene->name, snap.controls));
-        if (SceneControlsPanel(&c, snap, s->lang)) session.set_controls(c);
-        ImGui::End();
-    }
-    if (lay.lesson.size().y > 0) {
-        place(lay.lesson.min, lay.lesson.size());
-        // Presentation: the column's panels have no title bar (at 3x two of them took a fifth of
-        // a 720-pixel column); the lesson panel starts with its language switch, the inspector
-        // with "Traço: passo k de n".
-        ImGui::Begin(tr(s->lang, Text::window_lesson), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
-        LessonPanel(*lesson, session, s);
-        ImGui::End();
-    }
-    const ImVec2 main_pos = lay.main.min, main_size = lay.main.size();
-
-    if (s->tab == Tab::step) {
-        // The stage's canvas does not depend on the text size in presentation: no title bar, no
-        // header (its buttons are keys: F, G, O, + / -), a fixed padding.
-        const bool bare = s->presentation;
-        place(lay.stage.min, lay.stage.size());
-        if (bare) ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(kStagePadding, kStagePadding));
-        // No scrollbar in either mode: the canvas fills what the header leaves (a scrollbar that a
-        // rounding pixel of height brought in would narrow the canvas and scroll it sideways).
-        ImGui::Begin(tr(s->lang, Text::window_stage), nullptr,
-                     kFixed | ImGuiWindowFlags_NoScrollbar | (bare ? ImGuiWindowFlags_NoTitleBar : 0));
-        if (bare) ImGui::PopStyleVar();
-        if (!bare) {
-            // Header widgets, wrapping to a new line rather than running off the panel.
-            auto next = [](const char* label, float extra) { SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + extra); };
-            const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
-            int mode = int(s->stage.mode);
-            const Language lang = s->lang;
-            if (ImGui::RadioButton(tr(lang, Text::stage_polygon), mode == 0)) mode = 0;
-            next(tr(lang, Text::stage_whole_mesh), box);
-            if (ImGui::RadioButton(tr(lang, Text::stage_whole_mesh), mode == 1)) mode = 1;
-            if (mode != int(s->stage.mode)) {
-                s->stage.mode = StageMode(mode);
-                s->stage.zoom = 0.0f;
-            }
-            next(tr(lang, Text::stage_grid), box);
-            ImGui::Checkbox(tr(lang, Text::stage_grid), &s->stage.grid);
-            next(tr(lang, Text::stage_overlays), box);
-            ImGui::Checkbox(tr(lang, Text::stage_overlays), &s->stage.overlays);
-            next(tr(lang, Text::stage_fit), ImGui::GetStyle().FramePadding.x * 2);
-            if (ImGui::Button(tr(lang, Text::stage_fit))) s->stage.zoom = 0.0f;
-            // The widest the zoom prints ("%.3g": "88,8", "0,05", "400"), as `lang` writes it.
-            const std::string zoom = localized(format(tr(lang, Text::stage_px_per_cell), 88.8), lang);
-            next(zoom.c_str(), 0);
-            ImGui::TextDisabled("%s", localized(format(tr(lang, Text::stage_px_per_cell), double(s->stage.zoom)), lang).c_str());
-            // The hovered pixel's value, in a slot that is always there: the header's height (and
-            // so the canvas under the mouse) must not change when the mouse enters the stage.
-            const char* widest = "(0000, 0000) = 255 255 255";
-            next(widest, 0);
-            if (s->stage.hovered_valid && rec) {
-                const Rgba8 c = traced->image.at(s->stage.hovered_x, s->stage.hovered_y);
-                char buf[64];
-                std::snprintf(buf, sizeof buf, "(%d, %d) = %d %d %d", s->stage.hovered_x, s->stage.hovered_y, c.r, c.g, c.b);
-                ImGui::TextUnformatted(buf);
-            } else {
-                ImGui::Dummy(ImVec2(std::min(ImGui::CalcTextSize(widest).x, ImGui::GetContentRegionAvail().x), ImGui::GetTextLineHeight()));
-            }
-        }
-        {
-            const Language lang = s->lang;
-            if (traced && stage_needs_texture(s->stage, traced->image) && cache->partial_uploaded != cache->partial.revision() &&
-                (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
-                cache->partial_texture = textures.upload("partial", cache->partial.image());
-                cache->partial_uploaded = cache->partial.revision();
-            }
-            StageData data = stage_data(traced, *s, *cache);
-            // Presentation: the marks and labels take their size from the canvas, not the text
-            // size, so ] / [ change neither the cells nor the labels the room reads.
-            if (bare) data.mark_size = std::clamp(std::min(lay.stage.size().x, lay.stage.size().y) / 28.0f, 14.0f, 44.0f);
-            if (!traced && !snap.trace_error.empty()) {
-                WrappedTextF(tr(lang, Text::no_recording), snap.trace_error.c_str());
-            }
-            const StageResult r = StagePanel(data, &s->stage);
-            if (r.jump_to) {
-                s->step = *r.jump_to;
-                s->playback.playing = false;
-            }
-        }
-        ImGui::End();
-        if (s->panels.inspector && lay.inspector.size().y > 0) {
-            place(lay.inspector.min, lay.inspector.size());
-            ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
-            InspectorData d;
-            d.traced = traced;
-            d.scene = snap.scene.get();
-            d.controls = snap.controls;
-            d.step = s->step;
-            d.picked = s->stage.picked;
-            d.lang = s->lang;
-            InspectorPanel(d, &s->inspector);
-            ImGui::End();
-        }
-    } else if (s->tab == Tab::compare) {
-        place(main_pos, main_size);
-        ImGui::Begin(tr(s->lang, Text::window_compare), nullptr, kFixed);
-        ComparePanel(compare_data(snap, *cache, s->lang), &s->compare);
-        ImGui::End();
-    } else {
-        place(main_pos, main_size);
-        ImGui::Begin(tr(s->lang, Text::window_mach), nullptr, kFixed);
-        s->mach.compact = s->presentation;
-        MachData md = mach_data(snap, rec, s->step, *cache);
-        md.lang = s->lang;
-        MachPanel(md, &s->mach);
-        ImGui::End();
-    }
+    if (s->panels.controls) controls_window(session, snap, *s, lay.controls, focus_controls);
+    if (lay.lesson.size().y > 0) lesson_window(*lesson, session, s, lay.lesson);
+    tab_windows(snap, s, textures, cache, lay, uploaded);
     help_window(s);
     widget_mode_badge(*s);
     s->answers_changed = false;
