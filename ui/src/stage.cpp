@@ -51,43 +51,18 @@ Bounds polygon_bounds(const Recording& rec, std::uint32_t polygon, const Framebu
     return b;
 }
 
-}  // namespace
+// The canvas on screen and what the overlays are sized by.
+struct Canvas {
+    ImVec2 c0, c1, size;
+    float u = 0;           // the marks' and labels' size
+    float label_room = 0;  // room the fit leaves around the polygon for the labels
+};
 
-StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
-    StageResult result;
-    ImVec2 avail = ImGui::GetContentRegionAvail();
-    if (size.x <= 0) size.x = avail.x;
-    if (size.y <= 0) size.y = avail.y;
-    size.x = std::max(size.x, 32.0f);
-    size.y = std::max(size.y, 32.0f);
-    const ImVec2 c0 = ImGui::GetCursorScreenPos();
-    const ImVec2 c1(c0.x + size.x, c0.y + size.y);
-    view->canvas_min = c0;
-    view->canvas_max = c1;
-    view->hovered_valid = false;
-
-    ImGui::InvisibleButton("##stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                                                ImGuiButtonFlags_MouseButtonMiddle);
-    const bool hovered = ImGui::IsItemHovered();
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
-    if (data.traced == nullptr) {
-        dl->AddRectFilled(c0, c1, canvas_bg);
-        const char* msg = tr(data.lang, Text::rendering_lower);
-        dl->AddText(ImVec2(c0.x + 10, c0.y + 10), ImGui::GetColorU32(ImGuiCol_Text), msg);
-        return result;
-    }
-    const Traced& traced = *data.traced;
-    const Recording& rec = traced.recording;
-    const Framebuffer& image = data.partial ? *data.partial : traced.image;
-    const StepContext ctx = context_of(rec, data.step);
-    const float u = data.mark_size > 0.0f ? data.mark_size : ImGui::GetFontSize();
-    // The fit leaves room around the polygon (or image) for the labels outside its vertices: a
-    // vertex label's far side lies about 1.6 u beyond its vertex (ui/figures/stage_overlay.cpp).
-    const float label_room = 1.8f * u;
-    const ImVec2 fit_size(std::max(8.0f, size.x - 2.0f * label_room), std::max(8.0f, size.y - 2.0f * label_room));
-
-    // --- Fit: on request, or to follow the current polygon ---------------------------------
+// Fit the view: on request (zoom 0), or to follow the current polygon (a new polygon, a new
+// canvas size) in polygon mode, the whole image in mesh mode.
+void fit_stage(StageView* view, const Canvas& cv, const Recording& rec, const Framebuffer& image, const StepContext& ctx) {
+    const ImVec2 size = cv.size;
+    const ImVec2 fit_size(std::max(8.0f, size.x - 2.0f * cv.label_room), std::max(8.0f, size.y - 2.0f * cv.label_room));
     // A view that is no view (a state file's or an arithmetic accident's): fit again.
     if (!std::isfinite(view->zoom) || !std::isfinite(view->center.x) || !std::isfinite(view->center.y)) {
         view->zoom = 0.0f;
@@ -107,7 +82,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
                 // The canvas shows more than the polygon's box: no part of the view lies off the
                 // image (beyond the labels' room) while the image could fill it (column 0 is not
                 // cut at the left while empty canvas shows at the right).
-                const double room = double(label_room) / double(view->zoom);
+                const double room = double(cv.label_room) / double(view->zoom);
                 const auto keep_in = [room](float c, double visible, double extent) {
                     if (visible >= extent + 2 * room) return float(extent / 2);
                     return float(std::clamp(double(c), visible / 2 - room, extent - visible / 2 + room));
@@ -126,21 +101,23 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
         fit_view(view, fit_size, 0, 0, image.width, image.height);
         view->fitted_canvas = size;
     }
+}
 
-    // --- Input: wheel zooms at the mouse, right/middle drag (or left drag) pans, click jumps ---
+// Wheel zooms at the mouse, right / middle drag (or a left drag) pans.
+void zoom_and_pan(StageView* view, const Canvas& cv, bool hovered, StageResult* result) {
     ImGuiIO& io = ImGui::GetIO();
     if (hovered && io.MouseWheel != 0.0f) {
-        const StageTransform before{ImVec2(c0.x + size.x / 2 - view->center.x * view->zoom,
-                                           c0.y + size.y / 2 + view->center.y * view->zoom),
+        const StageTransform before{ImVec2(cv.c0.x + cv.size.x / 2 - view->center.x * view->zoom,
+                                           cv.c0.y + cv.size.y / 2 + view->center.y * view->zoom),
                                     view->zoom};
         const ImVec2 at = before.to_image(io.MousePos);
         const float factor = std::pow(1.2f, io.MouseWheel);
         view->zoom = std::clamp(view->zoom * factor, 0.05f, 400.0f);
         // Keep the image point under the mouse where it is.
-        view->center.x = at.x - (io.MousePos.x - (c0.x + size.x / 2)) / view->zoom;
-        view->center.y = at.y + (io.MousePos.y - (c0.y + size.y / 2)) / view->zoom;
+        view->center.x = at.x - (io.MousePos.x - (cv.c0.x + cv.size.x / 2)) / view->zoom;
+        view->center.y = at.y + (io.MousePos.y - (cv.c0.y + cv.size.y / 2)) / view->zoom;
         view->follow = false;
-        result.edited = true;
+        result->edited = true;
     }
     const bool dragging = ImGui::IsItemActive() &&
                           (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) ||
@@ -150,121 +127,167 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
         view->center.x -= io.MouseDelta.x / view->zoom;
         view->center.y += io.MouseDelta.y / view->zoom;
         view->follow = false;
-        result.edited = true;
+        result->edited = true;
     }
+}
 
-    const float s = view->zoom;
-    StageTransform T;
-    T.scale = s;
-    T.origin = ImVec2(std::round(c0.x + size.x / 2 - view->center.x * s), std::round(c0.y + size.y / 2 + view->center.y * s));
-    view->transform = T;
-
-    if (hovered) {
-        const ImVec2 p = T.to_image(io.MousePos);
-        const int hx = int(std::floor(p.x)), hy = int(std::floor(p.y));
-        const bool in_image = hx >= 0 && hy >= 0 && hx < image.width && hy < image.height;
-        if (in_image) {
-            view->hovered_valid = true;
-            view->hovered_x = hx;
-            view->hovered_y = hy;
-        }
-        if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f) {
-            PixelPick pick;
-            pick.x = hx;
-            pick.y = hy;
-            pick.in_image = in_image;
-            pick.at_step = data.step;
-            if (in_image) pick.step = step_for_pixel(rec, hx, hy);
-            result.jump_to = pick.step;
-            if (pick.step) pick.at_step = *pick.step;
-            view->picked = pick;
-        }
+// The pixel under the mouse, and a click (not a drag) on one: its step.
+void hover_and_click(StageView* view, const StageTransform& T, const Recording& rec, const Framebuffer& image, std::size_t step,
+                     StageResult* result) {
+    ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 p = T.to_image(io.MousePos);
+    const int hx = int(std::floor(p.x)), hy = int(std::floor(p.y));
+    const bool in_image = hx >= 0 && hy >= 0 && hx < image.width && hy < image.height;
+    if (in_image) {
+        view->hovered_valid = true;
+        view->hovered_x = hx;
+        view->hovered_y = hy;
     }
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f) {
+        PixelPick pick;
+        pick.x = hx;
+        pick.y = hy;
+        pick.in_image = in_image;
+        pick.at_step = step;
+        if (in_image) pick.step = step_for_pixel(rec, hx, hy);
+        result->jump_to = pick.step;
+        if (pick.step) pick.at_step = *pick.step;
+        view->picked = pick;
+    }
+}
 
-    dl->PushClipRect(c0, c1, true);
-    // Visible cell range.
-    const ImVec2 lo = T.to_image(ImVec2(c0.x, c1.y));
-    const ImVec2 hi = T.to_image(ImVec2(c1.x, c0.y));
+// Every screen pixel is filled once (software GL pays per pixel and per layer): the canvas
+// colour only around the image, and inside it only the written cells. Pending pixels are
+// "empty", the window background, which in a top-level window is already there.
+void draw_canvas_around(ImDrawList* dl, const Canvas& cv, const StageTransform& T, const Framebuffer& image, ImU32 canvas_bg) {
+    const ImVec2 c0 = cv.c0, c1 = cv.c1;
+    const ImVec2 i0 = T.to_screen(0, image.height), i1 = T.to_screen(image.width, 0);
+    const float ax = std::clamp(i0.x, c0.x, c1.x), bx = std::clamp(i1.x, c0.x, c1.x);
+    const float ay = std::clamp(i0.y, c0.y, c1.y), by = std::clamp(i1.y, c0.y, c1.y);
+    if (ay > c0.y) dl->AddRectFilled(c0, ImVec2(c1.x, ay), canvas_bg);
+    if (by < c1.y) dl->AddRectFilled(ImVec2(c0.x, by), c1, canvas_bg);
+    if (ax > c0.x && by > ay) dl->AddRectFilled(ImVec2(c0.x, ay), ImVec2(ax, by), canvas_bg);
+    if (bx < c1.x && by > ay) dl->AddRectFilled(ImVec2(bx, ay), ImVec2(c1.x, by), canvas_bg);
+    const ImGuiWindowFlags own = ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Popup | ImGuiWindowFlags_Tooltip;
+    if ((ImGui::GetCurrentWindowRead()->Flags & own) != 0 && bx > ax && by > ay) {
+        dl->AddRectFilled(ImVec2(ax, ay), ImVec2(bx, by), ImGui::GetColorU32(ImGuiCol_WindowBg));
+    }
+}
+
+// The visible cells (runs of equal colour along a row as one rectangle; pending cells empty with
+// their sample point marked), the grid; or, zoomed out, the partial image as a texture.
+void draw_cells(ImDrawList* dl, const Canvas& cv, const StageTransform& T, const Framebuffer& image, const StageView& view,
+                Texture partial_texture) {
+    const float s = T.scale;
+    const ImVec2 lo = T.to_image(ImVec2(cv.c0.x, cv.c1.y));
+    const ImVec2 hi = T.to_image(ImVec2(cv.c1.x, cv.c0.y));
     const int vx0 = std::max(0, int(std::floor(lo.x))), vy0 = std::max(0, int(std::floor(lo.y)));
     const int vx1 = std::min(image.width, int(std::ceil(hi.x))), vy1 = std::min(image.height, int(std::ceil(hi.y)));
     const std::int64_t visible_cells = std::int64_t(vx1 - vx0) * std::int64_t(vy1 - vy0);
-    const bool cells = s >= view->cell_threshold && visible_cells <= kMaxStageCells;
-    const ImU32 empty_cell = ImGui::GetColorU32(ImGuiCol_WindowBg);
+    if (s < view.cell_threshold || visible_cells > kMaxStageCells) {
+        if (partial_texture) {
+            dl->AddImage(partial_texture.id, T.to_screen(0, image.height), T.to_screen(image.width, 0), ImVec2(0, 0), ImVec2(1, 1));
+        }
+        return;
+    }
     const ImU32 centre_dot = ImGui::GetColorU32(ImGuiCol_TextDisabled);
-    const ImU32 grid_col = ImGui::GetColorU32(ImGuiCol_Border);
-
-    // Every screen pixel is filled once (software GL pays per pixel and per layer): the canvas
-    // colour only around the image, and inside it only the written cells. Pending pixels are
-    // "empty", the window background, which in a top-level window is already there.
-    {
-        const ImVec2 i0 = T.to_screen(0, image.height), i1 = T.to_screen(image.width, 0);
-        const float ax = std::clamp(i0.x, c0.x, c1.x), bx = std::clamp(i1.x, c0.x, c1.x);
-        const float ay = std::clamp(i0.y, c0.y, c1.y), by = std::clamp(i1.y, c0.y, c1.y);
-        if (ay > c0.y) dl->AddRectFilled(c0, ImVec2(c1.x, ay), canvas_bg);
-        if (by < c1.y) dl->AddRectFilled(ImVec2(c0.x, by), c1, canvas_bg);
-        if (ax > c0.x && by > ay) dl->AddRectFilled(ImVec2(c0.x, ay), ImVec2(ax, by), canvas_bg);
-        if (bx < c1.x && by > ay) dl->AddRectFilled(ImVec2(bx, ay), ImVec2(c1.x, by), canvas_bg);
-        const ImGuiWindowFlags own = ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Popup | ImGuiWindowFlags_Tooltip;
-        if ((ImGui::GetCurrentWindowRead()->Flags & own) != 0 && bx > ax && by > ay) {
-            dl->AddRectFilled(ImVec2(ax, ay), ImVec2(bx, by), empty_cell);
-        }
-    }
-    if (cells) {
-        for (int y = vy0; y < vy1; ++y) {
-            // Runs of equal colour along the row as one rectangle each.
-            int x = vx0;
-            while (x < vx1) {
-                const Rgba8 c = image.at(x, y);
-                int end = x + 1;
-                while (end < vx1 && image.at(end, y) == c) ++end;
-                if (c.a == 0) {
-                    // Pending: empty, with each sample point (x + 0.5, y + 0.5) marked.
-                    if (s >= 12.0f && visible_cells <= kMaxStageDots) {
-                        for (int k = x; k < end; ++k) dl->AddCircleFilled(T.cell_center(k, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
-                    }
-                } else {
-                    dl->AddRectFilled(T.to_screen(x, y + 1), T.to_screen(end, y), rgba(c));
+    for (int y = vy0; y < vy1; ++y) {
+        int x = vx0;
+        while (x < vx1) {
+            const Rgba8 c = image.at(x, y);
+            int end = x + 1;
+            while (end < vx1 && image.at(end, y) == c) ++end;
+            if (c.a == 0) {
+                if (s >= 12.0f && visible_cells <= kMaxStageDots) {
+                    for (int k = x; k < end; ++k) dl->AddCircleFilled(T.cell_center(k, y), std::max(1.5f, s * 0.06f), centre_dot, 8);
                 }
-                x = end;
+            } else {
+                dl->AddRectFilled(T.to_screen(x, y + 1), T.to_screen(end, y), rgba(c));
             }
+            x = end;
         }
-        if (view->grid && s >= 6.0f) {
-            for (int x = vx0; x <= vx1; ++x) dl->AddLine(T.to_screen(x, vy0), T.to_screen(x, vy1), grid_col, 1.0f);
-            for (int y = vy0; y <= vy1; ++y) dl->AddLine(T.to_screen(vx0, y), T.to_screen(vx1, y), grid_col, 1.0f);
-        }
-    } else if (data.partial_texture) {
-        dl->AddImage(data.partial_texture.id, T.to_screen(0, image.height), T.to_screen(image.width, 0), ImVec2(0, 0),
-                     ImVec2(1, 1));
     }
-    dl->AddRect(T.to_screen(0, image.height), T.to_screen(image.width, 0), grid_col);
+    if (view.grid && s >= 6.0f) {
+        const ImU32 grid_col = ImGui::GetColorU32(ImGuiCol_Border);
+        for (int x = vx0; x <= vx1; ++x) dl->AddLine(T.to_screen(x, vy0), T.to_screen(x, vy1), grid_col, 1.0f);
+        for (int y = vy0; y <= vy1; ++y) dl->AddLine(T.to_screen(vx0, y), T.to_screen(vx1, y), grid_col, 1.0f);
+    }
+}
 
-    // --- Overlays, drawn by the figure code (ui/figures/stage_overlay.cpp) that draws the
-    // exported stage figure: polygon outline and vertices 1 2 3, scanline with points 4 and 5,
-    // pixel p, the normals under Phong. The screen and the figure cannot disagree.
-    const std::vector<WindowVertex> verts = ctx.polygon ? rec.polygon_vertices(*ctx.polygon) : std::vector<WindowVertex>{};
+// The overlays, drawn by the figure code (ui/figures/stage_overlay.cpp) that draws the exported
+// stage figure: polygon outline and vertices 1 2 3, scanline with points 4 and 5, pixel p, the
+// normals under Phong. The screen and the figure cannot disagree.
+void draw_overlays(ImDrawList* dl, const StageTransform& T, const Recording& rec, const StepContext& ctx, float u) {
+    if (!ctx.polygon) return;
+    const std::vector<WindowVertex> verts = rec.polygon_vertices(*ctx.polygon);
     // Labels only where they do not pile up: the polygon must be a few letters wide on screen.
-    bool labels = true;
-    if (ctx.polygon) {
-        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-        for (const WindowVertex& v : verts) {
-            x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
-        }
-        labels = std::max(x1 - x0, y1 - y0) * double(s) >= double(u) * 4.0;
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const WindowVertex& v : verts) {
+        x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
     }
-    if (ctx.polygon && view->overlays) {
-        fig::StageOverlay ov;
-        ov.verts = verts;
-        if (ctx.scanline) ov.scanline = rec.scanline(*ctx.scanline, verts);
-        if (ctx.pixel) ov.pixel = explain_pixel(rec, std::uint32_t(*ctx.pixel));
-        ov.method = rec.method;
-        ov.ox = T.origin.x;
-        ov.oy = T.origin.y;
-        ov.s = s;
-        ov.u = u;
-        ov.labels = labels;
-        ImGuiCanvas canvas(dl);
-        fig::draw_stage_overlays(canvas, ov);
+    fig::StageOverlay ov;
+    ov.verts = verts;
+    if (ctx.scanline) ov.scanline = rec.scanline(*ctx.scanline, verts);
+    if (ctx.pixel) ov.pixel = explain_pixel(rec, std::uint32_t(*ctx.pixel));
+    ov.method = rec.method;
+    ov.ox = T.origin.x;
+    ov.oy = T.origin.y;
+    ov.s = T.scale;
+    ov.u = u;
+    ov.labels = std::max(x1 - x0, y1 - y0) * double(T.scale) >= double(u) * 4.0;
+    ImGuiCanvas canvas(dl);
+    fig::draw_stage_overlays(canvas, ov);
+}
+
+}  // namespace
+
+StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
+    StageResult result;
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    if (size.x <= 0) size.x = avail.x;
+    if (size.y <= 0) size.y = avail.y;
+    size.x = std::max(size.x, 32.0f);
+    size.y = std::max(size.y, 32.0f);
+    Canvas cv;
+    cv.c0 = ImGui::GetCursorScreenPos();
+    cv.c1 = ImVec2(cv.c0.x + size.x, cv.c0.y + size.y);
+    cv.size = size;
+    view->canvas_min = cv.c0;
+    view->canvas_max = cv.c1;
+    view->hovered_valid = false;
+
+    ImGui::InvisibleButton("##stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                                ImGuiButtonFlags_MouseButtonMiddle);
+    const bool hovered = ImGui::IsItemHovered();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
+    if (data.traced == nullptr) {
+        dl->AddRectFilled(cv.c0, cv.c1, canvas_bg);
+        dl->AddText(ImVec2(cv.c0.x + 10, cv.c0.y + 10), ImGui::GetColorU32(ImGuiCol_Text), tr(data.lang, Text::rendering_lower));
+        return result;
     }
+    const Recording& rec = data.traced->recording;
+    const Framebuffer& image = data.partial ? *data.partial : data.traced->image;
+    const StepContext ctx = context_of(rec, data.step);
+    cv.u = data.mark_size > 0.0f ? data.mark_size : ImGui::GetFontSize();
+    // The fit leaves room around the polygon (or image) for the labels outside its vertices: a
+    // vertex label's far side lies about 1.6 u beyond its vertex (ui/figures/stage_overlay.cpp).
+    cv.label_room = 1.8f * cv.u;
+
+    fit_stage(view, cv, rec, image, ctx);
+    zoom_and_pan(view, cv, hovered, &result);
+    const float s = view->zoom;
+    StageTransform T;
+    T.scale = s;
+    T.origin = ImVec2(std::round(cv.c0.x + size.x / 2 - view->center.x * s), std::round(cv.c0.y + size.y / 2 + view->center.y * s));
+    view->transform = T;
+    if (hovered) hover_and_click(view, T, rec, image, data.step, &result);
+
+    dl->PushClipRect(cv.c0, cv.c1, true);
+    draw_canvas_around(dl, cv, T, image, canvas_bg);
+    draw_cells(dl, cv, T, image, *view, data.partial_texture);
+    dl->AddRect(T.to_screen(0, image.height), T.to_screen(image.width, 0), ImGui::GetColorU32(ImGuiCol_Border));
+    if (view->overlays) draw_overlays(dl, T, rec, ctx, cv.u);
     dl->PopClipRect();
     return result;
 }
