@@ -178,7 +178,7 @@ protected:
     }
     // Presentation at w x h, scale 1 to 3: the stage at least half the window and its cells as
     // large at 3x as at 1x. `strict`: also nothing cut and nothing sideways, on the Step and
-    // Compare tabs (not met yet: see the DISABLED_ tests below).
+    // Compare tabs.
     static void presentation_at(int w, int h, bool strict) {
         float previous_zoom = 0;
         for (float scale : {1.0f, 2.0f, 3.0f}) {
@@ -209,20 +209,21 @@ TEST_F(Layout768, PresentationGivesTheRoomTheStage) { presentation_at(1366, 768,
 TEST_F(Layout1080, PresentationGivesTheRoomTheStage) { presentation_at(1920, 1080, false); }
 TEST_F(Layout2160, PresentationGivesTheRoomTheStage) { presentation_at(3840, 2160, false); }
 
-// At 1920x1080 and 3840x2160, scale 1 to 3: nothing cut, nothing sideways.
+// At 1280x720, 1366x768, 1920x1080 and 3840x2160, scale 1 to 3: nothing cut, nothing sideways.
+// (1280x720 and 1366x768 caught the wrap that widened a panel by its item spacing: a row's item
+// that did not fit went to the next line by SameLine() then NewLine(), and ImGui's NewLine
+// counts the cursor after SameLine, the last item's end plus the spacing, as content: the lesson
+// panel's exercise buttons at 3x scrolled it sideways by 24 px, the toolbar's tabs at 1366x768
+// by 3-4 px. SameLineIfFits decides before SameLine.)
+TEST_F(Layout720, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1280, 720, true); }
+TEST_F(Layout768, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1366, 768, true); }
 TEST_F(Layout1080, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1920, 1080, true); }
 TEST_F(Layout2160, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(3840, 2160, true); }
-// Not met yet (run with --gtest_also_run_disabled_tests): no label is cut any more, but at
-// 1280x720 and 1366x768 at 3x the lesson panel is 24 px wider than itself (one item not yet
-// found), and at 1366x768 the toolbar is 3-4 px wider than the column.
-TEST_F(Layout720, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1280, 720, true); }
-TEST_F(Layout768, DISABLED_PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1366, 768, true); }
 
 // Item 2: at the desk, from 1024x768 up, no panel scrolls sideways and no label is cut, in both
-// languages, on every tab.
-// Not met yet: every panel passes but the desk stage at 1024x768, whose header is 5 px wider
-// than the panel (the item not yet found).
-TEST_F(Desk, DISABLED_NoSidewaysScrollingFrom1024x768Up) {
+// languages, on every tab. (At 1024x768 the stage's header wrapped its last widget by SameLine
+// then NewLine and was 5 px wider than the panel: the same cause as above.)
+TEST_F(Desk, NoSidewaysScrollingFrom1024x768Up) {
     for (const auto& [w, h] : {std::pair{1024, 768}, std::pair{1280, 800}, std::pair{1366, 768}}) {
         for (Language lang : {Language::pt, Language::en}) {
             for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
@@ -253,13 +254,18 @@ TEST_F(Desk, PortugueseNumbersHaveTheDecimalCommaEverywhere) {
     EXPECT_FALSE(en.decimal_points.empty()) << "English frames print decimal points: the check sees none";
 }
 
-// The mechanism under items 1 and 2: the toolbar's height is measured before the panels under
-// it are placed, so a fresh window (a new cache, the toolbar never drawn) has every panel in its
-// place on the first frame: the second frame moves and resizes nothing, and the panels start
-// right under the toolbar (at the desk) or beside the stage (presentation).
+// The mechanism under items 1 and 2: the toolbar is laid out before it is drawn and the panels
+// under it are placed (LayOutTransportBar), so a fresh window (a new cache, the toolbar never
+// drawn) has every panel in its place on the first frame: the second frame moves and resizes
+// nothing, and the panels start right under the toolbar (at the desk) or beside the stage
+// (presentation). The toolbar's window is as tall as the rows ImGui drew in it: no vertical
+// scroll range, and its content ends at its bottom padding (within the pixel ImGui's floored
+// content size loses), with a status line that wraps over several rows and without.
 TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
     for (bool presentation : {false, true}) {
-        for (float scale : {1.0f, 2.0f}) {
+        for (float scale : {1.0f, 2.0f, 3.0f}) {
+          float plain_rows = 0;  // the toolbar's content height without a status line
+          for (bool message : {false, true}) {
             Session session;
             AppState state;
             LessonPlayer player;
@@ -269,6 +275,10 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
             if (presentation) handle_key(Key::presentation, &state, nullptr);
             state.scale = scale;
             state.fonts_dirty = true;
+            if (message) {
+                state.message = "captura salva em /tmp/uma/pasta/bem/comprida/para/que/a/linha/de/estado/quebre/em/varias/linhas/"
+                                "shadestep-deck-triangle-gouraud-step-16.png (1366x800, passo 16, lição 06-gouraud-scanline.json passo 2 de 5)";
+            }
             const auto boxes = [] {
                 std::map<std::string, std::array<float, 4>> out;
                 for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows)
@@ -282,9 +292,24 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
             frames(session, state, cache, 1, &player, 1366, 800);
             ImGui::SetCurrentContext(ui_->imgui());
             const auto second = boxes();
-            const std::string name = std::string(presentation ? "presentation " : "desk ") + std::to_string(int(scale)) + "x";
+            const std::string name = std::string(presentation ? "presentation " : "desk ") + std::to_string(int(scale)) + "x" +
+                                     (message ? " with a status line" : "");
             ASSERT_TRUE(first.count("shadestep")) << name;
             EXPECT_EQ(first, second) << name << ": the second frame moved or resized a panel";
+            // (ContentSize is the first frame's content, read at the second frame's Begin.)
+            const ImGuiWindow* bar = ImGui::FindWindowByName("shadestep");
+            ASSERT_NE(bar, nullptr) << name;
+            EXPECT_EQ(bar->ScrollMax.y, 0.0f) << name << ": the toolbar's rows are taller than its window";
+            const float room = bar->Size.y - 2.0f * bar->WindowPadding.y - bar->ContentSize.y;
+            EXPECT_GE(room, 0.0f) << name;
+            EXPECT_LT(room, 1.0f) << name << ": the toolbar's window is taller than its rows";
+            // The status line wraps onto rows of its own: at least two more rows than without it.
+            if (!message) plain_rows = bar->ContentSize.y;
+            if (message) {
+                const float bar_font = ImGui::GetFontSize() * (presentation ? 1.0f / scale : 1.0f);  // desk size in presentation
+                EXPECT_GE(bar->ContentSize.y, plain_rows + 2.0f * bar_font)
+                    << name << ": the status line did not wrap";
+            }
             const float toolbar_bottom = first.at("shadestep")[1] + first.at("shadestep")[3];
             EXPECT_GT(toolbar_bottom, ImGui::GetFrameHeight()) << name;
             for (const auto& [window, box] : first) {
@@ -294,6 +319,7 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
                     EXPECT_GE(box[1], toolbar_bottom - 0.5f) << name << ": " << window << " starts under the toolbar";
                 }
             }
+          }
         }
     }
 }
