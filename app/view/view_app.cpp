@@ -82,6 +82,7 @@ std::optional<ui::Key> key_of(int glfw_key) {
         case GLFW_KEY_TAB: return Key::keyboard_controls;
         case GLFW_KEY_ESCAPE: return Key::escape;
         case GLFW_KEY_A: return Key::answers;
+        case GLFW_KEY_X: return Key::answer_field;
         default: return std::nullopt;
     }
 }

@@ -64,7 +64,8 @@ std::optional<ui::Key> key_of(int glfw_key) {
         {GLFW_KEY_J, Key::scroll_down},       {GLFW_KEY_U, Key::scroll_up},         {GLFW_KEY_ENTER, Key::next_lesson_step},
         {GLFW_KEY_KP_ENTER, Key::next_lesson_step}, {GLFW_KEY_BACKSPACE, Key::previous_lesson_step},
         {GLFW_KEY_L, Key::next_lesson},       {GLFW_KEY_K, Key::previous_lesson},   {GLFW_KEY_E, Key::language},
-        {GLFW_KEY_H, Key::toggle_lesson},     {GLFW_KEY_TAB, Key::keyboard_controls}};
+        {GLFW_KEY_H, Key::toggle_lesson},     {GLFW_KEY_TAB, Key::keyboard_controls},
+        {GLFW_KEY_X, Key::answer_field}};
     for (const auto& [code, key] : table) {
         if (code == glfw_key) return key;
     }

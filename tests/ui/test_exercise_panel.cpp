@@ -9,6 +9,7 @@
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/exercise_panel.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/strings.hpp"
 #include "shadestep/ui/workspace.hpp"
 #include "headless_suite.hpp"
 
@@ -34,13 +35,16 @@ protected:
         return drawn_text();
     }
     // Types `text` into the answer field and presses Enter, as a student at the keyboard.
-    std::string type_answer(Session& session, AppState& state, WorkspaceCache& cache, LessonPlayer& player, const std::string& text) {
+    // With `key`, the keyboard reaches the field as a student's does: X (Key::answer_field).
+    std::string type_answer(Session& session, AppState& state, WorkspaceCache& cache, LessonPlayer& player, const std::string& text,
+                            bool key = false) {
         enum { kEnter = 7, kBackspace = 8 };
         ImGui::SetCurrentContext(ui_->imgui());
         ImGuiIO& io = ImGui::GetIO();
         io.KeyMap[ImGuiKey_Enter] = kEnter;
         io.KeyMap[ImGuiKey_Backspace] = kBackspace;
-        player.exercise.focus_input = true;
+        if (key) state.pending_keys.push_back(Key::answer_field);
+        else player.exercise.focus_input = true;
         frames(session, state, cache, player, 1);
         // Clear what the field holds (Backspace, as a student would).
         for (int i = 0; i < 40; ++i) {
@@ -185,6 +189,116 @@ TEST_F(ExercisePanelHeadless, ASeedGivesItsOwnNumbersAndIsSaved) {
     AppState restored;
     ASSERT_TRUE(state_from_json(state_to_json(state, {}, session.controls()), "s.json", &restored, session.controls()).ok());
     EXPECT_EQ(restored.exercise_seed, seed);
+}
+
+// Issue 15 item 3: a key puts the keyboard in the answer field (X; Tab's widget mode was the only
+// way); Return checks and keeps the field; Esc gives the keys back to stepping.
+TEST_F(ExercisePanelHeadless, XFocusesTheAnswerFieldReturnChecksEscGivesTheKeysBack) {
+    Session session;
+    AppState state;
+    WorkspaceCache cache;
+    LessonPlayer player;
+    Result<bool> opened = player.open(fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 1, session, &state);
+    ASSERT_TRUE(opened.ok()) << opened.error().message();
+    session.wait_idle();
+    frames(session, state, cache, player, 2);
+    ASSERT_TRUE(player.exercise.instance.has_value()) << player.exercise.error;
+    auto field_has_keyboard = [&] {
+        ImGui::SetCurrentContext(ui_->imgui());
+        return ImGui::GetActiveID() != 0 && ImGui::GetIO().WantTextInput;
+    };
+    EXPECT_FALSE(field_has_keyboard()) << "stepping is the default";
+    for (const Language lang : {Language::pt, Language::en}) {
+        state.lang = lang;
+        frames(session, state, cache, player, 2);
+        const ExerciseInstance now = *player.exercise.instance;
+        const char mark = lang == Language::pt ? ',' : '.';
+        // Malformed, wrong, right ("0,726" in pt, "0.726" in en), each reached with X.
+        type_answer(session, state, cache, player, lang == Language::pt ? "0,7,2" : "0.7.2", true);
+        EXPECT_EQ(player.exercise.last->verdict, Verdict::malformed);
+        type_answer(session, state, cache, player, printed(now.expected + 0.05, 3, mark), true);
+        EXPECT_EQ(player.exercise.last->verdict, Verdict::wrong);
+        const std::string log = type_answer(session, state, cache, player, printed(now.expected, 3, mark), true);
+        EXPECT_EQ(player.exercise.last->verdict, Verdict::right);
+        EXPECT_NE(log.find(lang == Language::pt ? "Certo" : "Right"), std::string::npos);
+        // Return kept the field: the next answer can be typed at once.
+        frames(session, state, cache, player, 2);
+        EXPECT_TRUE(field_has_keyboard()) << "Return checks and keeps the keyboard in the field";
+        // Esc: back to stepping. No field has the keyboard, a character goes nowhere, Right steps.
+        const std::string typed = player.exercise.input.data();
+        state.pending_keys.push_back(Key::escape);
+        frames(session, state, cache, player, 2);
+        EXPECT_FALSE(field_has_keyboard());
+        ImGui::SetCurrentContext(ui_->imgui());
+        ImGui::GetIO().AddInputCharacter('7');
+        frames(session, state, cache, player, 1);
+        EXPECT_EQ(std::string(player.exercise.input.data()), typed);
+        const std::size_t step = state.step;
+        state.pending_keys.push_back(Key::right);
+        frames(session, state, cache, player, 1);
+        EXPECT_EQ(state.step, step + 1) << "Right is a stepping key again";
+        state.pending_keys.push_back(Key::left);
+        frames(session, state, cache, player, 1);
+        EXPECT_EQ(state.step, step);
+    }
+    // Return then Esc before the next frame: the field does not take the keyboard back.
+    type_answer(session, state, cache, player, "0", true);
+    state.pending_keys.push_back(Key::escape);
+    frames(session, state, cache, player, 2);
+    EXPECT_FALSE(field_has_keyboard());
+    // Tab's widget mode and back also leave the field.
+    state.pending_keys = {Key::answer_field};
+    frames(session, state, cache, player, 3);  // the key, the focus, then ImGui's WantTextInput
+    EXPECT_TRUE(field_has_keyboard());
+    state.pending_keys = {Key::keyboard_controls};
+    frames(session, state, cache, player, 1);
+    state.pending_keys = {Key::keyboard_controls};
+    frames(session, state, cache, player, 2);
+    EXPECT_FALSE(field_has_keyboard());
+    EXPECT_FALSE(state.keyboard_controls);
+
+    // A step without an exercise: X says so and nothing takes the keyboard.
+    std::size_t plain = 0;
+    while (plain < player.step_count() && player.lesson()->steps[plain].exercise) ++plain;
+    ASSERT_LT(plain, player.step_count());
+    ASSERT_TRUE(player.go_to(plain, session, &state));
+    session.wait_idle();
+    frames(session, state, cache, player, 2);
+    state.message.clear();
+    state.pending_keys = {Key::answer_field};
+    frames(session, state, cache, player, 2);
+    EXPECT_EQ(state.message, tr(state.lang, Text::message_no_exercise));
+    EXPECT_FALSE(field_has_keyboard());
+    EXPECT_FALSE(state.focus_answer);
+}
+
+TEST(ExerciseKeys, XIsInTheKeyTableAndTheHelp) {
+    EXPECT_EQ(parse_key_name("X"), Key::answer_field);
+    for (const Language lang : {Language::pt, Language::en}) {
+        bool listed = false;
+        for (const KeyHelp& k : key_help(lang)) listed |= std::string(k.keys) == "X" && std::string(k.action) == tr(lang, Text::key_answer_field);
+        EXPECT_TRUE(listed);
+    }
+    // Without a lesson there is no exercise: the status line says so, the panel stays as it is.
+    AppState s;
+    s.panels.lesson = false;
+    handle_key(Key::answer_field, &s, nullptr);
+    EXPECT_FALSE(s.focus_answer);
+    EXPECT_EQ(s.message, tr(s.lang, Text::message_no_exercise));
+    // With one: the request, and the lesson panel shown; Esc and Tab cancel it.
+    s.lesson = "lessons/06-gouraud-scanline.json";
+    handle_key(Key::answer_field, &s, nullptr);
+    EXPECT_TRUE(s.focus_answer);
+    EXPECT_TRUE(s.panels.lesson);
+    EXPECT_FALSE(s.release_answer);
+    handle_key(Key::escape, &s, nullptr);
+    EXPECT_FALSE(s.focus_answer);
+    EXPECT_TRUE(s.release_answer);
+    handle_key(Key::answer_field, &s, nullptr);
+    EXPECT_FALSE(s.release_answer);
+    handle_key(Key::keyboard_controls, &s, nullptr);
+    EXPECT_FALSE(s.focus_answer);
+    EXPECT_TRUE(s.release_answer);
 }
 
 TEST(ExerciseState, BadProgressInAStateFileIsReportedAtItsPlace) {

@@ -191,117 +191,134 @@ bool mentions_mach(const Ctx& x) {
     return false;
 }
 
-}  // namespace
-
-void draw_profile(Ctx& x) {
-    Canvas& c = x.c;
-    const LessonStep& step = x.step();
-    const Scene& scene = x.scene();
-    const Framebuffer& img0 = x.image();
-    // 1. Which methods, which row or line.
-    std::vector<Method> methods = x.in.methods;
-    if (methods.empty()) {
-        methods.push_back(step.method);
-        if (step.compare_method && *step.compare_method != step.method) methods.push_back(*step.compare_method);
-    }
-    std::sort(methods.begin(), methods.end());
-    const Focus& f = step.show;
-    ui::ProfileLine line;
+// 1. Which methods, which row or line: the step's profile focus, else its scanline's or pixel's
+// row (the drawn part of it, a few pixels more on each side), else the middle row.
+struct ProfileSamples {
+    std::vector<Method> methods;
     bool along_row = true;
-    int row = img0.height / 2, xa = 0, xb = img0.width;
+    int row = 0, xa = 0, xb = 0;          // a row: columns [xa, xb)
+    ui::ProfileLine line;                 // a line
+    std::vector<ui::LinePixel> at;        // the samples' pixels
+};
+ProfileSamples profile_samples(Ctx& x) {
+    const LessonStep& step = x.step();
+    const Framebuffer& img0 = x.image();
+    ProfileSamples s;
+    s.methods = x.in.methods;
+    if (s.methods.empty()) {
+        s.methods.push_back(step.method);
+        if (step.compare_method && *step.compare_method != step.method) s.methods.push_back(*step.compare_method);
+    }
+    std::sort(s.methods.begin(), s.methods.end());
+    const Focus& f = step.show;
+    s.row = img0.height / 2, s.xa = 0, s.xb = img0.width;
     if (f.kind == FocusKind::profile) {
         if (f.y == f.y1) {
-            row = f.y, xa = std::min(f.x, f.x1), xb = std::max(f.x, f.x1) + 1;
+            s.row = f.y, s.xa = std::min(f.x, f.x1), s.xb = std::max(f.x, f.x1) + 1;
         } else {
-            along_row = false;
-            line = ui::ProfileLine{f.x + 0.5, f.y + 0.5, f.x1 + 0.5, f.y1 + 0.5};
+            s.along_row = false;
+            s.line = ui::ProfileLine{f.x + 0.5, f.y + 0.5, f.x1 + 0.5, f.y1 + 0.5};
         }
     } else if (f.kind == FocusKind::scanline || f.kind == FocusKind::pixel) {
-        row = f.y;
+        s.row = f.y;
     }
-    row = std::clamp(row, 0, img0.height - 1);
-    const Rgba8 clear = to_rgba8(scene.clear_color);
-    if (along_row && f.kind != FocusKind::profile) {
-        // The drawn part of the row, a few pixels more on each side.
+    s.row = std::clamp(s.row, 0, img0.height - 1);
+    const Rgba8 clear = to_rgba8(x.scene().clear_color);
+    if (s.along_row && f.kind != FocusKind::profile) {
         int lo = img0.width, hi = -1;
         for (int i = 0; i < img0.width; ++i)
-            if (!(img0.at(i, row) == clear)) lo = std::min(lo, i), hi = std::max(hi, i);
-        if (hi >= lo) xa = std::max(0, lo - 3), xb = std::min(img0.width, hi + 4);
+            if (!(img0.at(i, s.row) == clear)) lo = std::min(lo, i), hi = std::max(hi, i);
+        if (hi >= lo) s.xa = std::max(0, lo - 3), s.xb = std::min(img0.width, hi + 4);
     }
-    // 2. Each method's profile: the intensities the core computed at the samples, in floating
-    // point before the 8-bit conversion (so the derivative is the slope of the interpolation, not
-    // the rounding's steps), which samples a polygon covers, and where the covering polygon changes.
-    std::vector<std::vector<double>> prof;
+    if (s.along_row)
+        for (int i = s.xa; i < s.xb; ++i) s.at.push_back(ui::LinePixel{i, s.row});
+    else
+        s.at = ui::line_pixels(s.line, img0.width, img0.height);
+    return s;
+}
+
+// 2. Each method's profile: the intensities the core computed at the samples, in floating point
+// before the 8-bit conversion (so the derivative is the slope of the interpolation, not the
+// rounding's steps), which samples a polygon covers, and where the covering polygon changes.
+struct MethodProfiles {
+    std::vector<std::vector<double>> prof;  // per method
     std::vector<bool> covered;
     std::vector<int> edges;
-    std::vector<ui::LinePixel> at;
-    if (along_row)
-        for (int i = xa; i < xb; ++i) at.push_back(ui::LinePixel{i, row});
-    else
-        at = ui::line_pixels(line, img0.width, img0.height);
-    for (Method m : methods) {
-        const FloatProfile fp = float_profile(scene, m, along_row ? std::optional<int>(row) : std::nullopt, at);
-        if (prof.empty()) {
-            covered = fp.covered;
-            for (std::size_t i = 1; i < at.size(); ++i)
-                if (covered[i] && covered[i - 1] && fp.owner[i] != fp.owner[i - 1] && (edges.empty() || edges.back() + 1 < int(i)))
-                    edges.push_back(int(i));
+};
+MethodProfiles method_profiles(Ctx& x, const ProfileSamples& s) {
+    MethodProfiles out;
+    for (Method m : s.methods) {
+        const FloatProfile fp = float_profile(x.scene(), m, s.along_row ? std::optional<int>(s.row) : std::nullopt, s.at);
+        if (out.prof.empty()) {
+            out.covered = fp.covered;
+            for (std::size_t i = 1; i < s.at.size(); ++i)
+                if (out.covered[i] && out.covered[i - 1] && fp.owner[i] != fp.owner[i - 1] && (out.edges.empty() || out.edges.back() + 1 < int(i)))
+                    out.edges.push_back(int(i));
         }
-        prof.push_back(fp.v);
+        out.prof.push_back(fp.v);
     }
-    const std::size_t n = prof.front().size();
-    const bool perceived = x.in.perceived.value_or(mentions_mach(x));
+    return out;
+}
 
-    // 3. The series.
-    std::vector<Series> top_series, der_series;
-    for (std::size_t k = 0; k < methods.size(); ++k) {
-        Series s;
-        s.v = prof[k];
-        s.keep = covered;
-        s.color = method_color(methods[k]);
-        s.name = method_word(methods[k], x.lang());
-        top_series.push_back(s);
+// 3. The series: each method's intensity and derivative, and on Mach-band steps its perceived
+// brightness (dashed).
+void intensity_series(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, std::vector<Series>* top, std::vector<Series>* der) {
+    const std::size_t n = mp.prof.front().size();
+    for (std::size_t k = 0; k < s.methods.size(); ++k) {
+        Series i;
+        i.v = mp.prof[k];
+        i.keep = mp.covered;
+        i.color = method_color(s.methods[k]);
+        i.name = method_word(s.methods[k], x.lang());
+        top->push_back(i);
         Series d;
-        d.v = ui::derivative(prof[k]);
+        d.v = ui::derivative(mp.prof[k]);
         d.keep.resize(d.v.size());
-        for (std::size_t i = 0; i + 1 < n; ++i) d.keep[i] = covered[i] && covered[i + 1];
+        for (std::size_t j = 0; j + 1 < n; ++j) d.keep[j] = mp.covered[j] && mp.covered[j + 1];
         d.x_offset = 1.0;
-        d.color = s.color;
-        d.name = s.name;
-        der_series.push_back(d);
+        d.color = i.color;
+        d.name = i.name;
+        der->push_back(d);
     }
-    if (perceived) {
-        for (std::size_t k = 0; k < methods.size(); ++k) {
-            Series p;
-            // The background is not part of the surface the eye compares: outside the covered
-            // samples the nearest covered value stands in (else the silhouette's jump would
-            // bend the model's curve at both ends).
-            std::vector<double> surface = prof[k];
-            std::optional<double> last;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (covered[i]) last = surface[i];
-                else if (last) surface[i] = *last;
-            }
-            const auto first = std::find(covered.begin(), covered.end(), true);
-            if (first != covered.end())
-                for (auto i = std::size_t(first - covered.begin()); i-- > 0;) surface[i] = surface[std::size_t(first - covered.begin())];
-            p.v = ui::perceived_brightness(surface, ui::LateralInhibition{});
-            p.keep = covered;
-            p.color = method_color(methods[k]);
-            p.dashed = true;
-            p.name = std::string(x.w(W::legend_perceived)) + (methods.size() > 1 ? " (" + std::string(method_word(methods[k], x.lang())) + ")" : "");
-            top_series.push_back(p);
+}
+void perceived_series(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, std::vector<Series>* top) {
+    const std::size_t n = mp.prof.front().size();
+    const std::vector<bool>& covered = mp.covered;
+    for (std::size_t k = 0; k < s.methods.size(); ++k) {
+        Series p;
+        // The background is not part of the surface the eye compares: outside the covered
+        // samples the nearest covered value stands in (else the silhouette's jump would bend the
+        // model's curve at both ends).
+        std::vector<double> surface = mp.prof[k];
+        std::optional<double> last;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (covered[i]) last = surface[i];
+            else if (last) surface[i] = *last;
         }
+        const auto first = std::find(covered.begin(), covered.end(), true);
+        if (first != covered.end())
+            for (auto i = std::size_t(first - covered.begin()); i-- > 0;) surface[i] = surface[std::size_t(first - covered.begin())];
+        p.v = ui::perceived_brightness(surface, ui::LateralInhibition{});
+        p.keep = covered;
+        p.color = method_color(s.methods[k]);
+        p.dashed = true;
+        p.name = std::string(x.w(W::legend_perceived)) + (s.methods.size() > 1 ? " (" + std::string(method_word(s.methods[k], x.lang())) + ")" : "");
+        top->push_back(p);
     }
+}
 
-    // 4. Layout: title, caption, the profile (60 %) above its derivative (40 %).
+// 4. Layout: title, caption, the profile (60 %) above its derivative (40 %), the edges on both.
+void profile_layout(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, bool perceived, const std::vector<Series>& top_series,
+                    const std::vector<Series>& der_series) {
+    Canvas& c = x.c;
+    const Focus& f = x.step().show;
     std::string what;
-    if (along_row) what = subst(x.w(W::profile_row_title), {std::to_string(row)});
+    if (s.along_row) what = subst(x.w(W::profile_row_title), {std::to_string(s.row)});
     else
         what = subst(x.w(W::profile_line_title), {std::to_string(f.x), std::to_string(f.y), std::to_string(f.x1), std::to_string(f.y1)});
     const double top = x.title(what);
     std::vector<std::string> caption;
-    if (!edges.empty()) caption.push_back(x.w(W::edges_note));
+    if (!mp.edges.empty()) caption.push_back(x.w(W::edges_note));
     caption.push_back(x.w(W::derivative_method));
     if (perceived) caption.push_back(x.w(W::perceived_caption));
     const double cap_top = x.caption_box(caption);
@@ -311,22 +328,20 @@ void draw_profile(Ctx& x) {
     Plot p1, p2;
     p1.r = Rect{left, top + x.u() * 1.6, x.size.width - left - mg, avail * 0.6};
     p2.r = Rect{left, p1.r.bottom() + label_h + x.u() * 2.0, p1.r.w, avail * 0.4};
-    p1.x0 = p2.x0 = along_row ? xa : 0;
-    p1.x1 = p2.x1 = along_row ? xb : double(n);
+    p1.x0 = p2.x0 = s.along_row ? s.xa : 0;
+    p1.x1 = p2.x1 = s.along_row ? s.xb : double(mp.prof.front().size());
     range(top_series, &p1.y0, &p1.y1);
     range(der_series, &p2.y0, &p2.y1);
-    // The derivative's scale holds 0, so a constant slope reads as such and 8-bit steps stay small.
+    // The derivative's scale holds 0, so a constant slope reads as such and 8-bit steps stay
+    // small; a margin on both sides (a constant slope is not drawn on the frame).
     p2.y0 = std::min(p2.y0, 0.0), p2.y1 = std::max(p2.y1, 0.0);
-    {
-        // A margin on both sides (a constant slope is not drawn on the frame).
-        const double pad = (p2.y1 - p2.y0) * 0.08;
-        p2.y1 += pad, p2.y0 -= pad;
-    }
-    const std::string xl = x.w(along_row ? W::axis_column : W::axis_along_line);
+    const double pad = (p2.y1 - p2.y0) * 0.08;
+    p2.y1 += pad, p2.y0 -= pad;
+    const std::string xl = x.w(s.along_row ? W::axis_column : W::axis_along_line);
     axes(x, p1, xl, x.w(W::axis_intensity));
     axes(x, p2, xl, x.w(W::axis_derivative));
     c.begin_group("edge");
-    for (int e : edges) {
+    for (int e : mp.edges) {
         Stroke st{kGrid, 2.0, true};
         c.line(p1.at(p1.x0 + e, p1.y0), p1.at(p1.x0 + e, p1.y1), st);
         c.line(p2.at(p2.x0 + e, p2.y0), p2.at(p2.x0 + e, p2.y1), st);
@@ -339,6 +354,18 @@ void draw_profile(Ctx& x) {
     curves(x, p2, der_series);
     c.end_group();
     legend(x, p1, top_series);
+}
+
+}  // namespace
+
+void draw_profile(Ctx& x) {
+    const ProfileSamples s = profile_samples(x);
+    const MethodProfiles mp = method_profiles(x, s);
+    const bool perceived = x.in.perceived.value_or(mentions_mach(x));
+    std::vector<Series> top_series, der_series;
+    intensity_series(x, s, mp, &top_series, &der_series);
+    if (perceived) perceived_series(x, s, mp, &top_series);
+    profile_layout(x, s, mp, perceived, top_series, der_series);
 }
 
 void draw_mach_demo(Ctx& x, bool staircase) {

@@ -29,6 +29,7 @@ constexpr KeyName kKeyNames[] = {
     {"Enter", Key::next_lesson_step}, {"Backspace", Key::previous_lesson_step}, {"L", Key::next_lesson},
     {"K", Key::previous_lesson}, {"E", Key::language}, {"H", Key::toggle_lesson},
     {"Tab", Key::keyboard_controls}, {"F12", Key::screenshot}, {"Esc", Key::escape}, {"A", Key::answers},
+    {"X", Key::answer_field},
 };
 
 }  // namespace
@@ -78,6 +79,7 @@ std::vector<KeyHelp> key_help(Language lang) {
         {"C I T", Text::key_panels},
         {"Enter / Backspace", Text::key_lesson_step},
         {"A", Text::key_answers},
+        {"X", Text::key_answer_field},
         {"L / K", Text::key_lesson},
         {"E", Text::key_language},
         {"H", Text::key_lesson_panel},
@@ -170,14 +172,28 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
             s->show_answers = !s->show_answers;
             s->answers_changed = true;
             break;
+        case Key::answer_field:
+            // Only a lesson holds exercises; the lesson panel shows the field (or says the step has none).
+            if (s->lesson.empty()) {
+                s->message = tr(s->lang, Text::message_no_exercise);
+            } else {
+                s->focus_answer = true;
+                s->release_answer = false;
+                s->panels.lesson = true;
+            }
+            break;
         case Key::escape:
             s->show_help = false;
+            s->focus_answer = false;
+            s->release_answer = true;
             if (s->keyboard_controls) {
                 s->keyboard_controls = false;
                 s->message.clear();
             }
             break;
         case Key::keyboard_controls:
+            s->focus_answer = false;
+            s->release_answer = true;
             s->keyboard_controls = !s->keyboard_controls;
             if (s->keyboard_controls) s->panels.controls = true;  // something to drive
             s->message = s->keyboard_controls ? tr(s->lang, Text::message_keyboard_controls) : "";

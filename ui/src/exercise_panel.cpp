@@ -7,13 +7,12 @@
 #include "shadestep/ui/theme.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID
 
 #include <algorithm>
-
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
 #include <random>
 
 namespace shadestep::ui {
@@ -137,8 +136,13 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     const auto button_width = [&](Text label) { return ImGui::CalcTextSize(tr(lang, label), nullptr, true).x + st.FramePadding.x * 2.0f; };
     ImGui::SetNextItemWidth(field_width(Text::ex_answer));
     const bool enter = ImGui::InputText(tr(lang, Text::ex_answer), v->input.data(), v->input.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    if (v->release_input) {  // a focus request from the last frame made it active just now: undone
+        if (ImGui::IsItemActive()) ImGui::ClearActiveID();
+        v->release_input = false;
+    }
     SameLineIfFits(button_width(Text::ex_check));
     const bool clicked = ImGui::Button(tr(lang, Text::ex_check));
+    DimWrappedText(tr(lang, Text::ex_keys));
     if (enter || clicked) {
         out = submit_answer(d, v);
         if (enter) v->focus_input = true;  // keep typing after a wrong answer
@@ -190,7 +194,26 @@ void LessonExercise(LessonPlayer& player, const Session& session, AppState* stat
     d.lang = state->lang;
     d.seed = state->exercise_seed;
     d.solved = &state->solved_exercises;
+    // X asked for the answer field (issue 15 item 3): the field takes the keyboard on this frame,
+    // or the status line says the step has no exercise.
+    if (state->release_answer) {
+        state->release_answer = false;
+        player.exercise.release_input = true;
+        player.exercise.focus_input = false;
+    }
+    if (state->focus_answer) {
+        state->focus_answer = false;
+        const bool has_exercise = d.step < d.lesson->steps.size() && d.lesson->steps[d.step].exercise.has_value();
+        if (has_exercise) player.exercise.focus_input = true, player.exercise.release_input = false;
+        else state->message = tr(state->lang, Text::message_no_exercise);
+    }
     const ExerciseResult r = ExercisePanel(d, &player.exercise);
+    // Return checked the answer and asked to keep typing: through the state, so that an Esc or a
+    // Tab queued before the next frame cancels it (the keyboard is never trapped in the field).
+    if (player.exercise.focus_input) {
+        player.exercise.focus_input = false;
+        state->focus_answer = true;
+    }
     if (r.solved) state->solved_exercises.insert(*r.solved);
     if (r.seed) state->exercise_seed = *r.seed;
 }

@@ -319,58 +319,47 @@ std::string entry_label(const LessonEntry& e, Language lang) {
     return label;
 }
 
-}  // namespace
-
-void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
+// The lesson list: a combo of lessons/ (a file that does not load says why).
+void lesson_list(LessonPlayer& player, Session& session, AppState* state) {
     const Language lang = state->lang;
-    ImGui::PushID("lesson-panel");
-    // Presentation: the lesson list, the language switch and the buttons are the lecturer's (the
-    // keys do the same: L / K, E, Enter / Backspace), at desk text size like the toolbar, so the
-    // column's height goes to the lesson's text.
-    const float controls_scale = state->presentation ? std::clamp(1.0f / state->scale, 0.3f, 1.0f) : 1.0f;
-    PushWidgetScale(controls_scale);
-    // The lesson list.
     const std::optional<std::size_t> at = player.catalog_index();
-    if (!player.catalog().empty()) {
-        std::string preview = at ? entry_label(player.catalog()[*at], lang) : player.file().filename().string();
-        // A preview that does not fit the box: the file's name alone (the title is the heading below).
-        const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().FramePadding.x * 2;
-        if (ImGui::CalcTextSize(preview.c_str()).x > room) preview = player.file().stem().string();
-        ImGui::SetNextItemWidth(-1.0f);
-        if (ImGui::BeginCombo("##lessons", preview.c_str())) {
-            for (std::size_t i = 0; i < player.catalog().size(); ++i) {
-                const LessonEntry& e = player.catalog()[i];
-                const std::string label = entry_label(e, lang) + "##" + std::to_string(i);
-                if (ImGui::Selectable(label.c_str(), at && *at == i)) {
-                    if (!e.error.empty()) {
-                        player.message = e.error;
-                    } else if (Result<bool> r = player.open(e.file, 0, session, state); !r) {
-                        player.message = r.error().message();
-                    }
-                }
-                if (!e.error.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", e.error.c_str());
+    if (player.catalog().empty()) return;
+    std::string preview = at ? entry_label(player.catalog()[*at], lang) : player.file().filename().string();
+    // A preview that does not fit the box: the file's name alone (the title is the heading below).
+    const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().FramePadding.x * 2;
+    if (ImGui::CalcTextSize(preview.c_str()).x > room) preview = player.file().stem().string();
+    ImGui::SetNextItemWidth(-1.0f);
+    if (!ImGui::BeginCombo("##lessons", preview.c_str())) return;
+    for (std::size_t i = 0; i < player.catalog().size(); ++i) {
+        const LessonEntry& e = player.catalog()[i];
+        const std::string label = entry_label(e, lang) + "##" + std::to_string(i);
+        if (ImGui::Selectable(label.c_str(), at && *at == i)) {
+            if (!e.error.empty()) {
+                player.message = e.error;
+            } else if (Result<bool> r = player.open(e.file, 0, session, state); !r) {
+                player.message = r.error().message();
             }
-            ImGui::EndCombo();
         }
+        if (!e.error.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", e.error.c_str());
     }
-    // The language switch.
-    int l = lang == Language::pt ? 0 : 1;
+    ImGui::EndCombo();
+}
+
+// The language switch (E does the same).
+void language_switch(AppState* state) {
+    int l = state->lang == Language::pt ? 0 : 1;
     ImGui::RadioButton("Português (pt-BR)", &l, 0);
     SameLineIfFits(ImGui::CalcTextSize("English").x + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
     ImGui::RadioButton("English", &l, 1);
     state->lang = l == 0 ? Language::pt : Language::en;
+}
 
-    if (!player.has_lesson()) {
-        PopWidgetScale(controls_scale);
-        WrappedText(tr(lang, Text::lesson_none_open));
-        if (!player.message.empty()) WrappedText(player.message);
-        ImGui::PopID();
-        return;
-    }
-    // Navigation (it may open another lesson: the lesson is read after it).
+// Previous / next lesson and step, on one row when they fit, else wrapping (Portuguese labels at
+// 2x or 3x). They may open another lesson.
+void navigation_buttons(LessonPlayer& player, Session& session, AppState* state, Language lang) {
+    const std::optional<std::size_t> at = player.catalog_index();
     const std::size_t n = player.step_count(), k = player.step();
     const bool has_prev_lesson = at && *at > 0, has_next_lesson = at && *at + 1 < player.catalog().size();
-    // On one row when they fit, else wrapping (Portuguese labels at 2x or 3x).
     const float pad = ImGui::GetStyle().FramePadding.x * 2.0f;
     auto same_line_or_wrap = [&](Text label) {
         ImGui::SameLine();
@@ -391,15 +380,31 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     ImGui::BeginDisabled(!has_next_lesson);
     if (ImGui::Button(tr(lang, Text::lesson_next_lesson))) player.next_lesson(session, state);
     ImGui::EndDisabled();
-    PopWidgetScale(controls_scale);
-    ImGui::Separator();
+}
 
-    if (!player.has_lesson()) {
+// The step's questions, each answer folded (A unfolds / folds them all).
+void step_questions(const StepTexts& t, const AppState& state, Language lang) {
+    if (t.questions.empty()) return;
+    ImGui::Spacing();
+    WrappedText(tr(lang, Text::lesson_questions));
+    for (std::size_t i = 0; i < t.questions.size(); ++i) {
+        ImGui::PushID(int(i));
+        ImGui::Bullet();
+        WrappedText(t.questions[i].prompt);
+        ImGui::Indent();
+        if (state.answers_changed) ImGui::SetNextItemOpen(state.show_answers);
+        if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", tr(lang, Text::lesson_answer))) {
+            WrappedText(t.questions[i].answer);
+            ImGui::TreePop();
+        }
+        ImGui::Unindent();
         ImGui::PopID();
-        return;
     }
-    const Lesson& lesson = *player.lesson();
-    heading(lesson.title.in(lang));
+}
+
+// The lesson's title, the step counter, "you left this step", the step's text, questions and exercise.
+void step_body(LessonPlayer& player, Session& session, AppState* state, Language lang) {
+    heading(player.lesson()->title.in(lang));
     char counter[96];
     std::snprintf(counter, sizeof counter, tr(lang, Text::lesson_step_counter), player.step() + 1, player.step_count());
     DimWrappedText(counter);
@@ -412,41 +417,51 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     const StepTexts& t = player.texts();
     if (!t.ready) {
         WrappedText(tr(lang, Text::lesson_rendering_step));
-    } else {
-        heading(t.title);
-        ImGui::Spacing();
-        WrappedText(t.text);
-        if (!t.questions.empty()) {
-            ImGui::Spacing();
-            WrappedText(tr(lang, Text::lesson_questions));
-            for (std::size_t i = 0; i < t.questions.size(); ++i) {
-                ImGui::PushID(int(i));
-                ImGui::Bullet();
-                WrappedText(t.questions[i].prompt);
-                ImGui::Indent();
-                if (state->answers_changed) ImGui::SetNextItemOpen(state->show_answers);  // A unfolds / folds them all
-                if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", tr(lang, Text::lesson_answer))) {
-                    WrappedText(t.questions[i].answer);
-                    ImGui::TreePop();
-                }
-                ImGui::Unindent();
-                ImGui::PopID();
-            }
-        }
-        LessonExercise(player, session, state);  // issue 15
-        if (!t.error.empty()) {
-            ImGui::Spacing();
-            WrappedTextF("%s %s",
-                               tr(lang, Text::lesson_unfilled),
-                               t.error.c_str());
-        }
+        return;
     }
+    heading(t.title);
+    ImGui::Spacing();
+    WrappedText(t.text);
+    step_questions(t, *state, lang);
+    LessonExercise(player, session, state);  // issue 15
+    if (!t.error.empty()) {
+        ImGui::Spacing();
+        WrappedTextF("%s %s", tr(lang, Text::lesson_unfilled), t.error.c_str());
+    }
+}
+
+}  // namespace
+
+void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
+    const Language lang = state->lang;
+    ImGui::PushID("lesson-panel");
+    // Presentation: the lesson list, the language switch and the buttons are the lecturer's (the
+    // keys do the same: L / K, E, Enter / Backspace), at desk text size like the toolbar, so the
+    // column's height goes to the lesson's text.
+    const float controls_scale = state->presentation ? std::clamp(1.0f / state->scale, 0.3f, 1.0f) : 1.0f;
+    PushWidgetScale(controls_scale);
+    lesson_list(player, session, state);
+    language_switch(state);
+    if (!player.has_lesson()) {
+        PopWidgetScale(controls_scale);
+        WrappedText(tr(lang, Text::lesson_none_open));
+        if (!player.message.empty()) WrappedText(player.message);
+        ImGui::PopID();
+        return;
+    }
+    navigation_buttons(player, session, state, lang);
+    PopWidgetScale(controls_scale);
+    ImGui::Separator();
+    if (!player.has_lesson()) {
+        ImGui::PopID();
+        return;
+    }
+    step_body(player, session, state, lang);
     // The controls were edited: the numbers follow them, not the lesson's settings.
     if (session.controls() != read_controls(session.opened_document())) {
         ImGui::Spacing();
         WrappedText(tr(lang, Text::lesson_controls_differ));
-        if (ImGui::Button(tr(lang, Text::lesson_back_to_step)))
-            session.set_controls(read_controls(session.opened_document()));
+        if (ImGui::Button(tr(lang, Text::lesson_back_to_step))) session.set_controls(read_controls(session.opened_document()));
     }
     if (!player.message.empty()) {
         ImGui::Spacing();

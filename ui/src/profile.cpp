@@ -171,6 +171,41 @@ std::vector<double> bands_steps(int n, int steps, double low, double high) {
     return v;
 }
 
+double shape_at(std::span<const Breakpoint> shape, double x) {
+    if (shape.empty()) return 0.0;
+    if (x < shape.front().x) return shape.front().y;
+    for (std::size_t i = 1; i < shape.size(); ++i) {
+        const Breakpoint& a = shape[i - 1];
+        const Breakpoint& b = shape[i];
+        if (x >= b.x) continue;  // past this piece (or a riser at b.x: its right-hand value comes later)
+        return b.x > a.x ? a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x) : b.y;
+    }
+    return shape.back().y;
+}
+
+SyntheticBands synthetic_bands(bool staircase, int steps, int n) {
+    SyntheticBands out;
+    n = std::max(n, 2);
+    if (staircase) {
+        out.samples = bands_steps(n, steps);
+        // A riser at each cell boundary where the samples change.
+        out.shape.push_back(Breakpoint{0.0, out.samples.front()});
+        for (int i = 1; i < n; ++i) {
+            const double before = out.samples[std::size_t(i - 1)], after = out.samples[std::size_t(i)];
+            if (after == before) continue;
+            out.shape.push_back(Breakpoint{double(i), before});
+            out.shape.push_back(Breakpoint{double(i), after});
+        }
+        out.shape.push_back(Breakpoint{double(n), out.samples.back()});
+        return out;
+    }
+    const double low = 0.2, high = 0.8, a = 0.4 * n, b = 0.6 * n;
+    out.shape = {Breakpoint{0.0, low}, Breakpoint{a, low}, Breakpoint{b, high}, Breakpoint{double(n), high}};
+    out.samples.resize(std::size_t(n));
+    for (int i = 0; i < n; ++i) out.samples[std::size_t(i)] = shape_at(out.shape, i + 0.5);
+    return out;
+}
+
 void simplify_polyline(std::vector<PlotPoint>* points, float tolerance) {
     std::vector<PlotPoint>& p = *points;
     if (p.size() < 3) return;

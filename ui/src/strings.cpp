@@ -232,10 +232,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "segundo a gravação) viram faixas claras ou escuras no olho (inibição lateral). Arraste sobre a imagem para escolher uma linha.",
      "Row y = %d. Slope breaks at polygon edges (grey marks: where the covering polygon changes, from the recording) become bright "
      "or dark bands in the eye (lateral inhibition). Drag on the picture to pick a row."},
-    {T::mach_plot_line, "Intensidade ao longo do segmento a -> b (fina) e brilho percebido (larga, clara)",
-     "Intensity along the line a -> b (thin) and perceived brightness (wide, faint)"},
-    {T::mach_plot_row, "Intensidade ao longo da linha (fina) e brilho percebido (larga, clara)",
-     "Intensity along the row (thin) and perceived brightness (wide, faint)"},
+    {T::mach_plot_line, "Intensidade ao longo do segmento a -> b (contínua) e brilho percebido (tracejado)",
+     "Intensity along the line a -> b (solid) and perceived brightness (dashed)"},
+    {T::mach_plot_row, "Intensidade ao longo da linha (contínua) e brilho percebido (tracejado)",
+     "Intensity along the row (solid) and perceived brightness (dashed)"},
     {T::mach_derivative_line, "Primeira derivada d[i] = I[i+1] - I[i] ao longo do segmento",
      "First derivative d[i] = I[i+1] - I[i] along the line"},
     {T::mach_derivative_row, "Primeira derivada d[x] = I[x+1] - I[x]", "First derivative d[x] = I[x+1] - I[x]"},
@@ -313,10 +313,14 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::lesson_left_step, "Você saiu deste passo da lição (o texto fala do traço no passo %zu; a tela mostra o passo %zu): Enter volta",
      "You left this lesson step (the text is about trace step %zu; the view shows step %zu): Enter returns"},
     {T::mach_perceived_range,
-     "Tracejado: o brilho percebido P = C + k (C - S) do modelo de inibição lateral. Não é uma intensidade de tela: "
-     "acima da curva de intensidade, a faixa parece mais clara que ela é; abaixo, mais escura; seus picos nas quebras de inclinação são as Bandas de Mach.",
-     "Dashed: the perceived brightness P = C + k (C - S) of the lateral-inhibition model. It is not a screen intensity: "
-     "above the intensity curve the band looks brighter than it is, below it darker; its peaks at the slope breaks are the Mach bands."},
+     "Tracejado: o brilho percebido P = C + k (C - S) do modelo de inibição lateral (C e S: a intensidade borrada pelo centro e "
+     "pelo entorno). Não é uma intensidade de tela, e sua faixa de valores não é a da tela: P pode passar de 1 ou ficar abaixo de 0 "
+     "(o eixo se alarga para contê-lo). Só a distância até a curva contínua tem sentido: acima dela, aquele trecho parece mais claro "
+     "do que é; abaixo, mais escuro. Seus picos nas quebras de inclinação são as Bandas de Mach.",
+     "Dashed: the perceived brightness P = C + k (C - S) of the lateral-inhibition model (C and S: the intensity blurred by the "
+     "centre and by the surround). It is not a screen intensity, and its range is not the screen's: P may go above 1 or below 0 "
+     "(the axis widens to hold it). Only its distance from the solid curve means something: above it, that stretch looks brighter "
+     "than it is; below it, darker. Its peaks at the slope breaks are the Mach bands."},
     {T::compare_diff_scale, "Escala do mapa de diferenças: maior diferença por canal, em níveis de 255 (preto = idêntico ao OpenGL)",
      "Difference map scale: largest difference per channel, in levels of 255 (black = identical to OpenGL)"},
     {T::key_answers, "lição: mostrar / ocultar as respostas das perguntas", "lesson: show / hide the questions' answers"},
@@ -324,6 +328,12 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::message_state_not_saved, "estado não salvo: %s", "state not saved: %s"},
     {T::message_screenshot_not_saved, "captura não salva: %s", "screenshot not saved: %s"},
     {T::message_fonts_fallback, "fontes: %s", "fonts: %s"},
+    // Issue 14 item 7 and issue 15 item 3, session 6.
+    {T::mach_perceived_dashed, "percebida", "perceived"},
+    {T::key_answer_field, "exercício: o teclado no campo da resposta (Return confere; Esc ou Tab volta ao passo a passo)",
+     "exercise: the keyboard into the answer field (Return checks; Esc or Tab back to stepping)"},
+    {T::message_no_exercise, "este passo da lição não tem exercício", "this lesson step has no exercise"},
+    {T::ex_keys, "X: digitar a resposta; Return confere; Esc: voltar ao passo a passo", "X: type the answer; Return checks; Esc: back to stepping"},
 }};
 
 constexpr bool in_enum_order() {

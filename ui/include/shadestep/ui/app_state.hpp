@@ -52,10 +52,11 @@ enum class Key {
     screenshot,                        // F12: the window app saves what is on screen as a PNG
     escape,                            // Esc: closes the key table and returns the keyboard to stepping
     answers,                           // A: unfold / fold the lesson's answers
+    answer_field,                      // X: the keyboard into the exercise's answer field (issue 15)
 };
 // "Right", "Left", "Up", "Down", "Space", "PageUp", "PageDown", "Home", "End", "N", "B", "G",
 // "F", "P", "O", "C", "I", "T", "1", "2", "3", "Plus", "Minus", "]", "[", ".", ",", "S", "F11",
-// "J", "U", "Enter", "Backspace", "L", "K", "E", "H", "Tab", "F12", "Esc", "A".
+// "J", "U", "Enter", "Backspace", "L", "K", "E", "H", "Tab", "F12", "Esc", "A", "X".
 std::optional<Key> parse_key_name(std::string_view name);
 // "Right,Right,Space": every name must parse (error names the bad one).
 Result<std::vector<Key>> parse_key_list(std::string_view list);
@@ -86,6 +87,12 @@ struct AppState {
     bool keyboard_controls = false;
     bool show_answers = false;      // A: the lesson's answers unfolded (the panel applies it once: answers_changed)
     bool answers_changed = false;   // set by A, cleared by the workspace after the frame
+    // X (and Return in the field, to keep typing): the exercise's answer field takes the keyboard
+    // when the lesson panel next draws it (LessonExercise clears it; Esc and Tab cancel it). Not saved.
+    bool focus_answer = false;
+    // Esc and Tab: the answer field gives the keyboard back even when a focus request already on
+    // its way (Return's) would make it active this frame (LessonExercise clears it). Not saved.
+    bool release_answer = false;
     std::filesystem::path state_path;  // where S saves ("" = shadestep-state.json in the cwd)
     std::string message;            // one status line (saved to..., errors)
     bool screenshot_requested = false;  // F12: the window app writes the next frame to a PNG and clears this

@@ -39,6 +39,7 @@ struct ExerciseView {
     std::size_t hints_shown = 0;
     std::optional<ExerciseCheck> last;   // the last verdict (cleared when the exercise changes)
     bool focus_input = false;            // put the keyboard in the answer field on the next frame
+    bool release_input = false;          // this frame the field gives the keyboard back (Esc, Tab), whatever asked for it
     // The exercise built for (lesson, step, seed, language, generation).
     std::optional<ExerciseInstance> instance;
     std::string error;

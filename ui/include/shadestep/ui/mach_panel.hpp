@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 
 namespace shadestep::ui {
@@ -43,6 +44,19 @@ struct MachData {
     std::optional<int> current_x;        // the current step's pixel x
     Language lang = Language::pt;        // the UI's language (AppState::lang)
 };
+
+// How the panel draws each curve (issue 14 item 7): a method's curves share its colour (the
+// Okabe-Ito method colours of the figures; the synthetic demo: grey intensity, vermillion
+// perception) and differ by style: intensity and derivative solid, the perceived brightness
+// dashed, at the same width and opacity (not "thin" against "wide, faint").
+enum class MachCurve { intensity, perceived, derivative };
+struct CurveStyle {
+    std::uint32_t color = 0;  // IM_COL32 packing, opaque
+    float thickness = 2.0f;   // screen pixels
+    float dash = 0.0f;        // dash (and gap) length in font sizes; 0: solid
+};
+// `method`: flat, Gouraud or Phong; none: the synthetic demo's curves.
+CurveStyle mach_curve_style(MachCurve curve, std::optional<Method> method);
 
 bool MachPanel(const MachData& data, MachView* view);
 // The synthetic-bands demo alone (strip and curves).

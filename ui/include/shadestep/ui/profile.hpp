@@ -76,4 +76,26 @@ std::vector<double> bands_ramp(int n, double low = 0.2, double high = 0.8);
 // `steps` equal steps from low to high (a staircase, as the deck's Mach-band figure).
 std::vector<double> bands_steps(int n, int steps, double low = 0.15, double high = 0.85);
 
+// A piecewise-linear shape over [0, n] in sample units (sample i is the cell [i, i+1)): x does
+// not decrease, two breakpoints at one x are a step (a riser). The Mach panel draws a synthetic
+// strip and its intensity curve from the same shape, so the strip's steps and knees are where the
+// plot's are.
+struct Breakpoint {
+    double x = 0, y = 0;
+};
+// The shape's value at x (at a riser: the right-hand value; outside [first x, last x]: the end's).
+double shape_at(std::span<const Breakpoint> shape, double x);
+
+// The Mach panel's synthetic bands (issue 14 item 7): kBandsSamples samples whatever the panel's
+// width, so the model's sigmas (in samples, as along a row) are a visible part of the strip; the
+// ramp rises over the middle fifth (0.4 n .. 0.6 n, about 2.4 surround sigmas at the default
+// model), short enough for its knees' bands to stand out of the curve; the staircase has `steps`
+// equal steps, each riser at a cell boundary (the samples are bands_steps).
+constexpr int kBandsSamples = 96;
+struct SyntheticBands {
+    std::vector<Breakpoint> shape;  // what the strip shows and the intensity curve draws
+    std::vector<double> samples;    // its value at the cell centres, the model's input
+};
+SyntheticBands synthetic_bands(bool staircase, int steps, int n = kBandsSamples);
+
 }  // namespace shadestep::ui

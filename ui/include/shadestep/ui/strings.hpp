@@ -85,6 +85,8 @@ enum class Text {
     // Issue 14, session 5: every status line in the UI's language (the error after it is the
     // reader's or writer's own, naming file and place).
     message_state_not_saved, message_screenshot_not_saved, message_fonts_fallback,
+    // Issue 14 item 7 (Mach legend) and issue 15 item 3 (X: the exercise's answer field), session 6.
+    mach_perceived_dashed, key_answer_field, message_no_exercise, ex_keys,
     count
 };
 
