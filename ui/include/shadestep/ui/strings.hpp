@@ -87,6 +87,8 @@ enum class Text {
     message_state_not_saved, message_screenshot_not_saved, message_fonts_fallback,
     // Issue 14 item 10: a large scene's image is shown before its recording is complete.
     recording_pending, recording_pending_stage,
+    // Issue 14 item 7 (Mach legend) and issue 15 item 3 (X: the exercise's answer field), session 6.
+    mach_perceived_dashed, key_answer_field, message_no_exercise, ex_keys,
     count
 };
 
