@@ -87,12 +87,16 @@ TEST(Cli, TracePixelUsesTheDecksNames) {
     EXPECT_EQ(j["pixels"][0]["x"], 8);
     EXPECT_TRUE(j["pixels"][0].contains("Ip"));
     ASSERT_EQ(j["scanlines"].size(), 1u);
-    for (const char* k : {"x4", "x5", "I4", "I5", "edge4", "edge5"}) EXPECT_TRUE(j["scanlines"][0].contains(k)) << k;
-    EXPECT_EQ(j["scanlines"][0]["edge4"]["top"], 1);
+    for (const char* k : {"row", "x4", "x5", "I4", "I5", "top4", "bottom4", "w4_top", "w5_bottom"}) EXPECT_TRUE(j["scanlines"][0].contains(k)) << k;
+    EXPECT_EQ(j["scanlines"][0]["top4"], 1);
+    EXPECT_EQ(j["scanlines"][0]["bottom4"], 2);
+    EXPECT_EQ(j["scanlines"][0]["row"], 4);
+    EXPECT_EQ(j["pixels"][0]["depth24"], 8388608);  // 0.5 * (2^24 - 1), rounded to even
     const CliRun phong = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --pixel 8,4 --method phong");
     const auto jp = nlohmann::json::parse(phong.out);
     for (const char* k : {"N4", "N5"}) EXPECT_TRUE(jp["scanlines"][0].contains(k)) << k;
-    for (const char* k : {"Np", "Np_raw", "lighting"}) EXPECT_TRUE(jp["pixels"][0].contains(k)) << k;
+    for (const char* k : {"Np", "Np_raw", "Pp", "lighting"}) EXPECT_TRUE(jp["pixels"][0].contains(k)) << k;
+    EXPECT_FALSE(jp["pixels"][0].contains("P")) << "the pixel's eye point is Pp, as Ip and Np";
 }
 
 TEST(Cli, TraceCsvHasOneRowPerPixel) {

@@ -419,7 +419,7 @@ TEST(LessonPlaceholders, EveryQuantityIsDocumented) {
     const std::vector<std::string> names = placeholder_names();
     EXPECT_GT(names.size(), 50u);
     for (const std::string& n : names) {
-        const bool vertex = n.size() == 2 && std::string("xyzINP").find(n[0]) != std::string::npos && (n[1] == '2' || n[1] == '3');
+        const bool vertex = n.size() == 2 && std::string("xyzqINP").find(n[0]) != std::string::npos && (n[1] == '2' || n[1] == '3');
         if (vertex) continue;  // documented as "likewise for 2 and 3"
         EXPECT_NE(doc.find("`" + n + "`"), std::string::npos) << n << " is not in lessons/README.md";
     }

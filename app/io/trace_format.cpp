@@ -1,6 +1,7 @@
 #include "trace_format.hpp"
 
 #include "shadestep/float_chars.hpp"
+#include "shadestep/vocabulary.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <vector>
 
 namespace shadestep::io {
 
@@ -28,44 +30,54 @@ json num(double d) {
     if (!std::isfinite(d)) return nullptr;
     return d;
 }
-json vec(const glm::vec3& v) { return json::array({num(v.x), num(v.y), num(v.z)}); }
-json vec(const glm::vec4& v) { return json::array({num(v.x), num(v.y), num(v.z), num(v.w)}); }
-json rgb(const glm::vec4& v) { return json::array({num(v.x), num(v.y), num(v.z)}); }  // a term's colour (no alpha)
-json rgba(const Rgba8& c) { return json::array({c.r, c.g, c.b, c.a}); }
+using vocabulary::Level;
+using vocabulary::Name;
+using vocabulary::Type;
 
-json illumination(const Illumination& il) {
-    json lights = json::array();
-    for (const LightTerms& t : il.lights) {
-        lights.push_back({{"L", vec(t.L)},
-                          {"H", vec(t.H)},
-                          {"distance", num(t.distance)},
-                          {"N.L", num(t.N_dot_L)},
-                          {"N.H", num(t.N_dot_H)},
-                          {"f", num(t.f)},
-                          {"attenuation", num(t.attenuation)},
-                          {"spot", num(t.spot)},
-                          {"(N.H)^ns", num(t.specular_power)},
-                          {"ambient", rgb(t.ambient)},
-                          {"diffuse", rgb(t.diffuse)},
-                          {"specular", rgb(t.specular)}});
+// A value of the deck's vocabulary as JSON: reals as doubles (`single`: held as floats: window
+// coordinates, lighting terms), vectors and colours (floats in the recording) with float digits,
+// a colour term without its alpha.
+json value(const vocabulary::Value& v, bool single = false) {
+    const auto f = [](double d) { return num(float(d)); };
+    switch (v.type) {
+        case Type::scalar: return single ? f(v.v[0]) : num(v.v[0]);
+        case Type::integer: return (long long)v.v[0];
+        case Type::vec3:
+        case Type::rgb: return json::array({f(v.v[0]), f(v.v[1]), f(v.v[2])});
+        case Type::rgba: return json::array({f(v.v[0]), f(v.v[1]), f(v.v[2]), f(v.v[3])});
+        case Type::rgba8: return json::array({int(v.v[0]), int(v.v[1]), int(v.v[2]), int(v.v[3])});
+        case Type::flag: return v.v[0] != 0;
     }
-    return {{"P", vec(il.P)},
-            {"N", vec(il.N)},
-            {"V", vec(il.V)},
-            {"emission", rgb(il.emission)},
-            {"global_ambient", rgb(il.global_ambient)},
-            {"lights", lights},
-            {"unclamped", vec(il.unclamped)},
-            {"color", vec(il.color)}};
+    return nullptr;
 }
 
-json edge(const EdgePoint& e, std::span<const WindowVertex> v) {
-    return {{"top", v[e.top].label},
-            {"bottom", v[e.bottom].label},
-            {"s_top", num(e.s_top)},
-            {"s_bottom", num(e.s_bottom)},
-            {"w_top", num(e.w_top)},
-            {"w_bottom", num(e.w_bottom)}};
+json vec3(const glm::vec3& v) { return json::array({num(v.x), num(v.y), num(v.z)}); }
+
+// Every name of one level that exists for the method (and, for lighting, the form and whether it
+// is a light's term), under its name, in the table's order.
+void put_level(json& out, Level level, Method method, const vocabulary::Site& site, LightingForm form = LightingForm::fixed_function,
+               bool per_light = false) {
+    for (const vocabulary::Entry& e : vocabulary::entries()) {
+        if (e.level != level || e.read == nullptr || !vocabulary::exists_for(e.methods, method)) continue;
+        if (level == Level::lighting && (e.per_light != per_light || !vocabulary::exists_for_form(e.id, form))) continue;
+        out[e.name] = value(e.read(site), level == Level::vertex || level == Level::lighting);  // floats in OpenGL
+    }
+}
+
+json illumination(const Illumination& il, Method method, LightingForm form) {
+    vocabulary::Site site;
+    site.lighting = &il;
+    json out;
+    put_level(out, Level::lighting, method, site, form);
+    json lights = json::array();
+    for (const LightTerms& t : il.lights) {
+        site.light = &t;
+        json light;
+        put_level(light, Level::lighting, method, site, form, true);
+        lights.push_back(light);
+    }
+    out["lights"] = lights;
+    return out;
 }
 
 // Pretty-print with arrays of scalars on one line ([0.5, 0.5, 0.8, 1]): a trace is read by people.
@@ -118,42 +130,38 @@ std::string trace_to_json(const Recording& rec, const std::string& scene_name) {
     out["lighting_form"] = to_string(rec.shading.lighting);
     out["coordinates"] = "OpenGL window coordinates: origin bottom-left, pixel (x, y) centred at (x+0.5, y+0.5)";
     out["viewport"] = {{"x", rec.viewport.x}, {"y", rec.viewport.y}, {"width", rec.viewport.width}, {"height", rec.viewport.height}};
+    const Method m = rec.method;
+    const LightingForm form = rec.shading.lighting;
 
     json polygons = json::array();
     for (std::uint32_t k = 0; k < rec.polygon_count(); ++k) {
         const PolygonTrace p = rec.polygon(k);
-        json vertices = json::array();
         const auto vs = rec.polygon_vertices(k);
+        vocabulary::Site site;
+        site.polygon = &p;
+        site.polygon_index = k;
+        site.vertices = vs;
+        json vertices = json::array();
         for (std::uint32_t i = 0; i < vs.size(); ++i) {
-            const WindowVertex& v = vs[i];
-            json jv = {{"label", v.label},
-                       {"x", num(float(v.x))},  // window coordinates are float in OpenGL
-                       {"y", num(float(v.y))},
-                       {"z", num(float(v.z))},
-                       {"1/w", num(float(v.q))},
-                       {"I", vec(v.I)},
-                       {"N", vec(v.N)},
-                       {"P", vec(v.P)}};
-            if (rec.method == Method::gouraud) {
+            site.vertex = &vs[i];
+            json jv = {{"label", vs[i].label}};
+            put_level(jv, Level::vertex, m, site);
+            if (m == Method::gouraud) {
                 Illumination il;
-                if (explain_vertex(rec, k, i, &il)) jv["lighting"] = illumination(il);
+                if (explain_vertex(rec, k, i, &il)) jv["lighting"] = illumination(il, m, form);
             }
             vertices.push_back(jv);
         }
-        json jp = {{"polygon", p.polygon},
-                   {"source_polygon", p.source_polygon},
-                   {"vertices", vertices},
-                   {"zero_area", p.zero_area},
-                   {"clipped", p.clipped},
-                   {"culled", p.culled},
-                   {"nonconvex", p.nonconvex},
-                   {"scanlines", p.scanline_count}};
-        if (rec.method == Method::flat) {
+        json jp;
+        put_level(jp, Level::polygon, m, site);
+        jp.erase(vocabulary::name(Name::If));  // the flat colour is the flat object's I
+        jp["vertices"] = vertices;
+        if (m == Method::flat) {
             json flat = {{"at", p.flat_source == FlatSource::centroid ? "centroid" : "vertex"},
-                         {"P", vec(p.flat_P)},
-                         {"N", vec(p.flat_N)},
-                         {"I", vec(p.flat_I)},
-                         {"lighting", illumination(explain_flat(rec, k))}};
+                         {vocabulary::name(Name::P), vec3(p.flat_P)},
+                         {vocabulary::name(Name::N), vec3(p.flat_N)},
+                         {vocabulary::name(Name::I), value(vocabulary::entry(Name::If).read(site))},
+                         {"lighting", illumination(explain_flat(rec, k), m, form)}};
             if (p.flat_source == FlatSource::vertex) flat["vertex"] = p.flat_corner + 1;
             jp["flat"] = flat;
         }
@@ -163,28 +171,15 @@ std::string trace_to_json(const Recording& rec, const std::string& scene_name) {
 
     json scanlines = json::array();
     for (std::uint32_t k = 0; k < rec.scanline_count(); ++k) {
-        const auto vs = rec.polygon_vertices(rec.scanline_polygon(k));
+        vocabulary::Site site;
+        site.polygon_index = rec.scanline_polygon(k);
+        const auto vs = rec.polygon_vertices(site.polygon_index);
         const ScanlineTrace s = rec.scanline(k, vs);
-        json js = {{"polygon", s.polygon},
-                   {"y", s.y},
-                   {"y_centre", s.y + 0.5},
-                   {"x4", num(s.p4.x)},
-                   {"x5", num(s.p5.x)},
-                   {"edge4", edge(s.p4, vs)},
-                   {"edge5", edge(s.p5, vs)},
-                   {"x_begin", s.x_begin},
-                   {"x_end", s.x_end},
-                   {"z4", num(s.p4.z)},
-                   {"z5", num(s.p5.z)}};
-        if (rec.method == Method::phong) {
-            js["N4"] = vec(s.p4.N);
-            js["N5"] = vec(s.p5.N);
-            js["P4"] = vec(s.p4.P);
-            js["P5"] = vec(s.p5.P);
-        } else {
-            js["I4"] = vec(s.p4.I);
-            js["I5"] = vec(s.p5.I);
-        }
+        site.vertices = vs;
+        site.scanline = &s;
+        site.scanline_index = k;
+        json js = {{vocabulary::name(Name::polygon), site.polygon_index}};
+        put_level(js, Level::scanline, m, site);
         scanlines.push_back(js);
     }
     out["scanlines"] = scanlines;
@@ -192,29 +187,11 @@ std::string trace_to_json(const Recording& rec, const std::string& scene_name) {
     json pixels = json::array();
     for (std::uint32_t i = 0; i < rec.pixels.size(); ++i) {
         const PixelTrace t = explain_pixel(rec, i);
-        const PixelSample& s = t.sample;
-        json jp = {{"x", s.x},
-                   {"y", s.y},
-                   {"xp", t.xp},
-                   {"yp", t.yp},
-                   {"polygon", t.polygon},
-                   {"scanline", t.scanline},
-                   {"t", num(s.t)},
-                   {"w4", num(s.w4)},
-                   {"w5", num(s.w5)}};
-        if (rec.method == Method::phong) {
-            jp["Np_raw"] = vec(s.N);
-            jp["Np"] = vec(t.Np);
-            jp["P"] = vec(s.P);
-            jp["lighting"] = illumination(t.lighting);
-        } else {
-            jp["Ip"] = vec(s.I);
-        }
-        jp["color"] = vec(s.color);
-        jp["rgba8"] = rgba(s.rgba);
-        jp["z"] = num(s.z);
-        jp["depth24"] = s.depth;
-        jp["depth_passed"] = s.depth_passed;
+        vocabulary::Site site;
+        site.pixel = &t;
+        json jp = {{vocabulary::name(Name::polygon), t.polygon}, {vocabulary::name(Name::scanline), t.scanline}};
+        put_level(jp, Level::pixel, m, site);
+        if (m == Method::phong) jp["lighting"] = illumination(t.lighting, m, form);
         pixels.push_back(jp);
     }
     out["pixels"] = pixels;
@@ -223,48 +200,69 @@ std::string trace_to_json(const Recording& rec, const std::string& scene_name) {
     return text + "\n";
 }
 
+namespace {
+
+// The CSV's columns: one per number, named NAME or NAME_COMPONENT (I4_r, Np_x, rgba8_a).
+std::vector<Name> csv_columns(Method m) {
+    const bool phong = m == Method::phong;
+    std::vector<Name> out = {Name::polygon, Name::x,      Name::y,       Name::xp,     Name::yp,        Name::x4,     Name::x5,
+                             Name::top4,    Name::bottom4, Name::top5,   Name::bottom5, Name::w4_top,   Name::w4_bottom,
+                             Name::w5_top,  Name::w5_bottom};
+    for (const Name n : phong ? std::vector<Name>{Name::N4, Name::N5} : std::vector<Name>{Name::I4, Name::I5}) out.push_back(n);
+    for (const Name n : {Name::t, Name::w4, Name::w5}) out.push_back(n);
+    for (const Name n : phong ? std::vector<Name>{Name::Np_raw, Name::Np} : std::vector<Name>{Name::Ip}) out.push_back(n);
+    for (const Name n : {Name::color, Name::rgba8, Name::z, Name::depth24, Name::depth_passed}) out.push_back(n);
+    return out;
+}
+
+std::size_t numbers(Type t) {
+    switch (t) {
+        case Type::vec3:
+        case Type::rgb:
+        case Type::rgba: return 3;  // a colour's r, g, b
+        case Type::rgba8: return 4;
+        default: return 1;
+    }
+}
+
+}  // namespace
+
 std::string trace_to_csv(const Recording& rec) {
     std::ostringstream os;
     os.precision(9);
-    const bool phong = rec.method == Method::phong;
-    os << "polygon,x,y,xp,yp,x4,x5,edge4,edge5,w_top4,w_bottom4,w_top5,w_bottom5";
-    if (phong)
-        os << ",N4_x,N4_y,N4_z,N5_x,N5_y,N5_z";
-    else
-        os << ",I4_r,I4_g,I4_b,I5_r,I5_g,I5_b";
-    os << ",t,w4,w5";
-    if (phong)
-        os << ",Np_raw_x,Np_raw_y,Np_raw_z,Np_x,Np_y,Np_z";
-    else
-        os << ",Ip_r,Ip_g,Ip_b";
-    os << ",color_r,color_g,color_b,r8,g8,b8,a8,z,depth24,depth_passed\n";
-    auto v3 = [&](const glm::vec3& v) { os << ',' << v.x << ',' << v.y << ',' << v.z; };
-    auto v3c = [&](const glm::vec4& v) { os << ',' << v.r << ',' << v.g << ',' << v.b; };
+    const std::vector<Name> columns = csv_columns(rec.method);
+    static constexpr const char* kVec[] = {"x", "y", "z"};
+    static constexpr const char* kColour[] = {"r", "g", "b", "a"};
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+        const vocabulary::Entry& e = vocabulary::entry(columns[c]);
+        const std::size_t n = numbers(e.type);
+        for (std::size_t k = 0; k < n; ++k) {
+            os << (c + k ? "," : "") << e.name;
+            if (n > 1) os << '_' << (e.type == Type::vec3 ? kVec[k] : kColour[k]);
+        }
+    }
+    os << '\n';
     for (std::uint32_t i = 0; i < rec.pixels.size(); ++i) {
         const PixelTrace t = explain_pixel(rec, i);
         const auto vs = rec.polygon_vertices(t.polygon);
         const ScanlineTrace s = rec.scanline(t.scanline, vs);
-        const PixelSample& p = t.sample;
-        os << t.polygon << ',' << p.x << ',' << p.y << ',' << t.xp << ',' << t.yp << ',' << s.p4.x << ',' << s.p5.x << ','
-           << vs[s.p4.top].label << '-' << vs[s.p4.bottom].label << ',' << vs[s.p5.top].label << '-' << vs[s.p5.bottom].label
-           << ',' << s.p4.w_top << ',' << s.p4.w_bottom << ',' << s.p5.w_top << ',' << s.p5.w_bottom;
-        if (phong) {
-            v3(s.p4.N);
-            v3(s.p5.N);
-        } else {
-            v3c(s.p4.I);
-            v3c(s.p5.I);
+        vocabulary::Site site;
+        site.polygon_index = t.polygon;
+        site.vertices = vs;
+        site.scanline = &s;
+        site.scanline_index = t.scanline;
+        site.pixel = &t;
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            const vocabulary::Entry& e = vocabulary::entry(columns[c]);
+            const vocabulary::Value v = e.read(site);
+            const std::size_t n = numbers(e.type);
+            for (std::size_t k = 0; k < n; ++k) {
+                if (c + k) os << ',';
+                if (e.type == Type::vec3 || e.type == Type::rgb || e.type == Type::rgba) os << float(v.v[k]);
+                else os << v.v[k];
+            }
         }
-        os << ',' << p.t << ',' << p.w4 << ',' << p.w5;
-        if (phong) {
-            v3(p.N);
-            v3(t.Np);
-        } else {
-            v3c(p.I);
-        }
-        v3c(p.color);
-        os << ',' << int(p.rgba.r) << ',' << int(p.rgba.g) << ',' << int(p.rgba.b) << ',' << int(p.rgba.a) << ',' << p.z << ','
-           << p.depth << ',' << (p.depth_passed ? 1 : 0) << '\n';
+        os << '\n';
     }
     return os.str();
 }

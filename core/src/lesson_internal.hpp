@@ -5,10 +5,10 @@
 #pragma once
 
 #include "shadestep/lesson.hpp"
+#include "shadestep/vocabulary.hpp"
 
 #include "strict_json.hpp"
 
-#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,23 +20,19 @@ namespace shadestep::lesson_detail {
 //   {NAME}  {NAME.COMPONENT}  {NAME@SITE}  {NAME:.Nf}  (and combinations, in that order)
 //   "{{" and "}}" are literal braces.
 
-enum class Level { scene, polygon, scanline, pixel, lighting };
-enum class Type { real, integer, vec3, color, rgba8 };
-enum class Only { any, not_phong, phong };
+// The quantities are the deck's vocabulary (shadestep/vocabulary.hpp): one table for the
+// placeholders, the trace and the formulas.
+using Level = vocabulary::Level;
+using Type = vocabulary::Type;
+using QuantityInfo = vocabulary::Entry;
 
-struct QuantityInfo {
-    const char* name;
-    Level level;
-    Type type;
-    Only only;
-};
-
-
-// The quantity a placeholder names (lesson_placeholders.cpp: the table), or nullptr.
-const QuantityInfo* find_quantity(std::string_view name);
+// The quantity a placeholder names (the vocabulary's, or a former placeholder spelling such as
+// "depth"), or nullptr. A vertex name ("x1") sets *vertex_label.
+const QuantityInfo* find_quantity(std::string_view name, int* vertex_label = nullptr);
 
 struct Placeholder {
     const QuantityInfo* quantity = nullptr;
+    int vertex = 0;       // a vertex quantity's label 1..3 ("x2": 2)
     int component = -1;   // 0..3, -1: the whole value
     std::string site;     // "", "p", "flat", "1", "2", "3"
     int decimals = -1;    // -1: default
@@ -60,10 +56,7 @@ std::string effective_site(const Placeholder& p, const LessonStep& step);
 std::string check_available(const Placeholder& p, const LessonStep& step);
 
 // A placeholder's value.
-struct Value {
-    Type type = Type::real;
-    std::array<double, 4> v{};
-};
+using Value = vocabulary::Value;
 // The number as the lesson texts print it (format_number).
 std::string number(double d, int decimals, Language lang);
 // The value, or one of its components, as the text prints it.

@@ -87,7 +87,7 @@ Result<double> placeholder_value(const Lesson& lesson, std::size_t step_index, c
     if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
         return InputError{lesson.file, step.place, reason};
     }
-    const bool whole_vector = p.component < 0 && v.type != Type::real && v.type != Type::integer;
+    const bool whole_vector = p.component < 0 && v.type != Type::scalar && v.type != Type::integer;
     if (whole_vector) return InputError{lesson.file, step.place, "\"" + expr + "\" is not one number (name a component)"};
     return v.v[std::size_t(std::max(p.component, 0))];
 }

@@ -1,6 +1,7 @@
 #include "shadestep/ui/formulas.hpp"
 
 #include "shadestep/ui/strings.hpp"
+#include "shadestep/vocabulary.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -38,9 +39,15 @@ std::string localized(std::string_view text, Language lang) {
 
 std::string vec(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
 
-std::string vertex_name(const WindowVertex& v) { return v.label == 0 ? std::string("c") : std::to_string(v.label); }
+std::string vertex_name(const WindowVertex& v) { return vocabulary::vertex_label(v.label); }
 
 namespace {
+
+using vocabulary::Name;
+// A name of the deck's vocabulary as the formulas show it (N.H^ns typeset "(N.H)^ns").
+std::string n(Name id) { return vocabulary::typeset(id); }
+// A vertex's name: the stem and the vertex's label ("y1", "Ic").
+std::string n(Name stem, const WindowVertex& v) { return vocabulary::vertex_name(stem, v.label); }
 
 constexpr const char* kChannel[3] = {"R", "G", "B"};
 constexpr const char* kAxis[3] = {"x", "y", "z"};
@@ -63,20 +70,21 @@ Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int whi
     const EdgePoint& e = which == 4 ? sl.p4 : sl.p5;
     const WindowVertex& top = verts[e.top];
     const WindowVertex& bot = verts[e.bottom];
-    const std::string P = std::to_string(which);
-    const std::string t = vertex_name(top), b = vertex_name(bot);
+    const bool four = which == 4;
     const double y = sl.y + 0.5;
     const bool normals = uses_normals(rec.method);
-    const std::string Q = normals ? "N" : "I";
+    const Name Q = normals ? Name::vertex_N : Name::vertex_I;
+    const std::string QP = n(normals ? (four ? Name::N4 : Name::N5) : (four ? Name::I4 : Name::I5));
+    const std::string yP = n(four ? Name::y4 : Name::y5), yt = n(Name::vertex_y, top), yb = n(Name::vertex_y, bot);
 
-    f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_point_on_edge), {P, t, b})));
-    f.push_back(line(LineKind::substitution, "x" + P + " = " + num(e.x) + "   y" + P + " = " + num(y)));
-    f.push_back(line(LineKind::formula, Q + P + " = (y" + P + " - y" + b + ")/(y" + t + " - y" + b + ") " + Q + t +
-                                            " + (y" + t + " - y" + P + ")/(y" + t + " - y" + b + ") " + Q + b));
-    f.push_back(line(LineKind::substitution, "(y" + P + " - y" + b + ")/(y" + t + " - y" + b + ")"));
+    f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_point_on_edge), {std::to_string(which), vertex_name(top), vertex_name(bot)})));
+    f.push_back(line(LineKind::substitution, n(four ? Name::x4 : Name::x5) + " = " + num(e.x) + "   " + yP + " = " + num(y)));
+    f.push_back(line(LineKind::formula, QP + " = (" + yP + " - " + yb + ")/(" + yt + " - " + yb + ") " + n(Q, top) + " + (" + yt +
+                                            " - " + yP + ")/(" + yt + " - " + yb + ") " + n(Q, bot)));
+    f.push_back(line(LineKind::substitution, "(" + yP + " - " + yb + ")/(" + yt + " - " + yb + ")"));
     f.push_back(line(LineKind::substitution, "   = (" + num(y) + " - " + num(bot.y) + ")/(" + num(top.y) + " - " + num(bot.y) +
                                                  ") = " + num(e.s_top)));
-    f.push_back(line(LineKind::substitution, "(y" + t + " - y" + P + ")/(y" + t + " - y" + b + ")"));
+    f.push_back(line(LineKind::substitution, "(" + yt + " - " + yP + ")/(" + yt + " - " + yb + ")"));
     f.push_back(line(LineKind::substitution, "   = (" + num(top.y) + " - " + num(y) + ")/(" + num(top.y) + " - " + num(bot.y) +
                                                  ") = " + num(e.s_bottom)));
     if (std::abs(e.w_top - e.s_top) > 1e-12 || std::abs(e.w_bottom - e.s_bottom) > 1e-12) {
@@ -101,7 +109,8 @@ Formula pixel_formula(const Recording& rec, const PixelTrace& px, Language lang)
     const ScanlineTrace sl = rec.scanline(px.scanline);
     const PixelSample& s = px.sample;
     f.push_back(line(LineKind::heading, "Pixel p = (" + std::to_string(s.x) + ", " + std::to_string(s.y) + ")"));
-    f.push_back(line(LineKind::substitution, "xp = " + num(px.xp) + "   x4 = " + num(sl.p4.x) + "   x5 = " + num(sl.p5.x)));
+    const std::string xp = n(Name::xp), x4 = n(Name::x4), x5 = n(Name::x5);
+    f.push_back(line(LineKind::substitution, xp + " = " + num(px.xp) + "   " + x4 + " = " + num(sl.p4.x) + "   " + x5 + " = " + num(sl.p5.x)));
     if (rec.method == Method::flat) {
         const PolygonTrace poly = rec.polygon(px.polygon);
         const std::string where = poly.flat_source == FlatSource::centroid
@@ -114,12 +123,13 @@ Formula pixel_formula(const Recording& rec, const PixelTrace& px, Language lang)
         return f;
     }
     const bool normals = uses_normals(rec.method);
-    const std::string Q = normals ? "N" : "I";
-    f.push_back(line(LineKind::formula, Q + "p = (x5 - xp)/(x5 - x4) " + Q + "4 + (xp - x4)/(x5 - x4) " + Q + "5"));
-    f.push_back(line(LineKind::substitution, "(x5 - xp)/(x5 - x4)"));
+    const std::string w4 = "(" + x5 + " - " + xp + ")/(" + x5 + " - " + x4 + ")", w5 = "(" + xp + " - " + x4 + ")/(" + x5 + " - " + x4 + ")";
+    f.push_back(line(LineKind::formula, n(normals ? Name::Np : Name::Ip) + " = " + w4 + " " + n(normals ? Name::N4 : Name::I4) + " + " + w5 +
+                                            " " + n(normals ? Name::N5 : Name::I5)));
+    f.push_back(line(LineKind::substitution, w4));
     f.push_back(line(LineKind::substitution, "   = (" + num(sl.p5.x) + " - " + num(px.xp) + ")/(" + num(sl.p5.x) + " - " +
                                                  num(sl.p4.x) + ") = " + num(1.0 - s.t)));
-    f.push_back(line(LineKind::substitution, "(xp - x4)/(x5 - x4)"));
+    f.push_back(line(LineKind::substitution, w5));
     f.push_back(line(LineKind::substitution, "   = (" + num(px.xp) + " - " + num(sl.p4.x) + ")/(" + num(sl.p5.x) + " - " +
                                                  num(sl.p4.x) + ") = " + num(s.t)));
     if (std::abs(s.w4 - (1.0 - s.t)) > 1e-9 || std::abs(s.w5 - s.t) > 1e-9) {
@@ -149,15 +159,17 @@ Formula lighting_formula(const Recording& rec, const Illumination& lit, Language
     Formula f;
     const Material& m = rec.material;
     f.push_back(line(LineKind::heading, tr(lang, Text::f_illumination_heading)));
-    f.push_back(line(LineKind::formula, "I = ka Ia + sum_l Il [kd (N.L) + ks (N.H)^ns]"));
+    f.push_back(line(LineKind::formula, n(Name::I) + " = " + n(Name::ka) + " " + n(Name::Ia) + " + sum_l " + n(Name::Il) + " [" +
+                                            n(Name::kd) + " (" + n(Name::N_dot_L) + ") + " + n(Name::ks) + " " + n(Name::N_dot_H_ns) + "]"));
     f.push_back(line(LineKind::note, tr(lang, Text::f_opengl_adds)));
-    f.push_back(line(LineKind::substitution, "N = " + vec(lit.N) + "   V = " + vec(lit.V)));
+    f.push_back(line(LineKind::substitution, n(Name::N) + " = " + vec(lit.N) + "   " + n(Name::V) + " = " + vec(lit.V)));
     for (std::size_t i = 0; i < lit.lights.size(); ++i) {
         const LightTerms& l = lit.lights[i];
         const std::string li = subst(tr(lang, Text::f_light_n), {std::to_string(i)});
-        f.push_back(line(LineKind::substitution, li + "L = " + vec(l.L) + "   H = " + vec(l.H)));
-        f.push_back(line(LineKind::substitution, "   N.L = " + num(l.N_dot_L) + "   N.H = " + num(l.N_dot_H) + "   ns = " +
-                                                     num(m.shininess) + "   (N.H)^ns = " + num(l.specular_power) +
+        f.push_back(line(LineKind::substitution, li + n(Name::L) + " = " + vec(l.L) + "   " + n(Name::H) + " = " + vec(l.H)));
+        f.push_back(line(LineKind::substitution, "   " + n(Name::N_dot_L) + " = " + num(l.N_dot_L) + "   " + n(Name::N_dot_H) + " = " +
+                                                     num(l.N_dot_H) + "   " + n(Name::ns) + " = " + num(m.shininess) + "   " +
+                                                     n(Name::N_dot_H_ns) + " = " + num(l.specular_power) +
                                                      (l.f == 0.0f ? tr(lang, Text::f_no_highlight) : "")));
         if (l.attenuation != 1.0f || l.spot != 1.0f) {
             f.push_back(line(LineKind::substitution, subst(tr(lang, Text::f_attenuation), {num(l.attenuation), num(l.spot)})));
@@ -203,34 +215,36 @@ Formula vertex_normal_formula(const VertexNormalExplain& e, NormalOption option,
     const bool weighted_sum = option == NormalOption::area_weighted || option == NormalOption::angle_weighted;
     f.push_back(line(LineKind::heading,
                      subst(tr(lang, Text::f_vertex_normal_heading), {std::to_string(e.position), std::to_string(e.faces.size())})));
-    f.push_back(line(LineKind::formula, weighted_sum ? "N_V = sum w_k N_k / |sum w_k N_k|" : "N_V = sum N_k / |sum N_k|"));
+    const std::string Nk = weighted_sum ? n(Name::w_k) + " " + n(Name::N_k) : n(Name::N_k);
+    f.push_back(line(LineKind::formula, n(Name::N_V) + " = sum " + Nk + " / |sum " + Nk + "|"));
     for (std::size_t k = 0; k < e.faces.size(); ++k) {
-        std::string t = "   face " + std::to_string(e.faces[k]) + ":  N_k = " + vec(e.face_normals[k]);
-        if (weighted_sum) t += "   w_k = " + num(e.weights[k]);
+        std::string t = "   face " + std::to_string(e.faces[k]) + ":  " + n(Name::N_k) + " = " + vec(e.face_normals[k]);
+        if (weighted_sum) t += "   " + n(Name::w_k) + " = " + num(e.weights[k]);
         f.push_back(line(LineKind::substitution, t));
     }
     const double len = std::sqrt(double(e.sum.x) * e.sum.x + double(e.sum.y) * e.sum.y + double(e.sum.z) * e.sum.z);
     f.push_back(line(LineKind::channel, subst(tr(lang, Text::f_sum_is), {vec(e.sum), num(len)})));
-    f.push_back(line(LineKind::channel, "N_V = " + vec(e.N_V)));
+    f.push_back(line(LineKind::channel, n(Name::N_V) + " = " + vec(e.N_V)));
     return f;
 }
 
 Formula deck_normal_formula(const DeckCalculateNormal& d, NormalOption option, GaussianPoint vertex, const glm::vec3& used,
                             Language lang) {
     Formula f;
-    const auto m = [](GaussianPoint p) { return "m[" + std::to_string(p.i) + "][" + std::to_string(p.j) + "]"; };
-    const auto m2 = [](int i, int j) { return "m[" + std::to_string(i) + "][" + std::to_string(j) + "]"; };
+    const auto m2 = [](int i, int j) { return n(Name::m) + "[" + std::to_string(i) + "][" + std::to_string(j) + "]"; };
+    const auto m = [&](GaussianPoint p) { return m2(p.i, p.j); };
+    const std::string V1 = n(Name::V1), V2 = n(Name::V2), V3 = n(Name::V3), N = n(Name::N);
     if (option == NormalOption::deck_face) {
         f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_deck_face_heading), {m(d.at), m(vertex)})));
     } else {
         f.push_back(line(LineKind::heading, subst(tr(lang, Text::f_deck_vertex_heading), {m(vertex)})));
     }
     if (d.exists) {
-        f.push_back(line(LineKind::formula, "calculateNormal: N = normalize((V2 - V1) x (V1 - V3))"));
-        f.push_back(line(LineKind::substitution, "   V1 = " + m(d.at) + " = " + vec(d.V1)));
-        f.push_back(line(LineKind::substitution, "   V2 = " + m2(d.at.i, d.at.j + 1) + " = " + vec(d.V2)));
-        f.push_back(line(LineKind::substitution, "   V3 = " + m2(d.at.i + 1, d.at.j) + " = " + vec(d.V3)));
-        f.push_back(line(LineKind::channel, "N = " + vec(d.N)));
+        f.push_back(line(LineKind::formula, "calculateNormal: " + N + " = normalize((" + V2 + " - " + V1 + ") x (" + V1 + " - " + V3 + "))"));
+        f.push_back(line(LineKind::substitution, "   " + V1 + " = " + m(d.at) + " = " + vec(d.V1)));
+        f.push_back(line(LineKind::substitution, "   " + V2 + " = " + m2(d.at.i, d.at.j + 1) + " = " + vec(d.V2)));
+        f.push_back(line(LineKind::substitution, "   " + V3 + " = " + m2(d.at.i + 1, d.at.j) + " = " + vec(d.V3)));
+        f.push_back(line(LineKind::channel, N + " = " + vec(d.N)));
     } else {
         f.push_back(line(LineKind::note, subst(tr(lang, Text::f_last_row_or_column), {m(d.at)})));
         f.push_back(line(LineKind::note, tr(lang, Text::f_normal_kept)));
@@ -249,8 +263,8 @@ Formula polygon_formula(const Recording& rec, std::uint32_t polygon, Language la
                                             (p.clipped ? tr(lang, Text::f_clipped) : "")));
     for (const WindowVertex& v : rec.polygon_vertices(polygon)) {
         std::string t = subst(tr(lang, Text::f_vertex_line), {vertex_name(v), num(v.x), num(v.y)});
-        if (normals) t += "   N = " + vec(v.N);
-        else t += "   I = " + vec(glm::vec3(v.I));
+        if (normals) t += "   " + n(Name::vertex_N) + " = " + vec(v.N);
+        else t += "   " + n(Name::vertex_I) + " = " + vec(glm::vec3(v.I));
         f.push_back(line(LineKind::channel, t));
     }
     if (rec.method == Method::flat) {
