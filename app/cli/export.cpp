@@ -21,12 +21,13 @@ namespace fs = std::filesystem;
 
 namespace shadestep::cli {
 
-namespace {
-
 int fail(const std::string& message) {
     std::cerr << "shadestep: " << message << "\n";
-    return 2;
+    return kExitBadInput;
 }
+int fail(const InputError& error) { return fail(error.message()); }
+
+namespace {
 
 std::string html_escape(const std::string& s) {
     std::string out;
@@ -86,20 +87,15 @@ Framebuffer side_by_side(const std::vector<const Framebuffer*>& images, int gap)
     return out;
 }
 
+// Writes files under the output folder (creating subfolders), atomically.
 struct Writer {
     fs::path out;
-    std::string error;  // the first failure
-    bool write(const fs::path& rel, const std::string& bytes) {
-        if (!error.empty()) return false;
+    Result<bool> write(const fs::path& rel, const std::string& bytes) const {
         std::error_code ec;
         fs::create_directories((out / rel).parent_path(), ec);
-        if (Result<bool> w = io::write_file_atomic(out / rel, bytes); !w) {
-            error = w.error().message();
-            return false;
-        }
-        return true;
+        return io::write_file_atomic(out / rel, bytes);
     }
-    bool png(const fs::path& rel, const Framebuffer& image) { return write(rel, io::encode_png(image)); }
+    Result<bool> png(const fs::path& rel, const Framebuffer& image) const { return write(rel, io::encode_png(image)); }
 };
 
 // --- The deck's own figures -----------------------------------------------------------------------
@@ -227,10 +223,10 @@ int run_figure(const FigureOptions& opt) {
     if (!figure::format_from_path(opt.out, &format))
         return fail("figure: -o " + opt.out.string() + ": the extension must be .svg, .pdf or .png");
     const fs::path folder = opt.out.has_parent_path() ? opt.out.parent_path() : fs::path(".");
-    if (Result<bool> w = io::check_writable_dir(folder); !w) return fail(w.error().message());
+    if (Result<bool> w = io::check_writable_dir(folder); !w) return fail(w.error());
     // 2. The scene, the method, the focus.
     Result<Scene> scene = load_scene(opt.scene);
-    if (!scene) return fail(scene.error().message());
+    if (!scene) return fail(scene.error());
     const Method method = opt.method.value_or(scene->shading.method);
     const Viewport& vp = scene->viewport;
     const Focus& f = opt.focus;
@@ -247,7 +243,7 @@ int run_figure(const FigureOptions& opt) {
         return fail("figure: --kind vectors needs --pixel X,Y or --polygon K (the point whose vectors it draws)");
     const Lesson lesson = single_step_lesson_for(*scene, f, method);
     Result<StepRender> r = render_step(lesson, 0);
-    if (!r) return fail(r.error().message());
+    if (!r) return fail(r.error());
     if (f.kind != FocusKind::none && r->traced.recording.empty())
         return fail("figure: no polygon covers the asked " + std::string(f.kind == FocusKind::pixel ? "pixel" : f.kind == FocusKind::scanline ? "scanline" : "polygon") +
                     " (it draws nothing there)");
@@ -260,8 +256,8 @@ int run_figure(const FigureOptions& opt) {
     in.title = opt.title;
     Result<std::string> bytes = figure::render_figure(format, opt.size, opt.title.empty() ? scene->name : opt.title,
                                                       [&](fig::Canvas& c) { return fig::draw_figure(c, opt.kind, in, opt.size); });
-    if (!bytes) return fail(bytes.error().message());
-    if (Result<bool> w = io::write_file_atomic(opt.out, *bytes); !w) return fail(w.error().message());
+    if (!bytes) return fail(bytes.error());
+    if (Result<bool> w = io::write_file_atomic(opt.out, *bytes); !w) return fail(w.error());
     std::cout << "wrote " << opt.out.string() << " (" << to_string(opt.kind) << ", " << to_string(method) << ", "
               << opt.size.width << "x" << opt.size.height << ")\n";
     return 0;
@@ -278,13 +274,11 @@ std::vector<fs::path> default_lessons(const fs::path& lessons_dir) {
 
 namespace {
 
-InputError failure(std::string message) { return InputError{"", "", std::move(message)}; }
-
 // One export: the output folder's writer, the index.html and figures.tex being written, and the
 // steps of the export, each named after what it writes.
 class Export {
 public:
-    explicit Export(const ExportOptions& opt) : opt_(opt), lang_(opt.lang), w_{opt.out, {}}, reference_(gl_reference()) {}
+    explicit Export(const ExportOptions& opt) : opt_(opt), lang_(opt.lang), w_{opt.out}, reference_(gl_reference()) {}
 
     // The head of index.html, and which backend draws the OpenGL reference.
     void begin() {
@@ -340,8 +334,8 @@ public:
             }
             std::vector<const Framebuffer*> parts;
             for (const Framebuffer& f : images) parts.push_back(&f);
-            if (!w_.png(fs::path("deck") / fig.file, parts.size() == 1 ? images[0] : side_by_side(parts, 16)))
-                return failure(w_.error);
+            if (Result<bool> w = w_.png(fs::path("deck") / fig.file, parts.size() == 1 ? images[0] : side_by_side(parts, 16)); !w)
+                return w.error();
             html_ << "<figure><img src=\"deck/" << fig.file << "\" alt=\"" << html_escape(fig.slide) << "\">\n<figcaption><b>"
                   << html_escape(fig.slide) << "</b><br>" << html_escape(pt ? fig.caption_pt : fig.caption_en)
                   << (stats.empty() ? "" : "<br><small>" + html_escape(stats) + "</small>") << "</figcaption></figure>\n";
@@ -377,9 +371,9 @@ public:
         std::cerr << "shadestep: export: " << lessons << " lessons, " << figure_files_ << " figure files in " << std::fixed
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count() << " s (per lesson: "
                   << times.str() << " s)\n";
-        if (!w_.write("figures.tex", tex_.str())) return failure(w_.error);
+        if (Result<bool> w = w_.write("figures.tex", tex_.str()); !w) return w.error();
         html_ << "</body>\n</html>\n";
-        if (!w_.write("index.html", html_.str())) return failure(w_.error);
+        if (Result<bool> w = w_.write("index.html", html_.str()); !w) return w.error();
         return true;
     }
 
@@ -398,10 +392,9 @@ private:
         const fs::path dir = stem;
         const std::string png = std::string(base) + "-render.png", csv = std::string(base) + "-trace.csv",
                           json = std::string(base) + "-trace.json";
-        w_.png(dir / png, enlarge(r->traced.image, int(opt_.size.width), int(opt_.size.height)));
-        w_.write(dir / csv, io::trace_to_csv(r->traced.recording));
-        w_.write(dir / json, io::trace_to_json(r->traced.recording, r->scene.name));
-        if (!w_.error.empty()) return failure(w_.error);
+        if (Result<bool> w = w_.png(dir / png, enlarge(r->traced.image, int(opt_.size.width), int(opt_.size.height))); !w) return w.error();
+        if (Result<bool> w = w_.write(dir / csv, io::trace_to_csv(r->traced.recording)); !w) return w.error();
+        if (Result<bool> w = w_.write(dir / json, io::trace_to_json(r->traced.recording, r->scene.name)); !w) return w.error();
         const std::string step_title = lesson.title.in(lang_) + " — " + std::to_string(si + 1) + ". " + step.title.in(lang_);
         html_ << "<h3>" << (si + 1) << ". " << html_escape(step.title.in(lang_)) << "</h3>\n"
               << "<figure><img src=\"" << html_escape(stem) << "/" << png << "\" alt=\""
@@ -435,7 +428,7 @@ private:
         Result<std::string> bytes =
             figure::render_figure(f, opt_.size, step_title, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt_.size); });
         if (!bytes) return bytes.error();
-        if (!w_.write(dir / (name + "." + figure::to_string(f)), *bytes)) return failure(w_.error);
+        if (Result<bool> w = w_.write(dir / (name + "." + figure::to_string(f)), *bytes); !w) return w.error();
         ++figure_files_;
     }
     const bool has = in_format(figure::Format::svg);
@@ -477,24 +470,24 @@ int run_export(const ExportOptions& opt) {
         std::error_code ec;
         fs::create_directories(opt.out, ec);
         if (ec) return fail(opt.out.string() + ": cannot create the output folder: " + ec.message());
-        if (Result<bool> w = io::check_writable_dir(opt.out); !w) return fail(w.error().message());
+        if (Result<bool> w = io::check_writable_dir(opt.out); !w) return fail(w.error());
     }
     const std::vector<fs::path> files = opt.lessons.empty() ? default_lessons(opt.lessons_dir) : opt.lessons;
     if (files.empty()) return fail(opt.lessons_dir.string() + ": no lesson files (*.json) to export");
     std::vector<Lesson> lessons;
     for (const fs::path& f : files) {
         Result<Lesson> l = load_lesson(f);
-        if (!l) return fail(l.error().message());
+        if (!l) return fail(l.error());
         lessons.push_back(std::move(*l));
     }
     Export exp(opt);
     exp.begin();
     if (opt.deck_figures)
-        if (auto done = exp.deck(); !done) return fail(done.error().message());
+        if (auto done = exp.deck(); !done) return fail(done.error());
     for (std::size_t li = 0; li < lessons.size(); ++li)
         if (auto done = exp.lesson(lessons[li], files[li].stem().string(), li, lessons.size()); !done)
-            return fail(done.error().message());
-    if (auto done = exp.finish(lessons.size()); !done) return fail(done.error().message());
+            return fail(done.error());
+    if (auto done = exp.finish(lessons.size()); !done) return fail(done.error());
     std::cout << "wrote " << (opt.out / "index.html").string() << " and figures.tex (" << lessons.size() << " lessons"
               << (opt.deck_figures ? ", the deck's figures in deck/" : "") << ")\n";
     return 0;

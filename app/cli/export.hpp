@@ -14,6 +14,12 @@
 
 namespace shadestep::cli {
 
+// The CLI's one way to report bad input: one line "shadestep: MESSAGE" on stderr; returns the
+// exit code for bad input (2). Everything below it reports through Result<T> (shadestep/error.hpp).
+inline constexpr int kExitBadInput = 2;
+int fail(const std::string& message);
+int fail(const InputError& error);
+
 struct ExportOptions {
     std::vector<std::filesystem::path> lessons;  // lesson files; empty: every lesson in lessons_dir
     std::filesystem::path lessons_dir;           // the lesson folder (default set, and lessons/scenes for the deck's figures)

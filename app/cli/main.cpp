@@ -33,13 +33,8 @@ using namespace shadestep;
 
 namespace {
 
-constexpr int kExitBadInput = 2;
-
-int fail(const std::string& message) {
-    std::cerr << "shadestep: " << message << "\n";
-    return kExitBadInput;
-}
-int fail(const InputError& e) { return fail(e.message()); }
+using cli::fail;  // the CLI's one way to report bad input (export.hpp)
+using cli::kExitBadInput;
 
 // Options that override the scene file's "shading" and "viewport" sections.
 struct SceneOverrides {
@@ -65,29 +60,30 @@ struct SceneOverrides {
         return std::nullopt;
     }
 
-    // Apply to the scene; an unknown value is bad input.
-    std::optional<std::string> apply(Scene& s, bool allow_gl = false) const {
+    // Apply to the scene; an unknown value is bad input (its reason: no file, no place).
+    Result<bool> apply(Scene& s, bool allow_gl = false) const {
+        const auto bad = [](std::string reason) { return reason_only(std::move(reason)); };
         if (!method.empty() && !(allow_gl && gl_method()) && !parse_method(method, &s.shading.method))
-            return "unknown --method '" + method + "' (expected flat, gouraud, phong, color" +
-                   (allow_gl ? ", gl-flat, gl-smooth, gl-phong, gl-phong-clamped, gl-vertex-color)" : ")");
+            return bad("unknown --method '" + method + "' (expected flat, gouraud, phong, color" +
+                       (allow_gl ? ", gl-flat, gl-smooth, gl-phong, gl-phong-clamped, gl-vertex-color)" : ")"));
         if (!flat_vertex.empty() && !parse_flat_vertex(flat_vertex, &s.shading.flat_vertex))
-            return "unknown --flat-vertex '" + flat_vertex + "' (expected last, first, centroid)";
+            return bad("unknown --flat-vertex '" + flat_vertex + "' (expected last, first, centroid)");
         if (!interpolation.empty() && !parse_interpolation(interpolation, &s.shading.interpolation))
-            return "unknown --interpolation '" + interpolation + "' (expected perspective, screen-linear)";
+            return bad("unknown --interpolation '" + interpolation + "' (expected perspective, screen-linear)");
         if (!lighting.empty() && !parse_lighting_form(lighting, &s.shading.lighting))
-            return "unknown --lighting '" + lighting + "' (expected fixed-function, deck-shader, deck-shader-clamped, phong-reflection)";
+            return bad("unknown --lighting '" + lighting + "' (expected fixed-function, deck-shader, deck-shader-clamped, phong-reflection)");
         if (!polygon_fill.empty() && !parse_polygon_fill(polygon_fill, &s.shading.polygon_fill))
-            return "unknown --polygon-fill '" + polygon_fill + "' (expected fan, scanline)";
+            return bad("unknown --polygon-fill '" + polygon_fill + "' (expected fan, scanline)");
         if (!size.empty()) {
             static const std::regex wxh(R"(^([0-9]{1,5})x([0-9]{1,5})$)");
             std::smatch m;
-            if (!std::regex_match(size, m, wxh)) return "--size '" + size + "': expected WxH, e.g. 800x600";
+            if (!std::regex_match(size, m, wxh)) return bad("--size '" + size + "': expected WxH, e.g. 800x600");
             const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-            if (w < 1 || h < 1 || w > 16384 || h > 16384) return "--size '" + size + "': each side must be 1..16384";
+            if (w < 1 || h < 1 || w > 16384 || h > 16384) return bad("--size '" + size + "': each side must be 1..16384");
             s.viewport.width = w;
             s.viewport.height = h;
         }
-        return std::nullopt;
+        return true;
     }
 };
 
@@ -137,7 +133,7 @@ int run_render(const std::string& scene_path, const SceneOverrides& ov, const Li
     if (Result<bool> w = io::check_writable_dir(parent_or_dot(out)); !w) return fail(w.error());
     Result<Scene> scene = load_scene(scene_path, lim.limits());
     if (!scene) return fail(scene.error());
-    if (auto e = ov.apply(*scene, true)) return fail(*e);
+    if (Result<bool> applied = ov.apply(*scene, true); !applied) return fail(applied.error());
     Framebuffer image;
     std::string what;
     if (const auto glm = ov.gl_method()) {
@@ -161,7 +157,7 @@ int run_compare(const std::string& scene_path, const SceneOverrides& ov, const L
         if (Result<bool> w = io::check_writable_dir(parent_or_dot(diff_out)); !w) return fail(w.error());
     Result<Scene> scene = load_scene(scene_path, lim.limits());
     if (!scene) return fail(scene.error());
-    if (auto e = ov.apply(*scene)) return fail(*e);
+    if (Result<bool> applied = ov.apply(*scene); !applied) return fail(applied.error());
     // The core's Phong is compared with the deck's GLSL shader unless another lighting form is asked for.
     if (scene->shading.method == Method::phong && ov.lighting.empty()) scene->shading.lighting = LightingForm::deck_shader;
     Result<gl::GlMethod> twin = gl::gl_method_for(*scene);
@@ -214,7 +210,7 @@ int run_trace(const std::string& scene_path, const SceneOverrides& ov, const Lim
         if (Result<bool> w = io::check_writable_dir(parent_or_dot(a.out)); !w) return fail(w.error());
     Result<Scene> scene = load_scene(scene_path, lim.limits());
     if (!scene) return fail(scene.error());
-    if (auto e = ov.apply(*scene)) return fail(*e);
+    if (Result<bool> applied = ov.apply(*scene); !applied) return fail(applied.error());
     const Viewport& vp = scene->viewport;
 
     TraceFilter filter;

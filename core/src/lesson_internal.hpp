@@ -61,10 +61,10 @@ using Value = vocabulary::Value;
 std::string number(double d, int decimals, Language lang);
 // The value, or one of its components, as the text prints it.
 std::string format_value(const Value& value, int component, int decimals, Language lang);
-// The placeholder's value at the step's focus `at` (found by locate_focus); returns an error
-// reason or "" and sets *out.
-std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& scene, const Recording& rec,
-                    const FocusTrace& at, Value* out);
+// The placeholder's value at the step's focus `at` (found by locate_focus), or why there is none
+// (an InputError with its reason only: the caller names the file and place).
+Result<Value> resolve(const Placeholder& p, const LessonStep& step, const Scene& scene, const Recording& rec,
+                      const FocusTrace& at);
 
 // lesson_claims.cpp: every number written in `literal_text` (the text without its placeholders)
 // is covered by one of the claims; returns an error reason or "".

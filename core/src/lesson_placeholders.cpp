@@ -243,73 +243,76 @@ const WindowVertex* vertex_labelled(const FocusTrace& at, int label) {
     return v == at.vertices.end() ? nullptr : &*v;
 }
 
+InputError why(std::string reason) { return reason_only(std::move(reason)); }
+
 // The illumination model's evaluation at the placeholder's site: p, the flat evaluation, or a
-// vertex 1, 2, 3; returns an error reason or "".
-std::string lighting_at(const std::string& site, const Recording& rec, const FocusTrace& at, Illumination* ill) {
+// vertex 1, 2, 3.
+Result<Illumination> lighting_at(const std::string& site, const Recording& rec, const FocusTrace& at) {
     if (site == "p") {
-        if (!at.pixel || !at.pixel->lit_here) return "the model is not evaluated at this pixel";
-        *ill = at.pixel->lighting;
-        return "";
+        if (!at.pixel || !at.pixel->lit_here) return why("the model is not evaluated at this pixel");
+        return at.pixel->lighting;
     }
-    if (!at.polygon) return "no polygon in focus";
-    if (site == "flat") {
-        *ill = explain_flat(rec, at.polygon_index);
-        return "";
-    }
+    if (!at.polygon) return why("no polygon in focus");
+    if (site == "flat") return explain_flat(rec, at.polygon_index);
     const int label = site[0] - '0';
     const std::vector<WindowVertex>& vs = at.vertices;
     std::uint32_t k = 0;
     while (k < vs.size() && vs[k].label != label) ++k;
-    if (k == vs.size() || !explain_vertex(rec, at.polygon_index, k, ill)) {
-        return "the polygon has no vertex " + site + " (clipped or culled)";
-    }
-    return "";
+    Illumination ill;
+    if (k == vs.size() || !explain_vertex(rec, at.polygon_index, k, &ill)) return why("the polygon has no vertex " + site + " (clipped or culled)");
+    return ill;
 }
 
-// The site the quantity's level needs, from the focus; returns an error reason or "".
-std::string site_of(const Placeholder& p, const Scene& scene, const FocusTrace& at, vocabulary::Site* site) {
-    site->scene = &scene;
-    site->vertices = at.vertices;
-    site->polygon_index = at.polygon_index;
-    if (at.polygon) site->polygon = &*at.polygon;
-    if (at.scanline) site->scanline = &*at.scanline;
-    if (at.pixel) site->pixel = &*at.pixel;
+// The site the quantity's level needs, from the focus (its lighting not yet filled in).
+Result<vocabulary::Site> site_of(const Placeholder& p, const Scene& scene, const FocusTrace& at) {
+    vocabulary::Site site;
+    site.scene = &scene;
+    site.vertices = at.vertices;
+    site.polygon_index = at.polygon_index;
+    if (at.polygon) site.polygon = &*at.polygon;
+    if (at.scanline) site.scanline = &*at.scanline;
+    if (at.pixel) site.pixel = &*at.pixel;
     const vocabulary::Name id = p.quantity->id;
     switch (p.quantity->level) {
         case Level::scene:
-            if ((id == vocabulary::Name::Il || id == vocabulary::Name::Lpos) && scene.lights.empty()) return "the scene has no light";
-            return "";
-        case Level::mesh: return "not in a recording";
-        case Level::polygon: return at.polygon ? "" : "no polygon in focus";
+            if ((id == vocabulary::Name::Il || id == vocabulary::Name::Lpos) && scene.lights.empty()) return why("the scene has no light");
+            break;
+        case Level::mesh: return why("not in a recording");
+        case Level::polygon:
+            if (!at.polygon) return why("no polygon in focus");
+            break;
         case Level::vertex:
-            if (!at.polygon) return "no polygon in focus";
-            site->vertex = vertex_labelled(at, p.vertex);
-            if (site->vertex == nullptr) return "the polygon has no vertex " + std::to_string(p.vertex) + " (clipped or culled)";
-            return "";
-        case Level::scanline: return at.scanline ? "" : "no scanline in focus";
-        case Level::pixel: return at.pixel ? "" : "no pixel in focus";
-        case Level::lighting: return "";
+            if (!at.polygon) return why("no polygon in focus");
+            site.vertex = vertex_labelled(at, p.vertex);
+            if (site.vertex == nullptr) return why("the polygon has no vertex " + std::to_string(p.vertex) + " (clipped or culled)");
+            break;
+        case Level::scanline:
+            if (!at.scanline) return why("no scanline in focus");
+            break;
+        case Level::pixel:
+            if (!at.pixel) return why("no pixel in focus");
+            break;
+        case Level::lighting: break;
     }
-    return "";
+    return site;
 }
 
 }  // namespace
 
-std::string resolve(const Placeholder& p, const LessonStep& step, const Scene& scene, const Recording& rec,
-                    const FocusTrace& at, Value* out) {
-    vocabulary::Site site;
-    if (std::string reason = site_of(p, scene, at, &site); !reason.empty()) return reason;
-    Illumination ill;
-    if (p.quantity->level == Level::lighting) {
-        if (std::string reason = lighting_at(effective_site(p, step), rec, at, &ill); !reason.empty()) return reason;
-        site.lighting = &ill;
-        if (p.quantity->per_light) {
-            if (ill.lights.empty()) return "the scene has no light";
-            site.light = &ill.lights[0];  // texts name light 0's terms
-        }
+Result<Value> resolve(const Placeholder& p, const LessonStep& step, const Scene& scene, const Recording& rec,
+                      const FocusTrace& at) {
+    const Result<vocabulary::Site> found = site_of(p, scene, at);
+    if (!found) return found.error();
+    vocabulary::Site site = found.value();
+    if (p.quantity->level != Level::lighting) return p.quantity->read(site);
+    const Result<Illumination> ill = lighting_at(effective_site(p, step), rec, at);
+    if (!ill) return ill.error();
+    site.lighting = &ill.value();
+    if (p.quantity->per_light) {
+        if (ill->lights.empty()) return why("the scene has no light");
+        site.light = &ill->lights[0];  // texts name light 0's terms
     }
-    *out = p.quantity->read(site);
-    return "";
+    return p.quantity->read(site);
 }
 
 }  // namespace lesson_detail

@@ -38,11 +38,9 @@ Result<std::string> fill_text(const std::string& file, const LessonStep& step, c
             at = std::move(found).value();
             located = true;
         }
-        Value v;
-        if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
-            return InputError{file, place, "placeholder " + piece.source + ": " + reason};
-        }
-        out += format_value(v, p.component, p.decimals, lang);
+        const Result<Value> v = resolve(p, step, scene, recording, at);
+        if (!v) return InputError{file, place, "placeholder " + piece.source + ": " + v.error().reason};
+        out += format_value(*v, p.component, p.decimals, lang);
     }
     return out;
 }
@@ -83,13 +81,11 @@ Result<double> placeholder_value(const Lesson& lesson, std::size_t step_index, c
         if (!found) return InputError{lesson.file, step.place, found.error().reason};
         at = std::move(found).value();
     }
-    Value v;
-    if (std::string reason = resolve(p, step, scene, recording, at, &v); !reason.empty()) {
-        return InputError{lesson.file, step.place, reason};
-    }
-    const bool whole_vector = p.component < 0 && v.type != Type::scalar && v.type != Type::integer;
+    const Result<Value> v = resolve(p, step, scene, recording, at);
+    if (!v) return InputError{lesson.file, step.place, v.error().reason};
+    const bool whole_vector = p.component < 0 && v->type != Type::scalar && v->type != Type::integer;
     if (whole_vector) return InputError{lesson.file, step.place, "\"" + expr + "\" is not one number (name a component)"};
-    return v.v[std::size_t(std::max(p.component, 0))];
+    return v->v[std::size_t(std::max(p.component, 0))];
 }
 
 Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language lang, const StepRender& render) {

@@ -1,5 +1,10 @@
 // Bad user input comes back as a value: which file, which place in it, and why.
 // Programmer errors (broken invariants) are asserts, never InputError.
+//
+// The one way to report failure: a function that can fail on input returns Result<T>; one with
+// nothing to return (a check, a write) returns Result<bool>, true on success. A reason found deep
+// inside, whose file and place only the caller knows, is reason_only("..."); the caller copies its
+// reason into an InputError that names them.
 #pragma once
 
 #include <string>
@@ -21,6 +26,9 @@ struct InputError {
         return out + reason;
     }
 };
+
+// An InputError with its reason only (the caller names the file and the place).
+inline InputError reason_only(std::string reason) { return InputError{"", "", std::move(reason)}; }
 
 // A value or the InputError that prevented it. Deliberately tiny: no exceptions cross the API.
 template <class T>
