@@ -6,7 +6,9 @@
 //     deck's fixed function with an infinite viewer while its Phong uses the shader's local viewer;
 //   - lesson 04 shows N_V at an interior vertex (six faces) and the border case (three faces) apart,
 //     and the border's gap to the exact normal is the larger;
-//   - lesson 03's positional-light pixel is not saturated, so its N.L variation shows.
+//   - lesson 03's positional-light pixel is not saturated, so its N.L variation shows;
+//   - 08/3: under Gouraud the slope jumps at the edges while the intensity is continuous (numbers);
+//   - lesson 11 shows gl_NormalMatrix on a non-uniformly scaled sphere, both ways.
 #include "shadestep/lesson.hpp"
 #include "shadestep/render.hpp"
 
@@ -14,6 +16,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -285,6 +288,147 @@ TEST(LessonStructure, EveryLessonStatesObjectivesSlidesAndASummary) {
                                             "x.json", kLessons);
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().place, "/slides/0");
+}
+
+// 08/3 in numbers: along the step's scanline, at every edge where one visible triangle hands over
+// to the next, Gouraud's intensity is continuous (both triangles reach the same I at the shared
+// edge point) while its first derivative, the slope per pixel, jumps; inside a triangle the slope
+// is constant (the second derivative is zero there).
+TEST(LessonCorrections, Lesson08GouraudSlopeJumpsAtEdgesWhileIntensityIsContinuous) {
+    const Lesson lesson = lesson_named("08-mach-bands.json");
+    ASSERT_GE(lesson.steps.size(), 3u);
+    const LessonStep& step = lesson.steps[2];
+    ASSERT_EQ(step.method, Method::gouraud);
+    ASSERT_EQ(step.show.kind, FocusKind::pixel);
+    ASSERT_NE(step.text.en.find("first derivative (the slope)"), std::string::npos);
+    const Scene scene = step_scene(lesson, 2);
+    TraceFilter row;
+    row.row = step.show.y;
+    Result<Traced> traced = render_traced(scene, row);
+    ASSERT_TRUE(traced.ok()) << traced.error().message();
+    const Recording& rec = traced->recording;
+
+    // The visible fragment of every column: the last one drawn that passed the depth test.
+    const int width = scene.viewport.width;
+    std::vector<std::int64_t> visible(std::size_t(width), -1);
+    for (std::uint32_t i = 0; i < rec.pixel_count(); ++i)
+        if (rec.pixels[i].depth_passed) visible[rec.pixels[i].x] = i;
+    std::vector<glm::vec4> I(std::size_t(width));
+    std::vector<std::int64_t> scanline(std::size_t(width), -1);
+    for (int x = 0; x < width; ++x) {
+        if (visible[std::size_t(x)] < 0) continue;
+        const PixelTrace t = explain_pixel(rec, std::uint32_t(visible[std::size_t(x)]));
+        I[std::size_t(x)] = t.sample.I;
+        scanline[std::size_t(x)] = t.scanline;
+    }
+    auto slope = [&](const ScanlineTrace& s) { return (s.p5.I - s.p4.I) / float(s.p5.x - s.p4.x); };
+    auto largest = [](const glm::vec4& v) {
+        return std::max({std::fabs(v.r), std::fabs(v.g), std::fabs(v.b)});
+    };
+
+    int crossings = 0, jumps = 0;
+    float largest_jump = 0.0f;
+    for (int x = 2; x + 1 < width; ++x) {
+        const std::int64_t a = scanline[std::size_t(x - 1)], b = scanline[std::size_t(x)];
+        if (a < 0 || b < 0 || a == b) continue;
+        // Two pixels of each triangle on either side of the edge.
+        if (scanline[std::size_t(x - 2)] != a || scanline[std::size_t(x + 1)] != b) continue;
+        const ScanlineTrace left = rec.scanline(std::uint32_t(a)), right = rec.scanline(std::uint32_t(b));
+        if (std::fabs(left.p5.x - right.p4.x) > 1e-4) continue;  // not a shared edge
+        ++crossings;
+        SCOPED_TRACE("edge at x = " + std::to_string(left.p5.x));
+        // The intensity is continuous: both triangles give the same I where they meet.
+        EXPECT_LE(largest(left.p5.I - right.p4.I), 1e-5f);
+        // Inside each triangle the pixel-to-pixel difference is the triangle's constant slope.
+        const glm::vec4 d_left = I[std::size_t(x - 1)] - I[std::size_t(x - 2)];
+        const glm::vec4 d_right = I[std::size_t(x + 1)] - I[std::size_t(x)];
+        EXPECT_LE(largest(d_left - slope(left)), 1e-5f);
+        EXPECT_LE(largest(d_right - slope(right)), 1e-5f);
+        // Across the edge the step is no bigger than one pixel's worth of either slope: no jump in I.
+        const glm::vec4 d_across = I[std::size_t(x)] - I[std::size_t(x - 1)];
+        EXPECT_LE(largest(d_across), std::max(largest(d_left), largest(d_right)) + 1e-5f);
+        // The first derivative jumps.
+        const float jump = largest(d_right - d_left);
+        largest_jump = std::max(largest_jump, jump);
+        if (jump > 1e-3f && jump > 0.2f * std::max(largest(d_left), largest(d_right))) ++jumps;
+    }
+    EXPECT_GE(crossings, 4) << "visible edges crossed by row " << step.show.y;
+    EXPECT_EQ(jumps, crossings) << "the slope jumps at every edge crossed (largest jump " << largest_jump << " per pixel)";
+}
+
+// Lesson 11's gl_NormalMatrix steps: one vertex of one sphere before glScalef(2, 1, 1), after it
+// with the normal matrix, and with the modelview. Before: N1 is glNormal itself. With the normal
+// matrix N1 stays perpendicular to the scaled surface; with the modelview it does not, and N.L
+// drops, as the text says ("bem menor" / "much less", "mais escura" / "darker").
+TEST(LessonCorrections, Lesson11ShowsTheNormalMatrixOnAScaledSphereBothWays) {
+    const Lesson lesson = lesson_named("11-opengl-shading.json");
+    ASSERT_GE(lesson.steps.size(), 11u);
+    const std::size_t before = 8, right = 9, wrong = 10;
+    struct AtVertex1 {
+        Scene scene;
+        glm::vec3 glnormal{0}, N1{0};
+        float n_dot_l = 0;
+        Rgba8 pixel;
+    };
+    auto at_vertex1 = [&](std::size_t k) {
+        AtVertex1 out;
+        Result<StepRender> r = render_step(lesson, k);
+        EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
+        if (!r.ok()) return out;
+        out.scene = r->scene;
+        const Recording& rec = r->traced.recording;
+        EXPECT_EQ(rec.polygon_count(), 1u) << "step " << k + 1 << " records its polygon";
+        const std::vector<WindowVertex> vs = rec.polygon_vertices(0);
+        EXPECT_FALSE(vs.empty());
+        if (vs.empty()) return out;
+        EXPECT_EQ(vs[0].label, 1);
+        out.glnormal = out.scene.mesh.vertices[vs[0].mesh_vertex].normal;
+        out.N1 = vs[0].N;
+        Illumination ill;
+        EXPECT_TRUE(explain_vertex(rec, 0, 0, &ill));
+        EXPECT_FALSE(ill.lights.empty());
+        if (!ill.lights.empty()) out.n_dot_l = ill.lights[0].N_dot_L;
+        // The window position of vertex 1, to read the image there.
+        out.pixel = r->traced.image.at(int(vs[0].x), int(vs[0].y));
+        return out;
+    };
+    for (std::size_t k : {before, right, wrong}) {
+        EXPECT_EQ(lesson.steps[k].method, Method::phong);
+        EXPECT_EQ(lesson.steps[k].show.kind, FocusKind::polygon);
+        EXPECT_EQ(lesson.steps[k].show.polygon, lesson.steps[before].show.polygon) << "the same triangle each time";
+    }
+    const AtVertex1 b = at_vertex1(before), r = at_vertex1(right), w = at_vertex1(wrong);
+    EXPECT_EQ(b.glnormal, r.glnormal);
+    EXPECT_EQ(b.glnormal, w.glnormal);
+    EXPECT_TRUE(b.scene.model.identity());
+    EXPECT_EQ(r.scene.model.scale, glm::vec3(2.0f, 1.0f, 1.0f));
+    EXPECT_EQ(w.scene.model.scale, glm::vec3(2.0f, 1.0f, 1.0f));
+    EXPECT_EQ(r.scene.normal_transform, NormalTransform::normal_matrix);
+    EXPECT_EQ(w.scene.normal_transform, NormalTransform::modelview);
+
+    // Before: the camera only translates, so N1 is glNormal itself, of length one.
+    EXPECT_NEAR(glm::length(b.N1 - b.glnormal), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(b.N1), 1.0f, 1e-6f);
+    // Two object-space tangents of the sphere at the vertex, taken to eye space by the modelview.
+    const glm::vec3 n = b.glnormal;
+    const glm::vec3 t1 = glm::normalize(glm::cross(n, glm::vec3(0, 1, 0)));
+    const glm::vec3 t2 = glm::cross(n, t1);
+    const glm::mat3 M(scene_modelview(r.scene));
+    for (const glm::vec3& t : {t1, t2}) {
+        const glm::vec3 te = glm::normalize(M * t);
+        EXPECT_NEAR(glm::dot(glm::normalize(r.N1), te), 0.0f, 1e-6f) << "gl_NormalMatrix: perpendicular";
+    }
+    EXPECT_GT(std::fabs(glm::dot(glm::normalize(w.N1), glm::normalize(M * t1))) +
+                  std::fabs(glm::dot(glm::normalize(w.N1), glm::normalize(M * t2))),
+              0.3f)
+        << "gl_ModelViewMatrix: no longer perpendicular";
+    EXPECT_LT(glm::length(r.N1), 1.0f) << "\"tem comprimento menor que um\"";
+    EXPECT_GT(r.N1.x, 0.0f);
+    EXPECT_NEAR(r.N1.x, n.x / 2.0f, 1e-6f) << "the normal matrix halves x";
+    EXPECT_NEAR(w.N1.x, n.x * 2.0f, 1e-6f) << "the modelview doubles it";
+    // N.L is much less with the modelview, and the pixel at vertex 1 darker.
+    EXPECT_GT(r.n_dot_l - w.n_dot_l, 0.3f) << "right " << r.n_dot_l << ", wrong " << w.n_dot_l;
+    EXPECT_LT(int(w.pixel.b), int(r.pixel.b) - 40);
 }
 
 TEST(LessonCorrections, TheWordingCorrectionsAreInPlace) {

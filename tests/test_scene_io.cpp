@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
 #include <cmath>
@@ -249,6 +250,51 @@ TEST(SceneIo, DefaultsEqualOpenGL) {
     EXPECT_EQ(s.shading.lighting, LightingForm::fixed_function);
     EXPECT_EQ(s.shading.polygon_fill, PolygonFill::fan);
     EXPECT_EQ(s.name, "test");  // the stem of "test.json"
+
+    // No glTranslatef / glScalef: the modelview is the camera's; normals by the normal matrix.
+    EXPECT_TRUE(s.model.identity());
+    EXPECT_EQ(s.normal_transform, NormalTransform::normal_matrix);
+    EXPECT_PRED_FORMAT2(MatEq, scene_modelview(s), kIdentity);
+}
+
+// "model": glTranslatef(t) then glScalef(s) after gluLookAt and glLightfv: vertices by look_at * T * S,
+// normals by its inverse transpose (or, under "normal_transform": "modelview", by its 3x3); the
+// lights stay under the camera's modelview alone.
+TEST(SceneIo, ModelTransformAndNormalTransform) {
+    const std::string camera = R"("camera": {"look_at": {"eye": [1.5, 0.75, 1], "center": [0, 0, 0]}}, )"
+                               R"("lights": [{"position": [1, 1.5, -0.5, 1]}], )";
+    const Scene plain = ParseOk(WithTriangle(camera.substr(0, camera.size() - 2)));
+    const Scene s = ParseOk(WithTriangle(camera + R"("model": {"translate": [0.25, -0.5, 2], "scale": [2, 0.5, 3]})"));
+    EXPECT_VEC_EQ(s.model.translate, glm::vec3(0.25f, -0.5f, 2.0f));
+    EXPECT_VEC_EQ(s.model.scale, glm::vec3(2.0f, 0.5f, 3.0f));
+    const glm::mat4 L = s.camera.modelview();
+    glm::mat4 T(1.0f), S(1.0f);
+    T[3] = glm::vec4(0.25f, -0.5f, 2.0f, 1.0f);
+    S[0][0] = 2.0f;
+    S[1][1] = 0.5f;
+    S[2][2] = 3.0f;
+    const glm::mat4 MV = scene_modelview(s);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(MV[c][r], (L * T * S)[c][r], 1e-6f) << c << "," << r;
+    // glScalef scales columns exactly: column i of MV is column i of L times s_i.
+    EXPECT_VEC_EQ(MV[0], L[0] * 2.0f);
+    EXPECT_VEC_EQ(MV[1], L[1] * 0.5f);
+    EXPECT_VEC_EQ(MV[2], L[2] * 3.0f);
+    EXPECT_PRED_FORMAT2(MatEq, glm::mat4(scene_normal_matrix(s)), glm::mat4(normal_matrix(MV)));
+    EXPECT_VEC_EQ(s.lights[0].position, plain.lights[0].position);  // set before the model transform
+
+    // The normal matrix keeps a normal perpendicular to the scaled surface; the modelview does not.
+    // Tangent (1, -1, 0) and normal (1, 1, 0) of the line x + y = 1, under glScalef(2, 1, 1):
+    const Scene right = ParseOk(WithTriangle(R"("model": {"scale": [2, 1, 1]})"));
+    const Scene wrong = ParseOk(WithTriangle(R"("model": {"scale": [2, 1, 1]}, "normal_transform": "modelview")"));
+    EXPECT_EQ(wrong.normal_transform, NormalTransform::modelview);
+    const glm::vec3 tangent = glm::mat3(scene_modelview(right)) * glm::vec3(1, -1, 0);
+    const glm::vec3 n_right = scene_normal_matrix(right) * glm::vec3(1, 1, 0);
+    const glm::vec3 n_wrong = scene_normal_matrix(wrong) * glm::vec3(1, 1, 0);
+    EXPECT_VEC_EQ(n_right, glm::vec3(0.5f, 1.0f, 0.0f));
+    EXPECT_VEC_EQ(n_wrong, glm::vec3(2.0f, 1.0f, 0.0f));
+    EXPECT_EQ(glm::dot(tangent, n_right), 0.0f);
+    EXPECT_EQ(glm::dot(tangent, n_wrong), 3.0f);
 }
 
 TEST(SceneIo, Light0AndLight1DefaultsDiffer) {
@@ -539,6 +585,15 @@ std::vector<BadCase> BadCases() {
          "expected one of \"flat\", \"gouraud\", \"phong\", \"color\", got \"gourad\""},
         {"bad lighting form", tri + R"("shading": {"lighting": "phong"}})", "", "/shading/lighting",
          "expected one of \"fixed-function\", \"deck-shader\", \"deck-shader-clamped\", \"phong-reflection\", got \"phong\""},
+        // model transform
+        {"model scale 0", tri + R"("model": {"scale": [1, 0, 1]}})", "", "/model/scale/1",
+         "a scale factor must not be 0"},
+        {"model rotate (not a key)", tri + R"("model": {"rotate": [90, 0, 0, 1]}})", "", "/model/rotate",
+         "unknown key \"rotate\" (allowed: translate, scale)"},
+        {"model scale of 2", tri + R"("model": {"scale": [2, 1]}})", "", "/model/scale",
+         "expected an array of 3 finite numbers"},
+        {"bad normal transform", tri + R"("normal_transform": "inverse"})", "", "/normal_transform",
+         "expected one of \"normal-matrix\", \"modelview\", got \"inverse\""},
         // camera
         {"ortho left == right", tri + R"("camera": {"ortho": {"left": 0.5, "right": 0.5}}})", "", "/camera/ortho/right",
          "right must differ from left"},
@@ -631,7 +686,8 @@ TEST(SceneIo, CheckSceneGivesParseScenesVerdictWithoutMakingTheMesh) {
         ASSERT_FALSE(checked.ok());
         EXPECT_EQ(checked.error().message(), parsed.error().message());
     }
-    for (const char* name : {"deck-gaussian-40.json", "deck-gaussian-400.json", "deck-triangle.json", "low-sphere.json"}) {
+    for (const char* name : {"deck-gaussian-40.json", "deck-gaussian-400.json", "deck-triangle.json", "low-sphere.json",
+                             "scaled-sphere.json", "scaled-sphere-modelview.json", "sphere-before-scale.json"}) {
         std::ifstream in(kLessonScenes / name, std::ios::binary);
         const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         const Result<bool> checked = check_scene(text, name, kLessonScenes);
@@ -852,6 +908,12 @@ TEST(SceneDeck, EnumNamesRoundTrip) {
         EXPECT_TRUE(parse_lighting_form(to_string(v), &back));
         EXPECT_EQ(back, v);
     }
+    for (NormalTransform v : {NormalTransform::normal_matrix, NormalTransform::modelview}) {
+        NormalTransform back{};
+        EXPECT_TRUE(parse_normal_transform(to_string(v), &back));
+        EXPECT_EQ(back, v);
+    }
+    EXPECT_STREQ(to_string(NormalTransform::normal_matrix), "normal-matrix");
     EXPECT_STREQ(to_string(Interpolation::screen_linear), "screen-linear");
     EXPECT_STREQ(to_string(LightingForm::deck_shader_clamped), "deck-shader-clamped");
     Method m = Method::phong;

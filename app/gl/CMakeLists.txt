@@ -42,6 +42,7 @@ message(STATUS "shadestep: headless OpenGL backends: ${built} (default ${default
 # time so the binary does not read the source tree at run time.
 set(SHADESTEP_GL_SHADER_FILES
   phong_vertex_shader.txt
+  phong_vertex_shader_modelview.txt
   phong_fragment_shader.txt
   phong_fragment_shader_clamped.txt
   vertex_color_vertex_shader.txt

@@ -125,6 +125,7 @@ const char* to_string(ClaimQuantity q) {
         case ClaimQuantity::light_position_world: return "light_position_world";
         case ClaimQuantity::rgba8: return "rgba8";
         case ClaimQuantity::gl_version: return "gl_version";
+        case ClaimQuantity::model_scale: return "model_scale";
     }
     return "";
 }
@@ -172,6 +173,9 @@ std::vector<InputError> check_claims(const Lesson& lesson, std::size_t step, con
                 actual = {double(g->major), double(g->minor)};
                 break;
             }
+            case ClaimQuantity::model_scale:
+                actual = {scene.model.scale.x, scene.model.scale.y, scene.model.scale.z};
+                break;
             case ClaimQuantity::rgba8: {
                 const Rgba8 px = image.at(c.at_x, c.at_y);
                 actual = {double(px.r), double(px.g), double(px.b), double(px.a)};

@@ -220,6 +220,7 @@ bool parse_claim_quantity(const std::string& s, ClaimQuantity* out) {
         {"light_position_world", ClaimQuantity::light_position_world},
         {"rgba8", ClaimQuantity::rgba8},
         {"gl_version", ClaimQuantity::gl_version},
+        {"model_scale", ClaimQuantity::model_scale},
     };
     for (const auto& [name, q] : kNames) {
         if (s == name) {
@@ -236,7 +237,7 @@ Claim read_claim(const Node& n, const Viewport& vp) {
     c.place = n.pointer();
     c.quantity = read_enum(f.required("quantity", "what is claimed"), parse_claim_quantity,
                            {"triangles", "polygons", "gaussian_size", "viewport", "shininess", "material_diffuse",
-                            "material_specular", "light_position_world", "rgba8", "gl_version"});
+                            "material_specular", "light_position_world", "rgba8", "gl_version", "model_scale"});
     const Node value = f.required("value", "the claimed value");
     auto numbers = [&](std::size_t lo, std::size_t hi, bool integer, long long min, long long max, const char* what) {
         if (!value.value().is_array() || value.value().size() < lo || value.value().size() > hi) {
@@ -257,6 +258,7 @@ Claim read_claim(const Node& n, const Viewport& vp) {
         case ClaimQuantity::light_position_world: numbers(4, 4, false, 0, 0, "an array of 4 numbers"); break;
         case ClaimQuantity::rgba8: numbers(3, 4, true, 0, 255, "[r, g, b] or [r, g, b, a], each in [0, 255]"); break;
         case ClaimQuantity::gl_version: numbers(2, 2, true, 0, 9, "[major, minor]"); break;
+        case ClaimQuantity::model_scale: numbers(3, 3, false, 0, 0, "[sx, sy, sz]"); break;
     }
     if (auto v = f.get("feature")) {
         if (c.quantity != ClaimQuantity::gl_version) v->fail("only a \"gl_version\" claim takes \"feature\"");

@@ -88,9 +88,9 @@ void parallel_ranges(std::size_t n, int threads, F f) {
 // clip-space position, and the vertex colour I the method needs. Split over `threads` by range.
 Prepared detail::prepare(const Scene& scene, int threads) {
     Prepared pr;
-    const glm::mat4 MV = scene.camera.modelview();
+    const glm::mat4 MV = scene_modelview(scene);
     const glm::mat4 MVP = scene.camera.projection(scene.viewport) * MV;
-    const glm::mat3 NM = normal_matrix(MV);
+    const glm::mat3 NM = scene_normal_matrix(scene);
     ShadeContext& ctx = pr.ctx;
     ctx.method = scene.shading.method;
     ctx.interpolation = scene.shading.interpolation;
@@ -467,9 +467,9 @@ void detail::begin_recording(Traced& out, const Scene& scene) {
     rec.lights = scene.lights;
     rec.light_model = scene.light_model;
     rec.material = scene.material;
-    rec.modelview = scene.camera.modelview();
+    rec.modelview = scene_modelview(scene);
     rec.modelview_projection = scene.camera.projection(scene.viewport) * rec.modelview;
-    rec.normal_matrix = normal_matrix(rec.modelview);
+    rec.normal_matrix = scene_normal_matrix(scene);
     rec.normalize = scene.normalize;
     rec.clear();  // emptied, the memory kept
 }

@@ -39,6 +39,10 @@ constexpr EnumName<LightingForm> kLightingFormNames[] = {
     {LightingForm::deck_shader_clamped, "deck-shader-clamped"},
     {LightingForm::phong_reflection, "phong-reflection"},
 };
+constexpr EnumName<NormalTransform> kNormalTransformNames[] = {
+    {NormalTransform::normal_matrix, "normal-matrix"},
+    {NormalTransform::modelview, "modelview"},
+};
 
 template <class E, std::size_t N>
 bool parse_by_table(const EnumName<E> (&table)[N], const std::string& name, E* out) {
@@ -81,6 +85,35 @@ bool parse_lighting_form(const std::string& name, LightingForm* out) {
     return parse_by_table(kLightingFormNames, name, out);
 }
 const char* to_string(LightingForm v) { return name_by_table(kLightingFormNames, v); }
+
+bool parse_normal_transform(const std::string& name, NormalTransform* out) {
+    return parse_by_table(kNormalTransformNames, name, out);
+}
+const char* to_string(NormalTransform v) { return name_by_table(kNormalTransformNames, v); }
+
+// --- Model transform ---------------------------------------------------------------------------
+
+glm::mat4 apply_model_transform(const glm::mat4& m, const ModelTransform& model) {
+    glm::mat4 r = m;  // r[column][row]
+    // glTranslatef: Mesa's _math_matrix_translate, column 3 += x col0 + y col1 + z col2 (as look_at).
+    const glm::vec3 t = model.translate;
+    if (t != glm::vec3(0.0f)) {
+        for (int i = 0; i < 4; ++i) r[3][i] = r[0][i] * t.x + r[1][i] * t.y + r[2][i] * t.z + r[3][i];
+    }
+    // glScalef: Mesa's _math_matrix_scale, column i times s_i.
+    for (int c = 0; c < 3; ++c) r[c] *= model.scale[c];
+    return r;
+}
+
+glm::mat4 scene_modelview(const Scene& scene) {
+    const glm::mat4 camera = scene.camera.modelview();
+    return scene.model.identity() ? camera : apply_model_transform(camera, scene.model);
+}
+
+glm::mat3 scene_normal_matrix(const Scene& scene) {
+    const glm::mat4 mv = scene_modelview(scene);
+    return scene.normal_transform == NormalTransform::modelview ? glm::mat3(mv) : normal_matrix(mv);
+}
 
 // --- Camera ------------------------------------------------------------------------------------
 

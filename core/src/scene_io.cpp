@@ -256,6 +256,28 @@ Camera read_camera(const std::optional<Node>& node) {
     return camera;
 }
 
+// glTranslatef(translate); glScalef(scale) after the lights, before drawing.
+ModelTransform read_model(const Node& node, const Camera& camera) {
+    const Fields f(node, {"translate", "scale"});
+    ModelTransform model;
+    if (auto n = f.get("translate")) model.translate = read_vec3(*n);
+    if (auto n = f.get("scale")) {
+        model.scale = read_vec3(*n);
+        for (int i = 0; i < 3; ++i) {
+            if (model.scale[i] == 0.0f) {
+                n->element(std::size_t(i)).fail("a scale factor must not be 0 (the modelview would have no inverse, "
+                                                 "so no normal matrix)");
+            }
+        }
+    }
+    const glm::mat4 mv = apply_model_transform(camera.modelview(), model);
+    if (!finite(mv) || !finite(normal_matrix(mv)[0]) || !finite(normal_matrix(mv)[1]) || !finite(normal_matrix(mv)[2])) {
+        node.fail("the modelview times the model transform, or its normal matrix, is not finite in float (values too "
+                  "large or too small)");
+    }
+    return model;
+}
+
 // One glLight, converted to eye space the way glLightfv does it under the camera's modelview.
 Light read_light(const Node& node, int index, const glm::mat4& modelview) {
     const Fields f(node, {"position", "ambient", "diffuse", "specular", "spot_direction", "spot_exponent",
@@ -556,7 +578,7 @@ Mesh read_mesh(const Node& node, bool make) {
 
 Scene read_scene(const Node& root, bool make_meshes) {
     const Fields f(root, {"name", "viewport", "clear_color", "depth_test", "normalize", "camera", "lights",
-                          "light_model", "material", "mesh", "shading"});
+                          "light_model", "material", "model", "normal_transform", "mesh", "shading"});
     const Node mesh_node = f.required("mesh", "the surface to draw");
 
     Scene scene;
@@ -582,6 +604,10 @@ Scene read_scene(const Node& root, bool make_meshes) {
     scene.lights = read_lights(f.get("lights"), scene.camera.modelview());
     if (auto n = f.get("light_model")) scene.light_model = read_light_model(*n);
     if (auto n = f.get("material")) scene.material = read_material(*n);
+    if (auto n = f.get("model")) scene.model = read_model(*n, scene.camera);
+    if (auto n = f.get("normal_transform")) {
+        scene.normal_transform = read_enum(*n, parse_normal_transform, {"normal-matrix", "modelview"});
+    }
     if (auto n = f.get("shading")) scene.shading = read_shading(*n);
     scene.mesh = read_mesh(mesh_node, make_meshes);
     return scene;

@@ -14,7 +14,9 @@ target_compile_definitions(shadestep_oracle_code PRIVATE
   # Every GL image's hashes, per backend and test (oracle_support.cpp).
   SHADESTEP_ORACLE_IMAGES="${oracle_images}"
   # Only to check that the embedded shaders equal the files in the source tree.
-  SHADESTEP_GL_SHADER_DIR="${PROJECT_SOURCE_DIR}/app/gl/shaders")
+  SHADESTEP_GL_SHADER_DIR="${PROJECT_SOURCE_DIR}/app/gl/shaders"
+  # The lessons' scene files the oracle draws as they are (lessons/scenes/scaled-sphere*.json).
+  SHADESTEP_LESSON_SCENES="${PROJECT_SOURCE_DIR}/lessons/scenes")
 foreach(backend IN LISTS SHADESTEP_GL_BUILT)
   if(backend STREQUAL SHADESTEP_GL_DEFAULT)
     set(exe shadestep_oracle_tests)

@@ -9,6 +9,7 @@
 #include "random_scene.hpp"
 
 #include "shadestep/render.hpp"
+#include "shadestep/scene_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -55,7 +56,9 @@ std::string negative_dot_fragment_shader() {
 }
 
 PixelMask negative_dot_region(const Scene& scene, const PixelMask& gl_cov) {
-    auto image = oracle::gl_draw_with_shaders(scene, std::string(gl::embedded_shader("phong_vertex_shader.txt")),
+    const char* vertex_shader = scene.normal_transform == NormalTransform::modelview ? "phong_vertex_shader_modelview.txt"
+                                                                                       : "phong_vertex_shader.txt";
+    auto image = oracle::gl_draw_with_shaders(scene, std::string(gl::embedded_shader(vertex_shader)),
                                               negative_dot_fragment_shader());
     if (!image) throw std::runtime_error(image.error().message());
     PixelMask region(gl_cov.width, gl_cov.height);
@@ -285,6 +288,72 @@ TEST(CoreVsGlRandom, Smooth) { run_random(kSmooth); }
 TEST(CoreVsGlRandom, PhongDeckShader) { run_random(kPhong); }
 TEST(CoreVsGlRandom, PhongClamped) { run_random(kPhongClamped); }
 TEST(CoreVsGlRandom, VertexColor) { run_random(kColor); }
+
+// --- gl_NormalMatrix: a non-uniformly scaled sphere (lesson 11) ------------------------------------
+
+// The lesson's scene files as they are: glScalef(2, 1, 1) after gluLookAt, normals by the normal
+// matrix (OpenGL) or by the modelview (the mistake the deck warns against).
+Scene lesson_scene(const char* file) {
+    Result<Scene> s = load_scene(std::string(SHADESTEP_LESSON_SCENES) + "/" + file);
+    if (!s) throw std::runtime_error(s.error().message());
+    return *s;
+}
+
+void run_scaled(const Scene& scene, const MethodCase& mc, const std::string& tag) {
+    const PixelMask core_cov = oracle::core_coverage(scene);
+    const PixelMask gl_cov = oracle::gl_coverage(scene);
+    const Outcome o = compare_method(scene, mc, core_cov, gl_cov, tag, true);
+    EXPECT_GT(o.all.pixels_compared, 20000u) << tag << ": the ellipsoid covers about a third of the 400x400 window";
+    Totals t;
+    t.add(o, tag);
+    expect_totals(t, mc, tag);
+}
+
+TEST(CoreVsGlScaled, NormalMatrixGouraudMatchesFixedFunction) {
+    // glScalef in the fixed-function modelview; GL_NORMALIZE on (the scale lengthens the normals).
+    run_scaled(lesson_scene("scaled-sphere.json"), kSmooth, "scaled-sphere-normal-matrix-smooth");
+}
+TEST(CoreVsGlScaled, NormalMatrixPhongMatchesDeckShader) {
+    run_scaled(lesson_scene("scaled-sphere.json"), kPhong, "scaled-sphere-normal-matrix-phong");
+}
+TEST(CoreVsGlScaled, ModelviewPhongMatchesShaderWithModelViewMatrix) {
+    // The deck's vertex shader with normal = (gl_ModelViewMatrix * vec4(gl_Normal, 0.0)).xyz.
+    run_scaled(lesson_scene("scaled-sphere-modelview.json"), kPhong, "scaled-sphere-modelview-phong");
+}
+
+TEST(CoreVsGlScaled, ModelviewNormalsVisiblyDifferFromNormalMatrix) {
+    // The two options on the same scaled sphere, each drawn by OpenGL: the same coverage, very
+    // different shading. Measured (400x400, Phong, deck shader): see the expectations.
+    const Scene right = oracle::with_shading(lesson_scene("scaled-sphere.json"), Method::phong, LightingForm::deck_shader);
+    const Scene wrong =
+        oracle::with_shading(lesson_scene("scaled-sphere-modelview.json"), Method::phong, LightingForm::deck_shader);
+    auto gl_right = oracle::gl_draw(right, GlMethod::gl_phong);
+    auto gl_wrong = oracle::gl_draw(wrong, GlMethod::gl_phong);
+    ASSERT_TRUE(gl_right.ok()) << gl_right.error().message();
+    ASSERT_TRUE(gl_wrong.ok()) << gl_wrong.error().message();
+    const CompareStats gl_stats = compare_images(*gl_right, *gl_wrong, to_rgba8(right.clear_color));
+    const CompareStats core_stats = compare_images(render(right), render(wrong), to_rgba8(right.clear_color));
+    std::cout << "[oracle] normal matrix vs modelview, GL: " << gl_stats.summary() << "; over 32/255: "
+              << gl_stats.pixels_over(32) << "\n[oracle] the same, core: " << core_stats.summary() << std::endl;
+    EXPECT_EQ(gl_stats.coverage_mismatches, 0u) << "the normals change the colour, not the coverage";
+    EXPECT_GE(gl_stats.max_abs_error, MAX_DIFF_MIN) << gl_stats.summary();
+    EXPECT_GE(double(gl_stats.pixels_over(32)), OVER32_MIN_FRACTION * double(gl_stats.pixels_compared)) << gl_stats.summary();
+    // The core sees the same difference.
+    EXPECT_EQ(core_stats.coverage_mismatches, 0u);
+    EXPECT_NEAR(double(core_stats.pixels_over(32)), double(gl_stats.pixels_over(32)), 0.01 * double(gl_stats.pixels_compared));
+}
+
+TEST(CoreVsGlScaled, FixedFunctionRefusesModelviewNormals) {
+    const Scene wrong =
+        oracle::with_shading(lesson_scene("scaled-sphere-modelview.json"), Method::gouraud, LightingForm::fixed_function);
+    const Result<GlMethod> m = gl::gl_method_for(wrong);
+    ASSERT_FALSE(m.ok());
+    EXPECT_NE(m.error().message().find("no fixed-function counterpart"), std::string::npos) << m.error().message();
+    const auto drawn = oracle::gl_draw(wrong, GlMethod::gl_smooth);
+    ASSERT_FALSE(drawn.ok());
+    EXPECT_NE(drawn.error().message().find("normal_transform \"modelview\" needs a shader"), std::string::npos)
+        << drawn.error().message();
+}
 
 // --- Pinpointed checks ---------------------------------------------------------------------------
 

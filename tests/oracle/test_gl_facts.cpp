@@ -209,8 +209,9 @@ TEST(GlFacts, DeckShaderWhereHalfwayDotIsNegativeKeepsAmbientAndDiffuse) {
 }
 
 TEST(GlFacts, EmbeddedShadersAreTheFiles) {
-    for (const char* name : {"phong_vertex_shader.txt", "phong_fragment_shader.txt", "phong_fragment_shader_clamped.txt",
-                             "vertex_color_vertex_shader.txt", "vertex_color_fragment_shader.txt"}) {
+    for (const char* name : {"phong_vertex_shader.txt", "phong_vertex_shader_modelview.txt", "phong_fragment_shader.txt",
+                             "phong_fragment_shader_clamped.txt", "vertex_color_vertex_shader.txt",
+                             "vertex_color_fragment_shader.txt"}) {
         std::ifstream in(std::string(SHADESTEP_GL_SHADER_DIR) + "/" + name, std::ios::binary);
         ASSERT_TRUE(in) << name;
         std::stringstream text;
@@ -224,6 +225,12 @@ TEST(GlFacts, EmbeddedShadersAreTheFiles) {
     const std::string from = "pow(dot(halfv, normv), ";
     fixed.replace(fixed.find(from), from.size(), "pow(max(dot(halfv, normv), 0.0), ");
     EXPECT_EQ(fixed, gl::embedded_shader("phong_fragment_shader_clamped.txt"));
+    // The modelview variant (normal_transform "modelview") differs from the deck's vertex shader
+    // in exactly one place: gl_ModelViewMatrix in place of gl_NormalMatrix.
+    std::string wrong(gl::embedded_shader("phong_vertex_shader.txt"));
+    const std::string normal_line = "normal = gl_NormalMatrix * gl_Normal;";
+    wrong.replace(wrong.find(normal_line), normal_line.size(), "normal = (gl_ModelViewMatrix * vec4(gl_Normal, 0.0)).xyz;");
+    EXPECT_EQ(wrong, gl::embedded_shader("phong_vertex_shader_modelview.txt"));
 }
 
 TEST(GlFacts, ReadShaderLikeTheDeck) {

@@ -50,7 +50,7 @@ void draw_wireframe(Ctx& x) {
         c.image(sharp(x.image(), frame.w), frame);
         return;
     }
-    const glm::mat4 mvp = s.camera.projection(vp) * s.camera.modelview();
+    const glm::mat4 mvp = s.camera.projection(vp) * scene_modelview(s);
     std::vector<glm::vec4> clip(mesh.positions.size());
     for (std::size_t i = 0; i < clip.size(); ++i) clip[i] = mvp * glm::vec4(mesh.positions[i], 1.0f);
     auto to_fig = [&](const glm::vec4& q) {

@@ -27,6 +27,7 @@ struct NamedShader {
 };
 constexpr std::array kShaders{
     NamedShader{"phong_vertex_shader.txt", embedded::phong_vertex_shader},
+    NamedShader{"phong_vertex_shader_modelview.txt", embedded::phong_vertex_shader_modelview},
     NamedShader{"phong_fragment_shader.txt", embedded::phong_fragment_shader},
     NamedShader{"phong_fragment_shader_clamped.txt", embedded::phong_fragment_shader_clamped},
     NamedShader{"vertex_color_vertex_shader.txt", embedded::vertex_color_vertex_shader},
@@ -167,6 +168,10 @@ Result<GlMethod> gl_method_for(const Scene& scene) {
                 return gl_error("scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
                                 "(Mesa draws polygons as triangle fans)");
     }
+    if (scene.normal_transform == NormalTransform::modelview && (s.method == Method::flat || s.method == Method::gouraud))
+        return gl_error("normals transformed by the modelview (normal_transform \"modelview\") have no fixed-function "
+                        "counterpart (OpenGL always applies the normal matrix); only the deck's Phong shader, with "
+                        "gl_ModelViewMatrix in place of gl_NormalMatrix, draws it");
     if (s.lighting == LightingForm::phong_reflection && s.method != Method::color) {
         return gl_error("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
                         "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
@@ -235,6 +240,10 @@ Result<GLint> check_context(HeadlessContext& context, const Scene& scene, GlMeth
                         std::to_string(max_lights));
     if (method == GlMethod::gl_flat && scene.shading.flat_vertex == FlatVertex::centroid)
         return gl_error("gl-flat: flat shading at the centroid has no OpenGL counterpart");
+    if ((method == GlMethod::gl_flat || method == GlMethod::gl_smooth) &&
+        scene.normal_transform == NormalTransform::modelview)
+        return gl_error(std::string(to_string(method)) + ": fixed-function lighting always transforms normals by the "
+                        "normal matrix; normal_transform \"modelview\" needs a shader (gl-phong)");
     return max_lights;
 }
 
@@ -357,8 +366,10 @@ Result<bool> set_material_and_shade_model(const Scene& scene, GlMethod method) {
     return true;
 }
 
-// shader(drawable): the GLSL methods (or the caller's own shaders).
-Result<bool> use_method_shaders(Program& program, GlMethod method, const ShaderTexts* custom) {
+// shader(drawable): the GLSL methods (or the caller's own shaders). The Phong vertex shader is the
+// deck's, or with normal_transform "modelview" the same with gl_ModelViewMatrix in place of
+// gl_NormalMatrix (the mistake the deck warns against).
+Result<bool> use_method_shaders(Program& program, GlMethod method, NormalTransform normals, const ShaderTexts* custom) {
     if (custom != nullptr) {
         if (auto used = use_deck_shaders(program, "custom vertex shader", "custom fragment shader", custom->vertex,
                                          custom->fragment);
@@ -367,7 +378,9 @@ Result<bool> use_method_shaders(Program& program, GlMethod method, const ShaderT
     } else if (method == GlMethod::gl_phong || method == GlMethod::gl_phong_clamped ||
                method == GlMethod::gl_vertex_color) {
         const bool color = method == GlMethod::gl_vertex_color;
-        const std::string_view vs = color ? "vertex_color_vertex_shader.txt" : "phong_vertex_shader.txt";
+        const std::string_view vs = color ? "vertex_color_vertex_shader.txt"
+                                    : normals == NormalTransform::modelview ? "phong_vertex_shader_modelview.txt"
+                                                                            : "phong_vertex_shader.txt";
         const std::string_view fs = color ? "vertex_color_fragment_shader.txt"
                                     : method == GlMethod::gl_phong ? "phong_fragment_shader.txt"
                                                                    : "phong_fragment_shader_clamped.txt";
@@ -439,10 +452,14 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
     if (auto lit = set_lights(scene, *max_lights); !lit) return lit.error();
     if (auto set = set_material_and_shade_model(scene, method); !set) return set.error();
     Program program;
-    if (auto used = use_method_shaders(program, method, custom); !used) return used.error();
+    if (auto used = use_method_shaders(program, method, scene.normal_transform, custom); !used) return used.error();
 
-    // gluLookAt(eye, center, up) on the modelview.
+    // gluLookAt(eye, center, up) on the modelview, then the model transform:
+    // glTranslatef(t), glScalef(s).
     load_camera_modelview(scene.camera);
+    const ModelTransform& model = scene.model;
+    if (model.translate != glm::vec3(0.0f)) glTranslatef(model.translate.x, model.translate.y, model.translate.z);
+    if (model.scale != glm::vec3(1.0f)) glScalef(model.scale.x, model.scale.y, model.scale.z);
 
     // display(): glClear, then the polygons.
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

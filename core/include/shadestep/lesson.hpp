@@ -79,6 +79,7 @@ enum class ClaimQuantity {
     light_position_world,  // value: [x, y, z, w], light 0 as given to glLightfv under the camera's modelview
     rgba8,                 // at: [x, y]; value: [r, g, b] or [r, g, b, a], the 8-bit pixel the step's render writes
     gl_version,            // value: [major, minor]; the OpenGL version of `feature` ("": the one shadestep reproduces, 2.1)
+    model_scale,           // value: [sx, sy, sz], the scene's glScalef (model.scale)
 };
 const char* to_string(ClaimQuantity q);
 

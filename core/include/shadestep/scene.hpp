@@ -65,6 +65,27 @@ struct Camera {
     glm::mat4 projection(const Viewport& viewport) const;
 };
 
+// How normals reach eye space.
+enum class NormalTransform {
+    normal_matrix,  // OpenGL: the normal matrix, inverse transpose of the modelview's 3x3 (gl_NormalMatrix)
+    modelview,      // the mistake: the modelview's 3x3 itself, as a vertex shader writing
+                    // (gl_ModelViewMatrix * vec4(gl_Normal, 0.0)).xyz does (no fixed-function counterpart)
+};
+bool parse_normal_transform(const std::string& name, NormalTransform* out);  // "normal-matrix", "modelview"
+const char* to_string(NormalTransform v);
+
+// The model transform a program issues after gluLookAt and glLightfv, before drawing:
+// glTranslatef(translate), then glScalef(scale), so the modelview is look_at * T * S.
+// Identity by default (no call).
+struct ModelTransform {
+    glm::vec3 translate{0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f, 1.0f, 1.0f};
+    bool identity() const { return translate == glm::vec3(0.0f) && scale == glm::vec3(1.0f); }
+};
+// `m` * T * S as Mesa's glTranslatef and glScalef change the current matrix (_math_matrix_translate:
+// column 3 += x col0 + y col1 + z col2; _math_matrix_scale: column i *= s_i).
+glm::mat4 apply_model_transform(const glm::mat4& m, const ModelTransform& model);
+
 struct ShadingOptions {
     Method method = Method::gouraud;
     FlatVertex flat_vertex = FlatVertex::last;
@@ -84,8 +105,18 @@ struct Scene {
     glm::vec4 clear_color{0, 0, 0, 0};     // glClearColor
     bool depth_test = false;               // glEnable(GL_DEPTH_TEST); GL_LESS, cleared to 1.0
     bool normalize = false;                // glEnable(GL_NORMALIZE)
+    ModelTransform model;                  // glTranslatef / glScalef after the lights are set
+    NormalTransform normal_transform = NormalTransform::normal_matrix;
     ShadingOptions shading;
 };
+
+// The modelview the vertices are drawn with: the camera's, then the model transform. (Lights are
+// stored in eye space under the camera's modelview alone, as glLightfv is called before the model
+// transform.)
+glm::mat4 scene_modelview(const Scene& scene);
+// The matrix applied to every glNormal: normal_matrix(scene_modelview) for OpenGL, or the
+// modelview's 3x3 under NormalTransform::modelview.
+glm::mat3 scene_normal_matrix(const Scene& scene);
 
 // The deck's scene: Gaussian createMatrix(size) with the given normals, gluLookAt(1.5,0.75,1, 0,0,0,
 // 0,1,0), glOrtho(-2.5,2.5,-2.5,2.5,-4.5,4.5), light 0 at (1,1.5,-0.5,1) with black ambient and white
