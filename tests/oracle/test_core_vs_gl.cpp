@@ -321,6 +321,12 @@ TEST(CoreVsGlScaled, ModelviewPhongMatchesShaderWithModelViewMatrix) {
     run_scaled(lesson_scene("scaled-sphere-modelview.json"), kPhong, "scaled-sphere-modelview-phong");
 }
 
+// Lower bounds below what was measured (Mesa 22.3.6 llvmpipe, 400x400: 50580 pixels compared, 30086
+// of them (59%) off by more than 32/255, at most 199/255; the core the same), so that a real loss
+// of the difference fails.
+constexpr int kMinLargestDifference = 150;      // 1/255 units, in some channel of some pixel
+constexpr double kMinFractionOver32 = 0.5;      // of the compared pixels, differing by more than 32/255
+
 TEST(CoreVsGlScaled, ModelviewNormalsVisiblyDifferFromNormalMatrix) {
     // The two options on the same scaled sphere, each drawn by OpenGL: the same coverage, very
     // different shading. Measured (400x400, Phong, deck shader): see the expectations.
@@ -331,15 +337,20 @@ TEST(CoreVsGlScaled, ModelviewNormalsVisiblyDifferFromNormalMatrix) {
     auto gl_wrong = oracle::gl_draw(wrong, GlMethod::gl_phong);
     ASSERT_TRUE(gl_right.ok()) << gl_right.error().message();
     ASSERT_TRUE(gl_wrong.ok()) << gl_wrong.error().message();
-    const CompareStats gl_stats = compare_images(*gl_right, *gl_wrong, to_rgba8(right.clear_color));
-    const CompareStats core_stats = compare_images(render(right), render(wrong), to_rgba8(right.clear_color));
+    // Coverage from the vertex-colour pass (a saturated white highlight equals the white background).
+    const PixelMask gl_cov = oracle::gl_coverage(right), core_cov = oracle::core_coverage(right);
+    CompareOptions gl_opt, core_opt;
+    gl_opt.coverage_a = gl_opt.coverage_b = &gl_cov;
+    core_opt.coverage_a = core_opt.coverage_b = &core_cov;
+    const CompareStats gl_stats = compare_images(*gl_right, *gl_wrong, to_rgba8(right.clear_color), gl_opt);
+    const CompareStats core_stats = compare_images(render(right), render(wrong), to_rgba8(right.clear_color), core_opt);
     std::cout << "[oracle] normal matrix vs modelview, GL: " << gl_stats.summary() << "; over 32/255: "
               << gl_stats.pixels_over(32) << "\n[oracle] the same, core: " << core_stats.summary() << std::endl;
-    EXPECT_EQ(gl_stats.coverage_mismatches, 0u) << "the normals change the colour, not the coverage";
-    EXPECT_GE(gl_stats.max_abs_error, MAX_DIFF_MIN) << gl_stats.summary();
-    EXPECT_GE(double(gl_stats.pixels_over(32)), OVER32_MIN_FRACTION * double(gl_stats.pixels_compared)) << gl_stats.summary();
+    EXPECT_EQ(oracle::gl_coverage(wrong).bits, gl_cov.bits) << "the normals change the colour, not the coverage";
+    EXPECT_GE(gl_stats.max_abs_error, kMinLargestDifference) << gl_stats.summary();
+    EXPECT_GE(double(gl_stats.pixels_over(32)), kMinFractionOver32 * double(gl_stats.pixels_compared)) << gl_stats.summary();
     // The core sees the same difference.
-    EXPECT_EQ(core_stats.coverage_mismatches, 0u);
+    EXPECT_EQ(oracle::core_coverage(wrong).bits, core_cov.bits);
     EXPECT_NEAR(double(core_stats.pixels_over(32)), double(gl_stats.pixels_over(32)), 0.01 * double(gl_stats.pixels_compared));
 }
 

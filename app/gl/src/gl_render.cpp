@@ -240,10 +240,6 @@ Result<GLint> check_context(HeadlessContext& context, const Scene& scene, GlMeth
                         std::to_string(max_lights));
     if (method == GlMethod::gl_flat && scene.shading.flat_vertex == FlatVertex::centroid)
         return gl_error("gl-flat: flat shading at the centroid has no OpenGL counterpart");
-    if ((method == GlMethod::gl_flat || method == GlMethod::gl_smooth) &&
-        scene.normal_transform == NormalTransform::modelview)
-        return gl_error(std::string(to_string(method)) + ": fixed-function lighting always transforms normals by the "
-                        "normal matrix; normal_transform \"modelview\" needs a shader (gl-phong)");
     return max_lights;
 }
 
@@ -445,6 +441,10 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
                                 std::vector<FeedbackPolygon>* feedback = nullptr) {
     Result<GLint> max_lights = check_context(context, scene, method);
     if (!max_lights) return max_lights.error();
+    if (custom == nullptr && (method == GlMethod::gl_flat || method == GlMethod::gl_smooth) &&
+        scene.normal_transform == NormalTransform::modelview)
+        return gl_error(std::string(to_string(method)) + ": fixed-function lighting always transforms normals by the "
+                        "normal matrix; normal_transform \"modelview\" needs a shader (gl-phong)");
     take_gl_error();  // start clean
     reset_state();
     init_window(scene);
