@@ -590,6 +590,8 @@ std::vector<BadCase> BadCases() {
          "a scale factor must not be 0"},
         {"model rotate (not a key)", tri + R"("model": {"rotate": [90, 0, 0, 1]}})", "", "/model/rotate",
          "unknown key \"rotate\" (allowed: translate, scale)"},
+        {"model scale too small for an inverse", tri + R"("model": {"scale": [1e-39, 1, 1]}})", "", "/model",
+         "its normal matrix, is not finite in float"},
         {"model scale of 2", tri + R"("model": {"scale": [2, 1]}})", "", "/model/scale",
          "expected an array of 3 finite numbers"},
         {"bad normal transform", tri + R"("normal_transform": "inverse"})", "", "/normal_transform",

@@ -271,7 +271,8 @@ ModelTransform read_model(const Node& node, const Camera& camera) {
         }
     }
     const glm::mat4 mv = apply_model_transform(camera.modelview(), model);
-    if (!finite(mv) || !finite(normal_matrix(mv)[0]) || !finite(normal_matrix(mv)[1]) || !finite(normal_matrix(mv)[2])) {
+    const glm::mat3 nm = normal_matrix(mv);
+    if (!finite(mv) || !finite(nm[0]) || !finite(nm[1]) || !finite(nm[2])) {
         node.fail("the modelview times the model transform, or its normal matrix, is not finite in float (values too "
                   "large or too small)");
     }

@@ -313,6 +313,12 @@ TEST(CoreVsGlScaled, NormalMatrixGouraudMatchesFixedFunction) {
     // glScalef in the fixed-function modelview; GL_NORMALIZE on (the scale lengthens the normals).
     run_scaled(lesson_scene("scaled-sphere.json"), kSmooth, "scaled-sphere-normal-matrix-smooth");
 }
+TEST(CoreVsGlScaled, NormalMatrixGouraudWithoutNormalizeMatchesFixedFunction) {
+    // GL_NORMALIZE off: the normal matrix's shorter normals are lit as they are, in both.
+    Scene s = lesson_scene("scaled-sphere.json");
+    s.normalize = false;
+    run_scaled(s, kSmooth, "scaled-sphere-normal-matrix-smooth-unnormalized");
+}
 TEST(CoreVsGlScaled, NormalMatrixPhongMatchesDeckShader) {
     run_scaled(lesson_scene("scaled-sphere.json"), kPhong, "scaled-sphere-normal-matrix-phong");
 }
