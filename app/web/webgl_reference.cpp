@@ -513,9 +513,14 @@ void set_fixed_function_uniforms(GLuint program, const Scene& scene, const std::
 // The matrices and lights (glLightfv multiplies GL_POSITION by the modelview current at the
 // call, GL_SPOT_DIRECTION by its 3x3: the scene's world-space values go in under gluLookAt).
 void set_uniforms(GLuint program, const Scene& scene, Method method) {
-    const glm::mat4 modelview = look_at(scene.camera);
+    // The lights go in under gluLookAt alone; the scene's model transform (glTranslatef,
+    // glScalef after the lights) and its normal transform are the core's own matrices, the ones
+    // the desktop reference issues too (core/scene.hpp: scene_modelview, scene_normal_matrix).
+    const glm::mat4 view = look_at(scene.camera);
+    const bool plain = scene.model.identity() && scene.normal_transform == NormalTransform::normal_matrix;
+    const glm::mat4 modelview = scene.model.identity() ? view : scene_modelview(scene);
     const glm::mat4 mvp = projection(scene.camera, scene.viewport) * modelview;
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(modelview)));
+    const glm::mat3 normal_matrix = plain ? glm::transpose(glm::inverse(glm::mat3(view))) : scene_normal_matrix(scene);
     glUseProgram(program);
     auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
     auto vec4 = [&](const char* name, const glm::vec4& v) { glUniform4f(loc(name), v.x, v.y, v.z, v.w); };
@@ -525,8 +530,8 @@ void set_uniforms(GLuint program, const Scene& scene, Method method) {
     std::vector<glm::vec4> positions;
     std::vector<glm::vec3> spots;
     for (const Light& l : scene.lights) {
-        positions.push_back(l.world_position ? modelview * *l.world_position : l.position);
-        spots.push_back(l.world_spot_direction ? glm::mat3(modelview) * *l.world_spot_direction : l.spot_direction);
+        positions.push_back(l.world_position ? view * *l.world_position : l.position);
+        spots.push_back(l.world_spot_direction ? glm::mat3(view) * *l.world_spot_direction : l.spot_direction);
     }
     const Material& m = scene.material;
     if (method == Method::flat || method == Method::smooth) {
