@@ -521,8 +521,9 @@ void stage_window(const Snapshot& snap, AppState* s, TextureStore& textures, Wor
     if (!traced && !snap.trace_error.empty()) WrappedTextF(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
     // Issue 14 item 10: a large scene's image lands before its recording; until the recording is
     // there the stage shows that image whole (no steps to draw yet).
-    if (!traced && snap.recording_pending && preview_texture(snap, *cache)) {
-        PreviewImage(*preview_texture(snap, *cache), tr(s->lang, Text::recording_pending_stage));
+    const Texture* preview = !traced && snap.recording_pending ? preview_texture(snap, *cache) : nullptr;
+    if (preview) {
+        PreviewImage(*preview, tr(s->lang, Text::recording_pending_stage));
     } else {
         const StageResult r = StagePanel(data, &s->stage);
         if (r.jump_to) {
