@@ -371,32 +371,45 @@ void draw_profile(Ctx& x) {
 void draw_mach_demo(Ctx& x, bool staircase) {
     Canvas& c = x.c;
     const int steps = 6;
-    const double mg0 = x.u() * 0.8, left0 = x.u() * 4.0;
-    // One sample per figure unit across the strip; the surround a 25th of it, so the model's bands
-    // are as wide on the plot as the eye's on the strip.
-    const int n = std::max(64, int(x.size.width - left0 - mg0));
-    const std::vector<double> signal = staircase ? ui::bands_steps(n, steps) : ui::bands_ramp(n);
-    const std::vector<double> seen = ui::perceived_brightness(signal, ui::LateralInhibition{0.0, n / 25.0, 0.8});
+    // The Mach panel's bands and model (ui::synthetic_bands, LateralInhibition's defaults): the
+    // figure shows what the window's Mach tab shows, the strip and the curves from one shape, so
+    // each step and knee of the strip is where the plot's is.
+    const ui::SyntheticBands bands = ui::synthetic_bands(staircase, steps);
+    const auto n = double(bands.samples.size());
+    const std::vector<double> seen = ui::perceived_brightness(bands.samples, ui::LateralInhibition{});
     const double top = x.title(staircase ? subst(x.w(W::staircase_title, steps), {std::to_string(steps)}) : std::string(x.w(W::ramp_title)));
     const double cap_top = x.caption_box({x.w(staircase ? W::staircase_caption : W::ramp_caption), x.w(W::perceived_caption)});
     const double mg = x.u() * 0.8, left = x.u() * 4.0;
     const double avail = cap_top - top - mg;
-    // The strip: large, so the bands show to the eye.
-    const Rect strip{left, top, x.size.width - left - mg, avail * 0.5};
-    Framebuffer strip_image(n, 1, Rgba8{});
-    for (int i = 0; i < n; ++i) {
-        const auto g = std::uint8_t(std::lround(std::clamp(signal[std::size_t(i)], 0.0, 1.0) * 255));
+    // The strip: one image column per figure unit, each the shape's value at its centre.
+    // The strip takes two fifths of the height, the plot the rest: the plot is where the bands'
+    // overshoot is read, and a slide's long caption leaves little height.
+    const Rect strip{left, top, x.size.width - left - mg, avail * 0.4};
+    const int columns = std::max(int(bands.samples.size()), int(std::lround(strip.w)));
+    Framebuffer strip_image(columns, 1, Rgba8{});
+    for (int i = 0; i < columns; ++i) {
+        const double v = ui::shape_at(bands.shape, (i + 0.5) * n / columns);
+        const auto g = std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255));
         strip_image.at(i, 0) = Rgba8{g, g, g, 255};
     }
     c.image(strip_image, strip);
     Plot p;
-    p.r = Rect{left, strip.bottom() + x.u() * 2.2, strip.w, avail * 0.5 - x.u() * 3.4};
+    p.r = Rect{left, strip.bottom() + x.u() * 2.2, strip.w, avail * 0.6 - x.u() * 3.4};
     p.x0 = 0, p.x1 = n;
+    // s[0], the signal, is drawn from its shape (risers vertical, knees exact), not from its
+    // samples; its series only names it in the legend.
     std::vector<Series> s(2);
-    s[0].v = signal, s[0].color = kInk, s[0].name = x.w(W::signal);
+    s[0].color = kInk, s[0].name = x.w(W::signal);
     s[1].v = seen, s[1].color = okabe_ito::vermillion, s[1].dashed = true, s[1].name = x.w(W::legend_perceived);
-    range(s, &p.y0, &p.y1);
+    Series signal_samples;
+    signal_samples.v = bands.samples;
+    range({signal_samples, s[1]}, &p.y0, &p.y1);
     axes(x, p, "", x.w(W::axis_intensity), false);
+    std::vector<Point> signal;
+    for (const ui::Breakpoint& b : bands.shape) signal.push_back(p.at(b.x, b.y));
+    c.push_clip(p.r);
+    c.polyline(signal, x.stroke(kInk, 2.2));
+    c.pop_clip();
     curves(x, p, s);
     legend(x, p, s);
 }
