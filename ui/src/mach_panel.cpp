@@ -243,11 +243,12 @@ CurveStyle mach_curve_style(MachCurve curve, std::optional<Method> method) {
 bool BandsDemo(MachView* view, Language lang) {
     bool edited = false;
     WrappedText(tr(lang, Text::mach_synthetic));
+    const ImGuiStyle& st = ImGui::GetStyle();
     edited |= ImGui::RadioButton(tr(lang, Text::mach_ramp), &view->demo, 0);
-    ImGui::SameLine();
+    SameLineIfFits(ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize(tr(lang, Text::mach_staircase), nullptr, true).x);
     edited |= ImGui::RadioButton(tr(lang, Text::mach_staircase), &view->demo, 1);
     if (view->demo == 1) {
-        ImGui::SameLine();
+        SameLineIfFits(ImGui::GetFontSize() * 8 + st.ItemInnerSpacing.x + ImGui::CalcTextSize(tr(lang, Text::mach_steps), nullptr, true).x);
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
         edited |= ImGui::SliderInt(tr(lang, Text::mach_steps), &view->demo_steps, 2, 12);
     }
@@ -290,11 +291,10 @@ bool mach_selectors(const Framebuffer& any, MachView* view, Language lang) {
         view->channel = ch - 1;
         edited = true;
     }
-    const float box = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + st.ItemSpacing.x;
+    const float box = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x;
     for (int i = 0; i < 3; ++i) {
-        ImGui::SameLine();
         const std::string method = std::string(method_label(kCompareMethods[std::size_t(i)], lang)) + "###method" + std::to_string(i);
-        if (ImGui::GetContentRegionAvail().x < box + ImGui::CalcTextSize(method.c_str(), nullptr, true).x) ImGui::NewLine();
+        SameLineIfFits(box + ImGui::CalcTextSize(method.c_str(), nullptr, true).x);
         const CurveStyle cs = mach_curve_style(MachCurve::intensity, kCompareMethods[std::size_t(i)]);
         ImGui::PushStyleColor(ImGuiCol_CheckMark, ImGui::ColorConvertU32ToFloat4(cs.color));
         edited |= ImGui::Checkbox(method.c_str(), &view->methods[std::size_t(i)]);
@@ -305,9 +305,7 @@ bool mach_selectors(const Framebuffer& any, MachView* view, Language lang) {
 
 // One of the model's sliders, on this line when it fits.
 bool model_slider(Language lang, const char* label, double* value, float lo, float hi, const char* fmt) {
-    const float slider = ImGui::GetFontSize() * 7 + ImGui::CalcTextSize(label, nullptr, true).x;
-    ImGui::SameLine();
-    if (ImGui::GetContentRegionAvail().x < slider) ImGui::NewLine();
+    SameLineIfFits(ImGui::GetFontSize() * 7 + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
     float v = float(*value);
     if (!LocalizedSliderFloat(lang, label, &v, lo, hi, fmt)) return false;
