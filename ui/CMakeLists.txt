@@ -36,6 +36,7 @@ add_library(shadestep_ui STATIC
   src/controls_panel.cpp
   src/theme.cpp
   src/app_state.cpp
+  src/keys.cpp
   src/workspace.cpp
   src/paths.cpp
   src/lesson_panel.cpp

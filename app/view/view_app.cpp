@@ -2,6 +2,7 @@
 
 #include "cli_reference.hpp"
 #include "gl_texture_store.hpp"
+#include "glfw_keys.hpp"
 #include "png.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
@@ -36,69 +37,9 @@ namespace shadestep::view {
 
 namespace {
 
-// GLFW key -> the app's key. Shift-free keys only, so --keys can name them all.
-std::optional<ui::Key> key_of(int glfw_key) {
-    using ui::Key;
-    switch (glfw_key) {
-        case GLFW_KEY_SPACE: return Key::space;
-        case GLFW_KEY_LEFT: return Key::left;
-        case GLFW_KEY_RIGHT: return Key::right;
-        case GLFW_KEY_UP: return Key::up;
-        case GLFW_KEY_DOWN: return Key::down;
-        case GLFW_KEY_PAGE_UP: return Key::page_up;
-        case GLFW_KEY_PAGE_DOWN: return Key::page_down;
-        case GLFW_KEY_HOME: return Key::home;
-        case GLFW_KEY_END: return Key::end;
-        case GLFW_KEY_N: return Key::next_polygon;
-        case GLFW_KEY_B: return Key::previous_polygon;
-        case GLFW_KEY_G: return Key::grid;
-        case GLFW_KEY_F: return Key::fit;
-        case GLFW_KEY_P: return Key::presentation;
-        case GLFW_KEY_O: return Key::overlays;
-        case GLFW_KEY_C: return Key::toggle_controls;
-        case GLFW_KEY_I: return Key::toggle_inspector;
-        case GLFW_KEY_T: return Key::toggle_toolbar;
-        case GLFW_KEY_1: return Key::tab_step;
-        case GLFW_KEY_2: return Key::tab_compare;
-        case GLFW_KEY_3: return Key::tab_mach;
-        case GLFW_KEY_EQUAL:
-        case GLFW_KEY_KP_ADD: return Key::zoom_in;
-        case GLFW_KEY_MINUS:
-        case GLFW_KEY_KP_SUBTRACT: return Key::zoom_out;
-        case GLFW_KEY_RIGHT_BRACKET: return Key::scale_up;
-        case GLFW_KEY_LEFT_BRACKET: return Key::scale_down;
-        case GLFW_KEY_PERIOD: return Key::faster;
-        case GLFW_KEY_COMMA: return Key::slower;
-        case GLFW_KEY_S: return Key::save_state;
-        case GLFW_KEY_F11: return Key::fullscreen;
-        case GLFW_KEY_F12: return Key::screenshot;
-        case GLFW_KEY_J: return Key::scroll_down;
-        case GLFW_KEY_U: return Key::scroll_up;
-        case GLFW_KEY_ENTER:
-        case GLFW_KEY_KP_ENTER: return Key::next_lesson_step;
-        case GLFW_KEY_BACKSPACE: return Key::previous_lesson_step;
-        case GLFW_KEY_L: return Key::next_lesson;
-        case GLFW_KEY_K: return Key::previous_lesson;
-        case GLFW_KEY_E: return Key::language;
-        case GLFW_KEY_H: return Key::toggle_lesson;
-        case GLFW_KEY_TAB: return Key::keyboard_controls;
-        case GLFW_KEY_ESCAPE: return Key::escape;
-        case GLFW_KEY_A: return Key::answers;
-        case GLFW_KEY_X: return Key::answer_field;
-        default: return std::nullopt;
-    }
-}
-
-// The app's key names (--keys) -> GLFW keys, so injected keys go through the same handler.
-int glfw_key_of(ui::Key k) {
-    for (int code = GLFW_KEY_SPACE; code <= GLFW_KEY_LAST; ++code) {
-        if (key_of(code) == k) return code;
-    }
-    return GLFW_KEY_UNKNOWN;
-}
-
 struct App {
     ui::AppState state;
+    std::vector<ui::Key> keys;  // pressed since the last frame: the next frame's (ui::Workspace)
     GLFWwindow* window = nullptr;
     int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
     bool is_fullscreen = false;
@@ -141,46 +82,42 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
         glfwSetWindowShouldClose(window, GLFW_TRUE);
         return;
     }
-    ui::AppState& st = app->state;
     // The mode as it stands after the keys queued for the next frame (Esc then S typed within one
     // frame: S is a stepping-mode key already).
-    bool widgets = st.keyboard_controls;
-    for (ui::Key k : st.pending_keys) {
+    const bool widgets_now = app->state.modes.keyboard_controls;
+    bool widgets = widgets_now;
+    for (ui::Key k : app->keys) {
         if (k == ui::Key::escape) widgets = false;
         if (k == ui::Key::keyboard_controls) widgets = !widgets;
     }
-    const bool editing = have_imgui && ImGui::GetIO().WantTextInput && widgets == st.keyboard_controls;
+    const bool editing = have_imgui && ImGui::GetIO().WantTextInput && widgets == widgets_now;
     if (key == GLFW_KEY_TAB) {
         // Widget mode or an edit: back to stepping; stepping: into widget mode.
-        st.pending_keys.push_back(widgets || editing ? ui::Key::escape : ui::Key::keyboard_controls);
+        app->keys.push_back(widgets || editing ? ui::Key::escape : ui::Key::keyboard_controls);
         return;
     }
     if (key == GLFW_KEY_ESCAPE) {
         if (editing) to_imgui();  // the field drops what was typed
-        st.pending_keys.push_back(ui::Key::escape);
+        app->keys.push_back(ui::Key::escape);
         return;
     }
     if (key == GLFW_KEY_F11 || key == GLFW_KEY_F12) {
-        st.pending_keys.push_back(key == GLFW_KEY_F11 ? ui::Key::fullscreen : ui::Key::screenshot);
+        app->keys.push_back(key == GLFW_KEY_F11 ? ui::Key::fullscreen : ui::Key::screenshot);
         return;
     }
     if (widgets || editing) {  // the widgets' keys
         to_imgui();
         return;
     }
-    if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
-        st.show_help = !st.show_help;
-        return;
-    }
     if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
-    if (const std::optional<ui::Key> k = key_of(key)) st.pending_keys.push_back(*k);
+    if (const std::optional<ui::Key> k = app::key_of_glfw(key)) app->keys.push_back(*k);  // "?" and F1: the key table
 }
 
 // Characters reach a field only while the widgets have the keyboard or a field is being edited.
 void on_char(GLFWwindow* window, unsigned int c) {
     auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
     if (app == nullptr || ImGui::GetCurrentContext() == nullptr) return;
-    if (app->state.keyboard_controls || ImGui::GetIO().WantTextInput) ImGui_ImplGlfw_CharCallback(window, c);
+    if (app->state.modes.keyboard_controls || ImGui::GetIO().WantTextInput) ImGui_ImplGlfw_CharCallback(window, c);
 }
 
 void set_fullscreen(App* app, bool on) {
@@ -322,7 +259,7 @@ Result<Startup> choose_startup(const ViewOptions& o, ui::AppState* state) {
         state->state_path = o.state;
         std::error_code ec;
         if (std::filesystem::exists(o.state, ec)) {
-            Result<ui::LoadedState> loaded = ui::load_state_file(o.state, state, ui::SceneControls{});
+            Result<ui::LoadedState> loaded = ui::load_state_file(o.state, &state->view, ui::SceneControls{});
             if (!loaded) return loaded.error();
             st.loaded_state = *loaded;
         }
@@ -354,7 +291,7 @@ Result<Startup> choose_startup(const ViewOptions& o, ui::AppState* state) {
 // The lesson catalog (the opened lesson's folder, or the one beside the executable), the
 // default lesson when nothing was named, and the lesson or scene opened. An error message, or "".
 std::string open_startup(Startup* st, const std::filesystem::path& exe_dir, ui::LessonPlayer* player, ui::Session* session,
-                         ui::AppState* state) {
+                         ui::ViewState* state) {
     std::filesystem::path lessons_dir;
     for (const std::filesystem::path& d : ui::lesson_dirs(exe_dir)) {
         std::error_code ec;
@@ -387,7 +324,7 @@ std::string open_startup(Startup* st, const std::filesystem::path& exe_dir, ui::
 // The state file's view of the opened lesson step or scene, read again over what the step set,
 // then the command line's scale and presentation mode.
 void apply_state_and_options(const ViewOptions& o, const Startup& st, ui::LessonPlayer* player, ui::Session* session,
-                             ui::AppState* state) {
+                             ui::ViewState* state) {
     std::optional<ui::SceneControls> state_controls;
     if (st.from_state && st.loaded_state) {
         if (Result<ui::LoadedState> again = ui::load_state_file(o.state, state, ui::SceneControls{}); again) {
@@ -435,7 +372,7 @@ bool create_window(const ViewOptions& o, App* app, const std::string& title) {
     glfwSetKeyCallback(app->window, on_key);
     glfwSetCharCallback(app->window, on_char);
     ImGui_ImplOpenGL3_Init("#version 330");
-    if (o.fullscreen) app->state.fullscreen = true;
+    if (o.fullscreen) set_fullscreen(app, true);
     return true;
 }
 
@@ -453,7 +390,7 @@ private:
     using Clock = std::chrono::steady_clock;
     void input(int frame);
     void rebuild_fonts();
-    void draw(int fw, int fh);
+    ui::FrameRequests draw(int fw, int fh);
     void save_f12_screenshot(int fw, int fh);
     void write_batch_screenshot(int fw, int fh);
 
@@ -469,6 +406,7 @@ private:
     std::vector<double> triangles_;  // ImGui triangles drawn per frame
     double process_cpu_at_warm_ = 0;  // the process's CPU time (every thread: UI, worker, llvmpipe's)
     float drag_phase_ = 0.0f;
+    bool rebuild_fonts_ = true;  // before the first frame, and when a frame asks (ui::FrameRequests)
     int exit_code_ = 0;
     ImageLatency latency_;
 };
@@ -476,7 +414,7 @@ private:
 // The frame's events, an injected key (--keys) and the simulated drag (--drag-light).
 void FrameLoop::input(int frame) {
     glfwPollEvents();
-    if (std::size_t(frame) < inject_.size()) on_key(app_.window, glfw_key_of(inject_[std::size_t(frame)]), 0, GLFW_PRESS, 0);
+    if (std::size_t(frame) < inject_.size()) on_key(app_.window, app::glfw_code_of(inject_[std::size_t(frame)]), 0, GLFW_PRESS, 0);
     if (o_.drag_light) {
         ui::SceneControls c = session_.controls();
         drag_phase_ += 0.05f;
@@ -484,25 +422,25 @@ void FrameLoop::input(int frame) {
         session_.set_controls(c);
         latency_.note_request(session_.generation(), Clock::now());
     }
-    if (app_.state.fullscreen != app_.is_fullscreen) set_fullscreen(&app_, app_.state.fullscreen);
 }
 
 void FrameLoop::rebuild_fonts() {
-    ui::apply_theme(app_.state.presentation, app_.state.scale);
+    ui::apply_theme(app_.state.view.presentation, app_.state.view.scale);
     ui::FontOptions fo;
-    fo.scale = app_.state.scale;
+    fo.scale = app_.state.view.scale;
     const std::string warning = ui::build_fonts(fo);
     if (!warning.empty()) {
         std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
-        app_.state.message = ui::format(ui::tr(app_.state.lang, ui::Text::message_fonts_fallback), warning.c_str());
+        app_.state.message = ui::format(ui::tr(app_.state.view.lang, ui::Text::message_fonts_fallback), warning.c_str());
     }
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
-    app_.state.fonts_dirty = false;
+    rebuild_fonts_ = false;
 }
 
-// One ImGui frame: the title, the workspace, the draw.
-void FrameLoop::draw(int fw, int fh) {
+// One ImGui frame: the title, the workspace with the keys pressed since the last frame, the
+// draw. Returns what the frame asks of the window.
+ui::FrameRequests FrameLoop::draw(int fw, int fh) {
     // The title names what is open now (L / K change the lesson).
     const std::string now = "shadestep - " + (player_.has_lesson() ? player_.file() : session_.path()).filename().string();
     if (now != shown_title_) {
@@ -516,7 +454,8 @@ void FrameLoop::draw(int fw, int fh) {
     app_.down_since_frame.clear();
     for (const auto& [key, scancode, mods] : std::exchange(app_.deferred_releases, {}))
         ImGui_ImplGlfw_KeyCallback(app_.window, key, scancode, GLFW_RELEASE, mods);
-    ui::Workspace(session_, &app_.state, textures_, &cache_, &player_);
+    const ui::FrameRequests requests = ui::Workspace(session_, &app_.state, app_.keys, textures_, &cache_, &player_);
+    app_.keys.clear();
     latency_.note_request(session_.generation(), Clock::now());  // a widget's edit this frame
     ImGui::Render();
     glViewport(0, 0, fw, fh);
@@ -525,16 +464,17 @@ void FrameLoop::draw(int fw, int fh) {
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (o_.frame_times) glFinish();
+    return requests;
 }
 
 void FrameLoop::save_f12_screenshot(int fw, int fh) {
-    app_.state.screenshot_requested = false;
     const std::filesystem::path shown = player_.has_lesson() ? player_.file() : session_.path();
     // Named with the step as the toolbar shows it ("step 10 of 65").
-    const std::filesystem::path path = screenshot_path(o_.screenshot_dir, shown, app_.state.step + 1);
+    const std::filesystem::path path = screenshot_path(o_.screenshot_dir, shown, app_.state.view.step + 1);
     const Result<bool> w = write_back_buffer(path, fw, fh);
-    app_.state.message = w ? ui::format(ui::tr(app_.state.lang, ui::Text::message_screenshot_saved), path.string().c_str())
-                           : ui::format(ui::tr(app_.state.lang, ui::Text::message_screenshot_not_saved), w.error().message().c_str());
+    const Language lang = app_.state.view.lang;
+    app_.state.message = w ? ui::format(ui::tr(lang, ui::Text::message_screenshot_saved), path.string().c_str())
+                           : ui::format(ui::tr(lang, ui::Text::message_screenshot_not_saved), w.error().message().c_str());
     if (w) std::printf("screenshot saved to %s\n", path.string().c_str());  // the log's line, in one language for scripts
     else std::fprintf(stderr, "%s\n", w.error().message().c_str());
     std::fflush(w ? stdout : stderr);
@@ -547,7 +487,7 @@ void FrameLoop::write_batch_screenshot(int fw, int fh) {
         exit_code_ = 1;
         return;
     }
-    std::printf("screenshot %s (%dx%d, step %zu", o_.screenshot.c_str(), fw, fh, app_.state.step);
+    std::printf("screenshot %s (%dx%d, step %zu", o_.screenshot.c_str(), fw, fh, app_.state.view.step);
     if (player_.has_lesson())
         std::printf(", lesson %s step %zu of %zu", player_.file().filename().c_str(), player_.step() + 1, player_.step_count());
     std::printf(")\n");
@@ -569,7 +509,7 @@ int FrameLoop::run() {
         const double cpu0 = thread_cpu_ms();
         if (frame == 3) process_cpu_at_warm_ = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
         input(frame);
-        if (app_.state.fonts_dirty) rebuild_fonts();
+        if (rebuild_fonts_) rebuild_fonts();
         const bool last = batch && frame == frames - 1;
         if (last && !o_.screenshot.empty()) session_.wait_idle();
         int fw = 0, fh = 0;
@@ -578,14 +518,16 @@ int FrameLoop::run() {
             glfwWaitEventsTimeout(0.1);  // minimised (0x0 framebuffer): no ImGui frame until it is back
             continue;
         }
-        draw(fw, fh);
+        const ui::FrameRequests requests = draw(fw, fh);
+        rebuild_fonts_ = requests.rebuild_fonts;
         stats_.work_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         cpu_stats_.work_ms.push_back(thread_cpu_ms() - cpu0);
         triangles_.push_back(double(ImGui::GetDrawData()->TotalIdxCount / 3));
-        if (app_.state.screenshot_requested) save_f12_screenshot(fw, fh);
+        if (requests.screenshot) save_f12_screenshot(fw, fh);
         if (last && !o_.screenshot.empty()) write_batch_screenshot(fw, fh);
         glfwSwapBuffers(app_.window);
         latency_.note_view(session_.view(), Clock::now());  // what this frame showed
+        if (requests.toggle_fullscreen) set_fullscreen(&app_, !app_.is_fullscreen);
         if (last) break;
     }
     return exit_code_;
@@ -635,8 +577,8 @@ int run_view(const ViewOptions& o) {
     Result<Startup> startup = choose_startup(o, &app.state);
     if (!startup) return quit(startup.error().message());
     Startup st = *startup;
-    if (const std::string error = open_startup(&st, exe_dir, &player, &session, &app.state); !error.empty()) return quit(error);
-    apply_state_and_options(o, st, &player, &session, &app.state);
+    if (const std::string error = open_startup(&st, exe_dir, &player, &session, &app.state.view); !error.empty()) return quit(error);
+    apply_state_and_options(o, st, &player, &session, &app.state.view);
     std::vector<ui::Key> inject;
     if (!o.keys.empty()) {
         Result<std::vector<ui::Key>> keys = ui::parse_key_list(o.keys);

@@ -11,6 +11,7 @@
 //   2. The frame: keys, poll, fonts, the ImGui frame, the screenshot, the saved state.
 //   3. main: state from localStorage, the language from the browser, the first lesson.
 #include "gl_texture_store.hpp"
+#include "glfw_keys.hpp"
 #include "png.hpp"
 #include "shadestep/compare.hpp"
 #include "shadestep/render.hpp"
@@ -38,6 +39,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -47,33 +49,11 @@ namespace fs = std::filesystem;
 
 constexpr const char* kLessonsDir = "/lessons";
 
-// Browser keys (GLFW's codes in emscripten) -> the app's keys, as in the window app.
-std::optional<ui::Key> key_of(int glfw_key) {
-    using ui::Key;
-    static const std::pair<int, Key> table[] = {
-        {GLFW_KEY_SPACE, Key::space},         {GLFW_KEY_LEFT, Key::left},           {GLFW_KEY_RIGHT, Key::right},
-        {GLFW_KEY_UP, Key::up},               {GLFW_KEY_DOWN, Key::down},           {GLFW_KEY_PAGE_UP, Key::page_up},
-        {GLFW_KEY_PAGE_DOWN, Key::page_down}, {GLFW_KEY_HOME, Key::home},           {GLFW_KEY_END, Key::end},
-        {GLFW_KEY_N, Key::next_polygon},      {GLFW_KEY_B, Key::previous_polygon},  {GLFW_KEY_G, Key::grid},
-        {GLFW_KEY_F, Key::fit},               {GLFW_KEY_P, Key::presentation},      {GLFW_KEY_O, Key::overlays},
-        {GLFW_KEY_C, Key::toggle_controls},   {GLFW_KEY_I, Key::toggle_inspector},  {GLFW_KEY_T, Key::toggle_toolbar},
-        {GLFW_KEY_1, Key::tab_step},          {GLFW_KEY_2, Key::tab_compare},       {GLFW_KEY_3, Key::tab_mach},
-        {GLFW_KEY_EQUAL, Key::zoom_in},       {GLFW_KEY_KP_ADD, Key::zoom_in},      {GLFW_KEY_MINUS, Key::zoom_out},
-        {GLFW_KEY_KP_SUBTRACT, Key::zoom_out}, {GLFW_KEY_RIGHT_BRACKET, Key::scale_up}, {GLFW_KEY_LEFT_BRACKET, Key::scale_down},
-        {GLFW_KEY_PERIOD, Key::faster},       {GLFW_KEY_COMMA, Key::slower},        {GLFW_KEY_F12, Key::screenshot},
-        {GLFW_KEY_J, Key::scroll_down},       {GLFW_KEY_U, Key::scroll_up},         {GLFW_KEY_ENTER, Key::next_lesson_step},
-        {GLFW_KEY_KP_ENTER, Key::next_lesson_step}, {GLFW_KEY_BACKSPACE, Key::previous_lesson_step},
-        {GLFW_KEY_L, Key::next_lesson},       {GLFW_KEY_K, Key::previous_lesson},   {GLFW_KEY_E, Key::language},
-        {GLFW_KEY_H, Key::toggle_lesson},     {GLFW_KEY_TAB, Key::keyboard_controls},
-        {GLFW_KEY_X, Key::answer_field}};
-    for (const auto& [code, key] : table) {
-        if (code == glfw_key) return key;
-    }
-    return std::nullopt;  // S (save) and F11 (fullscreen) are the browser's: localStorage, F11
-}
-
 struct Page {
     ui::AppState state;
+    std::vector<ui::Key> keys;       // pressed since the last frame: the next frame's (ui::Workspace)
+    bool rebuild_fonts = true;       // before the first frame, and when a frame asks (ui::FrameRequests)
+    bool screenshot_requested = false;  // the page's button (shadestep_request_screenshot)
     web::WebGlReference reference;  // before the session, which draws with it
     ui::Session session{web::webgl_reference_renderer(reference), ui::SessionThreading::on_poll};
     ui::LessonPlayer player;
@@ -151,14 +131,14 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE int shadestep_open_file(const char* path_text) {
     Page& p = *g_page;
     const fs::path path(path_text);
-    Result<bool> opened = ui::is_lesson_file(path) ? p.player.open(path, 0, p.session, &p.state) : p.session.open(path);
+    Result<bool> opened = ui::is_lesson_file(path) ? p.player.open(path, 0, p.session, &p.state.view) : p.session.open(path);
     p.state.message = opened ? "opened " + path.filename().string() : opened.error().message();
     js_status(p.state.message.c_str());
     return opened ? 1 : 0;
 }
 
 // The button beside F12: the next frame is downloaded as a PNG.
-EMSCRIPTEN_KEEPALIVE void shadestep_request_screenshot() { g_page->state.screenshot_requested = true; }
+EMSCRIPTEN_KEEPALIVE void shadestep_request_screenshot() { g_page->screenshot_requested = true; }
 
 // For the browser test (and the curious): the page's state as JSON.
 EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
@@ -170,13 +150,14 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
     j["lesson"] = p.player.has_lesson() ? p.player.file().filename().string() : "";
     j["lesson_step"] = p.player.step();
     j["lesson_steps"] = p.player.step_count();
-    j["step"] = p.state.step;
-    j["language"] = p.state.lang == Language::pt ? "pt" : "en";
-    j["presentation"] = p.state.presentation;
+    const ui::ViewState& v = p.state.view;
+    j["step"] = v.step;
+    j["language"] = v.lang == Language::pt ? "pt" : "en";
+    j["presentation"] = v.presentation;
     j["message"] = p.state.message;
     const ui::RenderStatus st = p.session.status();
     j["busy"] = st.busy;
-    j["tab"] = p.state.tab == ui::Tab::compare ? "compare" : p.state.tab == ui::Tab::mach ? "mach" : "step";
+    j["tab"] = v.tab == ui::Tab::compare ? "compare" : v.tab == ui::Tab::mach ? "mach" : "step";
     const ui::Snapshot& view = p.session.view();
     j["complete"] = view.complete;
     j["reference"] = {{"present", view.reference.image != nullptr}, {"label", view.reference.label},
@@ -186,7 +167,7 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
     const Traced* traced = view.traced.get();
     j["steps"] = traced ? traced->recording.step_count() : 0;
     j["image"] = traced ? json::array({traced->image.width, traced->image.height}) : json();
-    const ui::StageView& stage = p.state.stage;
+    const ui::StageView& stage = v.stage;
     j["stage"] = {{"min", {stage.canvas_min.x, stage.canvas_min.y}}, {"max", {stage.canvas_max.x, stage.canvas_max.y}},
                   {"origin", {stage.transform.origin.x, stage.transform.origin.y}}, {"scale", stage.transform.scale}};
     if (stage.picked) {
@@ -283,17 +264,12 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods)
     auto* p = static_cast<Page*>(glfwGetWindowUserPointer(window));
     if (p == nullptr || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
     if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
-    if (p->state.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F12) return;
-    if (key == GLFW_KEY_SLASH || key == GLFW_KEY_F1) {  // "?" and F1: the key table
-        p->state.show_help = !p->state.show_help;
-        return;
-    }
-    if (key == GLFW_KEY_ESCAPE) {
-        p->state.show_help = false;
-        return;
-    }
+    if (p->state.modes.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F12) return;
     if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
-    if (const std::optional<ui::Key> k = key_of(key)) p->state.pending_keys.push_back(*k);
+    // The window app's keys ("?" and F1: the key table; Esc closes it), but S (save) and F11
+    // (fullscreen): they are the browser's (the state lives in localStorage; F11 is its fullscreen).
+    const std::optional<ui::Key> k = app::key_of_glfw(key);
+    if (k && *k != ui::Key::save_state && *k != ui::Key::fullscreen) p->keys.push_back(*k);
 }
 
 // The canvas follows the browser window.
@@ -311,7 +287,7 @@ void download_view(Page& p, int width, int height) {
     for (Rgba8& c : shot.color) c.a = 255;
     const std::string png = io::encode_png(shot);
     const fs::path shown = p.player.has_lesson() ? p.player.file() : p.session.path();
-    const std::string name = "shadestep-" + shown.stem().string() + "-step-" + std::to_string(p.state.step + 1) + ".png";
+    const std::string name = "shadestep-" + shown.stem().string() + "-step-" + std::to_string(p.state.view.step + 1) + ".png";
     js_download(png.data(), int(png.size()), name.c_str());
     p.state.message = "downloaded " + name;
 }
@@ -322,10 +298,10 @@ void frame() {
     Page& p = *g_page;
     const double t0 = emscripten_get_now();
     glfwPollEvents();
-    if (p.state.fonts_dirty) {
-        ui::apply_theme(p.state.presentation, p.state.scale);
+    if (p.rebuild_fonts) {
+        ui::apply_theme(p.state.view.presentation, p.state.view.scale);
         ui::FontOptions fo;
-        fo.scale = p.state.scale;
+        fo.scale = p.state.view.scale;
         const std::string warning = ui::build_fonts(fo);
         if (!warning.empty()) {
             std::fprintf(stderr, "shadestep: %s\n", warning.c_str());
@@ -333,7 +309,7 @@ void frame() {
         }
         ImGui_ImplOpenGL3_DestroyFontsTexture();
         ImGui_ImplOpenGL3_CreateFontsTexture();
-        p.state.fonts_dirty = false;
+        p.rebuild_fonts = false;
     }
     const double t_events = emscripten_get_now();
     ImGui_ImplOpenGL3_NewFrame();
@@ -341,7 +317,9 @@ void frame() {
     // ImGui 1.86 asserts on a zero delta: headless Chromium's clock can repeat a value.
     if (ImGui::GetIO().DeltaTime <= 0.0f) ImGui::GetIO().DeltaTime = 1.0f / 1000.0f;
     ImGui::NewFrame();
-    ui::Workspace(p.session, &p.state, *p.textures, &p.cache, &p.player);
+    const ui::FrameRequests requests = ui::Workspace(p.session, &p.state, p.keys, *p.textures, &p.cache, &p.player);
+    p.keys.clear();
+    p.rebuild_fonts = requests.rebuild_fonts;  // (F11 never reaches the page: toggle_fullscreen stays false)
     ImGui::Render();
     const double t_workspace = emscripten_get_now();
     int fw = 0, fh = 0;
@@ -351,10 +329,7 @@ void frame() {
     glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (p.state.screenshot_requested) {
-        p.state.screenshot_requested = false;
-        download_view(p, fw, fh);
-    }
+    if (requests.screenshot || std::exchange(p.screenshot_requested, false)) download_view(p, fw, fh);
     const double t1 = emscripten_get_now();
     if (p.frames > 0) {  // the first frame builds the font atlas
         const std::pair<std::vector<double>*, double> parts[] = {
@@ -370,7 +345,7 @@ void frame() {
     // The state (lesson, step, language, view) in localStorage, when it changed (at most twice a second).
     if (t1 - p.last_save_ms > 500) {
         p.last_save_ms = t1;
-        const std::string json = ui::state_to_json(p.state, p.session.path(), p.session.controls()).dump();
+        const std::string json = ui::state_to_json(p.state.view, p.session.path(), p.session.controls()).dump();
         if (json != p.saved_state) {
             js_save_state(json.c_str());
             p.saved_state = json;
@@ -390,7 +365,7 @@ int main() {
         std::fprintf(stderr, "shadestep: glfwInit failed\n");
         return 1;
     }
-    p.state.lang = js_browser_is_portuguese() ? Language::pt : Language::en;
+    p.state.view.lang = js_browser_is_portuguese() ? Language::pt : Language::en;
 
     // The saved state's lesson and step (and its view), else the first lesson.
     p.player.set_catalog(ui::list_lessons(kLessonsDir));
@@ -402,12 +377,12 @@ int main() {
         const std::string text(saved);
         std::free(saved);
         const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-        ui::AppState restored = p.state;
+        ui::ViewState restored = p.state.view;
         if (!j.is_discarded()) {
             Result<ui::LoadedState> loaded = ui::state_from_json(j, "localStorage", &restored, ui::SceneControls{});
             std::error_code ec;
             if (loaded && !loaded->lesson.empty() && fs::exists(loaded->lesson, ec)) {
-                p.state = restored;
+                p.state.view = restored;
                 lesson_file = loaded->lesson;
                 lesson_step = loaded->lesson_step;
                 saved_controls = loaded->controls;
@@ -428,7 +403,7 @@ int main() {
         std::fprintf(stderr, "shadestep: no lesson in %s\n", kLessonsDir);
         return 1;
     }
-    if (Result<bool> opened = p.player.open(lesson_file, lesson_step, p.session, &p.state); !opened) {
+    if (Result<bool> opened = p.player.open(lesson_file, lesson_step, p.session, &p.state.view); !opened) {
         std::fprintf(stderr, "shadestep: %s\n", opened.error().message().c_str());
         return 1;
     }

@@ -260,17 +260,16 @@ void bench_ui(benchmark::State& state, ui::Tab tab) {
     }
     session.wait_idle();
     ui::AppState app;
-    app.tab = tab;
-    app.fonts_dirty = false;
+    app.view.tab = tab;
     ui::WorkspaceCache cache;
     for (int i = 0; i < 3; ++i)  // warm-up: textures uploaded, layout settled
-        (void)hui->frame(1280, 800, [&] { ui::Workspace(session, &app, hui->textures(), &cache); });
+        (void)hui->frame(1280, 800, [&] { (void)ui::Workspace(session, &app, {}, hui->textures(), &cache); });
     // The iteration time is what a window pays per frame: building the UI and drawing it
     // (glFinish included). Reading the pixels back (export only) is reported apart.
     double read_back = 0, with_read_back = 0;
     for (auto _ : state) {
         const Clock::time_point start = Clock::now();
-        Result<Framebuffer> f = hui->frame(1280, 800, [&] { ui::Workspace(session, &app, hui->textures(), &cache); });
+        Result<Framebuffer> f = hui->frame(1280, 800, [&] { (void)ui::Workspace(session, &app, {}, hui->textures(), &cache); });
         if (!f) {
             state.SkipWithError(f.error().reason.c_str());
             break;

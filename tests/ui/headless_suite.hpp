@@ -15,8 +15,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace shadestep::ui::testing {
 
@@ -42,26 +45,33 @@ protected:
         ASSERT_TRUE(h.ok()) << h.error().message();
         ui_ = std::move(*h).release();
         EXPECT_EQ(ui_->set_fonts(FontOptions{}), "");
+        fonts_for_.reset();  // the theme is applied on the first frame
+        keys_.clear();
     }
     static void TearDownTestSuite() {
         delete ui_;
         ui_ = nullptr;
     }
 
-    // The fonts rebuilt at the state's scale when it asks (fonts_dirty), then n frames of the
-    // workspace at w x h (with the lesson player, if any); the last one's pixels.
+    // n frames of the workspace at w x h (with the lesson player, if any), as a window draws them:
+    // the keys queued in keys_ go to the first frame, and before each frame the theme and fonts
+    // follow the state's presentation and scale when they are not what was built last (which is
+    // what a frame's FrameRequests::rebuild_fonts asks of a host). The last frame's pixels; its
+    // requests in requests_.
     static Framebuffer frames(Session& session, AppState& state, WorkspaceCache& cache, int n = 2,
                               LessonPlayer* player = nullptr, int w = W, int h = H) {
-        if (state.fonts_dirty) {
-            apply_theme(state.presentation, state.scale);
-            FontOptions fo;
-            fo.scale = state.scale;
-            EXPECT_EQ(ui_->set_fonts(fo), "");
-            state.fonts_dirty = false;
-        }
         Framebuffer last;
         for (int i = 0; i < n; ++i) {
-            Result<Framebuffer> f = ui_->frame(w, h, [&] { Workspace(session, &state, ui_->textures(), &cache, player); });
+            const std::pair<bool, float> theme{state.view.presentation, state.view.scale};
+            if (fonts_for_ != theme) {
+                apply_theme(theme.first, theme.second);
+                FontOptions fo;
+                fo.scale = theme.second;
+                EXPECT_EQ(ui_->set_fonts(fo), "");
+                fonts_for_ = theme;
+            }
+            const std::vector<Key> keys = std::exchange(keys_, {});
+            Result<Framebuffer> f = ui_->frame(w, h, [&] { requests_ = Workspace(session, &state, keys, ui_->textures(), &cache, player); });
             EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().message());
             if (f.ok()) last = std::move(*f);
         }
@@ -115,6 +125,16 @@ protected:
     }
 
     inline static headless_ui::HeadlessUi* ui_ = nullptr;
+    // The keys pressed before the next frame (a host's queue; frames() hands them to its first
+    // frame), and the last frame's requests.
+    inline static std::vector<Key> keys_;
+    inline static FrameRequests requests_;
+    // A test that builds fonts of its own (ui_->set_fonts) calls this: the next frames() builds
+    // the state's again.
+    static void fonts_changed() { fonts_for_.reset(); }
+
+private:
+    inline static std::optional<std::pair<bool, float>> fonts_for_;  // the theme and scale the fonts were built for
 };
 
 }  // namespace shadestep::ui::testing

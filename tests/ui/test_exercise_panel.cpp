@@ -43,7 +43,7 @@ protected:
         ImGuiIO& io = ImGui::GetIO();
         io.KeyMap[ImGuiKey_Enter] = kEnter;
         io.KeyMap[ImGuiKey_Backspace] = kBackspace;
-        if (key) state.pending_keys.push_back(Key::answer_field);
+        if (key) keys_.push_back(Key::answer_field);
         else player.exercise.focus_input = true;
         frames(session, state, cache, player, 1);
         // Clear what the field holds (Backspace, as a student would).
@@ -96,17 +96,17 @@ TEST_F(ExercisePanelHeadless, RightWrongAndMalformedAnswersTypedInBothLanguages)
     LessonPlayer player;
     const fs::path file = fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json";
     // Step 2, "The formula for Ip": the exercise ip-red.
-    Result<bool> opened = player.open(file, 1, session, &state);
+    Result<bool> opened = player.open(file, 1, session, &state.view);
     ASSERT_TRUE(opened.ok()) << opened.error().message();
     session.wait_idle();
     frames(session, state, cache, player, 2);
     ASSERT_TRUE(player.exercise.instance.has_value()) << player.exercise.error;
     const ExerciseInstance ex = *player.exercise.instance;
     EXPECT_EQ(ex.key, "06-gouraud-scanline.json#ip-red");
-    const std::size_t step = state.step;
+    const std::size_t step = state.view.step;
 
     for (const Language lang : {Language::pt, Language::en}) {
-        state.lang = lang;
+        state.view.lang = lang;
         frames(session, state, cache, player, 2);
         ASSERT_TRUE(player.exercise.instance.has_value());
         const ExerciseInstance& now = *player.exercise.instance;
@@ -147,17 +147,17 @@ TEST_F(ExercisePanelHeadless, RightWrongAndMalformedAnswersTypedInBothLanguages)
         const Framebuffer shot = HeadlessSuite::frames(session, state, cache, 2, &player, kW, kH);
         EXPECT_TRUE(io::write_png(testing::out_dir() / (pt ? "exercise-panel-pt.png" : "exercise-panel-en.png"), shot).ok());
     }
-    EXPECT_EQ(state.step, step) << "Enter and Backspace in the field do not move the lesson";
+    EXPECT_EQ(state.view.step, step) << "Enter and Backspace in the field do not move the lesson";
     EXPECT_EQ(player.step(), 1u);
-    EXPECT_TRUE(state.solved_exercises.count("06-gouraud-scanline.json#ip-red"));
+    EXPECT_TRUE(state.view.solved_exercises.count("06-gouraud-scanline.json#ip-red"));
 
     // The progress is in the state file and comes back.
-    const nlohmann::json saved = state_to_json(state, {}, session.controls());
+    const nlohmann::json saved = state_to_json(state.view, {}, session.controls());
     AppState restored;
-    Result<LoadedState> loaded = state_from_json(saved, "state.json", &restored, session.controls());
+    Result<LoadedState> loaded = state_from_json(saved, "state.json", &restored.view, session.controls());
     ASSERT_TRUE(loaded.ok()) << loaded.error().message();
-    EXPECT_EQ(restored.solved_exercises, state.solved_exercises);
-    EXPECT_EQ(restored.exercise_seed, state.exercise_seed);
+    EXPECT_EQ(restored.view.solved_exercises, state.view.solved_exercises);
+    EXPECT_EQ(restored.view.exercise_seed, state.view.exercise_seed);
 }
 
 TEST_F(ExercisePanelHeadless, ASeedGivesItsOwnNumbersAndIsSaved) {
@@ -165,7 +165,7 @@ TEST_F(ExercisePanelHeadless, ASeedGivesItsOwnNumbersAndIsSaved) {
     AppState state;
     WorkspaceCache cache;
     LessonPlayer player;
-    Result<bool> opened = player.open(fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 1, session, &state);
+    Result<bool> opened = player.open(fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 1, session, &state.view);
     ASSERT_TRUE(opened.ok()) << opened.error().message();
     session.wait_idle();
     frames(session, state, cache, player, 2);
@@ -174,21 +174,21 @@ TEST_F(ExercisePanelHeadless, ASeedGivesItsOwnNumbersAndIsSaved) {
     // A seed whose variant is another pixel (seeds hash with the id).
     std::uint64_t seed = 1;
     while (exercise_variant(*player.lesson(), 1, seed) == 0) ++seed;
-    state.exercise_seed = seed;
+    state.view.exercise_seed = seed;
     frames(session, state, cache, player, 2);
     ASSERT_TRUE(player.exercise.instance.has_value()) << player.exercise.error;
     const ExerciseInstance& ex = *player.exercise.instance;
     EXPECT_EQ(ex.seed, seed);
     EXPECT_TRUE(ex.focus.x != own.x || ex.focus.y != own.y);
     // The value is the core's at that pixel (the same as building it without the window).
-    Result<ExerciseInstance> core = make_exercise(*player.lesson(), 1, seed, state.lang);
+    Result<ExerciseInstance> core = make_exercise(*player.lesson(), 1, seed, state.view.lang);
     ASSERT_TRUE(core.ok()) << core.error().message();
     EXPECT_EQ(ex.expected, core->expected);
     EXPECT_EQ(ex.prompt, core->prompt);
     // Saved with the state.
     AppState restored;
-    ASSERT_TRUE(state_from_json(state_to_json(state, {}, session.controls()), "s.json", &restored, session.controls()).ok());
-    EXPECT_EQ(restored.exercise_seed, seed);
+    ASSERT_TRUE(state_from_json(state_to_json(state.view, {}, session.controls()), "s.json", &restored.view, session.controls()).ok());
+    EXPECT_EQ(restored.view.exercise_seed, seed);
 }
 
 // Issue 15 item 3: a key puts the keyboard in the answer field (X; Tab's widget mode was the only
@@ -198,7 +198,7 @@ TEST_F(ExercisePanelHeadless, XFocusesTheAnswerFieldReturnChecksEscGivesTheKeysB
     AppState state;
     WorkspaceCache cache;
     LessonPlayer player;
-    Result<bool> opened = player.open(fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 1, session, &state);
+    Result<bool> opened = player.open(fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 1, session, &state.view);
     ASSERT_TRUE(opened.ok()) << opened.error().message();
     session.wait_idle();
     frames(session, state, cache, player, 2);
@@ -209,7 +209,7 @@ TEST_F(ExercisePanelHeadless, XFocusesTheAnswerFieldReturnChecksEscGivesTheKeysB
     };
     EXPECT_FALSE(field_has_keyboard()) << "stepping is the default";
     for (const Language lang : {Language::pt, Language::en}) {
-        state.lang = lang;
+        state.view.lang = lang;
         frames(session, state, cache, player, 2);
         const ExerciseInstance now = *player.exercise.instance;
         const char mark = lang == Language::pt ? ',' : '.';
@@ -226,50 +226,50 @@ TEST_F(ExercisePanelHeadless, XFocusesTheAnswerFieldReturnChecksEscGivesTheKeysB
         EXPECT_TRUE(field_has_keyboard()) << "Return checks and keeps the keyboard in the field";
         // Esc: back to stepping. No field has the keyboard, a character goes nowhere, Right steps.
         const std::string typed = player.exercise.input.data();
-        state.pending_keys.push_back(Key::escape);
+        keys_.push_back(Key::escape);
         frames(session, state, cache, player, 2);
         EXPECT_FALSE(field_has_keyboard());
         ImGui::SetCurrentContext(ui_->imgui());
         ImGui::GetIO().AddInputCharacter('7');
         frames(session, state, cache, player, 1);
         EXPECT_EQ(std::string(player.exercise.input.data()), typed);
-        const std::size_t step = state.step;
-        state.pending_keys.push_back(Key::right);
+        const std::size_t step = state.view.step;
+        keys_.push_back(Key::right);
         frames(session, state, cache, player, 1);
-        EXPECT_EQ(state.step, step + 1) << "Right is a stepping key again";
-        state.pending_keys.push_back(Key::left);
+        EXPECT_EQ(state.view.step, step + 1) << "Right is a stepping key again";
+        keys_.push_back(Key::left);
         frames(session, state, cache, player, 1);
-        EXPECT_EQ(state.step, step);
+        EXPECT_EQ(state.view.step, step);
     }
     // Return then Esc before the next frame: the field does not take the keyboard back.
     type_answer(session, state, cache, player, "0", true);
-    state.pending_keys.push_back(Key::escape);
+    keys_.push_back(Key::escape);
     frames(session, state, cache, player, 2);
     EXPECT_FALSE(field_has_keyboard());
     // Tab's widget mode and back also leave the field.
-    state.pending_keys = {Key::answer_field};
+    keys_ = {Key::answer_field};
     frames(session, state, cache, player, 3);  // the key, the focus, then ImGui's WantTextInput
     EXPECT_TRUE(field_has_keyboard());
-    state.pending_keys = {Key::keyboard_controls};
+    keys_ = {Key::keyboard_controls};
     frames(session, state, cache, player, 1);
-    state.pending_keys = {Key::keyboard_controls};
+    keys_ = {Key::keyboard_controls};
     frames(session, state, cache, player, 2);
     EXPECT_FALSE(field_has_keyboard());
-    EXPECT_FALSE(state.keyboard_controls);
+    EXPECT_FALSE(state.modes.keyboard_controls);
 
     // A step without an exercise: X says so and nothing takes the keyboard.
     std::size_t plain = 0;
     while (plain < player.step_count() && player.lesson()->steps[plain].exercise) ++plain;
     ASSERT_LT(plain, player.step_count());
-    ASSERT_TRUE(player.go_to(plain, session, &state));
+    ASSERT_TRUE(player.go_to(plain, session, &state.view));
     session.wait_idle();
     frames(session, state, cache, player, 2);
     state.message.clear();
-    state.pending_keys = {Key::answer_field};
+    keys_ = {Key::answer_field};
     frames(session, state, cache, player, 2);
-    EXPECT_EQ(state.message, tr(state.lang, Text::message_no_exercise));
+    EXPECT_EQ(state.message, tr(state.view.lang, Text::message_no_exercise));
     EXPECT_FALSE(field_has_keyboard());
-    EXPECT_FALSE(state.focus_answer);
+    EXPECT_FALSE(state.modes.focus_answer);
 }
 
 TEST(ExerciseKeys, XIsInTheKeyTableAndTheHelp) {
@@ -281,30 +281,30 @@ TEST(ExerciseKeys, XIsInTheKeyTableAndTheHelp) {
     }
     // Without a lesson there is no exercise: the status line says so, the panel stays as it is.
     AppState s;
-    s.panels.lesson = false;
+    s.view.panels.lesson = false;
     handle_key(Key::answer_field, &s, nullptr);
-    EXPECT_FALSE(s.focus_answer);
-    EXPECT_EQ(s.message, tr(s.lang, Text::message_no_exercise));
+    EXPECT_FALSE(s.modes.focus_answer);
+    EXPECT_EQ(s.message, tr(s.view.lang, Text::message_no_exercise));
     // With one: the request, and the lesson panel shown; Esc and Tab cancel it.
-    s.lesson = "lessons/06-gouraud-scanline.json";
+    s.view.lesson = "lessons/06-gouraud-scanline.json";
     handle_key(Key::answer_field, &s, nullptr);
-    EXPECT_TRUE(s.focus_answer);
-    EXPECT_TRUE(s.panels.lesson);
-    EXPECT_FALSE(s.release_answer);
+    EXPECT_TRUE(s.modes.focus_answer);
+    EXPECT_TRUE(s.view.panels.lesson);
+    EXPECT_FALSE(s.modes.release_answer);
     handle_key(Key::escape, &s, nullptr);
-    EXPECT_FALSE(s.focus_answer);
-    EXPECT_TRUE(s.release_answer);
+    EXPECT_FALSE(s.modes.focus_answer);
+    EXPECT_TRUE(s.modes.release_answer);
     handle_key(Key::answer_field, &s, nullptr);
-    EXPECT_FALSE(s.release_answer);
+    EXPECT_FALSE(s.modes.release_answer);
     handle_key(Key::keyboard_controls, &s, nullptr);
-    EXPECT_FALSE(s.focus_answer);
-    EXPECT_TRUE(s.release_answer);
+    EXPECT_FALSE(s.modes.focus_answer);
+    EXPECT_TRUE(s.modes.release_answer);
 }
 
 TEST(ExerciseState, BadProgressInAStateFileIsReportedAtItsPlace) {
     AppState s;
     nlohmann::json j = {{"shadestep_state", 1}, {"exercises", {{"solved", {"ok.json#a", 7}}}}};
-    Result<LoadedState> r = state_from_json(j, "s.json", &s, SceneControls{});
+    Result<LoadedState> r = state_from_json(j, "s.json", &s.view, SceneControls{});
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().place, "/exercises/solved/1");
 }

@@ -66,24 +66,24 @@ TEST_F(UiHeadless, StageCellsAreTheCoreFramebufferForTheDeckTriangle) {
     const Traced& t = *session.view().traced;
     AppState state;
     WorkspaceCache cache;
-    state.step = t.recording.step_count() - 1;  // End: every pixel drawn
-    state.stage.overlays = false;
+    state.view.step = t.recording.step_count() - 1;  // End: every pixel drawn
+    state.view.stage.overlays = false;
     const Framebuffer f = frames(session, state, cache);
     save(f, "triangle-stage-end-clean.png");
-    EXPECT_GE(state.stage.zoom, 20.0f);  // the deck's coarse grid: each pixel a big cell
-    const CellCheck c = check_cells(f, t, cache.partial.image(), state.stage);
+    EXPECT_GE(state.view.stage.zoom, 20.0f);  // the deck's coarse grid: each pixel a big cell
+    const CellCheck c = check_cells(f, t, cache.partial.image(), state.view.stage);
     EXPECT_GT(c.checked, 40u);
     EXPECT_EQ(c.equal, c.checked);
 
     // With the overlays, at a step in the middle: filled cells in their colours, pending ones empty.
-    state.stage.overlays = true;
-    state.step = 0;
+    state.view.stage.overlays = true;
+    state.view.step = 0;
     for (int i = 0; i < 4; ++i) handle_key(Key::up, &state, &t.recording);
     handle_key(Key::right, &state, &t.recording);
     handle_key(Key::right, &state, &t.recording);
     const Framebuffer g = frames(session, state, cache);
     save(g, "triangle-stage-step.png");
-    const CellCheck d = check_cells(g, t, cache.partial.image(), state.stage);
+    const CellCheck d = check_cells(g, t, cache.partial.image(), state.view.stage);
     EXPECT_GT(d.checked, 3u);
     // The rest are under the outline, the p marker and the current scanline's band, which runs
     // through the centres of that row's cells (ui/figures/stage_overlay.cpp).
@@ -96,8 +96,8 @@ TEST_F(UiHeadless, StageCellsAreTheCoreFramebufferForTheDeckTriangle) {
             if (t.recording.steps_at_pixel(x, y).empty()) continue;  // only the triangle's pending pixels
             ++pending;
             // Off the centre: the centre carries the pixel's sample-point dot.
-            const ImVec2 centre = state.stage.transform.cell_center(x, y);
-            const Rgba8 px = at_screen(g, ImVec2(centre.x + 0.3f * state.stage.transform.scale, centre.y));
+            const ImVec2 centre = state.view.stage.transform.cell_center(x, y);
+            const Rgba8 px = at_screen(g, ImVec2(centre.x + 0.3f * state.view.stage.transform.scale, centre.y));
             const ImU32 got = IM_COL32(px.r, px.g, px.b, 255);
             pending_empty += got == (bg | IM_COL32_A_MASK);
         }
@@ -114,22 +114,22 @@ TEST_F(UiHeadless, StageCellsAndTextureAreTheCoreFramebufferForTheGaussian) {
     const Traced& t = *session.view().traced;
     AppState state;
     WorkspaceCache cache;
-    state.step = t.recording.step_count() - 1;
-    state.stage.overlays = false;
-    state.stage.mode = StageMode::mesh;
-    state.stage.follow = false;
-    state.stage.zoom = 9.0f;  // cells
-    state.stage.center = ImVec2(420.0f, 380.0f);
+    state.view.step = t.recording.step_count() - 1;
+    state.view.stage.overlays = false;
+    state.view.stage.mode = StageMode::mesh;
+    state.view.stage.follow = false;
+    state.view.stage.zoom = 9.0f;  // cells
+    state.view.stage.center = ImVec2(420.0f, 380.0f);
     Framebuffer f = frames(session, state, cache);
     save(f, "gaussian-stage-cells.png");
-    CellCheck c = check_cells(f, t, cache.partial.image(), state.stage);
+    CellCheck c = check_cells(f, t, cache.partial.image(), state.view.stage);
     EXPECT_GT(c.checked, 1000u);
     EXPECT_EQ(c.equal, c.checked);
-    state.stage.zoom = 1.0f;  // the texture, one texel per screen pixel
-    state.stage.center = ImVec2(400.0f, 400.0f);
+    state.view.stage.zoom = 1.0f;  // the texture, one texel per screen pixel
+    state.view.stage.center = ImVec2(400.0f, 400.0f);
     f = frames(session, state, cache);
     save(f, "gaussian-stage-texture.png");
-    c = check_cells(f, t, cache.partial.image(), state.stage, 3);
+    c = check_cells(f, t, cache.partial.image(), state.view.stage, 3);
     EXPECT_GT(c.checked, 5000u);
     EXPECT_EQ(c.equal, c.checked);
 }
@@ -146,9 +146,9 @@ TEST_F(UiHeadless, EveryPanelRendersForBothScenesAtDeskAndPresentationScale) {
             if (presentation) handle_key(Key::presentation, &state, nullptr);
             // A pixel in the middle of the recording, so every section of the inspector is on.
             const Recording& rec = session.view().traced->recording;
-            state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
+            state.view.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
             for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
-                state.tab = tab;
+                state.view.tab = tab;
                 const Framebuffer f = frames(session, state, cache, 3);
                 const std::string name = std::string(scene).substr(0, std::string(scene).size() - 5) + "-" +
                                          (tab == Tab::step ? "step" : tab == Tab::compare ? "compare" : "mach") +
@@ -156,7 +156,7 @@ TEST_F(UiHeadless, EveryPanelRendersForBothScenesAtDeskAndPresentationScale) {
                 save(f, name);
                 EXPECT_GT(distinct_colours(f), 20u) << name;
             }
-            state.show_help = true;
+            state.modes.show_help = true;
             save(frames(session, state, cache, 2), std::string(scene).substr(0, 8) + (presentation ? "-help-2x.png" : "-help.png"));
         }
     }
@@ -176,7 +176,7 @@ TEST_F(UiHeadless, InspectorRendersAtEveryKindOfStepForEveryMethod) {
         AppState state;
         WorkspaceCache cache;
         for (std::size_t step : {std::size_t(0), step_forward(rec, 0, StepUnit::scanline), step_forward(rec, 0, StepUnit::pixel)}) {
-            state.step = step;
+            state.view.step = step;
             const Framebuffer f = frames(session, state, cache, 1);
             EXPECT_GT(distinct_colours(f), 20u);
         }
@@ -194,27 +194,27 @@ TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
     frames(session, state, cache, 1);  // the layout is right on the first frame
     const PixelRecord& target = rec.pixels[20];
     const int ty = rec.scanline_row(target.scanline);
-    const ImVec2 c = state.stage.transform.cell_center(target.x, ty);
+    const ImVec2 c = state.view.stage.transform.cell_center(target.x, ty);
     ui_->set_mouse(c.x, c.y, true);
     frames(session, state, cache, 1);
     ui_->set_mouse(c.x, c.y, false);
     frames(session, state, cache, 1);
-    ASSERT_EQ(rec.step(state.step).kind, StepKind::pixel);
-    EXPECT_EQ(rec.step(state.step).index, 20u);
-    EXPECT_TRUE(state.stage.hovered_valid);
-    EXPECT_EQ(state.stage.hovered_x, int(target.x));
+    ASSERT_EQ(rec.step(state.view.step).kind, StepKind::pixel);
+    EXPECT_EQ(rec.step(state.view.step).index, 20u);
+    EXPECT_TRUE(state.view.stage.hovered_valid);
+    EXPECT_EQ(state.view.stage.hovered_x, int(target.x));
     // Compare: hovering the Gouraud image lists that pixel for every image.
-    state.tab = Tab::compare;
+    state.view.tab = Tab::compare;
     ui_->set_mouse(-1, -1, false);
     frames(session, state, cache, 6);
-    const float sc = state.compare.scale;
+    const float sc = state.view.compare.scale;
     const int h = session.view().traced->image.height;
-    ui_->set_mouse(state.compare.first_origin.x + (float(target.x) + 0.5f) * sc, state.compare.first_origin.y + (float(h - ty) - 0.5f) * sc,
+    ui_->set_mouse(state.view.compare.first_origin.x + (float(target.x) + 0.5f) * sc, state.view.compare.first_origin.y + (float(h - ty) - 0.5f) * sc,
                    false);
     save(frames(session, state, cache, 2), "triangle-compare-hover.png");
-    EXPECT_TRUE(state.compare.hover_valid);
-    EXPECT_EQ(state.compare.hover_x, int(target.x));
-    EXPECT_EQ(state.compare.hover_y, ty);
+    EXPECT_TRUE(state.view.compare.hover_valid);
+    EXPECT_EQ(state.view.compare.hover_x, int(target.x));
+    EXPECT_EQ(state.view.compare.hover_y, ty);
     ui_->set_mouse(-1, -1, false);
 }
 
@@ -228,9 +228,9 @@ TEST_F(UiHeadless, InspectorExplainsTheGaussiansDeckVertexNormals) {
     WorkspaceCache cache;
     // A polygon step in the middle of the mesh, each of its vertices explained in turn.
     for (int i = 0; i < 1700; ++i) handle_key(Key::next_polygon, &state, &rec);
-    ASSERT_EQ(rec.step(state.step).kind, StepKind::polygon);
+    ASSERT_EQ(rec.step(state.view.step).kind, StepKind::polygon);
     for (int v = 0; v < 3; ++v) {
-        state.inspector.vertex = v;
+        state.view.inspector.vertex = v;
         const Framebuffer f = frames(session, state, cache, 2);
         if (v == 0) save(f, "gaussian-inspector-deck-vertex.png");
         EXPECT_GT(distinct_colours(f), 30u);
@@ -243,27 +243,26 @@ TEST_F(UiHeadless, JAndUScrollTheInspectorAndTheMachPanelFromTheKeyboard) {
     session.wait_idle();
     const Recording& rec = session.view().traced->recording;
     AppState state;
-    state.scale = 2.0f;  // a projector's text: the panels overflow
-    state.fonts_dirty = true;
+    state.view.scale = 2.0f;  // a projector's text: the panels overflow
     WorkspaceCache cache;
     for (int i = 0; i < 1700; ++i) handle_key(Key::next_polygon, &state, &rec);
     ASSERT_EQ(parse_key_name("J"), Key::scroll_down);
     ASSERT_EQ(parse_key_name("U"), Key::scroll_up);
     for (Tab tab : {Tab::step, Tab::mach}) {
-        state.tab = tab;
+        state.view.tab = tab;
         frames(session, state, cache, 3);
-        const float& y = tab == Tab::step ? state.inspector.scroll_y : state.mach.scroll_y;
+        const float& y = tab == Tab::step ? state.view.inspector.scroll_y : state.view.mach.scroll_y;
         EXPECT_EQ(y, 0.0f);
-        const std::size_t step = state.step;
-        for (int i = 0; i < 3; ++i) state.pending_keys.push_back(Key::scroll_down);
+        const std::size_t step = state.view.step;
+        for (int i = 0; i < 3; ++i) keys_.push_back(Key::scroll_down);
         frames(session, state, cache, 3);
         EXPECT_GT(y, 0.0f) << (tab == Tab::step ? "inspector" : "mach");
-        EXPECT_EQ(state.step, step) << "scrolling is not stepping";
+        EXPECT_EQ(state.view.step, step) << "scrolling is not stepping";
         const float down = y;
-        state.pending_keys.push_back(Key::scroll_up);
+        keys_.push_back(Key::scroll_up);
         frames(session, state, cache, 3);
         EXPECT_LT(y, down);
-        for (int i = 0; i < 20; ++i) state.pending_keys.push_back(Key::scroll_up);
+        for (int i = 0; i < 20; ++i) keys_.push_back(Key::scroll_up);
         frames(session, state, cache, 3);
         EXPECT_EQ(y, 0.0f);
     }
@@ -289,22 +288,22 @@ TEST_F(UiHeadless, TabHandsTheKeyboardToTheWidgetsAndBack) {
     io.KeyMap[ImGuiKey_Space] = kSpace;
     io.KeyMap[ImGuiKey_RightArrow] = kRight;
     io.KeyMap[ImGuiKey_Escape] = kEscape;
-    state.panels.controls = false;
-    state.pending_keys.push_back(Key::keyboard_controls);
+    state.view.panels.controls = false;
+    keys_.push_back(Key::keyboard_controls);
     frames(session, state, cache, 2);
     ImGui::SetCurrentContext(ui_->imgui());
-    EXPECT_TRUE(state.keyboard_controls);
-    EXPECT_TRUE(state.panels.controls) << "Tab shows the controls it hands the keyboard to";
+    EXPECT_TRUE(state.modes.keyboard_controls);
+    EXPECT_TRUE(state.view.panels.controls) << "Tab shows the controls it hands the keyboard to";
     EXPECT_NE(io.ConfigFlags & ImGuiConfigFlags_NavEnableKeyboard, 0);
     ASSERT_NE(ImGui::GetCurrentContext()->NavWindow, nullptr);
     // The window's ID is the same in both languages ("Controles da cena###Scene controls").
     EXPECT_EQ(ImGui::GetCurrentContext()->NavWindow, ImGui::FindWindowByName("###Scene controls"));
 
     // The stepping keys are ignored while the widgets have the keyboard.
-    const std::size_t step = state.step;
-    state.pending_keys = {Key::right, Key::right, Key::down, Key::end};
+    const std::size_t step = state.view.step;
+    keys_ = {Key::right, Key::right, Key::down, Key::end};
     frames(session, state, cache, 2);
-    EXPECT_EQ(state.step, step);
+    EXPECT_EQ(state.view.step, step);
 
     auto press = [&](int key) {
         io.KeysDown[key] = true;
@@ -325,18 +324,18 @@ TEST_F(UiHeadless, TabHandsTheKeyboardToTheWidgetsAndBack) {
     }
     EXPECT_GE(visited.size(), 2u) << "Down moves between widgets";
     EXPECT_FALSE(session.controls() == before) << "a control changed from the keyboard alone";
-    EXPECT_EQ(state.step, step);
+    EXPECT_EQ(state.view.step, step);
 
     // Tab again: stepping is back, ImGui's navigation is off.
-    state.pending_keys = {Key::keyboard_controls, Key::right};
+    keys_ = {Key::keyboard_controls, Key::right};
     frames(session, state, cache, 2);
     ImGui::SetCurrentContext(ui_->imgui());
-    EXPECT_FALSE(state.keyboard_controls);
+    EXPECT_FALSE(state.modes.keyboard_controls);
     EXPECT_EQ(io.ConfigFlags & ImGuiConfigFlags_NavEnableKeyboard, 0);
     io.KeyMap[ImGuiKey_DownArrow] = io.KeyMap[ImGuiKey_Space] = io.KeyMap[ImGuiKey_RightArrow] = io.KeyMap[ImGuiKey_Escape] = -1;
     session.wait_idle();
     frames(session, state, cache, 1);
-    EXPECT_GT(state.step, step) << "Right steps again";
+    EXPECT_GT(state.view.step, step) << "Right steps again";
 }
 
 TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
@@ -344,11 +343,11 @@ TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
     session.wait_idle();
     AppState state;
-    state.tab = Tab::mach;
-    state.mach.along_line = true;
+    state.view.tab = Tab::mach;
+    state.view.mach.along_line = true;
     WorkspaceCache cache;
     frames(session, state, cache, 6);  // every image uploaded
-    const ImVec2 t0 = state.mach.thumb_min, t1 = state.mach.thumb_max;
+    const ImVec2 t0 = state.view.mach.thumb_min, t1 = state.view.mach.thumb_max;
     ASSERT_GT(t1.x - t0.x, 50.0f);
     // Drag from 10% / 80% down the picture to 90% / 20% down: a = (80, 160), b = (720, 640) in the
     // 800x800 image (window coordinates, y up).
@@ -358,30 +357,30 @@ TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
     frames(session, state, cache, 1);
     ui_->set_mouse(mid.x, mid.y, true);
     frames(session, state, cache, 1);
-    EXPECT_TRUE(state.mach.dragging_line);
+    EXPECT_TRUE(state.view.mach.dragging_line);
     ui_->set_mouse(b.x, b.y, true);
     frames(session, state, cache, 1);
     ui_->set_mouse(b.x, b.y, false);
     const Framebuffer f = frames(session, state, cache, 2);
     save(f, "gaussian-mach-line.png");
     ui_->set_mouse(-1, -1, false);
-    EXPECT_FALSE(state.mach.dragging_line);
+    EXPECT_FALSE(state.view.mach.dragging_line);
     const double px = 800.0 / double(t1.x - t0.x) * 1.5;  // a screen pixel of the picture, with slack
-    EXPECT_NEAR(state.mach.line.ax, 80.0, px);
-    EXPECT_NEAR(state.mach.line.ay, 160.0, px);
-    EXPECT_NEAR(state.mach.line.bx, 720.0, px);
-    EXPECT_NEAR(state.mach.line.by, 640.0, px);
+    EXPECT_NEAR(state.view.mach.line.ax, 80.0, px);
+    EXPECT_NEAR(state.view.mach.line.ay, 160.0, px);
+    EXPECT_NEAR(state.view.mach.line.bx, 720.0, px);
+    EXPECT_NEAR(state.view.mach.line.by, 640.0, px);
     // The profile line is drawn on the picture (its magenta, not the image's blue-grey, mid-way).
     const Rgba8 c = at_screen(f, mid);
     EXPECT_TRUE(c.r > 180 && c.g < 100 && c.b < 160) << int(c.r) << " " << int(c.g) << " " << int(c.b);
     // Saved and reopened.
     const std::filesystem::path file = out_dir() / "mach-line-state.json";
-    ASSERT_TRUE(save_state_file(file, state, session.path(), session.controls()).ok());
+    ASSERT_TRUE(save_state_file(file, state.view, session.path(), session.controls()).ok());
     AppState back;
-    ASSERT_TRUE(load_state_file(file, &back, SceneControls{}).ok());
-    EXPECT_TRUE(back.mach.along_line);
-    EXPECT_NEAR(back.mach.line.ax, state.mach.line.ax, 1e-3);
-    EXPECT_NEAR(back.mach.line.by, state.mach.line.by, 1e-3);
+    ASSERT_TRUE(load_state_file(file, &back.view, SceneControls{}).ok());
+    EXPECT_TRUE(back.view.mach.along_line);
+    EXPECT_NEAR(back.view.mach.line.ax, state.view.mach.line.ax, 1e-3);
+    EXPECT_NEAR(back.view.mach.line.by, state.view.mach.line.by, 1e-3);
 }
 
 TEST_F(UiHeadless, The400x400GaussianRendersOffTheUiThreadWithProgress) {
@@ -431,14 +430,14 @@ TEST_F(UiHeadless, AReRenderKeepsThePlaceAndTheLabelsStayTrue) {
     session.wait_idle();
     frames(session, state, cache, 2);
     rec = &session.view().traced->recording;
-    EXPECT_EQ(state.step, last_step(*rec)) << "End stays End";
+    EXPECT_EQ(state.view.step, last_step(*rec)) << "End stays End";
     const std::string text = drawn_text();
     EXPECT_NE(text.find("60x60"), std::string::npos) << text;
     EXPECT_EQ(text.find("40x40"), std::string::npos) << "the label still names the old mesh size";
 
     // A pixel step in the middle of the picture: after 60 -> 50 the view is on the same pixel.
     const std::size_t mid = step_forward(*rec, rec->step_count() / 2, StepUnit::pixel);
-    state.step = mid;
+    state.view.step = mid;
     frames(session, state, cache, 1);
     const PixelRecord& p = rec->pixels[rec->step(mid).index];
     const int x = int(p.x), y = rec->scanline_row(p.scanline);
@@ -447,8 +446,8 @@ TEST_F(UiHeadless, AReRenderKeepsThePlaceAndTheLabelsStayTrue) {
     session.wait_idle();
     frames(session, state, cache, 2);
     rec = &session.view().traced->recording;
-    ASSERT_EQ(rec->step(state.step).kind, StepKind::pixel);
-    const PixelRecord& q = rec->pixels[rec->step(state.step).index];
+    ASSERT_EQ(rec->step(state.view.step).kind, StepKind::pixel);
+    const PixelRecord& q = rec->pixels[rec->step(state.view.step).index];
     EXPECT_EQ(int(q.x), x);
     EXPECT_EQ(rec->scanline_row(q.scanline), y);
 
@@ -469,7 +468,7 @@ TEST_F(UiHeadless, FrameTimesWhilePlayingAndDraggingOnTheGaussian) {
     WorkspaceCache cache;
     frames(session, state, cache, 3);
     handle_key(Key::space, &state, &session.view().traced->recording);
-    state.playback.speed = 2000.0f;
+    state.view.playback.speed = 2000.0f;
     std::vector<double> play, drag, play_cpu, drag_cpu;
     for (int i = 0; i < 60; ++i) {
         frames(session, state, cache, 1);

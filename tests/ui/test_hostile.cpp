@@ -16,6 +16,8 @@
 #include <iterator>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace shadestep::ui {
 namespace {
@@ -58,11 +60,13 @@ protected:
     void TearDown() override {
         ui_->set_mouse(-1, -1, false);
         ui_->set_fonts(FontOptions{});
+        fonts_changed();
     }
 
-    // One frame of the workspace at w x h.
+    // One frame of the workspace at w x h (the fonts as they are), with the keys queued in keys_.
     static Result<Framebuffer> frame(Session& session, AppState& state, WorkspaceCache& cache, int w, int h) {
-        return ui_->frame(w, h, [&] { Workspace(session, &state, ui_->textures(), &cache); });
+        const std::vector<Key> keys = std::exchange(keys_, {});
+        return ui_->frame(w, h, [&] { requests_ = Workspace(session, &state, keys, ui_->textures(), &cache); });
     }
 };
 
@@ -74,14 +78,13 @@ TEST_F(UiHostile, ResizedTo1x1AndBackOnEveryTabAndMode) {
         for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
             for (StageMode mode : {StageMode::polygon, StageMode::mesh}) {
                 AppState state;
-                state.fonts_dirty = false;
-                state.tab = tab;
-                state.stage.mode = mode;
-                state.step = 40;
+                state.view.tab = tab;
+                state.view.stage.mode = mode;
+                state.view.step = 40;
                 WorkspaceCache cache;
                 Result<Framebuffer> before = frame(session, state, cache, kW, kH);
                 ASSERT_TRUE(before.ok()) << before.error().message();
-                const float zoom_before = state.stage.zoom;
+                const float zoom_before = state.view.stage.zoom;
                 // Shrink step by step to a single pixel, stay there a few frames, come back.
                 for (const auto& [w, h] : {std::pair{640, 400}, {64, 40}, {3, 2}, {1, 1}, {1, 1}, {1, 1}, {2, 1}, {kW, kH}, {kW, kH}}) {
                     Result<Framebuffer> f = frame(session, state, cache, w, h);
@@ -92,12 +95,12 @@ TEST_F(UiHostile, ResizedTo1x1AndBackOnEveryTabAndMode) {
                 ASSERT_TRUE(after.ok());
                 // Back at full size the UI is whole again: as many colours as before, the same step.
                 EXPECT_GT(distinct_colours(*after), distinct_colours(*before) * 9 / 10) << scene;
-                EXPECT_EQ(state.step, 40u);
+                EXPECT_EQ(state.view.step, 40u);
                 if (tab == Tab::step) {
                     // The stage refitted to the restored canvas, not left at the 1x1 window's zoom.
-                    EXPECT_FLOAT_EQ(state.stage.zoom, zoom_before) << scene;
+                    EXPECT_FLOAT_EQ(state.view.stage.zoom, zoom_before) << scene;
                 }
-                EXPECT_TRUE(std::isfinite(state.stage.center.x) && std::isfinite(state.stage.center.y));
+                EXPECT_TRUE(std::isfinite(state.view.stage.center.x) && std::isfinite(state.view.stage.center.y));
             }
         }
     }
@@ -111,26 +114,25 @@ TEST_F(UiHostile, MinimisedZeroDisplaySizeNeitherAssertsNorDraws) {
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
     session.wait_idle();
     AppState state;
-    state.fonts_dirty = false;
     WorkspaceCache cache;
     ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
     Result<Framebuffer> zero = frame(session, state, cache, 0, 0);
     ASSERT_FALSE(zero.ok());
     EXPECT_TRUE(testing::contains(zero.error().message(), "0x0")) << zero.error().message();
     for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
-        state.tab = tab;
+        state.view.tab = tab;
         for (int i = 0; i < 3; ++i) {
             ImGui::SetCurrentContext(ui_->imgui());
             ImGuiIO& io = ImGui::GetIO();
             io.DisplaySize = ImVec2(0, 0);
             io.DeltaTime = 1.0f / 60.0f;
-            state.playback.playing = true;
+            state.view.playback.playing = true;
             ImGui::NewFrame();
-            Workspace(session, &state, ui_->textures(), &cache);
+            (void)Workspace(session, &state, {}, ui_->textures(), &cache);
             ImGui::Render();
         }
     }
-    state.playback.playing = false;
+    state.view.playback.playing = false;
     // Restored: a full frame again.
     for (int i = 0; i < 2; ++i) {
         Result<Framebuffer> f = frame(session, state, cache, kW, kH);
@@ -157,10 +159,9 @@ TEST_F(UiHostile, ClickingAPixelOutsideEveryPolygonIsExplainedAndChangesNothing)
     }
     ASSERT_GE(mx, 0) << "the deck triangle covers its whole viewport?";
     AppState state;
-    state.lang = Language::en;  // the notices below are read in English
-    state.fonts_dirty = false;
-    state.stage.mode = StageMode::mesh;  // the whole viewport on the stage
-    state.step = 7;
+    state.view.lang = Language::en;  // the notices below are read in English
+    state.view.stage.mode = StageMode::mesh;  // the whole viewport on the stage
+    state.view.step = 7;
     WorkspaceCache cache;
     // One frame places the stage (the layout is right on the first frame).
     ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
@@ -172,29 +173,29 @@ TEST_F(UiHostile, ClickingAPixelOutsideEveryPolygonIsExplainedAndChangesNothing)
         Result<Framebuffer> f = frame(session, state, cache, kW, kH);
         ASSERT_TRUE(f.ok()) << f.error().message();
     };
-    const std::string& text = state.inspector.notice;
-    click(state.stage.transform.cell_center(mx, my));
-    ASSERT_TRUE(state.stage.picked.has_value());
-    EXPECT_EQ(state.stage.picked->x, mx);
-    EXPECT_EQ(state.stage.picked->y, my);
-    EXPECT_FALSE(state.stage.picked->step.has_value());
-    EXPECT_EQ(state.step, 7u) << "a click outside every polygon must not move the step";
+    const std::string& text = state.view.inspector.notice;
+    click(state.view.stage.transform.cell_center(mx, my));
+    ASSERT_TRUE(state.view.stage.picked.has_value());
+    EXPECT_EQ(state.view.stage.picked->x, mx);
+    EXPECT_EQ(state.view.stage.picked->y, my);
+    EXPECT_FALSE(state.view.stage.picked->step.has_value());
+    EXPECT_EQ(state.view.step, 7u) << "a click outside every polygon must not move the step";
     const std::string expect = "Pixel (" + std::to_string(mx) + ", " + std::to_string(my) + ") is outside every polygon";
     EXPECT_TRUE(testing::contains(text, expect)) << text;
     // Outside the image altogether (the canvas margin around it).
-    click(state.stage.transform.to_screen(-0.5, -0.5));
-    ASSERT_TRUE(state.stage.picked.has_value());
-    EXPECT_FALSE(state.stage.picked->in_image);
-    EXPECT_EQ(state.step, 7u);
+    click(state.view.stage.transform.to_screen(-0.5, -0.5));
+    ASSERT_TRUE(state.view.stage.picked.has_value());
+    EXPECT_FALSE(state.view.stage.picked->in_image);
+    EXPECT_EQ(state.view.step, 7u);
     EXPECT_TRUE(testing::contains(text, "is outside the 16 x 12 image")) << text;
     // Stepping on: the note goes, the step's own explanation is back.
-    state.pending_keys.push_back(Key::right);
+    keys_.push_back(Key::right);
     ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
     EXPECT_EQ(text, "");
     // A covered pixel still jumps to its step.
     const PixelRecord& p = rec.pixels[3];
-    click(state.stage.transform.cell_center(int(p.x), rec.scanline_row(p.scanline)));
-    EXPECT_EQ(state.step, *step_for_pixel(rec, int(p.x), rec.scanline_row(p.scanline)));
+    click(state.view.stage.transform.cell_center(int(p.x), rec.scanline_row(p.scanline)));
+    EXPECT_EQ(state.view.step, *step_for_pixel(rec, int(p.x), rec.scanline_row(p.scanline)));
 }
 
 TEST_F(UiHostile, AMissingOrBrokenFontFallsBackToTheBuiltInFontWithAWarning) {
@@ -245,7 +246,6 @@ TEST_F(UiHostile, AMissingOrBrokenFontFallsBackToTheBuiltInFontWithAWarning) {
             EXPECT_TRUE(ImGui::GetIO().Fonts->IsBuilt());
             // The app puts the warning in the status line: it must render, in the built-in font.
             AppState state;
-            state.fonts_dirty = false;
             state.message = warning;
             WorkspaceCache cache;
             for (int i = 0; i < 2; ++i) {
@@ -265,10 +265,9 @@ TEST_F(UiHostile, AnEmptyMeshIsRefusedWithItsPlaceAndTheUiKeepsThePreviousScene)
     Session session;
     // Never opened: the panels wait, nothing crashes.
     AppState state;
-    state.fonts_dirty = false;
     WorkspaceCache cache;
     for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
-        state.tab = tab;
+        state.view.tab = tab;
         ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
     }
     Result<bool> opened = session.open(bad);
@@ -280,7 +279,7 @@ TEST_F(UiHostile, AnEmptyMeshIsRefusedWithItsPlaceAndTheUiKeepsThePreviousScene)
     ASSERT_FALSE(session.open(bad).ok());
     EXPECT_EQ(session.path(), testing::lesson("deck-triangle.json"));
     for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
-        state.tab = tab;
+        state.view.tab = tab;
         Result<Framebuffer> f = frame(session, state, cache, kW, kH);
         ASSERT_TRUE(f.ok()) << f.error().message();
         EXPECT_GT(distinct_colours(*f), 30u);
@@ -302,37 +301,36 @@ TEST_F(UiHostile, AMeshThatDrawsNothingShowsEmptyPanels) {
     EXPECT_TRUE(session.view().traced->recording.pixels.empty());
     const bool no_steps = session.view().traced->recording.empty();
     AppState state;
-    state.lang = Language::en;  // the notice below is read in English
-    state.fonts_dirty = false;
+    state.view.lang = Language::en;  // the notice below is read in English
     WorkspaceCache cache;
     for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
         for (StageMode mode : {StageMode::polygon, StageMode::mesh}) {
-            state.tab = tab;
-            state.stage.mode = mode;
-            state.pending_keys = {Key::right, Key::up, Key::end, Key::page_down, Key::next_polygon, Key::home, Key::left,
+            state.view.tab = tab;
+            state.view.stage.mode = mode;
+            keys_ = {Key::right, Key::up, Key::end, Key::page_down, Key::next_polygon, Key::home, Key::left,
                                   Key::space, Key::zoom_in, Key::fit};
             for (int i = 0; i < 3; ++i) {
                 Result<Framebuffer> f = frame(session, state, cache, kW, kH);
                 ASSERT_TRUE(f.ok()) << f.error().message();
             }
             if (no_steps) {
-                EXPECT_EQ(state.step, 0u);
+                EXPECT_EQ(state.view.step, 0u);
             }
             if (tab == Tab::step && no_steps) {
-                EXPECT_TRUE(testing::contains(state.inspector.notice, "The recording is empty")) << state.inspector.notice;
+                EXPECT_TRUE(testing::contains(state.view.inspector.notice, "The recording is empty")) << state.view.inspector.notice;
             }
         }
     }
     // Clicking anywhere on the blank stage.
-    state.tab = Tab::step;
+    state.view.tab = Tab::step;
     ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
-    const ImVec2 c = state.stage.transform.cell_center(3, 3);
+    const ImVec2 c = state.view.stage.transform.cell_center(3, 3);
     ui_->set_mouse(c.x, c.y, true);
     ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
     ui_->set_mouse(c.x, c.y, false);
     ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
-    ASSERT_TRUE(state.stage.picked.has_value());
-    EXPECT_FALSE(state.stage.picked->step.has_value());
+    ASSERT_TRUE(state.view.stage.picked.has_value());
+    EXPECT_FALSE(state.view.stage.picked->step.has_value());
 }
 
 }  // namespace

@@ -147,18 +147,17 @@ protected:
         AppState state;
         LessonPlayer player;
         WorkspaceCache cache;
-        const Result<bool> opened = player.open(std::filesystem::path(SHADESTEP_LESSONS) / lesson_file, 0, session, &state);
+        const Result<bool> opened = player.open(std::filesystem::path(SHADESTEP_LESSONS) / lesson_file, 0, session, &state.view);
         EXPECT_TRUE(opened.ok()) << (opened ? "" : opened.error().message());
         session.wait_idle();
         if (presentation) handle_key(Key::presentation, &state, nullptr);
-        state.scale = scale;
-        state.fonts_dirty = true;
-        state.lang = lang;
+        state.view.scale = scale;
+        state.view.lang = lang;
         Base::frames(session, state, cache, 1, &player, w, h);
         // A pixel step in the middle of the recording.
         const Recording& rec = session.view().traced->recording;
-        state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
-        state.tab = tab;
+        state.view.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
+        state.view.tab = tab;
         // The layout is right on the first frame (Desk.TheLayoutIsRightOnTheFirstFrame), but ImGui
         // computes a window's scroll range and scrollbar at Begin from the previous frame's
         // content, so the checks read the third frame. Compare and Mach bands also wait for their
@@ -172,7 +171,7 @@ protected:
         seen.cut = cut_text();
         seen.sideways = sideways();
         seen.decimal_points = decimal_points();
-        seen.zoom = state.stage.zoom;
+        seen.zoom = state.view.stage.zoom;
         if (ImGuiWindow* stage = ImGui::FindWindowByName("###Stage")) seen.stage_w = stage->Size.x;
         return seen;
     }
@@ -270,11 +269,10 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
             AppState state;
             LessonPlayer player;
             WorkspaceCache cache;
-            ASSERT_TRUE(player.open(std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 0, session, &state).ok());
+            ASSERT_TRUE(player.open(std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 0, session, &state.view).ok());
             session.wait_idle();
             if (presentation) handle_key(Key::presentation, &state, nullptr);
-            state.scale = scale;
-            state.fonts_dirty = true;
+            state.view.scale = scale;
             if (message) {
                 state.message = "captura salva em /tmp/uma/pasta/bem/comprida/para/que/a/linha/de/estado/quebre/em/varias/linhas/"
                                 "shadestep-deck-triangle-gouraud-step-16.png (1366x800, passo 16, lição 06-gouraud-scanline.json passo 2 de 5)";

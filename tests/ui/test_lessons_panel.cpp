@@ -113,13 +113,13 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
     std::size_t steps = 0, on_screen = 0;
     {
         const LessonEntry e{lessons_dir() / GetParam(), {}, 0, ""};
-        Result<bool> opened = player.open(e.file, 0, session, &state);
+        Result<bool> opened = player.open(e.file, 0, session, &state.view);
         ASSERT_TRUE(opened.ok()) << opened.error().message();
         const Lesson& lesson = *player.lesson();
         for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
             if (k > 0) {
                 // The key the clicker / keyboard sends.
-                state.pending_keys.push_back(Key::next_lesson_step);
+                keys_.push_back(Key::next_lesson_step);
                 frames(session, state, cache, player, 1);
             }
             ASSERT_EQ(player.step(), k) << e.file;
@@ -127,7 +127,7 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
             Result<StepRender> r = render_step(lesson, k);
             ASSERT_TRUE(r.ok());
             for (Language lang : {Language::pt, Language::en}) {
-                state.lang = lang;
+                state.view.lang = lang;
                 const std::string log = frames(session, state, cache, player, 1);
                 const StepTexts& t = player.texts();
                 ASSERT_TRUE(t.ready) << e.file << " step " << k + 1;
@@ -149,7 +149,7 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
             const Focus& f = lesson.steps[k].show;
             ASSERT_TRUE(session.view().traced);
             const Recording& rec = session.view().traced->recording;
-            const StepContext ctx = context_of(rec, state.step);
+            const StepContext ctx = context_of(rec, state.view.step);
             if (f.kind == FocusKind::pixel) {
                 ASSERT_TRUE(ctx.pixel) << e.file << " step " << k + 1;
                 EXPECT_EQ(int(rec.pixels[*ctx.pixel].x), f.x);
@@ -161,19 +161,19 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
                 ASSERT_TRUE(ctx.polygon);
                 EXPECT_EQ(rec.polygon(*ctx.polygon).source_polygon, *f.polygon);
             } else {
-                EXPECT_EQ(state.step, last_step(rec));
+                EXPECT_EQ(state.view.step, last_step(rec));
             }
             // The panels the step asks for.
             const Tab want_tab = lesson.steps[k].panels.profile ? Tab::mach : lesson.steps[k].panels.compare ? Tab::compare : Tab::step;
-            EXPECT_EQ(state.tab, want_tab);
-            EXPECT_EQ(state.panels.inspector, lesson.steps[k].panels.inspector);
+            EXPECT_EQ(state.view.tab, want_tab);
+            EXPECT_EQ(state.view.panels.inspector, lesson.steps[k].panels.inspector);
             if (f.kind == FocusKind::profile) {
-                EXPECT_FALSE(state.mach.follow_scanline);
-                EXPECT_EQ(state.mach.row, f.y);
+                EXPECT_FALSE(state.view.mach.follow_scanline);
+                EXPECT_EQ(state.view.mach.row, f.y);
             }
             ++steps;
         }
-        EXPECT_EQ(state.lesson, e.file);
+        EXPECT_EQ(state.view.lesson, e.file);
     }
     EXPECT_GE(steps, 4u);
     EXPECT_EQ(on_screen, 2 * steps);
@@ -186,11 +186,10 @@ TEST_F(LessonPanelHeadless, ScreenshotOfTheLessonPanelInPresentationMode) {
     WorkspaceCache cache;
     LessonPlayer player;
     player.set_catalog(list_lessons(lessons_dir()));
-    ASSERT_TRUE(player.open(lessons_dir() / "06-gouraud-scanline.json", 1, session, &state).ok());
-    state.presentation = true;
-    state.scale = 1.5f;
-    state.panels.controls = false;
-    state.fonts_dirty = true;
+    ASSERT_TRUE(player.open(lessons_dir() / "06-gouraud-scanline.json", 1, session, &state.view).ok());
+    state.view.presentation = true;
+    state.view.scale = 1.5f;
+    state.view.panels.controls = false;
     session.wait_idle();
     Framebuffer f;
     const std::string log = frames(session, state, cache, player, 8, &f, 1920, 1080);
@@ -210,9 +209,9 @@ TEST_F(LessonPanelHeadless, SlideSizeFramesStayWithinTheDrawListLimits) {
     AppState state;
     WorkspaceCache cache;
     LessonPlayer player;
-    ASSERT_TRUE(player.open(lessons_dir() / "04-vertex-normals.json", 0, session, &state).ok());
+    ASSERT_TRUE(player.open(lessons_dir() / "04-vertex-normals.json", 0, session, &state.view).ok());
     for (std::size_t k = 0; k < player.step_count(); ++k) {
-        ASSERT_TRUE(player.go_to(k, session, &state));
+        ASSERT_TRUE(player.go_to(k, session, &state.view));
         session.wait_idle();
         Framebuffer f;
         frames(session, state, cache, player, 3, &f, 1920, 1080);
@@ -223,6 +222,7 @@ TEST_F(LessonPanelHeadless, SlideSizeFramesStayWithinTheDrawListLimits) {
 TEST_F(LessonPanelHeadless, TheFontsHaveEveryCharacterOfTheLessons) {
     // ImGui draws '?' for a code point outside the atlas's glyph ranges: check every one.
     ASSERT_EQ(ui_->set_fonts(FontOptions{}), "");
+    fonts_changed();
     ImGui::SetCurrentContext(ui_->imgui());
     ImGuiIO& io = ImGui::GetIO();
     ASSERT_GE(io.Fonts->Fonts.Size, 2);
@@ -260,31 +260,31 @@ TEST_F(LessonPanelHeadless, AProfileStepSetsTheMachPanelsRowOrLine) {
     Session session;
     AppState state;
     LessonPlayer player;
-    ASSERT_TRUE(player.open(original, k, session, &state).ok());
-    EXPECT_FALSE(state.mach.along_line);
-    EXPECT_FALSE(state.mach.follow_scanline);
-    EXPECT_EQ(state.mach.row, from[1].get<int>());
-    EXPECT_EQ(state.mach.x_min, std::min(from[0].get<int>(), to[0].get<int>()));
-    EXPECT_EQ(state.mach.x_max, std::max(from[0].get<int>(), to[0].get<int>()) + 1);
+    ASSERT_TRUE(player.open(original, k, session, &state.view).ok());
+    EXPECT_FALSE(state.view.mach.along_line);
+    EXPECT_FALSE(state.view.mach.follow_scanline);
+    EXPECT_EQ(state.view.mach.row, from[1].get<int>());
+    EXPECT_EQ(state.view.mach.x_min, std::min(from[0].get<int>(), to[0].get<int>()));
+    EXPECT_EQ(state.view.mach.x_max, std::max(from[0].get<int>(), to[0].get<int>()) + 1);
 
     const int y1 = from[1].get<int>() / 2;
     j["steps"][k]["show"]["profile"]["to"] = {to[0].get<int>(), y1};
     const fs::path diagonal = out_dir() / "08-mach-bands-diagonal.json";
     std::ofstream(diagonal) << j.dump(2);
-    ASSERT_TRUE(player.open(diagonal, k, session, &state).ok());
-    EXPECT_TRUE(state.mach.along_line);
-    EXPECT_EQ(state.mach.line.ax, from[0].get<int>() + 0.5);
-    EXPECT_EQ(state.mach.line.ay, from[1].get<int>() + 0.5);
-    EXPECT_EQ(state.mach.line.bx, to[0].get<int>() + 0.5);
-    EXPECT_EQ(state.mach.line.by, y1 + 0.5);
+    ASSERT_TRUE(player.open(diagonal, k, session, &state.view).ok());
+    EXPECT_TRUE(state.view.mach.along_line);
+    EXPECT_EQ(state.view.mach.line.ax, from[0].get<int>() + 0.5);
+    EXPECT_EQ(state.view.mach.line.ay, from[1].get<int>() + 0.5);
+    EXPECT_EQ(state.view.mach.line.bx, to[0].get<int>() + 0.5);
+    EXPECT_EQ(state.view.mach.line.by, y1 + 0.5);
     WorkspaceCache cache;
     session.wait_idle();
     frames(session, state, cache, player, 2);
-    EXPECT_TRUE(state.mach.along_line);  // drawing the panel keeps the line
+    EXPECT_TRUE(state.view.mach.along_line);  // drawing the panel keeps the line
 
     // Back on a step without a profile: the panel follows the scanline again, along no line.
-    ASSERT_TRUE(player.open(original, 0, session, &state).ok());
-    EXPECT_FALSE(state.mach.along_line);
+    ASSERT_TRUE(player.open(original, 0, session, &state.view).ok());
+    EXPECT_FALSE(state.view.mach.along_line);
 }
 
 TEST_F(LessonPanelHeadless, SwitchingLessonsDuringPlaybackAndMidRender) {
@@ -293,27 +293,27 @@ TEST_F(LessonPanelHeadless, SwitchingLessonsDuringPlaybackAndMidRender) {
     WorkspaceCache cache;
     LessonPlayer player;
     player.set_catalog(list_lessons(lessons_dir()));
-    ASSERT_TRUE(player.open(lessons_dir() / "05-gouraud-edges.json", 0, session, &state).ok());
+    ASSERT_TRUE(player.open(lessons_dir() / "05-gouraud-edges.json", 0, session, &state.view).ok());
     session.wait_idle();
     frames(session, state, cache, player, 2);
     handle_key(Key::space, &state, &session.view().traced->recording);
-    ASSERT_TRUE(state.playback.playing);
+    ASSERT_TRUE(state.view.playback.playing);
     frames(session, state, cache, player, 3);
     // L during playback, then more keys while the next lesson's renders are still running.
-    state.pending_keys = {Key::next_lesson};
+    keys_ = {Key::next_lesson};
     frames(session, state, cache, player, 1);
     EXPECT_EQ(player.file().filename(), "06-gouraud-scanline.json");
-    EXPECT_FALSE(state.playback.playing);
-    state.pending_keys = {Key::space, Key::next_lesson, Key::next_lesson_step, Key::next_lesson, Key::previous_lesson_step};
+    EXPECT_FALSE(state.view.playback.playing);
+    keys_ = {Key::space, Key::next_lesson, Key::next_lesson_step, Key::next_lesson, Key::previous_lesson_step};
     frames(session, state, cache, player, 1);
-    state.pending_keys = {Key::space, Key::next_lesson, Key::next_lesson, Key::next_lesson, Key::next_lesson};  // to 10's 400x400
+    keys_ = {Key::space, Key::next_lesson, Key::next_lesson, Key::next_lesson, Key::next_lesson};  // to 10's 400x400
     frames(session, state, cache, player, 1);
     EXPECT_EQ(player.file().filename(), "12-glsl-per-fragment.json");
-    state.pending_keys = {Key::previous_lesson, Key::previous_lesson, Key::next_lesson_step};
+    keys_ = {Key::previous_lesson, Key::previous_lesson, Key::next_lesson_step};
     frames(session, state, cache, player, 1);
     EXPECT_EQ(player.file().filename(), "10-gaussian-resolution.json");
     EXPECT_EQ(player.step(), 1u);
-    state.pending_keys = {Key::previous_lesson};
+    keys_ = {Key::previous_lesson};
     frames(session, state, cache, player, 1);
     session.wait_idle();
     frames(session, state, cache, player, 3);
@@ -322,10 +322,10 @@ TEST_F(LessonPanelHeadless, SwitchingLessonsDuringPlaybackAndMidRender) {
     ASSERT_TRUE(player.texts().ready);
     EXPECT_EQ(player.texts().error, "");
     ASSERT_TRUE(session.view().traced);
-    EXPECT_LE(state.step, last_step(session.view().traced->recording));
+    EXPECT_LE(state.view.step, last_step(session.view().traced->recording));
     // At the ends: K on the first lesson and Backspace on the first step stay put.
-    ASSERT_TRUE(player.open(player.catalog().front().file, 0, session, &state).ok());
-    state.pending_keys = {Key::previous_lesson, Key::previous_lesson_step};
+    ASSERT_TRUE(player.open(player.catalog().front().file, 0, session, &state.view).ok());
+    keys_ = {Key::previous_lesson, Key::previous_lesson_step};
     frames(session, state, cache, player, 1);
     EXPECT_EQ(player.file(), player.catalog().front().file);
     EXPECT_EQ(player.step(), 0u);
@@ -365,7 +365,7 @@ TEST_F(LessonPanelHeadless, ALessonWhoseSceneDrawsNothing) {
         LessonPlayer player;
         player.set_catalog(list_lessons(file.parent_path()));
         ASSERT_EQ(player.catalog().size(), 1u);
-        const Result<bool> opened = player.open(file, 0, session, &state);
+        const Result<bool> opened = player.open(file, 0, session, &state.view);
         session.wait_idle();
         const std::string log = frames(session, state, cache, player, 3);
         if (!opened) {
@@ -378,30 +378,30 @@ TEST_F(LessonPanelHeadless, ALessonWhoseSceneDrawsNothing) {
         ASSERT_TRUE(session.view().traced);
         EXPECT_TRUE(session.view().traced->recording.pixels.empty());
         EXPECT_TRUE(testing::contains(log, prefix("A malha não desenha nenhum pixel.", 100))) << log.substr(0, 300);
-        state.pending_keys = {Key::right, Key::up, Key::end, Key::next_lesson_step, Key::next_lesson, Key::space};
+        keys_ = {Key::right, Key::up, Key::end, Key::next_lesson_step, Key::next_lesson, Key::space};
         frames(session, state, cache, player, 3);
-        EXPECT_EQ(state.step, 0u);
+        EXPECT_EQ(state.view.step, 0u);
     }
     fs::remove_all(obj_lesson.parent_path().parent_path());
 }
 
 TEST(LessonState, TheStateFileKeepsLessonStepAndLanguage) {
     AppState s;
-    s.lesson = lessons_dir() / "09-phong.json";
-    s.lesson_step = 3;
-    s.lang = Language::en;
-    s.panels.lesson = false;
-    const nlohmann::json j = state_to_json(s, lessons_dir() / "scenes" / "deck-triangle.json", SceneControls{});
+    s.view.lesson = lessons_dir() / "09-phong.json";
+    s.view.lesson_step = 3;
+    s.view.lang = Language::en;
+    s.view.panels.lesson = false;
+    const nlohmann::json j = state_to_json(s.view, lessons_dir() / "scenes" / "deck-triangle.json", SceneControls{});
     AppState back;
-    Result<LoadedState> r = state_from_json(j, "s.json", &back, SceneControls{});
+    Result<LoadedState> r = state_from_json(j, "s.json", &back.view, SceneControls{});
     ASSERT_TRUE(r.ok()) << r.error().message();
-    EXPECT_EQ(fs::weakly_canonical(r->lesson), fs::weakly_canonical(s.lesson));
+    EXPECT_EQ(fs::weakly_canonical(r->lesson), fs::weakly_canonical(s.view.lesson));
     EXPECT_EQ(r->lesson_step, 3u);
-    EXPECT_EQ(back.lang, Language::en);
-    EXPECT_FALSE(back.panels.lesson);
+    EXPECT_EQ(back.view.lang, Language::en);
+    EXPECT_FALSE(back.view.panels.lesson);
     nlohmann::json bad = j;
     bad["lang"] = "fr";
-    Result<LoadedState> b = state_from_json(bad, "s.json", &back, SceneControls{});
+    Result<LoadedState> b = state_from_json(bad, "s.json", &back.view, SceneControls{});
     ASSERT_FALSE(b.ok());
     EXPECT_EQ(b.error().place, "/lang");
 }
@@ -421,9 +421,9 @@ TEST(LessonKeys, NamedInTheKeyTableAndTheHelp) {
     EXPECT_TRUE(listed);
     AppState s;
     handle_key(Key::language, &s, nullptr);
-    EXPECT_EQ(s.lang, Language::en);
+    EXPECT_EQ(s.view.lang, Language::en);
     handle_key(Key::toggle_lesson, &s, nullptr);
-    EXPECT_FALSE(s.panels.lesson);
+    EXPECT_FALSE(s.view.panels.lesson);
 }
 
 TEST(LessonFiles, LessonsAndScenesAreToldApart) {

@@ -442,20 +442,20 @@ TEST_F(MachPanelHeadless, TheDefaultRowAtEndCrossesTheObject) {
     ASSERT_TRUE(snap.traced);
     AppState state;
     WorkspaceCache cache;
-    state.tab = Tab::mach;
-    state.pending_keys = {Key::end};
+    state.view.tab = Tab::mach;
+    keys_ = {Key::end};
     frames(session, state, cache, 2);
-    ASSERT_EQ(state.step, snap.traced->recording.step_count() - 1);
-    ASSERT_TRUE(state.mach.follow_scanline);
-    const std::vector<double> row = row_profile(snap.traced->image, state.mach.row);
+    ASSERT_EQ(state.view.step, snap.traced->recording.step_count() - 1);
+    ASSERT_TRUE(state.view.mach.follow_scanline);
+    const std::vector<double> row = row_profile(snap.traced->image, state.view.mach.row);
     const Rgba8 clear = to_rgba8(snap.scene->clear_color);
     int covered = 0;
-    for (int x = 0; x < snap.traced->image.width; ++x) covered += !(snap.traced->image.at(x, state.mach.row) == clear);
-    EXPECT_GT(covered, snap.traced->image.width / 2) << "row " << state.mach.row;
-    EXPECT_GT(*std::max_element(row.begin(), row.end()) - *std::min_element(row.begin(), row.end()), 0.3) << "row " << state.mach.row;
+    for (int x = 0; x < snap.traced->image.width; ++x) covered += !(snap.traced->image.at(x, state.view.mach.row) == clear);
+    EXPECT_GT(covered, snap.traced->image.width / 2) << "row " << state.view.mach.row;
+    EXPECT_GT(*std::max_element(row.begin(), row.end()) - *std::min_element(row.begin(), row.end()), 0.3) << "row " << state.view.mach.row;
     // The note on the perceived curve's range is on the panel, in each language.
     for (const Language lang : {Language::pt, Language::en}) {
-        state.lang = lang;
+        state.view.lang = lang;
         frames(session, state, cache, 2);
         const std::string text = drawn_text();
         EXPECT_NE(text.find(lang == Language::pt ? "suafaixadevaloresnãoéadatela" : "itsrangeisnotthescreen's"), std::string::npos);

@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -166,18 +168,21 @@ protected:
         if (!h) GTEST_SKIP() << "no headless OpenGL: " << h.error().reason;
         hui_ = std::move(*h);
         hui_->set_fonts(ui::FontOptions{});
-        app_.fonts_dirty = false;
         session_.set_preview_min_polygons(0);
         ASSERT_TRUE(session_.open(lesson("deck-gaussian-40.json")));
         session_.wait_idle();
         frame();
     }
-    void frame() { ASSERT_TRUE(hui_->frame(1280, 800, [&] { ui::Workspace(session_, &app_, hui_->textures(), &cache_); })); }
+    // One frame, with the keys pressed since the last one.
+    void frame() {
+        const std::vector<ui::Key> keys = std::exchange(keys_, {});
+        ASSERT_TRUE(hui_->frame(1280, 800, [&] { (void)ui::Workspace(session_, &app_, keys, hui_->textures(), &cache_); }));
+    }
     // Re-render with `c` and run frames, one slice per poll, until the preview alone is shown
     // (checked on the way), then until the recording landed.
     void rerender_through_the_preview(const ui::SceneControls& c) {
         session_.set_poll_budget(std::chrono::microseconds(1));
-        const std::size_t step_before = app_.step;
+        const std::size_t step_before = app_.view.step;
         session_.set_controls(c);
         const std::uint64_t wanted = session_.generation();
         int frames = 0;
@@ -187,10 +192,10 @@ protected:
         }
         ASSERT_TRUE(session_.view().recording_pending);
         ASSERT_FALSE(session_.view().traced);
-        app_.pending_keys.push_back(ui::Key::right);  // a key while nothing can be stepped
+        keys_.push_back(ui::Key::right);  // a key while nothing can be stepped
         frame();
         frame();
-        EXPECT_EQ(app_.step, step_before) << "the step moved while there was no recording to step in";
+        EXPECT_EQ(app_.view.step, step_before) << "the step moved while there was no recording to step in";
         session_.set_poll_budget(std::chrono::milliseconds(1000));
         for (int i = 0; i < 20000 && !(session_.view().traced && session_.view().generation == wanted); ++i) frame();
         ASSERT_TRUE(session_.view().traced);
@@ -199,31 +204,32 @@ protected:
     std::unique_ptr<headless_ui::HeadlessUi> hui_;
     Session session_{{}, SessionThreading::on_poll};
     ui::AppState app_;
+    std::vector<ui::Key> keys_;
     ui::WorkspaceCache cache_;
 };
 
 TEST_F(SessionPlace, EndStaysEndThroughTheFill) {
-    app_.step = ui::last_step(session_.view().traced->recording);
+    app_.view.step = ui::last_step(session_.view().traced->recording);
     frame();
     ui::SceneControls c = session_.controls();
     c.mesh_size = 60;  // another geometry: another step count
     rerender_through_the_preview(c);
     const Recording& rec = session_.view().traced->recording;
-    EXPECT_EQ(app_.step, ui::last_step(rec));
+    EXPECT_EQ(app_.view.step, ui::last_step(rec));
 }
 
 TEST_F(SessionPlace, APixelStepKeepsItsPixelThroughTheFill) {
     const Recording& before = session_.view().traced->recording;
     const std::optional<std::size_t> at = ui::step_for_pixel(before, 400, 400);
     ASSERT_TRUE(at);
-    app_.step = *at;
+    app_.view.step = *at;
     frame();
-    ASSERT_EQ(app_.step, *at);
+    ASSERT_EQ(app_.view.step, *at);
     ui::SceneControls c = session_.controls();
     c.mesh_size = 60;
     rerender_through_the_preview(c);
     const Recording& rec = session_.view().traced->recording;
-    const ui::StepContext ctx = ui::context_of(rec, app_.step);
+    const ui::StepContext ctx = ui::context_of(rec, app_.view.step);
     ASSERT_TRUE(ctx.pixel);
     const PixelTrace p = explain_pixel(rec, *ctx.pixel);
     EXPECT_EQ(p.sample.x, 400);

@@ -57,7 +57,7 @@ TEST(SmallerDefects, AJsonSyntaxErrorInALessonNamesLineAndColumnWhenOpenedAndInT
     Session session;
     AppState state;
     LessonPlayer player;
-    const Result<bool> opened = player.open(file, 0, session, &state);
+    const Result<bool> opened = player.open(file, 0, session, &state.view);
     ASSERT_FALSE(opened.ok());
     // The lesson reader's own words after the place: "invalid JSON: syntax error while parsing ...".
     const std::string place = file.string() + ":3:17: ";
@@ -82,7 +82,7 @@ TEST(SmallerDefects, ALessonFileWithoutFormatSaysFormatIsMissing) {
     Session session;
     AppState state;
     LessonPlayer player;
-    const Result<bool> opened = player.open(file, 0, session, &state);
+    const Result<bool> opened = player.open(file, 0, session, &state.view);
     ASSERT_FALSE(opened.ok());
     const std::string message = opened.error().message();
     EXPECT_TRUE(testing::contains(message, "format")) << message;
@@ -125,8 +125,8 @@ TEST_F(Defects, AnEmptyScanlineSaysItCoversNoPixel) {
     for (Language lang : {Language::pt, Language::en}) {
         AppState state;
         WorkspaceCache cache;
-        state.lang = lang;
-        state.step = rec.step_of(StepKind::scanline, *sl);
+        state.view.lang = lang;
+        state.view.step = rec.step_of(StepKind::scanline, *sl);
         frames(session, state, cache, 2);
         const std::string text = drawn_text();  // without spaces
         EXPECT_TRUE(testing::contains(text, lang == Language::pt ? "nãocobrenenhumpixel" : "coversnopixel")) << text.substr(0, 600);
@@ -152,12 +152,12 @@ TEST_F(Defects, ThePLabelDoesNotCoverThePixel) {
         for (std::size_t k : {std::size_t(0), rec.pixel_count() / 2, rec.pixel_count() - 1}) {
             AppState state;
             WorkspaceCache cache;
-            state.stage.mode = mode;
-            state.step = rec.step_of(StepKind::pixel, std::uint32_t(k));
+            state.view.stage.mode = mode;
+            state.view.step = rec.step_of(StepKind::pixel, std::uint32_t(k));
             frames(session, state, cache, 2);
             const PixelRecord& px = rec.pixels[k];
             const int y = rec.scanline_row(px.scanline);
-            const StageTransform& t = state.stage.transform;
+            const StageTransform& t = state.view.stage.transform;
             const ImVec2 a = t.to_screen(px.x, y + 1), b = t.to_screen(px.x + 1, y);  // the cell's corners
             ImGuiWindow* stage = ImGui::FindWindowByName("###Stage");
             ASSERT_NE(stage, nullptr);
@@ -169,7 +169,7 @@ TEST_F(Defects, ThePLabelDoesNotCoverThePixel) {
                 if (g == glyphs.end() || g->second != 'p') continue;
                 const ImVec2 g0 = v[0].pos, g1 = v[2].pos;
                 // Only glyphs on the canvas (the header's "px/cell" lies above it).
-                if (g0.y < state.stage.canvas_min.y || g1.y > state.stage.canvas_max.y) continue;
+                if (g0.y < state.view.stage.canvas_min.y || g1.y > state.view.stage.canvas_max.y) continue;
                 found = true;
                 ++checked;
                 const bool overlaps = g0.x < b.x && g1.x > a.x && g0.y < b.y && g1.y > a.y;
@@ -194,8 +194,8 @@ TEST_F(Defects, TheDifferenceMapIsAmplifiedAndHasAScale) {
     for (Language lang : {Language::pt, Language::en}) {
         AppState state;
         WorkspaceCache cache;
-        state.lang = lang;
-        state.tab = Tab::compare;
+        state.view.lang = lang;
+        state.view.tab = Tab::compare;
         frames(session, state, cache, 7);  // the five images reach the GPU one a frame
         EXPECT_TRUE(cache.diff) << "the difference map is not on screen";
         const std::string text = drawn_text();

@@ -195,25 +195,25 @@ TEST(UiKeys, NamesParseAndMoveTheStep) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     AppState s;
     handle_key(Key::up, &s, &t.recording);
-    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::scanline);
+    EXPECT_EQ(t.recording.step(s.view.step).kind, StepKind::scanline);
     handle_key(Key::right, &s, &t.recording);
-    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::pixel);
+    EXPECT_EQ(t.recording.step(s.view.step).kind, StepKind::pixel);
     handle_key(Key::end, &s, &t.recording);
-    EXPECT_EQ(s.step, t.recording.step_count() - 1);
+    EXPECT_EQ(s.view.step, t.recording.step_count() - 1);
     handle_key(Key::page_up, &s, &t.recording);
-    EXPECT_EQ(t.recording.step(s.step).kind, StepKind::scanline);
+    EXPECT_EQ(t.recording.step(s.view.step).kind, StepKind::scanline);
     handle_key(Key::home, &s, &t.recording);
-    EXPECT_EQ(s.step, 0u);
+    EXPECT_EQ(s.view.step, 0u);
     handle_key(Key::presentation, &s, &t.recording);
-    EXPECT_TRUE(s.presentation);
-    EXPECT_FLOAT_EQ(s.scale, 2.0f);
+    EXPECT_TRUE(s.view.presentation);
+    EXPECT_FLOAT_EQ(s.view.scale, 2.0f);
     handle_key(Key::space, &s, &t.recording);
-    EXPECT_TRUE(s.playback.playing);
+    EXPECT_TRUE(s.view.playback.playing);
 }
 
 TEST(UiStateFile, SavedAndReopenedGivesTheSameView) {
     const std::filesystem::path d = temp_dir("state");
-    AppState s;
+    ViewState s;
     s.step = 17;
     s.tab = Tab::compare;
     s.stage.mode = StageMode::mesh;
@@ -228,7 +228,7 @@ TEST(UiStateFile, SavedAndReopenedGivesTheSameView) {
     c.method = Method::phong;
     c.ns = 42;
     ASSERT_TRUE(save_state_file(d / "s.json", s, testing::lesson("deck-triangle.json"), c).ok());
-    AppState r;
+    ViewState r;
     Result<LoadedState> loaded = load_state_file(d / "s.json", &r, SceneControls{});
     ASSERT_TRUE(loaded.ok()) << loaded.error().message();
     EXPECT_EQ(std::filesystem::weakly_canonical(loaded->scene), std::filesystem::weakly_canonical(testing::lesson("deck-triangle.json")));

@@ -153,9 +153,9 @@ void walk_with_every_key(const Recording& rec, std::size_t max_steps) {
     }
     auto press = [&](Key k, std::size_t from) {
         AppState s;
-        s.step = from;
+        s.view.step = from;
         handle_key(k, &s, &rec);
-        return s.step;
+        return s.view.step;
     };
     for (std::size_t i = 0; i < std::min(order.size(), max_steps); ++i) {
         const Expected e = expected_at(rec, order, i);
@@ -181,24 +181,24 @@ TEST(UiStepping, EveryKeyMovesInTheOneOrderOnTheTriangle) {
     ASSERT_GE(rec.scanline_count(), 3u);
     AppState s;
     handle_key(Key::right, &s, &rec);  // the polygon step -> its first scanline, not its first pixel
-    EXPECT_EQ(rec.step(s.step).kind, StepKind::scanline);
-    EXPECT_EQ(rec.step(s.step).index, 0u);
+    EXPECT_EQ(rec.step(s.view.step).kind, StepKind::scanline);
+    EXPECT_EQ(rec.step(s.view.step).index, 0u);
     handle_key(Key::right, &s, &rec);  // -> that scanline's first pixel
-    EXPECT_EQ(rec.step(s.step).kind, StepKind::pixel);
-    EXPECT_EQ(rec.pixels[rec.step(s.step).index].scanline, 0u);
+    EXPECT_EQ(rec.step(s.view.step).kind, StepKind::pixel);
+    EXPECT_EQ(rec.pixels[rec.step(s.view.step).index].scanline, 0u);
     // The last pixel of scanline 1 -> scanline 2's step, not scanline 2's first pixel.
     const std::size_t scan2 = rec.step_of(StepKind::scanline, 2);
-    s.step = scan2 - 1;
-    ASSERT_EQ(rec.step(s.step).kind, StepKind::pixel);
+    s.view.step = scan2 - 1;
+    ASSERT_EQ(rec.step(s.view.step).kind, StepKind::pixel);
     handle_key(Key::right, &s, &rec);
-    EXPECT_EQ(s.step, scan2);
+    EXPECT_EQ(s.view.step, scan2);
     // Down from a pixel of scanline 2 -> scanline 1's step, not scanline 2's own.
-    s.step = scan2 + 1;
-    ASSERT_EQ(rec.step(s.step).kind, StepKind::pixel);
+    s.view.step = scan2 + 1;
+    ASSERT_EQ(rec.step(s.view.step).kind, StepKind::pixel);
     handle_key(Key::down, &s, &rec);
-    EXPECT_EQ(s.step, rec.step_of(StepKind::scanline, 1));
+    EXPECT_EQ(s.view.step, rec.step_of(StepKind::scanline, 1));
     handle_key(Key::up, &s, &rec);
-    EXPECT_EQ(s.step, scan2);
+    EXPECT_EQ(s.view.step, scan2);
     walk_with_every_key(rec, rec.step_count());
 }
 

@@ -171,6 +171,7 @@ class UiStringsHeadless : public testing::HeadlessSuite<1280, 800> {};
 
 TEST_F(UiStringsHeadless, TheFontsHaveEveryCharacterOfTheTable) {
     ASSERT_EQ(ui_->set_fonts(FontOptions{}), "");
+    fonts_changed();
     ImGui::SetCurrentContext(ui_->imgui());
     ImGuiIO& io = ImGui::GetIO();
     ASSERT_GE(io.Fonts->Fonts.Size, 2);
@@ -212,9 +213,9 @@ TEST_F(UiStringsHeadless, EveryTabShowsTheChosenLanguageOnly) {
     for (const Language lang : {Language::pt, Language::en}) {
         for (const Expect& e : expect) {
             AppState state;
-            state.lang = lang;
-            state.tab = e.tab;
-            state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
+            state.view.lang = lang;
+            state.view.tab = e.tab;
+            state.view.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
             WorkspaceCache cache;
             frames(session, state, cache, 3);
             const std::string text = drawn_text();
@@ -235,8 +236,8 @@ TEST_F(UiStringsHeadless, EveryTabShowsTheChosenLanguageOnly) {
     // The key table.
     for (const Language lang : {Language::pt, Language::en}) {
         AppState state;
-        state.lang = lang;
-        state.show_help = true;
+        state.view.lang = lang;
+        state.modes.show_help = true;
         WorkspaceCache cache;
         frames(session, state, cache, 2);
         const std::string text = drawn_text();
@@ -252,9 +253,8 @@ TEST_F(UiStringsHeadless, TheLanguageKeySwitchesEverythingAndKeepsTheWindows) {
     session.wait_idle();
     const Recording& rec = session.view().traced->recording;
     AppState state;
-    ASSERT_EQ(state.lang, Language::pt);  // the default, as the lessons
-    state.scale = 2.0f;                   // the inspector overflows: it can scroll
-    state.fonts_dirty = true;
+    ASSERT_EQ(state.view.lang, Language::pt);  // the default, as the lessons
+    state.view.scale = 2.0f;                   // the inspector overflows: it can scroll
     WorkspaceCache cache;
     for (int i = 0; i < 1700; ++i) handle_key(Key::next_polygon, &state, &rec);
     frames(session, state, cache, 3);
@@ -263,15 +263,15 @@ TEST_F(UiStringsHeadless, TheLanguageKeySwitchesEverythingAndKeepsTheWindows) {
     const ImGuiWindow* controls = ImGui::FindWindowByName("###Scene controls");
     ASSERT_NE(inspector, nullptr);
     ASSERT_NE(controls, nullptr);
-    for (int i = 0; i < 3; ++i) state.pending_keys.push_back(Key::scroll_down);
+    for (int i = 0; i < 3; ++i) keys_.push_back(Key::scroll_down);
     frames(session, state, cache, 3);
-    const float scrolled = state.inspector.scroll_y;
+    const float scrolled = state.view.inspector.scroll_y;
     EXPECT_GT(scrolled, 0.0f);
     EXPECT_TRUE(testing::contains(drawn_text(), "Inspetor"));
 
-    state.pending_keys.push_back(Key::language);  // E
+    keys_.push_back(Key::language);  // E
     frames(session, state, cache, 3);
-    EXPECT_EQ(state.lang, Language::en);
+    EXPECT_EQ(state.view.lang, Language::en);
     const std::string text = drawn_text();
     EXPECT_TRUE(testing::contains(text, "Inspector")) << text;
     EXPECT_TRUE(testing::contains(text, "Scenecontrols")) << text;
@@ -279,13 +279,13 @@ TEST_F(UiStringsHeadless, TheLanguageKeySwitchesEverythingAndKeepsTheWindows) {
     ImGui::SetCurrentContext(ui_->imgui());
     EXPECT_EQ(ImGui::FindWindowByName("###Inspector"), inspector) << "the same window, not a new one";
     EXPECT_EQ(ImGui::FindWindowByName("###Scene controls"), controls);
-    EXPECT_EQ(state.inspector.scroll_y, scrolled) << "the switch keeps the scroll position";
+    EXPECT_EQ(state.view.inspector.scroll_y, scrolled) << "the switch keeps the scroll position";
 
-    state.pending_keys.push_back(Key::language);
+    keys_.push_back(Key::language);
     frames(session, state, cache, 3);
-    EXPECT_EQ(state.lang, Language::pt);
+    EXPECT_EQ(state.view.lang, Language::pt);
     EXPECT_TRUE(testing::contains(drawn_text(), "Controlesdacena"));
-    EXPECT_EQ(state.inspector.scroll_y, scrolled);
+    EXPECT_EQ(state.view.inspector.scroll_y, scrolled);
 }
 
 TEST_F(UiStringsHeadless, AnOpenHeaderStaysOpenAcrossTheSwitch) {
@@ -295,7 +295,7 @@ TEST_F(UiStringsHeadless, AnOpenHeaderStaysOpenAcrossTheSwitch) {
     session.wait_idle();
     const Recording& rec = session.view().traced->recording;
     AppState state;
-    state.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
+    state.view.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
     WorkspaceCache cache;
     frames(session, state, cache, 2);
     EXPECT_FALSE(testing::contains(drawn_text(), "Ponto4naaresta")) << "folded by default";
@@ -305,7 +305,7 @@ TEST_F(UiStringsHeadless, AnOpenHeaderStaysOpenAcrossTheSwitch) {
     inspector->StateStorage.SetInt(inspector->GetID("###points_4_5"), 1);  // as a click on it
     frames(session, state, cache, 2);
     EXPECT_TRUE(testing::contains(drawn_text(), "Ponto4naaresta"));
-    state.pending_keys.push_back(Key::language);
+    keys_.push_back(Key::language);
     frames(session, state, cache, 2);
     const std::string en = drawn_text();
     EXPECT_TRUE(testing::contains(en, "Point4onedge")) << en;

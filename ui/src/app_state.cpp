@@ -12,91 +12,9 @@ namespace shadestep::ui {
 
 using nlohmann::json;
 
-namespace {
-
-struct KeyName {
-    const char* name;
-    Key key;
-};
-constexpr KeyName kKeyNames[] = {
-    {"Space", Key::space}, {"Left", Key::left}, {"Right", Key::right}, {"Up", Key::up}, {"Down", Key::down},
-    {"PageUp", Key::page_up}, {"PageDown", Key::page_down}, {"Home", Key::home}, {"End", Key::end},
-    {"N", Key::next_polygon}, {"B", Key::previous_polygon}, {"G", Key::grid}, {"F", Key::fit},
-    {"P", Key::presentation}, {"O", Key::overlays}, {"C", Key::toggle_controls}, {"I", Key::toggle_inspector}, {"T", Key::toggle_toolbar},
-    {"1", Key::tab_step}, {"2", Key::tab_compare}, {"3", Key::tab_mach}, {"Plus", Key::zoom_in},
-    {"Minus", Key::zoom_out}, {"]", Key::scale_up}, {"[", Key::scale_down}, {".", Key::faster}, {",", Key::slower},
-    {"S", Key::save_state}, {"F11", Key::fullscreen}, {"J", Key::scroll_down}, {"U", Key::scroll_up},
-    {"Enter", Key::next_lesson_step}, {"Backspace", Key::previous_lesson_step}, {"L", Key::next_lesson},
-    {"K", Key::previous_lesson}, {"E", Key::language}, {"H", Key::toggle_lesson},
-    {"Tab", Key::keyboard_controls}, {"F12", Key::screenshot}, {"Esc", Key::escape}, {"A", Key::answers},
-    {"X", Key::answer_field},
-};
-
-}  // namespace
-
-std::optional<Key> parse_key_name(std::string_view name) {
-    for (const KeyName& k : kKeyNames) {
-        if (name == k.name) return k.key;
-    }
-    return std::nullopt;
-}
-
-Result<std::vector<Key>> parse_key_list(std::string_view list) {
-    std::vector<Key> keys;
-    std::size_t start = 0;
-    while (start <= list.size()) {
-        std::size_t end = list.find(',', start);
-        if (end == std::string_view::npos) end = list.size();
-        std::string_view item = list.substr(start, end - start);
-        while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
-        while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
-        if (!item.empty()) {
-            const std::optional<Key> k = parse_key_name(item);
-            if (!k) return InputError{"", "--keys", "unknown key \"" + std::string(item) + "\" (known: Right, Left, Up, Down, Space, PageUp, PageDown, Home, End, N, B, G, F, P, O, C, I, T, 1, 2, 3, Plus, Minus, ], [, ., ,, S, F11, J, U, Enter, Backspace, L, K, E, H, Tab, F12, Esc, A)"};
-            keys.push_back(*k);
-        }
-        start = end + 1;
-    }
-    return keys;
-}
-
-std::vector<KeyHelp> key_help(Language lang) {
-    const std::pair<const char*, Text> rows[] = {
-        {"Right / Left", Text::key_pixel},
-        {"Up / Down", Text::key_scanline},
-        {"PageDown / PageUp", Text::key_clickers},
-        {"N / B", Text::key_polygon},
-        {"Home / End", Text::key_first_last},
-        {"Space", Text::key_play},
-        {". / ,", Text::key_speed},
-        {"1 2 3", Text::key_tabs},
-        {"G", Text::key_grid},
-        {"O", Text::key_overlays},
-        {"F", Text::key_stage_mode},
-        {"+ / -", Text::key_zoom},
-        {"P", Text::key_presentation},
-        {"] / [", Text::key_text_size},
-        {"C I T", Text::key_panels},
-        {"Enter / Backspace", Text::key_lesson_step},
-        {"A", Text::key_answers},
-        {"X", Text::key_answer_field},
-        {"L / K", Text::key_lesson},
-        {"E", Text::key_language},
-        {"H", Text::key_lesson_panel},
-        {"S", Text::key_save},
-        {"F11", Text::key_fullscreen},
-        {"F12", Text::key_screenshot},
-        {"Ctrl+Q", Text::key_quit},
-        {"J / U", Text::key_scroll},
-        {"Tab", Text::key_keyboard},
-        {"mouse", Text::key_mouse},
-    };
-    std::vector<KeyHelp> out;
-    for (const auto& [keys, action] : rows) out.push_back(KeyHelp{keys, tr(lang, action)});
-    return out;
-}
-
-void handle_key(Key key, AppState* s, const Recording* rec) {
+void handle_key(Key key, AppState* state, const Recording* rec) {
+    ViewState* s = &state->view;
+    UiModes* modes = &state->modes;
     auto move = [&](StepMove m) {
         if (rec != nullptr) s->step = move_step(*rec, s->step, m);
         s->playback.playing = false;
@@ -138,17 +56,10 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
             s->scale = s->presentation ? std::max(s->scale, 2.0f) : 1.0f;
             // The projector needs the room: the controls hide (C brings them back).
             s->panels.controls = !s->presentation;
-            s->fonts_dirty = true;
             s->stage.zoom = 0.0f;
             break;
-        case Key::scale_up:
-            s->scale = std::min(3.0f, s->scale + 0.25f);
-            s->fonts_dirty = true;
-            break;
-        case Key::scale_down:
-            s->scale = std::max(1.0f, s->scale - 0.25f);
-            s->fonts_dirty = true;
-            break;
+        case Key::scale_up: s->scale = std::min(3.0f, s->scale + 0.25f); break;
+        case Key::scale_down: s->scale = std::max(1.0f, s->scale - 0.25f); break;
         case Key::toggle_controls: s->panels.controls = !s->panels.controls; break;
         case Key::toggle_inspector: s->panels.inspector = !s->panels.inspector; break;
         case Key::toggle_toolbar: s->panels.toolbar = !s->panels.toolbar; break;
@@ -156,8 +67,9 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         case Key::tab_compare: s->tab = Tab::compare; break;
         case Key::tab_mach: s->tab = Tab::mach; break;
         case Key::save_state: break;  // needs the session: Workspace does it
-        case Key::screenshot: s->screenshot_requested = true; break;
-        case Key::fullscreen: s->fullscreen = !s->fullscreen; break;
+        case Key::screenshot:
+        case Key::fullscreen: break;  // the host's: Workspace returns them (FrameRequests)
+        case Key::help: modes->show_help = !modes->show_help; break;
         case Key::scroll_down:
         case Key::scroll_up: {
             const int lines = key == Key::scroll_down ? 4 : -4;
@@ -169,39 +81,40 @@ void handle_key(Key key, AppState* s, const Recording* rec) {
         case Key::language: s->lang = s->lang == Language::pt ? Language::en : Language::pt; break;
         case Key::toggle_lesson: s->panels.lesson = !s->panels.lesson; break;
         case Key::answers:
-            s->show_answers = !s->show_answers;
-            s->answers_changed = true;
+            modes->show_answers = !modes->show_answers;
+            modes->answers_changed = true;
             break;
         case Key::answer_field:
             // Only a lesson holds exercises; the lesson panel shows the field (or says the step has none).
             if (s->lesson.empty()) {
-                s->message = tr(s->lang, Text::message_no_exercise);
+                state->message = tr(s->lang, Text::message_no_exercise);
             } else {
-                s->focus_answer = true;
-                s->release_answer = false;
+                modes->focus_answer = true;
+                modes->release_answer = false;
                 s->panels.lesson = true;
             }
             break;
         case Key::escape:
-            s->show_help = false;
-            s->focus_answer = false;
-            s->release_answer = true;
-            if (s->keyboard_controls) {
-                s->keyboard_controls = false;
-                s->message.clear();
+            modes->show_help = false;
+            modes->focus_answer = false;
+            modes->release_answer = true;
+            if (modes->keyboard_controls) {
+                modes->keyboard_controls = false;
+                state->message.clear();
             }
             break;
         case Key::keyboard_controls:
-            s->focus_answer = false;
-            s->release_answer = true;
-            s->keyboard_controls = !s->keyboard_controls;
-            if (s->keyboard_controls) s->panels.controls = true;  // something to drive
-            s->message = s->keyboard_controls ? tr(s->lang, Text::message_keyboard_controls) : "";
+            modes->focus_answer = false;
+            modes->release_answer = true;
+            modes->keyboard_controls = !modes->keyboard_controls;
+            if (modes->keyboard_controls) s->panels.controls = true;  // something to drive
+            state->message = modes->keyboard_controls ? tr(s->lang, Text::message_keyboard_controls) : "";
             break;
         case Key::next_lesson_step:
         case Key::previous_lesson_step:
         case Key::next_lesson:
         case Key::previous_lesson: break;  // needs the lesson: Workspace does it
+        case Key::count: break;
     }
 }
 
@@ -279,7 +192,7 @@ private:
 
 }  // namespace
 
-json state_to_json(const AppState& s, const std::filesystem::path& scene, const SceneControls& controls) {
+json state_to_json(const ViewState& s, const std::filesystem::path& scene, const SceneControls& controls) {
     std::error_code ec;
     const std::filesystem::path abs = scene.empty() ? scene : std::filesystem::absolute(scene, ec);
     json j = json{{"shadestep_state", 1},
@@ -312,7 +225,7 @@ json state_to_json(const AppState& s, const std::filesystem::path& scene, const 
     return j;
 }
 
-Result<LoadedState> state_from_json(const json& j, const std::string& file, AppState* s, const SceneControls& defaults) {
+Result<LoadedState> state_from_json(const json& j, const std::string& file, ViewState* s, const SceneControls& defaults) {
     LoadedState out;
     try {
         if (!j.is_object()) throw Bad{"", "expected a JSON object"};
@@ -416,19 +329,18 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, AppS
                 s->mach.line = ProfileLine{l.x, l.y, l.z, l.w};
             }
         }
-        s->fonts_dirty = true;
     } catch (const Bad& b) {
         return InputError{file, b.place, b.reason};
     }
     return out;
 }
 
-Result<bool> save_state_file(const std::filesystem::path& path, const AppState& s, const std::filesystem::path& scene,
+Result<bool> save_state_file(const std::filesystem::path& path, const ViewState& s, const std::filesystem::path& scene,
                              const SceneControls& controls) {
     return io::write_file_atomic(path, state_to_json(s, scene, controls).dump(2) + "\n");
 }
 
-Result<LoadedState> load_state_file(const std::filesystem::path& path, AppState* s, const SceneControls& defaults) {
+Result<LoadedState> load_state_file(const std::filesystem::path& path, ViewState* s, const SceneControls& defaults) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return InputError{path.string(), "", "cannot open the state file"};
     std::ostringstream text;

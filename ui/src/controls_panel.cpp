@@ -49,7 +49,7 @@ using W = ToolbarLayout::Widget;
 
 // The toolbar's widgets in drawing order, with their widths (before the rows are decided).
 std::vector<ToolbarLayout::Item> toolbar_items(const RenderStatus& status, const AppState& s, const BarMetrics& m) {
-    const Language lang = s.lang;
+    const Language lang = s.view.lang;
     std::vector<ToolbarLayout::Item> items;
     const auto add = [&](W what, const char* label, float width) { items.push_back(ToolbarLayout::Item{what, label, width}); };
     const auto button = [&](W what, Text label) { add(what, tr(lang, label), m.button(tr(lang, label))); };
@@ -57,7 +57,7 @@ std::vector<ToolbarLayout::Item> toolbar_items(const RenderStatus& status, const
     button(W::previous_polygon, Text::button_previous_polygon);
     button(W::previous_line, Text::button_previous_line);
     button(W::previous_pixel, Text::button_previous_pixel);
-    button(W::play, s.playback.playing ? Text::button_pause : Text::button_play);
+    button(W::play, s.view.playback.playing ? Text::button_pause : Text::button_play);
     button(W::next_pixel, Text::button_next_pixel);
     button(W::next_line, Text::button_next_line);
     button(W::next_polygon, Text::button_next_polygon);
@@ -65,7 +65,7 @@ std::vector<ToolbarLayout::Item> toolbar_items(const RenderStatus& status, const
     // The timeline fills the rest of its row (a row of its own when less than 12 letters are left).
     add(W::timeline, "##timeline", m.font_size * 12.0f);
     // Speed and unit (keys . and , change the speed; in presentation they give way to the tabs).
-    if (!s.presentation) {
+    if (!s.view.presentation) {
         add(W::speed, "##speed", std::floor(m.font_size * 7.0f));
         add(W::unit, "##unit", std::floor(m.font_size * 6.0f));
     }
@@ -83,7 +83,7 @@ std::vector<ToolbarLayout::Item> toolbar_items(const RenderStatus& status, const
     const Text tabs[] = {Text::tab_step, Text::tab_compare, Text::tab_mach};
     const W tab_widgets[] = {W::tab_step, W::tab_compare, W::tab_mach};
     for (int i = 0; i < 3; ++i) add(tab_widgets[i], tr(lang, tabs[i]), m.radio(tr(lang, tabs[i])));
-    button(W::mode, s.presentation ? Text::button_desk_mode : Text::button_presentation);
+    button(W::mode, s.view.presentation ? Text::button_desk_mode : Text::button_presentation);
     button(W::keys, Text::button_keys);
     if (!s.message.empty()) {
         add(W::message, "", m.text(s.message));
@@ -143,7 +143,7 @@ ToolbarLayout LayOutTransportBar(const RenderStatus& status, const AppState& s, 
 bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout) {
     bool edited = false;
     const std::size_t n = rec ? rec->step_count() : 0;
-    const Language lang = s->lang;
+    const Language lang = s->view.lang;
     const auto key_button = [&](const ToolbarLayout::Item& item, Key key, Text tip) {
         if (ImGui::Button(item.label)) {
             handle_key(key, s, rec);
@@ -170,14 +170,14 @@ bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout
                 ImGui::EndDisabled();
                 break;
             case W::timeline: {
-                int step = int(std::min(s->step, n == 0 ? 0 : n - 1)) + 1;  // shown 1-based, as the inspector
+                int step = int(std::min(s->view.step, n == 0 ? 0 : n - 1)) + 1;  // shown 1-based, as the inspector
                 char fmt[96];
                 std::snprintf(fmt, sizeof fmt, tr(lang, Text::timeline_format), n);
                 ImGui::SetNextItemWidth(-1.0f);
                 ImGui::BeginDisabled(n == 0);
                 if (ImGui::SliderInt(item.label, &step, 1, n == 0 ? 1 : int(n), fmt, ImGuiSliderFlags_AlwaysClamp)) {
-                    s->step = std::size_t(step - 1);
-                    s->playback.playing = false;
+                    s->view.step = std::size_t(step - 1);
+                    s->view.playback.playing = false;
                     edited = true;
                 }
                 ImGui::EndDisabled();
@@ -185,16 +185,16 @@ bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout
             }
             case W::speed:
                 ImGui::SetNextItemWidth(item.width);
-                if (LocalizedSliderFloat(lang, item.label, &s->playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) {
+                if (LocalizedSliderFloat(lang, item.label, &s->view.playback.speed, 0.25f, 100000.0f, "%.4g /s", ImGuiSliderFlags_Logarithmic)) {
                     edited = true;
                 }
                 if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(lang, Text::tip_speed));
                 break;
             case W::unit: {
                 ImGui::SetNextItemWidth(item.width);
-                int unit = int(s->playback.unit);
+                int unit = int(s->view.playback.unit);
                 if (ImGui::Combo(item.label, &unit, tr(lang, Text::unit_items))) {
-                    s->playback.unit = StepUnit(unit);
+                    s->view.playback.unit = StepUnit(unit);
                     edited = true;
                 }
                 break;
@@ -204,8 +204,8 @@ bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout
             case W::tab_compare:
             case W::tab_mach: {
                 const int i = int(item.what) - int(W::tab_step);
-                if (ImGui::RadioButton(item.label, int(s->tab) == i)) {
-                    s->tab = Tab(i);
+                if (ImGui::RadioButton(item.label, int(s->view.tab) == i)) {
+                    s->view.tab = Tab(i);
                     edited = true;
                 }
                 break;
@@ -214,7 +214,7 @@ bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout
                 if (ImGui::Button(item.label)) handle_key(Key::presentation, s, rec);
                 break;
             case W::keys:
-                if (ImGui::Button(item.label)) s->show_help = !s->show_help;
+                if (ImGui::Button(item.label)) s->modes.show_help = !s->modes.show_help;
                 break;
             case W::message:  // the status line: on this row when it fits, else wrapped on rows of its own
                 DimWrappedText(item.text);

@@ -191,31 +191,31 @@ void LessonExercise(LessonPlayer& player, const Session& session, AppState* stat
     // Only once the step's own render landed (the player filled its texts from it).
     d.recording = snap.traced && player.texts().ready ? &snap.traced->recording : nullptr;
     d.generation = snap.generation;
-    d.lang = state->lang;
-    d.seed = state->exercise_seed;
-    d.solved = &state->solved_exercises;
+    d.lang = state->view.lang;
+    d.seed = state->view.exercise_seed;
+    d.solved = &state->view.solved_exercises;
     // X asked for the answer field (issue 15 item 3): the field takes the keyboard on this frame,
     // or the status line says the step has no exercise.
-    if (state->release_answer) {
-        state->release_answer = false;
+    if (state->modes.release_answer) {
+        state->modes.release_answer = false;
         player.exercise.release_input = true;
         player.exercise.focus_input = false;
     }
-    if (state->focus_answer) {
-        state->focus_answer = false;
+    if (state->modes.focus_answer) {
+        state->modes.focus_answer = false;
         const bool has_exercise = d.step < d.lesson->steps.size() && d.lesson->steps[d.step].exercise.has_value();
         if (has_exercise) player.exercise.focus_input = true, player.exercise.release_input = false;
-        else state->message = tr(state->lang, Text::message_no_exercise);
+        else state->message = tr(state->view.lang, Text::message_no_exercise);
     }
     const ExerciseResult r = ExercisePanel(d, &player.exercise);
     // Return checked the answer and asked to keep typing: through the state, so that an Esc or a
     // Tab queued before the next frame cancels it (the keyboard is never trapped in the field).
     if (player.exercise.focus_input) {
         player.exercise.focus_input = false;
-        state->focus_answer = true;
+        state->modes.focus_answer = true;
     }
-    if (r.solved) state->solved_exercises.insert(*r.solved);
-    if (r.seed) state->exercise_seed = *r.seed;
+    if (r.solved) state->view.solved_exercises.insert(*r.solved);
+    if (r.seed) state->view.exercise_seed = *r.seed;
 }
 
 }  // namespace shadestep::ui

@@ -102,7 +102,7 @@ Result<StepDocument> step_document(const Lesson& lesson, const json& lesson_json
 
 // --- LessonPlayer ---------------------------------------------------------------------------
 
-Result<bool> LessonPlayer::open(const fs::path& file, std::size_t step, Session& session, AppState* state) {
+Result<bool> LessonPlayer::open(const fs::path& file, std::size_t step, Session& session, ViewState* state) {
     Result<Lesson> loaded = load_lesson(file);
     if (!loaded) return loaded.error();
     if (loaded->steps.empty()) return InputError{file.string(), "/steps", "the lesson has no steps"};
@@ -123,17 +123,17 @@ Result<bool> LessonPlayer::open(const fs::path& file, std::size_t step, Session&
     return true;
 }
 
-bool LessonPlayer::go_to(std::size_t step, Session& session, AppState* state) {
+bool LessonPlayer::go_to(std::size_t step, Session& session, ViewState* state) {
     if (!lesson_) return false;
     return apply(std::min(step, lesson_->steps.size() - 1), session, state);
 }
 
-bool LessonPlayer::next_step(Session& session, AppState* state) {
+bool LessonPlayer::next_step(Session& session, ViewState* state) {
     if (!lesson_ || step_ + 1 >= lesson_->steps.size()) return false;
     return go_to(step_ + 1, session, state);
 }
 
-bool LessonPlayer::previous_step(Session& session, AppState* state) {
+bool LessonPlayer::previous_step(Session& session, ViewState* state) {
     if (!lesson_ || step_ == 0) return false;
     return go_to(step_ - 1, session, state);
 }
@@ -145,7 +145,7 @@ std::optional<std::size_t> LessonPlayer::catalog_index() const {
     return std::nullopt;
 }
 
-bool LessonPlayer::next_lesson(Session& session, AppState* state) {
+bool LessonPlayer::next_lesson(Session& session, ViewState* state) {
     const std::optional<std::size_t> at = catalog_index();
     for (std::size_t i = at ? *at + 1 : 0; i < catalog_.size(); ++i) {
         if (!catalog_[i].error.empty()) continue;
@@ -155,7 +155,7 @@ bool LessonPlayer::next_lesson(Session& session, AppState* state) {
     return false;
 }
 
-bool LessonPlayer::previous_lesson(Session& session, AppState* state) {
+bool LessonPlayer::previous_lesson(Session& session, ViewState* state) {
     const std::optional<std::size_t> at = catalog_index();
     if (!at) return false;
     for (std::size_t i = *at; i-- > 0;) {
@@ -166,13 +166,13 @@ bool LessonPlayer::previous_lesson(Session& session, AppState* state) {
     return false;
 }
 
-void LessonPlayer::return_to_step(AppState* state) const {
+void LessonPlayer::return_to_step(ViewState* state) const {
     if (!focus_step_) return;
     state->step = *focus_step_;
     state->playback.playing = false;
 }
 
-bool LessonPlayer::apply(std::size_t k, Session& session, AppState* state) {
+bool LessonPlayer::apply(std::size_t k, Session& session, ViewState* state) {
     message.clear();
     Result<StepDocument> doc = step_document(*lesson_, lesson_json_, file_, k);
     if (!doc) {
@@ -230,7 +230,7 @@ bool LessonPlayer::apply(std::size_t k, Session& session, AppState* state) {
     return true;
 }
 
-void LessonPlayer::update(Session& session, AppState* state) {
+void LessonPlayer::update(Session& session, ViewState* state) {
     if (!lesson_) return;
     const Snapshot& snap = session.view();
     const bool landed = snap.generation >= doc_generation_ && snap.scene != nullptr && (snap.traced || !snap.trace_error.empty());
@@ -320,7 +320,7 @@ std::string entry_label(const LessonEntry& e, Language lang) {
 }
 
 // The lesson list: a combo of lessons/ (a file that does not load says why).
-void lesson_list(LessonPlayer& player, Session& session, AppState* state) {
+void lesson_list(LessonPlayer& player, Session& session, ViewState* state) {
     const Language lang = state->lang;
     const std::optional<std::size_t> at = player.catalog_index();
     if (player.catalog().empty()) return;
@@ -346,7 +346,7 @@ void lesson_list(LessonPlayer& player, Session& session, AppState* state) {
 }
 
 // The language switch (E does the same).
-void language_switch(AppState* state) {
+void language_switch(ViewState* state) {
     int l = state->lang == Language::pt ? 0 : 1;
     ImGui::RadioButton("Português (pt-BR)", &l, 0);
     SameLineIfFits(ImGui::CalcTextSize("English").x + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
@@ -356,7 +356,7 @@ void language_switch(AppState* state) {
 
 // Previous / next lesson and step, on one row when they fit, else wrapping (Portuguese labels at
 // 2x or 3x). They may open another lesson.
-void navigation_buttons(LessonPlayer& player, Session& session, AppState* state, Language lang) {
+void navigation_buttons(LessonPlayer& player, Session& session, ViewState* state, Language lang) {
     const std::optional<std::size_t> at = player.catalog_index();
     const std::size_t n = player.step_count(), k = player.step();
     const bool has_prev_lesson = at && *at > 0, has_next_lesson = at && *at + 1 < player.catalog().size();
@@ -383,7 +383,7 @@ void navigation_buttons(LessonPlayer& player, Session& session, AppState* state,
 }
 
 // The step's questions, each answer folded (A unfolds / folds them all).
-void step_questions(const StepTexts& t, const AppState& state, Language lang) {
+void step_questions(const StepTexts& t, const UiModes& modes, Language lang) {
     if (t.questions.empty()) return;
     ImGui::Spacing();
     WrappedText(tr(lang, Text::lesson_questions));
@@ -392,7 +392,7 @@ void step_questions(const StepTexts& t, const AppState& state, Language lang) {
         ImGui::Bullet();
         WrappedText(t.questions[i].prompt);
         ImGui::Indent();
-        if (state.answers_changed) ImGui::SetNextItemOpen(state.show_answers);
+        if (modes.answers_changed) ImGui::SetNextItemOpen(modes.show_answers);
         if (ImGui::TreeNodeEx("##answer", ImGuiTreeNodeFlags_SpanAvailWidth, "%s", tr(lang, Text::lesson_answer))) {
             WrappedText(t.questions[i].answer);
             ImGui::TreePop();
@@ -409,9 +409,9 @@ void step_body(LessonPlayer& player, Session& session, AppState* state, Language
     std::snprintf(counter, sizeof counter, tr(lang, Text::lesson_step_counter), player.step() + 1, player.step_count());
     DimWrappedText(counter);
     // The recording shows another step than the one this text is about: say so, and how to return.
-    if (player.away(*state)) {
+    if (player.away(state->view)) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
-        WrappedText(format(tr(lang, Text::lesson_left_step), *player.focus_step() + 1, state->step + 1));
+        WrappedText(format(tr(lang, Text::lesson_left_step), *player.focus_step() + 1, state->view.step + 1));
         ImGui::PopStyleColor();
     }
     const StepTexts& t = player.texts();
@@ -422,7 +422,7 @@ void step_body(LessonPlayer& player, Session& session, AppState* state, Language
     heading(t.title);
     ImGui::Spacing();
     WrappedText(t.text);
-    step_questions(t, *state, lang);
+    step_questions(t, state->modes, lang);
     LessonExercise(player, session, state);  // issue 15
     if (!t.error.empty()) {
         ImGui::Spacing();
@@ -433,15 +433,16 @@ void step_body(LessonPlayer& player, Session& session, AppState* state, Language
 }  // namespace
 
 void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
-    const Language lang = state->lang;
+    ViewState* view = &state->view;
+    const Language lang = view->lang;
     ImGui::PushID("lesson-panel");
     // Presentation: the lesson list, the language switch and the buttons are the lecturer's (the
     // keys do the same: L / K, E, Enter / Backspace), at desk text size like the toolbar, so the
     // column's height goes to the lesson's text.
-    const float controls_scale = state->presentation ? std::clamp(1.0f / state->scale, 0.3f, 1.0f) : 1.0f;
+    const float controls_scale = view->presentation ? std::clamp(1.0f / view->scale, 0.3f, 1.0f) : 1.0f;
     PushWidgetScale(controls_scale);
-    lesson_list(player, session, state);
-    language_switch(state);
+    lesson_list(player, session, view);
+    language_switch(view);
     if (!player.has_lesson()) {
         PopWidgetScale(controls_scale);
         WrappedText(tr(lang, Text::lesson_none_open));
@@ -449,7 +450,7 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
         ImGui::PopID();
         return;
     }
-    navigation_buttons(player, session, state, lang);
+    navigation_buttons(player, session, view, lang);
     PopWidgetScale(controls_scale);
     ImGui::Separator();
     if (!player.has_lesson()) {

@@ -338,6 +338,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "exercise: the keyboard into the answer field (Return checks; Esc or Tab back to stepping)"},
     {T::message_no_exercise, "este passo da lição não tem exercício", "this lesson step has no exercise"},
     {T::ex_keys, "X: digitar a resposta; Return confere; Esc: voltar ao passo a passo", "X: type the answer; Return checks; Esc: back to stepping"},
+    // Issue 16 key table: the rows of the keys that had none (Esc, ?).
+    {T::key_escape, "fechar a tabela de teclas; o teclado de volta ao passo a passo",
+     "close the key table; the keyboard back to stepping"},
+    {T::key_help_table, "esta tabela de teclas", "this key table"},
 }};
 
 constexpr bool in_enum_order() {

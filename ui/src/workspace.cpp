@@ -21,7 +21,7 @@ namespace {
 
 // The panels tile the display without overlapping, so they draw no background of their own: the
 // host clears the frame to the style's WindowBg (opaque in both themes), which llvmpipe does
-// without shading a fragment. A 1280x800 frame's window backgrounds cost it about 7 ms of CPU.
+// without shading a fragment. What the window backgrounds cost: ui/README.md, "Frame times".
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
                                     ImGuiWindowFlags_NoBackground;
@@ -31,9 +31,9 @@ void place(ImVec2 pos, ImVec2 size) {
     ImGui::SetNextWindowSize(size, ImGuiCond_Always);
 }
 
-// At most one image goes to the GPU per frame (an 800x800 upload costs a few milliseconds in
-// llvmpipe): when a render lands with five new images, they arrive over five frames instead of
-// one long frame. Returns true when it uploaded something.
+// At most one image goes to the GPU per frame (an upload is slow in llvmpipe: the benchmarks in
+// tests/README.md time the workspace's frames): when a render lands with five new images, they
+// arrive over five frames instead of one long frame. Returns true when it uploaded something.
 bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache* cache) {
     for (std::size_t i = 0; i < 3; ++i) {
         const Framebuffer* img = snap.images[i].get();
@@ -99,7 +99,7 @@ bool stage_needs_texture(const StageView& v, const Framebuffer& image) {
 
 // What the panels draw, from the session's snapshot and the uploaded textures (the window's
 // workspace and the export's figures build them alike).
-StageData stage_data(const Traced* traced, const AppState& s, const WorkspaceCache& cache) {
+StageData stage_data(const Traced* traced, const ViewState& s, const WorkspaceCache& cache) {
     StageData data;
     data.traced = traced;
     data.partial = traced ? &cache.partial.image() : nullptr;
@@ -160,10 +160,11 @@ MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step,
     return d;
 }
 
-void help_window(AppState* s) {
-    if (!s->show_help) return;
+void help_window(AppState* state) {
+    if (!state->modes.show_help) return;
+    const Language lang = state->view.lang;
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
-    const std::vector<KeyHelp> keys = key_help(s->lang);
+    const std::vector<KeyHelp> keys = key_help(lang);
     // Presentation text at 2x or 3x makes the table taller than a 1280x800 display: it is then
     // drawn smaller, to fit (the lecturer reads it, not the room); what still does not fit scrolls.
     const ImGuiStyle& st = ImGui::GetStyle();
@@ -173,13 +174,13 @@ void help_window(AppState* s) {
     ImGui::SetNextWindowPos(ImVec2(ds.x / 2, ds.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(ds.x * 0.98f, ds.y * 0.98f));
     ImGui::SetNextWindowBgAlpha(0.97f);
-    if (ImGui::Begin(tr(s->lang, Text::window_keys), &s->show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    if (ImGui::Begin(tr(lang, Text::window_keys), &state->modes.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
         ImGui::SetWindowFontScale(fit);
         if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
             for (const KeyHelp& k : keys) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
-                ImGui::TextUnformatted(k.keys);
+                ImGui::TextUnformatted(k.keys.c_str());
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(k.action);
             }
@@ -244,7 +245,7 @@ constexpr float kStagePadding = 4.0f;  // the presentation stage's padding, what
 struct Layout {
     Rect toolbar, controls, lesson, main, stage, inspector;
 };
-Layout layout(const AppState& s, ImVec2 ds, float font, float toolbar_height, bool lesson) {
+Layout layout(const ViewState& s, ImVec2 ds, float font, float toolbar_height, bool lesson) {
     Layout l;
     float left = 0.0f;
     if (s.panels.controls) {
@@ -286,8 +287,8 @@ Layout layout(const AppState& s, ImVec2 ds, float font, float toolbar_height, bo
 
 // Widget mode (Tab) is visible whatever panels are shown: a badge over the top right corner.
 void widget_mode_badge(const AppState& s) {
-    if (!s.keyboard_controls) return;
-    const char* text = tr(s.lang, Text::badge_widgets);
+    if (!s.modes.keyboard_controls) return;
+    const char* text = tr(s.view.lang, Text::badge_widgets);
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
     const float pad = ImGui::GetFontSize() * 0.4f;
     const float wrap = std::max(ImGui::GetFontSize() * 8.0f, ds.x * 0.5f - 2 * pad);
@@ -356,40 +357,44 @@ std::size_t step_at_place(const Recording& rec, const RecordingPlace& p) {
 
 namespace {
 
-// The keys the app queued this frame: stepping and view keys, the lesson's keys, S. While the
-// keyboard drives the widgets (Tab), only Tab, Esc, F11 and F12 are the app's: the others are
-// ImGui's navigation keys. Returns true when a key hands the keyboard back to stepping.
-bool apply_keys(Session& session, AppState* s, LessonPlayer* lesson, const Recording* rec) {
+// The keys pressed since the last frame: stepping and view keys, the lesson's keys, S; F11 and
+// F12 become the host's requests. While the keyboard drives the widgets (Tab), only Tab, Esc, F11
+// and F12 are the app's: the others are ImGui's navigation keys. Returns true when a key hands
+// the keyboard back to stepping.
+bool apply_keys(std::span<const Key> keys, Session& session, AppState* s, LessonPlayer* lesson, const Recording* rec,
+                FrameRequests* requests) {
     bool release_widgets = false;
-    for (Key k : s->pending_keys) {
-        if (s->keyboard_controls && k != Key::keyboard_controls && k != Key::escape && k != Key::fullscreen && k != Key::screenshot)
+    ViewState* view = &s->view;
+    for (Key k : keys) {
+        if (s->modes.keyboard_controls && k != Key::keyboard_controls && k != Key::escape && k != Key::fullscreen && k != Key::screenshot)
             continue;
         // Back to stepping (Esc, or Tab out of widget mode): no widget keeps the keyboard.
-        if (k == Key::escape || (k == Key::keyboard_controls && s->keyboard_controls)) release_widgets = true;
+        if (k == Key::escape || (k == Key::keyboard_controls && s->modes.keyboard_controls)) release_widgets = true;
+        if (k == Key::screenshot) requests->screenshot = true;
+        if (k == Key::fullscreen) requests->toggle_fullscreen = !requests->toggle_fullscreen;
         if (k == Key::save_state) {
             const std::filesystem::path path = s->state_path.empty() ? std::filesystem::path("shadestep-state.json") : s->state_path;
-            const Result<bool> r = save_state_file(path, *s, session.path(), session.controls());
-            s->message = r ? format(tr(s->lang, Text::message_state_saved), path.string().c_str())
-                           : format(tr(s->lang, Text::message_state_not_saved), r.error().message().c_str());
+            const Result<bool> r = save_state_file(path, *view, session.path(), session.controls());
+            s->message = r ? format(tr(view->lang, Text::message_state_saved), path.string().c_str())
+                           : format(tr(view->lang, Text::message_state_not_saved), r.error().message().c_str());
             continue;
         }
         if (lesson != nullptr) {
             // Enter after stepping away from the lesson step's pixel (scanline, polygon) returns to it first.
-            if (k == Key::next_lesson_step && lesson->away(*s)) lesson->return_to_step(s);
-            else if (k == Key::next_lesson_step) lesson->next_step(session, s);
-            if (k == Key::previous_lesson_step) lesson->previous_step(session, s);
-            if (k == Key::next_lesson) lesson->next_lesson(session, s);
-            if (k == Key::previous_lesson) lesson->previous_lesson(session, s);
+            if (k == Key::next_lesson_step && lesson->away(*view)) lesson->return_to_step(view);
+            else if (k == Key::next_lesson_step) lesson->next_step(session, view);
+            if (k == Key::previous_lesson_step) lesson->previous_step(session, view);
+            if (k == Key::next_lesson) lesson->next_lesson(session, view);
+            if (k == Key::previous_lesson) lesson->previous_lesson(session, view);
         }
         handle_key(k, s, rec);
     }
-    s->pending_keys.clear();
     return release_widgets;
 }
 
 // Widget mode (Tab) on or off: ImGui's keyboard navigation follows it, and back in stepping no
 // widget keeps the keyboard. Returns true while the scene controls are to take the focus.
-bool keyboard_mode(const AppState& s, WorkspaceCache* cache, bool release_widgets) {
+bool keyboard_mode(const UiModes& s, WorkspaceCache* cache, bool release_widgets) {
     ImGuiIO& io = ImGui::GetIO();
     // ImGui asserts when keyboard navigation is on without a key map (a headless renderer has none).
     if (s.keyboard_controls && io.KeyMap[ImGuiKey_Space] != -1) io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
@@ -413,15 +418,15 @@ bool keyboard_mode(const AppState& s, WorkspaceCache* cache, bool release_widget
 // frame and the panels under it are placed in the same frame. Returns that height.
 float toolbar_window(const Recording* rec, const RenderStatus& status, AppState* s, ImVec2 ds, bool lesson_shown) {
     // Its left edge and width do not depend on its height.
-    const Rect bar = layout(*s, ds, ImGui::GetFontSize(), 0.0f, lesson_shown).toolbar;
+    const Rect bar = layout(s->view, ds, ImGui::GetFontSize(), 0.0f, lesson_shown).toolbar;
     // Presentation: the toolbar is the lecturer's (the keys do the same), at about desk size, its
     // padding too, so the column keeps its height for the lesson and the inspector.
-    const float bar_scale = s->presentation ? std::clamp(1.0f / s->scale, 0.3f, 1.0f) : 1.0f;
+    const float bar_scale = s->view.presentation ? std::clamp(1.0f / s->view.scale, 0.3f, 1.0f) : 1.0f;
     const ImVec2 style_padding = ImGui::GetStyle().WindowPadding;
     const ImVec2 padding(std::floor(style_padding.x * bar_scale), std::floor(style_padding.y * bar_scale));
     const float width = std::floor(bar.size().x);
     const ToolbarLayout rows = LayOutTransportBar(status, *s, std::max(1.0f, width - 2.0f * padding.x), bar_scale);
-    const float room = s->presentation ? ds.y * 0.5f : ds.y;
+    const float room = s->view.presentation ? ds.y * 0.5f : ds.y;
     const float height = std::min(room, std::ceil(rows.height + 2.0f * padding.y));
     place(bar.min, ImVec2(width, height));
     // (ImGui makes a window at least the style's WindowMinSize, at 3x 96 px: the desk's, too.)
@@ -437,7 +442,7 @@ float toolbar_window(const Recording* rec, const RenderStatus& status, AppState*
     return height;
 }
 
-void controls_window(Session& session, const Snapshot& snap, const AppState& s, const Rect& where, bool focus) {
+void controls_window(Session& session, const Snapshot& snap, const ViewState& s, const Rect& where, bool focus) {
     place(where.min, where.size());
     if (focus) ImGui::SetNextWindowFocus();
     ImGui::Begin(tr(s.lang, Text::window_controls), nullptr, kFixed);
@@ -452,14 +457,14 @@ void lesson_window(LessonPlayer& lesson, Session& session, AppState* s, const Re
     // Presentation: the column's panels have no title bar (at 3x two of them took a fifth of a
     // 720-pixel column); the lesson panel starts with its language switch, the inspector with
     // "Traço: passo k de n".
-    ImGui::Begin(tr(s->lang, Text::window_lesson), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
+    ImGui::Begin(tr(s->view.lang, Text::window_lesson), nullptr, kFixed | (s->view.presentation ? ImGuiWindowFlags_NoTitleBar : 0));
     LessonPanel(lesson, session, s);
     ImGui::End();
 }
 
 // The desk stage's header: polygon / whole mesh, grid, overlays, fit, the zoom and the hovered
 // pixel's value, each widget wrapping to a new row rather than running off the panel.
-void stage_header(AppState* s, const Traced* traced) {
+void stage_header(ViewState* s, const Traced* traced) {
     auto next = [](const char* label, float extra) { SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + extra); };
     const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
     int mode = int(s->stage.mode);
@@ -497,7 +502,7 @@ void stage_header(AppState* s, const Traced* traced) {
 
 // The stage's window. `uploaded`: an image went to the GPU this frame (the partial image then
 // waits for the next one, unless it never went).
-void stage_window(const Snapshot& snap, AppState* s, TextureStore& textures, WorkspaceCache* cache, const Rect& where, bool uploaded) {
+void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Rect& where, bool uploaded) {
     const Traced* traced = snap.traced.get();
     // The stage's canvas does not depend on the text size in presentation: no title bar, no
     // header (its buttons are keys: F, G, O, + / -), a fixed padding.
@@ -534,7 +539,7 @@ void stage_window(const Snapshot& snap, AppState* s, TextureStore& textures, Wor
     ImGui::End();
 }
 
-void inspector_window(const Snapshot& snap, AppState* s, const Rect& where) {
+void inspector_window(const Snapshot& snap, ViewState* s, const Rect& where) {
     place(where.min, where.size());
     ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
     if (!snap.traced && snap.recording_pending) WrappedText(tr(s->lang, Text::recording_pending));  // no numbers yet
@@ -550,7 +555,7 @@ void inspector_window(const Snapshot& snap, AppState* s, const Rect& where) {
 }
 
 // The tab's panels: Step (stage and inspector), Compare or Mach bands.
-void tab_windows(const Snapshot& snap, AppState* s, TextureStore& textures, WorkspaceCache* cache, const Layout& lay, bool uploaded) {
+void tab_windows(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Layout& lay, bool uploaded) {
     if (s->tab == Tab::step) {
         stage_window(snap, s, textures, cache, lay.stage, uploaded);
         if (s->panels.inspector && lay.inspector.size().y > 0) inspector_window(snap, s, lay.inspector);
@@ -573,7 +578,12 @@ void tab_windows(const Snapshot& snap, AppState* s, TextureStore& textures, Work
 
 }  // namespace
 
-void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson) {
+FrameRequests Workspace(Session& session, AppState* s, std::span<const Key> keys, TextureStore& textures, WorkspaceCache* cache,
+                        LessonPlayer* lesson) {
+    FrameRequests requests;
+    ViewState* view = &s->view;
+    const bool presentation = view->presentation;  // the fonts and theme this frame starts with
+    const float scale = view->scale;
     session.poll();
     // A copy: a lesson step opened during this frame (a key, a button) replaces the session's
     // view, and this frame keeps drawing the images it started with.
@@ -583,34 +593,37 @@ void Workspace(Session& session, AppState* s, TextureStore& textures, WorkspaceC
     // Another recording landed (a new mesh size, scene, lesson step): the view keeps its place in
     // the picture rather than its step number. (The same number of steps is the same geometry:
     // a light or material drag, another method; the step stays.)
-    if (rec != nullptr && cache->place.valid && cache->place.step_count != rec->step_count()) s->step = step_at_place(*rec, cache->place);
+    if (rec != nullptr && cache->place.valid && cache->place.step_count != rec->step_count()) view->step = step_at_place(*rec, cache->place);
 
-    const bool release_widgets = apply_keys(session, s, lesson, rec);
-    if (lesson != nullptr) lesson->update(session, s);
-    const bool focus_controls = keyboard_mode(*s, cache, release_widgets);
+    const bool release_widgets = apply_keys(keys, session, s, lesson, rec, &requests);
+    if (lesson != nullptr) lesson->update(session, view);
+    const bool focus_controls = keyboard_mode(s->modes, cache, release_widgets);
 
     // Playback and the step's bounds.
     if (rec != nullptr) {
-        s->step = advance(*rec, std::min(s->step, last_step(*rec)), &s->playback, double(ImGui::GetIO().DeltaTime));
-        s->step = std::min(s->step, last_step(*rec));
-        cache->partial.update(*traced, snap.generation, s->step);
+        view->step = advance(*rec, std::min(view->step, last_step(*rec)), &view->playback, double(ImGui::GetIO().DeltaTime));
+        view->step = std::min(view->step, last_step(*rec));
+        cache->partial.update(*traced, snap.generation, view->step);
     }
     const bool uploaded = upload_images(snap, textures, cache);
 
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
-    const bool lesson_shown = lesson != nullptr && lesson->has_lesson() && s->panels.lesson;
-    cache->toolbar_height = s->panels.toolbar ? toolbar_window(rec, session.status(), s, ds, lesson_shown) : 0.0f;
-    const Layout lay = layout(*s, ds, ImGui::GetFontSize(), cache->toolbar_height, lesson_shown);
-    if (s->panels.controls) controls_window(session, snap, *s, lay.controls, focus_controls);
+    const bool lesson_shown = lesson != nullptr && lesson->has_lesson() && view->panels.lesson;
+    cache->toolbar_height = view->panels.toolbar ? toolbar_window(rec, session.status(), s, ds, lesson_shown) : 0.0f;
+    const Layout lay = layout(*view, ds, ImGui::GetFontSize(), cache->toolbar_height, lesson_shown);
+    if (view->panels.controls) controls_window(session, snap, *view, lay.controls, focus_controls);
     if (lay.lesson.size().y > 0) lesson_window(*lesson, session, s, lay.lesson);
-    tab_windows(snap, s, textures, cache, lay, uploaded);
+    tab_windows(snap, view, textures, cache, lay, uploaded);
     help_window(s);
     widget_mode_badge(*s);
-    s->answers_changed = false;
-    if (rec != nullptr && (!cache->place.valid || cache->place_step != s->step || cache->place.step_count != rec->step_count())) {
-        cache->place = place_of(*rec, s->step);
-        cache->place_step = s->step;
+    s->modes.answers_changed = false;
+    if (rec != nullptr && (!cache->place.valid || cache->place_step != view->step || cache->place.step_count != rec->step_count())) {
+        cache->place = place_of(*rec, view->step);
+        cache->place_step = view->step;
     }
+    // A key, the toolbar's mode button or the lesson changed the theme or the text size.
+    requests.rebuild_fonts = view->presentation != presentation || view->scale != scale;
+    return requests;
 }
 
 }  // namespace shadestep::ui

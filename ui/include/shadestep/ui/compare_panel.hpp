@@ -33,7 +33,7 @@ struct CompareData {
     const Framebuffer* diff_image = nullptr;
     std::string diff_summary;       // compare_images(...).summary()
     std::optional<CompareStats> diff_stats;  // the same numbers, worded in `lang`
-    Language lang = Language::pt;   // the UI's language (AppState::lang)
+    Language lang = Language::pt;   // the UI's language (ViewState::lang)
 };
 
 bool ComparePanel(const CompareData& data, CompareView* view);

@@ -1,7 +1,7 @@
 // The exercise of a lesson step (issue 15): the question filled at the seed's variant, an answer
 // field that works from the keyboard (Enter checks), the verdict the core gives, hints one at a
 // time (the last one: the formula with the numbers), the seed the student types or the app
-// picks, and which exercises of the lesson were solved (AppState::solved_exercises, saved in the
+// picks, and which exercises of the lesson were solved (ViewState::solved_exercises, saved in the
 // state file). Data / View / Result: the panel changes only its view; the caller applies the
 // result to the state.
 #pragma once
@@ -29,8 +29,8 @@ struct ExerciseData {
     const Recording* recording = nullptr;  // its full recording; null: not rendered yet
     std::uint64_t generation = 0;          // the session's snapshot generation (a new render rebuilds)
     Language lang = Language::pt;
-    std::uint64_t seed = 0;                // AppState::exercise_seed (0: the step's own pixel)
-    const std::set<std::string>* solved = nullptr;  // AppState::solved_exercises
+    std::uint64_t seed = 0;                // ViewState::exercise_seed (0: the step's own pixel)
+    const std::set<std::string>* solved = nullptr;  // ViewState::solved_exercises
 };
 
 struct ExerciseView {

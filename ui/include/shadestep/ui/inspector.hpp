@@ -23,7 +23,7 @@ struct InspectorData {
     SceneControls controls;          // the normal option
     std::size_t step = 0;
     std::optional<PixelPick> picked;  // the stage's last click (a miss is explained at the top)
-    Language lang = Language::pt;     // the UI's language (AppState::lang)
+    Language lang = Language::pt;     // the UI's language (ViewState::lang)
 };
 
 struct InspectorView {

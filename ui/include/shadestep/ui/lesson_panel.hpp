@@ -62,18 +62,18 @@ class LessonPlayer {
 public:
     // Open a lesson at a step (clamped): loads and validates it, opens the step's scene in the
     // session and points the view at the step. On error the current lesson stays.
-    Result<bool> open(const std::filesystem::path& file, std::size_t step, Session& session, AppState* state);
+    Result<bool> open(const std::filesystem::path& file, std::size_t step, Session& session, ViewState* state);
     // Move to step k of the current lesson (clamped). False when there is no lesson.
-    bool go_to(std::size_t step, Session& session, AppState* state);
-    bool next_step(Session& session, AppState* state);      // false at the last step
-    bool previous_step(Session& session, AppState* state);  // false at the first
+    bool go_to(std::size_t step, Session& session, ViewState* state);
+    bool next_step(Session& session, ViewState* state);      // false at the last step
+    bool previous_step(Session& session, ViewState* state);  // false at the first
     // The next / previous lesson of the catalog that loads (false when there is none).
-    bool next_lesson(Session& session, AppState* state);
-    bool previous_lesson(Session& session, AppState* state);
+    bool next_lesson(Session& session, ViewState* state);
+    bool previous_lesson(Session& session, ViewState* state);
 
     // Once a frame, after session.poll(): once the step's render has landed, move the view to
     // the step's polygon / scanline / pixel (once), and fill the texts for the recording shown.
-    void update(Session& session, AppState* state);
+    void update(Session& session, ViewState* state);
 
     bool has_lesson() const { return lesson_ != nullptr; }
     const Lesson* lesson() const { return lesson_.get(); }
@@ -89,8 +89,8 @@ public:
     // pixel), once applied; the view has left it when the recording shows another step. Enter then
     // returns to it (return_to_step) instead of going on to the next lesson step.
     std::optional<std::size_t> focus_step() const { return focus_step_; }
-    bool away(const AppState& state) const { return focus_step_ && state.step != *focus_step_; }
-    void return_to_step(AppState* state) const;
+    bool away(const ViewState& state) const { return focus_step_ && state.step != *focus_step_; }
+    void return_to_step(ViewState* state) const;
 
     void set_catalog(std::vector<LessonEntry> catalog) { catalog_ = std::move(catalog); }
     const std::vector<LessonEntry>& catalog() const { return catalog_; }
@@ -101,7 +101,7 @@ public:
     ExerciseView exercise;  // issue 15: the current step's exercise (its answer field, hints, verdict)
 
 private:
-    bool apply(std::size_t step, Session& session, AppState* state);
+    bool apply(std::size_t step, Session& session, ViewState* state);
     void fill_texts(const Session& session, Language lang);
 
     std::shared_ptr<const Lesson> lesson_;
@@ -119,7 +119,8 @@ private:
     const void* texts_lesson_ = nullptr;
 };
 
-// The lesson panel, drawn into the current window. Navigation acts through the player.
+// The lesson panel, drawn into the current window. Navigation acts through the player (which
+// writes the view state only); the answers' folding and the answer field follow state->modes.
 void LessonPanel(LessonPlayer& player, Session& session, AppState* state);
 
 }  // namespace shadestep::ui

@@ -42,7 +42,7 @@ struct MachData {
     std::array<Texture, 3> images;       // kCompareMethods, for the thumbnail
     std::optional<int> current_row;      // the current step's scanline y
     std::optional<int> current_x;        // the current step's pixel x
-    Language lang = Language::pt;        // the UI's language (AppState::lang)
+    Language lang = Language::pt;        // the UI's language (ViewState::lang)
 };
 
 // How the panel draws each curve (issue 14 item 7): a method's curves share its colour (the

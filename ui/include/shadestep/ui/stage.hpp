@@ -69,7 +69,7 @@ struct StageData {
     const Framebuffer* partial = nullptr;  // the image after the current step (PartialImage)
     Texture partial_texture;               // the same as a texture (mesh mode when zoomed out)
     std::size_t step = 0;                  // current step
-    Language lang = Language::pt;          // the UI's language (AppState::lang)
+    Language lang = Language::pt;          // the UI's language (ViewState::lang)
     // The size of the overlay marks and labels (1 2 3, 4 5, p) in screen pixels; 0: the text
     // size. Presentation gives the canvas's own (see Workspace), so the stage's cells and its
     // labels do not change when ] / [ change the text size.

@@ -1,5 +1,5 @@
 // The visualizer's own labels in Brazilian Portuguese and English: one table of {id, pt, en}
-// (ui/src/strings.cpp), read with tr(lang, Text::...). The language is AppState::lang (key E),
+// (ui/src/strings.cpp), read with tr(lang, Text::...). The language is ViewState::lang (key E),
 // passed down to the panels through their data structs; there is no global language.
 //
 // Conventions of the table (tests/ui/test_strings.cpp checks them):
@@ -89,6 +89,8 @@ enum class Text {
     recording_pending, recording_pending_stage,
     // Issue 14 item 7 (Mach legend) and issue 15 item 3 (X: the exercise's answer field), session 6.
     mach_perceived_dashed, key_answer_field, message_no_exercise, ex_keys,
+    // Issue 16 key table: the rows of the keys that had none (Esc, ?).
+    key_escape, key_help_table,
     count
 };
 

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace shadestep::ui {
@@ -53,12 +54,22 @@ struct WorkspaceCache {
     std::string diff_summary;
     std::optional<CompareStats> diff_stats;
     float toolbar_height = 0.0f;  // this frame's, measured before the other panels are laid out
-    bool keyboard_controls = false;  // last frame's AppState::keyboard_controls
+    bool keyboard_controls = false;  // last frame's UiModes::keyboard_controls
     int focus_controls = 0;          // frames left to give the controls the focus (Tab just pressed)
 };
 
+// What a frame asks of the host window, which does it before the next frame (the UI cannot:
+// fonts, the back buffer and the window are the host's). Workspace returns it.
+struct FrameRequests {
+    bool rebuild_fonts = false;      // presentation or the text size changed: apply_theme and build_fonts at view.scale
+    bool screenshot = false;         // F12: write this frame, as drawn, to a PNG
+    bool toggle_fullscreen = false;  // F11: fullscreen <-> windowed
+};
+
+// One frame. `keys` are the keys pressed since the last frame, in order (the host's, or --keys).
 // With a lesson player, a lesson panel on the right (when a lesson is open and panels.lesson),
 // and the lesson keys (Enter / Backspace, L / K) move through it.
-void Workspace(Session& session, AppState* state, TextureStore& textures, WorkspaceCache* cache, LessonPlayer* lesson = nullptr);
+[[nodiscard]] FrameRequests Workspace(Session& session, AppState* state, std::span<const Key> keys, TextureStore& textures,
+                                      WorkspaceCache* cache, LessonPlayer* lesson = nullptr);
 
 }  // namespace shadestep::ui
