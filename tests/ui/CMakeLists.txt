@@ -17,8 +17,9 @@ add_executable(shadestep_ui_tests
   test_layout.cpp
   test_smaller_defects.cpp
   test_session.cpp
+  test_keys.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
-target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view)
+target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view ${PROJECT_SOURCE_DIR}/app/common)
 target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)
 target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
