@@ -110,7 +110,8 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
         return;
     }
     if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
-    if (const std::optional<ui::Key> k = app::key_of_glfw(key)) app->keys.push_back(*k);  // "?" and F1: the key table
+    // The other keys through the table shared with the page ("?" and F1 open the key table).
+    if (const std::optional<ui::Key> k = shadestep::app::key_of_glfw(key)) app->keys.push_back(*k);
 }
 
 // Characters reach a field only while the widgets have the keyboard or a field is being edited.
@@ -414,7 +415,7 @@ private:
 // The frame's events, an injected key (--keys) and the simulated drag (--drag-light).
 void FrameLoop::input(int frame) {
     glfwPollEvents();
-    if (std::size_t(frame) < inject_.size()) on_key(app_.window, app::glfw_code_of(inject_[std::size_t(frame)]), 0, GLFW_PRESS, 0);
+    if (std::size_t(frame) < inject_.size()) on_key(app_.window, shadestep::app::glfw_code_of(inject_[std::size_t(frame)]), 0, GLFW_PRESS, 0);
     if (o_.drag_light) {
         ui::SceneControls c = session_.controls();
         drag_phase_ += 0.05f;

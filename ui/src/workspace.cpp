@@ -31,8 +31,8 @@ void place(ImVec2 pos, ImVec2 size) {
     ImGui::SetNextWindowSize(size, ImGuiCond_Always);
 }
 
-// At most one image goes to the GPU per frame (an upload is slow in llvmpipe: the benchmarks in
-// tests/README.md time the workspace's frames): when a render lands with five new images, they
+// At most one image goes to the GPU per frame (uploads are what the longest frames spend: ui/README.md,
+// "Frame times", `shadestep-view --frame-times`): when a render lands with five new images, they
 // arrive over five frames instead of one long frame. Returns true when it uploaded something.
 bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache* cache) {
     for (std::size_t i = 0; i < 3; ++i) {
