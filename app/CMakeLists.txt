@@ -1,6 +1,6 @@
 # File output shared by the executables: PNG encoding (stb_image_write) and trace JSON/CSV. (The
 # atomic writes are the core's, core/include/shadestep/atomic_file.hpp, so that ui/ can use them
-# without reaching up into app/; io/atomic_file.hpp forwards there for one session.)
+# without reaching up into app/.)
 add_library(shadestep_io STATIC io/png.cpp io/trace_format.cpp)
 target_include_directories(shadestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json shadestep_warnings)

@@ -204,13 +204,13 @@ TEST(Raster, RecordingIntoAReusedTracedEqualsAFreshOne) {
     for (Method m : {Method::flat, Method::gouraud, Method::phong, Method::color}) {
         Scene other = pixel_scene(40, 30, m);
         other.mesh = random_grid_mesh(rng, 40, 30, 5, 4);
-        ASSERT_FALSE(render_traced_into(reused, other).has_value());
+        ASSERT_TRUE(render_traced_into(reused, other).ok());
         Scene s = pixel_scene(83, 61, m);
         s.mesh = random_grid_mesh(rng, 83, 61, 9, 7);
         s.material.specular = {1, 1, 1, 1};
         s.material.shininess = 30;
         for (int pass = 0; pass < 2; ++pass) {  // from the other scene's arrays, then from its own
-            ASSERT_FALSE(render_traced_into(reused, s).has_value()) << to_string(m);
+            ASSERT_TRUE(render_traced_into(reused, s).ok()) << to_string(m);
             const Traced fresh = trace_all(s);
             EXPECT_EQ(reused.image.color, fresh.image.color) << to_string(m);
             EXPECT_EQ(reused.image.depth, fresh.image.depth) << to_string(m);
@@ -248,9 +248,9 @@ TEST(Raster, RecordingIntoAReusedTracedEqualsAFreshOne) {
     add_polygon(big.mesh, {{0, 0, 0}, {200, 0, 0}, {200, 200, 0}, {0, 200, 0}});
     TraceFilter f;
     f.max_bytes = 10000;
-    const std::optional<InputError> error = render_traced_into(reused, big, f);
-    ASSERT_TRUE(error.has_value());
-    EXPECT_NE(error->reason.find("MiB"), std::string::npos);
+    const Result<bool> done = render_traced_into(reused, big, f);
+    ASSERT_FALSE(done.ok());
+    EXPECT_NE(done.error().reason.find("MiB"), std::string::npos);
     EXPECT_TRUE(reused.recording.pixels.empty());
     EXPECT_TRUE(reused.recording.empty());
 }

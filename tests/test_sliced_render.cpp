@@ -52,7 +52,7 @@ TEST(SlicedRender, ImageEqualsOneRenderForEverySliceSize) {
             SlicedRender r(sliced, *scene);
             const int calls = run_sliced(r, slice);
             EXPECT_EQ(calls, std::max(1, int((n + slice - 1) / slice))) << file;
-            EXPECT_FALSE(r.error());
+            EXPECT_TRUE(r.result().ok());
             expect_same_image(sliced, whole, file + " slice " + std::to_string(slice));
             // Reused: drawn again into the same memory, it is still the same image.
             SlicedRender again(sliced, *scene);
@@ -93,7 +93,7 @@ TEST(SlicedRender, RecordingEqualsOneRenderTraced) {
                     last = r.progress();
                 }
                 EXPECT_EQ(r.progress(), 1.0f);
-                ASSERT_FALSE(r.error()) << r.error()->message();
+                ASSERT_TRUE(r.result().ok()) << r.result().error().message();
                 const std::string what = file + " filter " + std::to_string(f) + " slice " + std::to_string(slice);
                 expect_same_image(sliced.image, whole->image, what);
                 EXPECT_EQ(sliced.recording.bytes(), whole->recording.bytes()) << what;
@@ -130,8 +130,8 @@ TEST(SlicedRender, RecordingCapGivesRenderTracedsMessage) {
         Traced sliced;
         SlicedRender r(sliced, *scene, filter);
         while (!r.done()) r.advance(9);
-        ASSERT_TRUE(r.error());
-        EXPECT_EQ(r.error()->message(), whole.error().message());
+        ASSERT_FALSE(r.result().ok());
+        EXPECT_EQ(r.result().error().message(), whole.error().message());
         EXPECT_TRUE(sliced.recording.pixels.empty());  // emptied, as render_traced_into leaves it
         EXPECT_EQ(sliced.recording.step_count(), 0u);
     }

@@ -1,9 +1,9 @@
 #include "export.hpp"
 
-#include "atomic_file.hpp"
 #include "png.hpp"
 #include "trace_format.hpp"
 
+#include "shadestep/atomic_file.hpp"
 #include "shadestep/compare.hpp"
 #include "shadestep/gl/gl_render.hpp"
 #include "figure_file.hpp"

@@ -1,12 +1,13 @@
 #include "gl_backend_select.hpp"
 
+#include "export.hpp"  // fail(): the CLI's one way to report bad input
+
 #include "shadestep/gl/headless_context.hpp"
 #include "shadestep/ui/paths.hpp"
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <iostream>
 #include <sstream>
 
 #include <unistd.h>
@@ -39,10 +40,8 @@ std::optional<int> follow_gl_choice(int argc, char** argv) {
     for (const std::string& b : built) known = known || b == value;
     if (!known) {
         const bool exists = std::strcmp(value, "osmesa") == 0 || std::strcmp(value, "egl") == 0;
-        std::cerr << "shadestep: SHADESTEP_GL=" << value
-                  << (exists ? ": this build has no such backend" : ": not a backend (osmesa | egl)")
-                  << "; this build has " << names << "\n";
-        return 2;
+        return fail(std::string("SHADESTEP_GL=") + value +
+                    (exists ? ": this build has no such backend" : ": not a backend (osmesa | egl)") + "; this build has " + names);
     }
     const std::string sibling = (ui::executable_dir() / cli_name_for(value)).string();
     std::vector<char*> args;
@@ -51,8 +50,9 @@ std::optional<int> follow_gl_choice(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
     args.push_back(nullptr);
     ::execv(sibling.c_str(), args.data());
-    std::cerr << "shadestep: SHADESTEP_GL=" << value << ": cannot start " << sibling << ": " << std::strerror(errno) << "\n";
-    return 1;
+    const int error = errno;  // before anything else can change it
+    fail(std::string("SHADESTEP_GL=") + value + ": cannot start " + sibling + ": " + std::strerror(error));
+    return 1;  // not bad input: the sibling executable could not start
 }
 
 }  // namespace shadestep::cli

@@ -1,11 +1,11 @@
 // shadestep: the command-line tool. Thin: parse arguments, call the core, write files.
 // Exit codes: 0 success, 2 bad input (scene, arguments, output folder), 1 anything else.
-#include "atomic_file.hpp"
 #include "export.hpp"
 #include "gl_backend_select.hpp"
 #include "png.hpp"
 #include "trace_format.hpp"
 
+#include "shadestep/atomic_file.hpp"
 #include "shadestep/compare.hpp"
 #include "shadestep/gl/gl_render.hpp"
 #include "shadestep/gl/headless_context.hpp"

@@ -1,6 +1,6 @@
 #include "png.hpp"
 
-#include "atomic_file.hpp"
+#include "shadestep/atomic_file.hpp"
 
 #include <stb_image.h>
 #include <stb_image_write.h>

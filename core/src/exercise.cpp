@@ -40,50 +40,51 @@ int component_index(char c) {
     }
 }
 
-// Parses an answer expression; returns an error reason or "".
-std::string parse(const std::string& answer, Answer* out) {
+// Parses an answer expression, or why it is not one an exercise can ask for (reason only).
+Result<Answer> read_answer(const std::string& answer) {
+    Answer out;
     std::string rest = answer;
     if (const std::size_t at = rest.find('@'); at != std::string::npos) {
-        out->site = rest.substr(at);
+        out.site = rest.substr(at);
         rest.resize(at);
     }
     static const char* kSupported =
         " (an exercise asks for I4.c, I5.c, Ip.c, N4.c, N5.c, Np.c, w4, w5, N.L, N.H^ns, rgba8.c, x_begin or x_last)";
-    auto with_component = [&](const char* letters) -> std::string {
+    auto with_component = [&](const char* letters) -> Result<bool> {
         const std::size_t dot = rest.rfind('.');
         if (dot == std::string::npos || dot + 2 != rest.size() || std::string(letters).find(rest[dot + 1]) == std::string::npos) {
-            return "\"" + answer + "\": name one component (" + std::string(letters).substr(0, 1) + ", " +
-                   std::string(letters).substr(1, 1) + " or " + std::string(letters).substr(2, 1) + "), e.g. \"" +
-                   rest.substr(0, dot) + "." + letters[0] + "\"";
+            return reason_only("\"" + answer + "\": name one component (" + std::string(letters).substr(0, 1) + ", " +
+                               std::string(letters).substr(1, 1) + " or " + std::string(letters).substr(2, 1) + "), e.g. \"" +
+                               rest.substr(0, dot) + "." + letters[0] + "\"");
         }
-        out->component = rest[dot + 1];
-        out->base = rest.substr(0, dot);
-        return "";
+        out.component = rest[dot + 1];
+        out.base = rest.substr(0, dot);
+        return true;
     };
     if (rest == "N.L" || rest == "N.H^ns") {
-        out->kind = rest == "N.L" ? Kind::NL : Kind::NHns;
-        out->base = rest;
+        out.kind = rest == "N.L" ? Kind::NL : Kind::NHns;
+        out.base = rest;
     } else if (rest == "w4" || rest == "w5") {
-        out->kind = Kind::weight;
-        out->base = rest;
+        out.kind = Kind::weight;
+        out.base = rest;
     } else if (rest == "x_begin" || rest == "x_last") {
-        out->kind = rest == "x_begin" ? Kind::x_begin : Kind::x_last;
-        out->base = rest;
+        out.kind = rest == "x_begin" ? Kind::x_begin : Kind::x_last;
+        out.base = rest;
     } else {
         const std::string head = rest.substr(0, rest.find('.'));
         if (head == "I4" || head == "I5" || head == "Ip" || head == "rgba8") {
-            if (std::string r = with_component("rgb"); !r.empty()) return r;
-            out->kind = head == "Ip" ? Kind::Ip : head == "rgba8" ? Kind::rgba8 : Kind::edge_I;
+            if (const Result<bool> named = with_component("rgb"); !named) return named.error();
+            out.kind = head == "Ip" ? Kind::Ip : head == "rgba8" ? Kind::rgba8 : Kind::edge_I;
         } else if (head == "N4" || head == "N5" || head == "Np") {
-            if (std::string r = with_component("xyz"); !r.empty()) return r;
-            out->kind = head == "Np" ? Kind::Np : Kind::edge_N;
+            if (const Result<bool> named = with_component("xyz"); !named) return named.error();
+            out.kind = head == "Np" ? Kind::Np : Kind::edge_N;
         } else {
-            return "\"" + answer + "\" is not an exercise answer" + kSupported;
+            return reason_only("\"" + answer + "\" is not an exercise answer" + kSupported);
         }
     }
-    const bool lighting = out->kind == Kind::NL || out->kind == Kind::NHns;
-    if (!out->site.empty() && !lighting) return "\"" + answer + "\": only N.L and N.H^ns take a site";
-    return "";
+    const bool lighting = out.kind == Kind::NL || out.kind == Kind::NHns;
+    if (!out.site.empty() && !lighting) return reason_only("\"" + answer + "\": only N.L and N.H^ns take a site");
+    return out;
 }
 
 std::string comp(const Answer& a) { return a.component ? std::string(".") + a.component : std::string(); }
@@ -368,14 +369,16 @@ std::uint64_t hash_id(const std::string& id) {  // FNV-1a: the same on every pla
 
 // --- Public API ------------------------------------------------------------------------------------
 
-std::string exercise_answer_problem(const std::string& answer) {
-    Answer a;
-    return parse(answer, &a);
+Result<bool> check_exercise_answer(const std::string& answer) {
+    const Result<Answer> a = read_answer(answer);
+    if (!a) return a.error();
+    return true;
 }
 
 std::vector<std::string> exercise_answer_needs(const std::string& answer) {
-    Answer a;
-    if (!parse(answer, &a).empty()) return {};
+    const Result<Answer> read = read_answer(answer);
+    if (!read) return {};
+    const Answer& a = *read;
     const std::string c = comp(a);
     switch (a.kind) {
         case Kind::edge_I:
@@ -392,12 +395,12 @@ std::vector<std::string> exercise_answer_needs(const std::string& answer) {
     return {};
 }
 
-bool exercise_has_formula(const std::string& answer) { return exercise_answer_problem(answer).empty(); }
+bool exercise_has_formula(const std::string& answer) { return check_exercise_answer(answer).ok(); }
 
 double exercise_default_tolerance(const std::string& answer) {
-    Answer a;
-    if (!parse(answer, &a).empty()) return 0;
-    switch (a.kind) {
+    const Result<Answer> a = read_answer(answer);
+    if (!a) return 0;
+    switch (a->kind) {
         case Kind::rgba8:
         case Kind::x_begin:
         case Kind::x_last: return 0;  // integers: exact
@@ -466,9 +469,9 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
     out.focus = exercise_focus(lesson, step, seed);
     out.lang = lang;
     out.answer = e.answer;
-    Answer a;
-    if (std::string reason = parse(e.answer, &a); !reason.empty()) return InputError{lesson.file, e.place + "/answer", reason};
-    out.integer = a.kind == Kind::rgba8 || a.kind == Kind::x_begin || a.kind == Kind::x_last;
+    const Result<Answer> a = read_answer(e.answer);
+    if (!a) return InputError{lesson.file, e.place + "/answer", a.error().reason};
+    out.integer = a->kind == Kind::rgba8 || a->kind == Kind::x_begin || a->kind == Kind::x_last;
     out.tolerance = e.tolerance ? *e.tolerance : exercise_default_tolerance(e.answer);
     const std::string l = lang == Language::pt ? "/pt" : "/en";
     Result<std::string> prompt = render_text_at(lesson, step, out.focus, e.prompt.in(lang), lang, scene, recording, "/exercise/prompt" + l);
@@ -481,7 +484,7 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
         out.hints.push_back(*h);
     }
     const At at{lesson, step, out.focus, scene, recording};
-    Result<Worked> w = work(a, at, lang);
+    Result<Worked> w = work(*a, at, lang);
     if (!w) return w.error();
     out.expected = w->expected;
     if (!std::isfinite(out.expected)) return InputError{lesson.file, e.place, "the expected value is not a finite number"};
@@ -559,8 +562,8 @@ ExerciseCheck check_answer(const ExerciseInstance& ex, std::string_view typed) {
         return out;
     }
     out.verdict = Verdict::wrong;
-    Answer a;
-    parse(ex.answer, &a);
+    const Result<Answer> read = read_answer(ex.answer);  // an instance's answer was read by make_exercise
+    const Answer a = read ? *read : Answer{};
     const double slack = std::max(ex.tolerance, ex.integer ? 0.0 : 0.002);
     for (const auto& [m, value] : ex.mistakes) {
         if (std::fabs(*v - value) <= slack + 1e-12) {

@@ -39,13 +39,13 @@ constexpr const char* kLabelJoiners[] = {"e", "and", "a", "to", "ou", "or"};
 }  // namespace
 
 // Every number written in `literal_text` (the text without its placeholders) must be a deck name,
-// a point label, or lie inside an occurrence of a claim's text. Returns an error reason or "".
-std::string check_numbers(const std::string& literal_text, const std::vector<Claim>& claims) {
+// a point label, or lie inside an occurrence of a claim's text. True, or why not (reason only).
+Result<bool> check_numbers(const std::string& literal_text, const std::vector<Claim>& claims) {
     std::vector<std::pair<std::size_t, std::size_t>> covered;  // [begin, end) of claim texts and code spans
     // A code span `...` quotes code (a listing's literal 0.0 or 1.0f): its digits are code, not numbers.
     for (std::size_t open = literal_text.find('`'); open != std::string::npos;) {
         const std::size_t close = literal_text.find('`', open + 1);
-        if (close == std::string::npos) return "a code span \"`\" is never closed";
+        if (close == std::string::npos) return reason_only("a code span \"`\" is never closed");
         covered.emplace_back(open, close + 1);
         open = literal_text.find('`', close + 1);
     }
@@ -73,9 +73,9 @@ std::string check_numbers(const std::string& literal_text, const std::vector<Cla
             const bool claimed = std::any_of(covered.begin(), covered.end(),
                                              [&](const auto& r) { return r.first <= i && end <= r.second; });
             if (!name && !claimed) {
-                return "the number \"" + word +
-                       "\" is typed by hand: use a placeholder, or list it in a claim of this step (\"text\": \"" +
-                       word + "\")";
+                return reason_only("the number \"" + word +
+                                   "\" is typed by hand: use a placeholder, or list it in a claim of this step (\"text\": \"" +
+                                   word + "\")");
             }
         }
         std::string lower = word;
@@ -88,25 +88,25 @@ std::string check_numbers(const std::string& literal_text, const std::vector<Cla
         label_context = label_word || label || (label_context && joiner);
         i = end;
     }
-    return "";
+    return true;
 }
 
 // Validates one text of a step: placeholders parse, exist for this step, numbers are covered.
 void check_text(const std::string& text, const strict_json::Node& where, const LessonStep& step) {
-    std::vector<Piece> pieces;
-    if (std::string reason = split_text(text, &pieces); !reason.empty()) where.fail(reason);
+    const Result<std::vector<Piece>> pieces = split_text(text);
+    if (!pieces) where.fail(pieces.error().reason);
     std::string literal_text;
-    for (const Piece& p : pieces) {
+    for (const Piece& p : *pieces) {
         if (!p.is_placeholder) {
             literal_text += p.literal;
             continue;
         }
         literal_text += ' ';
-        if (std::string reason = check_available(p.placeholder, step); !reason.empty()) {
-            where.fail("placeholder " + p.source + ": " + reason);
+        if (const Result<bool> available = check_available(p.placeholder, step); !available) {
+            where.fail("placeholder " + p.source + ": " + available.error().reason);
         }
     }
-    if (std::string reason = check_numbers(literal_text, step.claims); !reason.empty()) where.fail(reason);
+    if (const Result<bool> numbers = check_numbers(literal_text, step.claims); !numbers) where.fail(numbers.error().reason);
 }
 
 }  // namespace lesson_detail

@@ -15,7 +15,6 @@ Result<FocusTrace> locate_focus(const Focus& f, const Recording& rec) {
         out.polygon_index = i;
         out.vertices = rec.polygon_vertices(i);
     };
-    auto missing = [](std::string reason) { return InputError{"", "", std::move(reason)}; };
     switch (f.kind) {
         case FocusKind::none:
         case FocusKind::profile: return out;
@@ -26,7 +25,7 @@ Result<FocusTrace> locate_focus(const Focus& f, const Recording& rec) {
                     return out;
                 }
             }
-            return missing("polygon " + std::to_string(*f.polygon) + " is not in the recording");
+            return reason_only("polygon " + std::to_string(*f.polygon) + " is not in the recording");
         }
         case FocusKind::scanline: {
             for (std::uint32_t i = 0; i < rec.scanline_count(); ++i) {
@@ -37,12 +36,12 @@ Result<FocusTrace> locate_focus(const Focus& f, const Recording& rec) {
                 out.scanline = rec.scanline(i, out.vertices);
                 return out;
             }
-            return missing("no polygon crosses scanline " + std::to_string(f.y) +
-                           (f.polygon ? " (polygon " + std::to_string(*f.polygon) + ")" : std::string()));
+            return reason_only("no polygon crosses scanline " + std::to_string(f.y) +
+                               (f.polygon ? " (polygon " + std::to_string(*f.polygon) + ")" : std::string()));
         }
         case FocusKind::pixel: {
             const std::vector<std::size_t> steps = rec.steps_at_pixel(f.x, f.y);
-            if (steps.empty()) return missing("no polygon covers pixel (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")");
+            if (steps.empty()) return reason_only("no polygon covers pixel (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")");
             // The visible fragment: the last one that passed the depth test (else the last one).
             std::uint32_t chosen = rec.step(steps.back()).index;
             for (auto it = steps.rbegin(); it != steps.rend(); ++it) {

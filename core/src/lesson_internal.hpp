@@ -46,14 +46,17 @@ struct Piece {
     Placeholder placeholder;
 };
 
-// Parses a placeholder's body ("Ip.r@1:.3f" without the braces); returns an error reason or "".
-std::string parse_placeholder(const std::string& body, Placeholder* out);
-// Splits a text into literal pieces and placeholders; returns an error reason or "".
-std::string split_text(const std::string& text, std::vector<Piece>* pieces);
+// The checks below fail with an InputError holding the reason only (reason_only): the caller
+// names the file and the place.
+//
+// Parses a placeholder's body ("Ip.r@1:.3f" without the braces).
+Result<Placeholder> parse_placeholder(const std::string& body);
+// Splits a text into literal pieces and placeholders.
+Result<std::vector<Piece>> split_text(const std::string& text);
 // The site a lighting placeholder uses ("" when it has none and none applies).
 std::string effective_site(const Placeholder& p, const LessonStep& step);
-// Can this step provide this placeholder? Returns an error reason or "".
-std::string check_available(const Placeholder& p, const LessonStep& step);
+// Can this step provide this placeholder? True, or why not.
+Result<bool> check_available(const Placeholder& p, const LessonStep& step);
 
 // A placeholder's value.
 using Value = vocabulary::Value;
@@ -67,8 +70,8 @@ Result<Value> resolve(const Placeholder& p, const LessonStep& step, const Scene&
                       const FocusTrace& at);
 
 // lesson_claims.cpp: every number written in `literal_text` (the text without its placeholders)
-// is covered by one of the claims; returns an error reason or "".
-std::string check_numbers(const std::string& literal_text, const std::vector<Claim>& claims);
+// is covered by one of the claims: true, or the first that is not.
+Result<bool> check_numbers(const std::string& literal_text, const std::vector<Claim>& claims);
 // Validates one text of a step: placeholders parse, exist for this step, numbers are covered;
 // fails at `where`.
 void check_text(const std::string& text, const strict_json::Node& where, const LessonStep& step);

@@ -36,8 +36,9 @@ std::string spelled(const Placeholder& p) {
     return p.quantity->name;
 }
 
-// Parses one placeholder body (between the braces); returns an error reason or "".
-std::string parse_placeholder(const std::string& body, Placeholder* out) {
+// Parses one placeholder body (between the braces), or why it does not parse (reason only).
+Result<Placeholder> parse_placeholder(const std::string& body) {
+    Placeholder out;
     std::string rest = body;
     std::string format;
     if (const std::size_t colon = rest.find(':'); colon != std::string::npos) {
@@ -45,51 +46,52 @@ std::string parse_placeholder(const std::string& body, Placeholder* out) {
         rest.resize(colon);
     }
     if (const std::size_t at = rest.find('@'); at != std::string::npos) {
-        out->site = rest.substr(at + 1);
+        out.site = rest.substr(at + 1);
         rest.resize(at);
-        if (out->site != "p" && out->site != "flat" && out->site != "1" && out->site != "2" && out->site != "3") {
-            return "unknown site \"@" + out->site + "\" (sites: @p, @flat, @1, @2, @3)";
+        if (out.site != "p" && out.site != "flat" && out.site != "1" && out.site != "2" && out.site != "3") {
+            return reason_only("unknown site \"@" + out.site + "\" (sites: @p, @flat, @1, @2, @3)");
         }
     }
-    out->quantity = find_quantity(rest, &out->vertex);
-    if (out->quantity == nullptr) {
+    out.quantity = find_quantity(rest, &out.vertex);
+    if (out.quantity == nullptr) {
         const std::size_t dot = rest.rfind('.');
         if (dot != std::string::npos) {
-            const QuantityInfo* q = find_quantity(std::string_view(rest).substr(0, dot), &out->vertex);
+            const QuantityInfo* q = find_quantity(std::string_view(rest).substr(0, dot), &out.vertex);
             if (q != nullptr) {
                 const int c = component_index(q->type, std::string_view(rest).substr(dot + 1));
                 if (c < 0) {  // appended, not "\"" + substr: gcc 12 -O3's false -Wrestrict (scene_io.cpp vec_text)
                     std::string reason = "\"";
                     reason.append(rest, dot + 1, std::string::npos);
-                    return reason + "\" is not a component of " + q->name;
+                    return reason_only(reason + "\" is not a component of " + q->name);
                 }
-                out->quantity = q;
-                out->component = c;
+                out.quantity = q;
+                out.component = c;
             }
         }
     }
-    if (out->quantity == nullptr) return "unknown quantity \"" + rest + "\"";
-    if (out->quantity->read == nullptr || out->quantity->level == Level::mesh) {
-        return std::string("\"") + out->quantity->name + "\" is not in a recording (a lesson text cannot print it)";
+    if (out.quantity == nullptr) return reason_only("unknown quantity \"" + rest + "\"");
+    if (out.quantity->read == nullptr || out.quantity->level == Level::mesh) {
+        return reason_only(std::string("\"") + out.quantity->name + "\" is not in a recording (a lesson text cannot print it)");
     }
-    if (out->quantity->type == Type::flag) {
-        return std::string("\"") + out->quantity->name + "\" is true or false, not a number (a lesson text cannot print it)";
+    if (out.quantity->type == Type::flag) {
+        return reason_only(std::string("\"") + out.quantity->name + "\" is true or false, not a number (a lesson text cannot print it)");
     }
-    if (!out->site.empty() && out->quantity->level != Level::lighting) {
-        return "\"" + spelled(*out) + "\" takes no site (only lighting quantities do)";
+    if (!out.site.empty() && out.quantity->level != Level::lighting) {
+        return reason_only("\"" + spelled(out) + "\" takes no site (only lighting quantities do)");
     }
     if (!format.empty()) {
         const bool shaped = format.size() == 3 && format[0] == '.' && format[1] >= '0' && format[1] <= '9' && format[2] == 'f';
-        if (!shaped) return "unknown format \":" + format + "\" (expected :.Nf, N = 0 to 9 decimals)";
-        const bool integer = out->quantity->type == Type::integer || out->quantity->type == Type::rgba8;
-        if (integer) return "\"" + spelled(*out) + "\" is an integer; it takes no format";
-        out->decimals = format[1] - '0';
+        if (!shaped) return reason_only("unknown format \":" + format + "\" (expected :.Nf, N = 0 to 9 decimals)");
+        const bool integer = out.quantity->type == Type::integer || out.quantity->type == Type::rgba8;
+        if (integer) return reason_only("\"" + spelled(out) + "\" is an integer; it takes no format");
+        out.decimals = format[1] - '0';
     }
-    return "";
+    return out;
 }
 
-// Splits a text into pieces; returns an error reason or "".
-std::string split_text(const std::string& text, std::vector<Piece>* pieces) {
+// Splits a text into pieces, or why it cannot (reason only).
+Result<std::vector<Piece>> split_text(const std::string& text) {
+    std::vector<Piece> pieces;
     std::string literal;
     std::size_t count = 0;
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -101,30 +103,30 @@ std::string split_text(const std::string& text, std::vector<Piece>* pieces) {
             literal += '}';
             ++i;
         } else if (c == '}') {
-            return "a lone \"}\" (write \"}}\" for a brace)";
+            return reason_only("a lone \"}\" (write \"}}\" for a brace)");
         } else if (c == '{') {
             const std::size_t end = text.find('}', i);
-            if (end == std::string::npos) return "a placeholder \"{\" is never closed";
+            if (end == std::string::npos) return reason_only("a placeholder \"{\" is never closed");
             const std::string body = text.substr(i + 1, end - i - 1);
             Piece p;
             p.is_placeholder = true;
             p.source = "{" + body + "}";
-            if (std::string reason = parse_placeholder(body, &p.placeholder); !reason.empty()) {
-                return "placeholder " + p.source + ": " + reason;
-            }
+            const Result<Placeholder> parsed = parse_placeholder(body);
+            if (!parsed) return reason_only("placeholder " + p.source + ": " + parsed.error().reason);
+            p.placeholder = *parsed;
             if (++count > kMaxPlaceholdersPerText) {
-                return "more than " + std::to_string(kMaxPlaceholdersPerText) + " placeholders in one text";
+                return reason_only("more than " + std::to_string(kMaxPlaceholdersPerText) + " placeholders in one text");
             }
-            if (!literal.empty()) pieces->push_back(Piece{false, std::move(literal), {}, {}});
+            if (!literal.empty()) pieces.push_back(Piece{false, std::move(literal), {}, {}});
             literal.clear();
-            pieces->push_back(std::move(p));
+            pieces.push_back(std::move(p));
             i = end;
         } else {
             literal += c;
         }
     }
-    if (!literal.empty()) pieces->push_back(Piece{false, std::move(literal), {}, {}});
-    return "";
+    if (!literal.empty()) pieces.push_back(Piece{false, std::move(literal), {}, {}});
+    return pieces;
 }
 
 int focus_level(FocusKind k) {
@@ -167,16 +169,16 @@ std::string method_list(unsigned methods) {
     return out;
 }
 
-// Can this step provide this placeholder? Returns an error reason or "".
-std::string check_available(const Placeholder& p, const LessonStep& step) {
+// Can this step provide this placeholder? True, or why not (reason only).
+Result<bool> check_available(const Placeholder& p, const LessonStep& step) {
     const QuantityInfo& q = *p.quantity;
     const std::string n = spelled(p);
     const int have = focus_level(step.show.kind);
     const char* m = to_string(step.method);
-    if (q.level == Level::lighting && step.method == Method::color) return std::string("no lighting under method \"color\"");
+    if (q.level == Level::lighting && step.method == Method::color) return reason_only(std::string("no lighting under method \"color\""));
     if (!vocabulary::exists_for(q.methods, step.method)) {
-        if (q.methods == vocabulary::kNotPhong) return n + " does not exist under method \"phong\" (intensities are not interpolated)";
-        return n + " exists only under method " + method_list(q.methods) + " (this step: \"" + m + "\")";
+        if (q.methods == vocabulary::kNotPhong) return reason_only(n + " does not exist under method \"phong\" (intensities are not interpolated)");
+        return reason_only(n + " exists only under method " + method_list(q.methods) + " (this step: \"" + m + "\")");
     }
     int need = 0;
     switch (q.level) {
@@ -189,13 +191,13 @@ std::string check_available(const Placeholder& p, const LessonStep& step) {
         case Level::lighting: {
             const std::string site = effective_site(p, step);
             if (site.empty()) {
-                return n + " needs a site: @p (phong, pixel), @flat (flat) or a vertex @1, @2, @3";
+                return reason_only(n + " needs a site: @p (phong, pixel), @flat (flat) or a vertex @1, @2, @3");
             }
             if (site == "p") {
-                if (step.method != Method::phong) return "@p: the model is evaluated at the pixel only under \"phong\"";
+                if (step.method != Method::phong) return reason_only("@p: the model is evaluated at the pixel only under \"phong\"");
                 need = 3;
             } else if (site == "flat") {
-                if (step.method != Method::flat) return "@flat: there is a flat evaluation only under \"flat\"";
+                if (step.method != Method::flat) return reason_only("@flat: there is a flat evaluation only under \"flat\"");
                 need = 1;
             } else {
                 need = 1;
@@ -205,9 +207,9 @@ std::string check_available(const Placeholder& p, const LessonStep& step) {
     }
     if (have < need) {
         static constexpr const char* kNeed[] = {"", "a polygon, scanline or pixel", "a scanline or pixel", "a pixel"};
-        return n + " needs the step to show " + kNeed[need] + " (it shows " + focus_name(step.show.kind) + ")";
+        return reason_only(n + " needs the step to show " + kNeed[need] + " (it shows " + focus_name(step.show.kind) + ")");
     }
-    return "";
+    return true;
 }
 
 

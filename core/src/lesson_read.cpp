@@ -300,12 +300,13 @@ ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& s
     e.prompt = read_local_text(f.required("prompt", "the question, {\"pt\", \"en\"}"), kMaxLessonTextBytes);
     const Node answer = f.required("answer", "the quantity the student types, e.g. \"Ip.r\"");
     e.answer = read_string(answer);
-    if (std::string reason = exercise_answer_problem(e.answer); !reason.empty()) answer.fail(reason);
+    if (const Result<bool> asked = check_exercise_answer(e.answer); !asked) answer.fail(asked.error().reason);
     // The answer's quantities must be available at this step (its focus and method).
     for (const std::string& needed : exercise_answer_needs(e.answer)) {
-        Placeholder p;
-        if (std::string reason = parse_placeholder(needed, &p); !reason.empty()) answer.fail(reason);
-        if (std::string reason = check_available(p, step); !reason.empty()) answer.fail("\"" + e.answer + "\": " + reason);
+        const Result<Placeholder> p = parse_placeholder(needed);
+        if (!p) answer.fail(p.error().reason);
+        const Result<bool> available = check_available(*p, step);
+        if (!available) answer.fail("\"" + e.answer + "\": " + available.error().reason);
     }
     if (auto v = f.get("tolerance")) {
         const double tol = read_number(*v);
@@ -459,14 +460,14 @@ Lesson read_lesson(const json& root, const std::string& file, const fs::path& ba
         for (const char* lang : {"pt", "en"}) {
             const Node where = n.member(key).member(lang);
             const std::string& t = where.value().get_ref<const std::string&>();
-            std::vector<Piece> pieces;
-            if (std::string reason = split_text(t, &pieces); !reason.empty()) where.fail(reason);
+            const Result<std::vector<Piece>> pieces = split_text(t);
+            if (!pieces) where.fail(pieces.error().reason);
             std::string literal_text;
-            for (const Piece& p : pieces) {
+            for (const Piece& p : *pieces) {
                 if (p.is_placeholder) where.fail("placeholder " + p.source + ": the lesson's " + key + " takes no placeholders");
                 literal_text += p.literal;
             }
-            if (std::string reason = check_numbers(literal_text, {}); !reason.empty()) where.fail(reason);
+            if (const Result<bool> numbers = check_numbers(literal_text, {}); !numbers) where.fail(numbers.error().reason);
         }
     }
     if (auto v = f.get("slides")) {

@@ -18,19 +18,19 @@ using namespace lesson_detail;
 Result<std::string> fill_text(const std::string& file, const LessonStep& step, const std::string& text, Language lang,
                               const Scene& scene, const Recording& recording, const std::string& where) {
     const std::string place = step.place + where;
-    std::vector<Piece> pieces;
-    if (std::string reason = split_text(text, &pieces); !reason.empty()) return InputError{file, place, reason};
+    const Result<std::vector<Piece>> pieces = split_text(text);
+    if (!pieces) return InputError{file, place, pieces.error().reason};
     FocusTrace at;
     bool located = false;
     std::string out;
-    for (const Piece& piece : pieces) {
+    for (const Piece& piece : *pieces) {
         if (!piece.is_placeholder) {
             out += piece.literal;
             continue;
         }
         const Placeholder& p = piece.placeholder;
-        if (std::string reason = check_available(p, step); !reason.empty()) {
-            return InputError{file, place, "placeholder " + piece.source + ": " + reason};
+        if (const Result<bool> available = check_available(p, step); !available) {
+            return InputError{file, place, "placeholder " + piece.source + ": " + available.error().reason};
         }
         if (!located && p.quantity->level != Level::scene) {
             Result<FocusTrace> found = locate_focus(step.show, recording);
@@ -72,9 +72,11 @@ Result<std::string> render_text_at(const Lesson& lesson, std::size_t step, const
 Result<double> placeholder_value(const Lesson& lesson, std::size_t step_index, const Focus& focus, const std::string& expr,
                                  const Scene& scene, const Recording& recording) {
     const LessonStep step = focused_copy(lesson.steps.at(step_index), focus);
-    Placeholder p;
-    if (std::string reason = parse_placeholder(expr, &p); !reason.empty()) return InputError{lesson.file, step.place, reason};
-    if (std::string reason = check_available(p, step); !reason.empty()) return InputError{lesson.file, step.place, reason};
+    const Result<Placeholder> parsed = parse_placeholder(expr);
+    if (!parsed) return InputError{lesson.file, step.place, parsed.error().reason};
+    const Placeholder& p = *parsed;
+    const Result<bool> available = check_available(p, step);
+    if (!available) return InputError{lesson.file, step.place, available.error().reason};
     FocusTrace at;
     if (p.quantity->level != Level::scene) {
         Result<FocusTrace> found = locate_focus(step.show, recording);

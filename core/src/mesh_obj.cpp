@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -30,24 +29,25 @@ std::string mib(std::uintmax_t bytes) {
     return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
 }
 
-std::optional<std::string> read_text(const std::filesystem::path& path, std::uintmax_t max_bytes, std::string* text) {
+// The file's text, or why it cannot be read (reason only: the caller names the file).
+Result<std::string> read_text(const std::filesystem::path& path, std::uintmax_t max_bytes) {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) return std::string("file not found");
-    if (std::filesystem::is_directory(status)) return std::string("is a directory, not an OBJ file");
-    if (!std::filesystem::is_regular_file(status)) return std::string("is not a regular file");
+    if (ec || !std::filesystem::exists(status)) return reason_only("file not found");
+    if (std::filesystem::is_directory(status)) return reason_only("is a directory, not an OBJ file");
+    if (!std::filesystem::is_regular_file(status)) return reason_only("is not a regular file");
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) return "cannot read the file (" + ec.message() + ")";
+    if (ec) return reason_only("cannot read the file (" + ec.message() + ")");
     if (size > max_bytes) {
-        return "the file is " + mib(size) + "; OBJ files are limited to " + mib(max_bytes) + " (--max-file-mib raises it)";
+        return reason_only("the file is " + mib(size) + "; OBJ files are limited to " + mib(max_bytes) + " (--max-file-mib raises it)");
     }
     std::ifstream in(path, std::ios::binary);
-    if (!in) return std::string("cannot open the file for reading");
-    text->resize(static_cast<std::size_t>(size));
-    in.read(text->data(), static_cast<std::streamsize>(size));
-    if (in.gcount() != static_cast<std::streamsize>(size)) return std::string("cannot read the whole file");
-    if (in.peek() != std::char_traits<char>::eof()) return std::string("the file changed while it was being read");
-    return std::nullopt;
+    if (!in) return reason_only("cannot open the file for reading");
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.gcount() != static_cast<std::streamsize>(size)) return reason_only("cannot read the whole file");
+    if (in.peek() != std::char_traits<char>::eof()) return reason_only("the file changed while it was being read");
+    return text;
 }
 
 // --- Lines and tokens -------------------------------------------------------------------------
@@ -87,20 +87,19 @@ std::string quoted(std::string_view s) {
     return out + "'";
 }
 
-// A whole token as a finite float-range number; `what` names it in the reason.
-std::optional<std::string> parse_number(std::string_view token, const std::string& what, double* out) {
+// A whole token as a finite float-range number, or why not (reason only); `what` names it in the reason.
+Result<double> parse_number(std::string_view token, const std::string& what) {
     std::string_view digits = token;
     if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') digits.remove_prefix(1);
     double value = 0.0;
     const auto [end, ec] = chars::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec == std::errc::result_out_of_range) return what + " " + quoted(token) + " is out of range for a float";
-    if (ec != std::errc() || end != digits.data() + digits.size()) return what + " " + quoted(token) + " is not a number";
-    if (std::isnan(value)) return what + " is NaN; coordinates must be finite numbers";
+    if (ec == std::errc::result_out_of_range) return reason_only(what + " " + quoted(token) + " is out of range for a float");
+    if (ec != std::errc() || end != digits.data() + digits.size()) return reason_only(what + " " + quoted(token) + " is not a number");
+    if (std::isnan(value)) return reason_only(what + " is NaN; coordinates must be finite numbers");
     if (!std::isfinite(value) || std::fabs(value) > static_cast<double>(std::numeric_limits<float>::max())) {
-        return what + " " + quoted(token) + " is infinite or out of range for a float";
+        return reason_only(what + " " + quoted(token) + " is infinite or out of range for a float");
     }
-    *out = value;
-    return std::nullopt;
+    return value;
 }
 
 // Counts of the elements an index can refer to.
@@ -120,31 +119,32 @@ constexpr Element kVertex{"vertex", "vertices"}, kTexcoord{"texture coordinate",
 // One index field of a face/line/point corner: non-zero integer, in range, negative = relative
 // to the elements defined before this line. Positive indices may refer forward (tinyobjloader
 // resolves them against the whole file).
-std::optional<std::string> check_index(std::string_view field, const Element& kind, std::size_t before_line,
-                                       std::size_t in_file, const std::string& corner) {
+// True, or why not (reason only).
+Result<bool> check_index(std::string_view field, const Element& kind, std::size_t before_line, std::size_t in_file,
+                         const std::string& corner) {
     const char* element = kind.one;
-    if (field.empty()) return std::string("missing ") + element + " index in " + corner;
+    if (field.empty()) return reason_only(std::string("missing ") + element + " index in " + corner);
     std::string_view digits = field;
     if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);
     long long index = 0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
     if (ec != std::errc() || end != digits.data() + digits.size()) {
-        return std::string(element) + " index " + quoted(field) + " in " + corner + " is not a valid integer";
+        return reason_only(std::string(element) + " index " + quoted(field) + " in " + corner + " is not a valid integer");
     }
     if (index == 0) {
-        return std::string(element) + " index 0 in " + corner +
-               ": OBJ indices start at 1 (negative ones count back from this line)";
+        return reason_only(std::string(element) + " index 0 in " + corner +
+                           ": OBJ indices start at 1 (negative ones count back from this line)");
     }
     if (index > 0 && static_cast<unsigned long long>(index) > in_file) {
-        return std::string(element) + " index " + std::to_string(index) + " in " + corner + " is out of range: the file has " +
-               std::to_string(in_file) + " " + kind.count(in_file);
+        return reason_only(std::string(element) + " index " + std::to_string(index) + " in " + corner +
+                           " is out of range: the file has " + std::to_string(in_file) + " " + kind.count(in_file));
     }
     if (index < 0 && static_cast<unsigned long long>(-(index + 1)) >= before_line) {
-        return std::string("relative ") + element + " index " + std::to_string(index) + " in " + corner +
-               " is out of range: only " + std::to_string(before_line) + " " + kind.count(before_line) +
-               (before_line == 1 ? " precedes" : " precede") + " this line";
+        return reason_only(std::string("relative ") + element + " index " + std::to_string(index) + " in " + corner +
+                           " is out of range: only " + std::to_string(before_line) + " " + kind.count(before_line) +
+                           (before_line == 1 ? " precedes" : " precede") + " this line");
     }
-    return std::nullopt;
+    return true;
 }
 
 // Trailing comments ("v 1 2 3 # top") are blanked out on the data lines (v, vn, vt, f, l, p),
@@ -173,14 +173,14 @@ struct ScanResult {
     std::vector<std::uint32_t> face_sizes;  // its number of corners
 };
 
-using Problem = std::pair<std::size_t, std::string>;  // line number, reason
-
 // Checks one line; `total` counts the whole file, `seen_counts` the lines before this one (and
-// is updated); a valid face reports its corner count in `face_corners`.
-std::optional<std::string> check_line(std::string_view line, NormalOption option, const ElementCounts& total,
-                                      ElementCounts* seen_counts, std::uint32_t* face_corners) {
+// is updated). A valid line gives its corner count when it is a face (0 otherwise); a bad one
+// the reason only (the caller names the file and the line).
+Result<std::uint32_t> check_line(std::string_view line, NormalOption option, const ElementCounts& total,
+                                 ElementCounts* seen_counts) {
     ElementCounts& seen = *seen_counts;
-    const auto fail = [](std::string reason) { return std::optional<std::string>(std::move(reason)); };
+    const auto fail = [](std::string reason) { return Result<std::uint32_t>(reason_only(std::move(reason))); };
+    constexpr std::uint32_t kNotAFace = 0;
     if (line.find('\0') != std::string_view::npos) return fail("the line contains a NUL byte; is this a text OBJ file?");
     std::string_view rest = line;
     const std::string_view keyword = next_token(&rest);
@@ -191,22 +191,21 @@ std::optional<std::string> check_line(std::string_view line, NormalOption option
         int count = 0;
         for (std::string_view token = next_token(&rest); !token.empty(); token = next_token(&rest)) {
             ++count;
-            double value = 0.0;
             const std::string what = std::string(is_normal ? "normal" : "vertex") + " component " + std::to_string(count);
-            if (auto why = parse_number(token, what, &value)) return fail(*why);
+            if (const Result<double> value = parse_number(token, what); !value) return value.error();
         }
         if (is_normal && count != 3) return fail("a normal (vn) needs exactly 3 numbers, found " + std::to_string(count));
         if (!is_normal && count != 3 && count != 4 && count != 6 && count != 7) {
             return fail("a vertex (v) needs 3 numbers x y z (optionally w, and/or r g b), found " + std::to_string(count));
         }
         (is_normal ? seen.vn : seen.v) += 1;
-        return std::nullopt;
+        return kNotAFace;
     }
     if (keyword == "vt") {  // texture coordinates are not used; only counted for index checks
         ++seen.vt;
-        return std::nullopt;
+        return kNotAFace;
     }
-    if (keyword != "f" && keyword != "l" && keyword != "p") return std::nullopt;  // comments, groups, materials...
+    if (keyword != "f" && keyword != "l" && keyword != "p") return kNotAFace;  // comments, groups, materials...
 
     // f/l/p corners: v, v/vt, v//vn or v/vt/vn.
     const bool is_face = keyword == "f";
@@ -226,18 +225,18 @@ std::optional<std::string> check_line(std::string_view line, NormalOption option
             if (slash == std::string_view::npos) break;
             remaining.remove_prefix(slash + 1);
         }
-        if (auto why = check_index(fields[0], kVertex, seen.v, total.v, corner)) return fail(*why);
+        if (const Result<bool> v = check_index(fields[0], kVertex, seen.v, total.v, corner); !v) return v.error();
         if (n_fields == 2 || (n_fields == 3 && !fields[1].empty())) {
-            if (auto why = check_index(fields[1], kTexcoord, seen.vt, total.vt, corner)) return fail(*why);
+            if (const Result<bool> vt = check_index(fields[1], kTexcoord, seen.vt, total.vt, corner); !vt) return vt.error();
         }
         if (n_fields == 3) {
-            if (auto why = check_index(fields[2], kNormal, seen.vn, total.vn, corner)) return fail(*why);
+            if (const Result<bool> vn = check_index(fields[2], kNormal, seen.vn, total.vn, corner); !vn) return vn.error();
         } else if (all_have_normals) {
             all_have_normals = false;
             first_without_normal = corners;
         }
     }
-    if (!is_face) return std::nullopt;
+    if (!is_face) return kNotAFace;
     if (corners < 3) return fail("a face needs at least 3 corners, found " + std::to_string(corners));
     if (corners > kMaxPolygonCorners) {
         return fail("a face may have at most " + std::to_string(kMaxPolygonCorners) + " corners, found " + std::to_string(corners));
@@ -246,20 +245,15 @@ std::optional<std::string> check_line(std::string_view line, NormalOption option
         return fail("normals option \"file\" needs a normal (v//vn or v/vt/vn) at every face corner; corner " +
                     std::to_string(first_without_normal) + " has none");
     }
-    *face_corners = corners;
-    return std::nullopt;
+    return corners;
 }
 
-// The strict pre-scan: the first problem in the file, or nothing.
-// A limit passed: the reason, with no line (place "").
-struct LimitProblem {
-    std::string reason;
-};
-
-std::optional<Problem> prescan(std::string_view text, NormalOption option, const Limits& limits, ScanResult* out,
-                               std::optional<LimitProblem>* limit) {
+// The strict pre-scan: what it learnt, or the first problem in the file with its line as the
+// place ("line 12"); a limit passed has no line (place ""). The caller names the file.
+Result<ScanResult> prescan(std::string_view text, NormalOption option, const Limits& limits) {
     // Pass 1: element totals (positive indices may refer to elements defined later), and the
     // limits, checked before anything is allocated per face or per vertex.
+    ScanResult out;
     ElementCounts total;
     std::size_t faces = 0;
     for_each_line(text, [&](std::string_view line) {
@@ -270,38 +264,37 @@ std::optional<Problem> prescan(std::string_view text, NormalOption option, const
         if (keyword == "f") ++faces;
         return true;
     });
-    out->counts = total;
+    out.counts = total;
     if (faces > limits.max_polygons) {
-        *limit = LimitProblem{"the file has " + std::to_string(faces) + " faces; the limit is " +
-                              std::to_string(limits.max_polygons) + " polygons per mesh (--max-polygons raises it)"};
-        return std::nullopt;
+        return reason_only("the file has " + std::to_string(faces) + " faces; the limit is " +
+                           std::to_string(limits.max_polygons) + " polygons per mesh (--max-polygons raises it)");
     }
     if (total.v > limits.max_positions || total.vn > limits.max_positions) {
-        *limit = LimitProblem{"the file has " + std::to_string(std::max(total.v, total.vn)) + " vertices or normals; the limit is " +
-                              std::to_string(limits.max_positions) + " per mesh (--max-polygons raises it)"};
-        return std::nullopt;
+        return reason_only("the file has " + std::to_string(std::max(total.v, total.vn)) + " vertices or normals; the limit is " +
+                           std::to_string(limits.max_positions) + " per mesh (--max-polygons raises it)");
     }
-    out->face_lines.reserve(faces);
-    out->face_sizes.reserve(faces);
+    out.face_lines.reserve(faces);
+    out.face_sizes.reserve(faces);
 
     // Pass 2: every line in order, so the first problem in the file is the one reported.
     ElementCounts seen;
     std::size_t line_number = 0;
-    std::optional<Problem> problem;
+    Result<bool> scanned = true;  // false at the first bad line
     for_each_line(text, [&](std::string_view line) {
         ++line_number;
-        std::uint32_t face_corners = 0;
-        if (auto why = check_line(line, option, total, &seen, &face_corners)) {
-            problem = Problem{line_number, std::move(*why)};
+        const Result<std::uint32_t> face_corners = check_line(line, option, total, &seen);
+        if (!face_corners) {
+            scanned = InputError{"", "line " + std::to_string(line_number), face_corners.error().reason};
             return false;
         }
-        if (face_corners > 0) {
-            out->face_lines.push_back(line_number);
-            out->face_sizes.push_back(face_corners);
+        if (*face_corners > 0) {
+            out.face_lines.push_back(line_number);
+            out.face_sizes.push_back(*face_corners);
         }
         return true;
     });
-    return problem;
+    if (!scanned) return scanned.error();
+    return out;
 }
 
 
@@ -324,9 +317,9 @@ Result<Mesh> load_obj(const std::filesystem::path& path, NormalOption normals, c
                                                 "\" does not apply to an OBJ mesh; use average, area, angle, face or file"};
     }
     // Read the whole file (bounded).
-    std::string text;
-    if (auto why = read_text(path, limits.max_obj_file_bytes, &text)) return InputError{display_name, "", *why};
-    return parse_obj(text, normals, display_name, limits);
+    const Result<std::string> text = read_text(path, limits.max_obj_file_bytes);
+    if (!text) return InputError{display_name, "", text.error().reason};
+    return parse_obj(*text, normals, display_name, limits);
 }
 
 Result<Mesh> parse_obj(std::string_view input, NormalOption normals, const std::string& display_name, const Limits& limits) {
@@ -361,10 +354,9 @@ Result<Mesh> parse_obj_text(const std::string& text, NormalOption normals, const
         return InputError{display_name, std::move(place), std::move(reason)};
     };
     // Strict pre-scan: limits, numbers, indices, corner counts, normals for `file`.
-    ScanResult scan;
-    std::optional<LimitProblem> limit;
-    if (auto problem = prescan(text, normals, limits, &scan, &limit)) return error("line " + std::to_string(problem->first), problem->second);
-    if (limit) return error("", limit->reason);
+    const Result<ScanResult> scanned = prescan(text, normals, limits);
+    if (!scanned) return error(scanned.error().place, scanned.error().reason);
+    const ScanResult& scan = *scanned;
     if (scan.face_lines.empty()) return error("", "no faces (the file has no 'f' lines)");
 
     // tinyobjloader, polygons kept as polygons.

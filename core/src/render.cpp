@@ -474,14 +474,13 @@ void detail::begin_recording(Traced& out, const Scene& scene) {
     rec.clear();  // emptied, the memory kept
 }
 
-std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter,
-                                             RenderControl* control) {
+Result<bool> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter, RenderControl* control) {
     begin_recording(out, scene);
     Recording& rec = out.recording;
     Framebuffer& fb = out.image;
     auto fail = [&](InputError e) {
         rec.clear();
-        return std::optional<InputError>(std::move(e));
+        return Result<bool>(std::move(e));
     };
     const Prepared prepared = prepare(scene, 1);
     const bool everything = !filter.polygon && !filter.row && !filter.column;
@@ -503,12 +502,12 @@ std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, co
     Recorder recorder(rec, filter, scene.mesh, count ? &*count : nullptr);
     if (!rasterizer.run(fb, recorder, control)) return fail(InputError{scene.name, "", "cancelled"});
     if (recorder.stopped()) return fail(detail::over_cap(scene, filter));
-    return std::nullopt;
+    return true;
 }
 
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter, RenderControl* control) {
     Traced out;
-    if (std::optional<InputError> error = render_traced_into(out, scene, filter, control)) return std::move(*error);
+    if (const Result<bool> done = render_traced_into(out, scene, filter, control); !done) return done.error();
     return out;
 }
 

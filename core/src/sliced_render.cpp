@@ -35,14 +35,14 @@ struct SlicedRender::State {
     std::optional<Rasterizer> rasterizer;
     std::optional<Recorder> recorder;
     Recording* rec = nullptr;
-    std::optional<InputError> error;
+    Result<bool> result = true;  // the error once failed
     NullSink null_sink;
 
     State(const Scene& s, Framebuffer& target, const TraceFilter& f, Pass first)
         : scene(s), fb(target), filter(f), prepared(prepare(s, 1)), pass(first) {}
     void fail(InputError e) {
         if (rec) rec->clear();
-        error = std::move(e);
+        result = std::move(e);
         pass = Pass::done;
     }
     // The recording pass (after the count, when there is one): as render_traced_into.
@@ -120,7 +120,7 @@ bool SlicedRender::advance(std::size_t polygons) {
 }
 
 bool SlicedRender::done() const { return state_->pass == State::Pass::done; }
-const std::optional<InputError>& SlicedRender::error() const { return state_->error; }
+const Result<bool>& SlicedRender::result() const { return state_->result; }
 
 float SlicedRender::progress() const {
     const State& st = *state_;

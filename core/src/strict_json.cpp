@@ -165,7 +165,8 @@ public:
         return false;
     }
 
-    const std::optional<InputError>& error() const { return error_; }
+    // Why the parse stopped: the error this handler found, else nlohmann's own verdict `otherwise`.
+    InputError failure(const InputError& otherwise) const { return error_ ? *error_ : otherwise; }
 
 private:
     struct Frame {
@@ -243,7 +244,7 @@ private:
     json* root_;
     const ParseLimits& limits_;
     std::vector<Frame> frames_;
-    std::optional<InputError> error_;
+    std::optional<InputError> error_;  // the first error found (the parse stops there)
 };
 
 }  // namespace
@@ -252,10 +253,7 @@ json parse(const std::string& text, const std::string& file, const ParseLimits& 
     json root;
     StrictSax sax(text, file, &root, limits);
     const bool ok = json::sax_parse(text, &sax, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false);
-    if (!ok) {
-        if (sax.error()) throw Failure{*sax.error()};
-        throw Failure{InputError{file, "", "invalid JSON"}};
-    }
+    if (!ok) throw Failure{sax.failure(InputError{file, "", "invalid JSON"})};
     return root;
 }
 

@@ -201,13 +201,13 @@ void bench_traced(benchmark::State& state, const Scene* scene) {
 // the arrays keep their memory from frame to frame, so no allocation and no page faults.
 void bench_traced_reused(benchmark::State& state, const Scene* scene) {
     Traced t;
-    if (auto error = render_traced_into(t, *scene)) {
-        state.SkipWithError(error->reason.c_str());
+    if (const Result<bool> done = render_traced_into(t, *scene); !done) {
+        state.SkipWithError(done.error().reason.c_str());
         return;
     }
     for (auto _ : state) {
-        if (auto error = render_traced_into(t, *scene)) {
-            state.SkipWithError(error->reason.c_str());
+        if (const Result<bool> done = render_traced_into(t, *scene); !done) {
+            state.SkipWithError(done.error().reason.c_str());
             break;
         }
         benchmark::DoNotOptimize(t.image.color.data());

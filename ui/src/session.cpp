@@ -45,7 +45,7 @@ Result<bool> Session::open(const std::filesystem::path& path) {
 Result<bool> Session::open_document(const nlohmann::json& doc, const std::string& name, const std::filesystem::path& base_dir) {
     if (!doc.is_object()) return InputError{name, "", "the scene is not a JSON object"};
     // Validate with the core's reader before replacing anything. The worker makes the scene: a
-    // generated mesh (the 400x400 Gaussian takes about 100 ms) is not made on the UI thread.
+    // generated mesh (the 400x400 Gaussian's 320,000 triangles) is not made on the UI thread.
     Result<bool> valid = check_scene_doc(doc, name, base_dir);
     if (!valid) return valid.error();
     path_ = name;
@@ -202,18 +202,18 @@ std::shared_ptr<const Scene> Session::make_scene(const Request& r, Snapshot* s) 
     return made;
 }
 
-void Session::land_recording(Snapshot* s, const std::shared_ptr<Traced>& target, const std::optional<InputError>& failed) {
+void Session::land_recording(Snapshot* s, const std::shared_ptr<Traced>& target, const Result<bool>& recorded) {
     // A recording too large to keep as a spare is not kept (the 400x400 Gaussian's is hundreds of MiB).
-    if (failed || target->recording.bytes() > kMaxSpareRecordingBytes) traced_pool_.forget(target);
+    if (!recorded || target->recording.bytes() > kMaxSpareRecordingBytes) traced_pool_.forget(target);
     s->recording_pending = false;
-    if (!failed) {
+    if (recorded) {
         s->traced = target;
         s->trace_error.clear();
         // The preview, when there was one, is this image bit for bit: it stays (no new upload).
         if (!s->image) s->image = std::shared_ptr<const Framebuffer>(s->traced, &s->traced->image);
     } else {
         s->traced.reset();
-        s->trace_error = failed->message();
+        s->trace_error = recorded.error().message();
     }
 }
 
@@ -273,12 +273,12 @@ void Session::run(const Request& r, RenderControl& control) {
     set_stage(kIndexRecording, kOrderRecording, std::string("recording ") + method_label(method), method, !preview);
     // Into a recording nobody holds any more.
     const std::shared_ptr<Traced> target = traced_pool_.take();
-    const std::optional<InputError> failed = render_traced_into(*target, *scene, TraceFilter{}, &control);
+    const Result<bool> recorded = render_traced_into(*target, *scene, TraceFilter{}, &control);
     if (control.cancel) {
         traced_pool_.forget(target);
         return;
     }
-    land_recording(&s, target, failed);
+    land_recording(&s, target, recorded);
     publish(s);
     {
         // A newer request is waiting: it supersedes the remaining stages of this one.
@@ -412,9 +412,9 @@ void Session::inline_stage_done(InlineJob& job) {
         return;
     }
     if (job.stage == InlineJob::Stage::recording) {
-        const std::optional<InputError> failed = job.render->error();
+        const Result<bool> recorded = job.render->result();
         job.render.reset();
-        land_recording(&snap, job.traced, failed);
+        land_recording(&snap, job.traced, recorded);
         job.traced.reset();
         publish(snap);
         if (pending_) {  // a newer request supersedes the remaining stages

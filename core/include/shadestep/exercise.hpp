@@ -21,9 +21,10 @@
 
 namespace shadestep {
 
-// Reading (used by the lesson reader): why an answer expression is not one an exercise can ask
-// for ("" when it is), and the placeholder expressions it needs at the step.
-std::string exercise_answer_problem(const std::string& answer);
+// Reading (used by the lesson reader): whether an answer expression is one an exercise can ask
+// for (true, or why not: the reason only, the caller names the file and place), and the
+// placeholder expressions it needs at the step.
+Result<bool> check_exercise_answer(const std::string& answer);
 std::vector<std::string> exercise_answer_needs(const std::string& answer);
 // Whether the core writes the answer's formula with the numbers substituted (the last hint).
 bool exercise_has_formula(const std::string& answer);

@@ -212,9 +212,10 @@ struct FocusTrace {
     std::optional<ScanlineTrace> scanline;
     std::optional<PixelTrace> pixel;
 };
-// The focus in `recording` (a full recording, or one filtered for it by focus_filter); an error
-// (file and place empty: the caller names them) when the recording does not hold it, e.g. "no
-// polygon covers pixel (3, 4)". No focus, or a profile line, finds an empty FocusTrace.
+// The focus in `recording` (a full recording, or one filtered for it by focus_filter); when the
+// recording does not hold it, the reason only (reason_only: the caller names the file and the
+// place), e.g. "no polygon covers pixel (3, 4)". No focus, or a profile line, finds an empty
+// FocusTrace.
 Result<FocusTrace> locate_focus(const Focus& focus, const Recording& recording);
 
 // Check the step's claims against its render; one InputError per claim that does not hold.

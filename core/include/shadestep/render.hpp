@@ -11,7 +11,6 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
 namespace shadestep {
@@ -49,10 +48,10 @@ struct Traced {
 Result<Traced> render_traced(const Scene& scene, const TraceFilter& filter = {}, RenderControl* control = nullptr);
 // The same into `out`, whose image and recording arrays keep their memory when it is reused (a
 // viewer or a benchmark recording frame after frame avoids the allocation and the page faults of
-// new arrays; Recording::bytes() then counts what the arrays hold). Empty on success; on failure
+// new arrays; Recording::bytes() then counts what the arrays hold). True on success; on failure
 // the error, and `out` holds an empty recording.
-std::optional<InputError> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter = {},
-                                             RenderControl* control = nullptr);
+Result<bool> render_traced_into(Traced& out, const Scene& scene, const TraceFilter& filter = {},
+                                RenderControl* control = nullptr);
 
 // A render a slice at a time, on the calling thread: a single-threaded page (the browser build)
 // draws some polygons per frame and stays responsive. The image, and the recording, are the
@@ -71,8 +70,9 @@ public:
     // a counting pass, then the recording pass). True once finished.
     bool advance(std::size_t polygons);
     bool done() const;
-    // Once done: render_traced_into's result (the recording cap's message; the recording then empty).
-    const std::optional<InputError>& error() const;
+    // Once done: render_traced_into's result (true, or the recording cap's message; the recording
+    // then empty). True while not done.
+    const Result<bool>& result() const;
     float progress() const;  // 0..1
 
 private:

@@ -28,7 +28,7 @@ Result<Scene> parse_scene(const std::string& text, const std::string& file, cons
 // The same checks as parse_scene, with the same messages, without making the generated meshes
 // (a Gaussian, a sphere: their parameters and sizes are checked, and making them cannot fail
 // otherwise). An OBJ file is still read, since its content is what is checked. For a UI that
-// must refuse a bad document at once but build the 400x400 Gaussian (about 100 ms) elsewhere.
+// must refuse a bad document at once but build the 400x400 Gaussian (320,000 triangles) elsewhere.
 Result<bool> check_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir,
                          const Limits& limits = {});
 

@@ -82,8 +82,8 @@ struct RenderStatus {
 
 // Results the worker recycles: an item nobody else holds any more (the UI let go of the
 // snapshot that showed it) is drawn into again, so a drag's re-renders reuse their memory
-// instead of faulting in new pages for each one (a 40x40 recording: about 45 ms into new
-// memory, 4 ms into reused memory). Worker thread only.
+// instead of faulting in new pages for each one (the bench cases `traced` and `traced-reused`
+// time a recording into new and into reused memory: tests/README.md, "Speed"). Worker thread only.
 template <class T>
 class ReusePool {
 public:
@@ -159,7 +159,8 @@ public:
     void set_poll_budget(std::chrono::microseconds budget) { poll_budget_ = budget; }
     // A scene with at least this many polygons shows the fast path's image before its recording
     // (default 20,000: the 400x400 Gaussian's 320,000, not the 40x40's 3,200, whose recording
-    // takes about 20 ms and lands within the drag's frames). 0: every scene (tests).
+    // lands within the drag's frames: the bench case `traced-reused/g40/800x800/smooth` in
+    // tests/README.md, "Speed"). 0: every scene (tests).
     void set_preview_min_polygons(std::size_t polygons) { preview_min_polygons_ = polygons; }
     SessionThreading threading() const { return threading_; }
 
@@ -183,7 +184,7 @@ private:
     std::shared_ptr<const Scene> make_scene(const Request& request, Snapshot* s);
     bool wants_preview(const Scene& scene) const { return scene.mesh.polygons.size() >= preview_min_polygons_; }
     // The recording's outcome into the snapshot: traced (or the error), the image, pending off.
-    void land_recording(Snapshot* s, const std::shared_ptr<Traced>& target, const std::optional<InputError>& failed);
+    void land_recording(Snapshot* s, const std::shared_ptr<Traced>& target, const Result<bool>& recorded);
     void land_reference(Snapshot* s, const Request& request, const Scene& scene);
     // Stage bookkeeping: index for the UI's words (0 scene, 1 recording, 2..3 an image, 4 the
     // reference), `order` for the progress bar, `keeps`: a newer request for the same mesh lets
