@@ -41,7 +41,8 @@ std::optional<int> follow_gl_choice(int argc, char** argv) {
     if (!known) {
         const bool exists = std::strcmp(value, "osmesa") == 0 || std::strcmp(value, "egl") == 0;
         return fail(std::string("SHADESTEP_GL=") + value +
-                    (exists ? ": this build has no such backend" : ": not a backend (osmesa | egl)") + "; this build has " + names);
+                    (exists ? ": this build has no such backend" : ": not a backend (osmesa | egl)") +
+                    "; this build has " + names);
     }
     const std::string sibling = (ui::executable_dir() / cli_name_for(value)).string();
     std::vector<char*> args;

@@ -41,7 +41,9 @@ Result<FocusTrace> locate_focus(const Focus& f, const Recording& rec) {
         }
         case FocusKind::pixel: {
             const std::vector<std::size_t> steps = rec.steps_at_pixel(f.x, f.y);
-            if (steps.empty()) return reason_only("no polygon covers pixel (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")");
+            if (steps.empty()) {
+                return reason_only("no polygon covers pixel (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")");
+            }
             // The visible fragment: the last one that passed the depth test (else the last one).
             std::uint32_t chosen = rec.step(steps.back()).index;
             for (auto it = steps.rbegin(); it != steps.rend(); ++it) {

@@ -71,10 +71,12 @@ Result<Placeholder> parse_placeholder(const std::string& body) {
     }
     if (out.quantity == nullptr) return reason_only("unknown quantity \"" + rest + "\"");
     if (out.quantity->read == nullptr || out.quantity->level == Level::mesh) {
-        return reason_only(std::string("\"") + out.quantity->name + "\" is not in a recording (a lesson text cannot print it)");
+        return reason_only(std::string("\"") + out.quantity->name +
+                           "\" is not in a recording (a lesson text cannot print it)");
     }
     if (out.quantity->type == Type::flag) {
-        return reason_only(std::string("\"") + out.quantity->name + "\" is true or false, not a number (a lesson text cannot print it)");
+        return reason_only(std::string("\"") + out.quantity->name +
+                           "\" is true or false, not a number (a lesson text cannot print it)");
     }
     if (!out.site.empty() && out.quantity->level != Level::lighting) {
         return reason_only("\"" + spelled(out) + "\" takes no site (only lighting quantities do)");
@@ -175,9 +177,11 @@ Result<bool> check_available(const Placeholder& p, const LessonStep& step) {
     const std::string n = spelled(p);
     const int have = focus_level(step.show.kind);
     const char* m = to_string(step.method);
-    if (q.level == Level::lighting && step.method == Method::color) return reason_only(std::string("no lighting under method \"color\""));
+    if (q.level == Level::lighting && step.method == Method::color) return reason_only("no lighting under method \"color\"");
     if (!vocabulary::exists_for(q.methods, step.method)) {
-        if (q.methods == vocabulary::kNotPhong) return reason_only(n + " does not exist under method \"phong\" (intensities are not interpolated)");
+        if (q.methods == vocabulary::kNotPhong) {
+            return reason_only(n + " does not exist under method \"phong\" (intensities are not interpolated)");
+        }
         return reason_only(n + " exists only under method " + method_list(q.methods) + " (this step: \"" + m + "\")");
     }
     int need = 0;
@@ -194,7 +198,9 @@ Result<bool> check_available(const Placeholder& p, const LessonStep& step) {
                 return reason_only(n + " needs a site: @p (phong, pixel), @flat (flat) or a vertex @1, @2, @3");
             }
             if (site == "p") {
-                if (step.method != Method::phong) return reason_only("@p: the model is evaluated at the pixel only under \"phong\"");
+                if (step.method != Method::phong) {
+                    return reason_only("@p: the model is evaluated at the pixel only under \"phong\"");
+                }
                 need = 3;
             } else if (site == "flat") {
                 if (step.method != Method::flat) return reason_only("@flat: there is a flat evaluation only under \"flat\"");

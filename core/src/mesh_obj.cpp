@@ -39,7 +39,8 @@ Result<std::string> read_text(const std::filesystem::path& path, std::uintmax_t 
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec) return reason_only("cannot read the file (" + ec.message() + ")");
     if (size > max_bytes) {
-        return reason_only("the file is " + mib(size) + "; OBJ files are limited to " + mib(max_bytes) + " (--max-file-mib raises it)");
+        return reason_only("the file is " + mib(size) + "; OBJ files are limited to " + mib(max_bytes) +
+                           " (--max-file-mib raises it)");
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) return reason_only("cannot open the file for reading");
@@ -94,7 +95,9 @@ Result<double> parse_number(std::string_view token, const std::string& what) {
     double value = 0.0;
     const auto [end, ec] = chars::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec == std::errc::result_out_of_range) return reason_only(what + " " + quoted(token) + " is out of range for a float");
-    if (ec != std::errc() || end != digits.data() + digits.size()) return reason_only(what + " " + quoted(token) + " is not a number");
+    if (ec != std::errc() || end != digits.data() + digits.size()) {
+        return reason_only(what + " " + quoted(token) + " is not a number");
+    }
     if (std::isnan(value)) return reason_only(what + " is NaN; coordinates must be finite numbers");
     if (!std::isfinite(value) || std::fabs(value) > static_cast<double>(std::numeric_limits<float>::max())) {
         return reason_only(what + " " + quoted(token) + " is infinite or out of range for a float");
