@@ -1,54 +1,30 @@
 // The command-line tool as a user meets it: outputs, exit codes and one-line errors.
+#include "cli_runner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-    int code = -1;
-    std::string out, err;
-};
+const cli_runner::Scratch kScratch("cli");
 
-// CliRun the CLI with arguments (already shell-quoted where needed), capturing stdout and stderr.
-CliRun run_cli(const std::string& args) {
-    const fs::path dir = fs::temp_directory_path() / ("shadestep-cli-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const fs::path out = dir / "stdout", err = dir / "stderr";
-    const std::string cmd = std::string(SHADESTEP_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream o(out), e(err);
-    std::stringstream so, se;
-    so << o.rdbuf();
-    se << e.rdbuf();
-    r.out = so.str();
-    r.err = se.str();
-    return r;
-}
+// The CLI with arguments (one line, split at its spaces), its logs in the scratch folder.
+cli_runner::Run run_cli(const std::string& args) { return cli_runner::run_cli(cli_runner::words(args), kScratch.root()); }
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("shadestep-cli-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
-}
+fs::path scratch(const std::string& name) { return kScratch.path(name); }
 
 std::string write_text(const std::string& name, const std::string& text) {
     const fs::path p = scratch(name);
-    std::ofstream(p) << text;
+    cli_runner::write_file(p, text);
     return p.string();
 }
 
@@ -60,7 +36,7 @@ int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n'
 TEST(Cli, RenderWritesPngAndSaysWhere) {
     const fs::path out = scratch("g40.png");
     fs::remove(out);
-    const CliRun ok = run_cli("render " + kLessons + "/scenes/deck-gaussian-40.json -o " + out.string());
+    const cli_runner::Run ok = run_cli("render " + kLessons + "/scenes/deck-gaussian-40.json -o " + out.string());
     EXPECT_EQ(ok.code, 0) << ok.err;
     EXPECT_NE(ok.out.find(out.string()), std::string::npos);
     ASSERT_TRUE(fs::exists(out));
@@ -72,7 +48,7 @@ TEST(Cli, RenderWritesPngAndSaysWhere) {
 
 TEST(Cli, HelpOnEverySubcommand) {
     for (const char* sub : {"render", "trace"}) {
-        const CliRun r = run_cli(std::string(sub) + " --help");
+        const cli_runner::Run r = run_cli(std::string(sub) + " --help");
         EXPECT_EQ(r.code, 0) << sub;
         EXPECT_NE(r.out.find("--method"), std::string::npos) << sub;
     }
@@ -80,7 +56,7 @@ TEST(Cli, HelpOnEverySubcommand) {
 }
 
 TEST(Cli, TracePixelUsesTheDecksNames) {
-    const CliRun r = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --pixel 8,4");
+    const cli_runner::Run r = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --pixel 8,4");
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     ASSERT_EQ(j["pixels"].size(), 1u);
@@ -92,7 +68,7 @@ TEST(Cli, TracePixelUsesTheDecksNames) {
     EXPECT_EQ(j["scanlines"][0]["bottom4"], 2);
     EXPECT_EQ(j["scanlines"][0]["row"], 4);
     EXPECT_EQ(j["pixels"][0]["depth24"], 8388608);  // 0.5 * (2^24 - 1), rounded to even
-    const CliRun phong = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --pixel 8,4 --method phong");
+    const cli_runner::Run phong = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --pixel 8,4 --method phong");
     const auto jp = nlohmann::json::parse(phong.out);
     for (const char* k : {"N4", "N5"}) EXPECT_TRUE(jp["scanlines"][0].contains(k)) << k;
     for (const char* k : {"Np", "Np_raw", "Pp", "lighting"}) EXPECT_TRUE(jp["pixels"][0].contains(k)) << k;
@@ -100,9 +76,9 @@ TEST(Cli, TracePixelUsesTheDecksNames) {
 }
 
 TEST(Cli, TraceCsvHasOneRowPerPixel) {
-    const CliRun r = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --scanline 4 --format csv");
+    const cli_runner::Run r = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --scanline 4 --format csv");
     ASSERT_EQ(r.code, 0) << r.err;
-    const CliRun j = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --scanline 4");
+    const cli_runner::Run j = run_cli("trace " + kLessons + "/scenes/deck-triangle.json --scanline 4");
     const auto json = nlohmann::json::parse(j.out);
     EXPECT_EQ(lines(r.out), 1 + int(json["pixels"].size()));
     EXPECT_EQ(r.out.rfind("polygon,x,y,xp,yp,x4,x5", 0), 0u);
@@ -130,7 +106,7 @@ TEST(Cli, BadInputIsOneLineAndExitTwo) {
         {"frobnicate", ""},
     };
     for (const auto& c : cases) {
-        const CliRun r = run_cli(c.args);
+        const cli_runner::Run r = run_cli(c.args);
         EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
         EXPECT_EQ(lines(r.err), 1) << c.args << "\n" << r.err;
         EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
@@ -153,18 +129,18 @@ TEST(Cli, FailedRenderLeavesThePreviousFileIntact) {
 
 TEST(Cli, RenderWithRealOpenGL) {
     const fs::path out = scratch("gl.png");
-    const CliRun r = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-smooth -o " + out.string());
+    const cli_runner::Run r = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-smooth -o " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("OpenGL through "), std::string::npos) << r.out;  // and the backend: test_gl_backends.cpp
     EXPECT_TRUE(fs::exists(out));
-    const CliRun bad = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-gouraud -o " + out.string());
+    const cli_runner::Run bad = run_cli("render " + kLessons + "/scenes/deck-triangle.json --method gl-gouraud -o " + out.string());
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("gl-smooth"), std::string::npos);  // the message lists what exists
 }
 
 TEST(Cli, CompareReportsTheFigures) {
     const fs::path diff = scratch("diff.png");
-    const CliRun r = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method gouraud -o " + diff.string());
+    const cli_runner::Run r = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method gouraud -o " + diff.string());
     ASSERT_EQ(r.code, 0) << r.err;
     for (const char* k : {"pixels compared:", "exactly equal:", "max channel error:", "mean channel error:", "coverage mismatches:"})
         EXPECT_NE(r.out.find(k), std::string::npos) << k << "\n" << r.out;
@@ -173,11 +149,11 @@ TEST(Cli, CompareReportsTheFigures) {
     // The deck's triangle: every pixel equal within 1/255 and no coverage mismatch.
     EXPECT_NE(r.out.find("coverage mismatches:  0 of"), std::string::npos) << r.out;
     // Phong compares with the deck's GLSL shader by default.
-    const CliRun p = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method phong");
+    const cli_runner::Run p = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method phong");
     ASSERT_EQ(p.code, 0) << p.err;
     EXPECT_NE(p.out.find("gl-phong"), std::string::npos) << p.out;
     // A combination OpenGL has no twin for is a clear error.
-    const CliRun none = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method phong --lighting fixed-function");
+    const cli_runner::Run none = run_cli("compare " + kLessons + "/scenes/deck-triangle.json --method phong --lighting fixed-function");
     EXPECT_EQ(none.code, 2);
     EXPECT_EQ(lines(none.err), 1) << none.err;
 }

@@ -1,5 +1,6 @@
 // `shadestep export`: every promised file, traces that agree with `shadestep trace`, and bad
 // input refused before anything is written.
+#include "cli_runner.hpp"
 #include "png.hpp"
 
 #include <gtest/gtest.h>
@@ -9,39 +10,22 @@
 #include <filesystem>
 #include <set>
 #include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Out {
-    int code = -1;
-    std::string out, err;
-};
+using cli_runner::slurp;
+using Out = cli_runner::Run;
 
-fs::path temp_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("shadestep-export-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d.parent_path());
-    return d;
-}
+const cli_runner::Scratch kScratch("export");
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
+// The scratch folder's `name`, with whatever an earlier test left there removed.
+fs::path temp_dir(const std::string& name) { return kScratch.fresh(name); }
 
-Out run(const std::string& args) {
-    const fs::path o = temp_dir("stdout.txt"), e = temp_dir("stderr.txt");
-    const int status = std::system((std::string(SHADESTEP_CLI) + " " + args + " >" + o.string() + " 2>" + e.string()).c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
-}
+// The CLI with arguments (one line, split at its spaces), its logs in the scratch folder.
+Out run(const std::string& args) { return cli_runner::run_cli(cli_runner::words(args), kScratch.root()); }
 
 const std::string kLessons = SHADESTEP_LESSONS;
 

@@ -1,45 +1,30 @@
 // SHADESTEP_GL=osmesa|egl through the CLI: each backend built draws the reference and says so,
 // both draw the same PNG bytes, and a backend this build lacks is a one-line error (exit 2).
 // (The whole oracle suite through both backends: GlBackends.OracleImagesAreIdentical.)
+#include "cli_runner.hpp"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct GlRun {
-    int code = -1;
-    std::string out, err;
-};
+using cli_runner::slurp;
+using GlRun = cli_runner::Run;
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("shadestep-glb-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
-}
+const cli_runner::Scratch kScratch("glb");
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
+fs::path scratch(const std::string& name) { return kScratch.path(name); }
 
-// The CLI with SHADESTEP_GL=`backend` ("" = unset) and `args`.
+// The CLI with SHADESTEP_GL=`backend` ("" = unset) and `args` (one line, split at its spaces).
 GlRun run_with(const std::string& backend, const std::string& args) {
-    const fs::path out = scratch("stdout"), err = scratch("stderr");
-    const std::string env = backend.empty() ? "env -u SHADESTEP_GL " : "env SHADESTEP_GL=" + backend + " ";
-    const int status = std::system((env + SHADESTEP_CLI + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-    return GlRun{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    const cli_runner::EnvChange gl{"SHADESTEP_GL", backend.empty() ? std::nullopt : std::optional<std::string>(backend)};
+    return cli_runner::run_cli(cli_runner::words(args), kScratch.root(), {gl});
 }
 
 std::vector<std::string> built() {

@@ -1,6 +1,7 @@
 // Untrusted input and interrupted writes: the limits (each a clear error, never an out-of-memory
 // kill, each raisable), and what a SIGKILL in the middle of `shadestep render` / `trace -o`
 // leaves behind (the previous file intact, no half-written output, at most a hidden temp file).
+#include "cli_runner.hpp"
 #include "shadestep/limits.hpp"
 #include "shadestep/mesh.hpp"
 #include "shadestep/scene_io.hpp"
@@ -19,7 +20,6 @@
 #include <thread>
 #include <vector>
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,89 +28,25 @@ using namespace shadestep;
 
 namespace {
 
-fs::path scratch_dir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("shadestep-hard-" + std::to_string(::getpid())) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using cli_runner::spawn_cli;
+using cli_runner::wait_until_busy;
+using CliResult = cli_runner::Run;
 
-void write(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-}
+const cli_runner::Scratch kScratch("hard");
 
-std::string read(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
+fs::path scratch_dir(const std::string& name) { return kScratch.fresh_dir(name); }
+void write(const fs::path& p, const std::string& text) { cli_runner::write_file(p, text); }
+std::string read(const fs::path& p) { return cli_runner::slurp(p); }
 
-// Start the CLI with `args`, its stdout/stderr into files in `dir`; returns the child's pid.
-pid_t spawn_cli(const std::vector<std::string>& args, const fs::path& dir) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int out = ::open((dir / "stdout.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int err = ::open((dir / "stderr.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (out >= 0) ::dup2(out, 1);
-        if (err >= 0) ::dup2(err, 2);
-        std::vector<char*> argv;
-        std::string cli = SHADESTEP_CLI;
-        argv.push_back(cli.data());
-        std::vector<std::string> copy = args;
-        for (std::string& a : copy) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        ::execv(cli.c_str(), argv.data());
-        ::_exit(127);
-    }
-    return pid;
-}
-
-struct CliResult {
-    int code = -1;
-    std::string err;
-};
-CliResult run_cli(const std::vector<std::string>& args, const fs::path& dir) {
-    const pid_t pid = spawn_cli(args, dir);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return CliResult{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir / "stderr.log")};
-}
-
-// The child's CPU time so far (all its threads, user + system), from /proc/<pid>/stat; -1 if gone.
-double cpu_ms(pid_t pid) {
-    std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
-    std::string stat((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    const std::size_t close = stat.rfind(')');  // the command name may hold spaces
-    if (close == std::string::npos) return -1;
-    std::istringstream rest(stat.substr(close + 2));
-    std::string field;
-    long long utime = 0, stime = 0;
-    for (int i = 3; i <= 15 && rest >> field; ++i) {  // fields 14 and 15 (1-based): utime, stime
-        if (i == 14) utime = std::stoll(field);
-        if (i == 15) stime = std::stoll(field);
-    }
-    return double(utime + stime) * 1000.0 / double(::sysconf(_SC_CLK_TCK));
-}
-
-// Wait until the child has done `busy_ms` of CPU work and is still running - the process's own
-// sign that it is inside the render, which writes nothing until the whole image is done - rather
-// than a fixed delay (a Release build once finished the render before a fixed 700 ms). Returns
-// false if the child exited first.
-bool wait_until_busy(pid_t pid, double busy_ms) {
-    for (;;) {
-        int status = 0;
-        if (::waitpid(pid, &status, WNOHANG) != 0) return false;
-        if (cpu_ms(pid) >= busy_ms) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-}
+// The CLI with `args`, its stdout and stderr into stdout.log and stderr.log in `dir`.
+CliResult run_cli(const std::vector<std::string>& args, const fs::path& dir) { return cli_runner::run_cli(args, dir); }
 
 // Files in `dir` other than the logs.
 std::vector<std::string> listing(const fs::path& dir) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string n = e.path().filename().string();
-        if (n != "stdout.log" && n != "stderr.log") names.push_back(n);
+        if (!cli_runner::is_log(n)) names.push_back(n);
     }
     std::sort(names.begin(), names.end());
     return names;
