@@ -145,17 +145,13 @@ void grid_bounds(const Ctx& x, const Where& w, double* x0, double* y0, double* x
     if (*y1 - *y0 < 6) *y1 = std::min(double(img.height), *y0 + 6);
 }
 
-}  // namespace
+// --- 1. Grey (R = G = B everywhere the figure prints a colour): one number per colour.
 
-void draw_stage(Ctx& x) {
-    Canvas& c = x.c;
-    const Where w = locate(x);
+// Whether the figure can print one number per colour: grey light and material (every colour the
+// model mixes has R = G = B), and grey values at the vertices, points 4 and 5 and pixel p.
+bool prints_grey(Ctx& x, const Where& w) {
     const Method m = x.step().method;
-    const bool phong = m == Method::phong, flat = m == Method::flat;
-    const Language lang = x.lang();
-
-    // 1. Grey (R = G = B everywhere the figure prints a colour): one number per colour.
-    // Grey light and material (every colour the model mixes has R = G = B), and grey values.
+    const bool flat = m == Method::flat;
     const Scene& sc = x.scene();
     auto grey3 = [](const glm::vec4& v) { return v.r == v.g && v.g == v.b; };
     bool all_grey = grey3(sc.material.ambient) && grey3(sc.material.diffuse) && grey3(sc.material.specular) &&
@@ -166,9 +162,17 @@ void draw_stage(Ctx& x) {
     if (w.scanline) all_grey = all_grey && grey(w.scanline->p4.I) && grey(w.scanline->p5.I);
     if (w.pixel) all_grey = all_grey && grey(w.pixel->sample.I) && grey(w.pixel->sample.color);
     if (w.polygon && flat) all_grey = all_grey && grey(x.rec().polygon(*w.polygon).flat_I);
-    const std::string ch = all_grey ? ".r" : "";  // "{I4.r}" or "{I4}"
+    return all_grey;
+}
 
-    // 2. The caption: the step's formula with its numbers.
+// --- 2. The caption: the step's formula with its numbers; the heading that names the focus.
+
+// The caption's lines: pixel p's interpolation (Ip or Np, then Phong's model at p), the scanline's
+// points 4 and 5 on their edges, flat's one colour, or the model at vertices 1 2 3. `ch` is ".r"
+// when the figure prints grey ("{I4.r}"), else "".
+std::vector<std::string> formula_lines(Ctx& x, const Where& w, const std::string& ch, bool all_grey) {
+    const Method m = x.step().method;
+    const bool phong = m == Method::phong, flat = m == Method::flat;
     std::vector<std::string> caption;
     const std::vector<WindowVertex>& vs = w.verts;
     auto lbl = [&](std::uint16_t k) { return std::to_string(vs[k].label); };
@@ -216,30 +220,44 @@ void draw_stage(Ctx& x) {
         }
     }
     if (all_grey && !vs.empty() && m != Method::color) caption.push_back(x.w(W::grey_note));
-    // The heading names the focus.
-    std::string focus;
-    if (w.pixel) focus = subst(x.w(W::pixel_label), {std::to_string(w.pixel->sample.x), std::to_string(w.pixel->sample.y)});
-    else if (w.scanline) focus = subst(x.w(W::scanline_label), {std::to_string(w.scanline->y)});
-    else if (w.polygon) focus = subst(x.w(W::polygon_label), {std::to_string(x.rec().source_polygon(*w.polygon))});
-    else focus = x.w(W::stage_whole_image);
-    const double top = x.title(std::string(method_word(m, lang)) + ", " + focus);
-    const double cap_top = x.caption_box(caption, true);
+    return caption;
+}
 
-    // 3. Where the grid goes: the left part; the callouts the right.
-    const double mg = x.u() * 0.8;
-    const bool callouts_right = !vs.empty();
-    const double col_w = callouts_right ? std::max(x.size.width * 0.36, x.u() * 13) : 0;
-    const Rect area{mg, top, x.size.width - 2 * mg - col_w - (callouts_right ? mg : 0), cap_top - top - mg};
-    double bx0, by0, bx1, by1;
-    grid_bounds(x, w, &bx0, &by0, &bx1, &by1);
-    // The grid inside the area with room around it for the labels of vertices on its border.
+// The heading's focus: pixel p, scanline y, the polygon, or the whole image.
+std::string focus_words(Ctx& x, const Where& w) {
+    if (w.pixel) return subst(x.w(W::pixel_label), {std::to_string(w.pixel->sample.x), std::to_string(w.pixel->sample.y)});
+    if (w.scanline) return subst(x.w(W::scanline_label), {std::to_string(w.scanline->y)});
+    if (w.polygon) return subst(x.w(W::polygon_label), {std::to_string(x.rec().source_polygon(*w.polygon))});
+    return x.w(W::stage_whole_image);
+}
+
+// --- 3. Where the grid goes: the left part; the callouts the right.
+
+struct GridPlace {
+    Rect area;                           // the grid's part of the figure (the overlays' clip)
+    double bx0, by0, bx1, by1;           // the window-space bounds shown
+    double s, ox, oy;                    // figure units per pixel; the grid's top-left corner
+    // Window coordinates -> figure units.
+    Point at(double wx, double wy) const { return Point{ox + (wx - bx0) * s, oy + (by1 - wy) * s}; }
+};
+
+// The grid's place in `area`, with room around it for the labels of vertices on its border.
+GridPlace place_grid(const Ctx& x, const Where& w, const Rect& area) {
+    GridPlace g;
+    g.area = area;
+    grid_bounds(x, w, &g.bx0, &g.by0, &g.bx1, &g.by1);
     const double inset = x.u() * 1.3;
     const Rect grid_area{area.x + inset, area.y + inset, std::max(1.0, area.w - 2 * inset), std::max(1.0, area.h - 2 * inset)};
-    const double s = std::min(grid_area.w / (bx1 - bx0), grid_area.h / (by1 - by0));
-    const double ox = grid_area.x + (grid_area.w - s * (bx1 - bx0)) / 2, oy = grid_area.y + (grid_area.h - s * (by1 - by0)) / 2;
-    auto P = [&](double wx, double wy) { return Point{ox + (wx - bx0) * s, oy + (by1 - wy) * s}; };
+    g.s = std::min(grid_area.w / (g.bx1 - g.bx0), grid_area.h / (g.by1 - g.by0));
+    g.ox = grid_area.x + (grid_area.w - g.s * (g.bx1 - g.bx0)) / 2, g.oy = grid_area.y + (grid_area.h - g.s * (g.by1 - g.by0)) / 2;
+    return g;
+}
 
-    // 4. Cells in the image's colours (runs of one colour as one rectangle); background as paper.
+// --- 4. The cells in the image's colours (runs of one colour as one rectangle); background as
+// paper; the pixel grid's lines when the cells are large enough.
+void draw_cells(Ctx& x, const GridPlace& g) {
+    Canvas& c = x.c;
+    const double s = g.s, ox = g.ox, oy = g.oy, bx0 = g.bx0, by0 = g.by0, bx1 = g.bx1, by1 = g.by1;
     const Framebuffer& img = x.image();
     const Rgba8 clear = to_rgba8(x.scene().clear_color);
     c.push_clip(Rect{ox, oy, s * (bx1 - bx0), s * (by1 - by0)});
@@ -253,7 +271,7 @@ void draw_stage(Ctx& x) {
                 int end = xx + 1;
                 while (end < ix1 && img.at(end, y) == px) ++end;
                 if (!(px == clear)) {
-                    const Point a = P(xx, y + 1), b = P(end, y);
+                    const Point a = g.at(xx, y + 1), b = g.at(end, y);
                     c.fill_rect(Rect{a.x, a.y, b.x - a.x + 0.5, b.y - a.y + 0.5}, Color{px.r, px.g, px.b});
                 }
                 xx = end;
@@ -263,193 +281,244 @@ void draw_stage(Ctx& x) {
         c.image(img, Rect{ox - bx0 * s, oy - (img.height - by1) * s, img.width * s, img.height * s});
     }
     if (s >= 10) {
-        const Stroke g{kGrid, 2.0, false};
-        for (int i = ix0; i <= ix1; ++i) c.line(P(i, by0), P(i, by1), g);
-        for (int j = iy0; j <= iy1; ++j) c.line(P(bx0, j), P(bx1, j), g);
+        const Stroke st{kGrid, 2.0, false};
+        for (int i = ix0; i <= ix1; ++i) c.line(g.at(i, by0), g.at(i, by1), st);
+        for (int j = iy0; j <= iy1; ++j) c.line(g.at(bx0, j), g.at(bx1, j), st);
     }
     c.pop_clip();
+}
 
-    // 5. Overlays (the same code draws the window's stage): the polygon, the scanline with 4 and
-    // 5, pixel p, the normals (Phong); then a callout for each mark.
+// --- 5. The overlays (the same code draws the window's stage): the polygon's edges with
+// vertices 1 2 3, scanline y with points 4 and 5, pixel p, the normals (Phong).
+StageMarks draw_polygon_scanline_and_p(Ctx& x, const Where& w, const GridPlace& g) {
     StageOverlay ov;
-    ov.verts = vs;
+    ov.verts = w.verts;
     ov.scanline = w.scanline;
     ov.pixel = w.pixel;
-    ov.method = m;
-    ov.ox = ox - bx0 * s;
-    ov.oy = oy + by1 * s;
-    ov.s = s;
+    ov.method = x.step().method;
+    ov.ox = g.ox - g.bx0 * g.s;
+    ov.oy = g.oy + g.by1 * g.s;
+    ov.s = g.s;
     ov.u = x.u();
-    c.push_clip(area);
-    const StageMarks marks = draw_stage_overlays(c, ov);
-    c.pop_clip();
-    std::vector<Callout> callouts;
-    if (!vs.empty()) {
-        const PolygonTrace poly = x.rec().polygon(*w.polygon);
-        for (std::size_t i = 0; i < vs.size(); ++i) {
-            if (vs[i].label == 0) continue;
-            const std::string k = std::to_string(vs[i].label);
-            std::string line;
-            if (phong) line = x.try_fill("N" + k + " = {N" + k + "}");
-            else if (!flat) line = x.try_fill("I" + k + " = {I" + k + ch + "}");
-            else if (poly.flat_source == FlatSource::vertex && poly.flat_corner < vs.size() && i == poly.flat_corner)
-                line = x.try_fill("I = {If" + ch + "}");
-            if (!line.empty()) {
-                Callout co{marks.vertices[i], {line}, kInk, marks.vertex_radius, std::nullopt};
-                if (flat) co.lines.push_back(subst(x.w(W::stage_flat_at_vertex), {k}));
-                callouts.push_back(co);
-            }
-        }
-        if (flat && poly.flat_source == FlatSource::centroid) {
-            c.begin_group("mark");
-            c.circle(marks.centroid, x.u() * 0.25, &kInk, nullptr);
-            c.end_group();
-            callouts.push_back(
-                Callout{marks.centroid, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk, x.u() * 0.25, std::nullopt});
-        }
-    }
-    if (w.scanline) {
-        for (int which = 4; which <= 5; ++which) {
-            const std::string n = std::to_string(which);
-            Callout co{which == 4 ? marks.p4 : marks.p5, {x.try_fill("x" + n + " = {x" + n + "}")}, kScanlineColor, marks.point_radius,
-                       std::nullopt};
-            if (phong) co.lines.push_back(x.try_fill("N" + n + " = {N" + n + "}"));
-            else if (!flat) co.lines.push_back(x.try_fill("I" + n + " = {I" + n + ch + "}"));
-            callouts.push_back(co);
-        }
-    }
-    if (w.pixel) {
-        Callout co{marks.pixel.center(), {x.try_fill("p = ({x}, {y})")}, kPixelColor, 0, marks.pixel};
-        if (phong) {
-            co.lines.push_back(x.try_fill("Np = {Np}"));
-            if (w.pixel->lit_here) co.lines.push_back(x.try_fill("I = {I" + ch + "}"));
-        } else if (flat) {
-            co.lines.push_back(x.try_fill("I = {color" + ch + "}"));
-        } else {
-            co.lines.push_back(x.try_fill("w4 = {w4}   w5 = {w5}"));
-            co.lines.push_back(x.try_fill("Ip = {Ip" + ch + "}"));
-        }
-        co.lines.push_back(x.try_fill("RGBA 8 bits = {rgba8}"));
-        callouts.push_back(co);
-    }
+    x.c.push_clip(g.area);
+    const StageMarks marks = draw_stage_overlays(x.c, ov);
+    x.c.pop_clip();
+    return marks;
+}
 
-    // 6. The callouts: a column at the right in the order of their points (top to bottom), each
-    // with a leader line to its point's outline, routed around the labels, the other marks and
-    // the other leaders.
-    if (!callouts_right || callouts.empty()) return;
-    std::stable_sort(callouts.begin(), callouts.end(), [](const Callout& a, const Callout& b) { return a.anchor.y < b.anchor.y; });
-    const Font f = x.font(0.95, false, true);
-    const double lead = f.size * 1.3, pad = x.u() * 0.35, gap = x.u() * 0.4;
-    const double cx0 = x.size.width - mg - col_w;
-    struct Box {
-        Rect r;
-        std::vector<std::string> lines;
-    };
+// --- Then a callout for each mark.
+
+// The vertices' callouts: I1 I2 I3 (N1 N2 N3 under Phong); flat: the one colour at the vertex it
+// is computed at, or at the centroid (whose mark is drawn here).
+void add_vertex_callouts(Ctx& x, const Where& w, const StageMarks& marks, const std::string& ch, std::vector<Callout>* callouts) {
+    const std::vector<WindowVertex>& vs = w.verts;
+    if (vs.empty()) return;
+    const Method m = x.step().method;
+    const bool phong = m == Method::phong, flat = m == Method::flat;
+    const PolygonTrace poly = x.rec().polygon(*w.polygon);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+        if (vs[i].label == 0) continue;
+        const std::string k = std::to_string(vs[i].label);
+        std::string line;
+        if (phong) line = x.try_fill("N" + k + " = {N" + k + "}");
+        else if (!flat) line = x.try_fill("I" + k + " = {I" + k + ch + "}");
+        else if (poly.flat_source == FlatSource::vertex && poly.flat_corner < vs.size() && i == poly.flat_corner)
+            line = x.try_fill("I = {If" + ch + "}");
+        if (!line.empty()) {
+            Callout co{marks.vertices[i], {line}, kInk, marks.vertex_radius, std::nullopt};
+            if (flat) co.lines.push_back(subst(x.w(W::stage_flat_at_vertex), {k}));
+            callouts->push_back(co);
+        }
+    }
+    if (flat && poly.flat_source == FlatSource::centroid) {
+        x.c.begin_group("mark");
+        x.c.circle(marks.centroid, x.u() * 0.25, &kInk, nullptr);
+        x.c.end_group();
+        callouts->push_back(
+            Callout{marks.centroid, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk, x.u() * 0.25, std::nullopt});
+    }
+}
+
+// Points 4 and 5's callouts: x4 and I4 (N4 under Phong), x5 and I5.
+void add_points_4_and_5_callouts(Ctx& x, const Where& w, const StageMarks& marks, const std::string& ch, std::vector<Callout>* callouts) {
+    if (!w.scanline) return;
+    const Method m = x.step().method;
+    const bool phong = m == Method::phong, flat = m == Method::flat;
+    for (int which = 4; which <= 5; ++which) {
+        const std::string n = std::to_string(which);
+        Callout co{which == 4 ? marks.p4 : marks.p5, {x.try_fill("x" + n + " = {x" + n + "}")}, kScanlineColor, marks.point_radius,
+                   std::nullopt};
+        if (phong) co.lines.push_back(x.try_fill("N" + n + " = {N" + n + "}"));
+        else if (!flat) co.lines.push_back(x.try_fill("I" + n + " = {I" + n + ch + "}"));
+        callouts->push_back(co);
+    }
+}
+
+// Pixel p's callout: where it is, its Ip (Np and I under Phong, the colour under flat), its bytes.
+void add_pixel_p_callout(Ctx& x, const Where& w, const StageMarks& marks, const std::string& ch, std::vector<Callout>* callouts) {
+    if (!w.pixel) return;
+    const Method m = x.step().method;
+    const bool phong = m == Method::phong, flat = m == Method::flat;
+    Callout co{marks.pixel.center(), {x.try_fill("p = ({x}, {y})")}, kPixelColor, 0, marks.pixel};
+    if (phong) {
+        co.lines.push_back(x.try_fill("Np = {Np}"));
+        if (w.pixel->lit_here) co.lines.push_back(x.try_fill("I = {I" + ch + "}"));
+    } else if (flat) {
+        co.lines.push_back(x.try_fill("I = {color" + ch + "}"));
+    } else {
+        co.lines.push_back(x.try_fill("w4 = {w4}   w5 = {w5}"));
+        co.lines.push_back(x.try_fill("Ip = {Ip" + ch + "}"));
+    }
+    co.lines.push_back(x.try_fill("RGBA 8 bits = {rgba8}"));
+    callouts->push_back(co);
+}
+
+// --- 6. The callouts: a column at the right in the order of their points (top to bottom), each
+// with a leader line to its point's outline, routed around the labels, the other marks and the
+// other leaders.
+
+struct Column {
+    double x0 = 0, width = 0;  // the column's left edge and width
+    double top = 0, bottom = 0;  // the boxes stay between (the caption box is below)
+    Font font;
+    double lead = 0, pad = 0, gap = 0;  // line height; padding inside a box; space between boxes
+    double mark_gap = 0;                // what a leader keeps off the marks and boxes
+    double step = 0, leader_gap = 0;    // route_leader's step and gap
+};
+
+struct Box {
+    Rect r;
+    std::vector<std::string> lines;
+};
+
+// One layout for an order of the boxes in the column.
+struct Layout {
+    std::vector<std::size_t> seq;  // callout index of each box, top to bottom
+    std::vector<Rect> rects;       // per callout
+    std::vector<Leader> leaders;   // per callout
+    int collisions = 0;
+};
+
+// A box per callout, its lines wrapped to the column (its height; its place comes later).
+std::vector<Box> callout_boxes(Ctx& x, const std::vector<Callout>& callouts, const Column& col) {
     std::vector<Box> boxes;
     for (const Callout& co : callouts) {
         Box b;
         for (const std::string& l : co.lines)
-            for (const std::string& wl : x.wrap(l, f, col_w - 2 * pad)) b.lines.push_back(wl);
-        b.r = Rect{cx0, 0, col_w, double(b.lines.size()) * lead + 2 * pad};
+            for (const std::string& wl : x.wrap(l, col.font, col.width - 2 * col.pad)) b.lines.push_back(wl);
+        b.r = Rect{col.x0, 0, col.width, double(b.lines.size()) * col.lead + 2 * col.pad};
         boxes.push_back(b);
     }
-    // Too many for the column (a small figure): the vertices' callouts go first when the step is
-    // about a scanline or pixel (its formula in the caption names them).
+    return boxes;
+}
+
+// Too many for the column (a small figure): the vertices' callouts go first when the step is
+// about a scanline or pixel (its formula in the caption names them).
+void drop_vertices_if_too_many(const Where& w, const Column& col, std::vector<Callout>* callouts, std::vector<Box>* boxes) {
     auto total = [&] {
         double h = 0;
-        for (const Box& b : boxes) h += b.r.h + gap;
+        for (const Box& b : *boxes) h += b.r.h + col.gap;
         return h;
     };
-    if (total() > cap_top - mg - top && (w.scanline || w.pixel)) {
+    if (total() > col.bottom - col.top && (w.scanline || w.pixel)) {
         std::vector<Box> kept_boxes;
         std::vector<Callout> kept;
-        for (std::size_t i = 0; i < boxes.size(); ++i)
-            if (!(callouts[i].accent == kInk)) kept_boxes.push_back(boxes[i]), kept.push_back(callouts[i]);
-        boxes = kept_boxes;
-        callouts = kept;
+        for (std::size_t i = 0; i < boxes->size(); ++i)
+            if (!((*callouts)[i].accent == kInk)) kept_boxes.push_back((*boxes)[i]), kept.push_back((*callouts)[i]);
+        *boxes = kept_boxes;
+        *callouts = kept;
     }
-    // What a leader must not cross: the labels, the marks it does not point at, the boxes.
-    const double mark_gap = x.u() * 0.1;
+}
+
+// The mark a callout points at, grown by the leaders' clearance.
+Rect mark_of(const Callout& co, double mark_gap) {
+    return co.cell ? grown(*co.cell, mark_gap)
+                   : grown(Rect{co.anchor.x - co.radius, co.anchor.y - co.radius, 2 * co.radius, 2 * co.radius}, mark_gap);
+}
+
+// Callout i's leader in layout L: around the labels, the other boxes and the marks it does not
+// point at (a mark its point lies in, as point 4 in pixel p's cell, it leaves anyway), and the
+// leaders `others`.
+Leader route_in_layout(std::size_t i, const Layout& L, const std::vector<Callout>& callouts, const StageMarks& marks, const Column& col,
+                       const std::vector<Leader>& others) {
     auto inside = [](const Rect& r, Point p) { return p.x > r.x && p.x < r.right() && p.y > r.y && p.y < r.bottom(); };
-    auto mark_of = [&](const Callout& co) {
-        return co.cell ? grown(*co.cell, mark_gap)
-                       : grown(Rect{co.anchor.x - co.radius, co.anchor.y - co.radius, 2 * co.radius, 2 * co.radius}, mark_gap);
-    };
-    // One layout for an order of the boxes in the column: top to bottom, each at its point's
-    // height if it can be, then pushed up from the bottom; then the leaders routed.
-    struct Layout {
-        std::vector<std::size_t> seq;  // callout index of each box, top to bottom
-        std::vector<Rect> rects;       // per callout
-        std::vector<Leader> leaders;   // per callout
-        int collisions = 0;
-    };
-    auto lay_out = [&](const std::vector<std::size_t>& seq) {
-        Layout L;
-        L.seq = seq;
-        L.rects.resize(callouts.size());
-        L.leaders.resize(callouts.size());
-        double y = top;
-        for (std::size_t i : seq) {
-            Rect r = boxes[i].r;
-            r.y = std::max(y, callouts[i].anchor.y - r.h / 2);
-            L.rects[i] = r;
-            y = r.bottom() + gap;
-        }
-        double limit = cap_top - mg;
-        for (std::size_t k = seq.size(); k-- > 0;) {
-            Rect& r = L.rects[seq[k]];
-            if (r.bottom() > limit) r.y = limit - r.h;
-            limit = r.y - gap;
-        }
-        auto route = [&](std::size_t i, const std::vector<Leader>& others) {
-            std::vector<Rect> obstacles = marks.labels;
-            for (std::size_t k = 0; k < callouts.size(); ++k) {
-                if (k == i) continue;
-                obstacles.push_back(grown(L.rects[k], mark_gap));
-                // A mark its point lies in (point 4 in pixel p's cell) it leaves anyway.
-                const Rect mk = mark_of(callouts[k]);
-                if (!inside(mk, callouts[i].anchor)) obstacles.push_back(mk);
-            }
-            return route_leader(callouts[i], L.rects[i], pad, obstacles, others, x.u() * 0.6, x.u() * 0.15);
-        };
-        // The leaders nearest the column first (they have the fewest ways round), then each again
-        // around all the others (one placed early did not know the later ones).
-        std::vector<std::size_t> order(callouts.size());
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return callouts[a].anchor.x > callouts[b].anchor.x; });
-        std::vector<Leader> placed;
+    std::vector<Rect> obstacles = marks.labels;
+    for (std::size_t k = 0; k < callouts.size(); ++k) {
+        if (k == i) continue;
+        obstacles.push_back(grown(L.rects[k], col.mark_gap));
+        const Rect mk = mark_of(callouts[k], col.mark_gap);
+        if (!inside(mk, callouts[i].anchor)) obstacles.push_back(mk);
+    }
+    return route_leader(callouts[i], L.rects[i], col.pad, obstacles, others, col.step, col.leader_gap);
+}
+
+// The layout for the boxes in order `seq`: top to bottom, each at its point's height if it can
+// be, then pushed up from the bottom; then the leaders routed.
+Layout lay_out_column(const std::vector<std::size_t>& seq, const std::vector<Callout>& callouts, const std::vector<Box>& boxes,
+                      const StageMarks& marks, const Column& col) {
+    Layout L;
+    L.seq = seq;
+    L.rects.resize(callouts.size());
+    L.leaders.resize(callouts.size());
+    double y = col.top;
+    for (std::size_t i : seq) {
+        Rect r = boxes[i].r;
+        r.y = std::max(y, callouts[i].anchor.y - r.h / 2);
+        L.rects[i] = r;
+        y = r.bottom() + col.gap;
+    }
+    double limit = col.bottom;
+    for (std::size_t k = seq.size(); k-- > 0;) {
+        Rect& r = L.rects[seq[k]];
+        if (r.bottom() > limit) r.y = limit - r.h;
+        limit = r.y - col.gap;
+    }
+    // The leaders nearest the column first (they have the fewest ways round), then each again
+    // around all the others (one placed early did not know the later ones).
+    std::vector<std::size_t> order(callouts.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return callouts[a].anchor.x > callouts[b].anchor.x; });
+    std::vector<Leader> placed;
+    for (std::size_t i : order) {
+        L.leaders[i] = route_in_layout(i, L, callouts, marks, col, placed);
+        placed.push_back(L.leaders[i]);
+    }
+    for (int round = 0; round < 2; ++round)
         for (std::size_t i : order) {
-            L.leaders[i] = route(i, placed);
-            placed.push_back(L.leaders[i]);
+            std::vector<Leader> others;
+            for (std::size_t k = 0; k < callouts.size(); ++k)
+                if (k != i) others.push_back(L.leaders[k]);
+            L.leaders[i] = route_in_layout(i, L, callouts, marks, col, others);
         }
-        for (int round = 0; round < 2; ++round)
-            for (std::size_t i : order) {
-                std::vector<Leader> others;
-                for (std::size_t k = 0; k < callouts.size(); ++k)
-                    if (k != i) others.push_back(L.leaders[k]);
-                L.leaders[i] = route(i, others);
-            }
-        L.collisions = 0;
-        for (const Leader& l : L.leaders) L.collisions += l.collisions;
-        return L;
-    };
+    L.collisions = 0;
+    for (const Leader& l : L.leaders) L.collisions += l.collisions;
+    return L;
+}
+
+// The column in the points' order; while something is crossed, two boxes swapped, when that
+// crosses less.
+Layout best_column_layout(const std::vector<Callout>& callouts, const std::vector<Box>& boxes, const StageMarks& marks, const Column& col) {
     std::vector<std::size_t> seq(callouts.size());
     for (std::size_t i = 0; i < seq.size(); ++i) seq[i] = i;
-    Layout best = lay_out(seq);
-    // While something is crossed: two boxes of the column swapped, when that crosses less.
+    Layout best = lay_out_column(seq, callouts, boxes, marks, col);
     for (int round = 0; round < 8 && best.collisions > 0; ++round) {
         bool better = false;
         for (std::size_t a = 0; a + 1 < seq.size() && best.collisions > 0; ++a)
             for (std::size_t b = a + 1; b < seq.size() && best.collisions > 0; ++b) {
                 std::vector<std::size_t> trial = best.seq;
                 std::swap(trial[a], trial[b]);
-                Layout t = lay_out(trial);
+                Layout t = lay_out_column(trial, callouts, boxes, marks, col);
                 if (t.collisions < best.collisions) best = std::move(t), better = true;
             }
         if (!better) break;
     }
-    for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i].r = best.rects[i];
-    const std::vector<Leader>& leaders = best.leaders;
+    return best;
+}
+
+// Each callout: its dashed leader in its accent, then its box with its lines.
+void draw_leaders_and_boxes(Ctx& x, const std::vector<Callout>& callouts, const std::vector<Box>& boxes, const std::vector<Leader>& leaders,
+                            const Column& col) {
+    Canvas& c = x.c;
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         const Box& b = boxes[i];
         const Callout& co = callouts[i];
@@ -461,13 +530,69 @@ void draw_stage(Ctx& x) {
         c.begin_group("callout");
         c.fill_rect(b.r, kPaper);
         c.stroke_rect(b.r, x.stroke(co.accent, 1.0));
-        double ty = b.r.y + pad + c.ascent(f);
+        double ty = b.r.y + col.pad + c.ascent(col.font);
         for (const std::string& l : b.lines) {
-            c.text({b.r.x + pad, ty}, l, TextStyle{f, kInk, HAlign::left, VAlign::baseline});
-            ty += lead;
+            c.text({b.r.x + col.pad, ty}, l, TextStyle{col.font, kInk, HAlign::left, VAlign::baseline});
+            ty += col.lead;
         }
         c.end_group();
     }
+}
+
+// The column of callouts between `top` and `bottom`, `width` wide at the figure's right margin.
+void draw_callout_column(Ctx& x, const Where& w, const StageMarks& marks, std::vector<Callout> callouts, double top, double bottom,
+                         double mg, double width) {
+    std::stable_sort(callouts.begin(), callouts.end(), [](const Callout& a, const Callout& b) { return a.anchor.y < b.anchor.y; });
+    Column col;
+    col.font = x.font(0.95, false, true);
+    col.lead = col.font.size * 1.3, col.pad = x.u() * 0.35, col.gap = x.u() * 0.4;
+    col.x0 = x.size.width - mg - width;
+    col.width = width;
+    col.top = top;
+    col.bottom = bottom;
+    col.mark_gap = x.u() * 0.1;
+    col.step = x.u() * 0.6;
+    col.leader_gap = x.u() * 0.15;
+    std::vector<Box> boxes = callout_boxes(x, callouts, col);
+    drop_vertices_if_too_many(w, col, &callouts, &boxes);
+    const Layout best = best_column_layout(callouts, boxes, marks, col);
+    for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i].r = best.rects[i];
+    draw_leaders_and_boxes(x, callouts, boxes, best.leaders, col);
+}
+
+}  // namespace
+
+void draw_stage(Ctx& x) {
+    const Where w = locate(x);
+    const Method m = x.step().method;
+
+    // 1. Grey: one number per colour ("{I4.r}" rather than "{I4}").
+    const bool all_grey = prints_grey(x, w);
+    const std::string ch = all_grey ? ".r" : "";
+
+    // 2. The heading names the focus; the caption holds the step's formula with its numbers.
+    const std::vector<std::string> caption = formula_lines(x, w, ch, all_grey);
+    const std::string focus = focus_words(x, w);
+    const double top = x.title(std::string(method_word(m, x.lang())) + ", " + focus);
+    const double cap_top = x.caption_box(caption, true);
+
+    // 3. Where the grid goes: the left part; the callouts the right.
+    const double mg = x.u() * 0.8;
+    const bool callouts_right = !w.verts.empty();
+    const double col_w = callouts_right ? std::max(x.size.width * 0.36, x.u() * 13) : 0;
+    const GridPlace g = place_grid(x, w, Rect{mg, top, x.size.width - 2 * mg - col_w - (callouts_right ? mg : 0), cap_top - top - mg});
+
+    // 4. Draw the cells; 5. the polygon, scanline y with points 4 and 5, pixel p.
+    draw_cells(x, g);
+    const StageMarks marks = draw_polygon_scanline_and_p(x, w, g);
+
+    // A callout for each mark: the vertices, points 4 and 5, pixel p; 6. their column.
+    std::vector<Callout> callouts;
+    add_vertex_callouts(x, w, marks, ch, &callouts);
+    add_points_4_and_5_callouts(x, w, marks, ch, &callouts);
+    add_pixel_p_callout(x, w, marks, ch, &callouts);
+    if (!callouts_right || callouts.empty()) return;
+    draw_callout_column(x, w, marks, std::move(callouts), top, cap_top - mg, mg, col_w);
 }
 
 }  // namespace shadestep::fig
