@@ -421,7 +421,7 @@ Result<std::string> render_figure(Format format, const fig::FigureSize& size, co
     const cairo_status_t status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
     if (!drawn) return drawn.error();
-    if (status != CAIRO_STATUS_SUCCESS) return InputError{"", "", std::string("cairo: ") + cairo_status_to_string(status)};
+    if (status != CAIRO_STATUS_SUCCESS) return reason_only(std::string("cairo: ") + cairo_status_to_string(status));
     return bytes;
 }
 

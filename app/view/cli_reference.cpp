@@ -15,38 +15,28 @@ extern char** environ;
 
 namespace shadestep::view {
 
-std::string cli_gl_method(const Scene& scene, std::string* reason) {
+Result<std::string> cli_gl_method(const Scene& scene) {
     const ShadingOptions& s = scene.shading;
-    if (scene.camera.perspective && s.interpolation == Interpolation::screen_linear) {
-        *reason = "screen-linear interpolation under a perspective camera: OpenGL always corrects for perspective";
-        return "";
-    }
+    if (scene.camera.perspective && s.interpolation == Interpolation::screen_linear)
+        return reason_only("screen-linear interpolation under a perspective camera: OpenGL always corrects for perspective");
     switch (s.method) {
         case Method::flat:
-            if (s.flat_vertex == FlatVertex::centroid) {
-                *reason = "flat shading at the centroid: OpenGL's GL_FLAT uses a vertex";
-                return "";
-            }
-            if (s.lighting != LightingForm::fixed_function) {
-                *reason = "flat shading with the deck's shader equation: OpenGL's GL_FLAT uses fixed function";
-                return "";
-            }
-            return "gl-flat";
+            if (s.flat_vertex == FlatVertex::centroid)
+                return reason_only("flat shading at the centroid: OpenGL's GL_FLAT uses a vertex");
+            if (s.lighting != LightingForm::fixed_function)
+                return reason_only("flat shading with the deck's shader equation: OpenGL's GL_FLAT uses fixed function");
+            return std::string("gl-flat");
         case Method::gouraud:
-            if (s.lighting != LightingForm::fixed_function) {
-                *reason = "Gouraud with the deck's shader equation: OpenGL's GL_SMOOTH uses fixed function";
-                return "";
-            }
-            return "gl-smooth";
+            if (s.lighting != LightingForm::fixed_function)
+                return reason_only("Gouraud with the deck's shader equation: OpenGL's GL_SMOOTH uses fixed function");
+            return std::string("gl-smooth");
         case Method::phong:
-            if (s.lighting == LightingForm::deck_shader) return "gl-phong";
-            if (s.lighting == LightingForm::deck_shader_clamped) return "gl-phong-clamped";
-            *reason = "Phong with the fixed-function equation: OpenGL has no per-pixel fixed function (pick a deck shader)";
-            return "";
-        case Method::color: return "gl-vertex-color";
+            if (s.lighting == LightingForm::deck_shader) return std::string("gl-phong");
+            if (s.lighting == LightingForm::deck_shader_clamped) return std::string("gl-phong-clamped");
+            return reason_only("Phong with the fixed-function equation: OpenGL has no per-pixel fixed function (pick a deck shader)");
+        case Method::color: return std::string("gl-vertex-color");
     }
-    *reason = "unknown method";
-    return "";
+    return reason_only("unknown method");
 }
 
 namespace {
@@ -77,28 +67,28 @@ std::string first_line(const std::filesystem::path& p) {
 }
 
 // Put the scene's OBJ file (if it has one) under `dir` at its relative path. The session's
-// reader accepted the path already: relative, without "..", inside base_dir. "" = done.
-std::string place_obj(const nlohmann::json& doc, const std::filesystem::path& base_dir, const std::filesystem::path& dir) {
-    if (!doc.is_object() || !doc.contains("mesh") || !doc["mesh"].is_object()) return "";
+// reader accepted the path already: relative, without "..", inside base_dir. True, or why not.
+Result<bool> place_obj(const nlohmann::json& doc, const std::filesystem::path& base_dir, const std::filesystem::path& dir) {
+    if (!doc.is_object() || !doc.contains("mesh") || !doc["mesh"].is_object()) return true;
     const nlohmann::json& mesh = doc["mesh"];
-    if (mesh.value("type", "") != "obj" || !mesh.contains("path") || !mesh["path"].is_string()) return "";
+    if (mesh.value("type", "") != "obj" || !mesh.contains("path") || !mesh["path"].is_string()) return true;
     const std::filesystem::path rel(mesh["path"].get<std::string>());
-    if (rel.empty() || rel.is_absolute() || rel.has_root_name()) return "the OBJ path " + rel.string() + " is not relative";
+    if (rel.empty() || rel.is_absolute() || rel.has_root_name()) return reason_only("the OBJ path " + rel.string() + " is not relative");
     for (const auto& part : rel) {
-        if (part == "..") return "the OBJ path " + rel.string() + " leaves the scene's folder";
+        if (part == "..") return reason_only("the OBJ path " + rel.string() + " leaves the scene's folder");
     }
     const std::filesystem::path from = (base_dir.empty() ? std::filesystem::path(".") : base_dir) / rel;
     const std::filesystem::path to = dir / rel;
     std::error_code ec;
     std::filesystem::create_directories(to.parent_path(), ec);
-    if (ec) return "cannot prepare the OBJ for the OpenGL reference: " + ec.message();
+    if (ec) return reason_only("cannot prepare the OBJ for the OpenGL reference: " + ec.message());
     std::filesystem::create_hard_link(from, to, ec);
     if (ec) {
         ec.clear();
         std::filesystem::copy_file(from, to, ec);
-        if (ec) return "cannot copy " + from.string() + " for the OpenGL reference: " + ec.message();
+        if (ec) return reason_only("cannot copy " + from.string() + " for the OpenGL reference: " + ec.message());
     }
-    return "";
+    return true;
 }
 
 }  // namespace
@@ -107,8 +97,12 @@ ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli) {
     auto counter = std::make_shared<std::atomic<int>>(0);
     return [cli, counter](const nlohmann::json& doc, const Scene& scene, const std::filesystem::path& base_dir) {
         ui::ReferenceImage out;
-        const std::string method = cli_gl_method(scene, &out.reason);
-        if (method.empty()) return out;
+        const Result<std::string> gl_method = cli_gl_method(scene);
+        if (!gl_method) {
+            out.reason = gl_method.error().reason;
+            return out;
+        }
+        const std::string& method = *gl_method;
         out.label = method;
         std::error_code ec;
         if (!std::filesystem::is_regular_file(cli, ec)) {
@@ -132,8 +126,8 @@ ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli) {
         }
         // An OBJ mesh is named relative to the scene file's folder: give the temporary copy the
         // same file at the same relative path (a hard link, or a copy across file systems).
-        if (std::string why = place_obj(doc, base_dir, dir); !why.empty()) {
-            out.reason = why;
+        if (const Result<bool> placed = place_obj(doc, base_dir, dir); !placed) {
+            out.reason = placed.error().reason;
             std::filesystem::remove_all(dir, ec);
             return out;
         }

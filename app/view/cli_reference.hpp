@@ -16,8 +16,8 @@ inline constexpr const char* kNoWindowHint =
     "without a window, export the figures headless: shadestep export [LESSON.json ...] --out DIR "
     "(or one image: shadestep render SCENE.json -o OUT.png)";
 
-// The CLI's gl-* method for the scene's shading options, or "" with *reason set.
-std::string cli_gl_method(const Scene& scene, std::string* reason);
+// The CLI's gl-* method for the scene's shading options, or why OpenGL has no twin for them.
+Result<std::string> cli_gl_method(const Scene& scene);
 ui::ReferenceRenderer cli_reference_renderer(const std::filesystem::path& cli);
 
 }  // namespace shadestep::view

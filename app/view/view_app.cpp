@@ -290,8 +290,8 @@ Result<Startup> choose_startup(const ViewOptions& o, ui::AppState* state) {
 }
 
 // The lesson catalog (the opened lesson's folder, or the one beside the executable), the
-// default lesson when nothing was named, and the lesson or scene opened. An error message, or "".
-std::string open_startup(Startup* st, const std::filesystem::path& exe_dir, ui::LessonPlayer* player, ui::Session* session,
+// default lesson when nothing was named, and the lesson or scene opened; true, or why not.
+Result<bool> open_startup(Startup* st, const std::filesystem::path& exe_dir, ui::LessonPlayer* player, ui::Session* session,
                          ui::ViewState* state) {
     std::filesystem::path lessons_dir;
     for (const std::filesystem::path& d : ui::lesson_dirs(exe_dir)) {
@@ -311,15 +311,11 @@ std::string open_startup(Startup* st, const std::filesystem::path& exe_dir, ui::
             }
         }
         if (st->lesson_file.empty())
-            return "no lesson found near " + exe_dir.string() +
-                   " (looked in ../../lessons, ../lessons, ../share/shadestep/lessons); give a lesson or scene file";
+            return reason_only("no lesson found near " + exe_dir.string() +
+                               " (looked in ../../lessons, ../lessons, ../share/shadestep/lessons); give a lesson or scene file");
     }
-    if (!st->lesson_file.empty()) {
-        if (Result<bool> opened = player->open(st->lesson_file, st->lesson_step, *session, state); !opened) return opened.error().message();
-    } else if (Result<bool> opened = session->open(st->scene); !opened) {
-        return opened.error().message();
-    }
-    return "";
+    if (!st->lesson_file.empty()) return player->open(st->lesson_file, st->lesson_step, *session, state);
+    return session->open(st->scene);
 }
 
 // The state file's view of the opened lesson step or scene, read again over what the step set,
@@ -578,7 +574,8 @@ int run_view(const ViewOptions& o) {
     Result<Startup> startup = choose_startup(o, &app.state);
     if (!startup) return quit(startup.error().message());
     Startup st = *startup;
-    if (const std::string error = open_startup(&st, exe_dir, &player, &session, &app.state.view); !error.empty()) return quit(error);
+    if (const Result<bool> opened = open_startup(&st, exe_dir, &player, &session, &app.state.view); !opened)
+        return quit(opened.error().message());
     apply_state_and_options(o, st, &player, &session, &app.state.view);
     std::vector<ui::Key> inject;
     if (!o.keys.empty()) {

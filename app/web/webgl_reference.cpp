@@ -389,8 +389,8 @@ struct WebGlReference::Gl {
     }
     // The method's program, built on first use (0: it did not build; errors[] says why).
     GLuint program(Method method);
-    // The FBO bound, sized width x height; "" or why it cannot be used.
-    std::string bind_target(int width, int height);
+    // The FBO bound, sized width x height; true, or why it cannot be used.
+    Result<bool> bind_target(int width, int height);
 };
 
 GLuint WebGlReference::Gl::program(Method method) {
@@ -422,11 +422,12 @@ GLuint WebGlReference::Gl::program(Method method) {
     return p;
 }
 
-std::string WebGlReference::Gl::bind_target(int w, int h) {
+Result<bool> WebGlReference::Gl::bind_target(int w, int h) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
     if (w <= 0 || h <= 0 || w > max_size || h > max_size)
-        return "the window is " + std::to_string(w) + "x" + std::to_string(h) + "; this WebGL allows up to " + std::to_string(max_size);
+        return reason_only("the window is " + std::to_string(w) + "x" + std::to_string(h) + "; this WebGL allows up to " +
+                           std::to_string(max_size));
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     if (width != w || height != h) {
         glBindRenderbuffer(GL_RENDERBUFFER, color);
@@ -440,8 +441,8 @@ std::string WebGlReference::Gl::bind_target(int w, int h) {
         height = h;
     }
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        return "the WebGL framebuffer object for the reference is incomplete";
-    return {};
+        return reason_only("the WebGL framebuffer object for the reference is incomplete");
+    return true;
 }
 
 namespace {
@@ -652,9 +653,9 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
     const Viewport& vp = scene.viewport;
     const int width = vp.x + vp.width, height = vp.y + vp.height;
     take_gl_error();  // start clean
-    if (std::string why = g.bind_target(width, height); !why.empty()) {
+    if (const Result<bool> bound = g.bind_target(width, height); !bound) {
         restore_page_state();
-        out.reason = why;
+        out.reason = bound.error().reason;
         return out;
     }
     set_draw_state(scene);

@@ -40,7 +40,7 @@ constexpr int kMaxSize = 16384;  // llvmpipe's largest render target side
 
 void prepare_llvmpipe_environment() { ::setenv("LP_PERF", kLinearOff, 0); }
 
-InputError context_error(std::string reason) { return InputError{"", "", "OpenGL context (EGL): " + std::move(reason)}; }
+InputError context_error(std::string reason) { return reason_only("OpenGL context (EGL): " + std::move(reason)); }
 
 std::string egl_error_text() {
     char buf[32];

@@ -19,8 +19,6 @@
 namespace shadestep::gl {
 namespace {
 
-InputError gl_error(std::string reason) { return InputError{"", "", std::move(reason)}; }
-
 struct NamedShader {
     std::string_view file;
     const char* text;
@@ -80,7 +78,7 @@ Result<bool> use_deck_shaders(Program& p, std::string_view vertex_file, std::str
         glCompileShader(shader);
         GLint ok = GL_FALSE;
         glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-        if (ok != GL_TRUE) return gl_error("compiling " + std::string(file) + ": " + shader_log(shader));
+        if (ok != GL_TRUE) return reason_only("compiling " + std::string(file) + ": " + shader_log(shader));
     }
     p.program = glCreateProgram();
     glAttachShader(p.program, p.vertex);
@@ -89,11 +87,11 @@ Result<bool> use_deck_shaders(Program& p, std::string_view vertex_file, std::str
     GLint ok = GL_FALSE;
     glGetProgramiv(p.program, GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE)
-        return gl_error("linking " + std::string(vertex_file) + " + " + std::string(fragment_file) + ": " +
-                        program_log(p.program));
+        return reason_only("linking " + std::string(vertex_file) + " + " + std::string(fragment_file) + ": " +
+                           program_log(p.program));
     glValidateProgram(p.program);
     glGetProgramiv(p.program, GL_VALIDATE_STATUS, &ok);
-    if (ok != GL_TRUE) return gl_error("validating the shader program: " + program_log(p.program));
+    if (ok != GL_TRUE) return reason_only("validating the shader program: " + program_log(p.program));
     glUseProgram(p.program);
     return true;
 }
@@ -160,36 +158,36 @@ const char* to_string(GlMethod method) {
 Result<GlMethod> gl_method_for(const Scene& scene) {
     const ShadingOptions& s = scene.shading;
     if (s.interpolation == Interpolation::screen_linear && scene.camera.perspective)
-        return gl_error("screen-linear interpolation under a perspective camera has no OpenGL counterpart "
-                        "(OpenGL interpolates perspective-correctly)");
+        return reason_only("screen-linear interpolation under a perspective camera has no OpenGL counterpart "
+                           "(OpenGL interpolates perspective-correctly)");
     if (s.polygon_fill == PolygonFill::scanline) {
         for (const Polygon& p : scene.mesh.polygons)
             if (p.count > 3)
-                return gl_error("scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
-                                "(Mesa draws polygons as triangle fans)");
+                return reason_only("scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
+                                   "(Mesa draws polygons as triangle fans)");
     }
     if (scene.normal_transform == NormalTransform::modelview && (s.method == Method::flat || s.method == Method::gouraud))
-        return gl_error("normals transformed by the modelview (normal_transform \"modelview\") have no fixed-function "
-                        "counterpart (OpenGL always applies the normal matrix); only the deck's Phong shader, with "
-                        "gl_ModelViewMatrix in place of gl_NormalMatrix, draws it");
+        return reason_only("normals transformed by the modelview (normal_transform \"modelview\") have no fixed-function "
+                           "counterpart (OpenGL always applies the normal matrix); only the deck's Phong shader, with "
+                           "gl_ModelViewMatrix in place of gl_NormalMatrix, draws it");
     if (s.lighting == LightingForm::phong_reflection && s.method != Method::color) {
-        return gl_error("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
-                        "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
+        return reason_only("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
+                           "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
     }
     switch (s.method) {
         case Method::flat:
             if (s.flat_vertex == FlatVertex::centroid)
-                return gl_error("flat shading at the centroid has no OpenGL counterpart (OpenGL uses the provoking vertex)");
+                return reason_only("flat shading at the centroid has no OpenGL counterpart (OpenGL uses the provoking vertex)");
             return GlMethod::gl_flat;
         case Method::gouraud: return GlMethod::gl_smooth;
         case Method::phong:
             if (s.lighting == LightingForm::deck_shader) return GlMethod::gl_phong;
             if (s.lighting == LightingForm::deck_shader_clamped) return GlMethod::gl_phong_clamped;
-            return gl_error("Phong shading with the fixed-function equation has no OpenGL counterpart "
-                            "(use the deck's shader forms)");
+            return reason_only("Phong shading with the fixed-function equation has no OpenGL counterpart "
+                               "(use the deck's shader forms)");
         case Method::color: return GlMethod::gl_vertex_color;
     }
-    return gl_error("unknown shading method");
+    return reason_only("unknown shading method");
 }
 
 std::string read_shader_like_the_deck(std::string_view file_text) {
@@ -229,17 +227,17 @@ struct ShaderTexts {
 Result<GLint> check_context(HeadlessContext& context, const Scene& scene, GlMethod method) {
     const Viewport& vp = scene.viewport;
     if (context.width() != vp.x + vp.width || context.height() != vp.y + vp.height)
-        return gl_error("the context is " + std::to_string(context.width()) + "x" + std::to_string(context.height()) +
-                        ", the window (viewport corner + size) " + std::to_string(vp.x + vp.width) + "x" +
-                        std::to_string(vp.y + vp.height));
-    if (!context.make_current()) return gl_error("could not make the OpenGL context current");
+        return reason_only("the context is " + std::to_string(context.width()) + "x" + std::to_string(context.height()) +
+                           ", the window (viewport corner + size) " + std::to_string(vp.x + vp.width) + "x" +
+                           std::to_string(vp.y + vp.height));
+    if (!context.make_current()) return reason_only("could not make the OpenGL context current");
     GLint max_lights = 8;
     glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
     if (scene.lights.size() > std::size_t(max_lights))
-        return gl_error("the scene has " + std::to_string(scene.lights.size()) + " lights; OpenGL has " +
-                        std::to_string(max_lights));
+        return reason_only("the scene has " + std::to_string(scene.lights.size()) + " lights; OpenGL has " +
+                           std::to_string(max_lights));
     if (method == GlMethod::gl_flat && scene.shading.flat_vertex == FlatVertex::centroid)
-        return gl_error("gl-flat: flat shading at the centroid has no OpenGL counterpart");
+        return reason_only("gl-flat: flat shading at the centroid has no OpenGL counterpart");
     return max_lights;
 }
 
@@ -338,8 +336,8 @@ Result<bool> set_lights(const Scene& scene, GLint max_lights) {
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
     glEnable(GL_LIGHTING);
     if (std::string e = take_gl_error(); !e.empty())
-        return gl_error("setting the lights: " + e + " (spot cutoff must be in [0,90] or 180, exponent in [0,128], "
-                        "attenuation >= 0)");
+        return reason_only("setting the lights: " + e + " (spot cutoff must be in [0,90] or 180, exponent in [0,128], "
+                           "attenuation >= 0)");
     return true;
 }
 
@@ -353,7 +351,7 @@ Result<bool> set_material_and_shade_model(const Scene& scene, GlMethod method) {
     set_material(GL_SPECULAR, m.specular);
     set_material(GL_EMISSION, m.emission);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
-    if (std::string e = take_gl_error(); !e.empty()) return gl_error("setting the material: " + e + " (shininess must be in [0,128])");
+    if (std::string e = take_gl_error(); !e.empty()) return reason_only("setting the material: " + e + " (shininess must be in [0,128])");
     glShadeModel(method == GlMethod::gl_flat ? GL_FLAT : GL_SMOOTH);
     glProvokingVertex(scene.shading.flat_vertex == FlatVertex::first ? GL_FIRST_VERTEX_CONVENTION
                                                                       : GL_LAST_VERTEX_CONVENTION);
@@ -422,11 +420,11 @@ void draw_mesh(const Mesh& mesh, GlMethod method) {
 // The polygons after clipping, in window coordinates, from GL_3D feedback.
 Result<bool> read_feedback(const std::vector<GLfloat>& feedback_buffer, std::vector<FeedbackPolygon>* feedback) {
     const GLint used = glRenderMode(GL_RENDER);
-    if (used < 0) return gl_error("the feedback buffer overflowed");
+    if (used < 0) return reason_only("the feedback buffer overflowed");
     feedback->clear();
     for (GLint i = 0; i < used;) {
         const auto token = GLint(feedback_buffer[std::size_t(i++)]);
-        if (token != GL_POLYGON_TOKEN) return gl_error("unexpected feedback token " + std::to_string(token));
+        if (token != GL_POLYGON_TOKEN) return reason_only("unexpected feedback token " + std::to_string(token));
         const auto n = GLint(feedback_buffer[std::size_t(i++)]);
         FeedbackPolygon poly;
         for (GLint k = 0; k < n; ++k, i += 3)
@@ -443,8 +441,8 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
     if (!max_lights) return max_lights.error();
     if (custom == nullptr && (method == GlMethod::gl_flat || method == GlMethod::gl_smooth) &&
         scene.normal_transform == NormalTransform::modelview)
-        return gl_error(std::string(to_string(method)) + ": fixed-function lighting always transforms normals by the "
-                        "normal matrix; normal_transform \"modelview\" needs a shader (gl-phong)");
+        return reason_only(std::string(to_string(method)) + ": fixed-function lighting always transforms normals by the "
+                           "normal matrix; normal_transform \"modelview\" needs a shader (gl-phong)");
     take_gl_error();  // start clean
     reset_state();
     init_window(scene);
@@ -477,7 +475,7 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
 
     // gl.glFlush() -> glFinish + glReadPixels.
     Framebuffer image = context.read_back();
-    if (std::string e = take_gl_error(); !e.empty()) return gl_error("drawing: " + e);
+    if (std::string e = take_gl_error(); !e.empty()) return reason_only("drawing: " + e);
     return image;
 }
 

@@ -52,7 +52,7 @@ private:
     std::vector<std::uint8_t> buffer_;
 };
 
-InputError context_error(std::string reason) { return InputError{"", "", "OpenGL context: " + std::move(reason)}; }
+InputError context_error(std::string reason) { return reason_only("OpenGL context: " + std::move(reason)); }
 
 }  // namespace
 

@@ -71,8 +71,8 @@ void log_error(void* user, const char* fmt, ...) {
 
 Result<Framebuffer> HeadlessUi::frame(int w, int h, const std::function<void()>& build_ui, float dt) {
     if (w <= 0 || h <= 0 || w > max_w_ || h > max_h_) {
-        return InputError{"", "", "frame size " + std::to_string(w) + "x" + std::to_string(h) + " outside the context's " +
-                                      std::to_string(max_w_) + "x" + std::to_string(max_h_)};
+        return reason_only("frame size " + std::to_string(w) + "x" + std::to_string(h) + " outside the context's " +
+                           std::to_string(max_w_) + "x" + std::to_string(max_h_));
     }
     const auto t0 = std::chrono::steady_clock::now();
     timespec c0{};
