@@ -15,6 +15,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -167,6 +168,36 @@ inline Run wait_for(pid_t pid, const fs::path& logs) {
 inline Run run(const std::string& program, const std::vector<std::string>& args, const fs::path& logs,
                const std::vector<EnvChange>& env = {}) {
     return wait_for(spawn(program, args, logs, env), logs);
+}
+
+// Where `program` is on PATH, as a shell's `command -v` finds it (the first executable file of
+// that name); nullopt when it is not installed.
+inline std::optional<fs::path> on_path(const std::string& program) {
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path != nullptr ? path : "");
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+        const fs::path p = fs::path(dir.empty() ? "." : dir) / program;
+        std::error_code ec;
+        if (fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0) return p;
+    }
+    return std::nullopt;
+}
+
+// An installed program (pdfinfo, xvfb-run...) looked up on PATH and run as above; when it is not
+// installed, exit code 127 and "PROGRAM: not found" on stderr, as from a shell.
+inline Run run_installed(const std::string& program, const std::vector<std::string>& args, const fs::path& logs,
+                         const std::vector<EnvChange>& env = {}) {
+    const std::optional<fs::path> found = on_path(program);
+    if (!found) return Run{127, "", program + ": not found\n"};
+    return run(found->string(), args, logs, env);
+}
+
+// A program and its arguments as one line, for a failure message (an argument with a space in
+// it between single quotes).
+inline std::string command_line(const std::string& program, const std::vector<std::string>& args) {
+    std::string line = program;
+    for (const std::string& a : args) line += " " + (a.find(' ') == std::string::npos ? a : "'" + a + "'");
+    return line;
 }
 
 // The same for the `shadestep` CLI this build made.

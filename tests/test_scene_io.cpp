@@ -1,5 +1,6 @@
 // Scene files: OpenGL's defaults, the glLightfv eye-space conversion, strict errors with exact
 // places, and the deck's scene files kept equal to the C++ that builds the same scenes.
+#include "cli_runner.hpp"
 #include "shadestep/camera.hpp"
 #include "shadestep/mesh.hpp"
 #include "shadestep/scene.hpp"
@@ -18,8 +19,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace shadestep {
 namespace {
@@ -169,31 +168,15 @@ Scene ParseOk(const std::string& text) {
     return std::move(r).value();
 }
 
-// A fresh folder under the system temp dir, removed at the end of the test.
-class TempDir {
-public:
-    explicit TempDir(const std::string& tag)
-        : path_(fs::temp_directory_path() / ("shadestep-scene-" + tag + "-" + std::to_string(::getpid()))) {
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return path_; }
-    fs::path write(const std::string& name, const std::string& content) const {
-        const fs::path p = path_ / name;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p, std::ios::binary) << content;
-        return p;
-    }
+const cli_runner::Scratch kScratch("scene");
 
-private:
-    fs::path path_;
-};
+// `content` written to dir/name, its folders made; the file's path.
+fs::path write_under(const fs::path& dir, const std::string& name, const std::string& content) {
+    const fs::path p = dir / name;
+    fs::create_directories(p.parent_path());
+    cli_runner::write_file(p, content);
+    return p;
+}
 
 const glm::mat4 kIdentity(1.0f);
 
@@ -414,8 +397,8 @@ TEST(SceneIo, MeshTypesAndTheirDefaults) {
 
 // The reader's per-type "normals" lists agree with what the mesh generators support.
 TEST(SceneIo, NormalsOptionsMatchMeshSupport) {
-    const TempDir dir("normals");
-    fs::copy_file(kScenes / "good" / "models" / "quad.obj", dir.path() / "quad.obj");
+    const fs::path dir = kScratch.fresh_dir("normals");
+    fs::copy_file(kScenes / "good" / "models" / "quad.obj", dir / "quad.obj");
     const std::pair<const char*, MeshSource> types[] = {
         {R"("type": "gaussian", "size": 2)", MeshSource::gaussian},
         {R"("type": "sphere", "slices": 3, "stacks": 2)", MeshSource::sphere},
@@ -428,7 +411,7 @@ TEST(SceneIo, NormalsOptionsMatchMeshSupport) {
         for (const NormalOption option : options) {
             SCOPED_TRACE(std::string(keys) + ", normals " + to_string(option));
             const std::string text = std::string(R"({"mesh": {)") + keys + R"(, "normals": ")" + to_string(option) + "\"}}";
-            const Result<Scene> r = parse_scene(text, "n.json", dir.path());
+            const Result<Scene> r = parse_scene(text, "n.json", dir);
             EXPECT_EQ(r.ok(), normal_option_supported(source, option)) << (r.ok() ? "" : r.error().message());
             if (!r.ok()) {
                 EXPECT_EQ(r.error().place, "/mesh/normals");
@@ -777,13 +760,13 @@ TEST(SceneIo, ObjErrorsComeBackAsTheyAre) {
 }
 
 TEST(SceneIo, ObjSymlinkLeavingTheFolderIsRefused) {
-    const TempDir dir("symlink");
-    dir.write("outside/quad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    dir.write("scenes/inside/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    fs::create_directory_symlink(dir.path() / "outside", dir.path() / "scenes" / "escape");
-    fs::create_directory_symlink(dir.path() / "scenes" / "inside", dir.path() / "scenes" / "alias");
+    const fs::path dir = kScratch.fresh_dir("symlink");
+    write_under(dir, "outside/quad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    write_under(dir, "scenes/inside/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    fs::create_directory_symlink(dir / "outside", dir / "scenes" / "escape");
+    fs::create_directory_symlink(dir / "scenes" / "inside", dir / "scenes" / "alias");
 
-    const fs::path bad = dir.write("scenes/bad.json", R"({"mesh": {"type": "obj", "path": "escape/quad.obj", "normals": "average"}})");
+    const fs::path bad = write_under(dir, "scenes/bad.json", R"({"mesh": {"type": "obj", "path": "escape/quad.obj", "normals": "average"}})");
     const Result<Scene> r = load_scene(bad);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().place, "/mesh/path");
@@ -791,7 +774,7 @@ TEST(SceneIo, ObjSymlinkLeavingTheFolderIsRefused) {
         << r.error().reason;
 
     // A link that stays inside the folder is fine.
-    const fs::path good = dir.write("scenes/good.json", R"({"mesh": {"type": "obj", "path": "alias/tri.obj", "normals": "average"}})");
+    const fs::path good = write_under(dir, "scenes/good.json", R"({"mesh": {"type": "obj", "path": "alias/tri.obj", "normals": "average"}})");
     const Result<Scene> g = load_scene(good);
     ASSERT_TRUE(g.ok()) << g.error().message();
     EXPECT_EQ(g->mesh.polygons.size(), 1u);
@@ -812,15 +795,16 @@ TEST(SceneIo, UnreadableFilesAreClearErrors) {
     EXPECT_NE(d.error().reason.find("is a directory"), std::string::npos) << d.error().reason;
 
     // One byte over the cap (a sparse file: nothing is written or read).
-    const TempDir dir("large");
-    const fs::path big = dir.write("big.json", "");
+    const fs::path dir = kScratch.fresh_dir("large");
+    const fs::path big = write_under(dir, "big.json", "");
     fs::resize_file(big, kMaxSceneFileBytes + 1);
     const Result<Scene> b = load_scene(big);
     ASSERT_FALSE(b.ok());
     EXPECT_NE(b.error().reason.find("the limit is 64 MiB"), std::string::npos) << b.error().reason;
 
-    const fs::path ok = dir.write("ok.json", WithTriangle(""));
+    const fs::path ok = write_under(dir, "ok.json", WithTriangle(""));
     EXPECT_TRUE(load_scene(ok).ok());
+    fs::remove(big);  // sparse, but 64 MiB to anything that copies the scratch folder
 }
 
 // --- The deck's scenes ---------------------------------------------------------------------------

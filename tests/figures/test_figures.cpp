@@ -6,6 +6,7 @@
 //  - no figure holds a widget label, hint or status line of the window (ui/strings' table);
 //  - every step of every lesson exports its figures, in both languages;
 //  - bad input: one line, exit 2, nothing written.
+#include "cli_runner.hpp"
 #include "figure_file.hpp"
 #include "figures/figures.hpp"
 #include "figures/words.hpp"
@@ -28,8 +29,7 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace shadestep;
@@ -39,32 +39,20 @@ namespace {
 const std::string kLessons = SHADESTEP_LESSONS;
 const std::string kTriangle = kLessons + "/scenes/deck-triangle.json";
 
-struct Out {
-    int code = -1;
-    std::string out, err;
-};
+using cli_runner::slurp;
+using Out = cli_runner::Run;
 
-fs::path temp_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("shadestep-figures-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d.parent_path());
-    return d;
-}
+const cli_runner::Scratch kScratch("figures");
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
+// The scratch folder's `name`, with whatever an earlier test left there removed.
+fs::path temp_dir(const std::string& name) { return kScratch.fresh(name); }
 
-Out run(const std::string& cmd) {
-    static int n = 0;
-    const fs::path o = temp_dir("stdout-" + std::to_string(++n)), e = temp_dir("stderr-" + std::to_string(n));
-    const int status = std::system((cmd + " >" + o.string() + " 2>" + e.string()).c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+// An installed tool (pdfinfo, pdffonts, pdftotext) with its arguments, logs in the scratch folder.
+Out run(const std::string& program, const std::vector<std::string>& args) {
+    return cli_runner::run_installed(program, args, kScratch.root());
 }
-Out cli(const std::string& args) { return run(std::string(SHADESTEP_CLI) + " " + args); }
+// The CLI with arguments (one line, split at its spaces).
+Out cli(const std::string& args) { return cli_runner::run_cli(cli_runner::words(args), kScratch.root()); }
 
 std::string unescape(std::string s) {
     const std::pair<const char*, const char*> map[] = {{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}};
@@ -167,12 +155,12 @@ TEST(FigurePdf, SameValuesAndThePageSize) {
         const fs::path pdf = temp_dir("stage-" + std::string(size == "16:9" ? "slide" : "column") + ".pdf");
         const Out r = cli("figure " + kTriangle + " --kind stage --pixel 8,4 --method gouraud --lang pt --size " + size + " -o " + pdf.string());
         ASSERT_EQ(r.code, 0) << r.err;
-        const Out info = run("pdfinfo " + pdf.string());
+        const Out info = run("pdfinfo", {pdf.string()});
         ASSERT_EQ(info.code, 0) << info.err;
         EXPECT_TRUE(std::regex_search(info.out, std::regex("Page size: +" + page))) << info.out;
-        const Out fonts = run("pdffonts " + pdf.string());
+        const Out fonts = run("pdffonts", {pdf.string()});
         EXPECT_NE(fonts.out.find("DejaVuSans"), std::string::npos) << fonts.out;  // embedded
-        const Out text = run("pdftotext -raw " + pdf.string() + " -");
+        const Out text = run("pdftotext", {"-raw", pdf.string(), "-"});
         ASSERT_EQ(text.code, 0);
         for (const std::string& v : gouraud_pixel_values(Language::pt)) EXPECT_NE(text.out.find(v), std::string::npos) << v << "\n" << text.out;
     }

@@ -19,7 +19,9 @@ add_executable(shadestep_ui_tests
   test_session.cpp
   test_keys.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
-target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view ${PROJECT_SOURCE_DIR}/app/common)
+# tests/ for cli_runner.hpp, the suites' one way to run a program and make a scratch folder.
+target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view ${PROJECT_SOURCE_DIR}/app/common
+                           ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(shadestep_ui_tests PRIVATE shadestep_headless_ui shadestep_io GTest::gtest_main shadestep_warnings)
 target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"

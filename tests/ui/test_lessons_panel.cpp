@@ -3,6 +3,7 @@
 // scene document equal to the core's step_scene, the focus applied, the fonts covering every
 // character of the lessons, the state file keeping lesson, step and language; and two hostile
 // cases: switching lessons during playback and a lesson whose scene draws nothing.
+#include "cli_runner.hpp"
 #include "png.hpp"
 #include "shadestep/headless_ui/headless_ui.hpp"
 #include "shadestep/lesson.hpp"
@@ -333,9 +334,7 @@ TEST_F(LessonPanelHeadless, SwitchingLessonsDuringPlaybackAndMidRender) {
 
 // A lesson folder with one lesson whose scene is given as `mesh`.
 fs::path write_lesson(const std::string& name, const nlohmann::json& mesh) {
-    const fs::path d = fs::temp_directory_path() / ("shadestep-lesson-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
+    const fs::path d = cli_runner::Scratch("lesson").fresh_dir(name);
     std::ifstream in(lessons_dir() / "scenes" / "deck-triangle.json");
     nlohmann::json scene = nlohmann::json::parse(in);
     scene["mesh"] = mesh;

@@ -1,4 +1,5 @@
 // The scene document the controls edit, the session's worker, keys, state files, file lookup.
+#include "cli_runner.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/paths.hpp"
 #include "shadestep/ui/scene_doc.hpp"
@@ -18,12 +19,10 @@
 namespace shadestep::ui {
 namespace {
 
-std::filesystem::path temp_dir(const std::string& name) {
-    const std::filesystem::path d = std::filesystem::temp_directory_path() / ("shadestep-ui-test-" + name + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    return d;
-}
+const cli_runner::Scratch kScratch("ui-state");
+
+// The scratch folder's `name`, made empty.
+std::filesystem::path temp_dir(const std::string& name) { return kScratch.fresh_dir(name); }
 
 TEST(UiSceneDoc, ControlsReadFromTheFileAndWrittenBackAreWhatTheReaderSees) {
     Result<nlohmann::json> doc = read_scene_doc(testing::lesson("deck-gaussian-40.json"));

@@ -1,5 +1,6 @@
 // The real window under Xvfb: shadestep-view with injected keys takes a screenshot of its own
 // back buffer; the picture must be a real UI with the triangle's colours on the stage.
+#include "cli_runner.hpp"
 #include "png.hpp"
 #include "shadestep/ui/stepping.hpp"
 #include "test_util.hpp"
@@ -8,46 +9,42 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
+#include <algorithm>
 #include <fstream>
 #include <iterator>
-#include <utility>
-#include <cstdlib>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace shadestep::ui {
 namespace {
 
-bool have(const char* program) {
-    const std::string cmd = std::string("command -v ") + program + " > /dev/null 2>&1";
-    return std::system(cmd.c_str()) == 0;
-}
+const cli_runner::Scratch kScratch("window");
 
-std::string run(const std::string& cmd, int* status) {
-    std::string out;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (p == nullptr) {
-        *status = -1;
-        return out;
-    }
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
-    const int rc = pclose(p);
-    *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    return out;
+// xvfb-run on a 1280x800x24 screen, running `args` (shadestep-view, or bash with a session
+// script), through the tests' runner: the exit code in *status, stdout then stderr returned.
+std::vector<std::string> xvfb_args(std::vector<std::string> args) {
+    args.insert(args.begin(), {"-a", "-s", "-screen 0 1280x800x24"});
+    return args;
+}
+std::string run_in_xvfb(const std::vector<std::string>& args, int* status) {
+    const cli_runner::Run r = cli_runner::run_installed("xvfb-run", xvfb_args(args), kScratch.root());
+    *status = r.code;
+    return r.out + r.err;
 }
 
 std::uint32_t key(const Rgba8& c) { return std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b; }
 
 TEST(UiWindow, XvfbScreenshotShowsTheStepperWithTheTrianglesColours) {
-    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    const std::filesystem::path shot = std::filesystem::temp_directory_path() / ("shadestep-view-test-" + std::to_string(::getpid()) + ".png");
-    const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + SHADESTEP_VIEW + " " +
-                            testing::lesson("deck-triangle.json").string() + " --keys \"Up,Up,Up,Up,Right,Right,End\" --frames 12 --screenshot " +
-                            shot.string() + " 2>&1";
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    const std::filesystem::path shot = kScratch.fresh("screenshot.png");
+    const std::vector<std::string> args = {SHADESTEP_VIEW, testing::lesson("deck-triangle.json").string(), "--keys",
+                                           "Up,Up,Up,Up,Right,Right,End", "--frames", "12", "--screenshot", shot.string()};
+    const std::string cmd = cli_runner::command_line("xvfb-run", xvfb_args(args));
     int status = 0;
-    const std::string out = run(cmd, &status);
+    const std::string out = run_in_xvfb(args, &status);
     ASSERT_EQ(status, 0) << cmd << "\n" << out;
     Result<Framebuffer> img = io::read_png(shot);
     ASSERT_TRUE(img.ok()) << out;
@@ -73,15 +70,12 @@ TEST(UiWindow, XvfbScreenshotShowsTheStepperWithTheTrianglesColours) {
 }
 
 TEST(UiWindow, TheStateFileIsSavedWithSAndReopened) {
-    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    const std::filesystem::path state = std::filesystem::temp_directory_path() / ("shadestep-view-state-" + std::to_string(::getpid()) + ".json");
-    std::filesystem::remove(state);
-    const std::string base = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + SHADESTEP_VIEW + " ";
-    const std::filesystem::path shot = std::filesystem::temp_directory_path() / ("shadestep-view-state-" + std::to_string(::getpid()) + ".png");
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    const std::filesystem::path state = kScratch.fresh("state.json"), shot = kScratch.fresh("state.png");
     int status = 0;
-    std::string out = run(base + testing::lesson("deck-triangle.json").string() + " --state " + state.string() +
-                              " --keys \"Up,Up,Right,G,3,S\" --frames 8 --screenshot " + shot.string() + " 2>&1",
-                          &status);
+    std::string out = run_in_xvfb({SHADESTEP_VIEW, testing::lesson("deck-triangle.json").string(), "--state", state.string(), "--keys",
+                                   "Up,Up,Right,G,3,S", "--frames", "8", "--screenshot", shot.string()},
+                                  &status);
     ASSERT_EQ(status, 0) << out;
     ASSERT_TRUE(std::filesystem::exists(state)) << out;
     std::ifstream in(state);
@@ -91,7 +85,7 @@ TEST(UiWindow, TheStateFileIsSavedWithSAndReopened) {
     const std::size_t step = j.at("step").get<std::size_t>();
     EXPECT_GT(step, 0u);
     // Reopened without a scene argument: the state's scene, step and tab come back.
-    out = run(base + "--state " + state.string() + " --frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    out = run_in_xvfb({SHADESTEP_VIEW, "--state", state.string(), "--frames", "3", "--screenshot", shot.string()}, &status);
     ASSERT_EQ(status, 0) << out;
     EXPECT_NE(out.find("step " + std::to_string(step) + ")"), std::string::npos) << out;
     std::filesystem::remove(state);
@@ -99,21 +93,18 @@ TEST(UiWindow, TheStateFileIsSavedWithSAndReopened) {
 }
 
 TEST(UiWindow, ALessonOpensInItsPanelAndTheStateKeepsLessonStepAndLanguage) {
-    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    const std::string tag = std::to_string(::getpid());
-    const std::filesystem::path state = std::filesystem::temp_directory_path() / ("shadestep-view-lesson-" + tag + ".json");
-    const std::filesystem::path shot = std::filesystem::temp_directory_path() / ("shadestep-view-lesson-" + tag + ".png");
-    std::filesystem::remove(state);
-    const std::string base = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + SHADESTEP_VIEW + " ";
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    const std::filesystem::path state = kScratch.fresh("lesson-state.json"), shot = kScratch.fresh("lesson.png");
     int status = 0;
     // No argument: the first lesson.
-    std::string out = run(base + "--frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    std::string out = run_in_xvfb({SHADESTEP_VIEW, "--frames", "3", "--screenshot", shot.string()}, &status);
     ASSERT_EQ(status, 0) << out;
     EXPECT_NE(out.find("lesson 01-illumination.json step 1 of"), std::string::npos) << out;
     // A lesson file: its panel; Enter twice is step 3, E switches to English, S saves.
     const std::string lesson = (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string();
-    out = run(base + lesson + " --state " + state.string() + " --keys \"Enter,Enter,E,S\" --frames 8 --screenshot " + shot.string() + " 2>&1",
-              &status);
+    out = run_in_xvfb(
+        {SHADESTEP_VIEW, lesson, "--state", state.string(), "--keys", "Enter,Enter,E,S", "--frames", "8", "--screenshot", shot.string()},
+        &status);
     ASSERT_EQ(status, 0) << out;
     EXPECT_NE(out.find("lesson 06-gouraud-scanline.json step 3 of 5"), std::string::npos) << out;
     std::ifstream in(state);
@@ -121,11 +112,12 @@ TEST(UiWindow, ALessonOpensInItsPanelAndTheStateKeepsLessonStepAndLanguage) {
     EXPECT_EQ(j.at("lesson_step"), 2);
     EXPECT_EQ(j.at("lang"), "en");
     // Reopened from the state alone: the same lesson and step.
-    out = run(base + "--state " + state.string() + " --frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    out = run_in_xvfb({SHADESTEP_VIEW, "--state", state.string(), "--frames", "3", "--screenshot", shot.string()}, &status);
     ASSERT_EQ(status, 0) << out;
     EXPECT_NE(out.find("lesson 06-gouraud-scanline.json step 3 of 5"), std::string::npos) << out;
     // A scene file is still a bare scene.
-    out = run(base + testing::lesson("deck-triangle.json").string() + " --frames 3 --screenshot " + shot.string() + " 2>&1", &status);
+    out = run_in_xvfb({SHADESTEP_VIEW, testing::lesson("deck-triangle.json").string(), "--frames", "3", "--screenshot", shot.string()},
+                      &status);
     ASSERT_EQ(status, 0) << out;
     EXPECT_EQ(out.find("lesson "), std::string::npos) << out;
     std::filesystem::remove(state);
@@ -139,15 +131,12 @@ std::pair<int, int> png_size(const std::filesystem::path& p) {
 }
 
 TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
-    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    if (!have("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
-    const std::filesystem::path out = std::filesystem::temp_directory_path() / ("shadestep-window-session-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(out);
-    std::filesystem::create_directories(out);
-    const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" bash ") + SHADESTEP_WINDOW_SESSION + " " +
-                            SHADESTEP_VIEW + " " + testing::lesson("deck-triangle.json").string() + " " + out.string() + " 2>&1";
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = kScratch.fresh_dir("window-session");
     int status = 0;
-    const std::string run_out = run(cmd, &status);
+    const std::string run_out =
+        run_in_xvfb({"bash", SHADESTEP_WINDOW_SESSION, SHADESTEP_VIEW, testing::lesson("deck-triangle.json").string(), out.string()}, &status);
     std::ifstream log_in(out / "log.txt");
     const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
     ASSERT_EQ(status, 0) << run_out << log;
@@ -191,15 +180,12 @@ TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
 // Issue 14 item 3: Tab, Tab, Right steps (the second Tab does not start editing a field), Esc
 // leaves widget mode, and no key typed in widget mode or after it edits a control.
 TEST(UiWindow, TheKeyboardIsNeverTrappedInTheWidgets) {
-    if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    if (!have("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
-    const std::filesystem::path out = std::filesystem::temp_directory_path() / ("shadestep-keyboard-session-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(out);
-    std::filesystem::create_directories(out);
-    const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" bash ") + SHADESTEP_KEYBOARD_SESSION + " " +
-                            SHADESTEP_VIEW + " " + testing::lesson("deck-triangle.json").string() + " " + out.string() + " 2>&1";
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = kScratch.fresh_dir("keyboard-session");
     int status = 0;
-    const std::string run_out = run(cmd, &status);
+    const std::string run_out =
+        run_in_xvfb({"bash", SHADESTEP_KEYBOARD_SESSION, SHADESTEP_VIEW, testing::lesson("deck-triangle.json").string(), out.string()}, &status);
     std::ifstream log_in(out / "log.txt");
     const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
     ASSERT_EQ(status, 0) << run_out << log;
@@ -218,8 +204,9 @@ TEST(UiWindow, TheKeyboardIsNeverTrappedInTheWidgets) {
 }
 
 TEST(UiWindow, WithoutADisplayItSaysWhereTheHeadlessPathIs) {
-    int status = 0;
-    const std::string out = run(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + SHADESTEP_VIEW + " 2>&1", &status);
+    const cli_runner::Run r = cli_runner::run(SHADESTEP_VIEW, {}, kScratch.root(), {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}});
+    const int status = r.code;
+    const std::string out = r.out + r.err;
     EXPECT_EQ(status, 2) << out;
     EXPECT_NE(out.find("no display"), std::string::npos) << out;
     EXPECT_NE(out.find("shadestep export"), std::string::npos) << out;
