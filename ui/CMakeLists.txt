@@ -37,6 +37,7 @@ add_library(shadestep_ui STATIC
   src/theme.cpp
   src/app_state.cpp
   src/keys.cpp
+  src/key_table.cpp
   src/workspace.cpp
   src/paths.cpp
   src/lesson_panel.cpp

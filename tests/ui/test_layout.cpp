@@ -195,6 +195,47 @@ protected:
             EXPECT_TRUE(compare.sideways.empty()) << name << " compare" << joined(compare.sideways);
         }
     }
+    // The key table (the "?" key) on a w x h display, at text scale 1 to 3 in presentation (1 at
+    // the desk), in both languages: read whole (no scroll range either way, no glyph cut, inside
+    // the display), its text never under 13 px, and at least `min_px` (or the whole text size,
+    // when that is smaller).
+    static void key_table_at(int w, int h, bool presentation, float min_px) {
+        for (float scale : {1.0f, 2.0f, 3.0f}) {
+            if (!presentation && scale > 1.0f) continue;
+            for (Language lang : {Language::pt, Language::en}) {
+                Session session;
+                AppState state;
+                WorkspaceCache cache;
+                EXPECT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
+                session.wait_idle();
+                if (presentation) handle_key(Key::presentation, &state, nullptr);
+                state.view.scale = scale;
+                state.view.lang = lang;
+                state.modes.show_help = true;
+                const std::string name = std::string(presentation ? "presentation-" : "desk-") + std::to_string(w) + "x" +
+                                         std::to_string(h) + "-" + std::to_string(int(scale)) + "x-" +
+                                         (lang == Language::pt ? "pt" : "en");
+                // The window sizes itself to its table a frame after it opens (ImGui's auto-fit).
+                const Framebuffer f = Base::frames(session, state, cache, 4, nullptr, w, h);
+                EXPECT_TRUE(io::write_png(testing::out_dir() / ("key-table-" + name + ".png"), f).ok());
+                ImGui::SetCurrentContext(Base::ui_->imgui());
+                const ImGuiWindow* keys = ImGui::FindWindowByName("###Keys");
+                ASSERT_NE(keys, nullptr) << name;
+                EXPECT_TRUE(keys->Active) << name;
+                EXPECT_EQ(keys->ScrollMax.y, 0.0f) << name << ": the key table scrolls";
+                EXPECT_EQ(keys->ScrollMax.x, 0.0f) << name << ": the key table scrolls sideways";
+                EXPECT_GE(keys->Pos.x, 0.0f) << name;
+                EXPECT_GE(keys->Pos.y, 0.0f) << name;
+                EXPECT_LE(keys->Pos.x + keys->Size.x, float(w)) << name;
+                EXPECT_LE(keys->Pos.y + keys->Size.y, float(h)) << name;
+                const float px = keys->FontWindowScale * ImGui::GetCurrentContext()->FontBaseSize;
+                EXPECT_GE(px, 13.0f - 1e-3f) << name;
+                EXPECT_GE(px, std::min(min_px, 16.0f * scale) - 1e-3f) << name;
+                for (const std::string& cut : cut_text())
+                    EXPECT_EQ(cut.find("###Keys"), std::string::npos) << name << ": " << cut;
+            }
+        }
+    }
 };
 
 using Layout720 = Layout<1280, 720>;
@@ -218,6 +259,17 @@ TEST_F(Layout720, PresentationCutsNoLabelAndNothingScrollsSideways) { presentati
 TEST_F(Layout768, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1366, 768, true); }
 TEST_F(Layout1080, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1920, 1080, true); }
 TEST_F(Layout2160, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(3840, 2160, true); }
+
+// Item 1's key table: at 1280x720 in presentation its 27 rows were drawn at half the text size
+// and its last two rows were cut off (a scroll bar, the last row half shown). Now the rows go into
+// two pairs of columns when that gives larger text, at the largest whole pixel size that fits.
+// The smallest text sizes below are what the layout gives at 2x and 3x (2026-12-17: 17 to 18 px at
+// 1280x720, 19 at 1366x768, 27 to 28 at 1920x1080); at 1x presentation text is the desk's 16 px.
+TEST_F(Layout720, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1280, 720, true, 17.0f); }
+TEST_F(Layout768, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1366, 768, true, 19.0f); }
+TEST_F(Layout1080, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1920, 1080, true, 27.0f); }
+TEST_F(Layout2160, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(3840, 2160, true, 32.0f); }
+TEST_F(Desk, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1024, 768, false, 16.0f); }
 
 // Item 2: at the desk, from 1024x768 up, no panel scrolls sideways and no label is cut, in both
 // languages, on every tab. (At 1024x768 the stage's header wrapped its last widget by SameLine

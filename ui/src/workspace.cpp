@@ -3,6 +3,7 @@
 #include "shadestep/ui/controls_panel.hpp"
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/inspector.hpp"
+#include "shadestep/ui/key_table.hpp"
 #include "shadestep/ui/strings.hpp"
 
 #include "shadestep/ui/theme.hpp"
@@ -158,36 +159,6 @@ MachData mach_data(const Snapshot& snap, const Recording* rec, std::size_t step,
         if (ctx.pixel) d.current_x = int(rec->pixels[*ctx.pixel].x);
     }
     return d;
-}
-
-void help_window(AppState* state) {
-    if (!state->modes.show_help) return;
-    const Language lang = state->view.lang;
-    const ImVec2 ds = ImGui::GetIO().DisplaySize;
-    const std::vector<KeyHelp> keys = key_help(lang);
-    // Presentation text at 2x or 3x makes the table taller than a 1280x800 display: it is then
-    // drawn smaller, to fit (the lecturer reads it, not the room); what still does not fit scrolls.
-    const ImGuiStyle& st = ImGui::GetStyle();
-    const float row = ImGui::GetTextLineHeight() + st.CellPadding.y * 2 + 1;
-    const float height = float(keys.size()) * row + ImGui::GetFrameHeight() + st.WindowPadding.y * 2;
-    const float fit = std::clamp(ds.y * 0.86f / height, 0.5f, 1.0f);
-    ImGui::SetNextWindowPos(ImVec2(ds.x / 2, ds.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(ds.x * 0.98f, ds.y * 0.98f));
-    ImGui::SetNextWindowBgAlpha(0.97f);
-    if (ImGui::Begin(tr(lang, Text::window_keys), &state->modes.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-        ImGui::SetWindowFontScale(fit);
-        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-            for (const KeyHelp& k : keys) {
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(k.keys.c_str());
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(k.action);
-            }
-            ImGui::EndTable();
-        }
-    }
-    ImGui::End();
 }
 
 // The scene's name with what the controls changed since it was written: the Gaussian's "40x40"
@@ -614,7 +585,7 @@ FrameRequests Workspace(Session& session, AppState* s, std::span<const Key> keys
     if (view->panels.controls) controls_window(session, snap, *view, lay.controls, focus_controls);
     if (lay.lesson.size().y > 0) lesson_window(*lesson, session, s, lay.lesson);
     tab_windows(snap, view, textures, cache, lay, uploaded);
-    help_window(s);
+    KeyTableWindow(s);
     widget_mode_badge(*s);
     s->modes.answers_changed = false;
     if (rec != nullptr && (!cache->place.valid || cache->place_step != view->step || cache->place.step_count != rec->step_count())) {
