@@ -1,20 +1,18 @@
 #include "view_app.hpp"
 
 #include "cli_reference.hpp"
-#include "gl_texture_store.hpp"
 #include "glfw_keys.hpp"
 #include "png.hpp"
+#include "workspace_frame.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/paths.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/strings.hpp"
-#include "shadestep/ui/theme.hpp"
 #include "shadestep/ui/workspace.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <GL/gl.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -145,18 +143,14 @@ double thread_cpu_ms() { return cpu_ms(CLOCK_THREAD_CPUTIME_ID); }
 
 // The back buffer as a PNG (written atomically: a failed write leaves no file).
 Result<bool> write_back_buffer(const std::filesystem::path& path, int width, int height) {
-    Framebuffer shot(width, height, Rgba8{});
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, shot.color.data());
-    for (Rgba8& c : shot.color) c.a = 255;
-    return io::write_png(path, shot);
+    return io::write_png(path, shadestep::app::read_back_buffer(width, height));
 }
 
 // F12's file: DIR/shadestep-NAME-step-N.png, with -2, -3... rather than overwriting an earlier one.
 std::filesystem::path screenshot_path(const std::filesystem::path& dir, const std::filesystem::path& shown, std::size_t step) {
-    const std::string base = "shadestep-" + shown.stem().string() + "-step-" + std::to_string(step);
-    std::filesystem::path p = dir / (base + ".png");
+    const std::filesystem::path name = shadestep::app::screenshot_name(shown, step);
+    const std::string base = name.stem().string();
+    std::filesystem::path p = dir / name;
     std::error_code ec;
     for (int n = 2; std::filesystem::exists(p, ec) && n < 10000; ++n) p = dir / (base + "-" + std::to_string(n) + ".png");
     return p;
@@ -373,21 +367,27 @@ bool create_window(const ViewOptions& o, App* app, const std::string& title) {
     return true;
 }
 
-// The frame loop and what it measures.
-class FrameLoop {
+// The frame loop and what it measures. Each frame is app::WorkspaceFrame's (shared with the
+// page); the window adds --keys, --drag-light, the quick key releases, F12's file, the batch
+// screenshot, the swap, F11 and the timings.
+class FrameLoop final : private shadestep::app::FrameHost {
 public:
     FrameLoop(const ViewOptions& o, App* app, ui::Session* session, ui::LessonPlayer* player, std::vector<ui::Key> inject,
               std::string title)
-        : o_(o), app_(*app), session_(*session), player_(*player), inject_(std::move(inject)), shown_title_(std::move(title)),
+        : o_(o), app_(*app), session_(*session), player_(*player), inject_(std::move(inject)),
+          frame_(app->window, session, player, &app->state, &app->keys,
+                 {.title = std::move(title), .skip_empty = o.frames <= 0, .finish = o.frame_times}),
           latency_(session->generation()) {}
     int run();
     void print_frame_times() const;
 
 private:
     using Clock = std::chrono::steady_clock;
-    void input(int frame);
-    void rebuild_fonts();
-    ui::FrameRequests draw(int fw, int fh);
+    void events_done() override;
+    void fonts_fell_back(const std::string& warning) override;
+    void imgui_frame_begun() override;
+    void workspace_built() override;
+    bool last_frame() const { return o_.frames > 0 && frame_index_ == frames_ - 1; }  // --frames' last
     void save_f12_screenshot(int fw, int fh);
     void write_batch_screenshot(int fw, int fh);
 
@@ -396,22 +396,21 @@ private:
     ui::Session& session_;
     ui::LessonPlayer& player_;
     std::vector<ui::Key> inject_;
-    std::string shown_title_;
-    GlTextureStore textures_;
-    ui::WorkspaceCache cache_;
+    shadestep::app::WorkspaceFrame frame_;
+    int frame_index_ = 0, frames_ = 0;  // this frame's number; with --frames, how many run
     FrameStats stats_, cpu_stats_, period_stats_;
     std::vector<double> triangles_;  // ImGui triangles drawn per frame
     double process_cpu_at_warm_ = 0;  // the process's CPU time (every thread: UI, worker, llvmpipe's)
     float drag_phase_ = 0.0f;
-    bool rebuild_fonts_ = true;  // before the first frame, and when a frame asks (ui::FrameRequests)
     int exit_code_ = 0;
     ImageLatency latency_;
 };
 
-// The frame's events, an injected key (--keys) and the simulated drag (--drag-light).
-void FrameLoop::input(int frame) {
-    glfwPollEvents();
-    if (std::size_t(frame) < inject_.size()) on_key(app_.window, shadestep::app::glfw_code_of(inject_[std::size_t(frame)]), 0, GLFW_PRESS, 0);
+// After the frame's events: an injected key (--keys), the simulated drag (--drag-light), and
+// before --screenshot's frame, everything rendered.
+void FrameLoop::events_done() {
+    if (std::size_t(frame_index_) < inject_.size())
+        on_key(app_.window, shadestep::app::glfw_code_of(inject_[std::size_t(frame_index_)]), 0, GLFW_PRESS, 0);
     if (o_.drag_light) {
         ui::SceneControls c = session_.controls();
         drag_phase_ += 0.05f;
@@ -419,53 +418,25 @@ void FrameLoop::input(int frame) {
         session_.set_controls(c);
         latency_.note_request(session_.generation(), Clock::now());
     }
+    if (last_frame() && !o_.screenshot.empty()) session_.wait_idle();
 }
 
-void FrameLoop::rebuild_fonts() {
-    ui::apply_theme(app_.state.view.presentation, app_.state.view.scale);
-    ui::FontOptions fo;
-    fo.scale = app_.state.view.scale;
-    const std::string warning = ui::build_fonts(fo);
-    if (!warning.empty()) {
-        std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
-        app_.state.message = ui::format(ui::tr(app_.state.view.lang, ui::Text::message_fonts_fallback), warning.c_str());
-    }
-    ImGui_ImplOpenGL3_DestroyFontsTexture();
-    ImGui_ImplOpenGL3_CreateFontsTexture();
-    rebuild_fonts_ = false;
+void FrameLoop::fonts_fell_back(const std::string& warning) {
+    std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
+    app_.state.message = ui::format(ui::tr(app_.state.view.lang, ui::Text::message_fonts_fallback), warning.c_str());
 }
 
-// One ImGui frame: the title, the workspace with the keys pressed since the last frame, the
-// draw. Returns what the frame asks of the window.
-ui::FrameRequests FrameLoop::draw(int fw, int fh) {
-    // The title names what is open now (L / K change the lesson).
-    const std::string now = "shadestep - " + (player_.has_lesson() ? player_.file() : session_.path()).filename().string();
-    if (now != shown_title_) {
-        glfwSetWindowTitle(app_.window, now.c_str());
-        shown_title_ = now;
-    }
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    // This frame saw the keys pressed since the last one: their quick releases apply now.
+// This frame saw the keys pressed since the last one: their quick releases apply now.
+void FrameLoop::imgui_frame_begun() {
     app_.down_since_frame.clear();
     for (const auto& [key, scancode, mods] : std::exchange(app_.deferred_releases, {}))
         ImGui_ImplGlfw_KeyCallback(app_.window, key, scancode, GLFW_RELEASE, mods);
-    const ui::FrameRequests requests = ui::Workspace(session_, &app_.state, app_.keys, textures_, &cache_, &player_);
-    app_.keys.clear();
-    latency_.note_request(session_.generation(), Clock::now());  // a widget's edit this frame
-    ImGui::Render();
-    glViewport(0, 0, fw, fh);
-    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-    glClearColor(bg.x, bg.y, bg.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (o_.frame_times) glFinish();
-    return requests;
 }
 
+void FrameLoop::workspace_built() { latency_.note_request(session_.generation(), Clock::now()); }  // a widget's edit this frame
+
 void FrameLoop::save_f12_screenshot(int fw, int fh) {
-    const std::filesystem::path shown = player_.has_lesson() ? player_.file() : session_.path();
+    const std::filesystem::path shown = shadestep::app::shown_file(player_, session_);
     // Named with the step as the toolbar shows it ("step 10 of 65").
     const std::filesystem::path path = screenshot_path(o_.screenshot_dir, shown, app_.state.view.step + 1);
     const Result<bool> w = write_back_buffer(path, fw, fh);
@@ -493,7 +464,7 @@ void FrameLoop::write_batch_screenshot(int fw, int fh) {
 int FrameLoop::run() {
     const bool batch = o_.frames > 0;
     if (!o_.screenshot.empty()) session_.wait_idle();  // a deterministic picture: everything rendered first
-    const int frames = batch ? std::max(o_.frames, int(inject_.size()) + 2) : 0;
+    frames_ = batch ? std::max(o_.frames, int(inject_.size()) + 2) : 0;
     Clock::time_point previous_start{};
     const auto first_start = Clock::now();
     for (int frame = 0; !glfwWindowShouldClose(app_.window); ++frame) {
@@ -505,26 +476,21 @@ int FrameLoop::run() {
         previous_start = t0;
         const double cpu0 = thread_cpu_ms();
         if (frame == 3) process_cpu_at_warm_ = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
-        input(frame);
-        if (rebuild_fonts_) rebuild_fonts();
-        const bool last = batch && frame == frames - 1;
-        if (last && !o_.screenshot.empty()) session_.wait_idle();
-        int fw = 0, fh = 0;
-        glfwGetFramebufferSize(app_.window, &fw, &fh);
-        if ((fw <= 0 || fh <= 0) && !batch) {
+        frame_index_ = frame;
+        const shadestep::app::FrameResult f = frame_.run(*this);
+        if (!f.drawn) {
             glfwWaitEventsTimeout(0.1);  // minimised (0x0 framebuffer): no ImGui frame until it is back
             continue;
         }
-        const ui::FrameRequests requests = draw(fw, fh);
-        rebuild_fonts_ = requests.rebuild_fonts;
         stats_.work_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         cpu_stats_.work_ms.push_back(thread_cpu_ms() - cpu0);
         triangles_.push_back(double(ImGui::GetDrawData()->TotalIdxCount / 3));
-        if (requests.screenshot) save_f12_screenshot(fw, fh);
-        if (last && !o_.screenshot.empty()) write_batch_screenshot(fw, fh);
+        if (f.requests.screenshot) save_f12_screenshot(f.width, f.height);
+        const bool last = last_frame();
+        if (last && !o_.screenshot.empty()) write_batch_screenshot(f.width, f.height);
         glfwSwapBuffers(app_.window);
         latency_.note_view(session_.view(), Clock::now());  // what this frame showed
-        if (requests.toggle_fullscreen) set_fullscreen(&app_, !app_.is_fullscreen);
+        if (f.requests.toggle_fullscreen) set_fullscreen(&app_, !app_.is_fullscreen);
         if (last) break;
     }
     return exit_code_;
@@ -583,7 +549,7 @@ int run_view(const ViewOptions& o) {
         if (!keys) return quit(keys.error().message());
         inject = *keys;
     }
-    const std::string title = "shadestep - " + (st.lesson_file.empty() ? st.scene : st.lesson_file).filename().string();
+    const std::string title = shadestep::app::window_title(st.lesson_file.empty() ? st.scene : st.lesson_file);
     if (!create_window(o, &app, title)) {
         glfwTerminate();
         return 2;

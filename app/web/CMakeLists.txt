@@ -13,7 +13,8 @@ add_library(PkgConfig::IMGUI ALIAS shadestep_web_imgui)  # the name ui/CMakeList
 add_subdirectory(${PROJECT_SOURCE_DIR}/ui ${CMAKE_BINARY_DIR}/ui)
 
 set(site ${CMAKE_BINARY_DIR}/site)
-add_executable(shadestep_web main.cpp webgl_reference.cpp ${PROJECT_SOURCE_DIR}/app/gl_texture/gl_texture_store.cpp)
+add_executable(shadestep_web main.cpp webgl_reference.cpp ${PROJECT_SOURCE_DIR}/app/common/workspace_frame.cpp
+  ${PROJECT_SOURCE_DIR}/app/gl_texture/gl_texture_store.cpp)
 target_include_directories(shadestep_web PRIVATE ${PROJECT_SOURCE_DIR}/app/gl_texture ${PROJECT_SOURCE_DIR}/app/common)
 target_link_libraries(shadestep_web PRIVATE shadestep_ui shadestep_io shadestep_web_imgui shadestep_warnings)
 set(dejavu /usr/share/fonts/truetype/dejavu)

@@ -8,9 +8,9 @@
 //   1. C functions the page's JavaScript calls (index.html): open a picked file, download a PNG,
 //      the test object's state (window.shadestep in index.html), and for the browser test and the
 //      budget script: the core against the WebGL reference for a scene, the core's render time.
-//   2. The frame: keys, poll, fonts, the ImGui frame, the screenshot, the saved state.
+//   2. The frame: app::WorkspaceFrame's (shared with the window: poll, fonts, the ImGui frame,
+//      the workspace, the draw), then the download, the frame's times, the saved state.
 //   3. main: state from localStorage, the language from the browser, the first lesson.
-#include "gl_texture_store.hpp"
 #include "glfw_keys.hpp"
 #include "png.hpp"
 #include "shadestep/compare.hpp"
@@ -19,15 +19,14 @@
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
-#include "shadestep/ui/theme.hpp"
 #include "shadestep/ui/workspace.hpp"
 #include "webgl_reference.hpp"
+#include "workspace_frame.hpp"
 
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <GLES3/gl3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
@@ -52,14 +51,12 @@ constexpr const char* kLessonsDir = "/lessons";
 struct Page {
     ui::AppState state;
     std::vector<ui::Key> keys;       // pressed since the last frame: the next frame's (ui::Workspace)
-    bool rebuild_fonts = true;       // before the first frame, and when a frame asks (ui::FrameRequests)
     bool screenshot_requested = false;  // the page's button (shadestep_request_screenshot)
     web::WebGlReference reference;  // before the session, which draws with it
     ui::Session session{web::webgl_reference_renderer(reference), ui::SessionThreading::on_poll};
     ui::LessonPlayer player;
-    std::unique_ptr<GlTextureStore> textures;
-    ui::WorkspaceCache cache;
     GLFWwindow* window = nullptr;
+    std::unique_ptr<app::WorkspaceFrame> frame;  // made with the WebGL2 context (its textures are GL's)
     std::uint64_t frames = 0;
     double first_frame_ms = -1;      // emscripten_get_now() at the end of the first frame
     std::vector<double> frame_ms;    // the page's own work per frame (poll + ImGui + uploads)
@@ -281,56 +278,37 @@ EM_BOOL on_resize(int, const EmscriptenUiEvent*, void* data) {
 
 // The view as shown (the back buffer, before the swap) downloaded as a PNG.
 void download_view(Page& p, int width, int height) {
-    Framebuffer shot(width, height, Rgba8{});
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, shot.color.data());
-    for (Rgba8& c : shot.color) c.a = 255;
-    const std::string png = io::encode_png(shot);
-    const fs::path shown = p.player.has_lesson() ? p.player.file() : p.session.path();
-    const std::string name = "shadestep-" + shown.stem().string() + "-step-" + std::to_string(p.state.view.step + 1) + ".png";
+    const std::string png = io::encode_png(app::read_back_buffer(width, height));
+    const std::string name = app::screenshot_name(app::shown_file(p.player, p.session), p.state.view.step + 1);
     js_download(png.data(), int(png.size()), name.c_str());
     p.state.message = "downloaded " + name;
 }
 
 // --- 2. One frame ---------------------------------------------------------------------------------
 
+// The page's part inside a frame: the times that split it, the fonts' warning as it is.
+class PageFrameHost final : public app::FrameHost {
+public:
+    explicit PageFrameHost(Page* page) : page_(*page) {}
+    double events_done_ms = 0, workspace_built_ms = 0;  // emscripten_get_now() at those points
+
+private:
+    void events_done() override { events_done_ms = emscripten_get_now(); }
+    void fonts_fell_back(const std::string& warning) override {
+        std::fprintf(stderr, "shadestep: %s\n", warning.c_str());
+        page_.state.message = warning;
+    }
+    void workspace_built() override { workspace_built_ms = emscripten_get_now(); }
+    Page& page_;
+};
+
 void frame() {
     Page& p = *g_page;
     const double t0 = emscripten_get_now();
-    glfwPollEvents();
-    if (p.rebuild_fonts) {
-        ui::apply_theme(p.state.view.presentation, p.state.view.scale);
-        ui::FontOptions fo;
-        fo.scale = p.state.view.scale;
-        const std::string warning = ui::build_fonts(fo);
-        if (!warning.empty()) {
-            std::fprintf(stderr, "shadestep: %s\n", warning.c_str());
-            p.state.message = warning;
-        }
-        ImGui_ImplOpenGL3_DestroyFontsTexture();
-        ImGui_ImplOpenGL3_CreateFontsTexture();
-        p.rebuild_fonts = false;
-    }
-    const double t_events = emscripten_get_now();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    // ImGui 1.86 asserts on a zero delta: headless Chromium's clock can repeat a value.
-    if (ImGui::GetIO().DeltaTime <= 0.0f) ImGui::GetIO().DeltaTime = 1.0f / 1000.0f;
-    ImGui::NewFrame();
-    const ui::FrameRequests requests = ui::Workspace(p.session, &p.state, p.keys, *p.textures, &p.cache, &p.player);
-    p.keys.clear();
-    p.rebuild_fonts = requests.rebuild_fonts;  // (F11 never reaches the page: toggle_fullscreen stays false)
-    ImGui::Render();
-    const double t_workspace = emscripten_get_now();
-    int fw = 0, fh = 0;
-    glfwGetFramebufferSize(p.window, &fw, &fh);
-    glViewport(0, 0, fw, fh);
-    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-    glClearColor(bg.x, bg.y, bg.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (requests.screenshot || std::exchange(p.screenshot_requested, false)) download_view(p, fw, fh);
-    const double t1 = emscripten_get_now();
+    PageFrameHost host(&p);
+    const app::FrameResult f = p.frame->run(host);  // (F11 never reaches the page: toggle_fullscreen stays false)
+    if (f.requests.screenshot || std::exchange(p.screenshot_requested, false)) download_view(p, f.width, f.height);
+    const double t1 = emscripten_get_now(), t_events = host.events_done_ms, t_workspace = host.workspace_built_ms;
     if (p.frames > 0) {  // the first frame builds the font atlas
         const std::pair<std::vector<double>*, double> parts[] = {
             {&p.frame_ms, t1 - t0}, {&p.events_ms, t_events - t0}, {&p.workspace_ms, t_workspace - t_events}, {&p.draw_ms, t1 - t_workspace},
@@ -437,7 +415,7 @@ int main() {
     ImGui::GetIO().IniFilename = nullptr;  // MEMFS does not persist; the state lives in localStorage
     ImGui_ImplGlfw_InitForOpenGL(p.window, true);
     ImGui_ImplOpenGL3_Init("#version 300 es");
-    p.textures = std::make_unique<GlTextureStore>();
+    p.frame = std::make_unique<app::WorkspaceFrame>(p.window, &p.session, &p.player, &p.state, &p.keys, app::FrameOptions{});
     emscripten_set_main_loop(frame, 0, false);
     return 0;
 }
