@@ -10,13 +10,8 @@
 #   S, Ctrl+Q
 # Usage: keyboard_session.sh SHADESTEP_VIEW SCENE OUT_DIR   (OUT_DIR/log.txt gets the app's output)
 set -u
-view=$1 scene=$2 out=$3
-"$view" "$scene" --screenshot-dir "$out" --state "$out/state.json" > "$out/log.txt" 2>&1 &
-pid=$!
-fail() { echo "keyboard_session: $*" >> "$out/log.txt"; kill "$pid" 2>/dev/null; exit 1; }
-w=$(timeout 60 xdotool search --sync --onlyvisible --name '^shadestep - ' | head -1)
-[ -n "$w" ] || fail "no shadestep window appeared"
-xdotool windowfocus --sync "$w" || fail "cannot focus the window"
+source "$(dirname "${BASH_SOURCE[0]}")/x_session_lib.sh"
+x_session_start keyboard_session "$1" "$2" "$3" --state "$3/state.json"
 sleep 3
 xdotool key --delay 150 F12 s
 sleep 3
@@ -28,6 +23,4 @@ sleep 3
 xdotool key --delay 150 Tab 1 2 3 Escape s
 sleep 3
 xdotool key ctrl+q
-timeout 60 tail --pid="$pid" -f /dev/null || fail "Ctrl+Q did not end the app"
-wait "$pid"
-echo "exit $?" >> "$out/log.txt"
+x_session_wait_exit
