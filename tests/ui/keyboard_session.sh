@@ -14,13 +14,15 @@ source "$(dirname "${BASH_SOURCE[0]}")/x_session_lib.sh"
 x_session_start keyboard_session "$1" "$2" "$3" --state "$3/state.json"
 sleep 3
 xdotool key --delay 150 F12 s
-sleep 3
-cp "$out/state.json" "$out/state-before.json" || fail "S saved no state file"
+x_session_wait_pngs 1 "F12 saved no screenshot"
+x_session_wait_for "$out/state.json" "S saved no state file"
+cp "$out/state.json" "$out/state-before.json" || fail "cannot copy the state file"
 xdotool key --delay 150 Tab Tab Right F12
-sleep 3
+x_session_wait_pngs 2 "F12 after Tab, Tab, Right saved no screenshot"
 xdotool key --delay 150 Tab Escape Right F12
-sleep 3
+x_session_wait_pngs 3 "F12 after Tab, Esc, Right saved no screenshot"
+rm -f "$out/state.json"
 xdotool key --delay 150 Tab 1 2 3 Escape s
-sleep 3
+x_session_wait_for "$out/state.json" "S after Tab 1 2 3 Esc saved no state file"
 xdotool key ctrl+q
 x_session_wait_exit
