@@ -207,5 +207,44 @@ TEST_F(Defects, TheDifferenceMapIsAmplifiedAndHasAScale) {
     EXPECT_GE(int(one.r) + int(one.g) + int(one.b), 150);
 }
 
+// Issue 14, seen with item 10: while a large scene's recording fills (its image already shown),
+// the toolbar's timeline said "trace: step 1 of 0". It now says the steps are being recorded, and
+// "step 1 of N" once they are. (on_poll: the recording fills one slice per frame, so the frame
+// below is drawn while it is still pending.)
+TEST_F(Defects, TheTimelineSaysTheStepsAreBeingRecordedWhileTheRecordingFills) {
+    Session session({}, SessionThreading::on_poll);
+    session.set_preview_min_polygons(0);  // the 40x40 Gaussian's image comes first too
+    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
+    session.wait_idle();
+    session.set_poll_budget(std::chrono::microseconds(1));  // one slice of polygons per poll
+    SceneControls c = session.controls();
+    c.light_position.x += 1.0f;
+    session.set_controls(c);
+    const std::uint64_t wanted = session.generation();
+    for (int polls = 0; polls < 100000 && !(session.view().generation == wanted && session.view().image); ++polls) session.poll();
+    ASSERT_EQ(session.view().generation, wanted);
+    ASSERT_TRUE(session.view().recording_pending);
+    for (Language lang : {Language::pt, Language::en}) {
+        AppState state;
+        WorkspaceCache cache;
+        state.view.lang = lang;
+        frames(session, state, cache, 1);
+        ASSERT_TRUE(session.view().recording_pending) << "the recording landed during the frame: the test needs it pending";
+        const std::string text = drawn_text();  // without spaces
+        EXPECT_TRUE(testing::contains(text, lang == Language::pt ? "traço:gravandoospassos" : "trace:recordingthesteps")) << text.substr(0, 600);
+        EXPECT_FALSE(testing::contains(text, lang == Language::pt ? "de0" : "of0")) << text.substr(0, 600);
+    }
+    session.set_poll_budget(std::chrono::milliseconds(20));
+    session.wait_idle();
+    ASSERT_TRUE(session.view().traced);
+    AppState state;
+    WorkspaceCache cache;
+    state.view.lang = Language::en;
+    frames(session, state, cache, 1);
+    const std::string done = drawn_text();
+    EXPECT_TRUE(testing::contains(done, "trace:step1of" + std::to_string(session.view().traced->recording.step_count()))) << done.substr(0, 600);
+    EXPECT_FALSE(testing::contains(done, "recordingthesteps"));
+}
+
 }  // namespace
 }  // namespace shadestep::ui

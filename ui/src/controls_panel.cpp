@@ -99,6 +99,7 @@ ToolbarLayout LayOutTransportBar(const RenderStatus& status, const AppState& s, 
     ToolbarLayout out;
     out.items = toolbar_items(status, s, m);
     out.progress = status.progress;
+    out.busy = status.busy;
     // Rows as ImGui places them: an item follows the one before (after the item spacing) when it
     // fits before the right edge, else starts a row; each row's top is the one before's bottom
     // plus the spacing, floored (ImGui's ItemSize).
@@ -172,7 +173,11 @@ bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout
             case W::timeline: {
                 int step = int(std::min(s->view.step, n == 0 ? 0 : n - 1)) + 1;  // shown 1-based, as the inspector
                 char fmt[96];
-                std::snprintf(fmt, sizeof fmt, tr(lang, Text::timeline_format), n);
+                if (n > 0) {
+                    std::snprintf(fmt, sizeof fmt, tr(lang, Text::timeline_format), n);
+                } else {  // no "step 1 of 0": the recording is coming (its image may be shown), or there is none
+                    std::snprintf(fmt, sizeof fmt, "%s", tr(lang, layout.busy ? Text::timeline_recording : Text::timeline_empty));
+                }
                 ImGui::SetNextItemWidth(-1.0f);
                 ImGui::BeginDisabled(n == 0);
                 if (ImGui::SliderInt(item.label, &step, 1, n == 0 ? 1 : int(n), fmt, ImGuiSliderFlags_AlwaysClamp)) {

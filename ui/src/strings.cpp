@@ -342,6 +342,9 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::key_escape, "fechar a tabela de teclas; o teclado de volta ao passo a passo",
      "close the key table; the keyboard back to stepping"},
     {T::key_help_table, "esta tabela de teclas", "this key table"},
+    // Issue 14 item 10, session 8.
+    {T::timeline_recording, "traço: gravando os passos...", "trace: recording the steps..."},
+    {T::timeline_empty, "traço: nenhum passo", "trace: no steps"},
 }};
 
 constexpr bool in_enum_order() {

@@ -27,6 +27,7 @@ struct ToolbarLayout {
     };
     std::vector<Item> items;
     float progress = 0;  // the progress bar's fraction
+    bool busy = false;   // a render is running (the timeline without a recording says it is coming)
     float height = 0;    // from the first row's top to the last row's bottom (no window padding)
 };
 // The toolbar for `state` and `status` in a content width `width`, its widgets drawn at widget

@@ -91,6 +91,9 @@ enum class Text {
     mach_perceived_dashed, key_answer_field, message_no_exercise, ex_keys,
     // Issue 16 key table: the rows of the keys that had none (Esc, ?).
     key_escape, key_help_table,
+    // Issue 14 item 10, session 8: the toolbar's timeline while the recording fills (it said
+    // "trace: step 1 of 0") and when there is none.
+    timeline_recording, timeline_empty,
     count
 };
 
