@@ -219,9 +219,8 @@ std::string figure_caption(FigureKind k, Language lang) {
 
 int run_figure(const FigureOptions& opt) {
     // 1. The output: a known extension in a writable folder, before anything is drawn.
-    figure::Format format;
-    if (!figure::format_from_path(opt.out, &format))
-        return fail("figure: -o " + opt.out.string() + ": the extension must be .svg, .pdf or .png");
+    const Result<figure::Format> format = figure::format_from_path(opt.out);
+    if (!format) return fail("figure: -o " + opt.out.string() + ": " + format.error().reason);
     const fs::path folder = opt.out.has_parent_path() ? opt.out.parent_path() : fs::path(".");
     if (Result<bool> w = io::check_writable_dir(folder); !w) return fail(w.error());
     // 2. The scene, the method, the focus.
@@ -254,7 +253,7 @@ int run_figure(const FigureOptions& opt) {
     in.lang = opt.lang;
     in.reference = gl_reference();
     in.title = opt.title;
-    Result<std::string> bytes = figure::render_figure(format, opt.size, opt.title.empty() ? scene->name : opt.title,
+    Result<std::string> bytes = figure::render_figure(*format, opt.size, opt.title.empty() ? scene->name : opt.title,
                                                       [&](fig::Canvas& c) { return fig::draw_figure(c, opt.kind, in, opt.size); });
     if (!bytes) return fail(bytes.error());
     if (Result<bool> w = io::write_file_atomic(opt.out, *bytes); !w) return fail(w.error());

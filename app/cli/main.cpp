@@ -311,9 +311,9 @@ int start_export(const ExportArgs& a) {
     eo.formats.clear();
     std::stringstream list(a.format);
     for (std::string item; std::getline(list, item, ',');) {
-        figure::Format f;
-        if (!figure::parse_format(item, &f)) return fail("export: --format '" + a.format + "': expected a list of svg, pdf, png");
-        if (std::find(eo.formats.begin(), eo.formats.end(), f) == eo.formats.end()) eo.formats.push_back(f);
+        const Result<figure::Format> f = figure::parse_format(item);
+        if (!f) return fail("export: --format '" + a.format + "': expected a list of svg, pdf, png");
+        if (std::find(eo.formats.begin(), eo.formats.end(), *f) == eo.formats.end()) eo.formats.push_back(*f);
     }
     if (eo.formats.empty()) return fail("export: --format '" + a.format + "': expected a list of svg, pdf, png");
     if (!parse_lang(a.lang, &eo.lang)) return fail("export: --lang must be pt or en, got '" + a.lang + "'");

@@ -372,18 +372,18 @@ const char* to_string(Format f) {
     return "";
 }
 
-bool parse_format(const std::string& name, Format* out) {
+Result<Format> parse_format(const std::string& name) {
     for (Format f : {Format::svg, Format::pdf, Format::png})
-        if (name == to_string(f)) return *out = f, true;
-    return false;
+        if (name == to_string(f)) return f;
+    return reason_only("expected svg, pdf or png, got '" + name + "'");
 }
 
-bool format_from_path(const std::filesystem::path& path, Format* out) {
+Result<Format> format_from_path(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
-    if (ext.empty()) return false;
-    ext.erase(0, 1);
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return parse_format(ext, out);
+    if (ext.size() > 1)
+        if (Result<Format> f = parse_format(ext.substr(1)); f) return f;
+    return reason_only("the extension must be .svg, .pdf or .png");
 }
 
 Result<std::vector<Item>> record_figure(const fig::FigureSize&, const DrawFn& draw) {

@@ -17,9 +17,10 @@ namespace shadestep::figure {
 
 enum class Format { svg, pdf, png };
 const char* to_string(Format f);  // "svg", "pdf", "png"
-bool parse_format(const std::string& name, Format* out);
-// From a file name's extension (.svg, .pdf, .png, any case).
-bool format_from_path(const std::filesystem::path& path, Format* out);
+// The format named "svg", "pdf" or "png" (lower case), or why `name` is none of them.
+Result<Format> parse_format(const std::string& name);
+// From a file name's extension (.svg, .pdf, .png, any case), or why it is none of them.
+Result<Format> format_from_path(const std::filesystem::path& path);
 
 using DrawFn = std::function<Result<bool>(fig::Canvas&)>;
 

@@ -214,38 +214,35 @@ const char* method_name(Method m) {
 
 // --- 2. The GL method for the scene (the desktop's rules) ----------------------------------------
 
-struct Choice {
-    Method method = Method::smooth;
-    std::string reason;  // non-empty: no counterpart
-};
-Choice method_for(const Scene& scene) {
+// The GL method that draws `scene`, or why OpenGL has no counterpart for it.
+Result<Method> method_for(const Scene& scene) {
     const ShadingOptions& s = scene.shading;
     if (s.interpolation == Interpolation::screen_linear && scene.camera.perspective)
-        return {Method::smooth, "screen-linear interpolation under a perspective camera has no OpenGL counterpart "
-                                "(OpenGL interpolates perspective-correctly)"};
+        return reason_only("screen-linear interpolation under a perspective camera has no OpenGL counterpart "
+                           "(OpenGL interpolates perspective-correctly)");
     if (s.polygon_fill == PolygonFill::scanline) {
         for (const Polygon& p : scene.mesh.polygons)
             if (p.count > 3)
-                return {Method::smooth, "scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
-                                        "(OpenGL draws polygons as triangle fans)"};
+                return reason_only("scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
+                                   "(OpenGL draws polygons as triangle fans)");
     }
     if (s.lighting == LightingForm::phong_reflection && s.method != shadestep::Method::color)
-        return {Method::smooth, "Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
-                                "(OpenGL 2.1's lighting equation uses the half vector H, N·H)"};
+        return reason_only("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
+                           "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
     switch (s.method) {
         case shadestep::Method::flat:
             if (s.flat_vertex == FlatVertex::centroid)
-                return {Method::flat, "flat shading at the centroid has no OpenGL counterpart (OpenGL uses the provoking vertex)"};
-            return {Method::flat, ""};
-        case shadestep::Method::gouraud: return {Method::smooth, ""};
+                return reason_only("flat shading at the centroid has no OpenGL counterpart (OpenGL uses the provoking vertex)");
+            return Method::flat;
+        case shadestep::Method::gouraud: return Method::smooth;
         case shadestep::Method::phong:
-            if (s.lighting == LightingForm::deck_shader) return {Method::phong, ""};
-            if (s.lighting == LightingForm::deck_shader_clamped) return {Method::phong_clamped, ""};
-            return {Method::phong, "Phong shading with the fixed-function equation has no OpenGL counterpart "
-                                   "(use the deck's shader forms)"};
-        case shadestep::Method::color: return {Method::vertex_color, ""};
+            if (s.lighting == LightingForm::deck_shader) return Method::phong;
+            if (s.lighting == LightingForm::deck_shader_clamped) return Method::phong_clamped;
+            return reason_only("Phong shading with the fixed-function equation has no OpenGL counterpart "
+                               "(use the deck's shader forms)");
+        case shadestep::Method::color: return Method::vertex_color;
     }
-    return {Method::smooth, "unknown shading method"};
+    return reason_only("unknown shading method");
 }
 
 std::string gl_error_name(GLenum e) {
@@ -280,8 +277,8 @@ std::string info_log(GLuint object, bool program) {
     return log;
 }
 
-// Compile and link; 0 and `error` set on failure (naming the shader and its log).
-GLuint build_program(const std::string& vertex, const std::string& fragment, const char* name, std::string* error) {
+// Compile and link: the program, or why not (naming the shader and its log).
+Result<GLuint> build_program(const std::string& vertex, const std::string& fragment, const char* name) {
     GLuint shaders[2] = {glCreateShader(GL_VERTEX_SHADER), glCreateShader(GL_FRAGMENT_SHADER)};
     const std::string* sources[2] = {&vertex, &fragment};
     for (int i = 0; i < 2; ++i) {
@@ -291,10 +288,10 @@ GLuint build_program(const std::string& vertex, const std::string& fragment, con
         GLint ok = GL_FALSE;
         glGetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
         if (ok != GL_TRUE) {
-            *error = std::string("compiling the ") + name + (i == 0 ? " vertex" : " fragment") + " shader: " + info_log(shaders[i], false);
+            const std::string log = info_log(shaders[i], false);
             glDeleteShader(shaders[0]);
             glDeleteShader(shaders[1]);
-            return 0;
+            return reason_only(std::string("compiling the ") + name + (i == 0 ? " vertex" : " fragment") + " shader: " + log);
         }
     }
     const GLuint program = glCreateProgram();
@@ -308,9 +305,9 @@ GLuint build_program(const std::string& vertex, const std::string& fragment, con
     GLint ok = GL_FALSE;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE) {
-        *error = std::string("linking the ") + name + " program: " + info_log(program, true);
+        const std::string log = info_log(program, true);
         glDeleteProgram(program);
-        return 0;
+        return reason_only(std::string("linking the ") + name + " program: " + log);
     }
     return program;
 }
@@ -387,38 +384,38 @@ struct WebGlReference::Gl {
         glGenRenderbuffers(1, &color);
         glGenRenderbuffers(1, &depth);
     }
-    // The method's program, built on first use (0: it did not build; errors[] says why).
-    GLuint program(Method method);
+    // The method's program, built on first use, or why it did not build (kept: not built again).
+    Result<GLuint> program(Method method);
     // The FBO bound, sized width x height; true, or why it cannot be used.
     Result<bool> bind_target(int width, int height);
 };
 
-GLuint WebGlReference::Gl::program(Method method) {
+Result<GLuint> WebGlReference::Gl::program(Method method) {
     const std::size_t mi = std::size_t(method);
-    if (programs[mi] != 0 || !errors[mi].empty()) return programs[mi];
-    std::string error;
-    GLuint p = 0;
+    if (programs[mi] != 0) return programs[mi];
+    if (!errors[mi].empty()) return reason_only(errors[mi]);
+    Result<GLuint> p = reason_only("unknown GL method");
     switch (method) {
         case Method::flat:
             p = build_program(std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionVertex,
                               std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionFragment,
-                              "fixed-function emulation (flat)", &error);
+                              "fixed-function emulation (flat)");
             break;
         case Method::smooth:
             p = build_program(std::string("#version 300 es\n") + kFixedFunctionVertex,
-                              std::string("#version 300 es\n") + kFixedFunctionFragment, "fixed-function emulation (smooth)", &error);
+                              std::string("#version 300 es\n") + kFixedFunctionFragment, "fixed-function emulation (smooth)");
             break;
         case Method::phong:
-            p = build_program(kPhongVertex, std::string("#version 300 es\n") + kPhongFragment, "deck's Phong", &error);
+            p = build_program(kPhongVertex, std::string("#version 300 es\n") + kPhongFragment, "deck's Phong");
             break;
         case Method::phong_clamped:
             p = build_program(kPhongVertex, std::string("#version 300 es\n#define PHONG_CLAMPED 1\n") + kPhongFragment,
-                              "deck's Phong (clamped)", &error);
+                              "deck's Phong (clamped)");
             break;
-        case Method::vertex_color: p = build_program(kVertexColorVertex, kVertexColorFragment, "deck's vertex_color", &error); break;
+        case Method::vertex_color: p = build_program(kVertexColorVertex, kVertexColorFragment, "deck's vertex_color"); break;
     }
-    programs[mi] = p;
-    errors[mi] = error;
+    if (p) programs[mi] = *p;
+    else errors[mi] = p.error().reason;
     return p;
 }
 
@@ -581,8 +578,8 @@ std::vector<GLfloat> triangle_vertices(const Scene& scene, Method method) {
     return vertices;
 }
 
-// Clear, draw the triangles from `buffer` through `vao`, read the FBO back; "" or the GL error.
-std::string draw_and_read(GLuint vao, GLuint buffer, const std::vector<GLfloat>& vertices, Framebuffer& image) {
+// Clear, draw the triangles from `buffer` through `vao`, read the FBO back; true, or the GL error.
+Result<bool> draw_and_read(GLuint vao, GLuint buffer, const std::vector<GLfloat>& vertices, Framebuffer& image) {
     glBindVertexArray(vao);
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(GLfloat)), vertices.data(), GL_STREAM_DRAW);
@@ -594,11 +591,12 @@ std::string draw_and_read(GLuint vao, GLuint buffer, const std::vector<GLfloat>&
     glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size() / 6));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.color.data());
-    std::string error = take_gl_error();
+    const std::string error = take_gl_error();
     glBufferData(GL_ARRAY_BUFFER, 0, nullptr, GL_STREAM_DRAW);  // the vertices' storage is not kept either
     glDisableVertexAttribArray(0);
     glDisableVertexAttribArray(1);
-    return error;
+    if (!error.empty()) return reason_only(error);
+    return true;
 }
 
 }  // namespace
@@ -626,12 +624,12 @@ const std::string& WebGlReference::renderer() {
 
 ui::ReferenceImage WebGlReference::render(const Scene& scene) {
     ui::ReferenceImage out;
-    const Choice choice = method_for(scene);
-    if (!choice.reason.empty()) {
-        out.reason = choice.reason;
+    const Result<Method> chosen = method_for(scene);
+    if (!chosen) {
+        out.reason = chosen.error().reason;
         return out;
     }
-    const Method method = choice.method;
+    const Method method = *chosen;
     const bool emulated = method == Method::flat || method == Method::smooth;
     out.label = std::string(method_name(method)) + (emulated ? " (emulated fixed function)" : " (deck's GLSL in ES 3.00)") +
                 " on WebGL2 " + renderer();
@@ -645,9 +643,9 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
     }
     if (gl_ == nullptr) gl_ = new Gl;
     Gl& g = *gl_;
-    const GLuint program = g.program(method);
-    if (program == 0) {
-        out.reason = g.errors[std::size_t(method)];
+    const Result<GLuint> program = g.program(method);
+    if (!program) {
+        out.reason = program.error().reason;
         return out;
     }
     const Viewport& vp = scene.viewport;
@@ -659,12 +657,12 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
         return out;
     }
     set_draw_state(scene);
-    set_uniforms(program, scene, method);
+    set_uniforms(*program, scene, method);
     Framebuffer image(width, height, Rgba8{});
-    const std::string error = draw_and_read(g.vao, g.buffer, triangle_vertices(scene, method), image);
+    const Result<bool> drawn = draw_and_read(g.vao, g.buffer, triangle_vertices(scene, method), image);
     restore_page_state();
-    if (!error.empty()) {
-        out.reason = "drawing the WebGL reference: " + error;
+    if (!drawn) {
+        out.reason = "drawing the WebGL reference: " + drawn.error().reason;
         return out;
     }
     out.image = std::make_shared<const Framebuffer>(std::move(image));
