@@ -1,6 +1,7 @@
 // The test suites' one way to run a program as a user does: a child process with its arguments
 // (no shell in between), its own environment changes, stdout and stderr captured into files, and
-// its exit code; plus each suite's scratch folder and the helpers the kill tests wait with.
+// its exit code; plus the helpers the kill tests wait with. Each suite's scratch folder and the
+// file helpers are tests/test_files.hpp's (the portable part, which the browser build's tests use).
 //
 //   const cli_runner::Scratch scratch("cli");              // $TMPDIR/shadestep-cli-<pid>/
 //   const cli_runner::Run r = cli_runner::run_cli(cli_runner::words("render a.json -o b.png"), scratch.root());
@@ -10,6 +11,8 @@
 // runs in the child between fork() and exec is prepared beforehand (argv, envp, the open log
 // files): the test executables have threads, and a forked child may only make async-signal-safe calls.
 #pragma once
+
+#include "test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,48 +40,10 @@ namespace cli_runner {
 
 namespace fs = std::filesystem;
 
-// The whole file, bytes as they are; "" when it cannot be opened.
-inline std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-inline void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-}
-
-// One suite's scratch folder, $TMPDIR/shadestep-<suite>-<pid>/, made on first use and left in
-// place afterwards (to look at after a failure). ctest runs each test in its own process, so
-// tests of the same suite never share one.
-class Scratch {
-public:
-    explicit Scratch(std::string suite) : suite_(std::move(suite)) {}
-
-    fs::path root() const {
-        const fs::path r = fs::temp_directory_path() / ("shadestep-" + suite_ + "-" + std::to_string(::getpid()));
-        fs::create_directories(r);
-        return r;
-    }
-    // root()/name, untouched: whatever an earlier run left there stays.
-    fs::path path(const std::string& name) const { return root() / name; }
-    // root()/name with whatever was there removed, its parent folder made.
-    fs::path fresh(const std::string& name) const {
-        const fs::path p = root() / name;
-        fs::remove_all(p);
-        fs::create_directories(p.parent_path());
-        return p;
-    }
-    // fresh(name), made as an empty folder.
-    fs::path fresh_dir(const std::string& name) const {
-        const fs::path p = fresh(name);
-        fs::create_directories(p);
-        return p;
-    }
-
-private:
-    std::string suite_;
-};
+// The portable part (tests/test_files.hpp), under the names the suites that run programs use.
+using test_files::Scratch;
+using test_files::slurp;
+using test_files::write_file;
 
 // A finished child: its exit code (-1 if a signal ended it), its stdout and stderr.
 struct Run {

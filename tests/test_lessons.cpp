@@ -1,7 +1,7 @@
 // Lessons: every shipped lesson loads, renders every step, fills every placeholder in both
 // languages, and every claim it makes holds against the core; numbers in the narrative are never
 // typed by hand; malformed lessons fail with the expected place and reason.
-#include "cli_runner.hpp"
+#include "test_files.hpp"
 #include "shadestep/lesson.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
@@ -475,7 +475,7 @@ TEST(LessonScene, InlineSceneErrorsArePlacedUnderScene) {
 // A scene path that looks relative but leaves the folder through a symbolic link is refused; a
 // path to a real scene inside the folder loads, and errors inside that file name the file.
 TEST(LessonScene, PathsStayInsideTheLessonsFolder) {
-    const fs::path root = cli_runner::Scratch("lessons").fresh_dir("scene-paths");
+    const fs::path root = test_files::Scratch("lessons").fresh_dir("scene-paths");
     fs::create_directories(root / "lesson" / "scenes");
     fs::create_directories(root / "outside");
     std::ofstream(root / "outside" / "s.json") << R"({"mesh": {"type": "deck-triangle"}})";

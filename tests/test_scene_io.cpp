@@ -1,6 +1,6 @@
 // Scene files: OpenGL's defaults, the glLightfv eye-space conversion, strict errors with exact
 // places, and the deck's scene files kept equal to the C++ that builds the same scenes.
-#include "cli_runner.hpp"
+#include "test_files.hpp"
 #include "shadestep/camera.hpp"
 #include "shadestep/mesh.hpp"
 #include "shadestep/scene.hpp"
@@ -168,13 +168,13 @@ Scene ParseOk(const std::string& text) {
     return std::move(r).value();
 }
 
-const cli_runner::Scratch kScratch("scene");
+const test_files::Scratch kScratch("scene");
 
 // `content` written to dir/name, its folders made; the file's path.
 fs::path write_under(const fs::path& dir, const std::string& name, const std::string& content) {
     const fs::path p = dir / name;
     fs::create_directories(p.parent_path());
-    cli_runner::write_file(p, content);
+    test_files::write_file(p, content);
     return p;
 }
 

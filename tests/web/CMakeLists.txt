@@ -28,7 +28,9 @@ else()
   message(STATUS "SHADESTEP_NATIVE_HASHES not set: no native/wasm comparison test")
 endif()
 
-# The core's tests that need no threads, no child process and no OpenGL.
+# The core's tests that need no threads, no child process and no OpenGL. Their files come from
+# tests/test_files.hpp; SHADESTEP_CLI is left undefined so that one including cli_runner.hpp (which
+# forks and runs programs) does not compile here.
 set(gtest_dir /usr/src/googletest/googletest)  # libgtest-dev ships the sources
 add_library(shadestep_web_gtest STATIC ${gtest_dir}/src/gtest-all.cc ${gtest_dir}/src/gtest_main.cc)
 target_include_directories(shadestep_web_gtest SYSTEM PUBLIC ${gtest_dir}/include PRIVATE ${gtest_dir})
@@ -42,8 +44,7 @@ target_link_libraries(shadestep_web_core_tests PRIVATE shadestep_core shadestep_
                       nlohmann_json::nlohmann_json shadestep_warnings)
 target_compile_definitions(shadestep_web_core_tests PRIVATE
   SHADESTEP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-  SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons"
-  SHADESTEP_CLI="")
+  SHADESTEP_LESSONS="${PROJECT_SOURCE_DIR}/lessons")
 target_link_options(shadestep_web_core_tests PRIVATE ${node_link} -sTOTAL_STACK=4MB)
 # The sliced recording's comparison (minutes in wasm: whole recordings of the 40x40 Gaussian,
 # slice by slice) runs natively; the wasm core's recordings are compared with native ones by
