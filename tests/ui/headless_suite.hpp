@@ -1,9 +1,13 @@
-// One headless renderer (OSMesa + ImGui's OpenGL 2 backend) shared by a test suite, and frames
-// of the visualizer's workspace through it.
+// One headless renderer (OSMesa or EGL + ImGui's OpenGL 2 backend) shared by a test suite,
+// frames of the visualizer's workspace through it, and a scene opened into a Session the way a
+// window opens it before its first frame.
 #pragma once
+
+#include "test_util.hpp"
 
 #include "shadestep/headless_ui/headless_ui.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/session.hpp"
 #include "shadestep/ui/theme.hpp"
 #include "shadestep/ui/workspace.hpp"
 
@@ -35,6 +39,19 @@ inline std::size_t distinct_colours(const Framebuffer& f) {
     for (const Rgba8& c : f.color) s.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
     return s.size();
 }
+
+// The file opened into `session` and its first image and recording made (wait_idle), as a window
+// has them before its first frame; or the failure with the reader's message (file and place).
+//   Session session;                                      // or session(headless_ui::gl_reference_renderer())
+//   ASSERT_TRUE(testing::open_file(session, dir / "scene.json"));
+inline ::testing::AssertionResult open_file(Session& session, const std::filesystem::path& file) {
+    const Result<bool> opened = session.open(file);
+    if (!opened) return ::testing::AssertionFailure() << opened.error().message();
+    session.wait_idle();
+    return ::testing::AssertionSuccess();
+}
+// The same for a scene of lessons/scenes/ by its file name ("deck-triangle.json").
+inline ::testing::AssertionResult open_scene(Session& session, const std::string& scene) { return open_file(session, lesson(scene)); }
 
 // A suite whose tests share one W x H headless renderer with the default fonts.
 template <int W, int H>

@@ -2,6 +2,7 @@
 // an OBJ scene, whose mesh path is relative to the scene's folder, gets its picture too, and
 // it is the same picture the in-process OSMesa reference draws.
 #include "cli_reference.hpp"
+#include "headless_suite.hpp"
 #include "shadestep/headless_ui/headless_ui.hpp"
 #include "test_util.hpp"
 
@@ -34,8 +35,7 @@ TEST(UiCliReference, AnObjSceneGetsTheSameOpenGlPictureAsInProcess) {
     const std::filesystem::path dir = obj_scene_dir();
     const std::filesystem::path file = dir / "quad-scene.json";
     Session session;
-    ASSERT_TRUE(session.open(file).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_file(session, file));
     ASSERT_TRUE(session.view().scene);
     const Scene& scene = *session.view().scene;
     const ReferenceImage cli = view::cli_reference_renderer(SHADESTEP_CLI)(session.document(), scene, dir);
@@ -55,8 +55,7 @@ TEST(UiCliReference, AnObjSceneGetsTheSameOpenGlPictureAsInProcess) {
 TEST(UiCliReference, AMissingObjIsAReasonNotACrash) {
     const std::filesystem::path dir = obj_scene_dir();
     Session session;
-    ASSERT_TRUE(session.open(dir / "quad-scene.json").ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_file(session, dir / "quad-scene.json"));
     // The file vanished after the scene was read: the reference says why, naming the file.
     const std::filesystem::path elsewhere = std::filesystem::path(SHADESTEP_UI_TEST_OUT) / "obj-scene-empty";
     std::filesystem::create_directories(elsewhere);

@@ -60,8 +60,7 @@ CellCheck check_cells(const Framebuffer& frame, const Traced& t, const Framebuff
 
 TEST_F(UiHeadless, StageCellsAreTheCoreFramebufferForTheDeckTriangle) {
     Session session(headless_ui::gl_reference_renderer());
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_TRUE(session.view().traced);
     const Traced& t = *session.view().traced;
     AppState state;
@@ -108,8 +107,7 @@ TEST_F(UiHeadless, StageCellsAreTheCoreFramebufferForTheDeckTriangle) {
 
 TEST_F(UiHeadless, StageCellsAndTextureAreTheCoreFramebufferForTheGaussian) {
     Session session(headless_ui::gl_reference_renderer());
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     ASSERT_TRUE(session.view().traced);
     const Traced& t = *session.view().traced;
     AppState state;
@@ -137,8 +135,7 @@ TEST_F(UiHeadless, StageCellsAndTextureAreTheCoreFramebufferForTheGaussian) {
 TEST_F(UiHeadless, EveryPanelRendersForBothScenesAtDeskAndPresentationScale) {
     for (const char* scene : {"deck-triangle.json", "deck-gaussian-40.json"}) {
         Session session(headless_ui::gl_reference_renderer());
-        ASSERT_TRUE(session.open(testing::lesson(scene)).ok());
-        session.wait_idle();
+        ASSERT_TRUE(testing::open_scene(session, scene));
         ASSERT_TRUE(session.view().complete);
         for (bool presentation : {false, true}) {
             AppState state;
@@ -186,8 +183,7 @@ TEST_F(UiHeadless, InspectorRendersAtEveryKindOfStepForEveryMethod) {
 
 TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     const Recording& rec = session.view().traced->recording;
     AppState state;
     WorkspaceCache cache;
@@ -220,8 +216,7 @@ TEST_F(UiHeadless, ClickingACellJumpsToItsStepAndHoverLinksTheCompareImages) {
 
 TEST_F(UiHeadless, InspectorExplainsTheGaussiansDeckVertexNormals) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     ASSERT_EQ(session.controls().normals, NormalOption::deck_vertex);
     const Recording& rec = session.view().traced->recording;
     AppState state;
@@ -239,8 +234,7 @@ TEST_F(UiHeadless, InspectorExplainsTheGaussiansDeckVertexNormals) {
 
 TEST_F(UiHeadless, JAndUScrollTheInspectorAndTheMachPanelFromTheKeyboard) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     const Recording& rec = session.view().traced->recording;
     AppState state;
     state.view.scale = 2.0f;  // a projector's text: the panels overflow
@@ -272,8 +266,7 @@ TEST_F(UiHeadless, TabHandsTheKeyboardToTheWidgetsAndBack) {
     // A lecturer with only a keyboard: Tab, then ImGui's navigation reaches the scene controls and
     // changes one; the stepping keys wait meanwhile; Tab again gives them back.
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     AppState state;
     WorkspaceCache cache;
     frames(session, state, cache, 2);
@@ -340,8 +333,7 @@ TEST_F(UiHeadless, TabHandsTheKeyboardToTheWidgetsAndBack) {
 
 TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     AppState state;
     state.view.tab = Tab::mach;
     state.view.mach.along_line = true;
@@ -385,8 +377,7 @@ TEST_F(UiHeadless, TheMachProfileFollowsALineDraggedOnThePictureAndIsSaved) {
 
 TEST_F(UiHeadless, The400x400GaussianRendersOffTheUiThreadWithProgress) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     AppState state;
     WorkspaceCache cache;
     SceneControls c = session.controls();
@@ -417,8 +408,7 @@ TEST_F(UiHeadless, The400x400GaussianRendersOffTheUiThreadWithProgress) {
 // End, a pixel step stays on its pixel, and the scene's label names the mesh size shown.
 TEST_F(UiHeadless, AReRenderKeepsThePlaceAndTheLabelsStayTrue) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     AppState state;
     WorkspaceCache cache;
     const Recording* rec = &session.view().traced->recording;
@@ -462,8 +452,7 @@ TEST_F(UiHeadless, AReRenderKeepsThePlaceAndTheLabelsStayTrue) {
 
 TEST_F(UiHeadless, FrameTimesWhilePlayingAndDraggingOnTheGaussian) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     AppState state;
     WorkspaceCache cache;
     frames(session, state, cache, 3);

@@ -73,8 +73,7 @@ protected:
 TEST_F(UiHostile, ResizedTo1x1AndBackOnEveryTabAndMode) {
     for (const char* scene : {"deck-triangle.json", "deck-gaussian-40.json"}) {
         Session session;
-        ASSERT_TRUE(session.open(testing::lesson(scene)).ok());
-        session.wait_idle();
+        ASSERT_TRUE(testing::open_scene(session, scene));
         for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
             for (StageMode mode : {StageMode::polygon, StageMode::mesh}) {
                 AppState state;
@@ -111,8 +110,7 @@ TEST_F(UiHostile, ResizedTo1x1AndBackOnEveryTabAndMode) {
 // this drives without drawing: NewFrame, the workspace, Render.
 TEST_F(UiHostile, MinimisedZeroDisplaySizeNeitherAssertsNorDraws) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     AppState state;
     WorkspaceCache cache;
     ASSERT_TRUE(frame(session, state, cache, kW, kH).ok());
@@ -143,8 +141,7 @@ TEST_F(UiHostile, MinimisedZeroDisplaySizeNeitherAssertsNorDraws) {
 
 TEST_F(UiHostile, ClickingAPixelOutsideEveryPolygonIsExplainedAndChangesNothing) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     const Traced& traced = *session.view().traced;
     const Recording& rec = traced.recording;
     // A pixel of the image that no step writes (the triangle leaves corners uncovered).
@@ -200,8 +197,7 @@ TEST_F(UiHostile, ClickingAPixelOutsideEveryPolygonIsExplainedAndChangesNothing)
 
 TEST_F(UiHostile, AMissingOrBrokenFontFallsBackToTheBuiltInFontWithAWarning) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     const std::filesystem::path missing = scratch("no-such-font.ttf");
     std::filesystem::remove(missing);
     const std::filesystem::path garbage = scratch("garbage.ttf");
@@ -274,8 +270,7 @@ TEST_F(UiHostile, AnEmptyMeshIsRefusedWithItsPlaceAndTheUiKeepsThePreviousScene)
     ASSERT_FALSE(opened.ok());
     EXPECT_TRUE(testing::contains(opened.error().message(), "empty-mesh.json")) << opened.error().message();
     EXPECT_TRUE(testing::contains(opened.error().message(), "/mesh/positions")) << opened.error().message();
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_FALSE(session.open(bad).ok());
     EXPECT_EQ(session.path(), testing::lesson("deck-triangle.json"));
     for (Tab tab : {Tab::step, Tab::compare, Tab::mach}) {
@@ -294,9 +289,7 @@ TEST_F(UiHostile, AMeshThatDrawsNothingShowsEmptyPanels) {
                      "mesh": {"type": "polygons", "positions": [[50, 50, 0], [51, 50, 0], [50, 51, 0]], "polygons": [[0, 1, 2]]},
                      "shading": {"method": "phong", "lighting": "deck-shader"}})");
     Session session;
-    Result<bool> opened = session.open(scene);
-    ASSERT_TRUE(opened.ok()) << opened.error().message();
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_file(session, scene));
     ASSERT_TRUE(session.view().traced);
     EXPECT_TRUE(session.view().traced->recording.pixels.empty());
     const bool no_steps = session.view().traced->recording.empty();

@@ -146,8 +146,7 @@ class UiFrameRequests : public testing::HeadlessSuite<1280, 800> {};
 
 TEST_F(UiFrameRequests, F12F11AndTheTextSizeAreAskedOfTheHostForOneFrame) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     AppState state;
     WorkspaceCache cache;
     frames(session, state, cache, 2);
@@ -205,8 +204,7 @@ TEST_F(UiFrameRequests, F12F11AndTheTextSizeAreAskedOfTheHostForOneFrame) {
 
 TEST_F(UiFrameRequests, QuestionMarkOpensTheKeyTableWithEveryKeyAndEscClosesIt) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     AppState state;
     state.view.lang = Language::en;
     WorkspaceCache cache;

@@ -436,8 +436,7 @@ TEST_F(MachPanelHeadless, TheStripsStepsAndKneesAreThePlotsWithinAPixel) {
 // on a 0.999-1.001 axis). The default row at End crosses the object.
 TEST_F(MachPanelHeadless, TheDefaultRowAtEndCrossesTheObject) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-400.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-400.json"));
     const Snapshot snap = session.view();
     ASSERT_TRUE(snap.traced);
     AppState state;

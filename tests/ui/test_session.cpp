@@ -1,6 +1,7 @@
 // Issue 14 item 10: a large scene's image is shown before its recording, the recording then
 // fills in and ends identical to the one render_traced makes, and the view's place survives the
 // time in between (no stale recording is shown meanwhile).
+#include "headless_suite.hpp"
 #include "shadestep/headless_ui/headless_ui.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/ui/session.hpp"
@@ -22,7 +23,7 @@ namespace {
 using namespace shadestep;
 using ui::Session;
 using ui::SessionThreading;
-using shadestep::ui::testing::lesson;
+using shadestep::ui::testing::open_scene;
 
 // The scene the session renders now, made the old way: the core's reader on the session's document.
 Scene scene_of(const Session& session) {
@@ -83,8 +84,7 @@ ui::SceneControls moved_light(const Session& session) {
 // path, so the UI thread's polls every millisecond see the image alone first).
 TEST(SessionPreview, TheImageLandsBeforeTheRecordingOnThe400Gaussian) {
     Session session;
-    ASSERT_TRUE(session.open(lesson("deck-gaussian-400.json")));
-    session.wait_idle();
+    ASSERT_TRUE(open_scene(session, "deck-gaussian-400.json"));
     ASSERT_TRUE(session.view().traced);
     EXPECT_FALSE(session.view().recording_pending);
 
@@ -124,8 +124,7 @@ TEST(SessionPreview, TheImageLandsBeforeTheRecordingOnThe400Gaussian) {
 TEST(SessionPreview, OnPollTheImageLandsFirstAndTheRecordingEndsAsTheOldWay) {
     Session session({}, SessionThreading::on_poll);
     session.set_preview_min_polygons(0);  // the 40x40 Gaussian previews too
-    ASSERT_TRUE(session.open(lesson("deck-gaussian-40.json")));
-    session.wait_idle();
+    ASSERT_TRUE(open_scene(session, "deck-gaussian-40.json"));
     session.set_poll_budget(std::chrono::microseconds(1));  // one slice of polygons per poll
     session.set_controls(moved_light(session));
     const std::uint64_t wanted = session.generation();
@@ -169,8 +168,7 @@ protected:
         hui_ = std::move(*h);
         hui_->set_fonts(ui::FontOptions{});
         session_.set_preview_min_polygons(0);
-        ASSERT_TRUE(session_.open(lesson("deck-gaussian-40.json")));
-        session_.wait_idle();
+        ASSERT_TRUE(open_scene(session_, "deck-gaussian-40.json"));
         frame();
     }
     // One frame, with the keys pressed since the last one.

@@ -115,9 +115,7 @@ TEST_F(Defects, AnEmptyScanlineSaysItCoversNoPixel) {
   "shading": {"method": "gouraud"}
 })");
     Session session;
-    const Result<bool> opened = session.open(scene);
-    ASSERT_TRUE(opened.ok()) << opened.error().message();
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_file(session, scene));
     ASSERT_TRUE(session.view().traced);
     const Recording& rec = session.view().traced->recording;
     const std::optional<std::uint32_t> sl = empty_scanline(rec);
@@ -138,8 +136,7 @@ TEST_F(Defects, AnEmptyScanlineSaysItCoversNoPixel) {
 // whole mesh) on the deck triangle's pixels.
 TEST_F(Defects, ThePLabelDoesNotCoverThePixel) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_TRUE(session.view().traced);
     const Recording& rec = session.view().traced->recording;
     ImGui::SetCurrentContext(ui_->imgui());
@@ -188,8 +185,7 @@ TEST_F(Defects, ThePLabelDoesNotCoverThePixel) {
 // a nearly black image) and the Compare tab draws its scale under it, in both languages.
 TEST_F(Defects, TheDifferenceMapIsAmplifiedAndHasAScale) {
     Session session(headless_ui::gl_reference_renderer());
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_TRUE(session.view().diff) << session.view().reference.reason;
     for (Language lang : {Language::pt, Language::en}) {
         AppState state;

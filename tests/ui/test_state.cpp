@@ -1,5 +1,6 @@
 // The scene document the controls edit, the session's worker, keys, state files, file lookup.
 #include "cli_runner.hpp"
+#include "headless_suite.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/paths.hpp"
 #include "shadestep/ui/scene_doc.hpp"
@@ -77,8 +78,7 @@ TEST(UiSceneDoc, DeckTriangleHasGivenNormals) {
 
 TEST(UiSession, RendersOnTheWorkerAndRerendersWhenAControlChanges) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     const Snapshot& v = session.view();
     ASSERT_TRUE(v.complete);
     ASSERT_TRUE(v.traced);
@@ -108,8 +108,7 @@ TEST(UiSession, WithADelayTheReferenceWaitsForTheControlsToSettle) {
         return ReferenceImage{std::make_shared<const Framebuffer>(render(scene)), "fake", ""};
     });
     session.set_reference_delay(std::chrono::milliseconds(400));
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_EQ(calls.load(), 1);
     SceneControls c = session.controls();
     for (int i = 1; i <= 10; ++i) {
@@ -143,8 +142,7 @@ TEST(UiSession, ADragsRendersReuseTheMemoryTheScreenLetGoOf) {
     // and images are drawn into again: two recordings alternate (the one on screen and the one
     // being drawn), and every result is the one a fresh render of those controls gives.
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     std::set<const Traced*> recordings;
     std::set<const Framebuffer*> images;
     SceneControls c = session.controls();

@@ -193,8 +193,7 @@ struct Expect {
 
 TEST_F(UiStringsHeadless, EveryTabShowsTheChosenLanguageOnly) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_TRUE(session.view().traced);
     const Recording& rec = session.view().traced->recording;
     const std::vector<Expect> expect = {
@@ -249,8 +248,7 @@ TEST_F(UiStringsHeadless, EveryTabShowsTheChosenLanguageOnly) {
 
 TEST_F(UiStringsHeadless, TheLanguageKeySwitchesEverythingAndKeepsTheWindows) {
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-gaussian-40.json"));
     const Recording& rec = session.view().traced->recording;
     AppState state;
     ASSERT_EQ(state.view.lang, Language::pt);  // the default, as the lessons
@@ -291,8 +289,7 @@ TEST_F(UiStringsHeadless, TheLanguageKeySwitchesEverythingAndKeepsTheWindows) {
 TEST_F(UiStringsHeadless, AnOpenHeaderStaysOpenAcrossTheSwitch) {
     // "Pontos 4 e 5 desta scanline###points_4_5": the header's open state is kept under its ID.
     Session session;
-    ASSERT_TRUE(session.open(testing::lesson("deck-triangle.json")).ok());
-    session.wait_idle();
+    ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     const Recording& rec = session.view().traced->recording;
     AppState state;
     state.view.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
