@@ -248,6 +248,25 @@ SHADESTEP_LANES_INLINE void block_applied_weights(Interpolation interpolation, c
     }
 }
 
+// The model at Pp with Np on every lane of a filled block (Phong), and rgba8 of each colour:
+// the end of shade_block, and what a relight (relight.cpp) runs on each kept Np and Pp.
+SHADESTEP_LANES_INLINE void light_phong_lanes(const ShadeContext& ctx, ShadeBlock& p, Ints (&rgba)[4]) {
+    if (fixed_equation(ctx.lighting.form)) {  // one pixel at a time
+        for (int l = 0; l < kLanes; ++l) {
+            const glm::vec3 N = normalize_or_zero({p.N[0][l], p.N[1][l], p.N[2][l]});
+            const glm::vec4 color = illuminate(ctx.lighting, {p.P[0][l], p.P[1][l], p.P[2][l]}, N);
+            for (int c = 0; c < 4; ++c) p.color[c][l] = color[c];
+        }
+    } else {
+        illuminate_deck_shader(ctx.lighting, p);
+    }
+    for (int c = 0; c < 4; ++c) {
+        Floats color;
+        std::memcpy(&color, p.color[c], sizeof color);
+        unorm8_lanes(color, rgba[c]);
+    }
+}
+
 // shade_at and rgba8 on every lane (not for flat: its colour is the polygon's).
 SHADESTEP_LANES_INLINE void shade_block(const ShadeContext& ctx, const ScanlineTrace& s, SpanBlock& b) {
     block_applied_weights(ctx.interpolation, s, b);
@@ -263,20 +282,7 @@ SHADESTEP_LANES_INLINE void shade_block(const ShadeContext& ctx, const ScanlineT
         std::memcpy(p.N[c], &N, sizeof N);
         std::memcpy(p.P[c], &P, sizeof P);
     }
-    if (fixed_equation(ctx.lighting.form)) {  // one pixel at a time
-        for (int l = 0; l < b.n; ++l) {
-            const glm::vec3 N = normalize_or_zero({p.N[0][l], p.N[1][l], p.N[2][l]});
-            const glm::vec4 color = illuminate(ctx.lighting, {p.P[0][l], p.P[1][l], p.P[2][l]}, N);
-            for (int c = 0; c < 4; ++c) p.color[c][l] = color[c];
-        }
-    } else {
-        illuminate_deck_shader(ctx.lighting, p);
-    }
-    for (int c = 0; c < 4; ++c) {
-        Floats color;
-        std::memcpy(&color, p.color[c], sizeof color);
-        unorm8_lanes(color, b.rgba[c]);
-    }
+    light_phong_lanes(ctx, p, b.rgba);
 }
 
 }  // namespace shadestep::detail

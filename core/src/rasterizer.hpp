@@ -16,18 +16,58 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <algorithm>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace shadestep::detail {
 
+// Run f(begin, end) over [0, n) cut into `threads` contiguous ranges, the first on this thread.
+// A range is at least 16384 items long: starting a thread costs more than a shorter one saves.
+template <class F>
+void parallel_ranges(std::size_t n, int threads, F f) {
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads), n / 16384 + 1));
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < parts; ++t) pool.emplace_back([&f, n, parts, t] { f(n * t / parts, n * (t + 1) / parts); });
+    f(0, n / parts);
+    for (std::thread& th : pool) th.join();
+}
+
 // Everything the polygons share, read-only while they are drawn (by one thread or several).
 struct Prepared {
+    static constexpr std::uint32_t kUnlit = ~std::uint32_t(0);
     ShadeContext ctx;
     std::vector<PositionData> positions;
     std::vector<VertexData> vertices;
+    // Gouraud and flat: per vertex, the vertex whose lighting it takes (itself: evaluated here;
+    // kUnlit: its colour is never read). Empty for the other methods.
+    std::vector<std::uint32_t> lit_from;
 };
 
+// The scene's lighting state and shading options, as the rasterizer reads them (the lights by
+// reference: `scene` must outlive it).
+ShadeContext shade_context(const Scene& scene);
+// Positions, normals and which vertices are lit: what a change of the lights leaves alone.
+Prepared prepare_geometry(const Scene& scene, int threads);
+// Step 2 of the deck's Gouraud procedure, the model at each vertex: I(i) = the colour of vertex
+// i under ctx's lights, for every vertex `geometry` lights (a repeat takes its first's result).
+template <class Colour>
+void light_vertices(const Prepared& geometry, const ShadeContext& ctx, int threads, Colour I) {
+    const std::vector<std::uint32_t>& from = geometry.lit_from;
+    parallel_ranges(from.size(), threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            if (from[i] == i) {
+                const VertexData& d = geometry.vertices[i];
+                I(i) = illuminate(ctx.lighting, geometry.positions[d.position].P, d.N);
+            }
+    });
+    parallel_ranges(from.size(), threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            if (from[i] != i && from[i] != Prepared::kUnlit) I(i) = I(from[i]);
+    });
+}
+// prepare_geometry, then light_vertices into the vertices' I.
 Prepared prepare(const Scene& scene, int threads);
 
 // Which rows a rasterizer fills: blocks of kBandRows rows dealt round-robin to `count` threads

@@ -66,18 +66,8 @@ using detail::PositionData;
 using detail::VertexData;
 using detail::begin_recording;
 using detail::make_framebuffer;
+using detail::parallel_ranges;
 using detail::prepare;
-
-// Run f(begin, end) over [0, n) cut into `threads` contiguous ranges, the first on this thread.
-// A range is at least 16384 items long: starting a thread costs more than a shorter one saves.
-template <class F>
-void parallel_ranges(std::size_t n, int threads, F f) {
-    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads), n / 16384 + 1));
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < parts; ++t) pool.emplace_back([&f, n, parts, t] { f(n * t / parts, n * (t + 1) / parts); });
-    f(0, n / parts);
-    for (std::thread& th : pool) th.join();
-}
 
 }  // namespace
 
@@ -85,16 +75,15 @@ void parallel_ranges(std::size_t n, int threads, F f) {
 
 // Per vertex: eye-space position and normal (the normal matrix applied; GL_NORMALIZE
 // renormalizes for fixed function only: the deck's vertex shader passes it on as it is),
-// clip-space position, and the vertex colour I the method needs. Split over `threads` by range.
-Prepared detail::prepare(const Scene& scene, int threads) {
+// clip-space position, and which vertices the method lights: everything a change of the lights
+// leaves alone (a relight keeps it). Split over `threads` by range.
+Prepared detail::prepare_geometry(const Scene& scene, int threads) {
     Prepared pr;
     const glm::mat4 MV = scene_modelview(scene);
     const glm::mat4 MVP = scene.camera.projection(scene.viewport) * MV;
     const glm::mat3 NM = scene_normal_matrix(scene);
-    ShadeContext& ctx = pr.ctx;
-    ctx.method = scene.shading.method;
-    ctx.interpolation = scene.shading.interpolation;
-    ctx.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
+    pr.ctx = shade_context(scene);
+    const Method method = scene.shading.method;
 
     const Mesh& mesh = scene.mesh;
     const bool fma = detail::cpu_has_fma();
@@ -104,18 +93,14 @@ Prepared detail::prepare(const Scene& scene, int threads) {
             pr.positions[i] = detail::position_data(MV, MVP, scene.viewport, fma, mesh.positions[i]);
     });
 
-    // The lighting of a vertex depends on its position and normal only: a vertex that repeats
-    // both of the first vertex at its position (the deck's strips send each point up to four
-    // times) takes that vertex's result instead of evaluating the same model again.
-    const bool lit = ctx.method == Method::gouraud || ctx.method == Method::flat;
+    const bool lit = method == Method::gouraud || method == Method::flat;
     pr.vertices.resize(mesh.vertices.size());
-    std::vector<std::uint32_t> first_at(lit ? mesh.positions.size() : 0, ~std::uint32_t(0));
     parallel_ranges(mesh.vertices.size(), threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
             VertexData& d = pr.vertices[i];
             d.position = mesh.vertices[i].position;
-            d.N = detail::vertex_normal(NM, scene.normalize, ctx.method, mesh.vertices[i].normal);
-            if (ctx.method == Method::color) d.I = glm::vec4(mesh.positions[d.position], 1.0f);  // vertex_color = gl_Vertex.xyz
+            d.N = detail::vertex_normal(NM, scene.normalize, method, mesh.vertices[i].normal);
+            if (method == Method::color) d.I = glm::vec4(mesh.positions[d.position], 1.0f);  // vertex_color = gl_Vertex.xyz
         }
     });
     if (!lit) return pr;
@@ -123,7 +108,7 @@ Prepared detail::prepare(const Scene& scene, int threads) {
     // run() and draw_polygon pick it; none at the centroid, which is lit per polygon): the other
     // vertices are not lit at all.
     std::vector<std::uint8_t> read;
-    if (ctx.method == Method::flat) {
+    if (method == Method::flat) {
         read.assign(pr.vertices.size(), 0);
         const FlatVertex where = scene.shading.flat_vertex;
         if (where != FlatVertex::centroid) {
@@ -140,24 +125,38 @@ Prepared detail::prepare(const Scene& scene, int threads) {
         }
     }
     auto needed = [&](std::size_t i) { return read.empty() || read[i] != 0; };
+    // The lighting of a vertex depends on its position and normal only: a vertex that repeats
+    // both of the first vertex at its position (the deck's strips send each point up to four
+    // times) takes that vertex's result instead of evaluating the same model again.
+    std::vector<std::uint32_t> first_at(mesh.positions.size(), Prepared::kUnlit);
     for (std::size_t i = 0; i < pr.vertices.size(); ++i) {
         std::uint32_t& f = first_at[pr.vertices[i].position];
-        if (f == ~std::uint32_t(0) && needed(i)) f = std::uint32_t(i);
+        if (f == Prepared::kUnlit && needed(i)) f = std::uint32_t(i);
     }
-    auto repeats = [&](std::size_t i) {
-        const std::uint32_t f = first_at[pr.vertices[i].position];
-        return f != i && f != ~std::uint32_t(0) && std::memcmp(&pr.vertices[f].N, &pr.vertices[i].N, sizeof(glm::vec3)) == 0;
-    };
+    pr.lit_from.assign(pr.vertices.size(), Prepared::kUnlit);
     parallel_ranges(pr.vertices.size(), threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            VertexData& d = pr.vertices[i];
-            if (needed(i) && !repeats(i)) d.I = illuminate(ctx.lighting, pr.positions[d.position].P, d.N);  // step 2 of the deck's Gouraud procedure
+            if (!needed(i)) continue;
+            const std::uint32_t f = first_at[pr.vertices[i].position];
+            const bool repeats = f != i && f != Prepared::kUnlit &&
+                                 std::memcmp(&pr.vertices[f].N, &pr.vertices[i].N, sizeof(glm::vec3)) == 0;
+            pr.lit_from[i] = repeats ? f : std::uint32_t(i);
         }
     });
-    parallel_ranges(pr.vertices.size(), threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-            if (needed(i) && repeats(i)) pr.vertices[i].I = pr.vertices[first_at[pr.vertices[i].position]].I;
-    });
+    return pr;
+}
+
+detail::ShadeContext detail::shade_context(const Scene& scene) {
+    ShadeContext ctx;
+    ctx.method = scene.shading.method;
+    ctx.interpolation = scene.shading.interpolation;
+    ctx.lighting = LightingSetup{scene.lights, scene.light_model, scene.material, scene.shading.lighting};
+    return ctx;
+}
+
+Prepared detail::prepare(const Scene& scene, int threads) {
+    Prepared pr = prepare_geometry(scene, threads);
+    light_vertices(pr, pr.ctx, threads, [&](std::size_t i) -> glm::vec4& { return pr.vertices[i].I; });
     return pr;
 }
 
@@ -361,6 +360,7 @@ template bool detail::Rasterizer::run_range(Framebuffer&, NullSink&, RenderContr
 template bool detail::Rasterizer::run_range(Framebuffer&, CountingSink&, RenderControl*, std::size_t, std::size_t);
 template bool detail::Rasterizer::run_range(Framebuffer&, Recorder&, RenderControl*, std::size_t, std::size_t);
 template bool detail::Rasterizer::run_range(Framebuffer&, detail::LoggingSink&, RenderControl*, std::size_t, std::size_t);
+template bool detail::Rasterizer::run_range(Framebuffer&, detail::FragmentSink&, RenderControl*, std::size_t, std::size_t);
 
 // --- The public API ------------------------------------------------------------------------------
 
@@ -407,13 +407,16 @@ void clear_row(Rgba8* color, std::uint32_t* depth, int width, Rgba8 clear) {
 }
 
 // The fast path into fb (of the window's size); `clear`: glClear first, each band its own rows.
-void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& options, RenderControl* control) {
+// `keep`: each pixel's last fragment kept there too (its pixels sized and emptied).
+void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& options, RenderControl* control,
+          KeptFragments::State* keep = nullptr) {
     const Viewport& vp = scene.viewport;
     const int threads = std::clamp(options.threads, 1, 256);
-    const Prepared prepared = prepare(scene, threads);
+    Prepared prepared = prepare(scene, threads);
     // No more threads than blocks of rows.
     const int bands = std::max(1, std::min(threads, (vp.height + Band::kBandRows - 1) / Band::kBandRows));
     const Rgba8 clear_rgba = to_rgba8(scene.clear_color);
+    std::vector<std::uint8_t> finished(std::size_t(bands), 0);  // per band, when keeping fragments
     auto draw_band = [&](int index) {
         const Band band{vp.y, bands, index};
         if (clear) {  // the rows below the viewport belong to band 0
@@ -423,13 +426,34 @@ void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& 
             }
         }
         Rasterizer rasterizer(scene, prepared, band);
+        if (keep) {
+            detail::FragmentSink sink;
+            sink.method = scene.shading.method;
+            sink.width = fb.width;
+            sink.pixels = keep->pixels.data();
+            finished[std::size_t(index)] = rasterizer.run(fb, sink, control);
+            return;
+        }
         NullSink sink;
         rasterizer.run(fb, sink, control);
     };
+    if (keep) {
+        keep->complete = false;
+        keep->pixels.assign(fb.color.size(), detail::KeptFragment{});
+    }
     std::vector<std::thread> pool;
     for (int b = 1; b < bands; ++b) pool.emplace_back(draw_band, b);
     draw_band(0);
     for (std::thread& t : pool) t.join();
+    if (keep) {
+        keep->width = fb.width;
+        keep->height = fb.height;
+        keep->depth = fb.depth;
+        keep->geometry = detail::relight_geometry(scene);
+        keep->prepared = std::move(prepared);  // its lights' colours are not read again
+        detail::number_clipped_polygons(*keep);
+        keep->complete = std::all_of(finished.begin(), finished.end(), [](std::uint8_t r) { return r != 0; });
+    }
 }
 
 }  // namespace
@@ -441,12 +465,18 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderContr
 }
 
 void render_into(Framebuffer& fb, const Scene& scene, const RenderOptions& options, RenderControl* control) {
+    render_into(fb, scene, options, control, nullptr);
+}
+
+void render_into(Framebuffer& fb, const Scene& scene, const RenderOptions& options, RenderControl* control,
+                 KeptFragments* keep) {
+    if (keep && !keep->state_) keep->state_ = std::make_unique<KeptFragments::State>();
     const Viewport& vp = scene.viewport;
     const int width = vp.x + vp.width, height = vp.y + vp.height;
     const bool reuse = fb.width == width && fb.height == height &&
                        fb.color.size() == std::size_t(width) * std::size_t(height) && fb.depth.size() == fb.color.size();
     if (!reuse) fb = make_framebuffer(scene);
-    draw(fb, reuse, scene, options, control);
+    draw(fb, reuse, scene, options, control, keep ? keep->state_.get() : nullptr);
 }
 
 void detail::begin_recording(Traced& out, const Scene& scene) {

@@ -5,13 +5,19 @@
 //   CountingSink  how big a full recording will be, before it is made
 //   Recorder      the recording a trace and the explanations read (trace.hpp)
 //   LoggingSink   every struct whole, for the test that a recording re-derives them
+//   FragmentSink  the image, and each pixel's last fragment for a relight (KeptFragments)
 // Internal header: not part of the public API.
 #pragma once
 
 #include "shadestep/color.hpp"
 #include "shadestep/mesh.hpp"
+#include "shadestep/scene.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/trace.hpp"
+
+#include "lanes.hpp"
+#include "raster_steps.hpp"
+#include "rasterizer.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -155,6 +161,141 @@ struct LoggingSink {
     }
     void pixel(int x, bool depth_passed, Rgba8 rgba) { log.pixels.push_back({x, depth_passed, rgba}); }
     bool stopped() const { return false; }
+};
+
+// One pixel's last fragment, as a relight reads it (relight.cpp).
+struct KeptFragment {
+    static constexpr std::uint32_t kNone = ~std::uint32_t(0);
+    // Gouraud and colour: the mesh vertices at the ends of point 4's edge and point 5's (top,
+    // bottom, top, bottom); for a clipped polygon (`clipped` set) its window vertices instead,
+    // which a relight makes again by clipping the polygon under the new lights. Flat: vertex[0] the polygon's provoking vertex, or kNone with
+    // vertex[1] == 1 for its centroid. Phong: vertex[1] == 0. vertex[0] == vertex[1] == kNone:
+    // no fragment (the clear colour).
+    std::uint32_t vertex[4] = {kNone, kNone, kNone, kNone};
+    // Gouraud and colour: w_top and w_bottom at point 4, at point 5, then w4 and w5 (as floats,
+    // as the span applies them). Phong: Np then Pp. Flat at the centroid: its P then N.
+    float w[6] = {};
+    // A clipped Gouraud or colour polygon: after the render, the index of its entry in
+    // KeptFragments::State::clipped; while it draws, its source polygon (and `fan`).
+    std::uint32_t clipped = kNone;
+    std::uint32_t fan = 0;
+    bool empty() const { return vertex[0] == kNone && vertex[1] == kNone; }
+};
+
+}  // namespace shadestep::detail
+
+namespace shadestep {
+struct KeptFragments::State {
+    Scene geometry;  // the scene kept for, lights, light model, material, lighting form, clear colour left out
+    int width = 0, height = 0;
+    std::vector<detail::KeptFragment> pixels;  // row by row from the bottom, as Framebuffer
+    std::vector<std::uint32_t> depth;          // the depth buffer as the render left it
+    struct Clipped {                           // a clipped Gouraud or colour polygon that wrote a pixel
+        std::uint32_t source = 0, fan = 0;     // the mesh polygon, and its fan triangle (PolygonView::fan)
+        bool operator<(const Clipped& o) const { return source != o.source ? source < o.source : fan < o.fan; }
+        bool operator==(const Clipped&) const = default;
+    };
+    std::vector<Clipped> clipped;
+    detail::Prepared prepared;                 // the render's positions, normals and lit vertices
+    std::vector<glm::vec4> vertex_I;           // a relight's vertex colours (memory reused)
+    bool complete = false;                     // a finished render
+};
+}  // namespace shadestep
+
+namespace shadestep::detail {
+
+// The scene a relight compares with: `scene` without what a relight may change.
+Scene relight_geometry(const Scene& scene);
+// After the render: the clipped polygons the kept pixels name, listed once each in
+// state.clipped, and each such pixel's `clipped` made the index of its entry.
+void number_clipped_polygons(KeptFragments::State& state);
+
+// The fast path's image, and each written pixel's inputs kept in KeptFragments::State (its band's
+// rows only: each band's sink writes rows no other band owns).
+struct FragmentSink {
+    static constexpr bool enabled = false;  // nothing recorded: the fast path's attributes only
+    static constexpr bool draws = true;
+    static constexpr bool keeps_fragments = true;
+    Method method = Method::gouraud;
+    int width = 0;
+    KeptFragment* pixels = nullptr;
+
+    void polygon(const PolygonView& view) {
+        mesh_vertex_.clear();
+        for (const WindowVertex& w : view.vertices) mesh_vertex_.push_back(w.mesh_vertex);
+        clipped_ = view.info.clipped;
+        source_ = view.info.source_polygon;
+        fan_ = view.fan;
+        flat_ = KeptFragment{};
+        if (method != Method::flat) return;
+        if (view.info.flat_source == FlatSource::centroid) {
+            flat_.vertex[1] = 1;
+            for (int c = 0; c < 3; ++c) {
+                flat_.w[c] = view.info.flat_P[c];
+                flat_.w[3 + c] = view.info.flat_N[c];
+            }
+        } else {
+            // flat_corner is the mesh polygon's corner; view.corners are the drawn (fan) triangle's.
+            const std::uint32_t c = view.info.flat_corner;
+            const std::uint32_t i = view.fan == 0 ? c : (c == 0 ? 0 : c - view.fan + 1);
+            flat_.vertex[0] = view.corners[i];
+            flat_.vertex[1] = 0;
+        }
+    }
+    void scanline(const ScanlineTrace&) {}
+    void pixel(int, bool, Rgba8) {}
+    bool stopped() const { return false; }
+
+    // After a block of the span is shaded (span_lanes): the lanes written.
+    SHADESTEP_LANES_INLINE void fragments(const ScanlineTrace& s, int x0, const SpanBlock& b, const Ints& drawn) {
+        KeptFragment* row = pixels + std::size_t(s.y) * std::size_t(width);
+        for (int l = 0; l < kLanes; ++l) {
+            if (!drawn[l]) continue;
+            KeptFragment& k = row[x0 + l];
+            switch (method) {
+                case Method::flat:
+                    k = flat_;
+                    break;
+                case Method::gouraud:
+                case Method::color:
+                    if (clipped_) {  // the window vertices, made again by the relight
+                        k.vertex[0] = s.p4.top;
+                        k.vertex[1] = s.p4.bottom;
+                        k.vertex[2] = s.p5.top;
+                        k.vertex[3] = s.p5.bottom;
+                        k.clipped = source_;
+                        k.fan = fan_;
+                    } else {
+                        k.vertex[0] = mesh_vertex_[s.p4.top];
+                        k.vertex[1] = mesh_vertex_[s.p4.bottom];
+                        k.vertex[2] = mesh_vertex_[s.p5.top];
+                        k.vertex[3] = mesh_vertex_[s.p5.bottom];
+                        k.clipped = KeptFragment::kNone;
+                    }
+                    k.w[0] = float(s.p4.w_top);
+                    k.w[1] = float(s.p4.w_bottom);
+                    k.w[2] = float(s.p5.w_top);
+                    k.w[3] = float(s.p5.w_bottom);
+                    k.w[4] = b.w4[l];
+                    k.w[5] = b.w5[l];
+                    break;
+                case Method::phong:  // Np and Pp as shade_block computes them
+                    k.vertex[0] = KeptFragment::kNone;
+                    k.vertex[1] = 0;
+                    for (int c = 0; c < 3; ++c) {
+                        k.w[c] = b.w4[l] * s.p4.N[c] + b.w5[l] * s.p5.N[c];
+                        k.w[3 + c] = b.w4[l] * s.p4.P[c] + b.w5[l] * s.p5.P[c];
+                    }
+                    break;
+            }
+        }
+    }
+
+private:
+    std::vector<std::uint32_t> mesh_vertex_;  // the polygon's window vertices' mesh vertices
+    bool clipped_ = false;
+    std::uint32_t source_ = 0, fan_ = 0;
+    KeptFragment flat_;
 };
 
 }  // namespace shadestep::detail

@@ -32,7 +32,7 @@ template <class Sink>
     using detail::Ints;
     using detail::Uints;
     constexpr int kBlock = detail::kLanes;
-        const Ints lanes = detail::lane_index();
+    const Ints lanes = detail::lane_index();
     detail::SpanBlock b;
     auto record = [&](int x0, const Ints& drawn, const Uints& rgba) {
         if constexpr (Sink::enabled) {
@@ -43,6 +43,10 @@ template <class Sink>
                 sink.pixel(x0 + l, drawn[l] != 0, c);
             }
         }
+    };
+    // A relight's sink keeps each written lane's inputs (its weights, or Np and Pp).
+    auto keep = [&](int x0, const Ints& drawn) {
+        if constexpr (requires { Sink::keeps_fragments; }) sink.fragments(s, x0, b, drawn);
     };
     for (int x0 = s.x_begin; x0 < s.x_end; x0 += kBlock) {
         detail::block_weights(s, x0, b);
@@ -66,6 +70,7 @@ template <class Sink>
                     std::memcpy(static_cast<void*>(color_row + x0 + l), &packed, sizeof(Rgba8));
                 }
             record(x0, drawn, rgba);
+            keep(x0, drawn);
             continue;
         }
         if (depth_test) {
@@ -86,6 +91,7 @@ template <class Sink>
         const Uints written = drawn ? rgba : stored;
         std::memcpy(static_cast<void*>(color_row + x0), &written, sizeof written);
         record(x0, drawn, rgba);
+        keep(x0, drawn);
     }
 }
 

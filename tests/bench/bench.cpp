@@ -23,6 +23,9 @@
 //   ui/tN/...      one headless frame of the visualizer (HeadlessUi::frame: ImGui build + GL 2 draw,
 //                  glFinish; the read back apart in counters) on the 40x40 Gaussian at 1280x800, step,
 //                  compare and Mach-band tabs, if shadestep_headless_ui exists;
+//   relight/tN/... a light change from kept fragments (relight_into, KeptFragments): the lights
+//                  moved back and forth, the image relit into a reused framebuffer, no polygon
+//                  drawn;
 //   session-image/g400/800x800/smooth
 //                  a light-direction change on the deck's 400x400 Gaussian (Gouraud, as the scene
 //                  file) in ui::Session, from set_controls until the session's view holds the new
@@ -195,6 +198,28 @@ void bench_traced(benchmark::State& state, const Scene* scene) {
     state.counters["B_per_px"] = pixels > 0 ? bytes / pixels : 0.0;
     state.counters["MiB"] = bytes / (1024.0 * 1024.0);
     state.counters["Mpx"] = pixels / 1e6;
+}
+
+// A light change from kept fragments (relight_into): two scenes that differ in the light's
+// position only, relit in turn into a reused framebuffer, as a light drag does.
+void bench_relight(benchmark::State& state, const Scene* scene) {
+    RenderOptions options;
+    options.threads = g_threads;
+    Scene moved[2] = {*scene, *scene};
+    moved[1].lights.at(0).position += glm::vec4(0.3f, -0.2f, 0.1f, 0.0f);
+    Framebuffer fb;
+    KeptFragments kept;
+    render_into(fb, *scene, options, nullptr, &kept);
+    std::size_t i = 0;
+    const double cpu0 = process_cpu_ms();
+    for (auto _ : state) {
+        if (!relight_into(fb, moved[++i % 2], kept, options)) {
+            state.SkipWithError("the kept fragments do not fit the moved light's scene");
+            break;
+        }
+        benchmark::DoNotOptimize(fb.color.data());
+    }
+    state.counters["cpu_ms"] = (process_cpu_ms() - cpu0) / double(state.iterations());
 }
 
 // The same recording into one reused Traced (render_traced_into), as core/ reuses its framebuffer:
@@ -446,6 +471,16 @@ void print_table(const Table& t, bool cpu) {
             other = true;
             std::cout << "| " << k << " | " << fmt(v.ms) << " |\n";
         }
+    // A light change relit from kept fragments, against llvmpipe's frame of the same scene.
+    bool relit = false;
+    for (const auto& [k, v] : t) {
+        if (k.rfind("relight/", 0) != 0) continue;
+        if (!relit) std::cout << "\n| light change relit from kept fragments | ms | llvmpipe frame ms | relight/llvmpipe |\n|---|---:|---:|---:|\n";
+        relit = true;
+        const Entry* g = get("gl/" + k.substr(std::string("relight/").size()));
+        std::cout << "| " << k << " | " << fmt(v.ms) << " | " << (g ? fmt(g->ms) : "-") << " | "
+                  << (g && g->ms > 0 ? fmt(v.ms / g->ms, "%.2fx") : "-") << " |\n";
+    }
     // A light change until the image is ready, against llvmpipe's frame of the same scene.
     bool session = false;
     for (const auto& [k, v] : t) {
@@ -482,6 +517,9 @@ void register_cases() {
                 const Scene* scene = &scene_for(cells, m, size);
                 const std::string tail = "/g" + std::to_string(cells) + "/" + size_name(size) + "/" + m.name;
                 benchmark::RegisterBenchmark(("core/" + t + tail).c_str(), bench_core, scene)
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+                benchmark::RegisterBenchmark(("relight/" + t + tail).c_str(), bench_relight, scene)
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
                 if (g_threads == 1) {

@@ -120,6 +120,36 @@ TEST(SessionPreview, TheImageLandsBeforeTheRecordingOnThe400Gaussian) {
     expect_recording_as_the_old_way(*done.traced, *old);
 }
 
+// A light or material change relights the previous preview's fragments (relight_into): the
+// same image as the fast path's, bit for bit; a change that moves the polygons draws them again.
+TEST(SessionPreview, ALightChangeRelightsTheKeptFragmentsAMeshChangeDrawsAgain) {
+    Session session;
+    session.set_preview_min_polygons(0);  // the 40x40 Gaussian previews too
+    ASSERT_TRUE(open_scene(session, "deck-gaussian-40.json"));
+    EXPECT_FALSE(session.view().image_relit) << "the first image has nothing to relight";
+    auto expect_image = [&](const ui::SceneControls& controls, bool relit, const char* what) {
+        session.set_controls(controls);
+        session.wait_idle();
+        const ui::Snapshot& v = session.view();
+        ASSERT_TRUE(v.image) << what;
+        EXPECT_EQ(v.image_relit, relit) << what;
+        const Framebuffer fast = render(scene_of(session));
+        EXPECT_TRUE(v.image->color == fast.color) << what << ": not the fast path's image";
+        EXPECT_TRUE(v.image->depth == fast.depth) << what;
+    };
+    expect_image(moved_light(session), true, "the light moved");
+    ui::SceneControls c = session.controls();
+    c.ks = glm::vec3(0.3f);
+    c.ns = 12.0f;
+    expect_image(c, true, "the material");
+    c.method = Method::phong;
+    expect_image(c, false, "Phong: other fragments");
+    c.light_position.y -= 0.5f;
+    expect_image(c, true, "Phong, the light moved");
+    c.mesh_size = 41;
+    expect_image(c, false, "another mesh");
+}
+
 // on_poll (the browser page's mode), slice by slice: deterministic order of what lands.
 TEST(SessionPreview, OnPollTheImageLandsFirstAndTheRecordingEndsAsTheOldWay) {
     Session session({}, SessionThreading::on_poll);

@@ -254,13 +254,18 @@ void Session::run(const Request& r, RenderControl& control) {
     s.traced.reset();
     s.image.reset();
     const bool preview = wants_preview(*scene);
+    s.image_relit = false;
+    if (!preview) kept_ = KeptFragments{};  // a small scene's image comes with its recording
     if (preview) {
         // The fast path's image first: shown while the recording is made.
         set_stage(kIndexImage, kOrderPreview, std::string(method_label(method)) + " image", method, true);
         const std::shared_ptr<Framebuffer> image = image_pool_.take();
         RenderOptions options;
         options.threads = preview_threads();
-        render_into(*image, *scene, options, &control);
+        // A light drag moves no polygon: the kept fragments lit again (the same image bit for
+        // bit); otherwise the polygons are drawn, their fragments kept for the next change.
+        s.image_relit = relight_into(*image, *scene, kept_, options);
+        if (!s.image_relit) render_into(*image, *scene, options, &control, &kept_);
         if (control.cancel) return;
         s.image = image;
         s.recording_pending = true;

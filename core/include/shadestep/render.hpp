@@ -39,6 +39,43 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderContr
 void render_into(Framebuffer& target, const Scene& scene, const RenderOptions& options = {},
                  RenderControl* control = nullptr);
 
+// A light drag's shortcut. A change of the lights, the light model, the material, the lighting
+// form or the clear colour moves no polygon: every pixel keeps the fragment it was written with
+// last, and that fragment's weights (w_top and w_bottom at points 4 and 5, w4 and w5 at p) and
+// its Np and Pp stay what they were. Kept by a render, these give the image under new lights
+// without drawing a polygon: Gouraud lights the vertices again and runs Ip = w4 I4 + w5 I5 with
+// I4 = w_top I1 + w_bottom I2 at each pixel; Phong runs the model at each kept (Pp, Np); flat
+// lights each pixel's polygon once more. The image is render_into's bit for bit
+// (tests/test_relight.cpp).
+class KeptFragments {
+public:
+    KeptFragments();
+    ~KeptFragments();
+    KeptFragments(KeptFragments&&) noexcept;
+    KeptFragments& operator=(KeptFragments&&) noexcept;
+
+    // Whether relight_into can draw `scene` from these: kept by a finished render of a scene that
+    // differs from `scene` in lights, light model, material, lighting form and clear colour
+    // only (the mesh compared whole). A clipped polygon's new vertices carry colours the clipper
+    // interpolated: a relight clips that polygon again under the new lights.
+    bool fit(const Scene& scene) const;
+    void clear();  // fits nothing
+
+    struct State;
+
+private:
+    std::unique_ptr<State> state_;
+    friend void render_into(Framebuffer&, const Scene&, const RenderOptions&, RenderControl*, KeptFragments*);
+    friend bool relight_into(Framebuffer&, const Scene&, KeptFragments&, const RenderOptions&);
+};
+// render_into, keeping each pixel's last fragment in `keep` (cleared when the render is cancelled).
+void render_into(Framebuffer& target, const Scene& scene, const RenderOptions& options, RenderControl* control,
+                 KeptFragments* keep);
+// The image render_into(target, scene) would draw, from fragments that fit `scene`, without
+// drawing a polygon. False, and `target` untouched, when they do not fit. `kept` keeps the
+// vertex colours' memory for the next relight (one relight at a time on one KeptFragments).
+bool relight_into(Framebuffer& target, const Scene& scene, KeptFragments& kept, const RenderOptions& options = {});
+
 struct Traced {
     Framebuffer image;
     Recording recording;

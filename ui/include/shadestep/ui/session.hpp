@@ -61,6 +61,9 @@ struct Snapshot {
     // The recording of these controls is being made: `traced` is null meanwhile (never the
     // recording of older controls), so no step, pixel or number is shown from it.
     bool recording_pending = false;
+    // The image was lit again from the previous image's fragments (a change of the light or the
+    // material only: relight_into), not drawn polygon by polygon.
+    bool image_relit = false;
     std::array<std::shared_ptr<const Framebuffer>, 3> images;  // kCompareMethods
     ReferenceImage reference;                              // OpenGL, current method
     std::shared_ptr<const Framebuffer> diff;               // heat map of |core - OpenGL| (null: no reference)
@@ -233,6 +236,9 @@ private:
     // Worker only: two of each, the one on screen and the one being drawn.
     ReusePool<Traced> traced_pool_{2};
     ReusePool<Framebuffer> image_pool_{4};
+    // Worker only: the last preview's fragments, from which a light change relights the image
+    // instead of drawing the polygons again (KeptFragments, core's render.hpp).
+    KeptFragments kept_;
     std::thread thread_;
     SessionThreading threading_ = SessionThreading::worker;
     std::chrono::microseconds poll_budget_{8000};
