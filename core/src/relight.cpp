@@ -143,15 +143,12 @@ void phong_row(const detail::ShadeContext& ctx, const detail::KeptFragment* kept
 }  // namespace
 
 Scene detail::relight_geometry(const Scene& scene) {
-    Scene g;
-    g.viewport = scene.viewport;
-    g.camera = scene.camera;
-    g.mesh = scene.mesh;
-    g.depth_test = scene.depth_test;
-    g.normalize = scene.normalize;
-    g.model = scene.model;
-    g.normal_transform = scene.normal_transform;
-    g.shading = scene.shading;
+    Scene g = scene;  // what a relight may change left out (same_geometry compares the rest)
+    g.name.clear();
+    g.lights.clear();
+    g.light_model = LightModel{};
+    g.material = Material{};
+    g.clear_color = glm::vec4(0.0f);
     g.shading.lighting = LightingForm{};
     return g;
 }
