@@ -230,6 +230,39 @@ TEST(Relight, KeptFragmentsFitOnlyTheSameGeometry) {
     EXPECT_FALSE(kept.fit(scene)) << "cleared";
 }
 
+TEST(Relight, ARenderInSlicesKeepsTheSameFragments) {
+    for (Method m : {Method::gouraud, Method::phong, Method::flat}) {
+        const Scene scene = clipped(m);
+        KeptFragments kept;
+        Framebuffer image;
+        {
+            SlicedRender slices(image, scene, &kept);
+            int polls = 0;
+            while (!slices.advance(37)) {
+                ++polls;
+                ASSERT_FALSE(kept.fit(scene)) << "fits before the last slice";
+            }
+            EXPECT_GT(polls, 10);
+        }
+        EXPECT_EQ(image.color, render(scene).color) << to_string(m);
+        ASSERT_TRUE(kept.fit(scene)) << to_string(m);
+        for (const Change& change : light_changes()) {
+            Scene changed = scene;
+            change.apply(changed);
+            Framebuffer relit;
+            ASSERT_TRUE(relight_into(relit, changed, kept));
+            expect_same(relit, render(changed), std::string("sliced ") + to_string(m) + ", " + change.what);
+        }
+    }
+    // Given up half way (a newer request): nothing fits.
+    const Scene scene = deck_gaussian_scene(40, NormalOption::deck_vertex, Method::gouraud);
+    KeptFragments kept;
+    Framebuffer image;
+    SlicedRender slices(image, scene, &kept);
+    slices.advance(100);
+    EXPECT_FALSE(kept.fit(scene));
+}
+
 TEST(Relight, ACancelledRenderKeepsNothing) {
     const Scene scene = deck_gaussian_scene(40, NormalOption::deck_vertex, Method::gouraud);
     KeptFragments kept;

@@ -153,7 +153,18 @@ Scene detail::relight_geometry(const Scene& scene) {
     return g;
 }
 
-void detail::number_clipped_polygons(KeptFragments::State& state) {
+void detail::begin_keeping(KeptFragments::State& state, const Framebuffer& fb) {
+    state.complete = false;
+    state.pixels.assign(fb.color.size(), KeptFragment{});
+}
+
+void detail::finish_keeping(KeptFragments::State& state, const Framebuffer& fb, const Scene& scene, Prepared&& prepared,
+                            bool finished) {
+    state.width = fb.width;
+    state.height = fb.height;
+    state.depth = fb.depth;
+    state.geometry = relight_geometry(scene);
+    state.prepared = std::move(prepared);  // its lights' colours are not read again
     state.clipped.clear();
     for (const KeptFragment& k : state.pixels)
         if (k.clipped != KeptFragment::kNone) state.clipped.push_back({k.clipped, k.fan});
@@ -164,6 +175,7 @@ void detail::number_clipped_polygons(KeptFragments::State& state) {
         const KeptFragments::State::Clipped key{k.clipped, k.fan};
         k.clipped = std::uint32_t(std::lower_bound(state.clipped.begin(), state.clipped.end(), key) - state.clipped.begin());
     }
+    state.complete = finished;
 }
 
 bool KeptFragments::fit(const Scene& scene) const {

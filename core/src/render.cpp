@@ -437,22 +437,14 @@ void draw(Framebuffer& fb, bool clear, const Scene& scene, const RenderOptions& 
         NullSink sink;
         rasterizer.run(fb, sink, control);
     };
-    if (keep) {
-        keep->complete = false;
-        keep->pixels.assign(fb.color.size(), detail::KeptFragment{});
-    }
+    if (keep) detail::begin_keeping(*keep, fb);
     std::vector<std::thread> pool;
     for (int b = 1; b < bands; ++b) pool.emplace_back(draw_band, b);
     draw_band(0);
     for (std::thread& t : pool) t.join();
     if (keep) {
-        keep->width = fb.width;
-        keep->height = fb.height;
-        keep->depth = fb.depth;
-        keep->geometry = detail::relight_geometry(scene);
-        keep->prepared = std::move(prepared);  // its lights' colours are not read again
-        detail::number_clipped_polygons(*keep);
-        keep->complete = std::all_of(finished.begin(), finished.end(), [](std::uint8_t r) { return r != 0; });
+        const bool all = std::all_of(finished.begin(), finished.end(), [](std::uint8_t r) { return r != 0; });
+        detail::finish_keeping(*keep, fb, scene, std::move(prepared), all);
     }
 }
 

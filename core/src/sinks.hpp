@@ -206,9 +206,13 @@ namespace shadestep::detail {
 
 // The scene a relight compares with: `scene` without what a relight may change.
 Scene relight_geometry(const Scene& scene);
-// After the render: the clipped polygons the kept pixels name, listed once each in
-// state.clipped, and each such pixel's `clipped` made the index of its entry.
-void number_clipped_polygons(KeptFragments::State& state);
+// A keeping render's start: every pixel without a fragment, nothing fits yet.
+void begin_keeping(KeptFragments::State& state, const Framebuffer& fb);
+// Its end: the depth buffer, the scene's geometry and its prepared vertices kept, the clipped
+// polygons the pixels name listed once each (each such pixel's `clipped` made the index of its
+// entry); it fits from now on if the render `finished` (was not cancelled).
+void finish_keeping(KeptFragments::State& state, const Framebuffer& fb, const Scene& scene, Prepared&& prepared,
+                    bool finished);
 
 // The fast path's image, and each written pixel's inputs kept in KeptFragments::State (its band's
 // rows only: each band's sink writes rows no other band owns).

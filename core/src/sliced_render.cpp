@@ -37,6 +37,8 @@ struct SlicedRender::State {
     Recording* rec = nullptr;
     Result<bool> result = true;  // the error once failed
     NullSink null_sink;
+    KeptFragments::State* keep = nullptr;  // the image pass keeps its fragments there
+    std::optional<detail::FragmentSink> fragment_sink;
 
     State(const Scene& s, Framebuffer& target, const TraceFilter& f, Pass first)
         : scene(s), fb(target), filter(f), prepared(prepare(s, 1)), pass(first) {}
@@ -62,6 +64,18 @@ struct SlicedRender::State {
         next = 0;
     }
 };
+
+SlicedRender::SlicedRender(Framebuffer& target, const Scene& scene, KeptFragments* keep) : SlicedRender(target, scene) {
+    if (!keep) return;
+    if (!keep->state_) keep->state_ = std::make_unique<KeptFragments::State>();
+    State& st = *state_;
+    st.keep = keep->state_.get();
+    detail::begin_keeping(*st.keep, target);
+    st.fragment_sink.emplace();
+    st.fragment_sink->method = scene.shading.method;
+    st.fragment_sink->width = target.width;
+    st.fragment_sink->pixels = st.keep->pixels.data();
+}
 
 SlicedRender::SlicedRender(Framebuffer& target, const Scene& scene) {
     const Viewport& vp = scene.viewport;
@@ -105,15 +119,26 @@ bool SlicedRender::advance(std::size_t polygons) {
         switch (st.pass) {
             case State::Pass::count: st.rasterizer->run_range(st.fb, *st.count, nullptr, st.next, end); break;
             case State::Pass::record: st.rasterizer->run_range(st.fb, *st.recorder, nullptr, st.next, end); break;
-            case State::Pass::image: st.rasterizer->run_range(st.fb, st.null_sink, nullptr, st.next, end); break;
+            case State::Pass::image:
+                if (st.fragment_sink) st.rasterizer->run_range(st.fb, *st.fragment_sink, nullptr, st.next, end);
+                else st.rasterizer->run_range(st.fb, st.null_sink, nullptr, st.next, end);
+                break;
             case State::Pass::done: break;
         }
         st.next = end;
         if (st.pass == State::Pass::record && st.recorder->stopped()) {
             st.fail(over_cap(st.scene, st.filter));
         } else if (st.next >= total) {
-            if (st.pass == State::Pass::count) st.start_recording();
-            else st.pass = State::Pass::done;
+            if (st.pass == State::Pass::count) {
+                st.start_recording();
+            } else {
+                // The rasterizer reads the prepared vertices no more: the kept fragments take them.
+                if (st.pass == State::Pass::image && st.keep) {
+                    st.rasterizer.reset();
+                    detail::finish_keeping(*st.keep, st.fb, st.scene, std::move(st.prepared), true);
+                }
+                st.pass = State::Pass::done;
+            }
         }
     }
     return done();

@@ -150,6 +150,35 @@ TEST(SessionPreview, ALightChangeRelightsTheKeptFragmentsAMeshChangeDrawsAgain) 
     expect_image(c, false, "another mesh");
 }
 
+// The same in the browser page's mode: the preview drawn in slices keeps its fragments, and a
+// light change relights them within one poll.
+TEST(SessionPreview, OnPollALightChangeRelightsTheKeptFragments) {
+    Session session({}, SessionThreading::on_poll);
+    session.set_preview_min_polygons(0);
+    ASSERT_TRUE(open_scene(session, "deck-gaussian-40.json"));
+    session.wait_idle();
+    EXPECT_FALSE(session.view().image_relit);
+    session.set_controls(moved_light(session));
+    const std::uint64_t wanted = session.generation();
+    session.set_poll_budget(std::chrono::microseconds(1));  // one slice per poll: a relight is one
+    session.poll();
+    ASSERT_EQ(session.view().generation, wanted) << "the relit image did not land in the first poll";
+    ASSERT_TRUE(session.view().image);
+    EXPECT_TRUE(session.view().image_relit);
+    EXPECT_TRUE(session.view().recording_pending);
+    const std::shared_ptr<const Framebuffer> relit = session.view().image;
+    session.wait_idle();
+    const Framebuffer fast = render(scene_of(session));
+    EXPECT_TRUE(relit->color == fast.color);
+    EXPECT_TRUE(relit->depth == fast.depth);
+    ui::SceneControls c = session.controls();
+    c.mesh_size = 41;
+    session.set_controls(c);
+    session.wait_idle();
+    EXPECT_FALSE(session.view().image_relit) << "another mesh is drawn again";
+    EXPECT_TRUE(session.view().image->color == render(scene_of(session)).color);
+}
+
 // on_poll (the browser page's mode), slice by slice: deterministic order of what lands.
 TEST(SessionPreview, OnPollTheImageLandsFirstAndTheRecordingEndsAsTheOldWay) {
     Session session({}, SessionThreading::on_poll);

@@ -386,13 +386,22 @@ void Session::inline_scene(InlineJob& job) {
     job.s.traced.reset();
     job.s.image.reset();
     const Method method = job.request.controls.method;
+    job.s.image_relit = false;
     if (wants_preview(*job.scene)) {
         set_stage(kIndexImage, kOrderPreview, std::string(method_label(method)) + " image", method, true);
         job.image = image_pool_.take();
-        job.render.emplace(*job.image, *job.scene);
         job.stage = InlineJob::Stage::preview;
+        // A light change relights the kept fragments at once (as run() does); otherwise the
+        // polygons are drawn in slices, keeping their fragments for the next change.
+        if (relight_into(*job.image, *job.scene, kept_)) {
+            job.s.image_relit = true;
+            inline_stage_done(job);
+            return;
+        }
+        job.render.emplace(*job.image, *job.scene, &kept_);
         return;
     }
+    kept_ = KeptFragments{};
     set_stage(kIndexRecording, kOrderRecording, std::string("recording ") + method_label(method), method, true);
     job.traced = traced_pool_.take();
     job.render.emplace(*job.traced, *job.scene, TraceFilter{});

@@ -65,6 +65,7 @@ public:
 
 private:
     std::unique_ptr<State> state_;
+    friend class SlicedRender;
     friend void render_into(Framebuffer&, const Scene&, const RenderOptions&, RenderControl*, KeptFragments*);
     friend bool relight_into(Framebuffer&, const Scene&, KeptFragments&, const RenderOptions&);
 };
@@ -98,6 +99,8 @@ Result<bool> render_traced_into(Traced& out, const Scene& scene, const TraceFilt
 class SlicedRender {
 public:
     SlicedRender(Framebuffer& target, const Scene& scene);                                // image only
+    // Image only, each pixel's last fragment kept in `keep` (which fits once done(); must outlive it).
+    SlicedRender(Framebuffer& target, const Scene& scene, KeptFragments* keep);
     SlicedRender(Traced& target, const Scene& scene, const TraceFilter& filter = {});    // with its recording
     ~SlicedRender();
     SlicedRender(SlicedRender&&) noexcept;
