@@ -36,6 +36,7 @@ add_library(shadestep_ui STATIC
   src/controls_panel.cpp
   src/theme.cpp
   src/app_state.cpp
+  src/input_queue.cpp
   src/keys.cpp
   src/key_table.cpp
   src/workspace.cpp

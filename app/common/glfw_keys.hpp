@@ -88,4 +88,15 @@ inline int glfw_code_of(ui::Key key) {
     return GLFW_KEY_UNKNOWN;
 }
 
+// Which modifier a GLFW key is, as ImGui names it (ImGuiKeyModFlags_Ctrl...); 0 for other keys.
+inline int glfw_modifier(int code) {
+    switch (code) {
+        case GLFW_KEY_LEFT_CONTROL: case GLFW_KEY_RIGHT_CONTROL: return 1 << 0;  // ImGuiKeyModFlags_Ctrl
+        case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT: return 1 << 1;      // ImGuiKeyModFlags_Shift
+        case GLFW_KEY_LEFT_ALT: case GLFW_KEY_RIGHT_ALT: return 1 << 2;          // ImGuiKeyModFlags_Alt
+        case GLFW_KEY_LEFT_SUPER: case GLFW_KEY_RIGHT_SUPER: return 1 << 3;      // ImGuiKeyModFlags_Super
+        default: return 0;
+    }
+}
+
 }  // namespace shadestep::app

@@ -14,8 +14,8 @@
 namespace shadestep::app {
 
 WorkspaceFrame::WorkspaceFrame(GLFWwindow* window, ui::Session* session, ui::LessonPlayer* player, ui::AppState* state,
-                               std::vector<ui::Key>* keys, FrameOptions options)
-    : window_(window), session_(*session), player_(*player), state_(*state), keys_(*keys), options_(options),
+                               std::vector<ui::Key>* keys, ui::InputQueue* input, FrameOptions options)
+    : window_(window), session_(*session), player_(*player), state_(*state), keys_(*keys), input_(*input), options_(options),
       shown_title_(std::move(options.title)) {}
 
 void WorkspaceFrame::rebuild_fonts(FrameHost& host) {
@@ -49,8 +49,8 @@ FrameResult WorkspaceFrame::run(FrameHost& host) {
     ImGui_ImplGlfw_NewFrame();
     // ImGui 1.86 asserts on a zero delta: headless Chromium's clock can repeat a value.
     if (ImGui::GetIO().DeltaTime <= 0.0f) ImGui::GetIO().DeltaTime = 1.0f / 1000.0f;
+    input_.feed(ImGui::GetIO());  // the last change to ImGui's input before its frame (input_queue.hpp)
     ImGui::NewFrame();
-    host.imgui_frame_begun();
     frame.requests = ui::Workspace(session_, &state_, keys_, textures_, &cache_, &player_);
     keys_.clear();
     rebuild_fonts_ = frame.requests.rebuild_fonts;

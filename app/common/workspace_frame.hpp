@@ -11,6 +11,7 @@
 #include "gl_texture_store.hpp"
 #include "shadestep/color.hpp"
 #include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/input_queue.hpp"
 #include "shadestep/ui/keys.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
@@ -33,8 +34,6 @@ public:
     virtual void events_done() {}
     // The fonts fell back (build_fonts' warning): each host reports it in its own words.
     virtual void fonts_fell_back(const std::string& warning) = 0;
-    // ImGui's frame has begun: the window hands ImGui the quick key releases it held back.
-    virtual void imgui_frame_begun() {}
     // The workspace is built and ImGui's draw data made (ImGui::Render), before the GL draw.
     virtual void workspace_built() {}
 
@@ -62,8 +61,10 @@ struct FrameResult {
 class WorkspaceFrame {
 public:
     // keys: the host's key handler adds the keys pressed since the last frame; each frame takes them.
+    // input: what the host's callbacks queued for ImGui (keys, characters, focus); each frame
+    // feeds ImGui its share just before ImGui's NewFrame, never later.
     WorkspaceFrame(GLFWwindow* window, ui::Session* session, ui::LessonPlayer* player, ui::AppState* state,
-                   std::vector<ui::Key>* keys, FrameOptions options);
+                   std::vector<ui::Key>* keys, ui::InputQueue* input, FrameOptions options);
     FrameResult run(FrameHost& host);
 
 private:
@@ -75,6 +76,7 @@ private:
     ui::LessonPlayer& player_;
     ui::AppState& state_;
     std::vector<ui::Key>& keys_;
+    ui::InputQueue& input_;
     FrameOptions options_;
     GlTextureStore textures_;
     ui::WorkspaceCache cache_;

@@ -1,6 +1,6 @@
 // shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]
 //                [--screenshot OUT.png --frames N] [--keys "Right,Right,Space"] [--frame-times]
-//                [--drag-light] [--size WxH] [--screenshot-dir DIR] [--paced] [--no-preview]
+//                [--drag-light] [--size WxH] [--screenshot-dir DIR] [--paced] [--no-preview] [--frame-delay MS]
 #include "view_app.hpp"
 
 #include <cstdio>
@@ -15,7 +15,7 @@ void usage(FILE* out) {
                  "usage: shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]\n"
                  "                      [--screenshot OUT.png --frames N] [--keys \"Right,Right,Space\"]\n"
                  "                      [--frame-times] [--drag-light] [--size WxH] [--screenshot-dir DIR]\n"
-                 "                      [--paced] [--no-preview]\n"
+                 "                      [--paced] [--no-preview] [--frame-delay MS]\n"
                  "Steps through the surface-rendering lecture's interpolation: press Right for the next pixel,\n"
                  "Up for the next scanline, Space to play, ? for every key, F12 for a screenshot (into\n"
                  "--screenshot-dir, default the current folder), Ctrl+Q to quit.\n");
@@ -75,6 +75,13 @@ int main(int argc, char** argv) {
                 return 2;
             }
             o.frames = int(f);
+        } else if (a == "--frame-delay") {  // for tests: every frame as slow as on a loaded machine
+            float f = 0;
+            if (!parse_float(value("--frame-delay"), &f) || f < 0 || f > 10000 || float(int(f)) != f) {
+                std::fprintf(stderr, "shadestep-view: --frame-delay expects whole milliseconds from 0 to 10000\n");
+                return 2;
+            }
+            o.frame_delay_ms = int(f);
         } else if (a == "--keys") {
             o.keys = value("--keys");
         } else if (a == "--size") {

@@ -41,35 +41,27 @@ struct App {
     GLFWwindow* window = nullptr;
     int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
     bool is_fullscreen = false;
-    // ImGui 1.86 reads keys as "down now": a key pressed and released between two frames (a quick
-    // Return in a field) would never be seen. Such a release waits for the next frame.
-    std::vector<int> down_since_frame;                  // keys handed to ImGui as pressed since the last NewFrame
-    std::vector<std::array<int, 3>> deferred_releases;  // key, scancode, mods
+    // What ImGui gets of the keyboard, one change per key per frame, fed before each NewFrame.
+    ui::InputQueue input;
 };
 
-bool is_modifier(int key) {
-    return key == GLFW_KEY_LEFT_SHIFT || key == GLFW_KEY_RIGHT_SHIFT || key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL ||
-           key == GLFW_KEY_LEFT_ALT || key == GLFW_KEY_RIGHT_ALT || key == GLFW_KEY_LEFT_SUPER || key == GLFW_KEY_RIGHT_SUPER;
-}
+bool is_modifier(int key) { return shadestep::app::glfw_modifier(key) != 0; }
+static_assert(ImGuiKeyModFlags_Ctrl == 1 << 0 && ImGuiKeyModFlags_Shift == 1 << 1 && ImGuiKeyModFlags_Alt == 1 << 2 &&
+                  ImGuiKeyModFlags_Super == 1 << 3,
+              "glfw_modifier's flags are ImGui's");
 
 // Every key comes here first; ImGui sees only what is handed to it. In stepping (the default) the
 // widgets get no key, unless a field the mouse opened is being edited (then it gets the keys but
 // Tab and Esc). In widget mode (Tab) ImGui gets every key but Tab, Esc, F11, F12 and Ctrl+Q.
 // Tab and Esc never reach a widget: they return the keyboard to stepping (Esc also cancels the
 // edit of a field), so no field ever starts editing on Tab and no stepping key types into one.
-void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
     auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
     const bool have_imgui = ImGui::GetCurrentContext() != nullptr;
     if (app == nullptr) return;
     auto to_imgui = [&] {
-        if (!have_imgui) return;
-        if (action == GLFW_RELEASE &&
-            std::find(app->down_since_frame.begin(), app->down_since_frame.end(), key) != app->down_since_frame.end()) {
-            app->deferred_releases.push_back({key, scancode, mods});
-            return;
-        }
-        if (action == GLFW_PRESS) app->down_since_frame.push_back(key);
-        ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+        if (!have_imgui || action == GLFW_REPEAT) return;  // ImGui repeats a held key itself
+        app->input.key(key, action == GLFW_PRESS, shadestep::app::glfw_modifier(key));
     };
     if (action == GLFW_RELEASE || is_modifier(key)) {  // ImGui's key-down table and modifiers stay true
         to_imgui();
@@ -116,7 +108,14 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
 void on_char(GLFWwindow* window, unsigned int c) {
     auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
     if (app == nullptr || ImGui::GetCurrentContext() == nullptr) return;
-    if (app->state.modes.keyboard_controls || ImGui::GetIO().WantTextInput) ImGui_ImplGlfw_CharCallback(window, c);
+    if (app->state.modes.keyboard_controls || ImGui::GetIO().WantTextInput) app->input.character(c);
+}
+
+// A focus change reaches ImGui in the queue's order, between frames (a fullscreen switch moves
+// the focus while keys are still on their way).
+void on_focus(GLFWwindow* window, int focused) {
+    auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+    if (app != nullptr) app->input.focus(focused != 0);
 }
 
 void set_fullscreen(App* app, bool on) {
@@ -362,20 +361,21 @@ bool create_window(const ViewOptions& o, App* app, const std::string& title) {
     ImGui_ImplGlfw_InitForOpenGL(app->window, true);
     glfwSetKeyCallback(app->window, on_key);
     glfwSetCharCallback(app->window, on_char);
+    glfwSetWindowFocusCallback(app->window, on_focus);
     ImGui_ImplOpenGL3_Init("#version 330");
     if (o.fullscreen) set_fullscreen(app, true);
     return true;
 }
 
 // The frame loop and what it measures. Each frame is app::WorkspaceFrame's (shared with the
-// page); the window adds --keys, --drag-light, the quick key releases, F12's file, the batch
+// page); the window adds --keys, --drag-light, F12's file, the batch
 // screenshot, the swap, F11 and the timings.
 class FrameLoop final : private shadestep::app::FrameHost {
 public:
     FrameLoop(const ViewOptions& o, App* app, ui::Session* session, ui::LessonPlayer* player, std::vector<ui::Key> inject,
               std::string title)
         : o_(o), app_(*app), session_(*session), player_(*player), inject_(std::move(inject)),
-          frame_(app->window, session, player, &app->state, &app->keys,
+          frame_(app->window, session, player, &app->state, &app->keys, &app->input,
                  {.title = std::move(title), .skip_empty = o.frames <= 0, .finish = o.frame_times}),
           latency_(session->generation()) {}
     int run();
@@ -385,7 +385,6 @@ private:
     using Clock = std::chrono::steady_clock;
     void events_done() override;
     void fonts_fell_back(const std::string& warning) override;
-    void imgui_frame_begun() override;
     void workspace_built() override;
     bool last_frame() const { return o_.frames > 0 && frame_index_ == frames_ - 1; }  // --frames' last
     void save_f12_screenshot(int fw, int fh);
@@ -424,13 +423,6 @@ void FrameLoop::events_done() {
 void FrameLoop::fonts_fell_back(const std::string& warning) {
     std::fprintf(stderr, "shadestep-view: %s\n", warning.c_str());
     app_.state.message = ui::format(ui::tr(app_.state.view.lang, ui::Text::message_fonts_fallback), warning.c_str());
-}
-
-// This frame saw the keys pressed since the last one: their quick releases apply now.
-void FrameLoop::imgui_frame_begun() {
-    app_.down_since_frame.clear();
-    for (const auto& [key, scancode, mods] : std::exchange(app_.deferred_releases, {}))
-        ImGui_ImplGlfw_KeyCallback(app_.window, key, scancode, GLFW_RELEASE, mods);
 }
 
 void FrameLoop::workspace_built() { latency_.note_request(session_.generation(), Clock::now()); }  // a widget's edit this frame
@@ -485,6 +477,7 @@ int FrameLoop::run() {
         stats_.work_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         cpu_stats_.work_ms.push_back(thread_cpu_ms() - cpu0);
         triangles_.push_back(double(ImGui::GetDrawData()->TotalIdxCount / 3));
+        if (o_.frame_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(o_.frame_delay_ms));
         if (f.requests.screenshot) save_f12_screenshot(f.width, f.height);
         const bool last = last_frame();
         if (last && !o_.screenshot.empty()) write_batch_screenshot(f.width, f.height);

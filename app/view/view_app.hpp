@@ -23,6 +23,8 @@ struct ViewOptions {
                                         // vsync would (default: back to back, a stress test)
     bool no_preview = false;            // for timing: a large scene's image lands with its recording, not
                                         // before it (the order before issue 14 item 10)
+    int frame_delay_ms = 0;             // tests: each frame sleeps this long after its work, as a loaded
+                                        // machine's frames run late (the keys of a burst pile up in one poll)
     int width = 1280, height = 800;     // window size
 };
 

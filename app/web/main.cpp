@@ -14,6 +14,7 @@
 #include "glfw_keys.hpp"
 #include "png.hpp"
 #include "shadestep/compare.hpp"
+#include "shadestep/json_file.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
 #include "shadestep/ui/app_state.hpp"
@@ -51,6 +52,7 @@ constexpr const char* kLessonsDir = "/lessons";
 struct Page {
     ui::AppState state;
     std::vector<ui::Key> keys;       // pressed since the last frame: the next frame's (ui::Workspace)
+    ui::InputQueue input;            // what ImGui gets of the keyboard, one change per key per frame
     bool screenshot_requested = false;  // the page's button (shadestep_request_screenshot)
     web::WebGlReference reference;  // before the session, which draws with it
     ui::Session session{web::webgl_reference_renderer(reference), ui::SessionThreading::on_poll};
@@ -259,7 +261,10 @@ namespace {
 
 void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
     auto* p = static_cast<Page*>(glfwGetWindowUserPointer(window));
-    if (p == nullptr || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
+    if (p == nullptr) return;
+    // ImGui sees every key, through the queue (ImGui repeats a held key itself).
+    if (action != GLFW_REPEAT) p->input.key(key, action == GLFW_PRESS, app::glfw_modifier(key));
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
     if (p->state.modes.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F12) return;
     if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
@@ -267,6 +272,14 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods)
     // (fullscreen): they are the browser's (the state lives in localStorage; F11 is its fullscreen).
     const std::optional<ui::Key> k = app::key_of_glfw(key);
     if (k && *k != ui::Key::save_state && *k != ui::Key::fullscreen) p->keys.push_back(*k);
+}
+
+void on_char(GLFWwindow* window, unsigned int c) {
+    if (auto* p = static_cast<Page*>(glfwGetWindowUserPointer(window))) p->input.character(c);
+}
+
+void on_focus(GLFWwindow* window, int focused) {
+    if (auto* p = static_cast<Page*>(glfwGetWindowUserPointer(window))) p->input.focus(focused != 0);
 }
 
 // The canvas follows the browser window.
@@ -354,10 +367,10 @@ int main() {
     if (char* saved = js_load_state()) {
         const std::string text(saved);
         std::free(saved);
-        const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+        const Result<nlohmann::json> j = parse_json_object(text, "localStorage", "state");
         ui::ViewState restored = p.state.view;
-        if (!j.is_discarded()) {
-            Result<ui::LoadedState> loaded = ui::state_from_json(j, "localStorage", &restored, ui::SceneControls{});
+        if (j) {
+            Result<ui::LoadedState> loaded = ui::state_from_json(*j, "localStorage", &restored, ui::SceneControls{});
             std::error_code ec;
             if (loaded && !loaded->lesson.empty() && fs::exists(loaded->lesson, ec)) {
                 p.state.view = restored;
@@ -407,15 +420,19 @@ int main() {
     }
     glfwMakeContextCurrent(p.window);
     glfwSetWindowUserPointer(p.window, &p);
-    glfwSetKeyCallback(p.window, on_key);  // before ImGui's, which chains to it
     emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, &p, EM_FALSE, on_resize);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // MEMFS does not persist; the state lives in localStorage
     ImGui_ImplGlfw_InitForOpenGL(p.window, true);
+    // The keyboard and the focus come to the page, which queues them for ImGui (ui/input_queue.hpp):
+    // these replace the backend's own callbacks; the mouse's stay the backend's.
+    glfwSetKeyCallback(p.window, on_key);
+    glfwSetCharCallback(p.window, on_char);
+    glfwSetWindowFocusCallback(p.window, on_focus);
     ImGui_ImplOpenGL3_Init("#version 300 es");
-    p.frame = std::make_unique<app::WorkspaceFrame>(p.window, &p.session, &p.player, &p.state, &p.keys, app::FrameOptions{});
+    p.frame = std::make_unique<app::WorkspaceFrame>(p.window, &p.session, &p.player, &p.state, &p.keys, &p.input, app::FrameOptions{});
     emscripten_set_main_loop(frame, 0, false);
     return 0;
 }

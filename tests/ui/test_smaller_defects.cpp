@@ -48,7 +48,38 @@ TEST(SmallerDefects, AJsonSyntaxErrorInASceneOpenedInTheWindowNamesLineAndColumn
     const Result<bool> opened = session.open(file);
     ASSERT_FALSE(opened.ok());
     const std::string message = opened.error().message();
-    EXPECT_EQ(message, file.string() + ":3:17: JSON syntax error") << message;
+    // The core's strict reader's words after the place, as the CLI prints them.
+    EXPECT_EQ(message.rfind(file.string() + ":3:17: invalid JSON: syntax error", 0), 0u) << message;
+}
+
+// The window once read scene files through a lenient reader of its own, and a number beyond a
+// double's range (1e309) escaped it as an uncaught exception (an abort, exit 134) where
+// `shadestep render` of the same file gives one line. Now both go through the core's strict reader.
+TEST(SmallerDefects, ANumberBeyondADoubleInASceneOrStateFileIsOneLineNamingItsPlace) {
+    const fs::path dir = fresh_dir("huge-number");
+    const fs::path scene = write(dir / "huge.json", "{\n  \"mesh\": {\"type\": \"deck-triangle\"},\n  \"material\": {\"shininess\": 1e309}\n}\n");
+    Session session;
+    const Result<bool> opened = session.open(scene);
+    ASSERT_FALSE(opened.ok());
+    EXPECT_EQ(opened.error().message(), scene.string() + ":/material/shininess: expected a finite number, got 1e309 (beyond the range of a double)");
+    const fs::path state_file = write(dir / "state.json", "{\"step\": 1e400}");
+    ViewState view;
+    const Result<LoadedState> loaded = load_state_file(state_file, &view, SceneControls{});
+    ASSERT_FALSE(loaded.ok());
+    EXPECT_EQ(loaded.error().message(), state_file.string() + ":/step: expected a finite number, got 1e400 (beyond the range of a double)");
+}
+
+// A folder, an OBJ mesh or an image given where a scene is expected says what it is and what to give.
+TEST(SmallerDefects, AFolderOrAnObjGivenAsASceneSaysWhatItIs) {
+    const fs::path dir = fresh_dir("not-a-scene");
+    Session session;
+    const Result<bool> folder = session.open(dir);
+    ASSERT_FALSE(folder.ok());
+    EXPECT_EQ(folder.error().message(), dir.string() + ": is a folder, not a file; give a scene file (.json)");
+    const fs::path obj = write(dir / "mesh.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const Result<bool> mesh = session.open(obj);
+    ASSERT_FALSE(mesh.ok());
+    EXPECT_TRUE(testing::contains(mesh.error().message(), "is an OBJ mesh, not a scene file")) << mesh.error().message();
 }
 
 TEST(SmallerDefects, AJsonSyntaxErrorInALessonNamesLineAndColumnWhenOpenedAndInTheLessonList) {

@@ -203,6 +203,25 @@ TEST(UiWindow, TheKeyboardIsNeverTrappedInTheWidgets) {
     std::filesystem::remove_all(out);
 }
 
+// The answer field, F11 and Ctrl+A with every frame slowed to 200 ms (each chord lands within
+// one frame): the window aborted on ImGui's modifier assertion; now it lives to Ctrl+Q.
+TEST(UiWindow, CtrlAInTheAnswerFieldAroundAFullscreenSwitchOnASlowFrameDoesNotAbort) {
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = kScratch.fresh_dir("modifier-session");
+    int status = 0;
+    const std::string run_out = run_in_xvfb(
+        {"bash", SHADESTEP_MODIFIER_SESSION, SHADESTEP_VIEW, (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string(),
+         out.string()},
+        &status);
+    std::ifstream log_in(out / "log.txt");
+    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(status, 0) << run_out << log;
+    EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Assertion"), std::string::npos) << log;
+    std::filesystem::remove_all(out);
+}
+
 TEST(UiWindow, WithoutADisplayItSaysWhereTheHeadlessPathIs) {
     const cli_runner::Run r = cli_runner::run(SHADESTEP_VIEW, {}, kScratch.root(), {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}});
     const int status = r.code;

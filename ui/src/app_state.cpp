@@ -1,5 +1,7 @@
 #include "shadestep/ui/app_state.hpp"
 
+#include "shadestep/json_file.hpp"
+
 #include "shadestep/ui/strings.hpp"
 
 #include "shadestep/atomic_file.hpp"
@@ -341,13 +343,9 @@ Result<bool> save_state_file(const std::filesystem::path& path, const ViewState&
 }
 
 Result<LoadedState> load_state_file(const std::filesystem::path& path, ViewState* s, const SceneControls& defaults) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return InputError{path.string(), "", "cannot open the state file"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    const json j = json::parse(text.str(), nullptr, false);
-    if (j.is_discarded()) return InputError{path.string(), "", "invalid JSON"};
-    return state_from_json(j, path.string(), s, defaults);
+    Result<json> j = read_json_object_file(path, "state file");
+    if (!j) return j.error();
+    return state_from_json(*j, path.string(), s, defaults);
 }
 
 }  // namespace shadestep::ui

@@ -1,10 +1,10 @@
 #include "shadestep/ui/scene_doc.hpp"
 
+#include "shadestep/json_file.hpp"
+
 #include "shadestep/scene_io.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 namespace shadestep::ui {
 
@@ -37,28 +37,7 @@ json rgb_keep_alpha(const json* old, glm::vec3 rgb) {
 
 }  // namespace
 
-Result<json> read_json_object(const std::filesystem::path& path, const char* what) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return InputError{path.string(), "", std::string("cannot open the ") + what};
-    std::ostringstream text;
-    text << in.rdbuf();
-    const std::string t = text.str();
-    json doc;
-    try {
-        doc = json::parse(t);
-    } catch (const json::parse_error& e) {
-        // Where the syntax error is, as line:column (1-based), as an editor shows it.
-        const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, t.size());
-        std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i < at; ++i) {
-            if (t[i] == '\n') ++line, column = 1;
-            else ++column;
-        }
-        return InputError{path.string(), std::to_string(line) + ":" + std::to_string(column), "JSON syntax error"};
-    }
-    if (!doc.is_object()) return InputError{path.string(), "", "not a JSON object (the file holds a JSON " + std::string(doc.type_name()) + ")"};
-    return doc;
-}
+Result<json> read_json_object(const std::filesystem::path& path, const char* what) { return read_json_object_file(path, what); }
 
 SceneControls read_controls(const json& doc) {
     SceneControls c;
