@@ -134,10 +134,14 @@ TEST(Exercises, EveryExpectedValueEqualsTheDecksFormulaAtEveryVariant) {
                     EXPECT_NEAR(ex->expected, formula, slack) << lesson.file << e.place << " seed " << seed << " " << e.answer;
                     EXPECT_LE(ex->hints.size(), kMaxExerciseHints);
                     ASSERT_FALSE(ex->hints.empty());
-                    // The last hint is the formula with the numbers: it ends with the expected value as printed.
+                    // The last hint is the formula with the numbers, up to the final value, which the
+                    // student computes (TEACHING.md: the worked formula, not the answer).
                     const int decimals = ex->integer ? 0 : 3;
                     const std::string printed = typed(ex->expected, decimals, lang == Language::pt ? ',' : '.');
-                    EXPECT_NE(ex->hints.back().rfind(printed), std::string::npos) << ex->hints.back() << " / " << printed;
+                    EXPECT_EQ(ex->hints.back().substr(ex->hints.back().size() - 1), "?") << ex->hints.back();
+                    if (!ex->integer) {
+                        EXPECT_EQ(ex->hints.back().find(printed), std::string::npos) << ex->hints.back() << " / " << printed;
+                    }
                     EXPECT_NE(ex->hints.back().find('='), std::string::npos);
                     EXPECT_EQ(ex->prompt.find('{'), std::string::npos) << ex->prompt;
                     ++checked;
@@ -213,7 +217,74 @@ TEST(Exercises, MalformedAnswersAreToldApartFromWrongOnes) {
     EXPECT_EQ(parse_answer(",5"), 0.5);
     EXPECT_EQ(parse_answer("-1.25"), -1.25);
     EXPECT_EQ(parse_answer("+7"), 7.0);
+    EXPECT_EQ(parse_answer("−0,5"), -0.5);  // the minus sign the hints print
     EXPECT_FALSE(parse_answer("1 000").has_value());
+}
+
+// Ask before tell: what an answer hides comes from the vocabulary's derivation table, not from a
+// list per lesson: the answer, the weights that sum to one with it, and what is computed from it.
+bool hides(const std::vector<vocabulary::Placed>& h, vocabulary::Name n, const std::string& site = "") {
+    return std::find(h.begin(), h.end(), vocabulary::Placed{n, site}) != h.end();
+}
+
+TEST(Concealment, IpHidesItsColourAndEightBitsButShowsItsInputs) {
+    using vocabulary::Name;
+    const std::vector<vocabulary::Placed> h = vocabulary::gives_away(Name::Ip, "");
+    for (const Name n : {Name::Ip, Name::color, Name::rgba8}) EXPECT_TRUE(hides(h, n)) << vocabulary::name(n);
+    for (const Name n : {Name::I4, Name::I5, Name::w4, Name::w5, Name::x4, Name::x5, Name::xp, Name::t})
+        EXPECT_FALSE(hides(h, n)) << vocabulary::name(n) << " is what the student needs";
+}
+
+TEST(Concealment, AWeightHidesTheOtherWeightAndWhatItWeighs) {
+    using vocabulary::Name;
+    const std::vector<vocabulary::Placed> h = vocabulary::gives_away(Name::w4, "");
+    for (const Name n : {Name::w4, Name::w5, Name::t, Name::Ip, Name::Np_raw, Name::Np, Name::color, Name::rgba8})
+        EXPECT_TRUE(hides(h, n)) << vocabulary::name(n);
+    EXPECT_TRUE(hides(h, Name::N_dot_L, "p")) << "under Phong the model at p takes Np";
+    for (const Name n : {Name::x4, Name::x5, Name::xp, Name::I4, Name::I5}) EXPECT_FALSE(hides(h, n)) << vocabulary::name(n);
+}
+
+TEST(Concealment, NDotLAtAVertexHidesThatVertexsColourAndTheIntensitiesInterpolatedFromIt) {
+    using vocabulary::Name;
+    const std::vector<vocabulary::Placed> h = vocabulary::gives_away(Name::N_dot_L, "1");
+    for (const Name n : {Name::N_dot_L, Name::diffuse, Name::Iraw, Name::I}) EXPECT_TRUE(hides(h, n, "1")) << vocabulary::name(n);
+    EXPECT_TRUE(hides(h, Name::vertex_I, "1"));
+    EXPECT_FALSE(hides(h, Name::vertex_I, "2")) << "another vertex's colour is not computed from it";
+    EXPECT_FALSE(hides(h, Name::N_dot_L, "2"));
+    for (const Name n : {Name::I4, Name::I5, Name::Ip, Name::color, Name::rgba8}) EXPECT_TRUE(hides(h, n)) << vocabulary::name(n);
+    for (const Name n : {Name::N, Name::L, Name::N_dot_H}) EXPECT_FALSE(hides(h, n, "1")) << vocabulary::name(n);
+}
+
+TEST(Concealment, AnEightBitChannelHidesOnlyItselfAndShowsTheFloatColour) {
+    using vocabulary::Name;
+    const std::vector<vocabulary::Placed> h = vocabulary::gives_away(Name::rgba8, "");
+    EXPECT_TRUE(hides(h, Name::rgba8));
+    EXPECT_FALSE(hides(h, Name::color));
+    EXPECT_EQ(h.size(), 1u);
+}
+
+TEST(Concealment, TheStepsTextPrintsAQuestionMarkForTheAnswerAtItsPlaceOnly) {
+    const ExerciseInstance ex = instance("06-gouraud-scanline.json", "ip-red", 0, Language::pt);
+    ASSERT_TRUE(ex.concealment.active());
+    EXPECT_TRUE(ex.concealment.at_pixel(ex.focus.x, ex.focus.y));
+    EXPECT_FALSE(ex.concealment.at_pixel(ex.focus.x + 1, ex.focus.y));
+    const Lesson& lesson = *std::find_if(loaded().lessons.begin(), loaded().lessons.end(),
+                                         [](const Lesson& l) { return fs::path(l.file).filename() == "06-gouraud-scanline.json"; });
+    std::size_t step = 0;
+    while (!lesson.steps[step].exercise || lesson.steps[step].exercise->id != "ip-red") ++step;
+    const Scene scene = step_scene(lesson, step);
+    Result<Traced> traced = render_traced(scene, focus_filter(ex.focus));
+    ASSERT_TRUE(traced.ok());
+    const std::string text = "Ip = {Ip.r}; I4 = {I4.r}; w4 = {w4}; rgba8 = {rgba8.r}";
+    Result<std::string> open = render_text_at(lesson, step, ex.focus, text, Language::pt, scene, traced->recording, "", &ex.concealment);
+    ASSERT_TRUE(open.ok()) << open.error().message();
+    Result<std::string> shown = render_text_at(lesson, step, ex.focus, text, Language::pt, scene, traced->recording, "");
+    ASSERT_TRUE(shown.ok());
+    EXPECT_EQ(open->substr(0, 8), "Ip = ?; ") << *open;
+    EXPECT_NE(open->find("rgba8 = ?"), std::string::npos) << *open;
+    EXPECT_EQ(open->find("I4 = ?"), std::string::npos) << *open;
+    EXPECT_EQ(open->find("w4 = ?"), std::string::npos) << *open;
+    EXPECT_EQ(shown->find('?'), std::string::npos) << *shown;
 }
 
 TEST(Exercises, SwappedWeightsAreNamed) {

@@ -4,8 +4,9 @@
 //   1. Answer kinds        parse "Ip.r", "N.L@1"... into a kind, a component and a site
 //   2. Values at the focus  every number comes from the recording through placeholder_value
 //   3. Formulas, mistakes   per kind: the expected value's formula, the mistakes it can tell
-//   4. Seed and variant     seed 0 = the step's focus; else a hash of (seed, id) picks one
-//   5. Checking             parse_answer ("0,726" = "0.726"), verdict and message
+//   4. What an answer hides  its vocabulary name and site; vocabulary::gives_away does the rest
+//   5. Seed and variant     seed 0 = the step's focus; else a hash of (seed, id) picks one
+//   6. Checking             parse_answer ("0,726" = "0.726"), verdict and message
 #include "shadestep/exercise.hpp"
 
 #include <glm/geometric.hpp>
@@ -109,6 +110,7 @@ std::string num(double d, int decimals, Language lang) {
     std::string s = buffer;
     if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
     if (lang == Language::pt) std::replace(s.begin(), s.end(), '.', ',');
+    if (!s.empty() && s[0] == '-') s.replace(0, 1, "−");  // a true minus sign (U+2212)
     return s;
 }
 
@@ -150,7 +152,7 @@ Result<Worked> work_edge(const Answer& a, const At& at, Language lang) {
     w.expected = value;
     w.formula = a.base + c + " = (y" + p + " − y" + b + ")/(y" + t + " − y" + b + ") · " + v + t + c + " + (y" + t +
                 " − y" + p + ")/(y" + t + " − y" + b + ") · " + v + b + c + " = " + n3(w_top) + " · " + n3(v_top) +
-                " + " + n3(w_bottom) + " · " + n3(v_bottom) + " = " + n3(value);
+                " + " + n3(w_bottom) + " · " + n3(v_bottom) + " = ?";
     w.mistakes.push_back({ExerciseMistake::swapped_weights, w_bottom * v_top + w_top * v_bottom});
     return w;
 }
@@ -167,7 +169,7 @@ Result<Worked> work_pixel_I(const Answer& a, const At& at, Language lang) {
     SHADESTEP_READ(i5, "I5" + c);
     w.expected = value;
     w.formula = "Ip" + c + " = (x5 − xp)/(x5 − x4) · I4" + c + " + (xp − x4)/(x5 − x4) · I5" + c + " = " + n3(w4) +
-                " · " + n3(i4) + " + " + n3(w5) + " · " + n3(i5) + " = " + n3(value);
+                " · " + n3(i4) + " + " + n3(w5) + " · " + n3(i5) + " = ?";
     w.mistakes.push_back({ExerciseMistake::swapped_weights, w5 * i4 + w4 * i5});
     return w;
 }
@@ -195,7 +197,7 @@ Result<Worked> work_pixel_N(const Answer& a, const At& at, Language lang) {
     w.expected = value;
     w.formula = "Np = normalize(w4 · N4 + w5 · N5); w4 · N4" + c + " + w5 · N5" + c + " = " + n3(w4) + " · " +
                 n3(n4[k]) + " + " + n3(w5) + " · " + n3(n5[k]) + " = " + n3(raw) + pick(lang, "; comprimento ", "; length ") +
-                n3(glm::length(sum)) + "; Np" + c + " = " + n3(raw) + " / " + n3(glm::length(sum)) + " = " + n3(value);
+                n3(glm::length(sum)) + "; Np" + c + " = " + n3(raw) + " / " + n3(glm::length(sum)) + " = ?";
     w.mistakes.push_back({ExerciseMistake::not_renormalized, raw});
     if (glm::length(swapped) > 0) w.mistakes.push_back({ExerciseMistake::swapped_weights, glm::normalize(swapped)[k]});
     return w;
@@ -212,9 +214,9 @@ Result<Worked> work_weight(const Answer& a, const At& at, Language lang) {
     SHADESTEP_READ(other, a.base == "w4" ? "w5" : "w4");
     w.expected = value;
     if (a.base == "w4") {
-        w.formula = "w4 = (x5 − xp)/(x5 − x4) = (" + n3(x5) + " − " + n3(xp) + ")/(" + n3(x5) + " − " + n3(x4) + ") = " + n3(value);
+        w.formula = "w4 = (x5 − xp)/(x5 − x4) = (" + n3(x5) + " − " + n3(xp) + ")/(" + n3(x5) + " − " + n3(x4) + ") = ?";
     } else {
-        w.formula = "w5 = (xp − x4)/(x5 − x4) = (" + n3(xp) + " − " + n3(x4) + ")/(" + n3(x5) + " − " + n3(x4) + ") = " + n3(value);
+        w.formula = "w5 = (xp − x4)/(x5 − x4) = (" + n3(xp) + " − " + n3(x4) + ")/(" + n3(x5) + " − " + n3(x4) + ") = ?";
     }
     w.mistakes.push_back({ExerciseMistake::other_weight, other});
     return w;
@@ -235,19 +237,18 @@ Result<Worked> work_n_dot_l(const Answer& a, const At& at, Language lang) {
     }
     w.expected = value;
     w.formula = "N·L = Nx·Lx + Ny·Ly + Nz·Lz = " + n3(n[0]) + " · " + n3(l[0]) + " + " + n3(n[1]) + " · " + n3(l[1]) +
-                " + " + n3(n[2]) + " · " + n3(l[2]) + " = " + n3(value);
+                " + " + n3(n[2]) + " · " + n3(l[2]) + " = ?";
     return w;
 }
 
 // The specular term's (N.H)^ns.
 Result<Worked> work_specular_power(const Answer& a, const At& at, Language lang) {
     Worked w;
-    auto n3 = [&](double d) { return num(d, 3, lang); };
     SHADESTEP_READ(value, "N.H^ns" + a.site);
     SHADESTEP_READ(nh, "N.H" + a.site);
     SHADESTEP_READ(ns, "ns");
     w.expected = value;
-    w.formula = "(N·H)^ns = " + num(nh, 4, lang) + "^" + num(ns, 0, lang) + " = " + n3(value);
+    w.formula = "(N·H)^ns = " + num(nh, 4, lang) + "^" + num(ns, 0, lang) + " = ?";
     w.mistakes.push_back({ExerciseMistake::no_power, nh});
     w.mistakes.push_back({ExerciseMistake::times_ns, nh * ns});
     return w;
@@ -262,7 +263,7 @@ Result<Worked> work_rgba8(const Answer& a, const At& at, Language lang) {
     const double scaled = 255.0 * std::clamp(color, 0.0, 1.0);
     w.expected = value;
     w.formula = pick(lang, "rgba8", "rgba8") + c + " = round(255 · " + num(color, 4, lang) + ") = round(" +
-                num(scaled, 2, lang) + ") = " + num(value, 0, lang);
+                num(scaled, 2, lang) + ") = ?";
     w.mistakes.push_back({ExerciseMistake::truncated, std::floor(scaled)});
     w.mistakes.push_back({ExerciseMistake::times_256, std::floor(256.0 * std::clamp(color, 0.0, 1.0))});
     return w;
@@ -277,16 +278,15 @@ Result<Worked> work_span_column(const Answer& a, const At& at, Language lang) {
     SHADESTEP_READ(end, begin ? "x_begin" : "x_end");
     w.expected = begin ? end : end - 1;
     if (begin) {
-        w.formula = pick(lang, "o primeiro pixel cujo centro x + 0,5 não fica à esquerda de x4: x_begin = ⌈x4 − 0,5⌉ = ⌈",
-                         "the first pixel whose centre x + 0.5 is not left of x4: x_begin = ⌈x4 − 0.5⌉ = ⌈") +
-                    n3(edge - 0.5) + "⌉ = " + num(w.expected, 0, lang);
+        w.formula = pick(lang, "o primeiro pixel desenhado é o primeiro cujo centro, x + 0,5, não fica à esquerda de x4: o menor inteiro x com x ≥ x4 − 0,5 = ",
+                         "the first pixel drawn is the first whose centre, x + 0.5, is not left of x4: the least whole x with x ≥ x4 − 0.5 = ") +
+                    n3(edge - 0.5) + pick(lang, "; x = ?", "; x = ?");
         w.mistakes.push_back({ExerciseMistake::off_by_one, w.expected - 1});
         w.mistakes.push_back({ExerciseMistake::off_by_one, w.expected + 1});
     } else {
-        w.formula = pick(lang, "o último pixel cujo centro fica à esquerda de x5: x_end = ⌈x5 − 0,5⌉ = ⌈",
-                         "the last pixel whose centre is left of x5: x_end = ⌈x5 − 0.5⌉ = ⌈") +
-                    n3(edge - 0.5) + "⌉ = " + num(end, 0, lang) + pick(lang, " (exclusivo), e o último é x_end − 1 = ", " (exclusive), and the last is x_end − 1 = ") +
-                    num(w.expected, 0, lang);
+        w.formula = pick(lang, "o último pixel desenhado é o último cujo centro, x + 0,5, fica à esquerda de x5: o maior inteiro x com x < x5 − 0,5 = ",
+                         "the last pixel drawn is the last whose centre, x + 0.5, is left of x5: the greatest whole x with x < x5 − 0.5 = ") +
+                    n3(edge - 0.5) + pick(lang, "; x = ?", "; x = ?");
         w.mistakes.push_back({ExerciseMistake::off_by_one, end});
     }
     return w;
@@ -317,11 +317,11 @@ std::string mistake_message(ExerciseMistake m, const Answer& a, Language lang) {
         case ExerciseMistake::none: return "";
         case ExerciseMistake::swapped_weights:
             if (a.kind == Kind::Ip || a.kind == Kind::Np) {
-                return pt ? "Os pesos estão trocados: I4 (ou N4) é multiplicado por w4 = (x5 − xp)/(x5 − x4), a distância de p até o ponto 5, o outro extremo."
-                          : "The weights are swapped: I4 (or N4) is multiplied by w4 = (x5 − xp)/(x5 − x4), the distance from p to point 5, the other end.";
+                return pt ? "Os pesos estão trocados: I4 (ou N4) é multiplicado por w4 = (x5 − xp)/(x5 − x4), a distância de p até o ponto 5, o outro extremo, dividida pelo comprimento do intervalo."
+                          : "The weights are swapped: I4 (or N4) is multiplied by w4 = (x5 − xp)/(x5 − x4), the distance from p to point 5, the other end, divided by the span's length.";
             }
-            return pt ? "Os pesos estão trocados: o vértice de cima da aresta é multiplicado pela distância vertical até o vértice de baixo, (y4 − y2)/(y1 − y2), e não até ele mesmo."
-                      : "The weights are swapped: the edge's top vertex is multiplied by the vertical distance to the bottom vertex, (y4 − y2)/(y1 − y2), not to itself.";
+            return pt ? "Os pesos estão trocados: o vértice de cima da aresta é multiplicado pela distância vertical do ponto ao vértice de baixo dividida pela altura da aresta, (y4 − y2)/(y1 − y2), e não pela distância até ele mesmo."
+                      : "The weights are swapped: the edge's top vertex is multiplied by the point's vertical distance to the bottom vertex divided by the edge's height, (y4 − y2)/(y1 − y2), not by the distance to itself.";
         case ExerciseMistake::not_renormalized:
             return pt ? "Faltou normalizar de novo: w4·N4 + w5·N5 tem comprimento menor que um; divida pelo comprimento."
                       : "You did not renormalize: w4·N4 + w5·N5 is shorter than one; divide by its length.";
@@ -342,15 +342,42 @@ std::string mistake_message(ExerciseMistake m, const Answer& a, Language lang) {
                       : "An eight-bit channel runs from zero to 255: multiply by 255, not by 256.";
         case ExerciseMistake::off_by_one:
             return a.kind == Kind::x_last
-                       ? (pt ? "Um pixel a mais: x_end é exclusivo, o primeiro pixel depois do span; o último desenhado é x_end − 1."
-                             : "One pixel too many: x_end is exclusive, the first pixel after the span; the last one drawn is x_end − 1.")
+                       ? (pt ? "Um pixel a mais: esse é o primeiro pixel depois do intervalo (o seu centro já não fica à esquerda de x5); o último desenhado é o anterior."
+                             : "One pixel too many: that is the first pixel after the span (its centre is no longer left of x5); the last one drawn is the one before.")
                        : (pt ? "Um pixel de diferença: um pixel entra quando o seu centro, x + 0,5, não fica à esquerda de x4."
                              : "Off by one pixel: a pixel is in when its centre, x + 0.5, is not left of x4.");
     }
     return "";
 }
 
-// --- 4. Seed and variant ---------------------------------------------------------------------------
+// --- 4. What an answer hides ------------------------------------------------------------------------
+
+// The answer's vocabulary name and site ("p", "flat", "1".."3" for N.L and (N.H)^ns).
+vocabulary::Placed answer_name(const Answer& a, const LessonStep& step, const Focus& focus) {
+    using vocabulary::Name;
+    vocabulary::Placed out;
+    switch (a.kind) {
+        case Kind::edge_I:
+        case Kind::edge_N: out.name = vocabulary::find(a.base)->id; break;
+        case Kind::Ip: out.name = Name::Ip; break;
+        case Kind::Np: out.name = Name::Np; break;
+        case Kind::weight: out.name = a.base == "w4" ? Name::w4 : Name::w5; break;
+        case Kind::NL: out.name = Name::N_dot_L; break;
+        case Kind::NHns: out.name = Name::N_dot_H_ns; break;
+        case Kind::rgba8: out.name = Name::rgba8; break;
+        case Kind::x_begin: out.name = Name::x_begin; break;
+        case Kind::x_last: out.name = Name::x_end; break;
+    }
+    if (a.kind == Kind::NL || a.kind == Kind::NHns) {
+        // The placeholders' default site (lesson_placeholders.cpp effective_site).
+        if (!a.site.empty()) out.site = a.site.substr(1);
+        else if (step.method == Method::phong && focus.kind == FocusKind::pixel) out.site = "p";
+        else if (step.method == Method::flat) out.site = "flat";
+    }
+    return out;
+}
+
+// --- 5. Seed and variant ---------------------------------------------------------------------------
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64's finalizer
     x += 0x9E3779B97F4A7C15ull;
@@ -368,6 +395,46 @@ std::uint64_t hash_id(const std::string& id) {  // FNV-1a: the same on every pla
 }  // namespace
 
 // --- Public API ------------------------------------------------------------------------------------
+
+bool Concealment::hides(vocabulary::Name name, const std::string& site) const {
+    for (const vocabulary::Placed& h : hidden)
+        if (h.name == name && (h.site == site || h.site.empty() || site.empty())) return true;
+    return false;
+}
+
+bool Concealment::at_pixel(int x, int y) const {
+    if (!active()) return false;
+    if (place.kind == FocusKind::pixel) return place.x == x && place.y == y;
+    if (place.kind == FocusKind::scanline) return place.y == y;  // a pixel on the exercise's scanline
+    return place.kind == FocusKind::polygon;
+}
+
+bool Concealment::at_row(int y) const {
+    if (!active()) return false;
+    if (place.kind == FocusKind::pixel || place.kind == FocusKind::scanline) return place.y == y;
+    return place.kind == FocusKind::polygon;
+}
+
+bool Concealment::at(const Focus& f) const {
+    switch (f.kind) {
+        case FocusKind::pixel: return at_pixel(f.x, f.y);
+        case FocusKind::scanline: return at_row(f.y);
+        case FocusKind::polygon: return active() && place.kind == FocusKind::polygon && place.polygon == f.polygon;
+        default: return false;
+    }
+}
+
+Result<Concealment> exercise_concealment(const Lesson& lesson, std::size_t step, std::uint64_t seed) {
+    const LessonStep& s = lesson.steps.at(step);
+    if (!s.exercise) return Concealment{};
+    const Result<Answer> a = read_answer(s.exercise->answer);
+    if (!a) return InputError{lesson.file, s.exercise->place + "/answer", a.error().reason};
+    Concealment out;
+    out.place = exercise_focus(lesson, step, seed);
+    const vocabulary::Placed answer = answer_name(*a, s, out.place);
+    out.hidden = vocabulary::gives_away(answer.name, answer.site);
+    return out;
+}
 
 Result<bool> check_exercise_answer(const std::string& answer) {
     const Result<Answer> a = read_answer(answer);
@@ -471,15 +538,20 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
     out.answer = e.answer;
     const Result<Answer> a = read_answer(e.answer);
     if (!a) return InputError{lesson.file, e.place + "/answer", a.error().reason};
+    Result<Concealment> hidden = exercise_concealment(lesson, step, seed);
+    if (!hidden) return hidden.error();
+    out.concealment = std::move(*hidden);
     out.integer = a->kind == Kind::rgba8 || a->kind == Kind::x_begin || a->kind == Kind::x_last;
     out.tolerance = e.tolerance ? *e.tolerance : exercise_default_tolerance(e.answer);
     const std::string l = lang == Language::pt ? "/pt" : "/en";
-    Result<std::string> prompt = render_text_at(lesson, step, out.focus, e.prompt.in(lang), lang, scene, recording, "/exercise/prompt" + l);
+    // The prompt and the hints give the inputs, never the answer: placeholders it hides print "?".
+    Result<std::string> prompt =
+        render_text_at(lesson, step, out.focus, e.prompt.in(lang), lang, scene, recording, "/exercise/prompt" + l, &out.concealment);
     if (!prompt) return prompt.error();
     out.prompt = *prompt;
     for (std::size_t i = 0; i < e.hints.size(); ++i) {
         Result<std::string> h = render_text_at(lesson, step, out.focus, e.hints[i].in(lang), lang, scene, recording,
-                                               "/exercise/hints/" + std::to_string(i) + l);
+                                               "/exercise/hints/" + std::to_string(i) + l, &out.concealment);
         if (!h) return h.error();
         out.hints.push_back(*h);
     }
@@ -518,6 +590,9 @@ std::optional<double> parse_answer(std::string_view typed) {
     if (typed[i] == '+' || typed[i] == '-') {
         negative = typed[i] == '-';
         ++i;
+    } else if (typed.substr(i, 3) == "−") {  // the minus sign the hints print (U+2212)
+        negative = true;
+        i += 3;
     }
     // The digits as one integer and the number of decimals: 0,726 = 726 / 10^3, correctly rounded
     // (both exact in double), so "0,726" and "0.726" read as the literal 0.726 does.

@@ -2,6 +2,8 @@
 // (render_text, render_text_at), and one placeholder's number (placeholder_value).
 #include "shadestep/lesson.hpp"
 
+#include "shadestep/exercise.hpp"
+
 #include "lesson_internal.hpp"
 
 #include <algorithm>
@@ -15,8 +17,18 @@ namespace {
 
 using namespace lesson_detail;
 
+// Where a placeholder's value is, as a Concealment names it: a lighting quantity's site, a
+// vertex quantity's label, else "" (the focus's scanline or pixel).
+std::string concealment_site(const Placeholder& p, const LessonStep& step) {
+    if (p.quantity->level == Level::lighting) return effective_site(p, step);
+    if (p.quantity->level == Level::vertex) return std::to_string(p.vertex);
+    return "";
+}
+
 Result<std::string> fill_text(const std::string& file, const LessonStep& step, const std::string& text, Language lang,
-                              const Scene& scene, const Recording& recording, const std::string& where) {
+                              const Scene& scene, const Recording& recording, const std::string& where,
+                              const Concealment* hidden = nullptr) {
+    const bool concealing = hidden != nullptr && hidden->active() && hidden->at(step.show);
     const std::string place = step.place + where;
     const Result<std::vector<Piece>> pieces = split_text(text);
     if (!pieces) return InputError{file, place, pieces.error().reason};
@@ -40,6 +52,10 @@ Result<std::string> fill_text(const std::string& file, const LessonStep& step, c
         }
         const Result<Value> v = resolve(p, step, scene, recording, at);
         if (!v) return InputError{file, place, "placeholder " + piece.source + ": " + v.error().reason};
+        if (concealing && hidden->hides(p.quantity->id, concealment_site(p, step))) {
+            out += "?";  // the open exercise's answer, or what gives it away
+            continue;
+        }
         out += format_value(*v, p.component, p.decimals, lang);
     }
     return out;
@@ -65,8 +81,9 @@ Result<std::string> render_text(const Lesson& lesson, std::size_t step, const st
 }
 
 Result<std::string> render_text_at(const Lesson& lesson, std::size_t step, const Focus& focus, const std::string& text,
-                                   Language lang, const Scene& scene, const Recording& recording, const std::string& where) {
-    return fill_text(lesson.file, focused_copy(lesson.steps.at(step), focus), text, lang, scene, recording, where);
+                                   Language lang, const Scene& scene, const Recording& recording, const std::string& where,
+                                   const Concealment* hidden) {
+    return fill_text(lesson.file, focused_copy(lesson.steps.at(step), focus), text, lang, scene, recording, where, hidden);
 }
 
 Result<double> placeholder_value(const Lesson& lesson, std::size_t step_index, const Focus& focus, const std::string& expr,

@@ -2,7 +2,9 @@
 // is and how to read it from a recording.
 #include "shadestep/vocabulary.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <optional>
 #include <iterator>
 
 namespace shadestep::vocabulary {
@@ -262,6 +264,114 @@ constexpr FormerSpelling kFormer[] = {
 
 constexpr const char* kStructure[] = {"lighting", "lights", "vertices", "flat", "label", "at", "vertex"};
 
+// --- How each quantity is computed (the deck's formulas; lighting.cpp, raster_steps.hpp) --------
+constexpr std::size_t kMaxInputs = 6;
+struct Derivation {
+    Name id;
+    std::array<Name, kMaxInputs> from;  // padded with Name::count
+};
+constexpr Name X = N::count;  // no input
+constexpr Derivation kDerivations[] = {
+    // Point 4 on the edge 1-2: s4_top = (y4 - y2)/(y1 - y2), s4_bottom = (y1 - y4)/(y1 - y2); the
+    // weights applied (perspective-corrected if so); I4 = w I1 + w I2, N4, P4, z4 and q4 alike.
+    {N::x4, {N::vertex_x, N::vertex_y, N::y4, X, X, X}},
+    {N::x5, {N::vertex_x, N::vertex_y, N::y5, X, X, X}},
+    {N::s4_top, {N::vertex_y, N::y4, X, X, X, X}},
+    {N::s4_bottom, {N::vertex_y, N::y4, X, X, X, X}},
+    {N::s5_top, {N::vertex_y, N::y5, X, X, X, X}},
+    {N::s5_bottom, {N::vertex_y, N::y5, X, X, X, X}},
+    {N::w4_top, {N::s4_top, N::s4_bottom, N::vertex_q, X, X, X}},
+    {N::w4_bottom, {N::s4_top, N::s4_bottom, N::vertex_q, X, X, X}},
+    {N::w5_top, {N::s5_top, N::s5_bottom, N::vertex_q, X, X, X}},
+    {N::w5_bottom, {N::s5_top, N::s5_bottom, N::vertex_q, X, X, X}},
+    {N::I4, {N::vertex_I, N::w4_top, N::w4_bottom, X, X, X}},
+    {N::I5, {N::vertex_I, N::w5_top, N::w5_bottom, X, X, X}},
+    {N::N4, {N::vertex_N, N::w4_top, N::w4_bottom, X, X, X}},
+    {N::N5, {N::vertex_N, N::w5_top, N::w5_bottom, X, X, X}},
+    {N::P4, {N::vertex_P, N::w4_top, N::w4_bottom, X, X, X}},
+    {N::P5, {N::vertex_P, N::w5_top, N::w5_bottom, X, X, X}},
+    {N::z4, {N::vertex_z, N::s4_top, N::s4_bottom, X, X, X}},
+    {N::z5, {N::vertex_z, N::s5_top, N::s5_bottom, X, X, X}},
+    {N::q4, {N::vertex_q, N::s4_top, N::s4_bottom, X, X, X}},
+    {N::q5, {N::vertex_q, N::s5_top, N::s5_bottom, X, X, X}},
+    // The span: the first column whose centre is not left of x4, one past the last left of x5.
+    {N::x_begin, {N::x4, X, X, X, X, X}},
+    {N::x_end, {N::x5, X, X, X, X, X}},
+    // Pixel p: t = (xp - x4)/(x5 - x4); w4 = (x5 - xp)/(x5 - x4), w5 = (xp - x4)/(x5 - x4) (with
+    // 1/w corrected); Ip = w4 I4 + w5 I5; Np = normalize(w4 N4 + w5 N5).
+    {N::t, {N::xp, N::x4, N::x5, X, X, X}},
+    {N::w4, {N::xp, N::x4, N::x5, N::q4, N::q5, X}},
+    {N::w5, {N::xp, N::x4, N::x5, N::q4, N::q5, X}},
+    {N::Ip, {N::I4, N::I5, N::w4, N::w5, N::If, X}},
+    {N::Np_raw, {N::N4, N::N5, N::w4, N::w5, X, X}},
+    {N::Np, {N::Np_raw, X, X, X, X, X}},
+    {N::Pp, {N::P4, N::P5, N::w4, N::w5, X, X}},
+    {N::z, {N::z4, N::z5, N::t, X, X, X}},
+    {N::depth24, {N::z, X, X, X, X, X}},
+    {N::color, {N::Ip, N::I, X, X, X, X}},  // Gouraud and flat: Ip; Phong: the model at p
+    {N::rgba8, {N::color, X, X, X, X, X}},
+    // The illumination model: I = ke + ka Ia + sum_l att spot (ka Il + kd Il (N.L) + f ks Il (N.H)^ns).
+    {N::N, {N::Np, N::vertex_N, X, X, X, X}},
+    {N::V, {N::P, X, X, X, X, X}},
+    {N::L, {N::P, N::Lpos, X, X, X, X}},
+    {N::H, {N::L, N::V, X, X, X, X}},
+    {N::distance, {N::P, N::Lpos, X, X, X, X}},
+    {N::attenuation, {N::distance, X, X, X, X, X}},
+    {N::N_dot_L, {N::N, N::L, X, X, X, X}},
+    {N::N_dot_H, {N::N, N::H, X, X, X, X}},
+    {N::f, {N::N_dot_L, X, X, X, X, X}},
+    {N::N_dot_H_ns, {N::N_dot_H, N::ns, X, X, X, X}},
+    {N::R, {N::N, N::L, N::N_dot_L, X, X, X}},
+    {N::R_dot_V, {N::R, N::V, X, X, X, X}},
+    {N::R_dot_V_ns, {N::R_dot_V, N::ns, X, X, X, X}},
+    {N::kaIa, {N::ka, N::Ia, X, X, X, X}},
+    {N::ambient, {N::ka, N::attenuation, N::spot, X, X, X}},
+    {N::diffuse, {N::kd, N::Il, N::N_dot_L, N::attenuation, N::spot, X}},
+    {N::specular, {N::ks, N::N_dot_H_ns, N::R_dot_V_ns, N::f, N::attenuation, N::spot}},
+    {N::Iraw, {N::emission, N::kaIa, N::ambient, N::diffuse, N::specular, X}},
+    {N::I, {N::Iraw, X, X, X, X, X}},
+    // The model's result where it was evaluated: a vertex's I (Gouraud), the polygon's flat colour.
+    {N::vertex_I, {N::I, X, X, X, X, X}},
+    {N::If, {N::I, X, X, X, X, X}},
+};
+
+// Weights that sum to one: t is w5 before the 1/w correction (the same under glOrtho).
+struct Complement {
+    Name a, b;
+};
+constexpr Complement kComplements[] = {
+    {N::w4, N::w5}, {N::w4, N::t}, {N::w5, N::t},
+    {N::s4_top, N::s4_bottom}, {N::s5_top, N::s5_bottom}, {N::w4_top, N::w4_bottom}, {N::w5_top, N::w5_bottom},
+};
+
+const Derivation* derivation(Name id) {
+    for (const Derivation& d : kDerivations)
+        if (d.id == id) return &d;
+    return nullptr;
+}
+
+// The site `to` has when computed from `from` at `site`; nullopt when that edge does not apply
+// there (a vertex's I comes from the model at that vertex only).
+std::optional<std::string> site_through(Name to, const Entry& from_entry, const std::string& site) {
+    const Entry& to_entry = entry(to);
+    const bool from_lit = from_entry.level == L::lighting;
+    const bool to_lit = to_entry.level == L::lighting;
+    const bool vertex_site = site.size() == 1 && site[0] >= '1' && site[0] <= '3';
+    if (from_lit && to_lit) return site;
+    if (from_lit) {  // the model's result leaves its site
+        if (to == N::vertex_I) return vertex_site ? std::optional<std::string>(site) : std::nullopt;
+        if (to == N::If) return site == "flat" ? std::optional<std::string>("") : std::nullopt;
+        if (to == N::color) return site == "p" ? std::optional<std::string>("") : std::nullopt;
+        return std::nullopt;
+    }
+    if (to_lit) {  // the pixel's or a vertex's normal into the model
+        if (from_entry.id == N::Np) return std::string("p");
+        if (from_entry.id == N::vertex_N) return site;
+        return std::nullopt;
+    }
+    return std::string("");  // a vertex's value into points 4 and 5, and on to p: the focus's
+}
+
 }  // namespace
 
 std::span<const Entry> entries() { return kTable; }
@@ -319,5 +429,48 @@ bool exists_for_form(Name id, LightingForm form) {
 }
 
 std::span<const char* const> trace_structure_keys() { return kStructure; }
+
+std::span<const Name> computed_from(Name id) {
+    const Derivation* d = derivation(id);
+    if (d == nullptr) return {};
+    std::size_t n = 0;
+    while (n < kMaxInputs && d->from[n] != X) ++n;
+    return std::span<const Name>(d->from.data(), n);
+}
+
+std::vector<Name> complements(Name id) {
+    std::vector<Name> out;
+    for (const Complement& c : kComplements) {
+        if (c.a == id) out.push_back(c.b);
+        if (c.b == id) out.push_back(c.a);
+    }
+    return out;
+}
+
+std::vector<Placed> gives_away(Name answer, const std::string& site) {
+    const bool vertex_answer = entry(answer).level == L::vertex;
+    const bool lit_answer = entry(answer).level == L::lighting;
+    auto own_site = [&](Name n) { return (entry(n).level == L::lighting || (vertex_answer && entry(n).level == L::vertex)) ? site : std::string(); };
+    std::vector<Placed> out{{answer, lit_answer || vertex_answer ? site : std::string()}};
+    for (const Name c : complements(answer)) out.push_back({c, own_site(c)});
+    // Follow the table forward until nothing new is found (it is small: a few passes).
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const Derivation& d : kDerivations) {
+            for (const Name in : computed_from(d.id)) {
+                for (std::size_t k = 0; k < out.size(); ++k) {
+                    if (out[k].name != in) continue;
+                    const std::optional<std::string> at = site_through(d.id, entry(in), out[k].site);
+                    if (!at) continue;
+                    const Placed found{d.id, *at};
+                    if (std::find(out.begin(), out.end(), found) != out.end()) continue;
+                    out.push_back(found);
+                    grew = true;
+                }
+            }
+        }
+    }
+    return out;
+}
 
 }  // namespace shadestep::vocabulary

@@ -11,6 +11,7 @@
 #include "shadestep/error.hpp"
 #include "shadestep/lesson.hpp"
 #include "shadestep/trace.hpp"
+#include "shadestep/vocabulary.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -44,6 +45,23 @@ enum class ExerciseMistake {
 };
 const char* to_string(ExerciseMistake m);
 
+// What an open exercise hides (ask before tell): its answer and everything that gives it away
+// at once (vocabulary::gives_away: the answer, the weights that sum to one with it, and what is
+// computed from them), at the exercise's place: its pixel, or its scanline's row. The texts, the
+// inspector, the formulas and the hovered value print "?" for a hidden value there.
+struct Concealment {
+    std::vector<vocabulary::Placed> hidden;  // empty: nothing hidden (no exercise, solved, revealed)
+    Focus place;                             // the exercise's focus
+
+    bool active() const { return !hidden.empty(); }
+    // `name` at `site` ("p", "flat", "1".."3" for a lighting name; a vertex's label; "" otherwise).
+    bool hides(vocabulary::Name name, const std::string& site = "") const;
+    // Whether what is shown is the exercise's place: its pixel (x, y), or a scanline at its row.
+    bool at_pixel(int x, int y) const;
+    bool at_row(int y) const;
+    bool at(const Focus& f) const;
+};
+
 // One exercise for one seed, in one language: everything check_answer needs.
 struct ExerciseInstance {
     std::string key;                   // "06-gouraud-scanline.json#ip-red": the progress key
@@ -60,7 +78,11 @@ struct ExerciseInstance {
     double tolerance = 0;              // right when |typed - expected| <= tolerance
     bool integer = false;              // an 8-bit channel or a column
     std::vector<std::pair<ExerciseMistake, double>> mistakes;  // the values known mistakes give
+    Concealment concealment;           // what the window hides while the exercise is open
 };
+
+// What the exercise's answer hides (make_exercise fills ExerciseInstance::concealment with it).
+Result<Concealment> exercise_concealment(const Lesson& lesson, std::size_t step, std::uint64_t seed);
 
 // The variant a seed picks (seed 0: the step's own focus; any other seed hashes with the id).
 std::size_t exercise_variant(const Lesson& lesson, std::size_t step, std::uint64_t seed);

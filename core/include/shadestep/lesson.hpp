@@ -191,9 +191,13 @@ Result<std::string> render_text(const Lesson& lesson, std::size_t step, const st
 Result<std::string> render_text(const Lesson& lesson, std::size_t step, Language lang, const StepRender& render);
 
 // The step's text filled as if the step showed `focus` instead of its own (an exercise's variant);
-// the recording must hold that focus (a full recording, or one filtered for it).
+// the recording must hold that focus (a full recording, or one filtered for it). With `hidden`
+// (an open exercise's Concealment, shadestep/exercise.hpp), a placeholder it hides at this focus
+// prints "?".
+struct Concealment;
 Result<std::string> render_text_at(const Lesson& lesson, std::size_t step, const Focus& focus, const std::string& text,
-                                   Language lang, const Scene& scene, const Recording& recording, const std::string& where);
+                                   Language lang, const Scene& scene, const Recording& recording, const std::string& where,
+                                   const Concealment* hidden = nullptr);
 // One number a placeholder expression names ("Ip.r", "N.L@1", "x_begin", "top4"), at `focus`.
 Result<double> placeholder_value(const Lesson& lesson, std::size_t step, const Focus& focus, const std::string& expr,
                                  const Scene& scene, const Recording& recording);

@@ -21,6 +21,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace shadestep::vocabulary {
 
@@ -114,6 +115,29 @@ std::string vertex_name(Name stem, int label);
 // How a name is typeset in a formula: the deck writes a power of a dot product with parentheses,
 // so "N.H^ns" is shown "(N.H)^ns"; every other name as it is.
 std::string typeset(Name id);
+
+// --- How the deck computes each quantity from the others ---------------------------------------
+// A second table, beside the names: for each computed quantity, the quantities its formula
+// takes (Ip = w4 I4 + w5 I5 takes w4, w5, I4, I5), and the weights that sum to one with another
+// (w4 + w5 = 1: one gives the other). A name it does not list is an input (read from the scene,
+// the mesh or the window position). An exercise hides what its answer gives away (gives_away).
+//
+// Where a value is: a lighting name at a site ("p", "flat", "1".."3"); a vertex name at its
+// label ("1".."3"); every other name at the exercise's own place (its scanline, its pixel): "".
+struct Placed {
+    Name name = Name::count;
+    std::string site;
+    friend bool operator==(const Placed&, const Placed&) = default;
+};
+// The quantities `id`'s formula takes (empty: an input).
+std::span<const Name> computed_from(Name id);
+// The weights that sum to one with `id` (w4 with w5, s4_top with s4_bottom...): empty for others.
+std::vector<Name> complements(Name id);
+// Everything that gives `answer` (at `site`) away at once: the answer, the weights that sum to
+// one with it, and every quantity computed from any of those, followed through the table
+// (a lighting result at vertex k is the vertex's I, at p the pixel's colour, at "flat" the
+// polygon's flat colour). In the table's order of discovery, each once.
+std::vector<Placed> gives_away(Name answer, const std::string& site);
 
 // Spellings used before this table, still read where files use them.
 enum class Former { lesson, trace };  // in lesson placeholders (read), or in saved traces (documented)
