@@ -67,6 +67,7 @@ inline constexpr GlfwKey kGlfwKeys[] = {
     {GLFW_KEY_ESCAPE, ui::Key::escape},
     {GLFW_KEY_A, ui::Key::answers},
     {GLFW_KEY_X, ui::Key::answer_field},
+    {GLFW_KEY_R, ui::Key::reveal_answer},
     {GLFW_KEY_SLASH, ui::Key::help},  // "?"
     {GLFW_KEY_F1, ui::Key::help},
 };

@@ -274,9 +274,10 @@ TEST_F(ExercisePanelHeadless, XFocusesTheAnswerFieldReturnChecksEscGivesTheKeysB
 
 TEST(ExerciseKeys, XIsInTheKeyTableAndTheHelp) {
     EXPECT_EQ(parse_key_name("X"), Key::answer_field);
+    EXPECT_EQ(parse_key_name("R"), Key::reveal_answer);
     for (const Language lang : {Language::pt, Language::en}) {
         bool listed = false;
-        for (const KeyHelp& k : key_help(lang)) listed |= std::string(k.keys) == "X" && std::string(k.action) == tr(lang, Text::key_answer_field);
+        for (const KeyHelp& k : key_help(lang)) listed |= std::string(k.keys) == "X / R" && std::string(k.action) == tr(lang, Text::key_answer_field);
         EXPECT_TRUE(listed);
     }
     // Without a lesson there is no exercise: the status line says so, the panel stays as it is.

@@ -133,8 +133,10 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
                 const StepTexts& t = player.texts();
                 ASSERT_TRUE(t.ready) << e.file << " step " << k + 1;
                 EXPECT_EQ(t.error, "") << e.file << " step " << k + 1;
-                // The panel's text is the core's filling of this step (what the export prints).
-                Result<std::string> want = render_text(lesson, k, lang, *r);
+                // The panel's text is the core's filling of this step (what the export prints),
+                // with what the step's open exercise hides as "?".
+                Result<std::string> want = render_text_at(lesson, k, player.shown_focus(state.view), lesson.steps[k].text.in(lang), lang,
+                                                          r->scene, r->traced.recording, "", player.concealment(state.view));
                 ASSERT_TRUE(want.ok());
                 EXPECT_EQ(t.text, *want) << e.file.filename() << " step " << k + 1;
                 EXPECT_NE(t.text, lesson.steps[k].text.in(lang).empty() ? "x" : "") << "empty narrative";

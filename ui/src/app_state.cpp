@@ -115,7 +115,8 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
         case Key::next_lesson_step:
         case Key::previous_lesson_step:
         case Key::next_lesson:
-        case Key::previous_lesson: break;  // needs the lesson: Workspace does it
+        case Key::previous_lesson:
+        case Key::reveal_answer: break;  // needs the lesson: Workspace does it
         case Key::count: break;
     }
 }
@@ -223,7 +224,9 @@ json state_to_json(const ViewState& s, const std::filesystem::path& scene, const
         j["lesson_step"] = s.lesson_step;
     }
     // Issue 15: exercise progress.
-    j["exercises"] = {{"seed", s.exercise_seed}, {"solved", std::vector<std::string>(s.solved_exercises.begin(), s.solved_exercises.end())}};
+    j["exercises"] = {{"seed", s.exercise_seed},
+                      {"solved", std::vector<std::string>(s.solved_exercises.begin(), s.solved_exercises.end())},
+                      {"revealed", std::vector<std::string>(s.revealed_exercises.begin(), s.revealed_exercises.end())}};
     return j;
 }
 
@@ -269,18 +272,23 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, View
         if (r.has("exercises")) {
             const Reader e = r.at("exercises");
             if (e.has("seed")) s->exercise_seed = std::uint64_t(e.number("seed", 0, 9007199254740992.0));  // 2^53: exact in JSON
-            if (e.has("solved")) {
-                const json& solved = j.at("exercises").at("solved");
-                if (!solved.is_array() || solved.size() > 10000) throw Bad{"/exercises/solved", "expected an array of exercise keys"};
-                s->solved_exercises.clear();
-                for (std::size_t i = 0; i < solved.size(); ++i) {
-                    const json& k = solved[i];
+            // The solved and the revealed exercises: arrays of keys "FILE#id".
+            const auto keys = [&](const char* name, std::set<std::string>* into) {
+                if (!e.has(name)) return;
+                const std::string where = std::string("/exercises/") + name;
+                const json& list = j.at("exercises").at(name);
+                if (!list.is_array() || list.size() > 10000) throw Bad{where, "expected an array of exercise keys"};
+                into->clear();
+                for (std::size_t i = 0; i < list.size(); ++i) {
+                    const json& k = list[i];
                     if (!k.is_string() || k.get_ref<const std::string&>().find('#') == std::string::npos || k.get_ref<const std::string&>().size() > 300) {
-                        throw Bad{"/exercises/solved/" + std::to_string(i), "expected an exercise key \"FILE#id\""};
+                        throw Bad{where + "/" + std::to_string(i), "expected an exercise key \"FILE#id\""};
                     }
-                    s->solved_exercises.insert(k.get<std::string>());
+                    into->insert(k.get<std::string>());
                 }
-            }
+            };
+            keys("solved", &s->solved_exercises);
+            keys("revealed", &s->revealed_exercises);
         }
         if (r.has("tab")) {
             const std::string t = r.string("tab");

@@ -92,6 +92,10 @@ std::pair<std::size_t, std::size_t> exercise_progress(const Lesson& lesson, cons
     return {total, done};
 }
 
+std::string shown_answer(const ExerciseInstance& ex) {
+    return ex.answer + " = " + printed(ex.expected, ex.integer ? 0 : 3, ex.lang);
+}
+
 ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     ExerciseResult out;
     if (d.lesson == nullptr || d.step >= d.lesson->steps.size() || !d.lesson->steps[d.step].exercise) return out;
@@ -102,17 +106,20 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     ImGui::Separator();
     const std::string key = v->instance ? v->instance->key : std::string();
     const bool solved = d.solved != nullptr && !key.empty() && d.solved->count(key) > 0;
+    const bool revealed = !solved && d.revealed != nullptr && !key.empty() && d.revealed->count(key) > 0;
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
     ImGui::TextUnformatted(tr(lang, Text::ex_heading));
     ImGui::PopStyleColor();
-    if (solved) {
-        const std::string label = std::string("(") + tr(lang, Text::ex_solved) + ")";
+    if (solved || revealed) {
+        const std::string label = std::string("(") + tr(lang, solved ? Text::ex_solved : Text::ex_revealed) + ")";
         SameLineIfFits(ImGui::CalcTextSize(label.c_str()).x);
         ImGui::TextDisabled("%s", label.c_str());
     }
     if (d.solved != nullptr) {
         const auto [total, done] = exercise_progress(*d.lesson, *d.solved);
-        DimWrappedText(format(tr(lang, Text::ex_progress), done, total));
+        const std::size_t shown = d.revealed != nullptr ? exercise_progress(*d.lesson, *d.revealed).second : 0;
+        DimWrappedText(shown > 0 ? format(tr(lang, Text::ex_progress_revealed), done, total, shown)
+                                 : format(tr(lang, Text::ex_progress), done, total));
     }
     if (!v->instance) {
         WrappedText(v->error.empty() ? tr(lang, Text::ex_not_ready) : v->error);
@@ -121,6 +128,8 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     }
     const ExerciseInstance& ex = *v->instance;
     WrappedText(ex.prompt);
+    if (solved || revealed) WrappedText(shown_answer(ex));
+    else DimWrappedText(tr(lang, Text::ex_hidden_note));
     DimWrappedText(ex.tolerance > 0 ? format(tr(lang, Text::ex_tolerance), printed(ex.tolerance, 3, lang).c_str())
                                     : std::string(tr(lang, Text::ex_exact)));
     // The answer: Enter checks (the window's stepping keys are off while the field has the keyboard).
@@ -165,6 +174,10 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
                                    "/" + std::to_string(ex.hints.size()) + ")###hint";
     if (ImGui::Button(hint_label.c_str())) ++v->hints_shown;
     ImGui::EndDisabled();
+    if (!solved && !revealed) {
+        SameLineIfFits(button_width(Text::ex_reveal));
+        if (ImGui::Button(tr(lang, Text::ex_reveal))) out.revealed = ex.key;
+    }
     // The seed: typed (Enter) or picked by the app.
     ImGui::SetNextItemWidth(field_width(Text::ex_seed));
     if (ImGui::InputText(tr(lang, Text::ex_seed), v->seed_text.data(), v->seed_text.size(),
@@ -194,6 +207,7 @@ void LessonExercise(LessonPlayer& player, const Session& session, AppState* stat
     d.lang = state->view.lang;
     d.seed = state->view.exercise_seed;
     d.solved = &state->view.solved_exercises;
+    d.revealed = &state->view.revealed_exercises;
     // X asked for the answer field (issue 15 item 3): the field takes the keyboard on this frame,
     // or the status line says the step has no exercise.
     if (state->modes.release_answer) {
@@ -215,6 +229,7 @@ void LessonExercise(LessonPlayer& player, const Session& session, AppState* stat
         state->modes.focus_answer = true;
     }
     if (r.solved) state->view.solved_exercises.insert(*r.solved);
+    if (r.revealed) state->view.revealed_exercises.insert(*r.revealed);
     if (r.seed) state->view.exercise_seed = *r.seed;
 }
 

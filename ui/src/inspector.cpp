@@ -161,14 +161,16 @@ void DimText(Language lang, const char* fmt, ...) {
 
 // A pixel step's points 4 and 5 in one line, always in view (the derivation is folded below):
 // I4 and I5 (Gouraud, colour), N4 and N5 (Phong); flat interpolates nothing.
-void points_4_5_summary(const Recording& rec, std::uint32_t scanline, Language lang) {
+void points_4_5_summary(const Recording& rec, std::uint32_t scanline, Language lang, const Concealment* hidden) {
     if (rec.method == Method::flat) return;
     const ScanlineTrace sl = rec.scanline(scanline);
     const bool normals = rec.method == Method::phong;
     const glm::vec3 a = normals ? sl.p4.N : glm::vec3(sl.p4.I), b = normals ? sl.p5.N : glm::vec3(sl.p5.I);
     const std::string q = normals ? "N" : "I";
+    using vocabulary::Name;
+    const auto shown = [&](Name id, const glm::vec3& v) { return hidden != nullptr && hidden->hides(id) ? std::string("?") : vec(v); };
     ImGui::PushFont(formula_font());
-    FormulaLineText(localized(q + "4 = " + vec(a) + "   " + q + "5 = " + vec(b), lang));
+    FormulaLineText(localized(q + "4 = " + shown(normals ? Name::N4 : Name::I4, a) + "   " + q + "5 = " + shown(normals ? Name::N5 : Name::I5, b), lang));
     ImGui::PopFont();
 }
 
@@ -178,8 +180,9 @@ bool averaged_normals(const SceneControls& c) {
            c.normals == NormalOption::angle_weighted;
 }
 
-void lighting_section(const Recording& rec, const Illumination& lit, const InspectorView& view, Language lang) {
-    FormulaText(lighting_formula(rec, lit, lang), lang);
+void lighting_section(const Recording& rec, const Illumination& lit, const InspectorView& view, Language lang,
+                      const Concealment* hidden = nullptr, const std::string& site = "") {
+    FormulaText(lighting_formula(rec, lit, lang, hidden, site), lang);
     if (view.show_diagram) {
         const float side = std::min(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 12.0f);
         VectorDiagram(lit, std::max(side, 80.0f), lang);
@@ -283,34 +286,52 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
                 method_label(rec.method, d.lang));
     ImGui::Separator();
 
+    using vocabulary::Name;
+    // What the open exercise hides, where this section is about its place.
+    const auto hidden_at_row = [&](int row) { return d.hidden != nullptr && d.hidden->at_row(row) ? d.hidden : nullptr; };
     if (ctx.pixel) {
         const PixelTrace px = explain_pixel(rec, *ctx.pixel);
-        points_4_5_summary(rec, px.scanline, d.lang);
+        const Concealment* at_p = d.hidden != nullptr && d.hidden->at_pixel(px.sample.x, px.sample.y) ? d.hidden : nullptr;
+        const Concealment* at_row = hidden_at_row(px.sample.y);
+        points_4_5_summary(rec, px.scanline, d.lang, at_row);
         if (WrappedCollapsingHeader(tr(d.lang, Text::header_points_4_5))) {
-            FormulaText(edge_point_formula(rec, px.scanline, 4, d.lang), d.lang);
-            FormulaText(edge_point_formula(rec, px.scanline, 5, d.lang), d.lang);
+            FormulaText(edge_point_formula(rec, px.scanline, 4, d.lang, at_row), d.lang);
+            FormulaText(edge_point_formula(rec, px.scanline, 5, d.lang, at_row), d.lang);
         }
-        FormulaText(pixel_formula(rec, px, d.lang), d.lang);
+        FormulaText(pixel_formula(rec, px, d.lang, at_p), d.lang);
         if (px.lit_here) {
-            lighting_section(rec, px.lighting, *view, d.lang);
+            lighting_section(rec, px.lighting, *view, d.lang, at_p, "p");
         } else if (rec.method == Method::gouraud) {
             DimWrappedText(tr(d.lang, Text::gouraud_vertices_only));
         }
-        FormulaText(final_color_formula(px.sample.color, px.sample.rgba, d.lang), d.lang);
-        LocalizedText(d.lang, tr(d.lang, Text::depth_line), num(px.sample.z).c_str(), px.sample.depth,
-                    tr(d.lang, px.sample.depth_passed ? Text::depth_passed : Text::depth_failed));
+        FormulaText(final_color_formula(px.sample.color, px.sample.rgba, d.lang, at_p), d.lang);
+        const bool depth_hidden = at_p != nullptr && at_p->hides(Name::depth24);
+        LocalizedText(d.lang, tr(d.lang, Text::depth_line), at_p != nullptr && at_p->hides(Name::z) ? "?" : num(px.sample.z).c_str(),
+                      depth_hidden ? "?" : std::to_string(px.sample.depth).c_str(),
+                      tr(d.lang, px.sample.depth_passed ? Text::depth_passed : Text::depth_failed));
         return edited;
     }
     if (ctx.scanline) {
         const ScanlineSpan sl = rec.scanline_span(*ctx.scanline);
-        if (sl.x_end > sl.x_begin) LocalizedText(d.lang, tr(d.lang, Text::scanline_line), sl.y, num(sl.y + 0.5).c_str(), sl.x_begin, sl.x_end - 1);
+        const Concealment* at_row = hidden_at_row(sl.y);
+        const auto column = [&](Name id, int x) { return at_row != nullptr && at_row->hides(id) ? std::string("?") : std::to_string(x); };
+        if (sl.x_end > sl.x_begin)
+            LocalizedText(d.lang, tr(d.lang, Text::scanline_line), sl.y, num(sl.y + 0.5).c_str(), column(Name::x_begin, sl.x_begin).c_str(),
+                          column(Name::x_end, sl.x_end - 1).c_str());
         else LocalizedText(d.lang, tr(d.lang, Text::scanline_covers_none), sl.y, num(sl.y + 0.5).c_str());
-        FormulaText(edge_point_formula(rec, *ctx.scanline, 4, d.lang), d.lang);
-        FormulaText(edge_point_formula(rec, *ctx.scanline, 5, d.lang), d.lang);
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 4, d.lang, at_row), d.lang);
+        FormulaText(edge_point_formula(rec, *ctx.scanline, 5, d.lang, at_row), d.lang);
         return edited;
     }
     const std::uint32_t pi = *ctx.polygon;
-    FormulaText(polygon_formula(rec, pi, d.lang), d.lang);
+    // The polygon the exercise's pixel or scanline lies in: its vertices' values may be hidden.
+    const Concealment* at_polygon = nullptr;
+    if (d.hidden != nullptr) {
+        const Focus& f = d.hidden->place;
+        const std::optional<std::size_t> s = step_for_pixel(rec, f.x, f.y);
+        if (s && context_of(rec, *s).polygon == pi) at_polygon = d.hidden;
+    }
+    FormulaText(polygon_formula(rec, pi, d.lang, at_polygon), d.lang);
     const auto verts = rec.polygon_vertices(pi);
     if (verts.empty()) return edited;
     view->vertex = std::clamp(view->vertex, 0, int(verts.size()) - 1);
@@ -329,8 +350,8 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         const Illumination flat = explain_flat(rec, pi);
         ImGui::Spacing();
         WrappedText(tr(d.lang, Text::flat_once));
-        lighting_section(rec, flat, *view, d.lang);
-        FormulaText(final_color_formula(flat.color, to_rgba8(flat.color), d.lang), d.lang);
+        lighting_section(rec, flat, *view, d.lang, at_polygon, "flat");
+        FormulaText(final_color_formula(flat.color, to_rgba8(flat.color), d.lang, at_polygon), d.lang);
     } else {
         Illumination lit;
         if (rec.method == Method::phong) {
@@ -340,12 +361,12 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
             LocalizedText(d.lang, tr(d.lang, Text::vertex_phong), n.c_str(), n.c_str(), vec(v.N).c_str());
             if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
                 const std::string header = format(tr(d.lang, Text::header_vertex_model_unused), n.c_str());
-                if (WrappedCollapsingHeader(header.c_str())) lighting_section(rec, lit, *view, d.lang);
+                if (WrappedCollapsingHeader(header.c_str())) lighting_section(rec, lit, *view, d.lang, at_polygon, vertex_name(v));
             }
         } else if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
             ImGui::Spacing();
             LocalizedText(d.lang, tr(d.lang, Text::vertex_from_model), vertex_name(v).c_str(), vertex_name(v).c_str());
-            lighting_section(rec, lit, *view, d.lang);
+            lighting_section(rec, lit, *view, d.lang, at_polygon, vertex_name(v));
         } else {
             DimWrappedText(tr(d.lang, Text::vertex_from_clipping));
         }

@@ -40,6 +40,7 @@ constexpr KeyRow kKeys[] = {
     {Key::previous_lesson_step, "Backspace", nullptr, Text::key_lesson_step},
     {Key::answers, "A", nullptr, Text::key_answers},
     {Key::answer_field, "X", nullptr, Text::key_answer_field},
+    {Key::reveal_answer, "R", nullptr, Text::key_answer_field},
     {Key::next_lesson, "L", nullptr, Text::key_lesson},
     {Key::previous_lesson, "K", nullptr, Text::key_lesson},
     {Key::language, "E", nullptr, Text::key_language},

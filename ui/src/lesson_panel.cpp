@@ -230,14 +230,45 @@ bool LessonPlayer::apply(std::size_t k, Session& session, ViewState* state) {
     return true;
 }
 
+Focus LessonPlayer::shown_focus(const ViewState& state) const {
+    if (!lesson_) return Focus{};
+    return exercise_focus(*lesson_, step_, state.exercise_seed);  // the step's own focus when it has no exercise
+}
+
+const Concealment* LessonPlayer::concealment(const ViewState& state) const {
+    if (!lesson_ || !exercise.instance || exercise.built_lesson != lesson_.get() || exercise.built_step != step_) return nullptr;
+    const std::string& key = exercise.instance->key;
+    if (state.solved_exercises.count(key) > 0 || state.revealed_exercises.count(key) > 0) return nullptr;
+    return exercise.instance->concealment.active() ? &exercise.instance->concealment : nullptr;
+}
+
+// The step's exercise built for the student's seed from the recording shown, before any panel
+// draws (the texts, the inspector and the stage's header hide what it asks).
+void LessonPlayer::refresh_step_exercise(const Session& session, const ViewState& state) {
+    const Snapshot& snap = session.view();
+    ExerciseData d;
+    d.lesson = lesson_.get();
+    d.step = step_;
+    d.scene = snap.scene.get();
+    d.recording = snap.traced ? &snap.traced->recording : nullptr;
+    d.generation = snap.generation;
+    d.lang = state.lang;
+    d.seed = state.exercise_seed;
+    d.solved = &state.solved_exercises;
+    refresh_exercise(d, &exercise);
+}
+
 void LessonPlayer::update(Session& session, ViewState* state) {
     if (!lesson_) return;
     const Snapshot& snap = session.view();
     const bool landed = snap.generation >= doc_generation_ && snap.scene != nullptr && (snap.traced || !snap.trace_error.empty());
     if (!landed) return;
+    // Another seed moves the question to another pixel: the view goes there too.
+    if (state->exercise_seed != focus_seed_ && lesson_->steps[step_].exercise) pending_focus_ = true;
     if (pending_focus_) {
         pending_focus_ = false;
-        const Focus& f = lesson_->steps[step_].show;
+        focus_seed_ = state->exercise_seed;
+        const Focus f = shown_focus(*state);
         if (snap.traced) {
             const Recording& rec = snap.traced->recording;
             std::optional<std::size_t> at;
@@ -271,16 +302,22 @@ void LessonPlayer::update(Session& session, ViewState* state) {
             }
         }
     }
-    if (texts_generation_ != snap.generation || texts_step_ != step_ || texts_lang_ != state->lang || texts_lesson_ != lesson_.get())
-        fill_texts(session, state->lang);
+    refresh_step_exercise(session, *state);
+    if (texts_generation_ != snap.generation || texts_step_ != step_ || texts_lang_ != state->lang || texts_lesson_ != lesson_.get() ||
+        texts_concealment_ != concealment(*state) || texts_seed_ != state->exercise_seed)
+        fill_texts(session, *state);
 }
 
-void LessonPlayer::fill_texts(const Session& session, Language lang) {
+void LessonPlayer::fill_texts(const Session& session, const ViewState& state) {
     const Snapshot& snap = session.view();
+    const Language lang = state.lang;
     texts_generation_ = snap.generation;
     texts_step_ = step_;
     texts_lang_ = lang;
     texts_lesson_ = lesson_.get();
+    texts_concealment_ = concealment(state);
+    texts_seed_ = state.exercise_seed;
+    const Focus focus = shown_focus(state);
     const LessonStep& step = lesson_->steps[step_];
     texts_ = StepTexts{};
     texts_.ready = true;
@@ -288,7 +325,7 @@ void LessonPlayer::fill_texts(const Session& session, Language lang) {
     const Recording& rec = snap.traced ? snap.traced->recording : empty;
     const std::string l = lang == Language::pt ? "pt" : "en";
     auto fill = [&](const LocalText& t, const std::string& where) -> std::string {
-        Result<std::string> r = render_text(*lesson_, step_, t.in(lang), lang, *snap.scene, rec, where + "/" + l);
+        Result<std::string> r = render_text_at(*lesson_, step_, focus, t.in(lang), lang, *snap.scene, rec, where + "/" + l, texts_concealment_);
         if (r) return *r;
         if (texts_.error.empty()) texts_.error = r.error().message();
         return t.in(lang);

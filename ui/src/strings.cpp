@@ -115,10 +115,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::header_points_4_5, "Pontos 4 e 5 desta scanline###points_4_5", "Points 4 and 5 of this scanline###points_4_5"},
     {T::gouraud_vertices_only, "Gouraud: o modelo só roda nos vértices\n(volte ao polígono, N/B, para vê-lo).",
      "Gouraud: the model ran at the vertices only\n(step back to the polygon, N/B, to see it)."},
-    {T::depth_line, "profundidade z = %s  (24 bits %u)\n%s", "depth z = %s  (24-bit %u)\n%s"},
+    {T::depth_line, "profundidade z = %s  (24 bits %s)\n%s", "depth z = %s  (24-bit %s)\n%s"},
     {T::depth_passed, "passou no GL_LESS: escrito", "passed GL_LESS: written"},
     {T::depth_failed, "falhou no GL_LESS: não escrito", "failed GL_LESS: not written"},
-    {T::scanline_line, "Scanline y = %d (passa por y = %s), cobre x = %d .. %d", "Scanline y = %d (through y = %s), covers x = %d .. %d"},
+    {T::scanline_line, "Scanline y = %d (passa por y = %s), cobre x = %s .. %s", "Scanline y = %d (through y = %s), covers x = %s .. %s"},
     {T::explain_vertex, "Explicar o vértice:", "Explain vertex:"},
     {T::flat_once, "Flat: o modelo é calculado uma única vez para o polígono", "Flat: the model evaluated once for the polygon"},
     {T::vertex_from_model, "Vértice %s: I%s pelo modelo de iluminação", "Vertex %s: I%s from the model"},
@@ -334,8 +334,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::recording_pending_stage, "gravando... (imagem da renderização rápida)", "recording... (the fast path's image)"},
     // Issue 14 item 7 and issue 15 item 3, session 6.
     {T::mach_perceived_dashed, "percebida", "perceived"},
-    {T::key_answer_field, "exercício: o teclado no campo da resposta (Return confere; Esc ou Tab volta ao passo a passo)",
-     "exercise: the keyboard into the answer field (Return checks; Esc or Tab back to stepping)"},
+    {T::key_answer_field, "exercício: X digita a resposta (Return confere; Esc ou Tab volta); R mostra a resposta",
+     "exercise: X types the answer (Return checks; Esc or Tab back); R shows the answer"},
     {T::message_no_exercise, "este passo da lição não tem exercício", "this lesson step has no exercise"},
     {T::ex_keys, "X: digitar a resposta; Return confere; Esc: voltar ao passo a passo", "X: type the answer; Return checks; Esc: back to stepping"},
     // Issue 16 key table: the rows of the keys that had none (Esc, ?).
@@ -345,6 +345,14 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     // Issue 14 item 10, session 8.
     {T::timeline_recording, "traço: gravando os passos...", "trace: recording the steps..."},
     {T::timeline_empty, "traço: nenhum passo", "trace: no steps"},
+    // Ask before tell.
+    {T::ex_reveal, "Ver (R)", "Show (R)"},
+    {T::ex_revealed, "resposta vista", "answer shown"},
+    {T::ex_hidden_note, "Enquanto o exercício está aberto, o valor pedido aparece como ? no texto, no inspetor e na tela.",
+     "While the exercise is open, the value it asks for shows as ? in the text, the inspector and the stage."},
+    {T::message_revealed, "resposta mostrada: %s", "answer shown: %s"},
+    {T::ex_progress_revealed, "%zu de %zu exercícios desta lição resolvidos, %zu com a resposta vista",
+     "%zu of %zu exercises of this lesson solved, %zu with the answer shown"},
 }};
 
 constexpr bool in_enum_order() {

@@ -357,6 +357,14 @@ bool apply_keys(std::span<const Key> keys, Session& session, AppState* s, Lesson
             if (k == Key::previous_lesson_step) lesson->previous_step(session, view);
             if (k == Key::next_lesson) lesson->next_lesson(session, view);
             if (k == Key::previous_lesson) lesson->previous_lesson(session, view);
+            if (k == Key::reveal_answer) {
+                if (const Concealment* open = lesson->concealment(*view); open != nullptr && lesson->exercise.instance) {
+                    view->revealed_exercises.insert(lesson->exercise.instance->key);
+                    s->message = format(tr(view->lang, Text::message_revealed), lesson->exercise.instance->answer.c_str());
+                } else {
+                    s->message = tr(view->lang, Text::message_no_exercise);
+                }
+            }
         }
         handle_key(k, s, rec);
     }
@@ -435,7 +443,7 @@ void lesson_window(LessonPlayer& lesson, Session& session, AppState* s, const Re
 
 // The desk stage's header: polygon / whole mesh, grid, overlays, fit, the zoom and the hovered
 // pixel's value, each widget wrapping to a new row rather than running off the panel.
-void stage_header(ViewState* s, const Traced* traced) {
+void stage_header(ViewState* s, const Traced* traced, const Concealment* hidden) {
     auto next = [](const char* label, float extra) { SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + extra); };
     const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
     int mode = int(s->stage.mode);
@@ -464,7 +472,11 @@ void stage_header(ViewState* s, const Traced* traced) {
     if (s->stage.hovered_valid && traced != nullptr) {
         const Rgba8 c = traced->image.at(s->stage.hovered_x, s->stage.hovered_y);
         char buf[64];
-        std::snprintf(buf, sizeof buf, "(%d, %d) = %d %d %d", s->stage.hovered_x, s->stage.hovered_y, c.r, c.g, c.b);
+        // The open exercise's pixel: its 8-bit value would give the answer away (ask before tell).
+        if (hidden != nullptr && hidden->at_pixel(s->stage.hovered_x, s->stage.hovered_y) && hidden->hides(vocabulary::Name::rgba8))
+            std::snprintf(buf, sizeof buf, "(%d, %d) = ? ? ?", s->stage.hovered_x, s->stage.hovered_y);
+        else
+            std::snprintf(buf, sizeof buf, "(%d, %d) = %d %d %d", s->stage.hovered_x, s->stage.hovered_y, c.r, c.g, c.b);
         ImGui::TextUnformatted(buf);
     } else {
         ImGui::Dummy(ImVec2(std::min(ImGui::CalcTextSize(widest).x, ImGui::GetContentRegionAvail().x), ImGui::GetTextLineHeight()));
@@ -473,7 +485,8 @@ void stage_header(ViewState* s, const Traced* traced) {
 
 // The stage's window. `uploaded`: an image went to the GPU this frame (the partial image then
 // waits for the next one, unless it never went).
-void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Rect& where, bool uploaded) {
+void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Rect& where, bool uploaded,
+                  const Concealment* hidden) {
     const Traced* traced = snap.traced.get();
     // The stage's canvas does not depend on the text size in presentation: no title bar, no
     // header (its buttons are keys: F, G, O, + / -), a fixed padding.
@@ -484,7 +497,7 @@ void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, Wo
     // rounding pixel of height brought in would narrow the canvas and scroll it sideways).
     ImGui::Begin(tr(s->lang, Text::window_stage), nullptr, kFixed | ImGuiWindowFlags_NoScrollbar | (bare ? ImGuiWindowFlags_NoTitleBar : 0));
     if (bare) ImGui::PopStyleVar();
-    if (!bare) stage_header(s, traced);
+    if (!bare) stage_header(s, traced, hidden);
     if (traced && stage_needs_texture(s->stage, traced->image) && cache->partial_uploaded != cache->partial.revision() &&
         (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
         cache->partial_texture = textures.upload("partial", cache->partial.image());
@@ -510,7 +523,7 @@ void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, Wo
     ImGui::End();
 }
 
-void inspector_window(const Snapshot& snap, ViewState* s, const Rect& where) {
+void inspector_window(const Snapshot& snap, ViewState* s, const Rect& where, const Concealment* hidden) {
     place(where.min, where.size());
     ImGui::Begin(tr(s->lang, Text::window_inspector), nullptr, kFixed | (s->presentation ? ImGuiWindowFlags_NoTitleBar : 0));
     if (!snap.traced && snap.recording_pending) WrappedText(tr(s->lang, Text::recording_pending));  // no numbers yet
@@ -521,15 +534,18 @@ void inspector_window(const Snapshot& snap, ViewState* s, const Rect& where) {
     d.step = s->step;
     d.picked = s->stage.picked;
     d.lang = s->lang;
+    d.hidden = hidden;
     if (snap.traced || !snap.recording_pending) InspectorPanel(d, &s->inspector);
     ImGui::End();
 }
 
 // The tab's panels: Step (stage and inspector), Compare or Mach bands.
-void tab_windows(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Layout& lay, bool uploaded) {
+// `hidden`: what an open exercise hides (the stage's hovered value, the inspector).
+void tab_windows(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Layout& lay, bool uploaded,
+                 const Concealment* hidden) {
     if (s->tab == Tab::step) {
-        stage_window(snap, s, textures, cache, lay.stage, uploaded);
-        if (s->panels.inspector && lay.inspector.size().y > 0) inspector_window(snap, s, lay.inspector);
+        stage_window(snap, s, textures, cache, lay.stage, uploaded, hidden);
+        if (s->panels.inspector && lay.inspector.size().y > 0) inspector_window(snap, s, lay.inspector, hidden);
         return;
     }
     place(lay.main.min, lay.main.size());
@@ -584,7 +600,10 @@ FrameRequests Workspace(Session& session, AppState* s, std::span<const Key> keys
     const Layout lay = layout(*view, ds, ImGui::GetFontSize(), cache->toolbar_height, lesson_shown);
     if (view->panels.controls) controls_window(session, snap, *view, lay.controls, focus_controls);
     if (lay.lesson.size().y > 0) lesson_window(*lesson, session, s, lay.lesson);
-    tab_windows(snap, view, textures, cache, lay, uploaded);
+    // The recording this frame draws is the one the exercise was built from (the player's update
+    // above rebuilt it for a newer one).
+    const Concealment* hidden = lesson != nullptr ? lesson->concealment(*view) : nullptr;
+    tab_windows(snap, view, textures, cache, lay, uploaded, hidden);
     KeyTableWindow(s);
     widget_mode_badge(*s);
     s->modes.answers_changed = false;

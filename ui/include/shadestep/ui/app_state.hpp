@@ -54,6 +54,7 @@ struct ViewState {
     // Issue 15: exercise progress: the solved exercises' keys ("06-gouraud-scanline.json#ip-red")
     // and the student's seed (0: each step's own pixel).
     std::set<std::string> solved_exercises;
+    std::set<std::string> revealed_exercises;  // shown with R (or the panel's button) before being solved
     std::uint64_t exercise_seed = 0;
 };
 

@@ -30,7 +30,8 @@ struct ExerciseData {
     std::uint64_t generation = 0;          // the session's snapshot generation (a new render rebuilds)
     Language lang = Language::pt;
     std::uint64_t seed = 0;                // ViewState::exercise_seed (0: the step's own pixel)
-    const std::set<std::string>* solved = nullptr;  // ViewState::solved_exercises
+    const std::set<std::string>* solved = nullptr;    // ViewState::solved_exercises
+    const std::set<std::string>* revealed = nullptr;  // ViewState::revealed_exercises
 };
 
 struct ExerciseView {
@@ -53,6 +54,7 @@ struct ExerciseView {
 struct ExerciseResult {
     std::optional<std::string> solved;   // this exercise's key, answered right just now
     std::optional<std::uint64_t> seed;   // the student typed or asked for another seed
+    std::optional<std::string> revealed; // this exercise's key: the student asked to see the answer
 };
 
 // Without ImGui: rebuild the instance when the data changed; check the typed answer.
@@ -60,6 +62,8 @@ void refresh_exercise(const ExerciseData& data, ExerciseView* view);
 ExerciseResult submit_answer(const ExerciseData& data, ExerciseView* view);
 // The number of exercises in the lesson and how many of them `solved` holds.
 std::pair<std::size_t, std::size_t> exercise_progress(const Lesson& lesson, const std::set<std::string>& solved);
+// The exercise's answer as the panel shows it once solved or revealed: "Ip.r = 0,794".
+std::string shown_answer(const ExerciseInstance& ex);
 
 // Draws the exercise (nothing when the step has none) into the current window.
 ExerciseResult ExercisePanel(const ExerciseData& data, ExerciseView* view);

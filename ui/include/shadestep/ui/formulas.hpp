@@ -8,6 +8,7 @@
 //   N_V = sum N_k / |sum N_k|                                     (averaged vertex normal)
 #pragma once
 
+#include "shadestep/exercise.hpp"
 #include "shadestep/lesson.hpp"
 #include "shadestep/mesh.hpp"
 #include "shadestep/mesh_faces.hpp"
@@ -40,15 +41,20 @@ struct FormulaLine {
 };
 using Formula = std::vector<FormulaLine>;
 
+// `hidden`: an open exercise's Concealment when the formula is about its place (its pixel, its
+// scanline, its polygon): every number it hides prints "?" (ask before tell); null: all shown.
+//
 // Point 4 (which = 4, the left crossing) or 5 of a scanline: I (Gouraud, colour) or N (Phong),
 // per channel / component with the weights applied.
-Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int which, Language lang);
+Formula edge_point_formula(const Recording& rec, std::uint32_t scanline, int which, Language lang, const Concealment* hidden = nullptr);
 // Pixel p: Ip (Gouraud, colour), the flat colour (flat), or Np raw and renormalized (Phong).
-Formula pixel_formula(const Recording& rec, const PixelTrace& pixel, Language lang);
-// The illumination model term by term (per light), R G B, and N.L, N.H, (N.H)^ns.
-Formula lighting_formula(const Recording& rec, const Illumination& lit, Language lang);
+Formula pixel_formula(const Recording& rec, const PixelTrace& pixel, Language lang, const Concealment* hidden = nullptr);
+// The illumination model term by term (per light), R G B, and N.L, N.H, (N.H)^ns, evaluated at
+// `site` ("p", "flat", a vertex's label "1".."3").
+Formula lighting_formula(const Recording& rec, const Illumination& lit, Language lang, const Concealment* hidden = nullptr,
+                         const std::string& site = "");
 // The float colour and what is written: "R 0.6543 -> 167".
-Formula final_color_formula(const glm::vec4& color, const Rgba8& written, Language lang);
+Formula final_color_formula(const glm::vec4& color, const Rgba8& written, Language lang, const Concealment* hidden = nullptr);
 // The deck's averaged vertex normal with its faces.
 Formula vertex_normal_formula(const VertexNormalExplain& explain, NormalOption option, Language lang);
 // One polygon: its vertices 1, 2, 3 with window x, y and I (or N).
@@ -57,6 +63,6 @@ Formula vertex_normal_formula(const VertexNormalExplain& explain, NormalOption o
 // object-space normal the vertex really carries (`used`, as sent with glNormal3f).
 Formula deck_normal_formula(const DeckCalculateNormal& deck, NormalOption option, GaussianPoint vertex, const glm::vec3& used,
                             Language lang);
-Formula polygon_formula(const Recording& rec, std::uint32_t polygon, Language lang);
+Formula polygon_formula(const Recording& rec, std::uint32_t polygon, Language lang, const Concealment* hidden = nullptr);
 
 }  // namespace shadestep::ui

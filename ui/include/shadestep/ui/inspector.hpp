@@ -24,6 +24,9 @@ struct InspectorData {
     std::size_t step = 0;
     std::optional<PixelPick> picked;  // the stage's last click (a miss is explained at the top)
     Language lang = Language::pt;     // the UI's language (ViewState::lang)
+    // An open exercise's Concealment (LessonPlayer::concealment): at its place the inspector
+    // prints "?" for the answer and what gives it away; null: everything shown.
+    const Concealment* hidden = nullptr;
 };
 
 struct InspectorView {

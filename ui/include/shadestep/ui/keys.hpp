@@ -36,6 +36,7 @@ enum class Key {
     escape,                        // closes the key table and returns the keyboard to stepping
     answers,                       // unfold / fold the lesson's answers
     answer_field,                  // the keyboard into the exercise's answer field (issue 15)
+    reveal_answer,                 // show the open exercise's answer (counted as revealed, not solved)
     help,                          // the key table
     count                          // not a key: how many there are
 };

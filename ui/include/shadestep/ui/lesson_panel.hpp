@@ -83,6 +83,12 @@ public:
     const StepTexts& texts() const { return texts_; }
     // The focus is waiting for the step's render.
     bool focus_pending() const { return pending_focus_; }
+    // What the step shows: its exercise's variant for the student's seed (the view follows the
+    // question), else the step's own focus.
+    Focus shown_focus(const ViewState& state) const;
+    // What the window hides while the step's exercise is open (built, neither solved nor
+    // revealed): null when nothing is hidden.
+    const Concealment* concealment(const ViewState& state) const;
     // Keep the saved recording step (a state file): the step's focus is not applied.
     void keep_recording_step() { pending_focus_ = false; }
     // Issue 14 item 6: the recording step the lesson step points at (its polygon, scanline or
@@ -102,7 +108,8 @@ public:
 
 private:
     bool apply(std::size_t step, Session& session, ViewState* state);
-    void fill_texts(const Session& session, Language lang);
+    void fill_texts(const Session& session, const ViewState& state);
+    void refresh_step_exercise(const Session& session, const ViewState& state);
 
     std::shared_ptr<const Lesson> lesson_;
     nlohmann::json lesson_json_;
@@ -117,6 +124,9 @@ private:
     std::size_t texts_step_ = ~std::size_t(0);
     Language texts_lang_ = Language::pt;
     const void* texts_lesson_ = nullptr;
+    const Concealment* texts_concealment_ = nullptr;  // what the texts were filled hiding
+    std::uint64_t focus_seed_ = 0;                    // the seed the applied focus is for
+    std::uint64_t texts_seed_ = 0;                    // the seed the texts were filled for
 };
 
 // The lesson panel, drawn into the current window. Navigation acts through the player (which

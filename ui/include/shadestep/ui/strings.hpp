@@ -94,6 +94,8 @@ enum class Text {
     // Issue 14 item 10, session 8: the toolbar's timeline while the recording fills (it said
     // "trace: step 1 of 0") and when there is none.
     timeline_recording, timeline_empty,
+    // Ask before tell: the answer hidden until it is solved or revealed.
+    ex_reveal, ex_revealed, ex_hidden_note, message_revealed, ex_progress_revealed,
     count
 };
 
