@@ -19,6 +19,7 @@ add_executable(shadestep_ui_tests
   test_session.cpp
   test_keys.cpp
   test_input_queue.cpp
+  test_ask_before_tell.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 # tests/ for cli_runner.hpp, the suites' one way to run a program and make a scratch folder.
 target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view ${PROJECT_SOURCE_DIR}/app/common

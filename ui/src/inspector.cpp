@@ -328,8 +328,11 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     const Concealment* at_polygon = nullptr;
     if (d.hidden != nullptr) {
         const Focus& f = d.hidden->place;
-        const std::optional<std::size_t> s = step_for_pixel(rec, f.x, f.y);
-        if (s && context_of(rec, *s).polygon == pi) at_polygon = d.hidden;
+        if (f.kind == FocusKind::polygon) {
+            if (f.polygon && rec.source_polygon(pi) == *f.polygon) at_polygon = d.hidden;
+        } else if (const std::optional<std::size_t> s = step_for_pixel(rec, f.x, f.y); s && context_of(rec, *s).polygon == pi) {
+            at_polygon = d.hidden;
+        }
     }
     FormulaText(polygon_formula(rec, pi, d.lang, at_polygon), d.lang);
     const auto verts = rec.polygon_vertices(pi);
