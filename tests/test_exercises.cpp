@@ -346,7 +346,7 @@ TEST(Exercises, ReadingRejectsBadExercisesAtTheirPlace) {
                  "show": {"pixel": [8, 4]}, "exercise": )";
     auto parse = [&](const std::string& exercise) { return parse_lesson(head + exercise + "}]}", "mini.json", kLessons); };
     const std::string prompt = R"("prompt": {"pt": "Quanto?", "en": "How much?"})";
-    EXPECT_TRUE(parse(R"({"id": "a", "answer": "Ip.r", )" + prompt + "}").ok());
+    EXPECT_TRUE(parse(R"({"id": "a", "answer": "Ip.r", "vary": {"pixels": [[7, 4]]}, )" + prompt + "}").ok());
     struct Bad {
         std::string exercise, place, reason;
     };

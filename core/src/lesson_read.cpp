@@ -287,9 +287,9 @@ Question read_question(const Node& n) {
                     read_local_text(f.required("answer", "the answer, {\"pt\", \"en\"}"), kMaxLessonTextBytes)};
 }
 
-// "exercise": {"id", "prompt", "answer", "tolerance", "hints", "vary"} (lessons/README.md, "Exercises").
+// "exercise": {"id", "prompt", "answer", "tolerance", "hints", "vary" or "fixed"} (lessons/README.md, "Exercises").
 ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& scene) {
-    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary"});
+    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary", "fixed"});
     ExerciseSpec e;
     e.place = n.pointer();
     const Node id = f.required("id", "the exercise's id, [a-z0-9-]+ (its key in the saved progress)");
@@ -344,6 +344,11 @@ ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& s
                 e.rows.push_back(int(read_integer(rows->element(i), scene.viewport.y, scene.viewport.y + scene.viewport.height - 1)));
             }
         }
+    }
+    // Every exercise varies with the seed, or says why it cannot (issue 22, item 2).
+    if (auto v = f.get("fixed")) {
+        if (f.has("vary")) v->fail("give \"vary\" or \"fixed\", not both");
+        e.fixed = read_local_text(*v, kMaxLessonTextBytes);
     }
     return e;
 }
@@ -420,6 +425,10 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
         const Node e = n.member("exercise");
         check_local(step.exercise->prompt, e.member("prompt"));
         for (std::size_t i = 0; i < step.exercise->hints.size(); ++i) check_local(step.exercise->hints[i], e.member("hints").element(i));
+        if (step.exercise->fixed) check_local(*step.exercise->fixed, e.member("fixed"));
+        if (!step.exercise->fixed && step.exercise->pixels.empty() && step.exercise->rows.empty()) {
+            e.fail("an exercise varies with the seed: give \"vary\" (other pixels or rows), or \"fixed\" with the reason it cannot, {\"pt\", \"en\"}");
+        }
     }
     for (std::size_t i = 0; i < step.questions.size(); ++i) {
         const Node q = n.member("questions").element(i);

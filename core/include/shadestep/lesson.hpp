@@ -133,6 +133,7 @@ struct ExerciseSpec {
     std::vector<LocalText> hints;            // authored hints; the core adds the formula as the last one
     std::vector<std::array<int, 2>> pixels;  // "vary": other pixels a seed may pick (pixel steps)
     std::vector<int> rows;                   // "vary": other rows a seed may pick (scanline steps)
+    std::optional<LocalText> fixed;          // "fixed": why the exercise cannot vary (instead of "vary")
     std::string place;                       // its JSON pointer, "/steps/3/exercise"
 };
 
