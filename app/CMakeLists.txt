@@ -20,9 +20,11 @@ add_subdirectory(headless_ui)
 # built (app/gl/CMakeLists.txt says why one executable holds one backend): `shadestep` on the
 # default backend and `shadestep-<backend>` on the other; SHADESTEP_GL picks one at run time
 # (cli/gl_backend_select.hpp).
-set(SHADESTEP_CLI_SOURCES cli/main.cpp cli/export.cpp cli/gl_backend_select.cpp)
+set(SHADESTEP_CLI_SOURCES cli/main.cpp cli/export.cpp cli/gl_backend_select.cpp
+  cli/exercise_cmd.cpp cli/exercise_figure.cpp cli/exercise_words.cpp cli/handout.cpp cli/handout_pdf.cpp
+  cli/markup.cpp cli/moodle.cpp)
 add_library(shadestep_cli_code OBJECT ${SHADESTEP_CLI_SOURCES})
-target_link_libraries(shadestep_cli_code PUBLIC shadestep_core shadestep_io shadestep_figure_file shadestep_headless_ui_code CLI11::CLI11 PRIVATE shadestep_warnings)
+target_link_libraries(shadestep_cli_code PUBLIC shadestep_core shadestep_io shadestep_figure_file shadestep_headless_ui_code CLI11::CLI11 PRIVATE PkgConfig::CAIRO shadestep_warnings)
 string(REPLACE ";" "," built_csv "${SHADESTEP_GL_BUILT}")
 target_compile_definitions(shadestep_cli_code PRIVATE
   SHADESTEP_GL_BUILT="${built_csv}" SHADESTEP_GL_DEFAULT="${SHADESTEP_GL_DEFAULT}")

@@ -1,5 +1,9 @@
 #include "export.hpp"
 
+#include "exercise_words.hpp"
+#include "handout.hpp"
+#include "markup.hpp"
+#include "moodle.hpp"
 #include "png.hpp"
 #include "trace_format.hpp"
 
@@ -28,21 +32,6 @@ int fail(const std::string& message) {
 int fail(const InputError& error) { return fail(error.message()); }
 
 namespace {
-
-std::string html_escape(const std::string& s) {
-    std::string out;
-    out.reserve(s.size());
-    for (char c : s) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
 
 // Paragraphs of a narrative: blank lines separate them, single newlines are line breaks.
 std::string html_paragraphs(const std::string& text) {
@@ -180,6 +169,13 @@ Lesson single_step_lesson_for(const Scene& scene, const Focus& focus, Method met
     Scene s = scene;
     s.shading.method = method;
     return fig::single_step_lesson(s, focus, method);
+}
+
+// A lesson's text inside a LaTeX comment: on one line, so that nothing of it leaves the comment.
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    return s;
 }
 
 std::string tex_escape(const std::string& s) {
@@ -354,11 +350,18 @@ public:
                   << lesson.steps.size() << " steps\n";
         html_ << "<h2 id=\"" << html_escape(stem) << "\">" << html_escape(lesson.title.in(lang_)) << "</h2>\n";
         if (!lesson.summary.in(lang_).empty()) html_ << html_paragraphs(lesson.summary.in(lang_)) << "\n";
-        tex_ << "\n% " << stem << ": " << lesson.title.in(lang_) << "\n";
+        tex_ << "\n% " << stem << ": " << one_line(lesson.title.in(lang_)) << "\n";
         for (std::size_t si = 0; si < lesson.steps.size(); ++si)
             if (auto done = step(lesson, stem, si); !done) return done.error();
         lesson_seconds_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lesson).count());
         return true;
+    }
+
+    // The lesson's handouts and answer keys (written beside its figures), linked from index.html.
+    void handout_links(const std::string& stem, const std::vector<std::string>& names) {
+        html_ << "<p class=\"files\">" << word(lang_, XW::handout) << " / " << word(lang_, XW::answer_key) << ":";
+        for (const std::string& n : names) html_ << " <a href=\"" << html_escape(stem) << "/" << html_escape(n) << "\">" << html_escape(n) << "</a>";
+        html_ << "</p>\n";
     }
 
     // figures.tex and index.html, and the times on stderr.
@@ -463,8 +466,44 @@ private:
 
 }  // namespace
 
+namespace {
+
+constexpr Language kLanguages[] = {Language::pt, Language::en};
+
+// The figures of the handouts and the Moodle banks: a handout column (960 x 720).
+fig::FigureSize exercise_figure_size() { return *fig::parse_figure_size("column"); }
+
+// --moodle: the banks only, each lesson's built whole (every variant made, every figure drawn)
+// before any is written.
+int run_moodle_export(const ExportOptions& opt, const std::vector<Lesson>& lessons, const std::vector<fs::path>& files) {
+    const Writer w{opt.out};
+    std::size_t written = 0;
+    for (std::size_t li = 0; li < lessons.size(); ++li) {
+        const std::string stem = files[li].stem().string();
+        std::vector<OutFile> banks;
+        for (const Language lang : kLanguages) {
+            Result<std::string> bank = moodle_bank(lessons[li], stem, lang, opt.variants, exercise_figure_size());
+            if (!bank) return fail(bank.error());
+            banks.push_back({moodle_file_name(lang), std::move(*bank)});
+        }
+        for (const OutFile& f : banks) {
+            if (Result<bool> done = w.write(fs::path(stem) / f.name, f.bytes); !done) return fail(done.error());
+            std::cout << "wrote " << (opt.out / stem / f.name).string() << " (" << f.bytes.size() << " bytes)\n";
+            ++written;
+        }
+    }
+    std::cout << "wrote " << written << " Moodle question banks (" << lessons.size() << " lessons, " << opt.variants
+              << " variants per exercise)\n";
+    return 0;
+}
+
+}  // namespace
+
 int run_export(const ExportOptions& opt) {
-    // 1. Everything is checked before anything is drawn: the folder, then every lesson.
+    // 1. Everything is checked before anything is drawn: the folder, then every lesson, then
+    // every exercise of the handouts.
+    if (opt.variants < 1 || opt.variants > kMaxMoodleVariants)
+        return fail("export: --variants " + std::to_string(opt.variants) + ": expected 1 to " + std::to_string(kMaxMoodleVariants));
     {
         std::error_code ec;
         fs::create_directories(opt.out, ec);
@@ -479,16 +518,43 @@ int run_export(const ExportOptions& opt) {
         if (!l) return fail(l.error());
         lessons.push_back(std::move(*l));
     }
+    if (opt.moodle) return run_moodle_export(opt, lessons, files);
+    std::vector<std::vector<std::vector<ExerciseInstance>>> exercises;  // [lesson][language]
+    for (const Lesson& l : lessons) {
+        auto& per_lang = exercises.emplace_back();
+        for (const Language lang : kLanguages) {
+            Result<std::vector<ExerciseInstance>> exs = lesson_exercises(l, opt.seed, lang);
+            if (!exs) return fail(exs.error());
+            per_lang.push_back(std::move(*exs));
+        }
+    }
     Export exp(opt);
     exp.begin();
     if (opt.deck_figures)
         if (auto done = exp.deck(); !done) return fail(done.error());
-    for (std::size_t li = 0; li < lessons.size(); ++li)
-        if (auto done = exp.lesson(lessons[li], files[li].stem().string(), li, lessons.size()); !done)
-            return fail(done.error());
+    const Writer w{opt.out};
+    std::size_t handouts = 0;
+    for (std::size_t li = 0; li < lessons.size(); ++li) {
+        const std::string stem = files[li].stem().string();
+        if (auto done = exp.lesson(lessons[li], stem, li, lessons.size()); !done) return fail(done.error());
+        if (exercises[li][0].empty()) continue;
+        // The lesson's handouts and answer keys, in both languages.
+        std::vector<std::string> names;
+        for (std::size_t k = 0; k < std::size(kLanguages); ++k) {
+            Result<std::vector<OutFile>> out = handout_files(lessons[li], exercises[li][k], opt.seed, kLanguages[k], exercise_figure_size());
+            if (!out) return fail(out.error());
+            for (const OutFile& f : *out) {
+                if (Result<bool> done = w.write(fs::path(stem) / f.name, f.bytes); !done) return fail(done.error());
+                if (f.name.rfind("exercise-", 0) != 0) names.push_back(f.name);
+            }
+            ++handouts;
+        }
+        exp.handout_links(stem, names);
+    }
     if (auto done = exp.finish(lessons.size()); !done) return fail(done.error());
     std::cout << "wrote " << (opt.out / "index.html").string() << " and figures.tex (" << lessons.size() << " lessons"
-              << (opt.deck_figures ? ", the deck's figures in deck/" : "") << ")\n";
+              << (opt.deck_figures ? ", the deck's figures in deck/" : "") << ", " << handouts
+              << " handouts with their answer keys, seed " << opt.seed << ")\n";
     return 0;
 }
 

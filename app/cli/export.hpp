@@ -7,6 +7,7 @@
 
 #include "shadestep/lesson.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -28,10 +29,16 @@ struct ExportOptions {
     std::vector<figure::Format> formats{figure::Format::svg, figure::Format::pdf, figure::Format::png};
     Language lang = Language::pt;                // captions and narrative
     bool deck_figures = true;                    // also write deck/ (the slides' own figures)
+    std::uint64_t seed = 0;                      // the handouts' and answer keys' seed (handout.hpp)
+    bool moodle = false;                         // write only the Moodle banks, DIR/<lesson>/moodle-pt.xml and -en.xml (moodle.hpp)
+    std::size_t variants = 10;                   // --moodle: questions per exercise, seeds 0..variants-1
 };
 
-// Everything is validated (every lesson loads, the folder is writable) before anything is
-// rendered; then one progress line per lesson on stderr. Every file is written atomically.
+// Everything is validated (every lesson loads, the folder is writable, every exercise can be made)
+// before anything is rendered; then one progress line per lesson on stderr. Every file is written
+// atomically, under its own name: nothing else in the folder is touched. Besides the figures, each
+// lesson with exercises gets its handout and answer key in both languages (handout.hpp); with
+// `moodle`, only the Moodle banks are written.
 // Returns the process exit code (0, or 2 with one line on stderr for bad input).
 int run_export(const ExportOptions& options);
 

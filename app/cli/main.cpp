@@ -1,6 +1,8 @@
 // shadestep: the command-line tool. Thin: parse arguments, call the core, write files.
 // Exit codes: 0 success, 2 bad input (scene, arguments, output folder), 1 anything else.
+#include "exercise_cmd.hpp"
 #include "export.hpp"
+#include "moodle.hpp"
 #include "gl_backend_select.hpp"
 #include "png.hpp"
 #include "trace_format.hpp"
@@ -280,7 +282,9 @@ bool parse_lang(const std::string& l, Language* out) {
 struct ExportArgs {
     std::vector<std::string> lessons;
     std::string out, size = "16:9", lang = "pt", format = "svg,pdf,png";
-    bool no_deck = false;
+    bool no_deck = false, moodle = false;
+    std::uint64_t seed = 0;
+    std::size_t variants = 10;
     CLI::App* add_to(CLI::App& app) {
         CLI::App* cmd = app.add_subcommand(
             "export", "Write every lesson step's figures and traces, the deck's own figures, and an index.html (headless)");
@@ -290,6 +294,11 @@ struct ExportArgs {
         cmd->add_option("--format", format, "figure formats, comma-separated: svg, pdf, png (default all three)");
         cmd->add_option("--lang", lang, "pt (Brazilian Portuguese, the deck's language) | en");
         cmd->add_flag("--no-deck-figures", no_deck, "leave out the deck's own figures (deck/)");
+        cmd->add_option("--seed", seed, "the seed of the exercise handouts and answer keys (default 0: the steps' own pixels)");
+        cmd->add_flag("--moodle", moodle,
+                      "write only the Moodle XML question banks, DIR/<lesson>/moodle-pt.xml and moodle-en.xml (no figures)");
+        cmd->add_option("--variants", variants, "--moodle: questions per exercise, seeds 0 to N-1 (default 10)")
+            ->check(CLI::Range(std::size_t(1), cli::kMaxMoodleVariants));
         return cmd;
     }
 };
@@ -318,7 +327,50 @@ int start_export(const ExportArgs& a) {
     if (eo.formats.empty()) return fail("export: --format '" + a.format + "': expected a list of svg, pdf, png");
     if (!parse_lang(a.lang, &eo.lang)) return fail("export: --lang must be pt or en, got '" + a.lang + "'");
     eo.deck_figures = !a.no_deck;
+    eo.seed = a.seed;
+    eo.moodle = a.moodle;
+    eo.variants = a.variants;
     return cli::run_export(eo);
+}
+
+// `shadestep exercise`: its options as typed, then checked into cli::ExerciseOptions.
+struct ExerciseArgs {
+    std::string lesson, lang = "pt", answer;
+    std::size_t step = 0;
+    std::uint64_t seed = 0;
+    bool hints = false, key = false, list = false;
+    CLI::Option* answer_opt = nullptr;
+    CLI::Option* step_opt = nullptr;
+    CLI::App* add_to(CLI::App& app) {
+        CLI::App* cmd = app.add_subcommand(
+            "exercise", "Print a lesson's exercise with a seed's numbers, or check an answer (exit 0 right, 1 wrong, 2 malformed)");
+        cmd->add_option("lesson", lesson, "lesson file (a bare name is looked for in the lessons folder)")->required();
+        step_opt = cmd->add_option("--step", step,
+                                   "the step, counted from 1 as the window's \"Passo 2 de 5\" (default: the first step with an exercise)");
+        cmd->add_option("--seed", seed, "the variant: 0 (default) is the step's own pixel or row; any other picks one of its variants");
+        cmd->add_option("--lang", lang, "pt (default; decimal comma) | en");
+        answer_opt = cmd->add_option("--answer", answer,
+                                     "check this answer (0,460 or 0.460) and print the window's message; exit 0 right, 1 wrong, 2 malformed");
+        cmd->add_flag("--hints", hints, "also print the hints (the last one is the formula with the numbers, up to \"= ?\")");
+        cmd->add_flag("--key", key, "also print the answer and the worked formula with it (for the lecturer)");
+        cmd->add_flag("--list", list, "list every exercise of the lesson (its --step, id, what it asks) instead");
+        return cmd;
+    }
+};
+
+int start_exercise(const ExerciseArgs& a) {
+    cli::ExerciseOptions eo;
+    std::error_code ec;
+    const bool here = fs::exists(a.lesson, ec) || fs::path(a.lesson).has_parent_path();
+    eo.lesson = here ? fs::path(a.lesson) : find_lessons_dir() / a.lesson;
+    if (a.step_opt->count() > 0) eo.step = a.step;
+    eo.seed = a.seed;
+    if (!parse_lang(a.lang, &eo.lang)) return fail("exercise: --lang must be pt or en, got '" + a.lang + "'");
+    if (a.answer_opt->count() > 0) eo.answer = a.answer;
+    eo.hints = a.hints;
+    eo.key = a.key;
+    eo.list = a.list;
+    return cli::run_exercise(eo);
 }
 
 // `shadestep figure`: its options as typed, then checked into cli::FigureOptions.
@@ -430,6 +482,8 @@ int main(int argc, char** argv) {
     CLI::App* export_cmd = export_args.add_to(app);
     FigureArgs figure_args;
     CLI::App* figure_cmd = figure_args.add_to(app);
+    ExerciseArgs exercise_args;
+    CLI::App* exercise_cmd = exercise_args.add_to(app);
 
     try {
         app.parse(argc, argv);
@@ -446,5 +500,6 @@ int main(int argc, char** argv) {
     if (compare_cmd->parsed()) return run_compare(scene_path, ov, lim, diff_png);
     if (export_cmd->parsed()) return start_export(export_args);
     if (figure_cmd->parsed()) return start_figure(figure_args);
+    if (exercise_cmd->parsed()) return start_exercise(exercise_args);
     return fail("no command given (see shadestep --help)");
 }

@@ -1,0 +1,31 @@
+// Exercises outside the window (`shadestep exercise`, the handouts and answer keys, the Moodle
+// bank): a lesson's exercises in order, the answer as the key prints it, and the worked formula
+// with its final value. The exercise itself (make_exercise, check_answer) is shadestep/exercise.hpp;
+// this only reads an ExerciseInstance, so every place that prints one prints the same thing.
+#pragma once
+
+#include "shadestep/exercise.hpp"
+#include "shadestep/lesson.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace shadestep {
+
+// The steps (0-based) that hold an exercise, in the lesson's order.
+std::vector<std::size_t> exercise_steps(const Lesson& lesson);
+
+// How many decimals the key prints the answer with: none for an integer answer (an 8-bit channel,
+// a column), else three, or more when the tolerance is finer than the third decimal.
+int answer_decimals(const ExerciseInstance& exercise);
+// The answer as the key prints it, in the instance's language: "0,460" (pt), "0.460" (en), "202".
+std::string answer_text(const ExerciseInstance& exercise);
+// The tolerance as the window prints it: "±0,002", or "" for an exact answer.
+std::string tolerance_text(const ExerciseInstance& exercise);
+
+// The worked formula with its final value: make_exercise's last hint ("Ip.r = ... = ?") with the
+// answer in place of its closing "?" ("... = 0,460"); "" when the answer has no formula.
+std::string worked_formula(const ExerciseInstance& exercise);
+
+}  // namespace shadestep
