@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
@@ -23,7 +24,10 @@ namespace {
 
 // --- 1. Answer kinds -------------------------------------------------------------------------------
 
-enum class Kind { edge_I, edge_N, Ip, Np, weight, NL, NHns, rgba8, x_begin, x_last };
+enum class Kind { edge_I, edge_N, Ip, Np, weight, NL, NHns, rgba8, x_begin, x_last, vertex_I, vertex_N, slope, pixel_first, pixel_last };
+
+bool is_pixel(Kind k) { return k == Kind::pixel_first || k == Kind::pixel_last; }
+bool is_integer(Kind k) { return k == Kind::rgba8 || k == Kind::x_begin || k == Kind::x_last || is_pixel(k); }
 
 struct Answer {
     Kind kind = Kind::Ip;
@@ -50,7 +54,8 @@ Result<Answer> read_answer(const std::string& answer) {
         rest.resize(at);
     }
     static const char* kSupported =
-        " (an exercise asks for I4.c, I5.c, Ip.c, N4.c, N5.c, Np.c, w4, w5, N.L, N.H^ns, rgba8.c, x_begin or x_last)";
+        " (an exercise asks for I4.c, I5.c, Ip.c, N4.c, N5.c, Np.c, I1.c..I3.c, N1.c..N3.c, w4, w5, N.L, N.H^ns, rgba8.c, dIdx.c, "
+        "x_begin, x_last, pixel:first or pixel:last)";
     auto with_component = [&](const char* letters) -> Result<bool> {
         const std::size_t dot = rest.rfind('.');
         if (dot == std::string::npos || dot + 2 != rest.size() || std::string(letters).find(rest[dot + 1]) == std::string::npos) {
@@ -71,14 +76,18 @@ Result<Answer> read_answer(const std::string& answer) {
     } else if (rest == "x_begin" || rest == "x_last") {
         out.kind = rest == "x_begin" ? Kind::x_begin : Kind::x_last;
         out.base = rest;
+    } else if (rest == "pixel:first" || rest == "pixel:last") {
+        out.kind = rest == "pixel:first" ? Kind::pixel_first : Kind::pixel_last;
+        out.base = rest;
     } else {
         const std::string head = rest.substr(0, rest.find('.'));
-        if (head == "I4" || head == "I5" || head == "Ip" || head == "rgba8") {
+        const bool vertex = head.size() == 2 && head[1] >= '1' && head[1] <= '3';
+        if (head == "I4" || head == "I5" || head == "Ip" || head == "rgba8" || head == "dIdx" || (vertex && head[0] == 'I')) {
             if (const Result<bool> named = with_component("rgb"); !named) return named.error();
-            out.kind = head == "Ip" ? Kind::Ip : head == "rgba8" ? Kind::rgba8 : Kind::edge_I;
-        } else if (head == "N4" || head == "N5" || head == "Np") {
+            out.kind = head == "Ip" ? Kind::Ip : head == "rgba8" ? Kind::rgba8 : head == "dIdx" ? Kind::slope : vertex ? Kind::vertex_I : Kind::edge_I;
+        } else if (head == "N4" || head == "N5" || head == "Np" || (vertex && head[0] == 'N')) {
             if (const Result<bool> named = with_component("xyz"); !named) return named.error();
-            out.kind = head == "Np" ? Kind::Np : Kind::edge_N;
+            out.kind = head == "Np" ? Kind::Np : vertex ? Kind::vertex_N : Kind::edge_N;
         } else {
             return reason_only("\"" + answer + "\" is not an exercise answer" + kSupported);
         }
@@ -292,6 +301,41 @@ Result<Worked> work_span_column(const Answer& a, const At& at, Language lang) {
     return w;
 }
 
+// A vertex's value as the vertex stage made it: I1 (the model at vertex 1, Gouraud) or N1 (the
+// eye-space normal: gl_NormalMatrix times the object's normal). No formula: the lesson's hints say how.
+Result<Worked> work_vertex(const Answer& a, const At& at, Language) {
+    Worked w;
+    SHADESTEP_READ(value, a.base + comp(a));
+    w.expected = value;
+    return w;
+}
+
+// The span's slope, one channel: dI/dx = (I5 − I4)/(x5 − x4), what Gouraud adds per pixel along
+// the scanline (the Mach bands are where it jumps from one polygon to the next).
+Result<Worked> work_slope(const Answer& a, const At& at, Language lang) {
+    Worked w;
+    const std::string c = comp(a);
+    auto n3 = [&](double d) { return num(d, 3, lang); };
+    SHADESTEP_READ(i4, "I4" + c);
+    SHADESTEP_READ(i5, "I5" + c);
+    SHADESTEP_READ(x4, "x4");
+    SHADESTEP_READ(x5, "x5");
+    if (!(x5 > x4)) return reason_only("the span has no width (x5 = x4): no slope");
+    w.expected = (i5 - i4) / (x5 - x4);
+    w.formula = "dI/dx" + c + " = (I5" + c + " − I4" + c + ")/(x5 − x4) = (" + n3(i5) + " − " + n3(i4) + ")/(" + n3(x5) + " − " +
+                n3(x4) + ") = ?";
+    w.mistakes.push_back({ExerciseMistake::not_divided, i5 - i4});
+    w.mistakes.push_back({ExerciseMistake::wrong_sign, (i4 - i5) / (x5 - x4)});
+    return w;
+}
+
+// The pixel the student clicks: the span's first drawn pixel or its last, on the focus's row.
+Result<Worked> work_pixel(const Answer& a, const At& at, Language lang) {
+    Answer column = a;
+    column.kind = a.kind == Kind::pixel_first ? Kind::x_begin : Kind::x_last;
+    return work_span_column(column, at, lang);
+}
+
 // The expected value, the formula with the numbers, and the known mistakes of an answer.
 Result<Worked> work(const Answer& a, const At& at, Language lang) {
     switch (a.kind) {
@@ -305,6 +349,11 @@ Result<Worked> work(const Answer& a, const At& at, Language lang) {
         case Kind::rgba8: return work_rgba8(a, at, lang);
         case Kind::x_begin: return work_span_column(a, at, lang);
         case Kind::x_last: return work_span_column(a, at, lang);
+        case Kind::vertex_I:
+        case Kind::vertex_N: return work_vertex(a, at, lang);
+        case Kind::slope: return work_slope(a, at, lang);
+        case Kind::pixel_first:
+        case Kind::pixel_last: return work_pixel(a, at, lang);
     }
     return Worked{};
 }
@@ -340,8 +389,14 @@ std::string mistake_message(ExerciseMistake m, const Answer& a, Language lang) {
         case ExerciseMistake::times_256:
             return pt ? "O canal de oito bits vai de zero a 255: multiplique por 255, não por 256."
                       : "An eight-bit channel runs from zero to 255: multiply by 255, not by 256.";
+        case ExerciseMistake::not_divided:
+            return pt ? "Essa é a diferença I5 − I4 inteira; a inclinação é por pixel: divida pela largura do intervalo, x5 − x4."
+                      : "That is the whole difference I5 − I4; the slope is per pixel: divide by the span's width, x5 − x4.";
+        case ExerciseMistake::wrong_sign:
+            return pt ? "O sinal está trocado: ao longo da scanline x cresce do ponto 4 para o ponto 5, e a inclinação é (I5 − I4)/(x5 − x4)."
+                      : "The sign is wrong: along the scanline x grows from point 4 to point 5, and the slope is (I5 − I4)/(x5 − x4).";
         case ExerciseMistake::off_by_one:
-            return a.kind == Kind::x_last
+            return a.kind == Kind::x_last || a.kind == Kind::pixel_last
                        ? (pt ? "Um pixel a mais: esse é o primeiro pixel depois do intervalo (o seu centro já não fica à esquerda de x5); o último desenhado é o anterior."
                              : "One pixel too many: that is the first pixel after the span (its centre is no longer left of x5); the last one drawn is the one before.")
                        : (pt ? "Um pixel de diferença: um pixel entra quando o seu centro, x + 0,5, não fica à esquerda de x4."
@@ -367,6 +422,11 @@ vocabulary::Placed answer_name(const Answer& a, const LessonStep& step, const Fo
         case Kind::rgba8: out.name = Name::rgba8; break;
         case Kind::x_begin: out.name = Name::x_begin; break;
         case Kind::x_last: out.name = Name::x_end; break;
+        case Kind::pixel_first: out.name = Name::x_begin; break;
+        case Kind::pixel_last: out.name = Name::x_end; break;
+        case Kind::vertex_I: out.name = Name::vertex_I, out.site = a.base.substr(1); break;
+        case Kind::vertex_N: out.name = Name::vertex_N, out.site = a.base.substr(1); break;
+        case Kind::slope: out.name = Name::count; break;  // shown nowhere: nothing to hide
     }
     if (a.kind == Kind::NL || a.kind == Kind::NHns) {
         // The placeholders' default site (lesson_placeholders.cpp effective_site).
@@ -432,7 +492,7 @@ Result<Concealment> exercise_concealment(const Lesson& lesson, std::size_t step,
     Concealment out;
     out.place = exercise_focus(lesson, step, seed);
     const vocabulary::Placed answer = answer_name(*a, s, out.place);
-    out.hidden = vocabulary::gives_away(answer.name, answer.site);
+    if (answer.name != vocabulary::Name::count) out.hidden = vocabulary::gives_away(answer.name, answer.site);
     return out;
 }
 
@@ -458,11 +518,19 @@ std::vector<std::string> exercise_answer_needs(const std::string& answer) {
         case Kind::rgba8: return {"rgba8" + c, "color" + c};
         case Kind::x_begin: return {"x_begin", "x4"};
         case Kind::x_last: return {"x_end", "x5"};
+        case Kind::pixel_first: return {"x_begin", "x4", "row"};
+        case Kind::pixel_last: return {"x_end", "x5", "row"};
+        case Kind::vertex_I:
+        case Kind::vertex_N: return {a.base + c};
+        case Kind::slope: return {"I4" + c, "I5" + c, "x4", "x5"};
     }
     return {};
 }
 
-bool exercise_has_formula(const std::string& answer) { return check_exercise_answer(answer).ok(); }
+bool exercise_has_formula(const std::string& answer) {
+    const Result<Answer> a = read_answer(answer);
+    return a.ok() && a->kind != Kind::vertex_I && a->kind != Kind::vertex_N;
+}
 
 double exercise_default_tolerance(const std::string& answer) {
     const Result<Answer> a = read_answer(answer);
@@ -470,7 +538,10 @@ double exercise_default_tolerance(const std::string& answer) {
     switch (a->kind) {
         case Kind::rgba8:
         case Kind::x_begin:
-        case Kind::x_last: return 0;  // integers: exact
+        case Kind::x_last:
+        case Kind::pixel_first:
+        case Kind::pixel_last: return 0;  // integers: exact
+        case Kind::slope: return 0.0005;  // a difference of printed values over a few pixels
         case Kind::NHns: return 0.005;  // a power amplifies the rounding of the printed N·H
         default: return 0.002;          // inputs printed with three decimals, a product or two
     }
@@ -487,6 +558,8 @@ const char* to_string(ExerciseMistake m) {
         case ExerciseMistake::truncated: return "truncated";
         case ExerciseMistake::times_256: return "times_256";
         case ExerciseMistake::off_by_one: return "off_by_one";
+        case ExerciseMistake::not_divided: return "not_divided";
+        case ExerciseMistake::wrong_sign: return "wrong_sign";
     }
     return "";
 }
@@ -541,7 +614,8 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
     Result<Concealment> hidden = exercise_concealment(lesson, step, seed);
     if (!hidden) return hidden.error();
     out.concealment = std::move(*hidden);
-    out.integer = a->kind == Kind::rgba8 || a->kind == Kind::x_begin || a->kind == Kind::x_last;
+    out.integer = is_integer(a->kind);
+    out.pixel = is_pixel(a->kind);
     out.tolerance = e.tolerance ? *e.tolerance : exercise_default_tolerance(e.answer);
     const std::string l = lang == Language::pt ? "/pt" : "/en";
     // The prompt and the hints give the inputs, never the answer: placeholders it hides print "?".
@@ -564,6 +638,25 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
     // Only mistakes that the tolerance can tell from the right answer.
     for (const auto& [m, value] : w->mistakes) {
         if (std::isfinite(value) && std::fabs(value - out.expected) > 2 * out.tolerance + 1e-9) out.mistakes.emplace_back(m, value);
+    }
+    out.pixel_y = out.focus.y;
+    if (e.choice) {
+        // The right value and each distinguishable mistake, once each, in the seed's order.
+        std::vector<ExerciseInstance::Option> options{{'a', out.expected, ExerciseMistake::none}};
+        const double apart = std::max(2 * out.tolerance, out.integer ? 0.5 : 0.002);
+        for (const auto& [m, value] : out.mistakes) {
+            const bool seen = std::any_of(options.begin(), options.end(), [&](const auto& o) { return std::fabs(o.value - value) <= apart; });
+            if (!seen) options.push_back({'a', value, m});
+        }
+        if (options.size() < 2)
+            return InputError{lesson.file, e.place, "a choice needs at least one known mistake that this variant tells from the answer"};
+        std::uint64_t state = mix(seed ^ hash_id(e.id) ^ 0x636869636Full);  // "choic"
+        for (std::size_t i = options.size(); i > 1; --i) {  // Fisher-Yates, the same on every platform
+            state = mix(state);
+            std::swap(options[i - 1], options[std::size_t(state % i)]);
+        }
+        for (std::size_t i = 0; i < options.size(); ++i) options[i].letter = char('a' + i);
+        out.options = std::move(options);
     }
     return out;
 }
@@ -618,37 +711,122 @@ std::optional<double> parse_answer(std::string_view typed) {
     return negative ? -value : value;
 }
 
+std::optional<std::array<int, 2>> parse_pixel_answer(std::string_view typed) {
+    std::string t(typed);
+    for (char& c : t)
+        if (c == '(' || c == ')' || c == ',' || c == ';' || c == '\t') c = ' ';
+    std::array<int, 2> out{};
+    std::size_t i = 0;
+    int count = 0;
+    while (i < t.size()) {
+        while (i < t.size() && t[i] == ' ') ++i;
+        if (i == t.size()) break;
+        const std::size_t start = i;
+        bool negative = false;
+        if (t[i] == '-') negative = true, ++i;
+        long v = 0;
+        int digits = 0;
+        while (i < t.size() && t[i] >= '0' && t[i] <= '9' && digits < 6) v = v * 10 + (t[i] - '0'), ++i, ++digits;
+        if (digits == 0 || (i < t.size() && t[i] != ' ') || count == 2 || (negative && i == start + 1)) return std::nullopt;
+        out[std::size_t(count++)] = int(negative ? -v : v);
+    }
+    if (count != 2) return std::nullopt;
+    return out;
+}
+
+std::string exercise_answer_label(const ExerciseInstance& ex) {
+    const bool pt = ex.lang == Language::pt;
+    const std::string& a = ex.answer;
+    if (a == "x_begin") return pt ? "a primeira coluna desenhada" : "the first column drawn";
+    if (a == "x_last") return pt ? "a última coluna desenhada" : "the last column drawn";
+    if (a == "pixel:first") return pt ? "o primeiro pixel do intervalo" : "the span's first pixel";
+    if (a == "pixel:last") return pt ? "o último pixel do intervalo" : "the span's last pixel";
+    std::string out = a.substr(0, a.find('@'));
+    if (out.rfind("dIdx", 0) == 0) out = "dI/dx" + out.substr(4);
+    if (out.rfind("N.H^ns", 0) == 0) out = "(N·H)^ns";
+    if (out == "N.L") out = "N·L";
+    return out;
+}
+
+std::string exercise_option_text(const ExerciseInstance& ex, const ExerciseInstance::Option& o) {
+    return std::string(1, o.letter) + ") " + num(o.value, ex.integer ? 0 : 3, ex.lang);
+}
+
+std::string exercise_answer_text(const ExerciseInstance& ex) {
+    if (ex.pixel) return exercise_answer_label(ex) + " = (" + std::to_string(int(ex.expected)) + ", " + std::to_string(ex.pixel_y) + ")";
+    std::string out = exercise_answer_label(ex) + " = " + num(ex.expected, ex.integer ? 0 : 3, ex.lang);
+    for (const ExerciseInstance::Option& o : ex.options)
+        if (o.mistake == ExerciseMistake::none) out += " (" + exercise_option_text(ex, o) + ")";
+    return out;
+}
+
 ExerciseCheck check_answer(const ExerciseInstance& ex, std::string_view typed) {
     const bool pt = ex.lang == Language::pt;
     ExerciseCheck out;
-    const std::optional<double> v = parse_answer(typed);
+    const Result<Answer> read = read_answer(ex.answer);  // an instance's answer was read by make_exercise
+    const Answer a = read ? *read : Answer{};
+    const auto wrong = [&](ExerciseMistake m) {
+        out.verdict = Verdict::wrong;
+        out.mistake = m;
+        out.message = m == ExerciseMistake::none
+                          ? (pt ? "Errado. Confira as contas, ou peça uma dica." : "Wrong. Check your arithmetic, or ask for a hint.")
+                          : std::string(pt ? "Errado. " : "Wrong. ") + mistake_message(m, a, ex.lang);
+        return out;
+    };
+    if (ex.pixel) {  // a pixel, clicked or typed
+        const std::optional<std::array<int, 2>> p = parse_pixel_answer(typed);
+        if (!p) {
+            out.verdict = Verdict::malformed;
+            out.message = pt ? "Não é um pixel. Clique no pixel na tela, ou escreva x e y: 5, 4."
+                             : "That is not a pixel. Click the pixel on the stage, or type x and y: 5, 4.";
+            return out;
+        }
+        out.typed = (*p)[0];
+        if ((*p)[0] == int(ex.expected) && (*p)[1] == ex.pixel_y) {
+            out.verdict = Verdict::right;
+            out.message = std::string(pt ? "Certo: " : "Right: ") + exercise_answer_text(ex) + ".";
+            return out;
+        }
+        if ((*p)[1] != ex.pixel_y) {
+            out.verdict = Verdict::wrong;
+            out.message = pt ? "Errado: esse pixel não está na scanline do exercício (y = " + std::to_string(ex.pixel_y) + ")."
+                             : "Wrong: that pixel is not on the exercise's scanline (y = " + std::to_string(ex.pixel_y) + ").";
+            return out;
+        }
+        for (const auto& [m, value] : ex.mistakes)
+            if (int(value) == (*p)[0]) return wrong(m);
+        return wrong(ExerciseMistake::none);
+    }
+    std::optional<double> v = parse_answer(typed);
+    if (!ex.options.empty()) {  // a choice: its letter (or its value)
+        std::string_view t = typed;
+        while (!t.empty() && (t.front() == ' ' || t.front() == '(')) t.remove_prefix(1);
+        while (!t.empty() && (t.back() == ' ' || t.back() == ')')) t.remove_suffix(1);
+        if (t.size() == 1) {
+            const char letter = char(std::tolower(static_cast<unsigned char>(t[0])));
+            for (const ExerciseInstance::Option& o : ex.options)
+                if (o.letter == letter) v = o.value;
+        }
+    }
     if (!v) {
         out.verdict = Verdict::malformed;
-        out.message = pt ? "Não é um número. Escreva só o valor, com vírgula ou ponto decimal: 0,726 ou 0.726."
-                         : "That is not a number. Type the value alone, with a decimal point or comma: 0.726 or 0,726.";
+        out.message = !ex.options.empty()
+                          ? (pt ? "Escolha uma das opções: a letra (a, b, c...) ou o valor." : "Pick one of the options: its letter (a, b, c...) or its value.")
+                          : (pt ? "Não é um número. Escreva só o valor, com vírgula ou ponto decimal: 0,726 ou 0.726."
+                                : "That is not a number. Type the value alone, with a decimal point or comma: 0.726 or 0,726.");
         return out;
     }
     out.typed = *v;
-    const int decimals = ex.integer ? 0 : 3;
     if (std::fabs(*v - ex.expected) <= ex.tolerance + 1e-12) {
         out.verdict = Verdict::right;
-        out.message = std::string(pt ? "Certo: " : "Right: ") + ex.answer + " = " + num(ex.expected, decimals, ex.lang) +
+        out.message = std::string(pt ? "Certo: " : "Right: ") + exercise_answer_text(ex) +
                       (ex.tolerance > 0 ? std::string(pt ? " (tolerância ±" : " (tolerance ±") + num(ex.tolerance, 3, ex.lang) + ")" : "") + ".";
         return out;
     }
-    out.verdict = Verdict::wrong;
-    const Result<Answer> read = read_answer(ex.answer);  // an instance's answer was read by make_exercise
-    const Answer a = read ? *read : Answer{};
     const double slack = std::max(ex.tolerance, ex.integer ? 0.0 : 0.002);
-    for (const auto& [m, value] : ex.mistakes) {
-        if (std::fabs(*v - value) <= slack + 1e-12) {
-            out.mistake = m;
-            out.message = std::string(pt ? "Errado. " : "Wrong. ") + mistake_message(m, a, ex.lang);
-            return out;
-        }
-    }
-    out.message = pt ? "Errado. Confira as contas, ou peça uma dica." : "Wrong. Check your arithmetic, or ask for a hint.";
-    return out;
+    for (const auto& [m, value] : ex.mistakes)
+        if (std::fabs(*v - value) <= slack + 1e-12) return wrong(m);
+    return wrong(ExerciseMistake::none);
 }
 
 }  // namespace shadestep

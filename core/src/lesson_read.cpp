@@ -289,7 +289,7 @@ Question read_question(const Node& n) {
 
 // "exercise": {"id", "prompt", "answer", "tolerance", "hints", "vary" or "fixed"} (lessons/README.md, "Exercises").
 ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& scene) {
-    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary", "fixed"});
+    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary", "fixed", "choice"});
     ExerciseSpec e;
     e.place = n.pointer();
     const Node id = f.required("id", "the exercise's id, [a-z0-9-]+ (its key in the saved progress)");
@@ -308,6 +308,7 @@ ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& s
         const Result<bool> available = check_available(*p, step);
         if (!available) answer.fail("\"" + e.answer + "\": " + available.error().reason);
     }
+    if (auto v = f.get("choice")) e.choice = read_bool(*v);  // a choice among the right value and the known mistakes
     if (auto v = f.get("tolerance")) {
         const double tol = read_number(*v);
         if (!(tol >= 0.0 && tol <= 1000.0)) v->fail("expected a tolerance in [0, 1000]");

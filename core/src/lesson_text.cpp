@@ -25,6 +25,18 @@ std::string concealment_site(const Placeholder& p, const LessonStep& step) {
     return "";
 }
 
+// "—" and why, for a quantity the recording's method does not compute.
+std::string not_computed(Method m, Language lang) {
+    const bool pt = lang == Language::pt;
+    switch (m) {
+        case Method::phong: return pt ? "— (o Phong não interpola intensidades)" : "— (Phong does not interpolate intensities)";
+        case Method::flat: return pt ? "— (o flat não interpola nada)" : "— (flat interpolates nothing)";
+        case Method::gouraud: return pt ? "— (o Gouraud não interpola normais)" : "— (Gouraud does not interpolate normals)";
+        case Method::color: return pt ? "— (sem iluminação: a cor é a posição)" : "— (no lighting: the colour is the position)";
+    }
+    return "—";
+}
+
 Result<std::string> fill_text(const std::string& file, const LessonStep& step, const std::string& text, Language lang,
                               const Scene& scene, const Recording& recording, const std::string& where,
                               const Concealment* hidden = nullptr) {
@@ -43,6 +55,21 @@ Result<std::string> fill_text(const std::string& file, const LessonStep& step, c
         const Placeholder& p = piece.placeholder;
         if (const Result<bool> available = check_available(p, step); !available) {
             return InputError{file, place, "placeholder " + piece.source + ": " + available.error().reason};
+        }
+        // The recording shown may be of another method than the step's (the controls changed it):
+        // a quantity that method does not compute is "—" with the reason, never a 0.
+        if (!vocabulary::exists_for(p.quantity->methods, recording.method) ||
+            (p.quantity->level == Level::lighting && recording.method == Method::color)) {
+            out += not_computed(recording.method, lang);
+            continue;
+        }
+        if (p.quantity->level == Level::lighting) {
+            const std::string site = effective_site(p, step);
+            if ((site == "p" && recording.method != Method::phong) || (site == "flat" && recording.method != Method::flat)) {
+                out += lang == Language::pt ? (site == "p" ? "— (só o Phong calcula o modelo em cada pixel)" : "— (só o flat calcula o modelo uma vez por polígono)")
+                                            : (site == "p" ? "— (only Phong evaluates the model at each pixel)" : "— (only flat evaluates the model once per polygon)");
+                continue;
+            }
         }
         if (!located && p.quantity->level != Level::scene) {
             Result<FocusTrace> found = locate_focus(step.show, recording);

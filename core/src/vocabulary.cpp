@@ -99,7 +99,7 @@ constexpr Entry kTable[] = {
     {N::vertex_y, "y", L::vertex, T::scalar, kAll, false, "window y of vertex k", kVertex, [](const Site& s) { return scalar(s.vertex->y); }},
     {N::vertex_z, "z", L::vertex, T::scalar, kAll, false, "window depth z of vertex k", kVertex, [](const Site& s) { return scalar(s.vertex->z); }},
     {N::vertex_q, "q", L::vertex, T::scalar, kAll, false, "1/w of vertex k", kVertex, [](const Site& s) { return scalar(s.vertex->q); }},
-    {N::vertex_I, "I", L::vertex, T::rgba, kAll, false, "the colour at vertex k (the model, under Gouraud)", kVertex,
+    {N::vertex_I, "I", L::vertex, T::rgba, kNotPhong, false, "the colour at vertex k (the model under Gouraud; flat: the polygon's colour)", kVertex,
      [](const Site& s) { return rgba(s.vertex->I); }},
     {N::vertex_N, "N", L::vertex, T::vec3, kAll, false, "the eye-space normal at vertex k", kVertex, [](const Site& s) { return vec3(s.vertex->N); }},
     {N::vertex_P, "P", L::vertex, T::vec3, kAll, false, "the eye-space position of vertex k", kVertex, [](const Site& s) { return vec3(s.vertex->P); }},

@@ -6,6 +6,7 @@
 #include "cli_runner.hpp"
 #include "png.hpp"
 #include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/exercise.hpp"
 #include "shadestep/lesson.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/scene_doc.hpp"
@@ -241,6 +242,24 @@ TEST_F(LessonPanelHeadless, TheFontsHaveEveryCharacterOfTheLessons) {
         for (const LessonStep& s : l->steps) {
             for (const LocalText* t : {&s.title, &s.text}) check(t->pt, e.file), check(t->en, e.file);
             for (const Question& q : s.questions) check(q.prompt.pt, e.file), check(q.answer.pt, e.file), check(q.answer.en, e.file);
+            if (s.exercise) {
+                check(s.exercise->prompt.pt, e.file), check(s.exercise->prompt.en, e.file);
+                for (const LocalText& h : s.exercise->hints) check(h.pt, e.file), check(h.en, e.file);
+            }
+        }
+        // What the core writes for a student: each exercise's hints (the worked formula last) and
+        // every message an answer can get (right, wrong, each known mistake's, malformed).
+        for (std::size_t k = 0; k < l->steps.size(); ++k) {
+            if (!l->steps[k].exercise) continue;
+            for (const Language lang : {Language::pt, Language::en}) {
+                Result<ExerciseInstance> ex = make_exercise(*l, k, 0, lang);
+                ASSERT_TRUE(ex.ok()) << ex.error().message();
+                for (const std::string& h : ex->hints) check(h, e.file);
+                check(check_answer(*ex, format_number(ex->expected, ex->integer ? 0 : 3, lang)).message, e.file);
+                check(check_answer(*ex, "1234567").message, e.file);
+                check(check_answer(*ex, "abc").message, e.file);
+                for (const auto& [mistake, value] : ex->mistakes) check(check_answer(*ex, format_number(value, 6, lang)).message, e.file);
+            }
         }
     }
     EXPECT_GT(checked, 500u);  // accents, Σ, −, ·

@@ -58,6 +58,8 @@ void refresh_exercise(const ExerciseData& d, ExerciseView* v) {
     v->instance.reset();
     v->error.clear();
     if (other_exercise) {
+        // A click made before the exercise opened is not its answer.
+        v->seen_pick = d.picked != nullptr ? std::optional<PixelPick>(*d.picked) : std::nullopt;
         v->input.fill('\0');
         v->hints_shown = 0;
         v->last.reset();
@@ -92,9 +94,7 @@ std::pair<std::size_t, std::size_t> exercise_progress(const Lesson& lesson, cons
     return {total, done};
 }
 
-std::string shown_answer(const ExerciseInstance& ex) {
-    return ex.answer + " = " + printed(ex.expected, ex.integer ? 0 : 3, ex.lang);
-}
+std::string shown_answer(const ExerciseInstance& ex) { return exercise_answer_text(ex); }
 
 ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     ExerciseResult out;
@@ -132,6 +132,25 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     else DimWrappedText(tr(lang, Text::ex_hidden_note));
     DimWrappedText(ex.tolerance > 0 ? format(tr(lang, Text::ex_tolerance), printed(ex.tolerance, 3, lang).c_str())
                                     : std::string(tr(lang, Text::ex_exact)));
+    // A choice: one button per option (its letter can be typed too); a pixel: a click on the stage.
+    for (const ExerciseInstance::Option& o : ex.options) {
+        const std::string label = exercise_option_text(ex, o) + "##option";
+        SameLineIfFits(ImGui::CalcTextSize(label.c_str(), nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2.0f);
+        if (ImGui::Button(label.c_str())) {
+            v->input.fill('\0');
+            v->input[0] = o.letter;
+            out = submit_answer(d, v);
+        }
+    }
+    if (ex.pixel) {
+        DimWrappedText(tr(lang, Text::ex_click_pixel));
+        if (d.picked != nullptr && d.picked->in_image &&
+            (!v->seen_pick || v->seen_pick->x != d.picked->x || v->seen_pick->y != d.picked->y || v->seen_pick->at_step != d.picked->at_step)) {
+            v->seen_pick = *d.picked;
+            std::snprintf(v->input.data(), v->input.size(), "%d, %d", d.picked->x, d.picked->y);
+            out = submit_answer(d, v);
+        }
+    }
     // The answer: Enter checks (the window's stepping keys are off while the field has the keyboard).
     if (v->focus_input) {
         ImGui::SetKeyboardFocusHere();
@@ -208,6 +227,7 @@ void LessonExercise(LessonPlayer& player, const Session& session, AppState* stat
     d.seed = state->view.exercise_seed;
     d.solved = &state->view.solved_exercises;
     d.revealed = &state->view.revealed_exercises;
+    if (state->view.stage.picked) d.picked = &*state->view.stage.picked;
     // X asked for the answer field (issue 15 item 3): the field takes the keyboard on this frame,
     // or the status line says the step has no exercise.
     if (state->modes.release_answer) {

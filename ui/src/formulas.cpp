@@ -284,7 +284,7 @@ Formula polygon_formula(const Recording& rec, std::uint32_t polygon, Language la
                                             (p.clipped ? tr(lang, Text::f_clipped) : "")));
     for (const WindowVertex& v : rec.polygon_vertices(polygon)) {
         std::string t = subst(tr(lang, Text::f_vertex_line), {vertex_name(v), num(v.x), num(v.y)});
-        if (normals) t += "   " + n(Name::vertex_N) + " = " + vec(v.N);
+        if (normals) t += "   " + n(Name::vertex_N) + " = " + Shown{hidden, vertex_name(v)}.vec3(Name::vertex_N, v.N);
         else t += "   " + n(Name::vertex_I) + " = " + Shown{hidden, vertex_name(v)}.vec3(Name::vertex_I, glm::vec3(v.I));
         f.push_back(line(LineKind::channel, t));
     }

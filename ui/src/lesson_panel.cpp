@@ -255,6 +255,8 @@ void LessonPlayer::refresh_step_exercise(const Session& session, const ViewState
     d.lang = state.lang;
     d.seed = state.exercise_seed;
     d.solved = &state.solved_exercises;
+    d.revealed = &state.revealed_exercises;
+    if (state.stage.picked) d.picked = &*state.stage.picked;
     refresh_exercise(d, &exercise);
 }
 
@@ -446,10 +448,10 @@ void step_body(LessonPlayer& player, Session& session, AppState* state, Language
     std::snprintf(counter, sizeof counter, tr(lang, Text::lesson_step_counter), player.step() + 1, player.step_count());
     DimWrappedText(counter);
     // The recording shows another step than the one this text is about: say so, and how to return.
+    // One line at the controls' (desk) size, so a small projector's column keeps its text.
     if (player.away(state->view)) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram));
-        WrappedText(format(tr(lang, Text::lesson_left_step), *player.focus_step() + 1, state->view.step + 1));
-        ImGui::PopStyleColor();
+        OneLineBadge(format(tr(lang, Text::lesson_left_step), state->view.step + 1, *player.focus_step() + 1),
+                     state->view.presentation ? std::clamp(1.0f / state->view.scale, 0.3f, 1.0f) : 1.0f);
     }
     const StepTexts& t = player.texts();
     if (!t.ready) {

@@ -13,6 +13,7 @@
 #include "shadestep/trace.hpp"
 #include "shadestep/vocabulary.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -42,6 +43,8 @@ enum class ExerciseMistake {
     truncated,         // an 8-bit channel: floor(255 c) instead of round(255 c)
     times_256,         // an 8-bit channel: 256 c
     off_by_one,        // a column: x_end (exclusive) for the last column, or a pixel whose centre is outside
+    not_divided,       // dI/dx: I5 - I4 without the division by the span's width
+    wrong_sign,        // dI/dx: (I4 - I5)/(x5 - x4)
 };
 const char* to_string(ExerciseMistake m);
 
@@ -79,7 +82,27 @@ struct ExerciseInstance {
     bool integer = false;              // an 8-bit channel or a column
     std::vector<std::pair<ExerciseMistake, double>> mistakes;  // the values known mistakes give
     Concealment concealment;           // what the window hides while the exercise is open
+    // "pixel:first" / "pixel:last": the answer is the pixel (expected, pixel_y); the student
+    // clicks it on the stage or types "x, y"; the known mistakes are columns on that row.
+    bool pixel = false;
+    int pixel_y = 0;
+    // "choice": the options, in the seed's order, lettered a, b, c...: the right value and each
+    // known mistake's (those the tolerance tells apart).
+    struct Option {
+        char letter = 'a';
+        double value = 0;
+        ExerciseMistake mistake = ExerciseMistake::none;  // none: the right one
+    };
+    std::vector<Option> options;
 };
+
+// How the answer is named to a student ("Ip.r", "(N·H)^ns", "a primeira coluna"...): the deck's
+// names, never a code identifier.
+std::string exercise_answer_label(const ExerciseInstance& ex);
+// The answer as the window shows it once solved or revealed: "Ip.r = 0,794", "(5, 4)", "b) 0,794".
+std::string exercise_answer_text(const ExerciseInstance& ex);
+// An option as a student reads it: "b) 0,794".
+std::string exercise_option_text(const ExerciseInstance& ex, const ExerciseInstance::Option& o);
 
 // What the exercise's answer hides (make_exercise fills ExerciseInstance::concealment with it).
 Result<Concealment> exercise_concealment(const Lesson& lesson, std::size_t step, std::uint64_t seed);
@@ -94,6 +117,10 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
                                        const Scene& scene, const Recording& recording);
 // The same, rendering the step's scene filtered for the exercise's focus.
 Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, std::uint64_t seed, Language lang);
+
+// A typed pixel: two whole numbers, separated by a comma, a semicolon or spaces, optionally in
+// parentheses: "5, 4", "(5; 4)", "5 4".
+std::optional<std::array<int, 2>> parse_pixel_answer(std::string_view typed);
 
 // A typed number: optional spaces and sign, digits, one decimal mark ('.' or ','), digits.
 // "0,726", "0.726", " -1.5 ", ",5" and "7" read; "", "abc", "0,7,2", "1e3", "0.7x" do not.

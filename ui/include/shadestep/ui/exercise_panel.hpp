@@ -9,6 +9,7 @@
 #include "shadestep/exercise.hpp"
 #include "shadestep/lesson.hpp"
 #include "shadestep/trace.hpp"
+#include "shadestep/ui/stage.hpp"
 
 #include <array>
 #include <cstdint>
@@ -32,6 +33,8 @@ struct ExerciseData {
     std::uint64_t seed = 0;                // ViewState::exercise_seed (0: the step's own pixel)
     const std::set<std::string>* solved = nullptr;    // ViewState::solved_exercises
     const std::set<std::string>* revealed = nullptr;  // ViewState::revealed_exercises
+    // The stage's last click (ViewState::stage.picked): a pixel exercise takes it as the answer.
+    const PixelPick* picked = nullptr;
 };
 
 struct ExerciseView {
@@ -49,6 +52,7 @@ struct ExerciseView {
     std::uint64_t built_seed = 0;
     Language built_lang = Language::pt;
     std::uint64_t built_generation = ~std::uint64_t(0);
+    std::optional<PixelPick> seen_pick;  // the click a pixel exercise last took (a new click answers)
 };
 
 struct ExerciseResult {
@@ -57,7 +61,8 @@ struct ExerciseResult {
     std::optional<std::string> revealed; // this exercise's key: the student asked to see the answer
 };
 
-// Without ImGui: rebuild the instance when the data changed; check the typed answer.
+// Without ImGui: rebuild the instance when the data changed; check the typed answer (a pixel
+// exercise: a new click on the stage is typed as "x, y" and checked).
 void refresh_exercise(const ExerciseData& data, ExerciseView* view);
 ExerciseResult submit_answer(const ExerciseData& data, ExerciseView* view);
 // The number of exercises in the lesson and how many of them `solved` holds.
