@@ -310,8 +310,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "Vertex %s: Phong carries N%s = %s to the pixels and evaluates the model at each pixel"},
     {T::header_vertex_model_unused, "I%s pelo modelo (o que o Gouraud usaria; o Phong não o usa)###vertex_model_unused",
      "I%s by the model (what Gouraud would use; Phong does not)###vertex_model_unused"},
-    {T::lesson_left_step, "Você saiu deste passo da lição (o texto fala do traço no passo %zu; a tela mostra o passo %zu): Enter volta",
-     "You left this lesson step (the text is about trace step %zu; the view shows step %zu): Enter returns"},
+    {T::lesson_left_step, "Fora do passo da lição (traço %zu, não %zu): Enter volta", "Off the lesson step (trace %zu, not %zu): Enter returns"},
     {T::mach_perceived_range,
      "Tracejado: o brilho percebido P = C + k (C - S) do modelo de inibição lateral (C e S: a intensidade borrada pelo centro e "
      "pelo entorno). Não é uma intensidade de tela, e sua faixa de valores não é a da tela: P pode passar de 1 ou ficar abaixo de 0 "
@@ -353,6 +352,16 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::message_revealed, "resposta mostrada: %s", "answer shown: %s"},
     {T::ex_progress_revealed, "%zu de %zu exercícios desta lição resolvidos, %zu com a resposta vista",
      "%zu of %zu exercises of this lesson solved, %zu with the answer shown"},
+    {T::ex_click_pixel, "Clique no pixel na tela (ou escreva x, y).", "Click the pixel on the stage (or type x, y)."},
+    // Issue 25 items 2 to 4.
+    {T::key_lesson_page, "rolar o texto da lição uma página para baixo / cima", "scroll the lesson text a page down / up"},
+    {T::key_clicker_steps, "modo passador: lição, passo seguinte / anterior", "clicker mode: lesson, next / previous step"},
+    {T::key_blank, "modo passador: tela preta (qualquer tecla volta)", "clicker mode: blank the screen (any key returns)"},
+    {T::key_next_polygon_only, "polígono seguinte (B: tela preta no modo passador)", "next polygon (B blanks the screen in clicker mode)"},
+    {T::key_slower_only, "reproduzir mais devagar", "play slower"},
+    {T::keys_clicker_mode, "Modo passador de slides (PageDown / PageUp: passos da lição; B ou .: tela preta)###clicker",
+     "Clicker mode (PageDown / PageUp: lesson steps; B or .: blank screen)###clicker"},
+    {T::stage_rerendering, "desenhando a nova imagem...", "drawing the new image..."},
 }};
 
 constexpr bool in_enum_order() {

@@ -95,7 +95,10 @@ enum class Text {
     // "trace: step 1 of 0") and when there is none.
     timeline_recording, timeline_empty,
     // Ask before tell: the answer hidden until it is solved or revealed.
-    ex_reveal, ex_revealed, ex_hidden_note, message_revealed, ex_progress_revealed,
+    ex_reveal, ex_revealed, ex_hidden_note, message_revealed, ex_progress_revealed, ex_click_pixel,
+    // Issue 25 items 2 to 4: the lesson text's page keys, clicker mode, the stage while it re-renders.
+    key_lesson_page, key_clicker_steps, key_blank, key_next_polygon_only, key_slower_only, keys_clicker_mode,
+    stage_rerendering,
     count
 };
 
