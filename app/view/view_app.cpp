@@ -4,6 +4,7 @@
 #include "glfw_keys.hpp"
 #include "png.hpp"
 #include "workspace_frame.hpp"
+#include "x11_key_times.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/paths.hpp"
@@ -43,6 +44,8 @@ struct App {
     bool is_fullscreen = false;
     // What ImGui gets of the keyboard, one change per key per frame, fed before each NewFrame.
     ui::InputQueue input;
+    // Each queued key press gets a time of its own before GLFW reads it (x11_key_times.hpp).
+    KeyPressTimes press_times;
 };
 
 bool is_modifier(int key) { return shadestep::app::glfw_modifier(key) != 0; }
@@ -469,6 +472,7 @@ int FrameLoop::run() {
         const double cpu0 = thread_cpu_ms();
         if (frame == 3) process_cpu_at_warm_ = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
         frame_index_ = frame;
+        separate_queued_key_presses(&app_.press_times);  // the frame starts with glfwPollEvents
         const shadestep::app::FrameResult f = frame_.run(*this);
         if (!f.drawn) {
             glfwWaitEventsTimeout(0.1);  // minimised (0x0 framebuffer): no ImGui frame until it is back

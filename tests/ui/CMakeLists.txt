@@ -20,6 +20,7 @@ add_executable(shadestep_ui_tests
   test_keys.cpp
   test_input_queue.cpp
   test_ask_before_tell.cpp
+  test_key_press_times.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 # tests/ for cli_runner.hpp, the suites' one way to run a program and make a scratch folder.
 target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view ${PROJECT_SOURCE_DIR}/app/common
@@ -32,6 +33,7 @@ target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_WINDOW_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/window_session.sh"
   SHADESTEP_KEYBOARD_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/keyboard_session.sh"
   SHADESTEP_MODIFIER_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/modifier_session.sh"
+  SHADESTEP_BURST_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/burst_session.sh"
   SHADESTEP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   SHADESTEP_UI_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(shadestep_ui_tests shadestep-view shadestep)

@@ -222,6 +222,32 @@ TEST(UiWindow, CtrlAInTheAnswerFieldAroundAFullscreenSwitchOnASlowFrameDoesNotAb
     std::filesystem::remove_all(out);
 }
 
+// Issue 25 item 5: every key counts. 40 Right presses in one burst (xdotool --delay 0: they
+// share a dozen X timestamps), every frame slowed to 200 ms: the step advances by exactly 40.
+// Before the fix GLFW dropped every press that had the previous one's timestamp (40 -> 9 steps).
+TEST(UiWindow, FortyRightPressesInOneBurstOnASlowFrameAreFortySteps) {
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = kScratch.fresh_dir("burst-session");
+    int status = 0;
+    const std::string run_out = run_in_xvfb(
+        {"bash", SHADESTEP_BURST_SESSION, SHADESTEP_VIEW, (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string(),
+         out.string(), "40"},
+        &status);
+    std::ifstream log_in(out / "log.txt");
+    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(status, 0) << run_out << log;
+    EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
+    std::ifstream before_in(out / "state-before.json"), after_in(out / "state.json");
+    const nlohmann::json before = nlohmann::json::parse(before_in), after = nlohmann::json::parse(after_in);
+    const std::size_t first = before.at("step").get<std::size_t>();
+    // Lesson 06 is the deck's triangle: 40 steps on from the lesson's pixel stay inside it.
+    const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
+    ASSERT_LE(first + 40, t.recording.step_count() - 1) << "the burst would run into the last step";
+    EXPECT_EQ(after.at("step").get<std::size_t>(), first + 40) << log;
+    std::filesystem::remove_all(out);
+}
+
 TEST(UiWindow, WithoutADisplayItSaysWhereTheHeadlessPathIs) {
     const cli_runner::Run r = cli_runner::run(SHADESTEP_VIEW, {}, kScratch.root(), {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}});
     const int status = r.code;
