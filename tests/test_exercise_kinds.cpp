@@ -124,5 +124,64 @@ TEST(ExerciseKinds, AVertexsValueAndTheSpansSlope) {
     EXPECT_EQ(s->hints.back().substr(s->hints.back().size() - 1), "?");
 }
 
+TEST(ExerciseKinds, AStatementChoiceTakesOnlyALetterAndSaysWhyAWrongOneIsWrong) {
+    const Lesson l = mini(R"({"pixel": [8, 4]})", R"("answer": "choice", "fixed": {"pt": "sem números", "en": "no numbers"},
+        "options": [{"text": {"pt": "Certa", "en": "Right one"}, "right": true},
+                    {"text": {"pt": "Errada", "en": "Wrong one"}, "why": {"pt": "Porque não.", "en": "Because not."}},
+                    {"text": {"pt": "Outra", "en": "Another"}, "why": {"pt": "Também não.", "en": "Not either."}}])");
+    ASSERT_EQ(l.steps.size(), 1u);
+    std::set<std::string> orders;
+    for (const std::uint64_t seed : {0ull, 1ull, 2ull, 3ull, 4ull, 5ull}) {
+        Result<ExerciseInstance> ex = make_exercise(l, 0, seed, Language::en);
+        ASSERT_TRUE(ex.ok()) << ex.error().message();
+        ASSERT_EQ(ex->options.size(), 3u);
+        std::string order;
+        for (const ExerciseInstance::Option& o : ex->options) {
+            order += o.text[0];
+            const ExerciseCheck c = check_answer(*ex, std::string(1, o.letter));
+            if (o.text == "Right one") {
+                EXPECT_EQ(c.verdict, Verdict::right);
+                EXPECT_EQ(exercise_answer_text(*ex), std::string(1, o.letter) + ") Right one");
+            } else {
+                EXPECT_EQ(c.verdict, Verdict::wrong);
+                EXPECT_EQ(c.mistake, ExerciseMistake::authored);
+                EXPECT_EQ(c.message, "Wrong. " + o.why);
+            }
+        }
+        orders.insert(order);
+        EXPECT_EQ(check_answer(*ex, "1").verdict, Verdict::malformed) << "an index is not a letter";
+    }
+    EXPECT_GE(orders.size(), 2u) << "the seed shuffles the options";
+    // Reading: one right option, a reason for each wrong one.
+    const std::string head = R"({"format": "shadestep-lesson", "title": {"pt": "Mini", "en": "Mini"}, "scene": "scenes/deck-triangle.json",
+      "steps": [{"title": {"pt": "P", "en": "S"}, "text": {"pt": "PT", "en": "EN"}, "method": "gouraud", "show": {"pixel": [8, 4]},
+                 "exercise": {"id": "e", "prompt": {"pt": "Q?", "en": "Q?"}, "answer": "choice", "fixed": {"pt": "x", "en": "x"}, "options": )";
+    const auto parse = [&](const std::string& options) { return parse_lesson(head + options + "}}]}", "mini.json", kLessons); };
+    const std::string right = R"({"text": {"pt": "a", "en": "a"}, "right": true})";
+    const std::string wrong = R"({"text": {"pt": "b", "en": "b"}, "why": {"pt": "c", "en": "c"}})";
+    EXPECT_TRUE(parse("[" + right + ", " + wrong + "]").ok());
+    EXPECT_FALSE(parse("[" + wrong + ", " + wrong + "]").ok());
+    EXPECT_FALSE(parse("[" + right + ", " + right + "]").ok());
+    EXPECT_FALSE(parse("[" + right + "]").ok());
+    EXPECT_FALSE(parse(R"([{"text": {"pt": "a", "en": "a"}, "right": true}, {"text": {"pt": "b", "en": "b"}}])").ok());
+}
+
+TEST(ExerciseKinds, ANormalUnderANonUniformScaleNamesTheModelviewMistake) {
+    // Lesson 11's scaled sphere: the lecture's shader takes gl_NormalMatrix; the modelview's 3x3
+    // scales the normal's x by two where the inverse transpose halves it.
+    const std::string text = R"({"format": "shadestep-lesson", "title": {"pt": "Mini", "en": "Mini"}, "scene": "scenes/scaled-sphere.json",
+      "steps": [{"title": {"pt": "P", "en": "S"}, "text": {"pt": "PT", "en": "EN"}, "method": "phong", "show": {"polygon": 472},
+                 "exercise": {"id": "e", "prompt": {"pt": "Q?", "en": "Q?"}, "answer": "N1.x", "fixed": {"pt": "x", "en": "x"}}}]})";
+    Result<Lesson> l = parse_lesson(text, "mini.json", kLessons);
+    ASSERT_TRUE(l.ok()) << l.error().message();
+    Result<ExerciseInstance> ex = make_exercise(*l, 0, 0, Language::pt);
+    ASSERT_TRUE(ex.ok()) << ex.error().message();
+    ASSERT_EQ(ex->mistakes.size(), 1u);
+    EXPECT_EQ(ex->mistakes[0].first, ExerciseMistake::modelview_normal);
+    const ExerciseCheck c = check_answer(*ex, format_number(ex->mistakes[0].second, 4, Language::pt));
+    EXPECT_EQ(c.mistake, ExerciseMistake::modelview_normal) << c.message;
+    EXPECT_NE(c.message.find("gl_NormalMatrix"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace shadestep

@@ -10,6 +10,7 @@
 #include "shadestep/exercise.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <array>
@@ -24,7 +25,8 @@ namespace {
 
 // --- 1. Answer kinds -------------------------------------------------------------------------------
 
-enum class Kind { edge_I, edge_N, Ip, Np, weight, NL, NHns, rgba8, x_begin, x_last, vertex_I, vertex_N, slope, pixel_first, pixel_last };
+enum class Kind { edge_I, edge_N, Ip, Np, weight, NL, NHns, rgba8, x_begin, x_last, vertex_I, vertex_N, slope, pixel_first, pixel_last,
+                  statement };  // statement: one of the lesson's authored options ("choice")
 
 bool is_pixel(Kind k) { return k == Kind::pixel_first || k == Kind::pixel_last; }
 bool is_integer(Kind k) { return k == Kind::rgba8 || k == Kind::x_begin || k == Kind::x_last || is_pixel(k); }
@@ -75,6 +77,9 @@ Result<Answer> read_answer(const std::string& answer) {
         out.base = rest;
     } else if (rest == "x_begin" || rest == "x_last") {
         out.kind = rest == "x_begin" ? Kind::x_begin : Kind::x_last;
+        out.base = rest;
+    } else if (rest == "choice") {
+        out.kind = Kind::statement;
         out.base = rest;
     } else if (rest == "pixel:first" || rest == "pixel:last") {
         out.kind = rest == "pixel:first" ? Kind::pixel_first : Kind::pixel_last;
@@ -307,6 +312,23 @@ Result<Worked> work_vertex(const Answer& a, const At& at, Language) {
     Worked w;
     SHADESTEP_READ(value, a.base + comp(a));
     w.expected = value;
+    if (a.kind == Kind::vertex_N) {
+        // The lecture's warning: gl_ModelViewMatrix in place of gl_NormalMatrix. The object's
+        // normal n = NM⁻¹ N, then the modelview's 3x3 applied to it (renormalized as the vertex
+        // stage does). Under a rotation and translation only the two agree, and the mistake is
+        // not told apart (make_exercise drops it).
+        glm::dvec3 N(0.0);
+        for (int k = 0; k < 3; ++k) {
+            SHADESTEP_READ(nk, a.base + "." + std::string(1, "xyz"[k]));
+            N[k] = nk;
+        }
+        const glm::dmat3 NM(at.recording.normal_matrix), MV(glm::mat3(at.recording.modelview));
+        if (std::fabs(glm::determinant(NM)) > 1e-12) {
+            glm::dvec3 wrong = MV * (glm::inverse(NM) * N);
+            if (at.recording.normalize && at.recording.method != Method::phong && glm::length(wrong) > 0) wrong = glm::normalize(wrong);
+            w.mistakes.push_back({ExerciseMistake::modelview_normal, wrong[component_index(a.component)]});
+        }
+    }
     return w;
 }
 
@@ -354,6 +376,7 @@ Result<Worked> work(const Answer& a, const At& at, Language lang) {
         case Kind::slope: return work_slope(a, at, lang);
         case Kind::pixel_first:
         case Kind::pixel_last: return work_pixel(a, at, lang);
+        case Kind::statement: return Worked{};  // the options are the lesson's (make_exercise)
     }
     return Worked{};
 }
@@ -389,6 +412,10 @@ std::string mistake_message(ExerciseMistake m, const Answer& a, Language lang) {
         case ExerciseMistake::times_256:
             return pt ? "O canal de oito bits vai de zero a 255: multiplique por 255, não por 256."
                       : "An eight-bit channel runs from zero to 255: multiply by 255, not by 256.";
+        case ExerciseMistake::authored: return "";  // the option's own "why" (check_answer)
+        case ExerciseMistake::modelview_normal:
+            return pt ? "Essa é a normal transformada pela gl_ModelViewMatrix. A normal vai pela gl_NormalMatrix, a inversa transposta da modelview: sob uma escala não uniforme as duas diferem (com glScalef(2, 1, 1) o x da normal é dividido por dois, não multiplicado)."
+                      : "That is the normal transformed by gl_ModelViewMatrix. The normal goes through gl_NormalMatrix, the modelview's inverse transpose: under a non-uniform scale the two differ (with glScalef(2, 1, 1) the normal's x is divided by two, not multiplied).";
         case ExerciseMistake::not_divided:
             return pt ? "Essa é a diferença I5 − I4 inteira; a inclinação é por pixel: divida pela largura do intervalo, x5 − x4."
                       : "That is the whole difference I5 − I4; the slope is per pixel: divide by the span's width, x5 − x4.";
@@ -426,7 +453,8 @@ vocabulary::Placed answer_name(const Answer& a, const LessonStep& step, const Fo
         case Kind::pixel_last: out.name = Name::x_end; break;
         case Kind::vertex_I: out.name = Name::vertex_I, out.site = a.base.substr(1); break;
         case Kind::vertex_N: out.name = Name::vertex_N, out.site = a.base.substr(1); break;
-        case Kind::slope: out.name = Name::count; break;  // shown nowhere: nothing to hide
+        case Kind::slope:
+        case Kind::statement: out.name = Name::count; break;  // shown nowhere: nothing to hide
     }
     if (a.kind == Kind::NL || a.kind == Kind::NHns) {
         // The placeholders' default site (lesson_placeholders.cpp effective_site).
@@ -450,6 +478,16 @@ std::uint64_t hash_id(const std::string& id) {  // FNV-1a: the same on every pla
     std::uint64_t h = 0xCBF29CE484222325ull;
     for (const char c : id) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
     return h;
+}
+
+// A choice's options in the seed's order (Fisher-Yates, the same on every platform), lettered a, b, c...
+void shuffle_options(std::vector<ExerciseInstance::Option>* options, std::uint64_t seed, const std::string& id) {
+    std::uint64_t state = mix(seed ^ hash_id(id) ^ 0x636869636Full);  // "choic"
+    for (std::size_t i = options->size(); i > 1; --i) {
+        state = mix(state);
+        std::swap((*options)[i - 1], (*options)[std::size_t(state % i)]);
+    }
+    for (std::size_t i = 0; i < options->size(); ++i) (*options)[i].letter = char('a' + i);
 }
 
 }  // namespace
@@ -523,13 +561,14 @@ std::vector<std::string> exercise_answer_needs(const std::string& answer) {
         case Kind::vertex_I:
         case Kind::vertex_N: return {a.base + c};
         case Kind::slope: return {"I4" + c, "I5" + c, "x4", "x5"};
+        case Kind::statement: return {};
     }
     return {};
 }
 
 bool exercise_has_formula(const std::string& answer) {
     const Result<Answer> a = read_answer(answer);
-    return a.ok() && a->kind != Kind::vertex_I && a->kind != Kind::vertex_N;
+    return a.ok() && a->kind != Kind::vertex_I && a->kind != Kind::vertex_N && a->kind != Kind::statement;
 }
 
 double exercise_default_tolerance(const std::string& answer) {
@@ -540,7 +579,8 @@ double exercise_default_tolerance(const std::string& answer) {
         case Kind::x_begin:
         case Kind::x_last:
         case Kind::pixel_first:
-        case Kind::pixel_last: return 0;  // integers: exact
+        case Kind::pixel_last:
+        case Kind::statement: return 0;  // integers: exact
         case Kind::slope: return 0.0005;  // a difference of printed values over a few pixels
         case Kind::NHns: return 0.005;  // a power amplifies the rounding of the printed N·H
         default: return 0.002;          // inputs printed with three decimals, a product or two
@@ -559,6 +599,8 @@ const char* to_string(ExerciseMistake m) {
         case ExerciseMistake::times_256: return "times_256";
         case ExerciseMistake::off_by_one: return "off_by_one";
         case ExerciseMistake::not_divided: return "not_divided";
+        case ExerciseMistake::modelview_normal: return "modelview_normal";
+        case ExerciseMistake::authored: return "authored";
         case ExerciseMistake::wrong_sign: return "wrong_sign";
     }
     return "";
@@ -640,22 +682,38 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
         if (std::isfinite(value) && std::fabs(value - out.expected) > 2 * out.tolerance + 1e-9) out.mistakes.emplace_back(m, value);
     }
     out.pixel_y = out.focus.y;
+    if (a->kind == Kind::statement) {
+        // The lesson's statements, in the seed's order; the value of an option is its index in
+        // the file, the expected value the right one's.
+        for (std::size_t i = 0; i < e.options.size(); ++i) {
+            ExerciseInstance::Option o;
+            o.value = double(i);
+            o.text = e.options[i].text.in(lang);
+            if (e.options[i].right) out.expected = double(i);
+            else o.mistake = ExerciseMistake::authored, o.why = e.options[i].why->in(lang);
+            out.options.push_back(std::move(o));
+        }
+        out.integer = true;
+        shuffle_options(&out.options, seed, e.id);
+        return out;
+    }
     if (e.choice) {
         // The right value and each distinguishable mistake, once each, in the seed's order.
-        std::vector<ExerciseInstance::Option> options{{'a', out.expected, ExerciseMistake::none}};
+        const auto option = [](double value, ExerciseMistake m) {
+            ExerciseInstance::Option o;
+            o.value = value;
+            o.mistake = m;
+            return o;
+        };
+        std::vector<ExerciseInstance::Option> options{option(out.expected, ExerciseMistake::none)};
         const double apart = std::max(2 * out.tolerance, out.integer ? 0.5 : 0.002);
         for (const auto& [m, value] : out.mistakes) {
             const bool seen = std::any_of(options.begin(), options.end(), [&](const auto& o) { return std::fabs(o.value - value) <= apart; });
-            if (!seen) options.push_back({'a', value, m});
+            if (!seen) options.push_back(option(value, m));
         }
         if (options.size() < 2)
             return InputError{lesson.file, e.place, "a choice needs at least one known mistake that this variant tells from the answer"};
-        std::uint64_t state = mix(seed ^ hash_id(e.id) ^ 0x636869636Full);  // "choic"
-        for (std::size_t i = options.size(); i > 1; --i) {  // Fisher-Yates, the same on every platform
-            state = mix(state);
-            std::swap(options[i - 1], options[std::size_t(state % i)]);
-        }
-        for (std::size_t i = 0; i < options.size(); ++i) options[i].letter = char('a' + i);
+        shuffle_options(&options, seed, e.id);
         out.options = std::move(options);
     }
     return out;
@@ -749,11 +807,15 @@ std::string exercise_answer_label(const ExerciseInstance& ex) {
 }
 
 std::string exercise_option_text(const ExerciseInstance& ex, const ExerciseInstance::Option& o) {
-    return std::string(1, o.letter) + ") " + num(o.value, ex.integer ? 0 : 3, ex.lang);
+    return std::string(1, o.letter) + ") " + (o.text.empty() ? num(o.value, ex.integer ? 0 : 3, ex.lang) : o.text);
 }
 
 std::string exercise_answer_text(const ExerciseInstance& ex) {
     if (ex.pixel) return exercise_answer_label(ex) + " = (" + std::to_string(int(ex.expected)) + ", " + std::to_string(ex.pixel_y) + ")";
+    if (ex.answer == "choice") {
+        for (const ExerciseInstance::Option& o : ex.options)
+            if (o.mistake == ExerciseMistake::none) return exercise_option_text(ex, o);
+    }
     std::string out = exercise_answer_label(ex) + " = " + num(ex.expected, ex.integer ? 0 : 3, ex.lang);
     for (const ExerciseInstance::Option& o : ex.options)
         if (o.mistake == ExerciseMistake::none) out += " (" + exercise_option_text(ex, o) + ")";
@@ -765,9 +827,13 @@ ExerciseCheck check_answer(const ExerciseInstance& ex, std::string_view typed) {
     ExerciseCheck out;
     const Result<Answer> read = read_answer(ex.answer);  // an instance's answer was read by make_exercise
     const Answer a = read ? *read : Answer{};
-    const auto wrong = [&](ExerciseMistake m) {
+    const auto wrong = [&](ExerciseMistake m, const std::string& why = "") {
         out.verdict = Verdict::wrong;
         out.mistake = m;
+        if (m == ExerciseMistake::authored) {
+            out.message = std::string(pt ? "Errado. " : "Wrong. ") + why;
+            return out;
+        }
         out.message = m == ExerciseMistake::none
                           ? (pt ? "Errado. Confira as contas, ou peça uma dica." : "Wrong. Check your arithmetic, or ask for a hint.")
                           : std::string(pt ? "Errado. " : "Wrong. ") + mistake_message(m, a, ex.lang);
@@ -817,6 +883,24 @@ ExerciseCheck check_answer(const ExerciseInstance& ex, std::string_view typed) {
         return out;
     }
     out.typed = *v;
+    if (ex.answer == "choice") {  // a statement: only its letter answers
+        const bool lettered = std::any_of(ex.options.begin(), ex.options.end(), [&](const auto& o) { return o.value == *v; }) &&
+                              parse_answer(typed) == std::nullopt;
+        if (!lettered) {
+            out.verdict = Verdict::malformed;
+            out.message = pt ? "Escolha uma das opções pela letra (a, b, c...)." : "Pick one of the options by its letter (a, b, c...).";
+            return out;
+        }
+        for (const ExerciseInstance::Option& o : ex.options) {
+            if (o.value != *v) continue;
+            if (o.mistake == ExerciseMistake::none) {
+                out.verdict = Verdict::right;
+                out.message = std::string(pt ? "Certo: " : "Right: ") + exercise_option_text(ex, o);
+                return out;
+            }
+            return wrong(ExerciseMistake::authored, o.why);
+        }
+    }
     if (std::fabs(*v - ex.expected) <= ex.tolerance + 1e-12) {
         out.verdict = Verdict::right;
         out.message = std::string(pt ? "Certo: " : "Right: ") + exercise_answer_text(ex) +

@@ -289,7 +289,7 @@ Question read_question(const Node& n) {
 
 // "exercise": {"id", "prompt", "answer", "tolerance", "hints", "vary" or "fixed"} (lessons/README.md, "Exercises").
 ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& scene) {
-    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary", "fixed", "choice"});
+    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary", "fixed", "choice", "options"});
     ExerciseSpec e;
     e.place = n.pointer();
     const Node id = f.required("id", "the exercise's id, [a-z0-9-]+ (its key in the saved progress)");
@@ -309,6 +309,30 @@ ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& s
         if (!available) answer.fail("\"" + e.answer + "\": " + available.error().reason);
     }
     if (auto v = f.get("choice")) e.choice = read_bool(*v);  // a choice among the right value and the known mistakes
+    if (auto v = f.get("options")) {  // answer "choice": authored statements, one right
+        if (e.answer != "choice") v->fail("\"options\" go with \"answer\": \"choice\"");
+        if (!v->value().is_array() || v->value().size() < 2 || v->value().size() > kMaxExerciseOptions)
+            v->fail("expected 2 to " + std::to_string(kMaxExerciseOptions) + " options {\"text\", \"right\" or \"why\"}");
+        std::size_t right = 0;
+        for (std::size_t i = 0; i < v->value().size(); ++i) {
+            const Node o = v->element(i);
+            const Fields of(o, {"text", "right", "why"});
+            ExerciseOption opt;
+            opt.text = read_local_text(of.required("text", "the statement, {\"pt\", \"en\"}"), kMaxLessonTextBytes);
+            if (auto r = of.get("right")) opt.right = read_bool(*r);
+            if (auto w = of.get("why")) {
+                if (opt.right) w->fail("the right option needs no \"why\"");
+                opt.why = read_local_text(*w, kMaxLessonTextBytes);
+            } else if (!opt.right) {
+                o.fail("a wrong option says why it is wrong (\"why\": {\"pt\", \"en\"}): the feedback a student who picks it reads");
+            }
+            right += opt.right ? 1 : 0;
+            e.options.push_back(std::move(opt));
+        }
+        if (right != 1) v->fail("exactly one option is right (" + std::to_string(right) + " are)");
+    } else if (e.answer == "choice") {
+        answer.fail("\"choice\" needs \"options\": the statements to pick from");
+    }
     if (auto v = f.get("tolerance")) {
         const double tol = read_number(*v);
         if (!(tol >= 0.0 && tol <= 1000.0)) v->fail("expected a tolerance in [0, 1000]");

@@ -134,9 +134,15 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
                                     : std::string(tr(lang, Text::ex_exact)));
     // A choice: one button per option (its letter can be typed too); a pixel: a click on the stage.
     for (const ExerciseInstance::Option& o : ex.options) {
-        const std::string label = exercise_option_text(ex, o) + "##option";
-        SameLineIfFits(ImGui::CalcTextSize(label.c_str(), nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2.0f);
-        if (ImGui::Button(label.c_str())) {
+        // A value fits a button; a statement is its letter's button and the text wrapped beside it.
+        const std::string label = (o.text.empty() ? exercise_option_text(ex, o) : std::string(1, o.letter)) + "##option";
+        if (o.text.empty()) SameLineIfFits(ImGui::CalcTextSize(label.c_str(), nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2.0f);
+        const bool picked = ImGui::Button(label.c_str());
+        if (!o.text.empty()) {
+            ImGui::SameLine();
+            WrappedText(o.text);
+        }
+        if (picked) {
             v->input.fill('\0');
             v->input[0] = o.letter;
             out = submit_answer(d, v);

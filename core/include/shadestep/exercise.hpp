@@ -45,6 +45,8 @@ enum class ExerciseMistake {
     off_by_one,        // a column: x_end (exclusive) for the last column, or a pixel whose centre is outside
     not_divided,       // dI/dx: I5 - I4 without the division by the span's width
     wrong_sign,        // dI/dx: (I4 - I5)/(x5 - x4)
+    modelview_normal,  // a vertex's N: the modelview's 3x3 applied instead of gl_NormalMatrix (the inverse transpose)
+    authored,          // a "choice" statement the lesson says is wrong, with its own "why"
 };
 const char* to_string(ExerciseMistake m);
 
@@ -92,6 +94,8 @@ struct ExerciseInstance {
         char letter = 'a';
         double value = 0;
         ExerciseMistake mistake = ExerciseMistake::none;  // none: the right one
+        std::string text;  // answer "choice": the lesson's statement ("" for a value)
+        std::string why;   // a wrong statement: why it is wrong
     };
     std::vector<Option> options;
 };

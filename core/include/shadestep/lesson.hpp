@@ -125,18 +125,28 @@ struct Question {
 // lessons/README.md, "Exercises"; checked by shadestep/exercise.hpp).
 inline constexpr std::size_t kMaxExerciseHints = 3;     // the last one: the formula with the numbers
 inline constexpr std::size_t kMaxExerciseVariants = 32; // pixels or rows a seed picks from
+inline constexpr std::size_t kMaxExerciseOptions = 6;
+// An option of an exercise whose answer is "choice": a statement, right or not; a wrong one says
+// why it is wrong (the message a student who picks it reads).
+struct ExerciseOption {
+    LocalText text;
+    bool right = false;
+    std::optional<LocalText> why;  // wrong options: why (required)
+};
 struct ExerciseSpec {
     std::string id;                          // [a-z0-9-]+, unique in the lesson: the progress key
     LocalText prompt;                        // placeholders allowed (the given values)
     std::string answer;                      // what is typed: "Ip.r", "I4.g", "Np.x", "w4", "N.L@1", "N.H^ns@p", "rgba8.b", "x_begin",
                                              // "x_last", a vertex's "I1.r" / "N2.x", the span's slope "dIdx.r", or a pixel
-                                             // the student clicks: "pixel:first" / "pixel:last" (the span's ends)
+                                             // the student clicks: "pixel:first" / "pixel:last" (the span's ends), or
+                                             // "choice": one of the authored `options`
     std::optional<double> tolerance;         // absolute; default by answer (exercise_default_tolerance)
     std::vector<LocalText> hints;            // authored hints; the core adds the formula as the last one
     std::vector<std::array<int, 2>> pixels;  // "vary": other pixels a seed may pick (pixel steps)
     std::vector<int> rows;                   // "vary": other rows a seed may pick (scanline steps)
     std::optional<LocalText> fixed;          // "fixed": why the exercise cannot vary (instead of "vary")
     bool choice = false;                     // "choice": pick among the right value and the known mistakes' values
+    std::vector<ExerciseOption> options;     // answer "choice": the statements to pick from (2 to 6, one right)
     std::string place;                       // its JSON pointer, "/steps/3/exercise"
 };
 
