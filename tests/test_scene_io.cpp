@@ -792,7 +792,7 @@ TEST(SceneIo, UnreadableFilesAreClearErrors) {
 
     const Result<Scene> d = load_scene(kScenes / "good");
     ASSERT_FALSE(d.ok());
-    EXPECT_NE(d.error().reason.find("is a directory"), std::string::npos) << d.error().reason;
+    EXPECT_NE(d.error().reason.find("is a folder, not a file; give a scene file (.json)"), std::string::npos) << d.error().reason;
 
     // One byte over the cap (a sparse file: nothing is written or read).
     const fs::path dir = kScratch.fresh_dir("large");

@@ -447,6 +447,9 @@ int main(int argc, char** argv) {
                  "  shadestep view SCENE.json      open the visualizer on a bare scene"};
     app.require_subcommand(1);
 
+    // `view` runs before this parser (exec_viewer above); listed here so --help names it.
+    app.add_subcommand("view", "Open the visualizer window on a lesson or a scene (shadestep view --help: its options)");
+
     std::string scene_path;
     SceneOverrides ov;
 

@@ -10,9 +10,6 @@
 
 namespace shadestep {
 
-namespace {
-
-// What a path that is not a JSON document is, and what to give instead; "" when it may be one.
 std::string not_json_reason(const std::filesystem::path& path, const char* what) {
     std::error_code ec;
     const std::string want = std::string("give a ") + what + " (.json)";
@@ -24,8 +21,6 @@ std::string not_json_reason(const std::filesystem::path& path, const char* what)
     if (ext == ".png" || ext == ".pdf" || ext == ".svg") return std::string("is an image, not a ") + what + "; " + want;
     return "";
 }
-
-}  // namespace
 
 Result<nlohmann::json> parse_json_object(const std::string& text, const std::string& file, const char* what) {
     nlohmann::json doc;

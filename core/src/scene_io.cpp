@@ -7,6 +7,7 @@
 // into a Result at the two entry points; no exception leaves them.
 #include "shadestep/scene_io.hpp"
 
+#include "shadestep/json_file.hpp"
 #include "strict_json.hpp"
 
 #include <nlohmann/json.hpp>
@@ -665,15 +666,35 @@ Result<bool> check_scene(const std::string& text, const std::string& file, const
     return true;
 }
 
+namespace {
+
+// A lesson where a scene is expected (the scene reader refused its "format" key): what it is,
+// its scene and how to open it. Anything else keeps the scene reader's error.
+InputError lesson_given(const std::string& text, const fs::path& path, InputError scene_error) {
+    const std::string file = path.string();
+    Result<nlohmann::json> j = parse_json_object(text, file, "lesson file");
+    if (!j || j->value("format", nlohmann::json()) != "shadestep-lesson") return scene_error;
+    std::string give;
+    if (const auto s = j->find("scene"); s != j->end() && s->is_string())
+        give = "give its scene, " + (path.parent_path() / s->get<std::string>()).lexically_normal().string() + ", or ";
+    return InputError{file, "", "is a lesson, not a scene file; " + give + "open the lesson with `shadestep view " + file + "`"};
+}
+
+}  // namespace
+
 Result<Scene> load_scene(const fs::path& path, const Limits& limits) {
     const std::string file = path.string();
     try {
         const std::string limit = mib_text(limits.max_scene_file_bytes) + " (" + size_text(limits.max_scene_file_bytes) +
                                   "; --max-file-mib raises it)";
+        // Not a scene at all (a folder, an OBJ mesh, an image): say what it is and what to give.
+        if (const std::string reason = not_json_reason(path, "scene file"); !reason.empty()) return InputError{file, "", reason};
         Result<std::string> text = strict_json::read_text_file(path, "scene", limits.max_scene_file_bytes, limit);
         if (!text) return text.error();
         const fs::path folder = path.parent_path();
-        return parse_scene(*text, file, folder.empty() ? fs::path(".") : folder, limits);
+        Result<Scene> scene = parse_scene(*text, file, folder.empty() ? fs::path(".") : folder, limits);
+        if (!scene && scene.error().place == "/format") return lesson_given(*text, path, scene.error());
+        return scene;
     } catch (const std::bad_alloc&) {
         return InputError{file, "", "out of memory while reading the scene file"};
     } catch (const std::exception& e) {

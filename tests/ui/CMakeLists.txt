@@ -21,6 +21,7 @@ add_executable(shadestep_ui_tests
   test_input_queue.cpp
   test_ask_before_tell.cpp
   test_key_press_times.cpp
+  test_cli_messages.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 # tests/ for cli_runner.hpp, the suites' one way to run a program and make a scratch folder.
 target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view ${PROJECT_SOURCE_DIR}/app/common

@@ -18,6 +18,11 @@ namespace shadestep {
 
 inline constexpr std::uintmax_t kMaxJsonDocumentBytes = 64u * 1024u * 1024u;  // as kMaxSceneFileBytes
 
+// What `path` is when it cannot be a JSON document (a folder, an OBJ mesh, an image), with what
+// to give instead ("is a folder, not a file; give a scene file (.json)"); "" when it may be one.
+// `what` names the file wanted ("scene file"). read_json_object_file and load_scene say it.
+std::string not_json_reason(const std::filesystem::path& path, const char* what);
+
 // `text` as one JSON object; `file` names it in messages; `what` says what it should be
 // ("scene file", "state file") in the message when it is not an object.
 Result<nlohmann::json> parse_json_object(const std::string& text, const std::string& file, const char* what);
