@@ -80,6 +80,7 @@ int run_exercise(const ExerciseOptions& opt) {
     std::cout << step_heading(*lesson, *k, lang) << "\n"
               << word(lang, XW::exercise) << " " << ex->id << ", " << word(lang, XW::seed) << " " << ex->seed << " (" << ex->key << ")\n"
               << ex->prompt << "\n";
+    for (const ExerciseInstance::Option& o : ex->options) std::cout << exercise_option_text(*ex, o) << "\n";
     const std::string tol = tolerance_text(*ex);
     std::cout << (tol.empty() ? word(lang, XW::exact) : words(lang, XW::tolerance, tol.c_str())) << "\n";
     // 3. On request: the hints (the last is the formula up to "= ?"), the answer and its working.

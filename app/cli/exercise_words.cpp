@@ -43,6 +43,8 @@ constexpr Row kRows[] = {
     {XW::moodle_category, "shadestep (pt-BR)", "shadestep (en)"},
     {XW::moodle_info, "Exercícios da lição, exportados pelo shadestep; cada subcategoria é um exercício, com uma questão por semente.",
      "The lesson's exercises, exported by shadestep; each subcategory is one exercise, with one question per seed."},
+    {XW::pixel_column, "Responda com a coluna x desse pixel (ele está na linha y = %d).",
+     "Answer with that pixel's column x (it is on row y = %d)."},
 };
 
 constexpr bool rows_in_order() {
@@ -51,7 +53,7 @@ constexpr bool rows_in_order() {
     return true;
 }
 static_assert(rows_in_order(), "kRows: one row per XW, in the enum's order");
-static_assert(std::size(kRows) == static_cast<std::size_t>(XW::moodle_info) + 1, "kRows: a row for every XW");
+static_assert(std::size(kRows) == static_cast<std::size_t>(XW::pixel_column) + 1, "kRows: a row for every XW");
 
 }  // namespace
 

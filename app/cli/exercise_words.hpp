@@ -31,6 +31,7 @@ enum class XW {
     variant_name,     // a Moodle question's name: "%s, variante %zu (semente %s)"
     moodle_category,  // the top category: "shadestep (pt-BR)"
     moodle_info,      // a lesson category's description
+    pixel_column,     // Moodle: a pixel exercise asks for its column
 };
 
 // The text in `lang`.

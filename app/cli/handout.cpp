@@ -26,6 +26,16 @@ std::string tolerance_line(const ExerciseInstance& ex) {
     return tol.empty() ? word(ex.lang, XW::exact) : words(ex.lang, XW::tolerance, tol.c_str());
 }
 
+// A choice's options, lettered in the seed's order ("a) 0,794"); "" for a typed answer.
+std::string options_text(const ExerciseInstance& ex) {
+    std::string out;
+    for (const ExerciseInstance::Option& o : ex.options) out += (out.empty() ? "" : "\n") + exercise_option_text(ex, o);
+    return out;
+}
+std::string options_html(const ExerciseInstance& ex) {
+    return ex.options.empty() ? "" : "<p class=\"options\">" + html_text(options_text(ex)) + "</p>\n";
+}
+
 // The page's head: language, title, a style that prints well.
 std::string html_head(Language lang, const std::string& title) {
     return "<!DOCTYPE html>\n<html lang=\"" + std::string(language_tag(lang)) + "\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>" +
@@ -48,7 +58,7 @@ std::string handout_html(const Lesson& lesson, const std::vector<ExerciseInstanc
           << html_escape(exercise_heading(lesson, ex, i + 1, lang)) << "</h2>\n"
           << "<figure><img src=\"" << html_escape(exercise_figure_name(ex)) << "\" alt=\"" << word(lang, XW::figure_alt)
           << "\"/><figcaption>" << word(lang, XW::figure_note) << "</figcaption></figure>\n"
-          << "<p class=\"prompt\">" << html_text(ex.prompt) << "</p>\n"
+          << "<p class=\"prompt\">" << html_text(ex.prompt) << "</p>\n" << options_html(ex)
           << "<p class=\"tolerance\">" << html_escape(tolerance_line(ex)) << "</p>\n"
           << "<div class=\"space\">" << word(lang, XW::answer) << ":</div>\n</section>\n";
     }
@@ -59,9 +69,16 @@ std::string handout_html(const Lesson& lesson, const std::vector<ExerciseInstanc
 // What each known mistake gives and the message the tool answers with.
 std::vector<std::pair<std::string, std::string>> mistake_lines(const ExerciseInstance& ex) {
     std::vector<std::pair<std::string, std::string>> out;
+    if (!ex.options.empty()) {  // a choice: each wrong option and why
+        for (const ExerciseInstance::Option& o : ex.options)
+            if (o.mistake != ExerciseMistake::none)
+                out.emplace_back(exercise_option_text(ex, o), check_answer(ex, std::string(1, o.letter)).message);
+        return out;
+    }
     for (const auto& [m, value] : ex.mistakes) {
-        const std::string typed = format_number(value, answer_decimals(ex), ex.lang);
-        out.emplace_back(typed, check_answer(ex, typed).message);
+        const std::string typed = ex.pixel ? std::to_string(int(value)) + ", " + std::to_string(ex.pixel_y)
+                                           : format_number(value, answer_decimals(ex), ex.lang);
+        out.emplace_back(ex.pixel ? "(" + typed + ")" : typed, check_answer(ex, typed).message);
     }
     return out;
 }
@@ -75,7 +92,7 @@ std::string answers_html(const Lesson& lesson, const std::vector<ExerciseInstanc
         const ExerciseInstance& ex = exs[i];
         h << "<section class=\"exercise\" id=\"" << html_escape(ex.id) << "\">\n<h2>"
           << html_escape(exercise_heading(lesson, ex, i + 1, lang)) << "</h2>\n"
-          << "<p class=\"prompt\">" << html_text(ex.prompt) << "</p>\n"
+          << "<p class=\"prompt\">" << html_text(ex.prompt) << "</p>\n" << options_html(ex)
           << "<p class=\"answer\">" << word(lang, XW::answer) << ": <b>" << html_escape(answer_text(ex)) << "</b> ("
           << html_escape(tolerance_line(ex)) << ")</p>\n";
         if (const std::string w = worked_formula(ex); !w.empty())
@@ -137,6 +154,7 @@ Result<std::vector<OutFile>> handout_files(const Lesson& lesson, const std::vect
         student.push_back(PdfBlock::image_block(pngs[i], 200));
         student.push_back(block(K::note, word(lang, XW::figure_note)));
         student.push_back(block(K::paragraph, ex.prompt));
+        if (!ex.options.empty()) student.push_back(block(K::paragraph, options_text(ex)));
         student.push_back(block(K::note, tolerance_line(ex)));
         student.push_back(PdfBlock::space_block(std::string(word(lang, XW::answer)) + ":", 6));
 

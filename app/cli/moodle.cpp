@@ -48,32 +48,67 @@ std::string answer(int fraction, double value, double tolerance, const std::stri
            html_field("feedback", "<p>" + html_text(feedback) + "</p>", "      ") + "    </answer>\n";
 }
 
-// One variant of one exercise as a numerical question.
+std::string choice_answer(int fraction, const std::string& body, const std::string& feedback) {
+    return "    <answer fraction=\"" + std::to_string(fraction) + "\" format=\"html\">\n      <text>" + xml_escape("<p>" + html_text(body) + "</p>") +
+           "</text>\n" + html_field("feedback", "<p>" + html_text(feedback) + "</p>", "      ") + "    </answer>\n";
+}
+
+// The answers of a typed number (numerical): the right value first (Moodle, like check_answer,
+// takes the first answer a response is within), then each known mistake check_answer names there.
+std::string numerical_answers(const ExerciseInstance& ex) {
+    std::string out = answer(100, ex.expected, ex.tolerance, check_answer(ex, moodle_number(ex.expected)).message);
+    for (const auto& [mistake, value] : ex.mistakes) {
+        const ExerciseCheck c = check_answer(ex, moodle_number(value));
+        if (c.verdict != Verdict::wrong || c.mistake != mistake) continue;  // not distinguishable at this value
+        out += answer(0, value, ex.tolerance, c.message);
+    }
+    return out;
+}
+
+// A pixel (the span's first or last): Moodle has no pixel answer, so its column, on the row the
+// question names; check_answer's messages for the pixel (x, row).
+std::string pixel_answers(const ExerciseInstance& ex) {
+    const auto typed = [&](double x) { return std::to_string(int(x)) + ", " + std::to_string(ex.pixel_y); };
+    std::string out = answer(100, ex.expected, 0, check_answer(ex, typed(ex.expected)).message);
+    for (const auto& [mistake, value] : ex.mistakes) {
+        const ExerciseCheck c = check_answer(ex, typed(value));
+        if (c.verdict != Verdict::wrong || c.mistake != mistake) continue;
+        out += answer(0, value, 0, c.message);
+    }
+    return out;
+}
+
+// A choice: Moodle letters the options itself (abc, not shuffled), in the seed's order as the window.
+std::string choice_answers(const ExerciseInstance& ex) {
+    std::string out = "    <single>true</single>\n    <shuffleanswers>false</shuffleanswers>\n    <answernumbering>abc</answernumbering>\n";
+    for (const ExerciseInstance::Option& o : ex.options)
+        out += choice_answer(o.mistake == ExerciseMistake::none ? 100 : 0, option_body(ex, o), check_answer(ex, std::string(1, o.letter)).message);
+    return out;
+}
+
+// One variant of one exercise: numerical (a typed value, a pixel's column) or multichoice (a choice).
 std::string question(const std::string& stem, const ExerciseInstance& ex, std::size_t variant, const std::string& png) {
     const Language lang = ex.lang;
+    const bool choice = !ex.options.empty();
     const std::string name = words(lang, XW::variant_name, (stem + " " + ex.id).c_str(), variant, std::to_string(ex.seed).c_str());
     const std::string file = exercise_figure_name(ex);
-    const std::string text = "<p>" + html_text(ex.prompt) + "</p>\n<p>" + html_escape(tolerance_line(ex)) + "</p>\n<p><img src=\"@@PLUGINFILE@@/" +
-                             html_escape(file) + "\" alt=\"" + word(lang, XW::figure_alt) + "\"/></p>\n<p><small>" +
-                             word(lang, XW::figure_note) + "</small></p>";
-    std::string feedback = "<p>" + std::string(word(lang, XW::answer)) + ": " + html_escape(answer_text(ex)) + " (" +
-                           html_escape(tolerance_line(ex)) + ")</p>";
+    std::string text = "<p>" + html_text(ex.prompt) + "</p>\n";
+    if (ex.pixel) text += "<p>" + html_escape(words(lang, XW::pixel_column, ex.pixel_y)) + "</p>\n";
+    if (!choice) text += "<p>" + html_escape(tolerance_line(ex)) + "</p>\n";
+    text += "<p><img src=\"@@PLUGINFILE@@/" + html_escape(file) + "\" alt=\"" + word(lang, XW::figure_alt) + "\"/></p>\n<p><small>" +
+            word(lang, XW::figure_note) + "</small></p>";
+    std::string feedback = "<p>" + std::string(word(lang, XW::answer)) + ": " + html_escape(answer_text(ex)) +
+                           (choice ? "" : " (" + html_escape(tolerance_line(ex)) + ")") + "</p>";
     if (const std::string w = worked_formula(ex); !w.empty())
         feedback += "\n<p>" + std::string(word(lang, XW::worked)) + ": " + html_text(w) + "</p>";
     std::ostringstream q;
-    q << "  <question type=\"numerical\">\n    <name><text>" << xml_escape(name) << "</text></name>\n"
+    q << "  <question type=\"" << (choice ? "multichoice" : "numerical") << "\">\n    <name><text>" << xml_escape(name) << "</text></name>\n"
       << "    <questiontext format=\"html\">\n      <text>" << xml_escape(text) << "</text>\n"
       << "      <file name=\"" << xml_escape(file) << "\" path=\"/\" encoding=\"base64\">" << base64(png) << "</file>\n"
       << "    </questiontext>\n"
       << html_field("generalfeedback", feedback, "    ") << "    <defaultgrade>1</defaultgrade>\n"
       << "    <penalty>0.3333333</penalty>\n    <hidden>0</hidden>\n";
-    // The right answer first: Moodle, like check_answer, takes the first answer a response is within.
-    q << answer(100, ex.expected, ex.tolerance, check_answer(ex, moodle_number(ex.expected)).message);
-    for (const auto& [mistake, value] : ex.mistakes) {
-        const ExerciseCheck c = check_answer(ex, moodle_number(value));
-        if (c.verdict != Verdict::wrong || c.mistake != mistake) continue;  // not distinguishable at this value
-        q << answer(0, value, ex.tolerance, c.message);
-    }
+    q << (choice ? choice_answers(ex) : ex.pixel ? pixel_answers(ex) : numerical_answers(ex));
     for (const std::string& hint : ex.hints) q << html_field("hint", "<p>" + html_text(hint) + "</p>", "    ");
     q << "  </question>\n";
     return q.str();
@@ -111,7 +146,7 @@ Result<std::string> moodle_bank(const Lesson& lesson, const std::string& stem, L
     std::size_t questions = 0;
     for (const auto& seeds : exercises) questions += seeds.size();
     x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- shadestep: " << exercises.size() << " exercises, " << variants
-      << " variants each (seeds 0 to " << (variants - 1) << "), " << questions << " numerical questions -->\n<quiz>\n";
+      << " variants each (seeds 0 to " << (variants - 1) << "), " << questions << " questions -->\n<quiz>\n";
     x << category(top, "<p>" + html_text(lesson.summary.in(lang)) + "</p>\n<p>" + word(lang, XW::moodle_info) + "</p>");
     std::map<std::tuple<std::size_t, int, int>, std::string> figures;  // seeds that pick the same variant share its figure
     for (const auto& seeds : exercises) {

@@ -9,7 +9,10 @@
 //     <question type="category">   .../<lesson title>/<exercise id>: one per exercise, so that a quiz's
 //                                  "random question" from it gives each student one variant
 //     <question type="numerical">  one per seed 0..N-1 (variant k has seed k-1; seed 0 is the step's own
-//                                  pixel or row, the lesson's text), named "<lesson> <id>, variante k (semente s)":
+//                                  pixel or row, the lesson's text), named "<lesson> <id>, variante k (semente s)";
+//                                  a pixel exercise asks its column (the row is named); a choice is
+//                                  type="multichoice" (single, not shuffled, abc: the seed's order and letters),
+//                                  each option an <answer> with check_answer's message for its letter:
 //       <questiontext format="html"> the prompt with that seed's numbers, the tolerance and the figure:
 //                                  <img src="@@PLUGINFILE@@/NAME"> with <file name="NAME" path="/" encoding="base64">
 //       <generalfeedback>          the answer and the worked formula with its final value

@@ -19,13 +19,19 @@ std::vector<std::size_t> exercise_steps(const Lesson& lesson);
 // How many decimals the key prints the answer with: none for an integer answer (an 8-bit channel,
 // a column), else three, or more when the tolerance is finer than the third decimal.
 int answer_decimals(const ExerciseInstance& exercise);
-// The answer as the key prints it, in the instance's language: "0,460" (pt), "0.460" (en), "202".
+// The answer as the key prints it, in the instance's language: "0,460" (pt), "0.460" (en), "202";
+// a pixel "(5, 4)"; a choice its option, "b) 0,460".
 std::string answer_text(const ExerciseInstance& exercise);
+// What a student types to be right (check_answer): "0,460", "5, 4", a choice's letter "b".
+std::string typed_answer(const ExerciseInstance& exercise);
+// An option without its letter: the value as the key prints it, or the lesson's statement.
+std::string option_body(const ExerciseInstance& exercise, const ExerciseInstance::Option& option);
 // The tolerance as the window prints it: "±0,002", or "" for an exact answer.
 std::string tolerance_text(const ExerciseInstance& exercise);
 
 // The worked formula with its final value: make_exercise's last hint ("Ip.r = ... = ?") with the
-// answer in place of its closing "?" ("... = 0,460"); "" when the answer has no formula.
+// value in place of its closing "?" ("... = 0,460"); "" when the answer has no formula (a choice
+// among the lesson's statements).
 std::string worked_formula(const ExerciseInstance& exercise);
 
 }  // namespace shadestep
