@@ -82,7 +82,7 @@ int run_exercise(const ExerciseOptions& opt) {
               << ex->prompt << "\n";
     for (const ExerciseInstance::Option& o : ex->options) std::cout << exercise_option_text(*ex, o) << "\n";
     const std::string tol = tolerance_text(*ex);
-    std::cout << (tol.empty() ? word(lang, XW::exact) : words(lang, XW::tolerance, tol.c_str())) << "\n";
+    if (ex->options.empty()) std::cout << (tol.empty() ? word(lang, XW::exact) : words(lang, XW::tolerance, tol.c_str())) << "\n";
     // 3. On request: the hints (the last is the formula up to "= ?"), the answer and its working.
     if (opt.hints)
         for (std::size_t i = 0; i < ex->hints.size(); ++i) std::cout << words(lang, XW::hint_n, i + 1) << ": " << ex->hints[i] << "\n";

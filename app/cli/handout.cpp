@@ -21,7 +21,9 @@ std::string exercise_heading(const Lesson& lesson, const ExerciseInstance& ex, s
            lesson.steps[ex.step].title.in(lang);
 }
 
+// "" for a choice (its options are the answers).
 std::string tolerance_line(const ExerciseInstance& ex) {
+    if (!ex.options.empty()) return "";
     const std::string tol = tolerance_text(ex);
     return tol.empty() ? word(ex.lang, XW::exact) : words(ex.lang, XW::tolerance, tol.c_str());
 }
@@ -59,7 +61,7 @@ std::string handout_html(const Lesson& lesson, const std::vector<ExerciseInstanc
           << "<figure><img src=\"" << html_escape(exercise_figure_name(ex)) << "\" alt=\"" << word(lang, XW::figure_alt)
           << "\"/><figcaption>" << word(lang, XW::figure_note) << "</figcaption></figure>\n"
           << "<p class=\"prompt\">" << html_text(ex.prompt) << "</p>\n" << options_html(ex)
-          << "<p class=\"tolerance\">" << html_escape(tolerance_line(ex)) << "</p>\n"
+          << (tolerance_line(ex).empty() ? "" : "<p class=\"tolerance\">" + html_escape(tolerance_line(ex)) + "</p>\n")
           << "<div class=\"space\">" << word(lang, XW::answer) << ":</div>\n</section>\n";
     }
     h << "</body>\n</html>\n";
@@ -93,8 +95,8 @@ std::string answers_html(const Lesson& lesson, const std::vector<ExerciseInstanc
         h << "<section class=\"exercise\" id=\"" << html_escape(ex.id) << "\">\n<h2>"
           << html_escape(exercise_heading(lesson, ex, i + 1, lang)) << "</h2>\n"
           << "<p class=\"prompt\">" << html_text(ex.prompt) << "</p>\n" << options_html(ex)
-          << "<p class=\"answer\">" << word(lang, XW::answer) << ": <b>" << html_escape(answer_text(ex)) << "</b> ("
-          << html_escape(tolerance_line(ex)) << ")</p>\n";
+          << "<p class=\"answer\">" << word(lang, XW::answer) << ": <b>" << html_escape(answer_text(ex)) << "</b>"
+          << (tolerance_line(ex).empty() ? "" : " (" + html_escape(tolerance_line(ex)) + ")") << "</p>\n";
         if (const std::string w = worked_formula(ex); !w.empty())
             h << "<p class=\"worked\">" << word(lang, XW::worked) << ": " << html_text(w) << "</p>\n";
         if (const auto ms = mistake_lines(ex); !ms.empty()) {
@@ -155,12 +157,13 @@ Result<std::vector<OutFile>> handout_files(const Lesson& lesson, const std::vect
         student.push_back(block(K::note, word(lang, XW::figure_note)));
         student.push_back(block(K::paragraph, ex.prompt));
         if (!ex.options.empty()) student.push_back(block(K::paragraph, options_text(ex)));
-        student.push_back(block(K::note, tolerance_line(ex)));
+        if (!tolerance_line(ex).empty()) student.push_back(block(K::note, tolerance_line(ex)));
         student.push_back(PdfBlock::space_block(std::string(word(lang, XW::answer)) + ":", 6));
 
         key.push_back(block(K::heading, heading));
         key.push_back(block(K::paragraph, ex.prompt));
-        key.push_back(block(K::paragraph, std::string(word(lang, XW::answer)) + ": " + answer_text(ex) + " (" + tolerance_line(ex) + ")"));
+        key.push_back(block(K::paragraph, std::string(word(lang, XW::answer)) + ": " + answer_text(ex) +
+                                              (tolerance_line(ex).empty() ? "" : " (" + tolerance_line(ex) + ")")));
         if (const std::string w = worked_formula(ex); !w.empty())
             key.push_back(block(K::paragraph, std::string(word(lang, XW::worked)) + ": " + w));
         if (const auto ms = mistake_lines(ex); !ms.empty()) {

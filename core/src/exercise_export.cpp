@@ -1,7 +1,6 @@
 #include "shadestep/exercise_export.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace shadestep {
 
@@ -12,13 +11,7 @@ std::vector<std::size_t> exercise_steps(const Lesson& lesson) {
     return out;
 }
 
-int answer_decimals(const ExerciseInstance& ex) {
-    if (ex.integer) return 0;
-    int decimals = 3;  // check_answer's "Certo: Ip.r = 0,460"
-    // A tolerance finer than 0.0005 needs the next decimal to say which values are right.
-    while (decimals < kMaxDecimals && ex.tolerance > 0 && ex.tolerance < 0.5 * std::pow(10.0, -decimals)) ++decimals;
-    return decimals;
-}
+// answer_decimals is exercise.cpp's (the window prints an answer with it: the key prints the same).
 
 std::string answer_text(const ExerciseInstance& ex) {
     if (ex.pixel) return "(" + std::to_string(int(ex.expected)) + ", " + std::to_string(ex.pixel_y) + ")";

@@ -16,8 +16,9 @@ namespace shadestep {
 // The steps (0-based) that hold an exercise, in the lesson's order.
 std::vector<std::size_t> exercise_steps(const Lesson& lesson);
 
-// How many decimals the key prints the answer with: none for an integer answer (an 8-bit channel,
-// a column), else three, or more when the tolerance is finer than the third decimal.
+// How many decimals the window and the key print the answer with: none for an integer answer (an
+// 8-bit channel, a column), else three, or more for a finer tolerance (defined in exercise.cpp,
+// beside exercise_option_text, which prints with it).
 int answer_decimals(const ExerciseInstance& exercise);
 // The answer as the key prints it, in the instance's language: "0,460" (pt), "0.460" (en), "202";
 // a pixel "(5, 4)"; a choice its option, "b) 0,460".
