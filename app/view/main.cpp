@@ -15,7 +15,7 @@ void usage(FILE* out) {
                  "usage: shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]\n"
                  "                      [--screenshot OUT.png --frames N] [--keys \"Right,Right,Space\"]\n"
                  "                      [--frame-times] [--drag-light] [--size WxH] [--screenshot-dir DIR]\n"
-                 "                      [--paced] [--no-preview] [--frame-delay MS]\n"
+                 "                      [--paced] [--no-preview] [--frame-delay MS] [--error-window]\n"
                  "Steps through the surface-rendering lecture's interpolation: press Right for the next pixel,\n"
                  "Up for the next scanline, Space to play, ? for every key, F12 for a screenshot (into\n"
                  "--screenshot-dir, default the current folder), Ctrl+Q to quit.\n");
@@ -53,6 +53,8 @@ int main(int argc, char** argv) {
             o.frame_times = true;
         } else if (a == "--drag-light") {
             o.drag_light = true;
+        } else if (a == "--error-window") {  // the desktop entry's: no terminal shows stderr
+            o.error_window = true;
         } else if (a == "--paced") {
             o.paced = true;
         } else if (a == "--no-preview") {

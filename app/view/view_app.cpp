@@ -1,6 +1,7 @@
 #include "view_app.hpp"
 
 #include "cli_reference.hpp"
+#include "error_window.hpp"
 #include "glfw_keys.hpp"
 #include "png.hpp"
 #include "workspace_frame.hpp"
@@ -9,6 +10,7 @@
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/paths.hpp"
 #include "shadestep/ui/session.hpp"
+#include "shadestep/ui/settings.hpp"
 #include "shadestep/ui/strings.hpp"
 #include "shadestep/ui/workspace.hpp"
 
@@ -46,7 +48,86 @@ struct App {
     ui::InputQueue input;
     // Each queued key press gets a time of its own before GLFW reads it (x11_key_times.hpp).
     KeyPressTimes press_times;
+    // The remembered settings (ui/settings.hpp): their file ("" = none, or a write failed) and
+    // what it holds now.
+    std::filesystem::path settings_file;
+    ui::Settings settings_saved;
 };
+
+// --- Remembered settings ----------------------------------------------------------------------
+
+// The settings from the environment's file, or the first launch's (the locale's language). A file
+// that does not load is one line on stderr and in the status line; the defaults then apply.
+ui::Settings read_settings(App* app) {
+    const Language locale = ui::language_of_locale(std::getenv("LC_ALL"), std::getenv("LC_MESSAGES"), std::getenv("LANG"));
+    const ui::Settings first = ui::first_launch_settings(locale);
+    app->settings_file = ui::settings_path(std::getenv("XDG_CONFIG_HOME"), std::getenv("HOME"));
+    Result<std::optional<ui::Settings>> read = ui::load_settings_file(app->settings_file, first);
+    if (!read) {
+        std::fprintf(stderr, "shadestep-view: %s; using the default settings\n", read.error().message().c_str());
+        app->state.message = ui::format(ui::tr(first.lang, ui::Text::message_settings_not_read), read.error().message().c_str());
+        app->settings_saved = ui::Settings{};  // differs from what the window will have: rewritten at the first change or exit
+        return first;
+    }
+    app->settings_saved = read->value_or(ui::Settings{});
+    return read->value_or(first);
+}
+
+// The language and the modes before the state file and the command line (which override them).
+void apply_settings(const ui::Settings& s, ui::ViewState* view) {
+    view->lang = s.lang;
+    if (s.presentation) {  // as the P key does
+        view->presentation = true;
+        view->panels.controls = false;
+        view->scale = std::max(view->scale, 2.0f);
+    }
+}
+
+// The settings as the window stands now; the window's windowed size only with `with_size` (a
+// resize writes at exit, not at every frame of a drag).
+ui::Settings current_settings(const App& app, bool with_size) {
+    ui::Settings s;
+    s.lang = app.state.view.lang;
+    s.presentation = app.state.view.presentation;
+    s.window_width = app.settings_saved.window_width;
+    s.window_height = app.settings_saved.window_height;
+    if (with_size) {
+        int w = app.windowed_w, h = app.windowed_h;
+        if (!app.is_fullscreen && app.window != nullptr) glfwGetWindowSize(app.window, &w, &h);
+        if (w >= ui::kMinWindowWidth && h >= ui::kMinWindowHeight) {
+            s.window_width = std::min(w, ui::kMaxWindowSide);
+            s.window_height = std::min(h, ui::kMaxWindowSide);
+        }
+    }
+    return s;
+}
+
+// Written atomically when they changed (each frame: the language and modes; at exit: the size too).
+void remember_settings(App* app, bool with_size) {
+    if (app->settings_file.empty()) return;
+    const ui::Settings now = current_settings(*app, with_size);
+    if (now == app->settings_saved) return;
+    if (const Result<bool> w = ui::save_settings_file(app->settings_file, now); !w) {
+        std::fprintf(stderr, "shadestep-view: settings not saved: %s\n", w.error().message().c_str());
+        app->settings_file.clear();  // one line, not one a frame
+        return;
+    }
+    app->settings_saved = now;
+}
+
+// The window's size: --size as given; else the remembered one, else 1280x800, within the
+// primary monitor's work area (a 1024x768 projector gets a window that fits it).
+std::pair<int, int> window_size(const ViewOptions& o, const ui::Settings& s) {
+    if (o.width > 0 && o.height > 0) return {o.width, o.height};
+    int w = s.window_width > 0 ? s.window_width : 1280, h = s.window_height > 0 ? s.window_height : 800;
+    int ax = 0, ay = 0, aw = 0, ah = 0;
+    if (GLFWmonitor* m = glfwGetPrimaryMonitor()) glfwGetMonitorWorkarea(m, &ax, &ay, &aw, &ah);
+    if (aw >= ui::kMinWindowWidth && ah >= ui::kMinWindowHeight) {
+        w = std::min(w, aw);
+        h = std::min(h, ah);
+    }
+    return {w, h};
+}
 
 bool is_modifier(int key) { return shadestep::app::glfw_modifier(key) != 0; }
 static_assert(ImGuiKeyModFlags_Ctrl == 1 << 0 && ImGuiKeyModFlags_Shift == 1 << 1 && ImGuiKeyModFlags_Alt == 1 << 2 &&
@@ -341,16 +422,19 @@ void apply_state_and_options(const ViewOptions& o, const Startup& st, ui::Lesson
         state->panels.controls = false;  // as the P key does: the projector needs the room
         if (o.scale <= 0) state->scale = std::max(state->scale, 2.0f);
     }
+    if (o.clicker) state->clicker = true;  // --clicker (issue 25 item 3)
 }
 
 // The OpenGL 3.3 window with ImGui on it (the keys and characters come to the app first, which
 // hands ImGui only the widgets' ones). False, after saying why, when there is none.
-bool create_window(const ViewOptions& o, App* app, const std::string& title) {
+bool create_window(const ViewOptions& o, App* app, const std::string& title, std::pair<int, int> size) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    app->window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
+    app->windowed_w = size.first;
+    app->windowed_h = size.second;
+    app->window = glfwCreateWindow(size.first, size.second, title.c_str(), nullptr, nullptr);
     if (app->window == nullptr) {
         std::fprintf(stderr, "shadestep-view: cannot create an OpenGL 3.3 window; %s\n", kNoWindowHint);
         return false;
@@ -488,6 +572,7 @@ int FrameLoop::run() {
         glfwSwapBuffers(app_.window);
         latency_.note_view(session_.view(), Clock::now());  // what this frame showed
         if (f.requests.toggle_fullscreen) set_fullscreen(&app_, !app_.is_fullscreen);
+        remember_settings(&app_, false);  // E, P, clicker mode: written as they change
         if (last) break;
     }
     return exit_code_;
@@ -531,9 +616,13 @@ int run_view(const ViewOptions& o) {
     ui::LessonPlayer player;
     auto quit = [&](const std::string& message) {
         std::fprintf(stderr, "shadestep-view: %s\n", message.c_str());
+        std::fflush(stderr);
+        if (o.error_window) show_error_window(message, app.state.view.lang);
         glfwTerminate();
         return 2;
     };
+    const ui::Settings settings = read_settings(&app);
+    apply_settings(settings, &app.state.view);
     Result<Startup> startup = choose_startup(o, &app.state);
     if (!startup) return quit(startup.error().message());
     Startup st = *startup;
@@ -547,7 +636,7 @@ int run_view(const ViewOptions& o) {
         inject = *keys;
     }
     const std::string title = shadestep::app::window_title(st.lesson_file.empty() ? st.scene : st.lesson_file);
-    if (!create_window(o, &app, title)) {
+    if (!create_window(o, &app, title, window_size(o, settings))) {
         glfwTerminate();
         return 2;
     }
@@ -557,6 +646,7 @@ int run_view(const ViewOptions& o) {
         exit_code = loop.run();
         if (o.frame_times) loop.print_frame_times();
     }
+    remember_settings(&app, true);  // at exit, with the window's size
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

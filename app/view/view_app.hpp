@@ -23,9 +23,11 @@ struct ViewOptions {
                                         // vsync would (default: back to back, a stress test)
     bool no_preview = false;            // for timing: a large scene's image lands with its recording, not
                                         // before it (the order before issue 14 item 10)
+    bool error_window = false;          // a start-up error also in a window (the desktop entry's: no terminal)
     int frame_delay_ms = 0;             // tests: each frame sleeps this long after its work, as a loaded
                                         // machine's frames run late (the keys of a burst pile up in one poll)
-    int width = 1280, height = 800;     // window size
+    int width = 0, height = 0;          // window size (--size); 0: the remembered size, else 1280x800,
+                                        // either within the monitor's work area
 };
 
 // Returns the process exit code (0 ok, 1 failure, 2 bad input or no display).

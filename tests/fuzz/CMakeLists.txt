@@ -3,9 +3,12 @@
 #   - shadestep_fuzz_replay: built with the normal compiler; ctest replays every regression input
 #     (regressions/<target>/) and the seed corpus through it, so a fixed crash stays fixed.
 #   - shadestep_fuzz_<target>: libFuzzer executables, only with -DSHADESTEP_FUZZ=ON and clang.
-set(SHADESTEP_FUZZ_TARGETS scene obj)
+set(SHADESTEP_FUZZ_TARGETS scene obj state settings)
 set(SHADESTEP_FUZZ_SEEDS_scene ${PROJECT_SOURCE_DIR}/lessons/scenes ${PROJECT_SOURCE_DIR}/tests/data/scenes)
 set(SHADESTEP_FUZZ_SEEDS_obj ${PROJECT_SOURCE_DIR}/tests/data)
+# The window's state file and remembered settings (shadestep_ui's readers, over the core's strict JSON).
+set(SHADESTEP_FUZZ_SEEDS_state ${CMAKE_CURRENT_SOURCE_DIR}/seeds/state)
+set(SHADESTEP_FUZZ_SEEDS_settings ${CMAKE_CURRENT_SOURCE_DIR}/seeds/settings)
 # The lesson reader's target, once core/include/shadestep/lesson.hpp exists.
 if(EXISTS ${PROJECT_SOURCE_DIR}/core/include/shadestep/lesson.hpp)
   list(APPEND SHADESTEP_FUZZ_TARGETS lesson)
@@ -13,7 +16,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/core/include/shadestep/lesson.hpp)
 endif()
 
 add_library(shadestep_fuzz_entry STATIC fuzz_entry.cpp)
-target_link_libraries(shadestep_fuzz_entry PUBLIC shadestep_core PRIVATE shadestep_warnings)
+target_link_libraries(shadestep_fuzz_entry PUBLIC shadestep_core shadestep_ui PRIVATE shadestep_warnings)
 target_compile_definitions(shadestep_fuzz_entry PRIVATE
   SHADESTEP_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenes/good"
   SHADESTEP_FUZZ_LESSON_DIR="${PROJECT_SOURCE_DIR}/lessons"

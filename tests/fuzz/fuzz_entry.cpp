@@ -7,6 +7,9 @@
 #ifdef SHADESTEP_FUZZ_LESSON
 #include "shadestep/lesson.hpp"
 #endif
+#include "shadestep/json_file.hpp"
+#include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -154,7 +157,45 @@ int lesson_one([[maybe_unused]] const std::uint8_t* data, [[maybe_unused]] std::
     return 0;
 }
 
+int state_one(const std::uint8_t* data, std::size_t size) {
+    // The window's path for a state file: the core's strict reader, then the state's reader.
+    Result<nlohmann::json> j = parse_json_object(text_of(data, size), "fuzz.state.json", "state file");
+    if (!j) {
+        require(!j.error().reason.empty(), "an error without a reason");
+        return 0;
+    }
+    ui::ViewState view;
+    Result<ui::LoadedState> loaded = ui::state_from_json(*j, "fuzz.state.json", &view, ui::SceneControls{});
+    if (!loaded) {
+        require(!loaded.error().reason.empty(), "an error without a reason");
+        return 0;
+    }
+    // What was read is written back and read again as the same state.
+    const nlohmann::json again = ui::state_to_json(view, loaded->scene, loaded->controls.value_or(ui::SceneControls{}));
+    ui::ViewState view2;
+    Result<ui::LoadedState> reloaded = ui::state_from_json(again, "fuzz.state.json", &view2, ui::SceneControls{});
+    require(reloaded.ok(), "a state written by state_to_json does not read back");
+    require(ui::state_to_json(view2, reloaded->scene, reloaded->controls.value_or(ui::SceneControls{})) == again,
+            "a state read back writes differently");
+    return 0;
+}
+
+int settings_one(const std::uint8_t* data, std::size_t size) {
+    Result<nlohmann::json> j = parse_json_object(text_of(data, size), "fuzz.settings.json", "settings file");
+    if (!j) return 0;
+    Result<ui::Settings> s = ui::settings_from_json(*j, "fuzz.settings.json", ui::Settings{});
+    if (!s) {
+        require(!s.error().reason.empty(), "an error without a reason");
+        return 0;
+    }
+    Result<ui::Settings> again = ui::settings_from_json(ui::settings_to_json(*s), "fuzz.settings.json", ui::Settings{});
+    require(again.ok() && *again == *s, "settings written by settings_to_json do not read back the same");
+    return 0;
+}
+
 Entry entry(std::string_view target) {
+    if (target == "state") return state_one;
+    if (target == "settings") return settings_one;
     if (target == "scene") return scene_one;
     if (target == "obj") return obj_one;
 #ifdef SHADESTEP_FUZZ_LESSON

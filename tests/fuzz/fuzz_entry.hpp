@@ -17,8 +17,10 @@ namespace shadestep::fuzz {
 int scene_one(const std::uint8_t* data, std::size_t size);   // parse_scene (JSON)
 int obj_one(const std::uint8_t* data, std::size_t size);     // parse_obj (Wavefront OBJ)
 int lesson_one(const std::uint8_t* data, std::size_t size);  // parse_lesson (only with SHADESTEP_FUZZ_LESSON)
+int state_one(const std::uint8_t* data, std::size_t size);   // the window's state file: parse_json_object, ui::state_from_json
+int settings_one(const std::uint8_t* data, std::size_t size);  // the remembered settings: ui::settings_from_json
 
-// The entry point of a target by name ("scene", "obj", "lesson"); nullptr for an unknown name.
+// The entry point of a target by name ("scene", "obj", "lesson", "state", "settings"); nullptr for an unknown name.
 using Entry = int (*)(const std::uint8_t*, std::size_t);
 Entry entry(std::string_view target);
 

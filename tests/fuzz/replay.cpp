@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: %s scene|obj|lesson PATH...\n", argv[0]);
+        std::fprintf(stderr, "usage: %s scene|obj|lesson|state|settings PATH...\n", argv[0]);
         return 2;
     }
     const shadestep::fuzz::Entry run = shadestep::fuzz::entry(argv[1]);

@@ -22,6 +22,8 @@ add_executable(shadestep_ui_tests
   test_ask_before_tell.cpp
   test_key_press_times.cpp
   test_cli_messages.cpp
+  test_settings.cpp
+  test_corpora.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 # tests/ for cli_runner.hpp, the suites' one way to run a program and make a scratch folder.
 target_include_directories(shadestep_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view ${PROJECT_SOURCE_DIR}/app/common
@@ -35,6 +37,8 @@ target_compile_definitions(shadestep_ui_tests PRIVATE
   SHADESTEP_KEYBOARD_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/keyboard_session.sh"
   SHADESTEP_MODIFIER_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/modifier_session.sh"
   SHADESTEP_BURST_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/burst_session.sh"
+  SHADESTEP_RANDOM_KEYS_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/random_keys_session.sh"
+  SHADESTEP_ERROR_WINDOW_SESSION="${CMAKE_CURRENT_SOURCE_DIR}/error_window_session.sh"
   SHADESTEP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   SHADESTEP_UI_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(shadestep_ui_tests shadestep-view shadestep)

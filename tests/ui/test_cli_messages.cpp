@@ -51,5 +51,29 @@ TEST(CliMessages, AFolderAnObjOrALessonWhereASceneIsExpectedSaysWhatItIsAndWhatT
     }
 }
 
+// Launched without a terminal (the desktop entry: `shadestep view --error-window %f`, stdin
+// and stdout not a TTY), a start-up error is a window titled "shadestep: error" with the message
+// and OK; OK ends the app with exit 2, the line on stderr as before.
+TEST(CliMessages, AStartUpErrorFromTheDesktopEntryIsAWindow) {
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = kScratch.fresh_dir("error-window");
+    const cli_runner::Run r = cli_runner::run_installed(
+        "xvfb-run", {"-a", "-s", "-screen 0 1280x800x24", "bash", SHADESTEP_ERROR_WINDOW_SESSION, SHADESTEP_VIEW, out.string()},
+        kScratch.root(), {{"LC_ALL", std::nullopt}, {"LC_MESSAGES", "en_US.UTF-8"}});
+    const std::string log = cli_runner::slurp(out / "log.txt"), err = cli_runner::slurp(out / "stderr.txt");
+    ASSERT_EQ(r.code, 0) << r.out << r.err << log;
+    EXPECT_NE(log.find("title: shadestep: error\n"), std::string::npos) << log;
+    EXPECT_NE(log.find("alive with the window open"), std::string::npos) << log;
+    EXPECT_NE(log.find("exit 2"), std::string::npos) << log;
+    EXPECT_EQ(err.rfind("shadestep-view: " + (out / "no-such-lesson.json").string() + ": ", 0), 0u) << err;
+}
+
+TEST(CliMessages, TheDesktopEntryAsksForTheErrorWindow) {
+    const std::string entry = cli_runner::slurp(std::filesystem::path(SHADESTEP_LESSONS).parent_path() / "packaging" / "shadestep.desktop");
+    EXPECT_NE(entry.find("\nExec=shadestep view --error-window %f\n"), std::string::npos) << entry;
+    EXPECT_NE(entry.find("\nTerminal=false\n"), std::string::npos) << entry;
+}
+
 }  // namespace
 }  // namespace shadestep

@@ -2,6 +2,7 @@
 // back buffer; the picture must be a real UI with the triangle's colours on the stage.
 #include "cli_runner.hpp"
 #include "png.hpp"
+#include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/stepping.hpp"
 #include "test_util.hpp"
 
@@ -245,6 +246,31 @@ TEST(UiWindow, FortyRightPressesInOneBurstOnASlowFrameAreFortySteps) {
     const Traced t = testing::trace_scene(deck_triangle_scene(Method::gouraud));
     ASSERT_LE(first + 40, t.recording.step_count() - 1) << "the burst would run into the last step";
     EXPECT_EQ(after.at("step").get<std::size_t>(), first + 40) << log;
+    std::filesystem::remove_all(out);
+}
+
+// Issue 25 item 1: 2,000 random real key presses (the key table's keys, Ctrl / Shift / Alt
+// chords, F11, Tab, X and typed text; L / K through the lessons, 1 2 3 through the tabs) with
+// every frame slowed to 40 ms: the window lives to Ctrl+Q, no assertion fired, and the state
+// file S wrote after them loads. The seed is in the log (tests/ui/random_keys_session.sh).
+TEST(UiWindow, TwoThousandRandomKeyPressesLeaveTheWindowAliveAndItsStateFileValid) {
+    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
+    const std::filesystem::path out = kScratch.fresh_dir("random-keys-session");
+    int status = 0;
+    const std::string run_out = run_in_xvfb(
+        {"bash", SHADESTEP_RANDOM_KEYS_SESSION, SHADESTEP_VIEW, (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string(),
+         out.string(), "25", "2000"},
+        &status);
+    std::ifstream log_in(out / "log.txt");
+    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(status, 0) << run_out << log;
+    EXPECT_NE(run_out.find("random_keys_session: seed 25, 2000 presses"), std::string::npos) << run_out;
+    EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Assertion"), std::string::npos) << log;
+    ViewState view;
+    const Result<LoadedState> state = load_state_file(out / "state.json", &view, SceneControls{});
+    EXPECT_TRUE(state.ok()) << (state ? "" : state.error().message());
     std::filesystem::remove_all(out);
 }
 

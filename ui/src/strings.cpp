@@ -362,6 +362,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::keys_clicker_mode, "Modo passador de slides (PageDown / PageUp: passos da lição; B ou .: tela preta)###clicker",
      "Clicker mode (PageDown / PageUp: lesson steps; B or .: blank screen)###clicker"},
     {T::stage_rerendering, "desenhando a nova imagem...", "drawing the new image..."},
+    // Issue 25 items 6 and 7.
+    {T::message_settings_not_read, "configurações não lidas (usando as padrão): %s", "settings not read (using the defaults): %s"},
+    {T::error_window_title, "shadestep: erro", "shadestep: error"},
+    {T::error_window_ok, "OK", "OK"},
 }};
 
 constexpr bool in_enum_order() {

@@ -99,6 +99,8 @@ enum class Text {
     // Issue 25 items 2 to 4: the lesson text's page keys, clicker mode, the stage while it re-renders.
     key_lesson_page, key_clicker_steps, key_blank, key_next_polygon_only, key_slower_only, keys_clicker_mode,
     stage_rerendering,
+    // Issue 25 items 6 and 7: the remembered settings, the start-up error's window.
+    message_settings_not_read, error_window_title, error_window_ok,
     count
 };
 
