@@ -56,6 +56,8 @@ inline constexpr GlfwKey kGlfwKeys[] = {
     {GLFW_KEY_F12, ui::Key::screenshot},
     {GLFW_KEY_J, ui::Key::scroll_down},
     {GLFW_KEY_U, ui::Key::scroll_up},
+    {GLFW_KEY_D, ui::Key::lesson_page_down},
+    {GLFW_KEY_W, ui::Key::lesson_page_up},
     {GLFW_KEY_ENTER, ui::Key::next_lesson_step},
     {GLFW_KEY_KP_ENTER, ui::Key::next_lesson_step},
     {GLFW_KEY_BACKSPACE, ui::Key::previous_lesson_step},

@@ -1,4 +1,4 @@
-// shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]
+// shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--clicker] [--state FILE]
 //                [--screenshot OUT.png --frames N] [--keys "Right,Right,Space"] [--frame-times]
 //                [--drag-light] [--size WxH] [--screenshot-dir DIR] [--paced] [--no-preview] [--frame-delay MS]
 #include "view_app.hpp"
@@ -12,13 +12,15 @@ namespace {
 
 void usage(FILE* out) {
     std::fprintf(out,
-                 "usage: shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--state FILE]\n"
+                 "usage: shadestep-view [SCENE_OR_LESSON.json] [--fullscreen] [--scale S] [--presentation] [--clicker]\n"
+                 "                      [--state FILE]\n"
                  "                      [--screenshot OUT.png --frames N] [--keys \"Right,Right,Space\"]\n"
                  "                      [--frame-times] [--drag-light] [--size WxH] [--screenshot-dir DIR]\n"
                  "                      [--paced] [--no-preview] [--frame-delay MS] [--error-window]\n"
                  "Steps through the surface-rendering lecture's interpolation: press Right for the next pixel,\n"
                  "Up for the next scanline, Space to play, ? for every key, F12 for a screenshot (into\n"
-                 "--screenshot-dir, default the current folder), Ctrl+Q to quit.\n");
+                 "--screenshot-dir, default the current folder), Ctrl+Q to quit. --clicker: a presenter remote's\n"
+                 "PageDown / PageUp step the lesson, B or . blank the screen.\n");
 }
 
 bool parse_float(const char* s, float* out) {
@@ -49,6 +51,8 @@ int main(int argc, char** argv) {
             o.fullscreen = true;
         } else if (a == "--presentation") {
             o.presentation = true;
+        } else if (a == "--clicker") {
+            o.clicker = true;
         } else if (a == "--frame-times") {
             o.frame_times = true;
         } else if (a == "--drag-light") {

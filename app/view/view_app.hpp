@@ -12,6 +12,7 @@ struct ViewOptions {
     bool fullscreen = false;            // start fullscreen
     float scale = 0.0f;                 // 1..3 (0: the state file's or 1)
     bool presentation = false;          // start in presentation mode
+    bool clicker = false;               // clicker mode: PageDown / PageUp step the lesson, B or . blank the screen
     std::filesystem::path state;        // state file: loaded at start when it exists, S saves to it
     std::filesystem::path screenshot;   // write the back buffer of the last frame here and exit
     std::filesystem::path screenshot_dir = ".";  // where F12 saves screenshots

@@ -203,6 +203,7 @@ protected:
         for (float scale : {1.0f, 2.0f, 3.0f}) {
             if (!presentation && scale > 1.0f) continue;
             for (Language lang : {Language::pt, Language::en}) {
+              for (bool clicker : {false, true}) {  // issue 25: the table shows the clicker mapping in force
                 Session session;
                 AppState state;
                 WorkspaceCache cache;
@@ -212,9 +213,10 @@ protected:
                 state.view.scale = scale;
                 state.view.lang = lang;
                 state.modes.show_help = true;
+                state.view.clicker = clicker;
                 const std::string name = std::string(presentation ? "presentation-" : "desk-") + std::to_string(w) + "x" +
                                          std::to_string(h) + "-" + std::to_string(int(scale)) + "x-" +
-                                         (lang == Language::pt ? "pt" : "en");
+                                         (lang == Language::pt ? "pt" : "en") + (clicker ? "-clicker" : "");
                 // The window sizes itself to its table a frame after it opens (ImGui's auto-fit).
                 const Framebuffer f = Base::frames(session, state, cache, 4, nullptr, w, h);
                 EXPECT_TRUE(io::write_png(testing::out_dir() / ("key-table-" + name + ".png"), f).ok());
@@ -233,6 +235,7 @@ protected:
                 EXPECT_GE(px, std::min(min_px, 16.0f * scale) - 1e-3f) << name;
                 for (const std::string& cut : cut_text())
                     EXPECT_EQ(cut.find("###Keys"), std::string::npos) << name << ": " << cut;
+              }
             }
         }
     }
@@ -265,9 +268,11 @@ TEST_F(Layout2160, PresentationCutsNoLabelAndNothingScrollsSideways) { presentat
 // two pairs of columns when that gives larger text, at the largest whole pixel size that fits.
 // The smallest text sizes below are what the layout gives at 2x and 3x (2026-12-17: 17 to 18 px at
 // 1280x720, 19 at 1366x768, 27 to 28 at 1920x1080); at 1x presentation text is the desk's 16 px.
+// Issue 25 added a line (D / W, the lesson text's pages) and the clicker mode's mapping (one more
+// line: "N", "B / .", ","): 17 px at 1280x720, 18 at 1366x768, 26 at 1920x1080 (2026-12-25).
 TEST_F(Layout720, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1280, 720, true, 17.0f); }
-TEST_F(Layout768, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1366, 768, true, 19.0f); }
-TEST_F(Layout1080, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1920, 1080, true, 27.0f); }
+TEST_F(Layout768, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1366, 768, true, 18.0f); }
+TEST_F(Layout1080, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1920, 1080, true, 26.0f); }
 TEST_F(Layout2160, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(3840, 2160, true, 32.0f); }
 TEST_F(Desk, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1024, 768, false, 16.0f); }
 
@@ -361,7 +366,8 @@ TEST_F(Desk, TheLayoutIsRightOnTheFirstFrame) {
                     << name << ": the status line did not wrap";
             }
             const float toolbar_bottom = first.at("shadestep")[1] + first.at("shadestep")[3];
-            EXPECT_GT(toolbar_bottom, ImGui::GetFrameHeight()) << name;
+            // (At least a row of its widgets, at desk size in presentation.)
+            EXPECT_GT(toolbar_bottom, ImGui::GetFrameHeight() * (presentation ? 1.0f / scale : 1.0f)) << name;
             for (const auto& [window, box] : first) {
                 if (window == "shadestep") continue;
                 const bool beside_the_stage = presentation && box[0] < first.at("shadestep")[0];  // the stage, the controls

@@ -21,6 +21,17 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
         if (rec != nullptr) s->step = move_step(*rec, s->step, m);
         s->playback.playing = false;
     };
+    // A blank screen (clicker mode's B or '.'): the next key brings the picture back, nothing else.
+    if (modes->blank) {
+        modes->blank = false;
+        return;
+    }
+    switch (clicker_meaning(key, s->clicker)) {
+        case ClickerMeaning::itself: break;
+        case ClickerMeaning::blank: modes->blank = true; return;
+        case ClickerMeaning::next_lesson_step:
+        case ClickerMeaning::previous_lesson_step: return;  // the lesson's: Workspace does it
+    }
     switch (key) {
         case Key::right: move(StepMove::next); break;
         case Key::left: move(StepMove::previous); break;
@@ -80,6 +91,8 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
             else s->mach.scroll_lines += lines;
             break;
         }
+        case Key::lesson_page_down: ++s->lesson_scroll_pages; break;
+        case Key::lesson_page_up: --s->lesson_scroll_pages; break;
         case Key::language: s->lang = s->lang == Language::pt ? Language::en : Language::pt; break;
         case Key::toggle_lesson: s->panels.lesson = !s->panels.lesson; break;
         case Key::answers:
@@ -213,6 +226,7 @@ json state_to_json(const ViewState& s, const std::filesystem::path& scene, const
                   {"follow", s.stage.follow}}},
                 {"panels", {{"toolbar", s.panels.toolbar}, {"controls", s.panels.controls}, {"inspector", s.panels.inspector}}},
                 {"presentation", s.presentation},
+                {"clicker", s.clicker},
                 {"scale", s.scale},
                 {"mach", {{"follow_scanline", s.mach.follow_scanline}, {"row", s.mach.row}, {"channel", s.mach.channel},
                           {"along_line", s.mach.along_line},
@@ -327,6 +341,7 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, View
             if (p.has("lesson")) s->panels.lesson = p.boolean("lesson");
         }
         if (r.has("presentation")) s->presentation = r.boolean("presentation");
+        if (r.has("clicker")) s->clicker = r.boolean("clicker");
         if (r.has("scale")) s->scale = float(r.number("scale", 1, 3));
         if (r.has("mach")) {
             const Reader m = r.at("mach");

@@ -115,7 +115,7 @@ void KeyTableWindow(AppState* state) {
     if (!state->modes.show_help) return;
     const Language lang = state->view.lang;
     const ImVec2 ds = ImGui::GetIO().DisplaySize;
-    const std::vector<KeyHelp> rows = key_help(lang);
+    const std::vector<KeyHelp> rows = key_help(lang, state->view.clicker);
     const KeyTableLayout l = key_table_layout(rows, ds);
     ImGui::SetNextWindowPos(ImVec2(ds.x / 2, ds.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(ds.x * kDisplayShare, ds.y * kDisplayShare));

@@ -1,5 +1,6 @@
 #include "shadestep/ui/keys.hpp"
 
+#include <algorithm>
 #include <iterator>
 
 namespace shadestep::ui {
@@ -13,15 +14,15 @@ constexpr KeyRow kKeys[] = {
     {Key::left, "Left", nullptr, Text::key_pixel},
     {Key::up, "Up", nullptr, Text::key_scanline},
     {Key::down, "Down", nullptr, Text::key_scanline},
-    {Key::page_down, "PageDown", nullptr, Text::key_clickers},
-    {Key::page_up, "PageUp", nullptr, Text::key_clickers},
-    {Key::next_polygon, "N", nullptr, Text::key_polygon},
-    {Key::previous_polygon, "B", nullptr, Text::key_polygon},
+    {Key::page_down, "PageDown", nullptr, Text::key_clickers, Text::key_clicker_steps},
+    {Key::page_up, "PageUp", nullptr, Text::key_clickers, Text::key_clicker_steps},
+    {Key::next_polygon, "N", nullptr, Text::key_polygon, Text::key_next_polygon_only},
+    {Key::previous_polygon, "B", nullptr, Text::key_polygon, Text::key_blank},
     {Key::home, "Home", nullptr, Text::key_first_last},
     {Key::end, "End", nullptr, Text::key_first_last},
     {Key::space, "Space", nullptr, Text::key_play},
-    {Key::faster, ".", nullptr, Text::key_speed},
-    {Key::slower, "Comma", ",", Text::key_speed},  // "," would split a --keys list
+    {Key::faster, ".", nullptr, Text::key_speed, Text::key_blank},
+    {Key::slower, "Comma", ",", Text::key_speed, Text::key_slower_only},  // "," would split a --keys list
     {Key::tab_step, "1", nullptr, Text::key_tabs},
     {Key::tab_compare, "2", nullptr, Text::key_tabs},
     {Key::tab_mach, "3", nullptr, Text::key_tabs},
@@ -50,6 +51,8 @@ constexpr KeyRow kKeys[] = {
     {Key::screenshot, "F12", nullptr, Text::key_screenshot},
     {Key::scroll_down, "J", nullptr, Text::key_scroll},
     {Key::scroll_up, "U", nullptr, Text::key_scroll},
+    {Key::lesson_page_down, "D", nullptr, Text::key_lesson_page},
+    {Key::lesson_page_up, "W", nullptr, Text::key_lesson_page},
     {Key::keyboard_controls, "Tab", nullptr, Text::key_keyboard},
     {Key::escape, "Esc", nullptr, Text::key_escape},
     {Key::help, "?", "? / F1", Text::key_help_table},
@@ -90,17 +93,35 @@ Result<std::vector<Key>> parse_key_list(std::string_view list) {
     return keys;
 }
 
-std::vector<KeyHelp> key_help(Language lang) {
+std::vector<KeyHelp> key_help(Language lang, bool clicker) {
     std::vector<KeyHelp> out;
-    for (std::size_t i = 0; i < std::size(kKeys); ++i) {
-        const KeyRow& row = kKeys[i];
+    std::vector<Text> texts;  // out's texts, by id
+    for (const KeyRow& row : kKeys) {
         const std::string label = row.label != nullptr ? row.label : row.name;
-        if (i > 0 && kKeys[i - 1].help == row.help) out.back().keys += " / " + label;
-        else out.push_back(KeyHelp{label, tr(lang, row.help)});
+        const Text help = clicker && row.clicker != Text::count ? row.clicker : row.help;
+        // A line per text, at its first key's place ("B / ." in clicker mode).
+        const auto line = std::find(texts.begin(), texts.end(), help);
+        if (line != texts.end()) {
+            out[std::size_t(line - texts.begin())].keys += " / " + label;
+        } else {
+            out.push_back(KeyHelp{label, tr(lang, help)});
+            texts.push_back(help);
+        }
     }
     out.push_back(KeyHelp{"Ctrl+Q", tr(lang, Text::key_quit)});
     out.push_back(KeyHelp{"mouse", tr(lang, Text::key_mouse)});
     return out;
+}
+
+ClickerMeaning clicker_meaning(Key key, bool clicker) {
+    if (!clicker) return ClickerMeaning::itself;
+    switch (key) {
+        case Key::page_down: return ClickerMeaning::next_lesson_step;
+        case Key::page_up: return ClickerMeaning::previous_lesson_step;
+        case Key::previous_polygon:  // B
+        case Key::faster: return ClickerMeaning::blank;  // '.'
+        default: return ClickerMeaning::itself;
+    }
 }
 
 }  // namespace shadestep::ui

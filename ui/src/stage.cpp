@@ -10,6 +10,7 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <string>
 
@@ -159,9 +160,9 @@ void hover_and_click(StageView* view, const StageTransform& T, const Recording& 
 // Every screen pixel is filled once (software GL pays per pixel and per layer): the canvas
 // colour only around the image, and inside it only the written cells. Pending pixels are
 // "empty", the window background, which in a top-level window is already there.
-void draw_canvas_around(ImDrawList* dl, const Canvas& cv, const StageTransform& T, const Framebuffer& image, ImU32 canvas_bg) {
+void draw_canvas_around(ImDrawList* dl, const Canvas& cv, const StageTransform& T, int width, int height, ImU32 canvas_bg) {
     const ImVec2 c0 = cv.c0, c1 = cv.c1;
-    const ImVec2 i0 = T.to_screen(0, image.height), i1 = T.to_screen(image.width, 0);
+    const ImVec2 i0 = T.to_screen(0, height), i1 = T.to_screen(width, 0);
     const float ax = std::clamp(i0.x, c0.x, c1.x), bx = std::clamp(i1.x, c0.x, c1.x);
     const float ay = std::clamp(i0.y, c0.y, c1.y), by = std::clamp(i1.y, c0.y, c1.y);
     if (ay > c0.y) dl->AddRectFilled(c0, ImVec2(c1.x, ay), canvas_bg);
@@ -176,7 +177,7 @@ void draw_canvas_around(ImDrawList* dl, const Canvas& cv, const StageTransform& 
 
 // The visible cells (runs of equal colour along a row as one rectangle; pending cells empty with
 // their sample point marked), the grid; or, zoomed out, the partial image as a texture.
-void draw_cells(ImDrawList* dl, const Canvas& cv, const StageTransform& T, const Framebuffer& image, const StageView& view,
+void draw_cells(ImDrawList* dl, const Canvas& cv, const StageTransform& T, const Framebuffer& image, StageView& view,
                 Texture partial_texture) {
     const float s = T.scale;
     const ImVec2 lo = T.to_image(ImVec2(cv.c0.x, cv.c1.y));
@@ -187,6 +188,7 @@ void draw_cells(ImDrawList* dl, const Canvas& cv, const StageTransform& T, const
     if (s < view.cell_threshold || visible_cells > kMaxStageCells) {
         if (partial_texture) {
             dl->AddImage(partial_texture.id, T.to_screen(0, image.height), T.to_screen(image.width, 0), ImVec2(0, 0), ImVec2(1, 1));
+            view.shown_texture = partial_texture.id;
         }
         return;
     }
@@ -217,14 +219,9 @@ void draw_cells(ImDrawList* dl, const Canvas& cv, const StageTransform& T, const
 // The overlays, drawn by the figure code (ui/figures/stage_overlay.cpp) that draws the exported
 // stage figure: polygon outline and vertices 1 2 3, scanline with points 4 and 5, pixel p, the
 // normals under Phong. The screen and the figure cannot disagree.
-void draw_overlays(ImDrawList* dl, const StageTransform& T, const Recording& rec, const StepContext& ctx, float u) {
+void draw_overlays(ImDrawList* dl, const StageTransform& T, const Recording& rec, const StepContext& ctx, float u, StageView* view) {
     if (!ctx.polygon) return;
     const std::vector<WindowVertex> verts = rec.polygon_vertices(*ctx.polygon);
-    // Labels only where they do not pile up: the polygon must be a few letters wide on screen.
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (const WindowVertex& v : verts) {
-        x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
-    }
     fig::StageOverlay ov;
     ov.verts = verts;
     if (ctx.scanline) ov.scanline = rec.scanline(*ctx.scanline, verts);
@@ -234,9 +231,39 @@ void draw_overlays(ImDrawList* dl, const StageTransform& T, const Recording& rec
     ov.oy = T.origin.y;
     ov.s = T.scale;
     ov.u = u;
-    ov.labels = std::max(x1 - x0, y1 - y0) * double(T.scale) >= double(u) * 4.0;
+    // The labels declutter themselves (the focus's own kept, the others moved out on a leader or
+    // left out where they would pile up: ui/figures/stage_overlay.cpp).
+    ov.labels = true;
     ImGuiCanvas canvas(dl);
-    fig::draw_stage_overlays(canvas, ov);
+    const fig::StageMarks marks = fig::draw_stage_overlays(canvas, ov);
+    for (const fig::Rect& r : marks.labels) view->label_boxes.push_back({float(r.x), float(r.y), float(r.w), float(r.h)});
+}
+
+// Over the canvas: the image dimmed (an older one while the new one is made), the render's
+// progress as a bar along the canvas's bottom, and a caption above it.
+void draw_render_state(ImDrawList* dl, const Canvas& cv, const StageTransform& T, int width, int height, const StageData& data) {
+    if (data.dimmed) {
+        const ImVec2 i0 = T.to_screen(0, height), i1 = T.to_screen(width, 0);
+        ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+        bg.w = 0.55f;
+        dl->AddRectFilled(ImVec2(std::max(i0.x, cv.c0.x), std::max(i0.y, cv.c0.y)), ImVec2(std::min(i1.x, cv.c1.x), std::min(i1.y, cv.c1.y)),
+                          ImGui::GetColorU32(bg));
+    }
+    if (data.progress < 0.0f) return;
+    const float u = cv.u, pad = std::round(u * 0.4f);
+    const float w = std::min(cv.size.x - 2 * pad, u * 16.0f), h = std::max(4.0f, std::round(u * 0.35f));
+    const ImVec2 b0(std::round(cv.c0.x + (cv.size.x - w) / 2), std::round(cv.c1.y - pad - h)), b1(b0.x + w, b0.y + h);
+    dl->AddRectFilled(b0, b1, ImGui::GetColorU32(ImGuiCol_FrameBg), h / 2);
+    dl->AddRectFilled(b0, ImVec2(b0.x + w * std::clamp(data.progress, 0.0f, 1.0f), b1.y), ImGui::GetColorU32(ImGuiCol_PlotHistogram), h / 2);
+    dl->AddRect(b0, b1, ImGui::GetColorU32(ImGuiCol_Border), h / 2);
+    if (data.caption != nullptr) {
+        const float size = std::max(13.0f, u * 0.8f);
+        const ImVec2 t = ImGui::GetFont()->CalcTextSizeA(size, FLT_MAX, 0.0f, data.caption);
+        const ImVec2 at(std::round(cv.c0.x + (cv.size.x - t.x) / 2), b0.y - pad * 0.5f - t.y);
+        dl->AddRectFilled(ImVec2(at.x - pad * 0.5f, at.y - pad * 0.25f), ImVec2(at.x + t.x + pad * 0.5f, at.y + t.y + pad * 0.25f),
+                          ImGui::GetColorU32(ImGuiCol_WindowBg), pad * 0.3f);
+        dl->AddText(ImGui::GetFont(), size, at, ImGui::GetColorU32(ImGuiCol_Text), data.caption);
+    }
 }
 
 }  // namespace
@@ -255,24 +282,52 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     view->canvas_min = cv.c0;
     view->canvas_max = cv.c1;
     view->hovered_valid = false;
+    view->shown_texture = nullptr;
+    view->shown_dimmed = false;
+    view->shown_blank = false;
+    view->label_boxes.clear();
 
     ImGui::InvisibleButton("##stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                                 ImGuiButtonFlags_MouseButtonMiddle);
     const bool hovered = ImGui::IsItemHovered();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImU32 canvas_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
+    cv.u = data.mark_size > 0.0f ? data.mark_size : ImGui::GetFontSize();
+    cv.label_room = 1.8f * cv.u;
+    if (data.traced == nullptr && data.still) {
+        // No recording yet: the image alone, where the stage had it (fitted only when never fitted).
+        const int w = data.still.w, h = data.still.h;
+        if (!(view->zoom > 0.0f) || !std::isfinite(view->zoom) || !std::isfinite(view->center.x) || !std::isfinite(view->center.y)) {
+            fit_view(view, ImVec2(std::max(8.0f, size.x - 2.0f * cv.label_room), std::max(8.0f, size.y - 2.0f * cv.label_room)), 0, 0, w, h);
+            view->fitted_canvas = size;
+        }
+        zoom_and_pan(view, cv, hovered, &result);
+        StageTransform T;
+        T.scale = view->zoom;
+        T.origin = ImVec2(std::round(cv.c0.x + size.x / 2 - view->center.x * T.scale), std::round(cv.c0.y + size.y / 2 + view->center.y * T.scale));
+        view->transform = T;
+        dl->PushClipRect(cv.c0, cv.c1, true);
+        draw_canvas_around(dl, cv, T, w, h, canvas_bg);
+        dl->AddImage(data.still.id, T.to_screen(0, h), T.to_screen(w, 0), ImVec2(0, 0), ImVec2(1, 1));
+        dl->AddRect(T.to_screen(0, h), T.to_screen(w, 0), ImGui::GetColorU32(ImGuiCol_Border));
+        draw_render_state(dl, cv, T, w, h, data);
+        dl->PopClipRect();
+        view->shown_texture = data.still.id;
+        view->shown_dimmed = data.dimmed;
+        return result;
+    }
     if (data.traced == nullptr) {
         dl->AddRectFilled(cv.c0, cv.c1, canvas_bg);
         dl->AddText(ImVec2(cv.c0.x + 10, cv.c0.y + 10), ImGui::GetColorU32(ImGuiCol_Text), tr(data.lang, Text::rendering_lower));
+        if (data.progress >= 0.0f) draw_render_state(dl, cv, StageTransform{}, 0, 0, data);
+        view->shown_blank = true;
         return result;
     }
     const Recording& rec = data.traced->recording;
     const Framebuffer& image = data.partial ? *data.partial : data.traced->image;
     const StepContext ctx = context_of(rec, data.step);
-    cv.u = data.mark_size > 0.0f ? data.mark_size : ImGui::GetFontSize();
     // The fit leaves room around the polygon (or image) for the labels outside its vertices: a
     // vertex label's far side lies about 1.6 u beyond its vertex (ui/figures/stage_overlay.cpp).
-    cv.label_room = 1.8f * cv.u;
 
     fit_stage(view, cv, rec, image, ctx);
     zoom_and_pan(view, cv, hovered, &result);
@@ -284,10 +339,12 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     if (hovered) hover_and_click(view, T, rec, image, data.step, &result);
 
     dl->PushClipRect(cv.c0, cv.c1, true);
-    draw_canvas_around(dl, cv, T, image, canvas_bg);
+    draw_canvas_around(dl, cv, T, image.width, image.height, canvas_bg);
     draw_cells(dl, cv, T, image, *view, data.partial_texture);
     dl->AddRect(T.to_screen(0, image.height), T.to_screen(image.width, 0), ImGui::GetColorU32(ImGuiCol_Border));
-    if (view->overlays) draw_overlays(dl, T, rec, ctx, cv.u);
+    if (view->overlays && !data.dimmed) draw_overlays(dl, T, rec, ctx, cv.u, view);
+    draw_render_state(dl, cv, T, image.width, image.height, data);
+    view->shown_dimmed = data.dimmed;
     dl->PopClipRect();
     return result;
 }

@@ -241,6 +241,24 @@ void DimWrappedText(std::string_view text) {
     ImGui::PopStyleColor();
 }
 
+void OneLineBadge(std::string_view text, float factor) {
+    const float full = ImGui::GetFontSize();  // the window's font size at its font scale
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const float natural = ImGui::CalcTextSize(text.data(), text.data() + text.size()).x / full;  // width per pixel of size
+    float size = std::floor(full * factor);
+    const float pad_of = 0.35f;  // padding in font sizes
+    // Smaller until it fits on one line (never under 10 px: then the panel's edge clips it).
+    while (size > 10.0f && size * (natural + 2.0f * pad_of) > avail) size -= 1.0f;
+    const float pad = std::round(size * pad_of);
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const ImVec2 box(std::min(avail, std::ceil(size * natural) + 2.0f * pad), size + pad);
+    ImGui::Dummy(box);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(at, ImVec2(at.x + box.x, at.y + box.y), ImGui::GetColorU32(ImGuiCol_PlotHistogram), pad * 0.6f);
+    dl->AddText(ImGui::GetFont(), size, ImVec2(at.x + pad, at.y + std::floor(pad * 0.5f)), IM_COL32(0, 0, 0, 255), text.data(),
+                text.data() + text.size());
+}
+
 namespace {
 
 // `widget` (one slider or drag labelled `label`, width CalcItemWidth()) with its value drawn by

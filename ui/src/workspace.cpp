@@ -72,20 +72,26 @@ bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache*
     return true;
 }
 
-// The current method's image while its recording is made (issue 14 item 10): its Compare
-// texture, once uploaded (null for a method the Compare tab does not show).
-const Texture* preview_texture(const Snapshot& snap, const WorkspaceCache& cache) {
-    for (std::size_t i = 0; i < kCompareMethods.size(); ++i)
-        if (kCompareMethods[i] == snap.controls.method && snap.image && cache.uploaded[i] == snap.image.get() && cache.images[i])
-            return &cache.images[i];
-    return nullptr;
+// The current method's image while its recording is made (issue 14 item 10), for the stage:
+// a copy whose clear-colour pixels are transparent, so it sits on the stage's background like the
+// recording's partial image (whose unwritten pixels are transparent) before and after it, in the
+// stage's own framing (issue 25 item 4). Uploaded once per image, whatever else went up this frame.
+const Texture* stage_still(const Snapshot& snap, TextureStore& textures, WorkspaceCache* cache) {
+    if (!snap.image) return nullptr;
+    if (cache->still_source != snap.image.get() || cache->still_generation != snap.generation || !cache->still) {
+        const Rgba8 clear = snap.scene ? to_rgba8(snap.scene->clear_color) : Rgba8{0, 0, 0, 0};
+        cache->still_buffer = *snap.image;
+        for (Rgba8& c : cache->still_buffer.color)
+            if (c == clear) c.a = 0;
+        cache->still = textures.upload("stage-still", cache->still_buffer);
+        cache->still_source = snap.image.get();
+        cache->still_generation = snap.generation;
+    }
+    return &cache->still;
 }
-void PreviewImage(const Texture& t, const char* caption) {
-    ImGui::TextDisabled("%s", caption);
-    const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float k = std::max(0.0f, std::min(avail.x / float(std::max(t.w, 1)), avail.y / float(std::max(t.h, 1))));
-    ImGui::Image(t.id, ImVec2(float(t.w) * k, float(t.h) * k));
-}
+// A re-render that takes longer than this dims the image the stage still shows (a drag's quick
+// re-renders of a small scene do not flicker).
+constexpr float kDimAfterSeconds = 0.25f;
 
 // The stage draws the partial image as a texture when zoomed out, and also when more cells are
 // visible than a draw list's 16-bit indices hold (kMaxStageCells): then it needs the upload.
@@ -213,6 +219,13 @@ constexpr float kStagePadding = 4.0f;  // the presentation stage's padding, what
 //    text under its title) and the inspector, one above the other. The scene controls (C, Tab) sit left of the stage
 //    when shown. Compare and Mach bands take the stage's place (the whole width under the
 //    toolbar when no lesson is open).
+//  Small projectors (under kSmallDisplayHeight pixels: 1280x720, 1024x768, 1366x768, 1280x800):
+//    the toolbar spans the whole width (two or three rows instead of four in the column: the
+//    stage, whose 4:3 lesson grids are limited by its width, loses no cell size), and the lesson
+//    takes kSmallLessonShare of the column, so its text gets at least 40% of the column's height
+//    under the lesson's title at text scale 2 (tests/ui/test_small_projectors.cpp).
+constexpr float kSmallDisplayHeight = 900.0f;
+constexpr float kLessonShare = 0.6f, kSmallLessonShare = 0.82f;
 struct Layout {
     Rect toolbar, controls, lesson, main, stage, inspector;
 };
@@ -226,13 +239,16 @@ Layout layout(const ViewState& s, ImVec2 ds, float font, float toolbar_height, b
     // The column needs something in it besides the toolbar: the inspector or the lesson.
     const bool column = s.presentation && ((s.tab == Tab::step && s.panels.inspector) || lesson);
     if (column) {
+        const bool small = ds.y < kSmallDisplayHeight;
         const float column_w = std::floor(ds.x * 0.44f), column_x = ds.x - column_w;
         const float top = s.panels.toolbar ? std::min(toolbar_height, ds.y * 0.5f) : 0.0f;
-        l.toolbar = Rect{ImVec2(column_x, 0), ImVec2(ds.x, top)};
-        l.controls = s.panels.controls ? Rect{ImVec2(0, 0), ImVec2(left, ds.y)} : Rect{};
-        l.main = Rect{ImVec2(left, 0), ImVec2(column_x, ds.y)};
+        const float under_bar = small ? top : 0.0f;  // where the stage and the controls start
+        l.toolbar = Rect{ImVec2(small ? 0.0f : column_x, 0), ImVec2(ds.x, top)};
+        l.controls = s.panels.controls ? Rect{ImVec2(0, under_bar), ImVec2(left, ds.y)} : Rect{};
+        l.main = Rect{ImVec2(left, under_bar), ImVec2(column_x, ds.y)};
         const bool inspector = s.tab == Tab::step && s.panels.inspector;
-        const float split = lesson && inspector ? std::floor(top + (ds.y - top) * 0.6f) : lesson ? ds.y : top;
+        const float share = small ? kSmallLessonShare : kLessonShare;
+        const float split = lesson && inspector ? std::floor(top + (ds.y - top) * share) : lesson ? ds.y : top;
         if (lesson) l.lesson = Rect{ImVec2(column_x, top), ImVec2(ds.x, split)};
         if (inspector) l.inspector = Rect{ImVec2(column_x, split), ImVec2(ds.x, ds.y)};
         l.stage = l.main;
@@ -337,6 +353,15 @@ bool apply_keys(std::span<const Key> keys, Session& session, AppState* s, Lesson
     bool release_widgets = false;
     ViewState* view = &s->view;
     for (Key k : keys) {
+        // The blank screen (clicker mode): any key brings the picture back and does nothing else.
+        if (s->modes.blank) {
+            s->modes.blank = false;
+            continue;
+        }
+        // Clicker mode: the remote's PageDown / PageUp are the lesson's Enter / Backspace.
+        const ClickerMeaning meaning = clicker_meaning(k, view->clicker);
+        if (meaning == ClickerMeaning::next_lesson_step) k = Key::next_lesson_step;
+        if (meaning == ClickerMeaning::previous_lesson_step) k = Key::previous_lesson_step;
         if (s->modes.keyboard_controls && k != Key::keyboard_controls && k != Key::escape && k != Key::fullscreen && k != Key::screenshot)
             continue;
         // Back to stepping (Esc, or Tab out of widget mode): no widget keeps the keyboard.
@@ -436,8 +461,23 @@ void lesson_window(LessonPlayer& lesson, Session& session, AppState* s, const Re
     // Presentation: the column's panels have no title bar (at 3x two of them took a fifth of a
     // 720-pixel column); the lesson panel starts with its language switch, the inspector with
     // "Traço: passo k de n".
+    // Presentation: the window's padding at desk size, as the toolbar's (the column's height is the
+    // lesson text's: issue 25 item 2).
+    const float desk = s->view.presentation ? std::clamp(1.0f / s->view.scale, 0.3f, 1.0f) : 1.0f;
+    const ImVec2 padding = ImGui::GetStyle().WindowPadding;
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(std::floor(padding.x * desk), std::floor(padding.y * desk)));
     ImGui::Begin(tr(s->view.lang, Text::window_lesson), nullptr, kFixed | (s->view.presentation ? ImGuiWindowFlags_NoTitleBar : 0));
+    ImGui::PopStyleVar();
     LessonPanel(lesson, session, s);
+    // D / W: a page of the lesson text down / up, a line of it kept in view (applied at the
+    // next frame's Begin, within the range this frame's content gives).
+    if (s->view.lesson_scroll_pages != 0) {
+        const float page = std::max(ImGui::GetTextLineHeight(), ImGui::GetCurrentWindow()->InnerRect.GetHeight() -
+                                                                     ImGui::GetTextLineHeightWithSpacing());
+        const float to = ImGui::GetScrollY() + float(s->view.lesson_scroll_pages) * page;
+        ImGui::SetScrollY(std::clamp(to, 0.0f, std::max(0.0f, ImGui::GetScrollMaxY())));
+        s->view.lesson_scroll_pages = 0;
+    }
     ImGui::End();
 }
 
@@ -484,9 +524,11 @@ void stage_header(ViewState* s, const Traced* traced, const Concealment* hidden)
 }
 
 // The stage's window. `uploaded`: an image went to the GPU this frame (the partial image then
-// waits for the next one, unless it never went).
+// waits for the next one, unless it never went or it is another recording's: the stage never
+// shows an older recording's image over a newer one's). `status`: the render under way, shown
+// over the stage while it makes a new image (the older one dimmed) or the recording.
 void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Rect& where, bool uploaded,
-                  const Concealment* hidden) {
+                  const Concealment* hidden, const RenderStatus& status, bool outdated) {
     const Traced* traced = snap.traced.get();
     // The stage's canvas does not depend on the text size in presentation: no title bar, no
     // header (its buttons are keys: F, G, O, + / -), a fixed padding.
@@ -499,9 +541,10 @@ void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, Wo
     if (bare) ImGui::PopStyleVar();
     if (!bare) stage_header(s, traced, hidden);
     if (traced && stage_needs_texture(s->stage, traced->image) && cache->partial_uploaded != cache->partial.revision() &&
-        (!uploaded || cache->partial_uploaded == ~std::uint64_t(0))) {
+        (!uploaded || cache->partial_uploaded == ~std::uint64_t(0) || cache->partial_generation != snap.generation)) {
         cache->partial_texture = textures.upload("partial", cache->partial.image());
         cache->partial_uploaded = cache->partial.revision();
+        cache->partial_generation = snap.generation;
     }
     StageData data = stage_data(traced, *s, *cache);
     // Presentation: the marks and labels take their size from the canvas, not the text size, so
@@ -509,16 +552,22 @@ void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, Wo
     if (bare) data.mark_size = std::clamp(std::min(where.size().x, where.size().y) / 28.0f, 14.0f, 44.0f);
     if (!traced && !snap.trace_error.empty()) WrappedTextF(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
     // Issue 14 item 10: a large scene's image lands before its recording; until the recording is
-    // there the stage shows that image whole (no steps to draw yet).
-    const Texture* preview = !traced && snap.recording_pending ? preview_texture(snap, *cache) : nullptr;
-    if (preview) {
-        PreviewImage(*preview, tr(s->lang, Text::recording_pending_stage));
-    } else {
-        const StageResult r = StagePanel(data, &s->stage);
-        if (r.jump_to) {
-            s->step = *r.jump_to;
-            s->playback.playing = false;
-        }
+    // there the stage shows that image whole (no steps to draw yet), where the recording's will be.
+    // Issue 25 item 4: a re-render that takes a while dims the image shown until the new one lands.
+    const bool pending = !traced && snap.recording_pending;
+    if (pending) {
+        if (const Texture* still = stage_still(snap, textures, cache)) data.still = *still;
+    }
+    cache->outdated_seconds = outdated ? cache->outdated_seconds + ImGui::GetIO().DeltaTime : 0.0f;
+    data.dimmed = cache->outdated_seconds >= kDimAfterSeconds;
+    if (pending || data.dimmed) {
+        data.progress = status.busy ? status.progress : 1.0f;
+        data.caption = tr(s->lang, data.dimmed ? Text::stage_rerendering : Text::recording_pending_stage);
+    }
+    const StageResult r = StagePanel(data, &s->stage);
+    if (r.jump_to && !data.dimmed) {
+        s->step = *r.jump_to;
+        s->playback.playing = false;
     }
     ImGui::End();
 }
@@ -542,9 +591,9 @@ void inspector_window(const Snapshot& snap, ViewState* s, const Rect& where, con
 // The tab's panels: Step (stage and inspector), Compare or Mach bands.
 // `hidden`: what an open exercise hides (the stage's hovered value, the inspector).
 void tab_windows(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Layout& lay, bool uploaded,
-                 const Concealment* hidden) {
+                 const Concealment* hidden, const RenderStatus& status, bool outdated) {
     if (s->tab == Tab::step) {
-        stage_window(snap, s, textures, cache, lay.stage, uploaded, hidden);
+        stage_window(snap, s, textures, cache, lay.stage, uploaded, hidden, status, outdated);
         if (s->panels.inspector && lay.inspector.size().y > 0) inspector_window(snap, s, lay.inspector, hidden);
         return;
     }
@@ -603,9 +652,13 @@ FrameRequests Workspace(Session& session, AppState* s, std::span<const Key> keys
     // The recording this frame draws is the one the exercise was built from (the player's update
     // above rebuilt it for a newer one).
     const Concealment* hidden = lesson != nullptr ? lesson->concealment(*view) : nullptr;
-    tab_windows(snap, view, textures, cache, lay, uploaded, hidden);
+    // The stage shows an older render than the newest request (the worker makes the new one).
+    const bool outdated = session.generation() != snap.generation;
+    tab_windows(snap, view, textures, cache, lay, uploaded, hidden, session.status(), outdated);
     KeyTableWindow(s);
     widget_mode_badge(*s);
+    // Clicker mode's blank screen: black over everything until the next key.
+    if (s->modes.blank) ImGui::GetForegroundDrawList()->AddRectFilled(ImVec2(0, 0), ds, IM_COL32(0, 0, 0, 255));
     s->modes.answers_changed = false;
     if (rec != nullptr && (!cache->place.valid || cache->place_step != view->step || cache->place.step_count != rec->step_count())) {
         cache->place = place_of(*rec, view->step);

@@ -46,6 +46,10 @@ struct ViewState {
     Tab tab = Tab::step;
     Panels panels;
     bool presentation = false;      // light high-contrast theme
+    // Clicker mode (issue 25 item 3, `--clicker`): a presenter remote's keys drive the lesson.
+    // PageDown / PageUp are the lesson's next / previous step, B and '.' blank the screen
+    // (clicker_meaning, keys.hpp). Saved in the state file ("clicker").
+    bool clicker = false;
     float scale = 1.0f;             // font/UI scale 1..3 (the host rebuilds the fonts at this size)
     // The lesson (LessonPlayer keeps these current).
     std::filesystem::path lesson;   // "" = a bare scene
@@ -56,6 +60,9 @@ struct ViewState {
     std::set<std::string> solved_exercises;
     std::set<std::string> revealed_exercises;  // shown with R (or the panel's button) before being solved
     std::uint64_t exercise_seed = 0;
+    // D / W: pages the lesson panel scrolls by on its next frame (+ down, - up); the workspace
+    // applies and clears it. Not saved.
+    int lesson_scroll_pages = 0;
 };
 
 // How the UI takes the keyboard, and what it has unfolded, from frame to frame. Not saved, and
@@ -76,6 +83,8 @@ struct UiModes {
     // Esc and Tab: the answer field gives the keyboard back even when a focus request already on
     // its way (Return's) would make it active this frame (LessonExercise clears it).
     bool release_answer = false;
+    // Clicker mode's B or '.': the screen is black until the next key, which does nothing else.
+    bool blank = false;
 };
 
 // What Workspace draws from and changes. The host owns it; what the host is asked to do in a

@@ -30,7 +30,8 @@ struct KeyTableLayout {
 // (the window's title bar and padding counted).
 KeyTableLayout key_table_layout(const std::vector<KeyHelp>& rows, ImVec2 display);
 
-// The window itself, while state->modes.show_help (its close button clears it).
+// The window itself, while state->modes.show_help (its close button clears it), in clicker mode
+// (ViewState::clicker) or not: the mapping in force.
 void KeyTableWindow(AppState* state);
 
 }  // namespace shadestep::ui

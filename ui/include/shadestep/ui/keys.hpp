@@ -38,6 +38,7 @@ enum class Key {
     answer_field,                  // the keyboard into the exercise's answer field (issue 15)
     reveal_answer,                 // show the open exercise's answer (counted as revealed, not solved)
     help,                          // the key table
+    lesson_page_down, lesson_page_up,  // scroll the lesson text by a page (issue 25 item 2)
     count                          // not a key: how many there are
 };
 
@@ -45,7 +46,10 @@ struct KeyRow {
     Key key;
     const char* name;   // for --keys ("Right", "Plus", "Comma"): no comma, no space
     const char* label;  // how the key table writes it ("+", ","), or null: the name
-    Text help;          // what it does; consecutive rows with the same text share a line of the key table
+    Text help;          // what it does; rows with the same text share a line of the key table
+    // What it does in clicker mode (ViewState::clicker: PageDown / PageUp step the lesson, B and
+    // '.' blank the screen), or Text::count: the same as `help`.
+    Text clicker = Text::count;
 };
 // Every key once, in the key table's order.
 std::span<const KeyRow> key_table();
@@ -55,11 +59,18 @@ std::optional<Key> parse_key_name(std::string_view name);
 Result<std::vector<Key>> parse_key_list(std::string_view list);
 
 // The key table for the help overlay: the keys (as the table writes them, "Right / Left") and
-// what they do, in `lang`; then Ctrl+Q and the mouse, which are the window's, not keys of the table.
+// what they do, in `lang`, in clicker mode or not (the mapping in force); then Ctrl+Q and the
+// mouse, which are the window's, not keys of the table.
 struct KeyHelp {
     std::string keys;
     const char* action;
 };
-std::vector<KeyHelp> key_help(Language lang);
+std::vector<KeyHelp> key_help(Language lang, bool clicker = false);
+
+// Clicker mode (issue 25 item 3): what a presenter remote's keys mean. PageDown / PageUp are the
+// lesson's next / previous step (Enter / Backspace); B and '.' blank the screen. Other keys, and
+// every key outside clicker mode, mean themselves.
+enum class ClickerMeaning { itself, next_lesson_step, previous_lesson_step, blank };
+ClickerMeaning clicker_meaning(Key key, bool clicker);
 
 }  // namespace shadestep::ui

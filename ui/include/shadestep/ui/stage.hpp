@@ -11,9 +11,11 @@
 
 #include <imgui.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace shadestep::ui {
 
@@ -62,6 +64,13 @@ struct StageView {
     bool hovered_valid = false;           // the mouse is over an image pixel
     int hovered_x = 0, hovered_y = 0;     // that pixel
     std::optional<PixelPick> picked;      // the last click (the inspector explains a miss)
+    // What the canvas showed (issue 25 item 4; tests): the texture the image was drawn with (null:
+    // cells, or nothing), whether it was dimmed (an older image while a new one is made) or the
+    // blank "rendering" canvas, and the overlay labels' plates (screen x, y, w, h).
+    ImTextureID shown_texture = nullptr;
+    bool shown_dimmed = false;
+    bool shown_blank = false;
+    std::vector<std::array<float, 4>> label_boxes;
 };
 
 struct StageData {
@@ -74,6 +83,14 @@ struct StageData {
     // size. Presentation gives the canvas's own (see Workspace), so the stage's cells and its
     // labels do not change when ] / [ change the text size.
     float mark_size = 0.0f;
+    // While the stage has no recording to draw (Session: recording_pending) it shows `still`, an
+    // image as a texture, in the view's own framing (no refit: the same place, scale and
+    // background as the recording's image before and after it), without overlays or clicks.
+    Texture still;
+    // Dim the image (`still`, or the recording's): it is an older image while a new one is made.
+    bool dimmed = false;
+    float progress = -1.0f;           // >= 0: the render's progress (0..1) as a bar over the stage
+    const char* caption = nullptr;    // over the progress bar
 };
 
 struct StageResult {

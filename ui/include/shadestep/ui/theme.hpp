@@ -70,6 +70,11 @@ bool WrappedCollapsingHeader(const char* label, int flags = 0);
 void SameLineIfFits(float width);
 // WrappedText in the dim (disabled) text colour.
 void DimWrappedText(std::string_view text);
+// `text` on one line in a badge of the accent colour (PlotHistogram), black on it, at `factor`
+// of the current text size, or smaller until it fits the width left in the window (issue 25:
+// the lesson panel's "off the lesson step" notice took two to four lines of a small projector's
+// column).
+void OneLineBadge(std::string_view text, float factor = 1.0f);
 
 // ImGui's sliders and drags print their value with printf, a decimal point. These print it as
 // `lang` writes numbers (pt: "0,50"): ImGui's own value text is not drawn and the localized one

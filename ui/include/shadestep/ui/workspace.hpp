@@ -54,6 +54,15 @@ struct WorkspaceCache {
     std::string diff_summary;
     std::optional<CompareStats> diff_stats;
     float toolbar_height = 0.0f;  // this frame's, measured before the other panels are laid out
+    // Issue 25 item 4: the stage while a re-render is made. The fast path's image (a large scene's,
+    // before its recording) for the stage, with the stage's background (the clear colour's pixels
+    // transparent, as the recording's partial image leaves them), and which image it was made from.
+    Texture still;
+    const Framebuffer* still_source = nullptr;
+    std::uint64_t still_generation = ~std::uint64_t(0);
+    Framebuffer still_buffer;
+    std::uint64_t partial_generation = ~std::uint64_t(0);  // the recording the partial texture shows
+    float outdated_seconds = 0.0f;  // how long the stage has shown an older render than the newest request
     bool keyboard_controls = false;  // last frame's UiModes::keyboard_controls
     int focus_controls = 0;          // frames left to give the controls the focus (Tab just pressed)
 };
