@@ -20,6 +20,9 @@ add_executable(shadestep_ui_tests
   test_keys.cpp
   test_input_queue.cpp
   test_ask_before_tell.cpp
+  test_small_projectors.cpp
+  test_clicker.cpp
+  test_stable_images.cpp
   test_key_press_times.cpp
   test_cli_messages.cpp
   test_settings.cpp
