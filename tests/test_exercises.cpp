@@ -110,6 +110,13 @@ double deck_formula(const Lesson& lesson, std::size_t step, const Focus& focus, 
     if (base == "rgba8") return std::round(255.0 * std::clamp(v("color" + c), 0.0, 1.0));
     if (name == "x_begin") return std::ceil(v("x4") - 0.5);
     if (name == "x_last") return std::ceil(v("x5") - 0.5) - 1;
+    // The pixel kinds: the span's first and last column (its row is the focus's).
+    if (name == "pixel:first") return std::ceil(v("x4") - 0.5);
+    if (name == "pixel:last") return std::ceil(v("x5") - 0.5) - 1;
+    // The slope along the span: (I5 - I4)/(x5 - x4).
+    if (base == "dIdx") return (v("I5" + c) - v("I4" + c)) / (v("x5") - v("x4"));
+    // A vertex's value is the vertex stage's own (read, not recomputed: tests/test_vertex_stage covers it).
+    if (base.size() == 2 && (base[0] == 'I' || base[0] == 'N') && base[1] >= '1' && base[1] <= '3') return v(base + c);
     ADD_FAILURE() << "no deck formula for " << answer;
     return std::nan("");
 }
@@ -120,6 +127,7 @@ TEST(Exercises, EveryExpectedValueEqualsTheDecksFormulaAtEveryVariant) {
         for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
             if (!lesson.steps[k].exercise) continue;
             const ExerciseSpec& e = *lesson.steps[k].exercise;
+            if (e.answer == "choice") continue;  // the lesson's statements: tests/test_exercise_kinds.cpp
             const Scene scene = step_scene(lesson, k);
             for (const std::uint64_t seed : seeds_for_every_variant(lesson, k)) {
                 ASSERT_NE(seed, ~std::uint64_t(0)) << lesson.file << e.place << ": a variant no seed picks";
@@ -136,13 +144,15 @@ TEST(Exercises, EveryExpectedValueEqualsTheDecksFormulaAtEveryVariant) {
                     ASSERT_FALSE(ex->hints.empty());
                     // The last hint is the formula with the numbers, up to the final value, which the
                     // student computes (TEACHING.md: the worked formula, not the answer).
-                    const int decimals = ex->integer ? 0 : 3;
+                    const int decimals = ex->integer ? 0 : std::max(3, int(std::ceil(-std::log10(ex->tolerance) - 1e-9)));
                     const std::string printed = typed(ex->expected, decimals, lang == Language::pt ? ',' : '.');
-                    EXPECT_EQ(ex->hints.back().substr(ex->hints.back().size() - 1), "?") << ex->hints.back();
-                    if (!ex->integer) {
-                        EXPECT_EQ(ex->hints.back().find(printed), std::string::npos) << ex->hints.back() << " / " << printed;
+                    if (exercise_has_formula(e.answer)) {  // a vertex's value has the lesson's hints only
+                        EXPECT_EQ(ex->hints.back().substr(ex->hints.back().size() - 1), "?") << ex->hints.back();
+                        if (!ex->integer) {
+                            EXPECT_EQ(ex->hints.back().find(printed), std::string::npos) << ex->hints.back() << " / " << printed;
+                        }
+                        EXPECT_NE(ex->hints.back().find('='), std::string::npos);
                     }
-                    EXPECT_NE(ex->hints.back().find('='), std::string::npos);
                     EXPECT_EQ(ex->prompt.find('{'), std::string::npos) << ex->prompt;
                     ++checked;
                 }
@@ -318,7 +328,9 @@ TEST(Exercises, OtherMistakesAreNamed) {
         const ExerciseInstance ex = instance(k.file, k.id, 0, Language::en);
         const auto m = std::find_if(ex.mistakes.begin(), ex.mistakes.end(), [&](const auto& p) { return p.first == k.mistake; });
         ASSERT_NE(m, ex.mistakes.end()) << k.file << "#" << k.id << " " << to_string(k.mistake);
-        const ExerciseCheck c = check_answer(ex, typed(m->second, ex.integer ? 0 : 4, '.'));
+        // A pixel exercise's mistake is a column on the exercise's row.
+        const std::string answer = ex.pixel ? typed(m->second, 0, '.') + ", " + std::to_string(ex.pixel_y) : typed(m->second, ex.integer ? 0 : 4, '.');
+        const ExerciseCheck c = check_answer(ex, answer);
         EXPECT_EQ(c.verdict, Verdict::wrong);
         EXPECT_EQ(c.mistake, k.mistake) << k.id << ": " << c.message;
     }

@@ -16,6 +16,7 @@ Result<std::string> exercise_figure_png(const Lesson& lesson, const ExerciseInst
     in.step = ex.step;
     in.render = &*r;
     in.lang = ex.lang;
+    in.hidden = &ex.concealment;  // ask before tell: the answer and what gives it away print "?"
     return figure::render_figure(figure::Format::png, size, ex.key,
                                  [&](fig::Canvas& c) { return fig::draw_figure(c, kExerciseFigure, in, size); });
 }

@@ -1,11 +1,7 @@
-// The figure an exercise is printed with (the handout, the Moodle bank). Ask before tell: it must
-// not show the answer. The stage figure, as exported today, prints the step's values with their
-// names (lesson 06 step 2 at seed 0: "Ip = (0,794; 0,517; 0,279)" in the callout at p and its caption,
-// the exact Ip.r the exercise asks), because ui/figures fills its placeholders with render_text,
-// which knows no Concealment. Until the figures take one (FigureInput would carry the open
-// exercise's Concealment and fill through render_text_at), exercises are printed with the
-// wireframe figure: the step's polygons' edges and their count, no value. The figure is drawn at
-// the exercise's variant (its focus), so a figure that does show the focus follows the seed.
+// The figure an exercise is printed with (the handout, the Moodle bank): the step's stage figure
+// at the exercise's variant (its pixel or row), with the open exercise's Concealment, so its
+// callouts and captions print "?" for the answer and for what gives it away (lesson 06 step 2:
+// "Ip = ?" where the slide's figure says "Ip = (0,794; 0,517; 0,279)"), and show the inputs.
 #pragma once
 
 #include "figures/figures.hpp"
@@ -18,7 +14,7 @@
 
 namespace shadestep::cli {
 
-inline constexpr FigureKind kExerciseFigure = FigureKind::wireframe;  // prints no value (see above)
+inline constexpr FigureKind kExerciseFigure = FigureKind::stage;
 
 // The PNG of the exercise's figure at `size`, in the instance's language.
 Result<std::string> exercise_figure_png(const Lesson& lesson, const ExerciseInstance& exercise, const fig::FigureSize& size);

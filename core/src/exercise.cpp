@@ -806,8 +806,15 @@ std::string exercise_answer_label(const ExerciseInstance& ex) {
     return out;
 }
 
+// Decimals that show an answer to its tolerance: 3, or more for a finer one (a slope: 0,0026).
+int answer_decimals(const ExerciseInstance& ex) {
+    if (ex.integer) return 0;
+    if (ex.tolerance <= 0) return 3;
+    return std::clamp(int(std::ceil(-std::log10(ex.tolerance) - 1e-9)), 3, 6);
+}
+
 std::string exercise_option_text(const ExerciseInstance& ex, const ExerciseInstance::Option& o) {
-    return std::string(1, o.letter) + ") " + (o.text.empty() ? num(o.value, ex.integer ? 0 : 3, ex.lang) : o.text);
+    return std::string(1, o.letter) + ") " + (o.text.empty() ? num(o.value, answer_decimals(ex), ex.lang) : o.text);
 }
 
 std::string exercise_answer_text(const ExerciseInstance& ex) {
@@ -816,7 +823,7 @@ std::string exercise_answer_text(const ExerciseInstance& ex) {
         for (const ExerciseInstance::Option& o : ex.options)
             if (o.mistake == ExerciseMistake::none) return exercise_option_text(ex, o);
     }
-    std::string out = exercise_answer_label(ex) + " = " + num(ex.expected, ex.integer ? 0 : 3, ex.lang);
+    std::string out = exercise_answer_label(ex) + " = " + num(ex.expected, answer_decimals(ex), ex.lang);
     for (const ExerciseInstance::Option& o : ex.options)
         if (o.mistake == ExerciseMistake::none) out += " (" + exercise_option_text(ex, o) + ")";
     return out;

@@ -654,3 +654,69 @@ TEST(FigureWords, ACountOfOneTakesTheSingular) {
                  "{} (núcleo) contra OpenGL: {} pixel comparado, {} % igual; erro máximo {}/255, médio {}/255");
     EXPECT_STREQ(fig::word(Language::en, fig::W::staircase_title, 1), "Mach bands: a staircase of {} step");
 }
+
+// Ask before tell on paper: an exercise's figure (the handout's, the Moodle bank's) is the step's
+// stage figure at the exercise's variant with its Concealment; no text in it may hold the answer
+// (within its tolerance), while the inputs the student needs stay. Every exercise of every
+// lesson at seeds 0 and 7, in both languages.
+namespace {
+
+std::vector<double> numbers_in(const std::string& text, Language lang) {
+    const std::regex number(lang == Language::pt ? R"((−|-)?\d+,\d+)" : R"((−|-)?\d+\.\d+)");
+    std::vector<double> out;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it) {
+        std::string t = it->str();
+        double sign = 1;
+        if (t.rfind("−", 0) == 0) sign = -1, t.erase(0, std::string("−").size());
+        else if (t[0] == '-') sign = -1, t.erase(0, 1);
+        std::replace(t.begin(), t.end(), ',', '.');
+        out.push_back(sign * std::stod(t));
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(ExerciseFigures, NoExercisesFigureShowsItsAnswer) {
+    std::size_t figures = 0, hidden_marks = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(kLessons)) {
+        if (e.path().extension() != ".json") continue;
+        const Result<Lesson> lesson = load_lesson(e.path());
+        ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+        for (std::size_t k = 0; k < lesson->steps.size(); ++k) {
+            if (!lesson->steps[k].exercise || lesson->steps[k].exercise->answer == "choice") continue;
+            for (const std::uint64_t seed : {std::uint64_t(0), std::uint64_t(7)}) {
+                for (const Language lang : {Language::pt, Language::en}) {
+                    Result<ExerciseInstance> ex = make_exercise(*lesson, k, seed, lang);
+                    ASSERT_TRUE(ex.ok()) << ex.error().message();
+                    Lesson at_variant = *lesson;
+                    at_variant.steps[k].show = ex->focus;
+                    const Result<StepRender> r = render_step(at_variant, k);
+                    ASSERT_TRUE(r.ok()) << r.error().message();
+                    fig::FigureInput in;
+                    in.lesson = &at_variant;
+                    in.step = k;
+                    in.render = &*r;
+                    in.lang = lang;
+                    in.hidden = &ex->concealment;
+                    const fig::FigureSize size = *fig::parse_figure_size("16:9");
+                    Result<std::vector<figure::Item>> items =
+                        figure::record_figure(size, [&](fig::Canvas& c) { return fig::draw_figure(c, FigureKind::stage, in, size); });
+                    ASSERT_TRUE(items.ok()) << items.error().message();
+                    ++figures;
+                    const std::string where = e.path().filename().string() + " step " + std::to_string(k + 1) + " " + ex->answer + " seed " +
+                                              std::to_string(seed);
+                    for (const figure::Item& it : *items) {
+                        if (it.kind != figure::Item::Kind::text) continue;
+                        if (it.text.find('?') != std::string::npos) ++hidden_marks;
+                        if (ex->integer) continue;  // whole numbers: pixel coordinates are everywhere
+                        for (const double v : numbers_in(it.text, lang))
+                            EXPECT_GT(std::fabs(v - ex->expected), ex->tolerance + 1e-9) << where << ": \"" << it.text << "\"";
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_GE(figures, 4u * 30u);
+    EXPECT_GT(hidden_marks, 0u) << "the figures hide something";
+}

@@ -44,7 +44,7 @@ bool viewer_local(const Scene& s) {
 }
 
 std::string Ctx::fill(const std::string& text) {
-    Result<std::string> r = render_text(*in.lesson, in.step, text, in.lang, scene(), rec());
+    Result<std::string> r = render_text_at(*in.lesson, in.step, in.lesson->steps.at(in.step).show, text, in.lang, scene(), rec(), "", in.hidden);
     if (!r) {
         if (error.empty()) error = r.error().message();
         return "";
@@ -53,7 +53,7 @@ std::string Ctx::fill(const std::string& text) {
 }
 
 std::string Ctx::try_fill(const std::string& text) {
-    Result<std::string> r = render_text(*in.lesson, in.step, text, in.lang, scene(), rec());
+    Result<std::string> r = render_text_at(*in.lesson, in.step, in.lesson->steps.at(in.step).show, text, in.lang, scene(), rec(), "", in.hidden);
     return r ? *r : std::string();
 }
 

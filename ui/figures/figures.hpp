@@ -17,6 +17,7 @@
 #include "figures/canvas.hpp"
 
 #include "shadestep/error.hpp"
+#include "shadestep/exercise.hpp"
 #include "shadestep/lesson.hpp"
 
 #include <functional>
@@ -56,6 +57,9 @@ struct FigureInput {
     std::optional<bool> perceived;      // profile: the perceived-brightness curve (default: Mach-band steps)
     std::vector<Method> methods;        // profile: the methods to plot (default: the step's and its compare method)
     std::string title;                  // the figure's title line ("": none)
+    // An open exercise's Concealment (a handout's figure): the values it hides print "?" in the
+    // callouts and captions, at its place (shadestep/exercise.hpp). Null: every value shown.
+    const Concealment* hidden = nullptr;
 };
 
 // Draws one figure filling (0, 0, size.width, size.height). Bad input (a placeholder the step

@@ -105,6 +105,8 @@ struct ExerciseInstance {
 std::string exercise_answer_label(const ExerciseInstance& ex);
 // The answer as the window shows it once solved or revealed: "Ip.r = 0,794", "(5, 4)", "b) 0,794".
 std::string exercise_answer_text(const ExerciseInstance& ex);
+// The decimals an answer is shown with: 3, more for a finer tolerance (a slope: 0,0026), 0 for a whole number.
+int answer_decimals(const ExerciseInstance& ex);
 // An option as a student reads it: "b) 0,794".
 std::string exercise_option_text(const ExerciseInstance& ex, const ExerciseInstance::Option& o);
 
