@@ -707,9 +707,10 @@ Result<ExerciseInstance> make_exercise(const Lesson& lesson, std::size_t step, s
         };
         std::vector<ExerciseInstance::Option> options{option(out.expected, ExerciseMistake::none)};
         const double apart = std::max(2 * out.tolerance, out.integer ? 0.5 : 0.002);
-        for (const auto& [m, value] : out.mistakes) {
+        for (const std::pair<ExerciseMistake, double>& mistake : out.mistakes) {  // (no structured binding: clang 14 cannot capture one)
+            const double value = mistake.second;
             const bool seen = std::any_of(options.begin(), options.end(), [&](const auto& o) { return std::fabs(o.value - value) <= apart; });
-            if (!seen) options.push_back(option(value, m));
+            if (!seen) options.push_back(option(value, mistake.first));
         }
         if (options.size() < 2)
             return InputError{lesson.file, e.place, "a choice needs at least one known mistake that this variant tells from the answer"};

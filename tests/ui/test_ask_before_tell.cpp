@@ -99,10 +99,17 @@ TEST_F(AskBeforeTell, NoExercisesAnswerIsOnTheScreenBeforeItIsAnsweredAtAnySeed)
                         EXPECT_EQ(px.sample.x, ex.focus.x) << where;
                         EXPECT_EQ(px.sample.y, ex.focus.y) << where;
                     }
+                    // A choice shows its options, the right one among them: the drawn text without them.
+                    std::string shown = drawn;
+                    for (const ExerciseInstance::Option& o : ex.options) {
+                        std::string option = exercise_option_text(ex, o);
+                        option.erase(std::remove(option.begin(), option.end(), ' '), option.end());
+                        for (std::size_t at = shown.find(option); at != std::string::npos; at = shown.find(option)) shown.erase(at, option.size());
+                    }
                     if (ex.integer) {
-                        EXPECT_FALSE(integer_drawn(drawn, std::lround(ex.expected))) << where << " shows " << ex.expected << ":\n" << drawn;
+                        EXPECT_FALSE(integer_drawn(shown, std::lround(ex.expected))) << where << " shows " << ex.expected << ":\n" << drawn;
                     } else {
-                        for (const double v : decimals_drawn(drawn, lang)) {
+                        for (const double v : decimals_drawn(shown, lang)) {
                             EXPECT_GT(std::fabs(v - ex.expected), ex.tolerance + 1e-9)
                                 << where << ": " << v << " is on the screen, the answer is " << ex.expected << "\n" << drawn;
                         }

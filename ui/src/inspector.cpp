@@ -191,7 +191,7 @@ void lighting_section(const Recording& rec, const Illumination& lit, const Inspe
 
 // The Gaussian programs' own normals (deck-vertex, deck-face): calculateNormal at the vertex (or
 // its cell), then the deck's averaged N_V over the same point's faces for comparison.
-void deck_normal_section(const InspectorData& d, const WindowVertex& v) {
+void deck_normal_section(const InspectorData& d, const WindowVertex& v, const std::string& eye_normal) {
     const Mesh& mesh = d.scene->mesh;
     if (v.label == 0 || v.mesh_vertex >= mesh.vertices.size()) return;
     const Vertex& mv = mesh.vertices[v.mesh_vertex];
@@ -213,27 +213,30 @@ void deck_normal_section(const InspectorData& d, const WindowVertex& v) {
         const double c = std::clamp(double(glm::dot(mv.normal, avg.N_V)) / (double(lu) * double(la)), -1.0, 1.0);
         DimText(d.lang, tr(d.lang, Text::normal_angle), num(std::acos(c) * 180.0 / 3.14159265358979323846).c_str());
     }
-    DimText(d.lang, tr(d.lang, Text::object_space_note), vec(v.N).c_str());
+    DimText(d.lang, tr(d.lang, Text::object_space_note), eye_normal.c_str());
 }
 
-void vertex_normal_section(const InspectorData& d, const WindowVertex& v) {
+// `hidden`: the open exercise's Concealment when this is its polygon (a vertex's normal may be the answer).
+void vertex_normal_section(const InspectorData& d, const WindowVertex& v, const Concealment* hidden) {
     if (d.scene == nullptr) return;
+    const std::string eye_normal =
+        hidden != nullptr && hidden->hides(vocabulary::Name::vertex_N, vertex_name(v)) ? std::string("?") : vec(v.N);
     const Mesh& mesh = d.scene->mesh;
     if (d.controls.is_gaussian && (d.controls.normals == NormalOption::deck_vertex || d.controls.normals == NormalOption::deck_face)) {
-        deck_normal_section(d, v);
+        deck_normal_section(d, v, eye_normal);
         return;
     }
     if (!averaged_normals(d.controls)) {
         ImGui::Spacing();
         DimText(d.lang, tr(d.lang, Text::vertex_normal_given),
                             d.controls.mesh_type == "deck-triangle" ? tr(d.lang, Text::normals_given) : to_string(d.controls.normals));
-        LocalizedText(d.lang, tr(d.lang, Text::normal_eye_space), vec(v.N).c_str());
+        LocalizedText(d.lang, tr(d.lang, Text::normal_eye_space), eye_normal.c_str());
         return;
     }
     if (v.label == 0 || v.mesh_vertex >= mesh.vertices.size()) return;
     const std::uint32_t position = mesh.vertices[v.mesh_vertex].position;
     FormulaText(vertex_normal_formula(explain_vertex_normal(mesh, position, d.controls.normals), d.controls.normals, d.lang), d.lang);
-    DimText(d.lang, tr(d.lang, Text::object_space_note), vec(v.N).c_str());
+    DimText(d.lang, tr(d.lang, Text::object_space_note), eye_normal.c_str());
 }
 
 // A click that no step answers: outside the image, or on a pixel no polygon covers.
@@ -361,7 +364,8 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
             // Phong interpolates the vertices' normals: the model's I at a vertex is not used.
             ImGui::Spacing();
             const std::string n = vertex_name(v);
-            LocalizedText(d.lang, tr(d.lang, Text::vertex_phong), n.c_str(), n.c_str(), vec(v.N).c_str());
+            const bool normal_hidden = at_polygon != nullptr && at_polygon->hides(vocabulary::Name::vertex_N, n);
+            LocalizedText(d.lang, tr(d.lang, Text::vertex_phong), n.c_str(), n.c_str(), normal_hidden ? "?" : vec(v.N).c_str());
             if (explain_vertex(rec, pi, std::uint32_t(view->vertex), &lit)) {
                 const std::string header = format(tr(d.lang, Text::header_vertex_model_unused), n.c_str());
                 if (WrappedCollapsingHeader(header.c_str())) lighting_section(rec, lit, *view, d.lang, at_polygon, vertex_name(v));
@@ -374,7 +378,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
             DimWrappedText(tr(d.lang, Text::vertex_from_clipping));
         }
     }
-    vertex_normal_section(d, v);
+    vertex_normal_section(d, v, at_polygon);
     return edited;
 }
 
