@@ -76,6 +76,7 @@ ui::Settings read_settings(App* app) {
 // The language and the modes before the state file and the command line (which override them).
 void apply_settings(const ui::Settings& s, ui::ViewState* view) {
     view->lang = s.lang;
+    view->clicker = s.clicker;
     if (s.presentation) {  // as the P key does
         view->presentation = true;
         view->panels.controls = false;
@@ -89,6 +90,7 @@ ui::Settings current_settings(const App& app, bool with_size) {
     ui::Settings s;
     s.lang = app.state.view.lang;
     s.presentation = app.state.view.presentation;
+    s.clicker = app.state.view.clicker;
     s.window_width = app.settings_saved.window_width;
     s.window_height = app.settings_saved.window_height;
     if (with_size) {
