@@ -14,6 +14,8 @@
 #include "shadestep/exercise_export.hpp"
 #include "shadestep/lesson.hpp"
 
+#include "text_numbers.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -254,20 +256,7 @@ TEST(Moodle, BadVariantsAreOneLineAndWriteNothing) {
 
 // --- 3. The handout and the answer key. -----------------------------------------------------------
 
-// The numbers of a text as `lang` writes them ("0,794", "−0,5", "5").
-std::vector<double> numbers_in(const std::string& text, Language lang) {
-    const std::regex number(lang == Language::pt ? R"((−|-)?\d+(,\d+)?)" : R"((−|-)?\d+(\.\d+)?)");
-    std::vector<double> out;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it) {
-        std::string t = it->str();
-        double sign = 1;
-        if (t.rfind("−", 0) == 0) sign = -1, t.erase(0, std::string("−").size());
-        else if (t[0] == '-') sign = -1, t.erase(0, 1);
-        std::replace(t.begin(), t.end(), ',', '.');
-        out.push_back(sign * std::stod(t));
-    }
-    return out;
-}
+using testing_text::numbers_in;
 
 std::string without_spaces(std::string s) {
     s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }), s.end());

@@ -7,6 +7,7 @@
 //  - every step of every lesson exports its figures, in both languages;
 //  - bad input: one line, exit 2, nothing written.
 #include "cli_runner.hpp"
+#include "text_numbers.hpp"
 #include "figure_file.hpp"
 #include "figures/figures.hpp"
 #include "figures/words.hpp"
@@ -659,23 +660,6 @@ TEST(FigureWords, ACountOfOneTakesTheSingular) {
 // stage figure at the exercise's variant with its Concealment; no text in it may hold the answer
 // (within its tolerance), while the inputs the student needs stay. Every exercise of every
 // lesson at seeds 0 and 7, in both languages.
-namespace {
-
-std::vector<double> numbers_in(const std::string& text, Language lang) {
-    const std::regex number(lang == Language::pt ? R"((−|-)?\d+,\d+)" : R"((−|-)?\d+\.\d+)");
-    std::vector<double> out;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it) {
-        std::string t = it->str();
-        double sign = 1;
-        if (t.rfind("−", 0) == 0) sign = -1, t.erase(0, std::string("−").size());
-        else if (t[0] == '-') sign = -1, t.erase(0, 1);
-        std::replace(t.begin(), t.end(), ',', '.');
-        out.push_back(sign * std::stod(t));
-    }
-    return out;
-}
-
-}  // namespace
 
 TEST(ExerciseFigures, NoExercisesFigureShowsItsAnswer) {
     std::size_t figures = 0, hidden_marks = 0;
@@ -710,7 +694,7 @@ TEST(ExerciseFigures, NoExercisesFigureShowsItsAnswer) {
                         if (it.kind != figure::Item::Kind::text) continue;
                         if (it.text.find('?') != std::string::npos) ++hidden_marks;
                         if (ex->integer) continue;  // whole numbers: pixel coordinates are everywhere
-                        for (const double v : numbers_in(it.text, lang))
+                        for (const double v : testing_text::numbers_in(it.text, lang, testing_text::Numbers::with_decimals))
                             EXPECT_GT(std::fabs(v - ex->expected), ex->tolerance + 1e-9) << where << ": \"" << it.text << "\"";
                     }
                 }

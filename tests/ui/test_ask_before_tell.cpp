@@ -6,6 +6,7 @@
 // seed: the recording step shown is the exercise's own pixel or scanline. Solved or revealed (R),
 // the answer is shown.
 #include "headless_suite.hpp"
+#include "text_numbers.hpp"
 
 #include "shadestep/exercise.hpp"
 #include "shadestep/lesson.hpp"
@@ -34,21 +35,6 @@ std::vector<fs::path> lesson_files() {
     return files;
 }
 
-// The numbers drawn (spaces are not drawn: "0,4201x0,7258+..."), as `lang` writes them. A
-// number with decimals only (an integer answer is looked for where a value is printed, below).
-std::vector<double> decimals_drawn(const std::string& drawn, Language lang) {
-    const std::regex number(lang == Language::pt ? R"((−|-)?\d+,\d+)" : R"((−|-)?\d+\.\d+)");
-    std::vector<double> out;
-    for (auto it = std::sregex_iterator(drawn.begin(), drawn.end(), number); it != std::sregex_iterator(); ++it) {
-        std::string t = it->str();
-        bool negative = false;
-        if (t.rfind("−", 0) == 0) negative = true, t.erase(0, std::string("−").size());
-        else if (t[0] == '-') negative = true, t.erase(0, 1);
-        std::replace(t.begin(), t.end(), ',', '.');
-        out.push_back((negative ? -1 : 1) * std::stod(t));
-    }
-    return out;
-}
 
 // Where the window prints an integer the exercises ask for: the 8-bit value after "->", a
 // column after "x=" or "..".
@@ -109,7 +95,7 @@ TEST_F(AskBeforeTell, NoExercisesAnswerIsOnTheScreenBeforeItIsAnsweredAtAnySeed)
                     if (ex.integer) {
                         EXPECT_FALSE(integer_drawn(shown, std::lround(ex.expected))) << where << " shows " << ex.expected << ":\n" << drawn;
                     } else {
-                        for (const double v : decimals_drawn(shown, lang)) {
+                        for (const double v : testing_text::numbers_in(shown, lang, testing_text::Numbers::with_decimals)) {
                             EXPECT_GT(std::fabs(v - ex.expected), ex.tolerance + 1e-9)
                                 << where << ": " << v << " is on the screen, the answer is " << ex.expected << "\n" << drawn;
                         }

@@ -96,6 +96,38 @@ std::pair<std::size_t, std::size_t> exercise_progress(const Lesson& lesson, cons
 
 std::string shown_answer(const ExerciseInstance& ex) { return exercise_answer_text(ex); }
 
+// A choice's options as buttons, a pixel exercise's click on the stage: the answer they give,
+// checked, or nothing this frame.
+std::optional<ExerciseResult> OptionsAndClicks(const ExerciseData& d, ExerciseView* v) {
+    const ExerciseInstance& ex = *v->instance;
+    std::optional<ExerciseResult> out;
+    for (const ExerciseInstance::Option& o : ex.options) {
+        // A value fits a button; a statement is its letter's button and the text wrapped beside it.
+        const std::string label = (o.text.empty() ? exercise_option_text(ex, o) : std::string(1, o.letter)) + "##option";
+        if (o.text.empty()) SameLineIfFits(ImGui::CalcTextSize(label.c_str(), nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2.0f);
+        const bool picked = ImGui::Button(label.c_str());
+        if (!o.text.empty()) {
+            ImGui::SameLine();
+            WrappedText(o.text);
+        }
+        if (picked) {
+            v->input.fill('\0');
+            v->input[0] = o.letter;
+            out = submit_answer(d, v);
+        }
+    }
+    if (ex.pixel) {
+        DimWrappedText(tr(d.lang, Text::ex_click_pixel));
+        if (d.picked != nullptr && d.picked->in_image &&
+            (!v->seen_pick || v->seen_pick->x != d.picked->x || v->seen_pick->y != d.picked->y || v->seen_pick->at_step != d.picked->at_step)) {
+            v->seen_pick = *d.picked;
+            std::snprintf(v->input.data(), v->input.size(), "%d, %d", d.picked->x, d.picked->y);
+            out = submit_answer(d, v);
+        }
+    }
+    return out;
+}
+
 ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     ExerciseResult out;
     if (d.lesson == nullptr || d.step >= d.lesson->steps.size() || !d.lesson->steps[d.step].exercise) return out;
@@ -133,30 +165,7 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     DimWrappedText(ex.tolerance > 0 ? format(tr(lang, Text::ex_tolerance), printed(ex.tolerance, 3, lang).c_str())
                                     : std::string(tr(lang, Text::ex_exact)));
     // A choice: one button per option (its letter can be typed too); a pixel: a click on the stage.
-    for (const ExerciseInstance::Option& o : ex.options) {
-        // A value fits a button; a statement is its letter's button and the text wrapped beside it.
-        const std::string label = (o.text.empty() ? exercise_option_text(ex, o) : std::string(1, o.letter)) + "##option";
-        if (o.text.empty()) SameLineIfFits(ImGui::CalcTextSize(label.c_str(), nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2.0f);
-        const bool picked = ImGui::Button(label.c_str());
-        if (!o.text.empty()) {
-            ImGui::SameLine();
-            WrappedText(o.text);
-        }
-        if (picked) {
-            v->input.fill('\0');
-            v->input[0] = o.letter;
-            out = submit_answer(d, v);
-        }
-    }
-    if (ex.pixel) {
-        DimWrappedText(tr(lang, Text::ex_click_pixel));
-        if (d.picked != nullptr && d.picked->in_image &&
-            (!v->seen_pick || v->seen_pick->x != d.picked->x || v->seen_pick->y != d.picked->y || v->seen_pick->at_step != d.picked->at_step)) {
-            v->seen_pick = *d.picked;
-            std::snprintf(v->input.data(), v->input.size(), "%d, %d", d.picked->x, d.picked->y);
-            out = submit_answer(d, v);
-        }
-    }
+    if (std::optional<ExerciseResult> chosen = OptionsAndClicks(d, v)) out = *chosen;
     // The answer: Enter checks (the window's stepping keys are off while the field has the keyboard).
     if (v->focus_input) {
         ImGui::SetKeyboardFocusHere();
