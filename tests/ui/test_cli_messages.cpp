@@ -54,7 +54,7 @@ TEST(CliMessages, AFolderAnObjOrALessonWhereASceneIsExpectedSaysWhatItIsAndWhatT
 // Launched without a terminal (the desktop entry: `shadestep view --error-window %f`, stdin
 // and stdout not a TTY), a start-up error is a window titled "shadestep: error" with the message
 // and OK; OK ends the app with exit 2, the line on stderr as before.
-TEST(CliMessages, AStartUpErrorFromTheDesktopEntryIsAWindow) {
+TEST(ErrorWindow, AStartUpErrorFromTheDesktopEntryIsAWindow) {
     if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
     if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
     const std::filesystem::path out = kScratch.fresh_dir("error-window");

@@ -137,7 +137,7 @@ nlohmann::json settings_json() {
     return text.empty() ? nlohmann::json() : nlohmann::json::parse(text);
 }
 
-TEST(RememberedSettings, TheLanguageSwitchedWithEAndTheWindowsSizeAreTheNextLaunchs) {
+TEST(SettingsWindow, TheLanguageSwitchedWithEAndTheWindowsSizeAreTheNextLaunchs) {
     if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
     const std::string scene = (std::filesystem::path(SHADESTEP_LESSONS) / "scenes" / "deck-triangle.json").string();
     const std::filesystem::path shot = kScratch.fresh("shot.png"), state = kScratch.fresh("state.json");
@@ -161,7 +161,7 @@ TEST(RememberedSettings, TheLanguageSwitchedWithEAndTheWindowsSizeAreTheNextLaun
     EXPECT_EQ(settings_json().at("lang"), "pt");
 }
 
-TEST(RememberedSettings, PresentationModeIsRemembered) {
+TEST(SettingsWindow, PresentationModeIsRemembered) {
     if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
     const std::string scene = (std::filesystem::path(SHADESTEP_LESSONS) / "scenes" / "deck-triangle.json").string();
     const std::filesystem::path shot = kScratch.fresh("shot.png"), state = kScratch.fresh("state.json");
@@ -175,7 +175,7 @@ TEST(RememberedSettings, PresentationModeIsRemembered) {
     EXPECT_GE(st.at("scale").get<double>(), 2.0) << "presentation's text size, as P gives it";
 }
 
-TEST(RememberedSettings, TheFirstLaunchFollowsTheLocaleAndFitsTheScreen) {
+TEST(SettingsWindow, TheFirstLaunchFollowsTheLocaleAndFitsTheScreen) {
     if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
     const std::string scene = (std::filesystem::path(SHADESTEP_LESSONS) / "scenes" / "deck-triangle.json").string();
     const std::filesystem::path shot = kScratch.fresh("shot.png");
@@ -193,7 +193,7 @@ TEST(RememberedSettings, TheFirstLaunchFollowsTheLocaleAndFitsTheScreen) {
     EXPECT_EQ(s.at("window"), nlohmann::json::parse(R"({"width": 1024, "height": 768})"));
 }
 
-TEST(RememberedSettings, ABadSettingsFileIsOneLineAndTheDefaults) {
+TEST(SettingsWindow, ABadSettingsFileIsOneLineAndTheDefaults) {
     if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
     const std::string scene = (std::filesystem::path(SHADESTEP_LESSONS) / "scenes" / "deck-triangle.json").string();
     const std::filesystem::path shot = kScratch.fresh("shot.png"), state = kScratch.fresh("state.json");
