@@ -38,6 +38,32 @@ std::string run_in_xvfb(const std::vector<std::string>& args, int* status) {
 
 std::uint32_t key(const Rgba8& c) { return std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b; }
 
+// Why a test that sends real X key presses cannot run here ("" = it can).
+std::string no_x_session() {
+    if (!cli_runner::on_path("xvfb-run")) return "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
+    if (!cli_runner::on_path("xdotool")) return "xdotool is not installed (apt-get install xdotool): no real X events";
+    return "";
+}
+
+// A session script (tests/ui/*_session.sh) run under xvfb-run on `file` with its output in a
+// fresh scratch folder `name`: the script's exit code, its stdout + stderr, and the app's log.
+struct XSession {
+    std::filesystem::path out;
+    int status = 0;
+    std::string run_out, log;
+};
+XSession run_x_session(const char* script, const std::filesystem::path& file, const std::string& name,
+                       const std::vector<std::string>& extra = {}) {
+    XSession x;
+    x.out = kScratch.fresh_dir(name);
+    std::vector<std::string> args = {"bash", script, SHADESTEP_VIEW, file.string(), x.out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    x.run_out = run_in_xvfb(args, &x.status);
+    std::ifstream log_in(x.out / "log.txt");
+    x.log.assign(std::istreambuf_iterator<char>(log_in), std::istreambuf_iterator<char>());
+    return x;
+}
+
 TEST(UiWindow, XvfbScreenshotShowsTheStepperWithTheTrianglesColours) {
     if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
     const std::filesystem::path shot = kScratch.fresh("screenshot.png");
@@ -132,15 +158,12 @@ std::pair<int, int> png_size(const std::filesystem::path& p) {
 }
 
 TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
-    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
-    const std::filesystem::path out = kScratch.fresh_dir("window-session");
-    int status = 0;
-    const std::string run_out =
-        run_in_xvfb({"bash", SHADESTEP_WINDOW_SESSION, SHADESTEP_VIEW, testing::lesson("deck-triangle.json").string(), out.string()}, &status);
-    std::ifstream log_in(out / "log.txt");
-    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(status, 0) << run_out << log;
+    if (const std::string why = no_x_session(); !why.empty()) GTEST_SKIP() << why;
+    const XSession x = run_x_session(SHADESTEP_WINDOW_SESSION, testing::lesson("deck-triangle.json"), "window-session");
+    const std::filesystem::path& out = x.out;
+    const std::string& run_out = x.run_out;
+    const std::string& log = x.log;
+    ASSERT_EQ(x.status, 0) << run_out << log;
     EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
 
     // Up Up Up Right Right from the first step, as the toolbar numbers it (from 1).
@@ -181,15 +204,12 @@ TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
 // Issue 14 item 3: Tab, Tab, Right steps (the second Tab does not start editing a field), Esc
 // leaves widget mode, and no key typed in widget mode or after it edits a control.
 TEST(UiWindow, TheKeyboardIsNeverTrappedInTheWidgets) {
-    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
-    const std::filesystem::path out = kScratch.fresh_dir("keyboard-session");
-    int status = 0;
-    const std::string run_out =
-        run_in_xvfb({"bash", SHADESTEP_KEYBOARD_SESSION, SHADESTEP_VIEW, testing::lesson("deck-triangle.json").string(), out.string()}, &status);
-    std::ifstream log_in(out / "log.txt");
-    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(status, 0) << run_out << log;
+    if (const std::string why = no_x_session(); !why.empty()) GTEST_SKIP() << why;
+    const XSession x = run_x_session(SHADESTEP_KEYBOARD_SESSION, testing::lesson("deck-triangle.json"), "keyboard-session");
+    const std::filesystem::path& out = x.out;
+    const std::string& run_out = x.run_out;
+    const std::string& log = x.log;
+    ASSERT_EQ(x.status, 0) << run_out << log;
     EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
     std::ifstream before_in(out / "state-before.json"), after_in(out / "state.json");
     const nlohmann::json before = nlohmann::json::parse(before_in), after = nlohmann::json::parse(after_in);
@@ -207,17 +227,13 @@ TEST(UiWindow, TheKeyboardIsNeverTrappedInTheWidgets) {
 // The answer field, F11 and Ctrl+A with every frame slowed to 200 ms (each chord lands within
 // one frame): the window aborted on ImGui's modifier assertion; now it lives to Ctrl+Q.
 TEST(UiWindow, CtrlAInTheAnswerFieldAroundAFullscreenSwitchOnASlowFrameDoesNotAbort) {
-    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
-    const std::filesystem::path out = kScratch.fresh_dir("modifier-session");
-    int status = 0;
-    const std::string run_out = run_in_xvfb(
-        {"bash", SHADESTEP_MODIFIER_SESSION, SHADESTEP_VIEW, (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string(),
-         out.string()},
-        &status);
-    std::ifstream log_in(out / "log.txt");
-    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(status, 0) << run_out << log;
+    if (const std::string why = no_x_session(); !why.empty()) GTEST_SKIP() << why;
+    const XSession x = run_x_session(SHADESTEP_MODIFIER_SESSION, std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json",
+                                     "modifier-session");
+    const std::filesystem::path& out = x.out;
+    const std::string& run_out = x.run_out;
+    const std::string& log = x.log;
+    ASSERT_EQ(x.status, 0) << run_out << log;
     EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
     EXPECT_EQ(log.find("Assertion"), std::string::npos) << log;
     std::filesystem::remove_all(out);
@@ -227,17 +243,13 @@ TEST(UiWindow, CtrlAInTheAnswerFieldAroundAFullscreenSwitchOnASlowFrameDoesNotAb
 // share a dozen X timestamps), every frame slowed to 200 ms: the step advances by exactly 40.
 // Before the fix GLFW dropped every press that had the previous one's timestamp (40 -> 9 steps).
 TEST(UiWindow, FortyRightPressesInOneBurstOnASlowFrameAreFortySteps) {
-    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
-    const std::filesystem::path out = kScratch.fresh_dir("burst-session");
-    int status = 0;
-    const std::string run_out = run_in_xvfb(
-        {"bash", SHADESTEP_BURST_SESSION, SHADESTEP_VIEW, (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string(),
-         out.string(), "40"},
-        &status);
-    std::ifstream log_in(out / "log.txt");
-    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(status, 0) << run_out << log;
+    if (const std::string why = no_x_session(); !why.empty()) GTEST_SKIP() << why;
+    const XSession x = run_x_session(SHADESTEP_BURST_SESSION, std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json",
+                                     "burst-session", {"40"});
+    const std::filesystem::path& out = x.out;
+    const std::string& run_out = x.run_out;
+    const std::string& log = x.log;
+    ASSERT_EQ(x.status, 0) << run_out << log;
     EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
     std::ifstream before_in(out / "state-before.json"), after_in(out / "state.json");
     const nlohmann::json before = nlohmann::json::parse(before_in), after = nlohmann::json::parse(after_in);
@@ -254,17 +266,13 @@ TEST(UiWindow, FortyRightPressesInOneBurstOnASlowFrameAreFortySteps) {
 // every frame slowed to 40 ms: the window lives to Ctrl+Q, no assertion fired, and the state
 // file S wrote after them loads. The seed is in the log (tests/ui/random_keys_session.sh).
 TEST(UiWindow, TwoThousandRandomKeyPressesLeaveTheWindowAliveAndItsStateFileValid) {
-    if (!cli_runner::on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth): no real-window test";
-    if (!cli_runner::on_path("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool): no real X events";
-    const std::filesystem::path out = kScratch.fresh_dir("random-keys-session");
-    int status = 0;
-    const std::string run_out = run_in_xvfb(
-        {"bash", SHADESTEP_RANDOM_KEYS_SESSION, SHADESTEP_VIEW, (std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json").string(),
-         out.string(), "25", "2000"},
-        &status);
-    std::ifstream log_in(out / "log.txt");
-    const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(status, 0) << run_out << log;
+    if (const std::string why = no_x_session(); !why.empty()) GTEST_SKIP() << why;
+    const XSession x = run_x_session(SHADESTEP_RANDOM_KEYS_SESSION, std::filesystem::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json",
+                                     "random-keys-session", {"25", "2000"});
+    const std::filesystem::path& out = x.out;
+    const std::string& run_out = x.run_out;
+    const std::string& log = x.log;
+    ASSERT_EQ(x.status, 0) << run_out << log;
     EXPECT_NE(run_out.find("random_keys_session: seed 25, 2000 presses"), std::string::npos) << run_out;
     EXPECT_NE(log.find("exit 0"), std::string::npos) << log;
     EXPECT_EQ(log.find("Assertion"), std::string::npos) << log;
