@@ -33,5 +33,8 @@ if("egl" IN_LIST SHADESTEP_GL_BUILT)
   string(APPEND shadestep_runtime_depends ", libegl-mesa0")
 endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${shadestep_runtime_depends}")
+# The programs go in stripped (the build keeps its debug info: RelWithDebInfo's 45 MB programs hold
+# about 2 MB of code each); a developer debugs from the build tree, not from the package.
+set(CPACK_STRIP_FILES ON)
 set(CPACK_GENERATOR DEB)
 include(CPack)

@@ -3,8 +3,9 @@
 #   shadestep exports lesson 01 by name from a folder with no lessons in it (so it found them under
 #   TMP/share/shadestep/lessons), and with those lessons moved away it fails naming that folder
 #   (so it never falls back to the source tree).
-# install_test.sh deb BUILD_DIR: `cpack -G DEB` in BUILD_DIR, the .deb's fields and files, then
-#   `dpkg-deb -x` into TMP and the unpacked usr/bin/shadestep --help.
+# install_test.sh deb BUILD_DIR: `cpack -G DEB` in BUILD_DIR, the .deb's fields, files and size (at
+#   most 8 MiB: stripped programs), then `dpkg -i` into TMP against a package database without any
+#   -dev package, and the installed shadestep --help, shadestep-view --help and an export.
 set -euo pipefail
 mode=$1
 build=$(cd "$2" && pwd)
@@ -57,10 +58,35 @@ case "$mode" in
              ./usr/share/applications/shadestep.desktop ./usr/share/icons/hicolor/256x256/apps/shadestep.png; do
       echo "$contents" | grep -q " $f\$" || fail "the .deb lacks $f"
     done
-    dpkg-deb -x "$deb" "$tmp/root"
-    "$tmp/root/usr/bin/shadestep" --help >"$tmp/help.txt" || fail "the unpacked shadestep --help"
+    size=$(stat -c %s "$deb")
+    [ "$size" -le $((8 * 1024 * 1024)) ] || fail "the .deb is $size bytes, more than 8 MiB"
+    echo "$(basename "$deb"): $size bytes"
+    # dpkg -i into a root of its own, against this machine's package database with every -dev
+    # package taken out: dpkg itself checks that Depends needs none of them.
+    mkdir -p "$tmp/root" "$tmp/admin/info" "$tmp/admin/updates"
+    touch "$tmp/admin/available"
+    awk -v RS= -v ORS='\n\n' '!/(^|\n)Package: [^\n]*-dev(\n|$)/' /var/lib/dpkg/status >"$tmp/admin/status"
+    grep -q '^Package: .*-dev$' "$tmp/admin/status" && fail "the private package database still lists -dev packages"
+    for p in $(sed -n 's/^Package: //p' "$tmp/admin/status"); do : >"$tmp/admin/info/$p.list"; done
+    dpkg --root="$tmp/root" --instdir="$tmp/root" --admindir="$tmp/admin" --force-not-root \
+         --force-script-chrootless -i "$deb" >"$tmp/dpkg.log" 2>&1 || { cat "$tmp/dpkg.log" >&2; fail "dpkg -i"; }
+    for prog in "$tmp"/root/usr/bin/*; do
+      readelf -S "$prog" | grep -q '\.debug_info' && fail "$(basename "$prog") ships its debug info"
+      # every shared library it loads comes from a package that is not a -dev package
+      for lib in $(ldd "$prog" | sed -n 's/.*=> \(\/[^ ]*\) .*/\1/p'); do
+        owner=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -n1 | cut -d: -f1) || true
+        case "$owner" in *-dev) fail "$(basename "$prog") loads $lib from $owner" ;; esac
+      done
+    done
+    "$tmp/root/usr/bin/shadestep" --help >"$tmp/help.txt" || fail "the installed shadestep --help"
     grep -q "shadestep: how a polygon's pixels get their colour" "$tmp/help.txt" || fail "unexpected --help text"
-    echo "unpacked usr/bin/shadestep --help: $(wc -l <"$tmp/help.txt") lines"
+    "$tmp/root/usr/bin/shadestep-view" --help >"$tmp/view-help.txt" || fail "the installed shadestep-view --help"
+    grep -q -- "--clicker" "$tmp/view-help.txt" || fail "unexpected shadestep-view --help text"
+    mkdir "$tmp/work" && cd "$tmp/work"
+    "$tmp/root/usr/bin/shadestep" export 01-illumination.json --out "$tmp/work/figures" --no-deck-figures \
+      >"$tmp/export.log" 2>&1 || { cat "$tmp/export.log" >&2; fail "the installed shadestep export 01-illumination.json"; }
+    ls "$tmp/work/figures"/01-illumination/step-*-stage.png >/dev/null || fail "no stage figures for lesson 01"
+    echo "dpkg -i without -dev packages: shadestep --help, shadestep-view --help, export of lesson 01 ($(ls "$tmp/work/figures/01-illumination" | wc -l) files)"
     ;;
   *) fail "usage: install_test.sh prefix|deb BUILD_DIR" ;;
 esac
