@@ -366,6 +366,29 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::message_settings_not_read, "configurações não lidas (usando as padrão): %s", "settings not read (using the defaults): %s"},
     {T::error_window_title, "shadestep: erro", "shadestep: error"},
     {T::error_window_ok, "OK", "OK"},
+    {T::link_bad_lesson, "endereço: não há lição \"%s\"; aberta a lição %s", "address: no lesson \"%s\"; opened lesson %s"},
+    {T::link_bad_step, "endereço: passo \"%s\" fora de 1 a %zu; aberto o passo %zu", "address: step \"%s\" is not 1 to %zu; opened step %zu"},
+    {T::link_bad_lang, "endereço: idioma \"%s\" desconhecido (pt ou en)", "address: unknown language \"%s\" (pt or en)"},
+    {T::link_bad_tab, "endereço: aba \"%s\" desconhecida (step, compare ou mach); aberta a aba Passo",
+     "address: unknown tab \"%s\" (step, compare or mach); opened the Step tab"},
+    {T::link_bad_pixel, "endereço: pixel \"%s\" não é x,y (dois inteiros)", "address: pixel \"%s\" is not x,y (two integers)"},
+    {T::link_pixel_outside, "endereço: pixel (%d, %d) fora da imagem de %dx%d; selecionado (%d, %d)",
+     "address: pixel (%d, %d) is outside the %dx%d image; selected (%d, %d)"},
+    {T::link_no_lesson, "endereço: nenhuma lição carrega", "address: no lesson loads"},
+    {T::page_button_open, "Abrir (Ctrl+O)", "Open (Ctrl+O)"},
+    {T::page_button_copy_link, "Copiar link", "Copy link"},
+    {T::page_button_png, "PNG (F12)", "PNG (F12)"},
+    {T::page_link_copied, "link copiado: %s", "link copied: %s"},
+    {T::page_downloaded, "baixado: %s", "downloaded: %s"},
+    {T::page_canvas_name, "shadestep: a lição no palco, o inspetor e os controles (desenhados; o texto está abaixo). "
+                          "Shift+Tab: os botões da página",
+     "shadestep: the lesson on the stage, the inspector and the controls (drawn; the text is below). "
+     "Shift+Tab: the page's buttons"},
+    {T::mirror_progress, "Lição %zu de %zu (%s), passo %zu de %zu", "Lesson %zu of %zu (%s), step %zu of %zu"},
+    {T::mirror_progress_scene, "Cena %s, sem lição", "Scene %s, no lesson"},
+    {T::mirror_pixel, "Pixel p (%d, %d), passo %zu de %zu da gravação, %s:", "Pixel p (%d, %d), recording step %zu of %zu, %s:"},
+    {T::mirror_no_pixel, "Passo %zu de %zu da gravação (%s): nenhum pixel", "Recording step %zu of %zu (%s): no pixel"},
+    {T::mirror_rendering, "Desenhando o passo...", "Rendering the step..."},
 }};
 
 constexpr bool in_enum_order() {
