@@ -10,7 +10,12 @@
 //      budget script: the core against the WebGL reference for a scene, the core's render time.
 //   2. The frame: app::WorkspaceFrame's (shared with the window: poll, fonts, the ImGui frame,
 //      the workspace, the draw), then the download, the frame's times, the saved state.
-//   3. main: state from localStorage, the language from the browser, the first lesson.
+//      Only when something changes (input, playing, a render in progress, a resize: the page's
+//      events call shadestep_wake) is a frame drawn; idle, one a second. After each drawn frame
+//      the address (history.replaceState) and the text outside the canvas (ui/page_mirror.hpp:
+//      the step's text, progress, the pixel's values, for screen readers) follow the view.
+//   3. main: state from localStorage, the language from the browser, the place the address
+//      names (?lesson=06&step=3&lang=pt&tab=compare&pixel=8,4), else the first lesson.
 #include "glfw_keys.hpp"
 #include "png.hpp"
 #include "shadestep/compare.hpp"
@@ -19,7 +24,9 @@
 #include "shadestep/scene_io.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
+#include "shadestep/ui/page_mirror.hpp"
 #include "shadestep/ui/session.hpp"
+#include "shadestep/ui/strings.hpp"
 #include "shadestep/ui/workspace.hpp"
 #include "webgl_reference.hpp"
 #include "workspace_frame.hpp"
@@ -35,7 +42,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,7 +79,20 @@ struct Page {
     std::string saved_state;         // the last state written to localStorage
     double last_save_ms = 0;
     std::string test_json;           // shadestep_test_state's buffer
+    bool state_download_requested = false;  // S: the state file as a download
+    // Drawing only when something changes: frames are drawn until awake_until_ms (an input event
+    // wakes the page for kAwakeMs), while a render runs or playback plays; else one a second.
+    double awake_until_ms = 0;
+    double last_drawn_ms = -1e9;
+    std::uint64_t idle_skips = 0;    // main-loop callbacks that drew nothing (tests)
+    // The address's place, applied once its step's render has landed (its pixel needs the image).
+    bool place_pending = false;
+    std::optional<std::array<int, 2>> place_pixel;
+    std::string address;             // the query last written with history.replaceState
+    std::string mirror_key, mirror_json;  // what the mirror was computed from, and what it said
 };
+constexpr double kAwakeMs = 600;     // frames after an input event (ImGui settles hover, layout, focus)
+constexpr double kIdleFrameMs = 1000;
 Page* g_page = nullptr;  // the emscripten main loop and the page's JavaScript reach the page here
 
 // --- 1. Called from the page's JavaScript ---------------------------------------------------------
@@ -92,9 +114,9 @@ EM_JS(int, js_browser_is_portuguese, (), {
 // The PNG's bytes straight from the wasm heap (not through a file: in emscripten 3.1.6's MEMFS a
 // file written atomically - mkstemp, then rename - is listed by readdir but FS.readFile says
 // ENOENT, and the uncaught error stopped the main loop).
-EM_JS(void, js_download, (const char* data, int size, const char* name), {
+EM_JS(void, js_download, (const char* data, int size, const char* name, const char* type), {
     const bytes = HEAPU8.slice(data, data + size);
-    const url = URL.createObjectURL(new Blob([bytes], { type: "image/png" }));
+    const url = URL.createObjectURL(new Blob([bytes], { type: UTF8ToString(type) }));
     const a = document.createElement("a");
     a.href = url;
     a.download = UTF8ToString(name);
@@ -104,6 +126,19 @@ EM_JS(void, js_download, (const char* data, int size, const char* name), {
     setTimeout(() => URL.revokeObjectURL(url), 1000);
 });
 EM_JS(void, js_status, (const char* text), { if (Module.onStatus) Module.onStatus(UTF8ToString(text)); });
+// The address's parameters as a JSON object of strings (URLSearchParams decodes them).
+EM_JS(char*, js_query_json, (), {
+    const s = JSON.stringify(Object.fromEntries(new URLSearchParams(location.search)));
+    const n = lengthBytesUTF8(s) + 1;
+    const p = _malloc(n);
+    stringToUTF8(s, p, n);
+    return p;
+});
+EM_JS(void, js_replace_query, (const char* query), {
+    try { history.replaceState(null, "", location.pathname + "?" + UTF8ToString(query) + location.hash); } catch (e) {}
+});
+// The text outside the canvas (index.html's onMirror puts it in as text, never as markup).
+EM_JS(void, js_mirror, (const char* json), { if (Module.onMirror) Module.onMirror(JSON.parse(UTF8ToString(json))); });
 EM_JS(int, js_canvas_width, (), { return Module.canvas.clientWidth || window.innerWidth; });
 EM_JS(int, js_canvas_height, (), { return Module.canvas.clientHeight || window.innerHeight; });
 
@@ -130,6 +165,7 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE int shadestep_open_file(const char* path_text) {
     Page& p = *g_page;
     const fs::path path(path_text);
+    p.awake_until_ms = emscripten_get_now() + kAwakeMs;
     Result<bool> opened = ui::is_lesson_file(path) ? p.player.open(path, 0, p.session, &p.state.view) : p.session.open(path);
     p.state.message = opened ? "opened " + path.filename().string() : opened.error().message();
     js_status(p.state.message.c_str());
@@ -137,7 +173,22 @@ EMSCRIPTEN_KEEPALIVE int shadestep_open_file(const char* path_text) {
 }
 
 // The button beside F12: the next frame is downloaded as a PNG.
-EMSCRIPTEN_KEEPALIVE void shadestep_request_screenshot() { g_page->screenshot_requested = true; }
+EMSCRIPTEN_KEEPALIVE void shadestep_request_screenshot() {
+    g_page->screenshot_requested = true;
+    g_page->awake_until_ms = emscripten_get_now() + kAwakeMs;
+}
+
+// Any event of the page (a key, the pointer, a touch, the wheel, a resize, the focus): frames
+// are drawn for a while (index.html calls it from its listeners).
+EMSCRIPTEN_KEEPALIVE void shadestep_wake() { g_page->awake_until_ms = emscripten_get_now() + kAwakeMs; }
+
+// The "Copy link" button copied the address: the status line says so, in the page's language.
+EMSCRIPTEN_KEEPALIVE void shadestep_link_copied(const char* url) {
+    Page& p = *g_page;
+    p.state.message = ui::format(ui::tr(p.state.view.lang, ui::Text::page_link_copied), url);
+    js_status(p.state.message.c_str());
+    p.awake_until_ms = emscripten_get_now() + kAwakeMs;
+}
 
 // For the browser test (and the curious): the page's state as JSON.
 EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
@@ -184,6 +235,10 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
     j["frame_parts_ms_median"] = {{"events", median(p.events_ms)}, {"workspace", median(p.workspace_ms)}, {"draw", median(p.draw_ms)}};
     j["own_ms_median"] = median(p.own_ms);
     j["frame_samples"] = p.frame_ms.size();
+    j["idle_skips"] = p.idle_skips;
+    j["address"] = p.address;
+    j["place_pending"] = p.place_pending;
+    j["mirror"] = p.mirror_json.empty() ? json() : json::parse(p.mirror_json);
     p.test_json = j.dump();
     return p.test_json.c_str();
 }
@@ -258,6 +313,13 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_time_render(const char* scene_path, i
 }  // extern "C"
 
 namespace {
+void save_state(Page& p);
+}
+
+// The page is left (index.html's pagehide): the state now, not at the next frame.
+extern "C" EMSCRIPTEN_KEEPALIVE void shadestep_save_state() { save_state(*g_page); }
+
+namespace {
 
 void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
     auto* p = static_cast<Page*>(glfwGetWindowUserPointer(window));
@@ -270,8 +332,10 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods)
     if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
     // The window app's keys ("?" and F1: the key table; Esc closes it), but S (save) and F11
     // (fullscreen): they are the browser's (the state lives in localStorage; F11 is its fullscreen).
+    // S downloads the state file (the page has no folder to save it in).
     const std::optional<ui::Key> k = app::key_of_glfw(key);
-    if (k && *k != ui::Key::save_state && *k != ui::Key::fullscreen) p->keys.push_back(*k);
+    if (k && *k == ui::Key::save_state) p->state_download_requested = true;
+    else if (k && *k != ui::Key::fullscreen) p->keys.push_back(*k);
 }
 
 void on_char(GLFWwindow* window, unsigned int c) {
@@ -286,6 +350,7 @@ void on_focus(GLFWwindow* window, int focused) {
 EM_BOOL on_resize(int, const EmscriptenUiEvent*, void* data) {
     auto* p = static_cast<Page*>(data);
     glfwSetWindowSize(p->window, js_canvas_width(), js_canvas_height());
+    p->awake_until_ms = emscripten_get_now() + kAwakeMs;
     return EM_FALSE;
 }
 
@@ -293,8 +358,66 @@ EM_BOOL on_resize(int, const EmscriptenUiEvent*, void* data) {
 void download_view(Page& p, int width, int height) {
     const std::string png = io::encode_png(app::read_back_buffer(width, height));
     const std::string name = app::screenshot_name(app::shown_file(p.player, p.session), p.state.view.step + 1);
-    js_download(png.data(), int(png.size()), name.c_str());
-    p.state.message = "downloaded " + name;
+    js_download(png.data(), int(png.size()), name.c_str(), "image/png");
+    p.state.message = ui::format(ui::tr(p.state.view.lang, ui::Text::page_downloaded), name.c_str());
+}
+
+// S: the state file (the window's, state_to_json) as a download; Open reads it back as the
+// window's --state does not, but the page keeps its state in localStorage anyway.
+void download_state(Page& p) {
+    const std::string json = ui::state_to_json(p.state.view, p.session.path(), p.session.controls()).dump(2) + "\n";
+    const std::string name = "shadestep-state.json";
+    js_download(json.data(), int(json.size()), name.c_str(), "application/json");
+    p.state.message = ui::format(ui::tr(p.state.view.lang, ui::Text::page_downloaded), name.c_str());
+    js_status(p.state.message.c_str());
+}
+
+// The address's pixel once its step's render has landed (selected as a click selects it), then
+// the address follows the view.
+void settle_place(Page& p) {
+    const ui::Snapshot& snap = p.session.view();
+    if (!p.place_pending || p.player.focus_pending() || p.session.status().busy || snap.traced == nullptr) return;
+    p.place_pending = false;
+    if (!p.place_pixel) return;
+    const std::string moved = ui::select_pixel((*p.place_pixel)[0], (*p.place_pixel)[1], *snap.traced, &p.state.view);
+    if (moved.empty()) return;
+    p.state.message = p.state.message.empty() ? moved : p.state.message + "; " + moved;
+    js_status(p.state.message.c_str());
+}
+
+// The state in localStorage when it changed.
+void save_state(Page& p) {
+    const std::string json = ui::state_to_json(p.state.view, p.session.path(), p.session.controls()).dump();
+    if (json == p.saved_state) return;
+    js_save_state(json.c_str());
+    p.saved_state = json;
+}
+
+// After a drawn frame: the address and the text outside the canvas follow what is shown.
+void follow_view(Page& p) {
+    settle_place(p);
+    if (!p.place_pending) {
+        const std::string query = ui::place_query(p.player, p.session, p.state.view);
+        if (query != p.address) {
+            js_replace_query(query.c_str());
+            p.address = query;
+        }
+    }
+    const ui::ViewState& v = p.state.view;
+    const ui::StepTexts& t = p.player.texts();
+    const std::string key = std::to_string(p.session.view().generation) + "/" + std::to_string(v.step) + "/" + std::to_string(int(v.lang)) + "/" +
+                            p.player.file().string() + "/" + std::to_string(p.player.step()) + "/" + std::to_string(t.ready) + "/" +
+                            t.title + "/" + std::to_string(t.text.size()) + "/" + std::to_string(v.solved_exercises.size()) + "/" +
+                            std::to_string(v.revealed_exercises.size()) + "/" + p.session.path().string();
+    if (key == p.mirror_key) return;
+    p.mirror_key = key;
+    const ui::PageMirror m = ui::page_mirror(p.player, p.session, v);
+    const std::string json = nlohmann::json{{"lang", m.lang}, {"title", m.title}, {"text", m.text}, {"progress", m.progress}, {"pixel", m.pixel},
+                                            {"open", m.open_label}, {"copy_link", m.copy_link_label}, {"png", m.png_label}, {"canvas", m.canvas_name}}
+                                 .dump();
+    if (json == p.mirror_json) return;
+    p.mirror_json = json;
+    js_mirror(json.c_str());
 }
 
 // --- 2. One frame ---------------------------------------------------------------------------------
@@ -318,9 +441,19 @@ private:
 void frame() {
     Page& p = *g_page;
     const double t0 = emscripten_get_now();
+    // Idle (no event for a while, no render running, not playing): one frame a second.
+    const bool moving = p.session.status().busy || p.player.focus_pending() || p.place_pending || p.state.view.playback.playing ||
+                        p.state_download_requested || p.screenshot_requested;
+    if (!moving && t0 >= p.awake_until_ms && t0 - p.last_drawn_ms < kIdleFrameMs) {
+        ++p.idle_skips;
+        return;
+    }
+    p.last_drawn_ms = t0;
     PageFrameHost host(&p);
     const app::FrameResult f = p.frame->run(host);  // (F11 never reaches the page: toggle_fullscreen stays false)
     if (f.requests.screenshot || std::exchange(p.screenshot_requested, false)) download_view(p, f.width, f.height);
+    if (std::exchange(p.state_download_requested, false)) download_state(p);
+    follow_view(p);
     const double t1 = emscripten_get_now(), t_events = host.events_done_ms, t_workspace = host.workspace_built_ms;
     if (p.frames > 0) {  // the first frame builds the font atlas
         const std::pair<std::vector<double>*, double> parts[] = {
@@ -333,20 +466,40 @@ void frame() {
     }
     if (p.frames == 0) p.first_frame_ms = t1;
     ++p.frames;
-    // The state (lesson, step, language, view) in localStorage, when it changed (at most twice a second).
+    // The state (lesson, step, language, view) in localStorage, when it changed (at most twice a
+    // second; and when the page is left: shadestep_save_state).
     if (t1 - p.last_save_ms > 500) {
         p.last_save_ms = t1;
-        const std::string json = ui::state_to_json(p.state.view, p.session.path(), p.session.controls()).dump();
-        if (json != p.saved_state) {
-            js_save_state(json.c_str());
-            p.saved_state = json;
-        }
+        save_state(p);
     }
 }
 
-}  // namespace
-
 // --- 3. Start ---------------------------------------------------------------------------------------
+
+// The place the address names (ui::read_place, "current": the lesson the page would open without
+// it); `any`: the address has parameters at all.
+struct AddressPlace {
+    ui::PagePlace place;
+    bool any = false;
+};
+AddressPlace read_address(const Page& p, const fs::path& current) {
+    AddressPlace a;
+    char* text = js_query_json();
+    const nlohmann::json j = nlohmann::json::parse(std::string(text), nullptr, false);
+    std::free(text);
+    std::map<std::string, std::string> query;
+    if (j.is_object()) {
+        for (const auto& [k, v] : j.items()) {
+            if (v.is_string()) query[k] = v.get<std::string>();
+        }
+    }
+    if (query.empty()) return a;
+    a.any = true;
+    a.place = ui::read_place(query, p.player.catalog(), current, p.state.view.lang);
+    return a;
+}
+
+}  // namespace
 
 int main() {
     static Page page;  // lives as long as the page
@@ -382,6 +535,17 @@ int main() {
         }
     }
     p.state.state_path = "/tmp/shadestep-state.json";
+    // The address's place comes before the saved one (its lesson's controls are not the saved ones).
+    const AddressPlace address = read_address(p, lesson_file);
+    if (address.place.lang) p.state.view.lang = *address.place.lang;
+    if (address.place.named && !address.place.lesson.empty()) {
+        if (address.place.lesson != lesson_file || address.place.step != lesson_step) {
+            saved_controls.reset();
+            saved_recording_step = false;
+        }
+        lesson_file = address.place.lesson;
+        lesson_step = address.place.step;
+    }
     if (lesson_file.empty()) {
         for (const ui::LessonEntry& e : p.player.catalog()) {
             if (e.error.empty()) {
@@ -409,6 +573,15 @@ int main() {
         p.session.set_controls(c);
         if (saved_recording_step) p.player.keep_recording_step();
     }
+    if (address.any) {
+        // A link to a lesson step without a tab shows the step (not the saved tab).
+        if (address.place.tab || address.place.named) p.state.view.tab = address.place.tab.value_or(ui::Tab::step);
+        p.place_pixel = address.place.pixel;
+        p.place_pending = true;
+        p.state.message = address.place.message;
+        if (!p.state.message.empty()) js_status(p.state.message.c_str());
+    }
+    p.awake_until_ms = emscripten_get_now() + 2 * kAwakeMs;
 
     glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);

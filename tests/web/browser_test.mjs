@@ -32,6 +32,184 @@ function check(ok, what, detail = "") {
   return ok;
 }
 
+// --- Links to a place, the text outside the canvas, idle (issue 24 items 4, 5, 8) ---
+const lesson06 = JSON.parse(fs.readFileSync(path.join(here, "../../lessons/06-gouraud-scanline.json"), "utf8"));
+
+// Every name and value of Chromium's accessibility tree, as a screen reader gets them.
+async function axTexts(page) {
+  const cdp = await page.target().createCDPSession();
+  await cdp.send("Accessibility.enable");
+  const { nodes } = await cdp.send("Accessibility.getFullAXTree");
+  await cdp.detach();
+  return nodes.filter((n) => !n.ignored).map((n) => ({ role: n.role && n.role.value, name: (n.name && n.name.value) || "" }));
+}
+
+// A lesson whose texts hold markup: one step of lesson 01 with its scene inline.
+function evilLesson() {
+  const l = JSON.parse(fs.readFileSync(path.join(here, "../../lessons/01-illumination.json"), "utf8"));
+  l.scene = JSON.parse(fs.readFileSync(path.join(here, "../../lessons", l.scene), "utf8"));
+  const img = "<img src=x onerror=\"window.__pwned='lesson img'\">";
+  const script = "<script>window.__pwned='lesson script'</script>";
+  l.title = { pt: "Lição " + img, en: "Lesson " + img };
+  l.steps = [{ ...l.steps[0], title: { pt: script, en: script }, text: { pt: img + " " + script, en: img + " " + script } }];
+  delete l.steps[0].exercise;
+  const file = path.join(out, "evil.json");
+  fs.writeFileSync(file, JSON.stringify(l));
+  return file;
+}
+
+async function links(page, state, ready, until) {
+  const base = url;
+  const open = async (query) => {
+    await page.goto(base + query, { waitUntil: "load" });
+    await ready();
+    await until(() => !window.shadestep.state().place_pending);
+    await ready();
+    return state();
+  };
+  const htmlLang = () => page.evaluate(() => document.documentElement.lang);
+  const statusText = () => page.evaluate(() => document.getElementById("status").textContent);
+
+  // 1. The issue's link: lesson 06 step 3, Portuguese, the Compare tab, pixel (8, 4).
+  let s = await open("?lesson=06&step=3&lang=pt&tab=compare&pixel=8,4");
+  check(s.lesson === "06-gouraud-scanline.json" && s.lesson_step === 2 && s.language === "pt" && s.tab === "compare" &&
+        s.pixel && s.pixel.x === 8 && s.pixel.y === 4 && s.message === "",
+        "link 1 (?lesson=06&step=3&lang=pt&tab=compare&pixel=8,4) lands there",
+        `${s.lesson} step ${s.lesson_step + 1} ${s.language} ${s.tab} pixel ${JSON.stringify(s.pixel)} "${s.message}"`);
+  const search = await page.evaluate(() => location.search);
+  check(search === "?lesson=06&step=3&lang=pt&tab=compare&pixel=8,4" && s.address === search.slice(1),
+        "the address stays that place (history.replaceState)", search);
+  check(await htmlLang() === "pt-BR", "<html lang> is pt-BR", await htmlLang());
+  // Moving changes the address without a reload: Tab to the Step tab is '1'.
+  const navigations = await page.evaluate(() => performance.getEntriesByType("navigation").length);
+  await page.keyboard.press("Digit1");
+  check(await until(() => /tab=step/.test(location.search)), "the address follows the view (tab=step after 1)",
+        await page.evaluate(() => location.search));
+  check(await page.evaluate(() => performance.getEntriesByType("navigation").length) === navigations, "without a reload");
+
+  // Ask before tell: at the open exercise's pixel the mirror hides what the step asks, as the
+  // inspector does.
+  s = await state();
+  check(s.mirror && /Pixel p \(8, 4\)/.test(s.mirror.pixel) && /Ip = \?/.test(s.mirror.pixel) && !/\{/.test(s.mirror.text),
+        "at the exercise's pixel (8, 4) the mirror hides Ip (ask before tell)", s.mirror && s.mirror.pixel);
+  // The text outside the canvas, read from the accessibility tree: the step's title, Ip's value at
+  // the next pixel (the core's colour there within the 4 decimals printed), the canvas's role and name.
+  await page.keyboard.press("ArrowRight");
+  await until(() => { const m = window.shadestep.state().mirror; return m && /Ip = \(/.test(m.pixel); });
+  s = await state();
+  const ax = await axTexts(page);
+  const title = lesson06.steps[2].title.pt;
+  check(ax.some((n) => n.name.includes(title)), "the accessibility tree holds the step's title", title);
+  const ipNode = ax.find((n) => /Ip = \(/.test(n.name));
+  if (check(ipNode !== undefined, "the accessibility tree holds Ip's value", ipNode ? ipNode.name : JSON.stringify(s.mirror))) {
+    const at = ipNode.name.match(/Pixel p \((\d+), (\d+)\)/);
+    const ip = ipNode.name.match(/Ip = \(([-\d,]+); ([-\d,]+); ([-\d,]+)\)/);
+    const core = at && await page.evaluate((a, b) => window.shadestep.coreRgba(a, b), Number(at[1]), Number(at[2]));
+    const values = ip ? ip.slice(1, 4).map((v) => Number(v.replace(",", "."))) : [];
+    check(core && ip && values.every((v, i) => Math.abs(Math.round(v * 255) - core[i]) <= 1),
+          "Ip's value there is the core's colour at that pixel (decimal comma)", `${ip && ip[0]} vs core ${core} at ${at && at[0]}`);
+  }
+  check(ax.some((n) => n.role === "application" && n.name.startsWith("shadestep:")), "the canvas has a role and a name",
+        JSON.stringify(ax.find((n) => n.role === "application")));
+  check(ax.some((n) => n.role === "button" && n.name === "Copiar link") && ax.some((n) => n.role === "button" && n.name.startsWith("Abrir")),
+        "the page's buttons in the tree, in Portuguese");
+
+  // Tab leaves the canvas for the page's buttons and comes back.
+  await page.focus("#canvas");
+  await page.keyboard.down("Shift");
+  await page.keyboard.press("Tab");
+  const first = await page.evaluate(() => document.activeElement.id);
+  await page.keyboard.press("Tab");
+  await page.keyboard.press("Tab");
+  const third = await page.evaluate(() => document.activeElement.id);
+  await page.keyboard.press("Tab");
+  const back = await page.evaluate(() => document.activeElement.id);
+  await page.keyboard.press("Tab");
+  const last = await page.evaluate(() => document.activeElement.id);
+  await page.keyboard.up("Shift");
+  await page.keyboard.press("Tab");
+  const again = await page.evaluate(() => document.activeElement.id);
+  check(first === "png" && third === "open" && back === "canvas" && last === "png" && again === "canvas",
+        "Shift+Tab leaves the canvas for the page's buttons (PNG, Copy link, Open) and back to it; Tab after the last returns",
+        [first, third, back, last, again].join(" "));
+
+  // Copy link: the address on the clipboard; a classmate (a fresh context, no saved state) lands there.
+  await browser.defaultBrowserContext().overridePermissions(new URL(base).origin, ["clipboard-read", "clipboard-write", "clipboard-sanitized-write"]);
+  const href = await page.evaluate(() => location.href);
+  await page.click("#copy-link");
+  check(await until((h) => document.getElementById("status").textContent === "link copiado: " + h, href),
+        "Copiar link: the status says the address was copied", await statusText());
+  const clip = await page.evaluate(() => navigator.clipboard.readText().catch((e) => "unreadable: " + e));
+  check(clip === href, "the clipboard holds the address", clip);
+  {
+    const context = await browser.createBrowserContext();
+    const friend = await context.newPage();
+    await friend.setViewport({ width: 1280, height: 720 });
+    await friend.goto(clip, { waitUntil: "load" });
+    await friend.waitForFunction(() => { try { const q = window.shadestep.state(); return q.frames > 3 && !q.busy && !q.place_pending; } catch (e) { return false; } },
+                                 { timeout: 60000, polling: 50 });
+    const f = await friend.evaluate(() => window.shadestep.state());
+    check(f.lesson === "06-gouraud-scanline.json" && f.lesson_step === 2 && f.language === "pt" && f.tab === "step",
+          "the copied link opens lesson 06 step 3 in Portuguese for a classmate", `${f.lesson} ${f.lesson_step + 1} ${f.language} ${f.tab}`);
+    await context.close();
+  }
+
+  // E: the language switch changes <html lang> and the buttons.
+  await page.focus("#canvas");
+  await page.keyboard.press("KeyE");
+  check(await until(() => document.documentElement.lang === "en" && document.getElementById("copy-link").textContent === "Copy link" &&
+                          /lang=en/.test(location.search)), "E: <html lang> en, the buttons and the address in English",
+        `${await htmlLang()} ${await page.evaluate(() => document.getElementById("copy-link").textContent)}`);
+
+  // 2. Lesson 09 step 2 in English, no tab: the Step tab.
+  s = await open("?lesson=09-phong&step=2&lang=en");
+  check(s.lesson === "09-phong.json" && s.lesson_step === 1 && s.language === "en" && s.tab === "step" && s.message === "",
+        "link 2 (?lesson=09-phong&step=2&lang=en) lands there", `${s.lesson} step ${s.lesson_step + 1} ${s.language} ${s.tab} "${s.message}"`);
+  check(await htmlLang() === "en", "<html lang> is en", await htmlLang());
+
+  // 3. Every value bad: the nearest place (the current lesson 09, step 1, the Step tab, the image's
+  // corner pixel) and one line that names each, never a blank page.
+  s = await open("?lesson=99&step=abc&lang=xx&tab=nope&pixel=99999,99999");
+  const line = await statusText();
+  check(s.lesson === "09-phong.json" && s.lesson_step === 0 && s.language === "en" && s.tab === "step" && s.pixel &&
+        s.pixel.x === s.image[0] - 1 && s.pixel.y === s.image[1] - 1,
+        "link 3 (every value bad) opens the nearest valid place", `${s.lesson} step ${s.lesson_step + 1} ${s.tab} ${JSON.stringify(s.pixel)}`);
+  check(line === s.message && !line.includes("\n") && ["xx", "\"99\"", "abc", "nope", "99999"].every((w) => line.includes(w)),
+        "with one line naming each bad value", line);
+  const colours = await page.evaluate(() => window.shadestep.state().steps);
+  check(colours > 0 && s.frames > 3, "and the page shows the lesson", `${colours} steps`);
+
+  // Markup in an address and in a lesson's texts runs nothing and is shown as text.
+  await page.evaluate(() => { delete window.__pwned; });
+  const img = "<img src=x onerror=\"window.__pwned='address'\">";
+  s = await open("?lesson=" + encodeURIComponent(img) + "&tab=" + encodeURIComponent("<script>window.__pwned='tab'</script>"));
+  const injected = await page.evaluate(() => ({ pwned: window.__pwned, status: document.getElementById("status").textContent,
+                                                 imgs: document.querySelectorAll("img, #bar script, #mirror script").length }));
+  check(injected.pwned === undefined && injected.imgs === 0 && injected.status.includes("<img src=x onerror=") &&
+        injected.status.includes("<script>"), "markup in the address runs nothing; the status holds it as text", JSON.stringify(injected));
+  await (await page.$("#file")).uploadFile(evilLesson());
+  check(await until(() => window.shadestep.state().lesson === "evil.json"), "a lesson with markup in its texts opens", (await state()).message);
+  await until(() => /<script>/.test(document.getElementById("mirror-title").textContent));
+  await new Promise((r) => setTimeout(r, 500));
+  const mirror = await page.evaluate(() => ({ pwned: window.__pwned, title: document.getElementById("mirror-title").textContent,
+                                               text: document.getElementById("mirror-text").textContent,
+                                               elements: document.querySelectorAll("#mirror *").length, imgs: document.querySelectorAll("img").length }));
+  check(mirror.pwned === undefined && mirror.imgs === 0 && mirror.elements === 4 && mirror.title.includes("<img src=x onerror=") &&
+        mirror.title.includes("<script>") && mirror.text.includes("<script>window.__pwned='lesson script'</script>"),
+        "its markup runs nothing; the mirror holds the characters as text", JSON.stringify(mirror));
+
+  // Idle: no input, no render, nothing playing: at most one frame a second.
+  await page.mouse.move(5, 5);
+  await ready();
+  await new Promise((r) => setTimeout(r, 1500));
+  const f0 = (await state()).frames;
+  await new Promise((r) => setTimeout(r, 4000));
+  const f1 = (await state()).frames;
+  check(f1 - f0 <= 5, "idle: at most one frame a second", `${f1 - f0} frames in 4 s`);
+  await page.keyboard.press("ArrowRight");
+  check(await until((f) => window.shadestep.state().frames > f, f1), "a key wakes it");
+}
+
 // --- The site on a static server (static_server.mjs) ---
 const { server, url } = await serve(site);
 
@@ -238,7 +416,7 @@ try {
   // --- A broken lesson through the page's file picker: its one line, nothing else changes ---
   {
     const before = await state();
-    const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 15000 }), page.click("#bar label")]);
+    const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 15000 }), page.click("#open")]);
     await chooser.accept([badLesson]);
     const shown = await until(() => /bad-method\.json/.test(document.getElementById("status").textContent));
     const status = await page.evaluate(() => document.getElementById("status").textContent);
@@ -290,6 +468,20 @@ try {
             "the PNG's pixels are the view's (the screenshot outside the HTML bar)",
             `${shot.width}x${shot.height} vs ${view.width}x${view.height}, ${differ} of ${total} differ ${first}`);
     }
+    // S: the state file as a download, the window's JSON (the lesson and its step).
+    const now = await state();
+    await page.keyboard.press("KeyS");
+    let saved = null;
+    for (let k = 0; k < 100 && !saved; k++) {
+      await new Promise((r) => setTimeout(r, 100));
+      saved = fs.readdirSync(downloads).find((f) => f === "shadestep-state.json") || null;
+    }
+    if (check(saved !== null, "S downloads the state file", saved || "nothing in " + downloads)) {
+      await new Promise((r) => setTimeout(r, 200));
+      const j = JSON.parse(fs.readFileSync(path.join(downloads, saved), "utf8"));
+      check(String(j.lesson).endsWith(now.lesson) && j.lesson_step === now.lesson_step && j.lang === now.language,
+            "its lesson, step and language are the page's", `${j.lesson} ${j.lesson_step} ${j.lang}`);
+    }
   }
 
   // A broken scene from the file picker: the reader's one line, nothing else changes.
@@ -316,6 +508,7 @@ try {
   console.log(`page CPU per frame (medians of the last frames): own work ${s.own_ms_median.toFixed(2)} ms, ` +
               `its WebGL draw ${s.frame_parts_ms_median.draw.toFixed(2)} ms, the whole frame ${s.frame_ms_median.toFixed(2)} ms`);
 
+  await links(page, state, ready, until);
   await page.setViewport({ width: 1920, height: 1080 });
   await new Promise((r) => setTimeout(r, 800));
   await page.screenshot({ path: path.join(out, "page-1920x1080.png") });

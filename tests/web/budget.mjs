@@ -12,7 +12,13 @@
 //      poll and the texture uploads, measured inside the page, median; budget 8 ms) and beside it
 //      the draw (ImGui's WebGL calls, which in SwiftShader wait for the software renderer), the
 //      whole frame inside the page, and the whole frame time (the interval between
-//      requestAnimationFrame callbacks over 5 s, median), in Chromium's software WebGL.
+//      requestAnimationFrame callbacks over 5 s, median, the mouse moving so that the page draws),
+//      in Chromium's software WebGL;
+//   5. idle (lesson 01 after it settled, no input): the frames the page draws in 10 s (budget: at
+//      most one a second) and the renderer's main-thread CPU time over them (DevTools'
+//      Performance.getMetrics TaskDuration; budget 2% of one core);
+//   6. served compressed: the bytes a first load transfers from the test's server (the build's
+//      precompressed .gz files, as scripts/run web serves them) against the files' sizes.
 // Times are wall-clock (a page has no CPU-time clock): on a loaded machine they include the time
 // the page's thread waited for a core, so the load average is printed with them.
 // Exit status 1 when a budget is missed, 2 when something could not be measured.
@@ -44,7 +50,7 @@ function row(what, measured, budget, ok) {
 // --- 1. Size ---
 let raw = 0, gz = 0;
 const sizes = [];
-for (const f of fs.readdirSync(site).filter((n) => fs.statSync(path.join(site, n)).isFile()).sort()) {
+for (const f of fs.readdirSync(site).filter((n) => fs.statSync(path.join(site, n)).isFile() && !n.endsWith(".gz")).sort()) {
   const data = fs.readFileSync(path.join(site, f));
   const z = zlib.gzipSync(data, { level: 9 }).length;
   raw += data.length;
@@ -89,7 +95,26 @@ try {
   const p = await open();
   const s0 = await p.state();
   if (s0.lesson !== "01-illumination.json") throw new Error(`expected lesson 01, the page shows ${s0.lesson}`);
+  // --- 5. Idle: the page after it settled, nobody touching it ---
   await p.page.mouse.move(640, 5);
+  await new Promise((r) => setTimeout(r, 2000));
+  const cdp = await p.page.target().createCDPSession();
+  await cdp.send("Performance.enable");
+  const task = async () => (await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "TaskDuration").value;
+  const idle0 = { frames: (await p.state()).frames, task: await task(), t: Date.now() };
+  await new Promise((r) => setTimeout(r, 10000));
+  const idle1 = { frames: (await p.state()).frames, task: await task(), t: Date.now() };
+  const idleSeconds = (idle1.t - idle0.t) / 1000;
+  const idleFrames = idle1.frames - idle0.frames;
+  const idleCpu = (idle1.task - idle0.task) / idleSeconds;
+  row("idle, lesson 01 settled: frames drawn (no input, no render, not playing)", `${idleFrames} in ${idleSeconds.toFixed(1)} s (${(idleFrames / idleSeconds).toFixed(2)} a second)`,
+      "1 a second", idleFrames / idleSeconds <= 1.05);
+  row("idle: the renderer's main-thread CPU (DevTools TaskDuration over the same time)", `${(idleCpu * 100).toFixed(2)}% of one core (${((idle1.task - idle0.task) * 1000).toFixed(0)} ms)`,
+      "2%", idleCpu <= 0.02);
+
+  // The mouse moves while the frames are measured: the page draws only when something changes.
+  let moving = true;
+  const jiggle = (async () => { for (let k = 0; moving; k++) { await p.page.mouse.move(640 + (k % 2) * 4, 5); await new Promise((r) => setTimeout(r, 20)); } })();
   const intervals = await p.page.evaluate(() => new Promise((resolve) => {
     const v = [];
     let last = 0;
@@ -102,6 +127,8 @@ try {
     };
     requestAnimationFrame(tick);
   }));
+  moving = false;
+  await jiggle;
   const s1 = await p.state();
   const whole = median(intervals);
   const parts = s1.frame_parts_ms_median;
@@ -112,6 +139,24 @@ try {
       `draw ${parts.draw.toFixed(2)} ms, whole frame inside the page ${s1.frame_ms_median.toFixed(2)} ms`, "stated beside it", null);
   row("lesson 01: whole frame (requestAnimationFrame interval, median over 5 s)",
       `${whole.toFixed(1)} ms (${(1000 / whole).toFixed(1)} frames/s, ${intervals.length} frames)`, "stated beside it", null);
+
+  // --- 6. Served compressed: a first load's bytes on the wire ---
+  {
+    const context = await browser.createBrowserContext();
+    const page = await context.newPage();
+    const net = await page.target().createCDPSession();
+    await net.send("Network.enable");
+    await net.send("Network.setCacheDisabled", { cacheDisabled: true });
+    let wire = 0;
+    const encodings = new Set();
+    net.on("Network.responseReceived", (e) => encodings.add(`${e.response.url.split("/").pop() || "index.html"}: ${e.response.headers["Content-Encoding"] || e.response.headers["content-encoding"] || "none"}`));
+    net.on("Network.loadingFinished", (e) => { wire += e.encodedDataLength; });
+    await page.goto(url, { waitUntil: "load" });
+    await page.waitForFunction(() => { try { return window.shadestep.state().frames > 3; } catch (e) { return false; } }, { timeout: 120000, polling: 50 });
+    row("served compressed: a first load's bytes on the wire (the build's .gz files)", `${(wire / 1e6).toFixed(2)} MB for ${(raw / 1e6).toFixed(2)} MB of files (${[...encodings].sort().join(", ")})`,
+        "gzip", wire < raw * 0.6);
+    await context.close();
+  }
 
   // --- 3. The 40x40 Gaussian: native and wasm in the page, taking turns (3 rounds of 5 renders
   // each) so that the machine's load falls on both alike ---
