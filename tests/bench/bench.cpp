@@ -41,6 +41,7 @@
 
 #ifdef SHADESTEP_BENCH_UI
 #include "shadestep/headless_ui/headless_ui.hpp"
+#include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/workspace.hpp"
 #endif
@@ -340,7 +341,123 @@ void bench_session_image(benchmark::State& state, bool preview) {
     }
     session.wait_idle();  // the last recording, outside the clock
 }
+
+// Lesson 10's step 1 to step 2 (the 40x40 Gaussian to the 400x400 one) as the window does it:
+// LessonPlayer::go_to on an idle session (the 40x40's render, reference included, finished), then
+// poll() and LessonPlayer::update every half millisecond as the UI thread's frames would. Each
+// iteration is a new Session (a window that has not shown the 400x400 yet: no mesh, no memory of
+// its size kept). Timed: until the view holds the new scene's image (the iteration time) and
+// until it holds its recording (the step's numbers), both from go_to's call; the texture upload
+// is not part of it (800x800 RGBA8, the window's own thread: see tests/README.md, "Speed").
+// The session's OpenGL reference is llvmpipe in this process (headless_ui::gl_reference_renderer).
+const std::string kSwitchFirstImage = "session-switch/g40-to-g400/first-image";
+const std::string kSwitchRecording = "session-switch/g40-to-g400/recording";
+std::map<std::string, std::vector<double>> g_switch_ms;  // per iteration, into the summary
+
+void bench_session_switch(benchmark::State& state) {
+    const std::string lesson = std::string(SHADESTEP_BENCH_LESSONS) + "/10-gaussian-resolution.json";
+    for (auto _ : state) {
+        auto session = std::make_unique<ui::Session>(headless_ui::gl_reference_renderer());
+        session->set_reference_delay(std::chrono::milliseconds(300));  // as the window
+        ui::LessonPlayer player;
+        ui::ViewState view;
+        if (auto opened = player.open(lesson, 0, *session, &view); !opened) {
+            state.SkipWithError(opened.error().reason.c_str());
+            return;
+        }
+        session->wait_idle();
+        player.update(*session, &view);
+        const Clock::time_point start = Clock::now();
+        if (!player.go_to(1, *session, &view) || session->controls().mesh_size != 400) {
+            state.SkipWithError("lesson 10's step 2 is not the 400x400 Gaussian");
+            return;
+        }
+        const std::uint64_t wanted = session->generation();
+        double first_image = -1;
+        for (;;) {
+            session->poll();
+            player.update(*session, &view);
+            const ui::Snapshot& v = session->view();
+            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            if (v.generation == wanted && v.image && first_image < 0) first_image = ms;
+            if (v.generation == wanted && (v.traced || !v.trace_error.empty() || !v.scene_error.empty())) {
+                if (first_image < 0) first_image = ms;
+                if (!v.scene_error.empty() || !v.traced) {
+                    state.SkipWithError((v.scene_error + v.trace_error).c_str());
+                    return;
+                }
+                g_switch_ms[kSwitchFirstImage].push_back(first_image);
+                g_switch_ms[kSwitchRecording].push_back(ms);
+                state.SetIterationTime(first_image * 1e-3);
+                break;
+            }
+            std::this_thread::sleep_for(std::chrono::microseconds(500));
+        }
+        session.reset();  // cancels the remaining images and the reference, outside the clock
+    }
+}
+
+// The parts of that switch one at a time, on the calling thread, each from nothing as the first
+// switch has it: the scene document checked (open_document, UI thread: JSON text and the core's
+// reader, no mesh made), the scene made from it (make_scene: JSON text, the reader, the mesh),
+// the mesh alone (positions and the deck's normals), the fast path's first image with its kept
+// fragments (2 threads, new memory) and the recording into new memory (traced/g400/.../smooth).
+enum class SwitchPart { check_doc, scene_from_doc, mesh, preview };
+void bench_switch_part(benchmark::State& state, SwitchPart part) {
+    Result<nlohmann::json> doc = ui::read_scene_doc(std::string(SHADESTEP_BENCH_LESSONS) + "/scenes/deck-gaussian-400.json");
+    if (!doc) {
+        state.SkipWithError(doc.error().reason.c_str());
+        return;
+    }
+    const std::string name = "deck-gaussian-400.json";
+    const Scene& scene = scene_for(400, kMethods[1], kSizes[0]);
+    for (auto _ : state) {
+        switch (part) {
+            case SwitchPart::check_doc: benchmark::DoNotOptimize(bool(ui::check_scene_doc(*doc, name, SHADESTEP_BENCH_LESSONS))); break;
+            case SwitchPart::scene_from_doc: benchmark::DoNotOptimize(ui::scene_from_doc(*doc, name, SHADESTEP_BENCH_LESSONS)->mesh.vertices.data()); break;
+            case SwitchPart::mesh: benchmark::DoNotOptimize(make_gaussian(400, NormalOption::deck_vertex).vertices.data()); break;
+            case SwitchPart::preview: {
+                RenderOptions options;
+                options.threads = 2;
+                Framebuffer fb;
+                KeptFragments kept;
+                render_into(fb, scene, options, nullptr, &kept);
+                benchmark::DoNotOptimize(fb.color.data());
+                break;
+            }
+        }
+    }
+}
 #endif
+
+// OpenGL drawing a mesh it has not seen, from scratch: the 400x400 Gaussian made (positions,
+// the deck's normals) and drawn by gl_render (immediate mode: every vertex sent to llvmpipe) up
+// to glFinish, as a GL program switching to that mesh would. Beside session-switch/g40-to-g400.
+void bench_gl_new_mesh(benchmark::State& state, const MethodCase* m, Size size) {
+    FinishTimedContext* ctx = context_for(size);
+    if (!ctx) {
+        state.SkipWithError("no OpenGL context");
+        return;
+    }
+    Scene scene = scene_for(400, *m, size);
+    ctx->set_read_pixels(true);
+    if (auto warm = gl::gl_render(*ctx, scene, m->gl); !warm) {  // llvmpipe's shader variants
+        state.SkipWithError(warm.error().reason.c_str());
+        return;
+    }
+    ctx->set_read_pixels(false);
+    for (auto _ : state) {
+        scene.mesh = Mesh{};
+        const Clock::time_point start = Clock::now();
+        scene.mesh = make_gaussian(400, m->normals);
+        Result<Framebuffer> r = gl::gl_render(*ctx, scene, m->gl);
+        if (!r) {
+            state.SkipWithError(r.error().reason.c_str());
+            break;
+        }
+        state.SetIterationTime(std::chrono::duration<double>(ctx->finished() - start).count());
+    }
+}
 
 // ---- the summary ------------------------------------------------------------------------------
 
@@ -410,6 +527,36 @@ std::string fmt(double v, const char* f = "%.2f") {
     char buf[64];
     std::snprintf(buf, sizeof buf, f, v);
     return buf;
+}
+
+// Lesson 10's switch to the 400x400 Gaussian, its parts, and OpenGL's frame of that scene
+// (the mesh kept, and made anew: gl-new-mesh) in the same run.
+void print_switch(const Table& t) {
+    std::vector<int> threads;  // the llvmpipe thread counts this run has
+    for (int n = 1; n <= 64; ++n)
+        if (t.count("gl-new-mesh/t" + std::to_string(n) + "/g400/800x800/smooth")) threads.push_back(n);
+    bool any = false;
+    for (const auto& [k, v] : t) {
+        if (k.rfind("session-switch/", 0) != 0 && k.rfind("switch-part/", 0) != 0) continue;
+        if (!any) {
+            std::cout << "\n| the 40x40 to 400x400 switch (lesson 10) | ms |";
+            for (int n : threads) std::cout << " llvmpipe " << n << "t new mesh ms | ratio " << n << "t | llvmpipe " << n << "t frame ms | ratio " << n << "t |";
+            std::cout << "\n|---|---:|";
+            for (std::size_t i = 0; i < threads.size(); ++i) std::cout << "---:|---:|---:|---:|";
+            std::cout << "\n";
+        }
+        any = true;
+        std::cout << "| " << k << " | " << fmt(v.ms) << " |";
+        for (int n : threads) {
+            const std::string tail = "/t" + std::to_string(n) + "/g400/800x800/smooth";
+            for (const std::string& g : {"gl-new-mesh" + tail, "gl" + tail}) {
+                auto it = t.find(g);
+                const double ms = it == t.end() ? 0.0 : it->second.ms;
+                std::cout << ' ' << (ms > 0 ? fmt(ms) : "-") << " | " << (ms > 0 ? fmt(v.ms / ms, "%.2fx") : "-") << " |";
+            }
+        }
+        std::cout << "\n";
+    }
 }
 
 // Markdown: one row per scene, size and method; columns per thread count present. `cpu`: the
@@ -484,7 +631,7 @@ void print_table(const Table& t, bool cpu) {
     // A light change until the image is ready, against llvmpipe's frame of the same scene.
     bool session = false;
     for (const auto& [k, v] : t) {
-        if (k.rfind("session-", 0) != 0) continue;
+        if (k.rfind("session-image", 0) != 0) continue;
         if (!session) {
             std::cout << "\n| light change on the 400x400 Gaussian until the image is ready | ms |";
             for (int n : threads) std::cout << " llvmpipe " << n << "t frame ms | ratio " << n << "t |";
@@ -500,6 +647,7 @@ void print_table(const Table& t, bool cpu) {
         }
         std::cout << "\n";
     }
+    print_switch(t);
     std::cout << std::flush;
 }
 void print_tables(const Table& t) {
@@ -569,8 +717,23 @@ void register_cases() {
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime()
             ->Iterations(4);
+        benchmark::RegisterBenchmark("session-switch/g40-to-g400", bench_session_switch)
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime()
+            ->Iterations(5);
+        const std::pair<const char*, SwitchPart> parts[] = {{"check-scene-doc", SwitchPart::check_doc},
+                                                            {"scene-from-doc", SwitchPart::scene_from_doc},
+                                                            {"mesh", SwitchPart::mesh},
+                                                            {"preview-2t-new-memory", SwitchPart::preview}};
+        for (const auto& [name, part] : parts)
+            benchmark::RegisterBenchmark((std::string("switch-part/g400/") + name).c_str(), bench_switch_part, part)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
     }
 #endif
+    benchmark::RegisterBenchmark(("gl-new-mesh/" + t + "/g400/800x800/smooth").c_str(), bench_gl_new_mesh, &kMethods[1], kSizes[0])
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
 }
 
 }  // namespace
@@ -625,6 +788,9 @@ int main(int argc, char** argv) {
         if (auto it = s.counters.find("B_per_px"); it != s.counters.end()) e.bytes_per_px = it->second;
         t[name] = e;
     }
+#ifdef SHADESTEP_BENCH_UI
+    for (const auto& [name, ms] : g_switch_ms) t[name].ms = median(ms);
+#endif
     std::cout << "\nLP_NUM_THREADS=" << g_threads << ", core threads=" << g_threads << ":\n";
     print_tables(t);
     if (!summary_file.empty()) write_summary(summary_file, t);

@@ -148,6 +148,10 @@ TEST(SessionPreview, ALightChangeRelightsTheKeptFragmentsAMeshChangeDrawsAgain) 
     expect_image(c, true, "Phong, the light moved");
     c.mesh_size = 41;
     expect_image(c, false, "another mesh");
+    // A new mesh's first image is drawn without keeping its fragments (sooner); they are kept
+    // once its recording has landed, so the next light change relights them.
+    c.light_position.x += 0.25f;
+    expect_image(c, true, "the new mesh's light moved");
 }
 
 // The same in the browser page's mode: the preview drawn in slices keeps its fragments, and a

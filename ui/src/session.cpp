@@ -170,6 +170,7 @@ std::shared_ptr<const Scene> Session::make_scene(const Request& r, Snapshot* s) 
     const nlohmann::json* mesh = r.doc.contains("mesh") ? &r.doc["mesh"] : nullptr;
     Result<Scene> scene = InputError{};
     const bool reuse = cached_scene_ && mesh != nullptr && mesh_reusable(*mesh) && *mesh == cached_mesh_ && r.base_dir == cached_base_dir_;
+    mesh_reused_ = reuse;
     if (reuse) {
         // The same mesh key: everything else is read again, the mesh is the one made last time.
         nlohmann::json without_mesh = r.doc;
@@ -227,6 +228,17 @@ void Session::land_reference(Snapshot* s, const Request& r, const Scene& scene) 
     }
 }
 
+void Session::keep_fragments(const Scene& scene, RenderControl& control) {
+    if (kept_.fit(scene)) return;  // the preview kept them (or relit from them)
+    // The preview's image again (bit for bit), its fragments kept, so that a light change
+    // relights them. Not shown: the image on screen is already this one.
+    const Method m = scene.shading.method;  // its slot among the images, which render_images skips
+    set_stage(kIndexImage, kOrderImages + int(std::min(compare_index(m), kCompareMethods.size() - 1)), std::string(method_label(m)) + " image", m, false);
+    RenderOptions options;
+    options.threads = preview_threads();
+    render_into(kept_image_, scene, options, &control, &kept_);
+}
+
 void Session::render_images(Snapshot* s, const Request& r, const Scene& scene, RenderControl& control) {
     for (std::size_t i = 0; i < kCompareMethods.size(); ++i) {
         const Method m = kCompareMethods[i];
@@ -263,9 +275,12 @@ void Session::run(const Request& r, RenderControl& control) {
         RenderOptions options;
         options.threads = preview_threads();
         // A light drag moves no polygon: the kept fragments lit again (the same image bit for
-        // bit); otherwise the polygons are drawn, their fragments kept for the next change.
+        // bit); otherwise the polygons are drawn, their fragments kept for the next change. A
+        // new mesh (another scene, another size) is drawn without them first: keeping a fragment
+        // per pixel in new memory takes several times the frame (the bench's switch-part cases);
+        // they are kept after its recording (keep_fragments).
         s.image_relit = relight_into(*image, *scene, kept_, options);
-        if (!s.image_relit) render_into(*image, *scene, options, &control, &kept_);
+        if (!s.image_relit) render_into(*image, *scene, options, &control, mesh_reused_ ? &kept_ : nullptr);
         if (control.cancel) return;
         s.image = image;
         s.recording_pending = true;
@@ -290,6 +305,8 @@ void Session::run(const Request& r, RenderControl& control) {
         std::lock_guard lock(mutex_);
         if (pending_) return;
     }
+    if (preview) keep_fragments(*scene, control);
+    if (control.cancel) return;
     render_images(&s, r, *scene, control);
     if (control.cancel) return;
 

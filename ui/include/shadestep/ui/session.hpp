@@ -194,6 +194,9 @@ private:
     // this stage finish (the scene, the preview image; the recording when there is no preview).
     void set_stage(int index, int order, std::string name, Method method, bool keeps);
     void render_images(Snapshot* s, const Request& request, const Scene& scene, RenderControl& control);
+    // A large scene's fragments kept for a light change (the preview's image drawn again, not
+    // shown), when its preview did not keep them (a new mesh's first image comes sooner so).
+    void keep_fragments(const Scene& scene, RenderControl& control);
     // on_poll: the render in progress, a stage and a slice at a time (the same stages as run()).
     struct InlineJob;
     void run_inline(std::chrono::steady_clock::time_point deadline);
@@ -229,6 +232,7 @@ private:
     nlohmann::json cached_mesh_;
     std::filesystem::path cached_base_dir_;
     std::shared_ptr<const Scene> cached_scene_;
+    bool mesh_reused_ = false;  // the last make_scene took cached_scene_'s mesh
     std::string stage_name_;
     Method stage_method_ = Method::gouraud;
     std::optional<Snapshot> published_;
@@ -239,6 +243,7 @@ private:
     // Worker only: the last preview's fragments, from which a light change relights the image
     // instead of drawing the polygons again (KeptFragments, core's render.hpp).
     KeptFragments kept_;
+    Framebuffer kept_image_;  // keep_fragments' image (the one on screen, drawn again)
     std::thread thread_;
     SessionThreading threading_ = SessionThreading::worker;
     std::chrono::microseconds poll_budget_{8000};
