@@ -22,7 +22,7 @@ set(dejavu /usr/share/fonts/truetype/dejavu)
 target_link_options(shadestep_web PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sENVIRONMENT=web
   -sINITIAL_MEMORY=64MB -sTOTAL_STACK=1MB
-  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_shadestep_open_file,_shadestep_request_screenshot,_shadestep_test_state,_shadestep_core_rgba,_shadestep_reference_stats,_shadestep_time_render,_shadestep_wake,_shadestep_link_copied,_shadestep_save_state
+  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_shadestep_open_file,_shadestep_request_screenshot,_shadestep_test_state,_shadestep_core_rgba,_shadestep_reference_stats,_shadestep_time_render,_shadestep_wake,_shadestep_resume,_shadestep_link_copied,_shadestep_save_state
   "-sEXPORTED_RUNTIME_METHODS=FS,ccall,cwrap,UTF8ToString"
   # SHELL: keeps each --preload-file (CMake removes repeated options otherwise)
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/lessons@/lessons"

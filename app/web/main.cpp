@@ -11,7 +11,7 @@
 //   2. The frame: app::WorkspaceFrame's (shared with the window: poll, fonts, the ImGui frame,
 //      the workspace, the draw), then the download, the frame's times, the saved state.
 //      Only when something changes (input, playing, a render in progress, a resize: the page's
-//      events call shadestep_wake) is a frame drawn; idle, one a second. After each drawn frame
+//      events call shadestep_wake) is a frame drawn; idle, one every 5 s (1 s with a text field's caret). After each drawn frame
 //      the address (history.replaceState) and the text outside the canvas (ui/page_mirror.hpp:
 //      the step's text, progress, the pixel's values, for screen readers) follow the view.
 //   3. main: state from localStorage, the language from the browser, the place the address
@@ -84,7 +84,8 @@ struct Page {
     // wakes the page for kAwakeMs), while a render runs or playback plays; else one a second.
     double awake_until_ms = 0;
     double last_drawn_ms = -1e9;
-    std::uint64_t idle_skips = 0;    // main-loop callbacks that drew nothing (tests)
+    std::uint64_t idle_skips = 0;    // times the main loop paused, idle (tests)
+    bool paused = false;             // the main loop is paused (idle) until an event or the idle timer
     // The address's place, applied once its step's render has landed (its pixel needs the image).
     bool place_pending = false;
     std::optional<std::array<int, 2>> place_pixel;
@@ -92,8 +93,22 @@ struct Page {
     std::string mirror_key, mirror_json;  // what the mirror was computed from, and what it said
 };
 constexpr double kAwakeMs = 600;     // frames after an input event (ImGui settles hover, layout, focus)
-constexpr double kIdleFrameMs = 1000;
+// Idle: a frame every 5 s (in case a change came without an event), every second while a text
+// field has the keyboard (its caret blinks).
+constexpr double kIdleFrameMs = 5000, kIdleTypingFrameMs = 1000;
 Page* g_page = nullptr;  // the emscripten main loop and the page's JavaScript reach the page here
+
+// The main loop runs again (it pauses when idle: no requestAnimationFrame at all then).
+void resume(Page& p) {
+    if (!p.paused) return;
+    p.paused = false;
+    emscripten_resume_main_loop();
+}
+// Something happened: frames for kAwakeMs.
+void wake(Page& p) {
+    p.awake_until_ms = emscripten_get_now() + kAwakeMs;
+    resume(p);
+}
 
 // --- 1. Called from the page's JavaScript ---------------------------------------------------------
 
@@ -124,6 +139,11 @@ EM_JS(void, js_download, (const char* data, int size, const char* name, const ch
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 1000);
+});
+// Idle: the main loop paused, resumed by an event (shadestep_wake) or after `ms` (shadestep_resume).
+EM_JS(void, js_idle_timer, (double ms), {
+    clearTimeout(Module.idleTimer);
+    Module.idleTimer = setTimeout(() => Module._shadestep_resume(), ms);
 });
 EM_JS(void, js_status, (const char* text), { if (Module.onStatus) Module.onStatus(UTF8ToString(text)); });
 // The address's parameters as a JSON object of strings (URLSearchParams decodes them).
@@ -165,7 +185,7 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE int shadestep_open_file(const char* path_text) {
     Page& p = *g_page;
     const fs::path path(path_text);
-    p.awake_until_ms = emscripten_get_now() + kAwakeMs;
+    wake(p);
     Result<bool> opened = ui::is_lesson_file(path) ? p.player.open(path, 0, p.session, &p.state.view) : p.session.open(path);
     p.state.message = opened ? "opened " + path.filename().string() : opened.error().message();
     js_status(p.state.message.c_str());
@@ -175,19 +195,21 @@ EMSCRIPTEN_KEEPALIVE int shadestep_open_file(const char* path_text) {
 // The button beside F12: the next frame is downloaded as a PNG.
 EMSCRIPTEN_KEEPALIVE void shadestep_request_screenshot() {
     g_page->screenshot_requested = true;
-    g_page->awake_until_ms = emscripten_get_now() + kAwakeMs;
+    wake(*g_page);
 }
 
 // Any event of the page (a key, the pointer, a touch, the wheel, a resize, the focus): frames
 // are drawn for a while (index.html calls it from its listeners).
-EMSCRIPTEN_KEEPALIVE void shadestep_wake() { g_page->awake_until_ms = emscripten_get_now() + kAwakeMs; }
+EMSCRIPTEN_KEEPALIVE void shadestep_wake() { wake(*g_page); }
+// The idle timer: one frame (then the loop pauses again if nothing else happened).
+EMSCRIPTEN_KEEPALIVE void shadestep_resume() { resume(*g_page); }
 
 // The "Copy link" button copied the address: the status line says so, in the page's language.
 EMSCRIPTEN_KEEPALIVE void shadestep_link_copied(const char* url) {
     Page& p = *g_page;
     p.state.message = ui::format(ui::tr(p.state.view.lang, ui::Text::page_link_copied), url);
     js_status(p.state.message.c_str());
-    p.awake_until_ms = emscripten_get_now() + kAwakeMs;
+    wake(p);
 }
 
 // For the browser test (and the curious): the page's state as JSON.
@@ -350,7 +372,7 @@ void on_focus(GLFWwindow* window, int focused) {
 EM_BOOL on_resize(int, const EmscriptenUiEvent*, void* data) {
     auto* p = static_cast<Page*>(data);
     glfwSetWindowSize(p->window, js_canvas_width(), js_canvas_height());
-    p->awake_until_ms = emscripten_get_now() + kAwakeMs;
+    wake(*p);
     return EM_FALSE;
 }
 
@@ -441,11 +463,15 @@ private:
 void frame() {
     Page& p = *g_page;
     const double t0 = emscripten_get_now();
-    // Idle (no event for a while, no render running, not playing): one frame a second.
+    // Idle (no event for a while, no render running, not playing): kIdleFrameMs apart.
     const bool moving = p.session.status().busy || p.player.focus_pending() || p.place_pending || p.state.view.playback.playing ||
                         p.state_download_requested || p.screenshot_requested;
-    if (!moving && t0 >= p.awake_until_ms && t0 - p.last_drawn_ms < kIdleFrameMs) {
+    const double idle_ms = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput ? kIdleTypingFrameMs : kIdleFrameMs;
+    if (!moving && t0 >= p.awake_until_ms && t0 - p.last_drawn_ms < idle_ms) {
         ++p.idle_skips;
+        p.paused = true;
+        emscripten_pause_main_loop();
+        js_idle_timer(idle_ms - (t0 - p.last_drawn_ms));
         return;
     }
     p.last_drawn_ms = t0;
