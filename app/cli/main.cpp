@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 2 bad input (scene, arguments, output folder), 1 anything else.
 #include "exercise_cmd.hpp"
 #include "export.hpp"
+#include "map_figure_cmd.hpp"
 #include "moodle.hpp"
 #include "gl_backend_select.hpp"
 #include "png.hpp"
@@ -375,14 +376,17 @@ int start_exercise(const ExerciseArgs& a) {
 
 // `shadestep figure`: its options as typed, then checked into cli::FigureOptions.
 struct FigureArgs {
-    std::string scene, kind = "stage", pixel, method, lang = "pt", size = "16:9", out, title;
+    std::string scene, kind = "stage", pixel, method, lang = "pt", size = "16:9", out, title, quantity;
     int scanline = -1;
     long long polygon = -1;
     CLI::App* add_to(CLI::App& app) {
         CLI::App* cmd = app.add_subcommand(
-            "figure", "Draw one lesson figure of your own scene (stage, wireframe, vectors, profile, compare) as SVG, PDF or PNG");
+            "figure", "Draw one lesson figure of your own scene (stage, wireframe, vectors, profile, compare, map) as SVG, PDF or PNG");
         cmd->add_option("scene", scene, "scene file (JSON)")->required();
-        cmd->add_option("--kind", kind, "stage | wireframe | vectors | profile | compare | mach-ramp | mach-staircase (default stage)");
+        cmd->add_option("--kind", kind, "stage | wireframe | vectors | profile | compare | mach-ramp | mach-staircase | map (default stage)");
+        cmd->add_option("--quantity", quantity,
+                        "--kind map: N.L | N.H | N.H^ns | diffuse | specular | kaIa | clamp | w4 | gouraud-phong (any two methods); "
+                        "a colour term, clamp or difference may end in .r, .g or .b");
         cmd->add_option("--pixel", pixel, "X,Y: the pixel p (window coordinates, origin bottom-left)");
         cmd->add_option("--scanline", scanline, "row Y: the scanline");
         cmd->add_option("--polygon", polygon, "polygon index K (0-based)");
@@ -395,11 +399,34 @@ struct FigureArgs {
     }
 };
 
+// --kind map: the term map of --quantity over the whole image (map_figure_cmd.hpp).
+int start_map_figure(const FigureArgs& a) {
+    if (!a.pixel.empty() || a.scanline >= 0 || a.polygon >= 0)
+        return fail("figure: --kind map draws the whole image: --pixel, --scanline and --polygon do not apply");
+    cli::MapFigureOptions mo;
+    mo.scene = a.scene;
+    mo.quantity = a.quantity;
+    if (!a.method.empty()) {
+        Method m;
+        if (!parse_method(a.method, &m)) return fail("figure: unknown --method '" + a.method + "' (expected flat, gouraud, phong, color)");
+        mo.method = m;
+    }
+    if (!parse_lang(a.lang, &mo.lang)) return fail("figure: --lang must be pt or en, got '" + a.lang + "'");
+    Result<fig::FigureSize> size = fig::parse_figure_size(a.size);
+    if (!size) return fail("figure: --size " + size.error().reason);
+    mo.size = *size;
+    mo.out = a.out;
+    mo.title = a.title;
+    return cli::run_map_figure(mo);
+}
+
 int start_figure(const FigureArgs& a) {
+    if (a.kind == "map") return start_map_figure(a);
+    if (!a.quantity.empty()) return fail("figure: --quantity is for --kind map");
     cli::FigureOptions fo;
     fo.scene = a.scene;
     if (!parse_figure_kind(a.kind, &fo.kind))
-        return fail("figure: unknown --kind '" + a.kind + "' (expected stage, wireframe, vectors, profile, compare, mach-ramp, mach-staircase)");
+        return fail("figure: unknown --kind '" + a.kind + "' (expected stage, wireframe, vectors, profile, compare, mach-ramp, mach-staircase, map)");
     const int chosen = int(!a.pixel.empty()) + int(a.scanline >= 0) + int(a.polygon >= 0);
     if (chosen > 1) return fail("figure: give at most one of --pixel X,Y, --scanline Y, --polygon K");
     if (!a.pixel.empty()) {

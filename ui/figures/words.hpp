@@ -22,6 +22,8 @@ enum class W {
     ramp_title, staircase_title, ramp_caption, staircase_caption, signal, normalized, no_pixel_lit,
     pixel_label, scanline_label, polygon_label, grey_note, phong_procedure, color_caption,
     vectors_terms_reflection, term_specular_reflection, derivative_method, compare_no_fixed_phong, compare_no_reflection,
+    map_title, map_weight_w4, map_clamp, map_difference, map_channel, map_channel_mean, map_per_pixel, map_w4_note,
+    map_clamp_note, map_difference_note, map_range, map_covered, map_saturated, map_background,
     count
 };
 

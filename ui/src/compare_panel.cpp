@@ -168,7 +168,8 @@ void difference_scale(Language lang, float avail_w) {
     dl->AddRect(b0, ImVec2(b0.x + bar_w, b0.y + bar_h), ImGui::GetColorU32(ImGuiCol_Border));
 }
 
-// The linked cursor: the same pixel outlined in every image.
+// The linked cursor: the same pixel outlined in every image, in black and white only: no colour
+// of the difference map's scale (a magenta ring on the map would read as "128 levels off").
 void linked_cursor(const std::vector<ImVec2>& origins, float scale, const Framebuffer& any, const CompareView& view) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float cell = std::max(scale, 6.0f);
@@ -176,8 +177,8 @@ void linked_cursor(const std::vector<ImVec2>& origins, float scale, const Frameb
         const float cx = o.x + (float(view.hover_x) + 0.5f) * scale;
         const float cy = o.y + (float(any.height - 1 - view.hover_y) + 0.5f) * scale;
         dl->AddRect(ImVec2(cx - cell / 2 - 2, cy - cell / 2 - 2), ImVec2(cx + cell / 2 + 2, cy + cell / 2 + 2),
-                    IM_COL32(255, 255, 255, 255), 0.0f, 0, 3.0f);
-        dl->AddRect(ImVec2(cx - cell / 2, cy - cell / 2), ImVec2(cx + cell / 2, cy + cell / 2), IM_COL32(220, 0, 90, 255),
+                    IM_COL32(0, 0, 0, 255), 0.0f, 0, 3.0f);
+        dl->AddRect(ImVec2(cx - cell / 2, cy - cell / 2), ImVec2(cx + cell / 2, cy + cell / 2), IM_COL32(255, 255, 255, 255),
                     0.0f, 0, 2.0f);
     }
 }
@@ -187,12 +188,16 @@ void pixel_values(const std::vector<Tile>& tiles, Language lang, const CompareVi
     ImGui::Separator();
     WrappedText(format(tr(lang, Text::compare_pixel), view.hover_x, view.hover_y,
                        tr(lang, view.pinned ? Text::compare_pinned : Text::compare_click_to_pin)));
+    // The channels' columns are as wide as "255" and the luminance's as "255,0" whatever the
+    // panel's width: the image's name takes what is left (and is cut, never a channel's digits).
     if (ImGui::BeginTable("values", 5, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-        ImGui::TableSetupColumn(tr(lang, Text::column_image));
-        ImGui::TableSetupColumn("R");
-        ImGui::TableSetupColumn("G");
-        ImGui::TableSetupColumn("B");
-        ImGui::TableSetupColumn(tr(lang, Text::column_luminance));
+        const float level_w = ImGui::CalcTextSize("255").x, lum_w = ImGui::CalcTextSize(tr(lang, Text::column_luminance)).x;
+        ImGui::TableSetupColumn(tr(lang, Text::column_image), ImGuiTableColumnFlags_WidthStretch);
+        ImGui::TableSetupColumn("R", ImGuiTableColumnFlags_WidthFixed, level_w);
+        ImGui::TableSetupColumn("G", ImGuiTableColumnFlags_WidthFixed, level_w);
+        ImGui::TableSetupColumn("B", ImGuiTableColumnFlags_WidthFixed, level_w);
+        ImGui::TableSetupColumn(tr(lang, Text::column_luminance), ImGuiTableColumnFlags_WidthFixed,
+                                std::max(lum_w, ImGui::CalcTextSize("255,0").x));
         ImGui::TableHeadersRow();
         for (const Tile& t : tiles) {
             if (t.image == nullptr || view.hover_x >= t.image->width || view.hover_y >= t.image->height) continue;

@@ -62,8 +62,9 @@ std::vector<ToolbarLayout::Item> toolbar_items(const RenderStatus& status, const
     button(W::next_line, Text::button_next_line);
     button(W::next_polygon, Text::button_next_polygon);
     add(W::last_step, ">|", m.button(">|"));
-    // The timeline fills the rest of its row (a row of its own when less than 12 letters are left).
-    add(W::timeline, "##timeline", m.font_size * 12.0f);
+    // The timeline (its words, then the slider) fills the rest of its row (a row of its own when
+    // less than its words and 8 letters of slider are left).
+    add(W::timeline, "##timeline", m.text(tr(lang, Text::timeline_format)) + m.spacing.x + m.font_size * 8.0f);
     // Speed and unit (keys . and , change the speed; in presentation they give way to the tabs).
     if (!s.view.presentation) {
         add(W::speed, "##speed", std::floor(m.font_size * 7.0f));
@@ -178,9 +179,15 @@ bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout
                 } else {  // no "step 1 of 0": the recording is coming (its image may be shown), or there is none
                     std::snprintf(fmt, sizeof fmt, "%s", tr(lang, layout.busy ? Text::timeline_recording : Text::timeline_empty));
                 }
+                // The words beside the slider, not on it: its handle would cover them half the way.
+                char words[128];
+                std::snprintf(words, sizeof words, fmt, step);
+                ImGui::AlignTextToFramePadding();
+                ImGui::TextUnformatted(words);
+                ImGui::SameLine();
                 ImGui::SetNextItemWidth(-1.0f);
                 ImGui::BeginDisabled(n == 0);
-                if (ImGui::SliderInt(item.label, &step, 1, n == 0 ? 1 : int(n), fmt, ImGuiSliderFlags_AlwaysClamp)) {
+                if (ImGui::SliderInt(item.label, &step, 1, n == 0 ? 1 : int(n), "", ImGuiSliderFlags_AlwaysClamp)) {
                     s->view.step = std::size_t(step - 1);
                     s->view.playback.playing = false;
                     edited = true;
@@ -302,6 +309,7 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
         edited = true;
     }
     if (c->is_gaussian) {
+    if (ImGui::IsItemHovered()) TipWrapped(tr(lang, Text::tip_flat_at));
         ImGui::Separator();
         ImGui::TextUnformatted(tr(lang, Text::heading_gaussian));
         int size = c->mesh_size;

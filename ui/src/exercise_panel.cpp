@@ -164,6 +164,7 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     else DimWrappedText(tr(lang, Text::ex_hidden_note));
     DimWrappedText(ex.tolerance > 0 ? format(tr(lang, Text::ex_tolerance), printed(ex.tolerance, 3, lang).c_str())
                                     : std::string(tr(lang, Text::ex_exact)));
+    if (ex.tolerance <= 0 && ImGui::IsItemHovered()) TipWrapped(tr(lang, Text::tip_exact));
     // A choice: one button per option (its letter can be typed too); a pixel: a click on the stage.
     if (std::optional<ExerciseResult> chosen = OptionsAndClicks(d, v)) out = *chosen;
     // The answer: Enter checks (the window's stepping keys are off while the field has the keyboard).
@@ -219,6 +220,7 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
         if (const std::optional<std::uint64_t> s = read_seed(v->seed_text.data())) out.seed = *s;
         else set_text(&v->seed_text, d.seed);
     }
+    if (ImGui::IsItemHovered()) TipWrapped(tr(lang, Text::tip_seed));
     SameLineIfFits(button_width(Text::ex_seed_new));
     if (ImGui::Button(tr(lang, Text::ex_seed_new))) {
         std::random_device rd;

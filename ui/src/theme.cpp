@@ -241,6 +241,14 @@ void DimWrappedText(std::string_view text) {
     ImGui::PopStyleColor();
 }
 
+void TipWrapped(std::string_view text) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+    ImGui::TextUnformatted(text.data(), text.data() + text.size());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
 void OneLineBadge(std::string_view text, float factor) {
     const float full = ImGui::GetFontSize();  // the window's font size at its font scale
     const float avail = ImGui::GetContentRegionAvail().x;

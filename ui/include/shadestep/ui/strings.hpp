@@ -101,6 +101,8 @@ enum class Text {
     stage_rerendering,
     // Issue 25 items 6 and 7: the remembered settings, the start-up error's window.
     message_settings_not_read, error_window_title, error_window_ok,
+    // Tooltips of the words a student may not know.
+    tip_seed, tip_exact, tip_flat_at,
     // The page (app/web): its address, its buttons, the text mirrored outside the canvas (page_mirror.hpp).
     link_bad_lesson, link_bad_step, link_bad_lang, link_bad_tab, link_bad_pixel, link_pixel_outside, link_no_lesson,
     page_button_open, page_button_copy_link, page_button_png, page_link_copied, page_downloaded, page_canvas_name,

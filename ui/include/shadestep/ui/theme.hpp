@@ -70,6 +70,8 @@ bool WrappedCollapsingHeader(const char* label, int flags = 0);
 void SameLineIfFits(float width);
 // WrappedText in the dim (disabled) text colour.
 void DimWrappedText(std::string_view text);
+// A tooltip of `text` wrapped at about 30 letters' width (a sentence, not one long line).
+void TipWrapped(std::string_view text);
 // `text` on one line in a badge of the accent colour (PlotHistogram), black on it, at `factor`
 // of the current text size, or smaller until it fits the width left in the window (issue 25:
 // the lesson panel's "off the lesson step" notice took two to four lines of a small projector's
