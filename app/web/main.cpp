@@ -382,6 +382,12 @@ void download_view(Page& p, int width, int height) {
     const std::string name = app::screenshot_name(app::shown_file(p.player, p.session), p.state.view.step + 1);
     js_download(png.data(), int(png.size()), name.c_str(), "image/png");
     p.state.message = ui::format(ui::tr(p.state.view.lang, ui::Text::page_downloaded), name.c_str());
+    // Esc always hands the keyboard back to stepping (a field being edited drops the edit too,
+    // ImGui got the key above), as the widget mode's banner says.
+    if (key == GLFW_KEY_ESCAPE) {
+        p->keys.push_back(ui::Key::escape);
+        return;
+    }
 }
 
 // S: the state file (the window's, state_to_json) as a download; Open reads it back as the
