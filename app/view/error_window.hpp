@@ -1,4 +1,4 @@
-// A start-up error in a window of its own (issue 25 item 7): launched from the desktop menu
+// A start-up error in a window of its own: launched from the desktop menu
 // (packaging/shadestep.desktop runs `shadestep view --error-window %f`) nobody reads stderr, so
 // a lesson or state file that does not open, or a bad option, is shown in a small GLFW + ImGui
 // window titled "shadestep: error" ("shadestep: erro") with the message and an OK button (Enter,

@@ -256,7 +256,7 @@ struct FrameStats {
     }
 };
 
-// Issue 14 item 10: how long a control change takes to show its image (and its recording) in
+// How long a control change takes to show its image (and its recording) in
 // this window. Each new request's generation is noted when the frame sees it; a frame whose
 // view holds the image (or the recording) of a newer generation than the last one shown adds
 // the time from that generation's request to the end of the frame that draws it.
@@ -424,7 +424,7 @@ void apply_state_and_options(const ViewOptions& o, const Startup& st, ui::Lesson
         state->panels.controls = false;  // as the P key does: the projector needs the room
         if (o.scale <= 0) state->scale = std::max(state->scale, 2.0f);
     }
-    if (o.clicker) state->clicker = true;  // --clicker (issue 25 item 3)
+    if (o.clicker) state->clicker = true;  // --clicker
 }
 
 // The OpenGL 3.3 window with ImGui on it (the keys and characters come to the app first, which

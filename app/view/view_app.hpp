@@ -23,7 +23,7 @@ struct ViewOptions {
     bool paced = false;                 // --frames runs start a frame every 1/60 s, as a 60 Hz display's
                                         // vsync would (default: back to back, a stress test)
     bool no_preview = false;            // for timing: a large scene's image lands with its recording, not
-                                        // before it (the order before issue 14 item 10)
+                                        // before it
     bool error_window = false;          // a start-up error also in a window (the desktop entry's: no terminal)
     int frame_delay_ms = 0;             // tests: each frame sleeps this long after its work, as a loaded
                                         // machine's frames run late (the keys of a burst pile up in one poll)

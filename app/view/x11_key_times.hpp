@@ -1,4 +1,4 @@
-// Every key press reaches the app, however many share a millisecond (issue 25 item 5).
+// Every key press reaches the app, however many share a millisecond.
 //
 // GLFW 3.3's X11 code drops a key press whose X timestamp is not later than the last reported
 // press of the same key (x11_window.c, "HACK: Do not report the key press events duplicated by

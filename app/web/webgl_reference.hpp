@@ -1,4 +1,4 @@
-// The Compare tab's reference in the browser (issue 12, item 4). There is no OSMesa in a
+// The Compare tab's reference in the browser. There is no OSMesa in a
 // browser: the scene is drawn with WebGL2 on the page's own context (the student's GPU; in
 // headless Chromium, SwiftShader) into a framebuffer object of the scene's window size and read
 // back with glReadPixels, the way app/gl/src/gl_render.cpp draws it with Mesa on the desktop:

@@ -191,7 +191,7 @@ Panels read_panels(const Node& n) {
     return p;
 }
 
-// "figures": a list of figure kind names, each once (issue 13).
+// "figures": a list of figure kind names, each once.
 std::vector<FigureKind> read_figures(const Node& n) {
     if (!n.value().is_array()) n.fail("expected an array of figure names, got " + describe(n.value()));
     std::vector<FigureKind> out;
@@ -370,7 +370,7 @@ ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& s
             }
         }
     }
-    // Every exercise varies with the seed, or says why it cannot (issue 22, item 2).
+    // Every exercise varies with the seed, or says why it cannot.
     if (auto v = f.get("fixed")) {
         if (f.has("vary")) v->fail("give \"vary\" or \"fixed\", not both");
         e.fixed = read_local_text(*v, kMaxLessonTextBytes);

@@ -245,7 +245,7 @@ void LessonExercise(LessonPlayer& player, const Session& session, AppState* stat
     d.solved = &state->view.solved_exercises;
     d.revealed = &state->view.revealed_exercises;
     if (state->view.stage.picked) d.picked = &*state->view.stage.picked;
-    // X asked for the answer field (issue 15 item 3): the field takes the keyboard on this frame,
+    // X asked for the answer field: the field takes the keyboard on this frame,
     // or the status line says the step has no exercise.
     if (state->modes.release_answer) {
         state->modes.release_answer = false;

@@ -92,7 +92,7 @@ struct Claim {
     std::string place;          // its JSON pointer, "/steps/3/claims/0"
 };
 
-// A figure a step asks `shadestep export` for (issue 13; the figures are drawn by ui/figures).
+// A figure a step asks `shadestep export` for (the figures are drawn by ui/figures).
 enum class FigureKind { stage, wireframe, vectors, profile, compare, mach_ramp, mach_staircase };
 inline constexpr FigureKind kFigureKinds[] = {FigureKind::stage,   FigureKind::wireframe, FigureKind::vectors,
                                               FigureKind::profile, FigureKind::compare,   FigureKind::mach_ramp,

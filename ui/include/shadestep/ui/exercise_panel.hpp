@@ -1,4 +1,4 @@
-// The exercise of a lesson step (issue 15): the question filled at the seed's variant, an answer
+// The exercise of a lesson step: the question filled at the seed's variant, an answer
 // field that works from the keyboard (Enter checks), the verdict the core gives, hints one at a
 // time (the last one: the formula with the numbers), the seed the student types or the app
 // picks, and which exercises of the lesson were solved (ViewState::solved_exercises, saved in the

@@ -35,10 +35,10 @@ enum class Key {
     screenshot,                    // the window app saves what is on screen as a PNG
     escape,                        // closes the key table and returns the keyboard to stepping
     answers,                       // unfold / fold the lesson's answers
-    answer_field,                  // the keyboard into the exercise's answer field (issue 15)
+    answer_field,                  // the keyboard into the exercise's answer field
     reveal_answer,                 // show the open exercise's answer (counted as revealed, not solved)
     help,                          // the key table
-    lesson_page_down, lesson_page_up,  // scroll the lesson text by a page (issue 25 item 2)
+    lesson_page_down, lesson_page_up,  // scroll the lesson text by a page
     count                          // not a key: how many there are
 };
 
@@ -67,7 +67,7 @@ struct KeyHelp {
 };
 std::vector<KeyHelp> key_help(Language lang, bool clicker = false);
 
-// Clicker mode (issue 25 item 3): what a presenter remote's keys mean. PageDown / PageUp are the
+// Clicker mode: what a presenter remote's keys mean. PageDown / PageUp are the
 // lesson's next / previous step (Enter / Backspace); B and '.' blank the screen. Other keys, and
 // every key outside clicker mode, mean themselves.
 enum class ClickerMeaning { itself, next_lesson_step, previous_lesson_step, blank };

@@ -45,7 +45,7 @@ struct MachData {
     Language lang = Language::pt;        // the UI's language (ViewState::lang)
 };
 
-// How the panel draws each curve (issue 14 item 7): a method's curves share its colour (the
+// How the panel draws each curve: a method's curves share its colour (the
 // Okabe-Ito method colours of the figures; the synthetic demo: grey intensity, vermillion
 // perception) and differ by style: intensity and derivative solid, the perceived brightness
 // dashed, at the same width and opacity (not "thin" against "wide, faint").

@@ -86,7 +86,7 @@ struct Breakpoint {
 // The shape's value at x (at a riser: the right-hand value; outside [first x, last x]: the end's).
 double shape_at(std::span<const Breakpoint> shape, double x);
 
-// The Mach panel's synthetic bands (issue 14 item 7): kBandsSamples samples whatever the panel's
+// The Mach panel's synthetic bands: kBandsSamples samples whatever the panel's
 // width, so the model's sigmas (in samples, as along a row) are a visible part of the strip; the
 // ramp rises over the middle fifth (0.4 n .. 0.6 n, about 2.4 surround sigmas at the default
 // model), short enough for its knees' bands to stand out of the curve; the staircase has `steps`

@@ -1,4 +1,4 @@
-// What the window remembers across launches without S (issue 25 item 6): the language, the
+// What the window remembers across launches without S: the language, the
 // presentation and clicker modes and the window's size, in a small settings file
 // ($XDG_CONFIG_HOME/shadestep/settings.json, else ~/.config/shadestep/settings.json), written
 // atomically when one of them changes and at exit. On the first launch (no file) the language

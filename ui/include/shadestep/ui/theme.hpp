@@ -73,9 +73,8 @@ void DimWrappedText(std::string_view text);
 // A tooltip of `text` wrapped at about 30 letters' width (a sentence, not one long line).
 void TipWrapped(std::string_view text);
 // `text` on one line in a badge of the accent colour (PlotHistogram), black on it, at `factor`
-// of the current text size, or smaller until it fits the width left in the window (issue 25:
-// the lesson panel's "off the lesson step" notice took two to four lines of a small projector's
-// column).
+// of the current text size, or smaller until it fits the width left in the window (so the lesson
+// panel's "off the lesson step" notice is one line in a small projector's column).
 void OneLineBadge(std::string_view text, float factor = 1.0f);
 
 // ImGui's sliders and drags print their value with printf, a decimal point. These print it as
