@@ -15,7 +15,7 @@ add_executable(shadestep_ui_tests
   test_strings.cpp
   test_exercise_panel.cpp
   test_layout.cpp
-  test_smaller_defects.cpp
+  test_panel_details.cpp
   test_session.cpp
   test_keys.cpp
   test_input_queue.cpp

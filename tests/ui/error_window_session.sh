@@ -1,5 +1,5 @@
 #!/bin/bash
-# A start-up error in a window (issue 25 item 7; run inside xvfb-run; needs xdotool): the
+# A start-up error in a window (run inside xvfb-run; needs xdotool): the
 # desktop entry's launch (`--error-window`), with stdin and stdout not a terminal, of a lesson
 # that does not exist. A window titled "shadestep: error" must appear; Return (its OK) closes it
 # and the app exits 2. OUT/log.txt gets the window's title, stderr and the exit code.

@@ -1,5 +1,5 @@
 #!/bin/bash
-# 2,000 random real key presses through the X server (issue 25 item 1; run inside xvfb-run; needs
+# 2,000 random real key presses through the X server (run inside xvfb-run; needs
 # xdotool): keys of the window's key table (app/common/glfw_keys.hpp, as X key names) with Ctrl,
 # Shift and Alt chords, F11, Tab, X and typed text among them, L / K through the lessons and
 # 1 2 3 through the tabs, every frame slowed by --frame-delay 40 ms as on a loaded machine. Then

@@ -208,7 +208,7 @@ TEST_F(LessonPanelHeadless, SlideSizeFramesStayWithinTheDrawListLimits) {
     // At 1920x1080 the fitted stage of lesson 04's first step shows tens of thousands of cells:
     // more than a draw list's 16-bit indices hold. The stage must fall back to its texture (an
     // overflow is an ImGui assertion, which aborts), in the window. (The export's figures no
-    // longer go through ImGui: ui/figures, issue 13.)
+    // longer go through ImGui: ui/figures.)
     Session session;
     AppState state;
     WorkspaceCache cache;

@@ -1,5 +1,5 @@
 // Mach-band maths: the derivative of a Gouraud ramp, the lateral-inhibition overshoot, edges;
-// and the Mach panel as the lecture shows it (issue 14 item 7): the synthetic bands' size, the
+// and the Mach panel as the lecture shows it: the synthetic bands' size, the
 // strip lined up with its plot (from the draw lists), the default row at End crossing the
 // object, the curves' styles, the note on the perceived curve's range.
 #include "shadestep/ui/mach_panel.hpp"
@@ -209,7 +209,7 @@ TEST(UiProfile, SimplifiedPlotsStayWithinTheToleranceAndKeepEverySlopeBreak) {
     EXPECT_EQ(two.size(), 2u);
 }
 
-// --- Issue 14 item 7: Mach bands as the lecture shows them ---------------------------------
+// --- Mach bands as the lecture shows them ---------------------------------
 
 // The band at sample `at`, bright (sign +1: P above I) or dark (sign -1): its depth |P - I|
 // there and its width, the run of samples around `at` where it stays above half that depth.

@@ -1,4 +1,4 @@
-// Issue 14 item 9 (smaller defects seen in the window), each with the test that would have caught
+// Smaller defects seen in the window, each with the test that would have caught
 // it: an empty scanline says it covers no pixel; a JSON syntax error in a scene or lesson opened
 // in the window names line:column; a lesson file without "format" says "format" is missing; the
 // "p" label does not cover pixel p; the difference map is amplified and has a scale.
@@ -40,7 +40,7 @@ fs::path write(const fs::path& file, const std::string& text) {
 // Line 3, column 17 is the second ',' of "[1, 2,,]": where the syntax breaks.
 constexpr const char* kBrokenJson = "{\n  \"name\": \"broken\",\n  \"mesh\": [1, 2,,]\n}\n";
 
-TEST(SmallerDefects, AJsonSyntaxErrorInASceneOpenedInTheWindowNamesLineAndColumn) {
+TEST(WindowFileMessages, AJsonSyntaxErrorInASceneOpenedInTheWindowNamesLineAndColumn) {
     const fs::path file = write(fresh_dir("syntax-scene") / "broken.json", kBrokenJson);
     // The window's route: not a lesson, so opened as a scene.
     EXPECT_FALSE(is_lesson_file(file));
@@ -55,7 +55,7 @@ TEST(SmallerDefects, AJsonSyntaxErrorInASceneOpenedInTheWindowNamesLineAndColumn
 // The window once read scene files through a lenient reader of its own, and a number beyond a
 // double's range (1e309) escaped it as an uncaught exception (an abort, exit 134) where
 // `shadestep render` of the same file gives one line. Now both go through the core's strict reader.
-TEST(SmallerDefects, ANumberBeyondADoubleInASceneOrStateFileIsOneLineNamingItsPlace) {
+TEST(WindowFileMessages, ANumberBeyondADoubleInASceneOrStateFileIsOneLineNamingItsPlace) {
     const fs::path dir = fresh_dir("huge-number");
     const fs::path scene = write(dir / "huge.json", "{\n  \"mesh\": {\"type\": \"deck-triangle\"},\n  \"material\": {\"shininess\": 1e309}\n}\n");
     Session session;
@@ -70,7 +70,7 @@ TEST(SmallerDefects, ANumberBeyondADoubleInASceneOrStateFileIsOneLineNamingItsPl
 }
 
 // A folder, an OBJ mesh or an image given where a scene is expected says what it is and what to give.
-TEST(SmallerDefects, AFolderOrAnObjGivenAsASceneSaysWhatItIs) {
+TEST(WindowFileMessages, AFolderOrAnObjGivenAsASceneSaysWhatItIs) {
     const fs::path dir = fresh_dir("not-a-scene");
     Session session;
     const Result<bool> folder = session.open(dir);
@@ -82,7 +82,7 @@ TEST(SmallerDefects, AFolderOrAnObjGivenAsASceneSaysWhatItIs) {
     EXPECT_TRUE(testing::contains(mesh.error().message(), "is an OBJ mesh, not a scene file")) << mesh.error().message();
 }
 
-TEST(SmallerDefects, AJsonSyntaxErrorInALessonNamesLineAndColumnWhenOpenedAndInTheLessonList) {
+TEST(WindowFileMessages, AJsonSyntaxErrorInALessonNamesLineAndColumnWhenOpenedAndInTheLessonList) {
     const fs::path dir = fresh_dir("syntax-lesson");
     const fs::path file = write(dir / "01-broken.json", kBrokenJson);
     Session session;
@@ -102,7 +102,7 @@ TEST(SmallerDefects, AJsonSyntaxErrorInALessonNamesLineAndColumnWhenOpenedAndInT
     EXPECT_EQ(list[0].error, message);
 }
 
-TEST(SmallerDefects, ALessonFileWithoutFormatSaysFormatIsMissing) {
+TEST(WindowFileMessages, ALessonFileWithoutFormatSaysFormatIsMissing) {
     const fs::path dir = fresh_dir("no-format");
     const fs::path file = write(dir / "01-no-format.json",
                                 "{\n  \"title\": {\"pt\": \"Sem formato\", \"en\": \"No format\"},\n"
@@ -122,7 +122,7 @@ TEST(SmallerDefects, ALessonFileWithoutFormatSaysFormatIsMissing) {
     EXPECT_TRUE(testing::contains(message, file.string())) << message;
 }
 
-using Defects = testing::HeadlessSuite<1366, 800>;
+using PanelDetails = testing::HeadlessSuite<1366, 800>;
 
 // The first scanline of `rec` that covers no pixel centre (x_end <= x_begin).
 std::optional<std::uint32_t> empty_scanline(const Recording& rec) {
@@ -133,7 +133,7 @@ std::optional<std::uint32_t> empty_scanline(const Recording& rec) {
     return std::nullopt;
 }
 
-TEST_F(Defects, AnEmptyScanlineSaysItCoversNoPixel) {
+TEST_F(PanelDetails, AnEmptyScanlineSaysItCoversNoPixel) {
     // A sliver triangle between the pixel centres x = 3.5 and 4.5 (it spans x = 4.08 .. 4.32 of
     // the 16-pixel-wide viewport): its scanlines cover no pixel.
     const fs::path dir = fresh_dir("empty-scanline");
@@ -165,7 +165,7 @@ TEST_F(Defects, AnEmptyScanlineSaysItCoversNoPixel) {
 
 // The "p" badge lies outside pixel p's cell, at every zoom the stage fits to (polygon view,
 // whole mesh) on the deck triangle's pixels.
-TEST_F(Defects, ThePLabelDoesNotCoverThePixel) {
+TEST_F(PanelDetails, ThePLabelDoesNotCoverThePixel) {
     Session session;
     ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_TRUE(session.view().traced);
@@ -214,7 +214,7 @@ TEST_F(Defects, ThePLabelDoesNotCoverThePixel) {
 
 // The difference map is amplified (1, 2, 4 ... 128 levels of 255 each a colour of its own, not
 // a nearly black image) and the Compare tab draws its scale under it, in both languages.
-TEST_F(Defects, TheDifferenceMapIsAmplifiedAndHasAScale) {
+TEST_F(PanelDetails, TheDifferenceMapIsAmplifiedAndHasAScale) {
     Session session(headless_ui::gl_reference_renderer());
     ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
     ASSERT_TRUE(session.view().diff) << session.view().reference.reason;
@@ -234,11 +234,11 @@ TEST_F(Defects, TheDifferenceMapIsAmplifiedAndHasAScale) {
     EXPECT_GE(int(one.r) + int(one.g) + int(one.b), 150);
 }
 
-// Issue 14, seen with item 10: while a large scene's recording fills (its image already shown),
+// While a large scene's recording fills (its image already shown),
 // the toolbar's timeline said "trace: step 1 of 0". It now says the steps are being recorded, and
 // "step 1 of N" once they are. (on_poll: the recording fills one slice per frame, so the frame
 // below is drawn while it is still pending.)
-TEST_F(Defects, TheTimelineSaysTheStepsAreBeingRecordedWhileTheRecordingFills) {
+TEST_F(PanelDetails, TheTimelineSaysTheStepsAreBeingRecordedWhileTheRecordingFills) {
     Session session({}, SessionThreading::on_poll);
     session.set_preview_min_polygons(0);  // the 40x40 Gaussian's image comes first too
     ASSERT_TRUE(session.open(testing::lesson("deck-gaussian-40.json")).ok());

@@ -1,4 +1,4 @@
-// Issue 15, item 1: the lessons' corrections, each checked where a number or a rule is involved.
+// The lessons' corrections, each checked where a number or a rule is involved.
 //   - every sum a lesson shows adds up on the page (within the rounding of its printed terms);
 //   - code spans `...` may hold a listing's literals (0.0), prose may not;
 //   - gl_version claims (OpenGL 2.1, glProvokingVertex in 3.2) hold, and false ones are reported;
@@ -9,7 +9,7 @@
 //   - lesson 03's positional-light pixel is not saturated, so its N.L variation shows;
 //   - 08/3: under Gouraud the slope jumps at the edges while the intensity is continuous (numbers);
 //   - lesson 11 shows gl_NormalMatrix on a non-uniformly scaled sphere, both ways.
-// Issue 22, item 5: the corrections a lecturer found, each checked where a number or a rule is
+// The corrections a lecturer found, each checked where a number or a rule is
 // involved (a sum that saturates shows its clamp; lesson 03 agrees with its scene on the three
 // conditions; a uniform scale halves the normal; the weights' hints divide by the span; the
 // Portuguese numbers and words; where ka, Ia... come from; every last step names the next key).
@@ -88,7 +88,7 @@ std::vector<Sum> sums_in(const std::string& filled) {
     return out;
 }
 
-TEST(LessonCorrections, EverySumALessonShowsAddsUpOnThePage) {
+TEST(LessonFacts, EverySumALessonShowsAddsUpOnThePage) {
     std::size_t checked = 0;
     for (const fs::path& f : lesson_files()) {
         Result<Lesson> lesson = load_lesson(f);
@@ -126,7 +126,7 @@ std::size_t step_titled(const Lesson& lesson, const std::string& title) {
     return lesson.steps.size();
 }
 
-TEST(LessonCorrections, TheAmbientTermIsInTheSumsOf01And09) {
+TEST(LessonFacts, TheAmbientTermIsInTheSumsOf01And09) {
     // 01/6 (01/5 before lesson 01 got its OpenGL-parameters step) and 09/4 used to leave ka·Ia out:
     // 0,434 + 0,225 = 0,659 against a colour of 0,700.
     const std::size_t pixel01 = step_titled(lesson_named("01-illumination.json"), "O mesmo modelo num pixel");
@@ -155,7 +155,7 @@ Result<Lesson> mini(const std::string& pt, const std::string& claims = "") {
     return parse_lesson(text, "mini.json", kLessons);
 }
 
-TEST(LessonCorrections, CodeSpansMayHoldLiteralsProseMayNot) {
+TEST(LessonFacts, CodeSpansMayHoldLiteralsProseMayNot) {
     EXPECT_TRUE(mini("a forma portável: `pow(max(dot(halfv, normv), 0.0), shininess)`").ok());
     const Result<Lesson> prose = mini("a forma portável: pow(max(dot(halfv, normv), 0.0), shininess)");
     ASSERT_FALSE(prose.ok());
@@ -167,7 +167,7 @@ TEST(LessonCorrections, CodeSpansMayHoldLiteralsProseMayNot) {
     EXPECT_FALSE(mini("`max(0, x)` e 255").ok());
 }
 
-TEST(LessonCorrections, GlVersionClaimsHoldAndFalseOnesAreReported) {
+TEST(LessonFacts, GlVersionClaimsHoldAndFalseOnesAreReported) {
     const std::string v21 = R"(, "claims": [{"quantity": "gl_version", "value": [2, 1], "text": "OpenGL 2.1"},
                                  {"quantity": "gl_version", "feature": "glProvokingVertex", "value": [3, 2], "text": "OpenGL 3.2"}])";
     Result<Lesson> ok = mini("no OpenGL 2.1 é fixo; glProvokingVertex veio no OpenGL 3.2", v21);
@@ -191,7 +191,7 @@ TEST(LessonCorrections, GlVersionClaimsHoldAndFalseOnesAreReported) {
     EXPECT_NE(u.error().reason.find("glProvokingVertex"), std::string::npos) << u.error().reason;
 }
 
-TEST(LessonCorrections, Lesson10ComparesOnePixelAndLabelsEachPanelsViewer) {
+TEST(LessonFacts, Lesson10ComparesOnePixelAndLabelsEachPanelsViewer) {
     const Lesson lesson = lesson_named("10-gaussian-resolution.json");
     ASSERT_GE(lesson.steps.size(), 4u);
     for (const LessonStep& s : lesson.steps) {
@@ -231,7 +231,7 @@ std::vector<glm::vec3> faces_at(const Mesh& mesh, std::uint32_t position) {
     return out;
 }
 
-TEST(LessonCorrections, Lesson04ShowsAnInteriorVertexAndTheBorderApart) {
+TEST(LessonFacts, Lesson04ShowsAnInteriorVertexAndTheBorderApart) {
     const Lesson lesson = lesson_named("04-vertex-normals.json");
     ASSERT_GE(lesson.steps.size(), 7u);
     // Steps 2-5 at vertex 1 of polygon 10: six faces around it, on both sides in x and in z.
@@ -272,7 +272,7 @@ TEST(LessonCorrections, Lesson04ShowsAnInteriorVertexAndTheBorderApart) {
     EXPECT_EQ(a, b);
 }
 
-TEST(LessonCorrections, Lesson03PositionalLightPixelIsNotSaturated) {
+TEST(LessonFacts, Lesson03PositionalLightPixelIsNotSaturated) {
     const Lesson lesson = lesson_named("03-flat-gaussian.json");
     ASSERT_GE(lesson.steps.size(), 3u);
     Result<StepRender> r = render_step(lesson, 2);
@@ -312,7 +312,7 @@ TEST(LessonStructure, EveryLessonStatesObjectivesSlidesAndASummary) {
 // hands over to the next, Gouraud's intensity is continuous (both triangles reach the same I at
 // the shared edge point) while its first derivative, the slope per pixel, jumps; inside a triangle
 // the slope is constant (the second derivative is zero there).
-TEST(LessonCorrections, Lesson08GouraudSlopeJumpsAtEdgesWhileIntensityIsContinuous) {
+TEST(LessonFacts, Lesson08GouraudSlopeJumpsAtEdgesWhileIntensityIsContinuous) {
     const Lesson lesson = lesson_named("08-mach-bands.json");
     ASSERT_GE(lesson.steps.size(), 3u);
     const LessonStep& step = lesson.steps[2];
@@ -387,7 +387,7 @@ TEST(LessonCorrections, Lesson08GouraudSlopeJumpsAtEdgesWhileIntensityIsContinuo
 // with the normal matrix, and with the modelview. Before: N1 is glNormal itself. With the normal
 // matrix N1 stays perpendicular to the scaled surface; with the modelview it does not, and N.L
 // drops, as the text says ("bem menor" / "much less", "mais escura" / "darker").
-TEST(LessonCorrections, Lesson11ShowsTheNormalMatrixOnAScaledSphereBothWays) {
+TEST(LessonFacts, Lesson11ShowsTheNormalMatrixOnAScaledSphereBothWays) {
     const Lesson lesson = lesson_named("11-opengl-shading.json");
     ASSERT_GE(lesson.steps.size(), 11u);
     const std::size_t before = 8, right = 9, wrong = 10;
@@ -458,7 +458,7 @@ TEST(LessonCorrections, Lesson11ShowsTheNormalMatrixOnAScaledSphereBothWays) {
     EXPECT_LT(int(w.pixel.b), int(r.pixel.b) - 40);
 }
 
-TEST(LessonCorrections, TheWordingCorrectionsAreInPlace) {
+TEST(LessonFacts, TheWordingCorrectionsAreInPlace) {
     // 08/3: the first derivative (the slope) jumps under Gouraud, not the second.
     const Lesson mach = lesson_named("08-mach-bands.json");
     EXPECT_NE(mach.steps.at(2).text.en.find("first derivative (the slope)"), std::string::npos);
@@ -470,7 +470,7 @@ TEST(LessonCorrections, TheWordingCorrectionsAreInPlace) {
     const Lesson problems = lesson_named("07-gouraud-problems.json");
     EXPECT_EQ(problems.steps.at(2).title.pt.find("(c)"), std::string::npos);
     EXPECT_EQ(problems.steps.at(3).title.pt.rfind("(c)", 0), 0u);
-    // The lecture is "a aula" in Portuguese; the pt terms of issue 15.
+    // The lecture is "a aula" in Portuguese; the lessons' pt terms.
     for (const fs::path& f : lesson_files()) {
         const Lesson lesson = lesson_named(f.filename().string());
         std::string all = lesson.title.pt + lesson.summary.pt;
@@ -485,7 +485,7 @@ TEST(LessonCorrections, TheWordingCorrectionsAreInPlace) {
     }
 }
 
-// --- Issue 22, item 5: corrections a lecturer found in the lesson texts ------------------------
+// --- Corrections a lecturer found in the lesson texts ------------------------
 
 // Every text a student reads in a lesson, in one language, with where it is.
 struct Said {
@@ -530,7 +530,7 @@ std::string printed(double v, Language lang) {
 // "A sum that saturates is written out: 0,040 + 0,878 + 0,214 = 1,132 → 1,000 (saturado)". Every sum
 // a lesson prints whose total leaves [0, 1] is followed by its clamp, and every clamp it prints
 // follows a sum that does leave [0, 1] and lands on the bound.
-TEST(LessonCorrections, EverySumThatSaturatesShowsItsClamp) {
+TEST(LessonFacts, EverySumThatSaturatesShowsItsClamp) {
     static const std::string num = "-?[0-9]+(?:[.,][0-9]+)?";
     static const std::regex sum("(" + num + ")((?:\\s*\\+\\s*" + num + ")+)\\s*=\\s*(" + num + ")(\\s*→\\s*(" + num +
                                 ")\\s*\\((saturado|saturated)\\))?");
@@ -568,7 +568,7 @@ TEST(LessonCorrections, EverySumThatSaturatesShowsItsClamp) {
 
 // 12/2 printed gl_FragColor = ambient + diffuse + specular = (1,000; 1,000; 1,000): now the sum
 // before the clamp, (1,298; 1,298; 1,494), channel by channel, then the clamp at the shader's output.
-TEST(LessonCorrections, Lesson12ShowsTheFragmentShadersSumBeforeTheClamp) {
+TEST(LessonFacts, Lesson12ShowsTheFragmentShadersSumBeforeTheClamp) {
     const Lesson lesson = lesson_named("12-glsl-per-fragment.json");
     const std::size_t k = step_titled(lesson, "O fragment shader");
     ASSERT_LT(k, lesson.steps.size());
@@ -593,7 +593,7 @@ TEST(LessonCorrections, Lesson12ShowsTheFragmentShadersSumBeforeTheClamp) {
 
 // 03/1 and 03/5 said the three conditions fail and spoke of a near viewer, while 03/4 says the
 // third one (the infinite viewer) holds. The scene: a positional light, the viewer at infinity.
-TEST(LessonCorrections, Lesson03AgreesWithItsSceneOnTheThreeConditions) {
+TEST(LessonFacts, Lesson03AgreesWithItsSceneOnTheThreeConditions) {
     const Lesson lesson = lesson_named("03-flat-gaussian.json");
     ASSERT_EQ(lesson.steps.size(), 5u);
     for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
@@ -629,7 +629,7 @@ TEST(LessonCorrections, Lesson03AgreesWithItsSceneOnTheThreeConditions) {
 
 // 04/7 said the extra rows and columns give the drawn points neighbours on both sides; with the
 // deck's forward difference that is false, and 17/5 shows the last ones drawn without a normal.
-TEST(LessonCorrections, Lesson04AndLesson17AgreeOnTheExtraRowsAndColumns) {
+TEST(LessonFacts, Lesson04AndLesson17AgreeOnTheExtraRowsAndColumns) {
     const Lesson normals = lesson_named("04-vertex-normals.json");
     const LessonStep& last = normals.steps.back();
     EXPECT_FALSE(has(last.text.pt, "para que os pontos desenhados tenham vizinhos dos dois lados"));
@@ -651,7 +651,7 @@ TEST(LessonCorrections, Lesson04AndLesson17AgreeOnTheExtraRowsAndColumns) {
 
 // 12/7 said readShader returns null when the file is missing: `new InputStreamReader(null)`
 // throws a NullPointerException first, which `catch (IOException ex)` does not catch.
-TEST(LessonCorrections, Lesson12ReadShaderThrowsOnAMissingFile) {
+TEST(LessonFacts, Lesson12ReadShaderThrowsOnAMissingFile) {
     const Lesson lesson = lesson_named("12-glsl-per-fragment.json");
     const std::size_t k = step_titled(lesson, "Carregando os shaders: o que o código da aula não confere");
     ASSERT_LT(k, lesson.steps.size());
@@ -667,7 +667,7 @@ TEST(LessonCorrections, Lesson12ReadShaderThrowsOnAMissingFile) {
 // 12/3 says "the lecture's figure, vertices on the left, fragments on the right": its compare side
 // is now the lecture's right half, Phong with the deck's shader (a local viewer), next to the
 // fixed-function Gouraud with the viewer at infinity; the text says which is which.
-TEST(LessonCorrections, Lesson12ComparesTheLecturesTwoHalves) {
+TEST(LessonFacts, Lesson12ComparesTheLecturesTwoHalves) {
     const Lesson lesson = lesson_named("12-glsl-per-fragment.json");
     const std::size_t k = step_titled(lesson, "A figura: vértices à esquerda");
     ASSERT_LT(k, lesson.steps.size());
@@ -690,7 +690,7 @@ TEST(LessonCorrections, Lesson12ComparesTheLecturesTwoHalves) {
 // 17/8's summary said the light depends on the current matrix, against 17/7: glLightfv(GL_POSITION)
 // always uses the modelview. The lesson's summary (now in its last step) says so, and 17/7's claim,
 // the world position times the modelview, holds.
-TEST(LessonCorrections, Lesson17SummaryAgreesThatTheLightUsesTheModelview) {
+TEST(LessonFacts, Lesson17SummaryAgreesThatTheLightUsesTheModelview) {
     const Lesson lesson = lesson_named("17-deck-programs.json");
     for (const LessonStep& s : lesson.steps) {
         EXPECT_FALSE(has(s.text.pt, "a luz depende da matriz corrente")) << s.place;
@@ -712,7 +712,7 @@ TEST(LessonCorrections, Lesson17SummaryAgreesThatTheLightUsesTheModelview) {
 
 // Hints said "o peso de I4 é a distância de p até o ponto 5": the weight is that distance divided
 // by the span (x5 − x4); 05/3's is divided by the edge's height (y1 − y2).
-TEST(LessonCorrections, HintsDivideTheDistanceByTheSpanOrTheHeight) {
+TEST(LessonFacts, HintsDivideTheDistanceByTheSpanOrTheHeight) {
     int hints = 0;
     for (const fs::path& f : lesson_files()) {
         const Lesson lesson = lesson_named(f.filename().string());
@@ -734,7 +734,7 @@ TEST(LessonCorrections, HintsDivideTheDistanceByTheSpanOrTheHeight) {
 // 11/8 said a rotation or a uniform scale changes nothing. A uniform scale halves the normal under
 // glScalef(2, 2, 2) (gl_NormalMatrix divides by the scale), which changes N·L and the colour under
 // fixed function as 11/5 shows, unless GL_NORMALIZE is on.
-TEST(LessonCorrections, Lesson11AUniformScaleChangesTheNormalsLength) {
+TEST(LessonFacts, Lesson11AUniformScaleChangesTheNormalsLength) {
     const Lesson lesson = lesson_named("11-opengl-shading.json");
     const std::size_t k = step_titled(lesson, "Antes do glScalef: a normal da esfera");
     ASSERT_LT(k, lesson.steps.size());
@@ -781,7 +781,7 @@ TEST(LessonCorrections, Lesson11AUniformScaleChangesTheNormalsLength) {
 
 // 02/1 said "por padrão o último": in OpenGL 2.1 the provoking vertex is fixed, not a default
 // (glProvokingVertex came in 3.2, as 02/2 says).
-TEST(LessonCorrections, Lesson02ProvokingVertexIsFixedInOpenGL21) {
+TEST(LessonFacts, Lesson02ProvokingVertexIsFixedInOpenGL21) {
     const Lesson lesson = lesson_named("02-flat-shading.json");
     const LessonStep& s = lesson.steps.at(0);
     EXPECT_FALSE(has(s.text.pt, "por padrão"));
@@ -798,7 +798,7 @@ TEST(LessonCorrections, Lesson02ProvokingVertexIsFixedInOpenGL21) {
 
 // The Portuguese slips: one word per idea, the language's own numbers, no project jargon; and in
 // both languages the minus sign "−" in prose numbers.
-TEST(LessonCorrections, ThePortugueseUsesOneWordPerIdeaAndItsOwnNumbers) {
+TEST(LessonFacts, ThePortugueseUsesOneWordPerIdeaAndItsOwnNumbers) {
     static const std::regex ascii_minus("(^|[\\s(;,])-[0-9]");
     static const std::regex long_number("(^|[^0-9.,])[0-9]{4,}");  // 3200, 320000: no separator
     static const std::regex pt_decimal_point("[0-9]\\.[0-9]");
@@ -846,7 +846,7 @@ TEST(LessonCorrections, ThePortugueseUsesOneWordPerIdeaAndItsOwnNumbers) {
 }
 
 // The thousands separators are claims' texts: 320.000 (pt) and 320,000 (en) triangles both hold.
-TEST(LessonCorrections, TheSeparatedTriangleCountsAreClaimsThatHold) {
+TEST(LessonFacts, TheSeparatedTriangleCountsAreClaimsThatHold) {
     for (const auto& [file, step] : {std::pair<const char*, std::size_t>{"03-flat-gaussian.json", 4}, {"10-gaussian-resolution.json", 1}}) {
         const Lesson lesson = lesson_named(file);
         ASSERT_GT(lesson.steps.size(), step);
@@ -866,7 +866,7 @@ TEST(LessonCorrections, TheSeparatedTriangleCountsAreClaimsThatHold) {
 // The untaught parts: where ka, kd, ks, ns, Ia and Il are set in OpenGL, and where the 0,2 defaults
 // behind ka·Ia = 0,040 come from (lesson 01); ftransform() and GLSL's portability (lesson 12);
 // double buffering against display()'s glFlush (lesson 17).
-TEST(LessonCorrections, Lesson01TeachesWhereTheModelsParametersAndKaIaComeFrom) {
+TEST(LessonFacts, Lesson01TeachesWhereTheModelsParametersAndKaIaComeFrom) {
     const Lesson lesson = lesson_named("01-illumination.json");
     const std::size_t k = step_titled(lesson, "Os parâmetros do modelo no OpenGL");
     ASSERT_LT(k, lesson.steps.size());
@@ -893,7 +893,7 @@ TEST(LessonCorrections, Lesson01TeachesWhereTheModelsParametersAndKaIaComeFrom) 
     EXPECT_NEAR(*kaIa, 0.2 * 0.2, 1e-6);
 }
 
-TEST(LessonCorrections, Lesson12TeachesFtransformAndPortability) {
+TEST(LessonFacts, Lesson12TeachesFtransformAndPortability) {
     const Lesson lesson = lesson_named("12-glsl-per-fragment.json");
     const LessonStep& vertex = lesson.steps.at(step_titled(lesson, "O vertex shader"));
     const LessonStep& glsl = lesson.steps.at(step_titled(lesson, "GLSL: a linguagem e o shader verde"));
@@ -908,7 +908,7 @@ TEST(LessonCorrections, Lesson12TeachesFtransformAndPortability) {
     }
 }
 
-TEST(LessonCorrections, Lesson17TeachesDoubleBufferingAgainstGlFlush) {
+TEST(LessonFacts, Lesson17TeachesDoubleBufferingAgainstGlFlush) {
     const Lesson lesson = lesson_named("17-deck-programs.json");
     const LessonStep& last = lesson.steps.back();
     for (const Language lang : {Language::pt, Language::en}) {
@@ -921,7 +921,7 @@ TEST(LessonCorrections, Lesson17TeachesDoubleBufferingAgainstGlFlush) {
 
 // A lesson's last step says it is the end and which key opens the next lesson (the window's keys,
 // ui/src/keys.cpp: L the next lesson, K the previous one); the last lesson says it is the last.
-TEST(LessonCorrections, EveryLastStepSaysItIsTheEndAndWhichKeyOpensTheNext) {
+TEST(LessonFacts, EveryLastStepSaysItIsTheEndAndWhichKeyOpensTheNext) {
     // The keys as the window binds them, read from its source when the source tree is at hand.
     std::string next_key = "L", previous_key = "K";
     std::ifstream keys(kLessons.parent_path() / "ui" / "src" / "keys.cpp");
