@@ -133,6 +133,20 @@ async function links(page, state, ready, until) {
         "Shift+Tab leaves the canvas for the page's buttons (PNG, Copy link, Open) and back to it; Tab after the last returns",
         [first, third, back, last, again].join(" "));
 
+  // The Open button's key: Ctrl+O on the canvas opens the file chooser (and does nothing else).
+  {
+    const before = await state();
+    await page.focus("#canvas");
+    const chooser = await Promise.all([page.waitForFileChooser({ timeout: 5000 }),
+                                       page.keyboard.down("Control").then(() => page.keyboard.press("KeyO")).then(() => page.keyboard.up("Control"))])
+      .then(([c]) => c, () => null);
+    if (chooser) await chooser.cancel();
+    await new Promise((r) => setTimeout(r, 300));
+    const after = await state();
+    check(chooser !== null && after.lesson_step === before.lesson_step && after.tab === before.tab, "Ctrl+O opens the file chooser",
+          chooser ? "" : "no chooser");
+  }
+
   // Copy link: the address on the clipboard; a classmate (a fresh context, no saved state) lands there.
   await browser.defaultBrowserContext().overridePermissions(new URL(base).origin, ["clipboard-read", "clipboard-write", "clipboard-sanitized-write"]);
   const href = await page.evaluate(() => location.href);
@@ -495,8 +509,11 @@ try {
         "a broken scene shows the reader's one-line message", status);
   check(after.lesson === before.lesson && after.lesson_step === before.lesson_step && after.steps === before.steps,
         "and nothing else changes", `${after.lesson} ${after.lesson_step} ${after.steps}`);
-  const frames = after.frames;
-  check(await until((f) => window.shadestep.state().frames > f + 5, frames), "the page keeps running after it");
+  // Idle, the page draws when something happens: a mouse move brings frames.
+  const frames = (await state()).frames;
+  await page.mouse.move(300, 300);
+  await page.mouse.move(310, 305);
+  check(await until((f) => window.shadestep.state().frames > f + 2, frames), "the page keeps running after it (a mouse move draws)");
 
   // The state in localStorage: a reload comes back to the same lesson step and language.
   await new Promise((r) => setTimeout(r, 800));
