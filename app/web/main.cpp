@@ -93,6 +93,7 @@ struct Page {
     std::string mirror_key, mirror_json;  // what the mirror was computed from, and what it said
 };
 constexpr double kAwakeMs = 600;     // frames after an input event (ImGui settles hover, layout, focus)
+constexpr double kSettleMs = 300;    // frames after a render, the focus or playback ended
 // Idle: a frame every 5 s (in case a change came without an event), every second while a text
 // field has the keyboard (its caret blinks).
 constexpr double kIdleFrameMs = 5000, kIdleTypingFrameMs = 1000;
@@ -382,12 +383,6 @@ void download_view(Page& p, int width, int height) {
     const std::string name = app::screenshot_name(app::shown_file(p.player, p.session), p.state.view.step + 1);
     js_download(png.data(), int(png.size()), name.c_str(), "image/png");
     p.state.message = ui::format(ui::tr(p.state.view.lang, ui::Text::page_downloaded), name.c_str());
-    // Esc always hands the keyboard back to stepping (a field being edited drops the edit too,
-    // ImGui got the key above), as the widget mode's banner says.
-    if (key == GLFW_KEY_ESCAPE) {
-        p->keys.push_back(ui::Key::escape);
-        return;
-    }
 }
 
 // S: the state file (the window's, state_to_json) as a download; Open reads it back as the
@@ -472,6 +467,8 @@ void frame() {
     // Idle (no event for a while, no render running, not playing): kIdleFrameMs apart.
     const bool moving = p.session.status().busy || p.player.focus_pending() || p.place_pending || p.state.view.playback.playing ||
                         p.state_download_requested || p.screenshot_requested;
+    // After a render or a step's focus lands, ImGui settles its layout over the next frames.
+    if (moving) p.awake_until_ms = std::max(p.awake_until_ms, t0 + kSettleMs);
     const double idle_ms = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput ? kIdleTypingFrameMs : kIdleFrameMs;
     if (!moving && t0 >= p.awake_until_ms && t0 - p.last_drawn_ms < idle_ms) {
         ++p.idle_skips;
