@@ -350,6 +350,12 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods)
     // ImGui sees every key, through the queue (ImGui repeats a held key itself).
     if (action != GLFW_REPEAT) p->input.key(key, action == GLFW_PRESS, app::glfw_modifier(key));
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    // Esc always hands the keyboard back to stepping (a field being edited drops the edit too,
+    // ImGui got the key above), as the widget mode's banner says.
+    if (key == GLFW_KEY_ESCAPE) {
+        p->keys.push_back(ui::Key::escape);
+        return;
+    }
     if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput) return;
     if (p->state.modes.keyboard_controls && key != GLFW_KEY_TAB && key != GLFW_KEY_F12) return;
     if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return;
