@@ -32,6 +32,7 @@ add_library(shadestep_ui STATIC
   src/formulas.cpp
   src/inspector.cpp
   src/compare_panel.cpp
+  src/maps_panel.cpp
   src/imgui_canvas.cpp
   src/mach_panel.cpp
   src/controls_panel.cpp

@@ -43,6 +43,7 @@ inline constexpr GlfwKey kGlfwKeys[] = {
     {GLFW_KEY_1, ui::Key::tab_step},
     {GLFW_KEY_2, ui::Key::tab_compare},
     {GLFW_KEY_3, ui::Key::tab_mach},
+    {GLFW_KEY_4, ui::Key::tab_maps},
     {GLFW_KEY_EQUAL, ui::Key::zoom_in},
     {GLFW_KEY_KP_ADD, ui::Key::zoom_in},
     {GLFW_KEY_MINUS, ui::Key::zoom_out},

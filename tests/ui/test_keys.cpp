@@ -73,7 +73,7 @@ TEST(Keys, AnUnknownNameIsNamedWithEveryKnownOne) {
     // Every name of the table, in its order (a key added to the table shows here).
     EXPECT_EQ(r.error().reason,
               "unknown key \"Sideways\" (known: Right, Left, Up, Down, PageDown, PageUp, N, B, Home, End, Space, ., Comma, 1, 2, 3, "
-              "G, O, F, Plus, Minus, P, ], [, C, I, T, Enter, Backspace, A, X, R, L, K, E, H, S, F11, F12, J, U, D, W, Tab, Esc, ?)");
+              "4, G, O, F, Plus, Minus, P, ], [, C, I, T, Enter, Backspace, A, X, R, L, K, E, H, S, F11, F12, J, U, D, W, Tab, Esc, ?)");
 }
 
 TEST(Keys, TheKeyHelpListsEveryKeyOnceWithItsText) {
@@ -86,7 +86,7 @@ TEST(Keys, TheKeyHelpListsEveryKeyOnceWithItsText) {
         EXPECT_EQ(by_keys["Right / Left"], tr(lang, Text::key_pixel));
         EXPECT_EQ(by_keys["+ / -"], tr(lang, Text::key_zoom));
         EXPECT_EQ(by_keys[". / ,"], tr(lang, Text::key_speed));
-        EXPECT_EQ(by_keys["1 / 2 / 3"], tr(lang, Text::key_tabs));
+        EXPECT_EQ(by_keys["1 / 2 / 3 / 4"], tr(lang, Text::key_tabs));
         EXPECT_EQ(by_keys["Enter / Backspace"], tr(lang, Text::key_lesson_step));
         EXPECT_EQ(by_keys["A"], tr(lang, Text::key_answers));
         EXPECT_EQ(by_keys["Esc"], tr(lang, Text::key_escape));

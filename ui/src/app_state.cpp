@@ -79,6 +79,7 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
         case Key::tab_step: s->tab = Tab::step; break;
         case Key::tab_compare: s->tab = Tab::compare; break;
         case Key::tab_mach: s->tab = Tab::mach; break;
+        case Key::tab_maps: s->tab = Tab::maps; break;
         case Key::save_state: break;  // needs the session: Workspace does it
         case Key::screenshot:
         case Key::fullscreen: break;  // the host's: Workspace returns them (FrameRequests)
@@ -88,7 +89,7 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
             const int lines = key == Key::scroll_down ? 4 : -4;
             if (s->tab == Tab::step) s->inspector.scroll_lines += lines;
             else if (s->tab == Tab::compare) s->compare.scroll_lines += lines;
-            else s->mach.scroll_lines += lines;
+            else if (s->tab == Tab::mach) s->mach.scroll_lines += lines;
             break;
         }
         case Key::lesson_page_down: ++s->lesson_scroll_pages; break;
@@ -138,7 +139,9 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
 
 namespace {
 
-const char* tab_name(Tab t) { return t == Tab::step ? "step" : t == Tab::compare ? "compare" : "mach"; }
+const char* tab_name(Tab t) {
+    return t == Tab::step ? "step" : t == Tab::compare ? "compare" : t == Tab::mach ? "mach" : "maps";
+}
 
 json controls_json(const SceneControls& c) {
     return json{{"method", to_string(c.method)},
@@ -309,7 +312,8 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, View
             if (t == "step") s->tab = Tab::step;
             else if (t == "compare") s->tab = Tab::compare;
             else if (t == "mach") s->tab = Tab::mach;
-            else throw Bad{"/tab", "expected \"step\", \"compare\" or \"mach\""};
+            else if (t == "maps") s->tab = Tab::maps;
+            else throw Bad{"/tab", "expected \"step\", \"compare\", \"mach\" or \"maps\""};
         }
         if (r.has("playback")) {
             const Reader p = r.at("playback");

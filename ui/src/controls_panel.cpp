@@ -81,9 +81,9 @@ std::vector<ToolbarLayout::Item> toolbar_items(const RenderStatus& status, const
         add(W::progress, "", m.font_size * 14.0f);
         items.back().text = stage;
     }
-    const Text tabs[] = {Text::tab_step, Text::tab_compare, Text::tab_mach};
-    const W tab_widgets[] = {W::tab_step, W::tab_compare, W::tab_mach};
-    for (int i = 0; i < 3; ++i) add(tab_widgets[i], tr(lang, tabs[i]), m.radio(tr(lang, tabs[i])));
+    const Text tabs[] = {Text::tab_step, Text::tab_compare, Text::tab_mach, Text::tab_maps};
+    const W tab_widgets[] = {W::tab_step, W::tab_compare, W::tab_mach, W::tab_maps};
+    for (int i = 0; i < 4; ++i) add(tab_widgets[i], tr(lang, tabs[i]), m.radio(tr(lang, tabs[i])));
     button(W::mode, s.view.presentation ? Text::button_desk_mode : Text::button_presentation);
     button(W::keys, Text::button_keys);
     if (!s.message.empty()) {
@@ -214,7 +214,8 @@ bool TransportBar(const Recording* rec, AppState* s, const ToolbarLayout& layout
             case W::progress: ImGui::ProgressBar(layout.progress, ImVec2(item.width, 0), item.text.c_str()); break;
             case W::tab_step:
             case W::tab_compare:
-            case W::tab_mach: {
+            case W::tab_mach:
+            case W::tab_maps: {
                 const int i = int(item.what) - int(W::tab_step);
                 if (ImGui::RadioButton(item.label, int(s->view.tab) == i)) {
                     s->view.tab = Tab(i);

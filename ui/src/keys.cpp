@@ -26,6 +26,7 @@ constexpr KeyRow kKeys[] = {
     {Key::tab_step, "1", nullptr, Text::key_tabs},
     {Key::tab_compare, "2", nullptr, Text::key_tabs},
     {Key::tab_mach, "3", nullptr, Text::key_tabs},
+    {Key::tab_maps, "4", nullptr, Text::key_tabs},
     {Key::grid, "G", nullptr, Text::key_grid},
     {Key::overlays, "O", nullptr, Text::key_overlays},
     {Key::fit, "F", nullptr, Text::key_stage_mode},

@@ -265,7 +265,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::key_first_last, "primeiro / último passo", "first / last step"},
     {T::key_play, "reproduzir / pausar", "play / pause"},
     {T::key_speed, "reproduzir mais rápido / mais devagar", "play faster / slower"},
-    {T::key_tabs, "Passo, Comparação, Bandas de Mach", "Step, Compare, Mach bands"},
+    {T::key_tabs, "Passo, Comparação, Mach, Mapas", "Step, Compare, Mach, Maps"},
     {T::key_grid, "grade liga / desliga", "grid on / off"},
     {T::key_overlays, "anotações liga / desliga (contorno, 1 2 3, scanline, 4 5, p)", "overlays on / off (outline, 1 2 3, scanline, 4 5, p)"},
     {T::key_stage_mode, "rasterização: polígono / malha inteira", "stage: polygon view / whole mesh"},
@@ -396,6 +396,18 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::mirror_pixel, "Pixel p (%d, %d), passo %zu de %zu da gravação, %s:", "Pixel p (%d, %d), recording step %zu of %zu, %s:"},
     {T::mirror_no_pixel, "Passo %zu de %zu da gravação (%s): nenhum pixel", "Recording step %zu of %zu (%s): no pixel"},
     {T::mirror_rendering, "Desenhando o passo...", "Rendering the step..."},
+    // The Maps tab.
+    {T::tab_maps, "4 Mapas###tab_maps", "4 Maps###tab_maps"},
+    {T::window_maps, "Mapas###Maps", "Maps###Maps"},
+    {T::maps_quantity, "Quantidade###maps_quantity", "Quantity###maps_quantity"},
+    {T::maps_channel, "Canal###maps_channel", "Channel###maps_channel"},
+    {T::maps_first, "−###maps_a", "−###maps_a"},
+    {T::maps_second, "(cor escrita)###maps_b", "(colour written)###maps_b"},
+    {T::maps_computing, "calculando o mapa...", "computing the map..."},
+    {T::maps_hover, "Pixel (%d, %d): %s", "Pixel (%d, %d): %s"},
+    {T::maps_no_polygon, "nenhum polígono o cobre", "no polygon covers it"},
+    {T::maps_hover_hint, "Passe o mouse sobre o mapa para ler o valor de um pixel.", "Hover over the map to read a pixel's value."},
+    {T::maps_error, "Sem mapa: %s", "No map: %s"},
 }};
 
 constexpr bool in_enum_order() {

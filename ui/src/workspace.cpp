@@ -601,6 +601,9 @@ void tab_windows(const Snapshot& snap, ViewState* s, TextureStore& textures, Wor
     if (s->tab == Tab::compare) {
         ImGui::Begin(tr(s->lang, Text::window_compare), nullptr, kFixed);
         ComparePanel(compare_data(snap, *cache, s->lang), &s->compare);
+    } else if (s->tab == Tab::maps) {
+        ImGui::Begin(tr(s->lang, Text::window_maps), nullptr, kFixed);
+        MapsPanel(MapsData{&snap, &textures, s->lang}, &s->maps, &cache->maps);
     } else {
         ImGui::Begin(tr(s->lang, Text::window_mach), nullptr, kFixed);
         s->mach.compact = s->presentation;

@@ -9,6 +9,7 @@
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/keys.hpp"
 #include "shadestep/ui/mach_panel.hpp"
+#include "shadestep/ui/maps_panel.hpp"
 #include "shadestep/ui/scene_doc.hpp"
 #include "shadestep/ui/stage.hpp"
 #include "shadestep/ui/stepping.hpp"
@@ -23,7 +24,7 @@
 
 namespace shadestep::ui {
 
-enum class Tab { step, compare, mach };
+enum class Tab { step, compare, mach, maps };
 
 struct Panels {
     bool toolbar = true;    // play / step / timeline (T)
@@ -43,6 +44,7 @@ struct ViewState {
     InspectorView inspector;
     CompareView compare;
     MachView mach;
+    MapsView maps;
     Tab tab = Tab::step;
     Panels panels;
     bool presentation = false;      // light high-contrast theme

@@ -16,7 +16,7 @@ namespace shadestep::ui {
 struct ToolbarLayout {
     enum class Widget {
         first_step, previous_polygon, previous_line, previous_pixel, play, next_pixel, next_line, next_polygon, last_step,
-        timeline, speed, unit, progress, tab_step, tab_compare, tab_mach, mode, keys, message
+        timeline, speed, unit, progress, tab_step, tab_compare, tab_mach, tab_maps, mode, keys, message
     };
     struct Item {
         Widget what;

@@ -20,7 +20,7 @@ enum class Key {
     next_polygon, previous_polygon,
     grid, fit, presentation, overlays,
     toggle_controls, toggle_inspector, toggle_toolbar,
-    tab_step, tab_compare, tab_mach,
+    tab_step, tab_compare, tab_mach, tab_maps,
     zoom_in, zoom_out,
     scale_up, scale_down,          // presentation font scale
     faster, slower,

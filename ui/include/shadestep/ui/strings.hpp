@@ -107,6 +107,9 @@ enum class Text {
     link_bad_lesson, link_bad_step, link_bad_lang, link_bad_tab, link_bad_pixel, link_pixel_outside, link_no_lesson,
     page_button_open, page_button_copy_link, page_button_png, page_link_copied, page_downloaded, page_canvas_name,
     mirror_progress, mirror_progress_scene, mirror_pixel, mirror_no_pixel, mirror_rendering,
+    // The Maps tab (maps_panel.hpp).
+    tab_maps, window_maps, maps_quantity, maps_channel, maps_first, maps_second, maps_computing, maps_hover,
+    maps_no_polygon, maps_hover_hint, maps_error,
     count
 };
 

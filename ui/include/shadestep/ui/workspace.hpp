@@ -64,6 +64,7 @@ struct WorkspaceCache {
     std::uint64_t partial_generation = ~std::uint64_t(0);  // the recording the partial texture shows
     float outdated_seconds = 0.0f;  // how long the stage has shown an older render than the newest request
     bool keyboard_controls = false;  // last frame's UiModes::keyboard_controls
+    MapsCache maps;                  // the Maps tab's map and its texture
     int focus_controls = 0;          // frames left to give the controls the focus (Tab just pressed)
 };
 
