@@ -1,4 +1,4 @@
-// `shadestep exercise` (issue 22, item 4): the exercise on the command line is the core's
+// `shadestep exercise`: the exercise on the command line is the core's
 // make_exercise for that step, seed and language, and --answer gives check_answer's verdict and
 // message, the window's: exit 0 right, 1 wrong, 2 malformed. Every expectation is computed here
 // from the core (make_exercise, check_answer, exercise_export.hpp) on the shipped lesson 06, the

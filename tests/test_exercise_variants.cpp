@@ -1,4 +1,4 @@
-// Exercise variants (issue 22, item 2): every exercise varies with the seed, or its file says why
+// Exercise variants: every exercise varies with the seed, or its file says why
 // it cannot ("fixed"); every variant a seed can pick builds, sits at a valid place (a pixel
 // strictly between points 4 and 5, a row the step's polygon covers), and keeps every known
 // mistake recognisable: the value each mistake gives, recomputed here from the deck's formulas

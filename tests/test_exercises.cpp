@@ -1,4 +1,4 @@
-// Exercises (issue 15, item 3): every shipped exercise's expected value equals the core's value
+// Exercises: every shipped exercise's expected value equals the core's value
 // recomputed from the deck's formula with the step's own recorded inputs, for every variant a seed
 // can pick; the verdicts are right (both decimal separators, both languages), wrong, wrong with
 // the mistake named (I4's weights swapped, Np not renormalized...), and malformed; a seed always

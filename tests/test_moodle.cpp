@@ -1,4 +1,4 @@
-// Exercises outside the window, as files (issue 22, item 4): `shadestep export --moodle` writes a
+// Exercises outside the window, as files: `shadestep export --moodle` writes a
 // Moodle XML question bank whose structure is the one Moodle's reader takes
 // (question/format/xml/format.php: quiz > question[type=category|numerical], name/text,
 // questiontext[format=html]/text and its file[encoding=base64], answer[fraction]/text and

@@ -1,4 +1,4 @@
-# Lesson figures (issue 13): SVG text against `shadestep trace`, PDFs through poppler-utils,
+# Lesson figures: SVG text against `shadestep trace`, PDFs through poppler-utils,
 # PNG goldens, no UI words, every lesson step in both languages.
 add_executable(shadestep_figure_tests test_figures.cpp)
 target_link_libraries(shadestep_figure_tests PRIVATE shadestep_figures shadestep_figure_file shadestep_ui shadestep_io

@@ -1,4 +1,4 @@
-// Lesson figures (issue 13): tests that fail when a figure is wrong.
+// Lesson figures: tests that fail when a figure is wrong.
 //  - the SVG's text holds the values `shadestep trace` prints for the same pixel / scanline,
 //    formatted per language (3 decimals; decimal comma in pt), and no decimal point in pt;
 //  - the PDF holds the same values (pdftotext) on the right page size (pdfinfo);

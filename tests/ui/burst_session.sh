@@ -1,5 +1,5 @@
 #!/bin/bash
-# Every key counts (issue 25 item 5), through the X server (run inside xvfb-run; needs xdotool):
+# Every key counts, through the X server (run inside xvfb-run; needs xdotool):
 # every frame sleeps --frame-delay 200 ms, as on a loaded machine, so a burst of keys lands within
 # one frame. S saves the state (the step as the lesson opened it), then 40 Right presses in one
 # burst (`xdotool key --delay 0`: they reach the X server within a millisecond or two, and so

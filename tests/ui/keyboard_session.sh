@@ -1,5 +1,5 @@
 #!/bin/bash
-# The keyboard is never trapped (issue 14 item 3), through the X server (run inside xvfb-run; needs
+# The keyboard is never trapped, through the X server (run inside xvfb-run; needs
 # xdotool): real key presses go through GLFW and the app's key routing, as a student's do.
 #   F12, S           the first step's screenshot and the state (controls as opened)
 #   Tab Tab Right F12  into widget mode and straight out again: Right steps (the second Tab

@@ -1,4 +1,4 @@
-// The command line says what a wrong file is (issue 25 item 7): `shadestep --help` lists every
+// The command line says what a wrong file is: `shadestep --help` lists every
 // subcommand, `view` included; a folder, an OBJ mesh or a lesson where a scene is expected is
 // one line saying what it is and what to give instead (core's load_scene, shared by render,
 // trace, compare and figure), exit 2.

@@ -1,4 +1,4 @@
-// Issue 25 item 3: clicker mode. A presenter remote sends PageDown / PageUp for "next / previous
+// Clicker mode. A presenter remote sends PageDown / PageUp for "next / previous
 // slide" and B or '.' for a black screen: with ViewState::clicker (the key table's switch, the
 // state file's "clicker", `shadestep-view --clicker`) they step the lesson and blank the screen
 // until the next key; without it they keep their stepping meanings. The key table shows the

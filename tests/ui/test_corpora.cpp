@@ -1,4 +1,4 @@
-// No bad file can abort the window (issue 25 item 1): every file of the fuzzers' corpora (their
+// No bad file can abort the window: every file of the fuzzers' corpora (their
 // regressions and seed folders, tests/fuzz/CMakeLists.txt) and of the hardening tests' bad
 // inputs (tests/data: scenes/bad, bad_lessons, bad_obj) opened through each of the window's open
 // paths, headless: ui::Session::open (a scene), LessonPlayer::open (a lesson), ui::load_state_file

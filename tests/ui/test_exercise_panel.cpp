@@ -1,4 +1,4 @@
-// The exercise in the lesson panel (issue 15), headless: right, wrong (the swapped weights named)
+// The exercise in the lesson panel, headless: right, wrong (the swapped weights named)
 // and malformed answers typed into the answer field character by character and confirmed with
 // Enter, in both languages and with both decimal separators; the verdict read back from the
 // screen; the solved exercise kept in the state file and read back; the stepping keys untouched
@@ -191,7 +191,7 @@ TEST_F(ExercisePanelHeadless, ASeedGivesItsOwnNumbersAndIsSaved) {
     EXPECT_EQ(restored.view.exercise_seed, seed);
 }
 
-// Issue 15 item 3: a key puts the keyboard in the answer field (X; Tab's widget mode was the only
+// A key puts the keyboard in the answer field (X; Tab's widget mode was the only
 // way); Return checks and keeps the field; Esc gives the keys back to stepping.
 TEST_F(ExercisePanelHeadless, XFocusesTheAnswerFieldReturnChecksEscGivesTheKeysBack) {
     Session session;

@@ -404,7 +404,7 @@ TEST_F(UiHeadless, The400x400GaussianRendersOffTheUiThreadWithProgress) {
     save(frames(session, state, cache, 2), "gaussian-400-step.png");
 }
 
-// Issue 14 item 5: a re-render with another recording keeps the place in the picture: End stays
+// A re-render with another recording keeps the place in the picture: End stays
 // End, a pixel step stays on its pixel, and the scene's label names the mesh size shown.
 TEST_F(UiHeadless, AReRenderKeepsThePlaceAndTheLabelsStayTrue) {
     Session session;

@@ -1,4 +1,4 @@
-// The visualizer in hostile states (issue 7 item 5), driven headless: a display resized to 1x1
+// The visualizer in hostile states, driven headless: a display resized to 1x1
 // and back, a minimised (0x0) display, a click on a pixel outside every polygon, a missing or
 // broken font file, a scene whose mesh is empty or draws nothing. Dear ImGui from Debian is built
 // with its assertions on (IM_ASSERT = assert), so an assertion aborts the test binary: the first

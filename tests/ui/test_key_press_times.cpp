@@ -1,4 +1,4 @@
-// Every key counts (issue 25 item 5): the times the window gives queued X key presses before
+// Every key counts: the times the window gives queued X key presses before
 // GLFW reads them (app/view/x11_key_times.hpp). GLFW 3.3 drops a press not later than the last
 // press of its key, so each key's times must strictly increase, in the queue's order, and a
 // press the server stamped later keeps its own time.

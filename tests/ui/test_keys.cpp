@@ -1,4 +1,4 @@
-// Issue 16: the one key table (ui/keys.hpp) against the Key enum, parsing, its error and the key
+// The one key table (ui/keys.hpp) against the Key enum, parsing, its error and the key
 // help; the windows' GLFW table (app/common/glfw_keys.hpp) against it; and what a frame asks of
 // the host (FrameRequests), which comes back from Workspace instead of flags in the state.
 #include "glfw_keys.hpp"  // GLFW's key codes (macros only: nothing of GLFW is linked)

@@ -1,4 +1,4 @@
-// Issue 14 item 10: a large scene's image is shown before its recording, the recording then
+// A large scene's image is shown before its recording, the recording then
 // fills in and ends identical to the one render_traced makes, and the view's place survives the
 // time in between (no stale recording is shown meanwhile).
 #include "headless_suite.hpp"
@@ -221,7 +221,7 @@ TEST(SessionPreview, OnPollTheImageLandsFirstAndTheRecordingEndsAsTheOldWay) {
     EXPECT_EQ(session.view().images[1].get(), preview.get());
 }
 
-// Issue 14 item 5 while the recording fills: the window's frames go on (keys included) with no
+// While the recording fills: the window's frames go on (keys included) with no
 // recording to step in, and once it lands End is still End, a pixel step the same pixel.
 class SessionPlace : public ::testing::Test {
 protected:

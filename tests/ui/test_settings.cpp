@@ -1,4 +1,4 @@
-// Remembered settings (issue 25 item 6): ui/settings.hpp's path, locale, reading and writing
+// Remembered settings: ui/settings.hpp's path, locale, reading and writing
 // (headless), and the window remembering its language, modes and size across launches (Xvfb).
 //
 // Every test of this binary starts on a first launch: XDG_CONFIG_HOME points at a fresh scratch

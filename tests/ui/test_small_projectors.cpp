@@ -1,4 +1,4 @@
-// Issue 25 item 2: small projectors. In presentation at 1280x720 and 1024x768, lesson 06 step 1:
+// Small projectors. In presentation at 1280x720 and 1024x768, lesson 06 step 1:
 // the lesson's text (its narrative, not the title, the counter or the controls above it) is
 // visible over at least 40% of the right-hand column's height (the display's), read from the
 // lesson window's draw list; D scrolls it a page down and W back; the "off the lesson step"

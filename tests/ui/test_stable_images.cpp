@@ -1,4 +1,4 @@
-// Issue 25 item 4: stable images. While the deck's Gaussian switches from 40x40 to 400x400 (or
+// Stable images. While the deck's Gaussian switches from 40x40 to 400x400 (or
 // re-renders after a light change), the stage never goes blank: it keeps the last image (dimmed,
 // with the progress bar, once the re-render takes a while), then shows the fast path's new image
 // where the recording's will be (same framing and scale, the same background: the clear colour's

@@ -201,7 +201,7 @@ TEST(UiWindow, RealKeyPressesAResizeAndAHiddenWindowThroughTheXServer) {
     std::filesystem::remove_all(out);
 }
 
-// Issue 14 item 3: Tab, Tab, Right steps (the second Tab does not start editing a field), Esc
+// Tab, Tab, Right steps (the second Tab does not start editing a field), Esc
 // leaves widget mode, and no key typed in widget mode or after it edits a control.
 TEST(UiWindow, TheKeyboardIsNeverTrappedInTheWidgets) {
     if (const std::string why = no_x_session(); !why.empty()) GTEST_SKIP() << why;
@@ -239,7 +239,7 @@ TEST(UiWindow, CtrlAInTheAnswerFieldAroundAFullscreenSwitchOnASlowFrameDoesNotAb
     std::filesystem::remove_all(out);
 }
 
-// Issue 25 item 5: every key counts. 40 Right presses in one burst (xdotool --delay 0: they
+// Every key counts. 40 Right presses in one burst (xdotool --delay 0: they
 // share a dozen X timestamps), every frame slowed to 200 ms: the step advances by exactly 40.
 // Before the fix GLFW dropped every press that had the previous one's timestamp (40 -> 9 steps).
 TEST(UiWindow, FortyRightPressesInOneBurstOnASlowFrameAreFortySteps) {
@@ -261,7 +261,7 @@ TEST(UiWindow, FortyRightPressesInOneBurstOnASlowFrameAreFortySteps) {
     std::filesystem::remove_all(out);
 }
 
-// Issue 25 item 1: 2,000 random real key presses (the key table's keys, Ctrl / Shift / Alt
+// 2,000 random real key presses (the key table's keys, Ctrl / Shift / Alt
 // chords, F11, Tab, X and typed text; L / K through the lessons, 1 2 3 through the tabs) with
 // every frame slowed to 40 ms: the window lives to Ctrl+Q, no assertion fired, and the state
 // file S wrote after them loads. The seed is in the log (tests/ui/random_keys_session.sh).
