@@ -202,6 +202,71 @@ std::string trace_to_json(const Recording& rec, const std::string& scene_name) {
 
 namespace {
 
+json rgba8_json(Rgba8 c) { return json::array({int(c.r), int(c.g), int(c.b), int(c.a)}); }
+
+// The clip planes of a bit set (bit i: right, left, top, bottom, near, far).
+json plane_names(unsigned planes) {
+    static constexpr const char* kNames[6] = {"right", "left", "top", "bottom", "near", "far"};
+    json out = json::array();
+    for (int i = 0; i < 6; ++i)
+        if (planes & (1u << i)) out.push_back(kNames[i]);
+    return out;
+}
+
+json history_entry(const PixelHistory& h, const PixelHistoryEntry& e) {
+    using vocabulary::name;
+    json j = {{name(Name::polygon), e.source_polygon}, {"fan", e.fan}, {"drawn_polygon", e.polygon},
+              {"outcome", outcome_name(e.outcome)}, {name(Name::clipped), e.clipped}};
+    if (e.nonconvex) j[name(Name::nonconvex)] = true;
+    if (e.outcome == PixelOutcome::culled || e.clipped) j["planes"] = plane_names(e.planes);
+    json vertices = json::array();
+    for (const WindowVertex& v : e.vertices)
+        vertices.push_back({{"label", v.label}, {name(Name::x), num(float(v.x))}, {name(Name::y), num(float(v.y))},
+                            {name(Name::z), num(float(v.z))}});
+    j["vertices"] = vertices;
+    if (e.outcome == PixelOutcome::drawn || e.outcome == PixelOutcome::depth_failed) {
+        j[name(Name::z)] = num(e.z);
+        j[name(Name::depth24)] = e.depth24;
+        if (h.depth_test) j["buffer_depth24"] = e.stored24;  // what GL_LESS compared it with
+        j[name(Name::depth_passed)] = e.outcome == PixelOutcome::drawn;
+        j[name(Name::rgba8)] = rgba8_json(e.rgba);
+        j["last_written"] = e.last_written;
+    }
+    if (e.edge) {
+        const EdgeTest& t = *e.edge;
+        j["edge"] = {{"side", side_name(t.side)},
+                     {"vertices", json::array({t.a, t.b})},
+                     {"labels", json::array({e.vertices[t.a].label, e.vertices[t.b].label})},
+                     {"distance", num(t.distance)},
+                     {"on_edge", t.on_edge}};
+    }
+    if (e.owner) j["owner"] = {{"entry", *e.owner}, {name(Name::polygon), h.entries[*e.owner].source_polygon}};
+    return j;
+}
+
+}  // namespace
+
+std::string history_to_json(const PixelHistory& h, const std::string& scene_name) {
+    using vocabulary::name;
+    json out;
+    out["scene"] = scene_name;
+    out["coordinates"] = "OpenGL window coordinates: origin bottom-left, pixel (x, y) centred at (x+0.5, y+0.5)";
+    out["pixel"] = {{name(Name::x), h.x}, {name(Name::y), h.y}, {name(Name::xp), h.xp}, {name(Name::yp), h.yp}};
+    out["depth_test"] = h.depth_test;
+    out[name(Name::rgba8)] = rgba8_json(h.rgba);
+    out[name(Name::depth24)] = h.depth24;
+    out["written_by"] = h.written ? json(*h.written) : json(nullptr);
+    out["covering"] = h.covering();
+    json entries = json::array();
+    for (const PixelHistoryEntry& e : h.entries) entries.push_back(history_entry(h, e));
+    out["history"] = entries;
+    std::string text;
+    write_pretty(out, text, 0);
+    return text + "\n";
+}
+
+namespace {
+
 // The CSV's columns: one per number, named NAME or NAME_COMPONENT (I4_r, Np_x, rgba8_a).
 std::vector<Name> csv_columns(Method m) {
     const bool phong = m == Method::phong;

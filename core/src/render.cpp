@@ -13,6 +13,8 @@
 // to 8 bits. Window coordinates have their origin at the bottom-left.
 #include "shadestep/render.hpp"
 
+#include "coverage.hpp"
+#include "history_sink.hpp"
 #include "rasterizer.hpp"
 #include "raster_steps.hpp"
 #include "sinks.hpp"
@@ -45,22 +47,7 @@ using detail::Rasterizer;
 using detail::Recorder;
 using detail::ShadeContext;
 
-// floor(a / b) and ceil(a / b) for b > 0 in exact integer arithmetic.
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-    const std::int64_t q = a / b;
-    return (a % b != 0 && a < 0) ? q - 1 : q;
-}
-std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
-
-// First pixel column whose centre lies at or right of the edge's crossing with the scanline at
-// fixed-point height yc: the covered span is [first(left edge), first(right edge)), which draws a
-// centre exactly on an edge for left edges and not for right edges.
-std::int64_t first_column_at_or_right(const WindowVertex& T, const WindowVertex& B, std::int64_t yc) {
-    const std::int64_t den = T.y_fixed - B.y_fixed;  // > 0
-    const std::int64_t num = B.x_fixed * den + (yc - B.y_fixed) * (T.x_fixed - B.x_fixed);  // crossing * den
-    const std::int64_t half = kSubpixelOne / 2;
-    return ceil_div(num - half * den, std::int64_t(kSubpixelOne) * den);
-}
+using detail::first_column_at_or_right;
 
 using detail::PositionData;
 using detail::VertexData;
@@ -247,11 +234,8 @@ bool detail::Rasterizer::touches_band() const {
         y_min = std::min(y_min, positions_[vertices_[v].position].y_fixed);
         y_max = std::max(y_max, positions_[vertices_[v].position].y_fixed);
     }
-    const Viewport& vp = scene_.viewport;
-    const std::int64_t half = kSubpixelOne / 2;
-    const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
-    const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
-    return row_first < row_end && band_.next_owned(row_first) < row_end;
+    const detail::RowRange rows = detail::covered_rows(y_min, y_max, scene_.viewport);
+    return rows.first < rows.end && band_.next_owned(rows.first) < rows.end;
 }
 
 // --- Scan it: points 4 and 5, the span -------------------------------------------------------------
@@ -269,8 +253,8 @@ void detail::Rasterizer::scan_convex(std::uint32_t polygon, std::span<const std:
     }
     // Rows whose centre y + 0.5 lies in [y_min, y_max): the bottom is in, the top is out.
     const std::int64_t half = kSubpixelOne / 2;
-    const std::int64_t row_first = std::max<std::int64_t>(ceil_div(y_min - half, kSubpixelOne), vp.y);
-    const std::int64_t row_end = std::min<std::int64_t>(ceil_div(y_max - half, kSubpixelOne), vp.y + vp.height);
+    const detail::RowRange rows = detail::covered_rows(y_min, y_max, vp);
+    const std::int64_t row_first = rows.first, row_end = rows.end;
     if (row_first >= row_end) return;  // no pixel centre row inside (a polygon thinner than a pixel)
 
     // What the fast path's method reads at points 4 and 5 (a recording keeps everything).
@@ -355,12 +339,14 @@ void detail::Rasterizer::span_avx2(const ScanlineTrace& s, const detail::Uints& 
 }
 #endif
 
-// The rasterizer for each sink (sinks.hpp); sliced_render.cpp and sinks.cpp run it too.
+// The rasterizer for each sink (sinks.hpp, history_sink.hpp); sliced_render.cpp, sinks.cpp and
+// pixel_history.cpp run it too.
 template bool detail::Rasterizer::run_range(Framebuffer&, NullSink&, RenderControl*, std::size_t, std::size_t);
 template bool detail::Rasterizer::run_range(Framebuffer&, CountingSink&, RenderControl*, std::size_t, std::size_t);
 template bool detail::Rasterizer::run_range(Framebuffer&, Recorder&, RenderControl*, std::size_t, std::size_t);
 template bool detail::Rasterizer::run_range(Framebuffer&, detail::LoggingSink&, RenderControl*, std::size_t, std::size_t);
 template bool detail::Rasterizer::run_range(Framebuffer&, detail::FragmentSink&, RenderControl*, std::size_t, std::size_t);
+template bool detail::Rasterizer::run_range(Framebuffer&, detail::HistorySink&, RenderControl*, std::size_t, std::size_t);
 
 // --- The public API ------------------------------------------------------------------------------
 

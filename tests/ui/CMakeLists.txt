@@ -28,6 +28,8 @@ add_executable(shadestep_ui_tests
   test_corpora.cpp
   test_cli_messages.cpp
   test_page_mirror.cpp
+  test_pointer.cpp
+  test_narrow.cpp
   test_compare_panel.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 # tests/ for cli_runner.hpp, the suites' one way to run a program and make a scratch folder.

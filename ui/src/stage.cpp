@@ -104,6 +104,16 @@ void fit_stage(StageView* view, const Canvas& cv, const Recording& rec, const Fr
     }
 }
 
+}  // namespace
+
+float wheel_zoom_factor(float notches) {
+    // A frame's wheel is at most kMaxWheelNotches notches: a host that hands ImGui raw pixels
+    // (a browser's deltaY of 100 per notch) cannot jump the zoom from one end to the other.
+    return std::pow(kWheelZoomPerNotch, std::clamp(notches, -kMaxWheelNotches, kMaxWheelNotches));
+}
+
+namespace {
+
 // Wheel zooms at the mouse, right / middle drag (or a left drag) pans.
 void zoom_and_pan(StageView* view, const Canvas& cv, bool hovered, StageResult* result) {
     ImGuiIO& io = ImGui::GetIO();
@@ -112,7 +122,7 @@ void zoom_and_pan(StageView* view, const Canvas& cv, bool hovered, StageResult* 
                                            cv.c0.y + cv.size.y / 2 + view->center.y * view->zoom),
                                     view->zoom};
         const ImVec2 at = before.to_image(io.MousePos);
-        const float factor = std::pow(1.2f, io.MouseWheel);
+        const float factor = wheel_zoom_factor(io.MouseWheel);
         view->zoom = std::clamp(view->zoom * factor, 0.05f, 400.0f);
         // Keep the image point under the mouse where it is.
         view->center.x = at.x - (io.MousePos.x - (cv.c0.x + cv.size.x / 2)) / view->zoom;
@@ -281,6 +291,7 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     cv.size = size;
     view->canvas_min = cv.c0;
     view->canvas_max = cv.c1;
+    view->shown = true;
     view->hovered_valid = false;
     view->shown_texture = nullptr;
     view->shown_dimmed = false;

@@ -228,8 +228,64 @@ constexpr float kSmallDisplayHeight = 900.0f;
 constexpr float kLessonShare = 0.6f, kSmallLessonShare = 0.82f;
 struct Layout {
     Rect toolbar, controls, lesson, main, stage, inspector;
+    Rect panes;  // narrow screens: the row of tabs
 };
-Layout layout(const ViewState& s, ImVec2 ds, float font, float toolbar_height, bool lesson) {
+
+//  Narrow screens (under kNarrowWidth pixels wide: a phone, a narrow window): one column. The
+//    toolbar across the top, a row of tabs (kPaneTabs, wrapping onto more rows when they do not
+//    fit), and the tab's pane (UiModes::pane) filling the rest. Adding a pane is one line of
+//    kPaneTabs and its place in narrow_layout.
+constexpr float kNarrowWidth = 800.0f;
+struct PaneTab {
+    Pane pane;
+    Text label;
+};
+constexpr PaneTab kPaneTabs[] = {
+    {Pane::stage, Text::window_stage},     {Pane::lesson, Text::window_lesson}, {Pane::inspector, Text::window_inspector},
+    {Pane::compare, Text::window_compare}, {Pane::mach, Text::window_mach},     {Pane::controls, Text::window_controls},
+};
+bool narrow_display(ImVec2 ds) { return ds.x < kNarrowWidth; }
+bool pane_shown(Pane p, bool lesson) { return p != Pane::lesson || lesson; }
+
+// The tabs' rows at width `width` (the buttons wrap as SameLineIfFits wraps them): their height.
+float pane_tabs_height(Language lang, float width, bool lesson) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float room = std::max(1.0f, width - 2.0f * st.WindowPadding.x);
+    int rows = 1;
+    float x = 0.0f;
+    for (const PaneTab& t : kPaneTabs) {
+        if (!pane_shown(t.pane, lesson)) continue;
+        const float w = ImGui::CalcTextSize(tr(lang, t.label), nullptr, true).x + 2.0f * st.FramePadding.x;
+        if (x > 0.0f && x + st.ItemSpacing.x + w > room) {
+            ++rows;
+            x = 0.0f;
+        }
+        x += (x > 0.0f ? st.ItemSpacing.x : 0.0f) + w;
+    }
+    return std::ceil(float(rows) * ImGui::GetFrameHeight() + float(rows - 1) * st.ItemSpacing.y + 2.0f * st.WindowPadding.y);
+}
+
+Layout narrow_layout(const UiModes& m, Language lang, ImVec2 ds, float toolbar_height, bool lesson) {
+    Layout l;
+    l.toolbar = Rect{ImVec2(0, 0), ImVec2(ds.x, toolbar_height)};
+    const float tabs = std::min(pane_tabs_height(lang, ds.x, lesson), std::max(0.0f, ds.y - toolbar_height));
+    l.panes = Rect{ImVec2(0, toolbar_height), ImVec2(ds.x, toolbar_height + tabs)};
+    const Rect pane{ImVec2(0, l.panes.max.y), ImVec2(ds.x, std::max(l.panes.max.y, ds.y))};
+    switch (m.pane) {
+        case Pane::stage: l.stage = l.main = pane; break;
+        case Pane::lesson: l.lesson = pane; break;
+        case Pane::inspector: l.inspector = pane; break;
+        case Pane::compare:
+        case Pane::mach: l.main = pane; break;
+        case Pane::controls: l.controls = pane; break;
+    }
+    return l;
+}
+
+// `ds`: the display less the host's reserved strip (AppState::reserved_bottom).
+Layout layout(const AppState& a, ImVec2 ds, float font, float toolbar_height, bool lesson) {
+    const ViewState& s = a.view;
+    if (narrow_display(ds)) return narrow_layout(a.modes, s.lang, ds, toolbar_height, lesson);
     Layout l;
     float left = 0.0f;
     if (s.panels.controls) {
@@ -422,7 +478,7 @@ bool keyboard_mode(const UiModes& s, WorkspaceCache* cache, bool release_widgets
 // frame and the panels under it are placed in the same frame. Returns that height.
 float toolbar_window(const Recording* rec, const RenderStatus& status, AppState* s, ImVec2 ds, bool lesson_shown) {
     // Its left edge and width do not depend on its height.
-    const Rect bar = layout(s->view, ds, ImGui::GetFontSize(), 0.0f, lesson_shown).toolbar;
+    const Rect bar = layout(*s, ds, ImGui::GetFontSize(), 0.0f, lesson_shown).toolbar;
     // Presentation: the toolbar is the lecturer's (the keys do the same), at about desk size, its
     // padding too, so the column keeps its height for the lesson and the inspector.
     const float bar_scale = s->view.presentation ? std::clamp(1.0f / s->view.scale, 0.3f, 1.0f) : 1.0f;
@@ -588,15 +644,59 @@ void inspector_window(const Snapshot& snap, ViewState* s, const Rect& where, con
     ImGui::End();
 }
 
+// Narrow screens: the pane follows the tab when a key or a lesson step changes it (1 2 3, a
+// step that opens Compare), except the lesson's and the scene controls' panes, which stay
+// (the student reads on, or is editing); the lesson's pane goes when no lesson is shown.
+void follow_tab(AppState* s, WorkspaceCache* cache, bool lesson) {
+    Pane& pane = s->modes.pane;
+    const int tab = int(s->view.tab);
+    if (tab != cache->pane_tab && pane != Pane::lesson && pane != Pane::controls) {
+        if (s->view.tab == Tab::compare) pane = Pane::compare;
+        else if (s->view.tab == Tab::mach) pane = Pane::mach;
+        else if (pane != Pane::inspector) pane = Pane::stage;
+    }
+    if (!pane_shown(pane, lesson)) {
+        pane = Pane::stage;
+        s->view.tab = Tab::step;
+    }
+    cache->pane_tab = int(s->view.tab);
+}
+
+// The narrow screen's row of tabs: the shown pane's tab in the active colour. A tab picks its
+// pane and the tab it belongs to (Stage and Inspector: Step).
+void pane_tabs(AppState* s, const Rect& where, bool lesson) {
+    place(where.min, where.size());
+    ImGui::Begin("###Panes", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+    const ImGuiStyle& st = ImGui::GetStyle();
+    bool first = true;
+    for (const PaneTab& t : kPaneTabs) {
+        if (!pane_shown(t.pane, lesson)) continue;
+        const char* label = tr(s->view.lang, t.label);
+        if (!first) SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * st.FramePadding.x);
+        first = false;
+        const bool on = s->modes.pane == t.pane;
+        if (on) ImGui::PushStyleColor(ImGuiCol_Button, st.Colors[ImGuiCol_ButtonActive]);
+        if (ImGui::Button(label)) {
+            s->modes.pane = t.pane;
+            if (t.pane == Pane::stage || t.pane == Pane::inspector) s->view.tab = Tab::step;
+            if (t.pane == Pane::compare) s->view.tab = Tab::compare;
+            if (t.pane == Pane::mach) s->view.tab = Tab::mach;
+        }
+        if (on) ImGui::PopStyleColor();
+    }
+    ImGui::End();
+}
+
 // The tab's panels: Step (stage and inspector), Compare or Mach bands.
 // `hidden`: what an open exercise hides (the stage's hovered value, the inspector).
 void tab_windows(const Snapshot& snap, ViewState* s, TextureStore& textures, WorkspaceCache* cache, const Layout& lay, bool uploaded,
                  const Concealment* hidden, const RenderStatus& status, bool outdated) {
     if (s->tab == Tab::step) {
-        stage_window(snap, s, textures, cache, lay.stage, uploaded, hidden, status, outdated);
-        if (s->panels.inspector && lay.inspector.size().y > 0) inspector_window(snap, s, lay.inspector, hidden);
+        if (lay.stage.size().y > 0) stage_window(snap, s, textures, cache, lay.stage, uploaded, hidden, status, outdated);
+        if (lay.inspector.size().y > 0) inspector_window(snap, s, lay.inspector, hidden);
         return;
     }
+    if (lay.main.size().y <= 0) return;  // a narrow screen's other pane
     place(lay.main.min, lay.main.size());
     if (s->tab == Tab::compare) {
         ImGui::Begin(tr(s->lang, Text::window_compare), nullptr, kFixed);
@@ -646,11 +746,15 @@ FrameRequests Workspace(Session& session, AppState* s, std::span<const Key> keys
     }
     const bool uploaded = upload_images(snap, textures, cache);
 
-    const ImVec2 ds = ImGui::GetIO().DisplaySize;
+    // The panels' room: the display less the strip the host's own controls cover.
+    const ImVec2 ds(ImGui::GetIO().DisplaySize.x, std::max(1.0f, ImGui::GetIO().DisplaySize.y - std::max(0.0f, s->reserved_bottom)));
+    view->stage.shown = false;
     const bool lesson_shown = lesson != nullptr && lesson->has_lesson() && view->panels.lesson;
     cache->toolbar_height = view->panels.toolbar ? toolbar_window(rec, session.status(), s, ds, lesson_shown) : 0.0f;
-    const Layout lay = layout(*view, ds, ImGui::GetFontSize(), cache->toolbar_height, lesson_shown);
-    if (view->panels.controls) controls_window(session, snap, *view, lay.controls, focus_controls);
+    if (narrow_display(ds)) follow_tab(s, cache, lesson_shown);
+    const Layout lay = layout(*s, ds, ImGui::GetFontSize(), cache->toolbar_height, lesson_shown);
+    if (lay.panes.size().y > 0) pane_tabs(s, lay.panes, lesson_shown);
+    if (lay.controls.size().y > 0) controls_window(session, snap, *view, lay.controls, focus_controls);
     if (lay.lesson.size().y > 0) lesson_window(*lesson, session, s, lay.lesson);
     // The recording this frame draws is the one the exercise was built from (the player's update
     // above rebuilt it for a newer one).

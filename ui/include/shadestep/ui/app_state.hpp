@@ -25,6 +25,8 @@
 namespace shadestep::ui {
 
 enum class Tab { step, compare, mach, maps };
+// The panes of the one-column layout on a narrow screen (a phone): one at a time, by its tab.
+enum class Pane { stage, lesson, inspector, compare, mach, controls };
 
 struct Panels {
     bool toolbar = true;    // play / step / timeline (T)
@@ -87,6 +89,8 @@ struct UiModes {
     bool release_answer = false;
     // Clicker mode's B or '.': the screen is black until the next key, which does nothing else.
     bool blank = false;
+    // Narrow screens (Workspace's one-column layout): the pane its tab row shows.
+    Pane pane = Pane::stage;
 };
 
 // What Workspace draws from and changes. The host owns it; what the host is asked to do in a
@@ -97,6 +101,9 @@ struct AppState {
     UiModes modes;                     // not saved
     std::string message;               // the status line (saved to..., errors): set by the UI and the host, shown by the toolbar
     std::filesystem::path state_path;  // where S saves ("" = shadestep-state.json in the cwd)
+    // Screen pixels at the bottom that the host's own controls cover (the page's Open and PNG
+    // buttons): no panel is laid out there.
+    float reserved_bottom = 0.0f;
 };
 
 // Apply one key (moves the step with the recording's structure, toggles, zooms...). The lesson

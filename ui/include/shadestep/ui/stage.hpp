@@ -59,6 +59,7 @@ struct StageView {
     // Written by StagePanel:
     StageTransform transform;             // where the last frame drew the image
     ImVec2 canvas_min{0, 0}, canvas_max{0, 0};  // the panel's canvas on screen
+    bool shown = false;                   // the stage was drawn this frame (Workspace clears it first)
     std::optional<std::uint32_t> fitted_polygon;  // the polygon the view was last fitted to
     ImVec2 fitted_canvas{0, 0};           // the canvas size it was fitted in (a resize refits)
     bool hovered_valid = false;           // the mouse is over an image pixel
@@ -97,6 +98,13 @@ struct StageResult {
     bool edited = false;                   // the view changed (pan, zoom, mode, grid)
     std::optional<std::size_t> jump_to;    // a pixel was clicked: its step
 };
+
+// The wheel zooms the stage about the pointer: each notch (ImGui's io.MouseWheel = 1, up)
+// by kWheelZoomPerNotch, at most kMaxWheelNotches notches a frame; a touchpad's fraction of a
+// notch by that fraction. A pinch reaches the stage as the wheel's notches too (the page).
+inline constexpr float kWheelZoomPerNotch = 1.2f;
+inline constexpr float kMaxWheelNotches = 4.0f;
+float wheel_zoom_factor(float notches);
 
 // Draws into the current window, filling `size` (0: the remaining content region).
 StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size = ImVec2(0, 0));

@@ -66,6 +66,7 @@ struct WorkspaceCache {
     bool keyboard_controls = false;  // last frame's UiModes::keyboard_controls
     MapsCache maps;                  // the Maps tab's map and its texture
     int focus_controls = 0;          // frames left to give the controls the focus (Tab just pressed)
+    int pane_tab = -1;               // narrow screens: the tab the pane last followed (-1: none yet)
 };
 
 // What a frame asks of the host window, which does it before the next frame (the UI cannot:
