@@ -12,6 +12,7 @@
 #include "shadestep/compare.hpp"
 #include "shadestep/gl/gl_render.hpp"
 #include "shadestep/gl/headless_context.hpp"
+#include "shadestep/pixel_history.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
 #include "shadestep/ui/paths.hpp"
@@ -203,6 +204,7 @@ struct TraceArgs {
     std::string format = "json";
     std::string out;
     std::size_t max_mib = 1024;
+    bool history = false;
 };
 
 int run_trace(const std::string& scene_path, const SceneOverrides& ov, const LimitArgs& lim, const TraceArgs& a) {
@@ -236,6 +238,14 @@ int run_trace(const std::string& scene_path, const SceneOverrides& ov, const Lim
             return fail("trace: polygon " + std::to_string(a.polygon) + " does not exist (the mesh has " +
                         std::to_string(scene->mesh.polygons.size()) + ")");
         filter.polygon = std::uint32_t(a.polygon);
+    }
+    if (a.history) {
+        if (a.pixel.empty()) return fail("trace: --history needs --pixel X,Y");
+        if (a.format != "json") return fail("trace: --history prints JSON only (leave out --format csv)");
+        Result<PixelHistory> history = pixel_history(*scene, *filter.column, *filter.row);
+        if (!history) return fail(history.error());
+        if (Result<bool> w = write_output(a.out, io::history_to_json(*history, scene->name)); !w) return fail(w.error());
+        return 0;
     }
     Result<Traced> traced = render_traced(*scene, filter);
     if (!traced) return fail(traced.error());
@@ -493,6 +503,8 @@ int main(int argc, char** argv) {
     trace_cmd->add_option("--scanline", targs.scanline, "row Y (origin bottom-left)");
     trace_cmd->add_option("--polygon", targs.polygon, "polygon index K in the scene's mesh (0-based)");
     trace_cmd->add_option("--format", targs.format, "json (everything) | csv (one row per pixel)");
+    trace_cmd->add_flag("--history", targs.history,
+                        "with --pixel: every polygon whose box covers the pixel and what happened to it (JSON)");
     trace_cmd->add_option("-o,--output", targs.out, "output file (default: standard output)");
     trace_cmd->add_option("--max-recording-mib", targs.max_mib, "stop with an error if the recording needs more memory (default 1024)")
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20));
