@@ -251,5 +251,27 @@ TEST(TermMapCli, AnUnknownQuantityIsOneClearMessage) {
     EXPECT_TRUE(std::filesystem::exists(out));
 }
 
+// The figure in SVG: its title, the colour bar's ticks with the decimal comma in pt (the point in
+// en), the counts, the note and the map itself as an image.
+TEST(TermMapCli, TheMapFigureIsLabelledInEachLanguage) {
+    const cli_runner::Scratch scratch("term-map");
+    const std::string scene_path = (kScenes / "deck-gaussian-40.json").string();
+    for (const std::string lang : {"pt", "en"}) {
+        const std::string out = scratch.path("map-" + lang + ".svg").string();
+        const cli_runner::Run r =
+            cli_runner::run_cli({"figure", scene_path, "--kind", "map", "--quantity", "N.H^ns", "--lang", lang, "-o", out}, scratch.root());
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::string svg = cli_runner::slurp(out);
+        const bool pt = lang == "pt";
+        EXPECT_NE(svg.find(pt ? "Mapa de (N.H)^ns em cada pixel" : "Map of (N.H)^ns at every pixel"), std::string::npos);
+        EXPECT_NE(svg.find(pt ? ">0,000<" : ">0.000<"), std::string::npos);  // the bar's lowest tick
+        EXPECT_NE(svg.find(pt ? ">0,500<" : ">0.500<"), std::string::npos);
+        EXPECT_NE(svg.find(pt ? "143386 pixels cobertos" : "143386 pixels covered"), std::string::npos);
+        EXPECT_NE(svg.find("class=\"color-bar\""), std::string::npos);
+        EXPECT_NE(svg.find("<image"), std::string::npos);
+        EXPECT_EQ(svg.find(pt ? "0.500" : "0,500"), std::string::npos);
+    }
+}
+
 }  // namespace
 }  // namespace shadestep

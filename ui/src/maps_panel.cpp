@@ -138,12 +138,18 @@ void scale_column(const TermMap& map, const MapsView& view, Language lang, float
     const fig::Rect bar{p.x, p.y + fs * 0.5, fs * 1.4, bar_h};
     fig::draw_color_bar(canvas, bar, scale, lang, f, ink);
     ImGui::Dummy(ImVec2(float(bar.w + fig::color_bar_labels_width(canvas, scale, lang, f)), bar_h + fs));
-    WrappedText(subst(fig::word(lang, fig::W::map_range), {fig::map_number(map.min, scale, lang), fig::map_number(map.max, scale, lang)}));
-    WrappedText(subst(fig::word(lang, fig::W::map_covered, (long long)map.covered_count), {std::to_string(map.covered_count)}));
+    // Wrapped at the column's edge (the wrap position pushed above).
+    const auto line = [](const std::string& t, bool dim) {
+        if (dim) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", t.c_str());
+        if (dim) ImGui::PopStyleColor();
+    };
+    line(subst(fig::word(lang, fig::W::map_range), {fig::map_number(map.min, scale, lang), fig::map_number(map.max, scale, lang)}), false);
+    line(subst(fig::word(lang, fig::W::map_covered, (long long)map.covered_count), {std::to_string(map.covered_count)}), false);
     if (lighting_quantity(map.spec.quantity))
-        WrappedText(subst(fig::word(lang, fig::W::map_saturated, (long long)map.saturated_count), {std::to_string(map.saturated_count)}));
-    DimWrappedText(fig::map_note(map.spec, lang));
-    DimWrappedText(fig::word(lang, fig::W::map_background));
+        line(subst(fig::word(lang, fig::W::map_saturated, (long long)map.saturated_count), {std::to_string(map.saturated_count)}), false);
+    line(fig::map_note(map.spec, lang), true);
+    line(fig::word(lang, fig::W::map_background), true);
     ImGui::PopTextWrapPos();
 }
 
