@@ -262,6 +262,104 @@ void KeyboardScroll(int* lines, float* scroll_y) {
     *scroll_y = ImGui::GetScrollY();
 }
 
+// What the pixel's history depends on, cheaply: the pixel, the image there, the viewport, the
+// method and the mesh's positions (a dragged vertex moves one).
+std::uint64_t history_key(const Scene& scene, const Framebuffer& image, int x, int y) {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&](const void* p, std::size_t n) {
+        const auto* b = static_cast<const unsigned char*>(p);
+        for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    const int xy[2] = {x, y};
+    mix(xy, sizeof xy);
+    if (x >= 0 && y >= 0 && x < image.width && y < image.height) {
+        const std::size_t i = image.index(x, y);
+        mix(&image.color[i], sizeof(Rgba8));
+        mix(&image.depth[i], sizeof(std::uint32_t));
+    }
+    mix(&scene.viewport, sizeof scene.viewport);
+    mix(&scene.shading.method, sizeof scene.shading.method);
+    mix(scene.mesh.positions.data(), scene.mesh.positions.size() * sizeof(glm::vec3));
+    return h;
+}
+
+std::string polygon_label(const PixelHistoryEntry& e, Language lang) {
+    std::string s = format(tr(lang, Text::history_polygon), unsigned(e.source_polygon));
+    if (e.fan != 0) s += "." + std::to_string(e.fan);
+    return s;
+}
+
+// The edge's vertices as the deck names them: "1-2", one vertex "3" (made by clipping: "c").
+std::string edge_label(const PixelHistoryEntry& e) {
+    const auto name = [&](std::uint16_t i) { return vertex_name(e.vertices[i]); };
+    return e.edge->a == e.edge->b ? name(e.edge->a) : name(e.edge->a) + "-" + name(e.edge->b);
+}
+
+std::string plane_list(unsigned planes, Language lang) {
+    static constexpr const char* kPt[6] = {"direita", "esquerda", "topo", "base", "near", "far"};
+    static constexpr const char* kEn[6] = {"right", "left", "top", "bottom", "near", "far"};
+    std::string out;
+    for (int i = 0; i < 6; ++i)
+        if (planes & (1u << i)) out += (out.empty() ? "" : ", ") + std::string(lang == Language::pt ? kPt[i] : kEn[i]);
+    return out;
+}
+
+// One polygon of the history in a line or two.
+void history_entry_text(const PixelHistory& h, const PixelHistoryEntry& e, Language lang) {
+    const std::string who = polygon_label(e, lang);
+    const std::optional<EdgeTest>& t = e.edge;
+    switch (e.outcome) {
+        case PixelOutcome::drawn:
+            LocalizedText(lang, tr(lang, Text::history_drawn), who.c_str(), e.z, e.depth24, e.stored24);
+            if (t && t->side == EdgeSide::left) LocalizedText(lang, tr(lang, Text::history_on_left), edge_label(e).c_str());
+            if (t && t->side == EdgeSide::bottom) LocalizedText(lang, tr(lang, Text::history_on_bottom), edge_label(e).c_str());
+            if (e.last_written) DimText(lang, "%s", tr(lang, Text::history_image));
+            return;
+        case PixelOutcome::depth_failed:
+            LocalizedText(lang, tr(lang, Text::history_depth_failed), who.c_str(), e.depth24, e.stored24);
+            return;
+        case PixelOutcome::culled: LocalizedText(lang, tr(lang, Text::history_culled), who.c_str(), plane_list(e.planes, lang).c_str()); return;
+        case PixelOutcome::zero_area: LocalizedText(lang, tr(lang, Text::history_zero_area), who.c_str()); return;
+        case PixelOutcome::clipped: LocalizedText(lang, tr(lang, Text::history_clipped), who.c_str(), plane_list(e.planes, lang).c_str()); return;
+        case PixelOutcome::not_covered: break;
+    }
+    if (!t) return;
+    const std::string edge = edge_label(e);
+    if (t->on_edge) {
+        const bool right = t->side == EdgeSide::right;
+        LocalizedText(lang, tr(lang, right ? Text::history_on_right : Text::history_on_top), who.c_str(), edge.c_str());
+    } else {
+        const Text what = t->side == EdgeSide::left    ? Text::history_left_of
+                          : t->side == EdgeSide::right ? Text::history_right_of
+                          : t->side == EdgeSide::top   ? Text::history_above_top
+                                                       : Text::history_below_bottom;
+        LocalizedText(lang, tr(lang, what), who.c_str(), std::abs(t->distance), edge.c_str());
+    }
+    if (e.owner) LocalizedText(lang, tr(lang, Text::history_owner), polygon_label(h.entries[*e.owner], lang).c_str());
+}
+
+// The selected pixel's history: every polygon whose box covers it and what happened there.
+void history_section(const InspectorData& d, InspectorView* view, int x, int y) {
+    if (d.scene == nullptr) return;
+    const std::uint64_t key = history_key(*d.scene, d.traced->image, x, y);
+    if (!view->history || view->history_key != key) {
+        Result<PixelHistory> made = pixel_history(*d.scene, x, y);
+        view->history.reset();
+        if (made) view->history = std::move(*made);
+        view->history_key = key;
+    }
+    if (!view->history) return;
+    const PixelHistory& h = *view->history;
+    const std::string header = format(tr(d.lang, Text::header_history), h.entries.size());
+    if (!WrappedCollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (h.entries.empty()) {
+        DimWrappedText(tr(d.lang, Text::history_none));
+        return;
+    }
+    LocalizedText(d.lang, tr(d.lang, Text::history_covering), h.covering(), h.xp, h.yp);
+    for (const PixelHistoryEntry& e : h.entries) history_entry_text(h, e, d.lang);
+}
+
 bool InspectorPanel(const InspectorData& d, InspectorView* view) {
     bool edited = false;
     KeyboardScroll(&view->scroll_lines, &view->scroll_y);
@@ -312,6 +410,8 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         LocalizedText(d.lang, tr(d.lang, Text::depth_line), at_p != nullptr && at_p->hides(Name::z) ? "?" : num(px.sample.z).c_str(),
                       depth_hidden ? "?" : std::to_string(px.sample.depth).c_str(),
                       tr(d.lang, px.sample.depth_passed ? Text::depth_passed : Text::depth_failed));
+        // Its depths would give away an exercise's hidden depth.
+        if (at_p == nullptr || !(at_p->hides(Name::z) || at_p->hides(Name::depth24))) history_section(d, view, px.sample.x, px.sample.y);
         return edited;
     }
     if (ctx.scanline) {

@@ -3,6 +3,7 @@
 // normal N_V with its faces, and a small diagram of N, L, V, H at the point.
 #pragma once
 
+#include "shadestep/pixel_history.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/scene_doc.hpp"
@@ -11,6 +12,7 @@
 #include <imgui.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +37,10 @@ struct InspectorView {
     int scroll_lines = 0;       // J / U: lines to scroll the panel by on the next frame (not saved)
     float scroll_y = 0.0f;      // written by the panel: its scroll position
     std::string notice;         // written each frame: the note at the top, if any ("" = none)
+    // The shown pixel's history (pixel_history.hpp): a render of its own, made again only when
+    // the pixel, the scene's geometry or the image there changes (history_key).
+    std::optional<PixelHistory> history;
+    std::uint64_t history_key = 0;
 };
 
 bool InspectorPanel(const InspectorData& data, InspectorView* view);

@@ -50,6 +50,9 @@ enum class Text {
     header_points_4_5, gouraud_vertices_only, depth_line, depth_passed, depth_failed, scanline_line,
     explain_vertex, flat_once, vertex_from_model, vertex_from_clipping, deck_normal_comparison, normal_angle,
     object_space_note, vertex_normal_given, normals_given, normal_eye_space,
+    header_history, history_polygon, history_drawn, history_image, history_depth_failed, history_left_of,
+    history_right_of, history_above_top, history_below_bottom, history_on_left, history_on_bottom, history_on_right,
+    history_on_top, history_owner, history_clipped, history_culled, history_zero_area, history_none, history_covering,
     // Formulas (subst placeholders "{}").
     f_point_on_edge, f_perspective_weights, f_flat_interpolates_nothing, f_the_centroid, f_vertex_n,
     f_flat_pixel, f_weights_applied, f_x5_equals_x4, f_perspective_as_gl, f_renormalized, f_before, f_after,
