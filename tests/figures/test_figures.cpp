@@ -650,7 +650,7 @@ TEST(FigureWords, ACountOfOneTakesTheSingular) {
             EXPECT_STREQ(fig::word(lang, id, 2), fig::word(lang, id));
         }
     }
-    EXPECT_EQ(counting, 4u);  // wireframe (two), the staircase's steps, the compared pixels
+    EXPECT_EQ(counting, 6u);  // wireframe (two), the staircase's steps, the compared pixels, a map's covered and saturated pixels
     EXPECT_STREQ(fig::word(Language::pt, fig::W::compare_stats, 1),
                  "{} (núcleo) contra OpenGL: {} pixel comparado, {} % igual; erro máximo {}/255, médio {}/255");
     EXPECT_STREQ(fig::word(Language::en, fig::W::staircase_title, 1), "Mach bands: a staircase of {} step");
