@@ -130,6 +130,7 @@ double Ctx::title(const std::string& extra) {
 
 double Ctx::caption_box(const std::vector<std::string>& lines, bool mono) {
     const double m = u() * 0.8, pad = u() * 0.5;
+    if (!in.caption) return size.height - m;
     const double width = size.width - 2 * m - 2 * pad;
     struct L {
         std::string text;

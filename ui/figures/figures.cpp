@@ -10,6 +10,9 @@ Result<FigureSize> parse_figure_size(const std::string& text) {
     if (text == "16:9") return FigureSize{1920, 1080, 0.5};
     if (text == "4:3") return FigureSize{1440, 1080, 0.5};
     if (text == "column") return FigureSize{960, 720, 252.0 / 960.0};  // 3.5 in wide
+    if (text == "slide") return FigureSize{960, 540, 0.35, 24};         // 336 x 189 pt, text >= 8.4 pt
+    if (text == "inset") return FigureSize{720, 540, 1.0 / 3.0, 24};    // 240 x 180 pt, text >= 8 pt
+    if (text == "handout") return FigureSize{1280, 960, 0.35, 24};      // 448 x 336 pt, text >= 8.4 pt
     static const std::regex wxh(R"(^([0-9]{1,5})x([0-9]{1,5})$)");
     std::smatch m;
     if (std::regex_match(text, m, wxh)) {
@@ -17,7 +20,7 @@ Result<FigureSize> parse_figure_size(const std::string& text) {
         if (w >= 320 && h >= 240 && w <= 8192 && h <= 8192) return FigureSize{double(w), double(h), 0.5};
         return InputError{"", "--size", "'" + text + "': each side must be 320..8192 (height at least 240)"};
     }
-    return InputError{"", "--size", "'" + text + "': expected 16:9, 4:3, column or WxH (e.g. 1600x900)"};
+    return InputError{"", "--size", "'" + text + "': expected slide, inset, column, handout, 16:9, 4:3 or WxH (e.g. 1600x900)"};
 }
 
 Result<bool> draw_figure(Canvas& canvas, FigureKind kind, const FigureInput& input, const FigureSize& size) {

@@ -31,15 +31,37 @@ namespace shadestep::fig {
 struct FigureSize {
     double width = 1920, height = 1080;  // units; the PNG has this many pixels
     double pdf_points_per_unit = 0.5;     // 16:9: a 960 x 540 pt page
+    // The presets named after where the figure goes (slide, inset, column, handout) fix their
+    // smallest text in units (0: the rule below), so that it has a stated size in points.
+    double min_text_units = 0;
     // The smallest text, in units: 24 (24 px at 1920 wide, readable from the back of a room; and
     // on a handout column, 960 wide, 24 units are 6.3 pt); a figure narrower than a column
     // (a 640 x 360 web image) scales it down with its width, so its layout still fits.
-    double min_text() const { return std::min(24.0, 24.0 * width / 960.0); }
+    double min_text() const { return min_text_units > 0 ? min_text_units : std::min(24.0, 24.0 * width / 960.0); }
+    // The smallest text in points at the printed size (the PDF page is the printed size).
+    double min_text_points() const { return min_text() * pdf_points_per_unit; }
     double base_text() const { return std::max(min_text(), 30.0 * std::min(width / 1920.0, height / 1080.0)); }
 };
-// "16:9" (1920x1080, slide), "4:3" (1440x1080), "column" (960x720, a 3.5 in handout column),
-// "WxH" (each side 320..8192). Errors say what is expected.
+// "16:9" (1920x1080), "4:3" (1440x1080), "column" (960x720, a 3.5 in handout column),
+// "WxH" (each side 320..8192), and the presets printed at their PDF page's size:
+//   slide    960 x 540 units, 336 x 189 pt: the figure of a 16:9 Beamer frame under its title
+//   inset    720 x 540 units, 240 x 180 pt: beside text in a 16:9 frame (60 % of its width)
+//   column   as above, 252 x 189 pt
+//   handout  1280 x 960 units, 448 x 336 pt: across an A4 page's text width
+// with the smallest text (kMinProjectedPoints on a frame, kMinPrintedPoints on paper):
+// slide 8.4 pt, inset 8 pt, column 6.3 pt, handout 8.4 pt. Errors say what is expected.
 Result<FigureSize> parse_figure_size(const std::string& text);
+// The rule the presets keep. Projected (slide, inset), in a 16:9 Beamer frame (160 x 90 mm, as
+// projected): at least 8 pt, 3.1 % of the frame's height, so a capital (0.73 em in DejaVu Sans)
+// seen from six screen heights away subtends 13' of arc, 2.6 times the 5' letter of 20/20 acuity.
+// Printed (column, handout), read at arm's length: at least 6 pt.
+inline constexpr double kMinProjectedPoints = 8.0, kMinPrintedPoints = 6.0;
+// The preset names, and for each whether it is projected (kMinProjectedPoints) or printed.
+struct SizePreset {
+    const char* name;
+    bool projected;
+};
+inline constexpr SizePreset kSizePresets[] = {{"slide", true}, {"inset", true}, {"column", false}, {"handout", false}};
 
 // OpenGL's image of a scene (the compare figure's fourth tile), from the app (ui/ has no GL).
 struct Reference {
@@ -57,6 +79,7 @@ struct FigureInput {
     std::optional<bool> perceived;      // profile: the perceived-brightness curve (default: Mach-band steps)
     std::vector<Method> methods;        // profile: the methods to plot (default: the step's and its compare method)
     std::string title;                  // the figure's title line ("": none)
+    bool caption = true;                // the caption box at the bottom (false: none, the figure takes its room)
     // An open exercise's Concealment (a handout's figure): the values it hides print "?" in the
     // callouts and captions, at its place (shadestep/exercise.hpp). Null: every value shown.
     const Concealment* hidden = nullptr;

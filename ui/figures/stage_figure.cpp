@@ -300,6 +300,7 @@ StageMarks draw_polygon_scanline_and_p(Ctx& x, const Where& w, const GridPlace& 
     ov.oy = g.oy + g.by1 * g.s;
     ov.s = g.s;
     ov.u = x.u();
+    ov.min_text = x.size.min_text();
     x.c.push_clip(g.area);
     const StageMarks marks = draw_stage_overlays(x.c, ov);
     x.c.pop_clip();

@@ -14,7 +14,7 @@ Stroke stroke(const StageOverlay& o, Color col, double scale) { return Stroke{co
 
 Rect plate_of(Canvas& c, const StageOverlay& o, Point at, const std::string& text) {
     Font f;
-    f.size = o.u * 0.9;
+    f.size = std::max(o.min_text, o.u * 0.9);
     f.bold = true;
     const double tw = c.text_width(text, f), pad = f.size * 0.3;
     const double h = c.ascent(f) + c.descent(f);
@@ -25,7 +25,7 @@ bool overlaps(const Rect& a, const Rect& b) { return a.x < b.right() && b.x < a.
 
 Rect badge(Canvas& c, const StageOverlay& o, Point at, const std::string& text, Color bg) {
     Font f;
-    f.size = o.u * 0.9;
+    f.size = std::max(o.min_text, o.u * 0.9);
     f.bold = true;
     const Rect plate = plate_of(c, o, at, text);
     c.begin_group("label");
@@ -67,7 +67,7 @@ void draw_normal_arrow(Canvas& c, const StageOverlay& o, Point at, const glm::ve
 
 Font name_font(const StageOverlay& o) {
     Font f;
-    f.size = o.u * 0.85;
+    f.size = std::max(o.min_text, o.u * 0.85);
     f.bold = true;
     return f;
 }

@@ -21,6 +21,7 @@ struct StageOverlay {
     // Window coordinates -> canvas: (ox + x s, oy - y s).
     double ox = 0, oy = 0, s = 1;
     double u = 24;                          // text size; marks scale with it
+    double min_text = 0;                    // no label's text smaller than this (a figure's FigureSize::min_text)
     bool labels = true;                     // the 1 2 3 4 5 p labels and the normals' names
     Point at(double x, double y) const { return {ox + x * s, oy - y * s}; }
 };

@@ -5,10 +5,74 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace shadestep::fig {
+
+namespace {
+
+// The numbers at the site (N, L, V, H, the dot products, each term and their sum) in a column
+// from (tx, top) down to `bottom`; its leading tightens (down to 1.2 lines) when the column would
+// run below it (a slide-sized figure).
+void draw_numbers(Ctx& x, const std::string& site, const std::string& ch, bool reflection, double tx, double top, double bottom) {
+    Canvas& c = x.c;
+    const Font f = x.font(0.95, false, true);
+    struct Row {
+        std::string text;
+        Color col;
+        bool bold;
+        double gap;  // space above, in lines
+    };
+    std::vector<Row> rows;
+    double gap = 0;
+    auto row = [&](const std::string& text, Color col = kInk, bool bold = false) {
+        Font ff = f;
+        ff.bold = bold;
+        for (const std::string& l : x.wrap(text, ff, x.size.width - x.u() * 0.8 - tx)) {
+            rows.push_back(Row{l, col, bold, gap});
+            gap = 0;
+        }
+    };
+    auto space = [&] { gap = 0.3; };
+    row(x.fill("N = {N" + site + "}"), kInk);
+    row(x.fill("L = {L" + site + "}"), okabe_ito::vermillion);
+    row(x.fill("V = {V" + site + "}"), okabe_ito::blue);
+    if (reflection) {
+        row(x.fill("R = {R" + site + "}"), okabe_ito::bluish_green);
+        space();
+        row(x.fill("N.L = {N.L" + site + "}   R.V = {R.V" + site + "}"));
+        row(x.fill("(R.V)^ns = {R.V^ns" + site + "}   ns = {ns:.0f}"));
+        space();
+        row(x.w(W::vectors_terms_reflection), kInk, true);
+    } else {
+        row(x.fill("H = {H" + site + "}"), okabe_ito::bluish_green);
+        space();
+        row(x.fill("N.L = {N.L" + site + "}   N.H = {N.H" + site + "}"));
+        row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
+        space();
+        row(x.w(W::vectors_terms), kInk, true);
+    }
+    row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + ch + site + "}"));
+    row(std::string(x.w(W::term_diffuse)) + " = " + x.fill("{diffuse" + ch + site + "}"));
+    row(std::string(x.w(reflection ? W::term_specular_reflection : W::term_specular)) + " = " + x.fill("{specular" + ch + site + "}"));
+    row(std::string(x.w(W::term_sum)) + " = " + x.fill("{I" + ch + site + "}"), kInk, true);
+    double lines = 0;
+    for (const Row& r : rows) lines += 1 + r.gap;
+    const double room = bottom - top - c.ascent(f) - c.descent(f);
+    const double lead = std::clamp(room / std::max(1.0, lines - 1), f.size * 1.2, f.size * 1.45);
+    double y = top + c.ascent(f);
+    for (const Row& r : rows) {
+        Font ff = f;
+        ff.bold = r.bold;
+        y += r.gap * lead;
+        c.text({tx, y}, r.text, TextStyle{ff, r.col, HAlign::left, VAlign::baseline});
+        y += lead;
+    }
+}
+
+}  // namespace
 
 void draw_vectors(Ctx& x) {
     Canvas& c = x.c;
@@ -89,41 +153,8 @@ void draw_vectors(Ctx& x) {
         c.text(at, v.name, TextStyle{nf, v.col, HAlign::center, VAlign::middle});
     }
 
-    // 3. The numbers at the site.
-    const Font f = x.font(0.95, false, true);
-    const double lead = f.size * 1.45;
-    double y = top + c.ascent(f);
-    const double tx = area.right() + mg;
-    auto row = [&](const std::string& text, Color col = kInk, bool bold = false) {
-        Font ff = f;
-        ff.bold = bold;
-        for (const std::string& l : x.wrap(text, ff, x.size.width - mg - tx)) {
-            c.text({tx, y}, l, TextStyle{ff, col, HAlign::left, VAlign::baseline});
-            y += lead;
-        }
-    };
-    row(x.fill("N = {N" + site + "}"), kInk);
-    row(x.fill("L = {L" + site + "}"), okabe_ito::vermillion);
-    row(x.fill("V = {V" + site + "}"), okabe_ito::blue);
-    if (reflection) {
-        row(x.fill("R = {R" + site + "}"), okabe_ito::bluish_green);
-        y += lead * 0.3;
-        row(x.fill("N.L = {N.L" + site + "}   R.V = {R.V" + site + "}"));
-        row(x.fill("(R.V)^ns = {R.V^ns" + site + "}   ns = {ns:.0f}"));
-        y += lead * 0.3;
-        row(x.w(W::vectors_terms_reflection), kInk, true);
-    } else {
-        row(x.fill("H = {H" + site + "}"), okabe_ito::bluish_green);
-        y += lead * 0.3;
-        row(x.fill("N.L = {N.L" + site + "}   N.H = {N.H" + site + "}"));
-        row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
-        y += lead * 0.3;
-        row(x.w(W::vectors_terms), kInk, true);
-    }
-    row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + ch + site + "}"));
-    row(std::string(x.w(W::term_diffuse)) + " = " + x.fill("{diffuse" + ch + site + "}"));
-    row(std::string(x.w(reflection ? W::term_specular_reflection : W::term_specular)) + " = " + x.fill("{specular" + ch + site + "}"));
-    row(std::string(x.w(W::term_sum)) + " = " + x.fill("{I" + ch + site + "}"), kInk, true);
+    // 3. The numbers at the site, one column right of the drawing.
+    draw_numbers(x, site, ch, reflection, area.right() + mg, top, cap_top - mg);
 }
 
 }  // namespace shadestep::fig
