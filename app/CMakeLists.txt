@@ -22,7 +22,7 @@ add_subdirectory(headless_ui)
 # (cli/gl_backend_select.hpp).
 set(SHADESTEP_CLI_SOURCES cli/main.cpp cli/export.cpp cli/gl_backend_select.cpp
   cli/exercise_cmd.cpp cli/exercise_figure.cpp cli/exercise_words.cpp cli/handout.cpp cli/handout_pdf.cpp
-  cli/markup.cpp cli/moodle.cpp)
+  cli/markup.cpp cli/moodle.cpp cli/beamer.cpp cli/export_manifest.cpp)
 list(APPEND SHADESTEP_CLI_SOURCES cli/map_figure_cmd.cpp)  # shadestep figure --kind map
 add_library(shadestep_cli_code OBJECT ${SHADESTEP_CLI_SOURCES})
 target_link_libraries(shadestep_cli_code PUBLIC shadestep_core shadestep_io shadestep_figure_file shadestep_headless_ui_code CLI11::CLI11 PRIVATE PkgConfig::CAIRO shadestep_warnings)

@@ -1,6 +1,8 @@
 #include "export.hpp"
 
+#include "beamer.hpp"
 #include "exercise_words.hpp"
+#include "export_manifest.hpp"
 #include "handout.hpp"
 #include "markup.hpp"
 #include "moodle.hpp"
@@ -178,20 +180,6 @@ std::string one_line(std::string s) {
     return s;
 }
 
-std::string tex_escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&': case '%': case '$': case '#': case '_': case '{': case '}': out += '\\'; out += c; break;
-            case '~': out += "\\textasciitilde{}"; break;
-            case '^': out += "\\textasciicircum{}"; break;
-            case '\\': out += "\\textbackslash{}"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
 // What each figure kind shows, for captions and alt texts.
 std::string figure_caption(FigureKind k, Language lang) {
     const bool pt = lang == Language::pt;
@@ -209,6 +197,28 @@ std::string figure_caption(FigureKind k, Language lang) {
         case FigureKind::mach_staircase: return pt ? "Bandas de Mach: a escada do deck." : "Mach bands: the deck's staircase.";
     }
     return "";
+}
+
+// A frame's short caption: the method, and what the figure shows at the step's focus.
+std::string frame_caption(FigureKind k, const LessonStep& step, Language lang) {
+    const bool pt = lang == Language::pt;
+    const Method m = step.method;
+    const std::string method = m == Method::flat ? "Flat" : m == Method::gouraud ? "Gouraud" : m == Method::phong ? "Phong"
+                               : pt ? "Cor da posição" : "Position colour";
+    const Focus& f = step.show;
+    const std::string p = "(" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")", y = std::to_string(f.y);
+    if (k == FigureKind::stage && f.kind == FocusKind::pixel)
+        return method + (pt ? ": o pixel p = " + p + " entre os pontos 4 e 5 da scanline y = " + y + ", com os valores do passo."
+                            : ": pixel p = " + p + " between points 4 and 5 of scanline y = " + y + ", with the step's values.");
+    if (k == FigureKind::stage && f.kind == FocusKind::scanline)
+        return method + (pt ? ": a scanline y = " + y + ", de x4 a x5, com os valores do passo."
+                            : ": scanline y = " + y + ", from x4 to x5, with the step's values.");
+    if (k == FigureKind::stage && f.kind == FocusKind::polygon)
+        return method + (pt ? ": o polígono do passo e os seus vértices 1, 2 e 3." : ": the step's polygon and its vertices 1, 2 and 3.");
+    if (k == FigureKind::vectors && f.kind == FocusKind::pixel)
+        return method + (pt ? ": os vetores N, L, V e H no pixel p = " + p + " e cada termo da iluminação."
+                            : ": the vectors N, L, V and H at pixel p = " + p + " and each lighting term.");
+    return method + ": " + figure_caption(k, lang);
 }
 
 }  // namespace
@@ -277,6 +287,7 @@ public:
 
     // The head of index.html, and which backend draws the OpenGL reference.
     void begin() {
+        std::ostringstream html_;
         const bool pt = lang_ == Language::pt;
         html_ << "<!doctype html>\n<html lang=\"" << (pt ? "pt-BR" : "en") << "\">\n<head>\n<meta charset=\"utf-8\">\n"
               << "<title>shadestep — " << (pt ? "figuras das lições" : "lesson figures") << "</title>\n"
@@ -289,12 +300,15 @@ public:
         std::cerr << "shadestep: export: the OpenGL reference is drawn by Mesa llvmpipe through " << gl::backend_label() << "\n";
         html_ << "<p class=\"gl-backend\">" << (pt ? "Referência OpenGL: Mesa llvmpipe via " : "OpenGL reference: Mesa llvmpipe through ")
               << gl::backend_label() << "</p>\n";
+        head_html_ = html_.str();
     }
 
     // 2. The deck's figures, drawn with real OpenGL as the deck's programs draw them.
     Result<bool> deck() {
         const bool pt = lang_ == Language::pt;
         const std::vector<DeckFigure> figs = deck_figures();
+        scopes_.push_back({"deck", 0, ""});
+        std::ostringstream html_;
         std::cerr << "shadestep: export: the deck's figures (" << figs.size() << ")\n";
         html_ << "<h2 id=\"deck\">" << (pt ? "As figuras do deck" : "The deck's figures") << "</h2>\n<p>"
               << (pt ? "Desenhadas com OpenGL (Mesa llvmpipe, sem janela), como os programas do deck; ao lado, quanto o "
@@ -335,6 +349,7 @@ public:
                   << html_escape(fig.slide) << "</b><br>" << html_escape(pt ? fig.caption_pt : fig.caption_en)
                   << (stats.empty() ? "" : "<br><small>" + html_escape(stats) + "</small>") << "</figcaption></figure>\n";
         }
+        add_entry("deck", 0, "", 0, html_.str(), "");
         return true;
     }
 
@@ -342,30 +357,41 @@ public:
     // the default by step kind) in every asked format, its narrative.
     Result<bool> lesson(const Lesson& lesson, const std::string& stem, std::size_t li, std::size_t count) {
         const auto t_lesson = std::chrono::steady_clock::now();
-        if (li == 0) {
-            t_start_ = t_lesson;
-            tex_ << "% shadestep: the lesson figures for LaTeX and Beamer (\\usepackage{graphicx}); paths relative to this file.\n";
-        }
+        if (li == 0) t_start_ = t_lesson;
         std::cerr << "shadestep: export: [" << (li + 1) << "/" << count << "] " << stem << ": "
                   << lesson.steps.size() << " steps\n";
+        // What this export replaces: the whole lesson, one step, or one kind of figure.
+        if (opt_.kind)
+            for (std::size_t si = 0; si < lesson.steps.size(); ++si) {
+                if (!opt_.step || opt_.step == si + 1) scopes_.push_back({stem, int(si + 1), fig::figure_name(*opt_.kind)});
+            }
+        else
+            scopes_.push_back({stem, int(opt_.step), ""});
+        std::ostringstream html_;
         html_ << "<h2 id=\"" << html_escape(stem) << "\">" << html_escape(lesson.title.in(lang_)) << "</h2>\n";
         if (!lesson.summary.in(lang_).empty()) html_ << html_paragraphs(lesson.summary.in(lang_)) << "\n";
-        tex_ << "\n% " << stem << ": " << one_line(lesson.title.in(lang_)) << "\n";
+        if (!opt_.step && !opt_.kind) {  // a part of a lesson keeps the head it has (its handout links)
+            head_ = fresh_.size();
+            add_entry(stem, 0, "", 0, html_.str(), "\n% " + stem + ": " + one_line(lesson.title.in(lang_)) + "\n");
+        }
         for (std::size_t si = 0; si < lesson.steps.size(); ++si)
-            if (auto done = step(lesson, stem, si); !done) return done.error();
+            if (!opt_.step || opt_.step == si + 1)
+                if (auto done = step(lesson, stem, si); !done) return done.error();
         lesson_seconds_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lesson).count());
         return true;
     }
 
     // The lesson's handouts and answer keys (written beside its figures), linked from index.html.
     void handout_links(const std::string& stem, const std::vector<std::string>& names) {
+        std::ostringstream html_;
         html_ << "<p class=\"files\">" << word(lang_, XW::handout) << " / " << word(lang_, XW::answer_key) << ":";
         for (const std::string& n : names) html_ << " <a href=\"" << html_escape(stem) << "/" << html_escape(n) << "\">" << html_escape(n) << "</a>";
         html_ << "</p>\n";
+        if (head_ < fresh_.size()) fresh_[head_].html += html_.str();
     }
 
     // figures.tex and index.html, and the times on stderr.
-    Result<bool> finish(std::size_t lessons) {
+    Result<bool> finish(std::size_t lessons, std::vector<ManifestEntry> old) {
         std::ostringstream times;
         times.precision(2);
         times << std::fixed;
@@ -373,9 +399,28 @@ public:
         std::cerr << "shadestep: export: " << lessons << " lessons, " << figure_files_ << " figure files in " << std::fixed
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count() << " s (per lesson: "
                   << times.str() << " s)\n";
-        if (Result<bool> w = w_.write("figures.tex", tex_.str()); !w) return w.error();
-        html_ << "</body>\n</html>\n";
-        if (Result<bool> w = w_.write("index.html", html_.str()); !w) return w.error();
+        const std::vector<ManifestEntry> all = merge_manifest(std::move(old), scopes_, std::move(fresh_));
+        const fs::path folder = fs::absolute(opt_.out).lexically_normal();
+        std::string html = head_html_,
+                    tex = "% shadestep: the lesson figures for LaTeX and Beamer (\\usepackage{graphicx}); the export folder is\n"
+                          "% added to \\graphicspath, so \\input{DIR/figures.tex} works from any folder.\n" +
+                          (graphicspath_problem(folder).empty() ? add_graphicspath(folder) : std::string());
+        for (const ManifestEntry& e : all) {
+            html += e.html;
+            tex += e.tex;
+        }
+        html += "</body>\n</html>\n";
+        if (Result<bool> w = w_.write(kManifestName, manifest_json(all)); !w) return w.error();
+        if (Result<bool> w = w_.write("figures.tex", tex); !w) return w.error();
+        if (Result<bool> w = w_.write("index.html", html); !w) return w.error();
+        if (opt_.beamer) {
+            const std::string lang = lang_ == Language::pt ? "pt" : "en";
+            const std::vector<BeamerFrame> frames = manifest_frames(all, lang);
+            const std::string name = beamer_file_name(lang_, opt_.frames_only);
+            const std::string deck = opt_.frames_only ? beamer_frames(frames, lang_, folder) : beamer_deck(frames, lang_, folder);
+            if (Result<bool> w = w_.write(name, deck); !w) return w.error();
+            std::cout << "wrote " << (opt_.out / name).string() << " (" << frames.size() << " frames)\n";
+        }
         return true;
     }
 
@@ -398,12 +443,17 @@ private:
         if (Result<bool> w = w_.write(dir / csv, io::trace_to_csv(r->traced.recording)); !w) return w.error();
         if (Result<bool> w = w_.write(dir / json, io::trace_to_json(r->traced.recording, r->scene.name)); !w) return w.error();
         const std::string step_title = lesson.title.in(lang_) + " — " + std::to_string(si + 1) + ". " + step.title.in(lang_);
+        std::ostringstream html_;
         html_ << "<h3>" << (si + 1) << ". " << html_escape(step.title.in(lang_)) << "</h3>\n"
               << "<figure><img src=\"" << html_escape(stem) << "/" << png << "\" alt=\""
               << html_escape(step.title.in(lang_)) << "\"><figcaption>" << html_paragraphs(*text)
               << "</figcaption></figure>\n<p class=\"files\"><a href=\"" << html_escape(stem) << "/" << csv
               << "\">trace CSV</a><a href=\"" << html_escape(stem) << "/" << json << "\">trace JSON</a> <code>"
               << to_string(r->scene.shading.method) << "</code></p>\n";
+        for (const Question& q : step.questions)
+            html_ << "<details><summary>" << html_escape(q.prompt.in(lang_)) << "</summary>"
+                  << html_paragraphs(q.answer.in(lang_)) << "</details>\n";
+        add_entry(stem, int(si + 1), "", 0, html_.str(), "");
 
         // The step's figures, drawn from its recording in every asked format.
         fig::FigureInput in;
@@ -412,53 +462,68 @@ private:
         in.render = &*r;
         in.lang = lang_;
         in.reference = reference_;
-        in.title = step.title.in(lang_);
-        for (FigureKind kind : fig::step_figures(step))
-            if (auto drawn = step_figure(kind, in, stem, base, step_title); !drawn) return drawn.error();
-        for (const Question& q : step.questions)
-            html_ << "<details><summary>" << html_escape(q.prompt.in(lang_)) << "</summary>"
-                  << html_paragraphs(q.answer.in(lang_)) << "</details>\n";
+        in.title = opt_.title ? step.title.in(lang_) : "";
+        in.caption = opt_.caption;
+        const std::vector<FigureKind> kinds = fig::step_figures(step);
+        for (std::size_t k = 0; k < kinds.size(); ++k)
+            if (!opt_.kind || *opt_.kind == kinds[k])
+                if (auto drawn = step_figure(kinds[k], int(k), in, stem, base, step_title); !drawn) return drawn.error();
         return true;
     }
 
-    // One figure of a step in every asked format, its entry in index.html and in figures.tex.
-    Result<bool> step_figure(FigureKind kind, const fig::FigureInput& in, const std::string& stem, const char* base,
+    // One figure of a step in every asked format, its entry in index.html, figures.tex and the
+    // Beamer deck.
+    Result<bool> step_figure(FigureKind kind, int order, const fig::FigureInput& in, const std::string& stem, const char* base,
                              const std::string& step_title) {
         const fs::path dir = stem;
-    const std::string name = std::string(base) + "-" + fig::figure_name(kind);
-    for (figure::Format f : opt_.formats) {
-        Result<std::string> bytes =
-            figure::render_figure(f, opt_.size, step_title, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt_.size); });
-        if (!bytes) return bytes.error();
-        if (Result<bool> w = w_.write(dir / (name + "." + figure::to_string(f)), *bytes); !w) return w.error();
-        ++figure_files_;
-    }
-    const bool has = in_format(figure::Format::svg);
-    const std::string shown = name + "." + (has ? "svg" : in_format(figure::Format::png) ? "png" : "pdf");
-    const std::string cap = figure_caption(kind, lang_);
-    html_ << "<figure>";
-    if (has || in_format(figure::Format::png))
-        html_ << "<img src=\"" << html_escape(stem) << "/" << shown << "\" alt=\"" << html_escape(cap) << "\">";
-    html_ << "<figcaption>" << html_escape(cap) << " <span class=\"files\">";
-    for (figure::Format f : opt_.formats)
-        html_ << "<a href=\"" << html_escape(stem) << "/" << name << "." << figure::to_string(f) << "\">"
-              << figure::to_string(f) << "</a>";
-    html_ << "</span></figcaption></figure>\n";
-    if (in_format(figure::Format::pdf) || in_format(figure::Format::png)) {
-        tex_ << "\\begin{figure}[htbp]\n  \\centering\n  \\includegraphics[width=\\linewidth]{" << stem << "/" << name << "."
-             << (in_format(figure::Format::pdf) ? "pdf" : "png") << "}\n  \\caption{" << tex_escape(step_title) << ": "
-             << tex_escape(cap) << "}\n  \\label{fig:" << stem << "-" << base << "-" << fig::figure_name(kind) << "}\n\\end{figure}\n";
-    } else {
-        tex_ << "% " << stem << "/" << name << ".svg: SVG only (\\includesvg from the svg package, or export --format pdf)\n";
-    }
+        const std::string name = std::string(base) + "-" + fig::figure_name(kind);
+        for (figure::Format f : opt_.formats) {
+            Result<std::string> bytes =
+                figure::render_figure(f, opt_.size, step_title, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt_.size); });
+            if (!bytes) return bytes.error();
+            if (Result<bool> w = w_.write(dir / (name + "." + figure::to_string(f)), *bytes); !w) return w.error();
+            ++figure_files_;
+        }
+        const bool has = in_format(figure::Format::svg);
+        const std::string shown = name + "." + (has ? "svg" : in_format(figure::Format::png) ? "png" : "pdf");
+        const std::string cap = figure_caption(kind, lang_);
+        std::ostringstream html_, tex_;
+        html_ << "<figure>";
+        if (has || in_format(figure::Format::png))
+            html_ << "<img src=\"" << html_escape(stem) << "/" << shown << "\" alt=\"" << html_escape(cap) << "\">";
+        html_ << "<figcaption>" << html_escape(cap) << " <span class=\"files\">";
+        for (figure::Format f : opt_.formats)
+            html_ << "<a href=\"" << html_escape(stem) << "/" << name << "." << figure::to_string(f) << "\">"
+                  << figure::to_string(f) << "</a>";
+        html_ << "</span></figcaption></figure>\n";
+        std::optional<BeamerFrame> frame;
+        if (in_format(figure::Format::pdf) || in_format(figure::Format::png)) {
+            const std::string file = stem + "/" + name + "." + (in_format(figure::Format::pdf) ? "pdf" : "png");
+            tex_ << "\\begin{figure}[htbp]\n  \\centering\n  \\includegraphics[width=\\linewidth,height=0.8\\textheight,keepaspectratio]{"
+                 << file << "}\n  \\caption{" << latex_escape(step_title) << ": " << latex_escape(cap) << "}\n  \\label{fig:" << stem
+                 << "-" << base << "-" << fig::figure_name(kind) << "}\n\\end{figure}\n";
+            const LessonStep& step = in.lesson->steps[in.step];
+            frame = BeamerFrame{stem, in.lesson->title.in(lang_), step.title.in(lang_), file, frame_caption(kind, step, lang_)};
+        } else {
+            tex_ << "% " << stem << "/" << name << ".svg: SVG only (\\includesvg from the svg package, or export --format pdf)\n";
+        }
+        add_entry(stem, in.step + 1, fig::figure_name(kind), order, html_.str(), tex_.str());
+        fresh_.back().frame = std::move(frame);
         return true;
+    }
+
+    void add_entry(const std::string& lesson, std::size_t step, const std::string& kind, int order, std::string html, std::string tex) {
+        fresh_.push_back(ManifestEntry{lesson, int(step), kind, order, lang_ == Language::pt ? "pt" : "en", std::move(html), std::move(tex), {}});
     }
 
     const ExportOptions& opt_;
     const Language lang_;
     Writer w_;
     const fig::ReferenceFn reference_;
-    std::ostringstream html_, tex_;
+    std::string head_html_;                 // index.html's head, in this export's language
+    std::vector<ManifestEntry> fresh_;      // what this export wrote
+    std::vector<ManifestScope> scopes_;     // what it replaces in the folder's manifest
+    std::size_t head_ = std::size_t(-1);    // the current lesson's head in fresh_
     std::chrono::steady_clock::time_point t_start_;  // the first lesson's start
     std::vector<double> lesson_seconds_;
     std::size_t figure_files_ = 0;
@@ -499,6 +564,37 @@ int run_moodle_export(const ExportOptions& opt, const std::vector<Lesson>& lesso
 
 }  // namespace
 
+namespace {
+
+// --step and --kind against every lesson: "" when each lesson has that step and it (or, without
+// --step, some step) draws that kind; else the message naming the lesson.
+std::string check_part(const ExportOptions& opt, const std::vector<Lesson>& lessons, const std::vector<fs::path>& files) {
+    for (std::size_t li = 0; li < lessons.size(); ++li) {
+        const std::vector<LessonStep>& steps = lessons[li].steps;
+        const std::string file = files[li].filename().string();
+        if (opt.step > steps.size())
+            return file + ": --step " + std::to_string(opt.step) + ": the lesson has " + std::to_string(steps.size()) +
+                   " steps (--step 1 to " + std::to_string(steps.size()) + ")";
+        if (!opt.kind) continue;
+        std::string kinds;
+        bool found = false;
+        for (std::size_t si = 0; si < steps.size(); ++si) {
+            if (opt.step && opt.step != si + 1) continue;
+            for (FigureKind k : fig::step_figures(steps[si])) {
+                found = found || k == *opt.kind;
+                if (kinds.find(fig::figure_name(k)) == std::string::npos) kinds += (kinds.empty() ? "" : ", ") + fig::figure_name(k);
+            }
+        }
+        if (!found)
+            return file + ": --kind " + fig::figure_name(*opt.kind) + ": " +
+                   (opt.step ? "step " + std::to_string(opt.step) : std::string("no step")) + " draws it (" +
+                   (opt.step ? "it draws " : "they draw ") + kinds + ")";
+    }
+    return "";
+}
+
+}  // namespace
+
 int run_export(const ExportOptions& opt) {
     // 1. Everything is checked before anything is drawn: the folder, then every lesson, then
     // every exercise of the handouts.
@@ -519,6 +615,13 @@ int run_export(const ExportOptions& opt) {
         lessons.push_back(std::move(*l));
     }
     if (opt.moodle) return run_moodle_export(opt, lessons, files);
+    if (auto bad = check_part(opt, lessons, files); !bad.empty()) return fail(bad);
+    if (opt.beamer)
+        if (const std::string why = graphicspath_problem(fs::absolute(opt.out).lexically_normal()); !why.empty())
+            return fail("export: --beamer: " + opt.out.string() + ": " + why);
+    Result<std::vector<ManifestEntry>> old = read_manifest(opt.out);
+    if (!old) return fail(old.error());
+    const bool part = opt.step > 0 || opt.kind.has_value();  // a part of a lesson: no deck figures, no handouts
     std::vector<std::vector<std::vector<ExerciseInstance>>> exercises;  // [lesson][language]
     for (const Lesson& l : lessons) {
         auto& per_lang = exercises.emplace_back();
@@ -530,14 +633,14 @@ int run_export(const ExportOptions& opt) {
     }
     Export exp(opt);
     exp.begin();
-    if (opt.deck_figures)
+    if (opt.deck_figures && !part)
         if (auto done = exp.deck(); !done) return fail(done.error());
     const Writer w{opt.out};
     std::size_t handouts = 0;
     for (std::size_t li = 0; li < lessons.size(); ++li) {
         const std::string stem = files[li].stem().string();
         if (auto done = exp.lesson(lessons[li], stem, li, lessons.size()); !done) return fail(done.error());
-        if (exercises[li][0].empty()) continue;
+        if (exercises[li][0].empty() || part) continue;
         // The lesson's handouts and answer keys, in both languages.
         std::vector<std::string> names;
         for (std::size_t k = 0; k < std::size(kLanguages); ++k) {
@@ -551,7 +654,7 @@ int run_export(const ExportOptions& opt) {
         }
         exp.handout_links(stem, names);
     }
-    if (auto done = exp.finish(lessons.size()); !done) return fail(done.error());
+    if (auto done = exp.finish(lessons.size(), std::move(*old)); !done) return fail(done.error());
     std::cout << "wrote " << (opt.out / "index.html").string() << " and figures.tex (" << lessons.size() << " lessons"
               << (opt.deck_figures ? ", the deck's figures in deck/" : "") << ", " << handouts
               << " handouts with their answer keys, seed " << opt.seed << ")\n";

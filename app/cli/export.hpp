@@ -32,13 +32,21 @@ struct ExportOptions {
     std::uint64_t seed = 0;                      // the handouts' and answer keys' seed (handout.hpp)
     bool moodle = false;                         // write only the Moodle banks, DIR/<lesson>/moodle-pt.xml and -en.xml (moodle.hpp)
     std::size_t variants = 10;                   // --moodle: questions per exercise, seeds 0..variants-1
+    bool beamer = false;                         // also write the Beamer deck DIR/slides-LL.tex (beamer.hpp)
+    bool frames_only = false;                    // --frames: DIR/frames-LL.tex, only the frames, to \input
+    bool title = true;                           // the figures' own title line (--no-title: none)
+    bool caption = true;                         // the figures' caption box (--no-caption: none)
+    std::size_t step = 0;                        // --step N: only step N (1..) of each lesson; 0: every step
+    std::optional<FigureKind> kind;              // --kind K: only the figures of kind K
 };
 
 // Everything is validated (every lesson loads, the folder is writable, every exercise can be made)
 // before anything is rendered; then one progress line per lesson on stderr. Every file is written
 // atomically, under its own name: nothing else in the folder is touched. Besides the figures, each
 // lesson with exercises gets its handout and answer key in both languages (handout.hpp); with
-// `moodle`, only the Moodle banks are written.
+// `moodle`, only the Moodle banks are written. index.html, figures.tex and the Beamer decks are
+// made from the folder's manifest (export_manifest.hpp): an export adds its lessons and replaces
+// only their own entries. With --step or --kind, neither the deck's figures nor the handouts.
 // Returns the process exit code (0, or 2 with one line on stderr for bad input).
 int run_export(const ExportOptions& options);
 

@@ -292,16 +292,24 @@ bool parse_lang(const std::string& l, Language* out) {
 // `shadestep export`: its options as typed, then checked into cli::ExportOptions.
 struct ExportArgs {
     std::vector<std::string> lessons;
-    std::string out, size = "16:9", lang = "pt", format = "svg,pdf,png";
-    bool no_deck = false, moodle = false;
+    std::string out, size, lang = "pt", format = "svg,pdf,png", kind;
+    bool no_deck = false, moodle = false, beamer = false, frames = false, no_title = false, no_caption = false;
     std::uint64_t seed = 0;
-    std::size_t variants = 10;
+    std::size_t variants = 10, step = 0;
     CLI::App* add_to(CLI::App& app) {
         CLI::App* cmd = app.add_subcommand(
             "export", "Write every lesson step's figures and traces, the deck's own figures, and an index.html (headless)");
         cmd->add_option("lessons", lessons, "lesson files (default: every lesson in lessons/)");
         cmd->add_option("--out", out, "output folder (created if missing)")->required();
-        cmd->add_option("--size", size, "figure size: 16:9 (1920x1080, default), 4:3 (1440x1080), column (a handout column) or WxH");
+        cmd->add_option("--size", size,
+                        "figure size: slide (a 16:9 Beamer frame; default with --beamer), inset (beside text in a frame), "
+                        "column (a handout column), handout (an A4 page's width), 16:9 (1920x1080, default), 4:3 or WxH");
+        cmd->add_flag("--beamer", beamer, "also write the Beamer deck DIR/slides-LL.tex (one frame per step; implies --no-title --no-caption)");
+        cmd->add_flag("--frames", frames, "with --beamer: write only the frames, DIR/frames-LL.tex, to \\input into your own deck");
+        cmd->add_flag("--no-title", no_title, "figures without their own title line");
+        cmd->add_flag("--no-caption", no_caption, "figures without their caption box");
+        cmd->add_option("--step", step, "only step N (from 1) of each lesson")->check(CLI::PositiveNumber);
+        cmd->add_option("--kind", kind, "only the figures of this kind (stage, wireframe, vectors, profile, compare, mach-ramp, mach-staircase)");
         cmd->add_option("--format", format, "figure formats, comma-separated: svg, pdf, png (default all three)");
         cmd->add_option("--lang", lang, "pt (Brazilian Portuguese, the deck's language) | en");
         cmd->add_flag("--no-deck-figures", no_deck, "leave out the deck's own figures (deck/)");
@@ -325,7 +333,7 @@ int start_export(const ExportArgs& a) {
         eo.lessons.push_back(here ? fs::path(l) : eo.lessons_dir / l);
     }
     eo.out = a.out;
-    Result<fig::FigureSize> size = fig::parse_figure_size(a.size);
+    Result<fig::FigureSize> size = fig::parse_figure_size(a.size.empty() ? (a.beamer ? "slide" : "16:9") : a.size);
     if (!size) return fail("export: --size " + size.error().reason);
     eo.size = *size;
     eo.formats.clear();
@@ -341,6 +349,18 @@ int start_export(const ExportArgs& a) {
     eo.seed = a.seed;
     eo.moodle = a.moodle;
     eo.variants = a.variants;
+    if (a.frames && !a.beamer) return fail("export: --frames writes the Beamer frames only: give --beamer too");
+    eo.beamer = a.beamer;
+    eo.frames_only = a.frames;
+    eo.title = !a.no_title && !a.beamer;
+    eo.caption = !a.no_caption && !a.beamer;
+    eo.step = a.step;
+    if (!a.kind.empty()) {
+        FigureKind k{};
+        if (!parse_figure_kind(a.kind, &k))
+            return fail("export: unknown --kind '" + a.kind + "' (expected stage, wireframe, vectors, profile, compare, mach-ramp, mach-staircase)");
+        eo.kind = k;
+    }
     return cli::run_export(eo);
 }
 

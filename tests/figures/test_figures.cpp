@@ -355,7 +355,8 @@ TEST(FigureExport, AllThreeFormatsIndexAndTex) {
     EXPECT_NE(index.find("<img src=\"06-gouraud-scanline/step-02-stage.svg\""), std::string::npos);
     EXPECT_NE(index.find("href=\"06-gouraud-scanline/step-02-stage.pdf\""), std::string::npos);
     const std::string tex = slurp(out / "figures.tex");
-    EXPECT_NE(tex.find("\\includegraphics[width=\\linewidth]{06-gouraud-scanline/step-02-stage.pdf}"), std::string::npos) << tex;
+    EXPECT_NE(tex.find("\\includegraphics[width=\\linewidth,height=0.8\\textheight,keepaspectratio]{06-gouraud-scanline/step-02-stage.pdf}"),
+              std::string::npos) << tex;  // never taller than a frame
     EXPECT_NE(tex.find("\\caption{"), std::string::npos);
 }
 
