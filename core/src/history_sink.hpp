@@ -54,6 +54,7 @@ private:
     const Prepared& prepared_;
     const Framebuffer& fb_;
     std::vector<Watch> watches_;
+    std::vector<std::size_t> watching_;  // the watches the current polygon has an entry in
     PixelHistoryEntry current_;        // the current polygon's entry, before its outcome
     bool at_row_ = false;              // the current scanline is the pixels' row
     std::vector<ScanlineTrace> rows_;  // the current polygon's scanlines at that row (fan pieces)

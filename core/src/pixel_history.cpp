@@ -50,9 +50,12 @@ constexpr std::int64_t kHalf = kSubpixelOne / 2;
 
 bool covers(PixelOutcome o) { return o == PixelOutcome::drawn || o == PixelOutcome::depth_failed; }
 
-// Whether the snapped box of `v` meets the pixel's square (closed).
-bool box_meets_pixel(const std::vector<WindowVertex>& v, int x, int y) {
-    if (v.empty()) return false;
+// The columns [first, end) of row y whose pixel squares (closed) the snapped box of `v` meets.
+struct Columns {
+    std::int64_t first = 0, end = 0;
+};
+Columns box_columns(const std::vector<WindowVertex>& v, int y) {
+    if (v.empty()) return {};
     std::int64_t x0 = v[0].x_fixed, x1 = x0, y0 = v[0].y_fixed, y1 = y0;
     for (const WindowVertex& w : v) {
         x0 = std::min(x0, w.x_fixed);
@@ -60,8 +63,10 @@ bool box_meets_pixel(const std::vector<WindowVertex>& v, int x, int y) {
         y0 = std::min(y0, w.y_fixed);
         y1 = std::max(y1, w.y_fixed);
     }
-    const std::int64_t px = std::int64_t(x) * kSubpixelOne, py = std::int64_t(y) * kSubpixelOne;
-    return x1 >= px && x0 <= px + kSubpixelOne && y1 >= py && y0 <= py + kSubpixelOne;
+    const std::int64_t py = std::int64_t(y) * kSubpixelOne;
+    if (y1 < py || y0 > py + kSubpixelOne) return {};
+    // x * 256 <= x1 and (x + 1) * 256 >= x0.
+    return {detail::ceil_div(x0 - kSubpixelOne, kSubpixelOne), detail::floor_div(x1, kSubpixelOne) + 1};
 }
 
 // The centre against one active edge of a scanline (point 4's or point 5's).
@@ -150,7 +155,8 @@ std::optional<std::uint32_t> owner_of(const PixelHistory& h, std::size_t i) {
 namespace detail {
 
 void HistorySink::polygon(const PolygonView& view) {
-    for (Watch& w : watches_) close_polygon(w);
+    for (std::size_t i : watching_) close_polygon(watches_[i]);
+    watching_.clear();
     rows_.clear();
     at_row_ = false;
     PixelHistoryEntry& e = current_;
@@ -189,12 +195,22 @@ void HistorySink::polygon(const PolygonView& view) {
     } else if (view.info.zero_area) {
         e.outcome = PixelOutcome::zero_area;
     }
-    for (Watch& w : watches_) {
-        const int x = w.out->x, y = w.out->y;
-        w.covered = false;
-        w.watching = box_meets_pixel(e.vertices, x, y) || (w_positive && box_meets_pixel(corners, x, y));
-        if (w.watching) w.out->entries.push_back(e);
-    }
+    if (watches_.empty()) return;
+    const int y = watches_.front().out->y;
+    const std::int64_t x_first = watches_.front().out->x;
+    const std::int64_t x_end = x_first + std::int64_t(watches_.size());
+    // The watched pixels the boxes meet: the window vertices', and the unclipped corners' when
+    // every w > 0 (both boxes are column ranges of this row; the union is taken pixel by pixel).
+    const Columns boxes[2] = {box_columns(e.vertices, y), w_positive ? box_columns(corners, y) : Columns{}};
+    for (const Columns& c : boxes)
+        for (std::int64_t x = std::max(c.first, x_first); x < std::min(c.end, x_end); ++x) {
+            Watch& w = watches_[std::size_t(x - x_first)];
+            if (w.watching) continue;
+            w.watching = true;
+            w.covered = false;
+            w.out->entries.push_back(e);
+            watching_.push_back(std::size_t(x - x_first));
+        }
 }
 
 void HistorySink::fragment(Watch& w, bool depth_passed, Rgba8 rgba) {
@@ -202,6 +218,8 @@ void HistorySink::fragment(Watch& w, bool depth_passed, Rgba8 rgba) {
     if (!w.watching) {  // its box meets every pixel it covers: never taken
         h.entries.push_back(current_);
         w.watching = true;
+        w.covered = false;
+        watching_.push_back(std::size_t(&w - watches_.data()));
     }
     PixelHistoryEntry& e = h.entries.back();
     const ScanlineTrace& s = rows_.back();
@@ -228,8 +246,9 @@ void HistorySink::fragment(Watch& w, bool depth_passed, Rgba8 rgba) {
 }
 
 void HistorySink::close_polygon(Watch& w) {
-    if (!w.watching || w.covered) return;
+    if (!w.watching) return;
     w.watching = false;
+    if (w.covered) return;
     PixelHistory& h = *w.out;
     PixelHistoryEntry& e = h.entries.back();
     if (e.outcome == PixelOutcome::culled || e.outcome == PixelOutcome::zero_area) return;
@@ -250,8 +269,9 @@ void HistorySink::close_polygon(Watch& w) {
 }
 
 void HistorySink::finish() {
+    for (std::size_t i : watching_) close_polygon(watches_[i]);
+    watching_.clear();
     for (Watch& w : watches_) {
-        close_polygon(w);
         w.watching = false;
         PixelHistory& h = *w.out;
         for (std::size_t i = 0; i < h.entries.size(); ++i) {
