@@ -309,8 +309,8 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
         c->flat_vertex = FlatVertex(flat);
         edited = true;
     }
-    if (c->is_gaussian) {
     if (ImGui::IsItemHovered()) TipWrapped(tr(lang, Text::tip_flat_at));
+    if (c->is_gaussian) {
         ImGui::Separator();
         ImGui::TextUnformatted(tr(lang, Text::heading_gaussian));
         int size = c->mesh_size;
