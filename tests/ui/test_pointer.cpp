@@ -242,5 +242,33 @@ TEST_F(Pointer1366, TheWheelScrollsTheLessonTextAndTheInspector) {
     wheel_scrolls(d, "###Inspector");
 }
 
+// At the desk too, D pages the lesson text down and W back up: the keyboard alone (and a
+// clicker's keys) read a step to its end.
+TEST_F(Pointer1366, DAndWPageTheLessonTextAtTheDesk) {
+    Desk d;
+    ui_->set_mouse(-1, -1, false);
+    frames(d.session, d.state, d.cache, 3, &d.player);
+    ImGui::SetCurrentContext(ui_->imgui());
+    const ImGuiWindow* w = ImGui::FindWindowByName("###Lesson");
+    ASSERT_NE(w, nullptr);
+    ASSERT_GT(w->ScrollMax.y, 0.0f);
+    EXPECT_EQ(w->Scroll.y, 0.0f);
+    float last = 0.0f;
+    for (int i = 0; i < 20 && w->Scroll.y < w->ScrollMax.y; ++i) {
+        keys_ = {Key::lesson_page_down};
+        frames(d.session, d.state, d.cache, 2, &d.player);
+        ASSERT_GT(w->Scroll.y, last) << "page " << i + 1;
+        // A page keeps a line of the last one in view.
+        EXPECT_LE(w->Scroll.y - last, w->InnerRect.GetHeight()) << "page " << i + 1;
+        last = w->Scroll.y;
+    }
+    EXPECT_EQ(w->Scroll.y, w->ScrollMax.y) << "the step's end is reached";
+    for (int i = 0; i < 20 && w->Scroll.y > 0.0f; ++i) {
+        keys_ = {Key::lesson_page_up};
+        frames(d.session, d.state, d.cache, 2, &d.player);
+    }
+    EXPECT_EQ(w->Scroll.y, 0.0f);
+}
+
 }  // namespace
 }  // namespace shadestep::ui
