@@ -5,7 +5,7 @@ add_library(shadestep_io STATIC io/png.cpp io/trace_format.cpp)
 target_include_directories(shadestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(shadestep_io PUBLIC shadestep_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json shadestep_warnings)
 
-# Figures as files (issue 13): Cairo (libcairo2-dev) for PDF and PNG, an SVG writer with real text.
+# Figures as files: Cairo (libcairo2-dev) for PDF and PNG, an SVG writer with real text.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(shadestep_figure_file STATIC figure/figure_file.cpp)
 target_include_directories(shadestep_figure_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/figure)

@@ -7,7 +7,7 @@ if(NOT TARGET PkgConfig::IMGUI)  # the web build (app/web) brings its own, compi
 endif()
 
 # shadestep_figures: the lesson figures drawn on a small Canvas interface (ui/figures; no ImGui),
-# with the profile maths they plot (src/profile.cpp has no ImGui either). Issue 13.
+# with the profile maths they plot (src/profile.cpp has no ImGui either).
 add_library(shadestep_figures STATIC
   figures/canvas.cpp
   figures/common.cpp

@@ -1,4 +1,4 @@
-# The browser build (issue 12): configured with emscripten's CMake wrapper,
+# The browser build: configured with emscripten's CMake wrapper,
 #   emcmake cmake -S . -B build-web -DSHADESTEP_WEB=ON -DSHADESTEP_IMGUI_SRC=DIR [-DSHADESTEP_NATIVE_HASHES=EXE]
 # (scripts/run web-build does it). Included from the top CMakeLists instead of the native
 # targets. Builds:

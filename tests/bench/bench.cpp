@@ -32,7 +32,7 @@
 //                  image (the fast path's preview, its recording still being made on the worker);
 //                  session-image-with-recording/...: the same with the preview off
 //                  (set_preview_min_polygons at its maximum: the image lands with its recording,
-//                  as before issue 14 item 10). Reported with the ratio to llvmpipe's frame of
+//                  as a scene without a preview). Reported with the ratio to llvmpipe's frame of
 //                  the same scene in the same run (gl/tN/g400/800x800/smooth).
 #include "shadestep/gl/gl_render.hpp"
 #include "shadestep/gl/headless_context.hpp"

@@ -1,4 +1,4 @@
-# The core in WebAssembly gives the same bits as natively (issue 12 item 5).
+# The core in WebAssembly gives the same bits as natively.
 #   native build: shadestep_web_hashes (the reference output)
 #   web build (app/web/web.cmake): the same tool and the core's portable GoogleTest tests as
 #   node programs (SINGLE_FILE: node 20 cannot fetch a .wasm from a path; NODERAWFS: the host's

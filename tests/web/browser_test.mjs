@@ -32,7 +32,7 @@ function check(ok, what, detail = "") {
   return ok;
 }
 
-// --- Links to a place, the text outside the canvas, idle (issue 24 items 4, 5, 8) ---
+// --- Links to a place, the text outside the canvas, idle ---
 const lesson06 = JSON.parse(fs.readFileSync(path.join(here, "../../lessons/06-gouraud-scanline.json"), "utf8"));
 
 // Every name and value of Chromium's accessibility tree, as a screen reader gets them.
@@ -379,7 +379,7 @@ try {
     check(s.pixel && s.pixel.rgba && s.pixel.rgba.join() === core.join(), "the test object reports the same rgba8");
   }
 
-  // --- The Compare tab: the WebGL2 reference (issue 12, item 4) ---
+  // --- The Compare tab: the WebGL2 reference ---
   // The renderer's name as this browser gives it to any page (read here on a canvas of our own,
   // not through the page's code).
   const rendererName = await page.evaluate(() => {

@@ -1,4 +1,4 @@
-// The page's budgets (issue 12, item 7), measured in one real run: not a test (no ctest, no
+// The page's budgets, measured in one real run: not a test (no ctest, no
 // timing assertion), a benchmark that prints a table and says plainly which budget is missed.
 //   node budget.mjs SITE_DIR NATIVE_TOOL     (NATIVE_TOOL: the native build's shadestep_web_hashes)
 // Measures:
