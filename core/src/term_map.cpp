@@ -24,7 +24,6 @@ constexpr QuantityName kNames[] = {
     {MapQuantity::diffuse, "diffuse"},   {MapQuantity::specular, "specular"}, {MapQuantity::kaIa, "kaIa"},
     {MapQuantity::clamp, "clamp"},       {MapQuantity::w4, "w4"},
 };
-constexpr Method kMethods[] = {Method::flat, Method::gouraud, Method::phong, Method::color};
 
 std::string valid_names() {
     std::string out;
