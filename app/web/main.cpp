@@ -199,6 +199,39 @@ EMSCRIPTEN_KEEPALIVE void shadestep_request_screenshot() {
     wake(*g_page);
 }
 
+// The pointer from the page's touch.js (mouse, wheel, touch gestures) into ImGui's queue
+// (ui/input_queue.hpp): kind 0 a move to (a, b), 1 a press of ImGui's button a, 2 its release,
+// 3 the wheel (a horizontal, b vertical notches), 4 off the canvas.
+EMSCRIPTEN_KEEPALIVE void shadestep_pointer(int kind, double a, double b) {
+    ui::InputQueue& q = g_page->input;
+    if (kind == 0) q.pointer_move(float(a), float(b));
+    else if (kind == 1 || kind == 2) q.pointer_button(int(a), kind == 1);
+    else if (kind == 3) q.wheel(float(a), float(b));
+    else if (kind == 4) q.pointer_leave();
+}
+
+// The strip at the bottom that the page's own buttons cover (touch.js measures it): no panel there.
+EMSCRIPTEN_KEEPALIVE void shadestep_reserve_bottom(double pixels) { g_page->state.reserved_bottom = float(pixels); }
+
+// The stage's canvas in the last frame, "x0,y0,x1,y1" ("" when it was not drawn): touch.js pans there.
+EMSCRIPTEN_KEEPALIVE const char* shadestep_stage_rect() {
+    Page& p = *g_page;
+    const ui::StageView& s = p.state.view.stage;
+    p.test_json = s.shown ? std::to_string(s.canvas_min.x) + "," + std::to_string(s.canvas_min.y) + "," + std::to_string(s.canvas_max.x) +
+                                "," + std::to_string(s.canvas_max.y)
+                          : "";
+    return p.test_json.c_str();
+}
+
+// Where a label is drawn in the last frame, "x,y" ("" when not on screen), in the first window
+// whose name holds `window` ("" any): the touch test taps named controls there.
+EMSCRIPTEN_KEEPALIVE const char* shadestep_find_label(const char* window, const char* label) {
+    Page& p = *g_page;
+    const std::optional<ImVec2> at = ui::find_drawn_label(ImGui::GetDrawData(), window, label);
+    p.test_json = at ? std::to_string(at->x) + "," + std::to_string(at->y) : "";
+    return p.test_json.c_str();
+}
+
 // Any event of the page (a key, the pointer, a touch, the wheel, a resize, the focus): frames
 // are drawn for a while (index.html calls it from its listeners).
 EMSCRIPTEN_KEEPALIVE void shadestep_wake() { wake(*g_page); }

@@ -55,3 +55,14 @@ if(SHADESTEP_IMGUI_SRC)
 else()
   message(STATUS "SHADESTEP_IMGUI_SRC not set: the page is not built (bash app/web/fetch_imgui.sh DIR fetches the sources)")
 endif()
+
+# The page's pointer (app/web/touch.js, loaded by index.html before app.js) beside the page,
+# with its gzip copy as the other files have.
+if(SHADESTEP_IMGUI_SRC)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/site/touch.js
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/app/web/touch.js ${CMAKE_BINARY_DIR}/site/touch.js
+    COMMAND gzip -9 -n -k -f ${CMAKE_BINARY_DIR}/site/touch.js
+    DEPENDS ${PROJECT_SOURCE_DIR}/app/web/touch.js)
+  add_custom_target(shadestep_web_touch ALL DEPENDS ${CMAKE_BINARY_DIR}/site/touch.js)
+  add_dependencies(shadestep_web shadestep_web_touch)
+endif()
