@@ -339,8 +339,10 @@ void history_entry_text(const PixelHistory& h, const PixelHistoryEntry& e, Langu
 }
 
 // The selected pixel's history: every polygon whose box covers it and what happened there.
-void history_section(const InspectorData& d, InspectorView* view, int x, int y) {
+void history_section(const InspectorData& d, InspectorView* view, int x, int y, const Concealment* hidden) {
+    using vocabulary::Name;
     if (d.scene == nullptr) return;
+    if (hidden != nullptr && (hidden->hides(Name::z) || hidden->hides(Name::depth24))) return;  // its depths would tell
     const std::uint64_t key = history_key(*d.scene, d.traced->image, x, y);
     if (!view->history || view->history_key != key) {
         Result<PixelHistory> made = pixel_history(*d.scene, x, y);
@@ -410,8 +412,7 @@ bool InspectorPanel(const InspectorData& d, InspectorView* view) {
         LocalizedText(d.lang, tr(d.lang, Text::depth_line), at_p != nullptr && at_p->hides(Name::z) ? "?" : num(px.sample.z).c_str(),
                       depth_hidden ? "?" : std::to_string(px.sample.depth).c_str(),
                       tr(d.lang, px.sample.depth_passed ? Text::depth_passed : Text::depth_failed));
-        // Its depths would give away an exercise's hidden depth.
-        if (at_p == nullptr || !(at_p->hides(Name::z) || at_p->hides(Name::depth24))) history_section(d, view, px.sample.x, px.sample.y);
+        history_section(d, view, px.sample.x, px.sample.y, at_p);
         return edited;
     }
     if (ctx.scanline) {
