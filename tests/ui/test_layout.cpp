@@ -1,4 +1,4 @@
-// Issue 14 items 1 and 2: the window's layout in a classroom (presentation) and at a desk. From the
+// The window's layout in a classroom (presentation) and at a desk. From the
 // ImGui draw lists of real frames: no glyph of any text lies outside the clip rectangle of its
 // panel (a label cut at a panel's edge), no panel scrolls sideways, the presentation stage takes
 // at least half the window, and its cells do not shrink when the text grows.
@@ -203,7 +203,7 @@ protected:
         for (float scale : {1.0f, 2.0f, 3.0f}) {
             if (!presentation && scale > 1.0f) continue;
             for (Language lang : {Language::pt, Language::en}) {
-              for (bool clicker : {false, true}) {  // issue 25: the table shows the clicker mapping in force
+              for (bool clicker : {false, true}) {  // the table shows the clicker mapping in force
                 Session session;
                 AppState state;
                 WorkspaceCache cache;
@@ -266,10 +266,9 @@ TEST_F(Layout2160, PresentationCutsNoLabelAndNothingScrollsSideways) { presentat
 // Item 1's key table: at 1280x720 in presentation its 27 rows were drawn at half the text size
 // and its last two rows were cut off (a scroll bar, the last row half shown). Now the rows go into
 // two pairs of columns when that gives larger text, at the largest whole pixel size that fits.
-// The smallest text sizes below are what the layout gives at 2x and 3x (2026-12-17: 17 to 18 px at
-// 1280x720, 19 at 1366x768, 27 to 28 at 1920x1080); at 1x presentation text is the desk's 16 px.
-// Issue 25 added a line (D / W, the lesson text's pages) and the clicker mode's mapping (one more
-// line: "N", "B / .", ","): 17 px at 1280x720, 18 at 1366x768, 26 at 1920x1080 (2026-12-25).
+// The smallest text sizes below are what the layout gives at 2x and 3x with every key's row (the
+// lesson text's pages D / W and the clicker mode's mapping among them): 17 px at 1280x720, 18 at
+// 1366x768, 26 at 1920x1080; at 1x presentation text is the desk's 16 px.
 TEST_F(Layout720, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1280, 720, true, 17.0f); }
 TEST_F(Layout768, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1366, 768, true, 18.0f); }
 TEST_F(Layout1080, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1920, 1080, true, 26.0f); }
@@ -294,7 +293,7 @@ TEST_F(Desk, NoSidewaysScrollingFrom1024x768Up) {
     }
 }
 
-// Issue 14 item 8: in Portuguese no number drawn anywhere has a decimal point (the scene
+// In Portuguese no number drawn anywhere has a decimal point (the scene
 // controls' fields, the Mach bands' axes and sliders, the inspector, the compare values), at the
 // desk and in presentation, on every tab; in English the same frames do print "0.5000" (the
 // check finds points where there are some).

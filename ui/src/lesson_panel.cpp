@@ -462,7 +462,7 @@ void step_body(LessonPlayer& player, Session& session, AppState* state, Language
     ImGui::Spacing();
     WrappedText(t.text);
     step_questions(t, state->modes, lang);
-    LessonExercise(player, session, state);  // issue 15
+    LessonExercise(player, session, state);
     if (!t.error.empty()) {
         ImGui::Spacing();
         WrappedTextF("%s %s", tr(lang, Text::lesson_unfilled), t.error.c_str());

@@ -72,10 +72,10 @@ bool upload_images(const Snapshot& snap, TextureStore& textures, WorkspaceCache*
     return true;
 }
 
-// The current method's image while its recording is made (issue 14 item 10), for the stage:
+// The current method's image while its recording is made, for the stage:
 // a copy whose clear-colour pixels are transparent, so it sits on the stage's background like the
 // recording's partial image (whose unwritten pixels are transparent) before and after it, in the
-// stage's own framing (issue 25 item 4). Uploaded once per image, whatever else went up this frame.
+// stage's own framing. Uploaded once per image, whatever else went up this frame.
 const Texture* stage_still(const Snapshot& snap, TextureStore& textures, WorkspaceCache* cache) {
     if (!snap.image) return nullptr;
     if (cache->still_source != snap.image.get() || cache->still_generation != snap.generation || !cache->still) {
@@ -518,7 +518,7 @@ void lesson_window(LessonPlayer& lesson, Session& session, AppState* s, const Re
     // 720-pixel column); the lesson panel starts with its language switch, the inspector with
     // "Traço: passo k de n".
     // Presentation: the window's padding at desk size, as the toolbar's (the column's height is the
-    // lesson text's: issue 25 item 2).
+    // lesson text's).
     const float desk = s->view.presentation ? std::clamp(1.0f / s->view.scale, 0.3f, 1.0f) : 1.0f;
     const ImVec2 padding = ImGui::GetStyle().WindowPadding;
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(std::floor(padding.x * desk), std::floor(padding.y * desk)));
@@ -607,9 +607,9 @@ void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, Wo
     // ] / [ change neither the cells nor the labels the room reads.
     if (bare) data.mark_size = std::clamp(std::min(where.size().x, where.size().y) / 28.0f, 14.0f, 44.0f);
     if (!traced && !snap.trace_error.empty()) WrappedTextF(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
-    // Issue 14 item 10: a large scene's image lands before its recording; until the recording is
+    // A large scene's image lands before its recording; until the recording is
     // there the stage shows that image whole (no steps to draw yet), where the recording's will be.
-    // Issue 25 item 4: a re-render that takes a while dims the image shown until the new one lands.
+    // A re-render that takes a while dims the image shown until the new one lands.
     const bool pending = !traced && snap.recording_pending;
     if (pending) {
         if (const Texture* still = stage_still(snap, textures, cache)) data.still = *still;

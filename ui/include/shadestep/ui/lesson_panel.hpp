@@ -91,7 +91,7 @@ public:
     const Concealment* concealment(const ViewState& state) const;
     // Keep the saved recording step (a state file): the step's focus is not applied.
     void keep_recording_step() { pending_focus_ = false; }
-    // Issue 14 item 6: the recording step the lesson step points at (its polygon, scanline or
+    // The recording step the lesson step points at (its polygon, scanline or
     // pixel), once applied; the view has left it when the recording shows another step. Enter then
     // returns to it (return_to_step) instead of going on to the next lesson step.
     std::optional<std::size_t> focus_step() const { return focus_step_; }
@@ -104,7 +104,7 @@ public:
     std::optional<std::size_t> catalog_index() const;
 
     std::string message;  // the last navigation problem (a lesson that does not load...), "" = none
-    ExerciseView exercise;  // issue 15: the current step's exercise (its answer field, hints, verdict)
+    ExerciseView exercise;  // the current step's exercise (its answer field, hints, verdict)
 
 private:
     bool apply(std::size_t step, Session& session, ViewState* state);

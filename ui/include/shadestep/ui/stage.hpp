@@ -65,7 +65,7 @@ struct StageView {
     bool hovered_valid = false;           // the mouse is over an image pixel
     int hovered_x = 0, hovered_y = 0;     // that pixel
     std::optional<PixelPick> picked;      // the last click (the inspector explains a miss)
-    // What the canvas showed (issue 25 item 4; tests): the texture the image was drawn with (null:
+    // What the canvas showed (for tests): the texture the image was drawn with (null:
     // cells, or nothing), whether it was dimmed (an older image while a new one is made) or the
     // blank "rendering" canvas, and the overlay labels' plates (screen x, y, w, h).
     ImTextureID shown_texture = nullptr;

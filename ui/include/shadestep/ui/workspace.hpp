@@ -18,7 +18,7 @@
 
 namespace shadestep::ui {
 
-// Where the view is in the recording, in the picture's terms (issue 14 item 5): a re-render
+// Where the view is in the recording, in the picture's terms: a re-render
 // with another recording (a new mesh size, another scene) puts the view back at the same place.
 struct RecordingPlace {
     bool valid = false;
@@ -54,7 +54,7 @@ struct WorkspaceCache {
     std::string diff_summary;
     std::optional<CompareStats> diff_stats;
     float toolbar_height = 0.0f;  // this frame's, measured before the other panels are laid out
-    // Issue 25 item 4: the stage while a re-render is made. The fast path's image (a large scene's,
+    // The stage while a re-render is made. The fast path's image (a large scene's,
     // before its recording) for the stage, with the stage's background (the clear colour's pixels
     // transparent, as the recording's partial image leaves them), and which image it was made from.
     Texture still;
