@@ -11,3 +11,6 @@ add_test(NAME Style.FunctionsAreAtMost120Lines
 add_test(NAME Style.FunctionLengthCheckCountsExactly
          COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:shadestep_function_length>
                  -DFIXTURES=${CMAKE_CURRENT_SOURCE_DIR}/fixtures -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fixture.cmake)
+# Style.NoIssueNumbersInTheSources: history lives in git, not in comments or READMEs.
+add_test(NAME Style.NoIssueNumbersInTheSources
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/no_history.cmake)

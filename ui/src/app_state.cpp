@@ -240,7 +240,7 @@ json state_to_json(const ViewState& s, const std::filesystem::path& scene, const
         j["lesson"] = std::filesystem::absolute(s.lesson, ec).string();
         j["lesson_step"] = s.lesson_step;
     }
-    // Issue 15: exercise progress.
+    // Exercise progress.
     j["exercises"] = {{"seed", s.exercise_seed},
                       {"solved", std::vector<std::string>(s.solved_exercises.begin(), s.solved_exercises.end())},
                       {"revealed", std::vector<std::string>(s.revealed_exercises.begin(), s.revealed_exercises.end())}};
@@ -285,7 +285,7 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, View
             else if (l == "en") s->lang = Language::en;
             else throw Bad{"/lang", "expected \"pt\" or \"en\""};
         }
-        // Issue 15: exercise progress.
+        // Exercise progress.
         if (r.has("exercises")) {
             const Reader e = r.at("exercises");
             if (e.has("seed")) s->exercise_seed = std::uint64_t(e.number("seed", 0, 9007199254740992.0));  // 2^53: exact in JSON

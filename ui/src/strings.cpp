@@ -315,7 +315,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "keyboard on the panels' widgets (arrows move and change, Space activates); Tab or Esc: back to stepping"},
     {T::key_mouse, "a roda dá zoom, arrastar move, clicar num pixel vai ao seu passo",
      "wheel zooms, drag pans, click a pixel to jump to its step"},
-    // Issue 15: the exercise in the lesson panel.
+    // The exercise in the lesson panel.
     {T::ex_heading, "Exercício", "Exercise"},
     {T::ex_solved, "resolvido", "solved"},
     {T::ex_seed, "Semente", "Seed"},
@@ -328,7 +328,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::ex_exact, "valor exato", "exact value"},
     {T::ex_progress, "%zu de %zu exercícios desta lição resolvidos", "%zu of %zu exercises of this lesson solved"},
     {T::ex_not_ready, "O exercício espera a renderização do passo.", "The exercise waits for the step's render."},
-    // Issue 14 (the window in a classroom and at a desk).
+    // The window in a classroom and at a desk.
     {T::badge_widgets, "TECLADO NOS WIDGETS  (Tab ou Esc: voltar ao passo a passo)", "KEYBOARD ON THE WIDGETS  (Tab or Esc: back to stepping)"},
     {T::message_screenshot_saved, "captura salva em %s", "screenshot saved to %s"},
     {T::scanline_covers_none, "Scanline y = %d (passa por y = %s): não cobre nenhum pixel", "Scanline y = %d (through y = %s): covers no pixel"},
@@ -349,25 +349,25 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::compare_diff_scale, "Escala do mapa de diferenças: maior diferença por canal, em níveis de 255 (preto = idêntico ao OpenGL)",
      "Difference map scale: largest difference per channel, in levels of 255 (black = identical to OpenGL)"},
     {T::key_answers, "lição: mostrar / ocultar as respostas das perguntas", "lesson: show / hide the questions' answers"},
-    // Issue 14, session 5: status lines.
+    // Status lines.
     {T::message_state_not_saved, "estado não salvo: %s", "state not saved: %s"},
     {T::message_screenshot_not_saved, "captura não salva: %s", "screenshot not saved: %s"},
     {T::message_fonts_fallback, "fontes: %s", "fonts: %s"},
-    // Issue 14 item 10: the image first, the recording after.
+    // The image first, the recording after.
     {T::recording_pending, "Gravando o traço... A imagem já é a destes controles; os passos e os números aparecem quando a gravação terminar.",
      "Recording... The image is already these controls' one; the steps and their numbers appear once the recording is complete."},
     {T::recording_pending_stage, "gravando... (imagem da renderização rápida)", "recording... (the fast path's image)"},
-    // Issue 14 item 7 and issue 15 item 3, session 6.
+    // The Mach legend and X (the exercise's answer field).
     {T::mach_perceived_dashed, "percebida", "perceived"},
     {T::key_answer_field, "exercício: X digita a resposta (Return confere; Esc ou Tab volta); R mostra a resposta",
      "exercise: X types the answer (Return checks; Esc or Tab back); R shows the answer"},
     {T::message_no_exercise, "este passo da lição não tem exercício", "this lesson step has no exercise"},
     {T::ex_keys, "X: digitar a resposta; Return confere; Esc: voltar ao passo a passo", "X: type the answer; Return checks; Esc: back to stepping"},
-    // Issue 16 key table: the rows of the keys that had none (Esc, ?).
+    // Key table: the rows of the keys that had none (Esc, ?).
     {T::key_escape, "fechar a tabela de teclas; o teclado de volta ao passo a passo",
      "close the key table; the keyboard back to stepping"},
     {T::key_help_table, "esta tabela de teclas", "this key table"},
-    // Issue 14 item 10, session 8.
+    // The toolbar's timeline while the recording fills.
     {T::timeline_recording, "traço: gravando os passos...", "trace: recording the steps..."},
     {T::timeline_empty, "traço: nenhum passo", "trace: no steps"},
     // Ask before tell.
@@ -379,7 +379,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::ex_progress_revealed, "%zu de %zu exercícios desta lição resolvidos, %zu com a resposta vista",
      "%zu of %zu exercises of this lesson solved, %zu with the answer shown"},
     {T::ex_click_pixel, "Clique no pixel na tela (ou escreva x, y).", "Click the pixel on the stage (or type x, y)."},
-    // Issue 25 items 2 to 4.
+    // The lesson text's page keys, clicker mode, the stage while it re-renders.
     {T::key_lesson_page, "rolar o texto da lição uma página para baixo / cima", "scroll the lesson text a page down / up"},
     {T::key_clicker_steps, "modo passador: lição, passo seguinte / anterior", "clicker mode: lesson, next / previous step"},
     {T::key_blank, "modo passador: tela preta (qualquer tecla volta)", "clicker mode: blank the screen (any key returns)"},
@@ -388,7 +388,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::keys_clicker_mode, "Modo passador de slides (PageDown / PageUp: passos da lição; B ou .: tela preta)###clicker",
      "Clicker mode (PageDown / PageUp: lesson steps; B or .: blank screen)###clicker"},
     {T::stage_rerendering, "desenhando a nova imagem...", "drawing the new image..."},
-    // Issue 25 items 6 and 7.
+    // The remembered settings, the start-up error's window.
     {T::message_settings_not_read, "configurações não lidas (usando as padrão): %s", "settings not read (using the defaults): %s"},
     {T::error_window_title, "shadestep: erro", "shadestep: error"},
     {T::error_window_ok, "OK", "OK"},

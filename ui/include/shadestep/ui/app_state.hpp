@@ -50,7 +50,7 @@ struct ViewState {
     Tab tab = Tab::step;
     Panels panels;
     bool presentation = false;      // light high-contrast theme
-    // Clicker mode (issue 25 item 3, `--clicker`): a presenter remote's keys drive the lesson.
+    // Clicker mode (`--clicker`): a presenter remote's keys drive the lesson.
     // PageDown / PageUp are the lesson's next / previous step, B and '.' blank the screen
     // (clicker_meaning, keys.hpp). Saved in the state file ("clicker").
     bool clicker = false;
@@ -59,7 +59,7 @@ struct ViewState {
     std::filesystem::path lesson;   // "" = a bare scene
     std::size_t lesson_step = 0;
     Language lang = Language::pt;   // the lesson's and the UI's language (E switches)
-    // Issue 15: exercise progress: the solved exercises' keys ("06-gouraud-scanline.json#ip-red")
+    // Exercise progress: the solved exercises' keys ("06-gouraud-scanline.json#ip-red")
     // and the student's seed (0: each step's own pixel).
     std::set<std::string> solved_exercises;
     std::set<std::string> revealed_exercises;  // shown with R (or the panel's button) before being solved

@@ -79,30 +79,30 @@ enum class Text {
     key_pixel, key_scanline, key_clickers, key_polygon, key_first_last, key_play, key_speed, key_tabs, key_grid,
     key_overlays, key_stage_mode, key_zoom, key_presentation, key_text_size, key_panels, key_lesson_step,
     key_lesson, key_language, key_lesson_panel, key_save, key_fullscreen, key_screenshot, key_quit, key_scroll, key_keyboard, key_mouse,
-    // Issue 15: the exercise in the lesson panel.
+    // The exercise in the lesson panel.
     ex_heading, ex_solved, ex_seed, ex_seed_new, ex_answer, ex_check, ex_hint, ex_no_more_hints, ex_tolerance,
     ex_exact, ex_progress, ex_not_ready,
-    // Issue 14 (the window in a classroom and at a desk).
+    // The window in a classroom and at a desk.
     badge_widgets, message_screenshot_saved, scanline_covers_none, vertex_phong, header_vertex_model_unused,
     lesson_left_step, mach_perceived_range, compare_diff_scale, key_answers,
-    // Issue 14, session 5: every status line in the UI's language (the error after it is the
+    // Every status line in the UI's language (the error after it is the
     // reader's or writer's own, naming file and place).
     message_state_not_saved, message_screenshot_not_saved, message_fonts_fallback,
-    // Issue 14 item 10: a large scene's image is shown before its recording is complete.
+    // A large scene's image is shown before its recording is complete.
     recording_pending, recording_pending_stage,
-    // Issue 14 item 7 (Mach legend) and issue 15 item 3 (X: the exercise's answer field), session 6.
+    // The Mach legend and X (the exercise's answer field).
     mach_perceived_dashed, key_answer_field, message_no_exercise, ex_keys,
-    // Issue 16 key table: the rows of the keys that had none (Esc, ?).
+    // Key table: the rows of the keys that had none (Esc, ?).
     key_escape, key_help_table,
-    // Issue 14 item 10, session 8: the toolbar's timeline while the recording fills (it said
+    // The toolbar's timeline while the recording fills (it said
     // "trace: step 1 of 0") and when there is none.
     timeline_recording, timeline_empty,
     // Ask before tell: the answer hidden until it is solved or revealed.
     ex_reveal, ex_revealed, ex_hidden_note, message_revealed, ex_progress_revealed, ex_click_pixel,
-    // Issue 25 items 2 to 4: the lesson text's page keys, clicker mode, the stage while it re-renders.
+    // The lesson text's page keys, clicker mode, the stage while it re-renders.
     key_lesson_page, key_clicker_steps, key_blank, key_next_polygon_only, key_slower_only, keys_clicker_mode,
     stage_rerendering,
-    // Issue 25 items 6 and 7: the remembered settings, the start-up error's window.
+    // The remembered settings, the start-up error's window.
     message_settings_not_read, error_window_title, error_window_ok,
     // Tooltips of the words a student may not know.
     tip_seed, tip_exact, tip_flat_at,
