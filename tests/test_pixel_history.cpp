@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,7 +37,7 @@ PixelHistory history_at(const Scene& s, int x, int y) {
 
 // What the history of every pixel must say about itself and about the image.
 struct GaussianSweep {
-    std::size_t covered = 0, single = 0, owned_across = 0, uncovered = 0;
+    std::size_t covered = 0, single = 0, owned_across = 0, uncovered = 0, depth_failed = 0;
 };
 
 // Which side of the line a-b point p is on (snapped positions): -1, 0, 1.
@@ -120,23 +121,21 @@ void check_pixel(const PixelHistory& h, const Framebuffer& fb, GaussianSweep& sw
     }
 }
 
-TEST(PixelHistory, EveryPixelOfTheDeckGaussianIsOwnedOnceAndAgreesWithTheImageAndTheRecording) {
-    Result<Scene> loaded = load_scene(std::string(SHADESTEP_LESSONS) + "/scenes/deck-gaussian-40.json");
-    ASSERT_TRUE(bool(loaded)) << loaded.error().reason;
-    const Scene& scene = *loaded;
+// Rows 0, row_step, ... of the scene: every pixel's history against the image, and every
+// record_step-th row's against the recording of that row (the same polygons cover each pixel, in
+// the same order, with the same depth test outcome, colour and depth).
+void sweep_rows(const Scene& scene, int row_step, int record_step, GaussianSweep& sweep) {
     const Framebuffer fb = render(scene);
-    GaussianSweep sweep;
-    for (int y = 0; y < scene.viewport.height; ++y) {
+    for (int y = 0; y < scene.viewport.height; y += row_step) {
         Result<std::vector<PixelHistory>> row = pixel_history_row(scene, y);
         ASSERT_TRUE(bool(row));
         ASSERT_EQ(row->size(), std::size_t(scene.viewport.width));
         for (const PixelHistory& h : *row) {
             check_pixel(h, fb, sweep);
             if (::testing::Test::HasFatalFailure()) return;
+            for (const PixelHistoryEntry& e : h.entries) sweep.depth_failed += e.outcome == PixelOutcome::depth_failed;
         }
-        if (y % 50 != 0) continue;
-        // Every 50th row against the recording of that row: the same polygons cover each pixel,
-        // in the same order, with the same depth test outcome and colour.
+        if (y % record_step != 0) continue;
         TraceFilter filter;
         filter.row = y;
         Result<Traced> traced = render_traced(scene, filter);
@@ -152,20 +151,44 @@ TEST(PixelHistory, EveryPixelOfTheDeckGaussianIsOwnedOnceAndAgreesWithTheImageAn
             ASSERT_EQ(cov.size(), recorded.size()) << h.x << "," << y;
             for (std::size_t k = 0; k < cov.size(); ++k) {
                 const PixelRecord& p = *recorded[k];
-                EXPECT_EQ(cov[k]->source_polygon, rec.source_polygon(rec.scanline_polygon(p.scanline)));
-                EXPECT_EQ(cov[k]->outcome == PixelOutcome::drawn, p.depth_passed);
-                EXPECT_EQ(cov[k]->rgba, p.rgba);
+                ASSERT_EQ(cov[k]->source_polygon, rec.source_polygon(rec.scanline_polygon(p.scanline))) << h.x << "," << y;
+                ASSERT_EQ(cov[k]->outcome == PixelOutcome::drawn, p.depth_passed) << h.x << "," << y;
+                ASSERT_EQ(cov[k]->rgba, p.rgba) << h.x << "," << y;
                 const std::uint32_t index = std::uint32_t(&p - rec.pixels.data());
-                EXPECT_EQ(cov[k]->depth24, explain_pixel(rec, index).sample.depth);
+                ASSERT_EQ(cov[k]->depth24, explain_pixel(rec, index).sample.depth) << h.x << "," << y;
             }
         }
     }
+}
+
+Scene deck_gaussian_40() {
+    Result<Scene> loaded = load_scene(std::string(SHADESTEP_LESSONS) + "/scenes/deck-gaussian-40.json");
+    EXPECT_TRUE(bool(loaded)) << loaded.error().reason;
+    return loaded ? *loaded : Scene{};
+}
+
+TEST(PixelHistory, EveryPixelOfTheDeckGaussianIsOwnedOnceAndAgreesWithTheImageAndTheRecording) {
+    const Scene scene = deck_gaussian_40();
+    GaussianSweep sweep;
+    sweep_rows(scene, 1, 50, sweep);
+    if (HasFatalFailure()) return;
     EXPECT_GT(sweep.covered, 100000u);  // the surface fills a good part of the window
     EXPECT_GT(sweep.uncovered, 10000u);
     EXPECT_GT(sweep.single, sweep.covered * 9 / 10);  // one layer almost everywhere
     // Beside most polygons that leave a centre out is the neighbour that owns it. (No centre of
     // this window lies exactly on an edge: the hand-built cases below test that.)
     EXPECT_GT(sweep.owned_across, sweep.covered);
+}
+
+// The deck draws its Gaussian back to front where it folds (every fragment passes GL_LESS); its
+// polygons in the reverse order fail the depth test there, and the history says so.
+TEST(PixelHistory, TheDeckGaussianDrawnFrontToBackReportsItsDepthFailures) {
+    Scene scene = deck_gaussian_40();
+    std::reverse(scene.mesh.polygons.begin(), scene.mesh.polygons.end());
+    GaussianSweep sweep;
+    sweep_rows(scene, 10, 10, sweep);
+    if (HasFatalFailure()) return;
+    EXPECT_GT(sweep.depth_failed, 100u);
 }
 
 // The square (1,1)-(7,7) cut by its diagonal x + y = 8: the centre (3.5, 4.5) of pixel (3, 4)
