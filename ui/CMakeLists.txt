@@ -47,7 +47,8 @@ add_library(shadestep_ui STATIC
   src/strings.cpp
   src/exercise_panel.cpp
   src/settings.cpp
-  src/page_mirror.cpp)
+  src/page_mirror.cpp
+  src/error_words.cpp)
 target_include_directories(shadestep_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(shadestep_ui
   PUBLIC shadestep_core shadestep_figures PkgConfig::IMGUI nlohmann_json::nlohmann_json

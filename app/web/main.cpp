@@ -187,8 +187,8 @@ EMSCRIPTEN_KEEPALIVE int shadestep_open_file(const char* path_text) {
     Page& p = *g_page;
     const fs::path path(path_text);
     wake(p);
-    Result<bool> opened = ui::is_lesson_file(path) ? p.player.open(path, 0, p.session, &p.state.view) : p.session.open(path);
-    p.state.message = opened ? "opened " + path.filename().string() : opened.error().message();
+    const Result<bool> opened = ui::open_user_file(path, p.session, p.player, &p.state.view);
+    p.state.message = ui::open_file_line(path, opened, p.state.view.lang);
     js_status(p.state.message.c_str());
     return opened ? 1 : 0;
 }

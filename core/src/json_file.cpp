@@ -16,7 +16,7 @@ std::string not_json_reason(const std::filesystem::path& path, const char* what)
     if (std::filesystem::is_directory(path, ec)) return "is a folder, not a file; " + want;
     std::string ext = path.extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".obj") return std::string("is an OBJ mesh, not a ") + what + "; a scene file (.json) names it as its mesh (\"mesh\": {\"file\": \"" +
+    if (ext == ".obj") return std::string("is an OBJ mesh, not a ") + what + "; a scene file (.json) names it as its mesh (\"mesh\": {\"type\": \"obj\", \"path\": \"" +
                               path.filename().string() + "\"})";
     if (ext == ".png" || ext == ".pdf" || ext == ".svg") return std::string("is an image, not a ") + what + "; " + want;
     return "";

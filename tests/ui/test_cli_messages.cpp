@@ -35,7 +35,7 @@ TEST(CliMessages, AFolderAnObjOrALessonWhereASceneIsExpectedSaysWhatItIsAndWhatT
     const Case cases[] = {
         {{"render", lessons.string() + "/", "-o", png}, lessons.string() + "/: is a folder, not a file; give a scene file (.json)"},
         {{"render", obj, "-o", png},
-         obj + ": is an OBJ mesh, not a scene file; a scene file (.json) names it as its mesh (\"mesh\": {\"file\": \"quad_tri.obj\"})"},
+         obj + ": is an OBJ mesh, not a scene file; a scene file (.json) names it as its mesh (\"mesh\": {\"type\": \"obj\", \"path\": \"quad_tri.obj\"})"},
         {{"render", lesson, "-o", png},
          lesson + ": is a lesson, not a scene file; give its scene, " + (lessons / "scenes" / "deck-triangle.json").string() +
              ", or open the lesson with `shadestep view " + lesson + "`"},

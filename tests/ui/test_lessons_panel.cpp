@@ -114,7 +114,7 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
     LessonPlayer player;
     std::size_t steps = 0, on_screen = 0;
     {
-        const LessonEntry e{lessons_dir() / GetParam(), {}, 0, ""};
+        const LessonEntry e{lessons_dir() / GetParam(), {}, 0, "", {}};
         Result<bool> opened = player.open(e.file, 0, session, &state.view);
         ASSERT_TRUE(opened.ok()) << opened.error().message();
         const Lesson& lesson = *player.lesson();

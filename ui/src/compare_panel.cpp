@@ -2,6 +2,7 @@
 
 #include "shadestep/compare.hpp"
 
+#include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/strings.hpp"
@@ -65,8 +66,9 @@ void reference_line(const CompareData& d, bool have_ref) {
         ImGui::PushTextWrapPos(0.0f);
         const char* why = !snap.reference_renderer       ? tr(lang, Text::compare_no_renderer)
                           : snap.reference.reason.empty() ? tr(lang, snap.complete ? Text::compare_none : Text::rendering_lower)
-                                                          : snap.reference.reason.c_str();
-        ImGui::TextDisabled(tr(lang, Text::compare_not_available), why);
+                                                          : nullptr;
+        const std::string reason = why == nullptr ? reason_words(snap.reference.reason, lang) : why;
+        ImGui::TextDisabled(tr(lang, Text::compare_not_available), reason.c_str());
         ImGui::PopTextWrapPos();
     }
 }

@@ -1,5 +1,6 @@
 #include "shadestep/ui/lesson_panel.hpp"
 
+#include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/scene_doc.hpp"
 #include "shadestep/ui/stepping.hpp"
 #include "shadestep/ui/strings.hpp"
@@ -31,6 +32,7 @@ std::vector<LessonEntry> list_lessons(const fs::path& dir) {
             entry.steps = l->steps.size();
         } else {
             entry.error = l.error().message();
+            entry.load_error = l.error();
         }
         out.push_back(std::move(entry));
     }
@@ -150,7 +152,7 @@ bool LessonPlayer::next_lesson(Session& session, ViewState* state) {
     for (std::size_t i = at ? *at + 1 : 0; i < catalog_.size(); ++i) {
         if (!catalog_[i].error.empty()) continue;
         if (Result<bool> r = open(catalog_[i].file, 0, session, state); r) return true;
-        else message = r.error().message();
+        else message = error_line(r.error(), state->lang);
     }
     return false;
 }
@@ -161,7 +163,7 @@ bool LessonPlayer::previous_lesson(Session& session, ViewState* state) {
     for (std::size_t i = *at; i-- > 0;) {
         if (!catalog_[i].error.empty()) continue;
         if (Result<bool> r = open(catalog_[i].file, 0, session, state); r) return true;
-        else message = r.error().message();
+        else message = error_line(r.error(), state->lang);
     }
     return false;
 }
@@ -172,11 +174,33 @@ void LessonPlayer::return_to_step(ViewState* state) const {
     state->playback.playing = false;
 }
 
+void LessonPlayer::detach(std::string scene_name) {
+    if (!lesson_) return;
+    detached_scene_ = scene_name.empty() ? std::string("?") : std::move(scene_name);
+    pending_focus_ = false;
+    focus_step_.reset();
+    texts_ = StepTexts{};
+    texts_generation_ = ~std::uint64_t(0);
+    exercise = ExerciseView{};
+    message.clear();
+}
+
+Result<bool> open_user_file(const fs::path& file, Session& session, LessonPlayer& player, ViewState* state) {
+    if (is_lesson_file(file)) return player.open(file, 0, session, state);
+    Result<bool> opened = session.open(file);
+    if (opened) player.detach(file.filename().string());
+    return opened;
+}
+
+std::string open_file_line(const fs::path& file, const Result<bool>& opened, Language lang) {
+    return opened ? format(tr(lang, Text::message_opened), file.filename().string().c_str()) : error_line(opened.error(), lang);
+}
+
 bool LessonPlayer::apply(std::size_t k, Session& session, ViewState* state) {
     message.clear();
     Result<StepDocument> doc = step_document(*lesson_, lesson_json_, file_, k);
     if (!doc) {
-        message = doc.error().message();
+        message = error_line(doc.error(), state->lang);
         return false;
     }
     // A new render only when the step's scene differs from what the session shows (a step that
@@ -185,11 +209,12 @@ bool LessonPlayer::apply(std::size_t k, Session& session, ViewState* state) {
                       session.base_dir() == doc->base_dir;
     if (!same) {
         if (Result<bool> r = session.open_document(doc->doc, doc->name, doc->base_dir); !r) {
-            message = r.error().message();
+            message = error_line(r.error(), state->lang);
             return false;
         }
         doc_generation_ = session.generation();
     }
+    detached_scene_.clear();
     step_ = k;
     const LessonStep& step = lesson_->steps[k];
     state->lesson = file_;
@@ -231,12 +256,12 @@ bool LessonPlayer::apply(std::size_t k, Session& session, ViewState* state) {
 }
 
 Focus LessonPlayer::shown_focus(const ViewState& state) const {
-    if (!lesson_) return Focus{};
+    if (!lesson_ || detached()) return Focus{};
     return exercise_focus(*lesson_, step_, state.exercise_seed);  // the step's own focus when it has no exercise
 }
 
 const Concealment* LessonPlayer::concealment(const ViewState& state) const {
-    if (!lesson_ || !exercise.instance || exercise.built_lesson != lesson_.get() || exercise.built_step != step_) return nullptr;
+    if (!lesson_ || detached() || !exercise.instance || exercise.built_lesson != lesson_.get() || exercise.built_step != step_) return nullptr;
     const std::string& key = exercise.instance->key;
     if (state.solved_exercises.count(key) > 0 || state.revealed_exercises.count(key) > 0) return nullptr;
     return exercise.instance->concealment.active() ? &exercise.instance->concealment : nullptr;
@@ -261,7 +286,7 @@ void LessonPlayer::refresh_step_exercise(const Session& session, const ViewState
 }
 
 void LessonPlayer::update(Session& session, ViewState* state) {
-    if (!lesson_) return;
+    if (!lesson_ || detached()) return;
     const Snapshot& snap = session.view();
     const bool landed = snap.generation >= doc_generation_ && snap.scene != nullptr && (snap.traced || !snap.trace_error.empty());
     if (!landed) return;
@@ -329,7 +354,7 @@ void LessonPlayer::fill_texts(const Session& session, const ViewState& state) {
     auto fill = [&](const LocalText& t, const std::string& where) -> std::string {
         Result<std::string> r = render_text_at(*lesson_, step_, focus, t.in(lang), lang, *snap.scene, rec, where + "/" + l, texts_concealment_);
         if (r) return *r;
-        if (texts_.error.empty()) texts_.error = r.error().message();
+        if (texts_.error.empty()) texts_.error = error_line(r.error(), lang);
         return t.in(lang);
     };
     texts_.title = fill(step.title, "/title");
@@ -374,12 +399,12 @@ void lesson_list(LessonPlayer& player, Session& session, ViewState* state) {
         const std::string label = entry_label(e, lang) + "##" + std::to_string(i);
         if (ImGui::Selectable(label.c_str(), at && *at == i)) {
             if (!e.error.empty()) {
-                player.message = e.error;
+                player.message = error_line(e.load_error, lang);
             } else if (Result<bool> r = player.open(e.file, 0, session, state); !r) {
-                player.message = r.error().message();
+                player.message = error_line(r.error(), lang);
             }
         }
-        if (!e.error.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", e.error.c_str());
+        if (!e.error.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", error_line(e.load_error, lang).c_str());
     }
     ImGui::EndCombo();
 }
@@ -493,6 +518,14 @@ void LessonPanel(LessonPlayer& player, Session& session, AppState* state) {
     PopWidgetScale(controls_scale);
     ImGui::Separator();
     if (!player.has_lesson()) {
+        ImGui::PopID();
+        return;
+    }
+    if (player.detached()) {
+        // A scene of the student's own is on screen: the step's text is not about it.
+        heading(player.lesson()->title.in(lang));
+        WrappedText(format(tr(lang, Text::lesson_detached), player.detached_scene().c_str()));
+        if (ImGui::Button(format(tr(lang, Text::lesson_back_to_lesson), player.step() + 1).c_str())) player.go_to(player.step(), session, view);
         ImGui::PopID();
         return;
     }

@@ -434,6 +434,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::maps_no_polygon, "nenhum polígono o cobre", "no polygon covers it"},
     {T::maps_hover_hint, "Passe o mouse sobre o mapa para ler o valor de um pixel.", "Hover over the map to read a pixel's value."},
     {T::maps_error, "Sem mapa: %s", "No map: %s"},
+    {T::lesson_detached, "Você abriu a sua cena %s: a lição ficou de lado, e o que se vê agora é a sua cena (não o texto deste passo).",
+     "You opened your scene %s: the lesson is set aside, and what you see now is your scene (not this step's text)."},
+    {T::lesson_back_to_lesson, "Voltar ao passo %zu da lição###back_to_lesson", "Back to step %zu of the lesson###back_to_lesson"},
+    {T::message_opened, "aberto: %s", "opened: %s"},
 }};
 
 constexpr bool in_enum_order() {

@@ -1,6 +1,7 @@
 #include "shadestep/ui/workspace.hpp"
 
 #include "shadestep/ui/controls_panel.hpp"
+#include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/formulas.hpp"
 #include "shadestep/ui/inspector.hpp"
 #include "shadestep/ui/key_table.hpp"
@@ -428,7 +429,7 @@ bool apply_keys(std::span<const Key> keys, Session& session, AppState* s, Lesson
             const std::filesystem::path path = s->state_path.empty() ? std::filesystem::path("shadestep-state.json") : s->state_path;
             const Result<bool> r = save_state_file(path, *view, session.path(), session.controls());
             s->message = r ? format(tr(view->lang, Text::message_state_saved), path.string().c_str())
-                           : format(tr(view->lang, Text::message_state_not_saved), r.error().message().c_str());
+                           : format(tr(view->lang, Text::message_state_not_saved), error_line(r.error(), view->lang).c_str());
             continue;
         }
         if (lesson != nullptr) {

@@ -27,6 +27,7 @@ struct LessonEntry {
     LocalText title;        // empty when it did not load
     std::size_t steps = 0;
     std::string error;      // the loader's message ("" = it loads)
+    InputError load_error;  // the same, for the panel's words in the student's language (error_words.hpp)
 };
 // Every *.json of `dir` in name order (the teaching order), loaded for its title. A file that
 // does not load stays in the list with its error (the panel shows it; opening it says why).
@@ -76,6 +77,12 @@ public:
     void update(Session& session, ViewState* state);
 
     bool has_lesson() const { return lesson_ != nullptr; }
+    // A scene of the student's own was opened in the session (open_user_file): the lesson is set
+    // aside - no focus, no texts, nothing hidden - until go_to (or another lesson) applies a step
+    // again. `scene_name` is the scene's file name, for the panel's line.
+    void detach(std::string scene_name);
+    bool detached() const { return !detached_scene_.empty(); }
+    const std::string& detached_scene() const { return detached_scene_; }
     const Lesson* lesson() const { return lesson_.get(); }
     const std::filesystem::path& file() const { return file_; }
     std::size_t step() const { return step_; }
@@ -127,7 +134,15 @@ private:
     const Concealment* texts_concealment_ = nullptr;  // what the texts were filled hiding
     std::uint64_t focus_seed_ = 0;                    // the seed the applied focus is for
     std::uint64_t texts_seed_ = 0;                    // the seed the texts were filled for
+    std::string detached_scene_;                      // see detach()
 };
+
+// A file the student picked (the page's Open button): a lesson opens in the player at its first
+// step; any other file opens as a scene in the session and sets the lesson aside
+// (LessonPlayer::detach). On error nothing changes.
+Result<bool> open_user_file(const std::filesystem::path& file, Session& session, LessonPlayer& player, ViewState* state);
+// The status line for it: "aberto: NAME" / "opened: NAME", or the reader's line (error_line).
+std::string open_file_line(const std::filesystem::path& file, const Result<bool>& opened, Language lang);
 
 // The lesson panel, drawn into the current window. Navigation acts through the player (which
 // writes the view state only); the answers' folding and the answer field follow state->modes.

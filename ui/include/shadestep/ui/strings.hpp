@@ -113,6 +113,8 @@ enum class Text {
     // The Maps tab (maps_panel.hpp).
     tab_maps, window_maps, maps_quantity, maps_channel, maps_first, maps_second, maps_computing, maps_hover,
     maps_no_polygon, maps_hover_hint, maps_error,
+    // A scene of one's own opened during a lesson (the lesson is set aside); a file opened.
+    lesson_detached, lesson_back_to_lesson, message_opened,
     count
 };
 
