@@ -7,6 +7,7 @@
 #include "workspace_frame.hpp"
 #include "x11_key_times.hpp"
 #include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/paths.hpp"
 #include "shadestep/ui/session.hpp"
@@ -65,7 +66,7 @@ ui::Settings read_settings(App* app) {
     Result<std::optional<ui::Settings>> read = ui::load_settings_file(app->settings_file, first);
     if (!read) {
         std::fprintf(stderr, "shadestep-view: %s; using the default settings\n", read.error().message().c_str());
-        app->state.message = ui::format(ui::tr(first.lang, ui::Text::message_settings_not_read), read.error().message().c_str());
+        app->state.message = ui::format(ui::tr(first.lang, ui::Text::message_settings_not_read), ui::error_line(read.error(), first.lang).c_str());
         app->settings_saved = ui::Settings{};  // differs from what the window will have: rewritten at the first change or exit
         return first;
     }
@@ -523,7 +524,7 @@ void FrameLoop::save_f12_screenshot(int fw, int fh) {
     const Result<bool> w = write_back_buffer(path, fw, fh);
     const Language lang = app_.state.view.lang;
     app_.state.message = w ? ui::format(ui::tr(lang, ui::Text::message_screenshot_saved), path.string().c_str())
-                           : ui::format(ui::tr(lang, ui::Text::message_screenshot_not_saved), w.error().message().c_str());
+                           : ui::format(ui::tr(lang, ui::Text::message_screenshot_not_saved), ui::error_line(w.error(), lang).c_str());
     if (w) std::printf("screenshot saved to %s\n", path.string().c_str());  // the log's line, in one language for scripts
     else std::fprintf(stderr, "%s\n", w.error().message().c_str());
     std::fflush(w ? stdout : stderr);
@@ -616,25 +617,26 @@ int run_view(const ViewOptions& o) {
     session.set_reference_delay(std::chrono::milliseconds(300));  // after a drag settles
     if (o.no_preview) session.set_preview_min_polygons(~std::size_t(0));
     ui::LessonPlayer player;
-    auto quit = [&](const std::string& message) {
-        std::fprintf(stderr, "shadestep-view: %s\n", message.c_str());
+    // The CLI's line on stderr; the window's in the student's language (ui/error_words.hpp).
+    auto quit = [&](const InputError& error) {
+        std::fprintf(stderr, "shadestep-view: %s\n", error.message().c_str());
         std::fflush(stderr);
-        if (o.error_window) show_error_window(message, app.state.view.lang);
+        if (o.error_window) show_error_window(ui::error_line(error, app.state.view.lang), app.state.view.lang);
         glfwTerminate();
         return 2;
     };
     const ui::Settings settings = read_settings(&app);
     apply_settings(settings, &app.state.view);
     Result<Startup> startup = choose_startup(o, &app.state);
-    if (!startup) return quit(startup.error().message());
+    if (!startup) return quit(startup.error());
     Startup st = *startup;
     if (const Result<bool> opened = open_startup(&st, exe_dir, &player, &session, &app.state.view); !opened)
-        return quit(opened.error().message());
+        return quit(opened.error());
     apply_state_and_options(o, st, &player, &session, &app.state.view);
     std::vector<ui::Key> inject;
     if (!o.keys.empty()) {
         Result<std::vector<ui::Key>> keys = ui::parse_key_list(o.keys);
-        if (!keys) return quit(keys.error().message());
+        if (!keys) return quit(keys.error());
         inject = *keys;
     }
     const std::string title = shadestep::app::window_title(st.lesson_file.empty() ? st.scene : st.lesson_file);

@@ -259,7 +259,7 @@ TEST_F(UserSceneDuringLesson, DetachesTheLessonAndNoPlaceholderOrEnglishIsDrawn)
                 }
             }
             // Back to the step: the lesson's own scene and texts again.
-            ASSERT_TRUE(player.detached());
+            EXPECT_TRUE(player.detached());
             ASSERT_TRUE(player.go_to(player.step(), session, &state.view));
             session.wait_idle();
             frames(session, state, cache, 2, &player);
@@ -271,6 +271,25 @@ TEST_F(UserSceneDuringLesson, DetachesTheLessonAndNoPlaceholderOrEnglishIsDrawn)
     }
     EXPECT_GE(detached, lessons.size() * 2 * 4);
     EXPECT_GE(refused, lessons.size() * 2 * 4);
+}
+
+// The Compare tab's "unavailable" reason (the references' English) in the student's language.
+TEST_F(UserSceneDuringLesson, TheReferencesReasonIsInTheStudentsLanguage) {
+    const std::string reason = "flat shading at the centroid: OpenGL's GL_FLAT uses a vertex";
+    for (const Language lang : {Language::pt, Language::en}) {
+        Session session([&](const nlohmann::json&, const Scene&, const fs::path&) { return ReferenceImage{nullptr, "", reason}; });
+        AppState state;
+        WorkspaceCache cache;
+        state.view.lang = lang;
+        state.view.tab = Tab::compare;
+        ASSERT_TRUE(testing::open_scene(session, "deck-triangle.json"));
+        frames(session, state, cache, 2);
+        const std::string drawn = drawn_text();
+        EXPECT_TRUE(testing::contains(drawn, without_spaces(reason_words(reason, lang)))) << drawn;
+        if (lang == Language::pt) {
+            EXPECT_FALSE(testing::contains(drawn, "GL_FLATusesavertex")) << drawn;
+        }
+    }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "shadestep/ui/controls_panel.hpp"
 
+#include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/strings.hpp"
 
 #include "shadestep/ui/theme.hpp"
@@ -336,11 +337,11 @@ bool SceneControlsPanel(SceneControls* c, const Snapshot& snap, Language lang) {
     ImGui::PopItemWidth();
     if (!snap.scene_error.empty()) {
         ImGui::Spacing();
-        WrappedTextF(tr(lang, Text::scene_error), snap.scene_error.c_str());
+        WrappedTextF(tr(lang, Text::scene_error), error_line(snap.scene_problem, lang).c_str());
     }
     if (!snap.trace_error.empty()) {
         ImGui::Spacing();
-        WrappedTextF(tr(lang, Text::no_recording_stepping_off), snap.trace_error.c_str());
+        WrappedTextF(tr(lang, Text::no_recording_stepping_off), error_line(snap.trace_problem, lang).c_str());
     }
     if (snap.scene) {
         ImGui::Spacing();

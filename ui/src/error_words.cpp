@@ -85,6 +85,9 @@ constexpr std::array kReasons = std::to_array<Pattern>({
     {"no step {}", "não há o passo {0}", nullptr},
     {"placeholder {}: unknown quantity {}", "marcador {0}: grandeza desconhecida {1}", nullptr},
     {"the claim does not hold: {-}", "a afirmação (claim) deste passo não vale para a cena", "the step's claim does not hold for the scene"},
+    {"the recording would need more than its cap of {} {-}",
+     "a gravação precisaria de mais que o seu limite de {0} (aumente o limite, ou trace um polígono, uma scanline ou um pixel)", nullptr},
+    {"cancelled", "cancelado", nullptr},
     {"expected a scene path or a scene object", "esperava-se o caminho de uma cena ou um objeto de cena", nullptr},
     // OBJ meshes (mesh_obj.cpp; the place is the line).
     {"{~} '{}' is not a number", "{0} ('{1}') não é um número", nullptr},

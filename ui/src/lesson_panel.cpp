@@ -363,7 +363,7 @@ void LessonPlayer::fill_texts(const Session& session, const ViewState& state) {
         const std::string q = "/questions/" + std::to_string(i);
         texts_.questions.push_back({fill(step.questions[i].prompt, q + "/prompt"), fill(step.questions[i].answer, q + "/answer")});
     }
-    if (!texts_.error.empty() && !snap.traced && !snap.trace_error.empty()) texts_.error += " (" + snap.trace_error + ")";
+    if (!texts_.error.empty() && !snap.traced && !snap.trace_error.empty()) texts_.error += " (" + error_line(snap.trace_problem, lang) + ")";
 }
 
 // --- The panel ------------------------------------------------------------------------------

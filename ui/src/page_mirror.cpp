@@ -109,7 +109,10 @@ PageMirror page_mirror(const LessonPlayer& player, const Session& session, const
     if (player.has_lesson()) {
         const StepTexts& t = player.texts();
         m.title = player.lesson()->title.in(lang) + (t.title.empty() ? "" : ": " + t.title);
-        m.text = !t.ready ? tr(lang, Text::mirror_rendering) : t.error.empty() ? t.text : t.text + "\n" + t.error;
+        m.text = player.detached() ? format(tr(lang, Text::lesson_detached), player.detached_scene().c_str())
+                 : !t.ready        ? tr(lang, Text::mirror_rendering)
+                 : t.error.empty() ? t.text
+                                   : t.text + "\n" + t.error;
         const std::optional<std::size_t> at = player.catalog_index();
         m.progress = format(tr(lang, Text::mirror_progress), (at ? *at : 0) + 1, std::max<std::size_t>(player.catalog().size(), 1),
                             player.file().filename().string().c_str(), player.step() + 1, player.step_count());
@@ -184,7 +187,7 @@ PagePlace read_place(const std::map<std::string, std::string>& q, const std::vec
 
 std::string place_query(const LessonPlayer& player, const Session& session, const ViewState& view) {
     std::string q;
-    if (player.has_lesson() && player.catalog_index()) {
+    if (player.has_lesson() && !player.detached() && player.catalog_index()) {  // a scene of one's own: no lesson step
         q = "lesson=" + short_name(player.file()) + "&step=" + std::to_string(player.step() + 1) + "&";
     }
     q += std::string("lang=") + (view.lang == Language::pt ? "pt" : "en");

@@ -160,6 +160,7 @@ Snapshot Session::start_snapshot(const Request& r) {
     s.controls = r.controls;
     s.complete = false;
     s.scene_error.clear();
+    s.scene_problem = InputError{};
     return s;
 }
 
@@ -182,6 +183,7 @@ std::shared_ptr<const Scene> Session::make_scene(const Request& r, Snapshot* s) 
     }
     if (!scene) {
         s->scene_error = scene.error().message();
+        s->scene_problem = scene.error();
         s->recording_pending = false;  // nothing is being recorded for these controls
         s->complete = true;
         publish(*s);
@@ -210,11 +212,13 @@ void Session::land_recording(Snapshot* s, const std::shared_ptr<Traced>& target,
     if (recorded) {
         s->traced = target;
         s->trace_error.clear();
+        s->trace_problem = InputError{};
         // The preview, when there was one, is this image bit for bit: it stays (no new upload).
         if (!s->image) s->image = std::shared_ptr<const Framebuffer>(s->traced, &s->traced->image);
     } else {
         s->traced.reset();
         s->trace_error = recorded.error().message();
+        s->trace_problem = recorded.error();
     }
 }
 

@@ -607,7 +607,7 @@ void stage_window(const Snapshot& snap, ViewState* s, TextureStore& textures, Wo
     // Presentation: the marks and labels take their size from the canvas, not the text size, so
     // ] / [ change neither the cells nor the labels the room reads.
     if (bare) data.mark_size = std::clamp(std::min(where.size().x, where.size().y) / 28.0f, 14.0f, 44.0f);
-    if (!traced && !snap.trace_error.empty()) WrappedTextF(tr(s->lang, Text::no_recording), snap.trace_error.c_str());
+    if (!traced && !snap.trace_error.empty()) WrappedTextF(tr(s->lang, Text::no_recording), error_line(snap.trace_problem, s->lang).c_str());
     // A large scene's image lands before its recording; until the recording is
     // there the stage shows that image whole (no steps to draw yet), where the recording's will be.
     // A re-render that takes a while dims the image shown until the new one lands.

@@ -55,6 +55,8 @@ struct Snapshot {
     std::string scene_error;                               // the reader's message for a bad edit
     std::shared_ptr<const Traced> traced;                  // the current method with its recording
     std::string trace_error;                               // e.g. the recording cap
+    // The same two as the readers' InputError (the UI words them in its language: error_words.hpp).
+    InputError scene_problem, trace_problem;
     // The current method's image of these controls (the fast path's, or the recording's own):
     // set before the recording lands when recording_pending.
     std::shared_ptr<const Framebuffer> image;
