@@ -11,7 +11,9 @@
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/strings.hpp"
 #include "shadestep/ui/workspace.hpp"
+#include "glfw_keys.hpp"  // GLFW's key codes and the page's key table (nothing of GLFW is linked)
 #include "headless_suite.hpp"
+#include "shadestep/ui/input_queue.hpp"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -19,6 +21,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace shadestep::ui {
@@ -270,6 +273,127 @@ TEST_F(ExercisePanelHeadless, XFocusesTheAnswerFieldReturnChecksEscGivesTheKeysB
     EXPECT_EQ(state.message, tr(state.view.lang, Text::message_no_exercise));
     EXPECT_FALSE(field_has_keyboard());
     EXPECT_FALSE(state.modes.focus_answer);
+}
+
+// The page's keyboard (app/web/main.cpp's on_key / on_char): every key and character reaches
+// ImGui through the InputQueue, between frames; a key pressed while no field has the keyboard
+// (ImGui's WantTextInput as the last frame left it), without Ctrl, is the workspace's key too;
+// Esc always is.
+class PageKeyboard {
+public:
+    void key(int code, bool down) {
+        queue_.key(code, down, app::glfw_modifier(code));
+        if (code == GLFW_KEY_LEFT_CONTROL) ctrl_ = down;
+        if (code == GLFW_KEY_ESCAPE && down) keys_->push_back(Key::escape);  // always the stepping's too
+        ImGui::SetCurrentContext(imgui_);
+        if (!down || ctrl_ || code == GLFW_KEY_LEFT_CONTROL || code == GLFW_KEY_ESCAPE || ImGui::GetIO().WantTextInput) return;
+        if (const std::optional<Key> k = app::key_of_glfw(code)) keys_->push_back(*k);
+    }
+    void tap(int code) {
+        key(code, true);
+        key(code, false);
+    }
+    void type(const std::string& text) {
+        for (const char c : text) queue_.character(static_cast<unsigned char>(c));
+    }
+    // Before a frame: its share of the events.
+    void feed() {
+        ImGui::SetCurrentContext(imgui_);
+        queue_.feed(ImGui::GetIO());
+    }
+    bool empty() const { return queue_.empty(); }
+    PageKeyboard(ImGuiContext* imgui, std::vector<Key>* keys) : imgui_(imgui), keys_(keys) {
+        ImGui::SetCurrentContext(imgui_);
+        ImGuiIO& io = ImGui::GetIO();
+        io.KeyMap[ImGuiKey_A] = GLFW_KEY_A;
+        io.KeyMap[ImGuiKey_Enter] = GLFW_KEY_ENTER;
+        io.KeyMap[ImGuiKey_Backspace] = GLFW_KEY_BACKSPACE;
+        io.KeyMap[ImGuiKey_Escape] = GLFW_KEY_ESCAPE;
+    }
+    ~PageKeyboard() {
+        ImGui::SetCurrentContext(imgui_);
+        ImGuiIO& io = ImGui::GetIO();
+        io.KeyMap[ImGuiKey_A] = io.KeyMap[ImGuiKey_Enter] = io.KeyMap[ImGuiKey_Backspace] = io.KeyMap[ImGuiKey_Escape] = -1;
+        for (bool& down : io.KeysDown) down = false;
+        io.KeyCtrl = false;
+    }
+    PageKeyboard(const PageKeyboard&) = delete;
+    PageKeyboard& operator=(const PageKeyboard&) = delete;
+
+private:
+    InputQueue queue_;
+    ImGuiContext* imgui_;
+    std::vector<Key>* keys_;
+    bool ctrl_ = false;
+};
+
+// A wrong answer, then Ctrl+A, the right one and Return: that Return gives the right answer's
+// verdict (the field never lets go of the keyboard in between), however the keys fall between
+// the frames: all within one frame (a loaded machine), or one, two or three frames each, right
+// after the wrong answer's Return or some frames later.
+TEST_F(ExercisePanelHeadless, CtrlAAndANewAnswerGiveTheNewAnswersVerdictAtTheFirstReturn) {
+    Session session;
+    AppState state;
+    WorkspaceCache cache;
+    LessonPlayer player;
+    Result<bool> opened = player.open(fs::path(SHADESTEP_LESSONS) / "06-gouraud-scanline.json", 1, session, &state.view);
+    ASSERT_TRUE(opened.ok()) << opened.error().message();
+    session.wait_idle();
+    frames(session, state, cache, player, 2);
+    ASSERT_TRUE(player.exercise.instance.has_value()) << player.exercise.error;
+    const double expected = player.exercise.instance->expected;
+    const std::string wrong = printed(expected + 0.05, 3, ','), right = printed(expected, 3, ',');
+    const std::size_t step = state.view.step, lesson_step = player.step();
+    PageKeyboard kb(ui_->imgui(), &keys_);
+    const auto frame = [&] {
+        kb.feed();
+        frames(session, state, cache, player, 1);
+    };
+    // Ctrl+A, `text` and Return as a student types them: each event followed by `per_event`
+    // frames (0: all of them before the next frame), the last one (Return's release) by `after`.
+    const auto answer = [&](const std::string& text, int per_event, int after) {
+        std::vector<std::function<void()>> events = {[&] { kb.key(GLFW_KEY_LEFT_CONTROL, true); }, [&] { kb.key(GLFW_KEY_A, true); },
+                                                     [&] { kb.key(GLFW_KEY_A, false); }, [&] { kb.key(GLFW_KEY_LEFT_CONTROL, false); }};
+        for (const char c : text) events.push_back([&kb, c] { kb.type(std::string(1, c)); });
+        events.push_back([&] { kb.key(GLFW_KEY_ENTER, true); });
+        events.push_back([&] { kb.key(GLFW_KEY_ENTER, false); });
+        for (std::size_t i = 0; i < events.size(); ++i) {
+            events[i]();
+            for (int k = 0; k < (i + 1 < events.size() ? per_event : after); ++k) frame();
+        }
+    };
+    for (const int gap : {0, 1, 3}) {              // frames between the wrong answer's Return (its release) and Ctrl
+        for (const int per_event : {0, 1, 2}) {
+            SCOPED_TRACE("gap " + std::to_string(gap) + ", frames per event " + std::to_string(per_event));
+            state.view.solved_exercises.clear();
+            player.exercise.last.reset();
+            keys_.push_back(Key::answer_field);
+            frames(session, state, cache, player, 3);
+            answer(wrong, 1, gap);
+            ASSERT_TRUE(player.exercise.last.has_value());
+            EXPECT_EQ(player.exercise.last->verdict, Verdict::wrong);
+            answer(right, per_event, 0);
+            for (int i = 0; i < 100 && !kb.empty(); ++i) frame();
+            frame();
+            EXPECT_EQ(std::string(player.exercise.input.data()), right);
+            ASSERT_TRUE(player.exercise.last.has_value());
+            EXPECT_EQ(player.exercise.last->verdict, Verdict::right);
+            EXPECT_TRUE(state.view.solved_exercises.count("06-gouraud-scanline.json#ip-red"));
+            EXPECT_EQ(state.view.step, step) << "no key of the answer stepped the recording";
+            EXPECT_EQ(player.step(), lesson_step) << "no key of the answer stepped the lesson";
+            if (player.step() != lesson_step) {  // the next case from the exercise again
+                ASSERT_TRUE(player.go_to(lesson_step, session, &state.view));
+                session.wait_idle();
+                frames(session, state, cache, player, 2);
+            }
+            // Esc: the field lets go, and keeps what was typed.
+            kb.tap(GLFW_KEY_ESCAPE);
+            for (int k = 0; k < 3; ++k) frame();
+            ImGui::SetCurrentContext(ui_->imgui());
+            EXPECT_FALSE(ImGui::GetIO().WantTextInput);
+            EXPECT_EQ(std::string(player.exercise.input.data()), right);
+        }
+    }
 }
 
 TEST(ExerciseKeys, XIsInTheKeyTableAndTheHelp) {

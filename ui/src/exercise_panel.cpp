@@ -7,7 +7,7 @@
 #include "shadestep/ui/theme.hpp"
 
 #include <imgui.h>
-#include <imgui_internal.h>  // ClearActiveID
+#include <imgui_internal.h>  // ClearActiveID, SetActiveID, GetInputTextState
 
 #include <algorithm>
 #include <charconv>
@@ -41,6 +41,27 @@ std::string printed(double v, int decimals, Language lang) {
         for (char& c : s)
             if (c == '.') c = ',';
     return s;
+}
+
+// Return ended the answer field's edit (ImGui 1.86 lets go of a one-line field on Enter): it
+// takes the keyboard back within the same frame. Taken back a frame or two later (a focus
+// request), the keys typed just after Return went elsewhere: Ctrl+A to nothing, the characters
+// behind the old answer or nowhere, the next Return to the lesson's stepping, and the panel still
+// showed the old answer's verdict. Esc from now on drops only what is typed after this Return.
+void keep_editing(ImGuiID field, const char* checked) {
+    ImGuiContext& g = *ImGui::GetCurrentContext();
+    ImGuiInputTextState* edit = ImGui::GetInputTextState(field);
+    if (edit == nullptr || g.ActiveId != 0) return;
+    ImGuiWindow* window = ImGui::GetCurrentWindow();
+    ImGui::SetActiveID(field, window);
+    ImGui::SetFocusID(field, window);
+    // What InputText declares when it is activated (imgui_widgets.cpp, InputTextEx).
+    g.ActiveIdUsingNavDirMask |= (1 << ImGuiDir_Left) | (1 << ImGuiDir_Right);
+    g.ActiveIdUsingNavInputMask |= (1 << ImGuiNavInput_Cancel);
+    g.ActiveIdUsingKeyInputMask |= (ImU64(1) << ImGuiKey_Home) | (ImU64(1) << ImGuiKey_End);
+    const int n = int(std::strlen(checked));
+    edit->InitialTextA.resize(n + 1);
+    std::memcpy(edit->InitialTextA.Data, checked, std::size_t(n) + 1);
 }
 
 }  // namespace
@@ -180,6 +201,7 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     const auto button_width = [&](Text label) { return ImGui::CalcTextSize(tr(lang, label), nullptr, true).x + st.FramePadding.x * 2.0f; };
     ImGui::SetNextItemWidth(field_width(Text::ex_answer));
     const bool enter = ImGui::InputText(tr(lang, Text::ex_answer), v->input.data(), v->input.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    if (enter) keep_editing(ImGui::GetItemID(), v->input.data());  // keep typing after a wrong answer
     if (v->release_input) {  // a focus request from the last frame made it active just now: undone
         if (ImGui::IsItemActive()) ImGui::ClearActiveID();
         v->release_input = false;
@@ -187,10 +209,7 @@ ExerciseResult ExercisePanel(const ExerciseData& d, ExerciseView* v) {
     SameLineIfFits(button_width(Text::ex_check));
     const bool clicked = ImGui::Button(tr(lang, Text::ex_check));
     DimWrappedText(tr(lang, Text::ex_keys));
-    if (enter || clicked) {
-        out = submit_answer(d, v);
-        if (enter) v->focus_input = true;  // keep typing after a wrong answer
-    }
+    if (enter || clicked) out = submit_answer(d, v);
     if (v->last) {
         const ImVec4 colour = v->last->verdict == Verdict::right ? ImVec4(0.0f, 0.62f, 0.45f, 1.0f)    // Okabe-Ito bluish green
                               : v->last->verdict == Verdict::wrong ? ImVec4(0.84f, 0.37f, 0.0f, 1.0f)  // vermillion
@@ -259,8 +278,9 @@ void LessonExercise(LessonPlayer& player, const Session& session, AppState* stat
         else state->message = tr(state->view.lang, Text::message_no_exercise);
     }
     const ExerciseResult r = ExercisePanel(d, &player.exercise);
-    // Return checked the answer and asked to keep typing: through the state, so that an Esc or a
-    // Tab queued before the next frame cancels it (the keyboard is never trapped in the field).
+    // A focus request the panel could not take yet (no exercise built this frame): through the
+    // state, so that an Esc or a Tab queued before the next frame cancels it (the keyboard is
+    // never trapped in the field).
     if (player.exercise.focus_input) {
         player.exercise.focus_input = false;
         state->modes.focus_answer = true;
