@@ -23,6 +23,7 @@ const out = path.resolve(process.argv[3] || path.join(site, "../browser-test"));
 const chromium = process.env.SHADESTEP_CHROMIUM || "/usr/bin/chromium-headless-shell";
 const badScene = path.join(here, "../data/scenes/bad/trailing-comma.json");
 const badLesson = path.join(here, "../data/bad_lessons/bad-method.json");
+const ownScene = path.join(here, "../data/scenes/good/minimal.json");
 fs.mkdirSync(out, { recursive: true });
 
 let failures = 0;
@@ -436,8 +437,9 @@ try {
     const status = await page.evaluate(() => document.getElementById("status").textContent);
     await new Promise((r) => setTimeout(r, 300));
     const after = await state();
-    const expected = '/user/bad-method.json:/steps/0/method: expected one of "flat", "gouraud", "phong", "color", got "toon"';
-    check(shown && status === expected, "a broken lesson from the file chooser shows the reader's one line", status);
+    // In the page's language (English here, after E), by the file's own name: no /user/ folder.
+    const expected = 'bad-method.json:/steps/0/method: expected one of "flat", "gouraud", "phong", "color", got "toon"';
+    check(shown && status === expected, "a broken lesson from the file chooser shows the reader's one line, by its name", status);
     const same = ["lesson", "lesson_step", "lesson_steps", "step", "steps", "language", "presentation", "tab"].filter((k) => after[k] !== before[k]);
     check(same.length === 0 && after.message === status, "and nothing else changes", same.length ? same.map((k) => `${k} ${before[k]} -> ${after[k]}`).join(", ") : "");
   }
@@ -505,8 +507,8 @@ try {
   const shown = await until(() => /trailing-comma\.json/.test(document.getElementById("status").textContent));
   const status = await page.evaluate(() => document.getElementById("status").textContent);
   const after = await state();
-  check(shown && status.startsWith("/user/trailing-comma.json:") && !status.includes("\n"),
-        "a broken scene shows the reader's one-line message", status);
+  check(shown && status === "trailing-comma.json:4:1: invalid JSON: syntax error while parsing object key - unexpected '}'; expected string literal",
+        "a broken scene shows the reader's one-line message, by its name (no /user/)", status);
   check(after.lesson === before.lesson && after.lesson_step === before.lesson_step && after.steps === before.steps,
         "and nothing else changes", `${after.lesson} ${after.lesson_step} ${after.steps}`);
   // Idle, the page draws when something happens: a mouse move brings frames.
@@ -514,6 +516,14 @@ try {
   await page.mouse.move(300, 300);
   await page.mouse.move(310, 305);
   check(await until((f) => window.shadestep.state().frames > f + 2, frames), "the page keeps running after it (a mouse move draws)");
+
+  // A scene of one's own during the lesson sets the lesson aside: the status names it, the mirror
+  // (the lesson panel's words) says so, and no placeholder reaches the text.
+  await input.uploadFile(ownScene);
+  const own = await until(() => document.getElementById("status").textContent === "opened: minimal.json" &&
+                                /You opened your scene minimal\.json/.test(document.getElementById("mirror-text").textContent));
+  const ownText = await page.evaluate(() => document.getElementById("status").textContent + " | " + document.getElementById("mirror-text").textContent);
+  check(own && !/\{/.test(ownText), "a scene of one's own during a lesson: opened by its name, the lesson set aside, no placeholder", ownText);
 
   // The state in localStorage: a reload comes back to the same lesson step and language.
   await new Promise((r) => setTimeout(r, 800));
