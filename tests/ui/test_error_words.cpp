@@ -8,6 +8,7 @@
 #include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
+#include "shadestep/ui/settings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -111,6 +112,10 @@ void open_both_ways(const fs::path& f, Checked* scene, Checked* lesson) {
         ViewState view;
         if (Result<bool> r = player.open(f, 0, session, &view); !r) check_refusal("LessonPlayer::open", f, r.error(), lesson);
     }
+    // The window's other readers: --state and the remembered settings.
+    ViewState view;
+    if (Result<LoadedState> r = load_state_file(f, &view, SceneControls{}); !r) check_refusal("load_state_file", f, r.error(), lesson);
+    if (Result<std::optional<Settings>> r = load_settings_file(f, Settings{}); !r) check_refusal("load_settings_file", f, r.error(), lesson);
 }
 
 std::vector<fs::path> bad_inputs() {
@@ -162,7 +167,7 @@ TEST(ErrorWords, InlineBadScenesAndLessons) {
         open_both_ways(dir / name, &scene, &lesson);
     }
     EXPECT_EQ(scene.refused, cases.size());
-    EXPECT_EQ(lesson.refused, cases.size());
+    EXPECT_GE(lesson.refused, cases.size() * 3);  // the lesson, state and settings readers
 }
 
 TEST(ErrorWords, TheLinesSayWhatTheReaderSaidInEachLanguage) {

@@ -1,6 +1,7 @@
 #include "shadestep/ui/exercise_panel.hpp"
 
 #include "shadestep/ui/app_state.hpp"
+#include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/strings.hpp"
@@ -90,7 +91,7 @@ void refresh_exercise(const ExerciseData& d, ExerciseView* v) {
     if (d.scene == nullptr || d.recording == nullptr) return;
     Result<ExerciseInstance> ex = make_exercise(*d.lesson, d.step, d.seed, d.lang, *d.scene, *d.recording);
     if (ex) v->instance = std::move(ex).value();
-    else v->error = ex.error().message();
+    else v->error = error_line(ex.error(), d.lang);
     // A language switch re-words the last verdict.
     if (v->instance && v->last) v->last = check_answer(*v->instance, v->input.data());
 }
