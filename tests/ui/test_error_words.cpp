@@ -263,12 +263,19 @@ TEST_F(UserSceneDuringLesson, DetachesTheLessonAndNoPlaceholderOrEnglishIsDrawn)
                     ++refused;
                 }
             }
-            // Back to the step: the lesson's own scene and texts again.
+            // Back to the step (the panel's button is go_to; in English here, Enter): the lesson's own
+            // scene and texts again, at the same step.
             EXPECT_TRUE(player.detached());
-            ASSERT_TRUE(player.go_to(player.step(), session, &state.view));
+            if (lang == Language::pt) {
+                ASSERT_TRUE(player.go_to(player.step(), session, &state.view));
+            } else {
+                keys_.push_back(Key::next_lesson_step);
+                frames(session, state, cache, 1, &player);
+            }
             session.wait_idle();
             frames(session, state, cache, 2, &player);
             EXPECT_FALSE(player.detached());
+            EXPECT_EQ(player.step(), 0u) << lesson;
             EXPECT_TRUE(player.texts().ready) << lesson;
             EXPECT_TRUE(player.texts().error.empty()) << lesson << ": " << player.texts().error;
             EXPECT_EQ(drawn_text().find('{'), std::string::npos) << lesson;

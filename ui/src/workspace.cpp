@@ -434,7 +434,9 @@ bool apply_keys(std::span<const Key> keys, Session& session, AppState* s, Lesson
         }
         if (lesson != nullptr) {
             // Enter after stepping away from the lesson step's pixel (scanline, polygon) returns to it first.
-            if (k == Key::next_lesson_step && lesson->away(*view)) lesson->return_to_step(view);
+            // A scene of one's own is open (the lesson set aside): Enter goes back to the step.
+            if (k == Key::next_lesson_step && lesson->detached()) lesson->go_to(lesson->step(), session, view);
+            else if (k == Key::next_lesson_step && lesson->away(*view)) lesson->return_to_step(view);
             else if (k == Key::next_lesson_step) lesson->next_step(session, view);
             if (k == Key::previous_lesson_step) lesson->previous_step(session, view);
             if (k == Key::next_lesson) lesson->next_lesson(session, view);
