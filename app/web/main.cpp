@@ -25,6 +25,7 @@
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/page_mirror.hpp"
+#include "shadestep/ui/scene_doc.hpp"
 #include "shadestep/ui/session.hpp"
 #include "shadestep/ui/strings.hpp"
 #include "shadestep/ui/workspace.hpp"
@@ -43,6 +44,8 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -84,6 +87,14 @@ struct Page {
     // wakes the page for kAwakeMs), while a render runs or playback plays; else one a second.
     double awake_until_ms = 0;
     double last_drawn_ms = -1e9;
+    double last_event_ms = -1e9;     // wake()'s last call
+    // While a render runs and nothing asks for a frame: main loop callbacks that only render
+    // (the session's poll for render_poll_ms, no ImGui frame, no draw), a frame drawn every
+    // render_frame_ms (the progress bar), at once when an image landed, and at every event.
+    // 0: every callback draws a frame with an 8 ms poll (shadestep_set_render_slices).
+    double render_poll_ms = 80, render_frame_ms = 250;
+    bool landed = false;             // a render-only callback's poll brought something new
+    std::uint64_t render_only = 0;   // render-only callbacks (tests)
     std::uint64_t idle_skips = 0;    // times the main loop paused, idle (tests)
     bool paused = false;             // the main loop is paused (idle) until an event or the idle timer
     // The address's place, applied once its step's render has landed (its pixel needs the image).
@@ -91,7 +102,22 @@ struct Page {
     std::optional<std::array<int, 2>> place_pixel;
     std::string address;             // the query last written with history.replaceState
     std::string mirror_key, mirror_json;  // what the mirror was computed from, and what it said
+    // The last new render asked of the session (a step, a scene, a control): when its frame began
+    // and when its first image, its recording and the step's texts were on screen (the end of the
+    // frame that uploaded and drew them), and what the frames in between spent (the budget script
+    // times lesson 10's switch from 40x40 to 400x400 with it).
+    struct RenderLog {
+        std::uint64_t generation = 0;
+        double requested_ms = -1, first_image_ms = -1, recording_ms = -1, texts_ms = -1, complete_ms = -1;
+        int frames = 0;
+        double events_ms = 0, workspace_ms = 0, draw_ms = 0, longest_frame_ms = 0;  // summed over its frames
+        std::vector<std::pair<double, std::string>> stages;  // a stage first seen at the end of a frame
+        std::vector<std::array<double, 3>> drawn;  // each drawn frame: its end, its ImGui frame (with the poll), its draw
+        int render_only = 0;
+        double render_only_ms = 0;  // the render-only callbacks' time, summed
+    } render_log;
 };
+constexpr auto kFramePollBudget = std::chrono::milliseconds(8);  // a drawn frame's share of a render
 constexpr double kAwakeMs = 600;     // frames after an input event (ImGui settles hover, layout, focus)
 constexpr double kSettleMs = 300;    // frames after a render, the focus or playback ended
 // Idle: a frame every 5 s (in case a change came without an event), every second while a text
@@ -107,7 +133,8 @@ void resume(Page& p) {
 }
 // Something happened: frames for kAwakeMs.
 void wake(Page& p) {
-    p.awake_until_ms = emscripten_get_now() + kAwakeMs;
+    p.last_event_ms = emscripten_get_now();
+    p.awake_until_ms = p.last_event_ms + kAwakeMs;
     resume(p);
 }
 
@@ -238,6 +265,13 @@ EMSCRIPTEN_KEEPALIVE void shadestep_wake() { wake(*g_page); }
 // The idle timer: one frame (then the loop pauses again if nothing else happened).
 EMSCRIPTEN_KEEPALIVE void shadestep_resume() { resume(*g_page); }
 
+// The render-only callbacks' poll and the drawn frames' interval during a render (ms; 0: every
+// callback draws, an 8 ms poll in each): the budget script compares the two.
+EMSCRIPTEN_KEEPALIVE void shadestep_set_render_slices(double poll_ms, double frame_ms) {
+    g_page->render_poll_ms = poll_ms;
+    g_page->render_frame_ms = frame_ms;
+}
+
 // The "Copy link" button copied the address: the status line says so, in the page's language.
 EMSCRIPTEN_KEEPALIVE void shadestep_link_copied(const char* url) {
     Page& p = *g_page;
@@ -292,9 +326,18 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_test_state() {
     j["own_ms_median"] = median(p.own_ms);
     j["frame_samples"] = p.frame_ms.size();
     j["idle_skips"] = p.idle_skips;
+    j["render_only"] = p.render_only;
     j["address"] = p.address;
     j["place_pending"] = p.place_pending;
     j["mirror"] = p.mirror_json.empty() ? json() : json::parse(p.mirror_json);
+    const Page::RenderLog& log = p.render_log;
+    json stages = json::array();
+    for (const auto& [ms, name] : log.stages) stages.push_back({ms, name});
+    j["render_log"] = {{"generation", log.generation}, {"requested_ms", log.requested_ms}, {"first_image_ms", log.first_image_ms},
+                       {"recording_ms", log.recording_ms}, {"texts_ms", log.texts_ms}, {"complete_ms", log.complete_ms},
+                       {"frames", log.frames}, {"events_ms", log.events_ms}, {"workspace_ms", log.workspace_ms},
+                       {"draw_ms", log.draw_ms}, {"longest_frame_ms", log.longest_frame_ms}, {"stages", stages},
+                       {"drawn", log.drawn}, {"render_only", log.render_only}, {"render_only_ms", log.render_only_ms}};
     p.test_json = j.dump();
     return p.test_json.c_str();
 }
@@ -362,6 +405,52 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_time_render(const char* scene_path, i
         std::sort(ms.begin(), ms.end());
         j["median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
     }
+    p.test_json = j.dump();
+    return p.test_json.c_str();
+}
+
+// The parts of a switch to a scene file, each whole on this thread, in the order the page's
+// session does them (ms, each run `repeats` times into new memory): the document read and
+// checked (as LessonPlayer::go_to opens it), the scene made from it (the mesh and its normals),
+// the first image without and with its kept fragments, and the recording; with the recording's
+// size. The budget script prints them beside lesson 10's switch.
+EMSCRIPTEN_KEEPALIVE const char* shadestep_time_switch_parts(const char* scene_path, int repeats) {
+    Page& p = *g_page;
+    nlohmann::json j;
+    const fs::path path(scene_path);
+    auto timed = [&](const char* name, auto&& part) {
+        for (int i = 0; i < repeats; ++i) {
+            const double t0 = emscripten_get_now();
+            part();
+            j[name].push_back(emscripten_get_now() - t0);
+        }
+    };
+    Result<nlohmann::json> doc = ui::read_scene_doc(path);
+    Result<Scene> scene = doc ? ui::scene_from_doc(*doc, path.filename().string(), path.parent_path()) : Result<Scene>(doc.error());
+    if (!scene) {
+        j["error"] = scene.error().message();
+        p.test_json = j.dump();
+        return p.test_json.c_str();
+    }
+    timed("document", [&] { (void)(ui::read_scene_doc(path) && ui::check_scene_doc(*doc, path.filename().string(), path.parent_path())); });
+    timed("scene", [&] { (void)ui::scene_from_doc(*doc, path.filename().string(), path.parent_path()); });
+    timed("image", [&] {
+        Framebuffer fb;
+        SlicedRender r(fb, *scene);
+        r.advance(SIZE_MAX);
+    });
+    timed("image_kept", [&] {
+        Framebuffer fb;
+        KeptFragments kept;
+        SlicedRender r(fb, *scene, &kept);
+        r.advance(SIZE_MAX);
+    });
+    timed("recording", [&] {
+        Traced t;
+        SlicedRender r(t, *scene, TraceFilter{});
+        r.advance(SIZE_MAX);
+        j["recording_bytes"] = t.recording.bytes();
+    });
     p.test_json = j.dump();
     return p.test_json.c_str();
 }
@@ -500,6 +589,48 @@ private:
     Page& page_;
 };
 
+// The render log (Page::render_log) after a drawn frame that began at t0.
+void log_render(Page& p, double t0, double t_events, double t_workspace, double t1) {
+    Page::RenderLog& log = p.render_log;
+    if (p.session.generation() != log.generation) {
+        log = Page::RenderLog{};
+        log.generation = p.session.generation();
+        log.requested_ms = t0;  // the frame that took the key (or the click) asked for it
+    }
+    const ui::Snapshot& v = p.session.view();
+    if (log.complete_ms >= 0) return;
+    ++log.frames;
+    log.events_ms += t_events - t0;
+    log.workspace_ms += t_workspace - t_events;
+    log.draw_ms += t1 - t_workspace;
+    log.longest_frame_ms = std::max(log.longest_frame_ms, t1 - t0);
+    log.drawn.push_back({t1, t_workspace - t_events, t1 - t_workspace});
+    const ui::RenderStatus st = p.session.status();
+    if (st.busy && (log.stages.empty() || log.stages.back().second != st.stage)) log.stages.emplace_back(t1, st.stage);
+    if (v.generation != log.generation) return;
+    if (log.first_image_ms < 0 && (v.image || v.traced)) log.first_image_ms = t1;
+    if (log.recording_ms < 0 && (v.traced || !v.trace_error.empty())) log.recording_ms = t1;
+    if (log.texts_ms < 0 && log.recording_ms >= 0 && p.player.texts().ready) log.texts_ms = t1;
+    if (v.complete) log.complete_ms = t1;
+}
+
+// A render-only callback (Page::render_poll_ms) when a render runs and nothing asks for a frame:
+// no event, key or pointer change waiting, no image landed, the last frame recent. True: done.
+bool render_only(Page& p, double t0) {
+    constexpr double kEventFramesMs = 150;  // frames after an event: ImGui's press, release, hover
+    if (p.render_poll_ms <= 0 || !p.session.status().busy || p.landed || !p.keys.empty() || !p.input.empty() ||
+        t0 - p.last_event_ms < kEventFramesMs || t0 - p.last_drawn_ms >= p.render_frame_ms)
+        return false;
+    p.session.set_poll_budget(std::chrono::microseconds(std::int64_t(p.render_poll_ms * 1000)));
+    p.landed = p.session.poll();
+    ++p.render_only;
+    if (p.render_log.complete_ms < 0) {
+        ++p.render_log.render_only;
+        p.render_log.render_only_ms += emscripten_get_now() - t0;
+    }
+    return true;
+}
+
 void frame() {
     Page& p = *g_page;
     const double t0 = emscripten_get_now();
@@ -516,13 +647,17 @@ void frame() {
         js_idle_timer(idle_ms - (t0 - p.last_drawn_ms));
         return;
     }
+    if (render_only(p, t0)) return;
+    p.session.set_poll_budget(kFramePollBudget);
     p.last_drawn_ms = t0;
+    p.landed = false;
     PageFrameHost host(&p);
     const app::FrameResult f = p.frame->run(host);  // (F11 never reaches the page: toggle_fullscreen stays false)
     if (f.requests.screenshot || std::exchange(p.screenshot_requested, false)) download_view(p, f.width, f.height);
     if (std::exchange(p.state_download_requested, false)) download_state(p);
     follow_view(p);
     const double t1 = emscripten_get_now(), t_events = host.events_done_ms, t_workspace = host.workspace_built_ms;
+    log_render(p, t0, t_events, t_workspace, t1);
     if (p.frames > 0) {  // the first frame builds the font atlas
         const std::pair<std::vector<double>*, double> parts[] = {
             {&p.frame_ms, t1 - t0}, {&p.events_ms, t_events - t0}, {&p.workspace_ms, t_workspace - t_events}, {&p.draw_ms, t1 - t_workspace},

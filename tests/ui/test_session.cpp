@@ -183,6 +183,36 @@ TEST(SessionPreview, OnPollALightChangeRelightsTheKeptFragments) {
     EXPECT_TRUE(session.view().image->color == render(scene_of(session)).color);
 }
 
+// on_poll: a new mesh's first image is drawn without keeping its fragments (30 MiB at 800x800,
+// more than the image's own work); a light change before its recording landed draws the polygons
+// again, one after it relights (the fragments kept behind the recording).
+TEST(SessionPreview, OnPollANewMeshKeepsItsFragmentsAfterItsRecording) {
+    Session session({}, SessionThreading::on_poll);
+    session.set_preview_min_polygons(0);
+    ASSERT_TRUE(open_scene(session, "deck-gaussian-40.json"));
+    ui::SceneControls c = session.controls();
+    c.mesh_size = 41;  // a new mesh
+    session.set_controls(c);
+    const std::uint64_t sized = session.generation();
+    session.set_poll_budget(std::chrono::microseconds(1));  // one slice of polygons per poll
+    for (int polls = 0; !(session.view().generation == sized && session.view().image) && polls < 100000; ++polls) session.poll();
+    ASSERT_EQ(session.view().generation, sized);
+    ASSERT_TRUE(session.view().image);
+    ASSERT_TRUE(session.view().recording_pending) << "the first image landed before its recording";
+    session.set_controls(moved_light(session));
+    const std::uint64_t moved = session.generation();
+    for (int polls = 0; !(session.view().generation == moved && session.view().image) && polls < 100000; ++polls) session.poll();
+    ASSERT_EQ(session.view().generation, moved);
+    EXPECT_FALSE(session.view().image_relit) << "the first image kept its fragments";
+    EXPECT_TRUE(session.view().image->color == render(scene_of(session)).color);
+    session.wait_idle();  // this light's recording, then its fragments kept
+    session.set_controls(moved_light(session));
+    session.poll();
+    ASSERT_TRUE(session.view().image);
+    EXPECT_TRUE(session.view().image_relit) << "no fragments kept after the recording";
+    EXPECT_TRUE(session.view().image->color == render(scene_of(session)).color);
+}
+
 // on_poll (the browser page's mode), slice by slice: deterministic order of what lands.
 TEST(SessionPreview, OnPollTheImageLandsFirstAndTheRecordingEndsAsTheOldWay) {
     Session session({}, SessionThreading::on_poll);

@@ -18,7 +18,13 @@
 //      most one a second) and the renderer's main-thread CPU time over them (DevTools'
 //      Performance.getMetrics TaskDuration; budget 2% of one core);
 //   6. served compressed: the bytes a first load transfers from the test's server (the build's
-//      precompressed .gz files, as scripts/run web serves them) against the files' sizes.
+//      precompressed .gz files, as scripts/run web serves them) against the files' sizes;
+//   7. lesson 10's switch from the 40x40 Gaussian (step 1, its render finished) to the 400x400 one
+//      (Enter): from the key's press to the first image drawn (budget 1.5 s) and to the step's
+//      numbers (its recording and the lesson's texts filled; budget 5 s), in 3 fresh contexts
+//      (a page that has not shown the 400x400 yet), median; beside it where the time went: the
+//      session's stages as the page's frames saw them, and the frames' events, ImGui frame (the
+//      session's poll inside it) and draw, summed (window.shadestep.state().render_log).
 // Times are wall-clock (a page has no CPU-time clock): on a loaded machine they include the time
 // the page's thread waited for a core, so the load average is printed with them.
 // Exit status 1 when a budget is missed, 2 when something could not be measured.
@@ -61,6 +67,7 @@ row("site size, gzip -9 per file, summed", `${(gz / 1e6).toFixed(2)} MB (${(raw 
 
 // --- The site on a static server (static_server.mjs) ---
 const { server, url } = await serve(site);
+const budgetOnly = process.env.SHADESTEP_BUDGET_ONLY || "";  // "switch": section 7 alone (while working on it)
 
 const browser = await puppeteer.launch({
   executablePath: chromium,
@@ -81,6 +88,73 @@ try {
     return { context, page, state: () => page.evaluate(() => window.shadestep.state()) };
   };
 
+  if (budgetOnly !== "switch") await pageBudgets(open);
+  // --- 7. Lesson 10: 40x40 -> 400x400 ---
+  // SHADESTEP_RENDER_SLICES="POLL_MS,FRAME_MS": the page's render-only callbacks set so (0,0: every
+  // callback draws a frame with an 8 ms poll, the page before them).
+  const slices = process.env.SHADESTEP_RENDER_SLICES ? process.env.SHADESTEP_RENDER_SLICES.split(",").map(Number) : null;
+  const firstImages = [], numbers = [];
+  for (let k = 0; k < 3; k++) {
+    const context = await browser.createBrowserContext();
+    const page = await context.newPage();
+    await page.setViewport({ width: 1280, height: 720 });
+    await page.goto(`${url}?lesson=10&step=1&lang=en`, { waitUntil: "load" });
+    const st = () => page.evaluate(() => window.shadestep.state());
+    await page.waitForFunction(() => { try { const s = window.shadestep.state(); return s.frames > 3 && !s.busy && s.complete && s.image && s.image[0] === 800; } catch (e) { return false; } },
+                               { timeout: 120000, polling: 50 });
+    const before = await st();
+    if (before.lesson !== "10-gaussian-resolution.json" || before.lesson_step !== 0) throw new Error(`expected lesson 10 step 1, the page shows ${before.lesson} step ${before.lesson_step + 1}`);
+    if (slices) await page.evaluate((a, b) => Module.ccall("shadestep_set_render_slices", null, ["number", "number"], [a, b]), ...slices);
+    await new Promise((r) => setTimeout(r, 1500));  // settled, the main loop paused (idle), as a student reading
+    const pressed = await page.evaluate(() => performance.now());
+    await page.keyboard.press("Enter");
+    await page.waitForFunction((g) => { const l = window.shadestep.state().render_log; return l.generation !== g && l.texts_ms >= 0 && l.recording_ms >= 0; },
+                               { timeout: 180000, polling: 250 }, before.render_log.generation);
+    const after = await st();
+    const log = after.render_log;
+    if (after.lesson_step !== 1 || !after.image || after.image[0] !== 800) throw new Error(`lesson 10 step 2 did not land: step ${after.lesson_step + 1}`);
+    firstImages.push(log.first_image_ms - pressed);
+    numbers.push(Math.max(log.recording_ms, log.texts_ms) - pressed);
+    const stages = log.stages.map(([ms, name]) => `${(ms - pressed).toFixed(0)} ${name}`).join("; ");
+    row(`lesson 10, 40x40 -> 400x400, run ${k + 1}: where the time went (ms from the press: the session's stage at the end of a frame)`,
+        `press to the frame that asked ${(log.requested_ms - pressed).toFixed(0)}; ${stages}; first image ${(log.first_image_ms - pressed).toFixed(0)}, ` +
+        `recording ${(log.recording_ms - pressed).toFixed(0)}, texts ${(log.texts_ms - pressed).toFixed(0)}; ${log.frames} frames: events ${log.events_ms.toFixed(0)}, ` +
+        `ImGui frame with the poll ${log.workspace_ms.toFixed(0)}, draw ${log.draw_ms.toFixed(0)} ms, longest frame ${log.longest_frame_ms.toFixed(0)} ms; ` +
+        `${log.render_only} render-only callbacks ${log.render_only_ms.toFixed(0)} ms; drawn frames (end: ImGui frame with the poll + draw) ` +
+        log.drawn.filter(([t]) => t - pressed <= log.texts_ms - pressed + 1).map(([t, w, d]) => `${(t - pressed).toFixed(0)}: ${w.toFixed(0)}+${d.toFixed(0)}`).join(", "),
+        "stated beside it", null);
+    await context.close();
+  }
+  {
+    // The switch's parts, each whole in the page (a fresh context; 2 runs each, into new memory).
+    const context = await browser.createBrowserContext();
+    const page = await context.newPage();
+    await page.goto(`${url}?lesson=01&lang=en`, { waitUntil: "load" });
+    await page.waitForFunction(() => { try { const s = window.shadestep.state(); return s.frames > 3 && !s.busy; } catch (e) { return false; } },
+                               { timeout: 120000, polling: 100 });
+    const parts = await page.evaluate(() => JSON.parse(Module.UTF8ToString(Module.ccall("shadestep_time_switch_parts", "number", ["string", "number"],
+                                                                                            ["/lessons/scenes/deck-gaussian-400.json", 2]))));
+    if (parts.error) throw new Error(parts.error);
+    const f = (v) => v.map((x) => x.toFixed(0)).join(", ");
+    row("the 400x400 Gaussian's parts, each whole in the page (ms, 2 runs into new memory)",
+        `document read and checked ${f(parts.document)}; scene made (mesh, normals) ${f(parts.scene)}; first image ${f(parts.image)}; ` +
+        `the same keeping its fragments ${f(parts.image_kept)}; recording ${f(parts.recording)} (${(parts.recording_bytes / 2 ** 20).toFixed(0)} MiB)`,
+        "stated beside it", null);
+    await context.close();
+  }
+  row("lesson 10, 40x40 -> 400x400 (Enter): the press to the first image drawn (3 fresh contexts, median)",
+      `${median(firstImages).toFixed(0)} ms (${firstImages.map((v) => v.toFixed(0)).join(", ")})`, "1.5 s", median(firstImages) <= 1500);
+  row("lesson 10, 40x40 -> 400x400: the press to the step's numbers (recording landed, texts filled; median)",
+      `${median(numbers).toFixed(0)} ms (${numbers.map((v) => v.toFixed(0)).join(", ")})`, "5 s", median(numbers) <= 5000);
+} catch (e) {
+  console.error(`budget: could not measure: ${e.message}`);
+  failed = true;
+} finally {
+  await browser.close();
+  server.close();
+}
+
+async function pageBudgets(open) {
   // --- 2. First frame ---
   const firsts = [];
   for (let k = 0; k < 3; k++) {
@@ -177,12 +251,6 @@ try {
   row("40x40 Gaussian at 800x800, core render (median of 15, native and wasm taking turns)",
       `wasm in Chromium ${median(wasmMs).toFixed(1)} ms, native ${median(nativeMs).toFixed(1)} ms: ${ratio.toFixed(2)}x`, "1.5x", ratio <= 1.5);
   await p.context.close();
-} catch (e) {
-  console.error(`budget: could not measure: ${e.message}`);
-  failed = true;
-} finally {
-  await browser.close();
-  server.close();
 }
 
 const load = os.loadavg().map((v) => v.toFixed(1)).join(" ");

@@ -357,7 +357,7 @@ void compare_with_reference(Snapshot& s, const Scene& scene) {
 // --- on_poll: the same stages as run(), a slice at a time on the calling thread --------------------
 
 struct Session::InlineJob {
-    enum class Stage { scene, preview, recording, images, reference };
+    enum class Stage { scene, preview, recording, keep, images, reference };
     Request request;
     Snapshot s;
     Stage stage = Stage::scene;
@@ -413,13 +413,16 @@ void Session::inline_scene(InlineJob& job) {
         job.image = image_pool_.take();
         job.stage = InlineJob::Stage::preview;
         // A light change relights the kept fragments at once (as run() does); otherwise the
-        // polygons are drawn in slices, keeping their fragments for the next change.
+        // polygons are drawn in slices, keeping their fragments for the next change. A new mesh
+        // is drawn without them first (a fragment per pixel in new memory, 30 MiB at 800x800,
+        // costs more than the image itself): they are kept after its recording (Stage::keep).
         if (relight_into(*job.image, *job.scene, kept_)) {
             job.s.image_relit = true;
             inline_stage_done(job);
             return;
         }
-        job.render.emplace(*job.image, *job.scene, &kept_);
+        if (mesh_reused_) job.render.emplace(*job.image, *job.scene, &kept_);
+        else job.render.emplace(*job.image, *job.scene);
         return;
     }
     kept_ = KeptFragments{};
@@ -456,8 +459,21 @@ void Session::inline_stage_done(InlineJob& job) {
             inline_finish_job();
             return;
         }
-        job.stage = InlineJob::Stage::images;
         job.next_image = 0;
+        job.stage = InlineJob::Stage::images;
+        if (snap.image && wants_preview(*job.scene) && !kept_.fit(*job.scene)) {
+            // The preview's image again (bit for bit), its fragments kept so that a light change
+            // relights them (as keep_fragments). Not shown: the image on screen is this one.
+            const std::size_t i = std::min(compare_index(method), kCompareMethods.size() - 1);
+            set_stage(kIndexImage, kOrderImages + int(i), std::string(method_label(method)) + " image", method, false);
+            job.render.emplace(kept_image_, *job.scene, &kept_);
+            job.stage = InlineJob::Stage::keep;
+        }
+        return;
+    }
+    if (job.stage == InlineJob::Stage::keep) {
+        job.render.reset();
+        job.stage = InlineJob::Stage::images;
         return;
     }
     // An image just finished.
