@@ -4,6 +4,7 @@
 // opened through ui::Session::open and LessonPlayer::open gives, in pt, one line naming the file
 // by its own name, with no English reason left and no internal path, and the same in en.
 #include "headless_suite.hpp"
+#include "png.hpp"
 
 #include "shadestep/ui/error_words.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
@@ -243,7 +244,7 @@ TEST_F(UserSceneDuringLesson, DetachesTheLessonAndNoPlaceholderOrEnglishIsDrawn)
                 const Result<bool> opened = open_user_file(scene, session, player, &state.view);
                 state.message = open_file_line(scene, opened, lang);
                 session.wait_idle();
-                frames(session, state, cache, 2, &player);
+                const Framebuffer frame = frames(session, state, cache, 2, &player);
                 const std::string drawn = drawn_text();
                 const std::string where = scene.filename().string() + " during " + lesson.filename().string() + (lang == Language::pt ? " pt" : " en");
                 EXPECT_EQ(drawn.find('{'), std::string::npos) << where << ":\n" << drawn;
@@ -253,6 +254,9 @@ TEST_F(UserSceneDuringLesson, DetachesTheLessonAndNoPlaceholderOrEnglishIsDrawn)
                 if (lang == Language::pt) {
                     const std::vector<std::string> left = english_in_drawn(drawn);
                     EXPECT_TRUE(left.empty()) << where << " shows " << ::testing::PrintToString(left) << ":\n" << drawn;
+                }
+                if (opened && lang == Language::pt && lesson.filename() == "06-gouraud-scanline.json" && scene.filename() == "polygons.json") {
+                    EXPECT_TRUE(io::write_png(testing::out_dir() / "user-scene-during-lesson-pt.png", frame).ok());  // to look at
                 }
                 if (opened) {
                     ++detached;
