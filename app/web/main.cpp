@@ -648,7 +648,8 @@ void frame() {
         return;
     }
     if (render_only(p, t0)) return;
-    p.session.set_poll_budget(kFramePollBudget);
+    // A render-only callback's poll just landed a result: this frame shows it, rendering nothing first.
+    p.session.set_poll_budget(p.landed ? std::chrono::microseconds(0) : std::chrono::microseconds(kFramePollBudget));
     p.last_drawn_ms = t0;
     p.landed = false;
     PageFrameHost host(&p);

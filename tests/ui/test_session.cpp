@@ -213,6 +213,34 @@ TEST(SessionPreview, OnPollANewMeshKeepsItsFragmentsAfterItsRecording) {
     EXPECT_TRUE(session.view().image->color == render(scene_of(session)).color);
 }
 
+// on_poll: a poll returns as soon as a result landed, however long its budget, so the page's
+// frame shows it before the next stage's render is even made; a budget of 0 renders nothing.
+TEST(SessionPreview, OnPollAPollEndsWhereAResultLanded) {
+    Session session({}, SessionThreading::on_poll);
+    session.set_preview_min_polygons(0);
+    ASSERT_TRUE(open_scene(session, "deck-gaussian-40.json"));
+    ui::SceneControls c = session.controls();
+    c.mesh_size = 41;
+    session.set_controls(c);
+    const std::uint64_t wanted = session.generation();
+    session.set_poll_budget(std::chrono::microseconds(0));
+    EXPECT_FALSE(session.poll());
+    EXPECT_NE(session.view().generation, wanted) << "a poll with no budget rendered";
+    EXPECT_TRUE(session.status().busy);
+    session.set_poll_budget(std::chrono::seconds(100));
+    ASSERT_TRUE(session.poll());
+    ASSERT_EQ(session.view().generation, wanted);
+    ASSERT_TRUE(session.view().image);
+    EXPECT_TRUE(session.view().recording_pending) << "the poll went on past the first image";
+    EXPECT_EQ(session.status().progress, 2.0f / 7.0f) << "the recording's render was begun in the image's poll";
+    ASSERT_TRUE(session.poll());
+    EXPECT_TRUE(session.view().traced) << "the next poll lands the recording";
+    EXPECT_FALSE(session.view().complete);
+    session.wait_idle();
+    EXPECT_TRUE(session.view().complete);
+    EXPECT_TRUE(session.view().traced->image.color == render(scene_of(session)).color);
+}
+
 // on_poll (the browser page's mode), slice by slice: deterministic order of what lands.
 TEST(SessionPreview, OnPollTheImageLandsFirstAndTheRecordingEndsAsTheOldWay) {
     Session session({}, SessionThreading::on_poll);

@@ -416,13 +416,11 @@ void Session::inline_scene(InlineJob& job) {
         // polygons are drawn in slices, keeping their fragments for the next change. A new mesh
         // is drawn without them first (a fragment per pixel in new memory, 30 MiB at 800x800,
         // costs more than the image itself): they are kept after its recording (Stage::keep).
+        // (The render is made by the next slice: inline_start_render.)
         if (relight_into(*job.image, *job.scene, kept_)) {
             job.s.image_relit = true;
             inline_stage_done(job);
-            return;
         }
-        if (mesh_reused_) job.render.emplace(*job.image, *job.scene, &kept_);
-        else job.render.emplace(*job.image, *job.scene);
         return;
     }
     kept_ = KeptFragments{};
@@ -444,9 +442,7 @@ void Session::inline_stage_done(InlineJob& job) {
         job.image.reset();
         publish(snap);
         set_stage(kIndexRecording, kOrderRecording, std::string("recording ") + method_label(method), method, false);
-        job.traced = traced_pool_.take();
-        job.render.emplace(*job.traced, *job.scene, TraceFilter{});
-        job.stage = InlineJob::Stage::recording;
+        job.stage = InlineJob::Stage::recording;  // its render made by the next slice
         return;
     }
     if (job.stage == InlineJob::Stage::recording) {
@@ -466,7 +462,6 @@ void Session::inline_stage_done(InlineJob& job) {
             // relights them (as keep_fragments). Not shown: the image on screen is this one.
             const std::size_t i = std::min(compare_index(method), kCompareMethods.size() - 1);
             set_stage(kIndexImage, kOrderImages + int(i), std::string(method_label(method)) + " image", method, false);
-            job.render.emplace(kept_image_, *job.scene, &kept_);
             job.stage = InlineJob::Stage::keep;
         }
         return;
@@ -483,6 +478,26 @@ void Session::inline_stage_done(InlineJob& job) {
     job.variant.reset();
     publish(snap);
     ++job.next_image;
+}
+
+// The render of the job's stage, made in the slice after the one that landed the last result
+// (making one prepares the scene's geometry again: for the 400x400 Gaussian more than a frame), so
+// that result is shown first.
+void Session::inline_start_render(InlineJob& job) {
+    switch (job.stage) {
+        case InlineJob::Stage::preview:
+            if (mesh_reused_) job.render.emplace(*job.image, *job.scene, &kept_);
+            else job.render.emplace(*job.image, *job.scene);
+            return;
+        case InlineJob::Stage::recording:
+            job.traced = traced_pool_.take();
+            job.render.emplace(*job.traced, *job.scene, TraceFilter{});
+            return;
+        case InlineJob::Stage::keep: job.render.emplace(kept_image_, *job.scene, &kept_); return;
+        case InlineJob::Stage::images: inline_next_render(job); return;
+        case InlineJob::Stage::scene:
+        case InlineJob::Stage::reference: return;
+    }
 }
 
 // The next image to draw (the current method's is the preview's or the recording's), or the
@@ -519,19 +534,17 @@ void Session::run_inline(std::chrono::steady_clock::time_point deadline) {
     do {
         if (!take_inline_request()) return;
         InlineJob& job = *inline_job_;
-        if (job.stage == InlineJob::Stage::scene) {
-            inline_scene(job);
-            continue;
-        }
-        if (job.render && !job.render->advance(kSlicePolygons)) continue;  // more of this stage
-        if (job.render) inline_stage_done(job);
-        if (!inline_job_) continue;
-        if (job.stage == InlineJob::Stage::images && !job.render) inline_next_render(job);
+        if (job.stage == InlineJob::Stage::scene) inline_scene(job);
+        else if (!job.render) inline_start_render(job);
+        else if (job.render->advance(kSlicePolygons)) inline_stage_done(job);  // else more of this stage
+        // What landed is shown before anything else is done (the caller's frame draws it).
+        std::lock_guard lock(mutex_);
+        if (published_) return;
     } while (std::chrono::steady_clock::now() < deadline);
 }
 
 bool Session::poll() {
-    if (threading_ == SessionThreading::on_poll) run_inline(std::chrono::steady_clock::now() + poll_budget_);
+    if (threading_ == SessionThreading::on_poll && poll_budget_.count() > 0) run_inline(std::chrono::steady_clock::now() + poll_budget_);
     std::lock_guard lock(mutex_);
     if (!published_) return false;
     view_ = std::move(*published_);

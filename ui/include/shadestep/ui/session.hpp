@@ -160,7 +160,9 @@ public:
     // Block until the worker is idle and poll() (tests, headless export, --frames runs).
     // on_poll: runs the whole render here.
     void wait_idle();
-    // on_poll: how long one poll() may render (default 8 ms; a scene's reading is not cut).
+    // on_poll: how long one poll() may render (default 8 ms; a scene's reading is not cut; 0: it
+    // renders nothing, only takes what landed). A poll returns once a result landed, and the next
+    // stage's render is made by the next poll, so the caller shows each result first.
     void set_poll_budget(std::chrono::microseconds budget) { poll_budget_ = budget; }
     // A scene with at least this many polygons shows the fast path's image before its recording
     // (default 20,000: the 400x400 Gaussian's 320,000, not the 40x40's 3,200, whose recording
@@ -205,6 +207,7 @@ private:
     bool take_inline_request();
     void inline_scene(InlineJob& job);
     void inline_stage_done(InlineJob& job);
+    void inline_start_render(InlineJob& job);
     void inline_next_render(InlineJob& job);
     void inline_finish_job();
 
