@@ -68,7 +68,7 @@ TEST(PageMirror, GouraudPixelsValuesAreTheRecordings) {
     EXPECT_TRUE(contains(rgb(px.sample.I), ",")) << "decimal comma in pt";
     EXPECT_EQ(line.find('\n'), std::string::npos);
     // A polygon step has no pixel: said so.
-    EXPECT_EQ(pixel_line(rec, 0, Language::en, nullptr), "Recording step 1 of " + std::to_string(rec.step_count()) + " (polygon): no pixel");
+    EXPECT_EQ(pixel_line(rec, 0, Language::en, nullptr), "Recording event 1 of " + std::to_string(rec.step_count()) + " (polygon): no pixel");
 }
 
 TEST(PageMirror, PhongPixelHasNormalsAndNDotL) {

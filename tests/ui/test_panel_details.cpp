@@ -235,8 +235,8 @@ TEST_F(PanelDetails, TheDifferenceMapIsAmplifiedAndHasAScale) {
 }
 
 // While a large scene's recording fills (its image already shown),
-// the toolbar's timeline said "trace: step 1 of 0". It now says the steps are being recorded, and
-// "step 1 of N" once they are. (on_poll: the recording fills one slice per frame, so the frame
+// the toolbar's timeline said "trace: step 1 of 0". It now says the events are being recorded, and
+// "event 1 of N" once they are. (on_poll: the recording fills one slice per frame, so the frame
 // below is drawn while it is still pending.)
 TEST_F(PanelDetails, TheTimelineSaysTheStepsAreBeingRecordedWhileTheRecordingFills) {
     Session session({}, SessionThreading::on_poll);
@@ -258,7 +258,7 @@ TEST_F(PanelDetails, TheTimelineSaysTheStepsAreBeingRecordedWhileTheRecordingFil
         frames(session, state, cache, 1);
         ASSERT_TRUE(session.view().recording_pending) << "the recording landed during the frame: the test needs it pending";
         const std::string text = drawn_text();  // without spaces
-        EXPECT_TRUE(testing::contains(text, lang == Language::pt ? "traço:gravandoospassos" : "trace:recordingthesteps")) << text.substr(0, 600);
+        EXPECT_TRUE(testing::contains(text, lang == Language::pt ? "traço:gravandooseventos" : "trace:recordingtheevents")) << text.substr(0, 600);
         EXPECT_FALSE(testing::contains(text, lang == Language::pt ? "de0" : "of0")) << text.substr(0, 600);
     }
     session.set_poll_budget(std::chrono::milliseconds(20));
@@ -269,8 +269,8 @@ TEST_F(PanelDetails, TheTimelineSaysTheStepsAreBeingRecordedWhileTheRecordingFil
     state.view.lang = Language::en;
     frames(session, state, cache, 1);
     const std::string done = drawn_text();
-    EXPECT_TRUE(testing::contains(done, "trace:step1of" + std::to_string(session.view().traced->recording.step_count()))) << done.substr(0, 600);
-    EXPECT_FALSE(testing::contains(done, "recordingthesteps"));
+    EXPECT_TRUE(testing::contains(done, "trace:event1of" + std::to_string(session.view().traced->recording.step_count()))) << done.substr(0, 600);
+    EXPECT_FALSE(testing::contains(done, "recordingtheevents"));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <set>
 #include <string>
@@ -103,6 +104,33 @@ TEST(UiStrings, EveryIdHasBothLanguagesWithTheSamePlaceholdersAndIds) {
     EXPECT_EQ(subst("Ponto {} na aresta {}-{}", {"4", "1", "2"}), "Ponto 4 na aresta 1-2");
     EXPECT_EQ(subst("{} e {}", {"a"}), "a e {}");
     EXPECT_EQ(format("%d de %zu", 3, std::size_t(7)), "3 de 7");
+}
+
+// The lesson's steps ("Passo 3 de 5") and the recording's ("traço: evento 17 de 65") have words of
+// their own: every text that counts or moves through the recording says "evento" / "event",
+// never the lesson's "passo" / "step".
+TEST(UiStrings, TheRecordingsStepsAreEventsTheLessonsAreSteps) {
+    const auto lower = [](std::string s) {
+        for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+        return s;
+    };
+    for (const Language lang : {Language::pt, Language::en}) {
+        const bool pt = lang == Language::pt;
+        const std::string lesson_word = pt ? "passo" : "step", recording_word = pt ? "evento" : "event";
+        EXPECT_EQ(lower(tr(lang, Text::lesson_step_counter)).rfind(lesson_word, 0), 0u) << tr(lang, Text::lesson_step_counter);
+        for (const Text t : {Text::timeline_format, Text::inspector_step, Text::button_previous_pixel, Text::button_next_pixel,
+                             Text::tip_previous_pixel, Text::tip_next_pixel, Text::tip_first_step, Text::tip_last_step, Text::key_pixel,
+                             Text::key_first_last, Text::key_mouse, Text::timeline_recording, Text::timeline_empty, Text::recording_pending,
+                             Text::pick_outside_polygons, Text::mirror_pixel, Text::mirror_no_pixel}) {
+            const std::string text = lower(tr(lang, t));
+            EXPECT_EQ(text.find(lesson_word), std::string::npos) << text;
+            EXPECT_NE(text.find(recording_word), std::string::npos) << text;
+        }
+        // The lesson's own texts keep their word; "off the lesson step" names the recording's event.
+        const std::string left = lower(tr(lang, Text::lesson_left_step));
+        EXPECT_NE(left.find(lesson_word), std::string::npos) << left;
+        EXPECT_NE(left.find(recording_word), std::string::npos) << left;
+    }
 }
 
 TEST(UiStrings, WrappedTextBreaksOnlyAtSpacesSoNumbersStayWhole) {

@@ -151,14 +151,14 @@ try {
     } else {
       check(false, "the lesson panel's labels are drawn");
     }
-    // Four taps on the toolbar's "passo>": +1 each (emscripten's GLFW alone gave +1, +1, +2, +1).
+    // Four taps on the toolbar's "evento>": +1 each (emscripten's GLFW alone gave +1, +1, +2, +1).
     const steps = [s.step];
     for (let i = 0; i < 4; ++i) {
-      check(await p.tap("shadestep", "passo>"), `"passo>" is drawn (tap ${i + 1})`);
+      check(await p.tap("shadestep", "evento>"), `"evento>" is drawn (tap ${i + 1})`);
       steps.push((await p.state()).step);
     }
     const deltas = steps.slice(1).map((v, i) => v - steps[i]);
-    check(deltas.every((d) => d === 1), 'four taps on "passo>" step the recording once each', deltas.join(", "));
+    check(deltas.every((d) => d === 1), 'four taps on "evento>" step the recording once each', deltas.join(", "));
     // The lesson's "Passo >": the next lesson step, and nothing else (the recording steps to the
     // step's own place, the toolbar's buttons are not pressed).
     s = await p.state();

@@ -15,24 +15,24 @@ using T = Text;
 // "intensidade constante (flat)", "observador", "centro de massa".
 constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     // Toolbar.
-    {T::tip_first_step, "primeiro passo (Home)", "first step (Home)"},
+    {T::tip_first_step, "primeiro evento do traço (Home)", "first event of the recording (Home)"},
     {T::button_previous_polygon, "<polígono###prev_poly", "<poly###prev_poly"},
     {T::tip_previous_polygon, "polígono anterior (B)", "previous polygon (B)"},
     {T::button_previous_line, "<linha###prev_line", "<line###prev_line"},
     {T::tip_previous_line, "scanline anterior (Down, PageUp)", "previous scanline (Down, PageUp)"},
-    {T::button_previous_pixel, "<passo###prev_px", "<step###prev_px"},
-    {T::tip_previous_pixel, "passo anterior (Left): pixel, scanline ou polígono, na ordem do traço", "previous step (Left): pixel, scanline or polygon, in the recording's order"},
+    {T::button_previous_pixel, "<evento###prev_px", "<event###prev_px"},
+    {T::tip_previous_pixel, "evento anterior do traço (Left): pixel, scanline ou polígono, na ordem da gravação", "previous event of the recording (Left): pixel, scanline or polygon, in the recording's order"},
     {T::button_play, "Reproduzir###play", "Play###play"},
     {T::button_pause, "Pausar###play", "Pause###play"},
     {T::tip_play_pause, "reproduzir / pausar (Space)", "play / pause (Space)"},
-    {T::button_next_pixel, "passo>###next_px", "step>###next_px"},
-    {T::tip_next_pixel, "próximo passo (Right): polígono, sua 1ª scanline, os pixels dela, a scanline seguinte...", "next step (Right): polygon, its first scanline, its pixels, the next scanline..."},
+    {T::button_next_pixel, "evento>###next_px", "event>###next_px"},
+    {T::tip_next_pixel, "próximo evento do traço (Right): polígono, sua 1ª scanline, os pixels dela, a scanline seguinte...", "next event of the recording (Right): polygon, its first scanline, its pixels, the next scanline..."},
     {T::button_next_line, "linha>###next_line", "line>###next_line"},
     {T::tip_next_line, "próxima scanline (Up, PageDown)", "next scanline (Up, PageDown)"},
     {T::button_next_polygon, "polígono>###next_poly", "poly>###next_poly"},
     {T::tip_next_polygon, "próximo polígono (N)", "next polygon (N)"},
-    {T::tip_last_step, "último passo (End)", "last step (End)"},
-    {T::timeline_format, "traço: passo %%d de %zu", "trace: step %%d of %zu"},
+    {T::tip_last_step, "último evento do traço (End)", "last event of the recording (End)"},
+    {T::timeline_format, "traço: evento %%d de %zu", "trace: event %%d of %zu"},
     {T::tip_speed, "velocidade de reprodução, na unidade à direita (. mais rápido, , mais lento)",
      "playback speed, in the unit at the right (. faster, , slower)"},
     {T::unit_items, "pixels\0scanlines\0polígonos\0", "pixels\0scanlines\0polygons\0"},
@@ -105,13 +105,13 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::pick_outside_image, "O pixel (%d, %d) está fora da imagem de %d x %d: nada a explicar.",
      "Pixel (%d, %d) is outside the %d x %d image: nothing to explain."},
     {T::pick_outside_polygons,
-     "O pixel (%d, %d) está fora de todos os polígonos: nenhum passo o escreve.\n"
-     "Ele mantém a cor de fundo %d %d %d; o passo atual não muda.",
-     "Pixel (%d, %d) is outside every polygon: no step writes it.\n"
-     "It keeps the clear colour %d %d %d; the current step is unchanged."},
+     "O pixel (%d, %d) está fora de todos os polígonos: nenhum evento do traço o escreve.\n"
+     "Ele mantém a cor de fundo %d %d %d; o evento atual não muda.",
+     "Pixel (%d, %d) is outside every polygon: no event of the recording writes it.\n"
+     "It keeps the clear colour %d %d %d; the current event is unchanged."},
     {T::recording_empty, "A gravação está vazia: nenhum polígono da malha alcança um pixel da viewport.",
      "The recording is empty: no polygon of the mesh reaches a pixel of the viewport."},
-    {T::inspector_step, "Traço: passo %zu de %zu  (%s)  método %s", "Trace: step %zu of %zu  (%s)  method %s"},
+    {T::inspector_step, "Traço: evento %zu de %zu  (%s)  método %s", "Trace: event %zu of %zu  (%s)  method %s"},
     {T::header_points_4_5, "Pontos 4 e 5 desta scanline###points_4_5", "Points 4 and 5 of this scanline###points_4_5"},
     {T::gouraud_vertices_only, "Gouraud: o modelo só roda nos vértices\n(volte ao polígono, N/B, para vê-lo).",
      "Gouraud: the model ran at the vertices only\n(step back to the polygon, N/B, to see it)."},
@@ -284,11 +284,11 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "The controls differ from this step's settings; the numbers follow the controls."},
     {T::lesson_back_to_step, "Voltar aos ajustes do passo###back_to_step", "Back to the step's settings###back_to_step"},
     // Key help.
-    {T::key_pixel, "passo seguinte / anterior, na ordem: polígono, sua 1ª scanline, os pixels dela, a scanline seguinte, ..., o polígono seguinte", "next / previous step, in order: polygon, its first scanline, its pixels, the next scanline, ..., the next polygon"},
+    {T::key_pixel, "evento seguinte / anterior do traço, na ordem: polígono, sua 1ª scanline, os pixels dela, a scanline seguinte, ..., o polígono seguinte", "next / previous event of the recording, in order: polygon, its first scanline, its pixels, the next scanline, ..., the next polygon"},
     {T::key_scanline, "scanline seguinte / anterior (de um pixel: a scanline antes da dele)", "next / previous scanline (from a pixel: the scanline before its own)"},
     {T::key_clickers, "scanline seguinte / anterior (passadores de slides)", "next / previous scanline (presentation clickers)"},
     {T::key_polygon, "polígono seguinte / anterior (de dentro de um: o polígono antes dele)", "next / previous polygon (from inside one: the polygon before it)"},
-    {T::key_first_last, "primeiro / último passo", "first / last step"},
+    {T::key_first_last, "primeiro / último evento do traço", "first / last event of the recording"},
     {T::key_play, "reproduzir / pausar", "play / pause"},
     {T::key_speed, "reproduzir mais rápido / mais devagar", "play faster / slower"},
     {T::key_tabs, "Passo, Comparação, Mach, Mapas", "Step, Compare, Mach, Maps"},
@@ -313,8 +313,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::key_keyboard,
      "teclado nos widgets dos painéis (setas movem e alteram, Space ativa); Tab ou Esc: de volta ao passo a passo",
      "keyboard on the panels' widgets (arrows move and change, Space activates); Tab or Esc: back to stepping"},
-    {T::key_mouse, "a roda dá zoom, arrastar move, clicar num pixel vai ao seu passo",
-     "wheel zooms, drag pans, click a pixel to jump to its step"},
+    {T::key_mouse, "a roda dá zoom, arrastar move, clicar num pixel vai ao seu evento do traço",
+     "wheel zooms, drag pans, click a pixel to jump to its event of the recording"},
     // The exercise in the lesson panel.
     {T::ex_heading, "Exercício", "Exercise"},
     {T::ex_solved, "resolvido", "solved"},
@@ -336,7 +336,7 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "Vertex %s: Phong carries N%s = %s to the pixels and evaluates the model at each pixel"},
     {T::header_vertex_model_unused, "I%s pelo modelo (o que o Gouraud usaria; o Phong não o usa)###vertex_model_unused",
      "I%s by the model (what Gouraud would use; Phong does not)###vertex_model_unused"},
-    {T::lesson_left_step, "Fora do passo da lição (traço %zu, não %zu): Enter volta", "Off the lesson step (trace %zu, not %zu): Enter returns"},
+    {T::lesson_left_step, "Fora do passo (evento %zu, não %zu): Enter volta", "Off the lesson step (event %zu, not %zu): Enter returns"},
     {T::mach_perceived_range,
      "Tracejado: o brilho percebido P = C + k (C - S) do modelo de inibição lateral (C e S: a intensidade borrada pelo centro e "
      "pelo entorno). Não é uma intensidade de tela, e sua faixa de valores não é a da tela: P pode passar de 1 ou ficar abaixo de 0 "
@@ -354,8 +354,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::message_screenshot_not_saved, "captura não salva: %s", "screenshot not saved: %s"},
     {T::message_fonts_fallback, "fontes: %s", "fonts: %s"},
     // The image first, the recording after.
-    {T::recording_pending, "Gravando o traço... A imagem já é a destes controles; os passos e os números aparecem quando a gravação terminar.",
-     "Recording... The image is already these controls' one; the steps and their numbers appear once the recording is complete."},
+    {T::recording_pending, "Gravando o traço... A imagem já é a destes controles; os eventos e os números aparecem quando a gravação terminar.",
+     "Recording... The image is already these controls' one; the events and their numbers appear once the recording is complete."},
     {T::recording_pending_stage, "gravando... (imagem da renderização rápida)", "recording... (the fast path's image)"},
     // The Mach legend and X (the exercise's answer field).
     {T::mach_perceived_dashed, "percebida", "perceived"},
@@ -368,8 +368,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "close the key table; the keyboard back to stepping"},
     {T::key_help_table, "esta tabela de teclas", "this key table"},
     // The toolbar's timeline while the recording fills.
-    {T::timeline_recording, "traço: gravando os passos...", "trace: recording the steps..."},
-    {T::timeline_empty, "traço: nenhum passo", "trace: no steps"},
+    {T::timeline_recording, "traço: gravando os eventos...", "trace: recording the events..."},
+    {T::timeline_empty, "traço: nenhum evento", "trace: no events"},
     // Ask before tell.
     {T::ex_reveal, "Ver (R)", "Show (R)"},
     {T::ex_revealed, "resposta vista", "answer shown"},
@@ -419,8 +419,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
      "Shift+Tab: the page's buttons"},
     {T::mirror_progress, "Lição %zu de %zu (%s), passo %zu de %zu", "Lesson %zu of %zu (%s), step %zu of %zu"},
     {T::mirror_progress_scene, "Cena %s, sem lição", "Scene %s, no lesson"},
-    {T::mirror_pixel, "Pixel p (%d, %d), passo %zu de %zu da gravação, %s:", "Pixel p (%d, %d), recording step %zu of %zu, %s:"},
-    {T::mirror_no_pixel, "Passo %zu de %zu da gravação (%s): nenhum pixel", "Recording step %zu of %zu (%s): no pixel"},
+    {T::mirror_pixel, "Pixel p (%d, %d), evento %zu de %zu do traço, %s:", "Pixel p (%d, %d), recording event %zu of %zu, %s:"},
+    {T::mirror_no_pixel, "Evento %zu de %zu do traço (%s): nenhum pixel", "Recording event %zu of %zu (%s): no pixel"},
     {T::mirror_rendering, "Desenhando o passo...", "Rendering the step..."},
     // The Maps tab.
     {T::tab_maps, "4 Mapas###tab_maps", "4 Maps###tab_maps"},
