@@ -12,9 +12,11 @@
 #include <imgui_internal.h>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace shadestep::ui {
@@ -115,6 +117,68 @@ std::vector<std::string> decimal_points() {
     return out;
 }
 
+// The inspector's term table (the illumination model's terms, per channel): its header, the
+// word "termo" / "term" then R, G, B, drawn on one line, each letter over its column of the first
+// row's values (the emission row, its three numbers). "" when it is, else what is wrong.
+std::string term_header(std::string_view word) {
+    std::map<std::array<float, 4>, unsigned> glyphs;
+    for (ImFont* font : ImGui::GetIO().Fonts->Fonts)
+        for (const ImFontGlyph& g : font->Glyphs)
+            if (g.Visible) glyphs[{g.U0, g.V0, g.U1, g.V1}] = g.Codepoint;
+    struct Glyph {
+        unsigned c;
+        float x0, x1, y0, y1;
+    };
+    const ImDrawData* data = ImGui::GetDrawData();
+    if (data == nullptr) return "no draw data";
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+        const ImDrawList& dl = *data->CmdLists[l];
+        std::vector<Glyph> seen;
+        for (int i = 0; i + 3 < dl.VtxBuffer.Size; ++i) {
+            const ImDrawVert* v = dl.VtxBuffer.Data + i;
+            const auto it = glyphs.find({v[0].uv.x, v[0].uv.y, v[2].uv.x, v[2].uv.y});
+            if (it == glyphs.end() || v[1].uv.y != v[0].uv.y || v[3].uv.x != v[0].uv.x) continue;
+            seen.push_back(Glyph{it->second, v[0].pos.x, v[2].pos.x, v[0].pos.y, v[2].pos.y});
+            i += 3;
+        }
+        for (std::size_t i = 0; i + word.size() + 3 <= seen.size(); ++i) {
+            bool match = true;
+            for (std::size_t k = 0; k < word.size() && match; ++k) match = seen[i + k].c == unsigned(word[k]);
+            const std::size_t r = i + word.size();
+            if (!match || seen[r].c != 'R' || seen[r + 1].c != 'G' || seen[r + 2].c != 'B') continue;
+            const float line = seen[i].y1 - seen[i].y0;
+            std::string problems;
+            for (std::size_t k = r; k < r + 3; ++k)
+                if (std::abs(seen[k].y0 - seen[i].y0) > line * 0.3f)
+                    problems += std::string(1, char(seen[k].c)) + " is on another line than \"" + std::string(word) + "\"; ";
+            // The first row: its glyphs on the line under the header, its numbers the runs of
+            // digits (with their sign, comma, point and parentheses) at least a glyph apart.
+            std::vector<std::pair<float, float>> columns;  // x0, x1 of each number
+            float row_y = -1;  // the first glyph below the header's line starts the row
+            for (std::size_t k = r + 3; k < seen.size(); ++k) {
+                if (seen[k].y0 <= seen[r + 2].y0 + line * 0.5f) continue;
+                if (row_y < 0) row_y = seen[k].y0;
+                if (seen[k].y0 > row_y + line * 1.2f) break;
+                const unsigned c = seen[k].c;
+                if (!((c >= '0' && c <= '9') || c == ',' || c == '.' || c == '-' || c == '(' || c == ')' || c == '?')) continue;
+                if (!columns.empty() && seen[k].x0 - columns.back().second < line * 0.5f) columns.back().second = seen[k].x1;
+                else columns.emplace_back(seen[k].x0, seen[k].x1);
+            }
+            if (columns.size() < 3) return problems + "the first row has " + std::to_string(columns.size()) + " numbers";
+            // The three values are the last three runs (a label may hold digits: "luz 0").
+            columns.erase(columns.begin(), columns.end() - 3);
+            for (std::size_t k = 0; k < 3; ++k) {
+                const float x = 0.5f * (seen[r + k].x0 + seen[r + k].x1);
+                if (x < columns[k].first - line || x > columns[k].second + line)
+                    problems += std::string(1, char(seen[r + k].c)) + " (x " + std::to_string(int(x)) + ") is not over its column (" +
+                                std::to_string(int(columns[k].first)) + " to " + std::to_string(int(columns[k].second)) + "); ";
+            }
+            return problems;
+        }
+    }
+    return "no \"" + std::string(word) + " R G B\" drawn";
+}
+
 // Panels that scroll sideways.
 std::vector<std::string> sideways() {
     std::vector<std::string> out;
@@ -139,6 +203,7 @@ protected:
     // w x h and text scale `scale`, on tab `tab`: the frame's problems, and the stage's cell size.
     struct Seen {
         std::vector<std::string> cut, sideways, decimal_points;
+        std::string term_header;  // term_header(): "" when the term table's header is one line over its columns
         float zoom = 0, stage_w = 0;
     };
     static Seen look(const char* lesson_file, bool presentation, float scale, int w, int h, Tab tab, Language lang,
@@ -171,6 +236,7 @@ protected:
         seen.cut = cut_text();
         seen.sideways = sideways();
         seen.decimal_points = decimal_points();
+        seen.term_header = term_header(lang == Language::pt ? "termo" : "term");
         seen.zoom = state.view.stage.zoom;
         if (ImGuiWindow* stage = ImGui::FindWindowByName("###Stage")) seen.stage_w = stage->Size.x;
         return seen;
@@ -239,6 +305,48 @@ protected:
             }
         }
     }
+    // The inspector's term table at a Phong pixel, at the desk (scale 1) or in presentation
+    // (scale 1 to 3), in both languages: its header on one line over its columns (the inspector
+    // scrolled until the header and its first row are in view).
+    static void term_table_at(int w, int h, bool presentation) {
+        for (float scale : {1.0f, 2.0f, 3.0f}) {
+            if (!presentation && scale > 1.0f) continue;
+            for (Language lang : {Language::pt, Language::en}) {
+                const std::string name = std::string("term-table-") + (presentation ? "presentation-" : "desk-") + std::to_string(w) + "x" +
+                                         std::to_string(h) + "-" + std::to_string(int(scale)) + "x-" + (lang == Language::pt ? "pt" : "en");
+                Session session;
+                AppState state;
+                LessonPlayer player;
+                WorkspaceCache cache;
+                ASSERT_TRUE(player.open(std::filesystem::path(SHADESTEP_LESSONS) / "09-phong.json", 0, session, &state.view).ok());
+                session.wait_idle();
+                if (presentation) handle_key(Key::presentation, &state, nullptr);
+                state.view.scale = scale;
+                state.view.lang = lang;
+                Base::frames(session, state, cache, 1, &player, w, h);
+                const Recording& rec = session.view().traced->recording;
+                state.view.step = step_forward(rec, rec.step_count() / 2, StepUnit::pixel);
+                Framebuffer f = Base::frames(session, state, cache, 3, &player, w, h);
+                ImGui::SetCurrentContext(Base::ui_->imgui());
+                std::string header = term_header(lang == Language::pt ? "termo" : "term");
+                // A line at a time (a presentation panel may show only a few) until the header and the first row are in view.
+                // (A panel that shows fewer lines than the header and its row, at 3x, checks the header alone.)
+                bool header_seen = header.rfind("the first row has", 0) == 0;
+                for (int i = 0; i < 200 && (header.rfind("no ", 0) == 0 || header.find("the first row has") != std::string::npos); ++i) {
+                    ++state.view.inspector.scroll_lines;
+                    f = Base::frames(session, state, cache, 2, &player, w, h);
+                    ImGui::SetCurrentContext(Base::ui_->imgui());
+                    header = term_header(lang == Language::pt ? "termo" : "term");
+                    if (header.rfind("the first row has", 0) == 0) header_seen = true;
+                    else if (header.rfind("no ", 0) != 0 && header != "") break;  // a problem of the header itself
+                }
+                EXPECT_TRUE(io::write_png(testing::out_dir() / (name + ".png"), f).ok());
+                if (!(header_seen && header.rfind("no ", 0) == 0)) {
+                    EXPECT_EQ(header, "") << name;
+                }
+            }
+        }
+    }
 };
 
 using Layout720 = Layout<1280, 720>;
@@ -262,6 +370,18 @@ TEST_F(Layout720, PresentationCutsNoLabelAndNothingScrollsSideways) { presentati
 TEST_F(Layout768, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1366, 768, true); }
 TEST_F(Layout1080, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(1920, 1080, true); }
 TEST_F(Layout2160, PresentationCutsNoLabelAndNothingScrollsSideways) { presentation_at(3840, 2160, true); }
+
+// The inspector's term table at a Phong pixel: its header ("termo R G B") wrapped its "B" onto a
+// line of its own at 1280 wide; now it is one line, each letter over its column, at the desk at
+// 1280x720 and 1366x768 and in presentation there at text scale 1 to 3, in both languages.
+TEST_F(Layout720, TheTermTablesHeaderIsOneLineOverItsColumns) {
+    term_table_at(1280, 720, false);
+    term_table_at(1280, 720, true);
+}
+TEST_F(Layout768, TheTermTablesHeaderIsOneLineOverItsColumns) {
+    term_table_at(1366, 768, false);
+    term_table_at(1366, 768, true);
+}
 
 // Item 1's key table: at 1280x720 in presentation its 27 rows were drawn at half the text size
 // and its last two rows were cut off (a scroll bar, the last row half shown). Now the rows go into

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdarg>
 #include <cmath>
 #include <cstdio>
@@ -73,11 +74,111 @@ void LocalizedText(Language lang, const char* format, ...) {
     FormulaLineText(localized(buf, lang));
 }
 
+namespace {
+
+// The words of a line (runs of characters between spaces).
+std::vector<std::string> words(const std::string& text) {
+    std::vector<std::string> out;
+    for (std::size_t at = text.find_first_not_of(' '); at != std::string::npos; at = text.find_first_not_of(' ', at)) {
+        const std::size_t end = std::min(text.find(' ', at), text.size());
+        out.push_back(text.substr(at, end - at));
+        at = end;
+    }
+    return out;
+}
+
+// A term table row (formulas.cpp: the padded name, ":  ", then r, g and b): its name, ':' left
+// out, and its three values (the line's last three words). False: not a row.
+bool term_row(const std::string& text, std::string* name, std::array<std::string, 3>* values) {
+    const std::vector<std::string> w = words(text);
+    if (w.size() < 4 || w[w.size() - 4].empty() || w[w.size() - 4].back() != ':') return false;
+    for (std::size_t c = 0; c < 3; ++c) (*values)[c] = w[w.size() - 3 + c];
+    name->clear();
+    for (std::size_t k = 0; k + 3 < w.size(); ++k) *name += (k > 0 ? " " : "") + w[k];
+    name->pop_back();  // the ':' (formulas.cpp pads the name before it)
+    while (!name->empty() && name->back() == ' ') name->pop_back();
+    return !name->empty();
+}
+
+// The illumination model's term table (formulas.cpp: a note line "term  R  G  B", then a
+// channel line per term) from formula[i], laid out to fit the panel: three value columns as wide
+// as their widest number, each header letter over its column, the names in the room left (wrapped
+// there; when the values take nearly all the width, each name on a line of its own above them).
+// The header is one line at any width. Returns the lines drawn; 0: formula[i] is not the table.
+std::size_t TermTable(const Formula& formula, std::size_t i, Language lang) {
+    const std::vector<std::string> head = words(localized(formula[i].text, lang));
+    if (formula[i].kind != LineKind::note || head.size() != 4 || head[0] != tr(lang, Text::f_term) || head[1] != "R" || head[2] != "G" ||
+        head[3] != "B")
+        return 0;
+    struct Row {
+        std::string name;
+        std::array<std::string, 3> values;
+    };
+    std::vector<Row> rows;
+    for (std::size_t k = i + 1; k < formula.size() && formula[k].kind == LineKind::channel; ++k) {
+        Row r;
+        if (!term_row(localized(formula[k].text, lang), &r.name, &r.values)) break;
+        rows.push_back(std::move(r));
+    }
+    const auto measure = [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; };
+    const float avail = ImGui::GetContentRegionAvail().x, gap = measure("  ");
+    std::array<float, 3> width{};
+    for (std::size_t c = 0; c < 3; ++c) {
+        width[c] = measure(head[c + 1]);
+        for (const Row& r : rows) width[c] = std::max(width[c], measure(r.values[c]));
+    }
+    const float values = width[0] + width[1] + width[2] + 2.0f * gap;
+    // The names' column: the room left, unless that is under a quarter of the panel.
+    const bool beside = avail - values - gap >= std::max(avail * 0.25f, measure(head[0]));
+    const float x0 = ImGui::GetCursorPosX();
+    const float names = beside ? avail - values - gap : std::max(measure(head[0]) + gap, measure("  "));
+    std::array<float, 3> at{};  // where each value column starts (the window's x, as SameLine takes it)
+    at[0] = x0 + (beside ? names + gap : names);
+    at[1] = at[0] + width[0] + gap;
+    at[2] = at[1] + width[1] + gap;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextUnformatted(head[0].c_str());
+    for (std::size_t c = 0; c < 3; ++c) {
+        ImGui::SameLine(at[c]);
+        ImGui::TextUnformatted(head[c + 1].c_str());
+    }
+    ImGui::PopStyleColor();
+    for (const Row& r : rows) {
+        const std::string name = r.name + ":";
+        const auto lines = wrap_at_spaces(name, beside ? names : avail, measure);
+        for (std::size_t l = 0; l < lines.size(); ++l) {
+            const std::string piece = (l > 0 ? "  " : "") + name.substr(lines[l].first, lines[l].second - lines[l].first);
+            ImGui::TextUnformatted(piece.c_str());
+            if (beside && l == 0)
+                for (std::size_t c = 0; c < 3; ++c) {
+                    ImGui::SameLine(at[c]);
+                    ImGui::TextUnformatted(r.values[c].c_str());
+                }
+        }
+        if (!beside) {
+            ImGui::SetCursorPosX(at[0]);
+            ImGui::TextUnformatted(r.values[0].c_str());
+            for (std::size_t c = 1; c < 3; ++c) {
+                ImGui::SameLine(at[c]);
+                ImGui::TextUnformatted(r.values[c].c_str());
+            }
+        }
+    }
+    return 1 + rows.size();
+}
+
+}  // namespace
+
 void FormulaText(const Formula& formula, Language lang) {
     const ImVec4 accent = ImGui::GetStyleColorVec4(ImGuiCol_PlotHistogram);
     const ImVec4 dim = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
     ImGui::PushFont(formula_font());
-    for (const FormulaLine& l : formula) {
+    for (std::size_t i = 0; i < formula.size(); ++i) {
+        if (const std::size_t drawn = TermTable(formula, i, lang)) {
+            i += drawn - 1;
+            continue;
+        }
+        const FormulaLine& l = formula[i];
         const std::string text = localized(l.text, lang);
         switch (l.kind) {
             case LineKind::heading:
