@@ -583,7 +583,7 @@ private:
     void events_done() override { events_done_ms = emscripten_get_now(); }
     void fonts_fell_back(const std::string& warning) override {
         std::fprintf(stderr, "shadestep: %s\n", warning.c_str());
-        page_.state.message = warning;
+        page_.state.message = ui::format(ui::tr(page_.state.view.lang, ui::Text::message_fonts_fallback), warning.c_str());
     }
     void workspace_built() override { workspace_built_ms = emscripten_get_now(); }
     Page& page_;

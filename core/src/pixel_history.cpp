@@ -177,16 +177,7 @@ void HistorySink::polygon(const PolygonView& view) {
         outside_all &= pd.clip_code;
         outside_any |= pd.clip_code;
         w_positive = w_positive && pd.clip.w > 0.0f;
-        WindowVertex v;
-        v.label = int(i == 0 || view.fan == 0 ? i + 1 : view.fan + i);
-        v.mesh_vertex = view.corners[i];
-        v.x = pd.x;
-        v.y = pd.y;
-        v.z = pd.z;
-        v.q = pd.q;
-        v.x_fixed = pd.x_fixed;
-        v.y_fixed = pd.y_fixed;
-        corners.push_back(v);
+        corners.push_back(window_position(pd, int(i == 0 || view.fan == 0 ? i + 1 : view.fan + i), view.corners[i]));
     }
     e.planes = view.info.culled ? outside_all : outside_any;
     if (view.info.culled) {

@@ -76,6 +76,20 @@ struct PositionData {
     std::int64_t x_fixed = 0, y_fixed = 0;
 };
 
+// A corner's window vertex from its position (the lighting's I and N are the caller's).
+inline WindowVertex window_position(const PositionData& pd, int label, std::uint32_t mesh_vertex) {
+    WindowVertex w;
+    w.label = label;
+    w.mesh_vertex = mesh_vertex;
+    w.x = pd.x;
+    w.y = pd.y;
+    w.z = pd.z;
+    w.q = pd.q;
+    w.x_fixed = pd.x_fixed;
+    w.y_fixed = pd.y_fixed;
+    return w;
+}
+
 // Per mesh vertex (OpenGL lights each vertex it is sent).
 struct VertexData {
     std::uint32_t position = 0;  // into the positions
@@ -197,15 +211,7 @@ public:
             if (!culled) {
                 for (std::size_t i = 0; i < n; ++i) {
                     const auto [d, pd] = corner(i);
-                    WindowVertex w;
-                    w.label = int(order[i]) + 1;
-                    w.mesh_vertex = mesh_vertex[i];
-                    w.x = pd.x;
-                    w.y = pd.y;
-                    w.z = pd.z;
-                    w.q = pd.q;
-                    w.x_fixed = pd.x_fixed;
-                    w.y_fixed = pd.y_fixed;
+                    WindowVertex w = window_position(pd, int(order[i]) + 1, mesh_vertex[i]);
                     w.I = ctx.method == Method::flat ? flat_I : d.I;
                     w.N = d.N;
                     w.P = pd.P;

@@ -6,6 +6,7 @@
 // either opens it or refuses it with one line that starts with the file's path (a scene whose
 // OBJ mesh is bad: the mesh's path, beside it); no exception escapes.
 #include "headless_suite.hpp"
+#include "test_util.hpp"
 #include "shadestep/ui/app_state.hpp"
 #include "shadestep/ui/lesson_panel.hpp"
 #include "shadestep/ui/session.hpp"
@@ -24,17 +25,6 @@ namespace shadestep::ui {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<fs::path> corpus_files() {
-    const fs::path root = fs::path(SHADESTEP_LESSONS).parent_path();
-    std::vector<fs::path> files;
-    for (const fs::path& dir : {root / "tests/fuzz/regressions", root / "tests/fuzz/seeds", root / "tests/data", root / "lessons"}) {
-        for (const auto& e : fs::recursive_directory_iterator(dir))
-            if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
 
 struct Tally {
     std::size_t opened = 0, refused = 0;
@@ -63,7 +53,7 @@ void check_path(const char* what, const fs::path& file, Tally* tally, const std:
 }
 
 TEST(Corpora, EveryFuzzAndHardeningInputOpensOrIsOneLineNamingIt) {
-    const std::vector<fs::path> files = corpus_files();
+    const std::vector<fs::path> files = testing::input_corpus();
     ASSERT_GT(files.size(), 40u) << "the corpora moved?";
     Tally scene, lesson, state, settings;
     for (const fs::path& f : files) {

@@ -4,6 +4,7 @@
 // opened through ui::Session::open and LessonPlayer::open gives, in pt, one line naming the file
 // by its own name, with no English reason left and no internal path, and the same in en.
 #include "headless_suite.hpp"
+#include "test_util.hpp"
 #include "png.hpp"
 
 #include "shadestep/ui/error_words.hpp"
@@ -119,19 +120,9 @@ void open_both_ways(const fs::path& f, Checked* scene, Checked* lesson) {
     if (Result<std::optional<Settings>> r = load_settings_file(f, Settings{}); !r) check_refusal("load_settings_file", f, r.error(), lesson);
 }
 
-std::vector<fs::path> bad_inputs() {
-    const fs::path root = fs::path(SHADESTEP_LESSONS).parent_path();
-    std::vector<fs::path> files;
-    for (const fs::path& dir : {root / "tests/fuzz/regressions", root / "tests/fuzz/seeds", root / "tests/data", root / "lessons"}) {
-        for (const auto& e : fs::recursive_directory_iterator(dir))
-            if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
 
 TEST(ErrorWords, EveryBadInputIsOneLineInTheStudentsLanguageNamingTheFileByItsName) {
-    const std::vector<fs::path> files = bad_inputs();
+    const std::vector<fs::path> files = testing::input_corpus();
     ASSERT_GT(files.size(), 40u) << "the corpora moved?";
     Checked scene, lesson;
     for (const fs::path& f : files) open_both_ways(f, &scene, &lesson);

@@ -6,10 +6,27 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace shadestep::ui::testing {
+
+// Every file the fuzzers and the hardening tests feed the readers (the fuzz regressions and
+// seeds, tests/data's good and bad inputs) and the lessons, sorted: what the window's and the
+// page's open paths must answer with one line, never an abort.
+inline std::vector<std::filesystem::path> input_corpus() {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(SHADESTEP_LESSONS).parent_path();
+    std::vector<fs::path> files;
+    for (const fs::path& dir : {root / "tests/fuzz/regressions", root / "tests/fuzz/seeds", root / "tests/data", root / "lessons"}) {
+        for (const auto& e : fs::recursive_directory_iterator(dir))
+            if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
 
 inline std::filesystem::path lesson(const std::string& name) { return std::filesystem::path(SHADESTEP_LESSONS) / "scenes" / name; }
 
