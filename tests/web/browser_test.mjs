@@ -16,6 +16,7 @@ import { fileURLToPath } from "node:url";
 import puppeteer from "puppeteer-core";
 import { PNG } from "pngjs";
 import { serve } from "./static_server.mjs";
+import { check, failed } from "./checks.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const site = path.resolve(process.argv[2] || path.join(here, "../../build-web/site"));
@@ -26,12 +27,6 @@ const badLesson = path.join(here, "../data/bad_lessons/bad-method.json");
 const ownScene = path.join(here, "../data/scenes/good/minimal.json");
 fs.mkdirSync(out, { recursive: true });
 
-let failures = 0;
-function check(ok, what, detail = "") {
-  console.log(`${ok ? "ok  " : "FAIL"} ${what}${detail ? ": " + detail : ""}`);
-  if (!ok) failures++;
-  return ok;
-}
 
 // --- Links to a place, the text outside the canvas, idle ---
 const lesson06 = JSON.parse(fs.readFileSync(path.join(here, "../../lessons/06-gouraud-scanline.json"), "utf8"));
@@ -544,5 +539,5 @@ try {
   await browser.close();
   server.close();
 }
-console.log(failures === 0 ? `browser test passed (screenshots in ${out})` : `${failures} check(s) FAILED`);
-process.exit(failures === 0 ? 0 : 1);
+console.log(failed() === 0 ? `browser test passed (screenshots in ${out})` : `${failed()} check(s) FAILED`);
+process.exit(failed() === 0 ? 0 : 1);

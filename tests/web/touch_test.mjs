@@ -12,6 +12,7 @@ import { fileURLToPath } from "node:url";
 import puppeteer from "puppeteer-core";
 import { PNG } from "pngjs";
 import { serve } from "./static_server.mjs";
+import { check, failed, sleep } from "./checks.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const site = path.resolve(process.argv[2] || path.join(here, "../../build-web/site"));
@@ -19,13 +20,6 @@ const out = path.resolve(process.argv[3] || path.join(site, "../touch-test"));
 const chromium = process.env.SHADESTEP_CHROMIUM || "/usr/bin/chromium-headless-shell";
 fs.mkdirSync(out, { recursive: true });
 
-let failures = 0;
-function check(ok, what, detail = "") {
-  console.log(`${ok ? "ok  " : "FAIL"} ${what}${detail ? ": " + detail : ""}`);
-  if (!ok) failures++;
-  return ok;
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // A fresh page (its own localStorage) at w x h with a touch screen, lesson 01 in Portuguese.
 async function openPage(browser, url, w, h, mobile) {
@@ -269,5 +263,5 @@ try {
   await browser.close();
   server.close();
 }
-console.log(failures === 0 ? "touch test: all passed" : `touch test: ${failures} failed`);
-process.exit(failures === 0 ? 0 : 1);
+console.log(failed() === 0 ? "touch test: all passed" : `touch test: ${failed()} failed`);
+process.exit(failed() === 0 ? 0 : 1);
