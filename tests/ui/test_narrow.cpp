@@ -154,9 +154,11 @@ TEST_F(Narrow390, LessonOneIsFollowedToItsEndByTapsAlone) {
         ASSERT_TRUE(tap(p, "###Lesson", tr(lang, Text::lesson_next_step))) << "step " << k;
         EXPECT_EQ(p.player.step(), k) << "one tap, one step";
         EXPECT_EQ(p.state.modes.pane, Pane::lesson) << "the lesson's pane stays while the student taps through it";
-        // A longer step's text brings the vertical scrollbar in the frame after it is laid out
-        // (ImGui decides it from the last frame's content): the text wraps narrower from then on.
-        frames(p.session, p.state, p.cache, 1, &p.player);
+        // In the frame the step's text is first laid out: the lesson pane keeps its vertical
+        // scrollbar's room, so a text longer than the pane wraps to the same width as a short one
+        // (ImGui brings a scrollbar in a frame after the content that needs it, and under load the
+        // step's numbers arrive a frame later: a text wrapped to the width without it scrolled
+        // sideways for a frame).
         expect_tiled("lesson 01 step " + std::to_string(k + 1));
     }
     const Framebuffer f = frames(p.session, p.state, p.cache, 1, &p.player);

@@ -525,7 +525,11 @@ void lesson_window(LessonPlayer& lesson, Session& session, AppState* s, const Re
     const float desk = s->view.presentation ? std::clamp(1.0f / s->view.scale, 0.3f, 1.0f) : 1.0f;
     const ImVec2 padding = ImGui::GetStyle().WindowPadding;
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(std::floor(padding.x * desk), std::floor(padding.y * desk)));
-    ImGui::Begin(tr(s->view.lang, Text::window_lesson), nullptr, kFixed | (s->view.presentation ? ImGuiWindowFlags_NoTitleBar : 0));
+    // The vertical scrollbar always has its room: the text wraps to one width whether it fits or
+    // not, so a step whose text grows past the panel (its numbers filled in when the render
+    // lands) never lays out a frame wider than the panel before the scrollbar comes in.
+    ImGui::Begin(tr(s->view.lang, Text::window_lesson), nullptr,
+                 kFixed | ImGuiWindowFlags_AlwaysVerticalScrollbar | (s->view.presentation ? ImGuiWindowFlags_NoTitleBar : 0));
     ImGui::PopStyleVar();
     LessonPanel(lesson, session, s);
     // D / W: a page of the lesson text down / up, a line of it kept in view (applied at the
