@@ -216,11 +216,14 @@ std::string base64(const std::string& in) {
 // SVG with real text: every string of the figure is one <text> element.
 class SvgCanvas final : public fig::Canvas {
 public:
-    SvgCanvas(const fig::FigureSize& size, const std::string& title) {
+    SvgCanvas(const fig::FigureSize& size, const FigureMeta& meta) {
+        const bool desc = !meta.description.empty();
         out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
                 "xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\""
              << n(size.width) << "\" height=\"" << n(size.height) << "\" viewBox=\"0 0 " << n(size.width) << " " << n(size.height)
-             << "\">\n<title>" << xml(title) << "</title>\n";
+             << "\" role=\"img\" aria-labelledby=\"figure-title" << (desc ? " figure-desc" : "") << "\">\n<title id=\"figure-title\">"
+             << xml(meta.title) << "</title>\n";
+        if (desc) out_ << "<desc id=\"figure-desc\">" << xml(meta.description) << "</desc>\n";
     }
     std::string finish() {
         while (open_groups_-- > 0) out_ << "</g>\n";
@@ -393,9 +396,13 @@ Result<std::vector<Item>> record_figure(const fig::FigureSize&, const DrawFn& dr
 }
 
 Result<std::string> render_figure(Format format, const fig::FigureSize& size, const std::string& title, const DrawFn& draw) {
+    return render_figure(format, size, FigureMeta{title, ""}, draw);
+}
+
+Result<std::string> render_figure(Format format, const fig::FigureSize& size, const FigureMeta& meta, const DrawFn& draw) {
     std::string bytes;
     if (format == Format::svg) {
-        SvgCanvas canvas(size, title);
+        SvgCanvas canvas(size, meta);
         if (Result<bool> r = draw(canvas); !r) return r.error();
         return canvas.finish();
     }
@@ -403,7 +410,8 @@ Result<std::string> render_figure(Format format, const fig::FigureSize& size, co
     if (format == Format::pdf) {
         const double k = size.pdf_points_per_unit;
         surface = cairo_pdf_surface_create_for_stream(append, &bytes, size.width * k, size.height * k);
-        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, meta.title.c_str());
+        if (!meta.description.empty()) cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, meta.description.c_str());
         cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "shadestep");
     } else {
         surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, int(std::lround(size.width)), int(std::lround(size.height)));

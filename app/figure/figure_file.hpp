@@ -35,7 +35,15 @@ struct Item {
     std::string text;
 };
 Result<std::vector<Item>> record_figure(const fig::FigureSize& size, const DrawFn& draw);
-// The figure's bytes in `format`; `title` goes in the file's metadata.
+// What a figure file says about itself: the SVG's <title> and <desc>, the PDF's Title and
+// Subject (Cairo 1.16 has no alternate text on PDF content; the info dictionary carries it).
+struct FigureMeta {
+    std::string title;
+    std::string description;  // "": none
+};
+// The figure's bytes in `format`, its metadata from `meta` (PNG: none).
+Result<std::string> render_figure(Format format, const fig::FigureSize& size, const FigureMeta& meta, const DrawFn& draw);
+// The same with a title only.
 Result<std::string> render_figure(Format format, const fig::FigureSize& size, const std::string& title, const DrawFn& draw);
 
 }  // namespace shadestep::figure
