@@ -20,6 +20,8 @@ add_library(shadestep_figures STATIC
   figures/plot_figures.cpp
   figures/compare_figure.cpp
   figures/map_figure.cpp
+  figures/describe.cpp
+  figures/image_figure.cpp
   src/profile.cpp)
 target_include_directories(shadestep_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(shadestep_figures PUBLIC shadestep_core PRIVATE shadestep_warnings)
