@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace shadestep::fig {
 
@@ -86,6 +87,41 @@ public:
     void stroke_rect(Rect r, const Stroke& s);
     // A line from a to b with a filled head at b (head length in figure units).
     void arrow(Point a, Point b, const Stroke& s, double head = 0);
+};
+
+// Superscripts and subscripts in one line of text: "^ns" (letters and digits) or "^[x + 1]"
+// raises what follows, "_[l]" lowers it ("(N·H)^ns", "I_[l]"); a "^" or "_" not so followed is
+// itself. text_runs splits a line into its runs; RunCanvas draws them on any canvas.
+struct TextRun {
+    std::string text;
+    int shift = 0;  // +1 superscript, -1 subscript
+};
+std::vector<TextRun> text_runs(std::string_view utf8);
+// A run's font: a superscript or subscript at 70 % of the size, never under `min_size`.
+Font run_font(const Font& f, int shift, double min_size = 0);
+
+// A canvas drawing onto `inner`, whose text() and text_width() read the runs above: each raised
+// or lowered run is its own text at its own baseline, the line aligned as a whole; no run's text
+// is smaller than `min_size` (the figure's smallest text).
+class RunCanvas final : public Canvas {
+public:
+    RunCanvas(Canvas& inner, double min_size) : in_(inner), min_(min_size) {}
+    void polyline(std::span<const Point> p, const Stroke& s, bool closed = false) override { in_.polyline(p, s, closed); }
+    void fill_polygon(std::span<const Point> p, Color fill) override { in_.fill_polygon(p, fill); }
+    void circle(Point c, double r, const Color* fill, const Stroke* s) override { in_.circle(c, r, fill, s); }
+    void text(Point at, std::string_view utf8, const TextStyle& style) override;
+    double text_width(std::string_view utf8, const Font& font) override;
+    double ascent(const Font& font) override { return in_.ascent(font); }
+    double descent(const Font& font) override { return in_.descent(font); }
+    void image(const Framebuffer& img, Rect dest) override { in_.image(img, dest); }
+    void push_clip(Rect r) override { in_.push_clip(r); }
+    void pop_clip() override { in_.pop_clip(); }
+    void begin_group(std::string_view name) override { in_.begin_group(name); }
+    void end_group() override { in_.end_group(); }
+
+private:
+    Canvas& in_;
+    double min_;
 };
 
 }  // namespace shadestep::fig
