@@ -1,4 +1,5 @@
 #include "export.hpp"
+#include "vertex_option.hpp"
 
 #include "beamer.hpp"
 #include "exercise_words.hpp"
@@ -13,7 +14,9 @@
 #include "shadestep/compare.hpp"
 #include "shadestep/gl/gl_render.hpp"
 #include "figure_file.hpp"
+#include "figures/describe.hpp"
 #include "figures/figures.hpp"
+#include "figures/image_figure.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene_io.hpp"
 
@@ -180,7 +183,14 @@ std::string one_line(std::string s) {
     return s;
 }
 
-// What each figure kind shows, for captions and alt texts.
+// A frame's caption with the figure's key numbers when they are short enough for one more line.
+std::string with_numbers(const std::string& caption, const fig::FigureDescription& d) {
+    constexpr std::size_t kShortNumbers = 110;  // characters: one line of \small text across a 16:9 frame
+    const std::string n = d.numbers_text();
+    return n.empty() || n.size() > kShortNumbers ? caption : caption + " " + n + ".";
+}
+
+// What each figure kind shows, for captions.
 std::string figure_caption(FigureKind k, Language lang) {
     const bool pt = lang == Language::pt;
     switch (k) {
@@ -244,6 +254,12 @@ int run_figure(const FigureOptions& opt) {
     if (f.kind == FocusKind::polygon && *f.polygon >= scene->mesh.polygons.size())
         return fail("figure: --polygon " + std::to_string(*f.polygon) + " does not exist (the mesh has " +
                     std::to_string(scene->mesh.polygons.size()) + ")");
+    std::optional<std::pair<int, int>> focus_pixel;
+    if (f.kind == FocusKind::pixel) focus_pixel = std::make_pair(f.x, f.y);
+    if (Result<bool> moved = apply_vertex_options(*scene, opt.vertices, opt.scene.string(),
+                                                  f.kind == FocusKind::polygon ? f.polygon : std::nullopt, focus_pixel);
+        !moved)
+        return fail(moved.error());
     if (opt.kind == FigureKind::vectors && f.kind == FocusKind::none)
         return fail("figure: --kind vectors needs --pixel X,Y or --polygon K (the point whose vectors it draws)");
     const Lesson lesson = single_step_lesson_for(*scene, f, method);
@@ -259,7 +275,11 @@ int run_figure(const FigureOptions& opt) {
     in.lang = opt.lang;
     in.reference = gl_reference();
     in.title = opt.title;
-    Result<std::string> bytes = figure::render_figure(*format, opt.size, opt.title.empty() ? scene->name : opt.title,
+    in.methods = opt.methods;
+    in.opengl = opt.opengl;
+    const fig::FigureDescription d = fig::describe_figure(opt.kind, in);
+    const figure::FigureMeta meta{opt.title.empty() ? d.title : opt.title, d.text()};
+    Result<std::string> bytes = figure::render_figure(*format, opt.size, meta,
                                                       [&](fig::Canvas& c) { return fig::draw_figure(c, opt.kind, in, opt.size); });
     if (!bytes) return fail(bytes.error());
     if (Result<bool> w = io::write_file_atomic(opt.out, *bytes); !w) return fail(w.error());
@@ -343,13 +363,47 @@ public:
             }
             std::vector<const Framebuffer*> parts;
             for (const Framebuffer& f : images) parts.push_back(&f);
-            if (Result<bool> w = w_.png(fs::path("deck") / fig.file, parts.size() == 1 ? images[0] : side_by_side(parts, 16)); !w)
-                return w.error();
-            html_ << "<figure><img src=\"deck/" << fig.file << "\" alt=\"" << html_escape(fig.slide) << "\">\n<figcaption><b>"
-                  << html_escape(fig.slide) << "</b><br>" << html_escape(pt ? fig.caption_pt : fig.caption_en)
-                  << (stats.empty() ? "" : "<br><small>" + html_escape(stats) + "</small>") << "</figcaption></figure>\n";
+            if (auto done = deck_figure(fig, int(&fig - figs.data()) + 1, parts.size() == 1 ? images[0] : side_by_side(parts, 16), stats); !done)
+                return done.error();
         }
-        add_entry("deck", 0, "", 0, html_.str(), "");
+        add_entry("deck", 0, "", 0, html_.str(), "\n% " + std::string(pt ? "As figuras do deck" : "The deck's figures") + "\n");
+        return true;
+    }
+
+    // One of the deck's figures: the OpenGL image as PNG, and in the other asked formats the image
+    // on a figure page with the slide's title and the caption (as --no-title / --no-caption say);
+    // its entry in index.html, figures.tex and the Beamer deck.
+    Result<bool> deck_figure(const DeckFigure& df, int order, const Framebuffer& image, const std::string& stats) {
+        const bool pt = lang_ == Language::pt;
+        const std::string stem = fs::path(df.file).stem().string(), caption = pt ? df.caption_pt : df.caption_en;
+        if (Result<bool> w = w_.png(fs::path("deck") / df.file, image); !w) return w.error();
+        const figure::FigureMeta meta{df.slide, caption};
+        fig::ImageFigure drawn{&image, opt_.title ? df.slide : "", {}};
+        if (opt_.caption) drawn.caption.push_back(caption);
+        for (figure::Format f : opt_.formats) {
+            if (f == figure::Format::png) continue;  // the PNG is OpenGL's image itself
+            Result<std::string> bytes = figure::render_figure(f, opt_.size, meta, [&](fig::Canvas& c) -> Result<bool> {
+                fig::draw_image_figure(c, drawn, opt_.size);
+                return true;
+            });
+            if (!bytes) return bytes.error();
+            if (Result<bool> w = w_.write(fs::path("deck") / (stem + "." + figure::to_string(f)), *bytes); !w) return w.error();
+            ++figure_files_;
+        }
+        const std::string shown = in_format(figure::Format::svg) ? stem + ".svg" : df.file;
+        std::ostringstream html_, tex_;
+        html_ << "<figure><img src=\"deck/" << shown << "\" alt=\"" << html_escape(std::string(df.slide) + ": " + caption) << "\">\n<figcaption><b>"
+              << html_escape(df.slide) << "</b><br>" << html_escape(caption)
+              << (stats.empty() ? "" : "<br><small>" + html_escape(stats) + "</small>") << " <span class=\"files\">";
+        for (figure::Format f : opt_.formats)
+            html_ << "<a href=\"deck/" << stem << "." << figure::to_string(f) << "\">" << figure::to_string(f) << "</a>";
+        html_ << "</span></figcaption></figure>\n";
+        const std::string file = "deck/" + stem + (in_format(figure::Format::pdf) ? ".pdf" : ".png");
+        tex_ << "\\begin{figure}[htbp]\n  \\centering\n  \\includegraphics[width=\\linewidth,height=0.8\\textheight,keepaspectratio]{"
+             << file << "}\n  \\caption{" << latex_escape(df.slide) << ": " << latex_escape(caption) << "}\n  \\label{fig:deck-" << stem
+             << "}\n  % " << one_line(meta.description) << "\n\\end{figure}\n";
+        add_entry("deck", std::size_t(order), "deck", 0, html_.str(), tex_.str());
+        fresh_.back().frame = BeamerFrame{"deck", pt ? "As figuras do deck" : "The deck's figures", df.slide, file, caption, meta.description};
         return true;
     }
 
@@ -477,9 +531,11 @@ private:
                              const std::string& step_title) {
         const fs::path dir = stem;
         const std::string name = std::string(base) + "-" + fig::figure_name(kind);
+        const fig::FigureDescription d = fig::describe_figure(kind, in);  // the files' metadata, the images' alt text
+        const figure::FigureMeta meta{d.title, d.text()};
         for (figure::Format f : opt_.formats) {
             Result<std::string> bytes =
-                figure::render_figure(f, opt_.size, step_title, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt_.size); });
+                figure::render_figure(f, opt_.size, meta, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, opt_.size); });
             if (!bytes) return bytes.error();
             if (Result<bool> w = w_.write(dir / (name + "." + figure::to_string(f)), *bytes); !w) return w.error();
             ++figure_files_;
@@ -490,7 +546,7 @@ private:
         std::ostringstream html_, tex_;
         html_ << "<figure>";
         if (has || in_format(figure::Format::png))
-            html_ << "<img src=\"" << html_escape(stem) << "/" << shown << "\" alt=\"" << html_escape(cap) << "\">";
+            html_ << "<img src=\"" << html_escape(stem) << "/" << shown << "\" alt=\"" << html_escape(meta.description) << "\">";
         html_ << "<figcaption>" << html_escape(cap) << " <span class=\"files\">";
         for (figure::Format f : opt_.formats)
             html_ << "<a href=\"" << html_escape(stem) << "/" << name << "." << figure::to_string(f) << "\">"
@@ -501,9 +557,10 @@ private:
             const std::string file = stem + "/" + name + "." + (in_format(figure::Format::pdf) ? "pdf" : "png");
             tex_ << "\\begin{figure}[htbp]\n  \\centering\n  \\includegraphics[width=\\linewidth,height=0.8\\textheight,keepaspectratio]{"
                  << file << "}\n  \\caption{" << latex_escape(step_title) << ": " << latex_escape(cap) << "}\n  \\label{fig:" << stem
-                 << "-" << base << "-" << fig::figure_name(kind) << "}\n\\end{figure}\n";
+                 << "-" << base << "-" << fig::figure_name(kind) << "}\n  % " << one_line(meta.description) << "\n\\end{figure}\n";
             const LessonStep& step = in.lesson->steps[in.step];
-            frame = BeamerFrame{stem, in.lesson->title.in(lang_), step.title.in(lang_), file, frame_caption(kind, step, lang_)};
+            frame = BeamerFrame{stem, in.lesson->title.in(lang_), step.title.in(lang_), file,
+                                with_numbers(frame_caption(kind, step, lang_), d), meta.description};
         } else {
             tex_ << "% " << stem << "/" << name << ".svg: SVG only (\\includesvg from the svg package, or export --format pdf)\n";
         }

@@ -7,6 +7,7 @@
 #include "gl_backend_select.hpp"
 #include "png.hpp"
 #include "trace_format.hpp"
+#include "vertex_option.hpp"
 
 #include "shadestep/atomic_file.hpp"
 #include "shadestep/compare.hpp"
@@ -205,6 +206,7 @@ struct TraceArgs {
     std::string out;
     std::size_t max_mib = 1024;
     bool history = false;
+    std::vector<std::string> vertices;  // --vertex K=X,Y (vertex_option.hpp)
 };
 
 int run_trace(const std::string& scene_path, const SceneOverrides& ov, const LimitArgs& lim, const TraceArgs& a) {
@@ -239,6 +241,11 @@ int run_trace(const std::string& scene_path, const SceneOverrides& ov, const Lim
                         std::to_string(scene->mesh.polygons.size()) + ")");
         filter.polygon = std::uint32_t(a.polygon);
     }
+    const std::optional<std::uint32_t> focus_polygon = filter.polygon;
+    std::optional<std::pair<int, int>> focus_pixel;
+    if (filter.column) focus_pixel = std::make_pair(*filter.column, *filter.row);
+    if (Result<bool> moved = cli::apply_vertex_options(*scene, a.vertices, scene_path, focus_polygon, focus_pixel); !moved)
+        return fail(moved.error());
     if (a.history) {
         if (a.pixel.empty()) return fail("trace: --history needs --pixel X,Y");
         if (a.format != "json") return fail("trace: --history prints JSON only (leave out --format csv)");
@@ -406,7 +413,8 @@ int start_exercise(const ExerciseArgs& a) {
 
 // `shadestep figure`: its options as typed, then checked into cli::FigureOptions.
 struct FigureArgs {
-    std::string scene, kind = "stage", pixel, method, lang = "pt", size = "16:9", out, title, quantity;
+    std::string scene, kind = "stage", pixel, method, lang = "pt", size = "16:9", out, title, quantity, methods;
+    std::vector<std::string> vertices;  // --vertex K=X,Y (vertex_option.hpp)
     int scanline = -1;
     long long polygon = -1;
     CLI::App* add_to(CLI::App& app) {
@@ -420,7 +428,11 @@ struct FigureArgs {
         cmd->add_option("--pixel", pixel, "X,Y: the pixel p (window coordinates, origin bottom-left)");
         cmd->add_option("--scanline", scanline, "row Y: the scanline");
         cmd->add_option("--polygon", polygon, "polygon index K (0-based)");
+        cmd->add_option("--vertex", vertices, cli::kVertexOptionHelp);
         cmd->add_option("--method", method, "flat | gouraud | phong | color (default: the scene's)");
+        cmd->add_option("--methods", methods,
+                        "--kind compare: the tiles, comma-separated: flat, gouraud, phong, color, and opengl for OpenGL's image and "
+                        "the difference map (e.g. flat,gouraud,phong,opengl); --kind profile: the curves");
         cmd->add_option("--lang", lang, "pt | en (every word and number: decimal comma in pt)");
         cmd->add_option("--size", size, "16:9 (default) | 4:3 | column | WxH");
         cmd->add_option("--title", title, "a title line at the top (default: none)");
@@ -433,6 +445,7 @@ struct FigureArgs {
 int start_map_figure(const FigureArgs& a) {
     if (!a.pixel.empty() || a.scanline >= 0 || a.polygon >= 0)
         return fail("figure: --kind map draws the whole image: --pixel, --scanline and --polygon do not apply");
+    if (!a.vertices.empty()) return fail("figure: --vertex is not taken by --kind map (trace and the other kinds take it)");
     cli::MapFigureOptions mo;
     mo.scene = a.scene;
     mo.quantity = a.quantity;
@@ -484,6 +497,21 @@ int start_figure(const FigureArgs& a) {
     fo.size = *size;
     fo.out = a.out;
     fo.title = a.title;
+    if (!a.methods.empty()) {
+        if (fo.kind != FigureKind::compare && fo.kind != FigureKind::profile) return fail("figure: --methods is for --kind compare or profile");
+        fo.opengl = false;
+        std::stringstream list(a.methods);
+        for (std::string item; std::getline(list, item, ',');) {
+            Method m;
+            if (item == "opengl" && fo.kind == FigureKind::compare) fo.opengl = true;
+            else if (parse_method(item, &m)) fo.methods.push_back(m);
+            else
+                return fail("figure: --methods '" + item + "': expected flat, gouraud, phong, color" +
+                            (fo.kind == FigureKind::compare ? " or opengl" : ""));
+        }
+        if (fo.methods.empty()) return fail("figure: --methods names no method (flat, gouraud, phong, color)");
+    }
+    fo.vertices = a.vertices;
     return cli::run_figure(fo);
 }
 
@@ -525,6 +553,7 @@ int main(int argc, char** argv) {
     trace_cmd->add_option("--format", targs.format, "json (everything) | csv (one row per pixel)");
     trace_cmd->add_flag("--history", targs.history,
                         "with --pixel: every polygon whose box covers the pixel and what happened to it (JSON)");
+    trace_cmd->add_option("--vertex", targs.vertices, cli::kVertexOptionHelp);
     trace_cmd->add_option("-o,--output", targs.out, "output file (default: standard output)");
     trace_cmd->add_option("--max-recording-mib", targs.max_mib, "stop with an error if the recording needs more memory (default 1024)")
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20));

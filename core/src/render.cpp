@@ -14,6 +14,7 @@
 #include "shadestep/render.hpp"
 
 #include "coverage.hpp"
+#include "moved_vertex.hpp"
 #include "history_sink.hpp"
 #include "rasterizer.hpp"
 #include "raster_steps.hpp"
@@ -79,6 +80,8 @@ Prepared detail::prepare_geometry(const Scene& scene, int threads) {
         for (std::size_t i = begin; i < end; ++i)
             pr.positions[i] = detail::position_data(MV, MVP, scene.viewport, fma, mesh.positions[i]);
     });
+    for (const WindowOverride& o : scene.window_overrides)  // moved vertices (vertex_move.hpp)
+        if (o.position < pr.positions.size()) detail::move_to_window(pr.positions[o.position], MV, MVP, scene.viewport, o.x, o.y);
 
     const bool lit = method == Method::gouraud || method == Method::flat;
     pr.vertices.resize(mesh.vertices.size());
@@ -479,6 +482,12 @@ void detail::begin_recording(Traced& out, const Scene& scene) {
     rec.modelview_projection = scene.camera.projection(scene.viewport) * rec.modelview;
     rec.normal_matrix = scene_normal_matrix(scene);
     rec.normalize = scene.normalize;
+    rec.moved_vertices.clear();  // by mesh vertex, for the re-derivation of a moved corner
+    for (const WindowOverride& o : scene.window_overrides)
+        for (std::uint32_t v = 0; v < scene.mesh.vertices.size(); ++v)
+            if (scene.mesh.vertices[v].position == o.position) rec.moved_vertices.push_back({v, glm::vec2(o.x, o.y)});
+    std::sort(rec.moved_vertices.begin(), rec.moved_vertices.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
     rec.clear();  // emptied, the memory kept
 }
 

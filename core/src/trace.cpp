@@ -1,5 +1,6 @@
 #include "shadestep/trace.hpp"
 
+#include "moved_vertex.hpp"
 #include "raster_steps.hpp"
 #include "vertex_stage.hpp"
 
@@ -57,6 +58,12 @@ void Recording::derive_polygon(std::uint32_t i, PolygonTrace& info, std::vector<
         order[k] = r.fan == 0 ? std::uint32_t(k) : (k == 0 ? 0 : r.fan + std::uint32_t(k) - 1);
         mesh_vertex[k] = v.mesh_vertex;
         pd[k] = detail::position_data(modelview, modelview_projection, viewport, fma, position);
+        if (!moved_vertices.empty()) {  // a moved vertex, as prepare_geometry moved it
+            const auto m = std::lower_bound(moved_vertices.begin(), moved_vertices.end(), v.mesh_vertex,
+                                            [](const auto& e, std::uint32_t mv) { return e.first < mv; });
+            if (m != moved_vertices.end() && m->first == v.mesh_vertex)
+                detail::move_to_window(pd[k], modelview, modelview_projection, viewport, m->second.x, m->second.y);
+        }
         vd[k].position = std::uint32_t(k);
         vd[k].N = detail::vertex_normal(normal_matrix, normalize, method, v.normal);
         switch (method) {

@@ -9,6 +9,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,14 @@ struct ShadingOptions {
     PolygonFill polygon_fill = PolygonFill::fan;
 };
 
+// A vertex moved on screen (a drag on the stage, `--vertex K=X,Y`): mesh position `position` is
+// drawn at window (x, y) in pixels instead of where the camera puts it (shadestep/vertex_move.hpp).
+struct WindowOverride {
+    std::uint32_t position = 0;  // into Mesh::positions
+    float x = 0, y = 0;          // window coordinates, origin bottom-left
+    bool operator==(const WindowOverride&) const = default;
+};
+
 struct Scene {
     std::string name;                      // file name or generator name, for messages and captions
     Viewport viewport{0, 0, 800, 800};
@@ -108,6 +117,7 @@ struct Scene {
     ModelTransform model;                  // glTranslatef / glScalef after the lights are set
     NormalTransform normal_transform = NormalTransform::normal_matrix;
     ShadingOptions shading;
+    std::vector<WindowOverride> window_overrides;  // moved vertices, by position (none: the camera's geometry)
 };
 
 // The modelview the vertices are drawn with: the camera's, then the model transform. (Lights are

@@ -17,12 +17,14 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace shadestep {
@@ -198,6 +200,8 @@ public:
     glm::mat4 modelview{1}, modelview_projection{1};
     glm::mat3 normal_matrix{1};
     bool normalize = false;
+    // Moved vertices (Scene::window_overrides) by mesh vertex, sorted: their window points.
+    std::vector<std::pair<std::uint32_t, glm::vec2>> moved_vertices;
 
     std::vector<PixelRecord> pixels;
 
