@@ -42,11 +42,22 @@ const char* symbol_for(std::uint32_t cp) {
     return nullptr;
 }
 
+// A text inside a LaTeX comment: on one line, so that nothing of it leaves the comment.
+std::string comment_text(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    return s;
+}
+
 // The frame caption's figure, one \includegraphics; the path is the export's own file name
 // (lesson stem, step, kind: letters, digits and - . / only), written as it is.
 void write_frame(std::ostringstream& out, const BeamerFrame& f) {
-    out << "\\begin{frame}{" << latex_escape(f.title) << "}\n"
-        << "  \\centering\n"
+    out << "\\begin{frame}{" << latex_escape(f.title) << "}\n";
+    // The figure's description, for whoever edits the deck: alternate text in the deck's PDF needs
+    // accsupp or pdfcomment, which Debian's texlive-latex-recommended lacks; the figure's own PDF
+    // carries it as its Subject, and the key numbers are in the caption when short.
+    if (!f.description.empty()) out << "  % " << comment_text(f.description) << "\n";
+    out << "  \\centering\n"
         << "  \\includegraphics[height=\\shadestepfigureheight,width=\\linewidth,keepaspectratio]{" << f.figure << "}\n"
         << "  \\par\\smallskip{\\small " << latex_escape(f.caption) << "\\par}\n"
         << "\\end{frame}\n\n";

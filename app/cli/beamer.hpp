@@ -23,7 +23,8 @@ struct BeamerFrame {
     std::string lesson_title; // in the deck's language
     std::string title;        // the step's title: the frame's title
     std::string figure;       // the figure's file relative to the export folder (a PDF or PNG)
-    std::string caption;      // what the figure shows
+    std::string caption;      // what the figure shows (and its key numbers when short)
+    std::string description;  // the figure's whole description (its alt text): a comment in the frame
 };
 
 // The frames, in order; a new lesson opens a \section. The figure's height is

@@ -19,6 +19,10 @@ inline constexpr FigureKind kExerciseFigure = FigureKind::stage;
 // The PNG of the exercise's figure at `size`, in the instance's language.
 Result<std::string> exercise_figure_png(const Lesson& lesson, const ExerciseInstance& exercise, const fig::FigureSize& size);
 
+// The figure's description (its alt text) in the instance's language, under the same Concealment:
+// "?" where the figure prints "?", never the answer. "" when the step cannot be drawn.
+std::string exercise_figure_alt(const Lesson& lesson, const ExerciseInstance& exercise);
+
 // The figure's file name: "exercise-ip-red-pt-seed7.png".
 std::string exercise_figure_name(const ExerciseInstance& exercise);
 

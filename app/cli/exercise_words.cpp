@@ -29,7 +29,7 @@ constexpr Row kRows[] = {
     {XW::handout, "Exercícios", "Exercises"},
     {XW::answer_key, "Gabarito", "Answer key"},
     {XW::name_line, "Nome", "Name"},
-    {XW::figure_alt, "A malha do passo: as arestas dos polígonos, sem valores", "The step's mesh: the polygons' edges, without values"},
+    {XW::figure_alt, "A figura do passo, sem a resposta", "The step's figure, without the answer"},
     {XW::figure_note,
      "A figura mostra só as arestas dos polígonos; os valores de que você precisa estão no enunciado.",
      "The figure shows the polygons' edges only; the values you need are in the question."},

@@ -143,6 +143,29 @@ std::vector<DeckFigure> deck_figures() {
     };
 }
 
+// A deck figure's frame title: short enough for one line of a 16:9 frame (the slide's own title
+// is the figure's title and its HTML heading).
+std::string deck_frame_title(const std::string& file, Language lang) {
+    static const struct {
+        const char* file;
+        const char* pt;
+        const char* en;
+    } titles[] = {
+        {"gouraud-problems-a-wireframe.png", "Problemas do Gouraud: (a) wireframe", "Gouraud's problems: (a) wireframe"},
+        {"gouraud-problems-b-flat.png", "Problemas do Gouraud: (b) flat shading", "Gouraud's problems: (b) flat shading"},
+        {"gouraud-problems-c-gouraud.png", "Problemas do Gouraud: (c) Gouraud shading", "Gouraud's problems: (c) Gouraud shading"},
+        {"gaussian-40-one-normal-per-face.png", "Um vetor normal por face", "One normal per face"},
+        {"gaussian-40-one-normal-per-vertex.png", "Um vetor normal por vértice", "One normal per vertex"},
+        {"gaussian-400-one-normal-per-vertex.png", "Reflexão especular com 400x400 faces", "Specular reflection with 400x400 faces"},
+        {"glsl-phong-40.png", "Phong shader GLSL", "The GLSL Phong shader"},
+        {"per-vertex-vs-per-fragment.png", "Shading por vértices e por fragmentos", "Shading per vertex and per fragment"},
+        {"vertex-color.png", "A cor do pixel dada pela posição do vértice", "The pixel's colour from the vertex position"},
+    };
+    for (const auto& t : titles)
+        if (file == t.file) return lang == Language::pt ? t.pt : t.en;
+    return file;
+}
+
 // The core's method for an OpenGL method (to report how closely the core reproduces the figure).
 std::optional<Method> core_twin(gl::GlMethod m, Scene* scene) {
     switch (m) {
@@ -403,7 +426,8 @@ public:
              << file << "}\n  \\caption{" << latex_escape(df.slide) << ": " << latex_escape(caption) << "}\n  \\label{fig:deck-" << stem
              << "}\n  % " << one_line(meta.description) << "\n\\end{figure}\n";
         add_entry("deck", std::size_t(order), "deck", 0, html_.str(), tex_.str());
-        fresh_.back().frame = BeamerFrame{"deck", pt ? "As figuras do deck" : "The deck's figures", df.slide, file, caption, meta.description};
+        fresh_.back().frame = BeamerFrame{"deck", pt ? "As figuras do deck" : "The deck's figures", deck_frame_title(df.file, lang_), file,
+                                            caption, meta.description};
         return true;
     }
 

@@ -49,6 +49,10 @@ Result<ManifestEntry> entry_from(const nlohmann::json& e, const std::string& fil
             if (!s) return s.error();
             *out = std::move(*s);
         }
+        if (const auto d = f->find("description"); d != f->end()) {  // manifests written before it have none
+            if (!d->is_string()) return InputError{file, place + "/frame/description", "expected a string"};
+            b.description = d->get<std::string>();
+        }
         m.frame = std::move(b);
     }
     return m;
@@ -107,7 +111,8 @@ std::string manifest_json(const std::vector<ManifestEntry>& entries) {
                          {"lang", e.lang}, {"html", e.html}, {"tex", e.tex}};
         if (e.frame)
             o["frame"] = {{"lesson_title", e.frame->lesson_title}, {"title", e.frame->title},
-                          {"figure", e.frame->figure}, {"caption", e.frame->caption}};
+                          {"figure", e.frame->figure}, {"caption", e.frame->caption},
+                          {"description", e.frame->description}};
         list.push_back(std::move(o));
     }
     const nlohmann::json doc{{"format", kFormat}, {"version", kVersion}, {"entries", std::move(list)}};

@@ -39,6 +39,13 @@ std::string options_html(const ExerciseInstance& ex) {
 }
 
 // The page's head: language, title, a style that prints well.
+// The figure's alt text: its description (under the exercise's Concealment), or the generic words
+// when the step cannot be described.
+std::string figure_alt(const Lesson& lesson, const ExerciseInstance& ex) {
+    const std::string d = exercise_figure_alt(lesson, ex);
+    return d.empty() ? std::string(word(ex.lang, XW::figure_alt)) : d;
+}
+
 std::string html_head(Language lang, const std::string& title) {
     return "<!DOCTYPE html>\n<html lang=\"" + std::string(language_tag(lang)) + "\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>" +
            html_escape(title) +
@@ -58,7 +65,7 @@ std::string handout_html(const Lesson& lesson, const std::vector<ExerciseInstanc
         const ExerciseInstance& ex = exs[i];
         h << "<section class=\"exercise\" id=\"" << html_escape(ex.id) << "\">\n<h2>"
           << html_escape(exercise_heading(lesson, ex, i + 1, lang)) << "</h2>\n"
-          << "<figure><img src=\"" << html_escape(exercise_figure_name(ex)) << "\" alt=\"" << word(lang, XW::figure_alt)
+          << "<figure><img src=\"" << html_escape(exercise_figure_name(ex)) << "\" alt=\"" << html_escape(figure_alt(lesson, ex))
           << "\"/><figcaption>" << word(lang, XW::figure_note) << "</figcaption></figure>\n"
           << "<p class=\"prompt\">" << html_text(ex.prompt) << "</p>\n" << options_html(ex)
           << (tolerance_line(ex).empty() ? "" : "<p class=\"tolerance\">" + html_escape(tolerance_line(ex)) + "</p>\n")

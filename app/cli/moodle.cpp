@@ -17,6 +17,13 @@ namespace shadestep::cli {
 
 namespace {
 
+// The figure's alt text: its description (under the exercise's Concealment), or the generic words
+// when the step cannot be described.
+std::string exercise_alt(const Lesson& lesson, const ExerciseInstance& ex) {
+    const std::string d = exercise_figure_alt(lesson, ex);
+    return d.empty() ? std::string(word(ex.lang, XW::figure_alt)) : d;
+}
+
 // A category name inside a Moodle path: "/" doubled (qformat_default::split_category_path reads
 // "//" as a slash), and a space before a leading or after a trailing slash.
 std::string category_name(const std::string& name) {
@@ -87,7 +94,7 @@ std::string choice_answers(const ExerciseInstance& ex) {
 }
 
 // One variant of one exercise: numerical (a typed value, a pixel's column) or multichoice (a choice).
-std::string question(const std::string& stem, const ExerciseInstance& ex, std::size_t variant, const std::string& png) {
+std::string question(const std::string& stem, const ExerciseInstance& ex, std::size_t variant, const std::string& png, const std::string& alt) {
     const Language lang = ex.lang;
     const bool choice = !ex.options.empty();
     const std::string name = words(lang, XW::variant_name, (stem + " " + ex.id).c_str(), variant, std::to_string(ex.seed).c_str());
@@ -95,7 +102,7 @@ std::string question(const std::string& stem, const ExerciseInstance& ex, std::s
     std::string text = "<p>" + html_text(ex.prompt) + "</p>\n";
     if (ex.pixel) text += "<p>" + html_escape(words(lang, XW::pixel_column, ex.pixel_y)) + "</p>\n";
     if (!choice) text += "<p>" + html_escape(tolerance_line(ex)) + "</p>\n";
-    text += "<p><img src=\"@@PLUGINFILE@@/" + html_escape(file) + "\" alt=\"" + word(lang, XW::figure_alt) + "\"/></p>\n<p><small>" +
+    text += "<p><img src=\"@@PLUGINFILE@@/" + html_escape(file) + "\" alt=\"" + html_escape(alt) + "\"/></p>\n<p><small>" +
             word(lang, XW::figure_note) + "</small></p>";
     std::string feedback = "<p>" + std::string(word(lang, XW::answer)) + ": " + html_escape(answer_text(ex)) +
                            (choice ? "" : " (" + html_escape(tolerance_line(ex)) + ")") + "</p>";
@@ -148,19 +155,20 @@ Result<std::string> moodle_bank(const Lesson& lesson, const std::string& stem, L
     x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- shadestep: " << exercises.size() << " exercises, " << variants
       << " variants each (seeds 0 to " << (variants - 1) << "), " << questions << " questions -->\n<quiz>\n";
     x << category(top, "<p>" + html_text(lesson.summary.in(lang)) + "</p>\n<p>" + word(lang, XW::moodle_info) + "</p>");
-    std::map<std::tuple<std::size_t, int, int>, std::string> figures;  // seeds that pick the same variant share its figure
+    std::map<std::tuple<std::size_t, int, int>, std::pair<std::string, std::string>> figures;  // seeds that pick the same variant share its figure (PNG, alt)
     for (const auto& seeds : exercises) {
         const ExerciseInstance& first = seeds.front();
         x << category(top + "/" + category_name(first.id), "<p>" + html_escape(lesson.steps[first.step].title.in(lang)) + "</p>");
         for (std::size_t v = 0; v < seeds.size(); ++v) {
             const ExerciseInstance& ex = seeds[v];
-            std::string& png = figures[{ex.step, ex.focus.x, ex.focus.y}];
+            auto& [png, alt] = figures[{ex.step, ex.focus.x, ex.focus.y}];
             if (png.empty()) {
                 Result<std::string> drawn = exercise_figure_png(lesson, ex, figure_size);
                 if (!drawn) return drawn.error();
                 png = std::move(*drawn);
+                alt = exercise_alt(lesson, ex);
             }
-            x << question(stem, ex, v + 1, png);
+            x << question(stem, ex, v + 1, png, alt);
         }
     }
     x << "</quiz>\n";

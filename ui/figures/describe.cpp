@@ -90,11 +90,22 @@ std::string method_name(Method m, Language lang) {
     return s;
 }
 
+// A figure's line as plain text: a subscript run joins its letter ("k_[a]" reads "ka", as the deck
+// writes it), a superscript keeps its caret ("(N·H)^ns").
+std::string plain(const std::string& line) {
+    std::string out;
+    for (const TextRun& r : text_runs(line)) {
+        const bool group = r.text.find_first_of(" +-") != std::string::npos;
+        out += r.shift > 0 ? (group ? "^(" + r.text + ")" : "^" + r.text) : r.text;
+    }
+    return out;
+}
+
 // The key numbers, each "name = {placeholder}" filled at the step's focus; one the step cannot
 // fill is left out.
 void add(Ctx& x, std::vector<std::string>* out, std::initializer_list<const char*> patterns) {
     for (const char* p : patterns)
-        if (std::string s = x.try_fill(p); !s.empty()) out->push_back(std::move(s));
+        if (std::string s = x.try_fill(p); !s.empty()) out->push_back(plain(s));
 }
 
 void describe_stage(Ctx& x, FigureDescription* d) {
@@ -167,7 +178,7 @@ void describe_vectors(Ctx& x, FigureDescription* d) {
                                  std::string(x.w(W::term_ambient)) + " = {kaIa" + s + "}", std::string(x.w(W::term_diffuse)) + " = {diffuse" + s + "}",
                                  std::string(x.w(reflection ? W::term_specular_reflection : W::term_specular)) + " = {specular" + s + "}",
                                  std::string(x.w(W::term_sum)) + " = {I" + s + "}"})
-        if (std::string f = x.try_fill(p); !f.empty()) d->numbers.push_back(std::move(f));
+        if (std::string f = x.try_fill(p); !f.empty()) d->numbers.push_back(plain(f));
 }
 
 void describe_profile(Ctx& x, FigureDescription* d) {
