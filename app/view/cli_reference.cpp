@@ -1,6 +1,7 @@
 #include "cli_reference.hpp"
 
 #include "png.hpp"
+#include "shadestep/gl_plan.hpp"
 
 #include <sys/wait.h>
 #include <spawn.h>
@@ -16,27 +17,9 @@ extern char** environ;
 namespace shadestep::view {
 
 Result<std::string> cli_gl_method(const Scene& scene) {
-    const ShadingOptions& s = scene.shading;
-    if (scene.camera.perspective && s.interpolation == Interpolation::screen_linear)
-        return reason_only("screen-linear interpolation under a perspective camera: OpenGL always corrects for perspective");
-    switch (s.method) {
-        case Method::flat:
-            if (s.flat_vertex == FlatVertex::centroid)
-                return reason_only("flat shading at the centroid: OpenGL's GL_FLAT uses a vertex");
-            if (s.lighting != LightingForm::fixed_function)
-                return reason_only("flat shading with the deck's shader equation: OpenGL's GL_FLAT uses fixed function");
-            return std::string("gl-flat");
-        case Method::gouraud:
-            if (s.lighting != LightingForm::fixed_function)
-                return reason_only("Gouraud with the deck's shader equation: OpenGL's GL_SMOOTH uses fixed function");
-            return std::string("gl-smooth");
-        case Method::phong:
-            if (s.lighting == LightingForm::deck_shader) return std::string("gl-phong");
-            if (s.lighting == LightingForm::deck_shader_clamped) return std::string("gl-phong-clamped");
-            return reason_only("Phong with the fixed-function equation: OpenGL has no per-pixel fixed function (pick a deck shader)");
-        case Method::color: return std::string("gl-vertex-color");
-    }
-    return reason_only("unknown method");
+    const Result<GlMethod> method = gl_method_for(scene);
+    if (!method) return method.error();
+    return std::string(to_string(*method));
 }
 
 namespace {

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -133,61 +134,9 @@ std::string take_gl_error() {
 }  // namespace
 
 bool parse_gl_method(std::string_view name, GlMethod* out) {
-    for (GlMethod m : {GlMethod::gl_flat, GlMethod::gl_smooth, GlMethod::gl_phong, GlMethod::gl_phong_clamped,
-                       GlMethod::gl_vertex_color, GlMethod::gl_wireframe}) {
-        if (name == to_string(m)) {
-            *out = m;
-            return true;
-        }
-    }
-    return false;
-}
-
-const char* to_string(GlMethod method) {
-    switch (method) {
-        case GlMethod::gl_flat: return "gl-flat";
-        case GlMethod::gl_smooth: return "gl-smooth";
-        case GlMethod::gl_phong: return "gl-phong";
-        case GlMethod::gl_phong_clamped: return "gl-phong-clamped";
-        case GlMethod::gl_vertex_color: return "gl-vertex-color";
-        case GlMethod::gl_wireframe: return "gl-wireframe";
-    }
-    return "?";
-}
-
-Result<GlMethod> gl_method_for(const Scene& scene) {
-    const ShadingOptions& s = scene.shading;
-    if (s.interpolation == Interpolation::screen_linear && scene.camera.perspective)
-        return reason_only("screen-linear interpolation under a perspective camera has no OpenGL counterpart "
-                           "(OpenGL interpolates perspective-correctly)");
-    if (s.polygon_fill == PolygonFill::scanline) {
-        for (const Polygon& p : scene.mesh.polygons)
-            if (p.count > 3)
-                return reason_only("scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
-                                   "(Mesa draws polygons as triangle fans)");
-    }
-    if (scene.normal_transform == NormalTransform::modelview && (s.method == Method::flat || s.method == Method::gouraud))
-        return reason_only("normals transformed by the modelview (normal_transform \"modelview\") have no fixed-function "
-                           "counterpart (OpenGL always applies the normal matrix); only the deck's Phong shader, with "
-                           "gl_ModelViewMatrix in place of gl_NormalMatrix, draws it");
-    if (s.lighting == LightingForm::phong_reflection && s.method != Method::color) {
-        return reason_only("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
-                           "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
-    }
-    switch (s.method) {
-        case Method::flat:
-            if (s.flat_vertex == FlatVertex::centroid)
-                return reason_only("flat shading at the centroid has no OpenGL counterpart (OpenGL uses the provoking vertex)");
-            return GlMethod::gl_flat;
-        case Method::gouraud: return GlMethod::gl_smooth;
-        case Method::phong:
-            if (s.lighting == LightingForm::deck_shader) return GlMethod::gl_phong;
-            if (s.lighting == LightingForm::deck_shader_clamped) return GlMethod::gl_phong_clamped;
-            return reason_only("Phong shading with the fixed-function equation has no OpenGL counterpart "
-                               "(use the deck's shader forms)");
-        case Method::color: return GlMethod::gl_vertex_color;
-    }
-    return reason_only("unknown shading method");
+    const std::optional<GlMethod> m = shadestep::parse_gl_method(name);
+    if (m) *out = *m;
+    return m.has_value();
 }
 
 std::string read_shader_like_the_deck(std::string_view file_text) {
@@ -223,8 +172,8 @@ struct ShaderTexts {
     std::string_view vertex, fragment;  // file texts; readShader() is applied to them
 };
 
-// The context fits the scene's window and OpenGL can draw it; returns GL_MAX_LIGHTS.
-Result<GLint> check_context(HeadlessContext& context, const Scene& scene, GlMethod method) {
+// The context fits the scene's window; returns GL_MAX_LIGHTS.
+Result<GLint> check_context(HeadlessContext& context, const Scene& scene, const GlPlan& plan) {
     const Viewport& vp = scene.viewport;
     if (context.width() != vp.x + vp.width || context.height() != vp.y + vp.height)
         return reason_only("the context is " + std::to_string(context.width()) + "x" + std::to_string(context.height()) +
@@ -233,11 +182,9 @@ Result<GLint> check_context(HeadlessContext& context, const Scene& scene, GlMeth
     if (!context.make_current()) return reason_only("could not make the OpenGL context current");
     GLint max_lights = 8;
     glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
-    if (scene.lights.size() > std::size_t(max_lights))
-        return reason_only("the scene has " + std::to_string(scene.lights.size()) + " lights; OpenGL has " +
+    if (plan.lights > std::size_t(max_lights))
+        return reason_only("the scene has " + std::to_string(plan.lights) + " lights; OpenGL has " +
                            std::to_string(max_lights));
-    if (method == GlMethod::gl_flat && scene.shading.flat_vertex == FlatVertex::centroid)
-        return reason_only("gl-flat: flat shading at the centroid has no OpenGL counterpart");
     return max_lights;
 }
 
@@ -295,12 +242,12 @@ void load_projection(const Camera& cam, const Viewport& vp) {
 // scene gave in world space is issued under the camera's modelview and OpenGL transforms it
 // itself; values given in eye space (or left at GL's initial eye-space values) go in under an
 // identity modelview. (GL multiplies GL_POSITION by the modelview, GL_SPOT_DIRECTION by its 3x3.)
-Result<bool> set_lights(const Scene& scene, GLint max_lights) {
+Result<bool> set_lights(const Scene& scene, const GlPlan& plan, GLint max_lights) {
     const Camera& cam = scene.camera;
     glMatrixMode(GL_MODELVIEW);
     for (GLint i = 0; i < max_lights; ++i) {
         const GLenum id = GLenum(GL_LIGHT0 + i);
-        if (std::size_t(i) >= scene.lights.size()) {
+        if (std::size_t(i) >= plan.lights) {
             glDisable(id);
             continue;
         }
@@ -331,10 +278,11 @@ Result<bool> set_lights(const Scene& scene, GLint max_lights) {
     const GLfloat model_ambient[4] = {scene.light_model.ambient.r, scene.light_model.ambient.g,
                                       scene.light_model.ambient.b, scene.light_model.ambient.a};
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);
-    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, scene.light_model.local_viewer ? GL_TRUE : GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, plan.local_viewer ? GL_TRUE : GL_FALSE);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
-    glEnable(GL_LIGHTING);
+    if (plan.lighting) glEnable(GL_LIGHTING);
+    else glDisable(GL_LIGHTING);
     if (std::string e = take_gl_error(); !e.empty())
         return reason_only("setting the lights: " + e + " (spot cutoff must be in [0,90] or 180, exponent in [0,128], "
                            "attenuation >= 0)");
@@ -344,7 +292,7 @@ Result<bool> set_lights(const Scene& scene, GLint max_lights) {
 // gl.glMaterialfv(GL.GL_FRONT, ...): FRONT_AND_BACK, as no two-sided lighting is used the
 // back material is never read and the result equals GL_FRONT.
 // Then gl.glShadeModel(GL.GL_FLAT / GL.GL_SMOOTH); gl.glEnable(GL.GL_NORMALIZE).
-Result<bool> set_material_and_shade_model(const Scene& scene, GlMethod method) {
+Result<bool> set_material_and_shade_model(const Scene& scene, const GlPlan& plan) {
     const Material& m = scene.material;
     set_material(GL_AMBIENT, m.ambient);
     set_material(GL_DIFFUSE, m.diffuse);
@@ -352,51 +300,35 @@ Result<bool> set_material_and_shade_model(const Scene& scene, GlMethod method) {
     set_material(GL_EMISSION, m.emission);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
     if (std::string e = take_gl_error(); !e.empty()) return reason_only("setting the material: " + e + " (shininess must be in [0,128])");
-    glShadeModel(method == GlMethod::gl_flat ? GL_FLAT : GL_SMOOTH);
-    glProvokingVertex(scene.shading.flat_vertex == FlatVertex::first ? GL_FIRST_VERTEX_CONVENTION
-                                                                      : GL_LAST_VERTEX_CONVENTION);
-    if (scene.normalize) glEnable(GL_NORMALIZE);
+    glShadeModel(plan.shade_model == GlShadeModel::flat ? GL_FLAT : GL_SMOOTH);
+    glProvokingVertex(plan.provoking == GlProvokingVertex::first ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION);
+    if (plan.normalize) glEnable(GL_NORMALIZE);
     else glDisable(GL_NORMALIZE);
     return true;
 }
 
-// shader(drawable): the GLSL methods (or the caller's own shaders). The Phong vertex shader is the
-// deck's, or with normal_transform "modelview" the same with gl_ModelViewMatrix in place of
-// gl_NormalMatrix (the mistake the deck warns against).
-Result<bool> use_method_shaders(Program& program, GlMethod method, NormalTransform normals, const ShaderTexts* custom) {
-    if (custom != nullptr) {
-        if (auto used = use_deck_shaders(program, "custom vertex shader", "custom fragment shader", custom->vertex,
-                                         custom->fragment);
-            !used)
-            return used.error();
-    } else if (method == GlMethod::gl_phong || method == GlMethod::gl_phong_clamped ||
-               method == GlMethod::gl_vertex_color) {
-        const bool color = method == GlMethod::gl_vertex_color;
-        const std::string_view vs = color ? "vertex_color_vertex_shader.txt"
-                                    : normals == NormalTransform::modelview ? "phong_vertex_shader_modelview.txt"
-                                                                            : "phong_vertex_shader.txt";
-        const std::string_view fs = color ? "vertex_color_fragment_shader.txt"
-                                    : method == GlMethod::gl_phong ? "phong_fragment_shader.txt"
-                                                                   : "phong_fragment_shader_clamped.txt";
-        if (auto used = use_deck_shaders(program, vs, fs, embedded_shader(vs), embedded_shader(fs)); !used)
-            return used.error();
-    }
-    return true;
+// shader(drawable): the plan's shader pair (or the caller's own shaders); none for fixed function.
+Result<bool> use_method_shaders(Program& program, const GlPlan& plan, const ShaderTexts* custom) {
+    if (custom != nullptr)
+        return use_deck_shaders(program, "custom vertex shader", "custom fragment shader", custom->vertex, custom->fragment);
+    if (plan.vertex_shader == GlVertexShader::none) return true;
+    const std::string_view vs = gl_shader(plan.vertex_shader).file;
+    const std::string_view fs = gl_shader(plan.fragment_shader).file;
+    return use_deck_shaders(program, vs, fs, embedded_shader(vs), embedded_shader(fs));
 }
 
 // display()'s polygons: as GL_TRIANGLES, polygons of more than 3 corners as fans (c0, ck, ck+1) -
 // shadestep::triangulate_fan's order, so each triangle's LAST corner is its provoking vertex -
 // with glNormal3f before every glVertex3f; the wireframe as line loops.
-void draw_mesh(const Mesh& mesh, GlMethod method) {
+void draw_mesh(const Mesh& mesh, GlPipeline pipeline) {
     auto emit = [&](std::uint32_t vertex_index) {
         const Vertex& v = mesh.vertices[vertex_index];
         const glm::vec3& p = mesh.positions[v.position];
         glNormal3f(v.normal.x, v.normal.y, v.normal.z);
         glVertex3f(p.x, p.y, p.z);
     };
-    if (method == GlMethod::gl_wireframe) {
+    if (pipeline == GlPipeline::unlit_lines) {
         // The deck's figure (a): the polygons' edges only, unlit.
-        glDisable(GL_LIGHTING);
         glColor4f(0.0f, 0.0f, 0.0f, 1.0f);
         for (const Polygon& poly : mesh.polygons) {
             glBegin(GL_LINE_LOOP);
@@ -437,20 +369,19 @@ Result<bool> read_feedback(const std::vector<GLfloat>& feedback_buffer, std::vec
 
 Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, GlMethod method, const ShaderTexts* custom,
                                 std::vector<FeedbackPolygon>* feedback = nullptr) {
-    Result<GLint> max_lights = check_context(context, scene, method);
+    const Result<GlPlan> plan =
+        gl_plan(scene, method, custom != nullptr ? GlProgramSource::caller : GlProgramSource::method);
+    if (!plan) return plan.error();
+    Result<GLint> max_lights = check_context(context, scene, *plan);
     if (!max_lights) return max_lights.error();
-    if (custom == nullptr && (method == GlMethod::gl_flat || method == GlMethod::gl_smooth) &&
-        scene.normal_transform == NormalTransform::modelview)
-        return reason_only(std::string(to_string(method)) + ": fixed-function lighting always transforms normals by the "
-                           "normal matrix; normal_transform \"modelview\" needs a shader (gl-phong)");
     take_gl_error();  // start clean
     reset_state();
     init_window(scene);
     load_projection(scene.camera, scene.viewport);
-    if (auto lit = set_lights(scene, *max_lights); !lit) return lit.error();
-    if (auto set = set_material_and_shade_model(scene, method); !set) return set.error();
+    if (auto lit = set_lights(scene, *plan, *max_lights); !lit) return lit.error();
+    if (auto set = set_material_and_shade_model(scene, *plan); !set) return set.error();
     Program program;
-    if (auto used = use_method_shaders(program, method, scene.normal_transform, custom); !used) return used.error();
+    if (auto used = use_method_shaders(program, *plan, custom); !used) return used.error();
 
     // gluLookAt(eye, center, up) on the modelview, then the model transform:
     // glTranslatef(t), glScalef(s).
@@ -468,7 +399,7 @@ Result<Framebuffer> render_impl(HeadlessContext& context, const Scene& scene, Gl
         glFeedbackBuffer(GLsizei(feedback_buffer.size()), GL_3D, feedback_buffer.data());
         glRenderMode(GL_FEEDBACK);
     }
-    draw_mesh(scene.mesh, method);
+    draw_mesh(scene.mesh, plan->pipeline);
     if (feedback != nullptr) {
         if (auto read = read_feedback(feedback_buffer, feedback); !read) return read.error();
     }

@@ -11,6 +11,7 @@
 
 #include "shadestep/color.hpp"
 #include "shadestep/error.hpp"
+#include "shadestep/gl_plan.hpp"
 #include "shadestep/scene.hpp"
 #include "shadestep/gl/headless_context.hpp"
 
@@ -20,23 +21,14 @@
 
 namespace shadestep::gl {
 
-enum class GlMethod {
-    gl_flat,          // fixed function, glShadeModel(GL_FLAT): the provoking vertex's colour
-    gl_smooth,        // fixed function, glShadeModel(GL_SMOOTH): Gouraud
-    gl_phong,         // the deck's GLSL Phong shaders exactly as written (pow of a negative dot)
-    gl_phong_clamped, // the same with pow(max(dot(halfv, normv), 0.0), ...) in the fragment shader
-    gl_vertex_color,  // the deck's last shader pair: colour = object-space position
-    gl_wireframe,     // each polygon's outline as a GL_LINE_LOOP, unlit black (the deck's figure (a))
-};
+// The GL methods and the rules for drawing each (program, shade model, provoking vertex, lights)
+// are the core's GL-free table (shadestep/gl_plan.hpp); this file turns a GlPlan into GL calls.
+using GlMethod = shadestep::GlMethod;
+using shadestep::gl_method_for;  // the GL method for the scene's shading options, or why none
+using shadestep::to_string;      // "gl-flat", "gl-smooth", ... (the table's names)
 
-// "gl-flat", "gl-smooth", "gl-phong", "gl-phong-clamped", "gl-vertex-color", "gl-wireframe".
+// One of the table's names ("gl-flat", ..., "gl-wireframe"): true and *out set, else false.
 bool parse_gl_method(std::string_view name, GlMethod* out);
-const char* to_string(GlMethod method);
-
-// The GL method that computes what the core computes for these shading options, or an error
-// naming why there is none (Phong with the fixed-function equation, centroid flat shading,
-// screen-linear interpolation under a perspective camera).
-Result<GlMethod> gl_method_for(const Scene& scene);
 
 // Draw `scene` into a new context of the window's size - (viewport.x + width) x (viewport.y +
 // height), the size shadestep::render gives its framebuffer - and read it back (colour and 24-bit
