@@ -1,10 +1,15 @@
 // The OpenGL reference drawn with WebGL2 (see webgl_reference.hpp). Steps:
-//   1. The shaders: the deck's programs in GLSL ES 3.00, and the fixed-function emulation.
-//   2. Which GL method stands for the scene's shading (the desktop's rules, app/gl gl_method_for).
+//   1. Which GL method stands for the scene's shading and how it is drawn: the core's table
+//      (shadestep/gl_plan.hpp), the same rules as the desktop's reference.
+//   2. The plan's program: the deck's shaders in GLSL ES 3.00, or the fixed-function emulation
+//      (app/gl/shaders/glsl_es300.hpp, beside the desktop's GLSL 1.20 files).
 //   3. The matrices and lights as the deck's init() sets them (gluLookAt, glOrtho / gluPerspective,
 //      glLightfv under the modelview current at the call).
 //   4. The draw into the FBO and the read-back, with the page's GL state put back.
 #include "webgl_reference.hpp"
+
+#include "../gl/shaders/glsl_es300.hpp"
+#include "shadestep/gl_plan.hpp"
 
 #include <emscripten/emscripten.h>
 #include <GLES3/gl3.h>
@@ -21,229 +26,6 @@
 
 namespace shadestep::web {
 namespace {
-
-// --- 1. The shaders --------------------------------------------------------------------------------
-
-// app/gl/shaders/phong_vertex_shader.txt in GLSL ES 3.00: gl_Vertex / gl_Normal are attributes,
-// gl_NormalMatrix, gl_ModelViewMatrix and gl_ModelViewProjectionMatrix uniforms; the body as written.
-constexpr const char* kPhongVertex = R"(#version 300 es
-/* vertex shader for per-fragment Phong shading */
-in vec4 a_vertex;
-in vec3 a_normal;
-uniform mat3 u_normal_matrix;
-uniform mat4 u_modelview;
-uniform mat4 u_modelview_projection;
-
-out vec3 normal;
-out vec4 position;
-
-void main(void)
-{
-    normal = u_normal_matrix * a_normal;
-    position = u_modelview * a_vertex;
-    gl_Position = u_modelview_projection * a_vertex; //ou = ftransform();
-}
-)";
-
-// app/gl/shaders/phong_fragment_shader.txt (and _clamped, with PHONG_CLAMPED) in GLSL ES 3.00:
-// gl_LightSource[0] and gl_FrontMaterial as uniforms of the same names' fields, gl_FragColor an out.
-constexpr const char* kPhongFragment = R"(
-/* fragment shader for per-fragment Phong shading */
-precision highp float;
-uniform vec4 u_light0_position;   // gl_LightSource[0].position (eye space)
-uniform vec4 u_light0_ambient;    // gl_LightSource[0].ambient
-uniform vec4 u_light0_diffuse;    // gl_LightSource[0].diffuse
-uniform vec4 u_light0_specular;   // gl_LightSource[0].specular
-uniform vec4 u_front_ambient;     // gl_FrontMaterial.ambient
-uniform vec4 u_front_diffuse;     // gl_FrontMaterial.diffuse
-uniform vec4 u_front_specular;    // gl_FrontMaterial.specular
-uniform float u_front_shininess;  // gl_FrontMaterial.shininess
-
-in vec3 normal;
-in vec4 position;
-out vec4 frag_color;              // gl_FragColor
-
-void main()
-{
-    vec3 normv = normalize(normal); //normal
-    vec3 lightv = normalize(u_light0_position.xyz - position.xyz); //luz
-    vec3 viewv = normalize(-position.xyz); //direcao de visao
-    vec3 halfv = normalize(lightv + viewv); //vetor medio
-
-    //calculando a componente ambiente
-    vec4 ambient = u_front_ambient * u_light0_ambient;
-
-    //calculando a componente difusa
-    float diff = max(0.0, dot(lightv, normv));
-    vec4 diffuse = diff * u_front_diffuse * u_light0_diffuse;
-
-    //calculando a componente especular
-#ifdef PHONG_CLAMPED
-    float spec = max(0.0, pow(max(dot(halfv, normv), 0.0), u_front_shininess));
-#else
-    float spec = max(0.0, pow(dot(halfv, normv), u_front_shininess));
-#endif
-    vec4 specular = spec * u_front_specular * u_light0_specular;
-
-    //calculando a cor final
-    frag_color = ambient + diffuse + specular;
-}
-)";
-
-// app/gl/shaders/vertex_color_vertex_shader.txt and _fragment_shader.txt in GLSL ES 3.00.
-constexpr const char* kVertexColorVertex = R"(#version 300 es
-/* vertex shader */
-in vec4 a_vertex;
-uniform mat4 u_modelview_projection;
-out vec3 vertex_color;
-
-void main(void)
-{
-    gl_Position = u_modelview_projection * a_vertex; // ftransform()
-    vertex_color = a_vertex.xyz; //cor sera a posicao do vertice
-}
-)";
-constexpr const char* kVertexColorFragment = R"(#version 300 es
-/* fragment shader */
-precision highp float;
-in vec3 vertex_color;
-out vec4 frag_color;
-
-void main(void)
-{
-    frag_color = vec4(vertex_color, 1.0);
-}
-)";
-
-// NOT the deck's: an emulation of OpenGL 2.1's fixed-function lighting (eq. 2.4, with Mesa's
-// f_i = 0 where n.VP_i <= 0), evaluated per vertex as glShadeModel's GL_SMOOTH / GL_FLAT do;
-// with FLAT_SHADING the colour is a `flat` varying, the last (provoking) vertex's.
-//   c = e_cm + a_cm*a_cs + sum_i att_i spot_i (a_cm*a_cli + max(n.VP_i,0) d_cm*d_cli + f_i (max(n.h_i,0))^s s_cm*s_cli)
-// Not modelled: Mesa's pow(n.VP, n.VP) at shininess 0 with attenuation or a spotlight.
-constexpr const char* kFixedFunctionVertex = R"(
-precision highp float;
-const int kMaxLights = 8;
-in vec4 a_vertex;
-in vec3 a_normal;
-uniform mat3 u_normal_matrix;        // inverse transpose of the modelview's 3x3
-uniform mat4 u_modelview;
-uniform mat4 u_modelview_projection;
-uniform bool u_normalize;            // glEnable(GL_NORMALIZE)
-uniform bool u_local_viewer;         // GL_LIGHT_MODEL_LOCAL_VIEWER
-uniform vec4 u_model_ambient;        // GL_LIGHT_MODEL_AMBIENT, a_cs
-uniform vec4 u_ambient, u_diffuse, u_specular, u_emission;  // the material: a_cm, d_cm, s_cm, e_cm
-uniform float u_shininess;
-uniform int u_lights;                // enabled lights (0..8)
-uniform vec4 u_light_position[kMaxLights];  // eye space, as glLightfv(GL_POSITION) stored it
-uniform vec4 u_light_ambient[kMaxLights], u_light_diffuse[kMaxLights], u_light_specular[kMaxLights];
-uniform vec3 u_spot_direction[kMaxLights];  // eye space
-uniform float u_spot_exponent[kMaxLights], u_spot_cutoff[kMaxLights];  // degrees; 180: no spot
-uniform vec3 u_attenuation[kMaxLights];     // k0, k1, k2
-#ifdef FLAT_SHADING
-flat out vec4 color;
-#else
-out vec4 color;
-#endif
-
-void main(void)
-{
-    vec4 P = u_modelview * a_vertex;
-    vec3 V = P.xyz / P.w;
-    vec3 n = u_normal_matrix * a_normal;
-    if (u_normalize) n = normalize(n);
-    vec4 c = u_emission + u_ambient * u_model_ambient;
-    for (int i = 0; i < kMaxLights; ++i) {
-        if (i >= u_lights) break;
-        vec4 L = u_light_position[i];
-        vec3 VP;
-        float att = 1.0;
-        if (L.w != 0.0) {
-            VP = L.xyz / L.w - V;
-            float d = length(VP);
-            VP = VP / d;
-            att = 1.0 / (u_attenuation[i].x + u_attenuation[i].y * d + u_attenuation[i].z * d * d);
-        } else {
-            VP = normalize(L.xyz);
-        }
-        float spot = 1.0;
-        if (u_spot_cutoff[i] != 180.0) {
-            float cs = dot(-VP, normalize(u_spot_direction[i]));
-            spot = cs > cos(radians(u_spot_cutoff[i])) ? (u_spot_exponent[i] == 0.0 ? 1.0 : pow(max(cs, 0.0), u_spot_exponent[i])) : 0.0;
-        }
-        float nvp = dot(n, VP);
-        vec3 h = u_local_viewer ? normalize(VP - normalize(V)) : normalize(VP + vec3(0.0, 0.0, 1.0));
-        float nh = max(dot(n, h), 0.0);
-        float f = nvp > 0.0 ? 1.0 : 0.0;
-        float s = clamp(u_shininess, 0.0, 128.0);
-        float spec = s == 0.0 ? 1.0 : pow(nh, s);
-        c += att * spot * (u_ambient * u_light_ambient[i] + max(nvp, 0.0) * u_diffuse * u_light_diffuse[i] +
-                           f * spec * u_specular * u_light_specular[i]);
-    }
-    color = vec4(clamp(c.rgb, 0.0, 1.0), clamp(u_diffuse.a, 0.0, 1.0));
-    gl_Position = u_modelview_projection * a_vertex;
-}
-)";
-constexpr const char* kFixedFunctionFragment = R"(
-precision highp float;
-#ifdef FLAT_SHADING
-flat in vec4 color;
-#else
-in vec4 color;
-#endif
-out vec4 frag_color;
-
-void main(void)
-{
-    frag_color = color;
-}
-)";
-
-enum class Method { flat, smooth, phong, phong_clamped, vertex_color };
-constexpr int kMethods = 5;
-
-const char* method_name(Method m) {
-    switch (m) {
-        case Method::flat: return "gl-flat";
-        case Method::smooth: return "gl-smooth";
-        case Method::phong: return "gl-phong";
-        case Method::phong_clamped: return "gl-phong-clamped";
-        case Method::vertex_color: return "gl-vertex-color";
-    }
-    return "?";
-}
-
-// --- 2. The GL method for the scene (the desktop's rules) ----------------------------------------
-
-// The GL method that draws `scene`, or why OpenGL has no counterpart for it.
-Result<Method> method_for(const Scene& scene) {
-    const ShadingOptions& s = scene.shading;
-    if (s.interpolation == Interpolation::screen_linear && scene.camera.perspective)
-        return reason_only("screen-linear interpolation under a perspective camera has no OpenGL counterpart "
-                           "(OpenGL interpolates perspective-correctly)");
-    if (s.polygon_fill == PolygonFill::scanline) {
-        for (const Polygon& p : scene.mesh.polygons)
-            if (p.count > 3)
-                return reason_only("scanline fill of polygons with more than 3 corners has no OpenGL counterpart "
-                                   "(OpenGL draws polygons as triangle fans)");
-    }
-    if (s.lighting == LightingForm::phong_reflection && s.method != shadestep::Method::color)
-        return reason_only("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
-                           "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
-    switch (s.method) {
-        case shadestep::Method::flat:
-            if (s.flat_vertex == FlatVertex::centroid)
-                return reason_only("flat shading at the centroid has no OpenGL counterpart (OpenGL uses the provoking vertex)");
-            return Method::flat;
-        case shadestep::Method::gouraud: return Method::smooth;
-        case shadestep::Method::phong:
-            if (s.lighting == LightingForm::deck_shader) return Method::phong;
-            if (s.lighting == LightingForm::deck_shader_clamped) return Method::phong_clamped;
-            return reason_only("Phong shading with the fixed-function equation has no OpenGL counterpart "
-                               "(use the deck's shader forms)");
-        case shadestep::Method::color: return Method::vertex_color;
-    }
-    return reason_only("unknown shading method");
-}
 
 std::string gl_error_name(GLenum e) {
     switch (e) {
@@ -369,11 +151,19 @@ EM_JS(char*, js_webgl_renderer, (), {
     return p;
 });
 
+// The programs a plan can ask for: the fixed-function emulation flat or smooth, or one of the
+// deck's vertex x fragment shader pairs.
+constexpr std::size_t kPrograms = 2 + 4 * 4;
+std::size_t program_index(const GlPlan& plan) {
+    if (plan.vertex_shader == GlVertexShader::none) return plan.shade_model == GlShadeModel::flat ? 0 : 1;
+    return 2 + std::size_t(plan.vertex_shader) * 4 + std::size_t(plan.fragment_shader);
+}
+
 }  // namespace
 
 struct WebGlReference::Gl {
-    std::array<GLuint, kMethods> programs{};
-    std::array<std::string, kMethods> errors;  // a program that did not build: why
+    std::array<GLuint, kPrograms> programs{};
+    std::array<std::string, kPrograms> errors;  // a program that did not build: why
     GLuint vao = 0, buffer = 0, fbo = 0, color = 0, depth = 0;
     int width = 0, height = 0;
 
@@ -384,38 +174,25 @@ struct WebGlReference::Gl {
         glGenRenderbuffers(1, &color);
         glGenRenderbuffers(1, &depth);
     }
-    // The method's program, built on first use, or why it did not build (kept: not built again).
-    Result<GLuint> program(Method method);
+    // The plan's program, built on first use, or why it did not build (kept: not built again).
+    Result<GLuint> program(const GlPlan& plan);
     // The FBO bound, sized width x height; true, or why it cannot be used.
     Result<bool> bind_target(int width, int height);
 };
 
-Result<GLuint> WebGlReference::Gl::program(Method method) {
-    const std::size_t mi = std::size_t(method);
-    if (programs[mi] != 0) return programs[mi];
-    if (!errors[mi].empty()) return reason_only(errors[mi]);
-    Result<GLuint> p = reason_only("unknown GL method");
-    switch (method) {
-        case Method::flat:
-            p = build_program(std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionVertex,
-                              std::string("#version 300 es\n#define FLAT_SHADING 1\n") + kFixedFunctionFragment,
-                              "fixed-function emulation (flat)");
-            break;
-        case Method::smooth:
-            p = build_program(std::string("#version 300 es\n") + kFixedFunctionVertex,
-                              std::string("#version 300 es\n") + kFixedFunctionFragment, "fixed-function emulation (smooth)");
-            break;
-        case Method::phong:
-            p = build_program(kPhongVertex, std::string("#version 300 es\n") + kPhongFragment, "deck's Phong");
-            break;
-        case Method::phong_clamped:
-            p = build_program(kPhongVertex, std::string("#version 300 es\n#define PHONG_CLAMPED 1\n") + kPhongFragment,
-                              "deck's Phong (clamped)");
-            break;
-        case Method::vertex_color: p = build_program(kVertexColorVertex, kVertexColorFragment, "deck's vertex_color"); break;
-    }
-    if (p) programs[mi] = *p;
-    else errors[mi] = p.error().reason;
+Result<GLuint> WebGlReference::Gl::program(const GlPlan& plan) {
+    const std::size_t pi = program_index(plan);
+    if (programs[pi] != 0) return programs[pi];
+    if (!errors[pi].empty()) return reason_only(errors[pi]);
+    const bool emulated = plan.pipeline == GlPipeline::fixed_function;
+    const std::string name = emulated ? std::string("fixed-function emulation (") +
+                                            (plan.shade_model == GlShadeModel::flat ? "flat)" : "smooth)")
+                                      : "deck's " + std::string(gl_shader(plan.vertex_shader).file) + " + " +
+                                            std::string(gl_shader(plan.fragment_shader).file);
+    Result<GLuint> p = build_program(glsl_es300::vertex_text(plan.vertex_shader, plan.shade_model),
+                                     glsl_es300::fragment_text(plan.fragment_shader, plan.shade_model), name.c_str());
+    if (p) programs[pi] = *p;
+    else errors[pi] = p.error().reason;
     return p;
 }
 
@@ -480,21 +257,21 @@ void set_draw_state(const Scene& scene) {
 }
 
 // The emulation's uniforms: the whole of OpenGL 2.1's light model, every light.
-void set_fixed_function_uniforms(GLuint program, const Scene& scene, const std::vector<glm::vec4>& positions,
-                                 const std::vector<glm::vec3>& spots) {
+void set_fixed_function_uniforms(GLuint program, const Scene& scene, const GlPlan& plan,
+                                 const std::vector<glm::vec4>& positions, const std::vector<glm::vec3>& spots) {
     auto loc = [&](const std::string& name) { return glGetUniformLocation(program, name.c_str()); };
     auto vec4 = [&](const char* name, const glm::vec4& v) { glUniform4f(loc(name), v.x, v.y, v.z, v.w); };
     const Material& m = scene.material;
-    glUniform1i(loc("u_normalize"), scene.normalize ? 1 : 0);
-    glUniform1i(loc("u_local_viewer"), scene.light_model.local_viewer ? 1 : 0);
+    glUniform1i(loc("u_normalize"), plan.normalize ? 1 : 0);
+    glUniform1i(loc("u_local_viewer"), plan.local_viewer ? 1 : 0);
     vec4("u_model_ambient", scene.light_model.ambient);
     vec4("u_ambient", m.ambient);
     vec4("u_diffuse", m.diffuse);
     vec4("u_specular", m.specular);
     vec4("u_emission", m.emission);
     glUniform1f(loc("u_shininess"), m.shininess);
-    glUniform1i(loc("u_lights"), GLint(scene.lights.size()));
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    glUniform1i(loc("u_lights"), GLint(plan.lights));
+    for (std::size_t i = 0; i < plan.lights; ++i) {
         const Light& l = scene.lights[i];
         const std::string k = "[" + std::to_string(i) + "]";
         glUniform4fv(loc("u_light_position" + k), 1, &positions[i].x);
@@ -510,7 +287,7 @@ void set_fixed_function_uniforms(GLuint program, const Scene& scene, const std::
 
 // The matrices and lights (glLightfv multiplies GL_POSITION by the modelview current at the
 // call, GL_SPOT_DIRECTION by its 3x3: the scene's world-space values go in under gluLookAt).
-void set_uniforms(GLuint program, const Scene& scene, Method method) {
+void set_uniforms(GLuint program, const Scene& scene, const GlPlan& plan) {
     // The lights go in under gluLookAt alone; the scene's model transform (glTranslatef,
     // glScalef after the lights) and its normal transform are the core's own matrices, the ones
     // the desktop reference issues too (core/scene.hpp: scene_modelview, scene_normal_matrix).
@@ -532,9 +309,9 @@ void set_uniforms(GLuint program, const Scene& scene, Method method) {
         spots.push_back(l.world_spot_direction ? glm::mat3(view) * *l.world_spot_direction : l.spot_direction);
     }
     const Material& m = scene.material;
-    if (method == Method::flat || method == Method::smooth) {
-        set_fixed_function_uniforms(program, scene, positions, spots);
-    } else if (method != Method::vertex_color) {
+    if (plan.lights_read == GlLightsRead::all) {
+        set_fixed_function_uniforms(program, scene, plan, positions, spots);
+    } else if (plan.lights_read == GlLightsRead::light0) {
         const Light& l0 = scene.lights[0];
         vec4("u_light0_position", positions[0]);
         vec4("u_light0_ambient", l0.ambient);
@@ -551,9 +328,9 @@ void set_uniforms(GLuint program, const Scene& scene, Method method) {
 // corner is its provoking vertex. WebGL's provoking vertex is always the last: where the scene
 // asks for GL_FIRST_VERTEX_CONVENTION, the same triangle goes in as (ck, ck+1, c0) (same winding).
 // x y z nx ny nz per vertex, three per triangle (not kept: 23 MB for the 400x400 Gaussian).
-std::vector<GLfloat> triangle_vertices(const Scene& scene, Method method) {
+std::vector<GLfloat> triangle_vertices(const Scene& scene, const GlPlan& plan) {
     const Mesh& mesh = scene.mesh;
-    const bool first_provokes = method == Method::flat && scene.shading.flat_vertex == FlatVertex::first;
+    const bool first_provokes = plan.provoking == GlProvokingVertex::first;
     std::vector<GLfloat> vertices;
     vertices.reserve(mesh.triangle_count() * 18);
     auto emit = [&](std::uint32_t vertex_index) {
@@ -624,26 +401,22 @@ const std::string& WebGlReference::renderer() {
 
 ui::ReferenceImage WebGlReference::render(const Scene& scene) {
     ui::ReferenceImage out;
-    const Result<Method> chosen = method_for(scene);
+    const Result<GlMethod> chosen = gl_method_for(scene);
     if (!chosen) {
         out.reason = chosen.error().reason;
         return out;
     }
-    const Method method = *chosen;
-    const bool emulated = method == Method::flat || method == Method::smooth;
-    out.label = std::string(method_name(method)) + (emulated ? " (emulated fixed function)" : " (deck's GLSL in ES 3.00)") +
+    const bool emulated = gl_method_row(*chosen).pipeline == GlPipeline::fixed_function;
+    out.label = std::string(to_string(*chosen)) + (emulated ? " (emulated fixed function)" : " (deck's GLSL in ES 3.00)") +
                 " on WebGL2 " + renderer();
-    if (scene.lights.size() > 8) {
-        out.reason = "the scene has " + std::to_string(scene.lights.size()) + " lights; OpenGL has 8";
-        return out;
-    }
-    if ((method == Method::phong || method == Method::phong_clamped) && scene.lights.empty()) {
-        out.reason = "the deck's shader reads gl_LightSource[0]; the scene has no light";
+    const Result<GlPlan> plan = gl_plan(scene, *chosen);
+    if (!plan) {
+        out.reason = plan.error().reason;
         return out;
     }
     if (gl_ == nullptr) gl_ = new Gl;
     Gl& g = *gl_;
-    const Result<GLuint> program = g.program(method);
+    const Result<GLuint> program = g.program(*plan);
     if (!program) {
         out.reason = program.error().reason;
         return out;
@@ -657,9 +430,9 @@ ui::ReferenceImage WebGlReference::render(const Scene& scene) {
         return out;
     }
     set_draw_state(scene);
-    set_uniforms(*program, scene, method);
+    set_uniforms(*program, scene, *plan);
     Framebuffer image(width, height, Rgba8{});
-    const Result<bool> drawn = draw_and_read(g.vao, g.buffer, triangle_vertices(scene, method), image);
+    const Result<bool> drawn = draw_and_read(g.vao, g.buffer, triangle_vertices(scene, *plan), image);
     restore_page_state();
     if (!drawn) {
         out.reason = "drawing the WebGL reference: " + drawn.error().reason;

@@ -1,9 +1,11 @@
 // The Compare tab's reference in the browser. There is no OSMesa in a
 // browser: the scene is drawn with WebGL2 on the page's own context (the student's GPU; in
 // headless Chromium, SwiftShader) into a framebuffer object of the scene's window size and read
-// back with glReadPixels, the way app/gl/src/gl_render.cpp draws it with Mesa on the desktop:
+// back with glReadPixels, the way app/gl/src/gl_render.cpp draws it with Mesa on the desktop, both
+// following the core's GL plan (shadestep/gl_plan.hpp: which method, state and shader variant):
 //   gl-phong, gl-phong-clamped, gl-vertex-color   the deck's GLSL programs (app/gl/shaders/*.txt)
-//                                                 ported to GLSL ES 3.00, the built-in uniforms
+//                                                 ported to GLSL ES 3.00 (glsl_es300.hpp beside
+//                                                 them), the built-in uniforms
 //                                                 (gl_LightSource[0], gl_FrontMaterial, the
 //                                                 matrices) passed as uniforms
 //   gl-flat, gl-smooth                            WebGL2 has no fixed function: a GLSL ES shader
