@@ -159,8 +159,9 @@ double check_variant(const Lesson& lesson, std::size_t k, std::uint64_t seed, st
     }
     std::string missing;
     const Inputs v{lesson, k, focus, scene, traced->recording, &missing};
-    if (focus.kind == FocusKind::pixel && lesson.steps[k].method != Method::flat) {
-        // Strictly between points 4 and 5: each end weighs something.
+    if (focus.kind == FocusKind::pixel && lesson.steps[k].method != Method::flat && e.answer != "choice") {
+        // Strictly between points 4 and 5: each end weighs something. (A choice of statements is
+        // about the place itself, a pixel centre on an edge among them: no weight is asked.)
         const double w4 = v("w4");
         EXPECT_TRUE(w4 > 1e-6 && w4 < 1 - 1e-6) << at << ": w4 = " << w4 << " (the pixel must lie strictly between points 4 and 5)";
     }

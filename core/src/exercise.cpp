@@ -531,6 +531,8 @@ Result<Concealment> exercise_concealment(const Lesson& lesson, std::size_t step,
     out.place = exercise_focus(lesson, step, seed);
     const vocabulary::Placed answer = answer_name(*a, s, out.place);
     if (answer.name != vocabulary::Name::count) out.hidden = vocabulary::gives_away(answer.name, answer.site);
+    out.map = s.exercise->hides_map;
+    out.history = s.exercise->hides_history;
     return out;
 }
 

@@ -183,8 +183,10 @@ Panels read_panels(const Node& n) {
                      : name == "compare" ? &p.compare
                      : name == "profile" ? &p.profile
                      : name == "lesson" ? &p.lesson
+                     : name == "maps" ? &p.maps
                      : nullptr;
-        if (slot == nullptr) e.fail("expected one of \"stage\", \"inspector\", \"compare\", \"profile\", \"lesson\", got " + json_text(name));
+        if (slot == nullptr)
+            e.fail("expected one of \"stage\", \"inspector\", \"compare\", \"profile\", \"lesson\", \"maps\", got " + json_text(name));
         if (*slot) e.fail("the panel " + json_text(name) + " is listed twice");
         *slot = true;
     }
@@ -288,8 +290,35 @@ Question read_question(const Node& n) {
 }
 
 // "exercise": {"id", "prompt", "answer", "tolerance", "hints", "vary" or "fixed"} (lessons/README.md, "Exercises").
+// "hides": what the step shows only once its exercise is answered (a prediction asked before the
+// step's map or the pixel's history tells it): "map" (the step has one), "history" (a pixel step).
+void read_exercise_hides(const Node& n, const LessonStep& step, ExerciseSpec* e) {
+    if (!n.value().is_array() || n.value().empty()) n.fail("expected a non-empty array of \"map\", \"history\"");
+    for (std::size_t i = 0; i < n.value().size(); ++i) {
+        const Node h = n.element(i);
+        const std::string name = read_string(h);
+        bool* slot = name == "map" ? &e->hides_map : name == "history" ? &e->hides_history : nullptr;
+        if (slot == nullptr) h.fail("expected \"map\" or \"history\", got " + json_text(name));
+        if (*slot) h.fail(json_text(name) + " is listed twice");
+        if (name == "map" && !step.map) h.fail("the step has no \"map\" to hide");
+        if (name == "history" && step.show.kind != FocusKind::pixel) h.fail("a pixel's history is hidden on a step that shows a pixel");
+        *slot = true;
+    }
+}
+
+// "map": a term map's quantity (term_map.hpp's names), one the step's scene can have.
+MapSpec read_step_map(const Node& n, const Scene& scene) {
+    const Result<MapSpec> spec = parse_map_quantity(read_string(n));
+    if (!spec) n.fail(spec.error().reason);
+    if (lighting_quantity(spec->quantity) && spec->quantity != MapQuantity::kaIa && scene.lights.empty())
+        n.fail("the scene has no light for " + json_text(map_quantity_name(*spec)));
+    if (spec->quantity == MapQuantity::N_dot_H_ns && scene.shading.lighting == LightingForm::phong_reflection)
+        n.fail("(N.H)^ns is not evaluated under lighting \"phong-reflection\"");
+    return *spec;
+}
+
 ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& scene) {
-    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary", "fixed", "choice", "options"});
+    const Fields f(n, {"id", "prompt", "answer", "tolerance", "hints", "vary", "fixed", "choice", "options", "hides"});
     ExerciseSpec e;
     e.place = n.pointer();
     const Node id = f.required("id", "the exercise's id, [a-z0-9-]+ (its key in the saved progress)");
@@ -370,6 +399,7 @@ ExerciseSpec read_exercise(const Node& n, const LessonStep& step, const Scene& s
             }
         }
     }
+    if (auto v = f.get("hides")) read_exercise_hides(*v, step, &e);
     // Every exercise varies with the seed, or says why it cannot.
     if (auto v = f.get("fixed")) {
         if (f.has("vary")) v->fail("give \"vary\" or \"fixed\", not both");
@@ -392,7 +422,7 @@ Scene apply_override(Scene s, Method method, const ShadingOverride& o) {
 Scene apply_step(const Scene& base, const LessonStep& step) { return apply_override(base, step.method, step.shading); }
 
 LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::size_t>* scene_paths, const fs::path& base_dir) {
-    const Fields f(n, {"title", "text", "method", "shading", "scene", "show", "panels", "compare", "claims", "questions", "exercise", "figures"});
+    const Fields f(n, {"title", "text", "method", "shading", "scene", "show", "panels", "compare", "map", "claims", "questions", "exercise", "figures"});
     LessonStep step;
     step.place = n.pointer();
     step.title = read_local_text(f.required("title", "the step's title, {\"pt\", \"en\"}"), kMaxLessonTitleBytes);
@@ -425,6 +455,13 @@ LessonStep read_step(const Node& n, Lesson* lesson, std::map<std::string, std::s
         step.compare_shading = read_shading_override(*v, true);
         if (!step.panels.compare && f.has("panels")) n.fail_at("panels", "\"compare\" is given: list the \"compare\" panel");
         step.panels.compare = true;
+    }
+    if (auto v = f.get("map")) {
+        step.map = read_step_map(*v, apply_step(scene, step));
+        if (!step.panels.maps && f.has("panels")) n.fail_at("panels", "\"map\" is given: list the \"maps\" panel");
+        step.panels.maps = true;
+    } else if (step.panels.maps) {
+        n.fail_at("panels", "the \"maps\" panel shows the step's \"map\": give one (\"N.H^ns\", \"gouraud-phong\", ...)");
     }
     if (auto v = f.get("claims")) {
         if (!v->value().is_array()) v->fail("expected an array of claims, got " + describe(v->value()));

@@ -168,7 +168,8 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
                 EXPECT_EQ(state.view.step, last_step(rec));
             }
             // The panels the step asks for.
-            const Tab want_tab = lesson.steps[k].panels.profile ? Tab::mach : lesson.steps[k].panels.compare ? Tab::compare : Tab::step;
+            const Panels& want = lesson.steps[k].panels;
+            const Tab want_tab = want.profile ? Tab::mach : want.maps ? Tab::maps : want.compare ? Tab::compare : Tab::step;
             EXPECT_EQ(state.view.tab, want_tab);
             EXPECT_EQ(state.view.panels.inspector, lesson.steps[k].panels.inspector);
             if (f.kind == FocusKind::profile) {

@@ -1,5 +1,5 @@
 // Narrow screens (a phone, 390x844): one column with a row of tabs (Stage, Lesson, Inspector,
-// Compare, Mach, Scene controls), the tab's pane under it over the whole width, nothing in the
+// Compare, Mach, Maps, Scene controls), the tab's pane under it over the whole width, nothing in the
 // strip the host's own buttons cover (AppState::reserved_bottom: the page's Open and PNG), no
 // pane scrolled sideways, and lesson 01 followed to its end by taps on the drawn controls
 // alone (the press a frame after the finger's place, as ui/input_queue.hpp hands a tap to ImGui).
@@ -104,6 +104,7 @@ TEST_F(Narrow390, EveryTabShowsItsPaneOverTheWholeWidthAndNothingUnderTheHostsBu
     };
     const Want panes[] = {{Text::window_lesson, "###Lesson"},       {Text::window_inspector, "###Inspector"},
                           {Text::window_compare, "###Compare"},     {Text::window_mach, "###Mach bands"},
+                          {Text::window_maps, "###Maps"},
                           {Text::window_controls, "###Scene controls"}, {Text::window_stage, "###Stage"}};
     for (const Want& w : panes) {
         ASSERT_TRUE(tap(p, "###Panes", tr(lang, w.tab)));

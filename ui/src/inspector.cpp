@@ -453,6 +453,11 @@ void history_section(const InspectorData& d, InspectorView* view, int x, int y, 
     }
     if (!view->history) return;
     const PixelHistory& h = *view->history;
+    if (hidden != nullptr && hidden->history && hidden->at_pixel(x, y)) {  // the exercise asks what it tells
+        if (WrappedCollapsingHeader(format(tr(d.lang, Text::header_history), h.entries.size()).c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+            DimWrappedText(tr(d.lang, Text::history_after_answer));
+        return;
+    }
     const std::string header = format(tr(d.lang, Text::header_history), h.entries.size());
     if (!WrappedCollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
     if (h.entries.empty()) {

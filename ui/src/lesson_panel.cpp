@@ -221,7 +221,8 @@ bool LessonPlayer::apply(std::size_t k, Session& session, ViewState* state) {
     state->lesson_step = k;
     state->playback.playing = false;
     // The step's panels.
-    state->tab = step.panels.profile ? Tab::mach : step.panels.compare ? Tab::compare : Tab::step;
+    state->tab = step.panels.profile ? Tab::mach : step.panels.maps ? Tab::maps : step.panels.compare ? Tab::compare : Tab::step;
+    if (step.map) state->maps.spec = *step.map;
     state->panels.inspector = step.panels.inspector;
     state->panels.lesson = step.panels.lesson;
     // The stage: the whole picture, or the focused polygon refitted on the next frame.

@@ -162,6 +162,10 @@ MapsCache::~MapsCache() { wait(); }
 
 void MapsPanel(const MapsData& data, MapsView* view, MapsCache* cache) {
     const Language lang = data.lang;
+    if (data.hidden != nullptr && data.hidden->map) {  // asked before it is told: no map, no control to make it
+        WrappedText(tr(lang, Text::maps_after_answer));
+        return;
+    }
     controls(view, lang);
     const Snapshot& snap = *data.snapshot;
     update(cache, snap.scene, view->spec);

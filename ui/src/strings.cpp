@@ -159,6 +159,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::history_zero_area, "%s: área zero, nada desenhado", "%s: zero area, nothing drawn"},
     {T::history_none, "Nenhum polígono alcança este pixel: fica a cor de fundo.", "No polygon reaches this pixel: it keeps the clear colour."},
     {T::history_covering, "%zu polígono(s) cobrem o centro (%.1f, %.1f)", "%zu polygon(s) cover the centre (%.1f, %.1f)"},
+    {T::history_after_answer, "Responda primeiro ao exercício da lição: o histórico do pixel aparece depois da sua resposta.",
+     "Answer the lesson's exercise first: the pixel's history appears after your answer."},
     // Formulas.
     {T::f_point_on_edge, "Ponto {} na aresta {}-{}", "Point {} on edge {}-{}"},
     {T::f_perspective_weights, "com correção de perspectiva (como o OpenGL): pesos aplicados {} e {}",
@@ -430,6 +432,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::maps_first, "−###maps_a", "−###maps_a"},
     {T::maps_second, "(cor escrita)###maps_b", "(colour written)###maps_b"},
     {T::maps_computing, "calculando o mapa...", "computing the map..."},
+    {T::maps_after_answer, "Responda primeiro ao exercício da lição: o mapa responde à pergunta e aparece depois da sua resposta.",
+     "Answer the lesson's exercise first: the map answers its question and appears after your answer."},
     {T::maps_hover, "Pixel (%d, %d): %s", "Pixel (%d, %d): %s"},
     {T::maps_no_polygon, "nenhum polígono o cobre", "no polygon covers it"},
     {T::maps_hover_hint, "Passe o mouse sobre o mapa para ler o valor de um pixel.", "Hover over the map to read a pixel's value."},

@@ -243,7 +243,8 @@ struct PaneTab {
 };
 constexpr PaneTab kPaneTabs[] = {
     {Pane::stage, Text::window_stage},     {Pane::lesson, Text::window_lesson}, {Pane::inspector, Text::window_inspector},
-    {Pane::compare, Text::window_compare}, {Pane::mach, Text::window_mach},     {Pane::controls, Text::window_controls},
+    {Pane::compare, Text::window_compare}, {Pane::mach, Text::window_mach},     {Pane::maps, Text::window_maps},
+    {Pane::controls, Text::window_controls},
 };
 bool narrow_display(ImVec2 ds) { return ds.x < kNarrowWidth; }
 bool pane_shown(Pane p, bool lesson) { return p != Pane::lesson || lesson; }
@@ -277,7 +278,8 @@ Layout narrow_layout(const UiModes& m, Language lang, ImVec2 ds, float toolbar_h
         case Pane::lesson: l.lesson = pane; break;
         case Pane::inspector: l.inspector = pane; break;
         case Pane::compare:
-        case Pane::mach: l.main = pane; break;
+        case Pane::mach:
+        case Pane::maps: l.main = pane; break;
         case Pane::controls: l.controls = pane; break;
     }
     return l;
@@ -660,6 +662,7 @@ void follow_tab(AppState* s, WorkspaceCache* cache, bool lesson) {
     if (tab != cache->pane_tab && pane != Pane::lesson && pane != Pane::controls) {
         if (s->view.tab == Tab::compare) pane = Pane::compare;
         else if (s->view.tab == Tab::mach) pane = Pane::mach;
+        else if (s->view.tab == Tab::maps) pane = Pane::maps;
         else if (pane != Pane::inspector) pane = Pane::stage;
     }
     if (!pane_shown(pane, lesson)) {
@@ -688,6 +691,7 @@ void pane_tabs(AppState* s, const Rect& where, bool lesson) {
             if (t.pane == Pane::stage || t.pane == Pane::inspector) s->view.tab = Tab::step;
             if (t.pane == Pane::compare) s->view.tab = Tab::compare;
             if (t.pane == Pane::mach) s->view.tab = Tab::mach;
+            if (t.pane == Pane::maps) s->view.tab = Tab::maps;
         }
         if (on) ImGui::PopStyleColor();
     }
@@ -710,7 +714,7 @@ void tab_windows(const Snapshot& snap, ViewState* s, TextureStore& textures, Wor
         ComparePanel(compare_data(snap, *cache, s->lang), &s->compare);
     } else if (s->tab == Tab::maps) {
         ImGui::Begin(tr(s->lang, Text::window_maps), nullptr, kFixed);
-        MapsPanel(MapsData{&snap, &textures, s->lang}, &s->maps, &cache->maps);
+        MapsPanel(MapsData{&snap, &textures, s->lang, hidden}, &s->maps, &cache->maps);
     } else {
         ImGui::Begin(tr(s->lang, Text::window_mach), nullptr, kFixed);
         s->mach.compact = s->presentation;

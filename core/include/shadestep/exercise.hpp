@@ -57,8 +57,10 @@ const char* to_string(ExerciseMistake m);
 struct Concealment {
     std::vector<vocabulary::Placed> hidden;  // empty: nothing hidden (no exercise, solved, revealed)
     Focus place;                             // the exercise's focus
+    bool map = false;                        // the step's term map waits for the answer ("hides": ["map"])
+    bool history = false;                    // the pixel's history waits for the answer ("hides": ["history"])
 
-    bool active() const { return !hidden.empty(); }
+    bool active() const { return !hidden.empty() || map || history; }
     // `name` at `site` ("p", "flat", "1".."3" for a lighting name; a vertex's label; "" otherwise).
     bool hides(vocabulary::Name name, const std::string& site = "") const;
     // Whether what is shown is the exercise's place: its pixel (x, y), or a scanline at its row.

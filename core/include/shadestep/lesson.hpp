@@ -8,6 +8,7 @@
 #include "shadestep/error.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene.hpp"
+#include "shadestep/term_map.hpp"
 #include "shadestep/trace.hpp"
 
 #include <array>
@@ -55,6 +56,7 @@ struct Panels {
     bool compare = false;   // a second method side by side
     bool profile = false;   // intensity along the step's profile line
     bool lesson = true;     // this text
+    bool maps = false;      // the step's term map ("map"), in the Maps tab
 };
 
 // Step-level changes to the scene's shading (the method is always the step's own).
@@ -147,6 +149,8 @@ struct ExerciseSpec {
     std::optional<LocalText> fixed;          // "fixed": why the exercise cannot vary (instead of "vary")
     bool choice = false;                     // "choice": pick among the right value and the known mistakes' values
     std::vector<ExerciseOption> options;     // answer "choice": the statements to pick from (2 to 6, one right)
+    bool hides_map = false;                  // "hides": ["map"]: the step's map is shown once it is answered
+    bool hides_history = false;              // "hides": ["history"]: likewise the pixel's history
     std::string place;                       // its JSON pointer, "/steps/3/exercise"
 };
 
@@ -160,6 +164,7 @@ struct LessonStep {
     Panels panels;
     std::optional<Method> compare_method;   // what the compare panel shows next to the step's method
     ShadingOverride compare_shading;        // the compare side's own overrides, on top of the step's
+    std::optional<MapSpec> map;             // "map": the quantity the Maps tab shows (adds the maps panel)
     std::vector<Claim> claims;
     std::vector<Question> questions;
     std::optional<ExerciseSpec> exercise;

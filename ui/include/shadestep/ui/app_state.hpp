@@ -26,7 +26,7 @@ namespace shadestep::ui {
 
 enum class Tab { step, compare, mach, maps };
 // The panes of the one-column layout on a narrow screen (a phone): one at a time, by its tab.
-enum class Pane { stage, lesson, inspector, compare, mach, controls };
+enum class Pane { stage, lesson, inspector, compare, mach, maps, controls };
 
 struct Panels {
     bool toolbar = true;    // play / step / timeline (T)

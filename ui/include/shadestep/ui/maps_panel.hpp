@@ -5,6 +5,7 @@
 // scale and its words are the map figure's (ui/figures/map_figure.hpp).
 #pragma once
 
+#include "shadestep/exercise.hpp"
 #include "shadestep/lesson.hpp"
 #include "shadestep/term_map.hpp"
 #include "shadestep/ui/session.hpp"
@@ -50,6 +51,7 @@ struct MapsData {
     const Snapshot* snapshot = nullptr;
     TextureStore* textures = nullptr;
     Language lang = Language::pt;
+    const Concealment* hidden = nullptr;  // an open exercise that hides the map ("hides": ["map"]): a line instead
 };
 
 void MapsPanel(const MapsData& data, MapsView* view, MapsCache* cache);

@@ -52,7 +52,7 @@ enum class Text {
     object_space_note, vertex_normal_given, normals_given, normal_eye_space,
     header_history, history_polygon, history_drawn, history_image, history_depth_failed, history_left_of,
     history_right_of, history_above_top, history_below_bottom, history_on_left, history_on_bottom, history_on_right,
-    history_on_top, history_owner, history_clipped, history_culled, history_zero_area, history_none, history_covering,
+    history_on_top, history_owner, history_clipped, history_culled, history_zero_area, history_none, history_covering, history_after_answer,
     // Formulas (subst placeholders "{}").
     f_point_on_edge, f_perspective_weights, f_flat_interpolates_nothing, f_the_centroid, f_vertex_n,
     f_flat_pixel, f_weights_applied, f_x5_equals_x4, f_perspective_as_gl, f_renormalized, f_before, f_after,
@@ -111,7 +111,7 @@ enum class Text {
     page_button_open, page_button_copy_link, page_button_png, page_link_copied, page_downloaded, page_canvas_name,
     mirror_progress, mirror_progress_scene, mirror_pixel, mirror_no_pixel, mirror_rendering,
     // The Maps tab (maps_panel.hpp).
-    tab_maps, window_maps, maps_quantity, maps_channel, maps_first, maps_second, maps_computing, maps_hover,
+    tab_maps, window_maps, maps_quantity, maps_channel, maps_first, maps_second, maps_computing, maps_after_answer, maps_hover,
     maps_no_polygon, maps_hover_hint, maps_error,
     // A scene of one's own opened during a lesson (the lesson is set aside); a file opened.
     lesson_detached, lesson_back_to_lesson, message_opened,
