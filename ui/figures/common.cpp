@@ -1,6 +1,7 @@
 #include "figures/common.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace shadestep::fig {
@@ -29,6 +30,16 @@ const char* method_word(Method m, Language lang) {
     return "";
 }
 
+std::string count_text(long long n, Language lang) {
+    const std::string digits = std::to_string(n < 0 ? -n : n);
+    std::string out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += lang == Language::pt ? '.' : ',';
+        out += digits[i];
+    }
+    return n < 0 ? "−" + out : out;
+}
+
 const char* lighting_word(LightingForm f, Language lang) {
     switch (f) {
         case LightingForm::fixed_function: return word(lang, W::form_fixed);
@@ -43,18 +54,37 @@ bool viewer_local(const Scene& s) {
     return s.light_model.local_viewer || !fixed_equation(s.shading.lighting);
 }
 
+std::string true_minus(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto at = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+        const bool digit_next = i + 1 < text.size() && std::isdigit(at(i + 1));
+        const bool word_before = i > 0 && (std::isalnum(at(i - 1)) || text[i - 1] == '-');
+        if (text[i] == '-' && digit_next && !word_before) out += "−";
+        else out += text[i];
+    }
+    return out;
+}
+
 std::string Ctx::fill(const std::string& text) {
     Result<std::string> r = render_text_at(*in.lesson, in.step, in.lesson->steps.at(in.step).show, text, in.lang, scene(), rec(), "", in.hidden);
     if (!r) {
         if (error.empty()) error = r.error().message();
         return "";
     }
-    return *r;
+    return true_minus(*r);
 }
 
 std::string Ctx::try_fill(const std::string& text) {
     Result<std::string> r = render_text_at(*in.lesson, in.step, in.lesson->steps.at(in.step).show, text, in.lang, scene(), rec(), "", in.hidden);
-    return r ? *r : std::string();
+    return r ? true_minus(*r) : std::string();
+}
+
+std::string Ctx::model_sum(const std::string& ch, const std::string& site) {
+    const std::string terms = fill("{kaIa" + ch + site + "} + {diffuse" + ch + site + "} + {specular" + ch + site + "}");
+    const std::string sum = fill("{I" + ch + site + "}"), raw = try_fill("{Iraw" + ch + site + "}");
+    return terms + " = " + (raw.empty() || raw == sum ? sum : raw + " → " + sum);
 }
 
 std::vector<std::string> Ctx::wrap(const std::string& text, const Font& f, double width) {

@@ -14,6 +14,10 @@
 
 namespace shadestep::fig {
 
+// A printed negative number's sign as the minus sign U+2212 ("−0,447"): a '-' before a digit that
+// does not follow a letter, a digit or a '-' ("deck-gaussian-40" and "1e-5" keep theirs).
+std::string true_minus(std::string_view text);
+
 struct Ctx {
     Canvas& c;
     const FigureInput& in;
@@ -34,7 +38,11 @@ struct Ctx {
     std::string fill(const std::string& text);
     // Like fill, but "" without an error (for optional callouts).
     std::string try_fill(const std::string& text);
-    std::string num(double v, int decimals) const { return format_number(v, decimals, in.lang); }
+    // The model's terms at `site` ("@p", "@1", "@flat"; "": the step's own) and their sum, the
+    // saturation written out: "0,040 + 0,878 + 0,214 = 1,132 → 1,000" (the sum, then what [0, 1]
+    // keeps), or "... = 0,726" when nothing saturated. `ch`: ".r" for a grey figure, else "".
+    std::string model_sum(const std::string& ch, const std::string& site);
+    std::string num(double v, int decimals) const { return true_minus(format_number(v, decimals, in.lang)); }
 
     Font font(double scale = 1.0, bool bold = false, bool mono = false) const {
         Font f;
@@ -60,6 +68,8 @@ struct Ctx {
 
 std::string subst(std::string_view pattern, std::initializer_list<std::string_view> args);
 const char* method_word(Method m, Language lang);
+// A count with its thousands grouped as the language writes them: "34.992" (pt), "34,992" (en).
+std::string count_text(long long n, Language lang);
 const char* lighting_word(LightingForm f, Language lang);
 // Whether the viewer is local for a scene (the deck's shader always is).
 bool viewer_local(const Scene& s);

@@ -1,9 +1,11 @@
-// The compare figure: flat, Gouraud and Phong of the step's scene (core renders) and OpenGL's
-// image of the step's method, each labelled with its lighting form and viewer; the difference
-// between the core and OpenGL amplified on a colour scale with a legend; the statistics as a caption.
+// The compare figure: what the step compares (its method and its compare side, each with its own
+// lighting and viewer; or the asked methods; or flat, Gouraud and Phong), each tile labelled with
+// how its image was lit, and OpenGL's image of the step's method with the difference amplified on
+// a colour scale with a legend and the statistics as a caption.
 #include "figures/common.hpp"
 
 #include "shadestep/compare.hpp"
+#include "shadestep/lesson.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -57,25 +59,70 @@ Framebuffer difference_image(const Framebuffer& core, const Framebuffer& gl, Rgb
     return diff;
 }
 
-// 1. The tiles: the methods, then OpenGL, then the difference; the caption's lines beside them.
+// What a tile's image was computed with, in the deck's words: the lighting form as the method
+// evaluates it (Phong evaluates OpenGL's fixed-function model at every pixel; flat and Gouraud
+// evaluate the lecture shader's model once per polygon or at the vertices), then the viewer.
+std::string tile_form(const Scene& s, Method m, Language lang) {
+    const LightingForm f = s.shading.lighting;
+    W id = W::count;
+    if (f == LightingForm::fixed_function && m == Method::phong) id = W::form_fixed_per_pixel;
+    if ((f == LightingForm::deck_shader || f == LightingForm::deck_shader_clamped) && m == Method::gouraud) id = W::form_deck_vertices;
+    if ((f == LightingForm::deck_shader || f == LightingForm::deck_shader_clamped) && m == Method::flat) id = W::form_deck_once;
+    const std::string form = id == W::count ? lighting_word(f, lang) : word(lang, id);
+    return form + ", " + word(lang, viewer_local(s) ? W::viewer_local : W::viewer_infinite);
+}
+
+// OpenGL's tile title from the GL method's name ("gl-smooth" -> "OpenGL, GL_SMOOTH").
+std::string opengl_title(const std::string& gl, Language lang) {
+    const std::pair<const char*, W> names[] = {{"gl-flat", W::opengl_flat},
+                                               {"gl-smooth", W::opengl_smooth},
+                                               {"gl-phong", W::opengl_shader},
+                                               {"gl-phong-clamped", W::opengl_shader_clamped},
+                                               {"gl-vertex-color", W::opengl_vertex_color}};
+    for (const auto& [name, id] : names)
+        if (gl == name) return word(lang, id);
+    return word(lang, W::opengl);
+}
+
+// The scenes the figure compares: the asked methods on the step's scene; else the step's scene
+// and its compare side (compare_scene: its own method, lighting and viewer); else flat, Gouraud
+// and Phong on the step's scene (colour alone under the colour method).
+std::vector<Scene> compared_scenes(Ctx& x) {
+    const LessonStep& step = x.step();
+    std::vector<Method> methods = x.in.methods;
+    std::vector<Scene> out;
+    if (methods.empty() && step.compare_method) {
+        out.push_back(x.scene());
+        if (std::optional<Scene> other = compare_scene(*x.in.lesson, x.in.step)) out.push_back(*other);
+        return out;
+    }
+    if (methods.empty()) methods = step.method == Method::color ? std::vector<Method>{Method::color}
+                                                                 : std::vector<Method>{Method::flat, Method::gouraud, Method::phong};
+    for (Method m : methods) {
+        Scene s = x.scene();
+        s.shading.method = m;
+        out.push_back(s);
+    }
+    return out;
+}
+
+// 1. The tiles: the compared scenes, then OpenGL and the difference; the caption's lines beside them.
 std::vector<Tile> compare_tiles(Ctx& x, std::vector<std::string>& caption) {
     const LessonStep& step = x.step();
     const Scene& scene = x.scene();
     const Language lang = x.lang();
-    std::vector<Method> methods;
-    if (step.method == Method::color) methods.push_back(Method::color);
-    else methods = {Method::flat, Method::gouraud, Method::phong};
-    if (step.compare_method && std::find(methods.begin(), methods.end(), *step.compare_method) == methods.end())
-        methods.push_back(*step.compare_method);
-    const std::string form = std::string(lighting_word(scene.shading.lighting, lang)) + ", " +
-                             x.w(viewer_local(scene) ? W::viewer_local : W::viewer_infinite);
+    const std::vector<Scene> scenes = compared_scenes(x);
     std::vector<Tile> tiles;
-    for (Method m : methods) {
-        Scene s2 = scene;
-        s2.shading.method = m;
-        tiles.push_back(Tile{method_word(m, lang), m == Method::color ? "" : form, m == step.method ? x.image() : render(s2),
-                             method_color(m)});
+    for (const Scene& s : scenes) {
+        const Method m = s.shading.method;
+        // Two tiles of one method (Phong's (R·V)^ns beside Blinn's (N·H)^ns) say their specular term.
+        const bool twin = std::count_if(scenes.begin(), scenes.end(), [&](const Scene& o) { return o.shading.method == m; }) > 1;
+        std::string title = method_word(m, lang);
+        if (twin) title += s.shading.lighting == LightingForm::phong_reflection ? ", (R·V)^ns" : ", (N·H)^ns";
+        const bool same = m == step.method && s.shading.lighting == scene.shading.lighting && viewer_local(s) == viewer_local(scene);
+        tiles.push_back(Tile{title, m == Method::color ? "" : tile_form(s, m, lang), same ? x.image() : render(s), method_color(m)});
     }
+    if (!x.in.opengl) return tiles;
     std::optional<Reference> ref = x.in.reference ? x.in.reference(scene) : std::nullopt;
     const Rgba8 clear = to_rgba8(scene.clear_color);
     if (ref && (ref->image.width != x.image().width || ref->image.height != x.image().height)) {
@@ -83,13 +130,14 @@ std::vector<Tile> compare_tiles(Ctx& x, std::vector<std::string>& caption) {
         ref.reset();
     }
     if (ref) {
-        tiles.push_back(Tile{std::string(x.w(W::opengl)) + " " + ref->label, step.method == Method::color ? "" : form, ref->image, kOpenGlColor});
+        const std::string gl = opengl_title(ref->label, lang);
+        tiles.push_back(Tile{gl, x.w(viewer_local(scene) ? W::viewer_local : W::viewer_infinite), ref->image, kOpenGlColor});
         const CompareStats st = compare_images(x.image(), ref->image, clear);
         tiles.push_back(Tile{subst(x.w(W::compare_diff_title), {method_word(step.method, lang)}), x.w(W::compare_scale),
                              difference_image(x.image(), ref->image, clear), kInk, true});
         caption.push_back(subst(x.w(W::compare_stats, (long long)st.pixels_compared),
-                                {method_word(step.method, lang), std::to_string(st.pixels_compared), x.num(100.0 * st.equal_fraction(), 2),
-                                 std::to_string(st.max_abs_error), x.num(st.mean_abs_error, 4)}));
+                                {method_word(step.method, lang), gl, count_text((long long)st.pixels_compared, lang),
+                                 x.num(100.0 * st.equal_fraction(), 2), std::to_string(st.max_abs_error), x.num(st.mean_abs_error, 4)}));
     } else {
         // Why there is none: OpenGL has no such method or equation.
         const W why = scene.shading.lighting == LightingForm::phong_reflection ? W::compare_no_reflection

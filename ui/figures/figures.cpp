@@ -25,7 +25,8 @@ Result<FigureSize> parse_figure_size(const std::string& text) {
 
 Result<bool> draw_figure(Canvas& canvas, FigureKind kind, const FigureInput& input, const FigureSize& size) {
     canvas.fill_rect(Rect{0, 0, size.width, size.height}, kPaper);
-    Ctx x{canvas, input, size, {}};
+    RunCanvas runs(canvas, size.min_text());  // "(N·H)^ns" with a real superscript, "I_[l]" a subscript
+    Ctx x{runs, input, size, {}};
     switch (kind) {
         case FigureKind::stage: draw_stage(x); break;
         case FigureKind::wireframe: draw_wireframe(x); break;

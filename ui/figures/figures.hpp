@@ -66,7 +66,7 @@ inline constexpr SizePreset kSizePresets[] = {{"slide", true}, {"inset", true}, 
 // OpenGL's image of a scene (the compare figure's fourth tile), from the app (ui/ has no GL).
 struct Reference {
     Framebuffer image;
-    std::string label;  // the GL method, "gl-smooth"
+    std::string label;  // the GL method, "gl-smooth" (the figure names it in the deck's words: "OpenGL, GL_SMOOTH")
 };
 using ReferenceFn = std::function<std::optional<Reference>(const Scene&)>;
 
@@ -77,7 +77,11 @@ struct FigureInput {
     Language lang = Language::pt;
     ReferenceFn reference;              // compare: OpenGL (null: left out, said so)
     std::optional<bool> perceived;      // profile: the perceived-brightness curve (default: Mach-band steps)
-    std::vector<Method> methods;        // profile: the methods to plot (default: the step's and its compare method)
+    // profile: the methods to plot (default: the step's and its compare method); compare: the
+    // methods' tiles, each on the step's scene (default: the step's method and its compare side,
+    // each with its own lighting and viewer; a step without one: flat, Gouraud and Phong).
+    std::vector<Method> methods;
+    bool opengl = true;                 // compare: OpenGL's image of the step's method and the difference map
     std::string title;                  // the figure's title line ("": none)
     bool caption = true;                // the caption box at the bottom (false: none, the figure takes its room)
     // An open exercise's Concealment (a handout's figure): the values it hides print "?" in the

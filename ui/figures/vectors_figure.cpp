@@ -1,5 +1,5 @@
 // The vectors figure: N, L, V and H at the step's point (pixel p under Phong, the flat evaluation
-// point under flat, vertex 1 otherwise), drawn in the plane of N and L, with N.L, N.H, (N.H)^ns
+// point under flat, vertex 1 otherwise), drawn in the plane of N and L, with N·L, N·H, (N·H)^ns
 // and each term of the model, all from the lesson engine's placeholders at that site.
 #include "figures/common.hpp"
 
@@ -42,22 +42,24 @@ void draw_numbers(Ctx& x, const std::string& site, const std::string& ch, bool r
     if (reflection) {
         row(x.fill("R = {R" + site + "}"), okabe_ito::bluish_green);
         space();
-        row(x.fill("N.L = {N.L" + site + "}   R.V = {R.V" + site + "}"));
-        row(x.fill("(R.V)^ns = {R.V^ns" + site + "}   ns = {ns:.0f}"));
+        row(x.fill("N·L = {N.L" + site + "}   R·V = {R.V" + site + "}"));
+        row(x.fill("(R·V)^ns = {R.V^ns" + site + "}   ns = {ns:.0f}"));
         space();
         row(x.w(W::vectors_terms_reflection), kInk, true);
     } else {
         row(x.fill("H = {H" + site + "}"), okabe_ito::bluish_green);
         space();
-        row(x.fill("N.L = {N.L" + site + "}   N.H = {N.H" + site + "}"));
-        row(x.fill("(N.H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
+        row(x.fill("N·L = {N.L" + site + "}   N·H = {N.H" + site + "}"));
+        row(x.fill("(N·H)^ns = {N.H^ns" + site + "}   ns = {ns:.0f}"));
         space();
         row(x.w(W::vectors_terms), kInk, true);
     }
     row(std::string(x.w(W::term_ambient)) + " = " + x.fill("{kaIa" + ch + site + "}"));
     row(std::string(x.w(W::term_diffuse)) + " = " + x.fill("{diffuse" + ch + site + "}"));
     row(std::string(x.w(reflection ? W::term_specular_reflection : W::term_specular)) + " = " + x.fill("{specular" + ch + site + "}"));
-    row(std::string(x.w(W::term_sum)) + " = " + x.fill("{I" + ch + site + "}"), kInk, true);
+    // The sum, and what [0, 1] keeps of it when it saturates ("1,132 → 1,000").
+    const std::string sum = x.fill("{I" + ch + site + "}"), raw = x.try_fill("{Iraw" + ch + site + "}");
+    row(std::string(x.w(W::term_sum)) + " = " + (raw.empty() || raw == sum ? sum : raw + " → " + sum), kInk, true);
     double lines = 0;
     for (const Row& r : rows) lines += 1 + r.gap;
     const double room = bottom - top - c.ascent(f) - c.descent(f);
