@@ -9,6 +9,7 @@
 #include "cli_runner.hpp"
 #include "text_numbers.hpp"
 #include "figure_file.hpp"
+#include "figures/common.hpp"
 #include "figures/figures.hpp"
 #include "figures/words.hpp"
 #include "png.hpp"
@@ -136,17 +137,21 @@ TEST(FigureSvg, PhongStageAndVectorsShowNormalsAndTerms) {
     ASSERT_EQ(cli("figure " + kTriangle + " --kind stage --pixel 8,4 --method phong --lang en -o " + stage.string()).code, 0);
     ASSERT_EQ(cli("figure " + kTriangle + " --kind vectors --pixel 8,4 --method phong --lang en -o " + vectors.string()).code, 0);
     const std::string s = joined(svg_texts(slurp(stage)));
+    // A figure prints a negative number with the minus sign U+2212.
+    auto num = [](double d) {
+        const std::string t = fmt(d, Language::en);
+        return t[0] == '-' ? "−" + t.substr(1) : t;
+    };
     auto vec = [&](const nlohmann::json& v) {
-        return "(" + fmt(v[0].get<double>(), Language::en) + ", " + fmt(v[1].get<double>(), Language::en) + ", " +
-               fmt(v[2].get<double>(), Language::en) + ")";
+        return "(" + num(v[0].get<double>()) + ", " + num(v[1].get<double>()) + ", " + num(v[2].get<double>()) + ")";
     };
     EXPECT_NE(s.find("Np = " + vec(px["Np"])), std::string::npos) << s;
     EXPECT_NE(s.find("N4 = " + vec(tr["scanlines"][0]["N4"])), std::string::npos) << s;
     for (const char* n : {"N1", "N2", "N3", "N4", "N5", "Np"}) EXPECT_NE(s.find(std::string("\n") + n + "\n"), std::string::npos) << n;
     const std::string v = joined(svg_texts(slurp(vectors)));
     const auto& l0 = lit["lights"][0];
-    EXPECT_NE(v.find("N.L = " + fmt(l0["N.L"].get<double>(), Language::en)), std::string::npos) << v;
-    EXPECT_NE(v.find("N.H = " + fmt(l0["N.H"].get<double>(), Language::en)), std::string::npos) << v;
+    EXPECT_NE(v.find("N·L = " + num(l0["N.L"].get<double>())), std::string::npos) << v;
+    EXPECT_NE(v.find("N·H = " + num(l0["N.H"].get<double>())), std::string::npos) << v;
     EXPECT_NE(v.find("L = " + vec(l0["L"])), std::string::npos) << v;
     EXPECT_NE(v.find("H = " + vec(l0["H"])), std::string::npos) << v;
 }
@@ -530,7 +535,7 @@ TEST(FigureLeaders, NoLeaderCrossesAnotherALabelOrItsPixel) {
 
 namespace {
 
-std::vector<figure::Item> record_kind(const std::string& lesson_file, std::size_t step, FigureKind kind) {
+std::vector<figure::Item> record_kind(const std::string& lesson_file, std::size_t step, FigureKind kind, Language lang = Language::en) {
     const Result<Lesson> lesson = load_lesson(lesson_file);
     EXPECT_TRUE(lesson.ok()) << lesson_file;
     if (!lesson.ok()) return {};
@@ -541,7 +546,7 @@ std::vector<figure::Item> record_kind(const std::string& lesson_file, std::size_
     in.lesson = &*lesson;
     in.step = step;
     in.render = &*r;
-    in.lang = Language::en;
+    in.lang = lang;
     const fig::FigureSize size = *fig::parse_figure_size("16:9");
     Result<std::vector<figure::Item>> items = figure::record_figure(size, [&](fig::Canvas& c) { return fig::draw_figure(c, kind, in, size); });
     EXPECT_TRUE(items.ok());
@@ -653,7 +658,7 @@ TEST(FigureWords, ACountOfOneTakesTheSingular) {
     }
     EXPECT_EQ(counting, 6u);  // wireframe (two), the staircase's steps, the compared pixels, a map's covered and saturated pixels
     EXPECT_STREQ(fig::word(Language::pt, fig::W::compare_stats, 1),
-                 "{} (núcleo) contra OpenGL: {} pixel comparado, {} % igual; erro máximo {}/255, médio {}/255");
+                 "{} contra {}: {} pixel comparado, {} % igual; erro máximo {}/255, médio {}/255");
     EXPECT_STREQ(fig::word(Language::en, fig::W::staircase_title, 1), "Mach bands: a staircase of {} step");
 }
 
@@ -704,4 +709,212 @@ TEST(ExerciseFigures, NoExercisesFigureShowsItsAnswer) {
     }
     EXPECT_GE(figures, 4u * 30u);
     EXPECT_GT(hidden_marks, 0u) << "the figures hide something";
+}
+
+// ---- The deck's notation and the whole working ---------------------------------------------------
+
+namespace {
+
+// Every <text> element: its baseline y, its font size and its content.
+struct SvgText {
+    double x = 0, y = 0, size = 0;
+    std::string text;
+};
+std::vector<SvgText> svg_text_items(const std::string& svg) {
+    std::vector<SvgText> out;
+    static const std::regex text(R"re(<text x="([-0-9.]+)" y="([-0-9.]+)"[^>]* font-size="([0-9.]+)"[^>]*>([^<]*)</text>)re");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator(); ++it)
+        out.push_back(SvgText{std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), unescape((*it)[4])});
+    return out;
+}
+
+// The index of the first element whose text is `s` followed directly by one whose text is `next`
+// (a run and its superscript or subscript), or npos.
+std::size_t run_pair(const std::vector<SvgText>& t, const std::string& s, const std::string& next) {
+    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+        if (t[i].text.size() >= s.size() && t[i].text.compare(t[i].text.size() - s.size(), s.size(), s) == 0 && t[i + 1].text == next)
+            return i;
+    return std::string::npos;
+}
+
+// A number as a figure prints it: the deck's format with the minus sign U+2212.
+std::string fig_num(double v, Language lang) {
+    std::string s = fmt(v, lang);
+    if (s[0] == '-') s = "−" + s.substr(1);
+    return s;
+}
+std::string fig_vec(const nlohmann::json& v, Language lang) {
+    const char* sep = lang == Language::pt ? "; " : ", ";
+    return "(" + fig_num(v[0].get<double>(), lang) + sep + fig_num(v[1].get<double>(), lang) + sep + fig_num(v[2].get<double>(), lang) + ")";
+}
+
+std::string figure_svg(const std::string& name, const std::string& args) {
+    const fs::path svg = temp_dir(name + ".svg");
+    const Out r = cli("figure " + args + " -o " + svg.string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    return slurp(svg);
+}
+
+}  // namespace
+
+TEST(FigureNotation, DotsSuperscriptsSubscriptsAndTheMinusSign) {
+    const nlohmann::json tr = trace("--method phong --pixel 8,4");
+    const auto& px = tr["pixels"][0];
+    const auto& l0 = px["lighting"]["lights"][0];
+    const std::vector<SvgText> t = svg_text_items(figure_svg("notation-vectors", kTriangle + " --kind vectors --pixel 8,4 --method phong --lang en"));
+    const std::string all = joined([&] {
+        std::vector<std::string> v;
+        for (const SvgText& s : t) v.push_back(s.text);
+        return v;
+    }());
+    EXPECT_NE(all.find("N·L = " + fig_num(l0["N.L"].get<double>(), Language::en) + "   N·H = " + fig_num(l0["N.H"].get<double>(), Language::en)),
+              std::string::npos) << all;
+    EXPECT_EQ(all.find("N.L"), std::string::npos) << all;
+    EXPECT_EQ(all.find("^"), std::string::npos) << all;
+    // (N·H)^ns: "ns" a text of its own, smaller and raised above the line of "(N·H)".
+    const std::size_t sup = run_pair(t, "(N·H)", "ns");
+    ASSERT_NE(sup, std::string::npos) << all;
+    EXPECT_LT(t[sup + 1].size, t[sup].size);
+    EXPECT_LT(t[sup + 1].y, t[sup].y - 0.3 * t[sup].size);
+    EXPECT_EQ(t[sup + 2].text, " = " + fig_num(l0["N.H^ns"].get<double>(), Language::en) + "   ns = 20") << all;
+    // I_l: "l" lowered below the line of "I".
+    const std::size_t sub = run_pair(t, "I", "l");
+    ASSERT_NE(sub, std::string::npos) << all;
+    EXPECT_GT(t[sub + 1].y, t[sub].y + 0.1 * t[sub].size);
+    // The normal's negative component with a true minus sign; no hyphen before a digit anywhere.
+    EXPECT_NE(all.find("N = " + fig_vec(px["Np"], Language::en)), std::string::npos) << all;
+    EXPECT_NE(all.find("−"), std::string::npos) << all;
+    EXPECT_FALSE(std::regex_search(all, std::regex("(^|[^A-Za-z0-9])-[0-9]"))) << all;
+    // The saturated sum written out: the sum, then what [0, 1] keeps.
+    const auto rgb_fig = [](const nlohmann::json& v) {
+        return "(" + fmt(v[0].get<double>(), Language::en) + ", " + fmt(v[1].get<double>(), Language::en) + ", " +
+               fmt(v[2].get<double>(), Language::en) + ")";
+    };
+    ASSERT_GT(px["lighting"]["Iraw"][0].get<double>(), 1.0);  // the deck's pixel (8, 4) saturates in red under Phong
+    EXPECT_NE(all.find("sum I = " + rgb_fig(px["lighting"]["Iraw"]) + " → " + rgb_fig(px["lighting"]["I"])), std::string::npos) << all;
+}
+
+TEST(FigureNotation, TheWholeWorkingOfTheStageFigure) {
+    // Phong: the interpolated normal N'p and the renormalized Np have their own names.
+    const nlohmann::json ph = trace("--method phong --pixel 8,4");
+    const std::string phong = joined(svg_texts(figure_svg("working-phong", kTriangle + " --kind stage --pixel 8,4 --method phong --lang en")));
+    EXPECT_NE(phong.find("N'p = w4·N4 + w5·N5 = "), std::string::npos) << phong;
+    EXPECT_NE(phong.find("Np = N'p/|N'p| = " + fig_vec(ph["pixels"][0]["Np"], Language::en)), std::string::npos) << phong;
+    EXPECT_EQ(phong.find("Np = w4"), std::string::npos) << phong;
+    EXPECT_NE(phong.find("→"), std::string::npos) << phong;  // its red channel saturates
+    // Gouraud at p: the pixel's centre, xp = x + 0.5.
+    const nlohmann::json g = trace("--method gouraud --pixel 8,4");
+    for (Language lang : {Language::pt, Language::en}) {
+        const char* l = lang == Language::pt ? "pt" : "en";
+        const std::string s = joined(svg_texts(figure_svg(std::string("working-xp-") + l, kTriangle + " --kind stage --pixel 8,4 --method gouraud --lang " + l)));
+        const std::string want = lang == Language::pt ? "xp = x + 0,5 = " + fmt(g["pixels"][0]["xp"].get<double>(), lang) + " (o centro do pixel)"
+                                                      : "xp = x + 0.5 = " + fmt(g["pixels"][0]["xp"].get<double>(), lang) + " (the pixel's centre)";
+        EXPECT_NE(s.find(want), std::string::npos) << want << " in\n" << s;
+    }
+    // Gouraud's scanline: I4's weight from y1, y2 and y4, so the formula can be checked.
+    const nlohmann::json sl = trace("--method gouraud --scanline 4");
+    const auto& line = sl["scanlines"][0];
+    const auto& verts = sl["polygons"][0]["vertices"];
+    auto y_of = [&](int label) {
+        for (const auto& v : verts)
+            if (v["label"].get<int>() == label) return v["y"].get<double>();
+        return -1.0;
+    };
+    const int top = line["top4"].get<int>(), bottom = line["bottom4"].get<int>();
+    const std::string t = std::to_string(top), b = std::to_string(bottom);
+    const std::string want = "w" + t + " = (y4 − y" + b + ")/(y" + t + " − y" + b + ") = (" + fmt(line["y4"].get<double>(), Language::en) + " − " +
+                             fmt(y_of(bottom), Language::en) + ")/(" + fmt(y_of(top), Language::en) + " − " + fmt(y_of(bottom), Language::en) +
+                             ") = " + fmt(line["s4_top"].get<double>(), Language::en);
+    const std::string s = joined(svg_texts(figure_svg("working-y4", kTriangle + " --kind stage --scanline 4 --method gouraud --lang en")));
+    EXPECT_NE(s.find(want), std::string::npos) << want << " in\n" << s;
+    EXPECT_NEAR(line["s4_top"].get<double>(), (line["y4"].get<double>() - y_of(bottom)) / (y_of(top) - y_of(bottom)), 1e-5);
+}
+
+TEST(FigureCompare, TheTilesAreWhatTheStepCompares) {
+    // Lesson 01 step 6: Phong's (R·V)^ns beside Phong with OpenGL's (N·H)^ns, the latter's tile
+    // saying what it is; no OpenGL image (no OpenGL equation has (R·V)^ns), and no tile promised.
+    auto step_texts = [](const std::string& lesson, std::size_t step, Language lang) {
+        std::vector<std::string> out;
+        for (const figure::Item& it : record_kind(kLessons + "/" + lesson, step, FigureKind::compare, lang))
+            if (it.kind == figure::Item::Kind::text) out.push_back(it.text);
+        return joined(out);
+    };
+    const std::string l01 = step_texts("01-illumination.json", 5, Language::en);
+    EXPECT_NE(l01.find("Phong, (R·V)\nns\n"), std::string::npos) << l01;
+    EXPECT_NE(l01.find("Phong, (N·H)\nns\n"), std::string::npos) << l01;
+    EXPECT_NE(l01.find("OpenGL's model evaluated per pixel, infinite viewer"), std::string::npos) << l01;
+    EXPECT_EQ(l01.find("fixed function"), std::string::npos) << l01;
+    EXPECT_EQ(l01.find("amplified"), std::string::npos) << l01;
+    const std::string l01pt = step_texts("01-illumination.json", 5, Language::pt);
+    EXPECT_NE(l01pt.find("modelo do OpenGL avaliado por pixel, observador infinito"), std::string::npos) << l01pt;
+    EXPECT_EQ(l01pt.find("função fixa"), std::string::npos) << l01pt;
+}
+
+TEST(FigureCompare, EachTileItsOwnLightingNoInternalNamesAndGroupedCounts) {
+    // Lesson 10 step 3: Phong under the lecture's shader (local viewer) beside Gouraud under OpenGL's
+    // fixed function (infinite viewer), as the step's compare side says; OpenGL named in the deck's words.
+    for (Language lang : {Language::pt, Language::en}) {
+        const char* l = lang == Language::pt ? "pt" : "en";
+        const fs::path out = temp_dir(std::string("cmp10-") + l);
+        const Out r = cli("export " + kLessons + "/10-gaussian-resolution.json --step 3 --kind compare --format svg --lang " + l +
+                          " --no-deck-figures --out " + out.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::string s = joined(svg_texts(slurp(out / "10-gaussian-resolution" / "step-03-compare.svg")));
+        const bool pt = lang == Language::pt;
+        EXPECT_NE(s.find(pt ? "shader GLSL da aula, observador local" : "the lecture's GLSL shader, local viewer"), std::string::npos) << s;
+        EXPECT_NE(s.find(pt ? "função fixa do OpenGL, observador infinito" : "OpenGL fixed function, infinite viewer"), std::string::npos) << s;
+        // OpenGL's tile: its title (wrapped in its column or not), then its viewer.
+        std::string flat = s;
+        std::replace(flat.begin(), flat.end(), '\n', ' ');
+        EXPECT_NE(flat.find(pt ? " OpenGL, shader GLSL da aula observador local " : " OpenGL, the lecture's GLSL shader local viewer "), std::string::npos) << s;
+        for (const char* internal : {"gl-", "núcleo", "(core)", "polígono 0", "polygon 0"}) EXPECT_EQ(s.find(internal), std::string::npos) << internal << "\n" << s;
+        // The count with its thousands grouped: 142.940 (pt), 142,940 (en).
+        EXPECT_TRUE(std::regex_search(s, std::regex(pt ? "Phong contra OpenGL, shader GLSL da aula: [0-9]{1,3}(\\.[0-9]{3})+ pixels comparados"
+                                                       : "Phong against OpenGL, the lecture's GLSL shader: [0-9]{1,3}(,[0-9]{3})+ pixels compared")))
+            << s;
+    }
+}
+
+TEST(FigureCompare, MethodsOptionPicksTheTilesWithOrWithoutOpenGL) {
+    const std::string gauss = kLessons + "/scenes/deck-gaussian-40.json";
+    const std::string three = "\n" + joined(svg_texts(figure_svg("methods-3", gauss + " --kind compare --methods flat,gouraud,phong --lang en")));
+    for (const char* title : {"\nflat\n", "\nGouraud\n", "\nPhong\n"}) EXPECT_NE(three.find(title), std::string::npos) << title << three;
+    EXPECT_EQ(three.find("OpenGL,"), std::string::npos) << three;
+    EXPECT_EQ(three.find("amplified"), std::string::npos) << three;
+    const std::string gl = "\n" + joined(svg_texts(figure_svg("methods-gl", gauss + " --kind compare --method gouraud --methods gouraud,opengl --lang en")));
+    EXPECT_NE(gl.find("\nGouraud\n"), std::string::npos) << gl;
+    EXPECT_EQ(gl.find("\nflat\n"), std::string::npos) << gl;
+    EXPECT_NE(gl.find("\nOpenGL, GL_SMOOTH\n"), std::string::npos) << gl;
+    EXPECT_NE(gl.find("|Gouraud − OpenGL|, amplified"), std::string::npos) << gl;
+    // Phong's tile under the scene's fixed-function lighting says how it was lit.
+    const std::string phong = joined(svg_texts(figure_svg("methods-phong", gauss + " --kind compare --methods phong --lang pt")));
+    EXPECT_NE(phong.find("modelo do OpenGL avaliado por pixel"), std::string::npos) << phong;
+    EXPECT_EQ(phong.find("função fixa do OpenGL, "), std::string::npos) << phong;
+    // Bad lists: one line, exit 2, nothing written.
+    for (const char* bad : {"--kind compare --methods flat,blinn", "--kind compare --methods opengl", "--kind stage --methods flat"}) {
+        const fs::path out = temp_dir("methods-bad.svg");
+        const Out r = cli("figure " + gauss + " " + bad + " -o " + out.string());
+        EXPECT_EQ(r.code, 2) << bad;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find("--methods"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(out)) << bad;
+    }
+}
+
+TEST(FigureNotation, CountsAndMinusSignsAsTheLanguageWritesThem) {
+    EXPECT_EQ(fig::count_text(34992, Language::pt), "34.992");
+    EXPECT_EQ(fig::count_text(34992, Language::en), "34,992");
+    EXPECT_EQ(fig::count_text(999, Language::pt), "999");
+    EXPECT_EQ(fig::count_text(1234567, Language::en), "1,234,567");
+    EXPECT_EQ(fig::true_minus("(-0,447; 0,2; -1)"), "(−0,447; 0,2; −1)");
+    EXPECT_EQ(fig::true_minus("deck-gaussian-40, 1e-5, x-1"), "deck-gaussian-40, 1e-5, x-1");
+    const std::vector<fig::TextRun> runs = fig::text_runs("(N·H)^ns + I_[l] GL_FLAT");
+    ASSERT_EQ(runs.size(), 5u);
+    EXPECT_EQ(runs[0].text, "(N·H)");
+    EXPECT_EQ(runs[1].text, "ns");
+    EXPECT_EQ(runs[1].shift, 1);
+    EXPECT_EQ(runs[2].text, " + I");
+    EXPECT_EQ(runs[3].text, "l");
+    EXPECT_EQ(runs[3].shift, -1);
+    EXPECT_EQ(runs[4].text, " GL_FLAT");  // an underscore not before "[" is itself
 }

@@ -167,6 +167,18 @@ bool prints_grey(Ctx& x, const Where& w) {
 
 // --- 2. The caption: the step's formula with its numbers; the heading that names the focus.
 
+// The weight of point 4's (5's) upper vertex from the rows, the deck's (y4 − y2)/(y1 − y2) with
+// y1, y2 and y4 printed, so the formula can be checked from the figure; "" when the weight applied
+// is not the screen one (perspective-corrected) or an end is not a labelled vertex.
+std::string edge_weight_line(Ctx& x, const Where& w, int which) {
+    const EdgePoint& e = which == 4 ? w.scanline->p4 : w.scanline->p5;
+    const std::string n = std::to_string(which), t = std::to_string(w.verts[e.top].label), b = std::to_string(w.verts[e.bottom].label);
+    if (w.verts[e.top].label == 0 || w.verts[e.bottom].label == 0) return "";
+    if (x.try_fill("{w" + n + "_top}") != x.try_fill("{s" + n + "_top}")) return "";
+    return x.try_fill("w" + t + " = (y" + n + " − y" + b + ")/(y" + t + " − y" + b + ") = ({y" + n + "} − {y" + b + "})/({y" + t + "} − {y" +
+                      b + "}) = {s" + n + "_top}");
+}
+
 // The caption's lines: pixel p's interpolation (Ip or Np, then Phong's model at p), the scanline's
 // points 4 and 5 on their edges, flat's one colour, or the model at vertices 1 2 3. `ch` is ".r"
 // when the figure prints grey ("{I4.r}"), else "".
@@ -187,23 +199,24 @@ std::vector<std::string> formula_lines(Ctx& x, const Where& w, const std::string
     };
     if (w.pixel && !flat) {
         if (phong) {
-            caption.push_back(x.fill("Np = w4·N4 + w5·N5 = {w4}·{N4} + {w5}·{N5} = {Np_raw}"));
-            caption.push_back(x.fill("Np/|Np| = {Np}"));
+            caption.push_back(x.fill("N'p = w4·N4 + w5·N5 = {w4}·{N4} + {w5}·{N5} = {Np_raw}"));
+            caption.push_back(x.fill("Np = N'p/|N'p| = {Np}"));
             if (w.pixel->lit_here)
-                caption.push_back(x.fill(std::string("I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns] = {kaIa" + ch + "} + {diffuse" + ch +
-                                                     "} + {specular" + ch + "} = {I" + ch + "}")));
+                caption.push_back(x.w(W::stage_model) + (" = " + x.model_sum(ch, "")));
         } else {
             caption.push_back(x.fill("Ip = w4·I4 + w5·I5 = {w4}·{I4" + ch + "} + {w5}·{I5" + ch + "} = {Ip" + ch + "}"));
             caption.push_back(x.fill("t = (xp − x4)/(x5 − x4) = ({xp} − {x4})/({x5} − {x4}) = {t}"));
+            caption.push_back(subst(x.w(W::pixel_centre), {x.num(0.5, 1), x.fill("{xp}")}));
         }
     } else if (w.scanline && !flat) {
         caption.push_back(x.fill(edge_line(4)));
+        caption.push_back(edge_weight_line(x, w, 4));
         caption.push_back(x.fill(edge_line(5)));
+        caption.push_back(edge_weight_line(x, w, 5));
     } else if (w.polygon && flat) {
         caption.push_back(x.w(W::stage_flat_caption));
         if (m == Method::flat)
-            caption.push_back(x.fill("I = ka·Ia + Il [kd (N.L) + ks (N.H)^ns] = {kaIa" + ch + "} + {diffuse" + ch + "} + {specular" + ch +
-                                     "} = {If" + ch + "}"));
+            caption.push_back(x.w(W::stage_model) + (" = " + x.model_sum(ch, "@flat")));
     } else if (w.polygon && phong) {
         caption.push_back(x.w(W::phong_procedure));
     } else if (w.polygon && m == Method::color) {
@@ -215,8 +228,7 @@ std::vector<std::string> formula_lines(Ctx& x, const Where& w, const std::string
             // fourth corner (and a vertex made by clipping, label 0) gets no caption line.
             if (v.label == 0 || v.label > 3) continue;
             const std::string k = std::to_string(v.label);
-            caption.push_back(x.fill("I" + k + " = {kaIa" + ch + "@" + k + "} + {diffuse" + ch + "@" + k + "} + {specular" + ch + "@" + k +
-                                     "} = {I" + ch + "@" + k + "}"));
+            caption.push_back("I" + k + " = " + x.model_sum(ch, "@" + k));
         }
     }
     if (all_grey && !vs.empty() && m != Method::color) caption.push_back(x.w(W::grey_note));
