@@ -168,7 +168,7 @@ TEST_P(LessonWalk, EveryStepInBothLanguages) {
                 EXPECT_EQ(state.view.step, last_step(rec));
             }
             // The panels the step asks for.
-            const Panels& want = lesson.steps[k].panels;
+            const shadestep::Panels& want = lesson.steps[k].panels;
             const Tab want_tab = want.profile ? Tab::mach : want.maps ? Tab::maps : want.compare ? Tab::compare : Tab::step;
             EXPECT_EQ(state.view.tab, want_tab);
             EXPECT_EQ(state.view.panels.inspector, lesson.steps[k].panels.inspector);

@@ -119,7 +119,7 @@ TEST(PagePlace, BadValuesGiveTheNearestPlaceAndOneLine) {
     EXPECT_FALSE(p.pixel);
     EXPECT_EQ(p.message, "address: unknown language \"xx\" (pt or en); address: no lesson \"<img src=x onerror=alert(1)>\"; opened lesson 02; "
                          "address: step \"99\" is not 1 to " + std::to_string(n) + "; opened step " + std::to_string(n) +
-                         "; address: unknown tab \"<script>\" (step, compare or mach); opened the Step tab; address: pixel \"a,b\" is not x,y (two integers)");
+                         "; address: unknown tab \"<script>\" (step, compare, mach or maps); opened the Step tab; address: pixel \"a,b\" is not x,y (two integers)");
     // In the address's language; a step below 1 is the first; a line break never reaches the message.
     const PagePlace q = read_place({{"lang", "pt"}, {"lesson", "06"}, {"step", "0"}, {"pixel", "1\n,2"}}, catalog, current, Language::en);
     EXPECT_EQ(q.step, 0u);
@@ -134,6 +134,10 @@ TEST(PagePlace, TheAddressFollowsTheViewAndAPixelIsSelectedAsAClick) {
     ASSERT_TRUE(o.player.focus_step());
     ASSERT_EQ(o.view.step, *o.player.focus_step());
     EXPECT_EQ(place_query(o.player, o.session, o.view), "lesson=06&step=3&lang=pt&tab=compare");
+    o.view.tab = Tab::maps;  // the Maps tab has its address too, and reads back
+    EXPECT_EQ(place_query(o.player, o.session, o.view), "lesson=06&step=3&lang=pt&tab=maps");
+    EXPECT_EQ(read_place({{"tab", "maps"}}, list_lessons(lessons()), {}, Language::pt).tab, Tab::maps);
+    o.view.tab = Tab::compare;
     const Traced& t = *o.session.view().traced;
     const Recording& rec = t.recording;
     const std::size_t other = rec.step_of(StepKind::pixel, 1);

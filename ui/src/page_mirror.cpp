@@ -170,6 +170,7 @@ PagePlace read_place(const std::map<std::string, std::string>& q, const std::vec
         if (*v == "step") p.tab = Tab::step;
         else if (*v == "compare") p.tab = Tab::compare;
         else if (*v == "mach") p.tab = Tab::mach;
+        else if (*v == "maps") p.tab = Tab::maps;
         else {
             p.tab = Tab::step;
             append(&p.message, format(tr(ml, Text::link_bad_tab), shown_value(*v).c_str()));
@@ -191,7 +192,7 @@ std::string place_query(const LessonPlayer& player, const Session& session, cons
         q = "lesson=" + short_name(player.file()) + "&step=" + std::to_string(player.step() + 1) + "&";
     }
     q += std::string("lang=") + (view.lang == Language::pt ? "pt" : "en");
-    q += std::string("&tab=") + (view.tab == Tab::compare ? "compare" : view.tab == Tab::mach ? "mach" : "step");
+    q += std::string("&tab=") + (view.tab == Tab::compare ? "compare" : view.tab == Tab::mach ? "mach" : view.tab == Tab::maps ? "maps" : "step");
     const Traced* traced = session.view().traced.get();
     if (traced == nullptr || traced->recording.empty()) return q;
     const Recording& rec = traced->recording;
