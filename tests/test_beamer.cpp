@@ -251,3 +251,57 @@ TEST(SizePresets, SmallestTextInPointsAtThePrintedSizeMeetsTheRule) {
         EXPECT_GE(figures, 5u) << p.name;
     }
 }
+
+TEST(BeamerDeck, TheDecksOwnFiguresAreFramesToo) {
+    // Lesson 13 with the deck's figures: one frame per deck figure (its PDF), then the lesson's.
+    const fs::path out = kScratch.fresh_dir("deck-figures");
+    const Out r = shadestep({"export", kLessons + "/13-vertex-color.json", "--lang", "pt", "--beamer", "--format", "svg,pdf", "--out", out.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string tex = slurp(out / "slides-pt.tex"), figures = slurp(out / "figures.tex");
+    const std::vector<std::string> stems = {"gouraud-problems-a-wireframe", "gouraud-problems-b-flat", "gouraud-problems-c-gouraud",
+                                            "gaussian-40-one-normal-per-face", "gaussian-40-one-normal-per-vertex",
+                                            "gaussian-400-one-normal-per-vertex", "glsl-phong-40", "per-vertex-vs-per-fragment", "vertex-color"};
+    std::size_t last = 0;
+    for (const std::string& s : stems) {
+        EXPECT_TRUE(fs::exists(out / "deck" / (s + ".pdf"))) << s;
+        EXPECT_TRUE(fs::exists(out / "deck" / (s + ".svg"))) << s;
+        const std::size_t at = tex.find("keepaspectratio]{deck/" + s + ".pdf}");
+        EXPECT_NE(at, std::string::npos) << s;
+        if (at != std::string::npos) {
+            EXPECT_GT(at, last) << s << ": in the deck's order";
+        }
+        last = at == std::string::npos ? last : at;
+        EXPECT_NE(figures.find("{deck/" + s + ".pdf}"), std::string::npos) << s;
+    }
+    EXPECT_NE(tex.find("\\section{As figuras do deck}"), std::string::npos);
+    EXPECT_NE(tex.find("\\begin{frame}{Problemas do Gouraud: (a) wireframe}"), std::string::npos);
+    const int steps = int(nlohmann::json::parse(slurp(fs::path(kLessons) / "13-vertex-color.json"))["steps"].size());
+    EXPECT_EQ(int(count(tex, "\\begin{frame}{")), steps + int(stems.size()));
+    // Each frame keeps its figure's description in a comment; short key numbers are in the caption.
+    EXPECT_EQ(count(tex, "\n  % "), count(tex, "\\begin{frame}{"));
+    const Latex l = pdflatex(fs::absolute(out / "slides-pt.tex"), kScratch.fresh_dir("deck-figures-build"));
+    expect_clean_log(l, "slides-pt.tex with the deck's figures");
+    EXPECT_EQ(pdf_pages(kScratch.root() / "deck-figures-build" / "slides-pt.pdf"), steps + int(stems.size()));
+}
+
+TEST(BeamerDeck, AFramesCaptionHoldsItsFiguresKeyNumbers) {
+    const fs::path out = kScratch.fresh_dir("numbers");
+    const Out r = shadestep({"export", kLessons + "/06-gouraud-scanline.json", "--lang", "pt", "--beamer", "--format", "pdf", "--step", "2",
+                             "--kind", "stage", "--out", out.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string tex = slurp(out / "slides-pt.tex");
+    const auto trace = nlohmann::json::parse(slurp(out / "06-gouraud-scanline" / "step-02-trace.json"));
+    const double w4 = trace["pixels"][0]["w4"].get<double>();
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3f", w4);
+    std::string w4_pt = buffer;
+    std::replace(w4_pt.begin(), w4_pt.end(), '.', ',');  // pt's decimal comma
+    // In the caption (the frame's \small line), and the whole description in the comment above.
+    const std::size_t caption = tex.find("{\\small ");
+    ASSERT_NE(caption, std::string::npos) << tex;
+    EXPECT_NE(tex.find("w4 = " + w4_pt, caption), std::string::npos) << tex.substr(caption, 400);
+    EXPECT_NE(tex.find("  % Gouraud: a grade de pixels"), std::string::npos) << tex;
+    const Latex l = pdflatex(fs::absolute(out / "slides-pt.tex"), kScratch.fresh_dir("numbers-build"));
+    expect_clean_log(l, "slides-pt.tex, step 2");
+    EXPECT_NE(pdf_text(kScratch.root() / "numbers-build" / "slides-pt.pdf").find("w4 = " + w4_pt), std::string::npos);
+}

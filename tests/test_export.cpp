@@ -2,6 +2,7 @@
 // input refused before anything is written.
 #include "cli_runner.hpp"
 #include "png.hpp"
+#include "shadestep/lesson.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,6 +29,25 @@ fs::path temp_dir(const std::string& name) { return kScratch.fresh(name); }
 Out run(const std::string& args) { return cli_runner::run_cli(cli_runner::words(args), kScratch.root()); }
 
 const std::string kLessons = SHADESTEP_LESSONS;
+
+// A figure file's <title> or <desc> ("" when it has none).
+std::string svg_element(const std::string& svg, const std::string& tag) {
+    const std::size_t open = svg.find("<" + tag), start = svg.find('>', open), end = svg.find("</" + tag + ">", open);
+    if (open == std::string::npos || start == std::string::npos || end == std::string::npos) return "";
+    return svg.substr(start + 1, end - start - 1);
+}
+
+// The PDF's info dictionary entry `key` as pdfinfo prints it.
+std::string pdf_info(const fs::path& pdf, const std::string& key) {
+    const Out r = cli_runner::run_installed("pdfinfo", {pdf.string()}, kScratch.root());
+    const std::size_t at = r.out.find(key + ":");
+    if (at == std::string::npos) return "";
+    std::size_t v = r.out.find_first_not_of(' ', at + key.size() + 1);
+    return r.out.substr(v, r.out.find('\n', v) - v);
+}
+
+std::string pt3(double v) { return shadestep::format_number(v, 3, shadestep::Language::pt); }
+
 
 }  // namespace
 
@@ -120,7 +140,22 @@ TEST(Export, DeckFiguresAndPortugueseCaptions) {
         ASSERT_TRUE(img.ok()) << f;
         EXPECT_GE(img->width, 800) << f;
     }
-    const std::string index = slurp(out / "index.html");
+    // As SVG and PDF too, each describing itself, listed in index.html and figures.tex.
+    const std::string index = slurp(out / "index.html"), tex = slurp(out / "figures.tex");
+    for (const char* stem : {"gouraud-problems-a-wireframe", "gouraud-problems-b-flat", "gouraud-problems-c-gouraud",
+                             "gaussian-40-one-normal-per-face", "gaussian-40-one-normal-per-vertex",
+                             "gaussian-400-one-normal-per-vertex", "glsl-phong-40", "per-vertex-vs-per-fragment", "vertex-color"}) {
+        const std::string s = stem;
+        const std::string svg = slurp(out / "deck" / (s + ".svg"));
+        EXPECT_FALSE(svg_element(svg, "title").empty()) << s;
+        EXPECT_FALSE(svg_element(svg, "desc").empty()) << s;
+        EXPECT_NE(svg.find("<image "), std::string::npos) << s << ": the OpenGL image";
+        EXPECT_EQ(pdf_info(out / "deck" / (s + ".pdf"), "Title"), svg_element(svg, "title")) << s;
+        EXPECT_NE(index.find("deck/" + s + ".svg\" alt=\""), std::string::npos) << s;
+        EXPECT_NE(tex.find("{deck/" + s + ".pdf}"), std::string::npos) << s;
+    }
+    EXPECT_EQ(svg_element(slurp(out / "deck" / "gouraud-problems-b-flat.svg"), "title"),
+              "Rendering de Superfície: Gouraud shading — (b) flat shading");
     EXPECT_NE(index.find("lang=\"pt-BR\""), std::string::npos);
     EXPECT_NE(index.find("núcleo = OpenGL em"), std::string::npos);
 }
@@ -142,4 +177,50 @@ TEST(Export, BadInputFailsBeforeWriting) {
     EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
     EXPECT_EQ(run("export --out " + out.string() + " --lang fr").code, 2);
     EXPECT_EQ(run("export --out " + out.string() + " --size 10").code, 2);
+}
+
+
+TEST(Export, FiguresDescribeThemselvesWithTheStepsNumbersInTheirLanguage) {
+    // Lesson 06 step 2: Gouraud at pixel p = (8, 4) of the deck's triangle.
+    const fs::path out = temp_dir("describe");
+    const Out r = run("export " + kLessons + "/06-gouraud-scanline.json --out " + out.string() + " --step 2 --kind stage --format svg,pdf");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const fs::path dir = out / "06-gouraud-scanline";
+    // The numbers the description must hold, from the core's trace of the step.
+    const auto trace = nlohmann::json::parse(slurp(dir / "step-02-trace.json"));
+    ASSERT_EQ(trace["pixels"].size(), 1u);
+    const auto& px = trace["pixels"][0];
+    const auto& sl = trace["scanlines"][px["scanline"].get<std::size_t>()];
+    const auto& ip = px["Ip"];
+    const std::vector<std::string> numbers = {
+        "p = (" + std::to_string(px["x"].get<int>()) + ", " + std::to_string(px["y"].get<int>()) + ")",
+        "x4 = " + pt3(sl["x4"].get<double>()), "x5 = " + pt3(sl["x5"].get<double>()), "w4 = " + pt3(px["w4"].get<double>()),
+        "w5 = " + pt3(px["w5"].get<double>()),
+        "Ip = (" + pt3(ip[0].get<double>()) + "; " + pt3(ip[1].get<double>()) + "; " + pt3(ip[2].get<double>()) + ")"};
+    EXPECT_EQ(numbers[0], "p = (8, 4)");
+    EXPECT_EQ(numbers[3], "w4 = 0,420");  // decimal comma in pt
+    const std::string svg = slurp(dir / "step-02-stage.svg");
+    const std::string title = svg_element(svg, "title"), desc = svg_element(svg, "desc");
+    EXPECT_EQ(title, "Gouraud: pixel p = (8, 4) na scanline y = 4");
+    std::size_t at = 0;
+    for (const std::string& n : numbers) {  // each number, in this order
+        const std::size_t found = desc.find(n, at);
+        EXPECT_NE(found, std::string::npos) << n << " in " << desc;
+        if (found != std::string::npos) at = found;
+    }
+    for (const char* internal : {"gl-smooth", "polígono 0", "núcleo", "deck triangle", "deck-triangle", "gouraud,"})
+        EXPECT_EQ((title + desc).find(internal), std::string::npos) << internal;
+    // The PDF carries the same title and description (its info dictionary: Title, Subject).
+    EXPECT_EQ(pdf_info(dir / "step-02-stage.pdf", "Title"), title);
+    EXPECT_EQ(pdf_info(dir / "step-02-stage.pdf", "Subject"), desc);
+    // index.html's image says it too.
+    EXPECT_NE(slurp(out / "index.html").find("06-gouraud-scanline/step-02-stage.svg\" alt=\"" + desc + "\""), std::string::npos);
+    // A Phong figure is titled with its method, not the scene's (its <title> was "deck triangle, gouraud").
+    const Out phong = run("figure " + kLessons + "/scenes/deck-triangle.json --kind stage --pixel 8,4 --method phong --lang en -o " +
+                          (out / "phong.svg").string());
+    ASSERT_EQ(phong.code, 0) << phong.err;
+    const std::string psvg = slurp(out / "phong.svg");
+    EXPECT_EQ(svg_element(psvg, "title"), "Phong: pixel p = (8, 4) on scanline y = 4");
+    EXPECT_NE(svg_element(psvg, "desc").find("w4 = 0.420"), std::string::npos) << svg_element(psvg, "desc");
+    EXPECT_NE(svg_element(psvg, "desc").find("Np = ("), std::string::npos) << svg_element(psvg, "desc");
 }

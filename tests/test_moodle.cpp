@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <regex>
 #include <string>
 #include <vector>
@@ -442,4 +443,59 @@ TEST(ExportEscaping, HostileLessonTextReachesTheHandoutTheKeyTheMoodleBankAndLat
 }
 
 }  // namespace
+TEST(ExerciseFigureAlt, SaysWhatTheFigureShowsAtTheVariantButNeverTheAnswer) {
+    const fs::path out = kScratch.fresh_dir("alt");
+    const cli_runner::Run r = shadestep({"export", kLesson06, "--moodle", "--variants", "3", "--out", out.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    Result<Lesson> lesson = load_lesson(kLesson06);
+    ASSERT_TRUE(lesson.ok());
+    const std::vector<std::size_t> steps = exercise_steps(*lesson);
+    // What each exercise hides, as its figure prints it.
+    const std::map<std::string, std::string> hidden = {{"ip-red", "Ip = ?"}, {"w4", "w4 = ?"}, {"blue8", "RGBA 8 bits = ?"}};
+    std::vector<std::string> pt_seed0;  // the pt bank's alt of each exercise at seed 0
+    for (const Language lang : {Language::pt, Language::en}) {
+        const bool pt = lang == Language::pt;
+        SCOPED_TRACE(pt ? "pt" : "en");
+        const Element quiz = parse_file(out / "06-gouraud-scanline" / (pt ? "moodle-pt.xml" : "moodle-en.xml"));
+        std::vector<std::string> alts;
+        for (const Element* q : quiz.all("question")) {
+            if (*q->attribute("type") == "category") continue;
+            std::smatch m;
+            const std::string html = text_of(*q, "questiontext");
+            ASSERT_TRUE(std::regex_search(html, m, std::regex("<img [^>]*alt=\"([^\"]*)\""))) << html;
+            alts.push_back(m[1]);
+        }
+        ASSERT_EQ(alts.size(), steps.size() * 3);
+        std::size_t at = 0;
+        std::size_t checked = 0;
+        for (std::size_t k : steps)
+            for (std::uint64_t seed = 0; seed < 3; ++seed) {
+                Result<ExerciseInstance> ex = make_exercise(*lesson, k, seed, lang);
+                ASSERT_TRUE(ex.ok());
+                const std::string& alt = alts[at++];
+                if (pt && seed == 0) pt_seed0.push_back(alt);
+                SCOPED_TRACE(ex->id + " seed " + std::to_string(seed) + ": " + alt);
+                // The variant's pixel and its inputs, in the language's numbers.
+                EXPECT_NE(alt.find("p = (" + std::to_string(ex->focus.x) + ", " + std::to_string(ex->focus.y) + ")"), std::string::npos);
+                EXPECT_NE(alt.find("x4 = "), std::string::npos);
+                EXPECT_EQ(alt.find(pt ? "x4 = 5." : "x4 = 5,"), std::string::npos);
+                // Never the answer.
+                if (!ex->integer) {
+                    EXPECT_EQ(alt.find(format_number(ex->expected, 3, lang)), std::string::npos);
+                }
+                if (const auto h = hidden.find(ex->id); h != hidden.end()) {
+                    EXPECT_NE(alt.find(h->second), std::string::npos);
+                    ++checked;
+                }
+            }
+        EXPECT_EQ(checked, 9u) << "ip-red, w4 and blue8, three seeds each";
+    }
+    // The handout's figure says the same as the bank's (seed 0).
+    const fs::path h = kScratch.fresh_dir("alt-handout");
+    ASSERT_EQ(shadestep({"export", kLesson06, "--out", h.string(), "--format", "png", "--no-deck-figures"}).code, 0);
+    const std::string handout = cli_runner::slurp(h / "06-gouraud-scanline" / "handout-pt-seed0.html");
+    ASSERT_EQ(pt_seed0.size(), steps.size());
+    for (const std::string& alt : pt_seed0) EXPECT_NE(handout.find("alt=\"" + alt + "\""), std::string::npos) << alt;
+}
+
 }  // namespace shadestep

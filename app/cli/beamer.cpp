@@ -49,6 +49,16 @@ std::string comment_text(std::string s) {
     return s;
 }
 
+// The figure's height: \shadestepfigureheight, less a line for each line a long caption takes
+// beyond its first (about 100 characters to a line of \small text across a 16:9 frame).
+std::string figure_height(const std::string& caption) {
+    std::size_t chars = 0;
+    for (const char c : caption) chars += (static_cast<unsigned char>(c) & 0xC0) != 0x80;  // UTF-8 code points
+    const std::size_t extra = chars == 0 ? 0 : (chars - 1) / 100;
+    if (extra == 0) return "\\shadestepfigureheight";
+    return "\\dimexpr\\shadestepfigureheight-" + std::to_string(extra) + "\\baselineskip\\relax";
+}
+
 // The frame caption's figure, one \includegraphics; the path is the export's own file name
 // (lesson stem, step, kind: letters, digits and - . / only), written as it is.
 void write_frame(std::ostringstream& out, const BeamerFrame& f) {
@@ -58,7 +68,7 @@ void write_frame(std::ostringstream& out, const BeamerFrame& f) {
     // carries it as its Subject, and the key numbers are in the caption when short.
     if (!f.description.empty()) out << "  % " << comment_text(f.description) << "\n";
     out << "  \\centering\n"
-        << "  \\includegraphics[height=\\shadestepfigureheight,width=\\linewidth,keepaspectratio]{" << f.figure << "}\n"
+        << "  \\includegraphics[height=" << figure_height(f.caption) << ",width=\\linewidth,keepaspectratio]{" << f.figure << "}\n"
         << "  \\par\\smallskip{\\small " << latex_escape(f.caption) << "\\par}\n"
         << "\\end{frame}\n\n";
 }

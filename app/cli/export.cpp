@@ -206,10 +206,11 @@ std::string one_line(std::string s) {
     return s;
 }
 
-// A frame's caption with the figure's key numbers when they are short enough for one more line.
+// A frame's caption with the figure's key numbers (describe_figure's key) when they are short
+// enough for one more line.
 std::string with_numbers(const std::string& caption, const fig::FigureDescription& d) {
-    constexpr std::size_t kShortNumbers = 110;  // characters: one line of \small text across a 16:9 frame
-    const std::string n = d.numbers_text();
+    constexpr std::size_t kShortNumbers = 110;  // characters: about one line of \small text across a 16:9 frame
+    const std::string n = d.key_text();
     return n.empty() || n.size() > kShortNumbers ? caption : caption + " " + n + ".";
 }
 

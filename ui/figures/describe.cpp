@@ -2,6 +2,8 @@
 
 #include "figures/common.hpp"
 
+#include <algorithm>
+
 namespace shadestep::fig {
 
 namespace {
@@ -205,13 +207,29 @@ void describe_profile(Ctx& x, FigureDescription* d) {
     if (f.kind == FocusKind::scanline || f.kind == FocusKind::pixel) add(x, &d->numbers, {"x4 = {x4}", "x5 = {x5}"});
 }
 
-}  // namespace
+// The names of the numbers a caption names, by figure kind, method and focus.
+std::vector<std::string> key_names(FigureKind kind, const LessonStep& step, const Where& w) {
+    const Method m = step.method;
+    if (kind == FigureKind::vectors) return {"N.L", "N.H", "(N.H)^ns", "R.V", "(R.V)^ns"};
+    if (kind == FigureKind::profile) return {"x4", "x5"};
+    if (kind != FigureKind::stage) return {};
+    if (w.pixel && m == Method::phong) return {"p", "w4", "Np", "I"};
+    if (w.pixel && m == Method::flat) return {"p", "I"};
+    if (w.pixel) return {"p", "x4", "x5", "w4", "Ip"};
+    if (w.scanline) return {"x4", "x5", "I4", "I5", "N4", "N5"};
+    return {"I", "I1", "I2", "I3", "N1", "N2", "N3"};
+}
 
-std::string FigureDescription::numbers_text() const {
+std::string joined(const std::vector<std::string>& parts) {
     std::string out;
-    for (const std::string& n : numbers) out += (out.empty() ? "" : "; ") + n;
+    for (const std::string& n : parts) out += (out.empty() ? "" : "; ") + n;
     return out;
 }
+
+}  // namespace
+
+std::string FigureDescription::numbers_text() const { return joined(numbers); }
+std::string FigureDescription::key_text() const { return joined(key); }
 
 std::string FigureDescription::text() const {
     const std::string n = numbers_text();
@@ -249,6 +267,9 @@ FigureDescription describe_figure(FigureKind kind, const FigureInput& input) {
         case FigureKind::mach_ramp: d.title = phrase(l, D::title_ramp), d.summary = phrase(l, D::mach_ramp); break;
         case FigureKind::mach_staircase: d.title = phrase(l, D::title_staircase), d.summary = phrase(l, D::mach_staircase); break;
     }
+    const std::vector<std::string> names = key_names(kind, x.step(), locate(x));
+    for (const std::string& n : d.numbers)
+        if (std::find(names.begin(), names.end(), n.substr(0, n.find(" = "))) != names.end()) d.key.push_back(n);
     return d;
 }
 
