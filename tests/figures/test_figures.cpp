@@ -918,3 +918,28 @@ TEST(FigureNotation, CountsAndMinusSignsAsTheLanguageWritesThem) {
     EXPECT_EQ(runs[3].shift, -1);
     EXPECT_EQ(runs[4].text, " GL_FLAT");  // an underscore not before "[" is itself
 }
+
+TEST(FigureCompare, TheSummarySaysWhichTilesThereAre) {
+    auto summary = [](const std::string& lesson_file, std::size_t step, Language lang, bool reference) {
+        const Result<Lesson> lesson = load_lesson(kLessons + "/" + lesson_file);
+        EXPECT_TRUE(lesson.ok());
+        const Result<StepRender> r = render_step(*lesson, step);
+        EXPECT_TRUE(r.ok());
+        fig::FigureInput in;
+        in.lesson = &*lesson;
+        in.step = step;
+        in.render = &*r;
+        in.lang = lang;
+        if (reference) in.reference = [](const Scene&) { return std::optional<fig::Reference>(); };
+        return fig::compare_summary(in);
+    };
+    EXPECT_EQ(summary("10-gaussian-resolution.json", 2, Language::en, true),
+              "Phong (the lecture's GLSL shader, local viewer) and Gouraud (OpenGL fixed function, infinite viewer) side by side; "
+              "the image of OpenGL, the lecture's GLSL shader and the difference from Phong amplified.");
+    EXPECT_EQ(summary("10-gaussian-resolution.json", 2, Language::pt, false),
+              "Phong (shader GLSL da aula, observador local) e Gouraud (função fixa do OpenGL, observador infinito) lado a lado.");
+    // Lesson 01 step 6: no OpenGL equation has (R·V)^ns, so no OpenGL image is promised.
+    EXPECT_EQ(summary("01-illumination.json", 5, Language::en, true),
+              "Phong, (R·V)^ns (Phong's original specular, (R·V)^ns, infinite viewer) and Phong, (N·H)^ns (OpenGL's model evaluated "
+              "per pixel, infinite viewer) side by side.");
+}

@@ -87,23 +87,48 @@ std::string opengl_title(const std::string& gl, Language lang) {
 // The scenes the figure compares: the asked methods on the step's scene; else the step's scene
 // and its compare side (compare_scene: its own method, lighting and viewer); else flat, Gouraud
 // and Phong on the step's scene (colour alone under the colour method).
-std::vector<Scene> compared_scenes(Ctx& x) {
-    const LessonStep& step = x.step();
-    std::vector<Method> methods = x.in.methods;
+std::vector<Scene> compared_scenes(const FigureInput& in) {
+    const LessonStep& step = in.lesson->steps.at(in.step);
+    std::vector<Method> methods = in.methods;
     std::vector<Scene> out;
     if (methods.empty() && step.compare_method) {
-        out.push_back(x.scene());
-        if (std::optional<Scene> other = compare_scene(*x.in.lesson, x.in.step)) out.push_back(*other);
+        out.push_back(in.render->scene);
+        if (std::optional<Scene> other = compare_scene(*in.lesson, in.step)) out.push_back(*other);
         return out;
     }
     if (methods.empty()) methods = step.method == Method::color ? std::vector<Method>{Method::color}
                                                                  : std::vector<Method>{Method::flat, Method::gouraud, Method::phong};
     for (Method m : methods) {
-        Scene s = x.scene();
+        Scene s = in.render->scene;
         s.shading.method = m;
         out.push_back(s);
     }
     return out;
+}
+
+// A tile's title: its method, and its specular term when another tile has the same method.
+std::string tile_title(const std::vector<Scene>& scenes, const Scene& s, Language lang) {
+    const Method m = s.shading.method;
+    std::string title = method_word(m, lang);
+    if (std::count_if(scenes.begin(), scenes.end(), [&](const Scene& o) { return o.shading.method == m; }) > 1)
+        title += s.shading.lighting == LightingForm::phong_reflection ? ", (R·V)^ns" : ", (N·H)^ns";
+    return title;
+}
+
+// OpenGL's method for the step's scene, as the reference draws it (gl_plan's rules: no twin for
+// Phong under the fixed function or for Phong's original specular).
+std::optional<W> opengl_twin(const Scene& s) {
+    const LightingForm f = s.shading.lighting;
+    if (f == LightingForm::phong_reflection) return std::nullopt;
+    switch (s.shading.method) {
+        case Method::flat: return W::opengl_flat;
+        case Method::gouraud: return W::opengl_smooth;
+        case Method::color: return W::opengl_vertex_color;
+        case Method::phong:
+            if (f == LightingForm::fixed_function) return std::nullopt;
+            return f == LightingForm::deck_shader_clamped ? W::opengl_shader_clamped : W::opengl_shader;
+    }
+    return std::nullopt;
 }
 
 // 1. The tiles: the compared scenes, then OpenGL and the difference; the caption's lines beside them.
@@ -111,14 +136,12 @@ std::vector<Tile> compare_tiles(Ctx& x, std::vector<std::string>& caption) {
     const LessonStep& step = x.step();
     const Scene& scene = x.scene();
     const Language lang = x.lang();
-    const std::vector<Scene> scenes = compared_scenes(x);
+    const std::vector<Scene> scenes = compared_scenes(x.in);
     std::vector<Tile> tiles;
     for (const Scene& s : scenes) {
         const Method m = s.shading.method;
         // Two tiles of one method (Phong's (R·V)^ns beside Blinn's (N·H)^ns) say their specular term.
-        const bool twin = std::count_if(scenes.begin(), scenes.end(), [&](const Scene& o) { return o.shading.method == m; }) > 1;
-        std::string title = method_word(m, lang);
-        if (twin) title += s.shading.lighting == LightingForm::phong_reflection ? ", (R·V)^ns" : ", (N·H)^ns";
+        const std::string title = tile_title(scenes, s, lang);
         const bool same = m == step.method && s.shading.lighting == scene.shading.lighting && viewer_local(s) == viewer_local(scene);
         tiles.push_back(Tile{title, m == Method::color ? "" : tile_form(s, m, lang), same ? x.image() : render(s), method_color(m)});
     }
@@ -235,6 +258,21 @@ void draw_tile(Ctx& x, const TileGrid& g, const Tile& t, std::size_t i) {
 }
 
 }  // namespace
+
+std::string compare_summary(const FigureInput& in) {
+    const Language lang = in.lang;
+    const std::vector<Scene> scenes = compared_scenes(in);
+    std::string tiles;
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        const Scene& s = scenes[i];
+        if (i > 0) tiles += i + 1 == scenes.size() ? word(lang, W::compare_and) : ", ";
+        tiles += tile_title(scenes, s, lang);
+        if (s.shading.method != Method::color) tiles += " (" + tile_form(s, s.shading.method, lang) + ")";
+    }
+    const std::optional<W> gl = in.opengl && in.reference ? opengl_twin(in.render->scene) : std::nullopt;
+    if (!gl) return subst(word(lang, scenes.size() == 1 ? W::compare_summary_one : W::compare_summary), {tiles});
+    return subst(word(lang, W::compare_summary_gl), {tiles, word(lang, *gl), method_word(in.render->scene.shading.method, lang)});
+}
 
 void draw_compare(Ctx& x) {
     std::vector<std::string> caption;

@@ -93,6 +93,12 @@ struct FigureInput {
 // cannot fill) comes back as an error naming the step.
 Result<bool> draw_figure(Canvas& canvas, FigureKind kind, const FigureInput& input, const FigureSize& size);
 
+// What the compare figure's tiles show, in words (for captions and alt texts): "Phong (shader GLSL
+// da aula, observador local) e Gouraud (função fixa do OpenGL, observador infinito) lado a lado;
+// a imagem do OpenGL, shader GLSL da aula e a diferença para Phong ampliada." OpenGL is named when
+// the input asks for it and OpenGL has the step's method (the figure's own rule).
+std::string compare_summary(const FigureInput& input);
+
 // The figures a step asks for (its "figures" key), or the default by step kind:
 // profile line -> profile (+ mach-staircase under flat, mach-ramp under Gouraud); pixel, scanline,
 // polygon -> stage, + vectors when the step's text names L, H, N.L or N.H or it is a Phong pixel;

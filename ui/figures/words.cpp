@@ -135,6 +135,11 @@ constexpr std::array<Entry, std::size_t(W::count)> kWords = {{
     {W::opengl_shader_clamped, "OpenGL, shader da aula com max(N·H, 0)", "OpenGL, the lecture's shader with max(N·H, 0)"},
     {W::opengl_vertex_color, "OpenGL, cor por vértice", "OpenGL, colour per vertex"},
     {W::pixel_centre, "xp = x + {} = {} (o centro do pixel)", "xp = x + {} = {} (the pixel's centre)"},
+    {W::compare_and, " e ", " and "},
+    {W::compare_summary, "{} lado a lado.", "{} side by side."},
+    {W::compare_summary_one, "{}.", "{}."},
+    {W::compare_summary_gl, "{} lado a lado; a imagem do {} e a diferença para {} ampliada.",
+     "{} side by side; the image of {} and the difference from {} amplified."},
     {W::axis_luminance, "luminância {} R + {} G + {} B", "luminance {} R + {} G + {} B"},
     {W::axis_per_pixel, "(por pixel)", "(per pixel)"},
 }};

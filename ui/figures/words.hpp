@@ -25,7 +25,7 @@ enum class W {
     map_title, map_weight_w4, map_clamp, map_difference, map_channel, map_channel_mean, map_per_pixel, map_w4_note,
     map_clamp_note, map_difference_note, map_range, map_covered, map_saturated, map_background,
     form_fixed_per_pixel, form_deck_vertices, form_deck_once, opengl_flat, opengl_smooth, opengl_shader, opengl_shader_clamped,
-    opengl_vertex_color, pixel_centre, axis_luminance, axis_per_pixel,
+    opengl_vertex_color, pixel_centre, compare_and, compare_summary, compare_summary_one, compare_summary_gl, axis_luminance, axis_per_pixel,
     count
 };
 
