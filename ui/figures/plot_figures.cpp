@@ -15,9 +15,8 @@ namespace shadestep::fig {
 
 namespace {
 
-// Tick values for [lo, hi]: a step of 1, 2 or 5 times a power of ten, about `n` ticks.
-std::vector<double> ticks(double lo, double hi, int n, int* decimals) {
-    const double raw = (hi - lo) / std::max(1, n);
+// The step of 1, 2 or 5 times a power of ten at least `raw`, and the decimals it needs.
+double nice_step(double raw, int* decimals) {
     const double p = std::pow(10.0, std::floor(std::log10(raw)));
     double step = p;
     for (double k : {1.0, 2.0, 5.0, 10.0})
@@ -26,6 +25,12 @@ std::vector<double> ticks(double lo, double hi, int n, int* decimals) {
             break;
         }
     *decimals = std::max(0, int(-std::floor(std::log10(step) + 1e-9)));
+    return step;
+}
+
+// Tick values for [lo, hi]: a step of 1, 2 or 5 times a power of ten, about `n` ticks.
+std::vector<double> ticks(double lo, double hi, int n, int* decimals) {
+    const double step = nice_step((hi - lo) / std::max(1, n), decimals);
     std::vector<double> out;
     for (double t = std::ceil(lo / step) * step; t <= hi + step * 1e-6; t += step) out.push_back(std::fabs(t) < step * 1e-6 ? 0.0 : t);
     return out;
@@ -43,33 +48,94 @@ struct Series {
 struct Plot {
     Rect r;          // the axes' box
     double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+    double mx = 0, my = 0;  // the data's margin inside the frame (no tick on the frame)
+    double ystep = 0;       // the y ticks' step (fit_y_ticks; 0: about four ticks)
+    int ydecimals = 0;
     Point at(double x, double y) const {
-        return {r.x + (x - x0) / (x1 - x0) * r.w, r.bottom() - (y - y0) / (y1 - y0) * r.h};
+        return {r.x + mx + (x - x0) / (x1 - x0) * (r.w - 2 * mx), r.bottom() - my - (y - y0) / (y1 - y0) * (r.h - 2 * my)};
     }
 };
 
-// Axes, ticks with labels in the figure's language, axis titles.
-void axes(Ctx& x, const Plot& p, const std::string& xlabel, const std::string& ylabel, bool x_ticks = true) {
+// The axis text's font and the height of one row of it.
+Font axis_font(const Ctx& x) { return x.font(0.85); }
+double axis_row(const Ctx& x) { return axis_font(x).size * 1.3; }
+
+// At least three ticks in [lo, hi] (a step of 1, 2 or 5 times a power of ten), as many as fit
+// `length` figure units with `room` between two; fewer than three only if even three do not fit.
+std::vector<double> ticks_in(double lo, double hi, double length, double room, int* decimals) {
+    std::vector<double> best;
+    int best_dec = 0;
+    for (int n = 12; n >= 1; --n) {
+        int dec = 0;
+        std::vector<double> t = ticks(lo, hi, n, &dec);
+        if (t.size() < 3 && !best.empty()) continue;
+        const double spacing = t.size() > 1 ? std::fabs(t[1] - t[0]) / (hi - lo) * length : length;
+        if (spacing >= room) {
+            *decimals = dec;
+            return t;
+        }
+        if (t.size() >= 3 || best.empty()) best = t, best_dec = dec;
+    }
+    *decimals = best_dec;
+    return best;
+}
+
+// The y range widened to whole steps of the largest tick count (a step of 1, 2 or 5 times a
+// power of ten) whose labels stand `room` apart, at least three ticks.
+void fit_y_ticks(Plot* p, double room) {
+    const double length = p->r.h - 2 * p->my;
+    double best_lo = p->y0, best_hi = p->y1, best_step = 0, best_spacing = -1;
+    int best_dec = 0;
+    for (int n = 12; n >= 1; --n) {
+        int dec = 0;
+        const double step = nice_step((p->y1 - p->y0) / n, &dec);
+        const double lo = std::floor(p->y0 / step + 1e-9) * step, hi = std::ceil(p->y1 / step - 1e-9) * step;
+        const int count = int(std::lround((hi - lo) / step)) + 1;
+        if (count < 3) continue;
+        const double spacing = step / (hi - lo) * length;
+        if (spacing >= room) {
+            p->y0 = lo, p->y1 = hi, p->ystep = step, p->ydecimals = dec;
+            return;
+        }
+        if (spacing > best_spacing) best_spacing = spacing, best_lo = lo, best_hi = hi, best_step = step, best_dec = dec;
+    }
+    if (best_step > 0) p->y0 = best_lo, p->y1 = best_hi, p->ystep = best_step, p->ydecimals = best_dec;
+}
+
+// Axes, ticks with labels in the figure's language (y labels left of the frame, x labels under
+// it), the grid, and the axis titles: y's above the frame's left corner, x's under its labels.
+void axes(Ctx& x, const Plot& p, const std::string& xlabel, const std::string& ylabel, bool x_ticks = true, bool x_labels = true) {
     Canvas& c = x.c;
-    const Font tf = x.font(0.85);
+    const Font tf = axis_font(x);
+    const double row = axis_row(x);
     const Stroke grid{Color{225, 225, 225}, 2.0, false};
     int dy = 0, dx = 0;
-    for (double t : ticks(p.y0, p.y1, 4, &dy)) {
-        const Point a = p.at(p.x0, t);
-        c.line(a, {p.r.right(), a.y}, grid);
-        c.text({p.r.x - x.u() * 0.3, a.y}, x.num(t, dy), TextStyle{tf, kInk, HAlign::right, VAlign::middle});
+    std::vector<double> yt;
+    if (p.ystep > 0) {
+        dy = p.ydecimals;
+        for (double t = p.y0; t <= p.y1 + p.ystep * 1e-6; t += p.ystep) yt.push_back(std::fabs(t) < p.ystep * 1e-6 ? 0.0 : t);
+    } else {
+        yt = ticks_in(p.y0, p.y1, p.r.h - 2 * p.my, row * 1.05, &dy);
     }
-    if (x_ticks)
-        for (double t : ticks(p.x0, p.x1, 6, &dx)) {
+    for (double t : yt) {
+        const Point a = p.at(p.x0, t);
+        c.line({p.r.x, a.y}, {p.r.right(), a.y}, grid);
+        c.line({p.r.x - x.u() * 0.25, a.y}, {p.r.x, a.y}, x.stroke(kInk));
+        c.text({p.r.x - x.u() * 0.35, a.y}, x.num(t, dy), TextStyle{tf, kInk, HAlign::right, VAlign::middle});
+    }
+    if (x_ticks) {
+        const double widest = c.text_width(x.num(p.x1, 0), tf) + x.u();
+        for (double t : ticks_in(p.x0, p.x1, p.r.w - 2 * p.mx, widest, &dx)) {
             const Point a = p.at(t, p.y0);
             c.line({a.x, p.r.bottom()}, {a.x, p.r.bottom() + x.u() * 0.3}, x.stroke(kInk));
-            c.text({a.x, p.r.bottom() + x.u() * 0.4}, x.num(t, dx), TextStyle{tf, kInk, HAlign::center, VAlign::top});
+            if (x_labels) c.text({a.x, p.r.bottom() + x.u() * 0.4}, x.num(t, dx), TextStyle{tf, kInk, HAlign::center, VAlign::top});
         }
+    }
     c.stroke_rect(p.r, x.stroke(kInk));
     if (!xlabel.empty())
-        c.text({p.r.center().x, p.r.bottom() + x.u() * 0.5 + tf.size * 1.2}, xlabel, TextStyle{tf, kInk, HAlign::center, VAlign::top});
+        c.text({p.r.center().x, p.r.bottom() + x.u() * 0.4 + row}, xlabel, TextStyle{tf, kInk, HAlign::center, VAlign::top});
     if (!ylabel.empty())
-        c.text({p.r.x, p.r.y - x.u() * 0.3}, ylabel, TextStyle{tf, kInk, HAlign::left, VAlign::bottom});
+        c.text({p.r.x, p.r.y - x.u() * 0.25}, ylabel, TextStyle{tf, kInk, HAlign::left, VAlign::bottom});
 }
 
 void curves(Ctx& x, const Plot& p, const std::vector<Series>& series) {
@@ -95,18 +161,29 @@ void curves(Ctx& x, const Plot& p, const std::vector<Series>& series) {
     c.pop_clip();
 }
 
-// A legend row above the plot's top right corner; returns its height.
-void legend(Ctx& x, const Plot& p, const std::vector<Series>& series) {
+// The legend's width: each entry its sample line and its name.
+double legend_width(Ctx& x, const std::vector<Series>& series) {
+    const Font f = axis_font(x);
+    double w = 0;
+    for (const Series& s : series)
+        if (!s.name.empty()) w += x.c.text_width(s.name, f) + x.u() * 1.3 + (s.dashed ? x.stroke(s.color, 2.5).width * 11 : x.u() * 1.5);
+    return w;
+}
+
+// A legend row ending at the plot's right edge, its text's bottom at `bottom` (default: just
+// above the plot).
+void legend(Ctx& x, const Plot& p, const std::vector<Series>& series, std::optional<double> bottom = std::nullopt) {
     Canvas& c = x.c;
-    const Font f = x.font(0.85);
+    const Font f = axis_font(x);
+    const double yb = bottom.value_or(p.r.y - x.u() * 0.25);
     double xr = p.r.right();
     for (auto it = series.rbegin(); it != series.rend(); ++it) {
         if (it->name.empty()) continue;
         const double tw = c.text_width(it->name, f);
-        c.text({xr, p.r.y - x.u() * 0.3}, it->name, TextStyle{f, kInk, HAlign::right, VAlign::bottom});
+        c.text({xr, yb}, it->name, TextStyle{f, kInk, HAlign::right, VAlign::bottom});
         Stroke st = x.stroke(it->color, 2.5);
         st.dashed = it->dashed;
-        const double ly = p.r.y - x.u() * 0.3 - f.size * 0.35;
+        const double ly = yb - f.size * 0.35;
         // A dashed sample is exactly dash, gap, dash long (the dash pattern is 4 widths on, 3 off).
         const double len = it->dashed ? st.width * 11 : x.u() * 1.5;
         c.line({xr - tw - x.u() * 0.4 - len, ly}, {xr - tw - x.u() * 0.4, ly}, st);
@@ -307,7 +384,55 @@ void perceived_series(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp,
     }
 }
 
-// 4. Layout: title, caption, the profile (60 %) above its derivative (40 %), the edges on both.
+// Measures as a canvas does and draws nothing (a layout tried before it is drawn).
+class MeasuringCanvas final : public Canvas {
+public:
+    explicit MeasuringCanvas(Canvas& c) : c_(c) {}
+    void polyline(std::span<const Point>, const Stroke&, bool) override {}
+    void fill_polygon(std::span<const Point>, Color) override {}
+    void circle(Point, double, const Color*, const Stroke*) override {}
+    void text(Point, std::string_view, const TextStyle&) override {}
+    double text_width(std::string_view s, const Font& f) override { return c_.text_width(s, f); }
+    double ascent(const Font& f) override { return c_.ascent(f); }
+    double descent(const Font& f) override { return c_.descent(f); }
+    void image(const Framebuffer&, Rect) override {}
+    void push_clip(Rect) override {}
+    void pop_clip() override {}
+
+private:
+    Canvas& c_;
+};
+
+// The axis titles with their units: the intensity is the luminance (its RGB weights stated),
+// the derivative per pixel.
+// ("intensidade (luminância 0,299 R + 0,587 G + 0,114 B)", or the luminance alone where that
+// does not fit `width`).
+std::string intensity_label(Ctx& x, double width) {
+    const std::string lum = subst(x.w(W::axis_luminance), {x.num(0.299, 3), x.num(0.587, 3), x.num(0.114, 3)});
+    const std::string full = std::string(x.w(W::axis_intensity)) + " (" + lum + ")";
+    return x.c.text_width(full, axis_font(x)) <= width ? full : lum;
+}
+std::string derivative_label(const Ctx& x) { return std::string(x.w(W::axis_derivative)) + " " + x.w(W::axis_per_pixel); }
+
+// 4. Layout, top to bottom: the title; the intensity's title and the legend (one row, or two
+// when they do not fit side by side); the profile (60 %); the derivative's title; the derivative
+// (40 %); the x ticks and the x axis's title (the plots share x); the caption. Each plot holds at
+// least three ticks a row of text apart: when the caption leaves less, its notes go, the
+// perceived brightness's first.
+struct ProfileRows {
+    double top = 0, cap_top = 0;
+    std::vector<std::string> caption;
+};
+ProfileRows profile_rows(Ctx& x, const std::string& what, std::vector<std::string> caption, double fixed, double need) {
+    for (;;) {
+        MeasuringCanvas m(x.c);
+        Ctx y{m, x.in, x.size, {}};
+        const double top = y.title(what), cap_top = y.caption_box(caption);
+        if (cap_top - top - fixed >= need || caption.empty()) return ProfileRows{top, cap_top, caption};
+        caption.pop_back();
+    }
+}
+
 void profile_layout(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, bool perceived, const std::vector<Series>& top_series,
                     const std::vector<Series>& der_series) {
     Canvas& c = x.c;
@@ -316,20 +441,31 @@ void profile_layout(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, b
     if (s.along_row) what = subst(x.w(W::profile_row_title), {std::to_string(s.row)});
     else
         what = subst(x.w(W::profile_line_title), {std::to_string(f.x), std::to_string(f.y), std::to_string(f.x1), std::to_string(f.y1)});
-    const double top = x.title(what);
     std::vector<std::string> caption;
     if (!mp.edges.empty()) caption.push_back(x.w(W::edges_note));
     caption.push_back(x.w(W::derivative_method));
     if (perceived) caption.push_back(x.w(W::perceived_caption));
-    const double cap_top = x.caption_box(caption);
-    const double mg = x.u() * 0.8, left = x.u() * 4.0;
-    const double label_h = x.u() * 2.6;
-    const double avail = cap_top - top - mg - x.u() * 1.6 - 2 * label_h - x.u() * 2.0;
+    const double mg = x.u() * 0.8, row = axis_row(x), gap = x.u() * 0.4;
+    const Font tf = axis_font(x);
+    // The left margin holds the y ticks' labels ("−0,010").
+    const double left = std::max(x.u() * 4.0, c.text_width(x.num(-0.888, 3), tf) + x.u() * 0.8);
+    const double width = x.size.width - left - mg;
+    const std::string yl1 = intensity_label(x, width), yl2 = derivative_label(x);
+    const bool one_row = c.text_width(yl1, tf) + x.u() + legend_width(x, top_series) <= width;
+    const double head1 = row * (one_row ? 1 : 2) + gap, head2 = row + gap, foot = x.u() * 0.4 + 2 * row + gap;
+    const double min_plot = 3.3 * row;  // three ticks a row apart, inside the frame's margins
+    const ProfileRows rows = profile_rows(x, what, caption, head1 + head2 + foot + gap + mg, 2 * min_plot);
+    x.title(what);
+    const double cap_top = x.caption_box(rows.caption);
+    const double avail = std::max(0.0, cap_top - rows.top - head1 - head2 - foot - gap - mg);
+    const double h2 = std::max(avail * 0.4, std::min(min_plot, avail / 2));
     Plot p1, p2;
-    p1.r = Rect{left, top + x.u() * 1.6, x.size.width - left - mg, avail * 0.6};
-    p2.r = Rect{left, p1.r.bottom() + label_h + x.u() * 2.0, p1.r.w, avail * 0.4};
+    p1.r = Rect{left, rows.top + head1, width, avail - h2};
+    p2.r = Rect{left, p1.r.bottom() + gap + head2, width, h2};
     p1.x0 = p2.x0 = s.along_row ? s.xa : 0;
     p1.x1 = p2.x1 = s.along_row ? s.xb : double(mp.prof.front().size());
+    p1.mx = p2.mx = x.u() * 0.4;
+    p1.my = p2.my = row * 0.55;
     range(top_series, &p1.y0, &p1.y1);
     range(der_series, &p2.y0, &p2.y1);
     // The derivative's scale holds 0, so a constant slope reads as such and 8-bit steps stay
@@ -337,9 +473,11 @@ void profile_layout(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, b
     p2.y0 = std::min(p2.y0, 0.0), p2.y1 = std::max(p2.y1, 0.0);
     const double pad = (p2.y1 - p2.y0) * 0.08;
     p2.y1 += pad, p2.y0 -= pad;
+    fit_y_ticks(&p1, row * 1.05);
+    fit_y_ticks(&p2, row * 1.05);
     const std::string xl = x.w(s.along_row ? W::axis_column : W::axis_along_line);
-    axes(x, p1, xl, x.w(W::axis_intensity));
-    axes(x, p2, xl, x.w(W::axis_derivative));
+    axes(x, p1, "", yl1, true, false);
+    axes(x, p2, xl, yl2);
     c.begin_group("edge");
     for (int e : mp.edges) {
         Stroke st{kGrid, 2.0, true};
@@ -353,7 +491,7 @@ void profile_layout(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, b
     c.begin_group("derivative");
     curves(x, p2, der_series);
     c.end_group();
-    legend(x, p1, top_series);
+    legend(x, p1, top_series, one_row ? std::nullopt : std::optional<double>(p1.r.y - x.u() * 0.25 - row));
 }
 
 }  // namespace
@@ -377,14 +515,19 @@ void draw_mach_demo(Ctx& x, bool staircase) {
     const ui::SyntheticBands bands = ui::synthetic_bands(staircase, steps);
     const auto n = double(bands.samples.size());
     const std::vector<double> seen = ui::perceived_brightness(bands.samples, ui::LateralInhibition{});
-    const double top = x.title(staircase ? subst(x.w(W::staircase_title, steps), {std::to_string(steps)}) : std::string(x.w(W::ramp_title)));
-    const double cap_top = x.caption_box({x.w(staircase ? W::staircase_caption : W::ramp_caption), x.w(W::perceived_caption)});
-    const double mg = x.u() * 0.8, left = x.u() * 4.0;
+    const std::string what = staircase ? subst(x.w(W::staircase_title, steps), {std::to_string(steps)}) : std::string(x.w(W::ramp_title));
+    const double mg = x.u() * 0.8, left = x.u() * 4.0, min_plot = 3.3 * axis_row(x);
+    // The plot holds at least three ticks a row apart (the caption's second note goes if need be).
+    const ProfileRows rows = profile_rows(x, what, {x.w(staircase ? W::staircase_caption : W::ramp_caption), x.w(W::perceived_caption)},
+                                          mg + x.u() * 4.9, min_plot);
+    const double top = x.title(what);
+    const double cap_top = x.caption_box(rows.caption);
     const double avail = cap_top - top - mg;
     // The strip: one image column per figure unit, each the shape's value at its centre.
     // The strip takes two fifths of the height, the plot the rest: the plot is where the bands'
     // overshoot is read, and a slide's long caption leaves little height.
-    const Rect strip{left, top, x.size.width - left - mg, avail * 0.4};
+    const double plot_h = std::max(avail * 0.6 - x.u() * 3.4, std::min(min_plot, avail - x.u() * 4.9));
+    const Rect strip{left, top, x.size.width - left - mg, avail - plot_h - x.u() * 3.4};
     const int columns = std::max(int(bands.samples.size()), int(std::lround(strip.w)));
     Framebuffer strip_image(columns, 1, Rgba8{});
     for (int i = 0; i < columns; ++i) {
@@ -394,7 +537,7 @@ void draw_mach_demo(Ctx& x, bool staircase) {
     }
     c.image(strip_image, strip);
     Plot p;
-    p.r = Rect{left, strip.bottom() + x.u() * 2.2, strip.w, avail * 0.6 - x.u() * 3.4};
+    p.r = Rect{left, strip.bottom() + x.u() * 2.2, strip.w, plot_h};
     p.x0 = 0, p.x1 = n;
     // s[0], the signal, is drawn from its shape (risers vertical, knees exact), not from its
     // samples; its series only names it in the legend.
@@ -404,6 +547,8 @@ void draw_mach_demo(Ctx& x, bool staircase) {
     Series signal_samples;
     signal_samples.v = bands.samples;
     range({signal_samples, s[1]}, &p.y0, &p.y1);
+    p.my = axis_row(x) * 0.55;
+    fit_y_ticks(&p, axis_row(x) * 1.05);
     axes(x, p, "", x.w(W::axis_intensity), false);
     std::vector<Point> signal;
     for (const ui::Breakpoint& b : bands.shape) signal.push_back(p.at(b.x, b.y));

@@ -253,13 +253,18 @@ struct GridPlace {
     Point at(double wx, double wy) const { return Point{ox + (wx - bx0) * s, oy + (by1 - wy) * s}; }
 };
 
+// The room kept between the area's edges and the grid, per side.
+struct Insets {
+    double left = 0, top = 0, right = 0, bottom = 0;
+};
+
 // The grid's place in `area`, with room around it for the labels of vertices on its border.
-GridPlace place_grid(const Ctx& x, const Where& w, const Rect& area) {
+GridPlace place_grid(const Ctx& x, const Where& w, const Rect& area, const Insets& in) {
     GridPlace g;
     g.area = area;
     grid_bounds(x, w, &g.bx0, &g.by0, &g.bx1, &g.by1);
-    const double inset = x.u() * 1.3;
-    const Rect grid_area{area.x + inset, area.y + inset, std::max(1.0, area.w - 2 * inset), std::max(1.0, area.h - 2 * inset)};
+    const Rect grid_area{area.x + in.left, area.y + in.top, std::max(1.0, area.w - in.left - in.right),
+                         std::max(1.0, area.h - in.top - in.bottom)};
     g.s = std::min(grid_area.w / (g.bx1 - g.bx0), grid_area.h / (g.by1 - g.by0));
     g.ox = grid_area.x + (grid_area.w - g.s * (g.bx1 - g.bx0)) / 2, g.oy = grid_area.y + (grid_area.h - g.s * (g.by1 - g.by0)) / 2;
     return g;
@@ -302,7 +307,7 @@ void draw_cells(Ctx& x, const GridPlace& g) {
 
 // --- 5. The overlays (the same code draws the window's stage): the polygon's edges with
 // vertices 1 2 3, scanline y with points 4 and 5, pixel p, the normals (Phong).
-StageMarks draw_polygon_scanline_and_p(Ctx& x, const Where& w, const GridPlace& g) {
+StageOverlay overlay_at(const Ctx& x, const Where& w, const GridPlace& g) {
     StageOverlay ov;
     ov.verts = w.verts;
     ov.scanline = w.scanline;
@@ -313,6 +318,29 @@ StageMarks draw_polygon_scanline_and_p(Ctx& x, const Where& w, const GridPlace& 
     ov.s = g.s;
     ov.u = x.u();
     ov.min_text = x.size.min_text();
+    ov.bounds = g.area;
+    return ov;
+}
+
+// The grid placed so that what the overlays reach (the labels, Phong's normals and their names,
+// whose lengths are in text units, not pixels) stays in `area`: the room on a side grows by what
+// overflows it, a few times (the cells shrink as the room grows).
+GridPlace fit_grid(Ctx& x, const Where& w, const Rect& area) {
+    Insets in{x.u() * 1.3, x.u() * 1.3, x.u() * 1.3, x.u() * 1.3};
+    GridPlace g = place_grid(x, w, area, in);
+    for (int round = 0; round < 4 && !w.verts.empty(); ++round) {
+        const Rect e = overlay_extent(x.c, overlay_at(x, w, g));
+        const double gap = x.u() * 0.1;
+        const double l = area.x + gap - e.x, t = area.y + gap - e.y, r = e.right() - area.right() + gap, b = e.bottom() - area.bottom() + gap;
+        if (l <= 0 && t <= 0 && r <= 0 && b <= 0) break;
+        in.left += std::max(0.0, l), in.top += std::max(0.0, t), in.right += std::max(0.0, r), in.bottom += std::max(0.0, b);
+        g = place_grid(x, w, area, in);
+    }
+    return g;
+}
+
+StageMarks draw_polygon_scanline_and_p(Ctx& x, const Where& w, const GridPlace& g) {
+    const StageOverlay ov = overlay_at(x, w, g);
     x.c.push_clip(g.area);
     const StageMarks marks = draw_stage_overlays(x.c, ov);
     x.c.pop_clip();
@@ -323,7 +351,8 @@ StageMarks draw_polygon_scanline_and_p(Ctx& x, const Where& w, const GridPlace& 
 
 // The vertices' callouts: I1 I2 I3 (N1 N2 N3 under Phong); flat: the one colour at the vertex it
 // is computed at, or at the centroid (whose mark is drawn here).
-void add_vertex_callouts(Ctx& x, const Where& w, const StageMarks& marks, const std::string& ch, std::vector<Callout>* callouts) {
+void add_vertex_callouts(Ctx& x, const Where& w, const StageMarks& marks, const std::string& ch, std::vector<Callout>* callouts,
+                         bool draw_marks = true) {
     const std::vector<WindowVertex>& vs = w.verts;
     if (vs.empty()) return;
     const Method m = x.step().method;
@@ -344,9 +373,11 @@ void add_vertex_callouts(Ctx& x, const Where& w, const StageMarks& marks, const 
         }
     }
     if (flat && poly.flat_source == FlatSource::centroid) {
-        x.c.begin_group("mark");
-        x.c.circle(marks.centroid, x.u() * 0.25, &kInk, nullptr);
-        x.c.end_group();
+        if (draw_marks) {
+            x.c.begin_group("mark");
+            x.c.circle(marks.centroid, x.u() * 0.25, &kInk, nullptr);
+            x.c.end_group();
+        }
         callouts->push_back(
             Callout{marks.centroid, {x.try_fill("I = {If" + ch + "}"), x.w(W::stage_flat_at_centroid)}, kInk, x.u() * 0.25, std::nullopt});
     }
@@ -443,6 +474,23 @@ void drop_vertices_if_too_many(const Where& w, const Column& col, std::vector<Ca
     }
 }
 
+// Still too many (a slide or column figure, Phong's pixel with its normals): the callouts other
+// than the focus's go, the scanline's points first (the caption's formula names their values).
+void drop_until_they_fit(const Where& w, const Column& col, std::vector<Callout>* callouts, std::vector<Box>* boxes) {
+    auto total = [&] {
+        double h = 0;
+        for (const Box& b : *boxes) h += b.r.h + col.gap;
+        return h - col.gap;
+    };
+    for (const Color accent : {kInk, kScanlineColor}) {
+        if (total() <= col.bottom - col.top) return;
+        const bool focus = accent == kScanlineColor ? (w.scanline && !w.pixel) : (!w.scanline && !w.pixel);
+        if (focus) continue;
+        for (std::size_t i = boxes->size(); i-- > 0 && total() > col.bottom - col.top;)
+            if ((*callouts)[i].accent == accent) boxes->erase(boxes->begin() + std::ptrdiff_t(i)), callouts->erase(callouts->begin() + std::ptrdiff_t(i));
+    }
+}
+
 // The mark a callout points at, grown by the leaders' clearance.
 Rect mark_of(const Callout& co, double mark_gap) {
     return co.cell ? grown(*co.cell, mark_gap)
@@ -462,6 +510,13 @@ Leader route_in_layout(std::size_t i, const Layout& L, const std::vector<Callout
         const Rect mk = mark_of(callouts[k], col.mark_gap);
         if (!inside(mk, callouts[i].anchor)) obstacles.push_back(mk);
     }
+    // The marks whose callouts were left out (a full column) are still drawn.
+    auto dot = [&](Point p, double r) {
+        const Rect mk = grown(Rect{p.x - r, p.y - r, 2 * r, 2 * r}, col.mark_gap);
+        if (!inside(mk, callouts[i].anchor) && std::hypot(p.x - callouts[i].anchor.x, p.y - callouts[i].anchor.y) > 1e-6) obstacles.push_back(mk);
+    };
+    for (const Point& v : marks.vertices) dot(v, marks.vertex_radius);
+    if (marks.point_radius > 0) dot(marks.p4, marks.point_radius), dot(marks.p5, marks.point_radius);
     return route_leader(callouts[i], L.rects[i], col.pad, obstacles, others, col.step, col.leader_gap);
 }
 
@@ -485,6 +540,13 @@ Layout lay_out_column(const std::vector<std::size_t>& seq, const std::vector<Cal
         Rect& r = L.rects[seq[k]];
         if (r.bottom() > limit) r.y = limit - r.h;
         limit = r.y - col.gap;
+    }
+    // Never above the column's top (the title is there).
+    double floor_y = col.top;
+    for (std::size_t i : seq) {
+        Rect& r = L.rects[i];
+        r.y = std::max(r.y, floor_y);
+        floor_y = r.bottom() + col.gap;
     }
     // The leaders nearest the column first (they have the fewest ways round), then each again
     // around all the others (one placed early did not know the later ones).
@@ -568,9 +630,27 @@ void draw_callout_column(Ctx& x, const Where& w, const StageMarks& marks, std::v
     col.leader_gap = x.u() * 0.15;
     std::vector<Box> boxes = callout_boxes(x, callouts, col);
     drop_vertices_if_too_many(w, col, &callouts, &boxes);
+    drop_until_they_fit(w, col, &callouts, &boxes);
     const Layout best = best_column_layout(callouts, boxes, marks, col);
     for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i].r = best.rects[i];
     draw_leaders_and_boxes(x, callouts, boxes, best.leaders, col);
+}
+
+// The callout column's width: 36 % of the figure (13 text sizes at least), wider when its
+// longest line needs it ("N4 = (−0,083; −0,168; 0,910)" is not broken), at most half the figure.
+double column_width(Ctx& x, const Where& w, const std::string& ch) {
+    StageMarks none;
+    none.vertices.resize(w.verts.size());
+    std::vector<Callout> callouts;
+    add_vertex_callouts(x, w, none, ch, &callouts, false);
+    add_points_4_and_5_callouts(x, w, none, ch, &callouts);
+    add_pixel_p_callout(x, w, none, ch, &callouts);
+    const Font f = x.font(0.95, false, true);
+    double widest = 0;
+    for (const Callout& co : callouts)
+        for (const std::string& l : co.lines) widest = std::max(widest, x.c.text_width(l, f));
+    const double pad = x.u() * 0.35, stroke = x.stroke(kInk).width;
+    return std::min(x.size.width * 0.5, std::max({x.size.width * 0.36, x.u() * 13, widest + 2 * pad + stroke}));
 }
 
 }  // namespace
@@ -592,8 +672,8 @@ void draw_stage(Ctx& x) {
     // 3. Where the grid goes: the left part; the callouts the right.
     const double mg = x.u() * 0.8;
     const bool callouts_right = !w.verts.empty();
-    const double col_w = callouts_right ? std::max(x.size.width * 0.36, x.u() * 13) : 0;
-    const GridPlace g = place_grid(x, w, Rect{mg, top, x.size.width - 2 * mg - col_w - (callouts_right ? mg : 0), cap_top - top - mg});
+    const double col_w = callouts_right ? column_width(x, w, ch) : 0;
+    const GridPlace g = fit_grid(x, w, Rect{mg, top, x.size.width - 2 * mg - col_w - (callouts_right ? mg : 0), cap_top - top - mg});
 
     // 4. Draw the cells; 5. the polygon, scanline y with points 4 and 5, pixel p.
     draw_cells(x, g);

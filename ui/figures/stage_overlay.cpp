@@ -96,6 +96,13 @@ bool hits_any(const Rect& r, const std::vector<Rect>& placed) {
     return std::any_of(placed.begin(), placed.end(), [&](const Rect& q) { return overlaps(r, q); });
 }
 
+// Whether a label's plate stays where the overlay's labels must stay.
+bool in_bounds(const StageOverlay& o, const Rect& r) {
+    return !o.bounds || (r.x >= o.bounds->x && r.y >= o.bounds->y && r.right() <= o.bounds->right() && r.bottom() <= o.bounds->bottom());
+}
+// Free: in bounds and clear of the plates placed and of the marks.
+bool free_at(const StageOverlay& o, const Rect& r, const std::vector<Rect>& placed) { return in_bounds(o, r) && !hits_any(r, placed); }
+
 Rect name_box(Canvas& c, const StageOverlay& o, Point q, const std::string& name) {
     const Font f = name_font(o);
     const double tw = c.text_width(name, f), th = c.ascent(f) + c.descent(f);
@@ -122,7 +129,7 @@ Label name_label(Canvas& c, const StageOverlay& o, Point at, const glm::vec3& n,
         for (double along : {0.9, 1.8, 2.7})
             for (double across : {0.0, 1.2, -1.2, 2.4, -2.4}) {
                 const Point q{tip.x + ux * o.u * along - uy * o.u * across, tip.y + uy * o.u * along + ux * o.u * across};
-                if (!hits_any(name_box(c, o, q, name), placed)) return q;
+                if (free_at(o, name_box(c, o, q, name), placed)) return q;
             }
         return Point{tip.x + ux * o.u * 0.9, tip.y + uy * o.u * 0.9};
     }();
@@ -141,10 +148,27 @@ Label badge_label(Canvas& c, const StageOverlay& o, Point mark, double mark_r, P
     return l;
 }
 
+// The marks a label must not cover: the dots of 1 2 3 and of 4 5, pixel p's cell.
+std::vector<Rect> mark_rects(const StageOverlay& o) {
+    std::vector<Rect> out;
+    const auto dot = [&](Point p, double r) { out.push_back(Rect{p.x - r, p.y - r, 2 * r, 2 * r}); };
+    for (const WindowVertex& v : o.verts) dot(o.at(v.x, v.y), o.u * 0.2);
+    if (o.scanline) {
+        dot(o.at(o.scanline->p4.x, o.scanline->y + 0.5), o.u * 0.3);
+        dot(o.at(o.scanline->p5.x, o.scanline->y + 0.5), o.u * 0.3);
+    }
+    if (o.pixel) {
+        const Point a = o.at(o.pixel->sample.x, o.pixel->sample.y + 1), b = o.at(o.pixel->sample.x + 1, o.pixel->sample.y);
+        const double grow = o.s < 10 ? o.u * 0.3 : 0;
+        out.push_back(Rect{a.x - grow, a.y - grow, b.x - a.x + 2 * grow, b.y - a.y + 2 * grow});
+    }
+    return out;
+}
+
 // The labels in the order they are drawn, each at its first place (as the overlays always put them).
 std::vector<Label> first_places(Canvas& c, const StageOverlay& o) {
     std::vector<Label> out;
-    std::vector<Rect> placed;
+    std::vector<Rect> placed = mark_rects(o);
     const auto add = [&](Label l) {
         if (l.shown) placed.push_back(l.plate);
         out.push_back(std::move(l));
@@ -207,9 +231,12 @@ void declutter(Canvas& c, const StageOverlay& o, std::vector<Label>* labels) {
     std::vector<Rect> all;
     for (const Label& l : *labels)
         if (l.shown) all.push_back(l.plate);
+    const std::vector<Rect> marks = mark_rects(o);
     bool crowded = false;
-    for (std::size_t i = 0; i < all.size() && !crowded; ++i)
+    for (std::size_t i = 0; i < all.size() && !crowded; ++i) {
+        crowded = hits_any(all[i], marks) || !in_bounds(o, all[i]);
         for (std::size_t j = i + 1; j < all.size() && !crowded; ++j) crowded = overlaps(all[i], all[j]);
+    }
     if (!crowded) return;
     // The focus's plates first, then p, 4, 5, 1, 2, 3 (the most particular first), the names last.
     std::vector<std::size_t> order;
@@ -219,11 +246,11 @@ void declutter(Canvas& c, const StageOverlay& o, std::vector<Label>* labels) {
         if (!(*labels)[i].focus && (*labels)[i].badge) order.push_back(i);
     for (std::size_t i = 0; i < labels->size(); ++i)
         if (!(*labels)[i].badge) order.push_back(i);
-    std::vector<Rect> placed;
+    std::vector<Rect> placed = marks;
     for (std::size_t i : order) {
         Label& l = (*labels)[i];
         if (!l.shown) continue;
-        if (!hits_any(l.plate, placed)) {
+        if (free_at(o, l.plate, placed)) {
             placed.push_back(l.plate);
             continue;
         }
@@ -236,7 +263,7 @@ void declutter(Canvas& c, const StageOverlay& o, std::vector<Label>* labels) {
                 const double r = l.mark_r + o.u * ring;
                 const Point q{l.mark.x + r * std::cos(base + turn), l.mark.y + r * std::sin(base + turn)};
                 const Rect plate = plate_of(c, o, q, l.text);
-                if (hits_any(plate, placed)) continue;
+                if (!free_at(o, plate, placed)) continue;
                 l.at = q;
                 l.plate = plate;
                 l.shown = true;
@@ -275,6 +302,20 @@ void draw_label(Canvas& c, const StageOverlay& o, const Label& l, StageMarks& m)
 }
 
 }  // namespace
+
+Rect overlay_extent(Canvas& c, const StageOverlay& o) {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    const auto add = [&](const Rect& r) { x0 = std::min(x0, r.x), y0 = std::min(y0, r.y), x1 = std::max(x1, r.right()), y1 = std::max(y1, r.bottom()); };
+    for (const Rect& r : mark_rects(o)) add(r);
+    if (o.labels)
+        for (const Label& l : first_places(c, o)) {
+            if (!l.shown) continue;
+            add(l.plate);
+            add(Rect{l.mark.x, l.mark.y, 0, 0});  // a normal's tip
+        }
+    if (x0 > x1) return Rect{};
+    return Rect{x0, y0, x1 - x0, y1 - y0};
+}
 
 StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o) {
     StageMarks m;

@@ -23,6 +23,7 @@ struct StageOverlay {
     double u = 24;                          // text size; marks scale with it
     double min_text = 0;                    // no label's text smaller than this (a figure's FigureSize::min_text)
     bool labels = true;                     // the 1 2 3 4 5 p labels and the normals' names
+    std::optional<Rect> bounds;             // where the labels must stay (a figure's grid area; none: anywhere)
     Point at(double x, double y) const { return {ox + x * s, oy - y * s}; }
 };
 
@@ -36,5 +37,8 @@ struct StageMarks {
 };
 
 StageMarks draw_stage_overlays(Canvas& c, const StageOverlay& o);
+// What the overlays reach before any label is moved: the marks, the normals' tips and every
+// label's first place (a figure leaves this much room around its grid).
+Rect overlay_extent(Canvas& c, const StageOverlay& o);
 
 }  // namespace shadestep::fig
