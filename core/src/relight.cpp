@@ -50,7 +50,8 @@ bool same_geometry(const Scene& a, const Scene& b) {
            sa.flat_vertex == sb.flat_vertex && sa.interpolation == sb.interpolation &&
            sa.polygon_fill == sb.polygon_fill &&  //
            same_bytes(a.mesh.positions, b.mesh.positions) && same_bytes(a.mesh.vertices, b.mesh.vertices) &&
-           same_bytes(a.mesh.indices, b.mesh.indices) && same_bytes(a.mesh.polygons, b.mesh.polygons);
+           same_bytes(a.mesh.indices, b.mesh.indices) && same_bytes(a.mesh.polygons, b.mesh.polygons) &&
+           a.window_overrides == b.window_overrides;
 }
 
 // f(row_begin, row_end) over the rows, cut into `threads` contiguous ranges, the first here.
