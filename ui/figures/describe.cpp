@@ -48,7 +48,7 @@ constexpr Phrase kPhrases[] = {
      "Mach bands: the deck's ramp (dark plateau, linear ramp, bright plateau) and, below, its intensity and perceived brightness."},
     {D::mach_staircase, "Bandas de Mach: a escada do deck (6 degraus) e, abaixo, a intensidade e o brilho percebido.",
      "Mach bands: the deck's staircase (6 steps) and, below, its intensity and perceived brightness."},
-    {D::image_size, "imagem de {} x {} pixels", "image of {} x {} pixels"},
+    {D::image_size, "Imagem de {} x {} pixels", "Image of {} x {} pixels"},
     {D::title_pixel, "{}: pixel p = ({}, {}) na scanline y = {}", "{}: pixel p = ({}, {}) on scanline y = {}"},
     {D::title_scanline, "{}: scanline y = {}", "{}: scanline y = {}"},
     {D::title_polygon, "{}: os vértices 1, 2 e 3", "{}: vertices 1, 2 and 3"},
@@ -60,8 +60,8 @@ constexpr Phrase kPhrases[] = {
     {D::title_ramp, "Bandas de Mach: a rampa", "Mach bands: the ramp"},
     {D::title_staircase, "Bandas de Mach: a escada", "Mach bands: the staircase"},
     {D::title_wireframe, "Wireframe da malha", "The mesh's wireframe"},
-    {D::polygons, "{} polígonos", "{} polygons"},
-    {D::one_polygon, "{} polígono", "{} polygon"},
+    {D::polygons, "Malha de {} polígonos", "A mesh of {} polygons"},
+    {D::one_polygon, "Malha de {} polígono", "A mesh of {} polygon"},
 };
 
 const char* phrase(Language lang, D id) {
@@ -84,6 +84,16 @@ public:
     void push_clip(Rect) override {}
     void pop_clip() override {}
 };
+
+// A count with the language's thousands separator ("3.200" in pt, "3,200" in en).
+std::string count_text(std::size_t n, Language lang) {
+    std::string digits = std::to_string(n), out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += lang == Language::pt ? '.' : ',';
+        out += digits[i];
+    }
+    return out;
+}
 
 // The method's name as the deck writes it ("Flat", "Gouraud", "Phong", "Cor (posição)").
 std::string method_name(Method m, Language lang) {
@@ -251,7 +261,7 @@ FigureDescription describe_figure(FigureKind kind, const FigureInput& input) {
             d.title = phrase(l, D::title_wireframe);
             d.summary = phrase(l, D::wireframe);
             const std::size_t n = x.scene().mesh.polygons.size();
-            d.numbers.push_back(subst(phrase(l, n == 1 ? D::one_polygon : D::polygons), {std::to_string(n)}));
+            d.numbers.push_back(subst(phrase(l, n == 1 ? D::one_polygon : D::polygons), {count_text(n, l)}));
             break;
         }
         case FigureKind::compare: {
