@@ -131,5 +131,35 @@ TEST_F(LessonMapsAndHistory, APixelsHistoryWaitsForTheAnswerOnASharedEdge) {
     EXPECT_GE(steps, 2u);  // lesson 14
 }
 
+// R reveals a choice of statements that hides nothing on screen too (it said "this step has no
+// exercise"), and says so once it is answered.
+TEST_F(LessonMapsAndHistory, RRevealsAChoiceOfStatementsAndSaysWhenItIsAnswered) {
+    const fs::path file = fs::path(SHADESTEP_LESSONS) / "17-deck-programs.json";
+    Result<Lesson> lesson = load_lesson(file);
+    ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+    std::size_t k = 0;
+    while (k < lesson->steps.size() && !(lesson->steps[k].exercise && lesson->steps[k].exercise->answer == "choice")) ++k;
+    ASSERT_LT(k, lesson->steps.size());
+    for (const Language lang : {Language::pt, Language::en}) {
+        Session session;
+        AppState state;
+        WorkspaceCache cache;
+        LessonPlayer player;
+        state.view.lang = lang;
+        ASSERT_TRUE(player.open(file, k, session, &state.view).ok());
+        session.wait_idle();
+        frames(session, state, cache, 3, &player);
+        ASSERT_TRUE(player.exercise.instance);
+        EXPECT_EQ(player.concealment(state.view), nullptr) << "a choice of statements hides nothing on screen";
+        keys_.push_back(Key::reveal_answer);
+        frames(session, state, cache, 1, &player);
+        EXPECT_EQ(state.view.revealed_exercises.count(player.exercise.instance->key), 1u);
+        EXPECT_EQ(state.message, format(tr(lang, Text::message_revealed), player.exercise.instance->answer.c_str()));
+        keys_.push_back(Key::reveal_answer);
+        frames(session, state, cache, 1, &player);
+        EXPECT_EQ(state.message, tr(lang, Text::message_exercise_answered));
+    }
+}
+
 }  // namespace
 }  // namespace shadestep::ui

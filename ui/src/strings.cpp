@@ -364,6 +364,10 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::key_answer_field, "exercício: X digita a resposta (Return confere; Esc ou Tab volta); R mostra a resposta",
      "exercise: X types the answer (Return checks; Esc or Tab back); R shows the answer"},
     {T::message_no_exercise, "este passo da lição não tem exercício", "this lesson step has no exercise"},
+    {T::message_exercise_not_ready, "o exercício deste passo sai com a imagem do passo, ainda em cálculo: R de novo em seguida",
+     "this step's exercise comes with the step's image, still being made: R again in a moment"},
+    {T::message_exercise_answered, "o exercício deste passo já foi respondido: a resposta está à vista",
+     "this step's exercise is answered already: the answer is in view"},
     {T::ex_keys, "X: digitar a resposta; Return confere; Esc: voltar ao passo a passo", "X: type the answer; Return checks; Esc: back to stepping"},
     // Key table: the rows of the keys that had none (Esc, ?).
     {T::key_escape, "fechar a tabela de teclas; o teclado de volta ao passo a passo",

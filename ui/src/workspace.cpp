@@ -403,6 +403,18 @@ std::size_t step_at_place(const Recording& rec, const RecordingPlace& p) {
 
 namespace {
 
+// Why R reveals nothing (Text::count: it reveals): the step has no exercise, its exercise waits
+// for the step's recording (built the frame the render lands), or it is answered (solved or
+// revealed) already. An exercise that hides nothing on screen (a choice of statements) reveals too.
+Text reveal_refusal(const LessonPlayer& lesson, const ViewState& view) {
+    const Lesson* l = lesson.lesson();
+    if (l == nullptr || lesson.detached() || lesson.step() >= l->steps.size() || !l->steps[lesson.step()].exercise) return Text::message_no_exercise;
+    const ExerciseView& ex = lesson.exercise;
+    if (!ex.instance || ex.built_step != lesson.step() || ex.built_lesson != l) return Text::message_exercise_not_ready;
+    const bool answered = view.solved_exercises.count(ex.instance->key) > 0 || view.revealed_exercises.count(ex.instance->key) > 0;
+    return answered ? Text::message_exercise_answered : Text::count;
+}
+
 // The keys pressed since the last frame: stepping and view keys, the lesson's keys, S; F11 and
 // F12 become the host's requests. While the keyboard drives the widgets (Tab), only Tab, Esc, F11
 // and F12 are the app's: the others are ImGui's navigation keys. Returns true when a key hands
@@ -444,11 +456,11 @@ bool apply_keys(std::span<const Key> keys, Session& session, AppState* s, Lesson
             if (k == Key::next_lesson) lesson->next_lesson(session, view);
             if (k == Key::previous_lesson) lesson->previous_lesson(session, view);
             if (k == Key::reveal_answer) {
-                if (const Concealment* open = lesson->concealment(*view); open != nullptr && lesson->exercise.instance) {
+                if (const Text why = reveal_refusal(*lesson, *view); why == Text::count) {
                     view->revealed_exercises.insert(lesson->exercise.instance->key);
                     s->message = format(tr(view->lang, Text::message_revealed), lesson->exercise.instance->answer.c_str());
                 } else {
-                    s->message = tr(view->lang, Text::message_no_exercise);
+                    s->message = tr(view->lang, why);
                 }
             }
         }

@@ -91,7 +91,7 @@ enum class Text {
     // A large scene's image is shown before its recording is complete.
     recording_pending, recording_pending_stage,
     // The Mach legend and X (the exercise's answer field).
-    mach_perceived_dashed, key_answer_field, message_no_exercise, ex_keys,
+    mach_perceived_dashed, key_answer_field, message_no_exercise, message_exercise_not_ready, message_exercise_answered, ex_keys,
     // Key table: the rows of the keys that had none (Esc, ?).
     key_escape, key_help_table,
     // The toolbar's timeline while the recording fills (it said
