@@ -300,6 +300,7 @@ int run_figure(const FigureOptions& opt) {
     in.reference = gl_reference();
     in.title = opt.title;
     in.methods = opt.methods;
+    in.perceived = opt.perceived;
     in.opengl = opt.opengl;
     const fig::FigureDescription d = fig::describe_figure(opt.kind, in);
     const figure::FigureMeta meta{opt.title.empty() ? d.title : opt.title, d.text()};

@@ -62,6 +62,7 @@ struct FigureOptions {
     std::string title;                 // "" : none
     std::vector<Method> methods;       // --methods (compare: the tiles; profile: the curves); empty: the figure's default
     bool opengl = true;                // compare: OpenGL's tile and the difference map (--methods without "opengl": none)
+    std::optional<bool> perceived;     // profile: --perceived (default: on Mach-band steps)
     std::vector<std::string> vertices; // --vertex K=X,Y, each as typed (vertex_option.hpp)
 };
 int run_figure(const FigureOptions& options);

@@ -417,6 +417,7 @@ struct FigureArgs {
     std::vector<std::string> vertices;  // --vertex K=X,Y (vertex_option.hpp)
     int scanline = -1;
     long long polygon = -1;
+    bool perceived = false;
     CLI::App* add_to(CLI::App& app) {
         CLI::App* cmd = app.add_subcommand(
             "figure", "Draw one lesson figure of your own scene (stage, wireframe, vectors, profile, compare, map) as SVG, PDF or PNG");
@@ -433,6 +434,9 @@ struct FigureArgs {
         cmd->add_option("--methods", methods,
                         "--kind compare: the tiles, comma-separated: flat, gouraud, phong, color, and opengl for OpenGL's image and "
                         "the difference map (e.g. flat,gouraud,phong,opengl); --kind profile: the curves");
+        cmd->add_flag("--perceived", perceived,
+                      "--kind profile: also draw each method's perceived brightness (the lateral-inhibition model, dashed) on any "
+                      "scene and row (default: only on Mach-band steps)");
         cmd->add_option("--lang", lang, "pt | en (every word and number: decimal comma in pt)");
         cmd->add_option("--size", size, "16:9 (default) | 4:3 | column | WxH");
         cmd->add_option("--title", title, "a title line at the top (default: none)");
@@ -510,6 +514,10 @@ int start_figure(const FigureArgs& a) {
                             (fo.kind == FigureKind::compare ? " or opengl" : ""));
         }
         if (fo.methods.empty()) return fail("figure: --methods names no method (flat, gouraud, phong, color)");
+    }
+    if (a.perceived) {
+        if (fo.kind != FigureKind::profile) return fail("figure: --perceived is for --kind profile");
+        fo.perceived = true;
     }
     fo.vertices = a.vertices;
     return cli::run_figure(fo);
