@@ -331,8 +331,10 @@ TEST_P(EveryLessonStep, ExportsItsFigures) {
                 const std::vector<std::string> texts = svg_texts(slurp(f));
                 EXPECT_GE(texts.size(), 1u) << f;  // at least its title (a whole-image stage has no callout)
                 const std::string text = joined(texts);
-                // Decimal marks (the figure's own; a scene name such as "deck-gaussian-40.json" has none).
-                EXPECT_FALSE(std::regex_search(text, wrong_mark)) << f << ":\n" << text;
+                // Decimal marks (the figure's own; a scene name such as "deck-gaussian-40.json" has none),
+                // after the counts, whose thousands are grouped ("141.699 pixels", en "141,699 pixels").
+                static const std::regex grouped_count("[0-9]{1,3}([.,][0-9]{3})+ (pixels?|polígonos?|polygons?)");
+                EXPECT_FALSE(std::regex_search(std::regex_replace(text, grouped_count, "n $2"), wrong_mark)) << f << ":\n" << text;
                 // A count of one with a plural noun ("dos 1 polígonos").
                 static const std::regex one_plural("(^|[^0-9,.])1 (polígonos|pixels|degraus|polygons|steps)");
                 EXPECT_FALSE(std::regex_search(text, one_plural)) << f << ":\n" << text;
