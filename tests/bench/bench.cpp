@@ -38,6 +38,7 @@
 #include "shadestep/gl/headless_context.hpp"
 #include "shadestep/render.hpp"
 #include "shadestep/scene.hpp"
+#include "shadestep/vertex_move.hpp"
 
 #ifdef SHADESTEP_BENCH_UI
 #include "shadestep/headless_ui/headless_ui.hpp"
@@ -240,6 +241,27 @@ void bench_traced_reused(benchmark::State& state, const Scene* scene) {
     }
 }
 
+// A drag of vertex 2 of the deck's triangle: each iteration moves it (move_vertex) and draws
+// and records the triangle again into reused memory, what the session's worker does per drag frame.
+void bench_drag_vertex(benchmark::State& state) {
+    const Scene still = deck_triangle_scene(Method::gouraud);
+    Traced t;
+    float phase = 0.0f;
+    for (auto _ : state) {
+        Scene s = still;
+        phase += 0.3f;
+        if (!move_vertex(s, 0, VertexMove{2, 8.0f + 2.0f * std::sin(phase), 1.5f + std::cos(phase)})) {
+            state.SkipWithError("move refused");
+            break;
+        }
+        if (const Result<bool> done = render_traced_into(t, s); !done) {
+            state.SkipWithError(done.error().reason.c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(t.image.color.data());
+    }
+}
+
 void bench_gl(benchmark::State& state, const Scene* scene, gl::GlMethod method, Size size) {
     FinishTimedContext* ctx = context_for(size);
     if (!ctx) {
@@ -340,6 +362,32 @@ void bench_session_image(benchmark::State& state, bool preview) {
         }
     }
     session.wait_idle();  // the last recording, outside the clock
+}
+
+// A drag of vertex 2 of the deck's triangle through the session, as the stage hands it over
+// (SceneControls::moved_vertices): from the request to the recording landed by poll().
+void bench_session_drag_vertex(benchmark::State& state) {
+    ui::Session session;
+    if (auto opened = session.open(std::string(SHADESTEP_BENCH_LESSONS) + "/scenes/deck-triangle.json"); !opened) {
+        state.SkipWithError(opened.error().reason.c_str());
+        return;
+    }
+    session.wait_idle();
+    float phase = 0.0f;
+    for (auto _ : state) {
+        ui::SceneControls c = session.controls();
+        phase += 0.3f;
+        c.moved_vertices = {WindowOverride{1, 8.0f + 2.0f * std::sin(phase), 1.5f + std::cos(phase)}};
+        const Clock::time_point start = Clock::now();
+        session.set_controls(c);
+        const std::uint64_t wanted = session.generation();
+        while (!(session.view().generation == wanted && session.view().traced)) {
+            session.poll();
+            std::this_thread::sleep_for(std::chrono::microseconds(100));
+        }
+        state.SetIterationTime(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    session.wait_idle();
 }
 
 // Lesson 10's step 1 to step 2 (the 40x40 Gaussian to the 400x400 one) as the window does it:
@@ -659,6 +707,7 @@ void print_tables(const Table& t) {
 
 void register_cases() {
     const std::string t = std::string("t").append(std::to_string(g_threads));
+    benchmark::RegisterBenchmark("drag-vertex/deck-triangle", bench_drag_vertex)->Unit(benchmark::kMicrosecond);
     for (int cells : kCells)
         for (Size size : kSizes)
             for (const MethodCase& m : kMethods) {
@@ -717,6 +766,10 @@ void register_cases() {
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime()
             ->Iterations(4);
+        benchmark::RegisterBenchmark("drag-vertex/session/deck-triangle", bench_session_drag_vertex)
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime()
+            ->Iterations(200);
         benchmark::RegisterBenchmark("session-switch/g40-to-g400", bench_session_switch)
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime()

@@ -33,6 +33,7 @@ add_executable(shadestep_ui_tests
   test_compare_panel.cpp
   test_error_words.cpp
   test_maps_panel.cpp
+  test_vertex_drag.cpp
   test_lesson_maps_history.cpp
   ${PROJECT_SOURCE_DIR}/app/view/cli_reference.cpp)
 # tests/ for cli_runner.hpp, the suites' one way to run a program and make a scratch folder.

@@ -73,7 +73,7 @@ TEST(Keys, AnUnknownNameIsNamedWithEveryKnownOne) {
     // Every name of the table, in its order (a key added to the table shows here).
     EXPECT_EQ(r.error().reason,
               "unknown key \"Sideways\" (known: Right, Left, Up, Down, PageDown, PageUp, N, B, Home, End, Space, ., Comma, 1, 2, 3, "
-              "4, G, O, F, Plus, Minus, P, ], [, C, I, T, Enter, Backspace, A, X, R, L, K, E, H, S, F11, F12, J, U, D, W, Tab, Esc, ?)");
+              "4, G, O, F, Plus, Minus, V, Z, 0, P, ], [, C, I, T, Enter, Backspace, A, X, R, L, K, E, H, S, F11, F12, J, U, D, W, Tab, Esc, ?)");
 }
 
 TEST(Keys, TheKeyHelpListsEveryKeyOnceWithItsText) {

@@ -387,11 +387,11 @@ TEST_F(Layout768, TheTermTablesHeaderIsOneLineOverItsColumns) {
 // and its last two rows were cut off (a scroll bar, the last row half shown). Now the rows go into
 // two pairs of columns when that gives larger text, at the largest whole pixel size that fits.
 // The smallest text sizes below are what the layout gives at 2x and 3x with every key's row (the
-// lesson text's pages D / W and the clicker mode's mapping among them): 17 px at 1280x720, 18 at
-// 1366x768, 26 at 1920x1080; at 1x presentation text is the desk's 16 px.
-TEST_F(Layout720, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1280, 720, true, 17.0f); }
-TEST_F(Layout768, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1366, 768, true, 18.0f); }
-TEST_F(Layout1080, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1920, 1080, true, 26.0f); }
+// lesson text's pages D / W, the clicker mode's mapping and the vertex keys V / Z / 0 among them):
+// 16 px at 1280x720, 17 at 1366x768, 25 at 1920x1080; at 1x presentation text is the desk's 16 px.
+TEST_F(Layout720, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1280, 720, true, 16.0f); }
+TEST_F(Layout768, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1366, 768, true, 17.0f); }
+TEST_F(Layout1080, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1920, 1080, true, 25.0f); }
 TEST_F(Layout2160, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(3840, 2160, true, 32.0f); }
 TEST_F(Desk, TheKeyTableIsReadWholeWithoutScrolling) { key_table_at(1024, 768, false, 16.0f); }
 

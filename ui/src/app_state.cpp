@@ -6,6 +6,8 @@
 
 #include "shadestep/atomic_file.hpp"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -14,9 +16,48 @@ namespace shadestep::ui {
 
 using nlohmann::json;
 
+namespace {
+
+// The stage's vertex keys: V picks the next vertex of the polygon (1, 2, 3, ..., then none), the
+// arrows move the picked one (0.1 pixel, with Shift 1 pixel) instead of stepping, Z puts it at its
+// pixel's centre, 0 takes every move back, Esc lets go. The session gets the request from the
+// workspace (apply_vertex_request). True when the key was one of these.
+bool vertex_key(Key key, StageView* stage, const Recording* rec) {
+    std::optional<int>& picked = stage->selected_vertex;
+    const float d = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().KeyShift ? 1.0f : 0.1f;
+    const auto by = [&](float dx, float dy) {  // several arrows in one frame add up
+        VertexRequest& r = stage->vertex_request;
+        if (r.kind != VertexRequest::Kind::by) r = VertexRequest{VertexRequest::Kind::by, 0.0f, 0.0f};
+        r.x += dx;
+        r.y += dy;
+    };
+    switch (key) {
+        case Key::select_vertex: {
+            int corners = 0;
+            if (rec != nullptr && stage->vertex_polygon)
+                for (std::uint32_t p = 0; p < rec->polygon_count(); ++p)
+                    if (rec->source_polygon(p) == *stage->vertex_polygon)
+                        for (const WindowVertex& v : rec->polygon_vertices(p)) corners = std::max(corners, v.label);
+            picked = corners == 0 || picked.value_or(0) >= corners ? std::nullopt : std::optional<int>(picked.value_or(0) + 1);
+            return true;
+        }
+        case Key::snap_vertex: stage->vertex_request = VertexRequest{VertexRequest::Kind::snap}; return true;
+        case Key::reset_vertices: stage->vertex_request = VertexRequest{VertexRequest::Kind::reset}; return true;
+        case Key::escape: picked.reset(); return false;  // Esc does its other jobs too
+        case Key::right: return picked && (by(d, 0), true);
+        case Key::left: return picked && (by(-d, 0), true);
+        case Key::up: return picked && (by(0, d), true);
+        case Key::down: return picked && (by(0, -d), true);
+        default: return false;
+    }
+}
+
+}  // namespace
+
 void handle_key(Key key, AppState* state, const Recording* rec) {
     ViewState* s = &state->view;
     UiModes* modes = &state->modes;
+    if (!modes->blank && vertex_key(key, &s->stage, rec)) return;
     auto move = [&](StepMove m) {
         if (rec != nullptr) s->step = move_step(*rec, s->step, m);
         s->playback.playing = false;
@@ -94,6 +135,9 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
         }
         case Key::lesson_page_down: ++s->lesson_scroll_pages; break;
         case Key::lesson_page_up: --s->lesson_scroll_pages; break;
+        case Key::select_vertex:
+        case Key::snap_vertex:
+        case Key::reset_vertices: break;  // vertex_key's
         case Key::language: s->lang = s->lang == Language::pt ? Language::en : Language::pt; break;
         case Key::toggle_lesson: s->panels.lesson = !s->panels.lesson; break;
         case Key::answers:

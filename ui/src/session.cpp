@@ -181,6 +181,7 @@ std::shared_ptr<const Scene> Session::make_scene(const Request& r, Snapshot* s) 
     } else {
         scene = scene_from_doc(r.doc, r.file.string(), r.base_dir);
     }
+    if (scene) scene->window_overrides = r.controls.moved_vertices;  // dragged on the stage
     if (!scene) {
         s->scene_error = scene.error().message();
         s->scene_problem = scene.error();

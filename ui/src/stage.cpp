@@ -2,11 +2,14 @@
 #include "shadestep/ui/strings.hpp"
 
 #include "shadestep/ui/formulas.hpp"
+#include "shadestep/ui/session.hpp"
+#include "shadestep/vertex_move.hpp"
 #include "shadestep/ui/imgui_canvas.hpp"
 #include "shadestep/ui/stepping.hpp"
 
 #include "figures/stage_overlay.hpp"
 
+#include <glm/common.hpp>
 #include <imgui_internal.h>
 
 #include <algorithm>
@@ -133,7 +136,7 @@ void zoom_and_pan(StageView* view, const Canvas& cv, bool hovered, StageResult* 
     const bool dragging = ImGui::IsItemActive() &&
                           (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) ||
                            ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) ||
-                           ImGui::IsMouseDragging(ImGuiMouseButton_Left, 4.0f));
+                           (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 4.0f) && !view->dragging_vertex));
     if (dragging && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
         view->center.x -= io.MouseDelta.x / view->zoom;
         view->center.y += io.MouseDelta.y / view->zoom;
@@ -154,7 +157,7 @@ void hover_and_click(StageView* view, const StageTransform& T, const Recording& 
         view->hovered_x = hx;
         view->hovered_y = hy;
     }
-    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f) {
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f && !view->dragging_vertex) {
         PixelPick pick;
         pick.x = hx;
         pick.y = hy;
@@ -164,6 +167,38 @@ void hover_and_click(StageView* view, const StageTransform& T, const Recording& 
         result->jump_to = pick.step;
         if (pick.step) pick.at_step = *pick.step;
         view->picked = pick;
+    }
+}
+
+// A press on a vertex of the current polygon grabs it (within a label's size on screen, in the
+// transform the student saw: the last frame's); while the button holds it, the mouse moves it.
+void grab_and_drag_vertex(StageView* view, const Recording& rec, const StepContext& ctx, float u, bool hovered,
+                          const StageTransform& seen, const StageTransform& now) {
+    view->vertex_polygon.reset();
+    if (!ctx.polygon) return;
+    view->vertex_polygon = rec.source_polygon(*ctx.polygon);
+    ImGuiIO& io = ImGui::GetIO();
+    if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        const float reach = std::max(10.0f, 0.7f * u);
+        float best = reach * reach;
+        for (const WindowVertex& v : rec.polygon_vertices(*ctx.polygon)) {
+            const ImVec2 at = seen.to_screen(v.x, v.y);
+            const float dx = at.x - io.MousePos.x, dy = at.y - io.MousePos.y;
+            if (v.label > 0 && dx * dx + dy * dy <= best) {
+                best = dx * dx + dy * dy;
+                view->selected_vertex = v.label;
+                view->dragging_vertex = true;
+            }
+        }
+    }
+    if (!view->dragging_vertex) return;
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+            const ImVec2 p = now.to_image(io.MousePos);
+            view->vertex_request = VertexRequest{VertexRequest::Kind::to, p.x, p.y};
+        }
+    } else if (!ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+        view->dragging_vertex = false;  // released last frame (this frame's release still skips the click)
     }
 }
 
@@ -341,12 +376,15 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     // vertex label's far side lies about 1.6 u beyond its vertex (ui/figures/stage_overlay.cpp).
 
     fit_stage(view, cv, rec, image, ctx);
+    const StageTransform seen = view->transform;
+    if (!ctx.polygon || (view->vertex_polygon && view->vertex_polygon != rec.source_polygon(*ctx.polygon))) view->selected_vertex.reset();
     zoom_and_pan(view, cv, hovered, &result);
     const float s = view->zoom;
     StageTransform T;
     T.scale = s;
     T.origin = ImVec2(std::round(cv.c0.x + size.x / 2 - view->center.x * s), std::round(cv.c0.y + size.y / 2 + view->center.y * s));
     view->transform = T;
+    grab_and_drag_vertex(view, rec, ctx, cv.u, hovered && !data.dimmed, seen, T);
     if (hovered) hover_and_click(view, T, rec, image, data.step, &result);
 
     dl->PushClipRect(cv.c0, cv.c1, true);
@@ -354,10 +392,43 @@ StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size) {
     draw_cells(dl, cv, T, image, *view, data.partial_texture);
     dl->AddRect(T.to_screen(0, image.height), T.to_screen(image.width, 0), ImGui::GetColorU32(ImGuiCol_Border));
     if (view->overlays && !data.dimmed) draw_overlays(dl, T, rec, ctx, cv.u, view);
+    if (view->selected_vertex && ctx.polygon && !data.dimmed) {  // the picked vertex: a ring the arrows move
+        for (const WindowVertex& v : rec.polygon_vertices(*ctx.polygon))
+            if (v.label == *view->selected_vertex)
+                dl->AddCircle(T.to_screen(v.x, v.y), std::max(7.0f, 0.45f * cv.u), ImGui::GetColorU32(ImGuiCol_PlotLinesHovered), 0,
+                              std::max(2.0f, 0.12f * cv.u));
+    }
     draw_render_state(dl, cv, T, image.width, image.height, data);
     view->shown_dimmed = data.dimmed;
     dl->PopClipRect();
     return result;
+}
+
+void apply_vertex_request(Session& session, StageView* view) {
+    const VertexRequest r = view->vertex_request;
+    view->vertex_request = VertexRequest{};
+    const std::shared_ptr<const Scene> shown = session.view().scene;
+    if (r.kind == VertexRequest::Kind::none || !shown) return;
+    SceneControls controls = session.controls();
+    if (r.kind == VertexRequest::Kind::reset) {
+        if (controls.moved_vertices.empty()) return;
+        controls.moved_vertices.clear();
+        view->dragging_vertex = false;
+        session.set_controls(controls);
+        return;
+    }
+    if (!view->vertex_polygon || !view->selected_vertex) return;
+    // The scene on screen with the newest moves (a request may come before the last one landed).
+    Scene scene = *shown;
+    scene.window_overrides = controls.moved_vertices;
+    const std::optional<glm::vec2> at = vertex_window_position(scene, *view->vertex_polygon, *view->selected_vertex);
+    if (!at) return;
+    glm::vec2 to(r.x, r.y);
+    if (r.kind == VertexRequest::Kind::by) to = *at + glm::vec2(r.x, r.y);
+    if (r.kind == VertexRequest::Kind::snap) to = glm::floor(*at) + glm::vec2(0.5f);  // the pixel's centre
+    if (!move_vertex(scene, *view->vertex_polygon, VertexMove{*view->selected_vertex, to.x, to.y})) return;
+    controls.moved_vertices = scene.window_overrides;
+    session.set_controls(controls);
 }
 
 }  // namespace shadestep::ui

@@ -373,6 +373,8 @@ constexpr std::array<TextEntry, std::size_t(Text::count)> kTable = {{
     {T::key_escape, "fechar a tabela de teclas; o teclado de volta ao passo a passo",
      "close the key table; the keyboard back to stepping"},
     {T::key_help_table, "esta tabela de teclas", "this key table"},
+    {T::key_vertex, "vértice: setas 0,1 px (Shift 1 px) / ao centro / desfazer",
+     "vertex: arrows 0.1 px (Shift 1 px) / to the centre / undo"},
     // The toolbar's timeline while the recording fills.
     {T::timeline_recording, "traço: gravando os eventos...", "trace: recording the events..."},
     {T::timeline_empty, "traço: nenhum evento", "trace: no events"},

@@ -558,6 +558,7 @@ void lesson_window(LessonPlayer& lesson, Session& session, AppState* s, const Re
     ImGui::End();
 }
 
+
 // The desk stage's header: polygon / whole mesh, grid, overlays, fit, the zoom and the hovered
 // pixel's value, each widget wrapping to a new row rather than running off the panel.
 void stage_header(ViewState* s, const Traced* traced, const Concealment* hidden) {
@@ -755,7 +756,8 @@ FrameRequests Workspace(Session& session, AppState* s, std::span<const Key> keys
     // Another recording landed (a new mesh size, scene, lesson step): the view keeps its place in
     // the picture rather than its step number. (The same number of steps is the same geometry:
     // a light or material drag, another method; the step stays.)
-    if (rec != nullptr && cache->place.valid && cache->place.step_count != rec->step_count()) view->step = step_at_place(*rec, cache->place);
+    if (rec != nullptr && cache->place.valid && (cache->place.step_count != rec->step_count() || cache->place_moved != snap.controls.moved_vertices))
+        view->step = step_at_place(*rec, cache->place);
 
     const bool release_widgets = apply_keys(keys, session, s, lesson, rec, &requests);
     if (lesson != nullptr) lesson->update(session, view);
@@ -785,14 +787,17 @@ FrameRequests Workspace(Session& session, AppState* s, std::span<const Key> keys
     // The stage shows an older render than the newest request (the worker makes the new one).
     const bool outdated = session.generation() != snap.generation;
     tab_windows(snap, view, textures, cache, lay, uploaded, hidden, session.status(), outdated);
+    apply_vertex_request(session, &view->stage);  // a vertex dragged or moved by its keys: re-rendered
     KeyTableWindow(s);
     widget_mode_badge(*s);
     // Clicker mode's blank screen: black over everything until the next key.
     if (s->modes.blank) ImGui::GetForegroundDrawList()->AddRectFilled(ImVec2(0, 0), ds, IM_COL32(0, 0, 0, 255));
     s->modes.answers_changed = false;
-    if (rec != nullptr && (!cache->place.valid || cache->place_step != view->step || cache->place.step_count != rec->step_count())) {
+    if (rec != nullptr && (!cache->place.valid || cache->place_step != view->step || cache->place.step_count != rec->step_count() ||
+                           cache->place_moved != snap.controls.moved_vertices)) {
         cache->place = place_of(*rec, view->step);
         cache->place_step = view->step;
+        cache->place_moved = snap.controls.moved_vertices;
     }
     // A key, the toolbar's mode button or the lesson changed the theme or the text size.
     requests.rebuild_fonts = view->presentation != presentation || view->scale != scale;

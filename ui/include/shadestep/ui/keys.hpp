@@ -39,6 +39,9 @@ enum class Key {
     reveal_answer,                 // show the open exercise's answer (counted as revealed, not solved)
     help,                          // the key table
     lesson_page_down, lesson_page_up,  // scroll the lesson text by a page
+    select_vertex,                 // V: the next vertex of the stage's polygon (the arrows then move it)
+    snap_vertex,                   // Z: the selected vertex to its pixel's centre
+    reset_vertices,                // 0: every moved vertex back (the lesson's or the file's geometry)
     count                          // not a key: how many there are
 };
 

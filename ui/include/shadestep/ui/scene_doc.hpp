@@ -30,6 +30,10 @@ struct SceneControls {
     bool is_gaussian = false;                             // mesh/type == "gaussian": size and normals apply
     int mesh_size = 40;                                   // mesh/size (the deck: 40, 400)
     NormalOption normals = NormalOption::deck_vertex;     // mesh/normals, or the type's default (deck-triangle: file = given)
+    // Vertices dragged on the stage (not in the document: the session writes them into the
+    // scene it makes, Scene::window_overrides; read_controls leaves them empty, so a step's or a
+    // file's own controls are its own geometry).
+    std::vector<WindowOverride> moved_vertices;
     friend bool operator==(const SceneControls&, const SceneControls&) = default;
 };
 

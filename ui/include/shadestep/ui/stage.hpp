@@ -48,6 +48,13 @@ struct PixelPick {
 inline constexpr std::int64_t kMaxStageCells = 12000;
 inline constexpr std::int64_t kMaxStageDots = 3000;
 
+// A change of the moved geometry asked for on the stage (a vertex dragged, V's vertex moved by
+// the arrows, Z, 0); the workspace hands it to the session once a frame (apply_vertex_request).
+struct VertexRequest {
+    enum class Kind { none, to, by, snap, reset } kind = Kind::none;
+    float x = 0, y = 0;  // to: the window point; by: the offset in pixels
+};
+
 struct StageView {
     StageMode mode = StageMode::polygon;  // polygon: follow the current polygon; mesh: the whole image
     float zoom = 0.0f;                    // screen pixels per image pixel; 0 = fit on the next frame
@@ -65,6 +72,14 @@ struct StageView {
     bool hovered_valid = false;           // the mouse is over an image pixel
     int hovered_x = 0, hovered_y = 0;     // that pixel
     std::optional<PixelPick> picked;      // the last click (the inspector explains a miss)
+    // Moving a vertex: the selected vertex k (1-based, as the deck numbers them) of the current
+    // polygon (V cycles it, a press on a vertex grabs it; the arrows then move it, Esc lets go),
+    // whether the left button holds it, the mesh polygon it belongs to (written by StagePanel),
+    // and the request for the session (consumed by apply_vertex_request).
+    std::optional<int> selected_vertex;
+    bool dragging_vertex = false;
+    std::optional<std::uint32_t> vertex_polygon;
+    VertexRequest vertex_request;
     // What the canvas showed (for tests): the texture the image was drawn with (null:
     // cells, or nothing), whether it was dimmed (an older image while a new one is made) or the
     // blank "rendering" canvas, and the overlay labels' plates (screen x, y, w, h).
@@ -108,6 +123,11 @@ float wheel_zoom_factor(float notches);
 
 // Draws into the current window, filling `size` (0: the remaining content region).
 StageResult StagePanel(const StageData& data, StageView* view, ImVec2 size = ImVec2(0, 0));
+class Session;
+// The stage's vertex request (view->vertex_request) to the session: the controls' moved vertices
+// (SceneControls::moved_vertices) changed by shadestep::move_vertex on the scene on screen, and
+// re-rendered (a refused move, such as one leaving zero area, changes nothing). Clears the request.
+void apply_vertex_request(Session& session, StageView* view);
 // Fit a window-coordinate rectangle into a canvas (what "fit" and "polygon" mode do).
 void fit_view(StageView* view, ImVec2 canvas_size, double x0, double y0, double x1, double y1);
 

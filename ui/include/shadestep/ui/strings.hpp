@@ -93,7 +93,7 @@ enum class Text {
     // The Mach legend and X (the exercise's answer field).
     mach_perceived_dashed, key_answer_field, message_no_exercise, message_exercise_not_ready, message_exercise_answered, ex_keys,
     // Key table: the rows of the keys that had none (Esc, ?).
-    key_escape, key_help_table,
+    key_escape, key_help_table, key_vertex,
     // The toolbar's timeline while the recording fills (it said
     // "trace: step 1 of 0") and when there is none.
     timeline_recording, timeline_empty,

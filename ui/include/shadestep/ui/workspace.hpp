@@ -38,6 +38,7 @@ std::size_t step_at_place(const Recording& recording, const RecordingPlace& plac
 struct WorkspaceCache {
     RecordingPlace place;  // last frame's place (see RecordingPlace)
     std::size_t place_step = 0;  // the step it was taken at
+    std::vector<WindowOverride> place_moved;  // the moved vertices of its recording (a drag keeps the place too)
     int middle_row = 0;          // the Mach profile's row at End: the covered rows' middle
     std::uint64_t middle_row_generation = ~std::uint64_t(0);
     std::size_t middle_row_count = 0;
