@@ -215,6 +215,10 @@ TEST(Export, FiguresDescribeThemselvesWithTheStepsNumbersInTheirLanguage) {
     EXPECT_EQ(pdf_info(dir / "step-02-stage.pdf", "Subject"), desc);
     // index.html's image says it too.
     EXPECT_NE(slurp(out / "index.html").find("06-gouraud-scanline/step-02-stage.svg\" alt=\"" + desc + "\""), std::string::npos);
+    // And the step's image its size.
+    const std::string size = std::to_string(trace["viewport"]["width"].get<int>()) + " x " + std::to_string(trace["viewport"]["height"].get<int>());
+    EXPECT_NE(slurp(out / "index.html").find("step-02-render.png\" alt=\"A fórmula de Ip: a imagem do passo, " + size + " pixels\""),
+              std::string::npos);
     // A Phong figure is titled with its method, not the scene's (its <title> was "deck triangle, gouraud").
     const Out phong = run("figure " + kLessons + "/scenes/deck-triangle.json --kind stage --pixel 8,4 --method phong --lang en -o " +
                           (out / "phong.svg").string());

@@ -526,7 +526,9 @@ private:
         std::ostringstream html_;
         html_ << "<h3>" << (si + 1) << ". " << html_escape(step.title.in(lang_)) << "</h3>\n"
               << "<figure><img src=\"" << html_escape(stem) << "/" << png << "\" alt=\""
-              << html_escape(step.title.in(lang_)) << "\"><figcaption>" << html_paragraphs(*text)
+              << html_escape(step.title.in(lang_) + (lang_ == Language::pt ? ": a imagem do passo, " : ": the step's image, ") +
+                             std::to_string(r->traced.image.width) + " x " + std::to_string(r->traced.image.height) + " pixels")
+              << "\"><figcaption>" << html_paragraphs(*text)
               << "</figcaption></figure>\n<p class=\"files\"><a href=\"" << html_escape(stem) << "/" << csv
               << "\">trace CSV</a><a href=\"" << html_escape(stem) << "/" << json << "\">trace JSON</a> <code>"
               << to_string(r->scene.shading.method) << "</code></p>\n";
