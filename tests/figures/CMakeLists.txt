@@ -1,6 +1,6 @@
 # Lesson figures: SVG text against `shadestep trace`, PDFs through poppler-utils,
 # PNG goldens, no UI words, every lesson step in both languages.
-add_executable(shadestep_figure_tests test_figures.cpp)
+add_executable(shadestep_figure_tests test_figures.cpp test_figure_layout.cpp)
 target_link_libraries(shadestep_figure_tests PRIVATE shadestep_figures shadestep_figure_file shadestep_ui shadestep_io
   GTest::gtest_main nlohmann_json::nlohmann_json shadestep_warnings)
 target_compile_definitions(shadestep_figure_tests PRIVATE

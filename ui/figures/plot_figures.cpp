@@ -138,12 +138,24 @@ void axes(Ctx& x, const Plot& p, const std::string& xlabel, const std::string& y
         c.text({p.r.x, p.r.y - x.u() * 0.25}, ylabel, TextStyle{tf, kInk, HAlign::left, VAlign::bottom});
 }
 
+// A curve's stroke: solid in its method's colour; the perceived brightness (dashed) thinner and
+// darker (its colour halfway to the ink), so it stays visible where it runs on the solid curve
+// it follows (on a sphere's row the two are a pixel or two apart for most of their length).
+Stroke series_stroke(const Ctx& x, const Series& s, double scale) {
+    Stroke st = x.stroke(s.color, scale);
+    if (!s.dashed) return st;
+    st.dashed = true;
+    st.width = std::max(2.0, st.width * 0.6);
+    const auto mix = [](std::uint8_t a, std::uint8_t b) { return std::uint8_t((int(a) + int(b)) / 2); };
+    st.color = Color{mix(s.color.r, kInk.r), mix(s.color.g, kInk.g), mix(s.color.b, kInk.b), 255};
+    return st;
+}
+
 void curves(Ctx& x, const Plot& p, const std::vector<Series>& series) {
     Canvas& c = x.c;
     c.push_clip(p.r);
     for (const Series& s : series) {
-        Stroke st = x.stroke(s.color, 2.2);
-        st.dashed = s.dashed;
+        const Stroke st = series_stroke(x, s, 2.2);
         std::vector<Point> run;
         auto flush = [&] {
             if (run.size() >= 2) c.polyline(run, st);
@@ -166,7 +178,7 @@ double legend_width(Ctx& x, const std::vector<Series>& series) {
     const Font f = axis_font(x);
     double w = 0;
     for (const Series& s : series)
-        if (!s.name.empty()) w += x.c.text_width(s.name, f) + x.u() * 1.3 + (s.dashed ? x.stroke(s.color, 2.5).width * 11 : x.u() * 1.5);
+        if (!s.name.empty()) w += x.c.text_width(s.name, f) + x.u() * 1.3 + (s.dashed ? series_stroke(x, s, 2.5).width * 11 : x.u() * 1.5);
     return w;
 }
 
@@ -181,8 +193,7 @@ void legend(Ctx& x, const Plot& p, const std::vector<Series>& series, std::optio
         if (it->name.empty()) continue;
         const double tw = c.text_width(it->name, f);
         c.text({xr, yb}, it->name, TextStyle{f, kInk, HAlign::right, VAlign::bottom});
-        Stroke st = x.stroke(it->color, 2.5);
-        st.dashed = it->dashed;
+        const Stroke st = series_stroke(x, *it, 2.5);
         const double ly = yb - f.size * 0.35;
         // A dashed sample is exactly dash, gap, dash long (the dash pattern is 4 widths on, 3 off).
         const double len = it->dashed ? st.width * 11 : x.u() * 1.5;
@@ -467,6 +478,8 @@ void profile_layout(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, b
     p1.mx = p2.mx = x.u() * 0.4;
     p1.my = p2.my = row * 0.55;
     range(top_series, &p1.y0, &p1.y1);
+    // An intensity that never goes below 0 gets no negative tick (range's margin is inside the frame anyway).
+    if (p1.y0 < 0 && p1.y0 + (p1.y1 - p1.y0) * 0.08 / 1.16 >= 0) p1.y0 = 0;
     range(der_series, &p2.y0, &p2.y1);
     // The derivative's scale holds 0, so a constant slope reads as such and 8-bit steps stay
     // small; a margin on both sides (a constant slope is not drawn on the frame).
