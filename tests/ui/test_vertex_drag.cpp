@@ -160,5 +160,28 @@ TEST_F(VertexDrag1280, VPicksAVertexTheArrowsMoveItZSnapsItZeroTakesTheMovesBack
     EXPECT_NEAR(verts[1].x, 6.4f, 1e-5);
 }
 
+TEST(VertexDragState, TheMovedVerticesAreSavedInTheStateFileAndReadBackChecked) {
+    ViewState view;
+    SceneControls controls;
+    controls.moved_vertices = {WindowOverride{1, 9.3f, 1.6f}, WindowOverride{2, -0.25f, 11.5f}};
+    const nlohmann::json j = state_to_json(view, "scene.json", controls);
+    ViewState back;
+    const Result<LoadedState> loaded = state_from_json(j, "state.json", &back, SceneControls{});
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+    ASSERT_TRUE(loaded->controls);
+    EXPECT_EQ(loaded->controls->moved_vertices, controls.moved_vertices);
+    for (const auto& [bad, place] : {std::pair<const char*, const char*>{R"([[1, "x", 2]])", "/controls/moved_vertices/0/1"},
+                                     {R"([[1, 2]])", "/controls/moved_vertices/0"},
+                                     {R"([[-1, 2, 3]])", "/controls/moved_vertices/0/0"},
+                                     {R"([[1, 2, 1e9]])", "/controls/moved_vertices/0/2"},
+                                     {R"({"a": 1})", "/controls/moved_vertices"}}) {
+        nlohmann::json broken = j;
+        broken["controls"]["moved_vertices"] = nlohmann::json::parse(bad);
+        const Result<LoadedState> r = state_from_json(broken, "state.json", &back, SceneControls{});
+        ASSERT_FALSE(r.ok()) << bad;
+        EXPECT_EQ(r.error().place, place) << bad;
+    }
+}
+
 }  // namespace
 }  // namespace shadestep::ui

@@ -5,10 +5,12 @@
 #include "shadestep/ui/strings.hpp"
 
 #include "shadestep/atomic_file.hpp"
+#include "shadestep/vertex_move.hpp"
 
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -187,6 +189,13 @@ const char* tab_name(Tab t) {
     return t == Tab::step ? "step" : t == Tab::compare ? "compare" : t == Tab::mach ? "mach" : "maps";
 }
 
+// The vertices dragged on the stage: [[position, x, y], ...] (window pixels).
+json moved_json(const std::vector<WindowOverride>& moved) {
+    json a = json::array();
+    for (const WindowOverride& o : moved) a.push_back({o.position, o.x, o.y});
+    return a;
+}
+
 json controls_json(const SceneControls& c) {
     return json{{"method", to_string(c.method)},
                 {"lighting", to_string(c.lighting)},
@@ -198,7 +207,8 @@ json controls_json(const SceneControls& c) {
                 {"ns", c.ns},
                 {"local_viewer", c.local_viewer},
                 {"mesh_size", c.mesh_size},
-                {"normals", to_string(c.normals)}};
+                {"normals", to_string(c.normals)},
+                {"moved_vertices", moved_json(c.moved_vertices)}};
 }
 
 // Reading with errors that name the JSON pointer.
@@ -238,6 +248,31 @@ public:
         for (int i = 0; i < N; ++i) {
             if (!v[std::size_t(i)].is_number()) throw Bad{place_ + "/" + k + "/" + std::to_string(i), "expected a number"};
             out[i] = v[std::size_t(i)].get<float>();
+        }
+        return out;
+    }
+    // [[position, x, y], ...]: at most kMaxMovedVertices, positions whole, x and y finite and within
+    // kMaxMovedCoordinate (shadestep/vertex_move.hpp).
+    std::vector<WindowOverride> moved(const char* k) const {
+        static constexpr std::size_t kMaxMovedVertices = 4096;
+        const json& v = j_.at(k);
+        const std::string at = place_ + "/" + k;
+        if (!v.is_array() || v.size() > kMaxMovedVertices)
+            throw Bad{at, "expected an array of at most " + std::to_string(kMaxMovedVertices) + " [position, x, y]"};
+        std::vector<WindowOverride> out;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const json& e = v[i];
+            const std::string here = at + "/" + std::to_string(i);
+            if (!e.is_array() || e.size() != 3) throw Bad{here, "expected [position, x, y]"};
+            if (!e[0].is_number_unsigned() || e[0].get<std::uint64_t>() > 0xFFFFFFFFull) throw Bad{here + "/0", "expected a whole number"};
+            WindowOverride o{std::uint32_t(e[0].get<std::uint64_t>())};
+            for (std::size_t c = 1; c <= 2; ++c) {
+                const double d = e[c].is_number() ? e[c].get<double>() : std::nan("");
+                if (!(std::abs(d) <= double(kMaxMovedCoordinate)))
+                    throw Bad{here + "/" + std::to_string(c), "expected a number in [-65536, 65536]"};
+                (c == 1 ? o.x : o.y) = float(d);
+            }
+            out.push_back(o);
         }
         return out;
     }
@@ -315,6 +350,7 @@ Result<LoadedState> state_from_json(const json& j, const std::string& file, View
             if (c.has("local_viewer")) sc.local_viewer = c.boolean("local_viewer");
             if (c.has("mesh_size")) sc.mesh_size = int(c.number("mesh_size", kMinGaussianSize, kMaxGaussianSize));
             if (c.has("normals") && sc.is_gaussian) sc.normals = c.enumeration<NormalOption>("normals", parse_normal_option);
+            if (c.has("moved_vertices")) sc.moved_vertices = c.moved("moved_vertices");
             out.controls = sc;
         }
         if (r.has("step")) {
