@@ -65,6 +65,16 @@ Font run_font(const Font& f, int shift, double min_size) {
     return r;
 }
 
+RunReach run_reach(std::string_view utf8, const Font& f) {
+    RunReach r;
+    if (utf8.find_first_of("^_") == std::string_view::npos) return r;
+    for (const TextRun& run : text_runs(utf8)) {
+        if (run.shift > 0) r.above = f.size * kSuperscriptRaise;
+        if (run.shift < 0) r.below = f.size * kSubscriptDrop;
+    }
+    return r;
+}
+
 double RunCanvas::text_width(std::string_view utf8, const Font& font) {
     if (utf8.find_first_of("^_") == std::string_view::npos) return in_.text_width(utf8, font);
     double w = 0;
@@ -86,7 +96,7 @@ void RunCanvas::text(Point at, std::string_view utf8, const TextStyle& style) {
         TextStyle rs = style;
         rs.font = run_font(style.font, r.shift, min_);
         rs.h = HAlign::left, rs.v = VAlign::baseline;
-        const double dy = r.shift > 0 ? -style.font.size * 0.38 : r.shift < 0 ? style.font.size * 0.2 : 0;
+        const double dy = r.shift > 0 ? -style.font.size * kSuperscriptRaise : r.shift < 0 ? style.font.size * kSubscriptDrop : 0;
         in_.text({x, y + dy}, r.text, rs);
         x += in_.text_width(r.text, rs.font);
     }

@@ -99,6 +99,15 @@ struct TextRun {
 std::vector<TextRun> text_runs(std::string_view utf8);
 // A run's font: a superscript or subscript at 70 % of the size, never under `min_size`.
 Font run_font(const Font& f, int shift, double min_size = 0);
+// How far a line's raised runs reach above its font's box and its lowered runs below it, in
+// figure units (0 and 0 for a line without runs): a layout adds them to the line's leading, so
+// that no run meets the line above or below.
+struct RunReach {
+    double above = 0, below = 0;
+};
+RunReach run_reach(std::string_view utf8, const Font& f);
+// The raise of a superscript's baseline and the drop of a subscript's, in font sizes.
+inline constexpr double kSuperscriptRaise = 0.33, kSubscriptDrop = 0.18;
 
 // A canvas drawing onto `inner`, whose text() and text_width() read the runs above: each raised
 // or lowered run is its own text at its own baseline, the line aligned as a whole; no run's text

@@ -138,15 +138,17 @@ std::vector<std::string> Ctx::wrap(const std::string& text, const Font& f, doubl
 double Ctx::paragraph(Rect r, const std::string& text, const TextStyle& style, double leading) {
     const std::vector<std::string> lines = wrap(text, style.font, r.w);
     const double step = style.font.size * leading;
-    double y = r.y + c.ascent(style.font);
+    double y = r.y + c.ascent(style.font), extra = 0;
     TextStyle s = style;
     s.v = VAlign::baseline;
     for (const std::string& l : lines) {
+        const RunReach reach = run_reach(l, style.font);  // a line with superscripts or subscripts takes their room
         const double x = style.h == HAlign::left ? r.x : style.h == HAlign::center ? r.x + r.w / 2 : r.right();
-        c.text({x, y}, l, s);
-        y += step;
+        c.text({x, y + reach.above}, l, s);
+        y += step + reach.above + reach.below;
+        extra += reach.above + reach.below;
     }
-    return double(lines.size()) * step;
+    return double(lines.size()) * step + extra;
 }
 
 double Ctx::title(const std::string& extra) {
@@ -173,15 +175,20 @@ double Ctx::caption_box(const std::vector<std::string>& lines, bool mono) {
         for (const std::string& l : wrap(lines[i], f, width)) all.push_back(L{l, f});
     }
     if (all.empty()) return size.height - m;
+    // Each line's height, with the room its superscripts and subscripts reach into.
+    auto line_h = [](const L& l) {
+        const RunReach r = run_reach(l.text, l.f);
+        return l.f.size * 1.35 + r.above + r.below;
+    };
     double h = 2 * pad;
-    for (const L& l : all) h += l.f.size * 1.35;
+    for (const L& l : all) h += line_h(l);
     const double top = size.height - m - h;
     c.fill_rect(Rect{m, top, size.width - 2 * m, h}, kBoxFill);
     c.stroke_rect(Rect{m, top, size.width - 2 * m, h}, stroke(kGrid, 1.0));
     double y = top + pad;
     for (const L& l : all) {
-        c.text({m + pad, y + c.ascent(l.f)}, l.text, TextStyle{l.f, kInk, HAlign::left, VAlign::baseline});
-        y += l.f.size * 1.35;
+        c.text({m + pad, y + run_reach(l.text, l.f).above + c.ascent(l.f)}, l.text, TextStyle{l.f, kInk, HAlign::left, VAlign::baseline});
+        y += line_h(l);
     }
     return top;
 }

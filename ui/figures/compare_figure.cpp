@@ -174,7 +174,7 @@ std::vector<Tile> compare_tiles(Ctx& x, std::vector<std::string>& caption) {
 // 2. The grid: up to three tiles a row, each with its wrapped title and second line.
 struct TileGrid {
     int cols = 1, rows = 1;
-    double mg = 0, gap = 0, cell_w = 0, iw = 0, ih = 0, head = 0, y0 = 0;
+    double mg = 0, gap = 0, cell_w = 0, iw = 0, ih = 0, head = 0, y0 = 0, reach = 0;
     std::size_t title_lines = 1;
     Font tf, sf;
     std::vector<std::vector<std::string>> subs, titles;
@@ -196,7 +196,11 @@ TileGrid lay_out(Ctx& x, const std::vector<Tile>& tiles, double top, double cap_
         sub_lines = std::max(sub_lines, g.subs.back().size());
         g.title_lines = std::max(g.title_lines, g.titles.back().size());
     }
-    g.head = g.tf.size * 1.3 * double(g.title_lines) + g.sf.size * 1.3 * double(sub_lines);
+    // The title and second lines, with the room their superscripts take ("Phong, (R·V)^ns").
+    double reach = 0;
+    for (const Tile& t : tiles) reach = std::max(reach, run_reach(t.title, g.tf).above + run_reach(t.sub, g.sf).above);
+    g.reach = reach;
+    g.head = g.tf.size * 1.3 * double(g.title_lines) + g.sf.size * 1.3 * double(sub_lines) + reach;
     const bool has_legend = std::any_of(tiles.begin(), tiles.end(), [](const Tile& t) { return t.legend; });
     const double legend_h = has_legend ? x.u() * 2.6 : 0;
     const double cell_h = (cap_top - top - g.mg - g.gap * (g.rows - 1) - legend_h) / g.rows - g.head;
@@ -240,13 +244,14 @@ void draw_tile(Ctx& x, const TileGrid& g, const Tile& t, std::size_t i) {
     const double ty = g.y0 + row * (g.head + g.ih + g.gap);
     // A swatch of the method's colour, the title in ink (yellow-orange text reads badly on white).
     const double sw = g.tf.size * 0.8;
-    c.fill_rect(Rect{text_x, ty + c.ascent(g.tf) - sw, sw, sw}, t.accent);
-    double sy = ty + c.ascent(g.tf);
+    const double title_reach = run_reach(t.title, g.tf).above;
+    c.fill_rect(Rect{text_x, ty + title_reach + c.ascent(g.tf) - sw, sw, sw}, t.accent);
+    double sy = ty + title_reach + c.ascent(g.tf);
     for (const std::string& l : g.titles[i]) {
         c.text({text_x + sw * 1.4, sy}, l, TextStyle{g.tf, kInk, HAlign::left, VAlign::baseline});
         sy += g.tf.size * 1.3;
     }
-    sy = ty + g.tf.size * 1.3 * double(g.title_lines) + c.ascent(g.sf);
+    sy = ty + g.reach + g.tf.size * 1.3 * double(g.title_lines) + c.ascent(g.sf);
     for (const std::string& l : g.subs[i]) {
         c.text({text_x, sy}, l, TextStyle{g.sf, kInk, HAlign::left, VAlign::baseline});
         sy += g.sf.size * 1.3;

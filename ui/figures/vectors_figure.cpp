@@ -60,17 +60,23 @@ void draw_numbers(Ctx& x, const std::string& site, const std::string& ch, bool r
     // The sum, and what [0, 1] keeps of it when it saturates ("1,132 → 1,000").
     const std::string sum = x.fill("{I" + ch + site + "}"), raw = x.try_fill("{Iraw" + ch + site + "}");
     row(std::string(x.w(W::term_sum)) + " = " + (raw.empty() || raw == sum ? sum : raw + " → " + sum), kInk, true);
-    double lines = 0;
-    for (const Row& r : rows) lines += 1 + r.gap;
-    const double room = bottom - top - c.ascent(f) - c.descent(f);
+    // The room the rows' superscripts and subscripts reach into, added to their leading.
+    double lines = 0, reach = 0;
+    for (const Row& r : rows) {
+        lines += 1 + r.gap;
+        const RunReach k = run_reach(r.text, f);
+        reach += k.above + k.below;
+    }
+    const double room = bottom - top - c.ascent(f) - c.descent(f) - reach;
     const double lead = std::clamp(room / std::max(1.0, lines - 1), f.size * 1.2, f.size * 1.45);
     double y = top + c.ascent(f);
     for (const Row& r : rows) {
         Font ff = f;
         ff.bold = r.bold;
-        y += r.gap * lead;
+        const RunReach k = run_reach(r.text, ff);
+        y += r.gap * lead + k.above;
         c.text({tx, y}, r.text, TextStyle{ff, r.col, HAlign::left, VAlign::baseline});
-        y += lead;
+        y += lead + k.below;
     }
 }
 
