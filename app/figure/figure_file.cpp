@@ -27,10 +27,18 @@ using fig::TextStyle;
 
 const char* family(const Font& f) { return f.mono ? "DejaVu Sans Mono" : "DejaVu Sans"; }
 
+// Text is measured and set with the font's own advances (hint metrics off) on every surface: an
+// image surface rounds each glyph's advance to whole pixels by default, a PDF or an SVG viewer
+// does not, so a line laid out for the PNG ran wider in the PDF and the SVG (out of its box).
 void select_font(cairo_t* cr, const Font& f) {
     cairo_select_font_face(cr, family(f), f.italic ? CAIRO_FONT_SLANT_ITALIC : CAIRO_FONT_SLANT_NORMAL,
                            f.bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, f.size);
+    cairo_font_options_t* o = cairo_font_options_create();
+    cairo_get_font_options(cr, o);
+    cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+    cairo_set_font_options(cr, o);
+    cairo_font_options_destroy(o);
 }
 
 // Text metrics from Cairo (DejaVu through fontconfig), for both canvases.

@@ -9,6 +9,7 @@
 #include "cli_runner.hpp"
 #include "figure_file.hpp"
 #include "figures/figures.hpp"
+#include "png.hpp"
 
 #include "shadestep/lesson.hpp"
 #include "shadestep/scene_io.hpp"
@@ -19,6 +20,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <regex>
 #include <map>
 #include <optional>
 #include <string>
@@ -461,5 +464,93 @@ TEST(FigureProfileAxes, ThePerceivedCurveIsVisibleOnLesson08Step2) {
         auto lum = [](fig::Color c) { return 0.299 * c.r + 0.587 * c.g + 0.114 * c.b; };
         EXPECT_LE(dashed_stroke->width, 0.7 * solid_stroke->width) << name;
         EXPECT_GE(lum(solid_stroke->color) - lum(dashed_stroke->color), 0.15 * 255) << name;
+    }
+}
+
+// ---- The PDF and the SVG set text as wide as the PNG (the layout's metrics) ---------------------
+
+namespace {
+
+// The ink's left and right ends (pixels darker than mid grey) in rows [y0, y1) of an image
+// (Framebuffer rows bottom-up; y figure units top-down).
+std::pair<int, int> ink_span(const Framebuffer& img, int y0, int y1) {
+    int lo = img.width, hi = -1;
+    for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const Rgba8 p = img.at(x, img.height - 1 - y);
+            if (p.r + p.g + p.b < 3 * 128) lo = std::min(lo, x), hi = std::max(hi, x);
+        }
+    return {lo, hi};
+}
+
+}  // namespace
+
+// Lines of the figures' kinds of text (mono formulas, bold titles, labels) at the smallest size
+// and larger, on a column figure (0.2625 pt a unit): the PDF's words span the width the layout
+// measured (pdftotext -bbox) within 1 %; the PNG's ink, the PDF's and the SVG's (rasterized at
+// one pixel a unit by pdftoppm and rsvg-convert) are as wide within 1 %.
+TEST(FigureMetrics, PdfAndSvgSetTextAsWideAsThePng) {
+    const fig::FigureSize size = *fig::parse_figure_size("column");
+    struct Line {
+        std::string text;
+        fig::Font font;
+    };
+    std::vector<Line> lines;
+    for (double pt_size : {24.0, 31.0})
+        for (bool mono : {false, true})
+            for (bool bold : {false, true}) {
+                fig::Font f;
+                f.size = pt_size, f.mono = mono, f.bold = bold;
+                lines.push_back({mono ? "N4 = (−0,083; −0,168; 0,910)" : "Intensidade ao longo da linha y = 120", f});
+            }
+    const auto draw = [&](fig::Canvas& c) -> Result<bool> {
+        c.fill_rect(Rect{0, 0, size.width, size.height}, fig::Color{255, 255, 255});
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            c.text({40, 60 + 80.0 * double(i)}, lines[i].text, fig::TextStyle{lines[i].font, fig::Color{0, 0, 0}, fig::HAlign::left, fig::VAlign::baseline});
+        return true;
+    };
+    const Result<std::vector<figure::Item>> items = figure::record_figure(size, draw);
+    ASSERT_TRUE(items.ok());
+    std::vector<Rect> boxes;
+    for (const figure::Item& it : *items)
+        if (it.kind == figure::Item::Kind::text) boxes.push_back(it.box);
+    ASSERT_EQ(boxes.size(), lines.size());
+    const fs::path png = kLayoutScratch.fresh("metrics.png"), pdf = kLayoutScratch.fresh("metrics.pdf"), svg = kLayoutScratch.fresh("metrics.svg");
+    for (const auto& [format, path] : {std::pair{figure::Format::png, png}, {figure::Format::pdf, pdf}, {figure::Format::svg, svg}}) {
+        const Result<std::string> bytes = figure::render_figure(format, size, "metrics", draw);
+        ASSERT_TRUE(bytes.ok());
+        std::ofstream(path, std::ios::binary) << *bytes;
+    }
+    // The PDF's words, in points.
+    const fs::path bbox = kLayoutScratch.fresh("metrics.html");
+    ASSERT_EQ(cli_runner::run_installed("pdftotext", {"-bbox", pdf.string(), bbox.string()}, kLayoutScratch.root()).code, 0);
+    const std::string html = cli_runner::slurp(bbox);
+    static const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="([0-9.]+)" xMax="([0-9.]+)" yMax="([0-9.]+)">)re");
+    const double k = size.pdf_points_per_unit;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        double lo = 1e300, hi = -1e300;
+        for (auto it = std::sregex_iterator(html.begin(), html.end(), word); it != std::sregex_iterator(); ++it) {
+            const double y = (std::stod((*it)[2]) + std::stod((*it)[4])) / 2 / k;
+            if (y < boxes[i].y || y > boxes[i].bottom()) continue;
+            lo = std::min(lo, std::stod((*it)[1]) / k), hi = std::max(hi, std::stod((*it)[3]) / k);
+        }
+        ASSERT_LT(lo, hi) << lines[i].text;
+        EXPECT_NEAR(hi - lo, boxes[i].w, 0.01 * boxes[i].w) << "PDF, line " << i << ": " << lines[i].text;
+    }
+    // The ink of the three, at one pixel a unit.
+    const fs::path pdf_png = kLayoutScratch.fresh("metrics-pdf"), svg_png = kLayoutScratch.fresh("metrics-svg.png");
+    ASSERT_EQ(cli_runner::run_installed("pdftoppm", {"-r", std::to_string(72.0 / k), "-png", "-singlefile", pdf.string(), pdf_png.string()},
+                                        kLayoutScratch.root()).code, 0);
+    ASSERT_EQ(cli_runner::run_installed("rsvg-convert", {"-w", "960", "-h", "720", "-o", svg_png.string(), svg.string()}, kLayoutScratch.root()).code, 0);
+    const Result<Framebuffer> a = io::read_png(png), b = io::read_png(pdf_png.string() + ".png"), c = io::read_png(svg_png);
+    ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const int y0 = int(boxes[i].y), y1 = int(boxes[i].bottom()) + 1;
+        const auto [pl, ph] = ink_span(*a, y0, y1);
+        const double w = ph - pl + 1;
+        for (const auto& [name, img] : {std::pair<const char*, const Framebuffer*>{"PDF", &*b}, {"SVG", &*c}}) {
+            const auto [l, h] = ink_span(*img, y0, y1);
+            EXPECT_NEAR(h - l + 1, w, 0.01 * w) << name << " ink against the PNG's, line " << i << ": " << lines[i].text;
+        }
     }
 }
