@@ -54,12 +54,10 @@ bool vertex_key(Key key, StageView* stage, const Recording* rec) {
     }
 }
 
-}  // namespace
-
-void handle_key(Key key, AppState* state, const Recording* rec) {
+// Every other key: stepping, the view, the panels, the modes.
+void other_key(Key key, AppState* state, const Recording* rec) {
     ViewState* s = &state->view;
     UiModes* modes = &state->modes;
-    if (!modes->blank && vertex_key(key, &s->stage, rec)) return;
     auto move = [&](StepMove m) {
         if (rec != nullptr) s->step = move_step(*rec, s->step, m);
         s->playback.playing = false;
@@ -137,9 +135,6 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
         }
         case Key::lesson_page_down: ++s->lesson_scroll_pages; break;
         case Key::lesson_page_up: --s->lesson_scroll_pages; break;
-        case Key::select_vertex:
-        case Key::snap_vertex:
-        case Key::reset_vertices: break;  // vertex_key's
         case Key::language: s->lang = s->lang == Language::pt ? Language::en : Language::pt; break;
         case Key::toggle_lesson: s->panels.lesson = !s->panels.lesson; break;
         case Key::answers:
@@ -177,8 +172,15 @@ void handle_key(Key key, AppState* state, const Recording* rec) {
         case Key::next_lesson:
         case Key::previous_lesson:
         case Key::reveal_answer: break;  // needs the lesson: Workspace does it
-        case Key::count: break;
+        case Key::select_vertex: case Key::snap_vertex: case Key::reset_vertices: case Key::count: break;  // vertex_key's; none
     }
+}
+
+}  // namespace
+
+void handle_key(Key key, AppState* state, const Recording* rec) {
+    if (!state->modes.blank && vertex_key(key, &state->view.stage, rec)) return;
+    other_key(key, state, rec);
 }
 
 // --- State files -----------------------------------------------------------------------------
