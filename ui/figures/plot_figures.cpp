@@ -173,24 +173,39 @@ void curves(Ctx& x, const Plot& p, const std::vector<Series>& series) {
     c.pop_clip();
 }
 
-// The legend's width: each entry its sample line and its name.
+// One legend entry's width: its sample line and its name.
+double entry_width(Ctx& x, const Series& s) {
+    return x.c.text_width(s.name, axis_font(x)) + x.u() * 1.3 + (s.dashed ? series_stroke(x, s, 2.5).width * 11 : x.u() * 1.5);
+}
 double legend_width(Ctx& x, const std::vector<Series>& series) {
-    const Font f = axis_font(x);
     double w = 0;
     for (const Series& s : series)
-        if (!s.name.empty()) w += x.c.text_width(s.name, f) + x.u() * 1.3 + (s.dashed ? series_stroke(x, s, 2.5).width * 11 : x.u() * 1.5);
+        if (!s.name.empty()) w += entry_width(x, s);
     return w;
 }
+// The rows the legend takes in `width` (entries right to left, a new row above when one is full).
+int legend_rows(Ctx& x, const std::vector<Series>& series, double width) {
+    int rows = 1;
+    double used = 0;
+    for (auto it = series.rbegin(); it != series.rend(); ++it) {
+        if (it->name.empty()) continue;
+        const double w = entry_width(x, *it);
+        if (used > 0 && used + w > width) ++rows, used = 0;
+        used += w;
+    }
+    return rows;
+}
 
-// A legend row ending at the plot's right edge, its text's bottom at `bottom` (default: just
-// above the plot).
+// The legend ending at the plot's right edge, its last row's text bottom at `bottom` (default:
+// just above the plot), rows that do not fit the plot's width stacked above.
 void legend(Ctx& x, const Plot& p, const std::vector<Series>& series, std::optional<double> bottom = std::nullopt) {
     Canvas& c = x.c;
     const Font f = axis_font(x);
-    const double yb = bottom.value_or(p.r.y - x.u() * 0.25);
+    double yb = bottom.value_or(p.r.y - x.u() * 0.25);
     double xr = p.r.right();
     for (auto it = series.rbegin(); it != series.rend(); ++it) {
         if (it->name.empty()) continue;
+        if (xr < p.r.right() && xr - entry_width(x, *it) < p.r.x) xr = p.r.right(), yb -= axis_row(x);
         const double tw = c.text_width(it->name, f);
         c.text({xr, yb}, it->name, TextStyle{f, kInk, HAlign::right, VAlign::bottom});
         const Stroke st = series_stroke(x, *it, 2.5);
@@ -463,7 +478,7 @@ void profile_layout(Ctx& x, const ProfileSamples& s, const MethodProfiles& mp, b
     const double width = x.size.width - left - mg;
     const std::string yl1 = intensity_label(x, width), yl2 = derivative_label(x);
     const bool one_row = c.text_width(yl1, tf) + x.u() + legend_width(x, top_series) <= width;
-    const double head1 = row * (one_row ? 1 : 2) + gap, head2 = row + gap, foot = x.u() * 0.4 + 2 * row + gap;
+    const double head1 = row * (one_row ? 1 : 1 + legend_rows(x, top_series, width)) + gap, head2 = row + gap, foot = x.u() * 0.4 + 2 * row + gap;
     const double min_plot = 3.3 * row;  // three ticks a row apart, inside the frame's margins
     const ProfileRows rows = profile_rows(x, what, caption, head1 + head2 + foot + gap + mg, 2 * min_plot);
     x.title(what);
@@ -540,7 +555,16 @@ void draw_mach_demo(Ctx& x, bool staircase) {
     // The strip takes two fifths of the height, the plot the rest: the plot is where the bands'
     // overshoot is read, and a slide's long caption leaves little height.
     const double plot_h = std::max(avail * 0.6 - x.u() * 3.4, std::min(min_plot, avail - x.u() * 4.9));
-    const Rect strip{left, top, x.size.width - left - mg, avail - plot_h - x.u() * 3.4};
+    // s[0], the signal, is drawn from its shape (risers vertical, knees exact), not from its
+    // samples; its series only names it in the legend.
+    std::vector<Series> s(2);
+    s[0].color = kInk, s[0].name = x.w(W::signal);
+    s[1].v = seen, s[1].color = okabe_ito::vermillion, s[1].dashed = true, s[1].name = x.w(W::legend_perceived);
+    // The legend beside the axis title, or a row above it (taken from the strip).
+    const double plot_w = x.size.width - left - mg;
+    const bool beside = c.text_width(x.w(W::axis_intensity), axis_font(x)) + x.u() + legend_width(x, s) <= plot_w;
+    const double legend_row = beside ? 0 : axis_row(x) * legend_rows(x, s, plot_w);
+    const Rect strip{left, top, plot_w, avail - plot_h - x.u() * 3.4 - legend_row};
     const int columns = std::max(int(bands.samples.size()), int(std::lround(strip.w)));
     Framebuffer strip_image(columns, 1, Rgba8{});
     for (int i = 0; i < columns; ++i) {
@@ -550,13 +574,8 @@ void draw_mach_demo(Ctx& x, bool staircase) {
     }
     c.image(strip_image, strip);
     Plot p;
-    p.r = Rect{left, strip.bottom() + x.u() * 2.2, strip.w, plot_h};
+    p.r = Rect{left, strip.bottom() + x.u() * 2.2 + legend_row, strip.w, plot_h};
     p.x0 = 0, p.x1 = n;
-    // s[0], the signal, is drawn from its shape (risers vertical, knees exact), not from its
-    // samples; its series only names it in the legend.
-    std::vector<Series> s(2);
-    s[0].color = kInk, s[0].name = x.w(W::signal);
-    s[1].v = seen, s[1].color = okabe_ito::vermillion, s[1].dashed = true, s[1].name = x.w(W::legend_perceived);
     Series signal_samples;
     signal_samples.v = bands.samples;
     range({signal_samples, s[1]}, &p.y0, &p.y1);
@@ -569,7 +588,7 @@ void draw_mach_demo(Ctx& x, bool staircase) {
     c.polyline(signal, x.stroke(kInk, 2.2));
     c.pop_clip();
     curves(x, p, s);
-    legend(x, p, s);
+    legend(x, p, s, beside ? std::nullopt : std::optional<double>(p.r.y - x.u() * 0.25 - axis_row(x)));
 }
 
 }  // namespace shadestep::fig
