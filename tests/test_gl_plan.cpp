@@ -193,5 +193,15 @@ TEST(GlPlan, NoOpenGLCounterpartForTheDecksLiteralFormulas) {
     EXPECT_EQ(gl_method_for(s).value(), GlMethod::gl_smooth);  // under glOrtho the two agree
 }
 
+// A vertex moved on the stage (Scene::window_overrides) is a window point OpenGL is not given:
+// no reference, said so, rather than an OpenGL tile of the unmoved scene beside the moved one.
+TEST(GlPlan, AMovedVertexHasNoOpenGLCounterpartYet) {
+    Scene s = scene_for(Method::gouraud, LightingForm::fixed_function);
+    ASSERT_TRUE(gl_method_for(s).ok());
+    s.window_overrides.push_back(WindowOverride{0, 6.4f, 0.72f});
+    ASSERT_FALSE(gl_method_for(s).ok());
+    EXPECT_NE(gl_method_for(s).error().reason.find("a vertex moved on the stage"), std::string::npos) << gl_method_for(s).error().reason;
+}
+
 }  // namespace
 }  // namespace shadestep

@@ -225,8 +225,7 @@ std::string figure_caption(FigureKind k, Language lang) {
                                             : "The vectors N, L, V and H at the step's point, with N.L, N.H and each term of the model.";
         case FigureKind::profile: return pt ? "Perfil de intensidade ao longo da linha do passo e a sua derivada."
                                             : "The intensity profile along the step's line and its derivative.";
-        case FigureKind::compare: return pt ? "Flat, Gouraud, Phong e OpenGL lado a lado, e a diferença ampliada."
-                                            : "Flat, Gouraud, Phong and OpenGL side by side, and the difference amplified.";
+        case FigureKind::compare: return pt ? "Os métodos do passo lado a lado." : "The step's methods side by side.";
         case FigureKind::mach_ramp: return pt ? "Bandas de Mach: a rampa do deck." : "Mach bands: the deck's ramp.";
         case FigureKind::mach_staircase: return pt ? "Bandas de Mach: a escada do deck." : "Mach bands: the deck's staircase.";
     }
@@ -570,7 +569,10 @@ private:
         }
         const bool has = in_format(figure::Format::svg);
         const std::string shown = name + "." + (has ? "svg" : in_format(figure::Format::png) ? "png" : "pdf");
-        const std::string cap = figure_caption(kind, lang_);
+        // A compare figure says which tiles it has (the step's methods; the OpenGL tile and the
+        // difference map only where they are drawn).
+        const bool compare = kind == FigureKind::compare;
+        const std::string cap = compare ? fig::compare_summary(in) : figure_caption(kind, lang_);
         std::ostringstream html_, tex_;
         html_ << "<figure>";
         if (has || in_format(figure::Format::png))
@@ -588,7 +590,7 @@ private:
                  << "-" << base << "-" << fig::figure_name(kind) << "}\n  % " << one_line(meta.description) << "\n\\end{figure}\n";
             const LessonStep& step = in.lesson->steps[in.step];
             frame = BeamerFrame{stem, in.lesson->title.in(lang_), step.title.in(lang_), file,
-                                with_numbers(frame_caption(kind, step, lang_), d), meta.description};
+                                with_numbers(compare ? cap : frame_caption(kind, step, lang_), d), meta.description};
         } else {
             tex_ << "% " << stem << "/" << name << ".svg: SVG only (\\includesvg from the svg package, or export --format pdf)\n";
         }

@@ -88,6 +88,10 @@ Result<GlMethod> gl_method_for(const Scene& scene) {
     if (s.lighting == LightingForm::phong_reflection && s.method != Method::color)
         return reason_only("Phong's original R·V specular (lighting \"phong-reflection\") has no OpenGL counterpart "
                            "(OpenGL 2.1's lighting equation uses the half vector H, N·H)");
+    // A vertex moved on the stage is a window point; OpenGL draws the file's object-space vertices.
+    if (!scene.window_overrides.empty())
+        return reason_only("a vertex moved on the stage has no OpenGL counterpart yet (OpenGL draws the scene file's "
+                           "vertices; 0 brings the lesson's geometry back)");
     if (s.method == Method::flat && s.flat_vertex == FlatVertex::centroid)
         return reason_only("flat shading at the centroid has no OpenGL counterpart (OpenGL uses the provoking vertex)");
     const char* other_lighting = "the shading method has no OpenGL counterpart";

@@ -4,9 +4,12 @@
 #include "moved_vertex.hpp"
 #include "vertex_stage.hpp"
 
+#include "shadestep/float_chars.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,10 +22,11 @@ std::optional<float> read_float(std::string_view t) {
     while (!t.empty() && t.front() == ' ') t.remove_prefix(1);
     while (!t.empty() && t.back() == ' ') t.remove_suffix(1);
     if (t.empty()) return std::nullopt;
-    float v = 0;
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    double v = 0;  // chars::: the browser build's libc++ has no floating-point from_chars
+    const auto [end, ec] = chars::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || end != t.data() + t.size()) return std::nullopt;
-    return v;
+    if (std::isfinite(v) && std::fabs(v) > double(std::numeric_limits<float>::max())) return std::nullopt;
+    return float(v);
 }
 
 // The window point of mesh position `position` (with the scene's moves), as prepare_geometry
@@ -53,7 +57,7 @@ std::int64_t snapped_area2(const Scene& scene, const Polygon& p) {
 
 std::string number(float v) {
     char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    const auto [end, ec] = chars::to_chars(buf, buf + sizeof buf, v);
     return ec == std::errc() ? std::string(buf, end) : std::string("?");
 }
 

@@ -11,8 +11,8 @@ namespace {
 // The description's own sentences, pt and en ({} filled by subst).
 enum class D {
     stage_pixel, stage_scanline, stage_polygon, stage_image, wireframe, vectors, vectors_unlit, profile_row, profile_line,
-    profile_perceived, compare, compare_gl, mach_ramp, mach_staircase, image_size, title_pixel, title_scanline,
-    title_polygon, title_image, title_vectors, title_profile_row, title_profile_line, title_compare, title_ramp, title_staircase,
+    profile_perceived, mach_ramp, mach_staircase, image_size, title_pixel, title_scanline,
+    title_polygon, title_image, title_vectors, title_profile_row, title_profile_line, title_ramp, title_staircase,
     title_wireframe, polygons, one_polygon, count
 };
 
@@ -41,9 +41,6 @@ constexpr Phrase kPhrases[] = {
      "{}: the intensity along the line from ({}, {}) to ({}, {}), and its derivative below."},
     {D::profile_perceived, "A curva tracejada é o brilho percebido (inibição lateral).",
      "The dashed curve is the perceived brightness (lateral inhibition)."},
-    {D::compare, "A mesma cena em flat, Gouraud e Phong, lado a lado.", "The same scene in flat, Gouraud and Phong, side by side."},
-    {D::compare_gl, "A mesma cena em flat, Gouraud e Phong, a imagem do OpenGL para {} e a diferença entre elas ampliada.",
-     "The same scene in flat, Gouraud and Phong, OpenGL's image for {}, and the difference between them amplified."},
     {D::mach_ramp, "Bandas de Mach: a rampa do deck (patamar escuro, rampa linear, patamar claro) e, abaixo, a intensidade e o brilho percebido.",
      "Mach bands: the deck's ramp (dark plateau, linear ramp, bright plateau) and, below, its intensity and perceived brightness."},
     {D::mach_staircase, "Bandas de Mach: a escada do deck (6 degraus) e, abaixo, a intensidade e o brilho percebido.",
@@ -56,7 +53,6 @@ constexpr Phrase kPhrases[] = {
     {D::title_vectors, "{}: N, L, V e H {}", "{}: N, L, V and H {}"},
     {D::title_profile_row, "Perfil de intensidade na linha y = {}", "Intensity profile along row y = {}"},
     {D::title_profile_line, "Perfil de intensidade de ({}, {}) a ({}, {})", "Intensity profile from ({}, {}) to ({}, {})"},
-    {D::title_compare, "Flat, Gouraud e Phong lado a lado", "Flat, Gouraud and Phong side by side"},
     {D::title_ramp, "Bandas de Mach: a rampa", "Mach bands: the ramp"},
     {D::title_staircase, "Bandas de Mach: a escada", "Mach bands: the staircase"},
     {D::title_wireframe, "Wireframe da malha", "The mesh's wireframe"},
@@ -265,12 +261,10 @@ FigureDescription describe_figure(FigureKind kind, const FigureInput& input) {
             break;
         }
         case FigureKind::compare: {
-            d.title = phrase(l, D::title_compare);
-            const Method m = x.step().method;
-            const LightingForm form = x.scene().shading.lighting;
-            const bool gl = input.reference && form != LightingForm::phong_reflection &&
-                            !(m == Method::phong && form == LightingForm::fixed_function);  // no OpenGL twin: no tile
-            d.summary = gl ? subst(phrase(l, D::compare_gl), {method_name(m, l)}) : phrase(l, D::compare);
+            // The tiles the figure draws: the step's method and its compare side (or flat, Gouraud
+            // and Phong), the OpenGL tile and the difference map where they are drawn.
+            d.summary = compare_summary(input);
+            d.title = d.summary.substr(0, d.summary.find_last_not_of('.') + 1);
             d.numbers.push_back(subst(phrase(l, D::image_size), {std::to_string(x.image().width), std::to_string(x.image().height)}));
             break;
         }

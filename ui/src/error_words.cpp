@@ -135,6 +135,8 @@ constexpr std::array kReasons = std::to_array<Pattern>({
      "scanline fill of polygons with more than 3 corners: OpenGL draws polygons as triangle fans"},
     {"Phong's original R·V specular{-}", "o especular R·V original de Phong: a equação do OpenGL 2.1 usa o vetor H (N·H)",
      "Phong's original R·V specular: OpenGL 2.1's lighting equation uses the half vector H (N·H)"},
+    {"a vertex moved on the stage{-}", "um vértice movido na tela: o OpenGL desenha os vértices do arquivo da cena (0 volta à geometria da lição)",
+     "a vertex moved on the stage: OpenGL draws the scene file's vertices (0 brings the lesson's geometry back)"},
     {"flat shading at the centroid{-}", "flat no centro de massa: o OpenGL usa um vértice (o provocante)",
      "flat shading at the centroid: OpenGL uses a vertex (the provoking one)"},
     {"flat shading with the deck's shader equation{-}", "flat com a equação do shader do deck: o GL_FLAT do OpenGL usa a função fixa",
