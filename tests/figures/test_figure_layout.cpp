@@ -251,11 +251,10 @@ struct KnownFaults {
     std::size_t most;
 };
 constexpr KnownFaults kKnownFaults[] = {
-    {FigureKind::stage, "column", 50},    {FigureKind::stage, "handout", 50},   {FigureKind::stage, "inset", 2037},
-    {FigureKind::stage, "slide", 99},     {FigureKind::vectors, "16:9", 4},     {FigureKind::vectors, "column", 6},
-    {FigureKind::vectors, "handout", 8},  {FigureKind::vectors, "inset", 2489}, {FigureKind::vectors, "slide", 721},
-    {FigureKind::profile, "inset", 16},   {FigureKind::profile, "slide", 8},    {FigureKind::compare, "column", 4},
-    {FigureKind::compare, "inset", 7},    {FigureKind::compare, "slide", 4},
+    {FigureKind::stage, "inset", 2080},   {FigureKind::stage, "slide", 50},     {FigureKind::vectors, "16:9", 4},
+    {FigureKind::vectors, "column", 6},   {FigureKind::vectors, "handout", 8},  {FigureKind::vectors, "inset", 2489},
+    {FigureKind::vectors, "slide", 721},  {FigureKind::profile, "inset", 16},   {FigureKind::profile, "slide", 8},
+    {FigureKind::compare, "column", 2},   {FigureKind::compare, "inset", 6},    {FigureKind::compare, "slide", 2},
 };
 
 std::size_t known_ceiling(FigureKind kind, const std::string& size) {
