@@ -27,13 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> lesson_files() {
-    std::vector<fs::path> files;
-    for (const fs::directory_entry& e : fs::directory_iterator(fs::path(SHADESTEP_LESSONS)))
-        if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
+using testing::lesson_files;
 
 
 // Where the window prints an integer the exercises ask for: the 8-bit value after "->", a

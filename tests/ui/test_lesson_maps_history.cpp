@@ -26,13 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> lesson_files() {
-    std::vector<fs::path> files;
-    for (const fs::directory_entry& e : fs::directory_iterator(fs::path(SHADESTEP_LESSONS)))
-        if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
+using testing::lesson_files;
 
 std::string no_spaces(std::string s) {
     s.erase(std::remove(s.begin(), s.end(), ' '), s.end());

@@ -28,6 +28,15 @@ inline std::vector<std::filesystem::path> input_corpus() {
     return files;
 }
 
+// The shipped lessons (lessons/*.json), sorted.
+inline std::vector<std::filesystem::path> lesson_files() {
+    std::vector<std::filesystem::path> files;
+    for (const std::filesystem::directory_entry& e : std::filesystem::directory_iterator(std::filesystem::path(SHADESTEP_LESSONS)))
+        if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
 inline std::filesystem::path lesson(const std::string& name) { return std::filesystem::path(SHADESTEP_LESSONS) / "scenes" / name; }
 
 inline Traced trace_scene(const Scene& scene) {
